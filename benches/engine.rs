@@ -1,0 +1,63 @@
+//! Engine benchmarks: step throughput and time to convergence.
+//!
+//! `cargo bench --bench engine` — figures quoted in the README and the issue notes.
+
+use std::hint::black_box;
+use std::time::Duration;
+
+use criterion::{BatchSize, Criterion, Throughput, criterion_group, criterion_main};
+use qmaze::learn::{Algorithm, Epsilon, Params};
+use qmaze::maze::presets;
+use qmaze::train::Trainer;
+
+fn maze(name: &str) -> qmaze::maze::Maze {
+    presets::builtin(name).expect("built in").expect("valid")
+}
+
+/// Environment steps per second of Q-learning on `open` at ε = 0.1: 200 episodes from an empty
+/// table (convergence checks included, as in a real run).
+fn steps_per_second(c: &mut Criterion) {
+    let mut g = c.benchmark_group("steps");
+    for algorithm in [Algorithm::Q, Algorithm::Sarsa, Algorithm::Improved] {
+        let params = Params { algorithm, alpha: 0.3, gamma: 0.8, epsilon: Epsilon::fixed(0.1), max_episodes: u64::MAX, ..Params::default() };
+        let fresh = Trainer::new(&maze("open"), params, 1).expect("world");
+        let mut probe = fresh.clone();
+        for _ in 0..200 {
+            probe.run_episode();
+        }
+        g.throughput(Throughput::Elements(probe.counters().steps));
+        g.bench_function(format!("{algorithm}_open_200_episodes"), |b| {
+            b.iter_batched(
+                || fresh.clone(),
+                |mut t| {
+                    for _ in 0..200 {
+                        black_box(t.run_episode());
+                    }
+                    t
+                },
+                BatchSize::SmallInput,
+            );
+        });
+    }
+    g.finish();
+}
+
+/// Time to convergence at α = 0.3, γ = 0.8 on each of the paper's five mazes.
+fn to_convergence(c: &mut Criterion) {
+    let mut g = c.benchmark_group("converge");
+    for name in presets::PAPER {
+        let params = Params { alpha: 0.3, gamma: 0.8, ..Params::default() };
+        let fresh = Trainer::new(&maze(name), params, 1).expect("world");
+        g.bench_function(format!("q_{name}_a0.3_g0.8"), |b| {
+            b.iter_batched(|| fresh.clone(), |mut t| black_box(t.train()), BatchSize::SmallInput);
+        });
+    }
+    g.finish();
+}
+
+fn config() -> Criterion {
+    Criterion::default().warm_up_time(Duration::from_millis(500)).measurement_time(Duration::from_secs(2)).sample_size(20)
+}
+
+criterion_group! { name = benches; config = config(); targets = steps_per_second, to_convergence }
+criterion_main!(benches);

@@ -1,0 +1,161 @@
+//! The headless command line: `check`, `train`, `operate`, `generate`, `mazes`.
+
+pub mod check;
+pub mod generate;
+pub mod operate;
+pub mod train;
+
+use std::process::ExitCode;
+
+use clap::{Args, Parser, Subcommand};
+
+use qmaze::learn::params::{self, check_alpha, check_unit};
+use qmaze::learn::{Algorithm, Epsilon, Improvements, Params, Shaping};
+use qmaze::maze::presets;
+
+/// Q-learning for robot path planning, taught in the terminal.
+#[derive(Debug, Parser)]
+#[command(name = "qmaze", version, about, long_about = None)]
+pub struct Cli {
+    /// What to do.
+    #[command(subcommand)]
+    pub command: Option<Command>,
+}
+
+/// The subcommands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Check maze files: valid with a summary, or the error with its line and column.
+    Check(check::CheckArgs),
+    /// Run the learning stage headless and report.
+    Train(train::TrainArgs),
+    /// Run the operational stage with a saved Q-table.
+    Operate(operate::OperateArgs),
+    /// Make a maze (random obstacles or a perfect maze) and print it as TOML.
+    Generate(generate::GenerateArgs),
+    /// List the built-in mazes.
+    Mazes,
+}
+
+/// The options of a learning run, shared by every command that learns.
+#[derive(Debug, Clone, Args)]
+pub struct LearnArgs {
+    /// A maze file, or a built-in maze's name (see `qmaze mazes`).
+    #[arg(long, short, default_value = presets::DEFAULT)]
+    pub maze: String,
+    /// The learner: q, improved or sarsa.
+    #[arg(long, default_value = "q", value_parser = parse_algorithm)]
+    pub algorithm: Algorithm,
+    /// Learning rate α, in (0, 1].
+    #[arg(long, default_value_t = params::DEFAULT_ALPHA, value_parser = parse_alpha)]
+    pub alpha: f64,
+    /// Discount γ, in [0, 1].
+    #[arg(long, default_value_t = params::DEFAULT_GAMMA, value_parser = parse_gamma)]
+    pub gamma: f64,
+    /// Exploration rate ε, in [0, 1] (of the first episode when it decays).
+    #[arg(long, default_value_t = params::DEFAULT_EPSILON, value_parser = parse_epsilon)]
+    pub epsilon: f64,
+    /// ε's factor per episode, in [0, 1]; 1 keeps ε fixed.
+    #[arg(long, default_value_t = 1.0, value_parser = parse_decay)]
+    pub epsilon_decay: f64,
+    /// The floor of a decaying ε, in [0, 1].
+    #[arg(long, default_value_t = 0.0, value_parser = parse_epsilon)]
+    pub epsilon_min: f64,
+    /// The seed: the same seed and inputs give the same episodes.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// The episode budget of the learning stage.
+    #[arg(long, default_value_t = params::DEFAULT_MAX_EPISODES, value_parser = clap::value_parser!(u64).range(1..))]
+    pub max_episodes: u64,
+    /// Steps before an episode is cut off [default: 20 × cells, at least 1000].
+    #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
+    pub step_cap: Option<u64>,
+    /// Improved: the dynamic reward, off, potential or radius.
+    #[arg(long, default_value = "potential", value_parser = parse_shaping)]
+    pub shaping: Shaping,
+    /// Improved: planning updates from memory per real step, 0 to 1000 (0 turns memory off).
+    #[arg(long, default_value_t = Improvements::default().planning, value_parser = clap::value_parser!(u32).range(0..=1000))]
+    pub planning: u32,
+    /// Improved: keep α′ = α and γ′ = γ (no adaptive rates).
+    #[arg(long)]
+    pub no_adaptive: bool,
+}
+
+impl LearnArgs {
+    /// The parameters these options set.
+    #[must_use]
+    pub fn params(&self) -> Params {
+        Params {
+            algorithm: self.algorithm,
+            alpha: self.alpha,
+            gamma: self.gamma,
+            epsilon: Epsilon { start: self.epsilon, decay: self.epsilon_decay, min: self.epsilon_min },
+            max_episodes: self.max_episodes,
+            step_cap: self.step_cap,
+            improved: Improvements {
+                shaping: self.shaping,
+                planning: self.planning,
+                adaptive: !self.no_adaptive,
+                ..Improvements::default()
+            },
+        }
+    }
+}
+
+fn parse_algorithm(s: &str) -> Result<Algorithm, String> {
+    s.parse().map_err(|e: params::ParamError| e.0)
+}
+
+fn parse_shaping(s: &str) -> Result<Shaping, String> {
+    s.parse().map_err(|e: params::ParamError| e.0)
+}
+
+fn number(s: &str) -> Result<f64, String> {
+    s.trim().parse::<f64>().map_err(|_| format!("{s:?} is not a number"))
+}
+
+fn parse_alpha(s: &str) -> Result<f64, String> {
+    check_alpha(number(s)?).map_err(|e| e.0)
+}
+
+fn parse_gamma(s: &str) -> Result<f64, String> {
+    check_unit("gamma", number(s)?).map_err(|e| e.0)
+}
+
+fn parse_epsilon(s: &str) -> Result<f64, String> {
+    check_unit("epsilon", number(s)?).map_err(|e| e.0)
+}
+
+fn parse_decay(s: &str) -> Result<f64, String> {
+    check_unit("epsilon decay", number(s)?).map_err(|e| e.0)
+}
+
+/// Exit code of bad input: a maze, a parameter, a file.
+pub const BAD_INPUT: u8 = 2;
+
+/// Runs a parsed command line.
+#[must_use]
+pub fn run(cli: Cli) -> ExitCode {
+    let result = match cli.command {
+        None => {
+            use clap::CommandFactory as _;
+            let _ = Cli::command().print_help();
+            Ok(ExitCode::SUCCESS)
+        }
+        Some(Command::Check(a)) => Ok(check::run(&a)),
+        Some(Command::Train(a)) => train::run(&a),
+        Some(Command::Operate(a)) => operate::run(&a),
+        Some(Command::Generate(a)) => generate::run(&a),
+        Some(Command::Mazes) => {
+            for (name, _) in presets::BUILTIN {
+                let maze = presets::builtin(name).and_then(Result::ok);
+                println!("{name:18} {}", maze.map(|m| m.description).unwrap_or_default());
+            }
+            Ok(ExitCode::SUCCESS)
+        }
+    };
+    result.unwrap_or_else(|e| {
+        eprintln!("{e}");
+        ExitCode::from(BAD_INPUT)
+    })
+}

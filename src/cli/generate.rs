@@ -1,0 +1,68 @@
+//! `qmaze generate`
+
+use std::process::ExitCode;
+
+use anyhow::{Context as _, bail};
+use clap::{Args, ValueEnum};
+use rand::SeedableRng;
+use rand::rngs::Xoshiro256PlusPlus;
+
+use qmaze::maze::{MAX_SIDE, format, generate};
+
+/// What to generate.
+#[derive(Debug, Clone, Copy, ValueEnum)]
+pub enum Kind {
+    /// Walls at random cells, the target kept reachable.
+    Random,
+    /// A perfect maze: one path between any two cells.
+    Perfect,
+}
+
+/// Options of `generate`.
+#[derive(Debug, Args)]
+pub struct GenerateArgs {
+    /// What to generate.
+    #[arg(long, value_enum, default_value = "random")]
+    pub kind: Kind,
+    /// WIDTHxHEIGHT.
+    #[arg(long, default_value = "16x16")]
+    pub size: String,
+    /// Random: how many walls.
+    #[arg(long, default_value_t = 77)]
+    pub obstacles: usize,
+    /// The seed.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// The maze's name.
+    #[arg(long)]
+    pub name: Option<String>,
+}
+
+/// Parses `WxH`.
+///
+/// # Errors
+/// Not of that form, or off the limits.
+pub fn parse_size(s: &str) -> anyhow::Result<(usize, usize)> {
+    let (w, h) = s.split_once(['x', 'X']).context("the size is WIDTHxHEIGHT, for example 16x16")?;
+    let (w, h): (usize, usize) = (w.trim().parse()?, h.trim().parse()?);
+    if !(1..=MAX_SIDE).contains(&w) || !(1..=MAX_SIDE).contains(&h) || w * h < 2 {
+        bail!("the size must be from 1x2 to {MAX_SIDE}x{MAX_SIDE}, got {w}x{h}");
+    }
+    Ok((w, h))
+}
+
+/// Prints the maze.
+///
+/// # Errors
+/// A bad size, or walls that cannot fit.
+pub fn run(args: &GenerateArgs) -> anyhow::Result<ExitCode> {
+    let (w, h) = parse_size(&args.size)?;
+    let mut maze = match args.kind {
+        Kind::Random => generate::random_obstacles(w, h, args.obstacles, args.seed)
+            .with_context(|| format!("cannot place {} walls on {w}x{h} and keep the target reachable", args.obstacles))?,
+        Kind::Perfect => generate::perfect(w, h, &mut Xoshiro256PlusPlus::seed_from_u64(args.seed)),
+    };
+    maze.name = args.name.clone().unwrap_or_else(|| format!("{:?}-{w}x{h}-seed{}", args.kind, args.seed).to_lowercase());
+    print!("{}", format::write(&maze));
+    Ok(ExitCode::SUCCESS)
+}

@@ -1,0 +1,89 @@
+//! `qmaze train`
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use anyhow::Context as _;
+use clap::Args;
+
+use qmaze::maze::presets;
+use qmaze::metrics::Report;
+use qmaze::qfile;
+use qmaze::train::Trainer;
+
+use super::LearnArgs;
+
+/// Options of `train`.
+#[derive(Debug, Args)]
+pub struct TrainArgs {
+    #[command(flatten)]
+    pub learn: LearnArgs,
+    /// Print one JSON object instead of a summary.
+    #[arg(long)]
+    pub json: bool,
+    /// Save the learned Q-table to this file (for `qmaze operate`).
+    #[arg(long, value_name = "FILE")]
+    pub save_q: Option<PathBuf>,
+}
+
+/// Trains and reports.
+///
+/// # Errors
+/// A bad maze or parameter, or a Q-table that cannot be saved.
+pub fn run(args: &TrainArgs) -> anyhow::Result<ExitCode> {
+    let (maze, _) = presets::load_usable(&args.learn.maze)?;
+    let params = args.learn.params();
+    params.validate()?;
+    let mut trainer = Trainer::new(&maze, params, args.learn.seed)?;
+    let report = trainer.train();
+    if let Some(path) = &args.save_q {
+        qfile::save(path, trainer.world(), trainer.q()).context("cannot save the Q-table")?;
+    }
+    if args.json {
+        println!("{}", serde_json::to_string(&report)?);
+    } else {
+        print!("{}", readable(&report));
+        if let Some(path) = &args.save_q {
+            println!("Q-table saved to {}", path.display());
+        }
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+fn opt(v: Option<usize>) -> String {
+    v.map_or_else(|| "-".to_owned(), |v| v.to_string())
+}
+
+/// The summary printed without `--json`.
+#[must_use]
+pub fn readable(r: &Report) -> String {
+    let verdict = if r.converged {
+        format!("converged after {} episodes", r.episodes)
+    } else {
+        format!("did not converge in {} episodes", r.episodes)
+    };
+    let mut out = format!(
+        "{} on {}: {verdict}\n  α {} γ {} ε {} (decay {}), seed {}\n  steps {}, backups {}, {:.3} ms\n  greedy path {} moves, {} turns; shortest {} moves, fewest turns {}\n  smoothness: {}\n  Q-table: {} states, {} bytes\n",
+        r.algorithm,
+        r.maze,
+        r.alpha,
+        r.gamma,
+        r.epsilon,
+        r.epsilon_decay,
+        r.seed,
+        r.steps,
+        r.backups,
+        r.wall_ms,
+        opt(r.path_length),
+        opt(r.turns),
+        opt(r.shortest_length),
+        opt(r.fewest_turns),
+        r.smoothness,
+        r.states,
+        r.q_bytes,
+    );
+    if let Some(rule) = &r.improved {
+        out.push_str(&format!("  improved: {rule}\n"));
+    }
+    out
+}

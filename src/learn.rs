@@ -1,0 +1,182 @@
+//! The learners, behind one trait, over one dense Q-table.
+//!
+//! A learner chooses the robot's move ([`Learner::act`]) and learns from the transition that
+//! followed ([`Learner::learn`]). The episode loop that calls them is in [`crate::train`].
+
+pub mod improved;
+pub mod params;
+pub mod q_learning;
+pub mod qtable;
+pub mod sarsa;
+
+use rand::Rng;
+
+pub use improved::Improved;
+pub use params::{Algorithm, Epsilon, Improvements, ParamError, Params, Shaping};
+pub use q_learning::QLearning;
+pub use qtable::QTable;
+pub use sarsa::Sarsa;
+
+use crate::world::World;
+
+/// ε-greedy exploration with ε fixed for the episode. One random draw decides both whether to
+/// explore and, if so, which move.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Explore {
+    epsilon: f64,
+    threshold: u64,
+}
+
+impl Explore {
+    /// Explore with probability `epsilon`.
+    #[must_use]
+    pub fn new(epsilon: f64) -> Self {
+        let e = epsilon.clamp(0.0, 1.0);
+        // u64::MAX as f64 rounds to 2^64; the cast saturates, which is what ε = 1 needs
+        #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss, clippy::cast_precision_loss)]
+        let threshold = (e * u64::MAX as f64) as u64;
+        Self { epsilon: e, threshold }
+    }
+
+    /// ε.
+    #[must_use]
+    pub const fn epsilon(&self) -> f64 {
+        self.epsilon
+    }
+
+    /// The ε-greedy move in state `s`.
+    #[inline]
+    pub fn choose<R: Rng + ?Sized>(&self, q: &QTable, s: usize, rng: &mut R) -> Choice {
+        let draw = rng.next_u64();
+        if draw < self.threshold {
+            Choice { action: (draw & 3) as usize, explored: true }
+        } else {
+            Choice { action: q.best(s), explored: false }
+        }
+    }
+}
+
+/// A move chosen by the behaviour policy.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Choice {
+    /// The move, 0 up, 1 down, 2 left, 3 right.
+    pub action: usize,
+    /// Taken at random (explore) rather than greedily (exploit).
+    pub explored: bool,
+}
+
+/// What the learner sees of the world while it learns.
+#[derive(Debug, Clone, Copy)]
+pub struct Ctx<'a> {
+    /// The world (for geometry: shaping needs distances).
+    pub world: &'a World,
+    /// α now.
+    pub alpha: f64,
+    /// γ now.
+    pub gamma: f64,
+    /// ε now.
+    pub explore: Explore,
+}
+
+/// One real step: `(s, a) → r, s′`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Transition {
+    /// State before.
+    pub s: usize,
+    /// Move taken.
+    pub a: usize,
+    /// Reward from the world.
+    pub reward: f64,
+    /// State after.
+    pub s2: usize,
+    /// The episode ended at the target: no bootstrap from `s2`.
+    pub done: bool,
+}
+
+/// One backup of `Q(s, a)`, with the numbers that went into it.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Update {
+    /// `Q(s, a)` before.
+    pub old: f64,
+    /// `Q(s, a)` after.
+    pub new: f64,
+    /// The value bootstrapped from `s′` (`max Q(s′,·)`, or `Q(s′, a′)` for SARSA; 0 at the end).
+    pub next_value: f64,
+    /// The rate used (α or α′).
+    pub alpha: f64,
+    /// The discount used (γ or γ′).
+    pub gamma: f64,
+    /// The shaping added to the reward.
+    pub shaping: f64,
+    /// Backups made in this step, planning included.
+    pub backups: u32,
+}
+
+/// The temporal-difference backup every learner shares:
+/// `Q(s,a) ← Q(s,a) + α (r + γ·next − Q(s,a))`.
+#[inline]
+pub fn backup(q: &mut QTable, s: usize, a: usize, reward: f64, next_value: f64, alpha: f64, gamma: f64) -> Update {
+    let old = q.get(s, a);
+    let new = old + alpha * (reward + gamma * next_value - old);
+    q.set(s, a, new);
+    Update { old, new, next_value, alpha, gamma, shaping: 0.0, backups: 1 }
+}
+
+/// A learner: a behaviour policy and an update rule.
+pub trait Learner {
+    /// Which algorithm this is.
+    fn algorithm(&self) -> Algorithm;
+
+    /// Called before the first step of every episode.
+    fn begin_episode(&mut self) {}
+
+    /// The move to take in state `s`.
+    fn act<R: Rng + ?Sized>(&mut self, q: &QTable, s: usize, ctx: &Ctx<'_>, rng: &mut R) -> Choice {
+        ctx.explore.choose(q, s, rng)
+    }
+
+    /// Learns from one real step.
+    fn learn<R: Rng + ?Sized>(&mut self, q: &mut QTable, t: &Transition, ctx: &Ctx<'_>, rng: &mut R) -> Update;
+
+    /// Forgets everything learned besides the Q-table (visit counts, memory).
+    fn forget(&mut self) {}
+}
+
+/// Any of the learners, chosen at run time.
+#[derive(Debug, Clone)]
+pub enum AnyLearner {
+    /// Q-learning.
+    Q(QLearning),
+    /// Improved Q-learning.
+    Improved(Box<Improved>),
+    /// SARSA.
+    Sarsa(Sarsa),
+}
+
+impl AnyLearner {
+    /// The learner `params` names, sized for `states` rows.
+    #[must_use]
+    pub fn new(params: &Params, states: usize) -> Self {
+        match params.algorithm {
+            Algorithm::Q => Self::Q(QLearning),
+            Algorithm::Improved => Self::Improved(Box::new(Improved::new(params.improved, states))),
+            Algorithm::Sarsa => Self::Sarsa(Sarsa::default()),
+        }
+    }
+}
+
+/// Calls `$body` with `$l` bound to the concrete learner inside an [`AnyLearner`], so that the
+/// step loop is compiled once per learner with no dispatch inside it.
+#[macro_export]
+macro_rules! with_learner {
+    ($any:expr, $l:ident => $body:expr) => {
+        match $any {
+            $crate::learn::AnyLearner::Q($l) => $body,
+            $crate::learn::AnyLearner::Improved($l) => {
+                let $l = &mut **$l;
+                $body
+            }
+            $crate::learn::AnyLearner::Sarsa($l) => $body,
+        }
+    };
+}

@@ -1,0 +1,276 @@
+//! Learning parameters, their valid ranges and their defaults.
+
+use serde::{Deserialize, Serialize};
+
+/// Which learner.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum Algorithm {
+    /// Plain Q-learning, the paper's Algorithm 1 with its eq. (3).
+    #[default]
+    Q,
+    /// Improved Q-learning after the paper's eq. (4).
+    Improved,
+    /// SARSA, on-policy.
+    Sarsa,
+}
+
+impl Algorithm {
+    /// All algorithms.
+    pub const ALL: [Self; 3] = [Self::Q, Self::Improved, Self::Sarsa];
+
+    /// The name used on the command line and in output.
+    #[must_use]
+    pub const fn name(self) -> &'static str {
+        match self {
+            Self::Q => "q",
+            Self::Improved => "improved",
+            Self::Sarsa => "sarsa",
+        }
+    }
+}
+
+impl std::fmt::Display for Algorithm {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl std::str::FromStr for Algorithm {
+    type Err = ParamError;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        Self::ALL
+            .into_iter()
+            .find(|a| a.name() == s)
+            .ok_or_else(|| ParamError(format!("unknown algorithm {s:?}: use q, improved or sarsa")))
+    }
+}
+
+/// The dynamic-reward part of improved Q-learning.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum Shaping {
+    /// No shaping.
+    Off,
+    /// Potential-based: `F = γ′·Φ(s′) − Φ(s)` with `Φ = −w·(Manhattan distance to the target)`;
+    /// keeps the optimal policy.
+    #[default]
+    Potential,
+    /// The paper's literal reading: a bonus on every cell within a radius of the target (can
+    /// change the optimal policy).
+    Radius,
+}
+
+impl Shaping {
+    /// The name used on the command line and in output.
+    #[must_use]
+    pub const fn name(self) -> &'static str {
+        match self {
+            Self::Off => "off",
+            Self::Potential => "potential",
+            Self::Radius => "radius",
+        }
+    }
+}
+
+impl std::str::FromStr for Shaping {
+    type Err = ParamError;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        [Self::Off, Self::Potential, Self::Radius]
+            .into_iter()
+            .find(|a| a.name() == s)
+            .ok_or_else(|| ParamError(format!("unknown shaping {s:?}: use off, potential or radius")))
+    }
+}
+
+/// The parts of improved Q-learning, each switchable on its own.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Improvements {
+    /// (a) dynamic reward.
+    pub shaping: Shaping,
+    /// Potential weight `w` (reward units per cell of distance).
+    pub shaping_weight: f64,
+    /// Radius of the bonus area for [`Shaping::Radius`], in cells.
+    pub radius: u32,
+    /// Bonus per step inside the radius.
+    pub radius_bonus: f64,
+    /// (b) memory: planning updates replayed from the model per real step (0 = off).
+    pub planning: u32,
+    /// (c) α′ and γ′: `α′ = α + (1 − α)/(1 + n(s,a))`, `γ′ = max(γ, 1 − α′)`.
+    pub adaptive: bool,
+}
+
+impl Default for Improvements {
+    fn default() -> Self {
+        Self { shaping: Shaping::Potential, shaping_weight: 1.0, radius: 2, radius_bonus: 0.5, planning: 5, adaptive: true }
+    }
+}
+
+/// The exploration rate per episode: `max(min, start · decay^episode)`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Epsilon {
+    /// ε of the first episode.
+    pub start: f64,
+    /// Factor per episode (1 = fixed).
+    pub decay: f64,
+    /// The floor.
+    pub min: f64,
+}
+
+impl Epsilon {
+    /// A fixed ε.
+    #[must_use]
+    pub const fn fixed(e: f64) -> Self {
+        Self { start: e, decay: 1.0, min: 0.0 }
+    }
+
+    /// ε of episode `k` (from 0).
+    #[must_use]
+    pub fn at(&self, k: u64) -> f64 {
+        if self.decay >= 1.0 {
+            return self.start;
+        }
+        let k = i32::try_from(k).unwrap_or(i32::MAX);
+        (self.start * self.decay.powi(k)).max(self.min).min(self.start)
+    }
+}
+
+/// Everything a learning run is set by.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Params {
+    /// Which learner.
+    pub algorithm: Algorithm,
+    /// Learning rate α, in (0, 1].
+    pub alpha: f64,
+    /// Discount γ, in [0, 1].
+    pub gamma: f64,
+    /// Exploration.
+    pub epsilon: Epsilon,
+    /// The episode budget of the learning stage.
+    pub max_episodes: u64,
+    /// Steps per episode before it is cut off; `None`: 20 × the cells of the grid (at least
+    /// 1000).
+    pub step_cap: Option<u64>,
+    /// The parts of improved Q-learning.
+    pub improved: Improvements,
+}
+
+/// Default α.
+pub const DEFAULT_ALPHA: f64 = 0.5;
+/// Default γ.
+pub const DEFAULT_GAMMA: f64 = 0.99;
+/// Default ε.
+pub const DEFAULT_EPSILON: f64 = 0.1;
+/// Default episode budget.
+pub const DEFAULT_MAX_EPISODES: u64 = 5_000;
+
+impl Default for Params {
+    fn default() -> Self {
+        Self {
+            algorithm: Algorithm::Q,
+            alpha: DEFAULT_ALPHA,
+            gamma: DEFAULT_GAMMA,
+            epsilon: Epsilon::fixed(DEFAULT_EPSILON),
+            max_episodes: DEFAULT_MAX_EPISODES,
+            step_cap: None,
+            improved: Improvements::default(),
+        }
+    }
+}
+
+/// A parameter out of its range.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("{0}")]
+pub struct ParamError(pub String);
+
+/// Checks that `alpha` is in (0, 1].
+///
+/// # Errors
+/// Out of range or not a number.
+pub fn check_alpha(v: f64) -> Result<f64, ParamError> {
+    if v > 0.0 && v <= 1.0 { Ok(v) } else { Err(ParamError(format!("alpha must be in (0, 1], got {v}"))) }
+}
+
+/// Checks that a rate named `name` is in [0, 1].
+///
+/// # Errors
+/// Out of range or not a number.
+pub fn check_unit(name: &str, v: f64) -> Result<f64, ParamError> {
+    if (0.0..=1.0).contains(&v) { Ok(v) } else { Err(ParamError(format!("{name} must be in [0, 1], got {v}"))) }
+}
+
+impl Params {
+    /// Checks every range.
+    ///
+    /// # Errors
+    /// The first parameter out of its range.
+    pub fn validate(&self) -> Result<(), ParamError> {
+        check_alpha(self.alpha)?;
+        check_unit("gamma", self.gamma)?;
+        check_unit("epsilon", self.epsilon.start)?;
+        check_unit("epsilon decay", self.epsilon.decay)?;
+        check_unit("epsilon minimum", self.epsilon.min)?;
+        if self.max_episodes == 0 {
+            return Err(ParamError("max-episodes must be at least 1".into()));
+        }
+        if self.step_cap == Some(0) {
+            return Err(ParamError("the step cap must be at least 1".into()));
+        }
+        let w = self.improved.shaping_weight;
+        if !(w.is_finite() && (0.0..=100.0).contains(&w)) {
+            return Err(ParamError(format!("shaping weight must be in [0, 100], got {w}")));
+        }
+        if self.improved.planning > 1000 {
+            return Err(ParamError(format!("planning steps must be in [0, 1000], got {}", self.improved.planning)));
+        }
+        Ok(())
+    }
+
+    /// The rule improved Q-learning uses for α′ and γ′, in words.
+    #[must_use]
+    pub fn improved_rule(&self) -> String {
+        let i = &self.improved;
+        let shaping = match i.shaping {
+            Shaping::Off => "off".to_owned(),
+            Shaping::Potential => format!("potential, F = γ′Φ(s′) − Φ(s), Φ = −{}·manhattan(robot, target)", i.shaping_weight),
+            Shaping::Radius => format!("radius, +{} within {} cells of the target", i.radius_bonus, i.radius),
+        };
+        let memory = if i.planning == 0 { "off".to_owned() } else { format!("{} planning updates per step", i.planning) };
+        let adaptive = if i.adaptive { "α′ = α + (1 − α)/(1 + n(s,a)), γ′ = max(γ, 1 − α′)" } else { "off (α′ = α, γ′ = γ)" };
+        format!("shaping: {shaping}; memory: {memory}; rates: {adaptive}")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ranges_are_checked_and_named() {
+        assert!(check_alpha(1.0).is_ok());
+        assert_eq!(check_alpha(0.0).unwrap_err().0, "alpha must be in (0, 1], got 0");
+        assert!(check_alpha(f64::NAN).is_err());
+        assert!(check_unit("gamma", 1.0).is_ok() && check_unit("gamma", 0.0).is_ok());
+        assert_eq!(check_unit("gamma", 1.5).unwrap_err().0, "gamma must be in [0, 1], got 1.5");
+        let p = Params { max_episodes: 0, ..Params::default() };
+        assert!(p.validate().is_err());
+        assert!(Params::default().validate().is_ok());
+    }
+
+    #[test]
+    fn epsilon_decays_to_its_floor() {
+        let e = Epsilon { start: 0.5, decay: 0.5, min: 0.1 };
+        assert_eq!(e.at(0), 0.5);
+        assert_eq!(e.at(1), 0.25);
+        assert_eq!(e.at(10), 0.1);
+        assert_eq!(Epsilon::fixed(0.2).at(1000), 0.2);
+    }
+
+    #[test]
+    fn names_parse_back() {
+        for a in Algorithm::ALL {
+            assert_eq!(a.name().parse::<Algorithm>(), Ok(a));
+        }
+        assert!("dqn".parse::<Algorithm>().is_err());
+    }
+}

@@ -1,0 +1,342 @@
+//! The maze: a grid of walls and free cells, a start, a target, and the moving parts.
+//!
+//! A maze is data only. [`crate::world::World`] compiles it into precomputed transitions.
+//! Files are TOML ([`format`]); the paper's environments and the operational-stage mazes are
+//! built in ([`presets`]).
+
+pub mod error;
+pub mod format;
+pub mod generate;
+pub mod presets;
+
+use serde::{Deserialize, Serialize};
+
+pub use error::MazeError;
+
+/// The largest width or height a maze may have.
+pub const MAX_SIDE: usize = 1024;
+
+/// A cell position: `x` is the column, `y` the row, both from 0 at the top left.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+pub struct Pos {
+    /// Column, from 0 at the left.
+    pub x: u32,
+    /// Row, from 0 at the top.
+    pub y: u32,
+}
+
+impl Pos {
+    /// A position from column and row.
+    #[must_use]
+    pub const fn new(x: u32, y: u32) -> Self {
+        Self { x, y }
+    }
+
+    /// Manhattan distance to `other`.
+    #[must_use]
+    pub const fn manhattan(self, other: Self) -> u32 {
+        self.x.abs_diff(other.x) + self.y.abs_diff(other.y)
+    }
+}
+
+impl std::fmt::Display for Pos {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "({}, {})", self.x, self.y)
+    }
+}
+
+/// How a moving obstacle or the target moves.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum Motion {
+    /// Does not move (the target only).
+    #[default]
+    Static,
+    /// Along its path to the end, then back, and again.
+    Patrol,
+    /// Along its path, from the last waypoint back to the first, and again.
+    Loop,
+    /// A random walk inside its area.
+    Random,
+    /// Steps away from the robot, inside its area (the target only).
+    Evade,
+}
+
+impl Motion {
+    /// The motion's name as written in maze files.
+    #[must_use]
+    pub const fn name(self) -> &'static str {
+        match self {
+            Self::Static => "static",
+            Self::Patrol => "patrol",
+            Self::Loop => "loop",
+            Self::Random => "random",
+            Self::Evade => "evade",
+        }
+    }
+}
+
+/// An inclusive rectangle of cells.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct Area {
+    /// Top-left corner.
+    pub min: Pos,
+    /// Bottom-right corner (inclusive).
+    pub max: Pos,
+}
+
+impl Area {
+    /// Whether `p` lies inside.
+    #[must_use]
+    pub const fn contains(&self, p: Pos) -> bool {
+        p.x >= self.min.x && p.x <= self.max.x && p.y >= self.min.y && p.y <= self.max.y
+    }
+}
+
+/// Something that moves on its own: a moving obstacle or the target.
+#[derive(Debug, Clone, PartialEq, Eq, Hash)]
+pub struct Mover {
+    /// How it moves.
+    pub motion: Motion,
+    /// Waypoints; the first is where it starts. Consecutive waypoints are joined by an
+    /// L-shaped run of cells, along the row first, then along the column.
+    pub path: Vec<Pos>,
+    /// Where a `random` or `evade` mover may go; `None` is the whole grid.
+    pub area: Option<Area>,
+    /// Ticks per move: it moves once every `period` ticks (at least 1).
+    pub period: u32,
+}
+
+impl Mover {
+    /// A mover that stays at `at`.
+    #[must_use]
+    pub fn fixed(at: Pos) -> Self {
+        Self { motion: Motion::Static, path: vec![at], area: None, period: 1 }
+    }
+
+    /// Where it is at tick 0.
+    #[must_use]
+    pub fn start(&self) -> Pos {
+        self.path[0]
+    }
+}
+
+/// Rewards of one tick; the reward of a tick is the sum of the parts that apply.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Rewards {
+    /// Every tick: the cost of moving (or trying to).
+    pub step: f64,
+    /// Added when the robot runs into a wall or the grid's edge and stays put.
+    pub bump: f64,
+    /// Added when the robot and a moving obstacle meet.
+    pub collision: f64,
+    /// Added when the robot reaches the target.
+    pub goal: f64,
+}
+
+impl Default for Rewards {
+    fn default() -> Self {
+        Self { step: -1.0, bump: -1.0, collision: -10.0, goal: 10.0 }
+    }
+}
+
+/// A maze: the static grid, the start, the target and the moving obstacles.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Maze {
+    /// A short name (defaults to the file's stem).
+    pub name: String,
+    /// A line or two about the maze.
+    pub description: String,
+    width: usize,
+    height: usize,
+    walls: Vec<bool>,
+    /// The robot's start cell.
+    pub start: Pos,
+    /// The target; its first waypoint is its cell at tick 0 (`G` in the map).
+    pub target: Mover,
+    /// Moving obstacles.
+    pub obstacles: Vec<Mover>,
+    /// The reward of each kind of event.
+    pub rewards: Rewards,
+}
+
+impl Maze {
+    /// An empty maze of `width` × `height` free cells, start at the top left and target at the
+    /// bottom right. Sizes are clamped to 1..=[`MAX_SIDE`], with at least two cells.
+    #[must_use]
+    pub fn empty(width: usize, height: usize) -> Self {
+        let width = width.clamp(1, MAX_SIDE);
+        let height = height.clamp(if width == 1 { 2 } else { 1 }, MAX_SIDE);
+        Self {
+            name: String::from("untitled"),
+            description: String::new(),
+            width,
+            height,
+            walls: vec![false; width * height],
+            start: Pos::new(0, 0),
+            target: Mover::fixed(Pos::new(to_u32(width - 1), to_u32(height - 1))),
+            obstacles: Vec::new(),
+            rewards: Rewards::default(),
+        }
+    }
+
+    /// Columns.
+    #[must_use]
+    pub const fn width(&self) -> usize {
+        self.width
+    }
+
+    /// Rows.
+    #[must_use]
+    pub const fn height(&self) -> usize {
+        self.height
+    }
+
+    /// Number of cells, walls included.
+    #[must_use]
+    pub const fn cells(&self) -> usize {
+        self.width * self.height
+    }
+
+    /// Whether `p` is on the grid.
+    #[must_use]
+    pub const fn contains(&self, p: Pos) -> bool {
+        (p.x as usize) < self.width && (p.y as usize) < self.height
+    }
+
+    /// The cell index of `p` (row-major).
+    #[must_use]
+    pub const fn index(&self, p: Pos) -> usize {
+        p.y as usize * self.width + p.x as usize
+    }
+
+    /// The position of cell index `i`.
+    #[must_use]
+    pub fn pos(&self, i: usize) -> Pos {
+        Pos::new(to_u32(i % self.width), to_u32(i / self.width))
+    }
+
+    /// Whether `p` is a wall; off the grid counts as a wall.
+    #[must_use]
+    pub fn is_wall(&self, p: Pos) -> bool {
+        !self.contains(p) || self.walls[self.index(p)]
+    }
+
+    /// Makes `p` a wall or a free cell (ignored off the grid).
+    pub fn set_wall(&mut self, p: Pos, wall: bool) {
+        if self.contains(p) {
+            let i = self.index(p);
+            self.walls[i] = wall;
+        }
+    }
+
+    /// The wall flags, row-major.
+    #[must_use]
+    pub fn walls(&self) -> &[bool] {
+        &self.walls
+    }
+
+    /// Number of wall cells (the paper's "obstacles").
+    #[must_use]
+    pub fn wall_count(&self) -> usize {
+        self.walls.iter().filter(|&&w| w).count()
+    }
+
+    /// Whether anything moves: obstacles or the target.
+    #[must_use]
+    pub fn is_dynamic(&self) -> bool {
+        !self.obstacles.is_empty() || self.target.motion != Motion::Static
+    }
+
+    /// The map as text, one row per line: `#` wall, `.` free, `S` start, `G` target.
+    #[must_use]
+    pub fn map_text(&self) -> String {
+        let mut out = String::with_capacity((self.width + 1) * self.height);
+        for y in 0..self.height {
+            for x in 0..self.width {
+                let p = Pos::new(to_u32(x), to_u32(y));
+                out.push(if p == self.start {
+                    'S'
+                } else if p == self.target.start() {
+                    'G'
+                } else if self.is_wall(p) {
+                    '#'
+                } else {
+                    '.'
+                });
+            }
+            out.push('\n');
+        }
+        out
+    }
+
+    /// Builds a maze from a grid of walls; `None` when the sizes are off the limits, the grid's
+    /// length is not `width * height`, or start or target is a wall or off the grid.
+    #[must_use]
+    pub fn from_walls(width: usize, height: usize, walls: Vec<bool>, start: Pos, target: Pos) -> Option<Self> {
+        let mut maze = Self::empty(width, height);
+        if maze.width != width || maze.height != height || walls.len() != width * height {
+            return None;
+        }
+        maze.walls = walls;
+        maze.start = start;
+        maze.target = Mover::fixed(target);
+        (start != target && !maze.is_wall(start) && !maze.is_wall(target)).then_some(maze)
+    }
+}
+
+/// Converts a grid coordinate (always under [`MAX_SIDE`]) to `u32`.
+pub(crate) fn to_u32(v: usize) -> u32 {
+    u32::try_from(v).unwrap_or(u32::MAX)
+}
+
+/// One of the robot's four moves.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Move {
+    /// Row − 1.
+    Up,
+    /// Row + 1.
+    Down,
+    /// Column − 1.
+    Left,
+    /// Column + 1.
+    Right,
+}
+
+impl Move {
+    /// All moves, in the order of the Q-table's columns.
+    pub const ALL: [Self; 4] = [Self::Up, Self::Down, Self::Left, Self::Right];
+
+    /// The move of Q-table column `i` (`i % 4`).
+    #[must_use]
+    pub const fn from_index(i: usize) -> Self {
+        Self::ALL[i % 4]
+    }
+
+    /// This move's Q-table column.
+    #[must_use]
+    pub const fn index(self) -> usize {
+        self as usize
+    }
+
+    /// The cell one move away from `p`, or `None` off the grid's top or left (the caller checks
+    /// the right and bottom edges).
+    #[must_use]
+    pub const fn apply(self, p: Pos) -> Option<Pos> {
+        match self {
+            Self::Up if p.y > 0 => Some(Pos::new(p.x, p.y - 1)),
+            Self::Down => Some(Pos::new(p.x, p.y + 1)),
+            Self::Left if p.x > 0 => Some(Pos::new(p.x - 1, p.y)),
+            Self::Right => Some(Pos::new(p.x + 1, p.y)),
+            _ => None,
+        }
+    }
+
+    /// The move from `a` to a neighbouring `b`, or `None` if they are not neighbours.
+    #[must_use]
+    pub fn between(a: Pos, b: Pos) -> Option<Self> {
+        Self::ALL.into_iter().find(|m| m.apply(a) == Some(b))
+    }
+}

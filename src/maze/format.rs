@@ -1,0 +1,395 @@
+//! The TOML maze format: parse with exact error locations, and write back.
+//!
+//! ```toml
+//! name = "corridor"
+//! description = "optional"
+//! map = """
+//! S..#
+//! ..#G
+//! """
+//!
+//! [target]              # optional; the target starts at G
+//! motion = "patrol"     # static | patrol | loop | random | evade
+//! path = [[3, 1], [3, 0]]
+//! period = 2            # ticks per move
+//!
+//! [[obstacle]]          # any number
+//! motion = "random"     # patrol | loop | random
+//! path = [[1, 1]]       # the first waypoint is where it starts
+//! area = [[0, 0], [2, 1]]
+//! ```
+
+use std::ops::Range;
+
+use serde::Deserialize;
+use toml::Spanned;
+
+use super::error::Location;
+use super::{Area, MAX_SIDE, Maze, MazeError, Motion, Mover, Pos, Rewards, to_u32};
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawMaze {
+    name: Option<String>,
+    description: Option<String>,
+    map: Spanned<String>,
+    target: Option<Spanned<RawMover>>,
+    #[serde(default)]
+    obstacle: Vec<Spanned<RawMover>>,
+    rewards: Option<Spanned<Rewards>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawMover {
+    motion: Spanned<Motion>,
+    #[serde(default)]
+    path: Vec<Spanned<[i64; 2]>>,
+    area: Option<Spanned<[[i64; 2]; 2]>>,
+    period: Option<Spanned<i64>>,
+}
+
+/// Longest period a mover may have, in ticks.
+pub const MAX_PERIOD: i64 = 1_000_000;
+
+/// Parses a maze file's bytes. `path` names the file in errors; `default_name` is used when the
+/// file has no `name`.
+///
+/// # Errors
+/// Anything that makes the maze unusable, as `PATH:LINE:COL: message`.
+pub fn parse_bytes(bytes: &[u8], path: &str, default_name: &str) -> Result<Maze, MazeError> {
+    match std::str::from_utf8(bytes) {
+        Ok(src) => parse(src, path, default_name),
+        Err(e) => {
+            let good = std::str::from_utf8(&bytes[..e.valid_up_to()]).unwrap_or_default();
+            let at = Location::of_offset(good, good.len());
+            Err(MazeError::at(path, at, "the file is not UTF-8 text"))
+        }
+    }
+}
+
+/// Parses a maze from TOML text. See [`parse_bytes`].
+///
+/// # Errors
+/// Anything that makes the maze unusable, as `PATH:LINE:COL: message`.
+pub fn parse(src: &str, path: &str, default_name: &str) -> Result<Maze, MazeError> {
+    parse_located(src, path, default_name).map(|(maze, _)| maze)
+}
+
+/// Where the map's parts are in the source, for errors found after parsing.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Spans {
+    /// The map string.
+    pub map: Location,
+    /// The `S`.
+    pub start: Location,
+    /// The `G`.
+    pub target: Location,
+}
+
+/// Parses like [`parse`] and also says where the map, `S` and `G` are.
+///
+/// # Errors
+/// As [`parse`].
+pub fn parse_located(src: &str, path: &str, default_name: &str) -> Result<(Maze, Spans), MazeError> {
+    let ctx = Ctx { src, path };
+    let raw: RawMaze = toml::from_str(src).map_err(|e| {
+        let at = Location::of_offset(src, e.span().map_or(0, |s| s.start));
+        MazeError::at(path, at, e.message().trim().to_owned())
+    })?;
+    let grid = parse_map(&ctx, &raw.map)?;
+    let mut maze = Maze::empty(grid.width, grid.height);
+    maze.walls = grid.walls;
+    maze.start = grid.start;
+    maze.name = raw.name.unwrap_or_else(|| default_name.to_owned());
+    maze.description = raw.description.unwrap_or_default();
+    if let Some(rewards) = raw.rewards {
+        check_rewards(&ctx, &rewards)?;
+        maze.rewards = rewards.into_inner();
+    }
+    maze.target = match raw.target {
+        Some(t) => mover(&ctx, &maze, &t, Role::Target(grid.target))?,
+        None => Mover::fixed(grid.target),
+    };
+    for o in &raw.obstacle {
+        let m = mover(&ctx, &maze, o, Role::Obstacle)?;
+        maze.obstacles.push(m);
+    }
+    Ok((maze, grid.spans))
+}
+
+struct Ctx<'a> {
+    src: &'a str,
+    path: &'a str,
+}
+
+impl Ctx<'_> {
+    fn err(&self, span: &Range<usize>, message: impl Into<String>) -> MazeError {
+        MazeError::at(self.path, Location::of_offset(self.src, span.start), message)
+    }
+}
+
+struct Grid {
+    width: usize,
+    height: usize,
+    walls: Vec<bool>,
+    start: Pos,
+    target: Pos,
+    spans: Spans,
+}
+
+/// Where the characters of the map string sit in the source: `Some(offset)` when the string's
+/// text is the source's text (no escapes), so map byte `i` is source byte `offset + i`.
+fn map_origin(src: &str, span: &Range<usize>, value: &str) -> Option<usize> {
+    let raw = src.get(span.clone())?;
+    let (open, close) = if raw.starts_with("\"\"\"") || raw.starts_with("'''") { (3, 3) } else { (1, 1) };
+    let mut start = span.start + open;
+    let inner = src.get(start..span.end.checked_sub(close)?)?;
+    let inner = if open == 3 {
+        if let Some(rest) = inner.strip_prefix("\r\n") {
+            start += 2;
+            rest
+        } else if let Some(rest) = inner.strip_prefix('\n') {
+            start += 1;
+            rest
+        } else {
+            inner
+        }
+    } else {
+        inner
+    };
+    (inner == value).then_some(start)
+}
+
+fn parse_map(ctx: &Ctx<'_>, map: &Spanned<String>) -> Result<Grid, MazeError> {
+    let span = map.span();
+    let text = map.get_ref();
+    let origin = map_origin(ctx.src, &span, text);
+    // Source span of map bytes `a..b`, or the whole map when the text has escapes.
+    let at = |a: usize| origin.map_or(span.start, |o| o + a);
+
+    // Rows with their byte offsets, trimmed; blank lines at either end dropped.
+    let mut rows: Vec<(usize, &str)> = Vec::new();
+    let mut offset = 0;
+    for line in text.split('\n') {
+        let lead = line.len() - line.trim_start().len();
+        rows.push((offset + lead, line.trim()));
+        offset += line.len() + 1;
+    }
+    while rows.first().is_some_and(|r| r.1.is_empty()) {
+        rows.remove(0);
+    }
+    while rows.last().is_some_and(|r| r.1.is_empty()) {
+        rows.pop();
+    }
+    let Some(&(_, first)) = rows.first() else {
+        return Err(ctx.err(&span, "the map is empty: draw the grid with # . S G, one row per line"));
+    };
+    let width = first.chars().count();
+    let height = rows.len();
+    if width > MAX_SIDE || height > MAX_SIDE {
+        return Err(ctx.err(
+            &span,
+            format!("the map is {width} x {height} cells: the limit is {MAX_SIDE} x {MAX_SIDE}"),
+        ));
+    }
+    let mut walls = Vec::with_capacity(width * height);
+    let (mut start, mut target) = (None, None);
+    let (mut start_at, mut target_at) = (0, 0);
+    for (y, &(row_offset, row)) in rows.iter().enumerate() {
+        let len = row.chars().count();
+        if len != width {
+            let what = if len == 0 { "a blank line inside the map".to_owned() } else { format!("this row has {len} cells") };
+            return Err(ctx.err(&(at(row_offset)..0), format!("{what}; the first row has {width}: all rows must be the same length")));
+        }
+        for (x, (byte, ch)) in row.char_indices().enumerate() {
+            let here = at(row_offset + byte)..0;
+            let p = Pos::new(to_u32(x), to_u32(y));
+            walls.push(ch == '#');
+            match ch {
+                '#' | '.' => {}
+                'S' if start.is_some() => return Err(ctx.err(&here, "a second start S: a maze has exactly one")),
+                'S' => (start, start_at) = (Some(p), here.start),
+                'G' if target.is_some() => return Err(ctx.err(&here, "a second target G: a maze has exactly one")),
+                'G' => (target, target_at) = (Some(p), here.start),
+                other => {
+                    return Err(ctx.err(
+                        &here,
+                        format!("unknown character {other:?} in the map: use # wall, . free, S start, G target"),
+                    ));
+                }
+            }
+        }
+    }
+    let start = start.ok_or_else(|| ctx.err(&span, "the map has no start S"))?;
+    let target = target.ok_or_else(|| ctx.err(&span, "the map has no target G"))?;
+    let loc = |offset| Location::of_offset(ctx.src, offset);
+    let spans = Spans { map: loc(span.start), start: loc(start_at), target: loc(target_at) };
+    Ok(Grid { width, height, walls, start, target, spans })
+}
+
+fn check_rewards(ctx: &Ctx<'_>, rewards: &Spanned<Rewards>) -> Result<(), MazeError> {
+    let r = rewards.get_ref();
+    for (name, v) in [("step", r.step), ("bump", r.bump), ("collision", r.collision), ("goal", r.goal)] {
+        if !v.is_finite() || v.abs() > 1e9 {
+            return Err(ctx.err(&rewards.span(), format!("rewards.{name} must be a finite number within ±1e9, got {v}")));
+        }
+    }
+    Ok(())
+}
+
+enum Role {
+    Target(Pos),
+    Obstacle,
+}
+
+fn mover(ctx: &Ctx<'_>, maze: &Maze, raw: &Spanned<RawMover>, role: Role) -> Result<Mover, MazeError> {
+    let r = raw.get_ref();
+    let motion = *r.motion.get_ref();
+    let what = match role {
+        Role::Target(_) => "the target",
+        Role::Obstacle => "an obstacle",
+    };
+    match (&role, motion) {
+        (Role::Obstacle, Motion::Static | Motion::Evade) => {
+            return Err(ctx.err(
+                &r.motion.span(),
+                format!("an obstacle's motion is patrol, loop or random, not {}", motion.name()),
+            ));
+        }
+        _ => {}
+    }
+    let period = match &r.period {
+        None => 1,
+        Some(p) => {
+            let v = *p.get_ref();
+            if !(1..=MAX_PERIOD).contains(&v) {
+                return Err(ctx.err(&p.span(), format!("period must be a whole number of ticks from 1 to {MAX_PERIOD}, got {v}")));
+            }
+            u32::try_from(v).unwrap_or(1)
+        }
+    };
+    let mut path = Vec::with_capacity(r.path.len() + 1);
+    for w in &r.path {
+        let p = cell(ctx, maze, w.get_ref(), &w.span(), what)?;
+        if maze.is_wall(p) {
+            return Err(ctx.err(&w.span(), format!("{what}'s waypoint {p} is on a wall")));
+        }
+        path.push((p, w.span()));
+    }
+    if let Role::Target(g) = role
+        && path.first().is_none_or(|w| w.0 != g)
+    {
+        path.insert(0, (g, raw.span()));
+    }
+    let Some(&(first, _)) = path.first() else {
+        return Err(ctx.err(&raw.span(), format!("{what} needs a path: its first waypoint is where it starts")));
+    };
+    if matches!(motion, Motion::Patrol | Motion::Loop) && path.len() < 2 {
+        return Err(ctx.err(&raw.span(), format!("a {} needs at least two waypoints in its path", motion.name())));
+    }
+    if matches!(motion, Motion::Patrol | Motion::Loop) {
+        let closing = (motion == Motion::Loop).then(|| (path[0].0, path[path.len() - 1].1.clone()));
+        for pair in path.windows(2) {
+            segment_clear(ctx, maze, pair[0].0, pair[1].0, &pair[1].1, what)?;
+        }
+        if let Some((back_to, span)) = closing {
+            segment_clear(ctx, maze, path[path.len() - 1].0, back_to, &span, what)?;
+        }
+    }
+    let area = match &r.area {
+        None => None,
+        Some(a) => {
+            let [lo, hi] = a.get_ref();
+            let (lo, hi) = (cell(ctx, maze, lo, &a.span(), what)?, cell(ctx, maze, hi, &a.span(), what)?);
+            if lo.x > hi.x || lo.y > hi.y {
+                return Err(ctx.err(&a.span(), "area is [[left, top], [right, bottom]]: the first corner must be above and left of the second"));
+            }
+            let area = Area { min: lo, max: hi };
+            if !area.contains(first) {
+                return Err(ctx.err(&a.span(), format!("{what} starts at {first}, outside its area")));
+            }
+            Some(area)
+        }
+    };
+    Ok(Mover { motion, path: path.into_iter().map(|w| w.0).collect(), area, period })
+}
+
+fn cell(ctx: &Ctx<'_>, maze: &Maze, xy: &[i64; 2], span: &Range<usize>, what: &str) -> Result<Pos, MazeError> {
+    let [x, y] = *xy;
+    let inside = |v: i64, n: usize| usize::try_from(v).is_ok_and(|v| v < n);
+    if !inside(x, maze.width()) || !inside(y, maze.height()) {
+        return Err(ctx.err(
+            span,
+            format!("{what}'s cell [{x}, {y}] is off the grid (x 0..{}, y 0..{})", maze.width() - 1, maze.height() - 1),
+        ));
+    }
+    Ok(Pos::new(to_u32(usize::try_from(x).unwrap_or(0)), to_u32(usize::try_from(y).unwrap_or(0))))
+}
+
+/// The cells from `a` to `b` (both included), along the row first and then the column.
+#[must_use]
+pub fn segment(a: Pos, b: Pos) -> Vec<Pos> {
+    let mut cells = vec![a];
+    let mut p = a;
+    while p.x != b.x {
+        p.x = if b.x > p.x { p.x + 1 } else { p.x - 1 };
+        cells.push(p);
+    }
+    while p.y != b.y {
+        p.y = if b.y > p.y { p.y + 1 } else { p.y - 1 };
+        cells.push(p);
+    }
+    cells
+}
+
+fn segment_clear(ctx: &Ctx<'_>, maze: &Maze, a: Pos, b: Pos, span: &Range<usize>, what: &str) -> Result<(), MazeError> {
+    match segment(a, b).into_iter().find(|&p| maze.is_wall(p)) {
+        Some(w) => Err(ctx.err(span, format!("{what}'s path from {a} to {b} runs through a wall at {w}"))),
+        None => Ok(()),
+    }
+}
+
+/// Writes a maze as TOML; [`parse`] gives the same maze back.
+#[must_use]
+pub fn write(maze: &Maze) -> String {
+    use std::fmt::Write as _;
+    let quote = |s: &str| toml::Value::String(s.to_owned()).to_string();
+    let mut out = String::new();
+    let _ = writeln!(out, "name = {}", quote(&maze.name));
+    if !maze.description.is_empty() {
+        let _ = writeln!(out, "description = {}", quote(&maze.description));
+    }
+    let _ = write!(out, "map = '''\n{}'''\n", maze.map_text());
+    if maze.rewards != Rewards::default() {
+        let r = maze.rewards;
+        let _ = write!(
+            out,
+            "\n[rewards]\nstep = {:?}\nbump = {:?}\ncollision = {:?}\ngoal = {:?}\n",
+            r.step, r.bump, r.collision, r.goal
+        );
+    }
+    if maze.target.motion != Motion::Static {
+        out.push_str("\n[target]\n");
+        write_mover(&mut out, &maze.target);
+    }
+    for o in &maze.obstacles {
+        out.push_str("\n[[obstacle]]\n");
+        write_mover(&mut out, o);
+    }
+    out
+}
+
+fn write_mover(out: &mut String, m: &Mover) {
+    use std::fmt::Write as _;
+    let xy = |p: Pos| format!("[{}, {}]", p.x, p.y);
+    let _ = writeln!(out, "motion = \"{}\"", m.motion.name());
+    let path: Vec<String> = m.path.iter().map(|&p| xy(p)).collect();
+    let _ = writeln!(out, "path = [{}]", path.join(", "));
+    if let Some(a) = m.area {
+        let _ = writeln!(out, "area = [{}, {}]", xy(a.min), xy(a.max));
+    }
+    if m.period != 1 {
+        let _ = writeln!(out, "period = {}", m.period);
+    }
+}

@@ -1,0 +1,82 @@
+//! The built-in mazes: every file shipped in `mazes/`, compiled in so that the binary works from
+//! any directory.
+
+use super::{Maze, MazeError, format};
+use crate::world::{World, WorldError};
+
+/// The name of the maze used when none is given.
+pub const DEFAULT: &str = "open";
+
+/// `(name, TOML source)` of every built-in maze; the paper's five first.
+pub const BUILTIN: &[(&str, &str)] = &[
+    ("open", include_str!("../../mazes/open.toml")),
+    ("close", include_str!("../../mazes/close.toml")),
+    ("random", include_str!("../../mazes/random.toml")),
+    ("zigzag-close", include_str!("../../mazes/zigzag-close.toml")),
+    ("zigzag-open", include_str!("../../mazes/zigzag-open.toml")),
+    ("moving-obstacles", include_str!("../../mazes/moving-obstacles.toml")),
+    ("moving-target", include_str!("../../mazes/moving-target.toml")),
+    ("evading-target", include_str!("../../mazes/evading-target.toml")),
+    ("wandering-target", include_str!("../../mazes/wandering-target.toml")),
+    ("trap", include_str!("../../mazes/trap.toml")),
+];
+
+/// The paper's five environments (its Fig. 3).
+pub const PAPER: &[&str] = &["close", "open", "random", "zigzag-close", "zigzag-open"];
+
+/// The names of the built-in mazes.
+pub fn names() -> impl Iterator<Item = &'static str> {
+    BUILTIN.iter().map(|(n, _)| *n)
+}
+
+/// A built-in maze by name, or `None`.
+#[must_use]
+pub fn builtin(name: &str) -> Option<Result<Maze, MazeError>> {
+    let (_, src) = BUILTIN.iter().find(|(n, _)| *n == name)?;
+    Some(format::parse(src, &format!("<built-in {name}>"), name))
+}
+
+/// Loads a maze from a file path or a built-in name: a file that exists wins, then a built-in
+/// of that name.
+///
+/// # Errors
+/// A file that cannot be read or used, or a name that is neither a file nor built in.
+pub fn load(spec: &str) -> Result<Maze, MazeError> {
+    let (src, name, path) = source(spec)?;
+    format::parse(&src, &path, &name)
+}
+
+/// Loads a maze as [`load`] does and compiles it into a world, so that an unreachable target
+/// is reported at its `G`, and a table too large at the map.
+///
+/// # Errors
+/// As [`load`], and a maze the world cannot be built from.
+pub fn load_usable(spec: &str) -> Result<(Maze, World), MazeError> {
+    let (src, name, path) = source(spec)?;
+    let (maze, spans) = format::parse_located(&src, &path, &name)?;
+    match World::new(&maze) {
+        Ok(world) => Ok((maze, world)),
+        Err(e @ WorldError::Unreachable { .. }) => Err(MazeError::at(&path, spans.target, e.to_string())),
+        Err(e) => Err(MazeError::at(&path, spans.map, e.to_string())),
+    }
+}
+
+/// The text of a maze file or a built-in, its default name, and how errors name it.
+fn source(spec: &str) -> Result<(String, String, String), MazeError> {
+    let path = std::path::Path::new(spec);
+    if path.exists() {
+        let bytes = std::fs::read(path).map_err(|e| MazeError::whole(spec, format!("cannot read: {e}")))?;
+        let stem = path.file_stem().map_or_else(|| spec.to_owned(), |s| s.to_string_lossy().into_owned());
+        return match String::from_utf8(bytes) {
+            Ok(src) => Ok((src, stem, spec.to_owned())),
+            Err(e) => Err(format::parse_bytes(e.as_bytes(), spec, &stem).err().unwrap_or_else(|| MazeError::whole(spec, "not UTF-8 text"))),
+        };
+    }
+    match BUILTIN.iter().find(|(n, _)| *n == spec) {
+        Some((name, src)) => Ok(((*src).to_owned(), (*name).to_owned(), format!("<built-in {name}>"))),
+        None => {
+            let known: Vec<&str> = names().collect();
+            Err(MazeError::whole(spec, format!("no such file, and no built-in maze of that name (built-ins: {})", known.join(", "))))
+        }
+    }
+}

@@ -1,0 +1,224 @@
+//! Saved Q-tables: a small binary file that carries the maze's shape and a format version.
+//!
+//! Layout (little-endian): the 8 bytes `QMAZE-Q\0`, `u32` version, `u32` width, `u32` height,
+//! `u32` target cells, `u64` states, then `states × 4` `f64` values, row by row.
+//! Files are written beside their target and renamed into place, so a failed save never leaves
+//! half a file.
+
+use std::io::Write as _;
+use std::path::Path;
+
+use crate::learn::QTable;
+use crate::world::World;
+
+const MAGIC: &[u8; 8] = b"QMAZE-Q\0";
+/// The format version written.
+pub const VERSION: u32 = 1;
+const HEADER: usize = 8 + 4 * 4 + 8;
+
+/// Why a Q-table file cannot be used.
+#[derive(Debug, thiserror::Error)]
+pub enum QFileError {
+    /// Reading or writing failed.
+    #[error("{path}: {source}")]
+    Io {
+        /// The file.
+        path: String,
+        /// The error.
+        source: std::io::Error,
+    },
+    /// Not a Q-table file, or a damaged one.
+    #[error("{path}: {why}")]
+    Format {
+        /// The file.
+        path: String,
+        /// What is wrong.
+        why: String,
+    },
+    /// A table for another shape of maze.
+    #[error("{path}: the Q-table is for a {w} x {h} maze with {t} target cell(s), this maze is {mw} x {mh} with {mt}")]
+    Mismatch {
+        /// The file.
+        path: String,
+        /// The table's width, height and target cells.
+        w: u32,
+        /// Height.
+        h: u32,
+        /// Target cells.
+        t: u32,
+        /// The maze's width, height and target cells.
+        mw: usize,
+        /// Height.
+        mh: usize,
+        /// Target cells.
+        mt: usize,
+    },
+}
+
+/// The shape a table was saved for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Shape {
+    /// Columns.
+    pub width: u32,
+    /// Rows.
+    pub height: u32,
+    /// Cells the target can be in.
+    pub target_cells: u32,
+}
+
+/// Encodes a table for `world`.
+#[must_use]
+pub fn encode(world: &World, q: &QTable) -> Vec<u8> {
+    let mut out = Vec::with_capacity(HEADER + q.states() * 32);
+    out.extend_from_slice(MAGIC);
+    for v in [VERSION, to_u32(world.width()), to_u32(world.maze().height()), to_u32(world.target_cells())] {
+        out.extend_from_slice(&v.to_le_bytes());
+    }
+    out.extend_from_slice(&(q.states() as u64).to_le_bytes());
+    for v in q.rows().iter().flatten() {
+        out.extend_from_slice(&v.to_le_bytes());
+    }
+    out
+}
+
+fn to_u32(v: usize) -> u32 {
+    u32::try_from(v).unwrap_or(u32::MAX)
+}
+
+/// Decodes a table; `path` names it in errors.
+///
+/// # Errors
+/// Not a Q-table file, another version, or damaged.
+pub fn decode(bytes: &[u8], path: &str) -> Result<(Shape, QTable), QFileError> {
+    let bad = |why: &str| QFileError::Format { path: path.to_owned(), why: why.to_owned() };
+    if bytes.len() < HEADER || &bytes[..8] != MAGIC {
+        return Err(bad("not a qmaze Q-table file"));
+    }
+    let u32_at = |i: usize| u32::from_le_bytes([bytes[i], bytes[i + 1], bytes[i + 2], bytes[i + 3]]);
+    let version = u32_at(8);
+    if version != VERSION {
+        return Err(bad(&format!("Q-table format version {version}; this qmaze reads version {VERSION}")));
+    }
+    let shape = Shape { width: u32_at(12), height: u32_at(16), target_cells: u32_at(20) };
+    let mut n = [0u8; 8];
+    n.copy_from_slice(&bytes[24..32]);
+    let states = u64::from_le_bytes(n);
+    let expect = u64::from(shape.width) * u64::from(shape.height) * u64::from(shape.target_cells);
+    if states != expect || states == 0 {
+        return Err(bad(&format!("the header says {states} states for a {}x{} maze", shape.width, shape.height)));
+    }
+    let body = &bytes[HEADER..];
+    if body.len() as u64 != states * 32 {
+        return Err(bad(&format!("the file holds {} bytes of values, {} expected: it is damaged", body.len(), states * 32)));
+    }
+    let mut rows = Vec::with_capacity(usize::try_from(states).unwrap_or(0));
+    for chunk in body.chunks_exact(32) {
+        let mut row = [0.0; 4];
+        for (v, b) in row.iter_mut().zip(chunk.chunks_exact(8)) {
+            let mut a = [0u8; 8];
+            a.copy_from_slice(b);
+            *v = f64::from_le_bytes(a);
+        }
+        if row.iter().any(|v| !v.is_finite()) {
+            return Err(bad("the table holds a value that is not a finite number"));
+        }
+        rows.push(row);
+    }
+    Ok((shape, QTable::from_rows(rows)))
+}
+
+/// Checks that a decoded table fits `world`.
+///
+/// # Errors
+/// The shapes differ.
+pub fn check_fits(shape: Shape, world: &World, path: &str) -> Result<(), QFileError> {
+    let maze = world.maze();
+    if shape.width as usize == maze.width() && shape.height as usize == maze.height() && shape.target_cells as usize == world.target_cells() {
+        return Ok(());
+    }
+    Err(QFileError::Mismatch {
+        path: path.to_owned(),
+        w: shape.width,
+        h: shape.height,
+        t: shape.target_cells,
+        mw: maze.width(),
+        mh: maze.height(),
+        mt: world.target_cells(),
+    })
+}
+
+/// Writes `bytes` to `path` safely: to a temporary file beside it, flushed, then renamed.
+///
+/// # Errors
+/// Any I/O failure; the old file is then untouched.
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
+    let name = path.file_name().map_or_else(|| "out".into(), |n| n.to_string_lossy().into_owned());
+    let tmp = path.with_file_name(format!(".{name}.tmp{}", std::process::id()));
+    let result = (|| {
+        let mut f = std::fs::File::create(&tmp)?;
+        f.write_all(bytes)?;
+        f.sync_all()?;
+        std::fs::rename(&tmp, path)
+    })();
+    if result.is_err() {
+        let _ = std::fs::remove_file(&tmp);
+    }
+    result
+}
+
+/// Saves a table for `world` to `path`.
+///
+/// # Errors
+/// Any I/O failure.
+pub fn save(path: &Path, world: &World, q: &QTable) -> Result<(), QFileError> {
+    write_atomic(path, &encode(world, q)).map_err(|source| QFileError::Io { path: path.display().to_string(), source })
+}
+
+/// Loads a table from `path` and checks it fits `world`.
+///
+/// # Errors
+/// Unreadable, not a table, damaged, or for another shape.
+pub fn load(path: &Path, world: &World) -> Result<QTable, QFileError> {
+    let name = path.display().to_string();
+    let bytes = std::fs::read(path).map_err(|source| QFileError::Io { path: name.clone(), source })?;
+    let (shape, q) = decode(&bytes, &name)?;
+    check_fits(shape, world, &name)?;
+    Ok(q)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::maze::presets;
+
+    fn world(name: &str) -> World {
+        World::new(&presets::builtin(name).expect("built in").expect("valid")).expect("world")
+    }
+
+    #[test]
+    fn round_trip_keeps_every_value() {
+        let w = world("open");
+        let mut q = QTable::new(w.states());
+        q.set(5, 2, -1.25);
+        q.set(200, 3, 7.5e-300);
+        let (shape, back) = decode(&encode(&w, &q), "t").expect("decodes");
+        assert_eq!(back, q);
+        assert!(check_fits(shape, &w, "t").is_ok());
+    }
+
+    #[test]
+    fn damage_and_mismatch_are_clear_errors() {
+        let w = world("open");
+        let bytes = encode(&w, &QTable::new(w.states()));
+        let cut = decode(&bytes[..bytes.len() - 3], "t").unwrap_err().to_string();
+        assert!(cut.contains("damaged"), "{cut}");
+        assert!(decode(b"hello", "t").unwrap_err().to_string().contains("not a qmaze Q-table"));
+        let mut v2 = bytes.clone();
+        v2[8] = 2;
+        assert!(decode(&v2, "t").unwrap_err().to_string().contains("version 2"));
+        let moving = world("moving-target");
+        let (shape, _) = decode(&bytes, "t").expect("decodes");
+        let e = check_fits(shape, &moving, "t").unwrap_err().to_string();
+        assert!(e.contains("16 x 16 maze with 1 target cell(s)"), "{e}");
+    }
+}
