@@ -30,15 +30,35 @@ fn steps_per_second(c: &mut Criterion) {
             b.iter_batched(
                 || fresh.clone(),
                 |mut t| {
-                    for _ in 0..200 {
-                        black_box(t.run_episode());
-                    }
+                    black_box(t.run_episodes(200, false));
                     t
                 },
                 BatchSize::SmallInput,
             );
         });
     }
+    // The same run later on: 1000 episodes after the first 200, the policy mostly settled.
+    let params = Params { alpha: 0.3, gamma: 0.8, epsilon: Epsilon::fixed(0.1), max_episodes: u64::MAX, ..Params::default() };
+    let mut warm = Trainer::new(&maze("open"), params, 1).expect("world");
+    for _ in 0..200 {
+        warm.run_episode();
+    }
+    let mut probe = warm.clone();
+    let before = probe.counters().steps;
+    for _ in 0..1000 {
+        probe.run_episode();
+    }
+    g.throughput(Throughput::Elements(probe.counters().steps - before));
+    g.bench_function("q_open_episodes_201_to_1200", |b| {
+        b.iter_batched(
+            || warm.clone(),
+            |mut t| {
+                black_box(t.run_episodes(1000, false));
+                t
+            },
+            BatchSize::SmallInput,
+        );
+    });
     g.finish();
 }
 

@@ -45,7 +45,7 @@ impl Explore {
     }
 
     /// The ε-greedy move in state `s`.
-    #[inline]
+    #[inline(always)]
     pub fn choose<R: Rng + ?Sized>(&self, q: &QTable, s: usize, rng: &mut R) -> Choice {
         let draw = rng.next_u64();
         if draw < self.threshold {
@@ -114,7 +114,7 @@ pub struct Update {
 
 /// The temporal-difference backup every learner shares:
 /// `Q(s,a) ← Q(s,a) + α (r + γ·next − Q(s,a))`.
-#[inline]
+#[inline(always)]
 pub fn backup(q: &mut QTable, s: usize, a: usize, reward: f64, next_value: f64, alpha: f64, gamma: f64) -> Update {
     let old = q.get(s, a);
     let new = old + alpha * (reward + gamma * next_value - old);

@@ -31,7 +31,8 @@ pub struct EpisodeStats {
     pub reached: bool,
     /// ε during it.
     pub epsilon: f64,
-    /// The greedy path's length after it, if the path reaches the target.
+    /// The greedy path's length after it, if it is a shortest path (static target) or reaches
+    /// the target (moving target).
     pub greedy_length: Option<usize>,
     /// The run has converged (now or before).
     pub converged: bool,
@@ -81,6 +82,8 @@ struct Core {
     baseline: Option<Baseline>,
     step_cap: u64,
     wall: Duration,
+    /// Moves from each cell to the target on the static map (static target only).
+    to_goal: Vec<u32>,
 }
 
 /// A learning run.
@@ -128,6 +131,7 @@ impl Trainer {
             baseline,
             step_cap,
             wall: Duration::ZERO,
+            to_goal: if world.target_moves() { Vec::new() } else { plan::distances(maze, maze.target.start()) },
             world,
         };
         Ok(Self { learner: AnyLearner::new(&params, states), core })
@@ -232,11 +236,28 @@ impl Trainer {
         stats
     }
 
+    /// Runs up to `n` episodes (the first finishing the one under way), timed as one batch;
+    /// stops early at convergence when `until_converged`. The last episode's stats.
+    pub fn run_episodes(&mut self, n: u64, until_converged: bool) -> Option<EpisodeStats> {
+        let core = &mut self.core;
+        let start = Instant::now();
+        let mut last = None;
+        with_learner!(&mut self.learner, l => {
+            for _ in 0..n {
+                if until_converged && core.conv.at.is_some() {
+                    break;
+                }
+                last = Some(run_episode_with(core, l));
+            }
+        });
+        core.wall += start.elapsed();
+        last
+    }
+
     /// Runs episodes until convergence or the episode budget, and reports.
     pub fn train(&mut self) -> Report {
-        while self.core.conv.at.is_none() && self.core.counters.episodes < self.core.params.max_episodes {
-            self.run_episode();
-        }
+        let left = self.core.params.max_episodes.saturating_sub(self.core.counters.episodes);
+        self.run_episodes(left, true);
         self.report()
     }
 
@@ -361,21 +382,31 @@ fn run_static_episode<L: Learner>(c: &mut Core, l: &mut L) {
     let table = [r.step, r.step + r.bump, r.step + r.goal, r.step + r.bump + r.goal];
     let goal = c.st.target.cell as usize;
     let (mut s, mut steps, mut ret, mut max_dq, mut backups) = (c.world.start() as usize, 0u64, 0.0f64, 0.0f64, 0u64);
+    // The table and the RNG move into locals for the loop: behind `c` the compiler would reload
+    // their headers and state after every store into the table.
+    let mut q = std::mem::take(&mut c.q);
+    let mut rng = c.rng.clone();
+    let (next, cap) = (c.world.transitions(), c.step_cap);
     loop {
-        let a = l.act(&c.q, s, &ctx, &mut c.rng).action;
-        let s2 = c.world.next(crate::maze::to_u32(s), a) as usize;
+        let a = l.act(&q, s, &ctx, &mut rng).action;
+        let s2 = next[s][a & 3] as usize;
         let done = s2 == goal;
         let reward = table[usize::from(s2 == s) | (usize::from(done) << 1)];
-        let u = l.learn(&mut c.q, &Transition { s, a, reward, s2, done }, &ctx, &mut c.rng);
+        let u = l.learn(&mut q, &Transition { s, a, reward, s2, done }, &ctx, &mut rng);
         steps += 1;
         ret += reward;
-        max_dq = max_dq.max((u.new - u.old).abs());
+        let dq = (u.new - u.old).abs();
+        if dq > max_dq {
+            max_dq = dq;
+        }
         backups += u64::from(u.backups);
         s = s2;
-        if done || steps >= c.step_cap {
+        if done || steps >= cap {
             break;
         }
     }
+    c.q = q;
+    c.rng = rng;
     c.st.robot = crate::maze::to_u32(s);
     c.st.tick = steps;
     c.ep = EpisodeRun { active: true, s, steps, ret, max_dq };
@@ -388,12 +419,14 @@ fn finish_episode(c: &mut Core) -> EpisodeStats {
     c.ep.active = false;
     c.counters.episodes += 1;
     let (good, length) = match (&c.eval, c.baseline) {
+        // Convergence is final: no need to follow the path again.
+        _ if c.conv.at.is_some() => (true, c.conv.last_length()),
         (None, Some(b)) => {
-            let len = greedy_static(&c.world, &c.q, b.shortest, |_| {});
-            (len == Some(b.shortest), len)
+            let good = on_shortest_path(&c.world, &c.q, &c.to_goal);
+            (good, good.then_some(b.shortest))
         }
         (Some(eval), _) => {
-            let len = greedy_moving(eval, &c.q, c.seed, c.step_cap, |_| {});
+            let len = greedy_moving(eval, &c.q, c.seed, c.step_cap.min(4 * c.world.cells() as u64), |_| {});
             (len.is_some() && len == c.conv.last_length(), len)
         }
         (None, None) => (false, None),
@@ -411,10 +444,25 @@ fn finish_episode(c: &mut Core) -> EpisodeStats {
     }
 }
 
+/// Whether the greedy path from the start is a shortest path: every move must take it one step
+/// closer to the target (`to_goal`), so the check stops at the first move that does not.
+fn on_shortest_path(world: &World, q: &QTable, to_goal: &[u32]) -> bool {
+    let mut cell = world.start();
+    let mut left = to_goal[cell as usize];
+    while left > 0 {
+        cell = world.next(cell, q.best(cell as usize));
+        if to_goal[cell as usize] != left - 1 {
+            return false;
+        }
+        left -= 1;
+    }
+    true
+}
+
 /// Follows the greedy policy on the static map from the start for at most `limit` moves;
 /// `visit` sees each cell entered. The number of moves if it reaches the target.
 fn greedy_static(world: &World, q: &QTable, limit: usize, mut visit: impl FnMut(u32)) -> Option<usize> {
-    let goal = world.initial().target.cell;
+    let goal = world.target_start();
     let mut cell = world.start();
     for n in 1..=limit {
         cell = world.next(cell, q.best(cell as usize));

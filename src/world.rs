@@ -225,6 +225,12 @@ impl World {
         self.start
     }
 
+    /// The target's cell at tick 0.
+    #[must_use]
+    pub fn target_start(&self) -> u32 {
+        self.target.cycle[0]
+    }
+
     /// The rewards.
     #[must_use]
     pub const fn rewards(&self) -> &Rewards {
@@ -248,6 +254,12 @@ impl World {
     #[must_use]
     pub fn next(&self, cell: u32, m: usize) -> u32 {
         self.next[cell as usize][m & 3]
+    }
+
+    /// Every cell's four destinations (a cell's own index where the move bumps).
+    #[must_use]
+    pub fn transitions(&self) -> &[[u32; 4]] {
+        &self.next
     }
 
     /// The Q-table row of the robot at `robot` with the target at `target`.

@@ -14,7 +14,7 @@ impl Learner for QLearning {
         Algorithm::Q
     }
 
-    #[inline]
+    #[inline(always)]
     fn learn<R: Rng + ?Sized>(&mut self, q: &mut QTable, t: &Transition, ctx: &Ctx<'_>, _rng: &mut R) -> Update {
         let next = if t.done { 0.0 } else { q.max(t.s2) };
         backup(q, t.s, t.a, t.reward, next, ctx.alpha, ctx.gamma)

@@ -20,12 +20,12 @@ impl Learner for Sarsa {
         self.next = None;
     }
 
-    #[inline]
+    #[inline(always)]
     fn act<R: Rng + ?Sized>(&mut self, q: &QTable, s: usize, ctx: &Ctx<'_>, rng: &mut R) -> Choice {
         self.next.take().unwrap_or_else(|| ctx.explore.choose(q, s, rng))
     }
 
-    #[inline]
+    #[inline(always)]
     fn learn<R: Rng + ?Sized>(&mut self, q: &mut QTable, t: &Transition, ctx: &Ctx<'_>, rng: &mut R) -> Update {
         let next = if t.done {
             self.next = None;
