@@ -67,6 +67,9 @@ pub struct LearnArgs {
     /// The episode budget of the learning stage.
     #[arg(long, default_value_t = params::DEFAULT_MAX_EPISODES, value_parser = clap::value_parser!(u64).range(1..))]
     pub max_episodes: u64,
+    /// The step budget of the learning stage (it stops at whichever budget runs out first).
+    #[arg(long, default_value_t = params::DEFAULT_MAX_STEPS, value_parser = clap::value_parser!(u64).range(1..))]
+    pub max_steps: u64,
     /// Steps before an episode is cut off [default: 20 × cells, at least 1000].
     #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
     pub step_cap: Option<u64>,
@@ -91,6 +94,7 @@ impl LearnArgs {
             gamma: self.gamma,
             epsilon: Epsilon { start: self.epsilon, decay: self.epsilon_decay, min: self.epsilon_min },
             max_episodes: self.max_episodes,
+            max_steps: self.max_steps,
             step_cap: self.step_cap,
             improved: Improvements {
                 shaping: self.shaping,

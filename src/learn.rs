@@ -154,12 +154,12 @@ pub enum AnyLearner {
 }
 
 impl AnyLearner {
-    /// The learner `params` names, sized for `states` rows.
+    /// The learner `params` names, for `world`'s Q-table.
     #[must_use]
-    pub fn new(params: &Params, states: usize) -> Self {
+    pub fn new(params: &Params, world: &World) -> Self {
         match params.algorithm {
             Algorithm::Q => Self::Q(QLearning),
-            Algorithm::Improved => Self::Improved(Box::new(Improved::new(params.improved, states))),
+            Algorithm::Improved => Self::Improved(Box::new(Improved::new(params.improved, world))),
             Algorithm::Sarsa => Self::Sarsa(Sarsa::default()),
         }
     }

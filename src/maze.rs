@@ -137,7 +137,7 @@ pub struct Rewards {
 
 impl Default for Rewards {
     fn default() -> Self {
-        Self { step: -1.0, bump: -1.0, collision: -10.0, goal: 10.0 }
+        Self { step: -1.0, bump: -1.0, collision: -10.0, goal: 100.0 }
     }
 }
 

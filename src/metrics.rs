@@ -147,6 +147,8 @@ pub struct Report {
     pub seed: u64,
     /// The episode budget.
     pub max_episodes: u64,
+    /// The step budget.
+    pub max_steps: u64,
     /// Rows of the Q-table.
     pub states: usize,
     /// Bytes of the Q-table.

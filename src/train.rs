@@ -134,7 +134,7 @@ impl Trainer {
             to_goal: if world.target_moves() { Vec::new() } else { plan::distances(maze, maze.target.start()) },
             world,
         };
-        Ok(Self { learner: AnyLearner::new(&params, states), core })
+        Ok(Self { learner: AnyLearner::new(&params, &core.world), core })
     }
 
     /// The world.
@@ -244,7 +244,7 @@ impl Trainer {
         let mut last = None;
         with_learner!(&mut self.learner, l => {
             for _ in 0..n {
-                if until_converged && core.conv.at.is_some() {
+                if until_converged && (core.conv.at.is_some() || core.counters.steps >= core.params.max_steps) {
                     break;
                 }
                 last = Some(run_episode_with(core, l));
@@ -304,6 +304,7 @@ impl Trainer {
             epsilon_decay: p.epsilon.decay,
             seed: c.seed,
             max_episodes: p.max_episodes,
+            max_steps: p.max_steps,
             states: c.q.states(),
             q_bytes: c.q.states() * 32,
             improved: (p.algorithm == crate::learn::Algorithm::Improved).then(|| p.improved_rule()),

@@ -482,7 +482,7 @@ mod tests {
         assert!(!w.step(&mut st, 3, &mut rng).reached);
         let o = w.step(&mut st, 3, &mut rng);
         assert!(o.reached);
-        assert_eq!(o.reward, -1.0 + 10.0);
+        assert_eq!(o.reward, -1.0 + 100.0);
     }
 
     #[test]

@@ -96,7 +96,7 @@ pub struct Improvements {
     pub radius_bonus: f64,
     /// (b) memory: planning updates replayed from the model per real step (0 = off).
     pub planning: u32,
-    /// (c) α′ and γ′: `α′ = α + (1 − α)/(1 + n(s,a))`, `γ′ = max(γ, 1 − α′)`.
+    /// (c) α′ and γ′: `α′ = α + (1 − α)/(1 + n(s,a))`, `γ′ = max(γ, 1 − α)`.
     pub adaptive: bool,
 }
 
@@ -148,6 +148,8 @@ pub struct Params {
     pub epsilon: Epsilon,
     /// The episode budget of the learning stage.
     pub max_episodes: u64,
+    /// The step budget of the learning stage: it stops at whichever budget runs out first.
+    pub max_steps: u64,
     /// Steps per episode before it is cut off; `None`: 20 × the cells of the grid (at least
     /// 1000).
     pub step_cap: Option<u64>,
@@ -162,7 +164,9 @@ pub const DEFAULT_GAMMA: f64 = 0.99;
 /// Default ε.
 pub const DEFAULT_EPSILON: f64 = 0.1;
 /// Default episode budget.
-pub const DEFAULT_MAX_EPISODES: u64 = 5_000;
+pub const DEFAULT_MAX_EPISODES: u64 = 20_000;
+/// Default budget of environment steps over the whole learning stage.
+pub const DEFAULT_MAX_STEPS: u64 = 1_000_000_000;
 
 impl Default for Params {
     fn default() -> Self {
@@ -172,6 +176,7 @@ impl Default for Params {
             gamma: DEFAULT_GAMMA,
             epsilon: Epsilon::fixed(DEFAULT_EPSILON),
             max_episodes: DEFAULT_MAX_EPISODES,
+            max_steps: DEFAULT_MAX_STEPS,
             step_cap: None,
             improved: Improvements::default(),
         }
@@ -210,8 +215,8 @@ impl Params {
         check_unit("epsilon", self.epsilon.start)?;
         check_unit("epsilon decay", self.epsilon.decay)?;
         check_unit("epsilon minimum", self.epsilon.min)?;
-        if self.max_episodes == 0 {
-            return Err(ParamError("max-episodes must be at least 1".into()));
+        if self.max_episodes == 0 || self.max_steps == 0 {
+            return Err(ParamError("max-episodes and max-steps must be at least 1".into()));
         }
         if self.step_cap == Some(0) {
             return Err(ParamError("the step cap must be at least 1".into()));
@@ -232,11 +237,14 @@ impl Params {
         let i = &self.improved;
         let shaping = match i.shaping {
             Shaping::Off => "off".to_owned(),
-            Shaping::Potential => format!("potential, F = γ′Φ(s′) − Φ(s), Φ = −{}·manhattan(robot, target)", i.shaping_weight),
+            Shaping::Potential => format!(
+                "potential, F = γ′Φ(s′) − Φ(s), Φ = −w·manhattan(robot, target), w = min({}, |step| / (2(1 − γ′)(width + height)))",
+                i.shaping_weight
+            ),
             Shaping::Radius => format!("radius, +{} within {} cells of the target", i.radius_bonus, i.radius),
         };
         let memory = if i.planning == 0 { "off".to_owned() } else { format!("{} planning updates per step", i.planning) };
-        let adaptive = if i.adaptive { "α′ = α + (1 − α)/(1 + n(s,a)), γ′ = max(γ, 1 − α′)" } else { "off (α′ = α, γ′ = γ)" };
+        let adaptive = if i.adaptive { "α′ = α + (1 − α)/(1 + n(s,a)), γ′ = max(γ, 1 − α)" } else { "off (α′ = α, γ′ = γ)" };
         format!("shaping: {shaping}; memory: {memory}; rates: {adaptive}")
     }
 }

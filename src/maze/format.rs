@@ -36,7 +36,16 @@ struct RawMaze {
     target: Option<Spanned<RawMover>>,
     #[serde(default)]
     obstacle: Vec<Spanned<RawMover>>,
-    rewards: Option<Spanned<Rewards>>,
+    rewards: Option<RawRewards>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawRewards {
+    step: Option<Spanned<f64>>,
+    bump: Option<Spanned<f64>>,
+    collision: Option<Spanned<f64>>,
+    goal: Option<Spanned<f64>>,
 }
 
 #[derive(Deserialize)]
@@ -103,9 +112,8 @@ pub fn parse_located(src: &str, path: &str, default_name: &str) -> Result<(Maze,
     maze.start = grid.start;
     maze.name = raw.name.unwrap_or_else(|| default_name.to_owned());
     maze.description = raw.description.unwrap_or_default();
-    if let Some(rewards) = raw.rewards {
-        check_rewards(&ctx, &rewards)?;
-        maze.rewards = rewards.into_inner();
+    if let Some(rewards) = &raw.rewards {
+        maze.rewards = check_rewards(&ctx, rewards)?;
     }
     maze.target = match raw.target {
         Some(t) => mover(&ctx, &maze, &t, Role::Target(grid.target))?,
@@ -228,14 +236,23 @@ fn parse_map(ctx: &Ctx<'_>, map: &Spanned<String>) -> Result<Grid, MazeError> {
     Ok(Grid { width, height, walls, start, target, spans })
 }
 
-fn check_rewards(ctx: &Ctx<'_>, rewards: &Spanned<Rewards>) -> Result<(), MazeError> {
-    let r = rewards.get_ref();
-    for (name, v) in [("step", r.step), ("bump", r.bump), ("collision", r.collision), ("goal", r.goal)] {
-        if !v.is_finite() || v.abs() > 1e9 {
-            return Err(ctx.err(&rewards.span(), format!("rewards.{name} must be a finite number within ±1e9, got {v}")));
+fn check_rewards(ctx: &Ctx<'_>, raw: &RawRewards) -> Result<Rewards, MazeError> {
+    let mut r = Rewards::default();
+    for (name, given, slot) in [
+        ("step", &raw.step, &mut r.step),
+        ("bump", &raw.bump, &mut r.bump),
+        ("collision", &raw.collision, &mut r.collision),
+        ("goal", &raw.goal, &mut r.goal),
+    ] {
+        if let Some(v) = given {
+            let x = *v.get_ref();
+            if !x.is_finite() || x.abs() > 1e9 {
+                return Err(ctx.err(&v.span(), format!("rewards.{name} must be a finite number within ±1e9, got {x}")));
+            }
+            *slot = x;
         }
     }
-    Ok(())
+    Ok(r)
 }
 
 enum Role {
