@@ -19,7 +19,14 @@ fn maze(name: &str) -> qmaze::maze::Maze {
 fn steps_per_second(c: &mut Criterion) {
     let mut g = c.benchmark_group("steps");
     for algorithm in [Algorithm::Q, Algorithm::Sarsa, Algorithm::Improved] {
-        let params = Params { algorithm, alpha: 0.3, gamma: 0.8, epsilon: Epsilon::fixed(0.1), max_episodes: u64::MAX, ..Params::default() };
+        let params = Params {
+            algorithm,
+            alpha: 0.3,
+            gamma: 0.8,
+            epsilon: Epsilon::fixed(0.1),
+            max_episodes: u64::MAX,
+            ..Params::default()
+        };
         let fresh = Trainer::new(&maze("open"), params, 1).expect("world");
         let mut probe = fresh.clone();
         for _ in 0..200 {
@@ -38,7 +45,8 @@ fn steps_per_second(c: &mut Criterion) {
         });
     }
     // The same run later on: 1000 episodes after the first 200, the policy mostly settled.
-    let params = Params { alpha: 0.3, gamma: 0.8, epsilon: Epsilon::fixed(0.1), max_episodes: u64::MAX, ..Params::default() };
+    let params =
+        Params { alpha: 0.3, gamma: 0.8, epsilon: Epsilon::fixed(0.1), max_episodes: u64::MAX, ..Params::default() };
     let mut warm = Trainer::new(&maze("open"), params, 1).expect("world");
     for _ in 0..200 {
         warm.run_episode();
@@ -76,7 +84,10 @@ fn to_convergence(c: &mut Criterion) {
 }
 
 fn config() -> Criterion {
-    Criterion::default().warm_up_time(Duration::from_millis(500)).measurement_time(Duration::from_secs(2)).sample_size(20)
+    Criterion::default()
+        .warm_up_time(Duration::from_millis(500))
+        .measurement_time(Duration::from_secs(2))
+        .sample_size(20)
 }
 
 criterion_group! { name = benches; config = config(); targets = steps_per_second, to_convergence }

@@ -47,19 +47,19 @@ pub struct LearnArgs {
     #[arg(long, default_value = "q", value_parser = parse_algorithm)]
     pub algorithm: Algorithm,
     /// Learning rate α, in (0, 1].
-    #[arg(long, default_value_t = params::DEFAULT_ALPHA, value_parser = parse_alpha)]
+    #[arg(long, default_value_t = params::DEFAULT_ALPHA, value_parser = parse_alpha, allow_negative_numbers = true)]
     pub alpha: f64,
     /// Discount γ, in [0, 1].
-    #[arg(long, default_value_t = params::DEFAULT_GAMMA, value_parser = parse_gamma)]
+    #[arg(long, default_value_t = params::DEFAULT_GAMMA, value_parser = parse_gamma, allow_negative_numbers = true)]
     pub gamma: f64,
     /// Exploration rate ε, in [0, 1] (of the first episode when it decays).
-    #[arg(long, default_value_t = params::DEFAULT_EPSILON, value_parser = parse_epsilon)]
+    #[arg(long, default_value_t = params::DEFAULT_EPSILON, value_parser = parse_epsilon, allow_negative_numbers = true)]
     pub epsilon: f64,
     /// ε's factor per episode, in [0, 1]; 1 keeps ε fixed.
-    #[arg(long, default_value_t = 1.0, value_parser = parse_decay)]
+    #[arg(long, default_value_t = 1.0, value_parser = parse_decay, allow_negative_numbers = true)]
     pub epsilon_decay: f64,
     /// The floor of a decaying ε, in [0, 1].
-    #[arg(long, default_value_t = 0.0, value_parser = parse_epsilon)]
+    #[arg(long, default_value_t = 0.0, value_parser = parse_epsilon, allow_negative_numbers = true)]
     pub epsilon_min: f64,
     /// The seed: the same seed and inputs give the same episodes.
     #[arg(long, default_value_t = 1)]

@@ -35,7 +35,12 @@ impl Smoothness {
     /// Classifies a run: `path` is the greedy path's (length, turns), `shortest` the best
     /// length, `fewest` the fewest turns of a shortest path (unknown for a moving target).
     #[must_use]
-    pub fn classify(converged: bool, path: Option<(usize, usize)>, shortest: Option<usize>, fewest: Option<usize>) -> Self {
+    pub fn classify(
+        converged: bool,
+        path: Option<(usize, usize)>,
+        shortest: Option<usize>,
+        fewest: Option<usize>,
+    ) -> Self {
         let (Some((len, turns)), true) = (path, converged) else { return Self::NoConvergence };
         match shortest {
             Some(best) if len > best => Self::Winding,

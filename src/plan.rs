@@ -61,7 +61,9 @@ pub fn baseline(maze: &Maze) -> Option<Baseline> {
     }
     // cells on some shortest path, in order of distance from the start
     let mut on_path: Vec<usize> = (0..maze.cells())
-        .filter(|&i| from_start[i] != UNREACHABLE && from_goal[i] != UNREACHABLE && from_start[i] + from_goal[i] == length)
+        .filter(|&i| {
+            from_start[i] != UNREACHABLE && from_goal[i] != UNREACHABLE && from_start[i] + from_goal[i] == length
+        })
         .collect();
     on_path.sort_by_key(|&i| from_start[i]);
     const NONE: u32 = u32::MAX;

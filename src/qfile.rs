@@ -109,7 +109,11 @@ pub fn decode(bytes: &[u8], path: &str) -> Result<(Shape, QTable), QFileError> {
     }
     let body = &bytes[HEADER..];
     if body.len() as u64 != states * 32 {
-        return Err(bad(&format!("the file holds {} bytes of values, {} expected: it is damaged", body.len(), states * 32)));
+        return Err(bad(&format!(
+            "the file holds {} bytes of values, {} expected: it is damaged",
+            body.len(),
+            states * 32
+        )));
     }
     let mut rows = Vec::with_capacity(usize::try_from(states).unwrap_or(0));
     for chunk in body.chunks_exact(32) {
@@ -133,7 +137,10 @@ pub fn decode(bytes: &[u8], path: &str) -> Result<(Shape, QTable), QFileError> {
 /// The shapes differ.
 pub fn check_fits(shape: Shape, world: &World, path: &str) -> Result<(), QFileError> {
     let maze = world.maze();
-    if shape.width as usize == maze.width() && shape.height as usize == maze.height() && shape.target_cells as usize == world.target_cells() {
+    if shape.width as usize == maze.width()
+        && shape.height as usize == maze.height()
+        && shape.target_cells as usize == world.target_cells()
+    {
         return Ok(());
     }
     Err(QFileError::Mismatch {

@@ -515,7 +515,10 @@ mod tests {
             let p = Params { algorithm, ..Params::default() };
             let a = Trainer::new(&maze, p, 9).expect("world").train();
             let b = Trainer::new(&maze, p, 9).expect("world").train();
-            assert_eq!((a.episodes, a.steps, a.backups, a.path_length), (b.episodes, b.steps, b.backups, b.path_length));
+            assert_eq!(
+                (a.episodes, a.steps, a.backups, a.path_length),
+                (b.episodes, b.steps, b.backups, b.path_length)
+            );
         }
     }
 

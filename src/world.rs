@@ -52,7 +52,9 @@ pub enum WorldError {
         target: Pos,
     },
     /// The Q-table would be too large.
-    #[error("the Q-table would have {states} states ({cells} cells x {targets} target cells), over the limit of {MAX_STATES}")]
+    #[error(
+        "the Q-table would have {states} states ({cells} cells x {targets} target cells), over the limit of {MAX_STATES}"
+    )]
     TooManyStates {
         /// Rows needed.
         states: usize,
@@ -139,7 +141,8 @@ impl World {
                         let back = segment(m.path[m.path.len() - 1], m.path[0]);
                         run.extend(back.iter().skip(1).take(back.len().saturating_sub(2)));
                     } else {
-                        let back: Vec<Pos> = run.iter().rev().skip(1).take(run.len().saturating_sub(2)).copied().collect();
+                        let back: Vec<Pos> =
+                            run.iter().rev().skip(1).take(run.len().saturating_sub(2)).copied().collect();
                         run.extend(back);
                     }
                     run.iter().map(|&p| to_u32(maze.index(p))).collect()
@@ -376,7 +379,7 @@ impl World {
     }
 
     fn advance<R: Rng + ?Sized>(&self, plan: &Plan, m: &mut MoverState, robot: u32, tick: u64, rng: &mut R) {
-        if tick % u64::from(plan.period) != 0 {
+        if !tick.is_multiple_of(u64::from(plan.period)) {
             return;
         }
         match plan.motion {
@@ -500,7 +503,8 @@ mod tests {
 
     #[test]
     fn walking_into_an_obstacle_is_a_collision() {
-        let w = world("map = '''\nS..\n..G\n'''\n[[obstacle]]\nmotion = 'patrol'\npath = [[1, 0], [1, 1]]\nperiod = 5\n");
+        let w =
+            world("map = '''\nS..\n..G\n'''\n[[obstacle]]\nmotion = 'patrol'\npath = [[1, 0], [1, 1]]\nperiod = 5\n");
         let mut st = w.initial();
         let mut rng = Xoshiro256PlusPlus::seed_from_u64(1);
         let o = w.step(&mut st, Move::Right.index(), &mut rng);

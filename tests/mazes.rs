@@ -84,7 +84,8 @@ fn operational_mazes_cover_the_moving_kinds() {
     for kind in [Motion::Patrol, Motion::Loop, Motion::Random] {
         assert!(obstacles.contains(&kind), "moving-obstacles has a {kind:?} obstacle");
     }
-    let targets: Vec<Motion> = ["moving-target", "evading-target", "wandering-target"].iter().map(|n| motions(n).0).collect();
+    let targets: Vec<Motion> =
+        ["moving-target", "evading-target", "wandering-target"].iter().map(|n| motions(n).0).collect();
     assert_eq!(targets, vec![Motion::Patrol, Motion::Evade, Motion::Random]);
     // trap: the straight line from S to G hits the U's bottom wall
     let trap = presets::builtin("trap").expect("built in").expect("valid");
@@ -126,7 +127,12 @@ fn arb_maze() -> impl Strategy<Value = Maze> {
                 maze.set_wall(Pos::new(x, y), false);
             }
             let period = rng.random_range(1..4);
-            maze.obstacles.push(Mover { motion: Motion::Patrol, path: vec![Pos::new(0, y), Pos::new(w as u32 - 1, y)], area: None, period });
+            maze.obstacles.push(Mover {
+                motion: Motion::Patrol,
+                path: vec![Pos::new(0, y), Pos::new(w as u32 - 1, y)],
+                area: None,
+                period,
+            });
             maze.obstacles.push(Mover { motion: Motion::Random, path: vec![Pos::new(1, y)], area: None, period: 1 });
         }
         maze.name = format!("m{seed}");

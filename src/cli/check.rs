@@ -23,9 +23,8 @@ pub fn summary(maze: &Maze, world: &World) -> String {
         Motion::Static => "static target".to_owned(),
         m => format!("{} target", m.name()),
     };
-    let best = plan::baseline(maze).map_or_else(String::new, |b| {
-        format!(", shortest {} moves (fewest turns {})", b.shortest, b.fewest_turns)
-    });
+    let best = plan::baseline(maze)
+        .map_or_else(String::new, |b| format!(", shortest {} moves (fewest turns {})", b.shortest, b.fewest_turns));
     format!(
         "ok: {} x {}, {} walls, {} moving obstacle(s), {target}, target reachable{best}, {} states",
         maze.width(),

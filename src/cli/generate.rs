@@ -58,11 +58,13 @@ pub fn parse_size(s: &str) -> anyhow::Result<(usize, usize)> {
 pub fn run(args: &GenerateArgs) -> anyhow::Result<ExitCode> {
     let (w, h) = parse_size(&args.size)?;
     let mut maze = match args.kind {
-        Kind::Random => generate::random_obstacles(w, h, args.obstacles, args.seed)
-            .with_context(|| format!("cannot place {} walls on {w}x{h} and keep the target reachable", args.obstacles))?,
+        Kind::Random => generate::random_obstacles(w, h, args.obstacles, args.seed).with_context(|| {
+            format!("cannot place {} walls on {w}x{h} and keep the target reachable", args.obstacles)
+        })?,
         Kind::Perfect => generate::perfect(w, h, &mut Xoshiro256PlusPlus::seed_from_u64(args.seed)),
     };
-    maze.name = args.name.clone().unwrap_or_else(|| format!("{:?}-{w}x{h}-seed{}", args.kind, args.seed).to_lowercase());
+    maze.name =
+        args.name.clone().unwrap_or_else(|| format!("{:?}-{w}x{h}-seed{}", args.kind, args.seed).to_lowercase());
     print!("{}", format::write(&maze));
     Ok(ExitCode::SUCCESS)
 }

@@ -134,7 +134,11 @@ impl Improved {
                 gamma * next + w * f64::from(self.distance[s])
             }
             Shaping::Radius => {
-                if !done && self.distance[s2] <= self.parts.radius { self.parts.radius_bonus } else { 0.0 }
+                if !done && self.distance[s2] <= self.parts.radius {
+                    self.parts.radius_bonus
+                } else {
+                    0.0
+                }
             }
         }
     }

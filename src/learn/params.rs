@@ -102,7 +102,14 @@ pub struct Improvements {
 
 impl Default for Improvements {
     fn default() -> Self {
-        Self { shaping: Shaping::Potential, shaping_weight: 1.0, radius: 2, radius_bonus: 0.5, planning: 5, adaptive: true }
+        Self {
+            shaping: Shaping::Potential,
+            shaping_weight: 1.0,
+            radius: 2,
+            radius_bonus: 0.5,
+            planning: 5,
+            adaptive: true,
+        }
     }
 }
 
@@ -243,8 +250,13 @@ impl Params {
             ),
             Shaping::Radius => format!("radius, +{} within {} cells of the target", i.radius_bonus, i.radius),
         };
-        let memory = if i.planning == 0 { "off".to_owned() } else { format!("{} planning updates per step", i.planning) };
-        let adaptive = if i.adaptive { "α′ = α + (1 − α)/(1 + n(s,a)), γ′ = max(γ, 1 − α)" } else { "off (α′ = α, γ′ = γ)" };
+        let memory =
+            if i.planning == 0 { "off".to_owned() } else { format!("{} planning updates per step", i.planning) };
+        let adaptive = if i.adaptive {
+            "α′ = α + (1 − α)/(1 + n(s,a)), γ′ = max(γ, 1 − α)"
+        } else {
+            "off (α′ = α, γ′ = γ)"
+        };
         format!("shaping: {shaping}; memory: {memory}; rates: {adaptive}")
     }
 }

@@ -133,7 +133,11 @@ struct Ctx<'a> {
 
 impl Ctx<'_> {
     fn err(&self, span: &Range<usize>, message: impl Into<String>) -> MazeError {
-        MazeError::at(self.path, Location::of_offset(self.src, span.start), message)
+        self.err_at(span.start, message)
+    }
+
+    fn err_at(&self, offset: usize, message: impl Into<String>) -> MazeError {
+        MazeError::at(self.path, Location::of_offset(self.src, offset), message)
     }
 }
 
@@ -173,7 +177,7 @@ fn parse_map(ctx: &Ctx<'_>, map: &Spanned<String>) -> Result<Grid, MazeError> {
     let span = map.span();
     let text = map.get_ref();
     let origin = map_origin(ctx.src, &span, text);
-    // Source span of map bytes `a..b`, or the whole map when the text has escapes.
+    // The source offset of map byte `a`, or the map's start when the text has escapes.
     let at = |a: usize| origin.map_or(span.start, |o| o + a);
 
     // Rows with their byte offsets, trimmed; blank lines at either end dropped.
@@ -196,10 +200,9 @@ fn parse_map(ctx: &Ctx<'_>, map: &Spanned<String>) -> Result<Grid, MazeError> {
     let width = first.chars().count();
     let height = rows.len();
     if width > MAX_SIDE || height > MAX_SIDE {
-        return Err(ctx.err(
-            &span,
-            format!("the map is {width} x {height} cells: the limit is {MAX_SIDE} x {MAX_SIDE}"),
-        ));
+        return Err(
+            ctx.err(&span, format!("the map is {width} x {height} cells: the limit is {MAX_SIDE} x {MAX_SIDE}"))
+        );
     }
     let mut walls = Vec::with_capacity(width * height);
     let (mut start, mut target) = (None, None);
@@ -207,22 +210,26 @@ fn parse_map(ctx: &Ctx<'_>, map: &Spanned<String>) -> Result<Grid, MazeError> {
     for (y, &(row_offset, row)) in rows.iter().enumerate() {
         let len = row.chars().count();
         if len != width {
-            let what = if len == 0 { "a blank line inside the map".to_owned() } else { format!("this row has {len} cells") };
-            return Err(ctx.err(&(at(row_offset)..0), format!("{what}; the first row has {width}: all rows must be the same length")));
+            let what =
+                if len == 0 { "a blank line inside the map".to_owned() } else { format!("this row has {len} cells") };
+            return Err(ctx.err_at(
+                at(row_offset),
+                format!("{what}; the first row has {width}: all rows must be the same length"),
+            ));
         }
         for (x, (byte, ch)) in row.char_indices().enumerate() {
-            let here = at(row_offset + byte)..0;
+            let here = at(row_offset + byte);
             let p = Pos::new(to_u32(x), to_u32(y));
             walls.push(ch == '#');
             match ch {
                 '#' | '.' => {}
-                'S' if start.is_some() => return Err(ctx.err(&here, "a second start S: a maze has exactly one")),
-                'S' => (start, start_at) = (Some(p), here.start),
-                'G' if target.is_some() => return Err(ctx.err(&here, "a second target G: a maze has exactly one")),
-                'G' => (target, target_at) = (Some(p), here.start),
+                'S' if start.is_some() => return Err(ctx.err_at(here, "a second start S: a maze has exactly one")),
+                'S' => (start, start_at) = (Some(p), here),
+                'G' if target.is_some() => return Err(ctx.err_at(here, "a second target G: a maze has exactly one")),
+                'G' => (target, target_at) = (Some(p), here),
                 other => {
-                    return Err(ctx.err(
-                        &here,
+                    return Err(ctx.err_at(
+                        here,
                         format!("unknown character {other:?} in the map: use # wall, . free, S start, G target"),
                     ));
                 }
@@ -267,21 +274,20 @@ fn mover(ctx: &Ctx<'_>, maze: &Maze, raw: &Spanned<RawMover>, role: Role) -> Res
         Role::Target(_) => "the target",
         Role::Obstacle => "an obstacle",
     };
-    match (&role, motion) {
-        (Role::Obstacle, Motion::Static | Motion::Evade) => {
-            return Err(ctx.err(
-                &r.motion.span(),
-                format!("an obstacle's motion is patrol, loop or random, not {}", motion.name()),
-            ));
-        }
-        _ => {}
+    if matches!(role, Role::Obstacle) && matches!(motion, Motion::Static | Motion::Evade) {
+        return Err(
+            ctx.err(&r.motion.span(), format!("an obstacle's motion is patrol, loop or random, not {}", motion.name()))
+        );
     }
     let period = match &r.period {
         None => 1,
         Some(p) => {
             let v = *p.get_ref();
             if !(1..=MAX_PERIOD).contains(&v) {
-                return Err(ctx.err(&p.span(), format!("period must be a whole number of ticks from 1 to {MAX_PERIOD}, got {v}")));
+                return Err(ctx.err(
+                    &p.span(),
+                    format!("period must be a whole number of ticks from 1 to {MAX_PERIOD}, got {v}"),
+                ));
             }
             u32::try_from(v).unwrap_or(1)
         }
@@ -320,7 +326,10 @@ fn mover(ctx: &Ctx<'_>, maze: &Maze, raw: &Spanned<RawMover>, role: Role) -> Res
             let [lo, hi] = a.get_ref();
             let (lo, hi) = (cell(ctx, maze, lo, &a.span(), what)?, cell(ctx, maze, hi, &a.span(), what)?);
             if lo.x > hi.x || lo.y > hi.y {
-                return Err(ctx.err(&a.span(), "area is [[left, top], [right, bottom]]: the first corner must be above and left of the second"));
+                return Err(ctx.err(
+                    &a.span(),
+                    "area is [[left, top], [right, bottom]]: the first corner must be above and left of the second",
+                ));
             }
             let area = Area { min: lo, max: hi };
             if !area.contains(first) {

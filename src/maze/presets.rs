@@ -69,14 +69,19 @@ fn source(spec: &str) -> Result<(String, String, String), MazeError> {
         let stem = path.file_stem().map_or_else(|| spec.to_owned(), |s| s.to_string_lossy().into_owned());
         return match String::from_utf8(bytes) {
             Ok(src) => Ok((src, stem, spec.to_owned())),
-            Err(e) => Err(format::parse_bytes(e.as_bytes(), spec, &stem).err().unwrap_or_else(|| MazeError::whole(spec, "not UTF-8 text"))),
+            Err(e) => Err(format::parse_bytes(e.as_bytes(), spec, &stem)
+                .err()
+                .unwrap_or_else(|| MazeError::whole(spec, "not UTF-8 text"))),
         };
     }
     match BUILTIN.iter().find(|(n, _)| *n == spec) {
         Some((name, src)) => Ok(((*src).to_owned(), (*name).to_owned(), format!("<built-in {name}>"))),
         None => {
             let known: Vec<&str> = names().collect();
-            Err(MazeError::whole(spec, format!("no such file, and no built-in maze of that name (built-ins: {})", known.join(", "))))
+            Err(MazeError::whole(
+                spec,
+                format!("no such file, and no built-in maze of that name (built-ins: {})", known.join(", ")),
+            ))
         }
     }
 }

@@ -1,0 +1,172 @@
+//! The `qmaze` binary as users and scripts drive it: exit codes, messages, the JSON contract.
+
+use std::path::Path;
+use std::process::{Command, Output};
+
+fn qmaze(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_qmaze")).args(args).output().expect("runs")
+}
+
+fn text(o: &[u8]) -> String {
+    String::from_utf8_lossy(o).into_owned()
+}
+
+fn json(o: &Output) -> serde_json::Value {
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    serde_json::from_slice(&o.stdout).expect("one JSON object")
+}
+
+fn dir(name: &str) -> std::path::PathBuf {
+    let d = std::env::temp_dir().join(format!("qmaze-cli-{name}-{}", std::process::id()));
+    std::fs::create_dir_all(&d).expect("temp dir");
+    d
+}
+
+#[test]
+fn check_summarises_good_files_and_locates_bad_ones() {
+    let good = qmaze(&["check", "mazes/open.toml", "close"]);
+    assert_eq!(good.status.code(), Some(0));
+    let out = text(&good.stdout);
+    assert!(out.contains("mazes/open.toml: ok: 16 x 16, 33 walls") && out.contains("shortest 30 moves"), "{out}");
+    let bad = qmaze(&["check", "mazes/open.toml", "tests/invalid_mazes/unknown-char.toml"]);
+    assert_eq!(bad.status.code(), Some(2), "one bad file fails the check");
+    assert!(text(&bad.stdout).contains("tests/invalid_mazes/unknown-char.toml:4:3: unknown character 'x'"));
+}
+
+#[test]
+fn train_json_has_the_contract_fields_and_is_deterministic() {
+    let args = [
+        "train",
+        "--maze",
+        "close",
+        "--algorithm",
+        "improved",
+        "--alpha",
+        "0.3",
+        "--gamma",
+        "0.8",
+        "--epsilon",
+        "0.1",
+        "--seed",
+        "7",
+        "--max-episodes",
+        "3000",
+        "--json",
+    ];
+    let mut a = json(&qmaze(&args));
+    let mut b = json(&qmaze(&args));
+    for key in [
+        "converged",
+        "episodes",
+        "steps",
+        "backups",
+        "wall_ms",
+        "path_length",
+        "shortest_length",
+        "turns",
+        "fewest_turns",
+        "smoothness",
+        "alpha",
+        "gamma",
+        "epsilon",
+        "seed",
+        "algorithm",
+    ] {
+        assert!(a.get(key).is_some(), "missing {key}");
+    }
+    assert_eq!(a["converged"], true);
+    assert_eq!(a["algorithm"], "improved");
+    assert_eq!(a["seed"], 7);
+    assert_eq!(a["alpha"], 0.3);
+    assert!(a["backups"].as_u64() > a["steps"].as_u64(), "planning adds backups");
+    assert!(a["improved"].as_str().is_some_and(|s| s.contains("γ′")), "the rule is in the output");
+    a.as_object_mut().expect("object").remove("wall_ms");
+    b.as_object_mut().expect("object").remove("wall_ms");
+    assert_eq!(a, b, "same seed and inputs, same JSON but the time");
+}
+
+#[test]
+fn readable_summary_names_the_result() {
+    let o = qmaze(&["train", "--maze", "random", "--seed", "3"]);
+    assert!(o.status.success());
+    let s = text(&o.stdout);
+    assert!(s.contains("q on random: converged after") && s.contains("smoothness:"), "{s}");
+}
+
+#[test]
+fn out_of_range_parameters_name_the_range() {
+    for (flag, value, range) in [
+        ("--alpha", "1.5", "(0, 1]"),
+        ("--alpha", "0", "(0, 1]"),
+        ("--gamma", "-0.1", "[0, 1]"),
+        ("--epsilon", "2", "[0, 1]"),
+    ] {
+        let o = qmaze(&["train", flag, value]);
+        assert_eq!(o.status.code(), Some(2), "{flag} {value}");
+        assert!(text(&o.stderr).contains(range), "{flag} {value}: {}", text(&o.stderr));
+    }
+    let o = qmaze(&["train", "--algorithm", "dqn"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(text(&o.stderr).contains("use q, improved or sarsa"));
+}
+
+#[test]
+fn an_unreachable_target_is_reported_at_its_cell() {
+    let o = qmaze(&["train", "--maze", "tests/invalid_mazes/unreachable.toml"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        text(&o.stderr).starts_with("tests/invalid_mazes/unreachable.toml:5:3: the target at (2, 2) cannot be reached")
+    );
+}
+
+#[test]
+fn saved_tables_drive_the_operational_stage() {
+    let d = dir("operate");
+    let q = d.join("open.q");
+    let q = q.to_str().expect("utf-8");
+    assert!(qmaze(&["train", "--maze", "open", "--save-q", q, "--json"]).status.success());
+    let same = json(&qmaze(&["operate", "--maze", "open", "--q", q, "--json"]));
+    assert_eq!(same["reached"], true);
+    assert_eq!(same["steps"], 30, "the shortest path");
+    assert_eq!(same["path"].as_array().map(Vec::len), Some(31));
+    let harder = json(&qmaze(&["operate", "--maze", "moving-obstacles", "--q", q, "--seed", "2", "--json"]));
+    assert!(harder.get("collisions").is_some() && harder.get("waits").is_some());
+    let other = qmaze(&["operate", "--maze", "moving-target", "--q", q]);
+    assert_eq!(other.status.code(), Some(2));
+    assert!(
+        text(&other.stderr).contains("the Q-table is for a 16 x 16 maze with 1 target cell(s)"),
+        "{}",
+        text(&other.stderr)
+    );
+    std::fs::write(d.join("junk.q"), b"not a table").expect("write");
+    let junk = qmaze(&["operate", "--q", d.join("junk.q").to_str().expect("utf-8")]);
+    assert_eq!(junk.status.code(), Some(2));
+    assert!(text(&junk.stderr).contains("not a qmaze Q-table file"));
+}
+
+#[test]
+fn generated_mazes_check_clean() {
+    let d = dir("generate");
+    for args in [
+        vec!["generate", "--size", "20x10", "--obstacles", "40", "--seed", "5"],
+        vec!["generate", "--kind", "perfect", "--size", "21x21"],
+    ] {
+        let o = qmaze(&args);
+        assert!(o.status.success());
+        let f = d.join("g.toml");
+        std::fs::write(&f, &o.stdout).expect("write");
+        assert!(qmaze(&["check", f.to_str().expect("utf-8")]).status.success(), "{}", text(&o.stdout));
+    }
+    assert_eq!(qmaze(&["generate", "--size", "0x4"]).status.code(), Some(2));
+}
+
+#[test]
+fn no_arguments_prints_help_and_mazes_lists_the_built_ins() {
+    let o = qmaze(&[]);
+    assert!(o.status.success() && text(&o.stdout).contains("Usage"));
+    let m = text(&qmaze(&["mazes"]).stdout);
+    for name in ["open", "close", "random", "zigzag-close", "zigzag-open", "trap", "moving-target"] {
+        assert!(m.contains(name), "{name}");
+    }
+    assert!(Path::new(env!("CARGO_BIN_EXE_qmaze")).exists());
+}

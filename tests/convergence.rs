@@ -1,0 +1,125 @@
+//! Learning: the defaults converge to the shortest path on every paper maze and on solvable
+//! mazes up to 64 x 64; the world's invariants hold; Q-values stay finite.
+
+use proptest::prelude::*;
+use qmaze::learn::{Algorithm, Params};
+use qmaze::maze::{Maze, generate, presets};
+use qmaze::metrics::Smoothness;
+use qmaze::train::Trainer;
+use qmaze::world::World;
+use rand::SeedableRng;
+use rand::rngs::Xoshiro256PlusPlus;
+
+fn builtin(name: &str) -> Maze {
+    presets::builtin(name).expect("built in").expect("valid")
+}
+
+#[test]
+fn every_paper_maze_converges_to_the_shortest_path_with_the_defaults() {
+    for name in presets::PAPER {
+        for algorithm in Algorithm::ALL {
+            let r = Trainer::new(&builtin(name), Params { algorithm, ..Params::default() }, 1).expect("world").train();
+            assert!(r.converged, "{name} {algorithm}: {r:?}");
+            assert_eq!(r.path_length, r.shortest_length, "{name} {algorithm}");
+            assert_ne!(r.smoothness, Smoothness::Winding);
+            assert!(r.turns >= r.fewest_turns, "no path has fewer turns than the fewest");
+        }
+    }
+}
+
+#[test]
+fn defaults_converge_on_solvable_64_by_64_mazes() {
+    let mut mazes: Vec<Maze> =
+        [0, 800, 1200].iter().filter_map(|&walls| generate::random_obstacles(64, 64, walls, walls as u64)).collect();
+    mazes.push(generate::perfect(64, 64, &mut Xoshiro256PlusPlus::seed_from_u64(3)));
+    assert_eq!(mazes.len(), 4);
+    for maze in &mazes {
+        let r = Trainer::new(maze, Params::default(), 1).expect("world").train();
+        assert!(r.converged, "{} walls: {r:?}", maze.wall_count());
+        assert_eq!(r.path_length, r.shortest_length);
+    }
+}
+
+#[test]
+fn improved_q_learning_converges_in_fewer_steps_on_the_paper_mazes() {
+    let mut fewer = 0;
+    for name in presets::PAPER {
+        let run = |algorithm| {
+            Trainer::new(&builtin(name), Params { algorithm, ..Params::default() }, 4).expect("world").train()
+        };
+        if run(Algorithm::Improved).steps < run(Algorithm::Q).steps {
+            fewer += 1;
+        }
+    }
+    assert!(fewer >= 4, "improved took fewer real steps on {fewer} of 5 mazes");
+}
+
+#[test]
+fn moving_targets_are_learned_and_reported() {
+    for name in ["moving-target", "evading-target", "wandering-target"] {
+        let r = Trainer::new(&builtin(name), Params::default(), 1).expect("world").train();
+        assert!(r.converged, "{name}: {r:?}");
+        assert!(r.states > 256, "{name}: the state includes the target's cell");
+        assert!(r.fewest_turns.is_none(), "turns are not classed for a moving target");
+        if let (Some(len), Some(best)) = (r.path_length, r.shortest_length) {
+            assert!(len >= best, "{name}: no path beats the fewest moves to catch it");
+        }
+    }
+}
+
+#[test]
+fn a_budget_that_runs_out_is_reported_not_looped_on() {
+    let p = Params { max_steps: 10_000, ..Params::default() };
+    let r = Trainer::new(&builtin("zigzag-close"), p, 1).expect("world").train();
+    assert!(!r.converged);
+    assert!(r.steps <= 10_000 + r.steps / r.episodes.max(1) + 20 * 256, "stops within an episode of the budget");
+    assert_eq!(r.smoothness, Smoothness::NoConvergence);
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    /// Whatever it does, the robot is never in a wall, and Q stays finite, at any α and γ.
+    #[test]
+    fn the_world_never_puts_the_robot_in_a_wall(
+        seed in any::<u64>(),
+        name in prop::sample::select(presets::names().collect::<Vec<_>>()),
+        alpha in 0.01f64..=1.0,
+        gamma in 0.0f64..=1.0,
+        algorithm in prop::sample::select(Algorithm::ALL.to_vec()),
+    ) {
+        let maze = builtin(name);
+        let p = Params { algorithm, alpha, gamma, max_episodes: 3, step_cap: Some(400), ..Params::default() };
+        let mut t = Trainer::new(&maze, p, seed).expect("world");
+        for _ in 0..1200 {
+            let tick = t.step();
+            let st = t.state();
+            prop_assert!(!maze.is_wall(t.world().pos(st.robot)));
+            prop_assert!(!maze.is_wall(t.world().pos(st.target.cell)));
+            for o in &st.obstacles {
+                prop_assert!(!maze.is_wall(t.world().pos(o.cell)));
+            }
+            prop_assert!(tick.update.new.is_finite());
+        }
+        prop_assert!(t.q().all_finite());
+    }
+
+    #[test]
+    fn the_same_seed_gives_the_same_episodes(seed in any::<u64>(), name in prop::sample::select(vec!["moving-obstacles", "wandering-target", "open"])) {
+        let maze = builtin(name);
+        let p = Params { max_episodes: 5, ..Params::default() };
+        let run = || {
+            let mut t = Trainer::new(&maze, p, seed).expect("world");
+            let stats: Vec<_> = (0..5).map(|_| t.run_episode()).collect();
+            (stats, t.q().clone())
+        };
+        prop_assert_eq!(run(), run());
+    }
+}
+
+#[test]
+fn worlds_build_for_every_built_in_maze() {
+    for name in presets::names() {
+        assert!(World::new(&builtin(name)).is_ok(), "{name}");
+    }
+}
