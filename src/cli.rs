@@ -4,6 +4,7 @@ pub mod check;
 pub mod generate;
 pub mod operate;
 pub mod train;
+pub mod tui;
 
 use std::process::ExitCode;
 
@@ -15,8 +16,11 @@ use qmaze::maze::presets;
 
 /// Q-learning for robot path planning, taught in the terminal.
 #[derive(Debug, Parser)]
-#[command(name = "qmaze", version, about, long_about = None)]
+#[command(name = "qmaze", version, about, long_about = None, args_conflicts_with_subcommands = true)]
 pub struct Cli {
+    /// Without a command: the live training screen, with these options.
+    #[command(flatten)]
+    pub tui: tui::TuiArgs,
     /// What to do.
     #[command(subcommand)]
     pub command: Option<Command>,
@@ -25,6 +29,8 @@ pub struct Cli {
 /// The subcommands.
 #[derive(Debug, Subcommand)]
 pub enum Command {
+    /// Open the live training screen (what `qmaze` alone does, on the `open` maze).
+    Tui(tui::TuiArgs),
     /// Check maze files: valid with a summary, or the error with its line and column.
     Check(check::CheckArgs),
     /// Run the learning stage headless and report.
@@ -141,11 +147,8 @@ pub const BAD_INPUT: u8 = 2;
 #[must_use]
 pub fn run(cli: Cli) -> ExitCode {
     let result = match cli.command {
-        None => {
-            use clap::CommandFactory as _;
-            let _ = Cli::command().print_help();
-            Ok(ExitCode::SUCCESS)
-        }
+        None => tui::run(&cli.tui),
+        Some(Command::Tui(a)) => tui::run(&a),
         Some(Command::Check(a)) => Ok(check::run(&a)),
         Some(Command::Train(a)) => train::run(&a),
         Some(Command::Operate(a)) => operate::run(&a),

@@ -161,9 +161,17 @@ fn generated_mazes_check_clean() {
 }
 
 #[test]
-fn no_arguments_prints_help_and_mazes_lists_the_built_ins() {
+fn without_a_terminal_the_screen_refuses_clearly_and_help_lists_the_commands() {
     let o = qmaze(&[]);
-    assert!(o.status.success() && text(&o.stdout).contains("Usage"));
+    assert_eq!(o.status.code(), Some(2), "no terminal in tests");
+    assert!(text(&o.stderr).contains("the live screen needs a terminal"), "{}", text(&o.stderr));
+    let o = qmaze(&["tui", "--maze", "close", "--alpha", "3"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(text(&o.stderr).contains("alpha must be in (0, 1]"), "options are checked before the terminal");
+    let help = text(&qmaze(&["--help"]).stdout);
+    for cmd in ["tui", "check", "train", "operate", "generate", "mazes"] {
+        assert!(help.contains(cmd), "{cmd}");
+    }
     let m = text(&qmaze(&["mazes"]).stdout);
     for name in ["open", "close", "random", "zigzag-close", "zigzag-open", "trap", "moving-target"] {
         assert!(m.contains(name), "{name}");

@@ -1,0 +1,100 @@
+//! The terminal app: the live training screen.
+
+pub mod app;
+pub mod keymap;
+pub mod trainer;
+pub mod view;
+
+#[cfg(test)]
+mod tests;
+
+use std::time::{Duration, Instant};
+
+use ratatui::crossterm::event::{self, Event, KeyEventKind, MouseButton, MouseEventKind};
+use ratatui::crossterm::{event::DisableMouseCapture, event::EnableMouseCapture, execute};
+
+use qmaze::learn::Params;
+use qmaze::maze::{Maze, Pos};
+
+use app::{App, Looks};
+
+/// Frames per second the screen is drawn at, whatever the training speed.
+const FRAME: Duration = Duration::from_millis(33);
+
+/// Runs the app until the user quits. The terminal is restored on every exit, panic included
+/// (ratatui's hook).
+///
+/// # Errors
+/// The maze cannot be trained on, or the terminal fails.
+pub fn run(maze: Maze, params: Params, seed: u64, ascii: bool) -> anyhow::Result<()> {
+    let color = std::env::var_os("NO_COLOR").is_none_or(|v| v.is_empty());
+    let mut app = App::new(maze.clone(), params, seed, Looks { ascii, color });
+    let handle = trainer::spawn(maze, params, seed)?;
+    let mut terminal = ratatui::init();
+    let _ = execute!(std::io::stdout(), EnableMouseCapture);
+    let result = (|| -> anyhow::Result<()> {
+        let mut last = Instant::now();
+        while !app.quit {
+            if let Some(snap) = handle.snapshots.try_iter().last() {
+                app.receive(snap);
+            }
+            let mut size = terminal.size()?;
+            terminal.draw(|f| f.render_widget(&app, f.area()))?;
+            // wait for input until the next frame is due, then take everything pending
+            let timeout = FRAME.saturating_sub(last.elapsed());
+            if event::poll(timeout)? {
+                while event::poll(Duration::ZERO)? {
+                    let ev = event::read()?;
+                    if let Event::Resize(w, h) = ev {
+                        size = ratatui::layout::Size::new(w, h);
+                    }
+                    for cmd in handle_event(&mut app, &ev, size) {
+                        let _ = handle.commands.send(cmd);
+                    }
+                }
+            }
+            if last.elapsed() >= FRAME {
+                last = Instant::now();
+            }
+        }
+        Ok(())
+    })();
+    let _ = execute!(std::io::stdout(), DisableMouseCapture);
+    ratatui::restore();
+    handle.stop();
+    result
+}
+
+/// Turns one terminal event into state changes and trainer commands.
+pub fn handle_event(app: &mut App, ev: &Event, size: ratatui::layout::Size) -> Vec<trainer::TrainerCmd> {
+    match ev {
+        Event::Key(k) if k.kind != KeyEventKind::Release => {
+            keymap::action_of(k).map(|a| app.update(a)).unwrap_or_default()
+        }
+        Event::Mouse(m) if m.kind == MouseEventKind::Down(MouseButton::Left) => {
+            if let Some(p) = cell_at(app, m.column, m.row, size) {
+                app.cursor = p;
+            }
+            vec![]
+        }
+        _ => vec![],
+    }
+}
+
+/// The maze cell under a screen position, if any (the same layout as the view).
+fn cell_at(app: &App, col: u16, row: u16, size: ratatui::layout::Size) -> Option<Pos> {
+    if size.width < view::MIN_WIDTH || size.height < view::MIN_HEIGHT {
+        return None;
+    }
+    let maze_w = (app.maze.width() as u16 * 2 + 2).clamp(24, size.width.saturating_sub(40));
+    let inner_w = maze_w - 2;
+    let maze_h = (app.maze.height() as u16 + 2).min(size.height.saturating_sub(2 + 4));
+    let inner_h = maze_h.saturating_sub(2);
+    let (x0, y0) = (1u16, 2u16);
+    if col < x0 || row < y0 || col >= x0 + inner_w || row >= y0 + inner_h {
+        return None;
+    }
+    let (ox, oy) = view::maze::origin(app, usize::from(inner_w / 2), usize::from(inner_h));
+    let p = Pos::new((ox + usize::from((col - x0) / 2)) as u32, (oy + usize::from(row - y0)) as u32);
+    app.maze.contains(p).then_some(p)
+}

@@ -1,0 +1,184 @@
+//! The app's state and its one `update`: an action changes the state and says what the trainer
+//! must be told. Views only read the state.
+
+use qmaze::learn::{Algorithm, Params};
+use qmaze::maze::{Maze, Pos};
+
+use super::keymap::Action;
+use super::trainer::{SPEEDS, Snapshot, TrainerCmd};
+
+/// How the screen is drawn.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Looks {
+    /// Plain ASCII glyphs.
+    pub ascii: bool,
+    /// Colours (off with `NO_COLOR`).
+    pub color: bool,
+}
+
+/// The app's state.
+#[derive(Debug, Clone)]
+pub struct App {
+    /// The maze being learned.
+    pub maze: Maze,
+    /// The latest snapshot from the trainer.
+    pub snap: Option<Box<Snapshot>>,
+    /// Training paused.
+    pub paused: bool,
+    /// Index into the speed ladder.
+    pub speed: usize,
+    /// The parameters as the user set them (shown at once, before the trainer confirms).
+    pub params: Params,
+    /// The seed.
+    pub seed: u64,
+    /// The cell under the cursor.
+    pub cursor: Pos,
+    /// Heatmap on.
+    pub heatmap: bool,
+    /// Policy arrows on.
+    pub arrows: bool,
+    /// Greedy path on.
+    pub path: bool,
+    /// The help overlay is open.
+    pub help: bool,
+    /// Glyphs and colours.
+    pub looks: Looks,
+    /// The user asked to quit.
+    pub quit: bool,
+}
+
+/// Rates change by this much per key press.
+pub const RATE_STEP: f64 = 0.05;
+
+impl App {
+    /// A paused app on `maze`.
+    #[must_use]
+    pub fn new(maze: Maze, params: Params, seed: u64, looks: Looks) -> Self {
+        let cursor = maze.start;
+        Self {
+            maze,
+            snap: None,
+            paused: true,
+            speed: 5,
+            params,
+            seed,
+            cursor,
+            heatmap: true,
+            arrows: true,
+            path: true,
+            help: false,
+            looks,
+            quit: false,
+        }
+    }
+
+    /// Steps per second at the current speed, `None` for turbo.
+    #[must_use]
+    pub fn speed_per_sec(&self) -> Option<u32> {
+        SPEEDS[self.speed]
+    }
+
+    fn rates(&self) -> TrainerCmd {
+        TrainerCmd::Rates { alpha: self.params.alpha, gamma: self.params.gamma, epsilon: self.params.epsilon.start }
+    }
+
+    fn move_cursor(&mut self, dx: i64, dy: i64) {
+        let x = (i64::from(self.cursor.x) + dx).clamp(0, self.maze.width() as i64 - 1);
+        let y = (i64::from(self.cursor.y) + dy).clamp(0, self.maze.height() as i64 - 1);
+        self.cursor = Pos::new(x as u32, y as u32);
+    }
+
+    /// Applies an action; returns what to tell the trainer.
+    pub fn update(&mut self, action: Action) -> Vec<TrainerCmd> {
+        let round = |v: f64| (v * 100.0).round() / 100.0;
+        let p = &mut self.params;
+        match action {
+            Action::Quit => {
+                self.quit = true;
+                vec![]
+            }
+            Action::Help => {
+                self.help = !self.help;
+                vec![]
+            }
+            Action::TogglePause => {
+                self.paused = !self.paused;
+                vec![TrainerCmd::SetPaused(self.paused)]
+            }
+            Action::Step | Action::Episode => {
+                let cmd = if action == Action::Step { TrainerCmd::Step } else { TrainerCmd::Episode };
+                let was = std::mem::replace(&mut self.paused, true);
+                if was { vec![cmd] } else { vec![TrainerCmd::SetPaused(true), cmd] }
+            }
+            Action::Slower | Action::Faster => {
+                self.speed = if action == Action::Slower {
+                    self.speed.saturating_sub(1)
+                } else {
+                    (self.speed + 1).min(SPEEDS.len() - 1)
+                };
+                vec![TrainerCmd::Speed(self.speed)]
+            }
+            Action::AlphaDown | Action::AlphaUp => {
+                let d = if action == Action::AlphaUp { RATE_STEP } else { -RATE_STEP };
+                p.alpha = round(p.alpha + d).clamp(RATE_STEP, 1.0);
+                vec![self.rates()]
+            }
+            Action::GammaDown | Action::GammaUp => {
+                let d = if action == Action::GammaUp { RATE_STEP } else { -RATE_STEP };
+                p.gamma = round(p.gamma + d).clamp(0.0, 1.0);
+                vec![self.rates()]
+            }
+            Action::EpsilonDown | Action::EpsilonUp => {
+                let d = if action == Action::EpsilonUp { RATE_STEP } else { -RATE_STEP };
+                p.epsilon.start = round(p.epsilon.start + d).clamp(0.0, 1.0);
+                vec![self.rates()]
+            }
+            Action::UseQ | Action::UseImproved | Action::UseSarsa => {
+                let algorithm = action.algorithm().unwrap_or(Algorithm::Q);
+                if p.algorithm == algorithm {
+                    return vec![];
+                }
+                p.algorithm = algorithm;
+                vec![TrainerCmd::Algorithm(algorithm)]
+            }
+            Action::ResetQ => vec![TrainerCmd::Reset],
+            Action::NewSeed => {
+                self.seed = self.seed.wrapping_add(1);
+                vec![TrainerCmd::Seed(self.seed)]
+            }
+            Action::ToggleHeatmap => {
+                self.heatmap = !self.heatmap;
+                vec![]
+            }
+            Action::ToggleArrows => {
+                self.arrows = !self.arrows;
+                vec![]
+            }
+            Action::TogglePath => {
+                self.path = !self.path;
+                vec![]
+            }
+            Action::CursorUp => {
+                self.move_cursor(0, -1);
+                vec![]
+            }
+            Action::CursorDown => {
+                self.move_cursor(0, 1);
+                vec![]
+            }
+            Action::CursorLeft => {
+                self.move_cursor(-1, 0);
+                vec![]
+            }
+            Action::CursorRight => {
+                self.move_cursor(1, 0);
+                vec![]
+            }
+        }
+    }
+
+    /// Takes a snapshot from the trainer.
+    pub fn receive(&mut self, snap: Box<Snapshot>) {
+        self.snap = Some(snap);
+    }
+}

@@ -1,0 +1,167 @@
+//! Keys → actions. The default bindings live here, in one table; the key bar and the help
+//! overlay are generated from it, so they cannot drift from what the keys do.
+
+use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
+use serde::Deserialize;
+
+use qmaze::learn::Algorithm;
+
+/// A user's intent.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Action {
+    /// Leave the app.
+    Quit,
+    /// Pause or resume training.
+    TogglePause,
+    /// One update (pauses first).
+    Step,
+    /// One whole episode (pauses first).
+    Episode,
+    /// Down the speed ladder.
+    Slower,
+    /// Up the speed ladder.
+    Faster,
+    /// α − 0.05.
+    AlphaDown,
+    /// α + 0.05.
+    AlphaUp,
+    /// γ − 0.05.
+    GammaDown,
+    /// γ + 0.05.
+    GammaUp,
+    /// ε − 0.05.
+    EpsilonDown,
+    /// ε + 0.05.
+    EpsilonUp,
+    /// Plain Q-learning.
+    UseQ,
+    /// Improved Q-learning.
+    UseImproved,
+    /// SARSA.
+    UseSarsa,
+    /// Zero the Q-table.
+    ResetQ,
+    /// A new seed.
+    NewSeed,
+    /// Heatmap on or off.
+    ToggleHeatmap,
+    /// Policy arrows on or off.
+    ToggleArrows,
+    /// Greedy path on or off.
+    TogglePath,
+    /// Cursor up.
+    CursorUp,
+    /// Cursor down.
+    CursorDown,
+    /// Cursor left.
+    CursorLeft,
+    /// Cursor right.
+    CursorRight,
+    /// The help overlay.
+    Help,
+}
+
+impl Action {
+    /// The algorithm an action chooses.
+    #[must_use]
+    pub const fn algorithm(self) -> Option<Algorithm> {
+        match self {
+            Self::UseQ => Some(Algorithm::Q),
+            Self::UseImproved => Some(Algorithm::Improved),
+            Self::UseSarsa => Some(Algorithm::Sarsa),
+            _ => None,
+        }
+    }
+}
+
+/// One binding: the key, what it does, how the help says it, and whether the key bar shows it.
+#[derive(Debug, Clone, Copy)]
+pub struct Binding {
+    /// The key.
+    pub key: KeyCode,
+    /// The action.
+    pub action: Action,
+    /// The key as shown.
+    pub label: &'static str,
+    /// What it does, in a few words.
+    pub help: &'static str,
+    /// Its short name on the one-line key bar, if it is there.
+    pub bar: Option<&'static str>,
+}
+
+const fn b(
+    key: KeyCode,
+    action: Action,
+    label: &'static str,
+    help: &'static str,
+    bar: Option<&'static str>,
+) -> Binding {
+    Binding { key, action, label, help, bar }
+}
+
+/// The default bindings.
+pub const DEFAULTS: &[Binding] = &[
+    b(KeyCode::Char(' '), Action::TogglePause, "Space", "pause / resume", Some("run/pause")),
+    b(KeyCode::Char('.'), Action::Step, ".", "one step", Some("step")),
+    b(KeyCode::Char('n'), Action::Episode, "n", "one episode", Some("episode")),
+    b(KeyCode::Char('['), Action::Slower, "[", "slower", Some("slower")),
+    b(KeyCode::Char(']'), Action::Faster, "]", "faster (up to turbo)", Some("faster")),
+    b(KeyCode::Char('a'), Action::AlphaDown, "a", "α − 0.05", None),
+    b(KeyCode::Char('A'), Action::AlphaUp, "A", "α + 0.05", None),
+    b(KeyCode::Char('g'), Action::GammaDown, "g", "γ − 0.05", None),
+    b(KeyCode::Char('G'), Action::GammaUp, "G", "γ + 0.05", None),
+    b(KeyCode::Char('e'), Action::EpsilonDown, "e", "ε − 0.05", None),
+    b(KeyCode::Char('E'), Action::EpsilonUp, "E", "ε + 0.05", None),
+    b(KeyCode::Char('1'), Action::UseQ, "1", "Q-learning", None),
+    b(KeyCode::Char('2'), Action::UseImproved, "2", "improved Q-learning", None),
+    b(KeyCode::Char('3'), Action::UseSarsa, "3", "SARSA", None),
+    b(KeyCode::Char('r'), Action::ResetQ, "r", "reset the Q-table", None),
+    b(KeyCode::Char('s'), Action::NewSeed, "s", "new seed", None),
+    b(KeyCode::Char('H'), Action::ToggleHeatmap, "H", "heatmap on/off", None),
+    b(KeyCode::Char('V'), Action::ToggleArrows, "V", "policy arrows on/off", None),
+    b(KeyCode::Char('P'), Action::TogglePath, "P", "greedy path on/off", None),
+    b(KeyCode::Up, Action::CursorUp, "↑/k", "cursor up", None),
+    b(KeyCode::Char('k'), Action::CursorUp, "k", "cursor up", None),
+    b(KeyCode::Down, Action::CursorDown, "↓/j", "cursor down", None),
+    b(KeyCode::Char('j'), Action::CursorDown, "j", "cursor down", None),
+    b(KeyCode::Left, Action::CursorLeft, "←/h", "cursor left", None),
+    b(KeyCode::Char('h'), Action::CursorLeft, "h", "cursor left", None),
+    b(KeyCode::Right, Action::CursorRight, "→/l", "cursor right", None),
+    b(KeyCode::Char('l'), Action::CursorRight, "l", "cursor right", None),
+    b(KeyCode::Char('?'), Action::Help, "?", "help", Some("help")),
+    b(KeyCode::Char('q'), Action::Quit, "q", "quit", Some("quit")),
+];
+
+/// The action of a key press, if any. Ctrl-C always quits.
+#[must_use]
+pub fn action_of(key: &KeyEvent) -> Option<Action> {
+    if key.modifiers.contains(KeyModifiers::CONTROL) {
+        return (key.code == KeyCode::Char('c')).then_some(Action::Quit);
+    }
+    DEFAULTS.iter().find(|b| b.key == key.code).map(|b| b.action)
+}
+
+/// The bindings the help lists: one line per action (aliases such as hjkl fold into the
+/// arrow keys' line).
+pub fn help_lines() -> impl Iterator<Item = &'static Binding> {
+    DEFAULTS.iter().filter(|b| !matches!(b.key, KeyCode::Char('k' | 'j' | 'h' | 'l')))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_action_has_a_key_and_keys_are_unique() {
+        let mut keys = std::collections::HashSet::new();
+        for b in DEFAULTS {
+            assert!(keys.insert(b.key), "{:?} bound twice", b.key);
+        }
+        let press = |c| action_of(&KeyEvent::new(KeyCode::Char(c), KeyModifiers::NONE));
+        assert_eq!(press('q'), Some(Action::Quit));
+        assert_eq!(press('A'), Some(Action::AlphaUp));
+        assert_eq!(press('Z'), None);
+        assert_eq!(action_of(&KeyEvent::new(KeyCode::Char('c'), KeyModifiers::CONTROL)), Some(Action::Quit));
+    }
+}

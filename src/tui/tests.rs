@@ -1,0 +1,217 @@
+//! Screens rendered into ratatui's `TestBackend` at fixed sizes and seeds (insta snapshots in
+//! `snapshots/`), and the app driven by actions and key events.
+
+use ratatui::Terminal;
+use ratatui::backend::TestBackend;
+use ratatui::buffer::Buffer;
+use ratatui::crossterm::event::{
+    Event, KeyCode, KeyEvent, KeyEventKind, KeyEventState, KeyModifiers, MouseButton, MouseEvent, MouseEventKind,
+};
+use ratatui::layout::{Rect, Size};
+use ratatui::style::Color;
+
+use qmaze::learn::{Algorithm, Params};
+use qmaze::maze::{Pos, presets};
+
+use super::app::{App, Looks};
+use super::handle_event;
+use super::keymap::Action;
+use super::trainer::{TrainerCmd, Worker};
+use super::view::maze::VIRIDIS;
+
+const COLOR: Looks = Looks { ascii: false, color: true };
+
+/// An app on `maze` whose snapshot is taken after `episodes` episodes with `seed`.
+fn app_after(maze: &str, episodes: u64, seed: u64) -> App {
+    let maze = presets::builtin(maze).expect("built in").expect("valid");
+    let params = Params::default();
+    let mut worker = Worker::new(maze.clone(), params, seed).expect("world");
+    for _ in 0..episodes {
+        worker.apply(TrainerCmd::Episode);
+    }
+    let mut snap = worker.snapshot();
+    snap.steps_per_sec = 0.0; // the one number that depends on the machine
+    let mut app = App::new(maze, params, seed, COLOR);
+    app.receive(Box::new(snap));
+    app
+}
+
+fn screen(app: &App, w: u16, h: u16) -> Terminal<TestBackend> {
+    let mut t = Terminal::new(TestBackend::new(w, h)).expect("terminal");
+    t.draw(|f| f.render_widget(app, f.area())).expect("draw");
+    t
+}
+
+fn text(buf: &Buffer) -> String {
+    let area = buf.area;
+    (0..area.height)
+        .map(|y| (0..area.width).map(|x| buf[(x, y)].symbol().to_owned()).collect::<String>())
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+macro_rules! snap {
+    ($name:expr, $terminal:expr) => {
+        insta::with_settings!({ snapshot_path => "../../snapshots", prepend_module_to_snapshot => false }, {
+            insta::assert_snapshot!($name, $terminal.backend());
+        });
+    };
+}
+
+#[test]
+fn first_screen_open_80x24() {
+    snap!("first_open_seed1_80x24", screen(&app_after("open", 0, 1), 80, 24));
+}
+
+#[test]
+fn learning_open_ep50_120x40() {
+    let app = app_after("open", 50, 1);
+    let t = screen(&app, 120, 40);
+    snap!("learning_open_seed1_ep50_120x40", t);
+}
+
+#[test]
+fn help_overlay_80x24() {
+    let mut app = app_after("open", 0, 1);
+    app.update(Action::Help);
+    let t = screen(&app, 80, 24);
+    let shown = text(t.backend().buffer());
+    for b in super::keymap::help_lines() {
+        assert!(shown.contains(b.help), "the help lists {:?}", b.help);
+    }
+    snap!("help_open_80x24", t);
+}
+
+#[test]
+fn too_small_terminal_says_so() {
+    let t = screen(&app_after("open", 0, 1), 60, 20);
+    assert!(text(t.backend().buffer()).contains("terminal too small: qmaze needs 80 x 24, this is 60 x 20"));
+    snap!("too_small_60x20", t);
+}
+
+#[test]
+fn moving_obstacles_and_moving_target_screens() {
+    snap!("moving_obstacles_seed1_ep20_120x40", screen(&app_after("moving-obstacles", 20, 1), 120, 40));
+    snap!("moving_target_seed1_ep20_120x40", screen(&app_after("moving-target", 20, 1), 120, 40));
+}
+
+#[test]
+fn heatmap_colours_follow_the_values() {
+    let app = app_after("open", 200, 1);
+    let t = screen(&app, 120, 40);
+    let buf = t.backend().buffer();
+    // the maze's cell (x, y) is drawn at column 1 + 2x, row 2 + y
+    let bg = |p: Pos| buf[(1 + 2 * p.x as u16, 2 + p.y as u16)].bg;
+    let viridis: Vec<Color> = VIRIDIS.iter().map(|&(r, g, b)| Color::Rgb(r, g, b)).collect();
+    let near = bg(Pos::new(14, 15)); // next to the target: the highest values
+    let far = bg(Pos::new(0, 0)); // the start: far lower
+    assert!(viridis.contains(&near) && viridis.contains(&far), "{near:?} {far:?}");
+    let rank = |c: Color| viridis.iter().position(|&v| v == c).unwrap_or(0);
+    assert!(rank(near) > rank(far), "near the target is lighter: {near:?} vs {far:?}");
+    let mut off = app.clone();
+    off.update(Action::ToggleHeatmap);
+    let t = screen(&off, 120, 40);
+    assert_eq!(t.backend().buffer()[(1 + 2 * 14, 2 + 15)].bg, Color::Reset, "heatmap off");
+}
+
+#[test]
+fn actions_change_state_and_reach_the_trainer() {
+    let mut app = app_after("open", 0, 1);
+    assert_eq!(app.update(Action::AlphaUp), vec![TrainerCmd::Rates { alpha: 0.55, gamma: 0.99, epsilon: 0.1 }]);
+    assert!(text(screen(&app, 120, 40).backend().buffer()).contains("α 0.55"), "shown at once");
+    assert_eq!(app.update(Action::TogglePause), vec![TrainerCmd::SetPaused(false)]);
+    assert!(!app.paused);
+    assert_eq!(app.update(Action::Step), vec![TrainerCmd::SetPaused(true), TrainerCmd::Step], "a step pauses first");
+    assert_eq!(app.update(Action::UseImproved), vec![TrainerCmd::Algorithm(Algorithm::Improved)]);
+    assert_eq!(app.update(Action::UseImproved), vec![], "already improved");
+    for _ in 0..30 {
+        app.update(Action::GammaUp);
+    }
+    assert_eq!(app.params.gamma, 1.0, "clamped to the range");
+    for _ in 0..30 {
+        app.update(Action::AlphaDown);
+    }
+    assert_eq!(app.params.alpha, 0.05, "α stays above 0");
+    for _ in 0..20 {
+        app.update(Action::Faster);
+    }
+    assert_eq!(app.speed_per_sec(), None, "turbo at the top of the ladder");
+}
+
+#[test]
+fn one_step_through_the_worker_moves_the_robot_once() {
+    let maze = presets::builtin("open").expect("built in").expect("valid");
+    let mut w = Worker::new(maze, Params::default(), 1).expect("world");
+    w.apply(TrainerCmd::Step);
+    let s = w.snapshot();
+    assert_eq!((s.steps, s.episode_steps, s.episodes), (1, 1, 0));
+    assert_eq!(s.trail.len(), 1);
+    w.apply(TrainerCmd::Episode);
+    assert_eq!(w.snapshot().episodes, 1);
+}
+
+#[test]
+fn keys_and_clicks_drive_the_app() {
+    let mut app = app_after("open", 0, 1);
+    let key = |c| Event::Key(KeyEvent::new(KeyCode::Char(c), KeyModifiers::NONE));
+    let size = Size::new(120, 40);
+    assert_eq!(handle_event(&mut app, &key(' '), size), vec![TrainerCmd::SetPaused(false)]);
+    handle_event(&mut app, &key('l'), size);
+    handle_event(&mut app, &Event::Key(KeyEvent::new(KeyCode::Down, KeyModifiers::NONE)), size);
+    assert_eq!(app.cursor, Pos::new(1, 1));
+    let click = MouseEvent {
+        kind: MouseEventKind::Down(MouseButton::Left),
+        column: 1 + 2 * 5,
+        row: 2 + 7,
+        modifiers: KeyModifiers::NONE,
+    };
+    handle_event(&mut app, &Event::Mouse(click), size);
+    assert_eq!(app.cursor, Pos::new(5, 7));
+    let release = Event::Key(KeyEvent {
+        code: KeyCode::Char('q'),
+        modifiers: KeyModifiers::NONE,
+        kind: KeyEventKind::Release,
+        state: KeyEventState::NONE,
+    });
+    handle_event(&mut app, &release, size);
+    assert!(!app.quit, "a key release does nothing");
+    handle_event(&mut app, &Event::Key(KeyEvent::new(KeyCode::Char('c'), KeyModifiers::CONTROL)), size);
+    assert!(app.quit);
+}
+
+#[test]
+fn thousands_of_random_keys_and_resizes_never_panic() {
+    use rand::{RngExt, SeedableRng};
+    let mut rng = rand::rngs::Xoshiro256PlusPlus::seed_from_u64(99);
+    let maze = presets::builtin("moving-obstacles").expect("built in").expect("valid");
+    let mut worker = Worker::new(maze.clone(), Params::default(), 3).expect("world");
+    let mut app = App::new(maze, Params::default(), 3, Looks { ascii: true, color: false });
+    let keys: Vec<char> = " .n[]aAgGeE123rsHVPhjkl?x!".chars().collect();
+    let mut size = Size::new(80, 24);
+    for i in 0..3000 {
+        let ev = match rng.random_range(0..10) {
+            0 => {
+                size = Size::new(rng.random_range(0..200), rng.random_range(0..70));
+                Event::Resize(size.width, size.height)
+            }
+            1 => Event::Mouse(MouseEvent {
+                kind: MouseEventKind::Down(MouseButton::Left),
+                column: rng.random_range(0..200),
+                row: rng.random_range(0..70),
+                modifiers: KeyModifiers::NONE,
+            }),
+            _ => Event::Key(KeyEvent::new(KeyCode::Char(keys[rng.random_range(0..keys.len())]), KeyModifiers::NONE)),
+        };
+        for cmd in handle_event(&mut app, &ev, size) {
+            // pausing and speed are the thread's business; everything else runs here
+            if !matches!(cmd, TrainerCmd::SetPaused(_) | TrainerCmd::Speed(_)) {
+                worker.apply(cmd);
+            }
+        }
+        if i % 7 == 0 {
+            app.receive(Box::new(worker.snapshot()));
+        }
+        let mut buf = Buffer::empty(Rect::new(0, 0, size.width, size.height));
+        super::view::draw(&app, buf.area, &mut buf);
+    }
+}

@@ -1,0 +1,341 @@
+//! The trainer thread: it alone owns the [`Trainer`] (Q-table, world, RNG). Commands come in on
+//! a channel; snapshots go out at a steady rate through a one-slot channel, and a snapshot the
+//! UI has not taken yet is simply dropped, so training never waits for drawing.
+
+use std::sync::mpsc::{self, Receiver, RecvTimeoutError, Sender, SyncSender, TryRecvError};
+use std::thread::JoinHandle;
+use std::time::{Duration, Instant};
+
+use qmaze::learn::{Algorithm, Params};
+use qmaze::maze::{Maze, Pos};
+use qmaze::metrics::Smoothness;
+use qmaze::plan;
+use qmaze::train::Trainer;
+
+/// How often a snapshot is published.
+pub const PUBLISH_EVERY: Duration = Duration::from_millis(30);
+
+/// Steps per second along the speed ladder; the last is turbo (as fast as the engine runs).
+pub const SPEEDS: [Option<u32>; 11] = [
+    Some(1),
+    Some(2),
+    Some(5),
+    Some(10),
+    Some(30),
+    Some(100),
+    Some(300),
+    Some(1000),
+    Some(10_000),
+    Some(100_000),
+    None,
+];
+
+/// Points kept per learning curve; older episodes are thinned out, never dropped at random.
+const HISTORY: usize = 4000;
+
+/// What the UI asks of the trainer.
+#[derive(Debug, Clone, PartialEq)]
+pub enum TrainerCmd {
+    /// Pause or run.
+    SetPaused(bool),
+    /// One step (while paused).
+    Step,
+    /// To the end of the episode (while paused).
+    Episode,
+    /// Index into [`SPEEDS`].
+    Speed(usize),
+    /// New α, γ, ε, used from the next update.
+    Rates { alpha: f64, gamma: f64, epsilon: f64 },
+    /// Another learner; the Q-table starts afresh.
+    Algorithm(Algorithm),
+    /// Zero the Q-table.
+    Reset,
+    /// Start again with a new seed.
+    Seed(u64),
+}
+
+/// One point of the learning curves.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EpisodePoint {
+    /// Episode number.
+    pub episode: u64,
+    /// Steps it took.
+    pub steps: u64,
+    /// Its return.
+    pub ret: f64,
+    /// Its largest |ΔQ|.
+    pub max_dq: f64,
+}
+
+/// What the UI draws: a copy of everything it shows, made by the trainer.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Snapshot {
+    /// The parameters now.
+    pub params: Params,
+    /// The seed.
+    pub seed: u64,
+    /// Episodes finished, steps, backups.
+    pub episodes: u64,
+    /// Environment steps so far.
+    pub steps: u64,
+    /// Backups so far.
+    pub backups: u64,
+    /// Steps of the episode under way.
+    pub episode_steps: u64,
+    /// Episode at which the run converged.
+    pub converged_at: Option<u64>,
+    /// The robot, the target and the moving obstacles.
+    pub robot: Pos,
+    /// The target's cell.
+    pub target: Pos,
+    /// Moving obstacles' cells.
+    pub obstacles: Vec<Pos>,
+    /// The robot's cells in this episode (kept at slow speeds only).
+    pub trail: Vec<Pos>,
+    /// Q-values of each cell, for the target's current cell when the state includes it.
+    pub values: Vec<[f64; 4]>,
+    /// The greedy path from the start, when it reaches the target.
+    pub greedy: Option<Vec<Pos>>,
+    /// Shortest length and fewest turns on the static map.
+    pub baseline: Option<plan::Baseline>,
+    /// The greedy path's class.
+    pub smoothness: Smoothness,
+    /// Q-table rows.
+    pub states: usize,
+    /// The learning curves, thinned to at most `HISTORY` points.
+    pub history: Vec<EpisodePoint>,
+    /// Episodes at which α, γ or ε was changed.
+    pub marks: Vec<u64>,
+    /// Measured environment steps per second.
+    pub steps_per_sec: f64,
+}
+
+/// The trainer's end of things, owned by its thread.
+pub(crate) struct Worker {
+    maze: Maze,
+    trainer: Trainer,
+    paused: bool,
+    speed: usize,
+    history: Vec<EpisodePoint>,
+    stride: u64,
+    marks: Vec<u64>,
+    trail: Vec<Pos>,
+    rate: (Instant, u64, f64),
+}
+
+impl Worker {
+    pub(crate) fn new(maze: Maze, params: Params, seed: u64) -> anyhow::Result<Self> {
+        let trainer = Trainer::new(&maze, params, seed)?;
+        Ok(Self {
+            maze,
+            trainer,
+            paused: true,
+            speed: 5,
+            history: Vec::new(),
+            stride: 1,
+            marks: Vec::new(),
+            trail: Vec::new(),
+            rate: (Instant::now(), 0, 0.0),
+        })
+    }
+
+    fn restart(&mut self, params: Params, seed: u64) {
+        if let Ok(t) = Trainer::new(&self.maze, params, seed) {
+            self.trainer = t;
+            self.history.clear();
+            self.marks.clear();
+            self.trail.clear();
+            self.stride = 1;
+        }
+    }
+
+    pub(crate) fn apply(&mut self, cmd: TrainerCmd) {
+        match cmd {
+            TrainerCmd::SetPaused(p) => self.paused = p,
+            TrainerCmd::Step => self.step(),
+            TrainerCmd::Episode => {
+                let stats = self.trainer.run_episode();
+                self.record(stats);
+                self.trail.clear();
+            }
+            TrainerCmd::Speed(i) => self.speed = i.min(SPEEDS.len() - 1),
+            TrainerCmd::Rates { alpha, gamma, epsilon } => {
+                self.trainer.set_rates(alpha, gamma, epsilon);
+                self.marks.push(self.trainer.counters().episodes);
+            }
+            TrainerCmd::Algorithm(algorithm) => {
+                let params = Params { algorithm, ..*self.trainer.params() };
+                self.restart(params, self.trainer.seed());
+            }
+            TrainerCmd::Reset => {
+                self.trainer.reset_learning();
+                self.history.clear();
+                self.marks.clear();
+                self.trail.clear();
+            }
+            TrainerCmd::Seed(seed) => self.restart(*self.trainer.params(), seed),
+        }
+    }
+
+    fn step(&mut self) {
+        let tick = self.trainer.step();
+        self.trail.push(self.trainer.world().pos(tick.outcome.to));
+        if let Some(stats) = tick.episode_end {
+            self.record(stats);
+            self.trail.clear();
+        }
+    }
+
+    fn record(&mut self, s: qmaze::train::EpisodeStats) {
+        if s.episode.is_multiple_of(self.stride) {
+            self.history.push(EpisodePoint { episode: s.episode, steps: s.steps, ret: s.ret, max_dq: s.max_dq });
+        }
+        if self.history.len() >= HISTORY {
+            // keep every other point and take half as many from now on
+            let mut k = 0;
+            self.history.retain(|_| {
+                k += 1;
+                k % 2 == 1
+            });
+            self.stride *= 2;
+        }
+    }
+
+    /// Works for about one publishing period at the current speed.
+    fn work(&mut self, started: Instant) {
+        match SPEEDS[self.speed] {
+            None => {
+                self.trail.clear();
+                while started.elapsed() < PUBLISH_EVERY {
+                    let stats = self.trainer.run_episodes(1, false);
+                    if let Some(s) = stats {
+                        self.record(s);
+                    }
+                }
+            }
+            Some(per_sec) => {
+                let due = (PUBLISH_EVERY.as_secs_f64() * f64::from(per_sec)).round() as u64;
+                let steps = due.max(1);
+                let pause = PUBLISH_EVERY.as_secs_f64() / steps as f64;
+                for _ in 0..steps {
+                    self.step();
+                    if self.trail.len() > 4 * self.maze.cells() {
+                        self.trail.clear();
+                    }
+                    if pause > 0.002 {
+                        std::thread::sleep(Duration::from_secs_f64(pause));
+                    }
+                }
+            }
+        }
+    }
+
+    pub(crate) fn snapshot(&mut self) -> Snapshot {
+        let t = &self.trainer;
+        let world = t.world();
+        let st = t.state();
+        let (at, steps, _) = self.rate;
+        let dt = at.elapsed().as_secs_f64();
+        if dt > 0.25 {
+            // saturating: a reset or a new seed sets the counters back to zero
+            self.rate = (Instant::now(), t.counters().steps, t.counters().steps.saturating_sub(steps) as f64 / dt);
+        }
+        let cells = world.cells();
+        let slice = world.state_of(0, st.target.cell);
+        let values = t.q().rows()[slice..slice + cells].to_vec();
+        let greedy = t.greedy_path();
+        let baseline = t.baseline();
+        let fewest = baseline.map(|b| b.fewest_turns).filter(|&f| f != usize::MAX);
+        let shape = greedy.as_ref().map(|p| (p.len() - 1, plan::turns(p)));
+        let smoothness =
+            Smoothness::classify(t.convergence().at.is_some(), shape, baseline.map(|b| b.shortest), fewest);
+        Snapshot {
+            params: *t.params(),
+            seed: t.seed(),
+            episodes: t.counters().episodes,
+            steps: t.counters().steps,
+            backups: t.counters().backups,
+            episode_steps: t.episode_steps(),
+            converged_at: t.convergence().at.map(|c| c.episodes),
+            robot: world.pos(st.robot),
+            target: world.pos(st.target.cell),
+            obstacles: world.obstacle_positions(st),
+            trail: self.trail.clone(),
+            values,
+            greedy,
+            baseline,
+            smoothness,
+            states: world.states(),
+            history: self.history.clone(),
+            marks: self.marks.clone(),
+            steps_per_sec: self.rate.2,
+        }
+    }
+}
+
+/// The UI's end: send commands, take the latest snapshot.
+pub struct Handle {
+    /// Commands to the trainer.
+    pub commands: Sender<TrainerCmd>,
+    /// Snapshots from it.
+    pub snapshots: Receiver<Box<Snapshot>>,
+    thread: Option<JoinHandle<()>>,
+}
+
+impl Handle {
+    /// Stops the trainer and waits for it.
+    pub fn stop(mut self) {
+        let (dead, _) = mpsc::channel();
+        drop(std::mem::replace(&mut self.commands, dead));
+        if let Some(t) = self.thread.take() {
+            let _ = t.join();
+        }
+    }
+}
+
+/// Starts a trainer thread; it starts paused and publishes a first snapshot at once.
+///
+/// # Errors
+/// The maze cannot be trained on.
+pub fn spawn(maze: Maze, params: Params, seed: u64) -> anyhow::Result<Handle> {
+    let mut worker = Worker::new(maze, params, seed)?;
+    let (commands, inbox) = mpsc::channel();
+    let (outbox, snapshots) = mpsc::sync_channel(1);
+    let thread = std::thread::Builder::new().name("trainer".into()).spawn(move || run(&mut worker, &inbox, &outbox))?;
+    Ok(Handle { commands, snapshots, thread: Some(thread) })
+}
+
+fn run(w: &mut Worker, inbox: &Receiver<TrainerCmd>, outbox: &SyncSender<Box<Snapshot>>) {
+    let mut unsent = true;
+    loop {
+        let started = Instant::now();
+        // commands: wait for one while paused (with a timeout, to retry an unsent snapshot)
+        if w.paused {
+            match inbox.recv_timeout(PUBLISH_EVERY) {
+                Ok(cmd) => {
+                    w.apply(cmd);
+                    unsent = true;
+                }
+                Err(RecvTimeoutError::Timeout) => {}
+                Err(RecvTimeoutError::Disconnected) => return,
+            }
+        }
+        loop {
+            match inbox.try_recv() {
+                Ok(cmd) => {
+                    w.apply(cmd);
+                    unsent = true;
+                }
+                Err(TryRecvError::Empty) => break,
+                Err(TryRecvError::Disconnected) => return,
+            }
+        }
+        if !w.paused {
+            w.work(started);
+            unsent = true;
+        }
+        if unsent {
+            unsent = outbox.try_send(Box::new(w.snapshot())).is_err();
+        }
+    }
+}

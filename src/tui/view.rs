@@ -1,0 +1,247 @@
+//! The screen, drawn from the app's state alone.
+
+pub mod maze;
+
+use ratatui::buffer::Buffer;
+use ratatui::layout::{Alignment, Constraint, Layout, Rect};
+use ratatui::style::{Color, Modifier, Style};
+use ratatui::symbols;
+use ratatui::text::{Line, Span};
+use ratatui::widgets::{Axis, Block, Borders, Chart, Clear, Dataset, GraphType, Paragraph, Widget, Wrap};
+
+use qmaze::learn::Algorithm;
+use qmaze::learn::qtable::best_of;
+
+use super::app::App;
+use super::keymap::{self, DEFAULTS};
+
+/// The smallest full layout.
+pub const MIN_WIDTH: u16 = 80;
+/// The smallest full layout.
+pub const MIN_HEIGHT: u16 = 24;
+
+impl Widget for &App {
+    fn render(self, area: Rect, buf: &mut Buffer) {
+        draw(self, area, buf);
+    }
+}
+
+fn title(text: &str) -> Block<'_> {
+    Block::default()
+        .borders(Borders::ALL)
+        .title(Span::styled(format!(" {text} "), Style::default().add_modifier(Modifier::BOLD)))
+}
+
+/// Draws the whole screen.
+pub fn draw(app: &App, area: Rect, buf: &mut Buffer) {
+    if area.width < MIN_WIDTH || area.height < MIN_HEIGHT {
+        let msg = format!(
+            "terminal too small: qmaze needs {MIN_WIDTH} x {MIN_HEIGHT}, this is {} x {}",
+            area.width, area.height
+        );
+        let y = area.y + area.height / 2;
+        Paragraph::new(msg)
+            .alignment(Alignment::Center)
+            .wrap(Wrap { trim: true })
+            .render(Rect { y, height: area.height - area.height / 2, ..area }, buf);
+        return;
+    }
+    let [top, body, bar] =
+        Layout::vertical([Constraint::Length(1), Constraint::Min(0), Constraint::Length(1)]).areas(area);
+    header(app, top, buf);
+    key_bar(bar, buf);
+    let maze_w = (app.maze.width() as u16 * 2 + 2).clamp(24, body.width.saturating_sub(40));
+    let [left, right] = Layout::horizontal([Constraint::Length(maze_w), Constraint::Min(40)]).areas(body);
+    let maze_h = (app.maze.height() as u16 + 2).min(left.height.saturating_sub(4));
+    let [maze_area, legend_area, _] =
+        Layout::vertical([Constraint::Length(maze_h), Constraint::Length(4), Constraint::Min(0)]).areas(left);
+    let block = title(&app.maze.name);
+    let inner = block.inner(maze_area);
+    block.render(maze_area, buf);
+    maze::render(app, inner, buf);
+    legend(app, legend_area, buf);
+    let [params, progress, chart] =
+        Layout::vertical([Constraint::Length(6), Constraint::Length(8), Constraint::Min(5)]).areas(right);
+    parameters(app, params, buf);
+    progress_panel(app, progress, buf);
+    chart_panel(app, chart, buf);
+    if app.help {
+        help(area, buf);
+    }
+}
+
+fn header(app: &App, area: Rect, buf: &mut Buffer) {
+    let state = if app.paused { "paused" } else { "running" };
+    let speed = app.speed_per_sec().map_or_else(|| "turbo".to_owned(), |s| format!("{s} steps/s"));
+    let line = Line::from(vec![
+        Span::styled(" qmaze ", Style::default().add_modifier(Modifier::BOLD | Modifier::REVERSED)),
+        Span::raw(format!("  learning stage · {state} · {speed}")),
+    ]);
+    line.render(area, buf);
+}
+
+fn key_bar(area: Rect, buf: &mut Buffer) {
+    let mut spans = Vec::new();
+    for b in DEFAULTS {
+        if let Some(name) = b.bar {
+            spans.push(Span::styled(format!(" {} ", b.label), Style::default().add_modifier(Modifier::REVERSED)));
+            spans.push(Span::raw(format!(" {name} ")));
+        }
+    }
+    spans.push(Span::raw(" a/A α g/G γ e/E ε"));
+    Line::from(spans).render(area, buf);
+}
+
+fn legend(app: &App, area: Rect, buf: &mut Buffer) {
+    let entries = maze::legend(app.looks.ascii);
+    let mut lines: Vec<Line> = entries
+        .chunks(3)
+        .map(|chunk| {
+            let spans: Vec<Span> = chunk
+                .iter()
+                .flat_map(|(glyph, what)| {
+                    [
+                        Span::styled(*glyph, Style::default().add_modifier(Modifier::BOLD)),
+                        Span::raw(format!(" {what}  ")),
+                    ]
+                })
+                .collect();
+            Line::from(spans)
+        })
+        .collect();
+    match (app.heatmap, maze::value_range(app)) {
+        (true, Some((lo, hi))) => {
+            let mut scale = vec![Span::raw(format!("max Q {lo:.1} "))];
+            if app.looks.color {
+                for (r, g, b) in maze::VIRIDIS {
+                    scale.push(Span::styled(" ", Style::default().bg(Color::Rgb(r, g, b))));
+                }
+            }
+            scale.push(Span::raw(format!(" {hi:.1}")));
+            lines.push(Line::from(scale));
+        }
+        (true, None) => lines.push(Line::from("heatmap: no values yet")),
+        (false, _) => lines.push(Line::from("heatmap off (H)")),
+    }
+    Paragraph::new(lines).render(area, buf);
+}
+
+fn parameters(app: &App, area: Rect, buf: &mut Buffer) {
+    let p = &app.params;
+    let parts = match p.algorithm {
+        Algorithm::Improved => format!(
+            " (shaping {}, memory {}, rates {})",
+            p.improved.shaping.name(),
+            p.improved.planning,
+            if p.improved.adaptive { "adaptive" } else { "fixed" }
+        ),
+        _ => String::new(),
+    };
+    let states = match app.snap.as_ref() {
+        Some(s) if s.states > app.maze.cells() => {
+            format!("states {} (robot × target); shown: target at ({}, {})", s.states, s.target.x, s.target.y)
+        }
+        Some(s) => format!("states {}", s.states),
+        None => String::new(),
+    };
+    let lines = vec![
+        Line::from(format!("algorithm {}{parts}", p.algorithm)),
+        Line::from(format!("α {:.2}   γ {:.2}   ε {:.2}", p.alpha, p.gamma, p.epsilon.start)),
+        Line::from(format!("seed {}   {states}", app.seed)),
+        Line::from(cursor_line(app)),
+    ];
+    Paragraph::new(lines).block(title("Parameters")).render(area, buf);
+}
+
+fn cursor_line(app: &App) -> String {
+    let c = app.cursor;
+    match app.snap.as_ref() {
+        _ if app.maze.is_wall(c) => format!("cell ({}, {}): wall", c.x, c.y),
+        Some(s) => {
+            let row = &s.values[app.maze.index(c)];
+            let arrows = ["↑", "↓", "←", "→"];
+            format!(
+                "({},{}) ↑{:.1} ↓{:.1} ←{:.1} →{:.1} best {}",
+                c.x,
+                c.y,
+                row[0],
+                row[1],
+                row[2],
+                row[3],
+                arrows[best_of(row)]
+            )
+        }
+        None => format!("cell ({}, {})", c.x, c.y),
+    }
+}
+
+fn progress_panel(app: &App, area: Rect, buf: &mut Buffer) {
+    let lines = match app.snap.as_ref() {
+        None => vec![Line::from("starting…")],
+        Some(s) => {
+            let converged = s.converged_at.map_or_else(|| "not yet".to_owned(), |e| format!("at episode {e}"));
+            let greedy = s.greedy.as_ref().map_or_else(
+                || "does not reach the target".to_owned(),
+                |p| format!("{} moves, {} turns", p.len() - 1, qmaze::plan::turns(p)),
+            );
+            let best = s.baseline.map_or_else(String::new, |b| {
+                if b.fewest_turns == usize::MAX {
+                    format!("{} moves", b.shortest)
+                } else {
+                    format!("{} moves, {} turns", b.shortest, b.fewest_turns)
+                }
+            });
+            vec![
+                Line::from(format!("episode {}   step {} in this episode", s.episodes + 1, s.episode_steps)),
+                Line::from(format!("steps {}   backups {}", s.steps, s.backups)),
+                Line::from(format!("{:.0} steps/s", s.steps_per_sec)),
+                Line::from(format!("converged: {converged}")),
+                Line::from(format!("greedy path: {greedy}")),
+                Line::from(format!("shortest: {best}   class: {}", s.smoothness)),
+            ]
+        }
+    };
+    Paragraph::new(lines).block(title("Progress")).render(area, buf);
+}
+
+fn chart_panel(app: &App, area: Rect, buf: &mut Buffer) {
+    let block = title("Steps per episode");
+    let Some(s) = app.snap.as_ref().filter(|s| !s.history.is_empty()) else {
+        Paragraph::new("no episode finished yet").block(block).render(area, buf);
+        return;
+    };
+    let points: Vec<(f64, f64)> = s.history.iter().map(|p| (p.episode as f64, p.steps as f64)).collect();
+    let x_max = points.last().map_or(1.0, |p| p.0).max(1.0);
+    let y_max = points.iter().map(|p| p.1).fold(1.0, f64::max);
+    let marks: Vec<[(f64, f64); 2]> = s.marks.iter().map(|&e| [(e as f64, 0.0), (e as f64, y_max)]).collect();
+    let mut sets = vec![
+        Dataset::default()
+            .marker(if app.looks.ascii { symbols::Marker::Dot } else { symbols::Marker::Braille })
+            .graph_type(GraphType::Line)
+            .style(Style::default().fg(if app.looks.color { Color::Cyan } else { Color::Reset }))
+            .data(&points),
+    ];
+    for m in &marks {
+        sets.push(Dataset::default().graph_type(GraphType::Line).style(Style::default().fg(Color::Magenta)).data(m));
+    }
+    let label = |v: f64| Span::raw(format!("{v:.0}"));
+    Chart::new(sets)
+        .block(block)
+        .x_axis(Axis::default().bounds([0.0, x_max]).labels([label(0.0), label(x_max)]))
+        .y_axis(Axis::default().bounds([0.0, y_max]).labels([label(0.0), label(y_max)]))
+        .render(area, buf);
+}
+
+fn help(area: Rect, buf: &mut Buffer) {
+    let entries: Vec<String> = keymap::help_lines().map(|b| format!("{:>6}  {:<22}", b.label, b.help)).collect();
+    // one column when it fits, else two side by side
+    let rows = if entries.len() as u16 + 2 <= area.height { entries.len() } else { entries.len().div_ceil(2) };
+    let lines: Vec<Line> = (0..rows)
+        .map(|r| Line::from(entries.iter().skip(r).step_by(rows).cloned().collect::<Vec<_>>().join(" ")))
+        .collect();
+    let w = ((if rows == entries.len() { 32 } else { 63 }) as u16).min(area.width);
+    let h = (rows as u16 + 2).min(area.height);
+    let popup = Rect { x: area.x + (area.width - w) / 2, y: area.y + (area.height - h) / 2, width: w, height: h };
+    Clear.render(popup, buf);
+    Paragraph::new(lines).block(title("Keys (? closes)")).render(popup, buf);
+}

@@ -1,0 +1,183 @@
+//! The maze with its heatmap, policy arrows, greedy path, trail and moving parts. Each cell is
+//! two columns wide, so cells look square.
+
+use ratatui::buffer::Buffer;
+use ratatui::layout::Rect;
+use ratatui::style::{Color, Modifier, Style};
+
+use qmaze::learn::qtable::best_of;
+use qmaze::maze::Pos;
+
+use crate::tui::app::App;
+
+/// Viridis, dark to light: readable by colour-blind viewers and in greyscale.
+pub const VIRIDIS: [(u8, u8, u8); 10] = [
+    (68, 1, 84),
+    (72, 40, 120),
+    (62, 74, 137),
+    (49, 104, 142),
+    (38, 130, 142),
+    (31, 158, 137),
+    (53, 183, 121),
+    (109, 205, 89),
+    (180, 222, 44),
+    (253, 231, 37),
+];
+
+/// The colour of `v` on a scale from `lo` to `hi`.
+#[must_use]
+pub fn heat(v: f64, lo: f64, hi: f64) -> Color {
+    let t = if hi > lo { ((v - lo) / (hi - lo)).clamp(0.0, 1.0) } else { 0.5 };
+    let (r, g, b) = VIRIDIS[((t * 9.0).round() as usize).min(9)];
+    Color::Rgb(r, g, b)
+}
+
+/// The range of max Q over free cells.
+#[must_use]
+pub fn value_range(app: &App) -> Option<(f64, f64)> {
+    let snap = app.snap.as_ref()?;
+    let walls = app.maze.walls();
+    let mut range: Option<(f64, f64)> = None;
+    for (i, row) in snap.values.iter().enumerate() {
+        if !walls[i] {
+            let v = row[best_of(row)];
+            range = Some(range.map_or((v, v), |(lo, hi)| (lo.min(v), hi.max(v))));
+        }
+    }
+    range
+}
+
+struct Glyphs {
+    wall: &'static str,
+    robot: &'static str,
+    target: &'static str,
+    obstacle: &'static str,
+    start: &'static str,
+    path: &'static str,
+    trail: &'static str,
+    arrows: [&'static str; 4],
+}
+
+const UNICODE: Glyphs = Glyphs {
+    wall: "██",
+    robot: "●",
+    target: "◎",
+    obstacle: "■",
+    start: "S",
+    path: "•",
+    trail: "·",
+    arrows: ["↑", "↓", "←", "→"],
+};
+const ASCII: Glyphs = Glyphs {
+    wall: "##",
+    robot: "@",
+    target: "G",
+    obstacle: "O",
+    start: "S",
+    path: "*",
+    trail: ".",
+    arrows: ["^", "v", "<", ">"],
+};
+
+/// The legend's entries: glyph and meaning.
+#[must_use]
+pub fn legend(ascii: bool) -> Vec<(&'static str, &'static str)> {
+    let g = if ascii { &ASCII } else { &UNICODE };
+    vec![
+        (g.robot, "robot"),
+        (g.target, "target"),
+        (g.obstacle, "obstacle"),
+        (g.start, "start"),
+        (g.path, "greedy path"),
+        (g.trail, "trail"),
+    ]
+}
+
+/// The top-left cell shown when the maze is larger than `cols` × `rows` cells: the cursor
+/// stays in view, centred when it can be.
+#[must_use]
+pub fn origin(app: &App, cols: usize, rows: usize) -> (usize, usize) {
+    let fit = |pos: u32, size: usize, view: usize| {
+        if size <= view { 0 } else { (pos as usize).saturating_sub(view / 2).min(size - view) }
+    };
+    (fit(app.cursor.x, app.maze.width(), cols), fit(app.cursor.y, app.maze.height(), rows))
+}
+
+/// Draws the maze into `area`.
+pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
+    let g = if app.looks.ascii { &ASCII } else { &UNICODE };
+    let cols = usize::from(area.width / 2);
+    let rows = usize::from(area.height);
+    let (ox, oy) = origin(app, cols, rows);
+    let snap = app.snap.as_deref();
+    let range = if app.heatmap && app.looks.color { value_range(app) } else { None };
+    let on_path: std::collections::HashSet<Pos> = match (app.path, snap.and_then(|s| s.greedy.as_ref())) {
+        (true, Some(p)) => p.iter().copied().collect(),
+        _ => std::collections::HashSet::new(),
+    };
+    let trail: std::collections::HashSet<Pos> = snap.map(|s| s.trail.iter().copied().collect()).unwrap_or_default();
+    for vy in 0..rows.min(app.maze.height() - oy) {
+        for vx in 0..cols.min(app.maze.width() - ox) {
+            let p = Pos::new((ox + vx) as u32, (oy + vy) as u32);
+            let i = app.maze.index(p);
+            let x = area.x + (vx as u16) * 2;
+            let y = area.y + vy as u16;
+            let mut style = Style::default();
+            let mut text: &str = " ";
+            if app.maze.is_wall(p) {
+                buf.set_string(x, y, g.wall, if app.looks.color { Style::default().fg(Color::Gray) } else { style });
+                continue;
+            }
+            if let (Some((lo, hi)), Some(s)) = (range, snap) {
+                let row = &s.values[i];
+                let bg = heat(row[best_of(row)], lo, hi);
+                let light = matches!(bg, Color::Rgb(r, g, _) if u16::from(r) + u16::from(g) > 250);
+                style = style.bg(bg).fg(if light { Color::Black } else { Color::White });
+            }
+            if app.arrows
+                && let Some(s) = snap
+            {
+                let row = &s.values[i];
+                if row.iter().any(|&v| v != 0.0) {
+                    text = g.arrows[best_of(row)];
+                }
+            }
+            if trail.contains(&p) {
+                text = g.trail;
+            }
+            if on_path.contains(&p) {
+                text = g.path;
+                style = style.add_modifier(Modifier::BOLD);
+            }
+            if p == app.maze.start {
+                text = g.start;
+            }
+            if let Some(s) = snap {
+                if s.obstacles.contains(&p) {
+                    text = g.obstacle;
+                    style = style
+                        .fg(if app.looks.color { Color::LightRed } else { Color::Reset })
+                        .add_modifier(Modifier::BOLD);
+                }
+                if s.target == p {
+                    text = g.target;
+                    style = style
+                        .fg(if app.looks.color { Color::LightGreen } else { Color::Reset })
+                        .add_modifier(Modifier::BOLD);
+                }
+                if s.robot == p {
+                    text = g.robot;
+                    style = style
+                        .fg(if app.looks.color { Color::LightYellow } else { Color::Reset })
+                        .add_modifier(Modifier::BOLD);
+                }
+            } else if p == app.maze.target.start() {
+                text = g.target;
+            }
+            if p == app.cursor {
+                style = style.add_modifier(Modifier::REVERSED);
+            }
+            buf.set_string(x, y, format!("{text:<2}"), style);
+        }
+    }
+}
