@@ -147,21 +147,3 @@ pub fn action_of(key: &KeyEvent) -> Option<Action> {
 pub fn help_lines() -> impl Iterator<Item = &'static Binding> {
     DEFAULTS.iter().filter(|b| !matches!(b.key, KeyCode::Char('k' | 'j' | 'h' | 'l')))
 }
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn every_action_has_a_key_and_keys_are_unique() {
-        let mut keys = std::collections::HashSet::new();
-        for b in DEFAULTS {
-            assert!(keys.insert(b.key), "{:?} bound twice", b.key);
-        }
-        let press = |c| action_of(&KeyEvent::new(KeyCode::Char(c), KeyModifiers::NONE));
-        assert_eq!(press('q'), Some(Action::Quit));
-        assert_eq!(press('A'), Some(Action::AlphaUp));
-        assert_eq!(press('Z'), None);
-        assert_eq!(action_of(&KeyEvent::new(KeyCode::Char('c'), KeyModifiers::CONTROL)), Some(Action::Quit));
-    }
-}

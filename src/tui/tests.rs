@@ -215,3 +215,17 @@ fn thousands_of_random_keys_and_resizes_never_panic() {
         super::view::draw(&app, buf.area, &mut buf);
     }
 }
+
+#[test]
+fn every_action_has_a_key_and_keys_are_unique() {
+    use super::keymap::{DEFAULTS, action_of};
+    let mut keys = std::collections::HashSet::new();
+    for b in DEFAULTS {
+        assert!(keys.insert(b.key), "{:?} bound twice", b.key);
+    }
+    let press = |c| action_of(&KeyEvent::new(KeyCode::Char(c), KeyModifiers::NONE));
+    assert_eq!(press('q'), Some(Action::Quit));
+    assert_eq!(press('A'), Some(Action::AlphaUp));
+    assert_eq!(press('Z'), None);
+    assert_eq!(action_of(&KeyEvent::new(KeyCode::Char('c'), KeyModifiers::CONTROL)), Some(Action::Quit));
+}

@@ -1,5 +1,7 @@
 //! The screen, drawn from the app's state alone.
 
+// an explicit path (from this file's folder) so that `benches/screen.rs` can include it too
+#[path = "view/maze.rs"]
 pub mod maze;
 
 use ratatui::buffer::Buffer;
