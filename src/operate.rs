@@ -11,7 +11,7 @@ use serde::Serialize;
 
 use crate::learn::{QTable, backup};
 use crate::maze::Pos;
-use crate::world::World;
+use crate::world::{Outcome, World, WorldState};
 
 /// How the operational stage runs.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -51,61 +51,106 @@ pub struct Run {
     pub path: Vec<Pos>,
 }
 
-/// Runs the greedy policy of `q` in `world` once, from the start.
-pub fn run<R: Rng + ?Sized>(world: &World, q: &mut QTable, opts: &Options, rng: &mut R) -> Run {
-    let max_steps = opts.max_steps.unwrap_or_else(|| (4 * world.cells() as u64).max(100));
-    let mut st = world.initial();
-    let mut out = Run {
-        maze: world.maze().name.clone(),
-        reached: false,
-        steps: 0,
-        collisions: 0,
-        waits: 0,
-        detours: 0,
-        bumps: 0,
-        path: vec![world.pos(st.robot)],
-    };
-    let mut waited = 0;
-    while out.steps < max_steps && !out.reached {
-        let s = world.state(&st);
+/// The operational stage one tick at a time (the screen animates it; [`run`] loops it).
+#[derive(Debug, Clone)]
+pub struct Operator {
+    st: WorldState,
+    run: Run,
+    waited: u32,
+    opts: Options,
+    max_steps: u64,
+}
+
+impl Operator {
+    /// A run from the start of `world`.
+    #[must_use]
+    pub fn new(world: &World, opts: Options) -> Self {
+        let st = world.initial();
+        let run = Run {
+            maze: world.maze().name.clone(),
+            reached: false,
+            steps: 0,
+            collisions: 0,
+            waits: 0,
+            detours: 0,
+            bumps: 0,
+            path: vec![world.pos(st.robot)],
+        };
+        let max_steps = opts.max_steps.unwrap_or_else(|| (4 * world.cells() as u64).max(100));
+        Self { st, run, waited: 0, opts, max_steps }
+    }
+
+    /// The world's state now.
+    #[must_use]
+    pub const fn state(&self) -> &WorldState {
+        &self.st
+    }
+
+    /// What the run has done so far.
+    #[must_use]
+    pub const fn run(&self) -> &Run {
+        &self.run
+    }
+
+    /// The run is over: the target reached, or the tick limit.
+    #[must_use]
+    pub const fn finished(&self) -> bool {
+        self.run.reached || self.run.steps >= self.max_steps
+    }
+
+    /// One tick; `None` once the run is over.
+    pub fn step<R: Rng + ?Sized>(&mut self, world: &World, q: &mut QTable, rng: &mut R) -> Option<Outcome> {
+        if self.finished() {
+            return None;
+        }
+        let st = &mut self.st;
+        let s = world.state(st);
         let mut ranked = [0usize, 1, 2, 3];
         let row = *q.row(s);
         ranked.sort_by(|&a, &b| row[b].total_cmp(&row[a]));
-        let blocked = |m: usize| world.blocked(&st, world.next(st.robot, m));
+        let blocked = |st: &WorldState, m: usize| world.blocked(st, world.next(st.robot, m));
         let mut action = Some(ranked[0]);
-        if blocked(ranked[0]) {
-            action = if waited < opts.patience {
+        if blocked(st, ranked[0]) {
+            action = if self.waited < self.opts.patience {
                 None
             } else {
-                ranked[1..].iter().copied().find(|&m| world.next(st.robot, m) != st.robot && !blocked(m))
+                ranked[1..].iter().copied().find(|&m| world.next(st.robot, m) != st.robot && !blocked(st, m))
             };
             if action.is_some() {
-                out.detours += 1;
+                self.run.detours += 1;
             }
         }
         let outcome = match action {
             Some(m) => {
-                waited = 0;
-                let o = world.step(&mut st, m, rng);
-                if let Some((alpha, gamma)) = opts.learn {
-                    let next = if o.reached { 0.0 } else { q.max(world.state(&st)) };
+                self.waited = 0;
+                let o = world.step(st, m, rng);
+                if let Some((alpha, gamma)) = self.opts.learn {
+                    let next = if o.reached { 0.0 } else { q.max(world.state(st)) };
                     backup(q, s, m, o.reward, next, alpha, gamma);
                 }
                 o
             }
             None => {
-                waited += 1;
-                out.waits += 1;
-                world.wait(&mut st, rng)
+                self.waited += 1;
+                self.run.waits += 1;
+                world.wait(st, rng)
             }
         };
-        out.steps += 1;
-        out.collisions += u64::from(outcome.collided);
-        out.bumps += u64::from(outcome.bumped);
-        out.reached = outcome.reached;
-        out.path.push(world.pos(outcome.to));
+        let r = &mut self.run;
+        r.steps += 1;
+        r.collisions += u64::from(outcome.collided);
+        r.bumps += u64::from(outcome.bumped);
+        r.reached = outcome.reached;
+        r.path.push(world.pos(outcome.to));
+        Some(outcome)
     }
-    out
+}
+
+/// Runs the greedy policy of `q` in `world` once, from the start.
+pub fn run<R: Rng + ?Sized>(world: &World, q: &mut QTable, opts: &Options, rng: &mut R) -> Run {
+    let mut op = Operator::new(world, *opts);
+    while op.step(world, q, rng).is_some() {}
+    op.run
 }
 
 #[cfg(test)]

@@ -5,7 +5,7 @@ use qmaze::learn::{Algorithm, Params};
 use qmaze::maze::{Maze, Pos};
 
 use super::keymap::Action;
-use super::trainer::{SPEEDS, Snapshot, TrainerCmd};
+use super::trainer::{SPEEDS, Snapshot, Stage, TrainerCmd};
 
 /// How the screen is drawn.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -41,6 +41,8 @@ pub struct App {
     pub path: bool,
     /// The help overlay is open.
     pub help: bool,
+    /// Learning or operational.
+    pub stage: Stage,
     /// Glyphs and colours.
     pub looks: Looks,
     /// The user asked to quit.
@@ -67,6 +69,7 @@ impl App {
             arrows: true,
             path: true,
             help: false,
+            stage: Stage::Learning,
             looks,
             quit: false,
         }
@@ -140,6 +143,10 @@ impl App {
                 }
                 p.algorithm = algorithm;
                 vec![TrainerCmd::Algorithm(algorithm)]
+            }
+            Action::ToggleStage => {
+                self.stage = if self.stage == Stage::Learning { Stage::Operational } else { Stage::Learning };
+                vec![TrainerCmd::Stage(self.stage)]
             }
             Action::ResetQ => vec![TrainerCmd::Reset],
             Action::NewSeed => {

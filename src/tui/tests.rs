@@ -229,3 +229,39 @@ fn every_action_has_a_key_and_keys_are_unique() {
     assert_eq!(press('Z'), None);
     assert_eq!(action_of(&KeyEvent::new(KeyCode::Char('c'), KeyModifiers::CONTROL)), Some(Action::Quit));
 }
+
+#[test]
+fn operational_stage_runs_the_learned_policy_and_repeats() {
+    let maze = presets::builtin("moving-obstacles").expect("built in").expect("valid");
+    let mut w = Worker::new(maze.clone(), Params::default(), 1).expect("world");
+    for _ in 0..400 {
+        w.apply(TrainerCmd::Episode);
+    }
+    let learned = w.snapshot();
+    assert!(learned.converged_at.is_some());
+    let mut app = App::new(maze, Params::default(), 1, COLOR);
+    let cmds = app.update(Action::ToggleStage);
+    assert_eq!(cmds, vec![TrainerCmd::Stage(super::trainer::Stage::Operational)]);
+    for c in cmds {
+        w.apply(c);
+    }
+    for _ in 0..12 {
+        w.apply(TrainerCmd::Step);
+    }
+    let mut during = w.snapshot();
+    let op = during.operation.clone().expect("operating");
+    assert_eq!((op.runs, op.current.steps), (0, 12));
+    assert_eq!(during.episodes, learned.episodes, "operating does not learn");
+    during.steps_per_sec = 0.0;
+    app.receive(Box::new(during));
+    snap!("operational_moving_obstacles_seed1_ep400_step12_120x40", screen(&app, 120, 40));
+    w.apply(TrainerCmd::Episode);
+    w.apply(TrainerCmd::Episode);
+    let after = w.snapshot().operation.expect("operating");
+    assert_eq!(after.runs, 2, "the run repeats");
+    assert_eq!(after.reached, 2, "the learned policy reaches the target around the obstacles");
+    w.apply(TrainerCmd::Stage(super::trainer::Stage::Learning));
+    let back = w.snapshot();
+    assert!(back.operation.is_none());
+    assert_eq!(back.values, learned.values, "back to learning keeps the Q-table");
+}

@@ -6,9 +6,13 @@ use std::sync::mpsc::{self, Receiver, RecvTimeoutError, Sender, SyncSender, TryR
 use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
 
-use qmaze::learn::{Algorithm, Params};
+use rand::SeedableRng;
+use rand::rngs::Xoshiro256PlusPlus;
+
+use qmaze::learn::{Algorithm, Params, QTable};
 use qmaze::maze::{Maze, Pos};
 use qmaze::metrics::Smoothness;
+use qmaze::operate::{self, Operator};
 use qmaze::plan;
 use qmaze::train::Trainer;
 
@@ -52,6 +56,40 @@ pub enum TrainerCmd {
     Reset,
     /// Start again with a new seed.
     Seed(u64),
+    /// Switch between the learning and the operational stage.
+    Stage(Stage),
+}
+
+/// The two stages of the paper.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Stage {
+    /// Episodes of learning.
+    Learning,
+    /// The learned greedy policy drives the robot (ε = 0), run after run.
+    Operational,
+}
+
+/// The operational stage's results so far.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Operation {
+    /// Runs finished.
+    pub runs: u64,
+    /// Of which reached the target.
+    pub reached: u64,
+    /// The run under way.
+    pub current: operate::Run,
+    /// The last finished run.
+    pub last: Option<operate::Run>,
+}
+
+/// The operational stage, owned by the worker.
+struct Operating {
+    op: Operator,
+    q: QTable,
+    rng: Xoshiro256PlusPlus,
+    runs: u64,
+    reached: u64,
+    last: Option<operate::Run>,
 }
 
 /// One point of the learning curves.
@@ -108,6 +146,8 @@ pub struct Snapshot {
     pub marks: Vec<u64>,
     /// Measured environment steps per second.
     pub steps_per_sec: f64,
+    /// The operational stage, when it is on.
+    pub operation: Option<Operation>,
 }
 
 /// The trainer's end of things, owned by its thread.
@@ -121,6 +161,7 @@ pub(crate) struct Worker {
     marks: Vec<u64>,
     trail: Vec<Pos>,
     rate: (Instant, u64, f64),
+    operating: Option<Operating>,
 }
 
 impl Worker {
@@ -136,6 +177,7 @@ impl Worker {
             marks: Vec::new(),
             trail: Vec::new(),
             rate: (Instant::now(), 0, 0.0),
+            operating: None,
         })
     }
 
@@ -153,10 +195,28 @@ impl Worker {
         match cmd {
             TrainerCmd::SetPaused(p) => self.paused = p,
             TrainerCmd::Step => self.step(),
+            TrainerCmd::Episode if self.operating.is_some() => {
+                let runs = self.operating.as_ref().map_or(0, |o| o.runs);
+                while self.operating.as_ref().is_some_and(|o| o.runs == runs) {
+                    self.step();
+                }
+            }
             TrainerCmd::Episode => {
                 let stats = self.trainer.run_episode();
                 self.record(stats);
                 self.trail.clear();
+            }
+            TrainerCmd::Stage(Stage::Learning) => self.operating = None,
+            TrainerCmd::Stage(Stage::Operational) => {
+                let world = self.trainer.world();
+                self.operating = Some(Operating {
+                    op: Operator::new(world, operate::Options::default()),
+                    q: self.trainer.q().clone(),
+                    rng: Xoshiro256PlusPlus::seed_from_u64(self.trainer.seed()),
+                    runs: 0,
+                    reached: 0,
+                    last: None,
+                });
             }
             TrainerCmd::Speed(i) => self.speed = i.min(SPEEDS.len() - 1),
             TrainerCmd::Rates { alpha, gamma, epsilon } => {
@@ -178,6 +238,16 @@ impl Worker {
     }
 
     fn step(&mut self) {
+        if let Some(o) = &mut self.operating {
+            let world = self.trainer.world();
+            if o.op.step(world, &mut o.q, &mut o.rng).is_none() || o.op.finished() {
+                o.runs += 1;
+                o.reached += u64::from(o.op.run().reached);
+                o.last = Some(o.op.run().clone());
+                o.op = Operator::new(world, operate::Options::default());
+            }
+            return;
+        }
         let tick = self.trainer.step();
         self.trail.push(self.trainer.world().pos(tick.outcome.to));
         if let Some(stats) = tick.episode_end {
@@ -204,6 +274,13 @@ impl Worker {
     /// Works for about one publishing period at the current speed.
     fn work(&mut self, started: Instant) {
         match SPEEDS[self.speed] {
+            None if self.operating.is_some() => {
+                while started.elapsed() < PUBLISH_EVERY {
+                    for _ in 0..1000 {
+                        self.step();
+                    }
+                }
+            }
             None => {
                 self.trail.clear();
                 while started.elapsed() < PUBLISH_EVERY {
@@ -233,7 +310,7 @@ impl Worker {
     pub(crate) fn snapshot(&mut self) -> Snapshot {
         let t = &self.trainer;
         let world = t.world();
-        let st = t.state();
+        let st = self.operating.as_ref().map_or_else(|| t.state(), |o| o.op.state());
         let (at, steps, _) = self.rate;
         let dt = at.elapsed().as_secs_f64();
         if dt > 0.25 {
@@ -260,7 +337,7 @@ impl Worker {
             robot: world.pos(st.robot),
             target: world.pos(st.target.cell),
             obstacles: world.obstacle_positions(st),
-            trail: self.trail.clone(),
+            trail: self.operating.as_ref().map_or_else(|| self.trail.clone(), |o| o.op.run().path.clone()),
             values,
             greedy,
             baseline,
@@ -269,6 +346,12 @@ impl Worker {
             history: self.history.clone(),
             marks: self.marks.clone(),
             steps_per_sec: self.rate.2,
+            operation: self.operating.as_ref().map(|o| Operation {
+                runs: o.runs,
+                reached: o.reached,
+                current: o.op.run().clone(),
+                last: o.last.clone(),
+            }),
         }
     }
 }

@@ -77,9 +77,16 @@ fn header(app: &App, area: Rect, buf: &mut Buffer) {
     let speed = app.speed_per_sec().map_or_else(|| "turbo".to_owned(), |s| format!("{s} steps/s"));
     let line = Line::from(vec![
         Span::styled(" qmaze ", Style::default().add_modifier(Modifier::BOLD | Modifier::REVERSED)),
-        Span::raw(format!("  learning stage · {state} · {speed}")),
+        Span::raw(format!("  {} · {state} · {speed}", stage_name(app.stage))),
     ]);
     line.render(area, buf);
+}
+
+fn stage_name(stage: super::trainer::Stage) -> &'static str {
+    match stage {
+        super::trainer::Stage::Learning => "learning stage",
+        super::trainer::Stage::Operational => "operational stage (ε = 0, greedy policy)",
+    }
 }
 
 fn key_bar(area: Rect, buf: &mut Buffer) {
@@ -180,6 +187,24 @@ fn cursor_line(app: &App) -> String {
 fn progress_panel(app: &App, area: Rect, buf: &mut Buffer) {
     let lines = match app.snap.as_ref() {
         None => vec![Line::from("starting…")],
+        Some(s) if s.operation.is_some() => {
+            let o = s.operation.as_ref().expect("checked");
+            let c = &o.current;
+            let mut lines = vec![
+                Line::from(format!("run {}   reached in {} of {} runs", o.runs + 1, o.reached, o.runs)),
+                Line::from(format!("this run: step {}, collisions {}, waits {}", c.steps, c.collisions, c.waits)),
+            ];
+            if let Some(l) = &o.last {
+                let verdict = if l.reached { "reached the target" } else { "did not reach the target" };
+                lines.push(Line::from(format!("last run: {verdict} in {} steps", l.steps)));
+                lines.push(Line::from(format!(
+                    "  collisions {}, waits {}, detours {}",
+                    l.collisions, l.waits, l.detours
+                )));
+            }
+            lines.push(Line::from("the Q-table learned so far drives the robot; m goes back"));
+            lines
+        }
         Some(s) => {
             let converged = s.converged_at.map_or_else(|| "not yet".to_owned(), |e| format!("at episode {e}"));
             let greedy = s.greedy.as_ref().map_or_else(
