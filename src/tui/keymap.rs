@@ -115,7 +115,7 @@ pub const DEFAULTS: &[Binding] = &[
     b(KeyCode::Char('G'), Action::GammaUp, "G", "γ + 0.05", None),
     b(KeyCode::Char('e'), Action::EpsilonDown, "e", "ε − 0.05", None),
     b(KeyCode::Char('E'), Action::EpsilonUp, "E", "ε + 0.05", None),
-    b(KeyCode::Char('m'), Action::ToggleStage, "m", "learning ↔ operational stage", Some("stage")),
+    b(KeyCode::Char('m'), Action::ToggleStage, "m", "stage: learn ↔ operate", Some("stage")),
     b(KeyCode::Char('1'), Action::UseQ, "1", "Q-learning", None),
     b(KeyCode::Char('2'), Action::UseImproved, "2", "improved Q-learning", None),
     b(KeyCode::Char('3'), Action::UseSarsa, "3", "SARSA", None),

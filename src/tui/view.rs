@@ -93,7 +93,8 @@ fn key_bar(area: Rect, buf: &mut Buffer) {
     let mut spans = Vec::new();
     for b in DEFAULTS {
         if let Some(name) = b.bar {
-            spans.push(Span::styled(format!(" {} ", b.label), Style::default().add_modifier(Modifier::REVERSED)));
+            spans.push(Span::raw(" "));
+            spans.push(Span::styled(b.label, Style::default().add_modifier(Modifier::REVERSED)));
             spans.push(Span::raw(format!(" {name} ")));
         }
     }
