@@ -30,11 +30,16 @@ pub fn run(maze: Maze, params: Params, seed: u64, ascii: bool) -> anyhow::Result
     let color = std::env::var_os("NO_COLOR").is_none_or(|v| v.is_empty());
     let mut app = App::new(maze.clone(), params, seed, Looks { ascii, color });
     let handle = trainer::spawn(maze, params, seed)?;
+    // SIGTERM (and SIGHUP) end the loop like `q`, so the terminal is restored then too
+    let stop = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false));
+    for sig in [signal_hook::consts::SIGTERM, signal_hook::consts::SIGHUP] {
+        signal_hook::flag::register(sig, std::sync::Arc::clone(&stop))?;
+    }
     let mut terminal = ratatui::init();
     let _ = execute!(std::io::stdout(), EnableMouseCapture);
     let result = (|| -> anyhow::Result<()> {
         let mut last = Instant::now();
-        while !app.quit {
+        while !app.quit && !stop.load(std::sync::atomic::Ordering::Relaxed) {
             if let Some(snap) = handle.snapshots.try_iter().last() {
                 app.receive(snap);
             }
