@@ -49,6 +49,19 @@ pub struct App {
     pub quit: bool,
 }
 
+/// The combinations `p` steps through: (shaping, memory, adaptive rates), all on first, then
+/// each part off alone, then each part on alone, then none.
+pub const PARTS: [(bool, bool, bool); 8] = [
+    (true, true, true),
+    (false, true, true),
+    (true, false, true),
+    (true, true, false),
+    (true, false, false),
+    (false, true, false),
+    (false, false, true),
+    (false, false, false),
+];
+
 /// Rates change by this much per key press.
 pub const RATE_STEP: f64 = 0.05;
 
@@ -147,6 +160,23 @@ impl App {
             Action::ToggleStage => {
                 self.stage = if self.stage == Stage::Learning { Stage::Operational } else { Stage::Learning };
                 vec![TrainerCmd::Stage(self.stage)]
+            }
+            Action::CycleParts => {
+                let defaults = qmaze::learn::Improvements::default();
+                let i = &mut p.improved;
+                let now = (i.shaping != qmaze::learn::Shaping::Off, i.planning > 0, i.adaptive);
+                let k = PARTS.iter().position(|&c| c == now).map_or(0, |k| (k + 1) % PARTS.len());
+                let (shaping, memory, adaptive) = PARTS[k];
+                i.shaping = if shaping { defaults.shaping } else { qmaze::learn::Shaping::Off };
+                i.planning = if memory { defaults.planning } else { 0 };
+                i.adaptive = adaptive;
+                let mut cmds = Vec::new();
+                if p.algorithm != Algorithm::Improved {
+                    p.algorithm = Algorithm::Improved;
+                }
+                cmds.push(TrainerCmd::Algorithm(Algorithm::Improved));
+                cmds.push(TrainerCmd::Improvements(p.improved));
+                cmds
             }
             Action::ResetQ => vec![TrainerCmd::Reset],
             Action::NewSeed => {

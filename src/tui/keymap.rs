@@ -40,6 +40,8 @@ pub enum Action {
     UseImproved,
     /// SARSA.
     UseSarsa,
+    /// The next combination of improved Q-learning's parts.
+    CycleParts,
     /// Zero the Q-table.
     ResetQ,
     /// A new seed.
@@ -119,6 +121,7 @@ pub const DEFAULTS: &[Binding] = &[
     b(KeyCode::Char('1'), Action::UseQ, "1", "Q-learning", None),
     b(KeyCode::Char('2'), Action::UseImproved, "2", "improved Q-learning", None),
     b(KeyCode::Char('3'), Action::UseSarsa, "3", "SARSA", None),
+    b(KeyCode::Char('p'), Action::CycleParts, "p", "improved: next parts", None),
     b(KeyCode::Char('r'), Action::ResetQ, "r", "reset the Q-table", None),
     b(KeyCode::Char('s'), Action::NewSeed, "s", "new seed", None),
     b(KeyCode::Char('H'), Action::ToggleHeatmap, "H", "heatmap on/off", None),

@@ -265,3 +265,20 @@ fn operational_stage_runs_the_learned_policy_and_repeats() {
     assert!(back.operation.is_none());
     assert_eq!(back.values, learned.values, "back to learning keeps the Q-table");
 }
+
+#[test]
+fn p_cycles_the_parts_of_improved_one_at_a_time() {
+    let mut app = app_after("open", 0, 1);
+    let cmds = app.update(Action::CycleParts);
+    assert_eq!(app.params.algorithm, Algorithm::Improved, "p switches to improved");
+    assert!(matches!(cmds.last(), Some(TrainerCmd::Improvements(i)) if i.shaping == qmaze::learn::Shaping::Off && i.planning == 5 && i.adaptive));
+    let mut seen = std::collections::HashSet::new();
+    for _ in 0..8 {
+        let i = app.params.improved;
+        seen.insert((i.shaping, i.planning, i.adaptive));
+        app.update(Action::CycleParts);
+    }
+    assert_eq!(seen.len(), 8, "every combination once");
+    let shown = text(screen(&app, 120, 40).backend().buffer());
+    assert!(shown.contains("algorithm improved (shaping"), "the parts are on screen");
+}

@@ -52,6 +52,8 @@ pub enum TrainerCmd {
     Rates { alpha: f64, gamma: f64, epsilon: f64 },
     /// Another learner; the Q-table starts afresh.
     Algorithm(Algorithm),
+    /// Other parts of improved Q-learning; the Q-table starts afresh.
+    Improvements(qmaze::learn::Improvements),
     /// Zero the Q-table.
     Reset,
     /// Start again with a new seed.
@@ -225,6 +227,10 @@ impl Worker {
             }
             TrainerCmd::Algorithm(algorithm) => {
                 let params = Params { algorithm, ..*self.trainer.params() };
+                self.restart(params, self.trainer.seed());
+            }
+            TrainerCmd::Improvements(improved) => {
+                let params = Params { improved, ..*self.trainer.params() };
                 self.restart(params, self.trainer.seed());
             }
             TrainerCmd::Reset => {

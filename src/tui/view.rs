@@ -233,15 +233,32 @@ fn progress_panel(app: &App, area: Rect, buf: &mut Buffer) {
 }
 
 fn chart_panel(app: &App, area: Rect, buf: &mut Buffer) {
-    let block = title("Steps per episode");
+    type Curve = (&'static str, fn(&super::trainer::EpisodePoint) -> f64);
+    let curves: [Curve; 3] = [
+        ("Steps per episode", |p| p.steps as f64),
+        ("Return per episode", |p| p.ret),
+        ("Max |ΔQ| per episode", |p| p.max_dq),
+    ];
+    // all three when there is room, else the first
+    let shown = if area.height >= 21 { 3 } else { 1 };
+    let areas = Layout::vertical(vec![Constraint::Ratio(1, shown); shown as usize]).split(area);
+    for (&(name, value), &a) in curves.iter().zip(areas.iter()) {
+        curve(app, a, buf, name, value);
+    }
+}
+
+/// One learning curve, with a vertical mark where α, γ or ε was changed.
+fn curve(app: &App, area: Rect, buf: &mut Buffer, name: &str, value: fn(&super::trainer::EpisodePoint) -> f64) {
+    let block = title(name);
     let Some(s) = app.snap.as_ref().filter(|s| !s.history.is_empty()) else {
         Paragraph::new("no episode finished yet").block(block).render(area, buf);
         return;
     };
-    let points: Vec<(f64, f64)> = s.history.iter().map(|p| (p.episode as f64, p.steps as f64)).collect();
+    let points: Vec<(f64, f64)> = s.history.iter().map(|p| (p.episode as f64, value(p))).collect();
     let x_max = points.last().map_or(1.0, |p| p.0).max(1.0);
-    let y_max = points.iter().map(|p| p.1).fold(1.0, f64::max);
-    let marks: Vec<[(f64, f64); 2]> = s.marks.iter().map(|&e| [(e as f64, 0.0), (e as f64, y_max)]).collect();
+    let (y_min, y_max) = points.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| (lo.min(p.1), hi.max(p.1)));
+    let (y_min, y_max) = if y_max > y_min { (y_min.min(0.0), y_max) } else { (y_min - 1.0, y_max + 1.0) };
+    let marks: Vec<[(f64, f64); 2]> = s.marks.iter().map(|&e| [(e as f64, y_min), (e as f64, y_max)]).collect();
     let mut sets = vec![
         Dataset::default()
             .marker(if app.looks.ascii { symbols::Marker::Dot } else { symbols::Marker::Braille })
@@ -252,11 +269,11 @@ fn chart_panel(app: &App, area: Rect, buf: &mut Buffer) {
     for m in &marks {
         sets.push(Dataset::default().graph_type(GraphType::Line).style(Style::default().fg(Color::Magenta)).data(m));
     }
-    let label = |v: f64| Span::raw(format!("{v:.0}"));
+    let label = |v: f64| Span::raw(if v.abs() >= 100.0 || v == 0.0 { format!("{v:.0}") } else { format!("{v:.2}") });
     Chart::new(sets)
         .block(block)
         .x_axis(Axis::default().bounds([0.0, x_max]).labels([label(0.0), label(x_max)]))
-        .y_axis(Axis::default().bounds([0.0, y_max]).labels([label(0.0), label(y_max)]))
+        .y_axis(Axis::default().bounds([y_min, y_max]).labels([label(y_min), label(y_max)]))
         .render(area, buf);
 }
 
