@@ -62,6 +62,8 @@ pub enum Action {
     CursorRight,
     /// Learning stage ↔ operational stage.
     ToggleStage,
+    /// The maze picker.
+    OpenPicker,
     /// The help overlay.
     Help,
 }
@@ -135,6 +137,7 @@ pub const DEFAULTS: &[Binding] = &[
     b(KeyCode::Char('h'), Action::CursorLeft, "h", "cursor left", None),
     b(KeyCode::Right, Action::CursorRight, "→/l", "cursor right", None),
     b(KeyCode::Char('l'), Action::CursorRight, "l", "cursor right", None),
+    b(KeyCode::Char('o'), Action::OpenPicker, "o", "open another maze", Some("maze")),
     b(KeyCode::Char('?'), Action::Help, "?", "help", Some("help")),
     b(KeyCode::Char('q'), Action::Quit, "q", "quit", Some("quit")),
 ];

@@ -186,7 +186,7 @@ fn thousands_of_random_keys_and_resizes_never_panic() {
     let maze = presets::builtin("moving-obstacles").expect("built in").expect("valid");
     let mut worker = Worker::new(maze.clone(), Params::default(), 3).expect("world");
     let mut app = App::new(maze, Params::default(), 3, Looks { ascii: true, color: false });
-    let keys: Vec<char> = " .n[]aAgGeE123rsHVPhjkl?x!".chars().collect();
+    let keys: Vec<char> = " .n[]aAgGeE123rsHVPhjkl?x!mpo".chars().collect();
     let mut size = Size::new(80, 24);
     for i in 0..3000 {
         let ev = match rng.random_range(0..10) {
@@ -200,6 +200,7 @@ fn thousands_of_random_keys_and_resizes_never_panic() {
                 row: rng.random_range(0..70),
                 modifiers: KeyModifiers::NONE,
             }),
+            2 => Event::Key(KeyEvent::new([KeyCode::Enter, KeyCode::Esc, KeyCode::Up, KeyCode::Down][rng.random_range(0..4)], KeyModifiers::NONE)),
             _ => Event::Key(KeyEvent::new(KeyCode::Char(keys[rng.random_range(0..keys.len())]), KeyModifiers::NONE)),
         };
         for cmd in handle_event(&mut app, &ev, size) {
@@ -210,6 +211,9 @@ fn thousands_of_random_keys_and_resizes_never_panic() {
         }
         if i % 7 == 0 {
             app.receive(Box::new(worker.snapshot()));
+        }
+        if app.quit {
+            app.quit = false;
         }
         let mut buf = Buffer::empty(Rect::new(0, 0, size.width, size.height));
         super::view::draw(&app, buf.area, &mut buf);
@@ -281,4 +285,26 @@ fn p_cycles_the_parts_of_improved_one_at_a_time() {
     assert_eq!(seen.len(), 8, "every combination once");
     let shown = text(screen(&app, 120, 40).backend().buffer());
     assert!(shown.contains("algorithm improved (shaping"), "the parts are on screen");
+}
+
+#[test]
+fn the_picker_opens_another_maze_and_reports_a_bad_one() {
+    let mut app = app_after("open", 0, 1);
+    app.update(Action::OpenPicker);
+    let picker = app.picker.clone().expect("open");
+    assert!(picker.items.iter().any(|i| i.1 == "close"), "built-ins are listed");
+    let close = picker.items.iter().position(|i| i.1 == "close").expect("close");
+    for _ in 0..close {
+        app.pick(KeyCode::Down);
+    }
+    let cmds = app.pick(KeyCode::Enter);
+    assert!(app.picker.is_none());
+    assert_eq!(app.maze.name, "close");
+    assert!(matches!(cmds.as_slice(), [TrainerCmd::Maze(m)] if m.name == "close"));
+    // a bad file: the error is shown, nothing else changes
+    app.picker = Some(super::app::Picker { items: vec![("bad".into(), "tests/invalid_mazes/two-starts.toml".into())], selected: 0 });
+    assert!(app.pick(KeyCode::Enter).is_empty());
+    assert_eq!(app.maze.name, "close");
+    let shown = text(screen(&app, 120, 40).backend().buffer());
+    assert!(shown.contains("two-starts.toml:4:3: a second start S"), "{shown}");
 }

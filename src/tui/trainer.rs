@@ -60,6 +60,8 @@ pub enum TrainerCmd {
     Seed(u64),
     /// Switch between the learning and the operational stage.
     Stage(Stage),
+    /// Learn on another maze, from scratch.
+    Maze(Box<Maze>),
 }
 
 /// The two stages of the paper.
@@ -207,6 +209,11 @@ impl Worker {
                 let stats = self.trainer.run_episode();
                 self.record(stats);
                 self.trail.clear();
+            }
+            TrainerCmd::Maze(maze) => {
+                self.maze = *maze;
+                self.operating = None;
+                self.restart(*self.trainer.params(), self.trainer.seed());
             }
             TrainerCmd::Stage(Stage::Learning) => self.operating = None,
             TrainerCmd::Stage(Stage::Operational) => {

@@ -67,18 +67,46 @@ pub fn draw(app: &App, area: Rect, buf: &mut Buffer) {
     parameters(app, params, buf);
     progress_panel(app, progress, buf);
     chart_panel(app, chart, buf);
+    if let Some(p) = &app.picker {
+        picker(p, area, buf);
+    }
     if app.help {
         help(area, buf);
     }
 }
 
+fn picker(p: &super::app::Picker, area: Rect, buf: &mut Buffer) {
+    let h = (p.items.len() as u16 + 2).min(area.height.saturating_sub(2)).max(3);
+    let w = 50.min(area.width);
+    let popup = Rect { x: area.x + (area.width - w) / 2, y: area.y + (area.height - h) / 2, width: w, height: h };
+    let rows = usize::from(h - 2);
+    let first = p.selected.saturating_sub(rows.saturating_sub(1));
+    let lines: Vec<Line> = p
+        .items
+        .iter()
+        .enumerate()
+        .skip(first)
+        .take(rows)
+        .map(|(i, (name, _))| {
+            let style = if i == p.selected { Style::default().add_modifier(Modifier::REVERSED) } else { Style::default() };
+            Line::styled(format!(" {name}"), style)
+        })
+        .collect();
+    Clear.render(popup, buf);
+    Paragraph::new(lines).block(title("Open a maze (↑↓ Enter, Esc)")).render(popup, buf);
+}
+
 fn header(app: &App, area: Rect, buf: &mut Buffer) {
     let state = if app.paused { "paused" } else { "running" };
     let speed = app.speed_per_sec().map_or_else(|| "turbo".to_owned(), |s| format!("{s} steps/s"));
-    let line = Line::from(vec![
+    let mut spans = vec![
         Span::styled(" qmaze ", Style::default().add_modifier(Modifier::BOLD | Modifier::REVERSED)),
         Span::raw(format!("  {} · {state} · {speed}", stage_name(app.stage))),
-    ]);
+    ];
+    if let Some(m) = &app.message {
+        spans = vec![Span::styled(format!(" {m}"), Style::default().fg(Color::LightRed).add_modifier(Modifier::BOLD))];
+    }
+    let line = Line::from(spans);
     line.render(area, buf);
 }
 
