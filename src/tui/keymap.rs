@@ -108,11 +108,11 @@ const fn b(
 
 /// The default bindings.
 pub const DEFAULTS: &[Binding] = &[
-    b(KeyCode::Char(' '), Action::TogglePause, "Space", "pause / resume", Some("run/pause")),
+    b(KeyCode::Char(' '), Action::TogglePause, "Space", "pause / resume", Some("run")),
     b(KeyCode::Char('.'), Action::Step, ".", "one step", Some("step")),
     b(KeyCode::Char('n'), Action::Episode, "n", "one episode", Some("episode")),
-    b(KeyCode::Char('['), Action::Slower, "[", "slower", Some("slower")),
-    b(KeyCode::Char(']'), Action::Faster, "]", "faster (up to turbo)", Some("faster")),
+    b(KeyCode::Char('['), Action::Slower, "[", "slower", Some("slow")),
+    b(KeyCode::Char(']'), Action::Faster, "]", "faster (up to turbo)", Some("fast")),
     b(KeyCode::Char('a'), Action::AlphaDown, "a", "α − 0.05", None),
     b(KeyCode::Char('A'), Action::AlphaUp, "A", "α + 0.05", None),
     b(KeyCode::Char('g'), Action::GammaDown, "g", "γ − 0.05", None),

@@ -60,7 +60,10 @@ macro_rules! snap {
 
 #[test]
 fn first_screen_open_80x24() {
-    snap!("first_open_seed1_80x24", screen(&app_after("open", 0, 1), 80, 24));
+    let t = screen(&app_after("open", 0, 1), 80, 24);
+    let bar = text(t.backend().buffer()).lines().last().unwrap_or_default().to_owned();
+    assert!(bar.contains("q quit") && bar.contains("? help"), "the key bar keeps quit and help at 80 columns: {bar}");
+    snap!("first_open_seed1_80x24", t);
 }
 
 #[test]
