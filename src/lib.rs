@@ -7,6 +7,19 @@
 //! - [`train`]: the learning stage; [`operate`]: the operational stage;
 //! - [`plan`]: shortest paths and fewest turns; [`metrics`]: convergence and smoothness;
 //! - [`qfile`]: saved Q-tables.
+//!
+//! ```
+//! use qmaze::learn::{Algorithm, Params};
+//! use qmaze::maze::presets;
+//! use qmaze::train::Trainer;
+//!
+//! let maze = presets::builtin("open").expect("built in").expect("valid");
+//! let params = Params { algorithm: Algorithm::Improved, alpha: 0.3, gamma: 0.8, ..Params::default() };
+//! let report = Trainer::new(&maze, params, 1).expect("solvable").train();
+//! assert!(report.converged);
+//! assert_eq!(report.path_length, report.shortest_length); // 30 moves on `open`
+//! println!("{} episodes, {} steps, {}", report.episodes, report.steps, report.smoothness);
+//! ```
 
 pub mod learn;
 pub mod maze;

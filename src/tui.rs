@@ -26,9 +26,10 @@ const FRAME: Duration = Duration::from_millis(33);
 ///
 /// # Errors
 /// The maze cannot be trained on, or the terminal fails.
-pub fn run(maze: Maze, params: Params, seed: u64, ascii: bool) -> anyhow::Result<()> {
+pub fn run(maze: Maze, params: Params, seed: u64, ascii: bool, keys: keymap::Keymap) -> anyhow::Result<()> {
     let color = std::env::var_os("NO_COLOR").is_none_or(|v| v.is_empty());
     let mut app = App::new(maze.clone(), params, seed, Looks { ascii, color });
+    app.keymap = keys;
     let handle = trainer::spawn(maze, params, seed)?;
     // SIGTERM (and SIGHUP) end the loop like `q`, so the terminal is restored then too
     let stop = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false));
@@ -74,7 +75,7 @@ pub fn run(maze: Maze, params: Params, seed: u64, ascii: bool) -> anyhow::Result
 pub fn handle_event(app: &mut App, ev: &Event, size: ratatui::layout::Size) -> Vec<trainer::TrainerCmd> {
     match ev {
         Event::Key(k) if k.kind != KeyEventKind::Release => {
-            keymap::action_of(k).map(|a| app.update(a)).unwrap_or_default()
+            app.keymap.action_of(k).map(|a| app.update(a)).unwrap_or_default()
         }
         Event::Mouse(m) if m.kind == MouseEventKind::Down(MouseButton::Left) => {
             if let Some(p) = cell_at(app, m.column, m.row, size) {

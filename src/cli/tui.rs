@@ -18,6 +18,20 @@ pub struct TuiArgs {
     /// Plain ASCII glyphs, for terminals without Unicode.
     #[arg(long)]
     pub ascii: bool,
+    /// Key bindings file [default: $XDG_CONFIG_HOME/qmaze/keys.toml or ~/.config/qmaze/keys.toml, if present].
+    #[arg(long, value_name = "FILE")]
+    pub keys: Option<std::path::PathBuf>,
+}
+
+/// The keys file named, or the default one if it exists.
+fn keys_file(given: Option<&std::path::Path>) -> Option<std::path::PathBuf> {
+    if let Some(p) = given {
+        return Some(p.to_path_buf());
+    }
+    let base = std::env::var_os("XDG_CONFIG_HOME")
+        .map(std::path::PathBuf::from)
+        .or_else(|| std::env::var_os("HOME").map(|h| std::path::PathBuf::from(h).join(".config")))?;
+    Some(base.join("qmaze").join("keys.toml")).filter(|p| p.exists())
 }
 
 /// Opens the live screen.
@@ -28,9 +42,17 @@ pub fn run(args: &TuiArgs) -> anyhow::Result<ExitCode> {
     let (maze, _) = presets::load_usable(&args.learn.maze)?;
     let params = args.learn.params();
     params.validate()?;
+    let keys = match keys_file(args.keys.as_deref()) {
+        None => crate::tui::keymap::Keymap::default(),
+        Some(path) => {
+            let name = path.display().to_string();
+            let src = std::fs::read_to_string(&path).map_err(|e| anyhow::anyhow!("{name}: cannot read: {e}"))?;
+            crate::tui::keymap::Keymap::with_overrides(&src, &name).map_err(anyhow::Error::msg)?
+        }
+    };
     if !std::io::stdout().is_terminal() || !std::io::stdin().is_terminal() {
         bail!("the live screen needs a terminal; for headless runs see `qmaze --help` (train, check, operate)");
     }
-    crate::tui::run(maze, params, args.learn.seed, args.ascii)?;
+    crate::tui::run(maze, params, args.learn.seed, args.ascii, keys)?;
     Ok(ExitCode::SUCCESS)
 }

@@ -32,7 +32,12 @@ impl Picker {
         let mut items: Vec<(String, String)> =
             qmaze::maze::presets::names().map(|n| (format!("{n} (built in)"), n.to_owned())).collect();
         let mut files: Vec<std::path::PathBuf> = std::fs::read_dir(dir)
-            .map(|d| d.filter_map(Result::ok).map(|e| e.path()).filter(|p| p.extension().is_some_and(|e| e == "toml")).collect())
+            .map(|d| {
+                d.filter_map(Result::ok)
+                    .map(|e| e.path())
+                    .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+                    .collect()
+            })
             .unwrap_or_default();
         files.sort();
         for f in files {
@@ -80,6 +85,8 @@ pub struct App {
     pub stage: Stage,
     /// Glyphs and colours.
     pub looks: Looks,
+    /// The key bindings.
+    pub keymap: super::keymap::Keymap,
     /// The user asked to quit.
     pub quit: bool,
 }
@@ -120,6 +127,7 @@ impl App {
             picker: None,
             message: None,
             stage: Stage::Learning,
+            keymap: super::keymap::Keymap::default(),
             looks,
             quit: false,
         }

@@ -82,14 +82,14 @@ impl Action {
 }
 
 /// One binding: the key, what it does, how the help says it, and whether the key bar shows it.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone)]
 pub struct Binding {
     /// The key.
     pub key: KeyCode,
     /// The action.
     pub action: Action,
     /// The key as shown.
-    pub label: &'static str,
+    pub label: std::borrow::Cow<'static, str>,
     /// What it does, in a few words.
     pub help: &'static str,
     /// Its short name on the one-line key bar, if it is there.
@@ -103,7 +103,7 @@ const fn b(
     help: &'static str,
     bar: Option<&'static str>,
 ) -> Binding {
-    Binding { key, action, label, help, bar }
+    Binding { key, action, label: std::borrow::Cow::Borrowed(label), help, bar }
 }
 
 /// The default bindings.
@@ -142,17 +142,85 @@ pub const DEFAULTS: &[Binding] = &[
     b(KeyCode::Char('q'), Action::Quit, "q", "quit", Some("quit")),
 ];
 
-/// The action of a key press, if any. Ctrl-C always quits.
-#[must_use]
-pub fn action_of(key: &KeyEvent) -> Option<Action> {
-    if key.modifiers.contains(KeyModifiers::CONTROL) {
-        return (key.code == KeyCode::Char('c')).then_some(Action::Quit);
-    }
-    DEFAULTS.iter().find(|b| b.key == key.code).map(|b| b.action)
+/// The bindings in force: the defaults, with a user's overrides applied.
+#[derive(Debug, Clone)]
+pub struct Keymap {
+    bindings: Vec<Binding>,
 }
 
-/// The bindings the help lists: one line per action (aliases such as hjkl fold into the
-/// arrow keys' line).
-pub fn help_lines() -> impl Iterator<Item = &'static Binding> {
-    DEFAULTS.iter().filter(|b| !matches!(b.key, KeyCode::Char('k' | 'j' | 'h' | 'l')))
+impl Default for Keymap {
+    fn default() -> Self {
+        Self { bindings: DEFAULTS.to_vec() }
+    }
+}
+
+/// A key bindings file: `[keys]` maps a key to an action, for example `"x" = "toggle-pause"`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct KeysFile {
+    keys: std::collections::BTreeMap<String, Action>,
+}
+
+/// Parses a key's name: one character, or `space`, `enter`, `esc`, `tab`, `up`, `down`,
+/// `left`, `right`, `f1`…`f12`.
+fn parse_key(name: &str) -> Option<KeyCode> {
+    let mut chars = name.chars();
+    if let (Some(c), None) = (chars.next(), chars.next()) {
+        return Some(KeyCode::Char(c));
+    }
+    Some(match name.to_ascii_lowercase().as_str() {
+        "space" => KeyCode::Char(' '),
+        "enter" => KeyCode::Enter,
+        "esc" => KeyCode::Esc,
+        "tab" => KeyCode::Tab,
+        "up" => KeyCode::Up,
+        "down" => KeyCode::Down,
+        "left" => KeyCode::Left,
+        "right" => KeyCode::Right,
+        f if f.starts_with('f') => KeyCode::F(f[1..].parse().ok().filter(|n| (1..=12).contains(n))?),
+        _ => return None,
+    })
+}
+
+impl Keymap {
+    /// The defaults with the bindings of a keys file applied: each key given is taken from
+    /// whatever it did and bound to its new action (the action's other keys stay).
+    ///
+    /// # Errors
+    /// TOML that is not a keys file, an unknown action or key name; with the file's name.
+    pub fn with_overrides(src: &str, path: &str) -> Result<Self, String> {
+        let file: KeysFile = toml::from_str(src).map_err(|e| {
+            let at = qmaze::maze::error::Location::of_offset(src, e.span().map_or(0, |s| s.start));
+            format!("{path}:{}:{}: {}", at.line, at.col, e.message().trim())
+        })?;
+        let mut map = Self::default();
+        for (name, action) in file.keys {
+            let key = parse_key(&name).ok_or_else(|| format!("{path}: unknown key {name:?} (one character, space, enter, esc, tab, up, down, left, right, f1-f12)"))?;
+            let help = DEFAULTS.iter().find(|b| b.action == action).map_or("", |b| b.help);
+            map.bindings.retain(|b| b.key != key);
+            map.bindings.push(Binding { key, action, label: std::borrow::Cow::Owned(name), help, bar: None });
+        }
+        Ok(map)
+    }
+
+    /// The action of a key press, if any. Ctrl-C always quits.
+    #[must_use]
+    pub fn action_of(&self, key: &KeyEvent) -> Option<Action> {
+        if key.modifiers.contains(KeyModifiers::CONTROL) {
+            return (key.code == KeyCode::Char('c')).then_some(Action::Quit);
+        }
+        self.bindings.iter().find(|b| b.key == key.code).map(|b| b.action)
+    }
+
+    /// The bindings the help lists (hjkl fold into the arrow keys' lines).
+    pub fn help_lines(&self) -> impl Iterator<Item = &Binding> {
+        self.bindings
+            .iter()
+            .filter(|b| !(matches!(b.key, KeyCode::Char('k' | 'j' | 'h' | 'l')) && b.help.starts_with("cursor")))
+    }
+
+    /// The bindings shown on the key bar.
+    pub fn bar(&self) -> impl Iterator<Item = (&Binding, &'static str)> {
+        self.bindings.iter().filter_map(|b| b.bar.map(|name| (b, name)))
+    }
 }

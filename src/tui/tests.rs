@@ -79,7 +79,7 @@ fn help_overlay_80x24() {
     app.update(Action::Help);
     let t = screen(&app, 80, 24);
     let shown = text(t.backend().buffer());
-    for b in super::keymap::help_lines() {
+    for b in app.keymap.help_lines() {
         assert!(shown.contains(b.help), "the help lists {:?}", b.help);
     }
     snap!("help_open_80x24", t);
@@ -203,7 +203,10 @@ fn thousands_of_random_keys_and_resizes_never_panic() {
                 row: rng.random_range(0..70),
                 modifiers: KeyModifiers::NONE,
             }),
-            2 => Event::Key(KeyEvent::new([KeyCode::Enter, KeyCode::Esc, KeyCode::Up, KeyCode::Down][rng.random_range(0..4)], KeyModifiers::NONE)),
+            2 => Event::Key(KeyEvent::new(
+                [KeyCode::Enter, KeyCode::Esc, KeyCode::Up, KeyCode::Down][rng.random_range(0..4)],
+                KeyModifiers::NONE,
+            )),
             _ => Event::Key(KeyEvent::new(KeyCode::Char(keys[rng.random_range(0..keys.len())]), KeyModifiers::NONE)),
         };
         for cmd in handle_event(&mut app, &ev, size) {
@@ -225,16 +228,29 @@ fn thousands_of_random_keys_and_resizes_never_panic() {
 
 #[test]
 fn every_action_has_a_key_and_keys_are_unique() {
-    use super::keymap::{DEFAULTS, action_of};
+    use super::keymap::{DEFAULTS, Keymap};
     let mut keys = std::collections::HashSet::new();
     for b in DEFAULTS {
         assert!(keys.insert(b.key), "{:?} bound twice", b.key);
     }
-    let press = |c| action_of(&KeyEvent::new(KeyCode::Char(c), KeyModifiers::NONE));
-    assert_eq!(press('q'), Some(Action::Quit));
-    assert_eq!(press('A'), Some(Action::AlphaUp));
-    assert_eq!(press('Z'), None);
-    assert_eq!(action_of(&KeyEvent::new(KeyCode::Char('c'), KeyModifiers::CONTROL)), Some(Action::Quit));
+    let map = Keymap::default();
+    let press = |m: &Keymap, c| m.action_of(&KeyEvent::new(KeyCode::Char(c), KeyModifiers::NONE));
+    assert_eq!(press(&map, 'q'), Some(Action::Quit));
+    assert_eq!(press(&map, 'A'), Some(Action::AlphaUp));
+    assert_eq!(press(&map, 'Z'), None);
+    assert_eq!(map.action_of(&KeyEvent::new(KeyCode::Char('c'), KeyModifiers::CONTROL)), Some(Action::Quit));
+    // a keys file rebinds: x pauses, q now steps, and the help says so
+    let custom = Keymap::with_overrides("[keys]\nx = \"toggle-pause\"\nq = \"step\"\nf2 = \"help\"\n", "keys.toml")
+        .expect("valid");
+    assert_eq!(press(&custom, 'x'), Some(Action::TogglePause));
+    assert_eq!(press(&custom, 'q'), Some(Action::Step));
+    assert_eq!(press(&custom, ' '), Some(Action::TogglePause), "the default key stays");
+    assert_eq!(custom.action_of(&KeyEvent::new(KeyCode::F(2), KeyModifiers::NONE)), Some(Action::Help));
+    assert!(custom.help_lines().any(|b| b.label == "x" && b.help == "pause / resume"));
+    let bad = Keymap::with_overrides("[keys]\nx = \"fly\"\n", "keys.toml").unwrap_err();
+    assert!(bad.starts_with("keys.toml:2:5: unknown variant `fly`"), "{bad}");
+    let bad = Keymap::with_overrides("[keys]\nctrl-x = \"quit\"\n", "keys.toml").unwrap_err();
+    assert!(bad.contains("unknown key \"ctrl-x\""), "{bad}");
 }
 
 #[test]
@@ -278,7 +294,9 @@ fn p_cycles_the_parts_of_improved_one_at_a_time() {
     let mut app = app_after("open", 0, 1);
     let cmds = app.update(Action::CycleParts);
     assert_eq!(app.params.algorithm, Algorithm::Improved, "p switches to improved");
-    assert!(matches!(cmds.last(), Some(TrainerCmd::Improvements(i)) if i.shaping == qmaze::learn::Shaping::Off && i.planning == 5 && i.adaptive));
+    assert!(
+        matches!(cmds.last(), Some(TrainerCmd::Improvements(i)) if i.shaping == qmaze::learn::Shaping::Off && i.planning == 5 && i.adaptive)
+    );
     let mut seen = std::collections::HashSet::new();
     for _ in 0..8 {
         let i = app.params.improved;
@@ -305,7 +323,10 @@ fn the_picker_opens_another_maze_and_reports_a_bad_one() {
     assert_eq!(app.maze.name, "close");
     assert!(matches!(cmds.as_slice(), [TrainerCmd::Maze(m)] if m.name == "close"));
     // a bad file: the error is shown, nothing else changes
-    app.picker = Some(super::app::Picker { items: vec![("bad".into(), "tests/invalid_mazes/two-starts.toml".into())], selected: 0 });
+    app.picker = Some(super::app::Picker {
+        items: vec![("bad".into(), "tests/invalid_mazes/two-starts.toml".into())],
+        selected: 0,
+    });
     assert!(app.pick(KeyCode::Enter).is_empty());
     assert_eq!(app.maze.name, "close");
     let shown = text(screen(&app, 120, 40).backend().buffer());

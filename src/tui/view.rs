@@ -15,7 +15,7 @@ use qmaze::learn::Algorithm;
 use qmaze::learn::qtable::best_of;
 
 use super::app::App;
-use super::keymap::{self, DEFAULTS};
+use super::keymap::Keymap;
 
 /// The smallest full layout.
 pub const MIN_WIDTH: u16 = 80;
@@ -51,7 +51,7 @@ pub fn draw(app: &App, area: Rect, buf: &mut Buffer) {
     let [top, body, bar] =
         Layout::vertical([Constraint::Length(1), Constraint::Min(0), Constraint::Length(1)]).areas(area);
     header(app, top, buf);
-    key_bar(bar, buf);
+    key_bar(&app.keymap, bar, buf);
     let maze_w = (app.maze.width() as u16 * 2 + 2).clamp(24, body.width.saturating_sub(40));
     let [left, right] = Layout::horizontal([Constraint::Length(maze_w), Constraint::Min(40)]).areas(body);
     let maze_h = (app.maze.height() as u16 + 2).min(left.height.saturating_sub(4));
@@ -71,7 +71,7 @@ pub fn draw(app: &App, area: Rect, buf: &mut Buffer) {
         picker(p, area, buf);
     }
     if app.help {
-        help(area, buf);
+        help(&app.keymap, area, buf);
     }
 }
 
@@ -88,7 +88,8 @@ fn picker(p: &super::app::Picker, area: Rect, buf: &mut Buffer) {
         .skip(first)
         .take(rows)
         .map(|(i, (name, _))| {
-            let style = if i == p.selected { Style::default().add_modifier(Modifier::REVERSED) } else { Style::default() };
+            let style =
+                if i == p.selected { Style::default().add_modifier(Modifier::REVERSED) } else { Style::default() };
             Line::styled(format!(" {name}"), style)
         })
         .collect();
@@ -117,14 +118,12 @@ fn stage_name(stage: super::trainer::Stage) -> &'static str {
     }
 }
 
-fn key_bar(area: Rect, buf: &mut Buffer) {
+fn key_bar(keymap: &Keymap, area: Rect, buf: &mut Buffer) {
     let mut spans = Vec::new();
-    for b in DEFAULTS {
-        if let Some(name) = b.bar {
-            spans.push(Span::raw(" "));
-            spans.push(Span::styled(b.label, Style::default().add_modifier(Modifier::REVERSED)));
-            spans.push(Span::raw(format!(" {name} ")));
-        }
+    for (b, name) in keymap.bar() {
+        spans.push(Span::raw(" "));
+        spans.push(Span::styled(b.label.as_ref(), Style::default().add_modifier(Modifier::REVERSED)));
+        spans.push(Span::raw(format!(" {name} ")));
     }
     spans.push(Span::raw(" a/A α g/G γ e/E ε"));
     Line::from(spans).render(area, buf);
@@ -284,7 +283,8 @@ fn curve(app: &App, area: Rect, buf: &mut Buffer, name: &str, value: fn(&super::
     };
     let points: Vec<(f64, f64)> = s.history.iter().map(|p| (p.episode as f64, value(p))).collect();
     let x_max = points.last().map_or(1.0, |p| p.0).max(1.0);
-    let (y_min, y_max) = points.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| (lo.min(p.1), hi.max(p.1)));
+    let (y_min, y_max) =
+        points.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| (lo.min(p.1), hi.max(p.1)));
     let (y_min, y_max) = if y_max > y_min { (y_min.min(0.0), y_max) } else { (y_min - 1.0, y_max + 1.0) };
     let marks: Vec<[(f64, f64); 2]> = s.marks.iter().map(|&e| [(e as f64, y_min), (e as f64, y_max)]).collect();
     let mut sets = vec![
@@ -305,8 +305,8 @@ fn curve(app: &App, area: Rect, buf: &mut Buffer, name: &str, value: fn(&super::
         .render(area, buf);
 }
 
-fn help(area: Rect, buf: &mut Buffer) {
-    let entries: Vec<String> = keymap::help_lines().map(|b| format!("{:>6}  {:<22}", b.label, b.help)).collect();
+fn help(keymap: &Keymap, area: Rect, buf: &mut Buffer) {
+    let entries: Vec<String> = keymap.help_lines().map(|b| format!("{:>6}  {:<22}", b.label, b.help)).collect();
     // one column when it fits, else two side by side
     let rows = if entries.len() as u16 + 2 <= area.height { entries.len() } else { entries.len().div_ceil(2) };
     let lines: Vec<Line> = (0..rows)
