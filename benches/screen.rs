@@ -42,8 +42,10 @@ fn app_for(maze: qmaze::maze::Maze, episodes: u64) -> App {
 fn frames(c: &mut Criterion) {
     let open = app_for(presets::builtin("open").expect("built in").expect("valid"), 100);
     let big = app_for(generate::random_obstacles(512, 512, 50_000, 1).expect("maze"), 1);
+    let mut zoomed = big.clone();
+    zoomed.zoom = true;
     let mut g = c.benchmark_group("frame");
-    for (name, app) in [("open_120x40", &open), ("maze512_120x40", &big)] {
+    for (name, app) in [("open_120x40", &open), ("maze512_120x40", &big), ("maze512_zoomed_120x40", &zoomed)] {
         let mut t = Terminal::new(TestBackend::new(120, 40)).expect("terminal");
         g.bench_function(name, |b| b.iter(|| t.draw(|f| f.render_widget(black_box(app), f.area())).map(|_| ())));
     }

@@ -75,6 +75,8 @@ pub struct App {
     pub arrows: bool,
     /// Greedy path on.
     pub path: bool,
+    /// Zoomed out: the whole maze, several cells to a screen cell.
+    pub zoom: bool,
     /// The help overlay is open.
     pub help: bool,
     /// The maze picker, when open.
@@ -123,6 +125,7 @@ impl App {
             heatmap: true,
             arrows: true,
             path: true,
+            zoom: false,
             help: false,
             picker: None,
             message: None,
@@ -238,6 +241,10 @@ impl App {
             }
             Action::ToggleArrows => {
                 self.arrows = !self.arrows;
+                vec![]
+            }
+            Action::ToggleZoom => {
+                self.zoom = !self.zoom;
                 vec![]
             }
             Action::TogglePath => {

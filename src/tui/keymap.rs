@@ -52,6 +52,8 @@ pub enum Action {
     ToggleArrows,
     /// Greedy path on or off.
     TogglePath,
+    /// Zoom out to the whole maze (aggregated cells) or back.
+    ToggleZoom,
     /// Cursor up.
     CursorUp,
     /// Cursor down.
@@ -129,6 +131,7 @@ pub const DEFAULTS: &[Binding] = &[
     b(KeyCode::Char('H'), Action::ToggleHeatmap, "H", "heatmap on/off", None),
     b(KeyCode::Char('V'), Action::ToggleArrows, "V", "policy arrows on/off", None),
     b(KeyCode::Char('P'), Action::TogglePath, "P", "greedy path on/off", None),
+    b(KeyCode::Char('z'), Action::ToggleZoom, "z", "zoom out / in", None),
     b(KeyCode::Up, Action::CursorUp, "↑/k", "cursor up", None),
     b(KeyCode::Char('k'), Action::CursorUp, "k", "cursor up", None),
     b(KeyCode::Down, Action::CursorDown, "↓/j", "cursor down", None),

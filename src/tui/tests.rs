@@ -99,6 +99,24 @@ fn moving_obstacles_and_moving_target_screens() {
 }
 
 #[test]
+fn a_big_maze_scrolls_with_the_cursor_and_zooms_out_whole() {
+    let maze = qmaze::maze::generate::random_obstacles(64, 64, 600, 5).expect("maze");
+    let mut w = Worker::new(maze.clone(), Params::default(), 1).expect("world");
+    w.apply(TrainerCmd::Episode);
+    let mut snap = w.snapshot();
+    snap.steps_per_sec = 0.0;
+    let mut app = App::new(maze, Params::default(), 1, COLOR);
+    app.receive(Box::new(snap));
+    app.cursor = Pos::new(60, 60);
+    let scrolled = text(screen(&app, 120, 40).backend().buffer());
+    assert!(scrolled.contains("(60,60)"), "the inspector follows the cursor");
+    app.update(Action::ToggleZoom);
+    let t = screen(&app, 120, 40);
+    assert!(text(t.backend().buffer()).contains("(2 x 2 cells a square"), "64 rows into 34: two cells a square");
+    snap!("zoomed_random64_seed1_ep1_120x40", t);
+}
+
+#[test]
 fn heatmap_colours_follow_the_values() {
     let app = app_after("open", 200, 1);
     let t = screen(&app, 120, 40);

@@ -57,7 +57,14 @@ pub fn draw(app: &App, area: Rect, buf: &mut Buffer) {
     let maze_h = (app.maze.height() as u16 + 2).min(left.height.saturating_sub(4));
     let [maze_area, legend_area, _] =
         Layout::vertical([Constraint::Length(maze_h), Constraint::Length(4), Constraint::Min(0)]).areas(left);
-    let block = title(&app.maze.name);
+    let k = maze::scale(
+        app,
+        usize::from(maze_area.width.saturating_sub(2) / 2),
+        usize::from(maze_area.height.saturating_sub(2)),
+    );
+    let name =
+        if k > 1 { format!("{} ({k} x {k} cells a square, z: zoom in)", app.maze.name) } else { app.maze.name.clone() };
+    let block = title(&name);
     let inner = block.inner(maze_area);
     block.render(maze_area, buf);
     maze::render(app, inner, buf);
@@ -193,7 +200,7 @@ fn parameters(app: &App, area: Rect, buf: &mut Buffer) {
 fn cursor_line(app: &App) -> String {
     let c = app.cursor;
     match app.snap.as_ref() {
-        _ if app.maze.is_wall(c) => format!("cell ({}, {}): wall", c.x, c.y),
+        _ if app.maze.is_wall(c) => format!("({},{}) wall", c.x, c.y),
         Some(s) => {
             let row = &s.values[app.maze.index(c)];
             let arrows = ["↑", "↓", "←", "→"];

@@ -103,11 +103,78 @@ pub fn origin(app: &App, cols: usize, rows: usize) -> (usize, usize) {
     (fit(app.cursor.x, app.maze.width(), cols), fit(app.cursor.y, app.maze.height(), rows))
 }
 
+/// Maze cells per screen cell (on each side) when zoomed out to fit `cols` × `rows`; 1 when the
+/// maze fits or zoom is off.
+#[must_use]
+pub fn scale(app: &App, cols: usize, rows: usize) -> usize {
+    if !app.zoom || cols == 0 || rows == 0 {
+        return 1;
+    }
+    app.maze.width().div_ceil(cols).max(app.maze.height().div_ceil(rows)).max(1)
+}
+
+/// Draws the whole maze, `k` × `k` cells to a screen cell: a wall only where all are walls, the
+/// heat of the block's best value, and the robot, target or an obstacle where one is inside.
+fn render_zoomed(app: &App, area: Rect, buf: &mut Buffer, k: usize) {
+    let g = if app.looks.ascii { &ASCII } else { &UNICODE };
+    let snap = app.snap.as_deref();
+    let range = if app.heatmap && app.looks.color { value_range(app) } else { None };
+    let (w, h) = (app.maze.width(), app.maze.height());
+    let block = |p: Pos| (p.x as usize / k, p.y as usize / k);
+    for by in 0..h.div_ceil(k).min(usize::from(area.height)) {
+        for bx in 0..w.div_ceil(k).min(usize::from(area.width / 2)) {
+            let (mut all_walls, mut best) = (true, f64::NEG_INFINITY);
+            for y in by * k..((by + 1) * k).min(h) {
+                for x in bx * k..((bx + 1) * k).min(w) {
+                    let p = Pos::new(x as u32, y as u32);
+                    if !app.maze.is_wall(p) {
+                        all_walls = false;
+                        if let Some(s) = snap {
+                            let row = &s.values[app.maze.index(p)];
+                            best = best.max(row[best_of(row)]);
+                        }
+                    }
+                }
+            }
+            let (x, y) = (area.x + (bx as u16) * 2, area.y + by as u16);
+            if all_walls {
+                buf.set_string(x, y, g.wall, Style::default());
+                continue;
+            }
+            let mut style = Style::default();
+            if let Some((lo, hi)) = range.filter(|_| best.is_finite()) {
+                style = style.bg(heat(best, lo, hi));
+            }
+            let mut text = " ";
+            if let Some(s) = snap {
+                if s.obstacles.iter().any(|&o| block(o) == (bx, by)) {
+                    text = g.obstacle;
+                }
+                if block(s.target) == (bx, by) {
+                    text = g.target;
+                }
+                if block(s.robot) == (bx, by) {
+                    text = g.robot;
+                }
+            }
+            if block(app.cursor) == (bx, by) {
+                style = style.add_modifier(Modifier::REVERSED);
+            }
+            buf.set_string(x, y, format!("{text:<2}"), style.add_modifier(Modifier::BOLD));
+        }
+    }
+}
+
 /// Draws the maze into `area`.
 pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
     let g = if app.looks.ascii { &ASCII } else { &UNICODE };
     let cols = usize::from(area.width / 2);
     let rows = usize::from(area.height);
+    let k = scale(app, cols, rows);
+    if k > 1 {
+        render_zoomed(app, area, buf, k);
+        return;
+    }
     let (ox, oy) = origin(app, cols, rows);
     let snap = app.snap.as_deref();
     let range = if app.heatmap && app.looks.color { value_range(app) } else { None };
