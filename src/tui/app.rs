@@ -106,6 +106,12 @@ pub const PARTS: [(bool, bool, bool); 8] = [
     (false, false, false),
 ];
 
+/// Flips a view switch; the trainer need not know.
+fn flip(switch: &mut bool) -> Vec<TrainerCmd> {
+    *switch = !*switch;
+    vec![]
+}
+
 /// Rates change by this much per key press.
 pub const RATE_STEP: f64 = 0.05;
 
@@ -161,10 +167,7 @@ impl App {
                 self.quit = true;
                 vec![]
             }
-            Action::Help => {
-                self.help = !self.help;
-                vec![]
-            }
+            Action::Help => flip(&mut self.help),
             Action::TogglePause => {
                 self.paused = !self.paused;
                 vec![TrainerCmd::SetPaused(self.paused)]
@@ -235,36 +238,18 @@ impl App {
                 self.seed = self.seed.wrapping_add(1);
                 vec![TrainerCmd::Seed(self.seed)]
             }
-            Action::ToggleHeatmap => {
-                self.heatmap = !self.heatmap;
-                vec![]
-            }
-            Action::ToggleArrows => {
-                self.arrows = !self.arrows;
-                vec![]
-            }
-            Action::ToggleZoom => {
-                self.zoom = !self.zoom;
-                vec![]
-            }
-            Action::TogglePath => {
-                self.path = !self.path;
-                vec![]
-            }
-            Action::CursorUp => {
-                self.move_cursor(0, -1);
-                vec![]
-            }
-            Action::CursorDown => {
-                self.move_cursor(0, 1);
-                vec![]
-            }
-            Action::CursorLeft => {
-                self.move_cursor(-1, 0);
-                vec![]
-            }
-            Action::CursorRight => {
-                self.move_cursor(1, 0);
+            Action::ToggleHeatmap => flip(&mut self.heatmap),
+            Action::ToggleArrows => flip(&mut self.arrows),
+            Action::ToggleZoom => flip(&mut self.zoom),
+            Action::TogglePath => flip(&mut self.path),
+            Action::CursorUp | Action::CursorDown | Action::CursorLeft | Action::CursorRight => {
+                let (dx, dy) = match action {
+                    Action::CursorUp => (0, -1),
+                    Action::CursorDown => (0, 1),
+                    Action::CursorLeft => (-1, 0),
+                    _ => (1, 0),
+                };
+                self.move_cursor(dx, dy);
                 vec![]
             }
         }
