@@ -21,6 +21,9 @@ use app::{App, Looks};
 /// Frames per second the screen is drawn at, whatever the training speed.
 const FRAME: Duration = Duration::from_millis(33);
 
+/// Input events handled between two frames at most.
+const MAX_EVENTS_PER_FRAME: u32 = 1000;
+
 /// Runs the app until the user quits. The terminal is restored on every exit, panic included
 /// (ratatui's hook).
 ///
@@ -38,29 +41,60 @@ pub fn run(maze: Maze, params: Params, seed: u64, ascii: bool, keys: keymap::Key
     }
     let mut terminal = ratatui::init();
     let _ = execute!(std::io::stdout(), EnableMouseCapture);
+    // Input is read on a thread of its own: on a terminal whose window was closed, crossterm's
+    // poll spins on end-of-file and never returns, and the loop below must keep its pace (to
+    // see the signal flags, and to notice the terminal is gone when a write fails).
+    let (input_tx, input) = std::sync::mpsc::channel::<Event>();
+    std::thread::Builder::new().name("input".into()).spawn(move || {
+        while let Ok(ev) = event::read() {
+            if input_tx.send(ev).is_err() {
+                return;
+            }
+        }
+    })?;
     let result = (|| -> anyhow::Result<()> {
-        let mut last = Instant::now();
-        while !app.quit && !stop.load(std::sync::atomic::Ordering::Relaxed) {
+        let mut heartbeat = Instant::now();
+        let stopping = || stop.load(std::sync::atomic::Ordering::Relaxed);
+        let mut size = terminal.size()?;
+        while !app.quit && !stopping() {
+            let frame_start = Instant::now();
             if let Some(snap) = handle.snapshots.try_iter().last() {
                 app.receive(snap);
             }
-            let mut size = terminal.size()?;
             terminal.draw(|f| f.render_widget(&app, f.area()))?;
-            // wait for input until the next frame is due, then take everything pending
-            let timeout = FRAME.saturating_sub(last.elapsed());
-            if event::poll(timeout)? {
-                while event::poll(Duration::ZERO)? {
-                    let ev = event::read()?;
-                    if let Event::Resize(w, h) = ev {
-                        size = ratatui::layout::Size::new(w, h);
+            // A frame with no change writes nothing: write something harmless once a second,
+            // so that a terminal that has gone away shows as a failed write.
+            if heartbeat.elapsed() >= Duration::from_secs(1) {
+                heartbeat = Instant::now();
+                execute!(std::io::stdout(), ratatui::crossterm::cursor::Hide)
+                    .map_err(|e| anyhow::anyhow!("the terminal has gone away: {e}"))?;
+            }
+            // wait for input until the next frame is due, then take what is pending (bounded)
+            let mut next = input.recv_timeout(FRAME.saturating_sub(frame_start.elapsed()));
+            let mut taken = 0;
+            loop {
+                match next {
+                    Ok(ev) => {
+                        if let Event::Resize(w, h) = ev {
+                            size = ratatui::layout::Size::new(w, h);
+                        }
+                        for cmd in handle_event(&mut app, &ev, size) {
+                            let _ = handle.commands.send(cmd);
+                        }
                     }
-                    for cmd in handle_event(&mut app, &ev, size) {
-                        let _ = handle.commands.send(cmd);
+                    Err(std::sync::mpsc::RecvTimeoutError::Timeout) => break,
+                    Err(std::sync::mpsc::RecvTimeoutError::Disconnected) => {
+                        anyhow::bail!("the terminal's input has closed")
                     }
                 }
-            }
-            if last.elapsed() >= FRAME {
-                last = Instant::now();
+                taken += 1;
+                if taken >= MAX_EVENTS_PER_FRAME || app.quit {
+                    break;
+                }
+                next = input.try_recv().map_err(|e| match e {
+                    std::sync::mpsc::TryRecvError::Empty => std::sync::mpsc::RecvTimeoutError::Timeout,
+                    std::sync::mpsc::TryRecvError::Disconnected => std::sync::mpsc::RecvTimeoutError::Disconnected,
+                });
             }
         }
         Ok(())
