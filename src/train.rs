@@ -84,6 +84,8 @@ struct Core {
     wall: Duration,
     /// Moves from each cell to the target on the static map (static target only).
     to_goal: Vec<u32>,
+    /// Real visits of each `(s, a)`, when counted (the screen's inspector); empty otherwise.
+    visits: Vec<[u32; 4]>,
 }
 
 /// A learning run.
@@ -131,6 +133,7 @@ impl Trainer {
             baseline,
             step_cap,
             wall: Duration::ZERO,
+            visits: Vec::new(),
             to_goal: if world.target_moves() { Vec::new() } else { plan::distances(maze, maze.target.start()) },
             world,
         };
@@ -203,6 +206,20 @@ impl Trainer {
         self.core.ep.steps
     }
 
+    /// Counts the real visits of every `(s, a)` from now on (off by default: headless runs do
+    /// not pay for it).
+    pub fn count_visits(&mut self) {
+        if self.core.visits.is_empty() {
+            self.core.visits = vec![[0; 4]; self.core.q.states()];
+        }
+    }
+
+    /// Real visits of `(s, a)` since [`Trainer::count_visits`], if counted.
+    #[must_use]
+    pub fn visits(&self, s: usize) -> Option<[u32; 4]> {
+        self.core.visits.get(s).copied()
+    }
+
     /// Changes α, γ or ε from the next update on (values are clamped to their ranges).
     pub fn set_rates(&mut self, alpha: f64, gamma: f64, epsilon: f64) {
         let p = &mut self.core.params;
@@ -252,6 +269,19 @@ impl Trainer {
         });
         core.wall += start.elapsed();
         last
+    }
+
+    /// Runs `n` episodes timed as one batch, handing each episode's stats to `each` (the
+    /// screen's learning curves) without a clock read per episode.
+    pub fn run_episodes_each(&mut self, n: u64, mut each: impl FnMut(&EpisodeStats)) {
+        let core = &mut self.core;
+        let start = Instant::now();
+        with_learner!(&mut self.learner, l => {
+            for _ in 0..n {
+                each(&run_episode_with(core, l));
+            }
+        });
+        core.wall += start.elapsed();
     }
 
     /// Runs episodes until convergence or the episode budget, and reports.
@@ -319,6 +349,7 @@ impl Trainer {
         c.conv = Convergence::default();
         c.ep = EpisodeRun::default();
         c.wall = Duration::ZERO;
+        c.visits.fill([0; 4]);
         c.explore = Explore::new(c.params.epsilon.start);
         with_learner!(&mut self.learner, l => l.forget());
     }
@@ -340,6 +371,9 @@ fn step_with<L: Learner>(c: &mut Core, l: &mut L) -> Tick {
     let outcome = c.world.step(&mut c.st, choice.action, &mut c.rng);
     let s2 = c.world.state(&c.st);
     let t = Transition { s, a: choice.action, reward: outcome.reward, s2, done: outcome.reached };
+    if let Some(v) = c.visits.get_mut(s) {
+        v[choice.action & 3] += 1;
+    }
     let update = l.learn(&mut c.q, &t, &ctx, &mut c.rng);
     c.ep.steps += 1;
     c.ep.ret += outcome.reward;
@@ -365,7 +399,11 @@ fn run_episode_with<L: Learner>(c: &mut Core, l: &mut L) -> EpisodeStats {
     if c.world.is_dynamic() || c.ep.active {
         while step_with(c, l).episode_end.is_none() {}
     } else {
-        run_static_episode(c, l);
+        if c.visits.is_empty() {
+            run_static_episode::<L, false>(c, l);
+        } else {
+            run_static_episode::<L, true>(c, l);
+        }
     }
     finish_episode(c)
 }
@@ -373,7 +411,8 @@ fn run_episode_with<L: Learner>(c: &mut Core, l: &mut L) -> EpisodeStats {
 /// A whole episode in a world where nothing moves: the same steps as [`step_with`] (a test
 /// holds them equal), without the moving parts' bookkeeping, so the loop-carried chain is only
 /// `Q row → move → next cell`.
-fn run_static_episode<L: Learner>(c: &mut Core, l: &mut L) {
+/// `VISITS` counts the real visits of each pair; a constant, so headless runs pay nothing.
+fn run_static_episode<L: Learner, const VISITS: bool>(c: &mut Core, l: &mut L) {
     c.world.reset(&mut c.st);
     l.begin_episode();
     c.explore = Explore::new(c.params.epsilon.at(c.counters.episodes));
@@ -390,6 +429,9 @@ fn run_static_episode<L: Learner>(c: &mut Core, l: &mut L) {
     let (next, cap) = (c.world.transitions(), c.step_cap);
     loop {
         let a = l.act(&q, s, &ctx, &mut rng).action;
+        if VISITS {
+            c.visits[s][a & 3] += 1;
+        }
         let s2 = next[s][a & 3] as usize;
         let done = s2 == goal;
         let reward = table[usize::from(s2 == s) | (usize::from(done) << 1)];
@@ -533,6 +575,26 @@ mod tests {
         }
         assert_eq!(by_step.q(), by_episode.q());
         assert_eq!(by_step.counters(), by_episode.counters());
+    }
+
+    #[test]
+    fn visits_are_counted_alike_by_step_and_by_episode() {
+        let maze = presets::builtin("open").expect("built in").expect("valid");
+        let mut a = Trainer::new(&maze, Params::default(), 3).expect("world");
+        assert_eq!(a.visits(0), None, "not counted unless asked");
+        a.count_visits();
+        let mut b = a.clone();
+        for _ in 0..4 {
+            while a.step().episode_end.is_none() {}
+            b.run_episode();
+        }
+        let total: u64 =
+            (0..a.q().states()).map(|s| a.visits(s).expect("counted").iter().map(|&v| u64::from(v)).sum::<u64>()).sum();
+        assert_eq!(total, a.counters().steps);
+        assert_eq!(
+            (0..256).map(|s| a.visits(s)).collect::<Vec<_>>(),
+            (0..256).map(|s| b.visits(s)).collect::<Vec<_>>()
+        );
     }
 
     #[test]

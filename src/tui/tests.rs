@@ -167,6 +167,7 @@ fn one_step_through_the_worker_moves_the_robot_once() {
     let s = w.snapshot();
     assert_eq!((s.steps, s.episode_steps, s.episodes), (1, 1, 0));
     assert_eq!(s.trail.len(), 1);
+    assert_eq!(s.visits[0].iter().sum::<u32>(), 1, "the inspector's visits count the one step from the start");
     w.apply(TrainerCmd::Episode);
     assert_eq!(w.snapshot().episodes, 1);
 }

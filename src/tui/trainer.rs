@@ -152,6 +152,24 @@ pub struct Snapshot {
     pub steps_per_sec: f64,
     /// The operational stage, when it is on.
     pub operation: Option<Operation>,
+    /// Real visits of each action in each cell of the slice shown.
+    pub visits: Vec<[u32; 4]>,
+}
+
+/// Adds an episode to the learning curves, thinning them to at most `HISTORY` points.
+fn record(history: &mut Vec<EpisodePoint>, stride: &mut u64, s: &qmaze::train::EpisodeStats) {
+    if s.episode.is_multiple_of(*stride) {
+        history.push(EpisodePoint { episode: s.episode, steps: s.steps, ret: s.ret, max_dq: s.max_dq });
+    }
+    if history.len() >= HISTORY {
+        // keep every other point and take half as many from now on
+        let mut k = 0;
+        history.retain(|_| {
+            k += 1;
+            k % 2 == 1
+        });
+        *stride *= 2;
+    }
 }
 
 /// The trainer's end of things, owned by its thread.
@@ -170,7 +188,8 @@ pub(crate) struct Worker {
 
 impl Worker {
     pub(crate) fn new(maze: Maze, params: Params, seed: u64) -> anyhow::Result<Self> {
-        let trainer = Trainer::new(&maze, params, seed)?;
+        let mut trainer = Trainer::new(&maze, params, seed)?;
+        trainer.count_visits();
         Ok(Self {
             maze,
             trainer,
@@ -186,7 +205,8 @@ impl Worker {
     }
 
     fn restart(&mut self, params: Params, seed: u64) {
-        if let Ok(t) = Trainer::new(&self.maze, params, seed) {
+        if let Ok(mut t) = Trainer::new(&self.maze, params, seed) {
+            t.count_visits();
             self.trainer = t;
             self.history.clear();
             self.marks.clear();
@@ -270,18 +290,7 @@ impl Worker {
     }
 
     fn record(&mut self, s: qmaze::train::EpisodeStats) {
-        if s.episode.is_multiple_of(self.stride) {
-            self.history.push(EpisodePoint { episode: s.episode, steps: s.steps, ret: s.ret, max_dq: s.max_dq });
-        }
-        if self.history.len() >= HISTORY {
-            // keep every other point and take half as many from now on
-            let mut k = 0;
-            self.history.retain(|_| {
-                k += 1;
-                k % 2 == 1
-            });
-            self.stride *= 2;
-        }
+        record(&mut self.history, &mut self.stride, &s);
     }
 
     /// Works for about one publishing period at the current speed.
@@ -296,10 +305,15 @@ impl Worker {
             }
             None => {
                 self.trail.clear();
+                // batches of episodes, doubled while a batch takes under a millisecond, so
+                // the clock is read rarely but a publish is never late by much
+                let mut batch = 1;
                 while started.elapsed() < PUBLISH_EVERY {
-                    let stats = self.trainer.run_episodes(1, false);
-                    if let Some(s) = stats {
-                        self.record(s);
+                    let t0 = Instant::now();
+                    let (history, stride) = (&mut self.history, &mut self.stride);
+                    self.trainer.run_episodes_each(batch, |s| record(history, stride, s));
+                    if t0.elapsed() < Duration::from_millis(1) {
+                        batch = (batch * 2).min(1 << 16);
                     }
                 }
             }
@@ -333,6 +347,7 @@ impl Worker {
         let cells = world.cells();
         let slice = world.state_of(0, st.target.cell);
         let values = t.q().rows()[slice..slice + cells].to_vec();
+        let visits = (slice..slice + cells).map(|s| t.visits(s).unwrap_or_default()).collect();
         let greedy = t.greedy_path();
         let baseline = t.baseline();
         let fewest = baseline.map(|b| b.fewest_turns).filter(|&f| f != usize::MAX);
@@ -359,6 +374,7 @@ impl Worker {
             history: self.history.clone(),
             marks: self.marks.clone(),
             steps_per_sec: self.rate.2,
+            visits,
             operation: self.operating.as_ref().map(|o| Operation {
                 runs: o.runs,
                 reached: o.reached,

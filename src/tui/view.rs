@@ -70,7 +70,7 @@ pub fn draw(app: &App, area: Rect, buf: &mut Buffer) {
     maze::render(app, inner, buf);
     legend(app, legend_area, buf);
     let [params, progress, chart] =
-        Layout::vertical([Constraint::Length(6), Constraint::Length(8), Constraint::Min(5)]).areas(right);
+        Layout::vertical([Constraint::Length(7), Constraint::Length(8), Constraint::Min(5)]).areas(right);
     parameters(app, params, buf);
     progress_panel(app, progress, buf);
     chart_panel(app, chart, buf);
@@ -193,6 +193,7 @@ fn parameters(app: &App, area: Rect, buf: &mut Buffer) {
         Line::from(format!("α {:.2}   γ {:.2}   ε {:.2}", p.alpha, p.gamma, p.epsilon.start)),
         Line::from(format!("seed {}   {states}", app.seed)),
         Line::from(cursor_line(app)),
+        Line::from(visits_line(app)),
     ];
     Paragraph::new(lines).block(title("Parameters")).render(area, buf);
 }
@@ -216,6 +217,13 @@ fn cursor_line(app: &App) -> String {
             )
         }
         None => format!("cell ({}, {})", c.x, c.y),
+    }
+}
+
+fn visits_line(app: &App) -> String {
+    match app.snap.as_ref().and_then(|s| s.visits.get(app.maze.index(app.cursor))) {
+        Some(v) if !app.maze.is_wall(app.cursor) => format!("visits ↑{} ↓{} ←{} →{}", v[0], v[1], v[2], v[3]),
+        _ => String::new(),
     }
 }
 
