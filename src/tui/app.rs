@@ -77,6 +77,8 @@ pub struct App {
     pub path: bool,
     /// Zoomed out: the whole maze, several cells to a screen cell.
     pub zoom: bool,
+    /// The view of a big maze follows the robot (else the cursor).
+    pub follow: bool,
     /// The help overlay is open.
     pub help: bool,
     /// The maze picker, when open.
@@ -132,6 +134,7 @@ impl App {
             arrows: true,
             path: true,
             zoom: false,
+            follow: true,
             help: false,
             picker: None,
             message: None,
@@ -241,6 +244,10 @@ impl App {
             Action::ToggleHeatmap => flip(&mut self.heatmap),
             Action::ToggleArrows => flip(&mut self.arrows),
             Action::ToggleZoom => flip(&mut self.zoom),
+            Action::Follow => {
+                self.follow = true;
+                vec![]
+            }
             Action::TogglePath => flip(&mut self.path),
             Action::CursorUp | Action::CursorDown | Action::CursorLeft | Action::CursorRight => {
                 let (dx, dy) = match action {
@@ -250,6 +257,7 @@ impl App {
                     _ => (1, 0),
                 };
                 self.move_cursor(dx, dy);
+                self.follow = false;
                 vec![]
             }
         }

@@ -54,6 +54,8 @@ pub enum Action {
     TogglePath,
     /// Zoom out to the whole maze (aggregated cells) or back.
     ToggleZoom,
+    /// The view follows the robot again (moving the cursor stops it).
+    Follow,
     /// Cursor up.
     CursorUp,
     /// Cursor down.
@@ -131,6 +133,7 @@ pub const DEFAULTS: &[Binding] = &[
     b(KeyCode::Char('H'), Action::ToggleHeatmap, "H", "heatmap on/off", None),
     b(KeyCode::Char('V'), Action::ToggleArrows, "V", "policy arrows on/off", None),
     b(KeyCode::Char('P'), Action::TogglePath, "P", "greedy path on/off", None),
+    b(KeyCode::Char('f'), Action::Follow, "f", "view follows the robot", None),
     b(KeyCode::Char('z'), Action::ToggleZoom, "z", "zoom out / in", None),
     b(KeyCode::Up, Action::CursorUp, "↑/k", "cursor up", None),
     b(KeyCode::Char('k'), Action::CursorUp, "k", "cursor up", None),

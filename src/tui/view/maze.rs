@@ -93,14 +93,18 @@ pub fn legend(ascii: bool) -> Vec<(&'static str, &'static str)> {
     ]
 }
 
-/// The top-left cell shown when the maze is larger than `cols` × `rows` cells: the cursor
-/// stays in view, centred when it can be.
+/// The top-left cell shown when the maze is larger than `cols` × `rows` cells: the robot (while
+/// the view follows it) or the cursor stays in view, centred when it can be.
 #[must_use]
 pub fn origin(app: &App, cols: usize, rows: usize) -> (usize, usize) {
     let fit = |pos: u32, size: usize, view: usize| {
         if size <= view { 0 } else { (pos as usize).saturating_sub(view / 2).min(size - view) }
     };
-    (fit(app.cursor.x, app.maze.width(), cols), fit(app.cursor.y, app.maze.height(), rows))
+    let centre = match app.snap.as_ref() {
+        Some(s) if app.follow => s.robot,
+        _ => app.cursor,
+    };
+    (fit(centre.x, app.maze.width(), cols), fit(centre.y, app.maze.height(), rows))
 }
 
 /// Maze cells per screen cell (on each side) when zoomed out to fit `cols` × `rows`; 1 when the
