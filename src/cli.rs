@@ -3,6 +3,7 @@
 pub mod check;
 pub mod generate;
 pub mod operate;
+pub mod sweep;
 pub mod train;
 pub mod tui;
 
@@ -37,6 +38,8 @@ pub enum Command {
     Train(train::TrainArgs),
     /// Run the operational stage with a saved Q-table.
     Operate(operate::OperateArgs),
+    /// Run an α × γ sweep over seeds, in parallel, and print the table.
+    Sweep(sweep::SweepArgs),
     /// Make a maze (random obstacles or a perfect maze) and print it as TOML.
     Generate(generate::GenerateArgs),
     /// List the built-in mazes.
@@ -112,7 +115,7 @@ impl LearnArgs {
     }
 }
 
-fn parse_algorithm(s: &str) -> Result<Algorithm, String> {
+pub(crate) fn parse_algorithm(s: &str) -> Result<Algorithm, String> {
     s.parse().map_err(|e: params::ParamError| e.0)
 }
 
@@ -120,7 +123,7 @@ fn parse_shaping(s: &str) -> Result<Shaping, String> {
     s.parse().map_err(|e: params::ParamError| e.0)
 }
 
-fn number(s: &str) -> Result<f64, String> {
+pub(crate) fn number(s: &str) -> Result<f64, String> {
     s.trim().parse::<f64>().map_err(|_| format!("{s:?} is not a number"))
 }
 
@@ -132,7 +135,7 @@ fn parse_gamma(s: &str) -> Result<f64, String> {
     check_unit("gamma", number(s)?).map_err(|e| e.0)
 }
 
-fn parse_epsilon(s: &str) -> Result<f64, String> {
+pub(crate) fn parse_epsilon(s: &str) -> Result<f64, String> {
     check_unit("epsilon", number(s)?).map_err(|e| e.0)
 }
 
@@ -153,6 +156,7 @@ pub fn run(cli: Cli) -> ExitCode {
         Some(Command::Train(a)) => train::run(&a),
         Some(Command::Operate(a)) => operate::run(&a),
         Some(Command::Generate(a)) => generate::run(&a),
+        Some(Command::Sweep(a)) => sweep::run(&a),
         Some(Command::Mazes) => {
             for (name, _) in presets::BUILTIN {
                 let maze = presets::builtin(name).and_then(Result::ok);

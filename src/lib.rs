@@ -6,7 +6,7 @@
 //! - [`learn`]: Q-learning, improved Q-learning and SARSA over one dense Q-table;
 //! - [`train`]: the learning stage; [`operate`]: the operational stage;
 //! - [`plan`]: shortest paths and fewest turns; [`metrics`]: convergence and smoothness;
-//! - [`qfile`]: saved Q-tables.
+//! - [`qfile`]: saved Q-tables; [`sweep`]: α × γ sweeps over seeds.
 //!
 //! ```
 //! use qmaze::learn::{Algorithm, Params};
@@ -27,5 +27,6 @@ pub mod metrics;
 pub mod operate;
 pub mod plan;
 pub mod qfile;
+pub mod sweep;
 pub mod train;
 pub mod world;

@@ -178,3 +178,48 @@ fn without_a_terminal_the_screen_refuses_clearly_and_help_lists_the_commands() {
     }
     assert!(Path::new(env!("CARGO_BIN_EXE_qmaze")).exists());
 }
+
+#[test]
+fn sweeps_parse_back_the_same_in_csv_and_json_with_any_number_of_jobs() {
+    let args = [
+        "sweep",
+        "--maze",
+        "close",
+        "--alphas",
+        "0.3,1",
+        "--gammas",
+        "0.5,0.8",
+        "--seeds",
+        "3",
+        "--max-episodes",
+        "500",
+    ];
+    let run = |format: &str, jobs: &str| {
+        let mut a = args.to_vec();
+        a.extend(["--format", format, "--jobs", jobs]);
+        let o = qmaze(&a);
+        assert!(o.status.success(), "{}", text(&o.stderr));
+        text(&o.stdout)
+    };
+    let csv = run("csv", "1");
+    let rows: Vec<Vec<String>> = csv.lines().skip(1).map(|l| l.split(',').map(str::to_owned).collect()).collect();
+    assert_eq!(rows.len(), 4, "one line per cell");
+    let json: serde_json::Value = serde_json::from_str(&run("json", "2")).expect("json");
+    let cells = json["cells"].as_array().expect("cells");
+    for (row, cell) in rows.iter().zip(cells) {
+        // every number but the wall time, in both formats, from 1 and from 2 jobs
+        assert_eq!(row[0].parse::<f64>().ok(), cell["alpha"].as_f64());
+        assert_eq!(row[1].parse::<f64>().ok(), cell["gamma"].as_f64());
+        assert_eq!(row[3].parse::<f64>().ok(), cell["converged"].as_f64());
+        assert_eq!(row[4].parse::<u64>().ok(), cell["episodes"].as_u64());
+        assert_eq!(row[7].parse::<u64>().ok(), cell["steps"].as_u64());
+        assert_eq!(row[10].parse::<u64>().ok(), cell["backups"].as_u64());
+        assert_eq!(Some(row[12].as_str()), cell["smoothness"].as_str());
+    }
+    let table = run("table", "2");
+    assert!(table.lines().nth(1).is_some_and(|l| l.contains("0.3") && l.contains('1')), "columns are α: {table}");
+    assert!(run("markdown", "1").contains("|---"));
+    let bad = qmaze(&["sweep", "--alphas", "0.5,1.5"]);
+    assert_eq!(bad.status.code(), Some(2));
+    assert!(text(&bad.stderr).contains("alpha must be in (0, 1], got 1.5"));
+}

@@ -1,0 +1,170 @@
+//! `qmaze sweep`
+
+use std::process::ExitCode;
+
+use clap::{Args, ValueEnum};
+
+use qmaze::learn::params::{self, check_alpha, check_unit};
+use qmaze::learn::{Algorithm, Epsilon, Params};
+use qmaze::maze::presets;
+use qmaze::sweep::{self, Sweep};
+
+/// How a sweep is printed.
+#[derive(Debug, Clone, Copy, ValueEnum)]
+pub enum Format {
+    /// Aligned text, rows γ and columns α.
+    Table,
+    /// A Markdown table, the same layout.
+    Markdown,
+    /// One line per cell.
+    Csv,
+    /// One JSON object.
+    Json,
+}
+
+/// Options of `sweep`.
+#[derive(Debug, Args)]
+pub struct SweepArgs {
+    /// A maze file, or a built-in maze's name.
+    #[arg(long, short, default_value = presets::DEFAULT)]
+    pub maze: String,
+    /// The learner: q, improved or sarsa.
+    #[arg(long, default_value = "q", value_parser = super::parse_algorithm)]
+    pub algorithm: Algorithm,
+    /// The α of each column, comma-separated, each in (0, 1].
+    #[arg(long, default_value = "0.1,0.2,0.3,0.4,0.5,0.6,0.7,0.8,0.9,1", value_parser = parse_alphas)]
+    pub alphas: Alphas,
+    /// The γ of each row, comma-separated, each in [0, 1].
+    #[arg(long, default_value = "0.5,0.6,0.7,0.8,0.9,1", value_parser = parse_gammas)]
+    pub gammas: Gammas,
+    /// Seeds per cell (1 to N).
+    #[arg(long, default_value_t = 10, value_parser = clap::value_parser!(u64).range(1..=1000))]
+    pub seeds: u64,
+    /// Output format.
+    #[arg(long, value_enum, default_value = "table")]
+    pub format: Format,
+    /// Threads (0: all cores). The results do not depend on it.
+    #[arg(long, default_value_t = 0)]
+    pub jobs: usize,
+    /// Exploration rate ε, in [0, 1].
+    #[arg(long, default_value_t = params::DEFAULT_EPSILON, value_parser = super::parse_epsilon, allow_negative_numbers = true)]
+    pub epsilon: f64,
+    /// The episode budget of each run.
+    #[arg(long, default_value_t = 2000, value_parser = clap::value_parser!(u64).range(1..))]
+    pub max_episodes: u64,
+    /// The step budget of each run.
+    #[arg(long, default_value_t = 20_000_000, value_parser = clap::value_parser!(u64).range(1..))]
+    pub max_steps: u64,
+}
+
+/// The α values of a sweep.
+#[derive(Debug, Clone)]
+pub struct Alphas(pub Vec<f64>);
+/// The γ values of a sweep.
+#[derive(Debug, Clone)]
+pub struct Gammas(pub Vec<f64>);
+
+fn list(s: &str, check: impl Fn(f64) -> Result<f64, String>) -> Result<Vec<f64>, String> {
+    let v: Vec<f64> = s.split(',').map(|x| super::number(x).and_then(&check)).collect::<Result<_, _>>()?;
+    if v.is_empty() { Err("give at least one value".into()) } else { Ok(v) }
+}
+
+fn parse_alphas(s: &str) -> Result<Alphas, String> {
+    list(s, |v| check_alpha(v).map_err(|e| e.0)).map(Alphas)
+}
+
+fn parse_gammas(s: &str) -> Result<Gammas, String> {
+    list(s, |v| check_unit("gamma", v).map_err(|e| e.0)).map(Gammas)
+}
+
+/// The cell's short text: median episodes, the share converged, the class.
+fn brief(c: &sweep::Cell) -> String {
+    if c.converged == 0.0 {
+        return "no-convergence".to_owned();
+    }
+    format!("{} ({:.0}%) {}", c.episodes, 100.0 * c.converged, c.smoothness)
+}
+
+/// The sweep as text in `format`.
+#[must_use]
+pub fn render(s: &Sweep, format: Format) -> String {
+    use std::fmt::Write as _;
+    let mut out = String::new();
+    match format {
+        Format::Json => out = serde_json::to_string(s).unwrap_or_default() + "\n",
+        Format::Csv => {
+            out.push_str("alpha,gamma,seeds,converged,episodes,episodes_min,episodes_max,steps,steps_min,steps_max,backups,wall_ms,smoothness\n");
+            for c in &s.cells {
+                let _ = writeln!(
+                    out,
+                    "{},{},{},{},{},{},{},{},{},{},{},{},{}",
+                    c.alpha,
+                    c.gamma,
+                    c.seeds,
+                    c.converged,
+                    c.episodes,
+                    c.episodes_range.0,
+                    c.episodes_range.1,
+                    c.steps,
+                    c.steps_range.0,
+                    c.steps_range.1,
+                    c.backups,
+                    c.wall_ms,
+                    c.smoothness
+                );
+            }
+        }
+        Format::Table | Format::Markdown => {
+            let md = matches!(format, Format::Markdown);
+            let mut rows: Vec<Vec<String>> =
+                vec![std::iter::once("γ \\ α".to_owned()).chain(s.alphas.iter().map(|a| a.to_string())).collect()];
+            for (r, g) in s.gammas.iter().enumerate() {
+                rows.push(
+                    std::iter::once(g.to_string()).chain((0..s.alphas.len()).map(|c| brief(s.cell(r, c)))).collect(),
+                );
+            }
+            let widths: Vec<usize> =
+                (0..rows[0].len()).map(|k| rows.iter().map(|r| r[k].chars().count()).max().unwrap_or(0)).collect();
+            let _ = writeln!(
+                out,
+                "{} on {}: median episodes to convergence (share of seeds converged), class",
+                s.algorithm, s.maze
+            );
+            for (i, row) in rows.iter().enumerate() {
+                let cells: Vec<String> = row.iter().zip(&widths).map(|(c, w)| format!("{c:<w$}")).collect();
+                if md {
+                    let _ = writeln!(out, "| {} |", cells.join(" | "));
+                    if i == 0 {
+                        let _ = writeln!(
+                            out,
+                            "|{}|",
+                            widths.iter().map(|w| "-".repeat(w + 2)).collect::<Vec<_>>().join("|")
+                        );
+                    }
+                } else {
+                    let _ = writeln!(out, "{}", cells.join("  "));
+                }
+            }
+        }
+    }
+    out
+}
+
+/// Runs the sweep and prints it.
+///
+/// # Errors
+/// A bad maze or parameter.
+pub fn run(args: &SweepArgs) -> anyhow::Result<ExitCode> {
+    let (maze, _) = presets::load_usable(&args.maze)?;
+    let base = Params {
+        algorithm: args.algorithm,
+        epsilon: Epsilon::fixed(args.epsilon),
+        max_episodes: args.max_episodes,
+        max_steps: args.max_steps,
+        ..Params::default()
+    };
+    base.validate()?;
+    let s = sweep::run(&maze, base, &args.alphas.0, &args.gammas.0, args.seeds, args.jobs)?;
+    print!("{}", render(&s, args.format));
+    Ok(ExitCode::SUCCESS)
+}

@@ -1,0 +1,165 @@
+//! α × γ sweeps: every cell of a grid of rates, trained over several seeds, in parallel.
+//!
+//! Each run is seeded by its seed number alone, so a cell's results do not depend on how many
+//! threads ran the sweep, nor in which order.
+
+use serde::Serialize;
+
+use crate::learn::Params;
+use crate::maze::Maze;
+use crate::metrics::{Report, Smoothness};
+use crate::train::Trainer;
+use crate::world::WorldError;
+
+/// One cell of a sweep: all its runs, summarised.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Cell {
+    /// α.
+    pub alpha: f64,
+    /// γ.
+    pub gamma: f64,
+    /// Seeds run.
+    pub seeds: u64,
+    /// Share of the seeds that converged, 0 to 1.
+    pub converged: f64,
+    /// Median episodes to convergence (over all runs; a run that did not converge counts its
+    /// whole budget).
+    pub episodes: u64,
+    /// Smallest and largest episodes.
+    pub episodes_range: (u64, u64),
+    /// Median environment steps.
+    pub steps: u64,
+    /// Smallest and largest steps.
+    pub steps_range: (u64, u64),
+    /// Median backups.
+    pub backups: u64,
+    /// Median wall time, in milliseconds.
+    pub wall_ms: f64,
+    /// The smoothness class of the median run (by episodes).
+    pub smoothness: Smoothness,
+}
+
+/// A whole sweep: rows γ, columns α (the paper's layout).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Sweep {
+    /// The maze's name.
+    pub maze: String,
+    /// The algorithm.
+    pub algorithm: String,
+    /// The α of each column.
+    pub alphas: Vec<f64>,
+    /// The γ of each row.
+    pub gammas: Vec<f64>,
+    /// Cells, row by row: `cells[row * alphas.len() + column]`.
+    pub cells: Vec<Cell>,
+}
+
+impl Sweep {
+    /// The cell at γ row `row`, α column `col`.
+    #[must_use]
+    pub fn cell(&self, row: usize, col: usize) -> &Cell {
+        &self.cells[row * self.alphas.len() + col]
+    }
+}
+
+fn median<T: Copy + PartialOrd>(v: &mut [T]) -> T {
+    v.sort_by(|a, b| a.partial_cmp(b).unwrap_or(std::cmp::Ordering::Equal));
+    v[v.len() / 2]
+}
+
+/// Summarises one cell's runs (at least one).
+#[must_use]
+pub fn summarise(alpha: f64, gamma: f64, runs: &[Report]) -> Cell {
+    let mut episodes: Vec<u64> = runs.iter().map(|r| r.episodes).collect();
+    let mut steps: Vec<u64> = runs.iter().map(|r| r.steps).collect();
+    let mut backups: Vec<u64> = runs.iter().map(|r| r.backups).collect();
+    let mut wall: Vec<f64> = runs.iter().map(|r| r.wall_ms).collect();
+    let mut by_episodes: Vec<&Report> = runs.iter().collect();
+    by_episodes.sort_by_key(|r| (r.episodes, r.seed));
+    let range = |v: &[u64]| (v.iter().copied().min().unwrap_or(0), v.iter().copied().max().unwrap_or(0));
+    Cell {
+        alpha,
+        gamma,
+        seeds: runs.len() as u64,
+        converged: runs.iter().filter(|r| r.converged).count() as f64 / runs.len().max(1) as f64,
+        episodes_range: range(&episodes),
+        steps_range: range(&steps),
+        episodes: median(&mut episodes),
+        steps: median(&mut steps),
+        backups: median(&mut backups),
+        wall_ms: median(&mut wall),
+        smoothness: by_episodes[by_episodes.len() / 2].smoothness,
+    }
+}
+
+/// Runs the sweep: every (α, γ) over seeds `1..=seeds`, on `jobs` threads (0: all cores).
+///
+/// # Errors
+/// The maze cannot be trained on, or the thread pool cannot start.
+pub fn run(
+    maze: &Maze,
+    base: Params,
+    alphas: &[f64],
+    gammas: &[f64],
+    seeds: u64,
+    jobs: usize,
+) -> Result<Sweep, SweepError> {
+    use rayon::prelude::*;
+    crate::world::World::new(maze)?;
+    let pool =
+        rayon::ThreadPoolBuilder::new().num_threads(jobs).build().map_err(|e| SweepError::Pool(e.to_string()))?;
+    let cells: Vec<(f64, f64)> = gammas.iter().flat_map(|&g| alphas.iter().map(move |&a| (a, g))).collect();
+    let seeds = seeds.max(1);
+    let runs: Vec<Report> = pool.install(|| {
+        (0..cells.len() as u64 * seeds)
+            .into_par_iter()
+            .map(|k| {
+                let (alpha, gamma) = cells[(k / seeds) as usize];
+                let params = Params { alpha, gamma, ..base };
+                Trainer::new(maze, params, k % seeds + 1).map(|mut t| t.train())
+            })
+            .collect::<Result<_, _>>()
+    })?;
+    let cells = cells.iter().zip(runs.chunks(seeds as usize)).map(|(&(a, g), r)| summarise(a, g, r)).collect();
+    Ok(Sweep {
+        maze: maze.name.clone(),
+        algorithm: base.algorithm.name().to_owned(),
+        alphas: alphas.to_vec(),
+        gammas: gammas.to_vec(),
+        cells,
+    })
+}
+
+/// Why a sweep could not run.
+#[derive(Debug, thiserror::Error)]
+pub enum SweepError {
+    /// The maze.
+    #[error(transparent)]
+    World(#[from] WorldError),
+    /// The threads.
+    #[error("cannot start the sweep's threads: {0}")]
+    Pool(String),
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::maze::presets;
+
+    #[test]
+    fn cells_do_not_depend_on_the_number_of_threads() {
+        let maze = presets::builtin("close").expect("built in").expect("valid");
+        let p = Params { max_episodes: 400, ..Params::default() };
+        let strip = |mut s: Sweep| {
+            s.cells.iter_mut().for_each(|c| c.wall_ms = 0.0);
+            s
+        };
+        let one = strip(run(&maze, p, &[0.3, 1.0], &[0.5, 0.9], 3, 1).expect("sweep"));
+        let two = strip(run(&maze, p, &[0.3, 1.0], &[0.5, 0.9], 3, 2).expect("sweep"));
+        assert_eq!(one, two);
+        assert_eq!(one.cells.len(), 4);
+        assert_eq!(one.cell(1, 0).alpha, 0.3);
+        assert_eq!(one.cell(1, 0).gamma, 0.9, "rows are γ, columns α");
+        assert!(one.cells.iter().all(|c| c.seeds == 3 && (0.0..=1.0).contains(&c.converged)));
+    }
+}
