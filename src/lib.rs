@@ -25,6 +25,7 @@ pub mod learn;
 pub mod maze;
 pub mod metrics;
 pub mod operate;
+pub mod paper;
 pub mod plan;
 pub mod qfile;
 pub mod sweep;
