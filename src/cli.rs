@@ -3,6 +3,7 @@
 pub mod check;
 pub mod generate;
 pub mod operate;
+pub mod paper;
 pub mod sweep;
 pub mod train;
 pub mod tui;
@@ -38,6 +39,8 @@ pub enum Command {
     Train(train::TrainArgs),
     /// Run the operational stage with a saved Q-table.
     Operate(operate::OperateArgs),
+    /// Rerun the paper's Tables 1–4 (plain and improved) and write a Markdown report.
+    Paper(paper::PaperArgs),
     /// Run an α × γ sweep over seeds, in parallel, and print the table.
     Sweep(sweep::SweepArgs),
     /// Make a maze (random obstacles or a perfect maze) and print it as TOML.
@@ -157,6 +160,7 @@ pub fn run(cli: Cli) -> ExitCode {
         Some(Command::Operate(a)) => operate::run(&a),
         Some(Command::Generate(a)) => generate::run(&a),
         Some(Command::Sweep(a)) => sweep::run(&a),
+        Some(Command::Paper(a)) => paper::run(&a),
         Some(Command::Mazes) => {
             for (name, _) in presets::BUILTIN {
                 let maze = presets::builtin(name).and_then(Result::ok);

@@ -223,3 +223,39 @@ fn sweeps_parse_back_the_same_in_csv_and_json_with_any_number_of_jobs() {
     assert_eq!(bad.status.code(), Some(2));
     assert!(text(&bad.stderr).contains("alpha must be in (0, 1], got 1.5"));
 }
+
+#[test]
+fn the_paper_report_names_every_table_and_cell_of_the_paper() {
+    let d = dir("paper");
+    let out = d.join("report.md");
+    let o = qmaze(&["paper", "--seeds", "1", "--max-steps", "20000", "--out", out.to_str().expect("utf-8")]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let report = std::fs::read_to_string(&out).expect("written");
+    for t in qmaze::paper::tables() {
+        assert!(report.contains(&format!("## {}: {} ({} obstacles)", t.name, t.maze, t.obstacles)), "{}", t.name);
+        let section = report.split(&format!("## {}:", t.name)).nth(1).expect("section");
+        let section = section.split("\n## ").next().unwrap_or_default();
+        for (r, g) in t.gammas.iter().enumerate() {
+            let rows: Vec<&str> = section.lines().filter(|l| l.starts_with(&format!("| γ {g} |"))).collect();
+            assert_eq!(rows.len(), 2, "{} γ {g}: a row for Q and one for improved", t.name);
+            for row in rows {
+                let cells: Vec<&str> = row.split(" | ").skip(1).collect();
+                assert_eq!(cells.len(), t.alphas.len(), "{} γ {g}", t.name);
+                for (c, time) in t.times[r].iter().enumerate() {
+                    assert!(
+                        cells[c].trim_start().starts_with(&format!("{time} / ")),
+                        "{} γ {g} α {}: {}",
+                        t.name,
+                        t.alphas[c],
+                        cells[c]
+                    );
+                }
+            }
+        }
+    }
+    assert!(
+        report.contains("**α = 1**")
+            && report.contains("**Smooth paths**")
+            && report.contains("**Improved against plain**")
+    );
+}

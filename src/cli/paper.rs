@@ -1,0 +1,177 @@
+//! `qmaze paper`: the paper's Tables 1–4 rerun, as a Markdown report.
+
+use std::fmt::Write as _;
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use anyhow::Context as _;
+use clap::Args;
+
+use qmaze::learn::{Algorithm, Params};
+use qmaze::maze::presets;
+use qmaze::metrics::Smoothness;
+use qmaze::paper::{self, SMOOTH_PAIRS, Table, Time};
+use qmaze::sweep::{self, Sweep};
+
+/// Options of `paper`.
+#[derive(Debug, Args)]
+pub struct PaperArgs {
+    /// Write the report here (written aside, then renamed) instead of to stdout.
+    #[arg(long, value_name = "FILE")]
+    pub out: Option<PathBuf>,
+    /// Seeds per cell.
+    #[arg(long, default_value_t = 10, value_parser = clap::value_parser!(u64).range(1..=1000))]
+    pub seeds: u64,
+    /// Threads (0: all cores).
+    #[arg(long, default_value_t = 0)]
+    pub jobs: usize,
+    /// The episode budget of each run.
+    #[arg(long, default_value_t = 3000, value_parser = clap::value_parser!(u64).range(1..))]
+    pub max_episodes: u64,
+    /// The step budget of each run (the paper's "long time" cells run to it).
+    #[arg(long, default_value_t = 300_000, value_parser = clap::value_parser!(u64).range(1..))]
+    pub max_steps: u64,
+}
+
+/// Both learners' sweeps of one table.
+struct Rerun {
+    table: Table,
+    q: Sweep,
+    improved: Sweep,
+}
+
+fn cell_text(paper: Time, c: &sweep::Cell) -> String {
+    let ours = if c.converged == 0.0 {
+        "no-convergence".to_owned()
+    } else {
+        format!("{:.2} ms, {} ep, {:.0}%, {}", c.wall_ms, c.episodes, 100.0 * c.converged, c.smoothness)
+    };
+    format!("{paper} / {ours}")
+}
+
+fn grid(out: &mut String, table: &Table, s: &Sweep) {
+    let head: Vec<String> = table.alphas.iter().map(|a| format!("α {a}")).collect();
+    let _ = writeln!(out, "| γ \\ α | {} |", head.join(" | "));
+    let _ = writeln!(out, "|---|{}|", vec!["---"; head.len()].join("|"));
+    for (r, g) in table.gammas.iter().enumerate() {
+        let cells: Vec<String> = (0..table.alphas.len()).map(|c| cell_text(table.times[r][c], s.cell(r, c))).collect();
+        let _ = writeln!(out, "| γ {g} | {} |", cells.join(" | "));
+    }
+}
+
+/// The report.
+fn report(runs: &[Rerun], args: &PaperArgs) -> String {
+    let mut out = String::new();
+    let _ = writeln!(out, "# The paper's α × γ experiments, rerun by qmaze\n");
+    let _ = writeln!(
+        out,
+        "Each cell: the paper's time (MATLAB, its machine) / ours: median wall time, median episodes to convergence, the share of {} seeds that converged, and the smoothness class of the median run. Budgets per run: {} episodes, {} steps (the paper's \"long time\" cells run to them). Rows γ, columns α, as in the paper.\n",
+        args.seeds, args.max_episodes, args.max_steps
+    );
+    for r in runs {
+        let t = &r.table;
+        let _ = writeln!(out, "## {}: {} ({} obstacles)\n", t.name, t.maze, t.obstacles);
+        for (name, s) in [("Q-learning", &r.q), ("Improved Q-learning", &r.improved)] {
+            let _ = writeln!(out, "### {name}\n");
+            grid(&mut out, t, s);
+            out.push('\n');
+        }
+    }
+    conclusions(&mut out, runs);
+    out
+}
+
+fn conclusions(out: &mut String, runs: &[Rerun]) {
+    let _ = writeln!(out, "## The paper's conclusions, checked\n");
+    // α = 1
+    let at_one: Vec<&sweep::Cell> = runs
+        .iter()
+        .flat_map(|r| {
+            r.table
+                .alphas
+                .iter()
+                .position(|&a| a == 1.0)
+                .map(|c| (0..r.table.gammas.len()).map(move |row| r.q.cell(row, c)))
+        })
+        .flatten()
+        .collect();
+    let converged = at_one.iter().filter(|c| c.converged > 0.5).count();
+    let failing: Vec<String> = at_one.iter().filter(|c| c.converged <= 0.5).map(|c| format!("γ {}", c.gamma)).collect();
+    let _ = writeln!(
+        out,
+        "- **α = 1** (the paper: 5–15 hours, or \"long time\"): here Q-learning converges (in most seeds) in {converged} of {} α = 1 cells across the tables; not at {}. In a deterministic grid, α = 1 takes each sample in full, which is exact.",
+        at_one.len(),
+        if failing.is_empty() { "any".to_owned() } else { failing.join(", ") }
+    );
+    // smooth pairs, on Table 2 (open)
+    if let Some(r) = runs.iter().find(|r| r.table.name == "Table 2") {
+        let mut lines = Vec::new();
+        for (a, g) in SMOOTH_PAIRS {
+            let (Some(col), Some(row)) =
+                (r.table.alphas.iter().position(|&x| x == a), r.table.gammas.iter().position(|&x| x == g))
+            else {
+                continue;
+            };
+            lines.push(format!(
+                "(α {a}, γ {g}): Q {}, improved {}",
+                r.q.cell(row, col).smoothness,
+                r.improved.cell(row, col).smoothness
+            ));
+        }
+        let smooth_here: Vec<String> =
+            r.q.cells
+                .iter()
+                .filter(|c| c.smoothness == Smoothness::Smooth)
+                .map(|c| format!("(α {}, γ {})", c.alpha, c.gamma))
+                .collect();
+        let _ = writeln!(out, "- **Smooth paths** at the paper's pairs, on open: {}.", lines.join("; "));
+        let _ = writeln!(
+            out,
+            "  Cells whose median Q-learning run is smooth here: {}.",
+            if smooth_here.is_empty() { "none".to_owned() } else { smooth_here.join(", ") }
+        );
+    }
+    // improved against plain
+    let (mut fewer_steps, mut faster, mut both) = (0, 0, 0);
+    for r in runs {
+        for (q, i) in r.q.cells.iter().zip(&r.improved.cells) {
+            if q.converged > 0.5 && i.converged > 0.5 {
+                both += 1;
+                fewer_steps += usize::from(i.steps < q.steps);
+                faster += usize::from(i.wall_ms < q.wall_ms);
+            }
+        }
+    }
+    let _ = writeln!(
+        out,
+        "- **Improved against plain** (the paper claims it faster, then finds Q faster in time): of the {both} cells where both converge, improved needs fewer environment steps in {fewer_steps} and less wall time in {faster}. Each of its steps costs 1 + 5 backups."
+    );
+}
+
+/// Runs every table for both learners and writes the report.
+///
+/// # Errors
+/// A report that cannot be written.
+pub fn run(args: &PaperArgs) -> anyhow::Result<ExitCode> {
+    let mut runs = Vec::new();
+    for table in paper::tables() {
+        let maze = presets::builtin(table.maze).context("a paper maze is built in")??;
+        let sweep_of = |algorithm| {
+            let base =
+                Params { algorithm, max_episodes: args.max_episodes, max_steps: args.max_steps, ..Params::default() };
+            sweep::run(&maze, base, &table.alphas, &table.gammas, args.seeds, args.jobs)
+        };
+        let (q, improved) = (sweep_of(Algorithm::Q)?, sweep_of(Algorithm::Improved)?);
+        runs.push(Rerun { table, q, improved });
+    }
+    let text = report(&runs, args);
+    match &args.out {
+        None => print!("{text}"),
+        Some(path) => {
+            qmaze::qfile::write_atomic(path, text.as_bytes())
+                .with_context(|| format!("cannot write {}", path.display()))?;
+            eprintln!("report written to {}", path.display());
+        }
+    }
+    Ok(ExitCode::SUCCESS)
+}
