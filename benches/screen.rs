@@ -7,6 +7,10 @@
 //! The terminal app is part of the binary; its modules are included here by path.
 
 #[allow(dead_code)]
+#[path = "../src/palette.rs"]
+mod palette;
+
+#[allow(dead_code)]
 #[path = "../src/tui"]
 mod tui {
     pub mod app;

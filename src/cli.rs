@@ -4,6 +4,7 @@ pub mod check;
 pub mod generate;
 pub mod operate;
 pub mod paper;
+pub mod svg;
 pub mod sweep;
 pub mod train;
 pub mod tui;

@@ -1,6 +1,7 @@
 //! The `qmaze` binary: parse the command line and dispatch.
 
 mod cli;
+mod palette;
 mod tui;
 
 use std::process::ExitCode;

@@ -59,8 +59,29 @@ fn grid(out: &mut String, table: &Table, s: &Sweep) {
     }
 }
 
+/// The SVG heatmap files written beside a report at `out`: (file, title, table, improved).
+fn figures(out: &std::path::Path, runs: &[Rerun]) -> Vec<(PathBuf, String, usize, bool)> {
+    let stem = out.file_stem().map_or_else(|| "report".to_owned(), |s| s.to_string_lossy().into_owned());
+    let mut v = Vec::new();
+    for (k, r) in runs.iter().enumerate() {
+        for improved in [false, true] {
+            let tag = if improved { "improved" } else { "q" };
+            let name = format!("{stem}-{}-{tag}.svg", r.table.name.to_lowercase().replace(' ', ""));
+            let title = format!(
+                "{}, {}: {}",
+                r.table.name,
+                r.table.maze,
+                if improved { "improved Q-learning" } else { "Q-learning" }
+            );
+            v.push((out.with_file_name(name), title, k, improved));
+        }
+    }
+    v
+}
+
 /// The report.
 fn report(runs: &[Rerun], args: &PaperArgs) -> String {
+    let figs = args.out.as_deref().map(|o| figures(o, runs)).unwrap_or_default();
     let mut out = String::new();
     let _ = writeln!(out, "# The paper's α × γ experiments, rerun by qmaze\n");
     let _ = writeln!(
@@ -68,13 +89,17 @@ fn report(runs: &[Rerun], args: &PaperArgs) -> String {
         "Each cell: the paper's time (MATLAB, its machine) / ours: median wall time, median episodes to convergence, the share of {} seeds that converged, and the smoothness class of the median run. Budgets per run: {} episodes, {} steps (the paper's \"long time\" cells run to them). Rows γ, columns α, as in the paper.\n",
         args.seeds, args.max_episodes, args.max_steps
     );
-    for r in runs {
+    for (k, r) in runs.iter().enumerate() {
         let t = &r.table;
         let _ = writeln!(out, "## {}: {} ({} obstacles)\n", t.name, t.maze, t.obstacles);
-        for (name, s) in [("Q-learning", &r.q), ("Improved Q-learning", &r.improved)] {
+        for (name, s, improved) in [("Q-learning", &r.q, false), ("Improved Q-learning", &r.improved, true)] {
             let _ = writeln!(out, "### {name}\n");
             grid(&mut out, t, s);
             out.push('\n');
+            if let Some((file, title, _, _)) = figs.iter().find(|f| f.2 == k && f.3 == improved) {
+                let file = file.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+                let _ = writeln!(out, "![{title}]({file})\n");
+            }
         }
     }
     conclusions(&mut out, runs);
@@ -168,9 +193,15 @@ pub fn run(args: &PaperArgs) -> anyhow::Result<ExitCode> {
     match &args.out {
         None => print!("{text}"),
         Some(path) => {
+            for (file, title, k, improved) in figures(path, &runs) {
+                let s = if improved { &runs[k].improved } else { &runs[k].q };
+                let svg = super::svg::heatmap(&title, s);
+                qmaze::qfile::write_atomic(&file, svg.as_bytes())
+                    .with_context(|| format!("cannot write {}", file.display()))?;
+            }
             qmaze::qfile::write_atomic(path, text.as_bytes())
                 .with_context(|| format!("cannot write {}", path.display()))?;
-            eprintln!("report written to {}", path.display());
+            eprintln!("report written to {}, with its heatmaps beside it", path.display());
         }
     }
     Ok(ExitCode::SUCCESS)

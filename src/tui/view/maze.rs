@@ -10,25 +10,12 @@ use qmaze::maze::Pos;
 
 use crate::tui::app::App;
 
-/// Viridis, dark to light: readable by colour-blind viewers and in greyscale.
-pub const VIRIDIS: [(u8, u8, u8); 10] = [
-    (68, 1, 84),
-    (72, 40, 120),
-    (62, 74, 137),
-    (49, 104, 142),
-    (38, 130, 142),
-    (31, 158, 137),
-    (53, 183, 121),
-    (109, 205, 89),
-    (180, 222, 44),
-    (253, 231, 37),
-];
+pub use crate::palette::VIRIDIS;
 
 /// The colour of `v` on a scale from `lo` to `hi`.
 #[must_use]
 pub fn heat(v: f64, lo: f64, hi: f64) -> Color {
-    let t = if hi > lo { ((v - lo) / (hi - lo)).clamp(0.0, 1.0) } else { 0.5 };
-    let (r, g, b) = VIRIDIS[((t * 9.0).round() as usize).min(9)];
+    let (r, g, b) = crate::palette::viridis(v, lo, hi);
     Color::Rgb(r, g, b)
 }
 
