@@ -258,4 +258,13 @@ fn the_paper_report_names_every_table_and_cell_of_the_paper() {
             && report.contains("**Smooth paths**")
             && report.contains("**Improved against plain**")
     );
+    for t in qmaze::paper::tables() {
+        for tag in ["q", "improved"] {
+            let name = format!("report-{}-{tag}.svg", t.name.to_lowercase().replace(' ', ""));
+            assert!(report.contains(&format!("]({name})")), "the report links {name}");
+            let svg = std::fs::read_to_string(d.join(&name)).expect("the heatmap is written beside the report");
+            assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"));
+            assert_eq!(svg.matches("<rect").count(), t.alphas.len() * t.gammas.len(), "{name}: a square per cell");
+        }
+    }
 }
