@@ -85,9 +85,9 @@ fn brief(c: &sweep::Cell) -> String {
     format!("{} ({:.0}%) {}", c.episodes, 100.0 * c.converged, c.smoothness)
 }
 
-/// The sweep as text in `format`.
+/// The sweep as text in `format`; `color` shades the table's cells by episodes (ANSI 24-bit).
 #[must_use]
-pub fn render(s: &Sweep, format: Format) -> String {
+pub fn render(s: &Sweep, format: Format, color: bool) -> String {
     use std::fmt::Write as _;
     let mut out = String::new();
     match format {
@@ -130,8 +130,24 @@ pub fn render(s: &Sweep, format: Format) -> String {
                 "{} on {}: median episodes to convergence (share of seeds converged), class",
                 s.algorithm, s.maze
             );
+            let shades = super::svg::shade(s);
             for (i, row) in rows.iter().enumerate() {
-                let cells: Vec<String> = row.iter().zip(&widths).map(|(c, w)| format!("{c:<w$}")).collect();
+                let cells: Vec<String> = row
+                    .iter()
+                    .zip(&widths)
+                    .enumerate()
+                    .map(|(k, (c, w))| {
+                        let text = format!("{c:<w$}");
+                        let shade = (color && !md && i > 0 && k > 0).then(|| shades[(i - 1) * s.alphas.len() + k - 1]);
+                        match shade {
+                            Some(Some((r, g, b))) => {
+                                let ink = if u16::from(r) + u16::from(g) > 250 { "0;0;0" } else { "255;255;255" };
+                                format!("\x1b[48;2;{r};{g};{b}m\x1b[38;2;{ink}m{text}\x1b[0m")
+                            }
+                            _ => text,
+                        }
+                    })
+                    .collect();
                 if md {
                     let _ = writeln!(out, "| {} |", cells.join(" | "));
                     if i == 0 {
@@ -165,6 +181,25 @@ pub fn run(args: &SweepArgs) -> anyhow::Result<ExitCode> {
     };
     base.validate()?;
     let s = sweep::run(&maze, base, &args.alphas.0, &args.gammas.0, args.seeds, args.jobs)?;
-    print!("{}", render(&s, args.format));
+    let color = std::io::IsTerminal::is_terminal(&std::io::stdout())
+        && std::env::var_os("NO_COLOR").is_none_or(|v| v.is_empty());
+    print!("{}", render(&s, args.format, color));
     Ok(ExitCode::SUCCESS)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_table_is_coloured_only_when_asked() {
+        let maze = presets::builtin("close").expect("built in").expect("valid");
+        let p = Params { max_episodes: 300, ..Params::default() };
+        let s = sweep::run(&maze, p, &[0.5, 1.0], &[0.9], 2, 1).expect("sweep");
+        let plain = render(&s, Format::Table, false);
+        let shaded = render(&s, Format::Table, true);
+        assert!(!plain.contains('\x1b'));
+        assert_eq!(shaded.matches("\x1b[48;2;").count(), 2, "one shaded cell per converged cell");
+        assert!(!render(&s, Format::Markdown, true).contains('\x1b'), "Markdown stays plain");
+    }
 }
