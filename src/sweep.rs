@@ -104,6 +104,22 @@ pub fn run(
     seeds: u64,
     jobs: usize,
 ) -> Result<Sweep, SweepError> {
+    run_with_progress(maze, base, alphas, gammas, seeds, jobs, &|| {})
+}
+
+/// [`run`], calling `done` after each run (from the worker threads), for a progress bar.
+///
+/// # Errors
+/// As [`run`].
+pub fn run_with_progress(
+    maze: &Maze,
+    base: Params,
+    alphas: &[f64],
+    gammas: &[f64],
+    seeds: u64,
+    jobs: usize,
+    done: &(dyn Fn() + Sync),
+) -> Result<Sweep, SweepError> {
     use rayon::prelude::*;
     crate::world::World::new(maze)?;
     let pool =
@@ -116,7 +132,9 @@ pub fn run(
             .map(|k| {
                 let (alpha, gamma) = cells[(k / seeds) as usize];
                 let params = Params { alpha, gamma, ..base };
-                Trainer::new(maze, params, k % seeds + 1).map(|mut t| t.train())
+                let report = Trainer::new(maze, params, k % seeds + 1).map(|mut t| t.train());
+                done();
+                report
             })
             .collect::<Result<_, _>>()
     })?;

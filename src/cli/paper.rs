@@ -179,16 +179,19 @@ fn conclusions(out: &mut String, runs: &[Rerun]) {
 /// A report that cannot be written.
 pub fn run(args: &PaperArgs) -> anyhow::Result<ExitCode> {
     let mut runs = Vec::new();
+    let total: u64 = paper::tables().iter().map(|t| (t.alphas.len() * t.gammas.len()) as u64 * args.seeds * 2).sum();
+    let bar = super::sweep::progress(total);
     for table in paper::tables() {
         let maze = presets::builtin(table.maze).context("a paper maze is built in")??;
         let sweep_of = |algorithm| {
             let base =
                 Params { algorithm, max_episodes: args.max_episodes, max_steps: args.max_steps, ..Params::default() };
-            sweep::run(&maze, base, &table.alphas, &table.gammas, args.seeds, args.jobs)
+            sweep::run_with_progress(&maze, base, &table.alphas, &table.gammas, args.seeds, args.jobs, &|| bar.inc(1))
         };
         let (q, improved) = (sweep_of(Algorithm::Q)?, sweep_of(Algorithm::Improved)?);
         runs.push(Rerun { table, q, improved });
     }
+    bar.finish_and_clear();
     let text = report(&runs, args);
     match &args.out {
         None => print!("{text}"),

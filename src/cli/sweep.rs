@@ -166,6 +166,17 @@ pub fn render(s: &Sweep, format: Format, color: bool) -> String {
     out
 }
 
+/// A progress bar on stderr for `runs` runs; indicatif draws it only on a terminal.
+#[must_use]
+pub fn progress(runs: u64) -> indicatif::ProgressBar {
+    let bar = indicatif::ProgressBar::with_draw_target(Some(runs), indicatif::ProgressDrawTarget::stderr());
+    bar.set_style(
+        indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} runs, {eta} left")
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+    );
+    bar
+}
+
 /// Runs the sweep and prints it.
 ///
 /// # Errors
@@ -180,7 +191,11 @@ pub fn run(args: &SweepArgs) -> anyhow::Result<ExitCode> {
         ..Params::default()
     };
     base.validate()?;
-    let s = sweep::run(&maze, base, &args.alphas.0, &args.gammas.0, args.seeds, args.jobs)?;
+    let runs = (args.alphas.0.len() * args.gammas.0.len()) as u64 * args.seeds;
+    let bar = progress(runs);
+    let s =
+        sweep::run_with_progress(&maze, base, &args.alphas.0, &args.gammas.0, args.seeds, args.jobs, &|| bar.inc(1))?;
+    bar.finish_and_clear();
     let color = std::io::IsTerminal::is_terminal(&std::io::stdout())
         && std::env::var_os("NO_COLOR").is_none_or(|v| v.is_empty());
     print!("{}", render(&s, args.format, color));
