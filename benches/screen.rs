@@ -15,6 +15,7 @@ mod palette;
 mod tui {
     pub mod app;
     pub mod keymap;
+    pub mod sweep_view;
     pub mod trainer;
     pub mod view;
 }

@@ -2,6 +2,7 @@
 
 pub mod app;
 pub mod keymap;
+pub mod sweep_view;
 pub mod trainer;
 pub mod view;
 
@@ -56,8 +57,22 @@ pub fn run(maze: Maze, params: Params, seed: u64, ascii: bool, keys: keymap::Key
         let mut heartbeat = Instant::now();
         let stopping = || stop.load(std::sync::atomic::Ordering::Relaxed);
         let mut size = terminal.size()?;
+        let mut sweep_cells = None;
         while !app.quit && !stopping() {
             let frame_start = Instant::now();
+            // the sweep view's cells arrive from their own thread; closing the view drops it
+            if std::mem::take(&mut app.sweep_requested) {
+                sweep_cells = Some(sweep_view::start(app.maze.clone(), app.params));
+            }
+            match (&mut app.sweep, &sweep_cells) {
+                (Some(view), Some(rx)) => {
+                    for (i, cell) in rx.try_iter() {
+                        view.cells[i] = Some(cell);
+                    }
+                }
+                (None, Some(_)) => sweep_cells = None,
+                _ => {}
+            }
             if let Some(snap) = handle.snapshots.try_iter().last() {
                 app.receive(snap);
             }
@@ -109,6 +124,14 @@ pub fn run(maze: Maze, params: Params, seed: u64, ascii: bool, keys: keymap::Key
 pub fn handle_event(app: &mut App, ev: &Event, size: ratatui::layout::Size) -> Vec<trainer::TrainerCmd> {
     match ev {
         Event::Key(k) if k.kind != KeyEventKind::Release => {
+            app.message = None;
+            // an open picker or sweep view takes the keys
+            if app.picker.is_some() {
+                return app.pick(k.code);
+            }
+            if app.sweep.is_some() {
+                return app.sweep_key(k.code);
+            }
             app.keymap.action_of(k).map(|a| app.update(a)).unwrap_or_default()
         }
         Event::Mouse(m) if m.kind == MouseEventKind::Down(MouseButton::Left) => {

@@ -249,6 +249,9 @@ fn the_paper_report_names_every_table_and_cell_of_the_paper() {
                         t.alphas[c],
                         cells[c]
                     );
+                    let ours = cells[c].split(" / ").nth(1).unwrap_or_default().trim_end_matches(" |").trim();
+                    let full = ours.contains(" ep, ") && ours.contains(" steps, ") && ours.contains(" ms");
+                    assert!(ours == "no-convergence" || full, "our figures: {ours}");
                 }
             }
         }

@@ -44,7 +44,14 @@ fn cell_text(paper: Time, c: &sweep::Cell) -> String {
     let ours = if c.converged == 0.0 {
         "no-convergence".to_owned()
     } else {
-        format!("{:.2} ms, {} ep, {:.0}%, {}", c.wall_ms, c.episodes, 100.0 * c.converged, c.smoothness)
+        format!(
+            "{:.2} ms, {} ep, {} steps, {:.0}%, {}",
+            c.wall_ms,
+            c.episodes,
+            c.steps,
+            100.0 * c.converged,
+            c.smoothness
+        )
     };
     format!("{paper} / {ours}")
 }
@@ -86,7 +93,7 @@ fn report(runs: &[Rerun], args: &PaperArgs) -> String {
     let _ = writeln!(out, "# The paper's α × γ experiments, rerun by qmaze\n");
     let _ = writeln!(
         out,
-        "Each cell: the paper's time (MATLAB, its machine) / ours: median wall time, median episodes to convergence, the share of {} seeds that converged, and the smoothness class of the median run. Budgets per run: {} episodes, {} steps (the paper's \"long time\" cells run to them). Rows γ, columns α, as in the paper.\n",
+        "Each cell: the paper's time (MATLAB, its machine) / ours: median wall time, median episodes and environment steps to convergence, the share of {} seeds that converged, and the smoothness class of the median run. Budgets per run: {} episodes, {} steps (the paper's \"long time\" cells run to them). Rows γ, columns α, as in the paper.\n",
         args.seeds, args.max_episodes, args.max_steps
     );
     for (k, r) in runs.iter().enumerate() {

@@ -83,6 +83,10 @@ pub struct App {
     pub help: bool,
     /// The maze picker, when open.
     pub picker: Option<Picker>,
+    /// The α × γ sweep view, when open.
+    pub sweep: Option<super::sweep_view::SweepView>,
+    /// A sweep should be started (the loop owns its thread).
+    pub sweep_requested: bool,
     /// A message for the user (an error), until the next key.
     pub message: Option<String>,
     /// Learning or operational.
@@ -137,6 +141,8 @@ impl App {
             follow: true,
             help: false,
             picker: None,
+            sweep: None,
+            sweep_requested: false,
             message: None,
             stage: Stage::Learning,
             keymap: super::keymap::Keymap::default(),
@@ -232,6 +238,11 @@ impl App {
                 cmds.push(TrainerCmd::Improvements(p.improved));
                 cmds
             }
+            Action::OpenSweep => {
+                self.sweep = Some(super::sweep_view::SweepView::default());
+                self.sweep_requested = true;
+                vec![]
+            }
             Action::OpenPicker => {
                 self.picker = Some(Picker::new(std::path::Path::new("mazes")));
                 vec![]
@@ -288,6 +299,28 @@ impl App {
                         vec![]
                     }
                 };
+            }
+            _ => {}
+        }
+        vec![]
+    }
+
+    /// A key while the sweep view is open: move, load the cell's α and γ, or close.
+    pub fn sweep_key(&mut self, key: ratatui::crossterm::event::KeyCode) -> Vec<TrainerCmd> {
+        use ratatui::crossterm::event::KeyCode;
+        let Some(view) = self.sweep.as_mut() else { return vec![] };
+        match key {
+            KeyCode::Up | KeyCode::Char('k') => view.select(-1, 0),
+            KeyCode::Down | KeyCode::Char('j') => view.select(1, 0),
+            KeyCode::Left | KeyCode::Char('h') => view.select(0, -1),
+            KeyCode::Right | KeyCode::Char('l') => view.select(0, 1),
+            KeyCode::Esc | KeyCode::Char('w' | 'q') => self.sweep = None,
+            KeyCode::Enter => {
+                let (alpha, gamma) = view.rates();
+                self.sweep = None;
+                self.params.alpha = alpha;
+                self.params.gamma = gamma;
+                return vec![self.rates()];
             }
             _ => {}
         }

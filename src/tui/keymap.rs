@@ -68,6 +68,8 @@ pub enum Action {
     ToggleStage,
     /// The maze picker.
     OpenPicker,
+    /// The α × γ sweep view of this maze.
+    OpenSweep,
     /// The help overlay.
     Help,
 }
@@ -143,6 +145,7 @@ pub const DEFAULTS: &[Binding] = &[
     b(KeyCode::Char('h'), Action::CursorLeft, "h", "cursor left", None),
     b(KeyCode::Right, Action::CursorRight, "→/l", "cursor right", None),
     b(KeyCode::Char('l'), Action::CursorRight, "l", "cursor right", None),
+    b(KeyCode::Char('w'), Action::OpenSweep, "w", "α × γ sweep view", None),
     b(KeyCode::Char('o'), Action::OpenPicker, "o", "open another maze", Some("maze")),
     b(KeyCode::Char('?'), Action::Help, "?", "help", Some("help")),
     b(KeyCode::Char('q'), Action::Quit, "q", "quit", Some("quit")),

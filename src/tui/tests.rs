@@ -220,7 +220,7 @@ fn thousands_of_random_keys_and_resizes_never_panic() {
     let maze = presets::builtin("moving-obstacles").expect("built in").expect("valid");
     let mut worker = Worker::new(maze.clone(), Params::default(), 3).expect("world");
     let mut app = App::new(maze, Params::default(), 3, Looks { ascii: true, color: false });
-    let keys: Vec<char> = " .n[]aAgGeE123rsHVPhjkl?x!mpo".chars().collect();
+    let keys: Vec<char> = " .n[]aAgGeE123rsHVPhjkl?x!mpowfz".chars().collect();
     let mut size = Size::new(80, 24);
     for i in 0..3000 {
         let ev = match rng.random_range(0..10) {
@@ -362,4 +362,49 @@ fn the_picker_opens_another_maze_and_reports_a_bad_one() {
     assert_eq!(app.maze.name, "close");
     let shown = text(screen(&app, 120, 40).backend().buffer());
     assert!(shown.contains("two-starts.toml:4:3: a second start S"), "{shown}");
+}
+
+#[test]
+fn the_picker_and_the_sweep_view_take_the_keys_while_open() {
+    let mut app = app_after("open", 0, 1);
+    let size = Size::new(120, 40);
+    let key = |c: KeyCode| Event::Key(KeyEvent::new(c, KeyModifiers::NONE));
+    handle_event(&mut app, &key(KeyCode::Char('o')), size);
+    assert!(app.picker.is_some());
+    handle_event(&mut app, &key(KeyCode::Down), size);
+    handle_event(&mut app, &key(KeyCode::Char('q')), size);
+    assert!(!app.quit && app.picker.is_none(), "q closes the picker, it does not quit");
+    assert_eq!(app.cursor, app.maze.start, "arrows moved the picker, not the cursor");
+    handle_event(&mut app, &key(KeyCode::Char('w')), size);
+    assert!(app.sweep.is_some() && app.sweep_requested);
+    handle_event(&mut app, &key(KeyCode::Right), size);
+    handle_event(&mut app, &key(KeyCode::Up), size);
+    let cmds = handle_event(&mut app, &key(KeyCode::Enter), size);
+    assert!(app.sweep.is_none());
+    // the view opens on γ 0.95, α 0.3: right, then up, is α 0.4, γ 0.9
+    assert_eq!((app.params.alpha, app.params.gamma), (0.4, 0.9), "the selected cell's rates are loaded");
+    assert_eq!(cmds, vec![TrainerCmd::Rates { alpha: 0.4, gamma: 0.9, epsilon: 0.1 }]);
+}
+
+#[test]
+fn sweep_view_fills_in_as_cells_finish() {
+    use super::sweep_view::{ALPHAS, GAMMAS, SweepView};
+    let mut app = app_after("open", 0, 1);
+    app.update(Action::OpenSweep);
+    let maze = app.maze.clone();
+    let mut view = SweepView::default();
+    // the first row and one more cell done, the rest pending
+    for (k, cell) in view.cells.iter_mut().enumerate().take(ALPHAS.len() + 3) {
+        let (r, c) = (k / ALPHAS.len(), k % ALPHAS.len());
+        let s = qmaze::sweep::run(&maze, Params::default(), &[ALPHAS[c]], &[GAMMAS[r]], 1, 1).expect("sweep");
+        *cell = Some(s.cells[0].clone());
+    }
+    for c in view.cells.iter_mut().flatten() {
+        c.wall_ms = 0.0;
+    }
+    app.sweep = Some(view);
+    let t = screen(&app, 120, 40);
+    let shown = text(t.backend().buffer());
+    assert!(shown.contains("(13/70 done)") && shown.contains('…'), "pending cells show as such");
+    snap!("sweep_view_open_seed1_120x40", t);
 }

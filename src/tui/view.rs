@@ -77,6 +77,9 @@ pub fn draw(app: &App, area: Rect, buf: &mut Buffer) {
     if let Some(p) = &app.picker {
         picker(p, area, buf);
     }
+    if let Some(v) = &app.sweep {
+        super::sweep_view::render(v, app.looks.color, area, buf);
+    }
     if app.help {
         help(&app.keymap, area, buf);
     }
