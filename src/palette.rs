@@ -14,6 +14,23 @@ pub const VIRIDIS: [(u8, u8, u8); 10] = [
     (253, 231, 37),
 ];
 
+/// Whether dark text reads better than light text on `rgb`.
+#[must_use]
+pub fn is_light((r, g, _): (u8, u8, u8)) -> bool {
+    u16::from(r) + u16::from(g) > 250
+}
+
+/// Shades for counts of episodes to convergence: fewer is lighter, over the range present;
+/// `None` (did not converge, or not done yet) stays `None`.
+#[must_use]
+pub fn fewer_is_lighter(episodes: &[Option<u64>]) -> Vec<Option<(u8, u8, u8)>> {
+    let (lo, hi) = episodes
+        .iter()
+        .flatten()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &e| (l.min(e as f64), h.max(e as f64)));
+    episodes.iter().map(|e| e.map(|e| viridis(lo + hi - e as f64, lo, hi))).collect()
+}
+
 /// The colour of `v` on a scale from `lo` to `hi` (the middle when they are equal).
 #[must_use]
 pub fn viridis(v: f64, lo: f64, hi: f64) -> (u8, u8, u8) {

@@ -149,15 +149,12 @@ fn cell_at(app: &App, col: u16, row: u16, size: ratatui::layout::Size) -> Option
     if size.width < view::MIN_WIDTH || size.height < view::MIN_HEIGHT {
         return None;
     }
-    let maze_w = (app.maze.width() as u16 * 2 + 2).clamp(24, size.width.saturating_sub(40));
-    let inner_w = maze_w - 2;
-    let maze_h = (app.maze.height() as u16 + 2).min(size.height.saturating_sub(2 + 4));
-    let inner_h = maze_h.saturating_sub(2);
-    let (x0, y0) = (1u16, 2u16);
-    if col < x0 || row < y0 || col >= x0 + inner_w || row >= y0 + inner_h {
+    let boxed = view::areas(app, ratatui::layout::Rect::new(0, 0, size.width, size.height)).maze;
+    let inner = ratatui::widgets::Block::bordered().inner(boxed);
+    if !inner.contains(ratatui::layout::Position::new(col, row)) {
         return None;
     }
-    let (ox, oy) = view::maze::origin(app, usize::from(inner_w / 2), usize::from(inner_h));
-    let p = Pos::new((ox + usize::from((col - x0) / 2)) as u32, (oy + usize::from(row - y0)) as u32);
+    let (ox, oy) = view::maze::origin(app, usize::from(inner.width / 2), usize::from(inner.height));
+    let p = Pos::new((ox + usize::from((col - inner.x) / 2)) as u32, (oy + usize::from(row - inner.y)) as u32);
     app.maze.contains(p).then_some(p)
 }

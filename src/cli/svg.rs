@@ -4,14 +4,13 @@ use std::fmt::Write as _;
 
 use qmaze::sweep::Sweep;
 
-use crate::palette::viridis;
+use crate::palette;
 
-/// Where a cell's colour comes from: fewer episodes are lighter; `None` did not converge.
+/// Each cell's colour: fewer episodes are lighter; `None` did not converge.
 #[must_use]
 pub fn shade(s: &Sweep) -> Vec<Option<(u8, u8, u8)>> {
-    let done: Vec<f64> = s.cells.iter().filter(|c| c.converged > 0.0).map(|c| c.episodes as f64).collect();
-    let (lo, hi) = done.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &e| (l.min(e), h.max(e)));
-    s.cells.iter().map(|c| (c.converged > 0.0).then(|| viridis(lo + hi - c.episodes as f64, lo, hi))).collect()
+    let episodes: Vec<Option<u64>> = s.cells.iter().map(|c| (c.converged > 0.0).then_some(c.episodes)).collect();
+    palette::fewer_is_lighter(&episodes)
 }
 
 /// An SVG heatmap of `s` titled `title`: rows γ, columns α, each cell its median episodes.
@@ -37,9 +36,9 @@ pub fn heatmap(title: &str, s: &Sweep) -> String {
             let x = left + c * cw;
             let cell = s.cell(r, c);
             let (fill, text, ink) = match shades[r * s.alphas.len() + c] {
-                Some((cr, cg, cb)) => {
-                    let light = u16::from(cr) + u16::from(cg) > 250;
-                    (format!("rgb({cr},{cg},{cb})"), cell.episodes.to_string(), if light { "black" } else { "white" })
+                Some(rgb @ (cr, cg, cb)) => {
+                    let ink = if palette::is_light(rgb) { "black" } else { "white" };
+                    (format!("rgb({cr},{cg},{cb})"), cell.episodes.to_string(), ink)
                 }
                 None => ("#bbbbbb".to_owned(), "no conv.".to_owned(), "black"),
             };

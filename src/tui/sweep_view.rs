@@ -78,8 +78,9 @@ pub fn render(v: &SweepView, color: bool, area: Rect, buf: &mut Buffer) {
     let w = (8 + cw * ALPHAS.len() as u16 + 2).min(area.width);
     let h = (GAMMAS.len() as u16 + 6).min(area.height);
     let popup = Rect { x: area.x + (area.width - w) / 2, y: area.y + (area.height - h) / 2, width: w, height: h };
-    let done: Vec<f64> = v.cells.iter().flatten().filter(|c| c.converged > 0.0).map(|c| c.episodes as f64).collect();
-    let (lo, hi) = done.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &e| (l.min(e), h.max(e)));
+    let episodes: Vec<Option<u64>> =
+        v.cells.iter().map(|c| c.as_ref().filter(|c| c.converged > 0.0).map(|c| c.episodes)).collect();
+    let shades = crate::palette::fewer_is_lighter(&episodes);
     let mut lines = vec![Line::from(format!(
         "median episodes over {SEEDS} seeds ({}/{} done); Enter loads α, γ",
         v.done(),
@@ -95,15 +96,15 @@ pub fn render(v: &SweepView, color: bool, area: Rect, buf: &mut Buffer) {
             let (text, mut style) = match cell {
                 None => ("  …".to_owned(), Style::default()),
                 Some(c) if c.converged == 0.0 => (" none".to_owned(), Style::default().fg(Color::Gray)),
-                Some(c) => {
-                    let style = if color {
-                        let (r, g, b) = crate::palette::viridis(lo + hi - c.episodes as f64, lo, hi);
-                        let ink = if u16::from(r) + u16::from(g) > 250 { Color::Black } else { Color::White };
-                        Style::default().bg(Color::Rgb(r, g, b)).fg(ink)
-                    } else {
-                        Style::default()
+                Some(cell) => {
+                    let style = match shades[r * ALPHAS.len() + c] {
+                        Some(rgb @ (red, green, blue)) if color => {
+                            let ink = if crate::palette::is_light(rgb) { Color::Black } else { Color::White };
+                            Style::default().bg(Color::Rgb(red, green, blue)).fg(ink)
+                        }
+                        _ => Style::default(),
                     };
-                    (format!("{:>6}", c.episodes), style)
+                    (format!("{:>6}", cell.episodes), style)
                 }
             };
             if (r, c) == v.selected {

@@ -34,6 +34,33 @@ fn title(text: &str) -> Block<'_> {
         .title(Span::styled(format!(" {text} "), Style::default().add_modifier(Modifier::BOLD)))
 }
 
+/// Where the full layout puts things (the mouse's hit-test reads the same).
+pub struct Areas {
+    /// The header line.
+    pub top: Rect,
+    /// The key bar.
+    pub bar: Rect,
+    /// The maze's box, borders included.
+    pub maze: Rect,
+    /// The legend under it.
+    pub legend: Rect,
+    /// The panels.
+    pub right: Rect,
+}
+
+/// The full layout of `area` (at least [`MIN_WIDTH`] × [`MIN_HEIGHT`]).
+#[must_use]
+pub fn areas(app: &App, area: Rect) -> Areas {
+    let [top, body, bar] =
+        Layout::vertical([Constraint::Length(1), Constraint::Min(0), Constraint::Length(1)]).areas(area);
+    let maze_w = (app.maze.width() as u16 * 2 + 2).clamp(24, body.width.saturating_sub(40));
+    let [left, right] = Layout::horizontal([Constraint::Length(maze_w), Constraint::Min(40)]).areas(body);
+    let maze_h = (app.maze.height() as u16 + 2).min(left.height.saturating_sub(4));
+    let [maze, legend, _] =
+        Layout::vertical([Constraint::Length(maze_h), Constraint::Length(4), Constraint::Min(0)]).areas(left);
+    Areas { top, bar, maze, legend, right }
+}
+
 /// Draws the whole screen.
 pub fn draw(app: &App, area: Rect, buf: &mut Buffer) {
     if area.width < MIN_WIDTH || area.height < MIN_HEIGHT {
@@ -48,15 +75,9 @@ pub fn draw(app: &App, area: Rect, buf: &mut Buffer) {
             .render(Rect { y, height: area.height - area.height / 2, ..area }, buf);
         return;
     }
-    let [top, body, bar] =
-        Layout::vertical([Constraint::Length(1), Constraint::Min(0), Constraint::Length(1)]).areas(area);
+    let Areas { top, bar, maze: maze_area, legend: legend_area, right } = areas(app, area);
     header(app, top, buf);
     key_bar(&app.keymap, bar, buf);
-    let maze_w = (app.maze.width() as u16 * 2 + 2).clamp(24, body.width.saturating_sub(40));
-    let [left, right] = Layout::horizontal([Constraint::Length(maze_w), Constraint::Min(40)]).areas(body);
-    let maze_h = (app.maze.height() as u16 + 2).min(left.height.saturating_sub(4));
-    let [maze_area, legend_area, _] =
-        Layout::vertical([Constraint::Length(maze_h), Constraint::Length(4), Constraint::Min(0)]).areas(left);
     let k = maze::scale(
         app,
         usize::from(maze_area.width.saturating_sub(2) / 2),

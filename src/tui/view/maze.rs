@@ -188,9 +188,9 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
             }
             if let (Some((lo, hi)), Some(s)) = (range, snap) {
                 let row = &s.values[i];
-                let bg = heat(row[best_of(row)], lo, hi);
-                let light = matches!(bg, Color::Rgb(r, g, _) if u16::from(r) + u16::from(g) > 250);
-                style = style.bg(bg).fg(if light { Color::Black } else { Color::White });
+                let rgb @ (r, g, b) = crate::palette::viridis(row[best_of(row)], lo, hi);
+                let ink = if crate::palette::is_light(rgb) { Color::Black } else { Color::White };
+                style = style.bg(Color::Rgb(r, g, b)).fg(ink);
             }
             if app.arrows
                 && let Some(s) = snap
