@@ -4,6 +4,7 @@
 //! Files are TOML ([`format`]); the paper's environments and the operational-stage mazes are
 //! built in ([`presets`]).
 
+pub mod edit;
 pub mod error;
 pub mod format;
 pub mod generate;

@@ -167,3 +167,18 @@ proptest! {
         let _ = parse_bytes(&bytes[..at], "t", "t");
     }
 }
+
+#[test]
+fn comments_are_told_from_walls_in_strings() {
+    let with: Vec<&str> =
+        presets::BUILTIN.iter().filter(|(_, src)| format::has_comments(src)).map(|(n, _)| *n).collect();
+    // every shipped map is full of `#` walls; only this one has comments
+    assert_eq!(with, ["moving-obstacles"]);
+    for (_, src) in presets::BUILTIN {
+        let maze = parse(src, "t", "t").expect("built in");
+        assert!(!format::has_comments(&format::write(&maze)), "what we write has none");
+    }
+    assert!(format::has_comments("name = \"a#b\" # here\n"));
+    assert!(!format::has_comments("name = \"a\\\"#b\"\nmap = \"\"\"\n#\"#\n\"\"\"\n"));
+    assert!(format::has_comments("name = 'x'\n#\n"));
+}

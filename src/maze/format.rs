@@ -376,6 +376,33 @@ fn segment_clear(ctx: &Ctx<'_>, maze: &Maze, a: Pos, b: Pos, span: &Range<usize>
     }
 }
 
+/// Whether TOML text has comments (a `#` outside strings), which [`write`] does not keep.
+#[must_use]
+pub fn has_comments(src: &str) -> bool {
+    let b = src.as_bytes();
+    let mut i = 0;
+    while i < b.len() {
+        match b[i] {
+            b'#' => return true,
+            q @ (b'"' | b'\'') => {
+                let long = b[i..].starts_with(if q == b'"' { b"\"\"\"" } else { b"\'\'\'" });
+                let close: &[u8] = if long { &b[i..i + 3] } else { &b[i..=i] };
+                i += close.len();
+                while i < b.len() && !b[i..].starts_with(close) {
+                    // a basic string's escape skips the next byte
+                    i += if q == b'"' && b[i] == b'\\' { 2 } else { 1 };
+                    if !long && b.get(i) == Some(&b'\n') {
+                        break;
+                    }
+                }
+                i += close.len();
+            }
+            _ => i += 1,
+        }
+    }
+    false
+}
+
 /// Writes a maze as TOML; [`parse`] gives the same maze back.
 #[must_use]
 pub fn write(maze: &Maze) -> String {
