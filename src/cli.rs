@@ -1,6 +1,7 @@
 //! The headless command line: `check`, `train`, `operate`, `generate`, `mazes`.
 
 pub mod check;
+pub mod edit;
 pub mod generate;
 pub mod operate;
 pub mod paper;
@@ -34,6 +35,8 @@ pub struct Cli {
 pub enum Command {
     /// Open the live training screen (what `qmaze` alone does, on the `open` maze).
     Tui(tui::TuiArgs),
+    /// Edit a maze file in the terminal (a new maze when FILE does not exist).
+    Edit(edit::EditArgs),
     /// Check maze files: valid with a summary, or the error with its line and column.
     Check(check::CheckArgs),
     /// Run the learning stage headless and report.
@@ -157,6 +160,7 @@ pub fn run(cli: Cli) -> ExitCode {
         None => tui::run(&cli.tui),
         Some(Command::Tui(a)) => tui::run(&a),
         Some(Command::Check(a)) => Ok(check::run(&a)),
+        Some(Command::Edit(a)) => edit::run(&a),
         Some(Command::Train(a)) => train::run(&a),
         Some(Command::Operate(a)) => operate::run(&a),
         Some(Command::Generate(a)) => generate::run(&a),

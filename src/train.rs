@@ -341,6 +341,16 @@ impl Trainer {
         }
     }
 
+    /// Takes over a Q-table learned elsewhere (on a maze of the same shape, after an edit):
+    /// `false`, and nothing changes, when its number of states differs.
+    pub fn adopt_q(&mut self, q: QTable) -> bool {
+        if q.states() != self.core.q.states() {
+            return false;
+        }
+        self.core.q = q;
+        true
+    }
+
     /// Starts learning afresh: a zero Q-table, no memory, the counters at zero; the RNG goes on.
     pub fn reset_learning(&mut self) {
         let c = &mut self.core;

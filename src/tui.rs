@@ -1,6 +1,7 @@
 //! The terminal app: the live training screen.
 
 pub mod app;
+pub mod editor;
 pub mod keymap;
 pub mod sweep_view;
 pub mod trainer;
@@ -25,15 +26,33 @@ const FRAME: Duration = Duration::from_millis(33);
 /// Input events handled between two frames at most.
 const MAX_EVENTS_PER_FRAME: u32 = 1000;
 
+/// What the app opens on.
+pub struct Start {
+    /// The maze to learn.
+    pub maze: Maze,
+    /// Its file, if it came from one.
+    pub file: Option<std::path::PathBuf>,
+    /// The editor, open first (`qmaze edit`); leaving it quits.
+    pub editor: Option<Box<editor::Editor>>,
+}
+
 /// Runs the app until the user quits. The terminal is restored on every exit, panic included
 /// (ratatui's hook).
 ///
 /// # Errors
 /// The maze cannot be trained on, or the terminal fails.
-pub fn run(maze: Maze, params: Params, seed: u64, ascii: bool, keys: keymap::Keymap) -> anyhow::Result<()> {
+pub fn run(start: Start, params: Params, seed: u64, ascii: bool, keys: keymap::Keymap) -> anyhow::Result<()> {
     let color = std::env::var_os("NO_COLOR").is_none_or(|v| v.is_empty());
+    let maze = start.maze;
     let mut app = App::new(maze.clone(), params, seed, Looks { ascii, color });
     app.keymap = keys;
+    app.maze_file = start.file;
+    if let Some(mut ed) = start.editor {
+        ed.learning = editor::states(&maze).map(|s| (maze.width(), maze.height(), s));
+        ed.alone = true;
+        app.editor = Some(*ed);
+        app.editing = true;
+    }
     let handle = trainer::spawn(maze, params, seed)?;
     // SIGTERM (and SIGHUP) end the loop like `q`, so the terminal is restored then too
     let stop = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false));
@@ -123,6 +142,18 @@ pub fn run(maze: Maze, params: Params, seed: u64, ascii: bool, keys: keymap::Key
 /// Turns one terminal event into state changes and trainer commands.
 pub fn handle_event(app: &mut App, ev: &Event, size: ratatui::layout::Size) -> Vec<trainer::TrainerCmd> {
     match ev {
+        Event::Key(k) if app.editing && k.kind != KeyEventKind::Release => {
+            if let Some(ed) = app.editor.as_mut() {
+                editor::keys::key(ed, k);
+            }
+            app.editor_exit()
+        }
+        Event::Mouse(m) if app.editing => {
+            if let Some(ed) = app.editor.as_mut() {
+                editor::keys::mouse(ed, m, size);
+            }
+            vec![]
+        }
         Event::Key(k) if k.kind != KeyEventKind::Release => {
             app.message = None;
             // an open picker or sweep view takes the keys
@@ -134,7 +165,7 @@ pub fn handle_event(app: &mut App, ev: &Event, size: ratatui::layout::Size) -> V
             }
             app.keymap.action_of(k).map(|a| app.update(a)).unwrap_or_default()
         }
-        Event::Mouse(m) if m.kind == MouseEventKind::Down(MouseButton::Left) => {
+        Event::Mouse(m) if m.kind == MouseEventKind::Down(MouseButton::Left) && app.picker.is_none() => {
             if let Some(p) = cell_at(app, m.column, m.row, size) {
                 app.cursor = p;
             }
@@ -151,10 +182,6 @@ fn cell_at(app: &App, col: u16, row: u16, size: ratatui::layout::Size) -> Option
     }
     let boxed = view::areas(app, ratatui::layout::Rect::new(0, 0, size.width, size.height)).maze;
     let inner = ratatui::widgets::Block::bordered().inner(boxed);
-    if !inner.contains(ratatui::layout::Position::new(col, row)) {
-        return None;
-    }
-    let (ox, oy) = view::maze::origin(app, usize::from(inner.width / 2), usize::from(inner.height));
-    let p = Pos::new((ox + usize::from((col - inner.x) / 2)) as u32, (oy + usize::from(row - inner.y)) as u32);
-    app.maze.contains(p).then_some(p)
+    let origin = view::maze::origin(app, usize::from(inner.width / 2), usize::from(inner.height));
+    view::maze::cell_at(&app.maze, inner, origin, col, row)
 }

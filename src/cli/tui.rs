@@ -23,6 +23,32 @@ pub struct TuiArgs {
     pub keys: Option<std::path::PathBuf>,
 }
 
+/// The key bindings: the defaults, with the keys file's (named, or the default one) applied.
+///
+/// # Errors
+/// A keys file that cannot be read or is not one.
+pub fn keymap(given: Option<&std::path::Path>) -> anyhow::Result<crate::tui::keymap::Keymap> {
+    Ok(match keys_file(given) {
+        None => crate::tui::keymap::Keymap::default(),
+        Some(path) => {
+            let name = path.display().to_string();
+            let src = std::fs::read_to_string(&path).map_err(|e| anyhow::anyhow!("{name}: cannot read: {e}"))?;
+            crate::tui::keymap::Keymap::with_overrides(&src, &name).map_err(anyhow::Error::msg)?
+        }
+    })
+}
+
+/// Fails unless both ends are a terminal.
+///
+/// # Errors
+/// Not a terminal.
+pub fn need_terminal() -> anyhow::Result<()> {
+    if !std::io::stdout().is_terminal() || !std::io::stdin().is_terminal() {
+        bail!("the live screen needs a terminal; for headless runs see `qmaze --help` (train, check, operate)");
+    }
+    Ok(())
+}
+
 /// The keys file named, or the default one if it exists.
 fn keys_file(given: Option<&std::path::Path>) -> Option<std::path::PathBuf> {
     if let Some(p) = given {
@@ -42,17 +68,10 @@ pub fn run(args: &TuiArgs) -> anyhow::Result<ExitCode> {
     let (maze, _) = presets::load_usable(&args.learn.maze)?;
     let params = args.learn.params();
     params.validate()?;
-    let keys = match keys_file(args.keys.as_deref()) {
-        None => crate::tui::keymap::Keymap::default(),
-        Some(path) => {
-            let name = path.display().to_string();
-            let src = std::fs::read_to_string(&path).map_err(|e| anyhow::anyhow!("{name}: cannot read: {e}"))?;
-            crate::tui::keymap::Keymap::with_overrides(&src, &name).map_err(anyhow::Error::msg)?
-        }
-    };
-    if !std::io::stdout().is_terminal() || !std::io::stdin().is_terminal() {
-        bail!("the live screen needs a terminal; for headless runs see `qmaze --help` (train, check, operate)");
-    }
-    crate::tui::run(maze, params, args.learn.seed, args.ascii, keys)?;
+    let keys = keymap(args.keys.as_deref())?;
+    need_terminal()?;
+    let file = std::path::Path::new(&args.learn.maze);
+    let start = crate::tui::Start { maze, file: file.exists().then(|| file.to_path_buf()), editor: None };
+    crate::tui::run(start, params, args.learn.seed, args.ascii, keys)?;
     Ok(ExitCode::SUCCESS)
 }

@@ -87,6 +87,12 @@ pub struct App {
     pub sweep: Option<super::sweep_view::SweepView>,
     /// A sweep should be started (the loop owns its thread).
     pub sweep_requested: bool,
+    /// The file the maze came from, if any (the editor saves there).
+    pub maze_file: Option<std::path::PathBuf>,
+    /// The maze editor: open while `editing`; kept when closed for training on unsaved edits.
+    pub editor: Option<super::editor::Editor>,
+    /// The editor is on screen.
+    pub editing: bool,
     /// A message for the user (an error), until the next key.
     pub message: Option<String>,
     /// Learning or operational.
@@ -143,6 +149,9 @@ impl App {
             picker: None,
             sweep: None,
             sweep_requested: false,
+            maze_file: None,
+            editor: None,
+            editing: false,
             message: None,
             stage: Stage::Learning,
             keymap: super::keymap::Keymap::default(),
@@ -173,7 +182,19 @@ impl App {
         let p = &mut self.params;
         match action {
             Action::Quit => {
-                self.quit = true;
+                match self.editor.as_mut().filter(|e| e.dirty()) {
+                    // edits trained on but never saved: the editor asks what to do with them
+                    Some(ed) => {
+                        ed.quit_app = true;
+                        ed.close(false);
+                        self.editing = true;
+                    }
+                    None => self.quit = true,
+                }
+                vec![]
+            }
+            Action::Edit => {
+                self.open_editor();
                 vec![]
             }
             Action::Help => flip(&mut self.help),
@@ -288,11 +309,13 @@ impl App {
                 self.picker = None;
                 return match qmaze::maze::presets::load_usable(&spec) {
                     Ok((maze, _)) => {
+                        let file = std::path::Path::new(&spec);
+                        self.maze_file = file.exists().then(|| file.to_path_buf());
                         self.cursor = maze.start;
                         self.maze = maze.clone();
                         self.stage = Stage::Learning;
                         self.snap = None;
-                        vec![TrainerCmd::Maze(Box::new(maze))]
+                        vec![TrainerCmd::Maze { maze: Box::new(maze), keep_q: false }]
                     }
                     Err(e) => {
                         self.message = Some(e.to_string());
@@ -325,6 +348,50 @@ impl App {
             _ => {}
         }
         vec![]
+    }
+
+    /// Opens the editor on the maze being learned: the one kept from before if it holds this
+    /// maze (with its undo history), else a new one on the maze's file.
+    pub fn open_editor(&mut self) {
+        let learning = super::editor::states(&self.maze).map(|s| (self.maze.width(), self.maze.height(), s));
+        if self.editor.as_ref().is_none_or(|e| e.maze != self.maze) {
+            let comments = self
+                .maze_file
+                .as_ref()
+                .and_then(|p| std::fs::read_to_string(p).ok())
+                .is_some_and(|src| qmaze::maze::format::has_comments(&src));
+            self.editor = Some(super::editor::Editor::new(self.maze.clone(), self.maze_file.clone(), comments));
+        }
+        if let Some(ed) = self.editor.as_mut() {
+            ed.learning = learning;
+            ed.quit_app = false;
+        }
+        self.editing = true;
+    }
+
+    /// What the editor asked for when it closed: back to the live screen, out of the app, or
+    /// training on the edited maze.
+    pub fn editor_exit(&mut self) -> Vec<TrainerCmd> {
+        let Some(ed) = self.editor.as_mut() else { return vec![] };
+        let Some(exit) = ed.exit.take() else { return vec![] };
+        self.editing = false;
+        match exit {
+            super::editor::Exit::Close => {
+                self.quit = ed.alone || ed.quit_app;
+                self.editor = None;
+                vec![]
+            }
+            super::editor::Exit::Train { maze, keep_q } => {
+                if !ed.dirty() {
+                    self.maze_file.clone_from(&ed.path);
+                }
+                self.cursor = maze.start;
+                self.maze = (*maze).clone();
+                self.stage = Stage::Learning;
+                self.snap = None;
+                vec![TrainerCmd::Maze { maze, keep_q }]
+            }
+        }
     }
 
     /// Takes a snapshot from the trainer.

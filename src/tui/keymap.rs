@@ -70,6 +70,8 @@ pub enum Action {
     OpenPicker,
     /// The α × γ sweep view of this maze.
     OpenSweep,
+    /// The maze editor, on this maze.
+    Edit,
     /// The help overlay.
     Help,
 }
@@ -147,6 +149,7 @@ pub const DEFAULTS: &[Binding] = &[
     b(KeyCode::Char('l'), Action::CursorRight, "l", "cursor right", None),
     b(KeyCode::Char('w'), Action::OpenSweep, "w", "α × γ sweep view", None),
     b(KeyCode::Char('o'), Action::OpenPicker, "o", "open another maze", Some("maze")),
+    b(KeyCode::Char('i'), Action::Edit, "i", "edit this maze", None),
     b(KeyCode::Char('?'), Action::Help, "?", "help", Some("help")),
     b(KeyCode::Char('q'), Action::Quit, "q", "quit", Some("quit")),
 ];

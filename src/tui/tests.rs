@@ -50,13 +50,20 @@ fn text(buf: &Buffer) -> String {
         .join("\n")
 }
 
+/// A snapshot of a screen, kept in `snapshots/` (the path is from the test's own file).
 macro_rules! snap {
     ($name:expr, $terminal:expr) => {
-        insta::with_settings!({ snapshot_path => "../../snapshots", prepend_module_to_snapshot => false }, {
+        snap!("../../snapshots", $name, $terminal)
+    };
+    ($dir:literal, $name:expr, $terminal:expr) => {
+        insta::with_settings!({ snapshot_path => $dir, prepend_module_to_snapshot => false }, {
             insta::assert_snapshot!($name, $terminal.backend());
         });
     };
 }
+
+#[path = "tests/editor.rs"]
+mod editor;
 
 #[test]
 fn first_screen_open_80x24() {
@@ -352,7 +359,7 @@ fn the_picker_opens_another_maze_and_reports_a_bad_one() {
     let cmds = app.pick(KeyCode::Enter);
     assert!(app.picker.is_none());
     assert_eq!(app.maze.name, "close");
-    assert!(matches!(cmds.as_slice(), [TrainerCmd::Maze(m)] if m.name == "close"));
+    assert!(matches!(cmds.as_slice(), [TrainerCmd::Maze { maze: m, keep_q: false }] if m.name == "close"));
     // a bad file: the error is shown, nothing else changes
     app.picker = Some(super::app::Picker {
         items: vec![("bad".into(), "tests/invalid_mazes/two-starts.toml".into())],

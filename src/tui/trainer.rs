@@ -60,8 +60,9 @@ pub enum TrainerCmd {
     Seed(u64),
     /// Switch between the learning and the operational stage.
     Stage(Stage),
-    /// Learn on another maze, from scratch.
-    Maze(Box<Maze>),
+    /// Learn on another maze: from scratch, or keeping the Q-table when `keep_q` and the new
+    /// maze has as many states (an edited maze of the same shape).
+    Maze { maze: Box<Maze>, keep_q: bool },
 }
 
 /// The two stages of the paper.
@@ -230,10 +231,14 @@ impl Worker {
                 self.record(stats);
                 self.trail.clear();
             }
-            TrainerCmd::Maze(maze) => {
+            TrainerCmd::Maze { maze, keep_q } => {
                 self.maze = *maze;
                 self.operating = None;
+                let q = keep_q.then(|| self.trainer.q().clone());
                 self.restart(*self.trainer.params(), self.trainer.seed());
+                if let Some(q) = q {
+                    self.trainer.adopt_q(q);
+                }
             }
             TrainerCmd::Stage(Stage::Learning) => self.operating = None,
             TrainerCmd::Stage(Stage::Operational) => {

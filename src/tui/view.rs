@@ -75,6 +75,10 @@ pub fn draw(app: &App, area: Rect, buf: &mut Buffer) {
             .render(Rect { y, height: area.height - area.height / 2, ..area }, buf);
         return;
     }
+    if let Some(ed) = app.editor.as_ref().filter(|_| app.editing) {
+        super::editor::view::render(ed, app.looks, area, buf);
+        return;
+    }
     let Areas { top, bar, maze: maze_area, legend: legend_area, right } = areas(app, area);
     header(app, top, buf);
     key_bar(&app.keymap, bar, buf);

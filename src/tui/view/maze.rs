@@ -34,15 +34,30 @@ pub fn value_range(app: &App) -> Option<(f64, f64)> {
     range
 }
 
-struct Glyphs {
-    wall: &'static str,
-    robot: &'static str,
-    target: &'static str,
-    obstacle: &'static str,
-    start: &'static str,
-    path: &'static str,
-    trail: &'static str,
-    arrows: [&'static str; 4],
+/// The glyphs of the maze's parts.
+pub struct Glyphs {
+    /// A wall (two columns).
+    pub wall: &'static str,
+    /// The robot.
+    pub robot: &'static str,
+    /// The target.
+    pub target: &'static str,
+    /// A moving obstacle.
+    pub obstacle: &'static str,
+    /// The start.
+    pub start: &'static str,
+    /// A cell of the greedy path.
+    pub path: &'static str,
+    /// A cell of the robot's trail.
+    pub trail: &'static str,
+    /// Policy arrows, in the order of the moves.
+    pub arrows: [&'static str; 4],
+}
+
+/// The glyphs for plain ASCII or Unicode.
+#[must_use]
+pub const fn glyphs(ascii: bool) -> &'static Glyphs {
+    if ascii { &ASCII } else { &UNICODE }
 }
 
 const UNICODE: Glyphs = Glyphs {
@@ -69,7 +84,7 @@ const ASCII: Glyphs = Glyphs {
 /// The legend's entries: glyph and meaning.
 #[must_use]
 pub fn legend(ascii: bool) -> Vec<(&'static str, &'static str)> {
-    let g = if ascii { &ASCII } else { &UNICODE };
+    let g = glyphs(ascii);
     vec![
         (g.robot, "robot"),
         (g.target, "target"),
@@ -84,14 +99,33 @@ pub fn legend(ascii: bool) -> Vec<(&'static str, &'static str)> {
 /// the view follows it) or the cursor stays in view, centred when it can be.
 #[must_use]
 pub fn origin(app: &App, cols: usize, rows: usize) -> (usize, usize) {
-    let fit = |pos: u32, size: usize, view: usize| {
-        if size <= view { 0 } else { (pos as usize).saturating_sub(view / 2).min(size - view) }
-    };
     let centre = match app.snap.as_ref() {
         Some(s) if app.follow => s.robot,
         _ => app.cursor,
     };
-    (fit(centre.x, app.maze.width(), cols), fit(centre.y, app.maze.height(), rows))
+    window(centre, &app.maze, cols, rows)
+}
+
+/// The top-left cell of a `cols` × `rows` window on `maze` that keeps `centre` in view, centred
+/// when it can be.
+#[must_use]
+pub fn window(centre: Pos, maze: &qmaze::maze::Maze, cols: usize, rows: usize) -> (usize, usize) {
+    let fit = |pos: u32, size: usize, view: usize| {
+        if size <= view { 0 } else { (pos as usize).saturating_sub(view / 2).min(size - view) }
+    };
+    (fit(centre.x, maze.width(), cols), fit(centre.y, maze.height(), rows))
+}
+
+/// The maze cell drawn at screen position (`col`, `row`) in `inner` (two columns a cell) with
+/// the window's top-left cell at `origin`, if any.
+#[must_use]
+pub fn cell_at(maze: &qmaze::maze::Maze, inner: Rect, origin: (usize, usize), col: u16, row: u16) -> Option<Pos> {
+    if !inner.contains(ratatui::layout::Position::new(col, row)) {
+        return None;
+    }
+    let p =
+        Pos::new((origin.0 + usize::from((col - inner.x) / 2)) as u32, (origin.1 + usize::from(row - inner.y)) as u32);
+    maze.contains(p).then_some(p)
 }
 
 /// Maze cells per screen cell (on each side) when zoomed out to fit `cols` × `rows`; 1 when the
@@ -107,7 +141,7 @@ pub fn scale(app: &App, cols: usize, rows: usize) -> usize {
 /// Draws the whole maze, `k` × `k` cells to a screen cell: a wall only where all are walls, the
 /// heat of the block's best value, and the robot, target or an obstacle where one is inside.
 fn render_zoomed(app: &App, area: Rect, buf: &mut Buffer, k: usize) {
-    let g = if app.looks.ascii { &ASCII } else { &UNICODE };
+    let g = glyphs(app.looks.ascii);
     let snap = app.snap.as_deref();
     let range = if app.heatmap && app.looks.color { value_range(app) } else { None };
     let (w, h) = (app.maze.width(), app.maze.height());
@@ -158,7 +192,7 @@ fn render_zoomed(app: &App, area: Rect, buf: &mut Buffer, k: usize) {
 
 /// Draws the maze into `area`.
 pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
-    let g = if app.looks.ascii { &ASCII } else { &UNICODE };
+    let g = glyphs(app.looks.ascii);
     let cols = usize::from(area.width / 2);
     let rows = usize::from(area.height);
     let k = scale(app, cols, rows);

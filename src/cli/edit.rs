@@ -1,0 +1,68 @@
+//! `qmaze edit [FILE]`: the maze editor, and training on what it makes.
+
+use std::process::ExitCode;
+
+use clap::Args;
+
+use qmaze::maze::presets;
+
+use super::LearnArgs;
+use crate::tui::editor::Editor;
+
+/// Options of the editor.
+#[derive(Debug, Args)]
+pub struct EditArgs {
+    /// The maze file to edit; a new maze when it does not exist yet.
+    pub file: Option<std::path::PathBuf>,
+    /// The size of a new maze, as WIDTHxHEIGHT (asked for when not given).
+    #[arg(long, value_parser = parse_size)]
+    pub size: Option<(usize, usize)>,
+    /// Training, once back from the editor (`T`), uses these.
+    #[command(flatten)]
+    pub learn: LearnArgs,
+    /// Plain ASCII glyphs, for terminals without Unicode.
+    #[arg(long)]
+    pub ascii: bool,
+    /// Key bindings file of the live screen (see `qmaze tui --help`).
+    #[arg(long, value_name = "FILE")]
+    pub keys: Option<std::path::PathBuf>,
+}
+
+fn parse_size(s: &str) -> Result<(usize, usize), String> {
+    let bad = || format!("{s:?}: the size is WIDTHxHEIGHT, each from 2 to {}", qmaze::maze::MAX_SIDE);
+    let (w, h) = s.split_once(['x', 'X']).ok_or_else(bad)?;
+    let side = |v: &str| v.trim().parse::<usize>().ok().filter(|v| (2..=qmaze::maze::MAX_SIDE).contains(v));
+    Ok((side(w).ok_or_else(bad)?, side(h).ok_or_else(bad)?))
+}
+
+/// Opens the editor.
+///
+/// # Errors
+/// No terminal; a file that exists but is not a maze (with its line and column); a bad
+/// parameter.
+pub fn run(args: &EditArgs) -> anyhow::Result<ExitCode> {
+    let editor = match &args.file {
+        Some(path) => Editor::open(path, args.size)?,
+        None => {
+            let (w, h) = args.size.unwrap_or((16, 16));
+            let mut ed = Editor::new(qmaze::maze::Maze::empty(w, h), None, false);
+            if args.size.is_none() {
+                ed.prompt = Some(crate::tui::editor::Prompt::Size(format!("{w}x{h}")));
+            }
+            ed
+        }
+    };
+    let params = args.learn.params();
+    params.validate()?;
+    let keys = super::tui::keymap(args.keys.as_deref())?;
+    super::tui::need_terminal()?;
+    // the trainer starts on the edited maze when it can be trained on, else on the default
+    let (maze, file) = if editor.check.problem.is_none() {
+        (editor.maze.clone(), args.file.clone().filter(|p| p.exists()))
+    } else {
+        (presets::load_usable(presets::DEFAULT)?.0, None)
+    };
+    let start = crate::tui::Start { maze, file, editor: Some(Box::new(editor)) };
+    crate::tui::run(start, params, args.learn.seed, args.ascii, keys)?;
+    Ok(ExitCode::SUCCESS)
+}

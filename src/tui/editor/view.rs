@@ -1,0 +1,305 @@
+//! The editor's screen, drawn from its state alone: the maze with the moving parts' routes,
+//! a panel of what is selected, the status line of checks, prompts and the help.
+
+use ratatui::buffer::Buffer;
+use ratatui::layout::{Constraint, Layout, Rect};
+use ratatui::style::{Color, Modifier, Style};
+use ratatui::text::{Line, Span};
+use ratatui::widgets::{Block, Clear, Paragraph, Widget, Wrap};
+
+use qmaze::maze::format::segment;
+use qmaze::maze::{Motion, Mover, Pos};
+
+use super::{Editor, Prompt};
+use crate::tui::app::Looks;
+use crate::tui::view::maze::{cell_at as grid_cell_at, glyphs, window};
+
+/// Where the editor's screen puts things.
+pub struct Areas {
+    /// The title line.
+    pub top: Rect,
+    /// The maze's box, borders included.
+    pub maze: Rect,
+    /// The panel on the right.
+    pub side: Rect,
+    /// The status line of checks.
+    pub status: Rect,
+    /// The key bar (or a message).
+    pub bar: Rect,
+}
+
+/// The layout of `area`.
+#[must_use]
+pub fn areas(ed: &Editor, area: Rect) -> Areas {
+    let [top, body, status, bar] =
+        Layout::vertical([Constraint::Length(1), Constraint::Min(0), Constraint::Length(1), Constraint::Length(1)])
+            .areas(area);
+    let maze_w = (ed.maze.width() as u16 * 2 + 2).max(24).min(body.width.saturating_sub(36));
+    let [left, side] = Layout::horizontal([Constraint::Length(maze_w), Constraint::Min(36)]).areas(body);
+    let maze_h = (ed.maze.height() as u16 + 2).min(left.height);
+    let [maze, _] = Layout::vertical([Constraint::Length(maze_h), Constraint::Min(0)]).areas(left);
+    Areas { top, maze, side, status, bar }
+}
+
+/// The window's top-left cell: the cursor stays in view.
+fn origin(ed: &Editor, inner: Rect) -> (usize, usize) {
+    window(ed.cursor, &ed.maze, usize::from(inner.width / 2), usize::from(inner.height))
+}
+
+/// The maze cell under screen position (`col`, `row`), on a screen of `screen`.
+#[must_use]
+pub fn cell_at(ed: &Editor, screen: Rect, col: u16, row: u16) -> Option<Pos> {
+    if screen.width < crate::tui::view::MIN_WIDTH || screen.height < crate::tui::view::MIN_HEIGHT {
+        return None;
+    }
+    let inner = Block::bordered().inner(areas(ed, screen).maze);
+    grid_cell_at(&ed.maze, inner, origin(ed, inner), col, row)
+}
+
+/// The cells a mover goes through, waypoint to waypoint (patrol and loop).
+fn route(m: &Mover) -> Vec<Pos> {
+    let mut cells = Vec::new();
+    if matches!(m.motion, Motion::Patrol | Motion::Loop) {
+        for pair in m.path.windows(2) {
+            cells.extend(segment(pair[0], pair[1]));
+        }
+        if m.motion == Motion::Loop && m.path.len() > 1 {
+            cells.extend(segment(m.path[m.path.len() - 1], m.path[0]));
+        }
+    }
+    cells
+}
+
+/// Draws the editor.
+pub fn render(ed: &Editor, looks: Looks, area: Rect, buf: &mut Buffer) {
+    let a = areas(ed, area);
+    let bold = Style::default().add_modifier(Modifier::BOLD);
+    let file = ed.path.as_ref().map_or_else(|| String::from("(no file yet: S saves as)"), |p| p.display().to_string());
+    let modified = if ed.dirty() { " · modified" } else { "" };
+    Line::from(vec![
+        Span::styled(" qmaze editor ", bold),
+        Span::raw(format!("· {file} · {} x {}{modified}", ed.maze.width(), ed.maze.height())),
+    ])
+    .render(a.top, buf);
+    let block = Block::bordered().title(Span::styled(format!(" {} ", ed.maze.name), bold));
+    let inner = block.inner(a.maze);
+    block.render(a.maze, buf);
+    grid(ed, looks, inner, buf);
+    side(ed, looks, a.side, buf);
+    status(ed, looks, a.status, buf);
+    match &ed.message {
+        Some(m) => Line::styled(format!(" {m}"), bold).render(a.bar, buf),
+        None => {
+            let keys: Vec<String> =
+                super::keys::KEYS.iter().filter_map(|b| b.bar.map(|n| format!("{} {n}", b.label))).collect();
+            Line::raw(format!(" ^S save  {}", keys.join("  "))).render(a.bar, buf);
+        }
+    }
+    if let Some(p) = &ed.prompt {
+        prompt(p, area, buf);
+    }
+    if ed.help {
+        help(area, buf);
+    }
+}
+
+fn grid(ed: &Editor, looks: Looks, inner: Rect, buf: &mut Buffer) {
+    let g = glyphs(looks.ascii);
+    let color = |c: Color| if looks.color { Style::default().fg(c) } else { Style::default() };
+    let (ox, oy) = origin(ed, inner);
+    let (cols, rows) = (usize::from(inner.width / 2), usize::from(inner.height));
+    let m = &ed.maze;
+    let selected = ed.selected_mover();
+    let mut routes: std::collections::HashSet<Pos> = std::collections::HashSet::new();
+    for o in m.obstacles.iter().chain(std::iter::once(&m.target)) {
+        routes.extend(route(o));
+    }
+    let picked: std::collections::HashSet<Pos> = selected.map(route).unwrap_or_default().into_iter().collect();
+    let rect = ed.anchor.map(|a| qmaze::maze::Area {
+        min: Pos::new(a.x.min(ed.cursor.x), a.y.min(ed.cursor.y)),
+        max: Pos::new(a.x.max(ed.cursor.x), a.y.max(ed.cursor.y)),
+    });
+    for vy in 0..rows.min(m.height() - oy) {
+        for vx in 0..cols.min(m.width() - ox) {
+            let p = Pos::new((ox + vx) as u32, (oy + vy) as u32);
+            let (x, y) = (inner.x + vx as u16 * 2, inner.y + vy as u16);
+            let (mut text, mut style) = if m.is_wall(p) {
+                (g.wall.to_owned(), color(Color::Gray))
+            } else if picked.contains(&p) {
+                (format!("{:<2}", g.trail), color(Color::LightYellow).add_modifier(Modifier::BOLD))
+            } else if routes.contains(&p) {
+                (format!("{:<2}", g.trail), color(Color::DarkGray))
+            } else {
+                (String::from("  "), Style::default())
+            };
+            if let Some(s) = selected {
+                for (i, &w) in s.path.iter().enumerate().skip(1) {
+                    if w == p {
+                        text = format!("{:<2}", i % 100);
+                        style = color(Color::LightYellow).add_modifier(Modifier::BOLD);
+                    }
+                }
+            }
+            for (i, o) in m.obstacles.iter().enumerate() {
+                if o.start() == p {
+                    text = format!("{:<2}", g.obstacle);
+                    style = color(Color::LightRed).add_modifier(Modifier::BOLD);
+                    if ed.selected == Some(i) {
+                        style = style.add_modifier(Modifier::UNDERLINED);
+                    }
+                }
+            }
+            if p == m.start {
+                (text, style) = (format!("{:<2}", g.start), Style::default().add_modifier(Modifier::BOLD));
+            }
+            if p == m.target.start() {
+                (text, style) = (format!("{:<2}", g.target), color(Color::LightGreen).add_modifier(Modifier::BOLD));
+                if ed.selected == Some(m.obstacles.len()) {
+                    style = style.add_modifier(Modifier::UNDERLINED);
+                }
+            }
+            if rect.is_some_and(|r| r.contains(p)) {
+                style = style.bg(if looks.color { Color::Blue } else { Color::Reset }).add_modifier(Modifier::DIM);
+            }
+            if p == ed.cursor {
+                style = style.add_modifier(Modifier::REVERSED);
+            }
+            buf.set_string(x, y, text, style);
+        }
+    }
+}
+
+fn mover_line(what: &str, m: &Mover) -> String {
+    let period = if m.period == 1 { String::from("every tick") } else { format!("every {} ticks", m.period) };
+    format!("{what}: {}, {period}", m.motion.name())
+}
+
+fn side(ed: &Editor, looks: Looks, area: Rect, buf: &mut Buffer) {
+    let m = &ed.maze;
+    let mut lines = vec![
+        Line::raw(format!("start  {}   target {}", m.start, m.target.start())),
+        Line::raw(format!("walls  {}   moving obstacles {}", m.wall_count(), m.obstacles.len())),
+        Line::raw(format!("undo   {} levels (of {})", ed.can_undo(), ed.undo_levels())),
+        Line::raw(""),
+    ];
+    match (ed.selected, ed.selected_mover()) {
+        (Some(i), Some(s)) => {
+            let what = if i == m.obstacles.len() { String::from("target") } else { format!("obstacle {}", i + 1) };
+            lines.push(Line::styled(mover_line(&what, s), Style::default().add_modifier(Modifier::BOLD)));
+            let path: Vec<String> = s.path.iter().map(ToString::to_string).collect();
+            lines.push(Line::raw(format!("waypoints {}", path.join(" "))));
+            if let Some(a) = s.area {
+                lines.push(Line::raw(format!("area {} to {}", a.min, a.max)));
+            }
+            lines.push(Line::raw("+ waypoint  - drop last  m motion  < > period  x delete"));
+        }
+        _ => {
+            lines.push(Line::raw("nothing selected: Tab selects a mover"));
+            for (i, o) in m.obstacles.iter().enumerate() {
+                lines.push(Line::raw(mover_line(&format!("obstacle {}", i + 1), o)));
+            }
+            if m.target.motion != Motion::Static {
+                lines.push(Line::raw(mover_line("target", &m.target)));
+            }
+        }
+    }
+    lines.push(Line::raw(""));
+    let g = glyphs(looks.ascii);
+    lines.push(Line::raw(format!("{} start  {} target  {} moving obstacle", g.start, g.target, g.obstacle)));
+    lines.push(Line::raw(format!("{} route  1-9 waypoints of the selected", g.trail)));
+    if ed.comments {
+        lines.push(Line::raw("this file has comments: saving drops them (asks first)"));
+    }
+    if ed.anchor.is_some() {
+        lines.push(Line::raw(""));
+        lines.push(Line::raw("rectangle: r fills walls, R free cells, Esc cancels"));
+    }
+    Paragraph::new(lines).wrap(Wrap { trim: false }).block(Block::bordered().title(" maze ")).render(area, buf);
+}
+
+fn status(ed: &Editor, looks: Looks, area: Rect, buf: &mut Buffer) {
+    let c = &ed.check;
+    let (text, colour) = match &c.problem {
+        Some(p) => (format!(" ✗ {p}"), Color::LightRed),
+        None => {
+            let length = c.shortest.map_or_else(String::new, |n| format!(" in {n} moves"));
+            let target =
+                if c.target == Motion::Static { String::new() } else { format!(" · target {}", c.target.name()) };
+            (
+                format!(" ✓ start, target · reachable{length} · {} obstacles · {} moving{target}", c.walls, c.moving),
+                Color::LightGreen,
+            )
+        }
+    };
+    let text = if looks.ascii { text.replace('✓', "ok").replace('✗', "!!") } else { text };
+    let style = if looks.color { Style::default().fg(colour) } else { Style::default() };
+    Line::styled(text, style.add_modifier(Modifier::BOLD)).render(area, buf);
+}
+
+fn popup(area: Rect, w: u16, h: u16) -> Rect {
+    let (w, h) = (w.min(area.width), h.min(area.height));
+    Rect { x: area.x + (area.width - w) / 2, y: area.y + (area.height - h) / 2, width: w, height: h }
+}
+
+fn prompt(p: &Prompt, area: Rect, buf: &mut Buffer) {
+    let (title, lines): (&str, Vec<String>) = match p {
+        Prompt::Size(t) => {
+            ("resize", vec![format!("size (width x height): {t}▏"), String::from("Enter resizes, Esc cancels")])
+        }
+        Prompt::SaveAs(t) => ("save as", vec![format!("file: {t}▏"), String::from("Enter saves, Esc cancels")]),
+        Prompt::Random(t) => (
+            "random obstacles",
+            vec![format!("density % and seed: {t}▏"), String::from("Enter generates, Esc cancels")],
+        ),
+        Prompt::Generate => (
+            "generate",
+            vec![
+                String::from("r  random obstacles (density, seed)"),
+                String::from("p  a perfect maze"),
+                String::from("1-5  the paper's close, open, random,"),
+                String::from("     zigzag-close, zigzag-open"),
+                String::from("Esc  cancel"),
+            ],
+        ),
+        Prompt::Unsaved => ("unsaved changes", vec![String::from("s save   d discard them   Esc stay")]),
+        Prompt::DropComments(path) => (
+            "comments",
+            vec![
+                format!("{} has comments that saving will drop.", path.display()),
+                String::from("y save anyway   n cancel (S saves as another file)"),
+            ],
+        ),
+        Prompt::Overwrite(path) => {
+            ("file exists", vec![format!("{} exists.", path.display()), String::from("y overwrite   n cancel")])
+        }
+        Prompt::KeepQ => (
+            "train",
+            vec![
+                String::from("Same shape as the maze being learned."),
+                String::from("y keep its Q-table   n start fresh   Esc stay"),
+            ],
+        ),
+    };
+    let w = lines.iter().map(|l| l.chars().count()).max().unwrap_or(0) as u16 + 4;
+    let r = popup(area, w.max(30), lines.len() as u16 + 2);
+    Clear.render(r, buf);
+    let text: Vec<Line> = lines.into_iter().map(Line::raw).collect();
+    Paragraph::new(text).block(Block::bordered().title(format!(" {title} "))).render(r, buf);
+}
+
+fn help(area: Rect, buf: &mut Buffer) {
+    let lines: Vec<Line> = super::keys::help_lines().map(|(k, h)| Line::raw(format!(" {k:<6} {h}"))).collect();
+    // two columns when one does not fit
+    let rows = if lines.len() + 2 > usize::from(area.height) { lines.len().div_ceil(2) } else { lines.len() };
+    let columns = lines.len().div_ceil(rows.max(1)) as u16;
+    let r = popup(area, 39 * columns + 2, rows as u16 + 2);
+    Clear.render(r, buf);
+    let block = Block::bordered().title(" editor keys (any key closes) ");
+    let inner = block.inner(r);
+    block.render(r, buf);
+    let mut lines = lines.into_iter();
+    for c in 0..columns {
+        let col = Rect { x: inner.x + c * 39, width: 39.min(inner.width.saturating_sub(c * 39)), ..inner };
+        Paragraph::new(lines.by_ref().take(rows).collect::<Vec<_>>()).render(col, buf);
+    }
+}

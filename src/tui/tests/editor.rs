@@ -1,0 +1,314 @@
+//! The editor driven by key and mouse events through the app, as a user would: painting,
+//! placing, undo, save and reload, a failed save, the questions it asks, and its screens.
+
+use super::*;
+use crate::tui::editor::{Editor, Prompt};
+
+/// A fresh directory under the system's temporary one.
+fn scratch(name: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("qmaze-editor-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("temporary directory");
+    dir
+}
+
+fn key(c: char) -> Event {
+    Event::Key(KeyEvent::new(KeyCode::Char(c), KeyModifiers::NONE))
+}
+
+fn code(c: KeyCode) -> Event {
+    Event::Key(KeyEvent::new(c, KeyModifiers::NONE))
+}
+
+fn ctrl(c: char) -> Event {
+    Event::Key(KeyEvent::new(KeyCode::Char(c), KeyModifiers::CONTROL))
+}
+
+fn mouse(kind: MouseEventKind, cell: Pos) -> Event {
+    // the maze's box starts on row 1, column 0; cells are two columns wide
+    Event::Mouse(MouseEvent {
+        kind,
+        column: 1 + 2 * cell.x as u16,
+        row: 2 + cell.y as u16,
+        modifiers: KeyModifiers::NONE,
+    })
+}
+
+const SIZE: Size = Size::new(120, 40);
+
+/// An app opened by `qmaze edit FILE`: the editor first, leaving it quits.
+fn editing(ed: Editor) -> App {
+    let maze = presets::builtin("open").expect("built in").expect("valid");
+    let mut app = App::new(maze, Params::default(), 1, COLOR);
+    let mut ed = ed;
+    ed.alone = true;
+    app.editor = Some(ed);
+    app.editing = true;
+    app
+}
+
+fn send(app: &mut App, events: &[Event]) -> Vec<TrainerCmd> {
+    events.iter().flat_map(|e| handle_event(app, e, SIZE)).collect()
+}
+
+fn ed(app: &App) -> &Editor {
+    app.editor.as_ref().expect("the editor")
+}
+
+#[test]
+fn paint_place_undo_save_and_reload_through_keys_and_mouse() {
+    let dir = scratch("paint");
+    let file = dir.join("small.toml");
+    let mut app = editing(Editor::open(&file, Some((8, 6))).expect("a new file"));
+    assert_eq!(ed(&app).maze.width(), 8);
+    // a wall with Space, then a stroke of three painted cells and one erased by right-click
+    send(&mut app, &[key('l'), key('l'), key(' ')]);
+    assert!(ed(&app).maze.is_wall(Pos::new(2, 0)));
+    send(
+        &mut app,
+        &[
+            mouse(MouseEventKind::Down(MouseButton::Left), Pos::new(4, 1)),
+            mouse(MouseEventKind::Drag(MouseButton::Left), Pos::new(4, 2)),
+            mouse(MouseEventKind::Drag(MouseButton::Left), Pos::new(4, 3)),
+            mouse(MouseEventKind::Up(MouseButton::Left), Pos::new(4, 3)),
+            mouse(MouseEventKind::Down(MouseButton::Right), Pos::new(4, 2)),
+            mouse(MouseEventKind::Up(MouseButton::Right), Pos::new(4, 2)),
+        ],
+    );
+    let walls: Vec<Pos> = (0..48).map(|i| ed(&app).maze.pos(i)).filter(|&p| ed(&app).maze.is_wall(p)).collect();
+    assert_eq!(walls, [Pos::new(2, 0), Pos::new(4, 1), Pos::new(4, 3)]);
+    // start and target with s and t
+    assert_eq!(ed(&app).cursor, Pos::new(4, 2), "the cursor follows the mouse");
+    send(&mut app, &[code(KeyCode::Left), key('h'), key('s')]);
+    assert_eq!(ed(&app).maze.start, Pos::new(2, 2));
+    send(&mut app, &[key('l'), key('l'), key('l'), key('l'), key('t')]);
+    assert_eq!(ed(&app).maze.target.start(), Pos::new(6, 2));
+    // a moving obstacle patrolling (6,4)-(1,4), every 2 ticks
+    send(
+        &mut app,
+        &[key('j'), key('j'), key('o'), key('h'), key('h'), key('h'), key('h'), key('h'), key('+'), key('>')],
+    );
+    let o = &ed(&app).maze.obstacles[0];
+    assert_eq!((o.path.clone(), o.period), (vec![Pos::new(6, 4), Pos::new(1, 4)], 2));
+    assert_eq!(ed(&app).check.problem, None, "{:?}", ed(&app).check);
+    // undo the period and the waypoint, redo the waypoint
+    send(&mut app, &[key('u'), key('u'), key('U')]);
+    let o = &ed(&app).maze.obstacles[0];
+    assert_eq!((o.path.len(), o.period), (2, 1));
+    // the mouse stroke was one undo level: six levels back is before it
+    let before = ed(&app).maze.clone();
+    send(&mut app, &[key('u'), key('u'), key('u'), key('u'), key('u'), key('u')]);
+    assert_eq!(ed(&app).maze.wall_count(), 1);
+    send(&mut app, &[key('U'), key('U'), key('U'), key('U'), key('U'), key('U')]);
+    assert_eq!(ed(&app).maze, before);
+    // Ctrl-S writes the file; loading it gives the same maze back
+    send(&mut app, &[ctrl('s')]);
+    assert!(ed(&app).message.as_deref().is_some_and(|m| m.starts_with("saved")), "{:?}", ed(&app).message);
+    assert!(!ed(&app).dirty());
+    let back = presets::load(&file.to_string_lossy()).expect("loads");
+    assert_eq!(back, ed(&app).maze);
+    let others =
+        std::fs::read_dir(&dir).expect("dir").filter(|e| e.as_ref().is_ok_and(|e| e.file_name() != "small.toml"));
+    assert_eq!(others.count(), 0, "no temporary file left");
+    // saved: q leaves at once
+    send(&mut app, &[key('q')]);
+    assert!(app.quit);
+    let _ = std::fs::remove_dir_all(dir);
+}
+
+#[test]
+fn a_failed_save_leaves_the_old_file_intact() {
+    let dir = scratch("failed");
+    let file = dir.join("keep.toml");
+    let good = qmaze::maze::format::write(&qmaze::maze::Maze::empty(5, 5));
+    std::fs::write(&file, &good).expect("write");
+    let mut app = editing(Editor::open(&file, None).expect("opens"));
+    send(&mut app, &[key('l'), key(' ')]);
+    // the temporary file's name is taken by a directory: creating it fails, as on a full disk
+    let tmp = dir.join(format!(".keep.toml.tmp{}", std::process::id()));
+    std::fs::create_dir(&tmp).expect("blocker");
+    send(&mut app, &[ctrl('s')]);
+    let msg = ed(&app).message.clone().unwrap_or_default();
+    assert!(msg.contains("could not save") && msg.contains("nothing on disk was changed"), "{msg}");
+    assert_eq!(std::fs::read_to_string(&file).expect("still there"), good, "the old file is whole");
+    assert!(ed(&app).dirty(), "the edits are still unsaved");
+    // quitting now asks; Esc stays
+    send(&mut app, &[key('q')]);
+    assert_eq!(ed(&app).prompt, Some(Prompt::Unsaved));
+    send(&mut app, &[code(KeyCode::Esc)]);
+    assert!(!app.quit && ed(&app).prompt.is_none());
+    // once the disk is back, the save goes through
+    std::fs::remove_dir(&tmp).expect("unblock");
+    send(&mut app, &[ctrl('s')]);
+    assert!(presets::load(&file.to_string_lossy()).expect("loads").is_wall(Pos::new(1, 0)));
+    let _ = std::fs::remove_dir_all(dir);
+}
+
+#[test]
+fn quitting_with_unsaved_edits_asks_and_discard_loses_only_the_edits() {
+    let dir = scratch("discard");
+    let file = dir.join("d.toml");
+    let mut app = editing(Editor::open(&file, Some((6, 6))).expect("new"));
+    send(&mut app, &[key('j'), key(' ')]);
+    send(&mut app, &[key('q')]);
+    assert!(!app.quit);
+    assert_eq!(ed(&app).prompt, Some(Prompt::Unsaved));
+    send(&mut app, &[key('d')]);
+    assert!(app.quit);
+    assert!(!file.exists(), "discarding writes nothing");
+    let _ = std::fs::remove_dir_all(dir);
+}
+
+#[test]
+fn comments_are_warned_about_before_a_save_drops_them() {
+    let dir = scratch("comments");
+    let file = dir.join("c.toml");
+    let src = presets::BUILTIN.iter().find(|(n, _)| *n == "moving-obstacles").expect("built in").1;
+    std::fs::write(&file, src).expect("write");
+    let mut app = editing(Editor::open(&file, None).expect("opens"));
+    send(&mut app, &[key('l'), key(' '), ctrl('s')]);
+    assert!(matches!(ed(&app).prompt, Some(Prompt::DropComments(_))), "{:?}", ed(&app).prompt);
+    send(&mut app, &[key('n')]);
+    assert_eq!(std::fs::read_to_string(&file).expect("read"), src, "no: nothing written");
+    send(&mut app, &[ctrl('s'), key('y')]);
+    let saved = std::fs::read_to_string(&file).expect("read");
+    assert!(!qmaze::maze::format::has_comments(&saved));
+    assert_eq!(presets::load(&file.to_string_lossy()).expect("loads"), ed(&app).maze);
+    let _ = std::fs::remove_dir_all(dir);
+}
+
+#[test]
+fn an_invalid_maze_is_not_saved_and_the_status_line_says_why() {
+    let dir = scratch("invalid");
+    let file = dir.join("bad.toml");
+    let mut app = editing(Editor::open(&file, Some((6, 4))).expect("new"));
+    // an obstacle with one waypoint cannot patrol
+    send(&mut app, &[key('j'), key('o'), ctrl('s')]);
+    let msg = ed(&app).message.clone().unwrap_or_default();
+    assert!(msg.starts_with("not saved") && msg.contains("two waypoints"), "{msg}");
+    assert!(!file.exists());
+    let t = screen(&app, 120, 40);
+    assert!(text(t.backend().buffer()).contains("✗ a patrol needs at least two waypoints"));
+    let _ = std::fs::remove_dir_all(dir);
+}
+
+#[test]
+fn from_the_live_screen_edit_then_train_keeping_the_q_table() {
+    let mut app = app_after("open", 30, 1);
+    let mut worker = Worker::new(app.maze.clone(), Params::default(), 1).expect("world");
+    for _ in 0..30 {
+        worker.apply(TrainerCmd::Episode);
+    }
+    let learned = worker.snapshot().values;
+    send(&mut app, &[key('i')]);
+    assert!(app.editing);
+    // a wall on a free cell, then train on the edited maze
+    send(&mut app, &[key('l'), key('l'), key('l'), key(' ')]);
+    assert!(send(&mut app, &[key('T')]).is_empty(), "it asks first");
+    assert_eq!(ed(&app).prompt, Some(Prompt::KeepQ));
+    let cmds = send(&mut app, &[key('y')]);
+    assert!(!app.editing);
+    assert!(app.maze.is_wall(Pos::new(3, 0)));
+    let [TrainerCmd::Maze { maze, keep_q: true }] = cmds.as_slice() else { panic!("{cmds:?}") };
+    worker.apply(TrainerCmd::Maze { maze: maze.clone(), keep_q: true });
+    assert_eq!(worker.snapshot().values, learned, "the Q-table came along");
+    // the edits were never saved: quitting asks, in the editor
+    send(&mut app, &[key('q')]);
+    assert!(app.editing && !app.quit);
+    assert_eq!(ed(&app).prompt, Some(Prompt::Unsaved));
+    send(&mut app, &[code(KeyCode::Esc)]);
+    assert!(!app.quit, "stay");
+    send(&mut app, &[key('q'), key('d')]);
+    assert!(!app.quit, "leaving the editor from the live screen goes back to it");
+    assert!(!app.editing);
+    // a new size starts fresh, without asking
+    send(
+        &mut app,
+        &[
+            key('i'),
+            key('z'),
+            code(KeyCode::Backspace),
+            code(KeyCode::Backspace),
+            key('1'),
+            key('2'),
+            code(KeyCode::Enter),
+        ],
+    );
+    assert_eq!(ed(&app).maze.height(), 12);
+    let cmds = send(&mut app, &[key('T')]);
+    assert!(matches!(cmds.as_slice(), [TrainerCmd::Maze { keep_q: false, .. }]), "{cmds:?}");
+}
+
+#[test]
+fn generate_random_perfect_and_the_papers_mazes() {
+    let mut app = editing(Editor::new(qmaze::maze::Maze::empty(16, 16), None, false));
+    send(&mut app, &[key('g'), key('r')]);
+    assert_eq!(ed(&app).prompt, Some(Prompt::Random(String::from("20 1"))));
+    send(&mut app, &[code(KeyCode::Enter)]);
+    assert_eq!(ed(&app).maze.wall_count(), 51, "20% of 254 cells");
+    assert_eq!(ed(&app).maze.walls(), qmaze::maze::generate::random_obstacles(16, 16, 51, 1).expect("maze").walls());
+    send(&mut app, &[key('g'), key('p')]);
+    assert_eq!(ed(&app).maze.cells() - ed(&app).maze.wall_count(), 7 * 7 + 48, "a spanning tree on 7 x 7 rooms");
+    send(&mut app, &[key('g'), key('2')]);
+    assert_eq!(ed(&app).maze.walls(), presets::builtin("open").expect("built in").expect("valid").walls());
+    assert_eq!(ed(&app).maze.name, "untitled", "the name stays");
+    assert_eq!(ed(&app).can_undo(), 3);
+}
+
+#[test]
+fn random_keys_and_clicks_in_the_editor_never_panic() {
+    use rand::{RngExt, SeedableRng};
+    let dir = scratch("fuzz");
+    let mut rng = rand::rngs::Xoshiro256PlusPlus::seed_from_u64(5);
+    let maze = presets::builtin("moving-obstacles").expect("built in").expect("valid");
+    let mut app = App::new(maze, Params::default(), 3, Looks { ascii: true, color: false });
+    // saves land in the scratch directory, whatever is typed after its name
+    app.maze_file = Some(dir.join("m.toml"));
+    let keys: Vec<char> = " stoo+=-m<>xrRcgpuU123456Tyn?qdhjkl iq".chars().collect();
+    let mut size = Size::new(80, 24);
+    for _ in 0..3000 {
+        let ev = match rng.random_range(0..12) {
+            0 => {
+                size = Size::new(rng.random_range(0..200), rng.random_range(0..70));
+                Event::Resize(size.width, size.height)
+            }
+            1 | 2 => Event::Mouse(MouseEvent {
+                kind: [
+                    MouseEventKind::Down(MouseButton::Left),
+                    MouseEventKind::Drag(MouseButton::Left),
+                    MouseEventKind::Down(MouseButton::Right),
+                    MouseEventKind::Up(MouseButton::Left),
+                ][rng.random_range(0..4)],
+                column: rng.random_range(0..120),
+                row: rng.random_range(0..40),
+                modifiers: KeyModifiers::NONE,
+            }),
+            3 => code([KeyCode::Enter, KeyCode::Esc, KeyCode::Tab, KeyCode::Backspace][rng.random_range(0..4)]),
+            4 => ctrl(['s', 'z', 'y'][rng.random_range(0..3)]),
+            _ => key(keys[rng.random_range(0..keys.len())]),
+        };
+        handle_event(&mut app, &ev, size);
+        app.quit = false;
+        if !app.editing {
+            app.open_editor();
+        }
+        let mut buf = Buffer::empty(Rect::new(0, 0, size.width, size.height));
+        crate::tui::view::draw(&app, buf.area, &mut buf);
+    }
+    let _ = std::fs::remove_dir_all(dir);
+}
+
+#[test]
+fn editor_screens() {
+    let maze = presets::builtin("moving-obstacles").expect("built in").expect("valid");
+    let mut ed = Editor::new(maze, Some(std::path::PathBuf::from("mazes/moving-obstacles.toml")), true);
+    ed.selected = Some(0);
+    ed.cursor = Pos::new(3, 3);
+    let app = editing(ed);
+    snap!("../../../snapshots", "editor_moving_obstacles_selected_120x40", screen(&app, 120, 40));
+    let mut app = editing(Editor::open(std::path::Path::new("new-maze.toml"), None).expect("new"));
+    assert!(matches!(self::ed(&app).prompt, Some(Prompt::Size(_))), "a new file without --size asks for one");
+    snap!("../../../snapshots", "editor_new_asks_size_80x24", screen(&app, 80, 24));
+    send(&mut app, &[code(KeyCode::Enter), key('?')]);
+    snap!("../../../snapshots", "editor_help_80x24", screen(&app, 80, 24));
+}
