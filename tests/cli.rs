@@ -271,3 +271,21 @@ fn the_paper_report_names_every_table_and_cell_of_the_paper() {
         }
     }
 }
+
+#[test]
+fn edit_refuses_a_broken_file_with_its_location_and_a_bad_size_with_the_range() {
+    let bad = qmaze(&["edit", "tests/invalid_mazes/bad-period.toml"]);
+    assert_eq!(bad.status.code(), Some(2));
+    let err = text(&bad.stderr);
+    assert!(err.starts_with("tests/invalid_mazes/bad-period.toml:10:10: period must be"), "{err}");
+    let size = qmaze(&["edit", "new.toml", "--size", "0x16"]);
+    assert_eq!(size.status.code(), Some(2));
+    assert!(text(&size.stderr).contains("each from 2 to 1024"), "{}", text(&size.stderr));
+    // a good file, but no terminal: it says so and writes nothing
+    let d = dir("edit");
+    let file = d.join("new.toml");
+    let none = qmaze(&["edit", &file.to_string_lossy(), "--size", "8x8"]);
+    assert_eq!(none.status.code(), Some(2));
+    assert!(text(&none.stderr).contains("needs a terminal"));
+    assert!(!file.exists());
+}

@@ -382,6 +382,8 @@ impl App {
                 vec![]
             }
             super::editor::Exit::Train { maze, keep_q } => {
+                // from now on leaving the editor goes back to training, even if `qmaze edit` opened it
+                ed.alone = false;
                 if !ed.dirty() {
                     self.maze_file.clone_from(&ed.path);
                 }
