@@ -6,7 +6,8 @@
 //! - [`learn`]: Q-learning, improved Q-learning and SARSA over one dense Q-table;
 //! - [`train`]: the learning stage; [`operate`]: the operational stage;
 //! - [`plan`]: shortest paths and fewest turns; [`metrics`]: convergence and smoothness;
-//! - [`qfile`]: saved Q-tables; [`sweep`]: α × γ sweeps over seeds.
+//! - [`qfile`]: saved Q-tables; [`sweep`]: α × γ sweeps over seeds;
+//! - [`curve`]: the learning curves as CSV, one row per episode.
 //!
 //! ```
 //! use qmaze::learn::{Algorithm, Params};
@@ -21,6 +22,7 @@
 //! println!("{} episodes, {} steps, {}", report.episodes, report.steps, report.smoothness);
 //! ```
 
+pub mod curve;
 pub mod learn;
 pub mod maze;
 pub mod metrics;

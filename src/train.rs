@@ -291,6 +291,23 @@ impl Trainer {
         self.report()
     }
 
+    /// Like [`Trainer::train`], handing each episode's stats to `each` (a learning curve).
+    pub fn train_each(&mut self, mut each: impl FnMut(&EpisodeStats, &Params)) -> Report {
+        let core = &mut self.core;
+        let start = Instant::now();
+        with_learner!(&mut self.learner, l => {
+            while core.counters.episodes < core.params.max_episodes
+                && core.conv.at.is_none()
+                && core.counters.steps < core.params.max_steps
+            {
+                let stats = run_episode_with(core, l);
+                each(&stats, &core.params);
+            }
+        });
+        core.wall += start.elapsed();
+        self.report()
+    }
+
     /// The greedy path from the start: on the static map, or for a moving target in the world
     /// without moving obstacles. `None` when it does not reach the target.
     #[must_use]

@@ -34,6 +34,8 @@ pub struct Start {
     pub file: Option<std::path::PathBuf>,
     /// The editor, open first (`qmaze edit`); leaving it quits.
     pub editor: Option<Box<editor::Editor>>,
+    /// Where `x` writes the curves.
+    pub export: Option<std::path::PathBuf>,
 }
 
 /// Runs the app until the user quits. The terminal is restored on every exit, panic included
@@ -47,6 +49,7 @@ pub fn run(start: Start, params: Params, seed: u64, ascii: bool, keys: keymap::K
     let mut app = App::new(maze.clone(), params, seed, Looks { ascii, color });
     app.keymap = keys;
     app.maze_file = start.file;
+    app.export = start.export;
     if let Some(mut ed) = start.editor {
         ed.learning = editor::states(&maze).map(|s| (maze.width(), maze.height(), s));
         ed.alone = true;

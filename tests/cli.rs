@@ -289,3 +289,32 @@ fn edit_refuses_a_broken_file_with_its_location_and_a_bad_size_with_the_range() 
     assert!(text(&none.stderr).contains("needs a terminal"));
     assert!(!file.exists());
 }
+
+#[test]
+fn train_writes_the_curve_as_csv_that_parses_back_to_the_run() {
+    let d = dir("curve");
+    let file = d.join("curve.csv");
+    let args = ["train", "--maze", "close", "--alpha", "0.3", "--gamma", "0.8", "--seed", "4", "--json"];
+    let plain = json(&qmaze(&args));
+    let with_csv = json(&qmaze(&[&args[..], &["--curve-csv", &file.to_string_lossy()]].concat()));
+    for field in ["episodes", "steps", "backups", "path_length", "converged"] {
+        assert_eq!(plain[field], with_csv[field], "{field}: writing the curve changes nothing");
+    }
+    let rows = qmaze::curve::parse(&std::fs::read_to_string(&file).expect("written")).expect("parses");
+    assert_eq!(rows.len() as u64, plain["episodes"].as_u64().expect("episodes"));
+    assert_eq!(rows.iter().map(|r| r.steps).sum::<u64>(), plain["steps"].as_u64().expect("steps"));
+    assert!(rows.iter().enumerate().all(|(i, r)| r.episode == i as u64 + 1 && r.alpha == 0.3 && r.gamma == 0.8));
+    // the same run in the library gives the same numbers, bit for bit
+    let maze = qmaze::maze::presets::builtin("close").expect("built in").expect("valid");
+    let params = qmaze::learn::Params { alpha: 0.3, gamma: 0.8, ..qmaze::learn::Params::default() };
+    let mut again = Vec::new();
+    qmaze::train::Trainer::new(&maze, params, 4)
+        .expect("world")
+        .train_each(|s, p| again.push(qmaze::curve::Row::of(s, p)));
+    assert_eq!(rows, again);
+    // --export is the same option
+    let out =
+        qmaze(&["train", "--maze", "close", "--max-episodes", "3", "--export", &d.join("e.csv").to_string_lossy()]);
+    assert!(out.status.success());
+    assert_eq!(std::fs::read_to_string(d.join("e.csv")).expect("written").lines().count(), 4);
+}

@@ -62,7 +62,7 @@ pub fn run(args: &EditArgs) -> anyhow::Result<ExitCode> {
     } else {
         (presets::load_usable(presets::DEFAULT)?.0, None)
     };
-    let start = crate::tui::Start { maze, file, editor: Some(Box::new(editor)) };
+    let start = crate::tui::Start { maze, file, editor: Some(Box::new(editor)), export: None };
     crate::tui::run(start, params, args.learn.seed, args.ascii, keys)?;
     Ok(ExitCode::SUCCESS)
 }

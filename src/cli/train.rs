@@ -21,6 +21,10 @@ pub struct TrainArgs {
     /// Print one JSON object instead of a summary.
     #[arg(long)]
     pub json: bool,
+    /// Write the learning curve to this file as CSV, one row per episode: episode, steps,
+    /// return, max |ΔQ|, ε, α, γ.
+    #[arg(long, visible_alias = "export", value_name = "FILE")]
+    pub curve_csv: Option<PathBuf>,
     /// Save the learned Q-table to this file (for `qmaze operate`).
     #[arg(long, value_name = "FILE")]
     pub save_q: Option<PathBuf>,
@@ -35,7 +39,25 @@ pub fn run(args: &TrainArgs) -> anyhow::Result<ExitCode> {
     let params = args.learn.params();
     params.validate()?;
     let mut trainer = Trainer::new(&maze, params, args.learn.seed)?;
-    let report = trainer.train();
+    let report = match &args.curve_csv {
+        None => trainer.train(),
+        Some(path) => {
+            // streamed as the episodes run, into a file aside that is renamed at the end
+            let mut report = None;
+            qfile::write_atomic_with(path, |f| {
+                qmaze::curve::write_header(f)?;
+                let mut written = Ok(());
+                report = Some(trainer.train_each(|s, p| {
+                    if written.is_ok() {
+                        written = qmaze::curve::write_row(f, &qmaze::curve::Row::of(s, p));
+                    }
+                }));
+                written
+            })
+            .with_context(|| format!("cannot write {}", path.display()))?;
+            report.unwrap_or_else(|| trainer.report())
+        }
+    };
     if let Some(path) = &args.save_q {
         qfile::save(path, trainer.world(), trainer.q()).context("cannot save the Q-table")?;
     }

@@ -18,6 +18,9 @@ pub struct TuiArgs {
     /// Plain ASCII glyphs, for terminals without Unicode.
     #[arg(long)]
     pub ascii: bool,
+    /// Where `x` writes the learning curves as CSV [default: qmaze-curves-MAZE-seedN.csv].
+    #[arg(long, value_name = "FILE")]
+    pub export: Option<std::path::PathBuf>,
     /// Key bindings file [default: $XDG_CONFIG_HOME/qmaze/keys.toml or ~/.config/qmaze/keys.toml, if present].
     #[arg(long, value_name = "FILE")]
     pub keys: Option<std::path::PathBuf>,
@@ -71,7 +74,12 @@ pub fn run(args: &TuiArgs) -> anyhow::Result<ExitCode> {
     let keys = keymap(args.keys.as_deref())?;
     need_terminal()?;
     let file = std::path::Path::new(&args.learn.maze);
-    let start = crate::tui::Start { maze, file: file.exists().then(|| file.to_path_buf()), editor: None };
+    let start = crate::tui::Start {
+        maze,
+        file: file.exists().then(|| file.to_path_buf()),
+        editor: None,
+        export: args.export.clone(),
+    };
     crate::tui::run(start, params, args.learn.seed, args.ascii, keys)?;
     Ok(ExitCode::SUCCESS)
 }

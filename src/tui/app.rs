@@ -87,6 +87,8 @@ pub struct App {
     pub sweep: Option<super::sweep_view::SweepView>,
     /// A sweep should be started (the loop owns its thread).
     pub sweep_requested: bool,
+    /// Where `x` writes the curves; `None` for `qmaze-curves-MAZE-seedN.csv` here.
+    pub export: Option<std::path::PathBuf>,
     /// The file the maze came from, if any (the editor saves there).
     pub maze_file: Option<std::path::PathBuf>,
     /// The maze editor: open while `editing`; kept when closed for training on unsaved edits.
@@ -149,6 +151,7 @@ impl App {
             picker: None,
             sweep: None,
             sweep_requested: false,
+            export: None,
             maze_file: None,
             editor: None,
             editing: false,
@@ -195,6 +198,10 @@ impl App {
             }
             Action::Edit => {
                 self.open_editor();
+                vec![]
+            }
+            Action::ExportCsv => {
+                self.message = Some(self.export_csv());
                 vec![]
             }
             Action::Help => flip(&mut self.help),
@@ -348,6 +355,25 @@ impl App {
             _ => {}
         }
         vec![]
+    }
+
+    /// Writes the learning curves shown to the export file; says what it did.
+    fn export_csv(&self) -> String {
+        let path = self.export.clone().unwrap_or_else(|| {
+            let name: String =
+                self.maze.name.chars().map(|c| if c.is_alphanumeric() || c == '-' { c } else { '_' }).collect();
+            std::path::PathBuf::from(format!("qmaze-curves-{name}-seed{}.csv", self.seed))
+        });
+        let Some(snap) = &self.snap else { return String::from("nothing to export yet") };
+        let rows = &snap.history;
+        match qmaze::curve::save(&path, rows.iter().copied()) {
+            Ok(()) => {
+                let thinned = rows.len() as u64 != snap.episodes;
+                let note = if thinned { " (the curves as drawn: thinned evenly)" } else { "" };
+                format!("{} episodes written to {}{note}", rows.len(), path.display())
+            }
+            Err(e) => format!("could not write {}: {e}", path.display()),
+        }
     }
 
     /// Opens the editor on the maze being learned: the one kept from before if it holds this

@@ -72,6 +72,8 @@ pub enum Action {
     OpenSweep,
     /// The maze editor, on this maze.
     Edit,
+    /// Write the learning curves as CSV.
+    ExportCsv,
     /// The help overlay.
     Help,
 }
@@ -150,6 +152,7 @@ pub const DEFAULTS: &[Binding] = &[
     b(KeyCode::Char('w'), Action::OpenSweep, "w", "α × γ sweep view", None),
     b(KeyCode::Char('o'), Action::OpenPicker, "o", "open another maze", Some("maze")),
     b(KeyCode::Char('i'), Action::Edit, "i", "edit this maze", None),
+    b(KeyCode::Char('x'), Action::ExportCsv, "x", "curves to a CSV file", None),
     b(KeyCode::Char('?'), Action::Help, "?", "help", Some("help")),
     b(KeyCode::Char('q'), Action::Quit, "q", "quit", Some("quit")),
 ];

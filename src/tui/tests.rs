@@ -227,6 +227,8 @@ fn thousands_of_random_keys_and_resizes_never_panic() {
     let maze = presets::builtin("moving-obstacles").expect("built in").expect("valid");
     let mut worker = Worker::new(maze.clone(), Params::default(), 3).expect("world");
     let mut app = App::new(maze, Params::default(), 3, Looks { ascii: true, color: false });
+    let export = std::env::temp_dir().join(format!("qmaze-fuzz-{}.csv", std::process::id()));
+    app.export = Some(export.clone());
     let keys: Vec<char> = " .n[]aAgGeE123rsHVPhjkl?x!mpowfz".chars().collect();
     let mut size = Size::new(80, 24);
     for i in 0..3000 {
@@ -262,6 +264,26 @@ fn thousands_of_random_keys_and_resizes_never_panic() {
         let mut buf = Buffer::empty(Rect::new(0, 0, size.width, size.height));
         super::view::draw(&app, buf.area, &mut buf);
     }
+    let _ = std::fs::remove_file(export);
+}
+
+#[test]
+fn x_exports_the_curves_as_csv_that_parse_back() {
+    let mut app = app_after("close", 40, 2);
+    let file = std::env::temp_dir().join(format!("qmaze-export-{}.csv", std::process::id()));
+    app.export = Some(file.clone());
+    handle_event(&mut app, &Event::Key(KeyEvent::new(KeyCode::Char('x'), KeyModifiers::NONE)), Size::new(120, 40));
+    let msg = app.message.clone().unwrap_or_default();
+    assert!(msg.starts_with("40 episodes written to"), "{msg}");
+    let rows = qmaze::curve::parse(&std::fs::read_to_string(&file).expect("written")).expect("parses");
+    assert_eq!(rows, app.snap.as_ref().expect("snapshot").history);
+    // and they are the run's own numbers: the same seed headless gives the same rows
+    let maze = presets::builtin("close").expect("built in").expect("valid");
+    let mut t = qmaze::train::Trainer::new(&maze, Params::default(), 2).expect("world");
+    let mut headless = Vec::new();
+    t.run_episodes_each(40, |s| headless.push(qmaze::curve::Row::of(s, &Params::default())));
+    assert_eq!(rows, headless);
+    let _ = std::fs::remove_file(file);
 }
 
 #[test]

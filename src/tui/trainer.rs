@@ -97,18 +97,8 @@ struct Operating {
     last: Option<operate::Run>,
 }
 
-/// One point of the learning curves.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct EpisodePoint {
-    /// Episode number.
-    pub episode: u64,
-    /// Steps it took.
-    pub steps: u64,
-    /// Its return.
-    pub ret: f64,
-    /// Its largest |ΔQ|.
-    pub max_dq: f64,
-}
+/// One point of the learning curves: an episode's row of the CSV export.
+pub type EpisodePoint = qmaze::curve::Row;
 
 /// What the UI draws: a copy of everything it shows, made by the trainer.
 #[derive(Debug, Clone, PartialEq)]
@@ -158,9 +148,9 @@ pub struct Snapshot {
 }
 
 /// Adds an episode to the learning curves, thinning them to at most `HISTORY` points.
-fn record(history: &mut Vec<EpisodePoint>, stride: &mut u64, s: &qmaze::train::EpisodeStats) {
+fn record(history: &mut Vec<EpisodePoint>, stride: &mut u64, s: &qmaze::train::EpisodeStats, params: &Params) {
     if s.episode.is_multiple_of(*stride) {
-        history.push(EpisodePoint { episode: s.episode, steps: s.steps, ret: s.ret, max_dq: s.max_dq });
+        history.push(EpisodePoint::of(s, params));
     }
     if history.len() >= HISTORY {
         // keep every other point and take half as many from now on
@@ -295,7 +285,7 @@ impl Worker {
     }
 
     fn record(&mut self, s: qmaze::train::EpisodeStats) {
-        record(&mut self.history, &mut self.stride, &s);
+        record(&mut self.history, &mut self.stride, &s, self.trainer.params());
     }
 
     /// Works for about one publishing period at the current speed.
@@ -315,8 +305,8 @@ impl Worker {
                 let mut batch = 1;
                 while started.elapsed() < PUBLISH_EVERY {
                     let t0 = Instant::now();
-                    let (history, stride) = (&mut self.history, &mut self.stride);
-                    self.trainer.run_episodes_each(batch, |s| record(history, stride, s));
+                    let (history, stride, params) = (&mut self.history, &mut self.stride, *self.trainer.params());
+                    self.trainer.run_episodes_each(batch, |s| record(history, stride, s, &params));
                     if t0.elapsed() < Duration::from_millis(1) {
                         batch = (batch * 2).min(1 << 16);
                     }
