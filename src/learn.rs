@@ -49,9 +49,9 @@ impl Explore {
     pub fn choose<R: Rng + ?Sized>(&self, q: &QTable, s: usize, rng: &mut R) -> Choice {
         let draw = rng.next_u64();
         if draw < self.threshold {
-            Choice { action: (draw & 3) as usize, explored: true }
+            Choice { action: (draw & 3) as usize, explored: true, draw }
         } else {
-            Choice { action: q.best(s), explored: false }
+            Choice { action: q.best(s), explored: false, draw }
         }
     }
 }
@@ -63,6 +63,17 @@ pub struct Choice {
     pub action: usize,
     /// Taken at random (explore) rather than greedily (exploit).
     pub explored: bool,
+    /// The random draw that decided it: it explores when `draw / 2⁶⁴ < ε`.
+    pub draw: u64,
+}
+
+impl Choice {
+    /// The draw as a number in [0, 1), to compare with ε.
+    #[must_use]
+    #[allow(clippy::cast_precision_loss)]
+    pub fn draw_fraction(&self) -> f64 {
+        self.draw as f64 / 18_446_744_073_709_551_616.0
+    }
 }
 
 /// What the learner sees of the world while it learns.

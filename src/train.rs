@@ -43,6 +43,8 @@ pub struct EpisodeStats {
 pub struct Tick {
     /// The state before.
     pub s: usize,
+    /// `Q(s, ·)` before the step.
+    pub row_before: [f64; 4],
     /// The move and why.
     pub choice: Choice,
     /// What the world did.
@@ -394,6 +396,7 @@ fn step_with<L: Learner>(c: &mut Core, l: &mut L) -> Tick {
     }
     let ctx = Ctx { world: &c.world, alpha: c.params.alpha, gamma: c.params.gamma, explore: c.explore };
     let s = c.ep.s;
+    let row_before = *c.q.row(s);
     let choice = l.act(&c.q, s, &ctx, &mut c.rng);
     let outcome = c.world.step(&mut c.st, choice.action, &mut c.rng);
     let s2 = c.world.state(&c.st);
@@ -419,7 +422,7 @@ fn step_with<L: Learner>(c: &mut Core, l: &mut L) -> Tick {
         greedy_length: None,
         converged: false,
     };
-    Tick { s, choice, outcome, s2, update, episode_end: ended.then_some(placeholder) }
+    Tick { s, row_before, choice, outcome, s2, update, episode_end: ended.then_some(placeholder) }
 }
 
 fn run_episode_with<L: Learner>(c: &mut Core, l: &mut L) -> EpisodeStats {

@@ -3,6 +3,7 @@
 pub mod app;
 pub mod editor;
 pub mod keymap;
+pub mod step;
 pub mod sweep_view;
 pub mod trainer;
 pub mod view;

@@ -209,10 +209,15 @@ impl App {
                 self.paused = !self.paused;
                 vec![TrainerCmd::SetPaused(self.paused)]
             }
-            Action::Step | Action::Episode => {
-                let cmd = if action == Action::Step { TrainerCmd::Step } else { TrainerCmd::Episode };
+            Action::Step | Action::Episode | Action::TenEpisodes => {
+                let (cmd, n) = match action {
+                    Action::Step => (TrainerCmd::Step, 1),
+                    Action::Episode => (TrainerCmd::Episode, 1),
+                    _ => (TrainerCmd::Episode, 10),
+                };
                 let was = std::mem::replace(&mut self.paused, true);
-                if was { vec![cmd] } else { vec![TrainerCmd::SetPaused(true), cmd] }
+                let pause = (!was).then_some(TrainerCmd::SetPaused(true));
+                pause.into_iter().chain(std::iter::repeat_n(cmd, n)).collect()
             }
             Action::Slower | Action::Faster => {
                 self.speed = if action == Action::Slower {

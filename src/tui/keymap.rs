@@ -18,6 +18,8 @@ pub enum Action {
     Step,
     /// One whole episode (pauses first).
     Episode,
+    /// Ten episodes (pauses first).
+    TenEpisodes,
     /// Down the speed ladder.
     Slower,
     /// Up the speed ladder.
@@ -121,6 +123,7 @@ pub const DEFAULTS: &[Binding] = &[
     b(KeyCode::Char(' '), Action::TogglePause, "Space", "pause / resume", Some("run")),
     b(KeyCode::Char('.'), Action::Step, ".", "one step", Some("step")),
     b(KeyCode::Char('n'), Action::Episode, "n", "one episode", Some("episode")),
+    b(KeyCode::Char('N'), Action::TenEpisodes, "N", "ten episodes", None),
     b(KeyCode::Char('['), Action::Slower, "[", "slower", Some("slow")),
     b(KeyCode::Char(']'), Action::Faster, "]", "faster (up to turbo)", Some("fast")),
     b(KeyCode::Char('a'), Action::AlphaDown, "a", "α − 0.05", None),

@@ -64,6 +64,8 @@ macro_rules! snap {
 
 #[path = "tests/editor.rs"]
 mod editor;
+#[path = "tests/teaching.rs"]
+mod teaching;
 
 #[test]
 fn first_screen_open_80x24() {

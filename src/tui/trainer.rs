@@ -34,6 +34,9 @@ pub const SPEEDS: [Option<u32>; 11] = [
     None,
 ];
 
+/// Speeds (steps per second) up to which the step panel follows each update.
+const SLOW: u32 = 30;
+
 /// Points kept per learning curve; older episodes are thinned out, never dropped at random.
 const HISTORY: usize = 4000;
 
@@ -145,6 +148,8 @@ pub struct Snapshot {
     pub operation: Option<Operation>,
     /// Real visits of each action in each cell of the slice shown.
     pub visits: Vec<[u32; 4]>,
+    /// The last update, while stepping or running slowly.
+    pub step: Option<super::step::StepView>,
 }
 
 /// Adds an episode to the learning curves, thinning them to at most `HISTORY` points.
@@ -175,6 +180,7 @@ pub(crate) struct Worker {
     trail: Vec<Pos>,
     rate: (Instant, u64, f64),
     operating: Option<Operating>,
+    last_step: Option<super::step::StepView>,
 }
 
 impl Worker {
@@ -192,6 +198,7 @@ impl Worker {
             trail: Vec::new(),
             rate: (Instant::now(), 0, 0.0),
             operating: None,
+            last_step: None,
         })
     }
 
@@ -207,6 +214,10 @@ impl Worker {
     }
 
     pub(crate) fn apply(&mut self, cmd: TrainerCmd) {
+        if !matches!(cmd, TrainerCmd::Step | TrainerCmd::SetPaused(_) | TrainerCmd::Speed(_) | TrainerCmd::Rates { .. })
+        {
+            self.last_step = None;
+        }
         match cmd {
             TrainerCmd::SetPaused(p) => self.paused = p,
             TrainerCmd::Step => self.step(),
@@ -277,6 +288,9 @@ impl Worker {
             return;
         }
         let tick = self.trainer.step();
+        // the step panel's numbers, when someone can read them
+        self.last_step = (self.paused || SPEEDS[self.speed].is_some_and(|s| s <= SLOW))
+            .then(|| super::step::StepView::of(&tick, &self.trainer, &self.maze.rewards, self.trainer.episode_steps()));
         self.trail.push(self.trainer.world().pos(tick.outcome.to));
         if let Some(stats) = tick.episode_end {
             self.record(stats);
@@ -300,6 +314,7 @@ impl Worker {
             }
             None => {
                 self.trail.clear();
+                self.last_step = None;
                 // batches of episodes, doubled while a batch takes under a millisecond, so
                 // the clock is read rarely but a publish is never late by much
                 let mut batch = 1;
@@ -370,6 +385,7 @@ impl Worker {
             marks: self.marks.clone(),
             steps_per_sec: self.rate.2,
             visits,
+            step: self.last_step.clone(),
             operation: self.operating.as_ref().map(|o| Operation {
                 runs: o.runs,
                 reached: o.reached,

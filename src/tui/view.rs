@@ -3,6 +3,8 @@
 // an explicit path (from this file's folder) so that `benches/screen.rs` can include it too
 #[path = "view/maze.rs"]
 pub mod maze;
+#[path = "view/step.rs"]
+pub mod step;
 
 use ratatui::buffer::Buffer;
 use ratatui::layout::{Alignment, Constraint, Layout, Rect};
@@ -303,6 +305,15 @@ fn progress_panel(app: &App, area: Rect, buf: &mut Buffer) {
 }
 
 fn chart_panel(app: &App, area: Rect, buf: &mut Buffer) {
+    let area = match app.snap.as_ref().and_then(|s| s.step.as_ref()) {
+        Some(st) => {
+            let h = step::height(st, area.height.saturating_sub(5));
+            let [panel, rest] = Layout::vertical([Constraint::Length(h), Constraint::Min(0)]).areas(area);
+            step::render(st, panel, buf);
+            rest
+        }
+        None => area,
+    };
     type Curve = (&'static str, fn(&super::trainer::EpisodePoint) -> f64);
     let curves: [Curve; 3] = [
         ("Steps per episode", |p| p.steps as f64),

@@ -208,6 +208,11 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
         _ => std::collections::HashSet::new(),
     };
     let trail: std::collections::HashSet<Pos> = snap.map(|s| s.trail.iter().copied().collect()).unwrap_or_default();
+    // the cells the last update changed: the real one, and those replayed from memory
+    let (updated, replayed) = match snap.and_then(|s| s.step.as_ref()) {
+        Some(st) => (Some(st.from), st.replayed.iter().map(|r| r.cell).collect()),
+        None => (None, std::collections::HashSet::new()),
+    };
     for vy in 0..rows.min(app.maze.height() - oy) {
         for vx in 0..cols.min(app.maze.width() - ox) {
             let p = Pos::new((ox + vx) as u32, (oy + vy) as u32);
@@ -265,6 +270,17 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
                 }
             } else if p == app.maze.target.start() {
                 text = g.target;
+            }
+            if replayed.contains(&p) {
+                style = style
+                    .bg(if app.looks.color { Color::Magenta } else { Color::Reset })
+                    .add_modifier(Modifier::UNDERLINED);
+            }
+            if updated == Some(p) {
+                style = style.add_modifier(Modifier::UNDERLINED | Modifier::BOLD);
+                if app.looks.color {
+                    style = style.bg(Color::LightMagenta).fg(Color::Black);
+                }
             }
             if p == app.cursor {
                 style = style.add_modifier(Modifier::REVERSED);

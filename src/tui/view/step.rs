@@ -1,0 +1,76 @@
+//! The step panel: the last update as an equation with its numbers, why the move was taken,
+//! the reward's parts, and the planning backups made from memory in that step.
+
+use ratatui::buffer::Buffer;
+use ratatui::layout::Rect;
+use ratatui::style::{Modifier, Style};
+use ratatui::text::Line;
+use ratatui::widgets::{Block, Paragraph, Widget, Wrap};
+
+use crate::tui::step::{StepView, arrow, num};
+
+/// Rows the panel wants for `step` (borders included), at most `max`.
+#[must_use]
+pub fn height(step: &StepView, max: u16) -> u16 {
+    let replayed = if step.replayed.is_empty() { 0 } else { step.replayed.len().min(6) + 1 };
+    (7 + replayed as u16 + u16::from(step.ended.is_some())).min(max)
+}
+
+/// Draws the panel.
+pub fn render(step: &StepView, area: Rect, buf: &mut Buffer) {
+    let bold = Style::default().add_modifier(Modifier::BOLD);
+    let target = step.target.map_or_else(String::new, |t| format!(", the target at {t}"));
+    let mut lines = vec![
+        Line::raw(format!(
+            "step {}: robot {} → {}, move {} {}{target}",
+            step.number,
+            step.from,
+            step.to,
+            step.move_name(),
+            arrow(step.action)
+        )),
+        Line::raw(step.why()),
+        Line::raw(reward_line(step)),
+        Line::styled(step.equation(), bold),
+        Line::raw(step.next_line()),
+    ];
+    if !step.replayed.is_empty() {
+        lines.push(Line::raw(format!(
+            "planning from memory: {} backups (highlighted on the maze)",
+            step.replayed.len()
+        )));
+        for r in step.replayed.iter().take(6) {
+            let d = r.new - r.old;
+            let change = if d == 0.0 {
+                String::from("unchanged")
+            } else {
+                format!("{}{}", if d < 0.0 { "" } else { "+" }, num(d))
+            };
+            lines.push(Line::raw(format!(
+                "  Q({}, {}) {} → {} ({change})",
+                r.cell,
+                arrow(r.action),
+                num(r.old),
+                num(r.new)
+            )));
+        }
+    }
+    if let Some(reached) = step.ended {
+        lines.push(Line::styled(
+            if reached { "the episode ends at the target" } else { "the episode is cut off (step cap)" },
+            bold,
+        ));
+    }
+    Paragraph::new(lines)
+        .wrap(Wrap { trim: false })
+        .block(Block::bordered().title(" Step (. next update · n episode · N ten episodes) "))
+        .render(area, buf);
+}
+
+fn reward_line(step: &StepView) -> String {
+    let total: f64 = step.parts.iter().map(|p| p.1).sum();
+    let parts: Vec<String> = step.parts.iter().map(|(name, v)| format!("{name} {}", num(*v))).collect();
+    let shaping = step.update.shaping;
+    let shaped = if shaping == 0.0 { String::new() } else { format!("; shaping adds {}", num(shaping)) };
+    format!("reward {} = {}{shaped}", num(total), parts.join(" + "))
+}
