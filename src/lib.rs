@@ -7,7 +7,8 @@
 //! - [`train`]: the learning stage; [`operate`]: the operational stage;
 //! - [`plan`]: shortest paths and fewest turns; [`metrics`]: convergence and smoothness;
 //! - [`qfile`]: saved Q-tables; [`sweep`]: α × γ sweeps over seeds;
-//! - [`curve`]: the learning curves as CSV, one row per episode.
+//! - [`curve`]: the learning curves as CSV, one row per episode; [`record`]: every episode's
+//!   moves, in bounded memory, for replay.
 //!
 //! ```
 //! use qmaze::learn::{Algorithm, Params};
@@ -30,6 +31,8 @@ pub mod operate;
 pub mod paper;
 pub mod plan;
 pub mod qfile;
+pub mod record;
+pub mod replay;
 pub mod sweep;
 pub mod train;
 pub mod world;

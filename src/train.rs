@@ -88,6 +88,8 @@ struct Core {
     to_goal: Vec<u32>,
     /// Real visits of each `(s, a)`, when counted (the screen's inspector); empty otherwise.
     visits: Vec<[u32; 4]>,
+    /// Every episode's moves, when recorded (the screen's replay).
+    recorder: Option<Box<crate::record::Recorder>>,
 }
 
 /// A learning run.
@@ -136,6 +138,7 @@ impl Trainer {
             step_cap,
             wall: Duration::ZERO,
             visits: Vec::new(),
+            recorder: None,
             to_goal: if world.target_moves() { Vec::new() } else { plan::distances(maze, maze.target.start()) },
             world,
         };
@@ -214,6 +217,53 @@ impl Trainer {
         if self.core.visits.is_empty() {
             self.core.visits = vec![[0; 4]; self.core.q.states()];
         }
+    }
+
+    /// Whether an episode is under way (stepped into and not finished).
+    #[must_use]
+    pub const fn mid_episode(&self) -> bool {
+        self.core.ep.active
+    }
+
+    /// A copy without the visit counts and the recorded episodes: the state a replay starts
+    /// from (it learns the same from here).
+    #[must_use]
+    pub fn clone_bare(&self) -> Self {
+        let c = &self.core;
+        let core = Core {
+            world: c.world.clone(),
+            eval: c.eval.clone(),
+            st: c.st.clone(),
+            q: c.q.clone(),
+            rng: c.rng.clone(),
+            params: c.params,
+            seed: c.seed,
+            explore: c.explore,
+            counters: c.counters,
+            ep: c.ep,
+            conv: c.conv.clone(),
+            baseline: c.baseline,
+            step_cap: c.step_cap,
+            wall: c.wall,
+            to_goal: c.to_goal.clone(),
+            visits: Vec::new(),
+            recorder: None,
+        };
+        Self { core, learner: self.learner.clone() }
+    }
+
+    /// Records every episode's moves from now on (and counts visits), for replay.
+    pub fn record_episodes(&mut self) {
+        self.count_visits();
+        if self.core.recorder.is_none() {
+            self.core.recorder = Some(Box::default());
+        }
+    }
+
+    /// The recorded episodes, if recorded.
+    #[must_use]
+    pub fn recorder(&self) -> Option<&crate::record::Recorder> {
+        self.core.recorder.as_deref()
     }
 
     /// Real visits of `(s, a)` since [`Trainer::count_visits`], if counted.
@@ -379,6 +429,9 @@ impl Trainer {
         c.ep = EpisodeRun::default();
         c.wall = Duration::ZERO;
         c.visits.fill([0; 4]);
+        if let Some(r) = c.recorder.as_mut() {
+            r.clear();
+        }
         c.explore = Explore::new(c.params.epsilon.start);
         with_learner!(&mut self.learner, l => l.forget());
     }
@@ -403,6 +456,9 @@ fn step_with<L: Learner>(c: &mut Core, l: &mut L) -> Tick {
     let t = Transition { s, a: choice.action, reward: outcome.reward, s2, done: outcome.reached };
     if let Some(v) = c.visits.get_mut(s) {
         v[choice.action & 3] += 1;
+    }
+    if let Some(r) = c.recorder.as_mut() {
+        r.push(choice.action & 3);
     }
     let update = l.learn(&mut c.q, &t, &ctx, &mut c.rng);
     c.ep.steps += 1;
@@ -429,7 +485,7 @@ fn run_episode_with<L: Learner>(c: &mut Core, l: &mut L) -> EpisodeStats {
     if c.world.is_dynamic() || c.ep.active {
         while step_with(c, l).episode_end.is_none() {}
     } else {
-        if c.visits.is_empty() {
+        if c.visits.is_empty() && c.recorder.is_none() {
             run_static_episode::<L, false>(c, l);
         } else {
             run_static_episode::<L, true>(c, l);
@@ -441,8 +497,9 @@ fn run_episode_with<L: Learner>(c: &mut Core, l: &mut L) -> EpisodeStats {
 /// A whole episode in a world where nothing moves: the same steps as [`step_with`] (a test
 /// holds them equal), without the moving parts' bookkeeping, so the loop-carried chain is only
 /// `Q row → move → next cell`.
-/// `VISITS` counts the real visits of each pair; a constant, so headless runs pay nothing.
-fn run_static_episode<L: Learner, const VISITS: bool>(c: &mut Core, l: &mut L) {
+/// `TRACK` counts the real visits of each pair and records the moves; a constant, so headless
+/// runs pay nothing.
+fn run_static_episode<L: Learner, const TRACK: bool>(c: &mut Core, l: &mut L) {
     c.world.reset(&mut c.st);
     l.begin_episode();
     c.explore = Explore::new(c.params.epsilon.at(c.counters.episodes));
@@ -457,10 +514,14 @@ fn run_static_episode<L: Learner, const VISITS: bool>(c: &mut Core, l: &mut L) {
     let mut q = std::mem::take(&mut c.q);
     let mut rng = c.rng.clone();
     let (next, cap) = (c.world.transitions(), c.step_cap);
+    let mut recorder = c.recorder.take();
     loop {
         let a = l.act(&q, s, &ctx, &mut rng).action;
-        if VISITS {
+        if TRACK {
             c.visits[s][a & 3] += 1;
+            if let Some(r) = recorder.as_mut() {
+                r.push(a & 3);
+            }
         }
         let s2 = next[s][a & 3] as usize;
         let done = s2 == goal;
@@ -480,6 +541,7 @@ fn run_static_episode<L: Learner, const VISITS: bool>(c: &mut Core, l: &mut L) {
     }
     c.q = q;
     c.rng = rng;
+    c.recorder = recorder;
     c.st.robot = crate::maze::to_u32(s);
     c.st.tick = steps;
     c.ep = EpisodeRun { active: true, s, steps, ret, max_dq };
@@ -491,6 +553,9 @@ fn run_static_episode<L: Learner, const VISITS: bool>(c: &mut Core, l: &mut L) {
 fn finish_episode(c: &mut Core) -> EpisodeStats {
     c.ep.active = false;
     c.counters.episodes += 1;
+    if let Some(r) = c.recorder.as_mut() {
+        r.end_episode(c.counters.episodes);
+    }
     let (good, length) = match (&c.eval, c.baseline) {
         // Convergence is final: no need to follow the path again.
         _ if c.conv.at.is_some() => (true, c.conv.last_length()),

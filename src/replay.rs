@@ -1,0 +1,192 @@
+//! Replaying an episode: it is recomputed from where the run last started (a new seed, maze or
+//! learner, or a reset) with the same changes of rates at the same steps, so the Q-table shown
+//! at each step of the replay is the one the run had at that moment. Nothing but the starting
+//! point and the list of changes is stored; [`crate::record`] keeps the moves to check against.
+
+use crate::train::{Tick, Trainer};
+
+/// A change made to a run while it learned.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Event {
+    /// New α, γ, ε ([`Trainer::set_rates`]).
+    Rates {
+        /// α.
+        alpha: f64,
+        /// γ.
+        gamma: f64,
+        /// ε.
+        epsilon: f64,
+    },
+}
+
+/// Where the run started and what was changed since, at which step.
+#[derive(Debug, Clone)]
+pub struct Log {
+    base: Trainer,
+    events: Vec<(u64, Event)>,
+}
+
+/// Applies the events due at the trainer's step count.
+fn apply_due(t: &mut Trainer, events: &[(u64, Event)], next: &mut usize) {
+    while let Some(&(at, e)) = events.get(*next) {
+        if at != t.counters().steps {
+            break;
+        }
+        match e {
+            Event::Rates { alpha, gamma, epsilon } => t.set_rates(alpha, gamma, epsilon),
+        }
+        *next += 1;
+    }
+}
+
+impl Log {
+    /// A log starting from `base` (a bare copy of the run: [`Trainer::clone_bare`]).
+    #[must_use]
+    pub const fn new(base: Trainer) -> Self {
+        Self { base, events: Vec::new() }
+    }
+
+    /// `event` happened at step count `at` (the trainer's [`crate::metrics::Counters`]).
+    pub fn push(&mut self, at: u64, event: Event) {
+        self.events.push((at, event));
+    }
+
+    /// A replay of episode `episode` (from 1), positioned before its first step.
+    ///
+    /// # Errors
+    /// An episode the run has not finished yet, or one before the log's start.
+    pub fn replay(&self, episode: u64, finished: u64) -> Result<Replay, String> {
+        let first = self.base.counters().episodes + 1;
+        if episode < first || episode > finished {
+            return Err(format!("episodes {first} to {finished} can be replayed"));
+        }
+        let mut t = self.base.clone();
+        let mut next = 0;
+        // whole episodes while no change can fall inside one (an episode is at most the step cap)
+        loop {
+            apply_due(&mut t, &self.events, &mut next);
+            if t.counters().episodes + 1 >= episode && !t.mid_episode() {
+                break;
+            }
+            let clear = self.events.get(next).is_none_or(|e| e.0 > t.counters().steps + t.step_cap());
+            if clear && !t.mid_episode() {
+                t.run_episode();
+            } else {
+                t.step();
+            }
+        }
+        Ok(Replay {
+            episode,
+            start: (t.clone(), next),
+            cur: t,
+            next,
+            pos: 0,
+            moves: Vec::new(),
+            ended: false,
+            events: self.events.clone(),
+        })
+    }
+}
+
+/// An episode being replayed, one step at a time either way.
+#[derive(Debug, Clone)]
+pub struct Replay {
+    /// The episode.
+    pub episode: u64,
+    start: (Trainer, usize),
+    cur: Trainer,
+    next: usize,
+    /// Steps replayed so far.
+    pub pos: u64,
+    /// The moves replayed so far.
+    pub moves: Vec<u8>,
+    /// The last step ended the episode.
+    pub ended: bool,
+    events: Vec<(u64, Event)>,
+}
+
+impl Replay {
+    /// The run as it was at this point of the episode.
+    #[must_use]
+    pub const fn trainer(&self) -> &Trainer {
+        &self.cur
+    }
+
+    /// One step on; `None` at the episode's end.
+    pub fn forward(&mut self) -> Option<Tick> {
+        if self.ended {
+            return None;
+        }
+        apply_due(&mut self.cur, &self.events, &mut self.next);
+        let tick = self.cur.step();
+        self.pos += 1;
+        self.moves.push(tick.choice.action as u8);
+        self.ended = tick.episode_end.is_some();
+        Some(tick)
+    }
+
+    /// Back to step `pos` (recomputed from the episode's start); the tick of that step.
+    pub fn seek(&mut self, pos: u64) -> Option<Tick> {
+        let (t, next) = &self.start;
+        (self.cur, self.next, self.pos, self.ended) = (t.clone(), *next, 0, false);
+        self.moves.clear();
+        let mut last = None;
+        while self.pos < pos {
+            match self.forward() {
+                Some(t) => last = Some(t),
+                None => break,
+            }
+        }
+        last
+    }
+
+    /// Runs to the episode's end; the moves.
+    pub fn to_end(&mut self) -> &[u8] {
+        while self.forward().is_some() {}
+        &self.moves
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::learn::{Algorithm, Params};
+    use crate::maze::presets;
+
+    #[test]
+    fn a_replayed_episode_is_the_recorded_one_with_the_same_q_table() {
+        for (maze, algorithm) in
+            [("open", Algorithm::Q), ("moving-obstacles", Algorithm::Improved), ("close", Algorithm::Sarsa)]
+        {
+            let m = presets::builtin(maze).expect("built in").expect("valid");
+            let mut live = Trainer::new(&m, Params { algorithm, ..Params::default() }, 7).expect("world");
+            live.record_episodes();
+            let mut log = Log::new(live.clone_bare());
+            // some episodes whole, some step by step, rates changed mid-episode
+            live.run_episodes(5, false);
+            for _ in 0..17 {
+                live.step();
+            }
+            log.push(live.counters().steps, Event::Rates { alpha: 0.2, gamma: 0.9, epsilon: 0.3 });
+            live.set_rates(0.2, 0.9, 0.3);
+            live.run_episodes(4, false);
+            let q_after_9 = live.q().clone();
+            live.run_episodes(3, false);
+            let finished = live.counters().episodes;
+            for episode in [1, 6, 7, 9, finished] {
+                let mut r = log.replay(episode, finished).expect("replayable");
+                let moves = r.to_end().to_vec();
+                assert_eq!(Some(moves), live.recorder().and_then(|rec| rec.get(episode)), "{maze} episode {episode}");
+                if episode == 9 {
+                    assert_eq!(r.trainer().q(), &q_after_9, "{maze}: the Q-table of that moment");
+                }
+            }
+            // back and forth give the same steps
+            let mut r = log.replay(6, finished).expect("replayable");
+            let third = (0..3).filter_map(|_| r.forward()).last();
+            r.forward();
+            assert_eq!(r.seek(3), third);
+            assert!(log.replay(finished + 1, finished).is_err());
+        }
+    }
+}
