@@ -16,6 +16,7 @@ mod tui {
     pub mod app;
     pub mod editor;
     pub mod keymap;
+    pub mod replay;
     pub mod step;
     pub mod sweep_view;
     pub mod trainer;

@@ -46,6 +46,12 @@ impl Log {
         Self { base, events: Vec::new() }
     }
 
+    /// The first episode that can be replayed.
+    #[must_use]
+    pub const fn first_episode(&self) -> u64 {
+        self.base.counters().episodes + 1
+    }
+
     /// `event` happened at step count `at` (the trainer's [`crate::metrics::Counters`]).
     pub fn push(&mut self, at: u64, event: Event) {
         self.events.push((at, event));

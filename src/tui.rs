@@ -3,6 +3,7 @@
 pub mod app;
 pub mod editor;
 pub mod keymap;
+pub mod replay;
 pub mod step;
 pub mod sweep_view;
 pub mod trainer;
@@ -160,7 +161,13 @@ pub fn handle_event(app: &mut App, ev: &Event, size: ratatui::layout::Size) -> V
         }
         Event::Key(k) if k.kind != KeyEventKind::Release => {
             app.message = None;
-            // an open picker or sweep view takes the keys
+            // an open picker, sweep view or replay takes the keys
+            if app.replay_prompt.is_some() {
+                return app.replay_prompt_key(k.code);
+            }
+            if app.replaying {
+                return app.replay_key(k.code);
+            }
             if app.picker.is_some() {
                 return app.pick(k.code);
             }
@@ -172,6 +179,14 @@ pub fn handle_event(app: &mut App, ev: &Event, size: ratatui::layout::Size) -> V
         Event::Mouse(m) if m.kind == MouseEventKind::Down(MouseButton::Left) && app.picker.is_none() => {
             if let Some(p) = cell_at(app, m.column, m.row, size) {
                 app.cursor = p;
+            } else if !app.replaying
+                && size.width >= view::MIN_WIDTH
+                && size.height >= view::MIN_HEIGHT
+                && let Some(e) =
+                    view::episode_at(app, ratatui::layout::Rect::new(0, 0, size.width, size.height), m.column, m.row)
+            {
+                // a click on a learning curve offers that episode's replay
+                app.replay_prompt = Some(e.to_string());
             }
             vec![]
         }

@@ -5,6 +5,7 @@ use qmaze::learn::{Algorithm, Params};
 use qmaze::maze::{Maze, Pos};
 
 use super::keymap::Action;
+use super::replay::ReplayCmd;
 use super::trainer::{SPEEDS, Snapshot, Stage, TrainerCmd};
 
 /// How the screen is drawn.
@@ -87,6 +88,10 @@ pub struct App {
     pub sweep: Option<super::sweep_view::SweepView>,
     /// A sweep should be started (the loop owns its thread).
     pub sweep_requested: bool,
+    /// The replay's episode number being typed, when asked.
+    pub replay_prompt: Option<String>,
+    /// A replay is on screen (keys go to it).
+    pub replaying: bool,
     /// Where `x` writes the curves; `None` for `qmaze-curves-MAZE-seedN.csv` here.
     pub export: Option<std::path::PathBuf>,
     /// The file the maze came from, if any (the editor saves there).
@@ -151,6 +156,8 @@ impl App {
             picker: None,
             sweep: None,
             sweep_requested: false,
+            replay_prompt: None,
+            replaying: false,
             export: None,
             maze_file: None,
             editor: None,
@@ -198,6 +205,15 @@ impl App {
             }
             Action::Edit => {
                 self.open_editor();
+                vec![]
+            }
+            Action::Replay => {
+                let last = self.snap.as_ref().map_or(0, |s| s.episodes);
+                if last == 0 {
+                    self.message = Some(String::from("no episode to replay yet"));
+                } else {
+                    self.replay_prompt = Some(last.to_string());
+                }
                 vec![]
             }
             Action::ExportCsv => {
@@ -425,6 +441,58 @@ impl App {
                 vec![TrainerCmd::Maze { maze, keep_q }]
             }
         }
+    }
+
+    /// A key while the replay's episode number is asked for.
+    pub fn replay_prompt_key(&mut self, key: ratatui::crossterm::event::KeyCode) -> Vec<TrainerCmd> {
+        use ratatui::crossterm::event::KeyCode;
+        let Some(text) = self.replay_prompt.as_mut() else { return vec![] };
+        match key {
+            KeyCode::Char(c) if c.is_ascii_digit() && text.len() < 18 => text.push(c),
+            KeyCode::Backspace => {
+                text.pop();
+            }
+            KeyCode::Esc => self.replay_prompt = None,
+            KeyCode::Enter => {
+                let (first, last) = self.snap.as_ref().map_or((1, 0), |s| (s.replay_from, s.episodes));
+                match text.parse::<u64>() {
+                    Ok(k) if (first..=last).contains(&k) => {
+                        self.replay_prompt = None;
+                        self.replaying = true;
+                        self.paused = true;
+                        return vec![TrainerCmd::SetPaused(true), TrainerCmd::Replay(ReplayCmd::Open(k))];
+                    }
+                    _ => self.message = Some(format!("episodes {first} to {last} can be replayed")),
+                }
+            }
+            _ => {}
+        }
+        vec![]
+    }
+
+    /// A key during a replay: step either way, play, or back to live.
+    pub fn replay_key(&mut self, key: ratatui::crossterm::event::KeyCode) -> Vec<TrainerCmd> {
+        use ratatui::crossterm::event::KeyCode;
+        let cmd = match key {
+            KeyCode::Left | KeyCode::Char('h' | ',') => ReplayCmd::Back,
+            KeyCode::Right | KeyCode::Char('l' | '.') => ReplayCmd::Forward,
+            KeyCode::Home | KeyCode::Char('0') => ReplayCmd::Start,
+            KeyCode::End | KeyCode::Char('$') => ReplayCmd::End,
+            KeyCode::Char(' ') => return self.update(Action::TogglePause),
+            KeyCode::Char('[') => return self.update(Action::Slower),
+            KeyCode::Char(']') => return self.update(Action::Faster),
+            KeyCode::Char('?') => return self.update(Action::Help),
+            KeyCode::Esc | KeyCode::Char('R' | 'q') => {
+                self.replaying = false;
+                self.paused = true;
+                return vec![TrainerCmd::SetPaused(true), TrainerCmd::Replay(ReplayCmd::Close)];
+            }
+            _ => return vec![],
+        };
+        let mut cmds = if self.paused { vec![] } else { vec![TrainerCmd::SetPaused(true)] };
+        self.paused = true;
+        cmds.push(TrainerCmd::Replay(cmd));
+        cmds
     }
 
     /// Takes a snapshot from the trainer.

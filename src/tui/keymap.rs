@@ -76,6 +76,8 @@ pub enum Action {
     Edit,
     /// Write the learning curves as CSV.
     ExportCsv,
+    /// Replay an episode.
+    Replay,
     /// The help overlay.
     Help,
 }
@@ -156,6 +158,7 @@ pub const DEFAULTS: &[Binding] = &[
     b(KeyCode::Char('o'), Action::OpenPicker, "o", "open another maze", Some("maze")),
     b(KeyCode::Char('i'), Action::Edit, "i", "edit this maze", None),
     b(KeyCode::Char('x'), Action::ExportCsv, "x", "curves to a CSV file", None),
+    b(KeyCode::Char('R'), Action::Replay, "R", "replay an episode", None),
     b(KeyCode::Char('?'), Action::Help, "?", "help", Some("help")),
     b(KeyCode::Char('q'), Action::Quit, "q", "quit", Some("quit")),
 ];

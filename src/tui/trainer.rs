@@ -63,6 +63,8 @@ pub enum TrainerCmd {
     Seed(u64),
     /// Switch between the learning and the operational stage.
     Stage(Stage),
+    /// Replay an episode, or move through it.
+    Replay(super::replay::ReplayCmd),
     /// Learn on another maze: from scratch, or keeping the Q-table when `keep_q` and the new
     /// maze has as many states (an edited maze of the same shape).
     Maze { maze: Box<Maze>, keep_q: bool },
@@ -150,6 +152,10 @@ pub struct Snapshot {
     pub visits: Vec<[u32; 4]>,
     /// The last update, while stepping or running slowly.
     pub step: Option<super::step::StepView>,
+    /// The replay on screen, if any: then the maze, values and step are the replay's.
+    pub replay: Option<super::replay::ReplayInfo>,
+    /// The first episode that can be replayed.
+    pub replay_from: u64,
 }
 
 /// Adds an episode to the learning curves, thinning them to at most `HISTORY` points.
@@ -181,13 +187,21 @@ pub(crate) struct Worker {
     rate: (Instant, u64, f64),
     operating: Option<Operating>,
     last_step: Option<super::step::StepView>,
+    /// Where the run started and the rate changes since, for replays.
+    log: qmaze::replay::Log,
+    replay: Option<super::replay::Replaying>,
+    /// Replay steps due at a slow speed, carried between periods.
+    replay_credit: f64,
 }
 
 impl Worker {
     pub(crate) fn new(maze: Maze, params: Params, seed: u64) -> anyhow::Result<Self> {
         let mut trainer = Trainer::new(&maze, params, seed)?;
-        trainer.count_visits();
+        trainer.record_episodes();
         Ok(Self {
+            log: qmaze::replay::Log::new(trainer.clone_bare()),
+            replay: None,
+            replay_credit: 0.0,
             maze,
             trainer,
             paused: true,
@@ -204,12 +218,34 @@ impl Worker {
 
     fn restart(&mut self, params: Params, seed: u64) {
         if let Ok(mut t) = Trainer::new(&self.maze, params, seed) {
-            t.count_visits();
+            t.record_episodes();
             self.trainer = t;
+            self.new_log();
             self.history.clear();
             self.marks.clear();
             self.trail.clear();
             self.stride = 1;
+        }
+    }
+
+    /// The run starts here as far as replays go.
+    fn new_log(&mut self) {
+        self.log = qmaze::replay::Log::new(self.trainer.clone_bare());
+        self.replay = None;
+    }
+
+    fn replay(&mut self, cmd: super::replay::ReplayCmd) {
+        use super::replay::{ReplayCmd, Replaying};
+        match cmd {
+            ReplayCmd::Open(episode) => {
+                self.replay = Replaying::open(&self.log, &self.trainer, episode).ok();
+            }
+            ReplayCmd::Close => self.replay = None,
+            other => {
+                if let Some(r) = self.replay.as_mut() {
+                    r.apply(other, &self.maze.rewards);
+                }
+            }
         }
     }
 
@@ -220,6 +256,8 @@ impl Worker {
         }
         match cmd {
             TrainerCmd::SetPaused(p) => self.paused = p,
+            TrainerCmd::Replay(r) => self.replay(r),
+            TrainerCmd::Step if self.replay.is_some() => self.replay(super::replay::ReplayCmd::Forward),
             TrainerCmd::Step => self.step(),
             TrainerCmd::Episode if self.operating.is_some() => {
                 let runs = self.operating.as_ref().map_or(0, |o| o.runs);
@@ -239,6 +277,7 @@ impl Worker {
                 self.restart(*self.trainer.params(), self.trainer.seed());
                 if let Some(q) = q {
                     self.trainer.adopt_q(q);
+                    self.new_log();
                 }
             }
             TrainerCmd::Stage(Stage::Learning) => self.operating = None,
@@ -256,6 +295,9 @@ impl Worker {
             TrainerCmd::Speed(i) => self.speed = i.min(SPEEDS.len() - 1),
             TrainerCmd::Rates { alpha, gamma, epsilon } => {
                 self.trainer.set_rates(alpha, gamma, epsilon);
+                let p = self.trainer.params();
+                let event = qmaze::replay::Event::Rates { alpha: p.alpha, gamma: p.gamma, epsilon: p.epsilon.start };
+                self.log.push(self.trainer.counters().steps, event);
                 self.marks.push(self.trainer.counters().episodes);
             }
             TrainerCmd::Algorithm(algorithm) => {
@@ -268,6 +310,7 @@ impl Worker {
             }
             TrainerCmd::Reset => {
                 self.trainer.reset_learning();
+                self.new_log();
                 self.history.clear();
                 self.marks.clear();
                 self.trail.clear();
@@ -304,6 +347,26 @@ impl Worker {
 
     /// Works for about one publishing period at the current speed.
     fn work(&mut self, started: Instant) {
+        if let Some(r) = self.replay.as_mut() {
+            // a replay plays at the chosen speed (turbo: to the end at once), live training waits
+            let forward = super::replay::ReplayCmd::Forward;
+            match SPEEDS[self.speed] {
+                None => {
+                    while !r.ended() && started.elapsed() < PUBLISH_EVERY {
+                        r.apply(forward, &self.maze.rewards);
+                    }
+                }
+                Some(per_sec) => {
+                    self.replay_credit += PUBLISH_EVERY.as_secs_f64() * f64::from(per_sec);
+                    while self.replay_credit >= 1.0 && !r.ended() {
+                        r.apply(forward, &self.maze.rewards);
+                        self.replay_credit -= 1.0;
+                    }
+                    std::thread::sleep(PUBLISH_EVERY.saturating_sub(started.elapsed()));
+                }
+            }
+            return;
+        }
         match SPEEDS[self.speed] {
             None if self.operating.is_some() => {
                 while started.elapsed() < PUBLISH_EVERY {
@@ -345,14 +408,19 @@ impl Worker {
     }
 
     pub(crate) fn snapshot(&mut self) -> Snapshot {
-        let t = &self.trainer;
+        let live = &self.trainer;
+        let t = self.replay.as_ref().map_or(live, |r| r.trainer());
         let world = t.world();
-        let st = self.operating.as_ref().map_or_else(|| t.state(), |o| o.op.state());
+        let st = match (&self.replay, &self.operating) {
+            (None, Some(o)) => o.op.state(),
+            _ => t.state(),
+        };
         let (at, steps, _) = self.rate;
         let dt = at.elapsed().as_secs_f64();
         if dt > 0.25 {
             // saturating: a reset or a new seed sets the counters back to zero
-            self.rate = (Instant::now(), t.counters().steps, t.counters().steps.saturating_sub(steps) as f64 / dt);
+            let now = live.counters().steps;
+            self.rate = (Instant::now(), now, now.saturating_sub(steps) as f64 / dt);
         }
         let cells = world.cells();
         let slice = world.state_of(0, st.target.cell);
@@ -375,7 +443,11 @@ impl Worker {
             robot: world.pos(st.robot),
             target: world.pos(st.target.cell),
             obstacles: world.obstacle_positions(st),
-            trail: self.operating.as_ref().map_or_else(|| self.trail.clone(), |o| o.op.run().path.clone()),
+            trail: match (&self.replay, &self.operating) {
+                (Some(r), _) => r.trail.clone(),
+                (None, Some(o)) => o.op.run().path.clone(),
+                (None, None) => self.trail.clone(),
+            },
             values,
             greedy,
             baseline,
@@ -385,7 +457,9 @@ impl Worker {
             marks: self.marks.clone(),
             steps_per_sec: self.rate.2,
             visits,
-            step: self.last_step.clone(),
+            step: self.replay.as_ref().map_or_else(|| self.last_step.clone(), |r| r.step.clone()),
+            replay: self.replay.as_ref().map(super::replay::Replaying::info),
+            replay_from: self.log.first_episode(),
             operation: self.operating.as_ref().map(|o| Operation {
                 runs: o.runs,
                 reached: o.reached,

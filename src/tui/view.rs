@@ -96,13 +96,23 @@ pub fn draw(app: &App, area: Rect, buf: &mut Buffer) {
     block.render(maze_area, buf);
     maze::render(app, inner, buf);
     legend(app, legend_area, buf);
-    let [params, progress, chart] =
-        Layout::vertical([Constraint::Length(7), Constraint::Length(8), Constraint::Min(5)]).areas(right);
+    let [params, progress, chart] = right_panels(right);
     parameters(app, params, buf);
     progress_panel(app, progress, buf);
     chart_panel(app, chart, buf);
     if let Some(p) = &app.picker {
         picker(p, area, buf);
+    }
+    if let Some(text) = &app.replay_prompt {
+        let (first, last) = app.snap.as_ref().map_or((1, 0), |s| (s.replay_from, s.episodes));
+        let lines = vec![
+            Line::raw(format!("episode: {text}▏")),
+            Line::raw(format!("{first} to {last}; Enter replays, Esc cancels")),
+        ];
+        let (w, h) = (44.min(area.width), 4);
+        let popup = Rect { x: area.x + (area.width - w) / 2, y: area.y + (area.height - h) / 2, width: w, height: h };
+        Clear.render(popup, buf);
+        Paragraph::new(lines).block(title("Replay")).render(popup, buf);
     }
     if let Some(v) = &app.sweep {
         super::sweep_view::render(v, app.looks.color, area, buf);
@@ -141,6 +151,22 @@ fn header(app: &App, area: Rect, buf: &mut Buffer) {
         Span::styled(" qmaze ", Style::default().add_modifier(Modifier::BOLD | Modifier::REVERSED)),
         Span::raw(format!("  {} · {state} · {speed}", stage_name(app.stage))),
     ];
+    if let Some(r) = app.snap.as_ref().and_then(|s| s.replay.as_ref()) {
+        let of = r.len.map_or_else(String::new, |n| format!(" of {n}"));
+        let check = match r.matches {
+            Some(true) => " · same moves as recorded",
+            Some(false) => " · DIFFERS from the recorded moves",
+            None => " · (no longer recorded: recomputed)",
+        };
+        let end = if r.ended { " · end" } else { "" };
+        spans = vec![
+            Span::styled(" REPLAY ", Style::default().add_modifier(Modifier::BOLD | Modifier::REVERSED)),
+            Span::raw(format!(
+                " episode {} · step {}{of}{end}{check} · {state} {speed} · ←/→ step, Space play, Home/End, Esc live",
+                r.episode, r.pos
+            )),
+        ];
+    }
     if let Some(m) = &app.message {
         spans = vec![Span::styled(format!(" {m}"), Style::default().fg(Color::LightRed).add_modifier(Modifier::BOLD))];
     }
@@ -304,16 +330,46 @@ fn progress_panel(app: &App, area: Rect, buf: &mut Buffer) {
     Paragraph::new(lines).block(title("Progress")).render(area, buf);
 }
 
-fn chart_panel(app: &App, area: Rect, buf: &mut Buffer) {
-    let area = match app.snap.as_ref().and_then(|s| s.step.as_ref()) {
+/// The right side's panels: parameters, progress, and the step panel with the charts.
+fn right_panels(right: Rect) -> [Rect; 3] {
+    Layout::vertical([Constraint::Length(7), Constraint::Length(8), Constraint::Min(5)]).areas(right)
+}
+
+/// The step panel's area (when a step is shown) and the charts' area, in `area`.
+fn step_and_charts(app: &App, area: Rect) -> (Option<Rect>, Rect) {
+    match app.snap.as_ref().and_then(|s| s.step.as_ref()) {
         Some(st) => {
             let h = step::height(st, area.height.saturating_sub(5));
             let [panel, rest] = Layout::vertical([Constraint::Length(h), Constraint::Min(0)]).areas(area);
-            step::render(st, panel, buf);
-            rest
+            (Some(panel), rest)
         }
-        None => area,
-    };
+        None => (None, area),
+    }
+}
+
+/// The episode under screen position (`col`, `row`) on a learning curve, if any (the screen
+/// is `screen`): where the mouse picks an episode to replay.
+#[must_use]
+pub fn episode_at(app: &App, screen: Rect, col: u16, row: u16) -> Option<u64> {
+    let s = app.snap.as_ref()?;
+    let last = s.history.last()?.episode;
+    let (_, charts) = step_and_charts(app, right_panels(areas(app, screen).right)[2]);
+    let inner = Block::bordered().inner(charts);
+    if !inner.contains(ratatui::layout::Position::new(col, row)) {
+        return None;
+    }
+    // the plot starts after the y axis's labels (about 6 columns)
+    let plot_x = inner.x + 6;
+    let width = inner.width.saturating_sub(6).max(1);
+    let frac = f64::from(col.saturating_sub(plot_x)) / f64::from(width);
+    Some(((frac * last as f64).round() as u64).clamp(1, last))
+}
+
+fn chart_panel(app: &App, area: Rect, buf: &mut Buffer) {
+    let (panel, area) = step_and_charts(app, area);
+    if let (Some(panel), Some(st)) = (panel, app.snap.as_ref().and_then(|s| s.step.as_ref())) {
+        step::render(st, panel, buf);
+    }
     type Curve = (&'static str, fn(&super::trainer::EpisodePoint) -> f64);
     let curves: [Curve; 3] = [
         ("Steps per episode", |p| p.steps as f64),

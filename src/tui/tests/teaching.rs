@@ -75,3 +75,83 @@ fn n_runs_ten_episodes_and_running_fast_hides_the_panel() {
     worker.apply(TrainerCmd::Step);
     assert!(worker.snapshot().step.is_some());
 }
+
+/// Sends `cmds` to the worker as the run loop would (pausing is the thread's business).
+fn deliver(worker: &mut Worker, cmds: Vec<TrainerCmd>) {
+    for c in cmds {
+        worker.apply(c);
+    }
+}
+
+fn press(app: &mut App, worker: &mut Worker, keys: &[KeyCode]) {
+    for &k in keys {
+        let cmds = handle_event(app, &Event::Key(KeyEvent::new(k, KeyModifiers::NONE)), Size::new(120, 40));
+        deliver(worker, cmds);
+        app.receive(Box::new(worker.snapshot()));
+    }
+}
+
+#[test]
+fn a_replayed_episode_reproduces_the_recorded_one_with_its_q_table() {
+    let maze = presets::builtin("moving-obstacles").expect("built in").expect("valid");
+    let mut worker = Worker::new(maze.clone(), Params::default(), 4).expect("world");
+    let mut app = App::new(maze.clone(), Params::default(), 4, COLOR);
+    // two episodes whole, a few single steps, α changed mid-episode, then more episodes
+    deliver(&mut worker, vec![TrainerCmd::Episode, TrainerCmd::Episode, TrainerCmd::Step, TrainerCmd::Step]);
+    app.receive(Box::new(worker.snapshot()));
+    press(&mut app, &mut worker, &[KeyCode::Char('A')]);
+    deliver(&mut worker, vec![TrainerCmd::Episode; 6]);
+    // the run to the end of episode 3, step by step, for comparison
+    let mut again = Worker::new(maze, Params::default(), 4).expect("world");
+    deliver(&mut again, vec![TrainerCmd::Episode, TrainerCmd::Episode, TrainerCmd::Step, TrainerCmd::Step]);
+    again.apply(TrainerCmd::Rates { alpha: 0.55, gamma: 0.99, epsilon: 0.1 });
+    again.apply(TrainerCmd::Episode);
+    let q_after_3 = again.snapshot().values;
+    app.receive(Box::new(worker.snapshot()));
+    // R, type 3, Enter: the replay opens before the episode's first step
+    press(&mut app, &mut worker, &[KeyCode::Char('R'), KeyCode::Backspace, KeyCode::Char('3'), KeyCode::Enter]);
+    let info = app.snap.as_ref().and_then(|s| s.replay.clone()).expect("replaying");
+    assert_eq!((info.episode, info.pos, info.matches), (3, 0, Some(true)));
+    let len = info.len.expect("recorded");
+    press(&mut app, &mut worker, &[KeyCode::Right, KeyCode::Right, KeyCode::Right]);
+    let third = app.snap.as_ref().and_then(|s| s.step.clone()).expect("a step");
+    press(&mut app, &mut worker, &[KeyCode::Right, KeyCode::Left]);
+    assert_eq!(app.snap.as_ref().and_then(|s| s.step.clone()), Some(third), "back one step is the same step");
+    press(&mut app, &mut worker, &[KeyCode::End]);
+    let s = app.snap.as_ref().expect("snapshot");
+    let info = s.replay.clone().expect("replaying");
+    assert_eq!((info.pos, info.ended, info.matches), (len, true, Some(true)), "the same moves as recorded");
+    assert_eq!(s.values, q_after_3, "the Q-table of that moment");
+    // Esc: back to live, where the run had gone on
+    press(&mut app, &mut worker, &[KeyCode::Esc]);
+    assert!(app.snap.as_ref().expect("snapshot").replay.is_none() && !app.replaying);
+    assert_eq!(app.snap.as_ref().expect("snapshot").episodes, 8);
+}
+
+#[test]
+fn replay_screen_and_picking_an_episode_on_the_chart() {
+    let maze = presets::builtin("open").expect("built in").expect("valid");
+    let mut worker = Worker::new(maze.clone(), Params::default(), 1).expect("world");
+    let mut app = App::new(maze, Params::default(), 1, COLOR);
+    deliver(&mut worker, vec![TrainerCmd::Episode; 40]);
+    app.receive(Box::new(worker.snapshot()));
+    // a click on the steps curve, halfway along, offers about episode 20
+    let area = Rect::new(0, 0, 120, 40);
+    let (x, y) = (35 + 1 + 6 + (120 - 35 - 2 - 6) / 2, 26);
+    let click =
+        MouseEvent { kind: MouseEventKind::Down(MouseButton::Left), column: x, row: y, modifiers: KeyModifiers::NONE };
+    handle_event(&mut app, &Event::Mouse(click), Size::new(area.width, area.height));
+    let offered: u64 = app.replay_prompt.as_deref().and_then(|t| t.parse().ok()).expect("a prompt with an episode");
+    assert!((15..=25).contains(&offered), "{offered}");
+    press(
+        &mut app,
+        &mut worker,
+        &[KeyCode::Enter, KeyCode::Right, KeyCode::Right, KeyCode::Right, KeyCode::Right, KeyCode::Right],
+    );
+    let mut snap = worker.snapshot();
+    snap.steps_per_sec = 0.0;
+    app.receive(Box::new(snap));
+    let t = screen(&app, 120, 40);
+    assert!(text(t.backend().buffer()).contains(&format!("REPLAY  episode {offered} · step 5 of ")));
+    snap!("../../../snapshots", "replay_open_seed1_ep40_step5_120x40", t);
+}
