@@ -14,6 +14,7 @@ mod palette;
 #[path = "../src/tui"]
 mod tui {
     pub mod app;
+    pub mod compare;
     pub mod editor;
     pub mod keymap;
     pub mod replay;

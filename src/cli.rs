@@ -62,15 +62,15 @@ pub struct LearnArgs {
     /// The learner: q, improved or sarsa.
     #[arg(long, default_value = "q", value_parser = parse_algorithm)]
     pub algorithm: Algorithm,
-    /// Learning rate α, in (0, 1].
-    #[arg(long, default_value_t = params::DEFAULT_ALPHA, value_parser = parse_alpha, allow_negative_numbers = true)]
-    pub alpha: f64,
-    /// Discount γ, in [0, 1].
-    #[arg(long, default_value_t = params::DEFAULT_GAMMA, value_parser = parse_gamma, allow_negative_numbers = true)]
-    pub gamma: f64,
-    /// Exploration rate ε, in [0, 1] (of the first episode when it decays).
-    #[arg(long, default_value_t = params::DEFAULT_EPSILON, value_parser = parse_epsilon, allow_negative_numbers = true)]
-    pub epsilon: f64,
+    /// Learning rate α, in (0, 1] (`tui --compare`: one value per side, as 0.3,0.5).
+    #[arg(long, default_value_t = Sides(params::DEFAULT_ALPHA, None), value_parser = parse_alpha, allow_negative_numbers = true)]
+    pub alpha: Sides,
+    /// Discount γ, in [0, 1] (`tui --compare`: one per side).
+    #[arg(long, default_value_t = Sides(params::DEFAULT_GAMMA, None), value_parser = parse_gamma, allow_negative_numbers = true)]
+    pub gamma: Sides,
+    /// Exploration rate ε, in [0, 1], of the first episode when it decays (`tui --compare`: one per side).
+    #[arg(long, default_value_t = Sides(params::DEFAULT_EPSILON, None), value_parser = parse_epsilon_sides, allow_negative_numbers = true)]
+    pub epsilon: Sides,
     /// ε's factor per episode, in [0, 1]; 1 keeps ε fixed.
     #[arg(long, default_value_t = 1.0, value_parser = parse_decay, allow_negative_numbers = true)]
     pub epsilon_decay: f64,
@@ -101,14 +101,64 @@ pub struct LearnArgs {
 }
 
 impl LearnArgs {
+    /// Refuses a second value of α, γ or ε where there is one run.
+    ///
+    /// # Errors
+    /// A rate given twice.
+    pub fn one_side(&self) -> anyhow::Result<()> {
+        for (name, v) in [("alpha", self.alpha), ("gamma", self.gamma), ("epsilon", self.epsilon)] {
+            if v.1.is_some() {
+                anyhow::bail!("--{name} {v}: two values are for the two sides of `qmaze tui --compare`");
+            }
+        }
+        Ok(())
+    }
+}
+
+/// A value, or one for each side of a comparison (`0.3,0.5`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Sides(pub f64, pub Option<f64>);
+
+impl Sides {
+    /// The value of side 0 or 1.
+    #[must_use]
+    pub fn side(self, i: usize) -> f64 {
+        if i == 0 { self.0 } else { self.1.unwrap_or(self.0) }
+    }
+}
+
+impl std::fmt::Display for Sides {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self.1 {
+            None => write!(f, "{}", self.0),
+            Some(b) => write!(f, "{},{b}", self.0),
+        }
+    }
+}
+
+/// One value checked by `check`, or two separated by a comma.
+fn sides(s: &str, check: impl Fn(f64) -> Result<f64, String>) -> Result<Sides, String> {
+    match s.split_once(',') {
+        None => Ok(Sides(check(number(s)?)?, None)),
+        Some((a, b)) => Ok(Sides(check(number(a)?)?, Some(check(number(b)?)?))),
+    }
+}
+
+impl LearnArgs {
     /// The parameters these options set.
     #[must_use]
     pub fn params(&self) -> Params {
+        self.params_of(0)
+    }
+
+    /// The parameters of side 0 or 1 of a comparison.
+    #[must_use]
+    pub fn params_of(&self, side: usize) -> Params {
         Params {
             algorithm: self.algorithm,
-            alpha: self.alpha,
-            gamma: self.gamma,
-            epsilon: Epsilon { start: self.epsilon, decay: self.epsilon_decay, min: self.epsilon_min },
+            alpha: self.alpha.side(side),
+            gamma: self.gamma.side(side),
+            epsilon: Epsilon { start: self.epsilon.side(side), decay: self.epsilon_decay, min: self.epsilon_min },
             max_episodes: self.max_episodes,
             max_steps: self.max_steps,
             step_cap: self.step_cap,
@@ -134,12 +184,28 @@ pub(crate) fn number(s: &str) -> Result<f64, String> {
     s.trim().parse::<f64>().map_err(|_| format!("{s:?} is not a number"))
 }
 
-fn parse_alpha(s: &str) -> Result<f64, String> {
+pub(crate) fn parse_alpha_one(s: &str) -> Result<f64, String> {
     check_alpha(number(s)?).map_err(|e| e.0)
 }
 
-fn parse_gamma(s: &str) -> Result<f64, String> {
+pub(crate) fn parse_gamma_one(s: &str) -> Result<f64, String> {
     check_unit("gamma", number(s)?).map_err(|e| e.0)
+}
+
+fn parse_alpha(s: &str) -> Result<Sides, String> {
+    sides(s, |v| check_alpha(v).map_err(|e| e.0))
+}
+
+fn parse_gamma(s: &str) -> Result<Sides, String> {
+    sides(s, |v| check_unit("gamma", v).map_err(|e| e.0))
+}
+
+fn parse_epsilon_sides(s: &str) -> Result<Sides, String> {
+    sides(s, parse_epsilon_value)
+}
+
+fn parse_epsilon_value(v: f64) -> Result<f64, String> {
+    check_unit("epsilon", v).map_err(|e| e.0)
 }
 
 pub(crate) fn parse_epsilon(s: &str) -> Result<f64, String> {

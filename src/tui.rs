@@ -1,6 +1,7 @@
 //! The terminal app: the live training screen.
 
 pub mod app;
+pub mod compare;
 pub mod editor;
 pub mod keymap;
 pub mod replay;
@@ -38,6 +39,8 @@ pub struct Start {
     pub editor: Option<Box<editor::Editor>>,
     /// Where `x` writes the curves.
     pub export: Option<std::path::PathBuf>,
+    /// Open the side-by-side view of these two first.
+    pub compare: Option<[Params; 2]>,
 }
 
 /// Runs the app until the user quits. The terminal is restored on every exit, panic included
@@ -52,6 +55,9 @@ pub fn run(start: Start, params: Params, seed: u64, ascii: bool, keys: keymap::K
     app.keymap = keys;
     app.maze_file = start.file;
     app.export = start.export;
+    if let Some(sides) = start.compare {
+        app.open_compare(sides);
+    }
     if let Some(mut ed) = start.editor {
         ed.learning = editor::states(&maze).map(|s| (maze.width(), maze.height(), s));
         ed.alone = true;
@@ -82,8 +88,36 @@ pub fn run(start: Start, params: Params, seed: u64, ascii: bool, keys: keymap::K
         let stopping = || stop.load(std::sync::atomic::Ordering::Relaxed);
         let mut size = terminal.size()?;
         let mut sweep_cells = None;
+        let mut pair: Option<trainer::Handle<compare::PairSnapshot>> = None;
         while !app.quit && !stopping() {
             let frame_start = Instant::now();
+            // the side-by-side view's two learners run on a thread of their own, while the
+            // live run waits
+            if std::mem::take(&mut app.compare_requested)
+                && let Some(c) = &app.compare
+            {
+                let _ = handle.commands.send(trainer::TrainerCmd::SetPaused(true));
+                match compare::Pair::new(&app.maze, c.params, app.seed).and_then(trainer::spawn_runner) {
+                    Ok(h) => pair = Some(h),
+                    Err(e) => {
+                        app.compare = None;
+                        app.message = Some(e.to_string());
+                    }
+                }
+            }
+            match (&mut app.compare, &pair) {
+                (Some(c), Some(p)) => {
+                    if let Some(s) = p.snapshots.try_iter().last() {
+                        c.snap = Some(s);
+                    }
+                }
+                (None, Some(_)) => {
+                    if let Some(p) = pair.take() {
+                        p.stop();
+                    }
+                }
+                _ => {}
+            }
             // the sweep view's cells arrive from their own thread; closing the view drops it
             if std::mem::take(&mut app.sweep_requested) {
                 sweep_cells = Some(sweep_view::start(app.maze.clone(), app.params));
@@ -118,7 +152,11 @@ pub fn run(start: Start, params: Params, seed: u64, ascii: bool, keys: keymap::K
                             size = ratatui::layout::Size::new(w, h);
                         }
                         for cmd in handle_event(&mut app, &ev, size) {
-                            let _ = handle.commands.send(cmd);
+                            let to = match &pair {
+                                Some(p) if app.compare.is_some() => &p.commands,
+                                _ => &handle.commands,
+                            };
+                            let _ = to.send(cmd);
                         }
                     }
                     Err(std::sync::mpsc::RecvTimeoutError::Timeout) => break,
@@ -135,6 +173,9 @@ pub fn run(start: Start, params: Params, seed: u64, ascii: bool, keys: keymap::K
                     std::sync::mpsc::TryRecvError::Disconnected => std::sync::mpsc::RecvTimeoutError::Disconnected,
                 });
             }
+        }
+        if let Some(p) = pair {
+            p.stop();
         }
         Ok(())
     })();
@@ -176,7 +217,9 @@ pub fn handle_event(app: &mut App, ev: &Event, size: ratatui::layout::Size) -> V
             }
             app.keymap.action_of(k).map(|a| app.update(a)).unwrap_or_default()
         }
-        Event::Mouse(m) if m.kind == MouseEventKind::Down(MouseButton::Left) && app.picker.is_none() => {
+        Event::Mouse(m)
+            if m.kind == MouseEventKind::Down(MouseButton::Left) && app.picker.is_none() && app.compare.is_none() =>
+        {
             if let Some(p) = cell_at(app, m.column, m.row, size) {
                 app.cursor = p;
             } else if !app.replaying
@@ -201,6 +244,6 @@ fn cell_at(app: &App, col: u16, row: u16, size: ratatui::layout::Size) -> Option
     }
     let boxed = view::areas(app, ratatui::layout::Rect::new(0, 0, size.width, size.height)).maze;
     let inner = ratatui::widgets::Block::bordered().inner(boxed);
-    let origin = view::maze::origin(app, usize::from(inner.width / 2), usize::from(inner.height));
+    let origin = view::maze::origin(app, app.snap.as_deref(), usize::from(inner.width / 2), usize::from(inner.height));
     view::maze::cell_at(&app.maze, inner, origin, col, row)
 }

@@ -318,3 +318,26 @@ fn train_writes_the_curve_as_csv_that_parses_back_to_the_run() {
     assert!(out.status.success());
     assert_eq!(std::fs::read_to_string(d.join("e.csv")).expect("written").lines().count(), 4);
 }
+
+#[test]
+fn two_rates_are_for_the_comparison_only() {
+    let two = qmaze(&["train", "--alpha", "0.3,0.5"]);
+    assert_eq!(two.status.code(), Some(2));
+    assert!(
+        text(&two.stderr).contains("two values are for the two sides of `qmaze tui --compare`"),
+        "{}",
+        text(&two.stderr)
+    );
+    let bad = qmaze(&["tui", "--compare", "q,improved", "--alpha", "0.3,1.5"]);
+    assert_eq!(bad.status.code(), Some(2));
+    assert!(text(&bad.stderr).contains("alpha"), "{}", text(&bad.stderr));
+    let one = qmaze(&["tui", "--compare", "q"]);
+    assert_eq!(one.status.code(), Some(2));
+    assert!(text(&one.stderr).contains("name two learners"), "{}", text(&one.stderr));
+    // well formed: it gets as far as wanting a terminal
+    let ok = qmaze(&["tui", "--compare", "q,sarsa", "--alpha", "0.3,0.5", "--gamma", "0.8"]);
+    assert_eq!(ok.status.code(), Some(2));
+    assert!(text(&ok.stderr).contains("needs a terminal"), "{}", text(&ok.stderr));
+    let op = qmaze(&["operate", "--maze", "open", "--q", "nowhere.q", "--learn-alpha", "0.5"]);
+    assert!(!text(&op.stderr).contains("panicked"), "{}", text(&op.stderr));
+}

@@ -52,6 +52,7 @@ pub fn run(args: &EditArgs) -> anyhow::Result<ExitCode> {
             ed
         }
     };
+    args.learn.one_side()?;
     let params = args.learn.params();
     params.validate()?;
     let keys = super::tui::keymap(args.keys.as_deref())?;
@@ -62,7 +63,7 @@ pub fn run(args: &EditArgs) -> anyhow::Result<ExitCode> {
     } else {
         (presets::load_usable(presets::DEFAULT)?.0, None)
     };
-    let start = crate::tui::Start { maze, file, editor: Some(Box::new(editor)), export: None };
+    let start = crate::tui::Start { maze, file, editor: Some(Box::new(editor)), export: None, compare: None };
     crate::tui::run(start, params, args.learn.seed, args.ascii, keys)?;
     Ok(ExitCode::SUCCESS)
 }

@@ -29,10 +29,10 @@ pub struct OperateArgs {
     #[arg(long, default_value_t = 2)]
     pub patience: u32,
     /// Keep learning online with this α (γ from --gamma).
-    #[arg(long, value_parser = super::parse_alpha)]
+    #[arg(long, value_parser = super::parse_alpha_one)]
     pub learn_alpha: Option<f64>,
     /// γ of online learning.
-    #[arg(long, default_value_t = qmaze::learn::params::DEFAULT_GAMMA, value_parser = super::parse_gamma)]
+    #[arg(long, default_value_t = qmaze::learn::params::DEFAULT_GAMMA, value_parser = super::parse_gamma_one)]
     pub gamma: f64,
     /// Print one JSON object instead of a summary.
     #[arg(long)]

@@ -35,6 +35,7 @@ pub struct TrainArgs {
 /// # Errors
 /// A bad maze or parameter, or a Q-table that cannot be saved.
 pub fn run(args: &TrainArgs) -> anyhow::Result<ExitCode> {
+    args.learn.one_side()?;
     let (maze, _) = presets::load_usable(&args.learn.maze)?;
     let params = args.learn.params();
     params.validate()?;

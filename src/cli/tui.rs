@@ -15,6 +15,10 @@ use super::LearnArgs;
 pub struct TuiArgs {
     #[command(flatten)]
     pub learn: LearnArgs,
+    /// Open the side-by-side view of two learners, as `q,improved` (any two of q, improved,
+    /// sarsa); `--alpha`, `--gamma` and `--epsilon` then take one value per side (`0.3,0.5`).
+    #[arg(long, value_name = "A,B", value_parser = parse_pair)]
+    pub compare: Option<[qmaze::learn::Algorithm; 2]>,
     /// Plain ASCII glyphs, for terminals without Unicode.
     #[arg(long)]
     pub ascii: bool,
@@ -24,6 +28,11 @@ pub struct TuiArgs {
     /// Key bindings file [default: $XDG_CONFIG_HOME/qmaze/keys.toml or ~/.config/qmaze/keys.toml, if present].
     #[arg(long, value_name = "FILE")]
     pub keys: Option<std::path::PathBuf>,
+}
+
+fn parse_pair(s: &str) -> Result<[qmaze::learn::Algorithm; 2], String> {
+    let (a, b) = s.split_once(',').ok_or_else(|| format!("{s:?}: name two learners, as q,improved"))?;
+    Ok([super::parse_algorithm(a.trim())?, super::parse_algorithm(b.trim())?])
 }
 
 /// The key bindings: the defaults, with the keys file's (named, or the default one) applied.
@@ -71,6 +80,22 @@ pub fn run(args: &TuiArgs) -> anyhow::Result<ExitCode> {
     let (maze, _) = presets::load_usable(&args.learn.maze)?;
     let params = args.learn.params();
     params.validate()?;
+    let compare = match args.compare {
+        None => {
+            args.learn.one_side()?;
+            None
+        }
+        Some([a, b]) => {
+            let sides = [
+                qmaze::learn::Params { algorithm: a, ..args.learn.params_of(0) },
+                qmaze::learn::Params { algorithm: b, ..args.learn.params_of(1) },
+            ];
+            for p in &sides {
+                p.validate()?;
+            }
+            Some(sides)
+        }
+    };
     let keys = keymap(args.keys.as_deref())?;
     need_terminal()?;
     let file = std::path::Path::new(&args.learn.maze);
@@ -79,6 +104,7 @@ pub fn run(args: &TuiArgs) -> anyhow::Result<ExitCode> {
         file: file.exists().then(|| file.to_path_buf()),
         editor: None,
         export: args.export.clone(),
+        compare,
     };
     crate::tui::run(start, params, args.learn.seed, args.ascii, keys)?;
     Ok(ExitCode::SUCCESS)

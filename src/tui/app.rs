@@ -88,6 +88,10 @@ pub struct App {
     pub sweep: Option<super::sweep_view::SweepView>,
     /// A sweep should be started (the loop owns its thread).
     pub sweep_requested: bool,
+    /// The side-by-side view, when open.
+    pub compare: Option<super::compare::Compare>,
+    /// Its thread should be started (the loop owns it).
+    pub compare_requested: bool,
     /// The replay's episode number being typed, when asked.
     pub replay_prompt: Option<String>,
     /// A replay is on screen (keys go to it).
@@ -156,6 +160,8 @@ impl App {
             picker: None,
             sweep: None,
             sweep_requested: false,
+            compare: None,
+            compare_requested: false,
             replay_prompt: None,
             replaying: false,
             export: None,
@@ -186,8 +192,53 @@ impl App {
         self.cursor = Pos::new(x as u32, y as u32);
     }
 
-    /// Applies an action; returns what to tell the trainer.
+    /// Opens the side-by-side view of `params` (its thread is started by the loop), paused.
+    pub fn open_compare(&mut self, params: [Params; 2]) {
+        self.compare = Some(super::compare::Compare { params, snap: None });
+        self.compare_requested = true;
+        self.paused = true;
+    }
+
+    /// Applies an action; returns what to tell the trainer (in the side-by-side view, the
+    /// pair's thread).
     pub fn update(&mut self, action: Action) -> Vec<TrainerCmd> {
+        if self.compare.is_some() {
+            return self.compare_update(action);
+        }
+        self.update_live(action)
+    }
+
+    /// An action in the side-by-side view: time, speed, resets and the view's switches work on
+    /// both sides; the rest waits until it is closed.
+    fn compare_update(&mut self, action: Action) -> Vec<TrainerCmd> {
+        match action {
+            Action::Compare => {
+                self.compare = None;
+                self.paused = true;
+                vec![]
+            }
+            Action::TogglePause
+            | Action::Step
+            | Action::Episode
+            | Action::TenEpisodes
+            | Action::Slower
+            | Action::Faster
+            | Action::ResetQ
+            | Action::ToggleHeatmap
+            | Action::ToggleArrows
+            | Action::TogglePath
+            | Action::ToggleZoom
+            | Action::Follow
+            | Action::Help
+            | Action::Quit => self.update_live(action),
+            _ => {
+                self.message = Some(String::from("side by side: c closes it first"));
+                vec![]
+            }
+        }
+    }
+
+    fn update_live(&mut self, action: Action) -> Vec<TrainerCmd> {
         let round = |v: f64| (v * 100.0).round() / 100.0;
         let p = &mut self.params;
         match action {
@@ -205,6 +256,11 @@ impl App {
             }
             Action::Edit => {
                 self.open_editor();
+                vec![]
+            }
+            Action::Compare => {
+                let other = super::compare::counterpart(self.params);
+                self.open_compare([self.params, other]);
                 vec![]
             }
             Action::Replay => {

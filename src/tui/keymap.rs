@@ -78,6 +78,8 @@ pub enum Action {
     ExportCsv,
     /// Replay an episode.
     Replay,
+    /// The side-by-side view: two learners in lockstep.
+    Compare,
     /// The help overlay.
     Help,
 }
@@ -159,6 +161,7 @@ pub const DEFAULTS: &[Binding] = &[
     b(KeyCode::Char('i'), Action::Edit, "i", "edit this maze", None),
     b(KeyCode::Char('x'), Action::ExportCsv, "x", "curves to a CSV file", None),
     b(KeyCode::Char('R'), Action::Replay, "R", "replay an episode", None),
+    b(KeyCode::Char('c'), Action::Compare, "c", "side-by-side view", None),
     b(KeyCode::Char('?'), Action::Help, "?", "help", Some("help")),
     b(KeyCode::Char('q'), Action::Quit, "q", "quit", Some("quit")),
 ];

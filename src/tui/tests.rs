@@ -117,7 +117,7 @@ fn a_big_maze_scrolls_with_the_cursor_and_zooms_out_whole() {
     let mut app = App::new(maze, Params::default(), 1, COLOR);
     app.receive(Box::new(snap));
     let robot = app.snap.as_ref().expect("snap").robot;
-    let origin = super::view::maze::origin(&app, 39, 34);
+    let origin = super::view::maze::origin(&app, app.snap.as_deref(), 39, 34);
     assert!(
         (origin.0..origin.0 + 39).contains(&(robot.x as usize))
             && (origin.1..origin.1 + 34).contains(&(robot.y as usize)),
@@ -125,7 +125,11 @@ fn a_big_maze_scrolls_with_the_cursor_and_zooms_out_whole() {
     );
     app.cursor = Pos::new(0, 0);
     app.update(Action::CursorRight);
-    assert_eq!(super::view::maze::origin(&app, 39, 34), (0, 0), "moving the cursor takes the view with it");
+    assert_eq!(
+        super::view::maze::origin(&app, app.snap.as_deref(), 39, 34),
+        (0, 0),
+        "moving the cursor takes the view with it"
+    );
     app.cursor = Pos::new(60, 60);
     let scrolled = text(screen(&app, 120, 40).backend().buffer());
     assert!(scrolled.contains("(60,60)"), "the inspector follows the cursor");

@@ -178,8 +178,8 @@ fn record(history: &mut Vec<EpisodePoint>, stride: &mut u64, s: &qmaze::train::E
 pub(crate) struct Worker {
     maze: Maze,
     trainer: Trainer,
-    paused: bool,
-    speed: usize,
+    pub(crate) paused: bool,
+    pub(crate) speed: usize,
     history: Vec<EpisodePoint>,
     stride: u64,
     marks: Vec<u64>,
@@ -319,7 +319,23 @@ impl Worker {
         }
     }
 
-    fn step(&mut self) {
+    /// `n` whole episodes of learning, timed as one batch, into the curves.
+    pub(crate) fn run_batch(&mut self, n: u64) {
+        self.trail.clear();
+        self.last_step = None;
+        let (history, stride, params) = (&mut self.history, &mut self.stride, *self.trainer.params());
+        self.trainer.run_episodes_each(n, |s| record(history, stride, s, &params));
+    }
+
+    /// Steps per publishing period at `per_sec`, and the pause after each.
+    pub(crate) fn pace(per_sec: u32) -> (u64, f64) {
+        let due = (PUBLISH_EVERY.as_secs_f64() * f64::from(per_sec)).round() as u64;
+        let steps = due.max(1);
+        (steps, PUBLISH_EVERY.as_secs_f64() / steps as f64)
+    }
+
+    /// One step (of learning, or of the operational stage).
+    pub(crate) fn step(&mut self) {
         if let Some(o) = &mut self.operating {
             let world = self.trainer.world();
             if o.op.step(world, &mut o.q, &mut o.rng).is_none() || o.op.finished() {
@@ -375,25 +391,9 @@ impl Worker {
                     }
                 }
             }
-            None => {
-                self.trail.clear();
-                self.last_step = None;
-                // batches of episodes, doubled while a batch takes under a millisecond, so
-                // the clock is read rarely but a publish is never late by much
-                let mut batch = 1;
-                while started.elapsed() < PUBLISH_EVERY {
-                    let t0 = Instant::now();
-                    let (history, stride, params) = (&mut self.history, &mut self.stride, *self.trainer.params());
-                    self.trainer.run_episodes_each(batch, |s| record(history, stride, s, &params));
-                    if t0.elapsed() < Duration::from_millis(1) {
-                        batch = (batch * 2).min(1 << 16);
-                    }
-                }
-            }
+            None => turbo(started, |batch| self.run_batch(batch)),
             Some(per_sec) => {
-                let due = (PUBLISH_EVERY.as_secs_f64() * f64::from(per_sec)).round() as u64;
-                let steps = due.max(1);
-                let pause = PUBLISH_EVERY.as_secs_f64() / steps as f64;
+                let (steps, pause) = Self::pace(per_sec);
                 for _ in 0..steps {
                     self.step();
                     if self.trail.len() > 4 * self.maze.cells() {
@@ -470,16 +470,59 @@ impl Worker {
     }
 }
 
+/// Runs `batch(n)` in batches of episodes for one publishing period: doubled while a batch
+/// takes under a millisecond, so the clock is read rarely but a publish is never late by much.
+pub(crate) fn turbo(started: Instant, mut batch: impl FnMut(u64)) {
+    let mut n = 1;
+    while started.elapsed() < PUBLISH_EVERY {
+        let t0 = Instant::now();
+        batch(n);
+        if t0.elapsed() < Duration::from_millis(1) {
+            n = (n * 2).min(1 << 16);
+        }
+    }
+}
+
+/// What a trainer thread runs: one worker, or two side by side.
+pub(crate) trait Runner {
+    /// What it publishes.
+    type Snap;
+    /// Carries out a command.
+    fn apply(&mut self, cmd: TrainerCmd);
+    /// Whether it waits for commands.
+    fn paused(&self) -> bool;
+    /// Works for about one publishing period.
+    fn work(&mut self, started: Instant);
+    /// A copy of what the screen shows.
+    fn snapshot(&mut self) -> Self::Snap;
+}
+
+impl Runner for Worker {
+    type Snap = Snapshot;
+    fn apply(&mut self, cmd: TrainerCmd) {
+        Self::apply(self, cmd);
+    }
+    fn paused(&self) -> bool {
+        self.paused
+    }
+    fn work(&mut self, started: Instant) {
+        Self::work(self, started);
+    }
+    fn snapshot(&mut self) -> Snapshot {
+        Self::snapshot(self)
+    }
+}
+
 /// The UI's end: send commands, take the latest snapshot.
-pub struct Handle {
+pub struct Handle<S = Snapshot> {
     /// Commands to the trainer.
     pub commands: Sender<TrainerCmd>,
     /// Snapshots from it.
-    pub snapshots: Receiver<Box<Snapshot>>,
+    pub snapshots: Receiver<Box<S>>,
     thread: Option<JoinHandle<()>>,
 }
 
-impl Handle {
+impl<S> Handle<S> {
     /// Stops the trainer and waits for it.
     pub fn stop(mut self) {
         let (dead, _) = mpsc::channel();
@@ -495,19 +538,29 @@ impl Handle {
 /// # Errors
 /// The maze cannot be trained on.
 pub fn spawn(maze: Maze, params: Params, seed: u64) -> anyhow::Result<Handle> {
-    let mut worker = Worker::new(maze, params, seed)?;
+    spawn_runner(Worker::new(maze, params, seed)?)
+}
+
+/// Starts a thread running `runner`.
+///
+/// # Errors
+/// The thread cannot be started.
+pub(crate) fn spawn_runner<R: Runner + Send + 'static>(mut runner: R) -> anyhow::Result<Handle<R::Snap>>
+where
+    R::Snap: Send,
+{
     let (commands, inbox) = mpsc::channel();
     let (outbox, snapshots) = mpsc::sync_channel(1);
-    let thread = std::thread::Builder::new().name("trainer".into()).spawn(move || run(&mut worker, &inbox, &outbox))?;
+    let thread = std::thread::Builder::new().name("trainer".into()).spawn(move || run(&mut runner, &inbox, &outbox))?;
     Ok(Handle { commands, snapshots, thread: Some(thread) })
 }
 
-fn run(w: &mut Worker, inbox: &Receiver<TrainerCmd>, outbox: &SyncSender<Box<Snapshot>>) {
+fn run<R: Runner>(w: &mut R, inbox: &Receiver<TrainerCmd>, outbox: &SyncSender<Box<R::Snap>>) {
     let mut unsent = true;
     loop {
         let started = Instant::now();
         // commands: wait for one while paused (with a timeout, to retry an unsent snapshot)
-        if w.paused {
+        if w.paused() {
             match inbox.recv_timeout(PUBLISH_EVERY) {
                 Ok(cmd) => {
                     w.apply(cmd);
@@ -527,7 +580,7 @@ fn run(w: &mut Worker, inbox: &Receiver<TrainerCmd>, outbox: &SyncSender<Box<Sna
                 Err(TryRecvError::Disconnected) => return,
             }
         }
-        if !w.paused {
+        if !w.paused() {
             w.work(started);
             unsent = true;
         }

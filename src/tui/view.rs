@@ -1,6 +1,8 @@
 //! The screen, drawn from the app's state alone.
 
 // an explicit path (from this file's folder) so that `benches/screen.rs` can include it too
+#[path = "view/compare.rs"]
+pub mod compare;
 #[path = "view/maze.rs"]
 pub mod maze;
 #[path = "view/step.rs"]
@@ -81,6 +83,17 @@ pub fn draw(app: &App, area: Rect, buf: &mut Buffer) {
         super::editor::view::render(ed, app.looks, area, buf);
         return;
     }
+    if let Some(c) = &app.compare {
+        compare::render(app, c, area, buf);
+        if app.help {
+            help(&app.keymap, area, buf);
+        }
+        if let Some(m) = &app.message {
+            Line::styled(format!(" {m}"), Style::default().fg(Color::LightRed).add_modifier(Modifier::BOLD))
+                .render(Rect { height: 1, ..area }, buf);
+        }
+        return;
+    }
     let Areas { top, bar, maze: maze_area, legend: legend_area, right } = areas(app, area);
     header(app, top, buf);
     key_bar(&app.keymap, bar, buf);
@@ -94,7 +107,7 @@ pub fn draw(app: &App, area: Rect, buf: &mut Buffer) {
     let block = title(&name);
     let inner = block.inner(maze_area);
     block.render(maze_area, buf);
-    maze::render(app, inner, buf);
+    maze::render(app, app.snap.as_deref(), inner, buf);
     legend(app, legend_area, buf);
     let [params, progress, chart] = right_panels(right);
     parameters(app, params, buf);
@@ -209,7 +222,7 @@ fn legend(app: &App, area: Rect, buf: &mut Buffer) {
             Line::from(spans)
         })
         .collect();
-    match (app.heatmap, maze::value_range(app)) {
+    match (app.heatmap, maze::value_range(app, app.snap.as_deref())) {
         (true, Some((lo, hi))) => {
             let mut scale = vec![Span::raw(format!("max Q {lo:.1} "))];
             if app.looks.color {
@@ -386,24 +399,46 @@ fn chart_panel(app: &App, area: Rect, buf: &mut Buffer) {
 
 /// One learning curve, with a vertical mark where α, γ or ε was changed.
 fn curve(app: &App, area: Rect, buf: &mut Buffer, name: &str, value: fn(&super::trainer::EpisodePoint) -> f64) {
+    match app.snap.as_deref() {
+        Some(s) => plot(app, area, buf, name, value, &[(s, Color::Cyan)]),
+        None => plot(app, area, buf, name, value, &[]),
+    }
+}
+
+/// Learning curves of one run or more (each in its colour) on one chart, with a vertical mark
+/// where α, γ or ε was changed.
+pub fn plot(
+    app: &App,
+    area: Rect,
+    buf: &mut Buffer,
+    name: &str,
+    value: fn(&super::trainer::EpisodePoint) -> f64,
+    runs: &[(&super::trainer::Snapshot, Color)],
+) {
     let block = title(name);
-    let Some(s) = app.snap.as_ref().filter(|s| !s.history.is_empty()) else {
+    let runs: Vec<_> = runs.iter().filter(|r| !r.0.history.is_empty()).collect();
+    if runs.is_empty() {
         Paragraph::new("no episode finished yet").block(block).render(area, buf);
         return;
-    };
-    let points: Vec<(f64, f64)> = s.history.iter().map(|p| (p.episode as f64, value(p))).collect();
-    let x_max = points.last().map_or(1.0, |p| p.0).max(1.0);
+    }
+    let points: Vec<Vec<(f64, f64)>> =
+        runs.iter().map(|r| r.0.history.iter().map(|p| (p.episode as f64, value(p))).collect()).collect();
+    let x_max = points.iter().filter_map(|p| p.last()).map(|p| p.0).fold(1.0, f64::max);
     let (y_min, y_max) =
-        points.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| (lo.min(p.1), hi.max(p.1)));
+        points.iter().flatten().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| (lo.min(p.1), hi.max(p.1)));
     let (y_min, y_max) = if y_max > y_min { (y_min.min(0.0), y_max) } else { (y_min - 1.0, y_max + 1.0) };
-    let marks: Vec<[(f64, f64); 2]> = s.marks.iter().map(|&e| [(e as f64, y_min), (e as f64, y_max)]).collect();
-    let mut sets = vec![
-        Dataset::default()
-            .marker(if app.looks.ascii { symbols::Marker::Dot } else { symbols::Marker::Braille })
-            .graph_type(GraphType::Line)
-            .style(Style::default().fg(if app.looks.color { Color::Cyan } else { Color::Reset }))
-            .data(&points),
-    ];
+    let marks: Vec<[(f64, f64); 2]> = runs[0].0.marks.iter().map(|&e| [(e as f64, y_min), (e as f64, y_max)]).collect();
+    let mut sets: Vec<Dataset> = runs
+        .iter()
+        .zip(&points)
+        .map(|(r, p)| {
+            Dataset::default()
+                .marker(if app.looks.ascii { symbols::Marker::Dot } else { symbols::Marker::Braille })
+                .graph_type(GraphType::Line)
+                .style(Style::default().fg(if app.looks.color { r.1 } else { Color::Reset }))
+                .data(p)
+        })
+        .collect();
     for m in &marks {
         sets.push(Dataset::default().graph_type(GraphType::Line).style(Style::default().fg(Color::Magenta)).data(m));
     }

@@ -155,3 +155,63 @@ fn replay_screen_and_picking_an_episode_on_the_chart() {
     assert!(text(t.backend().buffer()).contains(&format!("REPLAY  episode {offered} · step 5 of ")));
     snap!("../../../snapshots", "replay_open_seed1_ep40_step5_120x40", t);
 }
+
+#[test]
+fn side_by_side_runs_both_in_lockstep_and_says_who_converged_first() {
+    use crate::tui::compare::Pair;
+    use crate::tui::trainer::Runner;
+    let maze = presets::builtin("open").expect("built in").expect("valid");
+    let mut app = App::new(maze.clone(), Params::default(), 1, COLOR);
+    let key = |c| Event::Key(KeyEvent::new(KeyCode::Char(c), KeyModifiers::NONE));
+    handle_event(&mut app, &key('c'), Size::new(120, 40));
+    let c = app.compare.clone().expect("open");
+    assert!(app.compare_requested);
+    assert_eq!(
+        [c.params[0].algorithm, c.params[1].algorithm],
+        [qmaze::learn::Algorithm::Q, qmaze::learn::Algorithm::Improved]
+    );
+    let mut pair = Pair::new(&maze, c.params, 1).expect("pair");
+    for cmd in [key('n'), key('n'), key('n'), key('.'), key('.')]
+        .iter()
+        .flat_map(|e| handle_event(&mut app, e, Size::new(120, 40)))
+    {
+        pair.apply(cmd);
+    }
+    // the headless summary arrives from its own thread
+    let mut snap = pair.snapshot();
+    for _ in 0..500 {
+        if snap.reports.is_some() {
+            break;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(10));
+        snap = pair.snapshot();
+    }
+    let [a, b] = &snap.sides;
+    assert_eq!((a.episodes, b.episodes), (3, 3), "the same episodes on both sides");
+    assert_eq!((a.episode_steps, b.episode_steps), (2, 2), "and the same steps");
+    // each side learns what it learns alone with the same seed
+    let mut alone = Worker::new(maze.clone(), c.params[1], 1).expect("world");
+    for cmd in [TrainerCmd::Episode, TrainerCmd::Episode, TrainerCmd::Episode, TrainerCmd::Step, TrainerCmd::Step] {
+        alone.apply(cmd);
+    }
+    assert_eq!(alone.snapshot().values, b.values);
+    let reports = snap.reports.clone().expect("the summary");
+    let solo = |p: Params| qmaze::train::Trainer::new(&maze, p, 1).expect("world").train();
+    assert_eq!((reports[0].episodes, reports[1].steps), (solo(c.params[0]).episodes, solo(c.params[1]).steps));
+    for s in &mut snap.sides {
+        s.steps_per_sec = 0.0;
+    }
+    for r in snap.reports.as_mut().expect("reports") {
+        r.wall_ms = 0.0; // the one number that depends on the machine
+    }
+    app.compare.as_mut().expect("open").snap = Some(Box::new(snap));
+    let t = screen(&app, 120, 40);
+    let shown = text(t.backend().buffer());
+    assert!(shown.contains("Who converged first") && shown.contains("episodes: "), "{shown}");
+    snap!("../../../snapshots", "compare_open_q_improved_seed1_ep3_120x40", t);
+    // c closes it; keys that change one run wait until then
+    handle_event(&mut app, &key('1'), Size::new(120, 40));
+    assert!(app.message.as_deref().is_some_and(|m| m.contains("c closes it")));
+    handle_event(&mut app, &key('c'), Size::new(120, 40));
+    assert!(app.compare.is_none());
+}

@@ -9,6 +9,7 @@ use qmaze::learn::qtable::best_of;
 use qmaze::maze::Pos;
 
 use crate::tui::app::App;
+use crate::tui::trainer::Snapshot;
 
 pub use crate::palette::VIRIDIS;
 
@@ -21,8 +22,8 @@ pub fn heat(v: f64, lo: f64, hi: f64) -> Color {
 
 /// The range of max Q over free cells.
 #[must_use]
-pub fn value_range(app: &App) -> Option<(f64, f64)> {
-    let snap = app.snap.as_ref()?;
+pub fn value_range(app: &App, snap: Option<&Snapshot>) -> Option<(f64, f64)> {
+    let snap = snap?;
     let walls = app.maze.walls();
     let mut range: Option<(f64, f64)> = None;
     for (i, row) in snap.values.iter().enumerate() {
@@ -98,8 +99,8 @@ pub fn legend(ascii: bool) -> Vec<(&'static str, &'static str)> {
 /// The top-left cell shown when the maze is larger than `cols` × `rows` cells: the robot (while
 /// the view follows it) or the cursor stays in view, centred when it can be.
 #[must_use]
-pub fn origin(app: &App, cols: usize, rows: usize) -> (usize, usize) {
-    let centre = match app.snap.as_ref() {
+pub fn origin(app: &App, snap: Option<&Snapshot>, cols: usize, rows: usize) -> (usize, usize) {
+    let centre = match snap {
         Some(s) if app.follow => s.robot,
         _ => app.cursor,
     };
@@ -140,10 +141,9 @@ pub fn scale(app: &App, cols: usize, rows: usize) -> usize {
 
 /// Draws the whole maze, `k` × `k` cells to a screen cell: a wall only where all are walls, the
 /// heat of the block's best value, and the robot, target or an obstacle where one is inside.
-fn render_zoomed(app: &App, area: Rect, buf: &mut Buffer, k: usize) {
+fn render_zoomed(app: &App, snap: Option<&Snapshot>, area: Rect, buf: &mut Buffer, k: usize) {
     let g = glyphs(app.looks.ascii);
-    let snap = app.snap.as_deref();
-    let range = if app.heatmap && app.looks.color { value_range(app) } else { None };
+    let range = if app.heatmap && app.looks.color { value_range(app, snap) } else { None };
     let (w, h) = (app.maze.width(), app.maze.height());
     let block = |p: Pos| (p.x as usize / k, p.y as usize / k);
     for by in 0..h.div_ceil(k).min(usize::from(area.height)) {
@@ -190,19 +190,19 @@ fn render_zoomed(app: &App, area: Rect, buf: &mut Buffer, k: usize) {
     }
 }
 
-/// Draws the maze into `area`.
-pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
+/// Draws the maze into `area`, with the robot, values and moving parts of `snap` (the app's
+/// own, or one side of the side-by-side view).
+pub fn render(app: &App, snap: Option<&Snapshot>, area: Rect, buf: &mut Buffer) {
     let g = glyphs(app.looks.ascii);
     let cols = usize::from(area.width / 2);
     let rows = usize::from(area.height);
     let k = scale(app, cols, rows);
     if k > 1 {
-        render_zoomed(app, area, buf, k);
+        render_zoomed(app, snap, area, buf, k);
         return;
     }
-    let (ox, oy) = origin(app, cols, rows);
-    let snap = app.snap.as_deref();
-    let range = if app.heatmap && app.looks.color { value_range(app) } else { None };
+    let (ox, oy) = origin(app, snap, cols, rows);
+    let range = if app.heatmap && app.looks.color { value_range(app, snap) } else { None };
     let on_path: std::collections::HashSet<Pos> = match (app.path, snap.and_then(|s| s.greedy.as_ref())) {
         (true, Some(p)) => p.iter().copied().collect(),
         _ => std::collections::HashSet::new(),

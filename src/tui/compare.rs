@@ -1,0 +1,120 @@
+//! Two learners side by side on the same maze and seed, in lockstep: one trainer thread runs
+//! both, the same number of steps at a slow speed and the same number of episodes at turbo.
+//! Who converged first (by episodes, steps, backups and wall time) comes from the same two
+//! runs trained headless, which learn exactly what the screen shows.
+
+use std::sync::mpsc::{self, Receiver};
+use std::time::Instant;
+
+use qmaze::learn::{Algorithm, Params};
+use qmaze::maze::Maze;
+use qmaze::metrics::Report;
+use qmaze::train::Trainer;
+
+use super::trainer::{Runner, SPEEDS, Snapshot, TrainerCmd, Worker, turbo};
+
+/// What the side-by-side view shows: both sides, and the summary once it is known.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PairSnapshot {
+    /// Left and right.
+    pub sides: [Snapshot; 2],
+    /// Each side trained headless to the end: who converged first.
+    pub reports: Option<[Report; 2]>,
+}
+
+/// The side-by-side view's state in the app.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Compare {
+    /// Each side's parameters.
+    pub params: [Params; 2],
+    /// The latest from the pair's thread.
+    pub snap: Option<Box<PairSnapshot>>,
+}
+
+/// The two workers, owned by their thread.
+pub(crate) struct Pair {
+    sides: [Worker; 2],
+    reports: Option<[Report; 2]>,
+    incoming: Receiver<[Report; 2]>,
+}
+
+/// The other side for a comparison started from the live screen: plain against improved.
+#[must_use]
+pub fn counterpart(params: Params) -> Params {
+    let algorithm = if params.algorithm == Algorithm::Q { Algorithm::Improved } else { Algorithm::Q };
+    Params { algorithm, ..params }
+}
+
+impl Pair {
+    /// Both sides on `maze` with `seed`; the headless summary is trained on a thread of its own.
+    ///
+    /// # Errors
+    /// The maze cannot be trained on.
+    pub(crate) fn new(maze: &Maze, params: [Params; 2], seed: u64) -> anyhow::Result<Self> {
+        let sides = [Worker::new(maze.clone(), params[0], seed)?, Worker::new(maze.clone(), params[1], seed)?];
+        let (tx, incoming) = mpsc::channel();
+        let maze = maze.clone();
+        std::thread::Builder::new().name("compare-summary".into()).spawn(move || {
+            let train = |p: Params| Trainer::new(&maze, p, seed).map(|mut t| t.train());
+            if let (Ok(a), Ok(b)) = (train(params[0]), train(params[1])) {
+                let _ = tx.send([a, b]);
+            }
+        })?;
+        Ok(Self { sides, reports: None, incoming })
+    }
+}
+
+impl Runner for Pair {
+    type Snap = PairSnapshot;
+
+    fn apply(&mut self, cmd: TrainerCmd) {
+        for side in &mut self.sides {
+            side.apply(cmd.clone());
+        }
+    }
+
+    fn paused(&self) -> bool {
+        self.sides[0].paused
+    }
+
+    fn work(&mut self, started: Instant) {
+        let [a, b] = &mut self.sides;
+        match SPEEDS[a.speed] {
+            None => turbo(started, |n| {
+                a.run_batch(n);
+                b.run_batch(n);
+            }),
+            Some(per_sec) => {
+                let (steps, pause) = Worker::pace(per_sec);
+                for _ in 0..steps {
+                    a.step();
+                    b.step();
+                    if pause > 0.002 {
+                        std::thread::sleep(std::time::Duration::from_secs_f64(pause));
+                    }
+                }
+            }
+        }
+    }
+
+    fn snapshot(&mut self) -> PairSnapshot {
+        if self.reports.is_none() {
+            self.reports = self.incoming.try_recv().ok();
+        }
+        let [a, b] = &mut self.sides;
+        PairSnapshot { sides: [a.snapshot(), b.snapshot()], reports: self.reports.clone() }
+    }
+}
+
+/// Who did better on one measure: `Some(0)` the left, `Some(1)` the right, `None` a tie or
+/// neither converged.
+#[must_use]
+pub fn first(a: Option<f64>, b: Option<f64>) -> Option<usize> {
+    match (a, b) {
+        (Some(x), Some(y)) if x < y => Some(0),
+        (Some(x), Some(y)) if y < x => Some(1),
+        (Some(_), None) => Some(0),
+        (None, Some(_)) => Some(1),
+        _ => None,
+    }
+}

@@ -1,0 +1,115 @@
+//! The side-by-side view: both mazes with their heatmaps and robots, each side's progress, the
+//! learning curves overlaid, and who converged first.
+
+use ratatui::buffer::Buffer;
+use ratatui::layout::{Constraint, Layout, Rect};
+use ratatui::style::{Color, Modifier, Style};
+use ratatui::text::{Line, Span};
+use ratatui::widgets::{Block, Paragraph, Widget};
+
+use qmaze::learn::{Algorithm, Params};
+use qmaze::metrics::Report;
+
+use crate::tui::app::App;
+use crate::tui::compare::{Compare, first};
+use crate::tui::trainer::Snapshot;
+
+/// Each side's colour on the overlaid curves.
+pub const COLOURS: [Color; 2] = [Color::LightYellow, Color::LightCyan];
+
+fn side_name(p: &Params) -> String {
+    let name = match p.algorithm {
+        Algorithm::Q => "Q-learning",
+        Algorithm::Improved => "improved",
+        Algorithm::Sarsa => "SARSA",
+    };
+    format!("{name} α {:.2} γ {:.2} ε {:.2}", p.alpha, p.gamma, p.epsilon.start)
+}
+
+/// Draws the view.
+pub fn render(app: &App, c: &Compare, area: Rect, buf: &mut Buffer) {
+    let bold = Style::default().add_modifier(Modifier::BOLD);
+    let maze_h = (app.maze.height() as u16 + 2).min(area.height.saturating_sub(13));
+    let [top, mazes, progress, charts, summary, bar] = Layout::vertical([
+        Constraint::Length(1),
+        Constraint::Length(maze_h),
+        Constraint::Length(2),
+        Constraint::Min(4),
+        Constraint::Length(4),
+        Constraint::Length(1),
+    ])
+    .areas(area);
+    let state = if app.paused { "paused" } else { "running" };
+    let speed = app.speed_per_sec().map_or_else(|| "turbo".to_owned(), |s| format!("{s} steps/s"));
+    Line::from(vec![
+        Span::styled(" SIDE BY SIDE ", bold.add_modifier(Modifier::REVERSED)),
+        Span::raw(format!(" {} · seed {} · lockstep · {state} · {speed}", app.maze.name, app.seed)),
+    ])
+    .render(top, buf);
+    let halves: [Rect; 2] = Layout::horizontal([Constraint::Ratio(1, 2); 2]).areas(mazes);
+    let below: [Rect; 2] = Layout::horizontal([Constraint::Ratio(1, 2); 2]).areas(progress);
+    let snaps: [Option<&Snapshot>; 2] = [0, 1].map(|i| c.snap.as_ref().map(|s| &s.sides[i]));
+    for i in 0..2 {
+        let colour = if app.looks.color { COLOURS[i] } else { Color::Reset };
+        let block = Block::bordered().title(Span::styled(format!(" {} ", side_name(&c.params[i])), bold.fg(colour)));
+        let inner = block.inner(halves[i]);
+        block.render(halves[i], buf);
+        crate::tui::view::maze::render(app, snaps[i], inner, buf);
+        let lines = match snaps[i] {
+            None => vec![Line::raw(" starting…")],
+            Some(s) => {
+                let conv = s.converged_at.map_or_else(|| String::from("not yet"), |e| format!("at episode {e}"));
+                vec![
+                    Line::raw(format!(" episode {}   steps {}   backups {}", s.episodes + 1, s.steps, s.backups)),
+                    Line::raw(format!(" converged: {conv}")),
+                ]
+            }
+        };
+        Paragraph::new(lines).render(below[i], buf);
+    }
+    let runs: Vec<(&Snapshot, Color)> =
+        snaps.iter().enumerate().filter_map(|(i, s)| s.map(|s| (s, COLOURS[i]))).collect();
+    let two: [Rect; 2] = Layout::horizontal([Constraint::Ratio(1, 2); 2]).areas(charts);
+    crate::tui::view::plot(app, two[0], buf, "Steps per episode (left yellow, right cyan)", |p| p.steps as f64, &runs);
+    crate::tui::view::plot(app, two[1], buf, "Return per episode", |p| p.ret, &runs);
+    let text = c
+        .snap
+        .as_ref()
+        .and_then(|s| s.reports.as_ref())
+        .map_or_else(|| vec![Line::raw("training both to the end, headless…")], |r| summary_lines(r, &c.params));
+    Paragraph::new(text).block(Block::bordered().title(" Who converged first ")).render(summary, buf);
+    Line::raw(" Space run  . step  n episode  N ten  [ ] speed  r reset both  c back to one  ? help  q quit")
+        .render(bar, buf);
+}
+
+/// The summary: for each measure, the side that converged first and both figures.
+#[must_use]
+pub fn summary_lines(r: &[Report; 2], params: &[Params; 2]) -> Vec<Line<'static>> {
+    let at = |rep: &Report, v: f64| rep.converged.then_some(v);
+    let short = |p: &Params| match p.algorithm {
+        Algorithm::Q => "Q",
+        Algorithm::Improved => "improved",
+        Algorithm::Sarsa => "SARSA",
+    };
+    let names =
+        if short(&params[0]) == short(&params[1]) { ["left", "right"] } else { [short(&params[0]), short(&params[1])] };
+    let measure = |what: &str, a: f64, b: f64, fmt: fn(f64) -> String| {
+        let winner = first(at(&r[0], a), at(&r[1], b)).map_or("neither", |i| names[i]);
+        let show = |rep: &Report, v: f64| if rep.converged { fmt(v) } else { String::from("—") };
+        format!("{what}: {winner} ({} vs {})", show(&r[0], a), show(&r[1], b))
+    };
+    let n = |v: f64| format!("{v:.0}");
+    let ms = |v: f64| format!("{v:.2} ms");
+    vec![
+        Line::raw(format!(
+            " {}   {}",
+            measure("episodes", r[0].episodes as f64, r[1].episodes as f64, n),
+            measure("steps", r[0].steps as f64, r[1].steps as f64, n),
+        )),
+        Line::raw(format!(
+            " {}   {}",
+            measure("backups", r[0].backups as f64, r[1].backups as f64, n),
+            measure("wall time", r[0].wall_ms, r[1].wall_ms, ms),
+        )),
+    ]
+}
