@@ -8,7 +8,8 @@
 //! - [`plan`]: shortest paths and fewest turns; [`metrics`]: convergence and smoothness;
 //! - [`qfile`]: saved Q-tables; [`sweep`]: α × γ sweeps over seeds;
 //! - [`curve`]: the learning curves as CSV, one row per episode; [`record`]: every episode's
-//!   moves, in bounded memory, for replay.
+//!   moves, in bounded memory, for replay; [`replay`]: an episode recomputed with the Q-table
+//!   of each moment; [`lesson`]: lesson files (a timeline of changes and notes).
 //!
 //! ```
 //! use qmaze::learn::{Algorithm, Params};
@@ -25,6 +26,7 @@
 
 pub mod curve;
 pub mod learn;
+pub mod lesson;
 pub mod maze;
 pub mod metrics;
 pub mod operate;

@@ -41,6 +41,8 @@ pub struct Start {
     pub export: Option<std::path::PathBuf>,
     /// Open the side-by-side view of these two first.
     pub compare: Option<[Params; 2]>,
+    /// A lesson to play: its title and timeline.
+    pub lesson: Option<(String, Vec<qmaze::lesson::Cue>)>,
 }
 
 /// Runs the app until the user quits. The terminal is restored on every exit, panic included
@@ -58,6 +60,7 @@ pub fn run(start: Start, params: Params, seed: u64, ascii: bool, keys: keymap::K
     if let Some(sides) = start.compare {
         app.open_compare(sides);
     }
+    app.lesson = start.lesson;
     if let Some(mut ed) = start.editor {
         ed.learning = editor::states(&maze).map(|s| (maze.width(), maze.height(), s));
         ed.alone = true;
@@ -65,6 +68,9 @@ pub fn run(start: Start, params: Params, seed: u64, ascii: bool, keys: keymap::K
         app.editing = true;
     }
     let handle = trainer::spawn(maze, params, seed)?;
+    if let Some((_, cues)) = &app.lesson {
+        let _ = handle.commands.send(trainer::TrainerCmd::Lesson(cues.clone()));
+    }
     // SIGTERM (and SIGHUP) end the loop like `q`, so the terminal is restored then too
     let stop = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false));
     for sig in [signal_hook::consts::SIGTERM, signal_hook::consts::SIGHUP] {
@@ -98,7 +104,12 @@ pub fn run(start: Start, params: Params, seed: u64, ascii: bool, keys: keymap::K
             {
                 let _ = handle.commands.send(trainer::TrainerCmd::SetPaused(true));
                 match compare::Pair::new(&app.maze, c.params, app.seed).and_then(trainer::spawn_runner) {
-                    Ok(h) => pair = Some(h),
+                    Ok(h) => {
+                        if let Some((_, cues)) = &app.lesson {
+                            let _ = h.commands.send(trainer::TrainerCmd::Lesson(cues.clone()));
+                        }
+                        pair = Some(h);
+                    }
                     Err(e) => {
                         app.compare = None;
                         app.message = Some(e.to_string());
@@ -106,9 +117,12 @@ pub fn run(start: Start, params: Params, seed: u64, ascii: bool, keys: keymap::K
                 }
             }
             match (&mut app.compare, &pair) {
-                (Some(c), Some(p)) => {
+                (Some(_), Some(p)) => {
                     if let Some(s) = p.snapshots.try_iter().last() {
-                        c.snap = Some(s);
+                        app.follow_cues(&s.sides[0]);
+                        if let Some(c) = app.compare.as_mut() {
+                            c.snap = Some(s);
+                        }
                     }
                 }
                 (None, Some(_)) => {

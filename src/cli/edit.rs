@@ -63,7 +63,8 @@ pub fn run(args: &EditArgs) -> anyhow::Result<ExitCode> {
     } else {
         (presets::load_usable(presets::DEFAULT)?.0, None)
     };
-    let start = crate::tui::Start { maze, file, editor: Some(Box::new(editor)), export: None, compare: None };
+    let start =
+        crate::tui::Start { maze, file, editor: Some(Box::new(editor)), export: None, compare: None, lesson: None };
     crate::tui::run(start, params, args.learn.seed, args.ascii, keys)?;
     Ok(ExitCode::SUCCESS)
 }

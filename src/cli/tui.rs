@@ -19,6 +19,10 @@ pub struct TuiArgs {
     /// sarsa); `--alpha`, `--gamma` and `--epsilon` then take one value per side (`0.3,0.5`).
     #[arg(long, value_name = "A,B", value_parser = parse_pair)]
     pub compare: Option<[qmaze::learn::Algorithm; 2]>,
+    /// Play a lesson file (see `lessons/`): its maze, parameters, seed and timeline replace
+    /// the options above.
+    #[arg(long, value_name = "FILE")]
+    pub lesson: Option<std::path::PathBuf>,
     /// Plain ASCII glyphs, for terminals without Unicode.
     #[arg(long)]
     pub ascii: bool,
@@ -77,6 +81,9 @@ fn keys_file(given: Option<&std::path::Path>) -> Option<std::path::PathBuf> {
 /// # Errors
 /// No terminal, a bad maze or parameter.
 pub fn run(args: &TuiArgs) -> anyhow::Result<ExitCode> {
+    if let Some(path) = &args.lesson {
+        return run_lesson(args, path);
+    }
     let (maze, _) = presets::load_usable(&args.learn.maze)?;
     let params = args.learn.params();
     params.validate()?;
@@ -105,7 +112,47 @@ pub fn run(args: &TuiArgs) -> anyhow::Result<ExitCode> {
         editor: None,
         export: args.export.clone(),
         compare,
+        lesson: None,
     };
     crate::tui::run(start, params, args.learn.seed, args.ascii, keys)?;
+    Ok(ExitCode::SUCCESS)
+}
+
+/// A lesson file read, its maze found (a file beside the lesson, else a built-in name or a
+/// path from here) and loaded: the maze, its file, and the lesson.
+///
+/// # Errors
+/// A lesson or maze that cannot be read or used, with the file, line and column.
+pub fn load_lesson(
+    path: &std::path::Path,
+) -> anyhow::Result<(qmaze::maze::Maze, Option<std::path::PathBuf>, qmaze::lesson::Lesson)> {
+    let name = path.display().to_string();
+    let src = std::fs::read_to_string(path).map_err(|e| anyhow::anyhow!("{name}: cannot read: {e}"))?;
+    let lesson = qmaze::lesson::Lesson::parse(&src, &name)?;
+    let beside = path.parent().map(|d| d.join(&lesson.maze)).filter(|p| p.is_file());
+    let spec = beside.as_ref().map_or_else(|| lesson.maze.clone(), |p| p.display().to_string());
+    let (maze, _) = presets::load_usable(&spec)?;
+    let file = std::path::Path::new(&spec);
+    Ok((maze, file.is_file().then(|| file.to_path_buf()), lesson))
+}
+
+fn run_lesson(args: &TuiArgs, path: &std::path::Path) -> anyhow::Result<ExitCode> {
+    let (maze, file, lesson) = load_lesson(path)?;
+    let first = lesson.start_params(0).map_err(anyhow::Error::msg)?;
+    let compare = match &lesson.compare {
+        Some(_) => Some([first, lesson.start_params(1).map_err(anyhow::Error::msg)?]),
+        None => None,
+    };
+    let keys = keymap(args.keys.as_deref())?;
+    need_terminal()?;
+    let start = crate::tui::Start {
+        maze,
+        file,
+        editor: None,
+        export: args.export.clone(),
+        compare,
+        lesson: Some((lesson.title.clone(), lesson.timeline.clone())),
+    };
+    crate::tui::run(start, first, lesson.seed, args.ascii, keys)?;
     Ok(ExitCode::SUCCESS)
 }

@@ -88,6 +88,10 @@ pub struct App {
     pub sweep: Option<super::sweep_view::SweepView>,
     /// A sweep should be started (the loop owns its thread).
     pub sweep_requested: bool,
+    /// The lesson being played: its title and timeline.
+    pub lesson: Option<(String, Vec<qmaze::lesson::Cue>)>,
+    /// The trainer's cue count and cue pause last seen (to follow a lesson's changes).
+    cues_seen: (usize, usize),
     /// The side-by-side view, when open.
     pub compare: Option<super::compare::Compare>,
     /// Its thread should be started (the loop owns it).
@@ -160,6 +164,8 @@ impl App {
             picker: None,
             sweep: None,
             sweep_requested: false,
+            lesson: None,
+            cues_seen: (0, 0),
             compare: None,
             compare_requested: false,
             replay_prompt: None,
@@ -270,6 +276,10 @@ impl App {
                 } else {
                     self.replay_prompt = Some(last.to_string());
                 }
+                vec![]
+            }
+            Action::SaveLesson => {
+                self.message = Some(self.save_lesson());
                 vec![]
             }
             Action::ExportCsv => {
@@ -434,6 +444,74 @@ impl App {
         vec![]
     }
 
+    /// This run as a lesson: the maze, the seed, the starting parameters, each change of rates
+    /// at its episode, and the notes of the lesson being played.
+    #[must_use]
+    pub fn as_lesson(&self) -> Option<qmaze::lesson::Lesson> {
+        use qmaze::lesson::{Cue, Lesson, Start};
+        let s = self.snap.as_ref()?;
+        let mut timeline: Vec<Cue> = s
+            .changes
+            .iter()
+            .map(|&(episode, alpha, gamma, epsilon)| Cue {
+                episode,
+                alpha: Some(alpha),
+                gamma: Some(gamma),
+                epsilon: Some(epsilon),
+                note: None,
+                pause: false,
+            })
+            .collect();
+        if let Some((_, cues)) = &self.lesson {
+            timeline.extend(cues.iter().filter(|c| c.note.is_some() || c.pause).map(|c| Cue {
+                alpha: None,
+                gamma: None,
+                epsilon: None,
+                ..c.clone()
+            }));
+        }
+        timeline.sort_by_key(|c| c.episode);
+        let maze = self.maze_file.as_ref().map_or_else(|| self.maze.name.clone(), |p| p.display().to_string());
+        let p = &s.start;
+        Some(Lesson {
+            title: self.lesson.as_ref().map_or_else(|| format!("a run on {}", self.maze.name), |l| l.0.clone()),
+            maze,
+            seed: s.seed,
+            compare: None,
+            params: Start {
+                algorithm: Some(p.algorithm.name().to_owned()),
+                alpha: Some(p.alpha),
+                gamma: Some(p.gamma),
+                epsilon: Some(p.epsilon.start),
+            },
+            timeline,
+        })
+    }
+
+    fn save_lesson(&self) -> String {
+        let Some(lesson) = self.as_lesson() else { return String::from("nothing to save yet") };
+        let name: String =
+            self.maze.name.chars().map(|c| if c.is_alphanumeric() || c == '-' { c } else { '_' }).collect();
+        let path = std::path::PathBuf::from(format!("lesson-{name}-seed{}.toml", lesson.seed));
+        match qmaze::qfile::write_atomic(&path, lesson.to_toml().as_bytes()) {
+            Ok(()) => format!("saved as a lesson: {} (qmaze tui --lesson {0})", path.display()),
+            Err(e) => format!("could not write {}: {e}", path.display()),
+        }
+    }
+
+    /// Follows a lesson's cues in a snapshot: the rates they set, and a pause they asked for.
+    pub fn follow_cues(&mut self, snap: &Snapshot) {
+        if snap.cues_applied != self.cues_seen.0 {
+            self.params.alpha = snap.params.alpha;
+            self.params.gamma = snap.params.gamma;
+            self.params.epsilon.start = snap.params.epsilon.start;
+        }
+        if snap.cue_paused != self.cues_seen.1 && snap.cue_paused > 0 {
+            self.paused = true;
+        }
+        self.cues_seen = (snap.cues_applied, snap.cue_paused);
+    }
+
     /// Writes the learning curves shown to the export file; says what it did.
     fn export_csv(&self) -> String {
         let path = self.export.clone().unwrap_or_else(|| {
@@ -555,6 +633,7 @@ impl App {
     pub fn receive(&mut self, snap: Box<Snapshot>) {
         // one published before a switch of maze is for the old grid: drop it
         if snap.values.len() == self.maze.cells() {
+            self.follow_cues(&snap);
             self.snap = Some(snap);
         }
     }

@@ -80,13 +80,13 @@ impl Runner for Pair {
     fn work(&mut self, started: Instant) {
         let [a, b] = &mut self.sides;
         match SPEEDS[a.speed] {
-            None => turbo(started, |n| {
-                a.run_batch(n);
-                b.run_batch(n);
-            }),
+            None => turbo(started, |n| a.run_batch(n) & b.run_batch(n)),
             Some(per_sec) => {
                 let (steps, pause) = Worker::pace(per_sec);
                 for _ in 0..steps {
+                    if a.paused {
+                        break;
+                    }
                     a.step();
                     b.step();
                     if pause > 0.002 {

@@ -80,6 +80,8 @@ pub enum Action {
     Replay,
     /// The side-by-side view: two learners in lockstep.
     Compare,
+    /// Save this run as a lesson file.
+    SaveLesson,
     /// The help overlay.
     Help,
 }
@@ -162,6 +164,7 @@ pub const DEFAULTS: &[Binding] = &[
     b(KeyCode::Char('x'), Action::ExportCsv, "x", "curves to a CSV file", None),
     b(KeyCode::Char('R'), Action::Replay, "R", "replay an episode", None),
     b(KeyCode::Char('c'), Action::Compare, "c", "side-by-side view", None),
+    b(KeyCode::Char('L'), Action::SaveLesson, "L", "save run as a lesson", None),
     b(KeyCode::Char('?'), Action::Help, "?", "help", Some("help")),
     b(KeyCode::Char('q'), Action::Quit, "q", "quit", Some("quit")),
 ];

@@ -63,6 +63,8 @@ pub enum TrainerCmd {
     Seed(u64),
     /// Switch between the learning and the operational stage.
     Stage(Stage),
+    /// Play a lesson's timeline from the run's start (its cues apply at their episodes).
+    Lesson(Vec<qmaze::lesson::Cue>),
     /// Replay an episode, or move through it.
     Replay(super::replay::ReplayCmd),
     /// Learn on another maze: from scratch, or keeping the Q-table when `keep_q` and the new
@@ -156,6 +158,16 @@ pub struct Snapshot {
     pub replay: Option<super::replay::ReplayInfo>,
     /// The first episode that can be replayed.
     pub replay_from: u64,
+    /// The lesson's note now, if a lesson is playing.
+    pub note: Option<String>,
+    /// Cues of the lesson applied so far.
+    pub cues_applied: usize,
+    /// The cue that last paused training (its index + 1; 0 for none).
+    pub cue_paused: usize,
+    /// The parameters the run started with (after a new seed, learner, maze or reset).
+    pub start: Params,
+    /// Each change of α, γ, ε since: (episodes finished, α, γ, ε).
+    pub changes: Vec<(u64, f64, f64, f64)>,
 }
 
 /// Adds an episode to the learning curves, thinning them to at most `HISTORY` points.
@@ -192,6 +204,15 @@ pub(crate) struct Worker {
     replay: Option<super::replay::Replaying>,
     /// Replay steps due at a slow speed, carried between periods.
     replay_credit: f64,
+    /// A lesson's timeline, and how much of it has been applied.
+    cues: Vec<qmaze::lesson::Cue>,
+    next_cue: usize,
+    note: Option<String>,
+    /// The cue that last paused training (its index + 1).
+    cue_paused: usize,
+    /// The parameters the run started with, and each change of rates since (at an episode).
+    start: Params,
+    changes: Vec<(u64, f64, f64, f64)>,
 }
 
 impl Worker {
@@ -202,6 +223,12 @@ impl Worker {
             log: qmaze::replay::Log::new(trainer.clone_bare()),
             replay: None,
             replay_credit: 0.0,
+            cues: Vec::new(),
+            next_cue: 0,
+            note: None,
+            cue_paused: 0,
+            start: params,
+            changes: Vec::new(),
             maze,
             trainer,
             paused: true,
@@ -228,10 +255,46 @@ impl Worker {
         }
     }
 
+    /// Episodes until the next cue, if one is pending.
+    fn until_cue(&self) -> Option<u64> {
+        self.cues.get(self.next_cue).map(|c| c.episode.saturating_sub(self.trainer.counters().episodes))
+    }
+
+    /// Applies the cues due now (between episodes): their rates, note and pause.
+    fn apply_cues(&mut self) {
+        while !self.trainer.mid_episode()
+            && let Some(c) = self.cues.get(self.next_cue).filter(|c| c.episode <= self.trainer.counters().episodes)
+        {
+            let c = c.clone();
+            self.next_cue += 1;
+            if c.alpha.is_some() || c.gamma.is_some() || c.epsilon.is_some() {
+                let p = *self.trainer.params();
+                self.apply(TrainerCmd::Rates {
+                    alpha: c.alpha.unwrap_or(p.alpha),
+                    gamma: c.gamma.unwrap_or(p.gamma),
+                    epsilon: c.epsilon.unwrap_or(p.epsilon.start),
+                });
+            }
+            if c.note.is_some() {
+                self.note = c.note;
+            }
+            if c.pause {
+                self.paused = true;
+                self.cue_paused = self.next_cue;
+            }
+        }
+    }
+
     /// The run starts here as far as replays go.
     fn new_log(&mut self) {
         self.log = qmaze::replay::Log::new(self.trainer.clone_bare());
+        self.start = *self.trainer.params();
+        self.changes.clear();
         self.replay = None;
+        // a lesson's timeline starts again with the run
+        self.next_cue = 0;
+        self.note = None;
+        self.apply_cues();
     }
 
     fn replay(&mut self, cmd: super::replay::ReplayCmd) {
@@ -257,6 +320,12 @@ impl Worker {
         match cmd {
             TrainerCmd::SetPaused(p) => self.paused = p,
             TrainerCmd::Replay(r) => self.replay(r),
+            TrainerCmd::Lesson(cues) => {
+                self.cues = cues;
+                self.next_cue = 0;
+                self.note = None;
+                self.apply_cues();
+            }
             TrainerCmd::Step if self.replay.is_some() => self.replay(super::replay::ReplayCmd::Forward),
             TrainerCmd::Step => self.step(),
             TrainerCmd::Episode if self.operating.is_some() => {
@@ -269,6 +338,7 @@ impl Worker {
                 let stats = self.trainer.run_episode();
                 self.record(stats);
                 self.trail.clear();
+                self.apply_cues();
             }
             TrainerCmd::Maze { maze, keep_q } => {
                 self.maze = *maze;
@@ -297,6 +367,7 @@ impl Worker {
                 self.trainer.set_rates(alpha, gamma, epsilon);
                 let p = self.trainer.params();
                 let event = qmaze::replay::Event::Rates { alpha: p.alpha, gamma: p.gamma, epsilon: p.epsilon.start };
+                self.changes.push((self.trainer.counters().episodes, p.alpha, p.gamma, p.epsilon.start));
                 self.log.push(self.trainer.counters().steps, event);
                 self.marks.push(self.trainer.counters().episodes);
             }
@@ -319,12 +390,16 @@ impl Worker {
         }
     }
 
-    /// `n` whole episodes of learning, timed as one batch, into the curves.
-    pub(crate) fn run_batch(&mut self, n: u64) {
+    /// Up to `n` whole episodes of learning, timed as one batch, into the curves; a batch stops
+    /// at a lesson's cue. `false` when a cue paused training.
+    pub(crate) fn run_batch(&mut self, n: u64) -> bool {
         self.trail.clear();
         self.last_step = None;
+        let n = self.until_cue().map_or(n, |k| n.min(k.max(1)));
         let (history, stride, params) = (&mut self.history, &mut self.stride, *self.trainer.params());
         self.trainer.run_episodes_each(n, |s| record(history, stride, s, &params));
+        self.apply_cues();
+        !self.paused
     }
 
     /// Steps per publishing period at `per_sec`, and the pause after each.
@@ -354,6 +429,7 @@ impl Worker {
         if let Some(stats) = tick.episode_end {
             self.record(stats);
             self.trail.clear();
+            self.apply_cues();
         }
     }
 
@@ -395,6 +471,9 @@ impl Worker {
             Some(per_sec) => {
                 let (steps, pause) = Self::pace(per_sec);
                 for _ in 0..steps {
+                    if self.paused {
+                        break;
+                    }
                     self.step();
                     if self.trail.len() > 4 * self.maze.cells() {
                         self.trail.clear();
@@ -460,6 +539,11 @@ impl Worker {
             step: self.replay.as_ref().map_or_else(|| self.last_step.clone(), |r| r.step.clone()),
             replay: self.replay.as_ref().map(super::replay::Replaying::info),
             replay_from: self.log.first_episode(),
+            note: self.note.clone(),
+            cues_applied: self.next_cue,
+            cue_paused: self.cue_paused,
+            start: self.start,
+            changes: self.changes.clone(),
             operation: self.operating.as_ref().map(|o| Operation {
                 runs: o.runs,
                 reached: o.reached,
@@ -472,11 +556,13 @@ impl Worker {
 
 /// Runs `batch(n)` in batches of episodes for one publishing period: doubled while a batch
 /// takes under a millisecond, so the clock is read rarely but a publish is never late by much.
-pub(crate) fn turbo(started: Instant, mut batch: impl FnMut(u64)) {
+pub(crate) fn turbo(started: Instant, mut batch: impl FnMut(u64) -> bool) {
     let mut n = 1;
     while started.elapsed() < PUBLISH_EVERY {
         let t0 = Instant::now();
-        batch(n);
+        if !batch(n) {
+            return;
+        }
         if t0.elapsed() < Duration::from_millis(1) {
             n = (n * 2).min(1 << 16);
         }

@@ -48,6 +48,8 @@ pub struct Areas {
     pub maze: Rect,
     /// The legend under it.
     pub legend: Rect,
+    /// What is left under the legend (a lesson's notes).
+    pub below: Rect,
     /// The panels.
     pub right: Rect,
 }
@@ -60,9 +62,9 @@ pub fn areas(app: &App, area: Rect) -> Areas {
     let maze_w = (app.maze.width() as u16 * 2 + 2).clamp(24, body.width.saturating_sub(40));
     let [left, right] = Layout::horizontal([Constraint::Length(maze_w), Constraint::Min(40)]).areas(body);
     let maze_h = (app.maze.height() as u16 + 2).min(left.height.saturating_sub(4));
-    let [maze, legend, _] =
+    let [maze, legend, below] =
         Layout::vertical([Constraint::Length(maze_h), Constraint::Length(4), Constraint::Min(0)]).areas(left);
-    Areas { top, bar, maze, legend, right }
+    Areas { top, bar, maze, legend, below, right }
 }
 
 /// Draws the whole screen.
@@ -94,7 +96,7 @@ pub fn draw(app: &App, area: Rect, buf: &mut Buffer) {
         }
         return;
     }
-    let Areas { top, bar, maze: maze_area, legend: legend_area, right } = areas(app, area);
+    let Areas { top, bar, maze: maze_area, legend: legend_area, below, right } = areas(app, area);
     header(app, top, buf);
     key_bar(&app.keymap, bar, buf);
     let k = maze::scale(
@@ -108,7 +110,15 @@ pub fn draw(app: &App, area: Rect, buf: &mut Buffer) {
     let inner = block.inner(maze_area);
     block.render(maze_area, buf);
     maze::render(app, app.snap.as_deref(), inner, buf);
-    legend(app, legend_area, buf);
+    match &app.lesson {
+        // a lesson's note goes under the legend, or in its place when there is no room
+        Some((title, _)) if below.height >= 3 => {
+            legend(app, legend_area, buf);
+            lesson_panel(app, title, below, buf);
+        }
+        Some((title, _)) => lesson_panel(app, title, legend_area, buf),
+        None => legend(app, legend_area, buf),
+    }
     let [params, progress, chart] = right_panels(right);
     parameters(app, params, buf);
     progress_panel(app, progress, buf);
@@ -133,6 +143,13 @@ pub fn draw(app: &App, area: Rect, buf: &mut Buffer) {
     if app.help {
         help(&app.keymap, area, buf);
     }
+}
+
+fn lesson_panel(app: &App, title_text: &str, area: Rect, buf: &mut Buffer) {
+    let note = app.snap.as_ref().and_then(|s| s.note.clone()).unwrap_or_default();
+    let lines =
+        vec![Line::styled(title_text.to_owned(), Style::default().add_modifier(Modifier::BOLD)), Line::raw(note)];
+    Paragraph::new(lines).wrap(Wrap { trim: true }).block(title("Lesson")).render(area, buf);
 }
 
 fn picker(p: &super::app::Picker, area: Rect, buf: &mut Buffer) {

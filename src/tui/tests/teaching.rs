@@ -215,3 +215,83 @@ fn side_by_side_runs_both_in_lockstep_and_says_who_converged_first() {
     handle_event(&mut app, &key('c'), Size::new(120, 40));
     assert!(app.compare.is_none());
 }
+
+/// Plays `lesson` at turbo through the worker until its pauses: the screen (as text, the
+/// machine's speed left out) and the episode at each pause.
+fn play(path: &str, pauses: usize) -> Vec<(u64, String)> {
+    use crate::tui::trainer::Runner;
+    let (maze, _, lesson) = crate::cli::tui::load_lesson(std::path::Path::new(path)).expect("lesson");
+    let params = lesson.start_params(0).expect("params");
+    let mut worker = Worker::new(maze.clone(), params, lesson.seed).expect("world");
+    let mut app = App::new(maze, params, lesson.seed, COLOR);
+    app.lesson = Some((lesson.title.clone(), lesson.timeline.clone()));
+    worker.apply(TrainerCmd::Lesson(lesson.timeline.clone()));
+    worker.apply(TrainerCmd::Speed(crate::tui::trainer::SPEEDS.len() - 1));
+    let mut seen = Vec::new();
+    while seen.len() < pauses {
+        worker.apply(TrainerCmd::SetPaused(false));
+        while !Runner::paused(&worker) {
+            Runner::work(&mut worker, std::time::Instant::now());
+        }
+        let mut snap = worker.snapshot();
+        snap.steps_per_sec = 0.0;
+        app.receive(Box::new(snap));
+        seen.push((app.snap.as_ref().expect("snapshot").episodes, text(screen(&app, 120, 40).backend().buffer())));
+    }
+    seen
+}
+
+#[test]
+fn a_lesson_played_twice_gives_the_same_screens() {
+    let first = play("lessons/alpha-gamma-open.toml", 3);
+    assert_eq!(first.iter().map(|p| p.0).collect::<Vec<_>>(), [10, 300, 400], "it pauses at its cues, exactly");
+    assert!(
+        first[1].1.contains("┌ Lesson ─") && first[1].1.contains("Now γ 0.1"),
+        "{}",
+        first[1].1
+    );
+    assert!(first[1].1.contains("γ 0.10"), "the cue set γ, and the panel shows it");
+    assert_eq!(play("lessons/alpha-gamma-open.toml", 3), first);
+}
+
+#[test]
+fn lesson_screen_and_saving_a_run_as_a_lesson() {
+    let (maze, _, lesson) =
+        crate::cli::tui::load_lesson(std::path::Path::new("lessons/alpha-gamma-open.toml")).expect("lesson");
+    let params = lesson.start_params(0).expect("params");
+    let mut worker = Worker::new(maze.clone(), params, 1).expect("world");
+    let mut app = App::new(maze, params, 1, COLOR);
+    app.lesson = Some((lesson.title.clone(), lesson.timeline.clone()));
+    worker.apply(TrainerCmd::Lesson(lesson.timeline.clone()));
+    deliver(&mut worker, vec![TrainerCmd::Episode; 10]);
+    let mut snap = worker.snapshot();
+    snap.steps_per_sec = 0.0;
+    app.receive(Box::new(snap));
+    assert!(app.paused);
+    snap!("../../../snapshots", "lesson_alpha_gamma_open_ep10_120x40", screen(&app, 120, 40));
+    // a change of α by hand, then the run saved as a lesson reads back with both timelines
+    app.paused = false;
+    let cmds = app.update(Action::AlphaUp);
+    deliver(&mut worker, cmds);
+    deliver(&mut worker, vec![TrainerCmd::Episode; 3]);
+    app.receive(Box::new(worker.snapshot()));
+    let saved = app.as_lesson().expect("a lesson");
+    let back = qmaze::lesson::Lesson::parse(&saved.to_toml(), "saved.toml").expect("parses");
+    assert_eq!(back, saved);
+    assert_eq!(back.params.alpha, Some(0.3));
+    assert!(back.timeline.iter().any(|c| c.episode == 10 && c.alpha == Some(0.35)), "{:?}", back.timeline);
+    assert!(back.timeline.iter().any(|c| c.episode == 300 && c.pause && c.note.is_some()));
+}
+
+#[test]
+fn the_shipped_lessons_load() {
+    for f in ["lessons/alpha-gamma-open.toml", "lessons/q-vs-sarsa-hazard.toml"] {
+        let (maze, file, lesson) = crate::cli::tui::load_lesson(std::path::Path::new(f)).expect(f);
+        assert!(!lesson.timeline.is_empty());
+        if lesson.compare.is_some() {
+            assert_eq!(maze.name, "hazard");
+            assert!(file.is_some_and(|p| p.ends_with("lessons/hazard.toml")), "found beside the lesson");
+            assert_eq!(lesson.start_params(1).expect("params").algorithm, qmaze::learn::Algorithm::Sarsa);
+        }
+    }
+}

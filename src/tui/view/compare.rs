@@ -78,8 +78,13 @@ pub fn render(app: &App, c: &Compare, area: Rect, buf: &mut Buffer) {
         .and_then(|s| s.reports.as_ref())
         .map_or_else(|| vec![Line::raw("training both to the end, headless…")], |r| summary_lines(r, &c.params));
     Paragraph::new(text).block(Block::bordered().title(" Who converged first ")).render(summary, buf);
-    Line::raw(" Space run  . step  n episode  N ten  [ ] speed  r reset both  c back to one  ? help  q quit")
-        .render(bar, buf);
+    match snaps[0].and_then(|s| s.note.as_ref()) {
+        Some(note) => Line::styled(format!(" lesson: {note}"), bold).render(bar, buf),
+        None => {
+            Line::raw(" Space run  . step  n episode  N ten  [ ] speed  r reset both  c back to one  ? help  q quit")
+                .render(bar, buf)
+        }
+    }
 }
 
 /// The summary: for each measure, the side that converged first and both figures.

@@ -1,0 +1,197 @@
+//! Lessons: a maze, parameters, a seed, and a timeline of rate changes and notes at given
+//! episodes, as TOML. Played, the same lesson gives the same run every time: the changes are
+//! made by the trainer at the episode boundary they name.
+//!
+//! ```toml
+//! title = "α and γ on open"
+//! maze = "open"                  # a built-in name, or a file (relative to the lesson's folder)
+//! seed = 1
+//! compare = ["q", "sarsa"]       # optional: two learners side by side
+//!
+//! [params]                       # optional; the defaults otherwise
+//! algorithm = "q"
+//! alpha = 0.5
+//! gamma = 0.99
+//! epsilon = 0.1
+//!
+//! [[at]]
+//! episode = 0                    # after this many episodes have finished
+//! note = "Watch the values spread back from the target."
+//!
+//! [[at]]
+//! episode = 40
+//! alpha = 0.1                    # any of alpha, gamma, epsilon
+//! note = "A small α: each update moves Q a little."
+//! pause = true                   # stop here until Space
+//! ```
+
+use serde::{Deserialize, Serialize};
+
+use crate::learn::params::{check_alpha, check_unit};
+use crate::learn::{Algorithm, Epsilon, Params};
+use crate::maze::MazeError;
+use crate::maze::error::Location;
+
+/// A change and a note at an episode.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Cue {
+    /// It applies once this many episodes have finished (0: at the start).
+    pub episode: u64,
+    /// New α.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub alpha: Option<f64>,
+    /// New γ.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub gamma: Option<f64>,
+    /// New ε.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub epsilon: Option<f64>,
+    /// What to say from here on.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub note: Option<String>,
+    /// Pause training here.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub pause: bool,
+}
+
+/// The starting parameters.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Start {
+    /// q, improved or sarsa.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub algorithm: Option<String>,
+    /// α.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub alpha: Option<f64>,
+    /// γ.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub gamma: Option<f64>,
+    /// ε.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub epsilon: Option<f64>,
+}
+
+/// A lesson file.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Lesson {
+    /// Its title.
+    pub title: String,
+    /// A built-in maze's name or a maze file.
+    pub maze: String,
+    /// The seed.
+    #[serde(default = "one")]
+    pub seed: u64,
+    /// Two learners side by side instead of one.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub compare: Option<[String; 2]>,
+    /// The starting parameters.
+    #[serde(default)]
+    pub params: Start,
+    /// The timeline, in episode order.
+    #[serde(default, rename = "at")]
+    pub timeline: Vec<Cue>,
+}
+
+const fn one() -> u64 {
+    1
+}
+
+fn bad(path: &str, src: &str, span: Option<std::ops::Range<usize>>, msg: impl Into<String>) -> MazeError {
+    match span {
+        Some(s) => MazeError::at(path, Location::of_offset(src, s.start), msg),
+        None => MazeError::whole(path, msg),
+    }
+}
+
+impl Lesson {
+    /// Parses a lesson; `path` names it in errors, as `PATH:LINE:COL: what`.
+    ///
+    /// # Errors
+    /// Not TOML, an unknown field, a rate out of range, a timeline out of order.
+    pub fn parse(src: &str, path: &str) -> Result<Self, MazeError> {
+        let lesson: Self = toml::from_str(src).map_err(|e| bad(path, src, e.span(), e.message().trim()))?;
+        let find = |needle: &str, nth: usize| src.match_indices(needle).nth(nth).map(|(i, _)| i..i + 1);
+        lesson.start_params(0).map_err(|e| bad(path, src, find("[params]", 0), e))?;
+        if let Some(names) = &lesson.compare {
+            for n in names {
+                n.parse::<Algorithm>().map_err(|e| bad(path, src, find("compare", 0), e.0))?;
+            }
+        }
+        let mut last = 0;
+        for (i, c) in lesson.timeline.iter().enumerate() {
+            let at = find("[[at]]", i);
+            if c.episode < last {
+                return Err(bad(
+                    path,
+                    src,
+                    at,
+                    format!("episode {} comes after episode {last}: keep the timeline in order", c.episode),
+                ));
+            }
+            last = c.episode;
+            let checks = [
+                c.alpha.map(|v| check_alpha(v).map(|_| ())),
+                c.gamma.map(|v| check_unit("gamma", v).map(|_| ())),
+                c.epsilon.map(|v| check_unit("epsilon", v).map(|_| ())),
+            ];
+            for r in checks.into_iter().flatten() {
+                r.map_err(|e| bad(path, src, at.clone(), e.0))?;
+            }
+        }
+        Ok(lesson)
+    }
+
+    /// The parameters side `side` starts with (the compared learners differ in algorithm only).
+    ///
+    /// # Errors
+    /// An unknown algorithm or a rate out of range.
+    pub fn start_params(&self, side: usize) -> Result<Params, String> {
+        let d = Params::default();
+        let algorithm = match (&self.compare, &self.params.algorithm) {
+            (Some(pair), _) => pair[side.min(1)].parse().map_err(|e: crate::learn::ParamError| e.0)?,
+            (None, Some(a)) => a.parse().map_err(|e: crate::learn::ParamError| e.0)?,
+            (None, None) => d.algorithm,
+        };
+        let p = Params {
+            algorithm,
+            alpha: self.params.alpha.unwrap_or(d.alpha),
+            gamma: self.params.gamma.unwrap_or(d.gamma),
+            epsilon: Epsilon { start: self.params.epsilon.unwrap_or(d.epsilon.start), ..d.epsilon },
+            ..d
+        };
+        p.validate().map_err(|e| e.0)?;
+        Ok(p)
+    }
+
+    /// The lesson as TOML ([`Lesson::parse`] reads it back the same).
+    #[must_use]
+    pub fn to_toml(&self) -> String {
+        toml::to_string(self).unwrap_or_default()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn lessons_parse_check_and_round_trip() {
+        let src = "title = \"t\"\nmaze = \"open\"\n[params]\nalpha = 0.3\n[[at]]\nepisode = 0\nnote = \"hi\"\n[[at]]\nepisode = 5\ngamma = 0.5\npause = true\n";
+        let l = Lesson::parse(src, "l.toml").expect("valid");
+        assert_eq!((l.seed, l.timeline.len(), l.timeline[1].gamma), (1, 2, Some(0.5)));
+        assert_eq!(l.start_params(0).expect("params").alpha, 0.3);
+        assert_eq!(Lesson::parse(&l.to_toml(), "again").expect("round trip"), l);
+        let e = Lesson::parse(&src.replace("gamma = 0.5", "gamma = 1.5"), "l.toml").unwrap_err();
+        assert_eq!(e.to_string(), "l.toml:8:1: gamma must be in [0, 1], got 1.5");
+        let e = Lesson::parse(
+            &src.replace("episode = 5", "episode = 0\n[[at]]\nepisode = 3\n[[at]]\nepisode = 1"),
+            "l.toml",
+        );
+        assert!(e.unwrap_err().message.contains("keep the timeline in order"));
+        let e = Lesson::parse("title = \"t\"\nmaze = \"open\"\nspeed = 3\n", "l.toml").unwrap_err();
+        assert!(e.to_string().starts_with("l.toml:3:1: unknown field `speed`"), "{e}");
+    }
+}
