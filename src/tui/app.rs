@@ -219,9 +219,10 @@ impl App {
     fn compare_update(&mut self, action: Action) -> Vec<TrainerCmd> {
         match action {
             Action::Compare => {
+                // back to the live run, which waited: tell it the speed chosen meanwhile
                 self.compare = None;
                 self.paused = true;
-                vec![]
+                vec![TrainerCmd::SetPaused(true), TrainerCmd::Speed(self.speed)]
             }
             Action::TogglePause
             | Action::Step

@@ -245,11 +245,7 @@ fn play(path: &str, pauses: usize) -> Vec<(u64, String)> {
 fn a_lesson_played_twice_gives_the_same_screens() {
     let first = play("lessons/alpha-gamma-open.toml", 3);
     assert_eq!(first.iter().map(|p| p.0).collect::<Vec<_>>(), [10, 300, 400], "it pauses at its cues, exactly");
-    assert!(
-        first[1].1.contains("┌ Lesson ─") && first[1].1.contains("Now γ 0.1"),
-        "{}",
-        first[1].1
-    );
+    assert!(first[1].1.contains("┌ Lesson ─") && first[1].1.contains("Now γ 0.1"), "{}", first[1].1);
     assert!(first[1].1.contains("γ 0.10"), "the cue set γ, and the panel shows it");
     assert_eq!(play("lessons/alpha-gamma-open.toml", 3), first);
 }

@@ -29,13 +29,16 @@ fn side_name(p: &Params) -> String {
 /// Draws the view.
 pub fn render(app: &App, c: &Compare, area: Rect, buf: &mut Buffer) {
     let bold = Style::default().add_modifier(Modifier::BOLD);
-    let maze_h = (app.maze.height() as u16 + 2).min(area.height.saturating_sub(13));
-    let [top, mazes, progress, charts, summary, bar] = Layout::vertical([
+    let note = c.snap.as_ref().and_then(|s| s.sides[0].note.clone());
+    let note_h = if note.is_some() { 3 } else { 0 };
+    let maze_h = (app.maze.height() as u16 + 2).min(area.height.saturating_sub(13 + note_h));
+    let [top, mazes, progress, charts, summary, lesson, bar] = Layout::vertical([
         Constraint::Length(1),
         Constraint::Length(maze_h),
         Constraint::Length(2),
         Constraint::Min(4),
         Constraint::Length(4),
+        Constraint::Length(note_h),
         Constraint::Length(1),
     ])
     .areas(area);
@@ -78,13 +81,14 @@ pub fn render(app: &App, c: &Compare, area: Rect, buf: &mut Buffer) {
         .and_then(|s| s.reports.as_ref())
         .map_or_else(|| vec![Line::raw("training both to the end, headless…")], |r| summary_lines(r, &c.params));
     Paragraph::new(text).block(Block::bordered().title(" Who converged first ")).render(summary, buf);
-    match snaps[0].and_then(|s| s.note.as_ref()) {
-        Some(note) => Line::styled(format!(" lesson: {note}"), bold).render(bar, buf),
-        None => {
-            Line::raw(" Space run  . step  n episode  N ten  [ ] speed  r reset both  c back to one  ? help  q quit")
-                .render(bar, buf)
-        }
+    if let Some(note) = note {
+        let title = app.lesson.as_ref().map_or("Lesson", |l| l.0.as_str());
+        Paragraph::new(vec![Line::styled(format!(" {title}"), bold), Line::raw(format!(" {note}"))])
+            .wrap(ratatui::widgets::Wrap { trim: false })
+            .render(lesson, buf);
     }
+    Line::raw(" Space run  . step  n episode  N ten  [ ] speed  r reset both  c back to one  ? help  q quit")
+        .render(bar, buf);
 }
 
 /// The summary: for each measure, the side that converged first and both figures.
