@@ -83,6 +83,24 @@ fn to_convergence(c: &mut Criterion) {
     g.finish();
 }
 
+/// Opening the replay of an episode late in a run: it is recomputed from the run's start (here
+/// 20 000 episodes of Q-learning on `open`, ~600 000 steps, with a change of rates midway).
+fn replay_open(c: &mut Criterion) {
+    let mut g = c.benchmark_group("replay");
+    let params = Params { alpha: 0.3, gamma: 0.8, max_episodes: u64::MAX, ..Params::default() };
+    let mut live = Trainer::new(&maze("open"), params, 1).expect("world");
+    live.record_episodes();
+    let mut log = qmaze::replay::Log::new(live.clone_bare());
+    live.run_episodes(10_000, false);
+    log.push(live.counters().steps, qmaze::replay::Event::Rates { alpha: 0.5, gamma: 0.9, epsilon: 0.1 });
+    live.set_rates(0.5, 0.9, 0.1);
+    live.run_episodes(10_000, false);
+    let last = live.counters().episodes;
+    g.throughput(Throughput::Elements(live.counters().steps));
+    g.bench_function("open_episode_20000", |b| b.iter(|| black_box(log.replay(last, last).expect("replayable"))));
+    g.finish();
+}
+
 fn config() -> Criterion {
     Criterion::default()
         .warm_up_time(Duration::from_millis(500))
@@ -90,5 +108,5 @@ fn config() -> Criterion {
         .sample_size(20)
 }
 
-criterion_group! { name = benches; config = config(); targets = steps_per_second, to_convergence }
+criterion_group! { name = benches; config = config(); targets = steps_per_second, to_convergence, replay_open }
 criterion_main!(benches);
