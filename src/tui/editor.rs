@@ -424,6 +424,33 @@ impl Editor {
         }
     }
 
+    /// The selected mover's area (where a random or evading mover may go): marks a corner, or
+    /// sets the rectangle up to the cursor; `clear` removes it (the whole grid).
+    pub fn area(&mut self, clear: bool) {
+        if self.selected.is_none() {
+            self.message = Some(String::from("select an obstacle or the target first (Tab)"));
+            return;
+        }
+        if clear {
+            self.with_selected(|m, _| m.area = None);
+            return;
+        }
+        match self.anchor.take() {
+            None => {
+                self.anchor = Some(self.cursor);
+                self.message = Some(String::from("area corner marked: move to the opposite corner and press b again"));
+            }
+            Some(a) => {
+                let b = self.cursor;
+                let area = qmaze::maze::Area {
+                    min: Pos::new(a.x.min(b.x), a.y.min(b.y)),
+                    max: Pos::new(a.x.max(b.x), a.y.max(b.y)),
+                };
+                self.with_selected(|m, _| m.area = Some(area));
+            }
+        }
+    }
+
     /// Removes every wall and moving obstacle; the target stops moving.
     pub fn clear(&mut self) {
         self.edit(|m| {
@@ -595,6 +622,31 @@ mod tests {
         assert_eq!(ed.maze.target.motion, Motion::Patrol);
         ed.delete_selected();
         assert_eq!(ed.maze.target, Mover::fixed(Pos::new(5, 3)));
+    }
+
+    #[test]
+    fn a_random_obstacle_gets_an_area() {
+        let mut ed = editor();
+        ed.cursor = Pos::new(2, 1);
+        ed.add_obstacle();
+        ed.cycle_motion();
+        ed.cycle_motion();
+        assert_eq!(ed.maze.obstacles[0].motion, Motion::Random);
+        ed.cursor = Pos::new(1, 1);
+        ed.area(false);
+        ed.cursor = Pos::new(4, 2);
+        ed.area(false);
+        let want = qmaze::maze::Area { min: Pos::new(1, 1), max: Pos::new(4, 2) };
+        assert_eq!(ed.maze.obstacles[0].area, Some(want));
+        assert_eq!(ed.check.problem, None);
+        // an area that leaves out where it starts is refused by the status line
+        ed.cursor = Pos::new(3, 3);
+        ed.area(false);
+        ed.cursor = Pos::new(5, 3);
+        ed.area(false);
+        assert!(ed.check.problem.as_deref().is_some_and(|p| p.contains("outside its area")), "{:?}", ed.check);
+        ed.area(true);
+        assert_eq!((ed.maze.obstacles[0].area, ed.check.problem.clone()), (None, None));
     }
 
     #[test]

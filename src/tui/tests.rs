@@ -235,7 +235,7 @@ fn thousands_of_random_keys_and_resizes_never_panic() {
     let mut app = App::new(maze, Params::default(), 3, Looks { ascii: true, color: false });
     let export = std::env::temp_dir().join(format!("qmaze-fuzz-{}.csv", std::process::id()));
     app.export = Some(export.clone());
-    let keys: Vec<char> = " .n[]aAgGeE123rsHVPhjkl?x!mpowfz".chars().collect();
+    let keys: Vec<char> = " .nN[]aAgGeE123rsHVPhjkl?x!mpowfzcR0123456789".chars().collect();
     let mut size = Size::new(80, 24);
     for i in 0..3000 {
         let ev = match rng.random_range(0..10) {

@@ -504,7 +504,12 @@ impl Worker {
         let cells = world.cells();
         let slice = world.state_of(0, st.target.cell);
         let values = t.q().rows()[slice..slice + cells].to_vec();
-        let visits = (slice..slice + cells).map(|s| t.visits(s).unwrap_or_default()).collect();
+        // a replay's run does not count visits: none are shown then
+        let visits = if self.replay.is_some() {
+            Vec::new()
+        } else {
+            (slice..slice + cells).map(|s| t.visits(s).unwrap_or_default()).collect()
+        };
         let greedy = t.greedy_path();
         let baseline = t.baseline();
         let fewest = baseline.map(|b| b.fewest_turns).filter(|&f| f != usize::MAX);

@@ -309,6 +309,7 @@ fn cursor_line(app: &App) -> String {
 fn visits_line(app: &App) -> String {
     match app.snap.as_ref().and_then(|s| s.visits.get(app.maze.index(app.cursor))) {
         Some(v) if !app.maze.is_wall(app.cursor) => format!("visits ↑{} ↓{} ←{} →{}", v[0], v[1], v[2], v[3]),
+        None if app.snap.as_ref().is_some_and(|s| s.replay.is_some()) => String::from("visits: counted live only"),
         _ => String::new(),
     }
 }

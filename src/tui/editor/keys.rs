@@ -42,6 +42,10 @@ pub enum EditAction {
     PeriodUp,
     /// Delete the selected obstacle (or stop the target).
     Delete,
+    /// The selected mover's area: corner, then corner.
+    Area,
+    /// The selected mover may go anywhere.
+    ClearArea,
     /// A rectangle of walls: first corner, then the opposite one.
     FillWalls,
     /// A rectangle of free cells.
@@ -118,6 +122,8 @@ pub const KEYS: &[EditKey] = &[
     k(KeyCode::Char('<'), "<", EditAction::PeriodDown, "period − 1 (ticks per move)", None),
     k(KeyCode::Char('>'), ">", EditAction::PeriodUp, "period + 1", None),
     k(KeyCode::Char('x'), "x", EditAction::Delete, "delete the selected", None),
+    k(KeyCode::Char('b'), "b", EditAction::Area, "its area (2 corners)", None),
+    k(KeyCode::Char('B'), "B", EditAction::ClearArea, "no area: the whole grid", None),
     k(KeyCode::Char('r'), "r", EditAction::FillWalls, "rectangle of walls (2 corners)", None),
     k(KeyCode::Char('R'), "R", EditAction::FillFree, "rectangle of free cells", None),
     k(KeyCode::Char('c'), "c", EditAction::Clear, "clear walls and moving parts", None),
@@ -201,6 +207,8 @@ pub fn key(ed: &mut Editor, key: &KeyEvent) {
         EditAction::PeriodDown => ed.period(false),
         EditAction::PeriodUp => ed.period(true),
         EditAction::Delete => ed.delete_selected(),
+        EditAction::Area => ed.area(false),
+        EditAction::ClearArea => ed.area(true),
         EditAction::FillWalls => ed.rectangle(true),
         EditAction::FillFree => ed.rectangle(false),
         EditAction::Clear => ed.clear(),

@@ -158,6 +158,9 @@ fn grid(ed: &Editor, looks: Looks, inner: Rect, buf: &mut Buffer) {
                     style = style.add_modifier(Modifier::UNDERLINED);
                 }
             }
+            if selected.and_then(|s| s.area).is_some_and(|a| a.contains(p)) && looks.color {
+                style = style.bg(Color::Indexed(236));
+            }
             if rect.is_some_and(|r| r.contains(p)) {
                 style = style.bg(if looks.color { Color::Blue } else { Color::Reset }).add_modifier(Modifier::DIM);
             }
@@ -191,7 +194,7 @@ fn side(ed: &Editor, looks: Looks, area: Rect, buf: &mut Buffer) {
             if let Some(a) = s.area {
                 lines.push(Line::raw(format!("area {} to {}", a.min, a.max)));
             }
-            lines.push(Line::raw("+ waypoint  - drop last  m motion  < > period  x delete"));
+            lines.push(Line::raw("+ waypoint  - drop last  m motion  < > period  b area  x delete"));
         }
         _ => {
             lines.push(Line::raw("nothing selected: Tab selects a mover"));
