@@ -291,3 +291,25 @@ fn the_shipped_lessons_load() {
         }
     }
 }
+
+#[test]
+fn side_by_side_fits_small_terminals_and_big_mazes() {
+    use crate::tui::compare::{Pair, PairSnapshot};
+    use crate::tui::trainer::Runner;
+    let mut rng = <rand::rngs::Xoshiro256PlusPlus as rand::SeedableRng>::seed_from_u64(2);
+    for maze in
+        [presets::builtin("close").expect("built in").expect("valid"), qmaze::maze::generate::perfect(41, 41, &mut rng)]
+    {
+        let mut app = App::new(maze.clone(), Params::default(), 1, Looks { ascii: true, color: false });
+        app.update(Action::Compare);
+        let params = app.compare.as_ref().expect("open").params;
+        let mut pair = Pair::new(&maze, params, 1).expect("pair");
+        pair.apply(TrainerCmd::Episode);
+        let snap: PairSnapshot = pair.snapshot();
+        app.compare.as_mut().expect("open").snap = Some(Box::new(snap));
+        for (w, h) in [(80, 24), (120, 40), (200, 60)] {
+            let shown = text(screen(&app, w, h).backend().buffer());
+            assert!(shown.contains("Q-learning α 0.50") && shown.contains("improved α 0.50"), "{w}x{h}:\n{shown}");
+        }
+    }
+}
