@@ -140,6 +140,14 @@ impl Editor {
             let comments = std::str::from_utf8(&bytes).is_ok_and(format::has_comments);
             return Ok(Self::new(maze, Some(path.to_path_buf()), comments));
         }
+        // a built-in maze's name: a copy, to save as a file of its own
+        if path.extension().is_none()
+            && let Some(Ok(maze)) = qmaze::maze::presets::builtin(&name)
+        {
+            let mut ed = Self::new(maze, None, false);
+            ed.message = Some(format!("the built-in {name}: Ctrl-S saves a copy (as {name}.toml, asked)"));
+            return Ok(ed);
+        }
         let (w, h) = size.unwrap_or((16, 16));
         let mut maze = Maze::empty(w, h);
         maze.name = stem;

@@ -312,3 +312,13 @@ fn editor_screens() {
     send(&mut app, &[code(KeyCode::Enter), key('?')]);
     snap!("../../../snapshots", "editor_help_80x24", screen(&app, 80, 24));
 }
+
+#[test]
+fn a_built_in_name_opens_a_copy_to_save_beside() {
+    let mut ed = Editor::open(std::path::Path::new("zigzag-open"), None).expect("built in");
+    assert_eq!(ed.maze, presets::builtin("zigzag-open").expect("built in").expect("valid"));
+    assert_eq!(ed.path, None, "the built-in is not a file to write over");
+    assert!(ed.prompt.is_none() && !ed.dirty());
+    ed.save_here();
+    assert_eq!(ed.prompt, Some(Prompt::SaveAs(String::from("zigzag-open.toml"))), "saving asks where");
+}
