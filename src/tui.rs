@@ -149,6 +149,7 @@ pub fn run(start: Start, params: Params, seed: u64, ascii: bool, keys: keymap::K
                 app.receive(snap);
             }
             terminal.draw(|f| f.render_widget(&app, f.area()))?;
+            app.frame_drawn();
             // A frame with no change writes nothing: write something harmless once a second,
             // so that a terminal that has gone away shows as a failed write.
             if heartbeat.elapsed() >= Duration::from_secs(1) {

@@ -88,6 +88,8 @@ pub struct App {
     pub sweep: Option<super::sweep_view::SweepView>,
     /// A sweep should be started (the loop owns its thread).
     pub sweep_requested: bool,
+    /// Frames left of the flash of the cells the last update changed.
+    pub flash: u8,
     /// The lesson being played: its title and timeline.
     pub lesson: Option<(String, Vec<qmaze::lesson::Cue>)>,
     /// The trainer's cue count and cue pause last seen (to follow a lesson's changes).
@@ -139,6 +141,9 @@ fn flip(switch: &mut bool) -> Vec<TrainerCmd> {
     vec![]
 }
 
+/// Frames the cells changed by an update flash for (about half a second).
+pub const FLASH_FRAMES: u8 = 16;
+
 /// Rates change by this much per key press.
 pub const RATE_STEP: f64 = 0.05;
 
@@ -164,6 +169,7 @@ impl App {
             picker: None,
             sweep: None,
             sweep_requested: false,
+            flash: 0,
             lesson: None,
             cues_seen: (0, 0),
             compare: None,
@@ -635,7 +641,23 @@ impl App {
         // one published before a switch of maze is for the old grid: drop it
         if snap.values.len() == self.maze.cells() {
             self.follow_cues(&snap);
+            let before = self.snap.as_ref().and_then(|s| s.step.as_ref()).map(|s| (s.number, s.from, s.update.new));
+            let now = snap.step.as_ref().map(|s| (s.number, s.from, s.update.new));
+            if now.is_some() && now != before {
+                self.flash = FLASH_FRAMES;
+            }
             self.snap = Some(snap);
         }
+    }
+
+    /// One frame has been drawn: the flash fades.
+    pub fn frame_drawn(&mut self) {
+        self.flash = self.flash.saturating_sub(1);
+    }
+
+    /// Whether the changed cells are lit in this frame (on and off while the flash lasts).
+    #[must_use]
+    pub const fn flash_on(&self) -> bool {
+        self.flash > 0 && (self.flash / 4) % 2 == 1
     }
 }

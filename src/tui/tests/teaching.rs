@@ -313,3 +313,27 @@ fn side_by_side_fits_small_terminals_and_big_mazes() {
         }
     }
 }
+
+#[test]
+fn the_cells_an_update_changed_flash_then_stay_underlined() {
+    use ratatui::style::Modifier;
+    let (_, mut app) = stepped("open", Params::default(), 3, 1, 1);
+    let from = step_of(&app).from;
+    assert_eq!(app.flash, crate::tui::app::FLASH_FRAMES, "a new update starts the flash");
+    let cell = |app: &App| {
+        let t = screen(app, 120, 40);
+        let b = t.backend().buffer().clone();
+        b[(1 + 2 * from.x as u16, 2 + from.y as u16)].clone()
+    };
+    let mut lit = 0;
+    for _ in 0..crate::tui::app::FLASH_FRAMES {
+        if cell(&app).bg == Color::LightMagenta {
+            lit += 1;
+        }
+        app.frame_drawn();
+    }
+    assert!(lit > 0 && lit < crate::tui::app::FLASH_FRAMES as usize, "on and off: lit {lit} frames");
+    let after = cell(&app);
+    assert_ne!(after.bg, Color::LightMagenta, "the flash is over");
+    assert!(after.modifier.contains(Modifier::UNDERLINED), "the cell stays marked");
+}

@@ -271,15 +271,20 @@ pub fn render(app: &App, snap: Option<&Snapshot>, area: Rect, buf: &mut Buffer) 
             } else if p == app.maze.target.start() {
                 text = g.target;
             }
+            // the cells just changed: underlined, and flashing for a moment after the update
+            let lit = app.flash_on();
             if replayed.contains(&p) {
-                style = style
-                    .bg(if app.looks.color { Color::Magenta } else { Color::Reset })
-                    .add_modifier(Modifier::UNDERLINED);
+                style = style.add_modifier(Modifier::UNDERLINED);
+                if app.looks.color && lit {
+                    style = style.bg(Color::Magenta);
+                }
             }
             if updated == Some(p) {
                 style = style.add_modifier(Modifier::UNDERLINED | Modifier::BOLD);
-                if app.looks.color {
+                if app.looks.color && lit {
                     style = style.bg(Color::LightMagenta).fg(Color::Black);
+                } else if !app.looks.color && lit {
+                    style = style.add_modifier(Modifier::REVERSED);
                 }
             }
             if p == app.cursor {
