@@ -91,7 +91,8 @@ impl StepView {
             action: tick.choice.action,
             explored: tick.choice.explored,
             draw: tick.choice.draw_fraction(),
-            epsilon: trainer.params().epsilon.at(trainer.counters().episodes),
+            // ε of this step's episode (a step that ended it has already counted it)
+            epsilon: trainer.params().epsilon.at(trainer.counters().episodes - u64::from(tick.episode_end.is_some())),
             row: tick.row_before,
             parts,
             update: tick.update,

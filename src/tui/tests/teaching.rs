@@ -337,3 +337,22 @@ fn the_cells_an_update_changed_flash_then_stay_underlined() {
     assert_ne!(after.bg, Color::LightMagenta, "the flash is over");
     assert!(after.modifier.contains(Modifier::UNDERLINED), "the cell stays marked");
 }
+
+#[test]
+fn the_draw_explains_each_move_with_a_decaying_epsilon() {
+    let params = Params { epsilon: qmaze::learn::Epsilon { start: 0.9, decay: 0.5, min: 0.0 }, ..Params::default() };
+    let maze = presets::builtin("open").expect("built in").expect("valid");
+    let mut worker = Worker::new(maze, params, 3).expect("world");
+    worker.apply(TrainerCmd::Episode);
+    worker.apply(TrainerCmd::Episode);
+    // episode 3 runs at ε 0.9 × 0.5² = 0.225, to its last step
+    loop {
+        worker.apply(TrainerCmd::Step);
+        let st = worker.snapshot().step.expect("a step");
+        assert_eq!(st.epsilon, 0.225);
+        assert_eq!(st.explored, st.draw < st.epsilon, "{}", st.why());
+        if st.ended.is_some() {
+            break;
+        }
+    }
+}
