@@ -101,6 +101,17 @@ fn replay_open(c: &mut Criterion) {
     g.finish();
 }
 
+/// The editor's check after each edit (write the maze, parse it back, reachability), on the
+/// paper's 16 × 16 `open` and on a 1024 × 1024 maze with 20% walls.
+fn editor_check(c: &mut Criterion) {
+    let mut g = c.benchmark_group("edit_check");
+    let big = qmaze::maze::generate::random_obstacles(1024, 1024, 209_715, 1).expect("a maze");
+    for (name, m) in [("open_16x16", maze("open")), ("random_1024x1024", big)] {
+        g.bench_function(name, |b| b.iter(|| black_box(qmaze::maze::edit::check(&m))));
+    }
+    g.finish();
+}
+
 fn config() -> Criterion {
     Criterion::default()
         .warm_up_time(Duration::from_millis(500))
@@ -108,5 +119,5 @@ fn config() -> Criterion {
         .sample_size(20)
 }
 
-criterion_group! { name = benches; config = config(); targets = steps_per_second, to_convergence, replay_open }
+criterion_group! { name = benches; config = config(); targets = steps_per_second, to_convergence, replay_open, editor_check }
 criterion_main!(benches);
