@@ -1,11 +1,19 @@
 //! The app's state and its one `update`: an action changes the state and says what the trainer
 //! must be told. Views only read the state.
 
+#[path = "app/editing.rs"]
+mod editing;
+#[path = "app/picker.rs"]
+mod picker;
+#[path = "app/teaching.rs"]
+mod teaching;
+
+pub use picker::Picker;
+
 use qmaze::learn::{Algorithm, Params};
 use qmaze::maze::{Maze, Pos};
 
 use super::keymap::Action;
-use super::replay::ReplayCmd;
 use super::trainer::{SPEEDS, Snapshot, Stage, TrainerCmd};
 
 /// How the screen is drawn.
@@ -15,42 +23,6 @@ pub struct Looks {
     pub ascii: bool,
     /// Colours (off with `NO_COLOR`).
     pub color: bool,
-}
-
-/// The maze picker: built-in mazes and the files of `mazes/`.
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub struct Picker {
-    /// What can be opened: a name to show and what to load.
-    pub items: Vec<(String, String)>,
-    /// The highlighted item.
-    pub selected: usize,
-}
-
-impl Picker {
-    /// The built-ins, then the `.toml` files of `dir` that are not built-in copies.
-    #[must_use]
-    pub fn new(dir: &std::path::Path) -> Self {
-        let mut items: Vec<(String, String)> =
-            qmaze::maze::presets::names().map(|n| (format!("{n} (built in)"), n.to_owned())).collect();
-        let mut files: Vec<std::path::PathBuf> = std::fs::read_dir(dir)
-            .map(|d| {
-                d.filter_map(Result::ok)
-                    .map(|e| e.path())
-                    .filter(|p| p.extension().is_some_and(|e| e == "toml"))
-                    .collect()
-            })
-            .unwrap_or_default();
-        files.sort();
-        for f in files {
-            let stem = f.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
-            let same = qmaze::maze::presets::builtin(&stem).and_then(Result::ok);
-            let file = qmaze::maze::presets::load(&f.to_string_lossy()).ok();
-            if same.is_none() || same != file {
-                items.push((f.display().to_string(), f.display().to_string()));
-            }
-        }
-        Self { items, selected: 0 }
-    }
 }
 
 /// The app's state.
@@ -204,13 +176,6 @@ impl App {
         self.cursor = Pos::new(x as u32, y as u32);
     }
 
-    /// Opens the side-by-side view of `params` (its thread is started by the loop), paused.
-    pub fn open_compare(&mut self, params: [Params; 2]) {
-        self.compare = Some(super::compare::Compare { params, snap: None });
-        self.compare_requested = true;
-        self.paused = true;
-    }
-
     /// Applies an action; returns what to tell the trainer (in the side-by-side view, the
     /// pair's thread).
     pub fn update(&mut self, action: Action) -> Vec<TrainerCmd> {
@@ -218,37 +183,6 @@ impl App {
             return self.compare_update(action);
         }
         self.update_live(action)
-    }
-
-    /// An action in the side-by-side view: time, speed, resets and the view's switches work on
-    /// both sides; the rest waits until it is closed.
-    fn compare_update(&mut self, action: Action) -> Vec<TrainerCmd> {
-        match action {
-            Action::Compare => {
-                // back to the live run, which waited: tell it the speed chosen meanwhile
-                self.compare = None;
-                self.paused = true;
-                vec![TrainerCmd::SetPaused(true), TrainerCmd::Speed(self.speed)]
-            }
-            Action::TogglePause
-            | Action::Step
-            | Action::Episode
-            | Action::TenEpisodes
-            | Action::Slower
-            | Action::Faster
-            | Action::ResetQ
-            | Action::ToggleHeatmap
-            | Action::ToggleArrows
-            | Action::TogglePath
-            | Action::ToggleZoom
-            | Action::Follow
-            | Action::Help
-            | Action::Quit => self.update_live(action),
-            _ => {
-                self.message = Some(String::from("side by side: c closes it first"));
-                vec![]
-            }
-        }
     }
 
     fn update_live(&mut self, action: Action) -> Vec<TrainerCmd> {
@@ -396,39 +330,6 @@ impl App {
         }
     }
 
-    /// A key while the picker is open: move, open the highlighted maze, or close.
-    pub fn pick(&mut self, key: ratatui::crossterm::event::KeyCode) -> Vec<TrainerCmd> {
-        use ratatui::crossterm::event::KeyCode;
-        let Some(picker) = self.picker.as_mut() else { return vec![] };
-        let n = picker.items.len().max(1);
-        match key {
-            KeyCode::Up | KeyCode::Char('k') => picker.selected = (picker.selected + n - 1) % n,
-            KeyCode::Down | KeyCode::Char('j') => picker.selected = (picker.selected + 1) % n,
-            KeyCode::Esc | KeyCode::Char('o' | 'q') => self.picker = None,
-            KeyCode::Enter => {
-                let spec = picker.items.get(picker.selected).map(|i| i.1.clone()).unwrap_or_default();
-                self.picker = None;
-                return match qmaze::maze::presets::load_usable(&spec) {
-                    Ok((maze, _)) => {
-                        let file = std::path::Path::new(&spec);
-                        self.maze_file = file.exists().then(|| file.to_path_buf());
-                        self.cursor = maze.start;
-                        self.maze = maze.clone();
-                        self.stage = Stage::Learning;
-                        self.snap = None;
-                        vec![TrainerCmd::Maze { maze: Box::new(maze), keep_q: false }]
-                    }
-                    Err(e) => {
-                        self.message = Some(e.to_string());
-                        vec![]
-                    }
-                };
-            }
-            _ => {}
-        }
-        vec![]
-    }
-
     /// A key while the sweep view is open: move, load the cell's α and γ, or close.
     pub fn sweep_key(&mut self, key: ratatui::crossterm::event::KeyCode) -> Vec<TrainerCmd> {
         use ratatui::crossterm::event::KeyCode;
@@ -449,191 +350,6 @@ impl App {
             _ => {}
         }
         vec![]
-    }
-
-    /// This run as a lesson: the maze, the seed, the starting parameters, each change of rates
-    /// at its episode, and the notes of the lesson being played.
-    #[must_use]
-    pub fn as_lesson(&self) -> Option<qmaze::lesson::Lesson> {
-        use qmaze::lesson::{Cue, Lesson, Start};
-        let s = self.snap.as_ref()?;
-        let mut timeline: Vec<Cue> = s
-            .changes
-            .iter()
-            .map(|&(episode, alpha, gamma, epsilon)| Cue {
-                episode,
-                alpha: Some(alpha),
-                gamma: Some(gamma),
-                epsilon: Some(epsilon),
-                note: None,
-                pause: false,
-            })
-            .collect();
-        if let Some((_, cues)) = &self.lesson {
-            timeline.extend(cues.iter().filter(|c| c.note.is_some() || c.pause).map(|c| Cue {
-                alpha: None,
-                gamma: None,
-                epsilon: None,
-                ..c.clone()
-            }));
-        }
-        timeline.sort_by_key(|c| c.episode);
-        let maze = self.maze_file.as_ref().map_or_else(|| self.maze.name.clone(), |p| p.display().to_string());
-        let p = &s.start;
-        Some(Lesson {
-            title: self.lesson.as_ref().map_or_else(|| format!("a run on {}", self.maze.name), |l| l.0.clone()),
-            maze,
-            seed: s.seed,
-            compare: None,
-            params: Start {
-                algorithm: Some(p.algorithm.name().to_owned()),
-                alpha: Some(p.alpha),
-                gamma: Some(p.gamma),
-                epsilon: Some(p.epsilon.start),
-            },
-            timeline,
-        })
-    }
-
-    fn save_lesson(&self) -> String {
-        let Some(lesson) = self.as_lesson() else { return String::from("nothing to save yet") };
-        let name: String =
-            self.maze.name.chars().map(|c| if c.is_alphanumeric() || c == '-' { c } else { '_' }).collect();
-        let path = std::path::PathBuf::from(format!("lesson-{name}-seed{}.toml", lesson.seed));
-        match qmaze::qfile::write_atomic(&path, lesson.to_toml().as_bytes()) {
-            Ok(()) => format!("saved as a lesson: {} (qmaze tui --lesson {0})", path.display()),
-            Err(e) => format!("could not write {}: {e}", path.display()),
-        }
-    }
-
-    /// Follows a lesson's cues in a snapshot: the rates they set, and a pause they asked for.
-    pub fn follow_cues(&mut self, snap: &Snapshot) {
-        if snap.cues_applied != self.cues_seen.0 {
-            self.params.alpha = snap.params.alpha;
-            self.params.gamma = snap.params.gamma;
-            self.params.epsilon.start = snap.params.epsilon.start;
-        }
-        if snap.cue_paused != self.cues_seen.1 && snap.cue_paused > 0 {
-            self.paused = true;
-        }
-        self.cues_seen = (snap.cues_applied, snap.cue_paused);
-    }
-
-    /// Writes the learning curves shown to the export file; says what it did.
-    fn export_csv(&self) -> String {
-        let path = self.export.clone().unwrap_or_else(|| {
-            let name: String =
-                self.maze.name.chars().map(|c| if c.is_alphanumeric() || c == '-' { c } else { '_' }).collect();
-            std::path::PathBuf::from(format!("qmaze-curves-{name}-seed{}.csv", self.seed))
-        });
-        let Some(snap) = &self.snap else { return String::from("nothing to export yet") };
-        let rows = &snap.history;
-        match qmaze::curve::save(&path, rows.iter().copied()) {
-            Ok(()) => {
-                let thinned = rows.len() as u64 != snap.episodes;
-                let note = if thinned { " (the curves as drawn: thinned evenly)" } else { "" };
-                format!("{} episodes written to {}{note}", rows.len(), path.display())
-            }
-            Err(e) => format!("could not write {}: {e}", path.display()),
-        }
-    }
-
-    /// Opens the editor on the maze being learned: the one kept from before if it holds this
-    /// maze (with its undo history), else a new one on the maze's file.
-    pub fn open_editor(&mut self) {
-        let learning = super::editor::states(&self.maze).map(|s| (self.maze.width(), self.maze.height(), s));
-        if self.editor.as_ref().is_none_or(|e| e.maze != self.maze) {
-            let comments = self
-                .maze_file
-                .as_ref()
-                .and_then(|p| std::fs::read_to_string(p).ok())
-                .is_some_and(|src| qmaze::maze::format::has_comments(&src));
-            self.editor = Some(super::editor::Editor::new(self.maze.clone(), self.maze_file.clone(), comments));
-        }
-        if let Some(ed) = self.editor.as_mut() {
-            ed.learning = learning;
-            ed.quit_app = false;
-        }
-        self.editing = true;
-    }
-
-    /// What the editor asked for when it closed: back to the live screen, out of the app, or
-    /// training on the edited maze.
-    pub fn editor_exit(&mut self) -> Vec<TrainerCmd> {
-        let Some(ed) = self.editor.as_mut() else { return vec![] };
-        let Some(exit) = ed.exit.take() else { return vec![] };
-        self.editing = false;
-        match exit {
-            super::editor::Exit::Close => {
-                self.quit = ed.alone || ed.quit_app;
-                self.editor = None;
-                vec![]
-            }
-            super::editor::Exit::Train { maze, keep_q } => {
-                // from now on leaving the editor goes back to training, even if `qmaze edit` opened it
-                ed.alone = false;
-                if !ed.dirty() {
-                    self.maze_file.clone_from(&ed.path);
-                }
-                self.cursor = maze.start;
-                self.maze = (*maze).clone();
-                self.stage = Stage::Learning;
-                self.snap = None;
-                vec![TrainerCmd::Maze { maze, keep_q }]
-            }
-        }
-    }
-
-    /// A key while the replay's episode number is asked for.
-    pub fn replay_prompt_key(&mut self, key: ratatui::crossterm::event::KeyCode) -> Vec<TrainerCmd> {
-        use ratatui::crossterm::event::KeyCode;
-        let Some(text) = self.replay_prompt.as_mut() else { return vec![] };
-        match key {
-            KeyCode::Char(c) if c.is_ascii_digit() && text.len() < 18 => text.push(c),
-            KeyCode::Backspace => {
-                text.pop();
-            }
-            KeyCode::Esc => self.replay_prompt = None,
-            KeyCode::Enter => {
-                let (first, last) = self.snap.as_ref().map_or((1, 0), |s| (s.replay_from, s.episodes));
-                match text.parse::<u64>() {
-                    Ok(k) if (first..=last).contains(&k) => {
-                        self.replay_prompt = None;
-                        self.replaying = true;
-                        self.paused = true;
-                        return vec![TrainerCmd::SetPaused(true), TrainerCmd::Replay(ReplayCmd::Open(k))];
-                    }
-                    _ => self.message = Some(format!("episodes {first} to {last} can be replayed")),
-                }
-            }
-            _ => {}
-        }
-        vec![]
-    }
-
-    /// A key during a replay: step either way, play, or back to live.
-    pub fn replay_key(&mut self, key: ratatui::crossterm::event::KeyCode) -> Vec<TrainerCmd> {
-        use ratatui::crossterm::event::KeyCode;
-        let cmd = match key {
-            KeyCode::Left | KeyCode::Char('h' | ',') => ReplayCmd::Back,
-            KeyCode::Right | KeyCode::Char('l' | '.') => ReplayCmd::Forward,
-            KeyCode::Home | KeyCode::Char('0') => ReplayCmd::Start,
-            KeyCode::End | KeyCode::Char('$') => ReplayCmd::End,
-            KeyCode::Char(' ') => return self.update(Action::TogglePause),
-            KeyCode::Char('[') => return self.update(Action::Slower),
-            KeyCode::Char(']') => return self.update(Action::Faster),
-            KeyCode::Char('?') => return self.update(Action::Help),
-            KeyCode::Esc | KeyCode::Char('R' | 'q') => {
-                self.replaying = false;
-                self.paused = true;
-                return vec![TrainerCmd::SetPaused(true), TrainerCmd::Replay(ReplayCmd::Close)];
-            }
-            _ => return vec![],
-        };
-        let mut cmds = if self.paused { vec![] } else { vec![TrainerCmd::SetPaused(true)] };
-        self.paused = true;
-        cmds.push(TrainerCmd::Replay(cmd));
-        cmds
     }
 
     /// Takes a snapshot from the trainer.
