@@ -6,11 +6,11 @@
 //!
 //! The terminal app is part of the binary; its modules are included here by path.
 
-#[allow(dead_code)]
+#[allow(dead_code, unused_imports)]
 #[path = "../src/palette.rs"]
 mod palette;
 
-#[allow(dead_code)]
+#[allow(dead_code, unused_imports)]
 #[path = "../src/tui"]
 mod tui {
     pub mod app;

@@ -2,8 +2,15 @@
 //! a channel; snapshots go out at a steady rate through a one-slot channel, and a snapshot the
 //! UI has not taken yet is simply dropped, so training never waits for drawing.
 
-use std::sync::mpsc::{self, Receiver, RecvTimeoutError, Sender, SyncSender, TryRecvError};
-use std::thread::JoinHandle;
+#[path = "trainer/snapshot.rs"]
+pub mod snapshot;
+#[path = "trainer/thread.rs"]
+mod thread;
+
+pub use snapshot::Snapshot;
+pub use thread::{Handle, spawn};
+pub(crate) use thread::{Runner, spawn_runner, turbo};
+
 use std::time::{Duration, Instant};
 
 use rand::SeedableRng;
@@ -11,9 +18,7 @@ use rand::rngs::Xoshiro256PlusPlus;
 
 use qmaze::learn::{Algorithm, Params, QTable};
 use qmaze::maze::{Maze, Pos};
-use qmaze::metrics::Smoothness;
 use qmaze::operate::{self, Operator};
-use qmaze::plan;
 use qmaze::train::Trainer;
 
 /// How often a snapshot is published.
@@ -81,19 +86,6 @@ pub enum Stage {
     Operational,
 }
 
-/// The operational stage's results so far.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Operation {
-    /// Runs finished.
-    pub runs: u64,
-    /// Of which reached the target.
-    pub reached: u64,
-    /// The run under way.
-    pub current: operate::Run,
-    /// The last finished run.
-    pub last: Option<operate::Run>,
-}
-
 /// The operational stage, owned by the worker.
 struct Operating {
     op: Operator,
@@ -106,69 +98,6 @@ struct Operating {
 
 /// One point of the learning curves: an episode's row of the CSV export.
 pub type EpisodePoint = qmaze::curve::Row;
-
-/// What the UI draws: a copy of everything it shows, made by the trainer.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Snapshot {
-    /// The parameters now.
-    pub params: Params,
-    /// The seed.
-    pub seed: u64,
-    /// Episodes finished, steps, backups.
-    pub episodes: u64,
-    /// Environment steps so far.
-    pub steps: u64,
-    /// Backups so far.
-    pub backups: u64,
-    /// Steps of the episode under way.
-    pub episode_steps: u64,
-    /// Episode at which the run converged.
-    pub converged_at: Option<u64>,
-    /// The robot, the target and the moving obstacles.
-    pub robot: Pos,
-    /// The target's cell.
-    pub target: Pos,
-    /// Moving obstacles' cells.
-    pub obstacles: Vec<Pos>,
-    /// The robot's cells in this episode (kept at slow speeds only).
-    pub trail: Vec<Pos>,
-    /// Q-values of each cell, for the target's current cell when the state includes it.
-    pub values: Vec<[f64; 4]>,
-    /// The greedy path from the start, when it reaches the target.
-    pub greedy: Option<Vec<Pos>>,
-    /// Shortest length and fewest turns on the static map.
-    pub baseline: Option<plan::Baseline>,
-    /// The greedy path's class.
-    pub smoothness: Smoothness,
-    /// Q-table rows.
-    pub states: usize,
-    /// The learning curves, thinned to at most `HISTORY` points.
-    pub history: Vec<EpisodePoint>,
-    /// Episodes at which α, γ or ε was changed.
-    pub marks: Vec<u64>,
-    /// Measured environment steps per second.
-    pub steps_per_sec: f64,
-    /// The operational stage, when it is on.
-    pub operation: Option<Operation>,
-    /// Real visits of each action in each cell of the slice shown.
-    pub visits: Vec<[u32; 4]>,
-    /// The last update, while stepping or running slowly.
-    pub step: Option<super::step::StepView>,
-    /// The replay on screen, if any: then the maze, values and step are the replay's.
-    pub replay: Option<super::replay::ReplayInfo>,
-    /// The first episode that can be replayed.
-    pub replay_from: u64,
-    /// The lesson's note now, if a lesson is playing.
-    pub note: Option<String>,
-    /// Cues of the lesson applied so far.
-    pub cues_applied: usize,
-    /// The cue that last paused training (its index + 1; 0 for none).
-    pub cue_paused: usize,
-    /// The parameters the run started with (after a new seed, learner, maze or reset).
-    pub start: Params,
-    /// Each change of α, γ, ε since: (episodes finished, α, γ, ε).
-    pub changes: Vec<(u64, f64, f64, f64)>,
-}
 
 /// Adds an episode to the learning curves, thinning them to at most `HISTORY` points.
 fn record(history: &mut Vec<EpisodePoint>, stride: &mut u64, s: &qmaze::train::EpisodeStats, params: &Params) {
@@ -483,200 +412,6 @@ impl Worker {
                     }
                 }
             }
-        }
-    }
-
-    pub(crate) fn snapshot(&mut self) -> Snapshot {
-        let live = &self.trainer;
-        let t = self.replay.as_ref().map_or(live, |r| r.trainer());
-        let world = t.world();
-        let st = match (&self.replay, &self.operating) {
-            (None, Some(o)) => o.op.state(),
-            _ => t.state(),
-        };
-        let (at, steps, _) = self.rate;
-        let dt = at.elapsed().as_secs_f64();
-        if dt > 0.25 {
-            // saturating: a reset or a new seed sets the counters back to zero
-            let now = live.counters().steps;
-            self.rate = (Instant::now(), now, now.saturating_sub(steps) as f64 / dt);
-        }
-        let cells = world.cells();
-        let slice = world.state_of(0, st.target.cell);
-        let values = t.q().rows()[slice..slice + cells].to_vec();
-        // a replay's run does not count visits: none are shown then
-        let visits = if self.replay.is_some() {
-            Vec::new()
-        } else {
-            (slice..slice + cells).map(|s| t.visits(s).unwrap_or_default()).collect()
-        };
-        let greedy = t.greedy_path();
-        let baseline = t.baseline();
-        let fewest = baseline.map(|b| b.fewest_turns).filter(|&f| f != usize::MAX);
-        let shape = greedy.as_ref().map(|p| (p.len() - 1, plan::turns(p)));
-        let smoothness =
-            Smoothness::classify(t.convergence().at.is_some(), shape, baseline.map(|b| b.shortest), fewest);
-        Snapshot {
-            params: *t.params(),
-            seed: t.seed(),
-            episodes: t.counters().episodes,
-            steps: t.counters().steps,
-            backups: t.counters().backups,
-            episode_steps: t.episode_steps(),
-            converged_at: t.convergence().at.map(|c| c.episodes),
-            robot: world.pos(st.robot),
-            target: world.pos(st.target.cell),
-            obstacles: world.obstacle_positions(st),
-            trail: match (&self.replay, &self.operating) {
-                (Some(r), _) => r.trail.clone(),
-                (None, Some(o)) => o.op.run().path.clone(),
-                (None, None) => self.trail.clone(),
-            },
-            values,
-            greedy,
-            baseline,
-            smoothness,
-            states: world.states(),
-            history: self.history.clone(),
-            marks: self.marks.clone(),
-            steps_per_sec: self.rate.2,
-            visits,
-            step: self.replay.as_ref().map_or_else(|| self.last_step.clone(), |r| r.step.clone()),
-            replay: self.replay.as_ref().map(super::replay::Replaying::info),
-            replay_from: self.log.first_episode(),
-            note: self.note.clone(),
-            cues_applied: self.next_cue,
-            cue_paused: self.cue_paused,
-            start: self.start,
-            changes: self.changes.clone(),
-            operation: self.operating.as_ref().map(|o| Operation {
-                runs: o.runs,
-                reached: o.reached,
-                current: o.op.run().clone(),
-                last: o.last.clone(),
-            }),
-        }
-    }
-}
-
-/// Runs `batch(n)` in batches of episodes for one publishing period: doubled while a batch
-/// takes under a millisecond, so the clock is read rarely but a publish is never late by much.
-pub(crate) fn turbo(started: Instant, mut batch: impl FnMut(u64) -> bool) {
-    let mut n = 1;
-    while started.elapsed() < PUBLISH_EVERY {
-        let t0 = Instant::now();
-        if !batch(n) {
-            return;
-        }
-        if t0.elapsed() < Duration::from_millis(1) {
-            n = (n * 2).min(1 << 16);
-        }
-    }
-}
-
-/// What a trainer thread runs: one worker, or two side by side.
-pub(crate) trait Runner {
-    /// What it publishes.
-    type Snap;
-    /// Carries out a command.
-    fn apply(&mut self, cmd: TrainerCmd);
-    /// Whether it waits for commands.
-    fn paused(&self) -> bool;
-    /// Works for about one publishing period.
-    fn work(&mut self, started: Instant);
-    /// A copy of what the screen shows.
-    fn snapshot(&mut self) -> Self::Snap;
-}
-
-impl Runner for Worker {
-    type Snap = Snapshot;
-    fn apply(&mut self, cmd: TrainerCmd) {
-        Self::apply(self, cmd);
-    }
-    fn paused(&self) -> bool {
-        self.paused
-    }
-    fn work(&mut self, started: Instant) {
-        Self::work(self, started);
-    }
-    fn snapshot(&mut self) -> Snapshot {
-        Self::snapshot(self)
-    }
-}
-
-/// The UI's end: send commands, take the latest snapshot.
-pub struct Handle<S = Snapshot> {
-    /// Commands to the trainer.
-    pub commands: Sender<TrainerCmd>,
-    /// Snapshots from it.
-    pub snapshots: Receiver<Box<S>>,
-    thread: Option<JoinHandle<()>>,
-}
-
-impl<S> Handle<S> {
-    /// Stops the trainer and waits for it.
-    pub fn stop(mut self) {
-        let (dead, _) = mpsc::channel();
-        drop(std::mem::replace(&mut self.commands, dead));
-        if let Some(t) = self.thread.take() {
-            let _ = t.join();
-        }
-    }
-}
-
-/// Starts a trainer thread; it starts paused and publishes a first snapshot at once.
-///
-/// # Errors
-/// The maze cannot be trained on.
-pub fn spawn(maze: Maze, params: Params, seed: u64) -> anyhow::Result<Handle> {
-    spawn_runner(Worker::new(maze, params, seed)?)
-}
-
-/// Starts a thread running `runner`.
-///
-/// # Errors
-/// The thread cannot be started.
-pub(crate) fn spawn_runner<R: Runner + Send + 'static>(mut runner: R) -> anyhow::Result<Handle<R::Snap>>
-where
-    R::Snap: Send,
-{
-    let (commands, inbox) = mpsc::channel();
-    let (outbox, snapshots) = mpsc::sync_channel(1);
-    let thread = std::thread::Builder::new().name("trainer".into()).spawn(move || run(&mut runner, &inbox, &outbox))?;
-    Ok(Handle { commands, snapshots, thread: Some(thread) })
-}
-
-fn run<R: Runner>(w: &mut R, inbox: &Receiver<TrainerCmd>, outbox: &SyncSender<Box<R::Snap>>) {
-    let mut unsent = true;
-    loop {
-        let started = Instant::now();
-        // commands: wait for one while paused (with a timeout, to retry an unsent snapshot)
-        if w.paused() {
-            match inbox.recv_timeout(PUBLISH_EVERY) {
-                Ok(cmd) => {
-                    w.apply(cmd);
-                    unsent = true;
-                }
-                Err(RecvTimeoutError::Timeout) => {}
-                Err(RecvTimeoutError::Disconnected) => return,
-            }
-        }
-        loop {
-            match inbox.try_recv() {
-                Ok(cmd) => {
-                    w.apply(cmd);
-                    unsent = true;
-                }
-                Err(TryRecvError::Empty) => break,
-                Err(TryRecvError::Disconnected) => return,
-            }
-        }
-        if !w.paused() {
-            w.work(started);
-            unsent = true;
-        }
-        if unsent {
-            unsent = outbox.try_send(Box::new(w.snapshot())).is_err();
         }
     }
 }

@@ -1,0 +1,133 @@
+//! The trainer's thread: commands in, snapshots out through a one-slot channel (a snapshot
+//! the UI has not taken is dropped), for one worker or two side by side.
+
+use std::sync::mpsc::{self, Receiver, RecvTimeoutError, Sender, SyncSender, TryRecvError};
+use std::thread::JoinHandle;
+use std::time::{Duration, Instant};
+
+use qmaze::learn::Params;
+use qmaze::maze::Maze;
+
+use super::{PUBLISH_EVERY, Snapshot, TrainerCmd, Worker};
+
+/// Runs `batch(n)` in batches of episodes for one publishing period: doubled while a batch
+/// takes under a millisecond, so the clock is read rarely but a publish is never late by much.
+pub(crate) fn turbo(started: Instant, mut batch: impl FnMut(u64) -> bool) {
+    let mut n = 1;
+    while started.elapsed() < PUBLISH_EVERY {
+        let t0 = Instant::now();
+        if !batch(n) {
+            return;
+        }
+        if t0.elapsed() < Duration::from_millis(1) {
+            n = (n * 2).min(1 << 16);
+        }
+    }
+}
+
+/// What a trainer thread runs: one worker, or two side by side.
+pub(crate) trait Runner {
+    /// What it publishes.
+    type Snap;
+    /// Carries out a command.
+    fn apply(&mut self, cmd: TrainerCmd);
+    /// Whether it waits for commands.
+    fn paused(&self) -> bool;
+    /// Works for about one publishing period.
+    fn work(&mut self, started: Instant);
+    /// A copy of what the screen shows.
+    fn snapshot(&mut self) -> Self::Snap;
+}
+
+impl Runner for Worker {
+    type Snap = Snapshot;
+    fn apply(&mut self, cmd: TrainerCmd) {
+        Self::apply(self, cmd);
+    }
+    fn paused(&self) -> bool {
+        self.paused
+    }
+    fn work(&mut self, started: Instant) {
+        Self::work(self, started);
+    }
+    fn snapshot(&mut self) -> Snapshot {
+        Self::snapshot(self)
+    }
+}
+
+/// The UI's end: send commands, take the latest snapshot.
+pub struct Handle<S = Snapshot> {
+    /// Commands to the trainer.
+    pub commands: Sender<TrainerCmd>,
+    /// Snapshots from it.
+    pub snapshots: Receiver<Box<S>>,
+    thread: Option<JoinHandle<()>>,
+}
+
+impl<S> Handle<S> {
+    /// Stops the trainer and waits for it.
+    pub fn stop(mut self) {
+        let (dead, _) = mpsc::channel();
+        drop(std::mem::replace(&mut self.commands, dead));
+        if let Some(t) = self.thread.take() {
+            let _ = t.join();
+        }
+    }
+}
+
+/// Starts a trainer thread; it starts paused and publishes a first snapshot at once.
+///
+/// # Errors
+/// The maze cannot be trained on.
+pub fn spawn(maze: Maze, params: Params, seed: u64) -> anyhow::Result<Handle> {
+    spawn_runner(Worker::new(maze, params, seed)?)
+}
+
+/// Starts a thread running `runner`.
+///
+/// # Errors
+/// The thread cannot be started.
+pub(crate) fn spawn_runner<R: Runner + Send + 'static>(mut runner: R) -> anyhow::Result<Handle<R::Snap>>
+where
+    R::Snap: Send,
+{
+    let (commands, inbox) = mpsc::channel();
+    let (outbox, snapshots) = mpsc::sync_channel(1);
+    let thread = std::thread::Builder::new().name("trainer".into()).spawn(move || run(&mut runner, &inbox, &outbox))?;
+    Ok(Handle { commands, snapshots, thread: Some(thread) })
+}
+
+fn run<R: Runner>(w: &mut R, inbox: &Receiver<TrainerCmd>, outbox: &SyncSender<Box<R::Snap>>) {
+    let mut unsent = true;
+    loop {
+        let started = Instant::now();
+        // commands: wait for one while paused (with a timeout, to retry an unsent snapshot)
+        if w.paused() {
+            match inbox.recv_timeout(PUBLISH_EVERY) {
+                Ok(cmd) => {
+                    w.apply(cmd);
+                    unsent = true;
+                }
+                Err(RecvTimeoutError::Timeout) => {}
+                Err(RecvTimeoutError::Disconnected) => return,
+            }
+        }
+        loop {
+            match inbox.try_recv() {
+                Ok(cmd) => {
+                    w.apply(cmd);
+                    unsent = true;
+                }
+                Err(TryRecvError::Empty) => break,
+                Err(TryRecvError::Disconnected) => return,
+            }
+        }
+        if !w.paused() {
+            w.work(started);
+            unsent = true;
+        }
+        if unsent {
+            unsent = outbox.try_send(Box::new(w.snapshot())).is_err();
+        }
+    }
+}
