@@ -1,0 +1,206 @@
+//! The step loop: one step of any world, a whole episode where nothing moves, the end of an
+//! episode with its convergence check, and the greedy walks that check uses.
+
+use rand::SeedableRng;
+use rand::rngs::Xoshiro256PlusPlus;
+
+use super::{Core, EVAL_SALT, EpisodeRun, EpisodeStats, Tick};
+use crate::learn::{Ctx, Explore, Learner, QTable, Transition};
+use crate::world::World;
+
+/// One step: choose, act, learn. `episode_end` is `Some` (with placeholder stats) when the
+/// episode ended here; the caller finishes it.
+#[inline]
+pub(super) fn step_with<L: Learner>(c: &mut Core, l: &mut L) -> Tick {
+    if !c.ep.active {
+        c.world.reset(&mut c.st);
+        l.begin_episode();
+        c.explore = Explore::new(c.params.epsilon.at(c.counters.episodes));
+        c.ep = EpisodeRun { active: true, s: c.world.state(&c.st), ..EpisodeRun::default() };
+    }
+    let ctx = Ctx { world: &c.world, alpha: c.params.alpha, gamma: c.params.gamma, explore: c.explore };
+    let s = c.ep.s;
+    let row_before = *c.q.row(s);
+    let choice = l.act(&c.q, s, &ctx, &mut c.rng);
+    let outcome = c.world.step(&mut c.st, choice.action, &mut c.rng);
+    let s2 = c.world.state(&c.st);
+    let t = Transition { s, a: choice.action, reward: outcome.reward, s2, done: outcome.reached };
+    if let Some(v) = c.visits.get_mut(s) {
+        v[choice.action & 3] += 1;
+    }
+    if let Some(r) = c.recorder.as_mut() {
+        r.push(choice.action & 3);
+    }
+    let update = l.learn(&mut c.q, &t, &ctx, &mut c.rng);
+    c.ep.steps += 1;
+    c.ep.ret += outcome.reward;
+    c.ep.max_dq = c.ep.max_dq.max((update.new - update.old).abs());
+    c.ep.s = s2;
+    c.counters.steps += 1;
+    c.counters.backups += u64::from(update.backups);
+    let ended = outcome.reached || c.ep.steps >= c.step_cap;
+    let placeholder = EpisodeStats {
+        episode: 0,
+        steps: 0,
+        ret: 0.0,
+        max_dq: 0.0,
+        reached: false,
+        epsilon: 0.0,
+        greedy_length: None,
+        converged: false,
+    };
+    Tick { s, row_before, choice, outcome, s2, update, episode_end: ended.then_some(placeholder) }
+}
+
+pub(super) fn run_episode_with<L: Learner>(c: &mut Core, l: &mut L) -> EpisodeStats {
+    if c.world.is_dynamic() || c.ep.active {
+        while step_with(c, l).episode_end.is_none() {}
+    } else {
+        if c.visits.is_empty() && c.recorder.is_none() {
+            run_static_episode::<L, false>(c, l);
+        } else {
+            run_static_episode::<L, true>(c, l);
+        }
+    }
+    finish_episode(c)
+}
+
+/// A whole episode in a world where nothing moves: the same steps as [`step_with`] (a test
+/// holds them equal), without the moving parts' bookkeeping, so the loop-carried chain is only
+/// `Q row → move → next cell`.
+/// `TRACK` counts the real visits of each pair and records the moves; a constant, so headless
+/// runs pay nothing.
+pub(super) fn run_static_episode<L: Learner, const TRACK: bool>(c: &mut Core, l: &mut L) {
+    c.world.reset(&mut c.st);
+    l.begin_episode();
+    c.explore = Explore::new(c.params.epsilon.at(c.counters.episodes));
+    let ctx = Ctx { world: &c.world, alpha: c.params.alpha, gamma: c.params.gamma, explore: c.explore };
+    let r = *c.world.rewards();
+    // indexed by bumped | reached << 1: no branch on either
+    let table = [r.step, r.step + r.bump, r.step + r.goal, r.step + r.bump + r.goal];
+    let goal = c.st.target.cell as usize;
+    let (mut s, mut steps, mut ret, mut max_dq, mut backups) = (c.world.start() as usize, 0u64, 0.0f64, 0.0f64, 0u64);
+    // The table and the RNG move into locals for the loop: behind `c` the compiler would reload
+    // their headers and state after every store into the table.
+    let mut q = std::mem::take(&mut c.q);
+    let mut rng = c.rng.clone();
+    let (next, cap) = (c.world.transitions(), c.step_cap);
+    let mut recorder = c.recorder.take();
+    loop {
+        let a = l.act(&q, s, &ctx, &mut rng).action;
+        if TRACK {
+            c.visits[s][a & 3] += 1;
+            if let Some(r) = recorder.as_mut() {
+                r.push(a & 3);
+            }
+        }
+        let s2 = next[s][a & 3] as usize;
+        let done = s2 == goal;
+        let reward = table[usize::from(s2 == s) | (usize::from(done) << 1)];
+        let u = l.learn(&mut q, &Transition { s, a, reward, s2, done }, &ctx, &mut rng);
+        steps += 1;
+        ret += reward;
+        let dq = (u.new - u.old).abs();
+        if dq > max_dq {
+            max_dq = dq;
+        }
+        backups += u64::from(u.backups);
+        s = s2;
+        if done || steps >= cap {
+            break;
+        }
+    }
+    c.q = q;
+    c.rng = rng;
+    c.recorder = recorder;
+    c.st.robot = crate::maze::to_u32(s);
+    c.st.tick = steps;
+    c.ep = EpisodeRun { active: true, s, steps, ret, max_dq };
+    c.counters.steps += steps;
+    c.counters.backups += backups;
+}
+
+/// Closes the episode: counts it and checks the greedy path.
+pub(super) fn finish_episode(c: &mut Core) -> EpisodeStats {
+    c.ep.active = false;
+    c.counters.episodes += 1;
+    if let Some(r) = c.recorder.as_mut() {
+        r.end_episode(c.counters.episodes);
+    }
+    let (good, length) = match (&c.eval, c.baseline) {
+        // Convergence is final: no need to follow the path again.
+        _ if c.conv.at.is_some() => (true, c.conv.last_length()),
+        (None, Some(b)) => {
+            let good = on_shortest_path(&c.world, &c.q, &c.to_goal);
+            (good, good.then_some(b.shortest))
+        }
+        (Some(eval), _) => {
+            let len = greedy_moving(eval, &c.q, c.seed, c.step_cap.min(4 * c.world.cells() as u64), |_| {});
+            (len.is_some() && len == c.conv.last_length(), len)
+        }
+        (None, None) => (false, None),
+    };
+    let converged = c.conv.record(good, length, c.counters);
+    EpisodeStats {
+        episode: c.counters.episodes,
+        steps: c.ep.steps,
+        ret: c.ep.ret,
+        max_dq: c.ep.max_dq,
+        reached: c.ep.steps < c.step_cap || c.st.robot == c.st.target.cell,
+        epsilon: c.explore.epsilon(),
+        greedy_length: length,
+        converged,
+    }
+}
+
+/// Whether the greedy path from the start is a shortest path: every move must take it one step
+/// closer to the target (`to_goal`), so the check stops at the first move that does not.
+pub(super) fn on_shortest_path(world: &World, q: &QTable, to_goal: &[u32]) -> bool {
+    let mut cell = world.start();
+    let mut left = to_goal[cell as usize];
+    while left > 0 {
+        cell = world.next(cell, q.best(cell as usize));
+        if to_goal[cell as usize] != left - 1 {
+            return false;
+        }
+        left -= 1;
+    }
+    true
+}
+
+/// Follows the greedy policy on the static map from the start for at most `limit` moves;
+/// `visit` sees each cell entered. The number of moves if it reaches the target.
+pub(super) fn greedy_static(world: &World, q: &QTable, limit: usize, mut visit: impl FnMut(u32)) -> Option<usize> {
+    let goal = world.target_start();
+    let mut cell = world.start();
+    for n in 1..=limit {
+        cell = world.next(cell, q.best(cell as usize));
+        visit(cell);
+        if cell == goal {
+            return Some(n);
+        }
+    }
+    None
+}
+
+/// Follows the greedy policy in `eval` (a world without moving obstacles) for at most `limit`
+/// moves, the RNG of random targets seeded from `seed` so every check sees the same target.
+pub(super) fn greedy_moving(
+    eval: &World,
+    q: &QTable,
+    seed: u64,
+    limit: u64,
+    mut visit: impl FnMut(u32),
+) -> Option<usize> {
+    let mut rng = Xoshiro256PlusPlus::seed_from_u64(seed ^ EVAL_SALT);
+    let mut st = eval.initial();
+    for n in 1..=limit {
+        let m = q.best(eval.state(&st));
+        let o = eval.step(&mut st, m, &mut rng);
+        visit(o.to);
+        if o.reached {
+            return usize::try_from(n).ok();
+        }
+    }
+    None
+}

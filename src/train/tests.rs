@@ -1,0 +1,80 @@
+//! The learning stage: shortest paths found, runs repeatable, stepping and whole episodes alike.
+
+use super::*;
+use crate::learn::Algorithm;
+use crate::maze::presets;
+
+#[test]
+fn q_learning_finds_the_shortest_path_on_a_small_maze() {
+    let maze = crate::maze::format::parse("map = '''\nS...#\n.##.#\n....G\n'''", "t", "t").expect("valid");
+    let mut t = Trainer::new(&maze, Params::default(), 1).expect("world");
+    let r = t.train();
+    assert!(r.converged, "{r:?}");
+    assert_eq!(r.path_length, Some(6));
+    assert_eq!(r.shortest_length, Some(6));
+    assert!(t.q().all_finite());
+}
+
+#[test]
+fn same_seed_same_run() {
+    let maze = presets::builtin("open").expect("built in").expect("valid");
+    for algorithm in Algorithm::ALL {
+        let p = Params { algorithm, ..Params::default() };
+        let a = Trainer::new(&maze, p, 9).expect("world").train();
+        let b = Trainer::new(&maze, p, 9).expect("world").train();
+        assert_eq!((a.episodes, a.steps, a.backups, a.path_length), (b.episodes, b.steps, b.backups, b.path_length));
+    }
+}
+
+#[test]
+fn stepping_and_running_episodes_agree() {
+    let maze = presets::builtin("close").expect("built in").expect("valid");
+    let mut by_step = Trainer::new(&maze, Params::default(), 3).expect("world");
+    let mut by_episode = by_step.clone();
+    for _ in 0..5 {
+        while by_step.step().episode_end.is_none() {}
+        by_episode.run_episode();
+    }
+    assert_eq!(by_step.q(), by_episode.q());
+    assert_eq!(by_step.counters(), by_episode.counters());
+}
+
+#[test]
+fn visits_are_counted_alike_by_step_and_by_episode() {
+    let maze = presets::builtin("open").expect("built in").expect("valid");
+    let mut a = Trainer::new(&maze, Params::default(), 3).expect("world");
+    assert_eq!(a.visits(0), None, "not counted unless asked");
+    a.count_visits();
+    let mut b = a.clone();
+    for _ in 0..4 {
+        while a.step().episode_end.is_none() {}
+        b.run_episode();
+    }
+    let total: u64 =
+        (0..a.q().states()).map(|s| a.visits(s).expect("counted").iter().map(|&v| u64::from(v)).sum::<u64>()).sum();
+    assert_eq!(total, a.counters().steps);
+    assert_eq!((0..256).map(|s| a.visits(s)).collect::<Vec<_>>(), (0..256).map(|s| b.visits(s)).collect::<Vec<_>>());
+}
+
+#[test]
+fn extreme_rates_stay_finite() {
+    let maze = presets::builtin("open").expect("built in").expect("valid");
+    for algorithm in Algorithm::ALL {
+        for (alpha, gamma) in [(1.0, 1.0), (1.0, 0.0), (0.01, 1.0)] {
+            let p = Params { algorithm, alpha, gamma, max_episodes: 200, ..Params::default() };
+            let mut t = Trainer::new(&maze, p, 5).expect("world");
+            t.train();
+            assert!(t.q().all_finite(), "{algorithm} α={alpha} γ={gamma}");
+        }
+    }
+}
+
+#[test]
+fn budget_is_reported_when_it_runs_out() {
+    let maze = presets::builtin("zigzag-close").expect("built in").expect("valid");
+    let p = Params { max_episodes: 2, ..Params::default() };
+    let r = Trainer::new(&maze, p, 1).expect("world").train();
+    assert!(!r.converged);
+    assert_eq!(r.episodes, 2);
+    assert_eq!(r.smoothness, Smoothness::NoConvergence);
+}
