@@ -240,8 +240,12 @@ pub fn handle_event(app: &mut App, ev: &Event, size: ratatui::layout::Size) -> V
             } else if !app.replaying
                 && size.width >= view::MIN_WIDTH
                 && size.height >= view::MIN_HEIGHT
-                && let Some(e) =
-                    view::episode_at(app, ratatui::layout::Rect::new(0, 0, size.width, size.height), m.column, m.row)
+                && let Some(e) = view::charts::episode_at(
+                    app,
+                    ratatui::layout::Rect::new(0, 0, size.width, size.height),
+                    m.column,
+                    m.row,
+                )
             {
                 // a click on a learning curve offers that episode's replay
                 app.replay_prompt = Some(e.to_string());

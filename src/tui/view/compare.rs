@@ -73,8 +73,15 @@ pub fn render(app: &App, c: &Compare, area: Rect, buf: &mut Buffer) {
     let runs: Vec<(&Snapshot, Color)> =
         snaps.iter().enumerate().filter_map(|(i, s)| s.map(|s| (s, COLOURS[i]))).collect();
     let two: [Rect; 2] = Layout::horizontal([Constraint::Ratio(1, 2); 2]).areas(charts);
-    crate::tui::view::plot(app, two[0], buf, "Steps per episode (left yellow, right cyan)", |p| p.steps as f64, &runs);
-    crate::tui::view::plot(app, two[1], buf, "Return per episode", |p| p.ret, &runs);
+    crate::tui::view::charts::plot(
+        app,
+        two[0],
+        buf,
+        "Steps per episode (left yellow, right cyan)",
+        |p| p.steps as f64,
+        &runs,
+    );
+    crate::tui::view::charts::plot(app, two[1], buf, "Return per episode", |p| p.ret, &runs);
     let text = c
         .snap
         .as_ref()
