@@ -3,7 +3,8 @@
 //! at each step of the replay is the one the run had at that moment. Nothing but the starting
 //! point and the list of changes is stored; [`crate::record`] keeps the moves to check against.
 
-use crate::train::{Tick, Trainer};
+use crate::learn::Params;
+use crate::train::{EpisodeStats, Tick, Trainer};
 
 /// A change made to a run while it learned.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -57,6 +58,34 @@ impl Log {
         self.events.push((at, event));
     }
 
+    /// The run recomputed from the log's start until `episodes` episodes have finished, handing
+    /// each episode's stats (and the parameters it ran with) to `each`; the trainer and the
+    /// index of the next event.
+    fn run_to(&self, episodes: u64, mut each: impl FnMut(&EpisodeStats, &Params)) -> (Trainer, usize) {
+        let mut t = self.base.clone();
+        let mut next = 0;
+        // whole episodes while no change can fall inside one (an episode is at most the step cap)
+        loop {
+            apply_due(&mut t, &self.events, &mut next);
+            if t.counters().episodes >= episodes && !t.mid_episode() {
+                return (t, next);
+            }
+            let clear = self.events.get(next).is_none_or(|e| e.0 > t.counters().steps + t.step_cap());
+            let params = *t.params();
+            if clear && !t.mid_episode() {
+                each(&t.run_episode(), &params);
+            } else if let Some(stats) = t.step().episode_end {
+                each(&stats, &params);
+            }
+        }
+    }
+
+    /// Every episode from the log's start to episode `last`, recomputed: the whole episode log
+    /// without keeping it. `each` sees each episode's stats and the parameters it ran with.
+    pub fn episodes(&self, last: u64, each: impl FnMut(&EpisodeStats, &Params)) {
+        self.run_to(last, each);
+    }
+
     /// A replay of episode `episode` (from 1), positioned before its first step.
     ///
     /// # Errors
@@ -66,21 +95,7 @@ impl Log {
         if episode < first || episode > finished {
             return Err(format!("episodes {first} to {finished} can be replayed"));
         }
-        let mut t = self.base.clone();
-        let mut next = 0;
-        // whole episodes while no change can fall inside one (an episode is at most the step cap)
-        loop {
-            apply_due(&mut t, &self.events, &mut next);
-            if t.counters().episodes + 1 >= episode && !t.mid_episode() {
-                break;
-            }
-            let clear = self.events.get(next).is_none_or(|e| e.0 > t.counters().steps + t.step_cap());
-            if clear && !t.mid_episode() {
-                t.run_episode();
-            } else {
-                t.step();
-            }
-        }
+        let (t, next) = self.run_to(episode - 1, |_, _| {});
         Ok(Replay {
             episode,
             start: (t.clone(), next),
@@ -194,5 +209,24 @@ mod tests {
             assert_eq!(r.seek(3), third);
             assert!(log.replay(finished + 1, finished).is_err());
         }
+    }
+
+    #[test]
+    fn the_episode_log_is_recomputed_exactly() {
+        let m = presets::builtin("close").expect("built in").expect("valid");
+        let mut live = Trainer::new(&m, Params::default(), 2).expect("world");
+        let mut log = Log::new(live.clone_bare());
+        let mut rows = Vec::new();
+        live.run_episodes_each(7, |s| rows.push(crate::curve::Row::of(s, &Params::default())));
+        for _ in 0..5 {
+            live.step();
+        }
+        log.push(live.counters().steps, Event::Rates { alpha: 0.9, gamma: 0.5, epsilon: 0.2 });
+        live.set_rates(0.9, 0.5, 0.2);
+        let changed = *live.params();
+        live.run_episodes_each(6, |s| rows.push(crate::curve::Row::of(s, &changed)));
+        let mut again = Vec::new();
+        log.episodes(13, |s, p| again.push(crate::curve::Row::of(s, p)));
+        assert_eq!(again, rows);
     }
 }

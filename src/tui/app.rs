@@ -60,6 +60,8 @@ pub struct App {
     pub sweep: Option<super::sweep_view::SweepView>,
     /// A sweep should be started (the loop owns its thread).
     pub sweep_requested: bool,
+    /// The trainer's last notice seen (its count).
+    notice_seen: u64,
     /// Frames left of the flash of the cells the last update changed.
     pub flash: u8,
     /// The lesson being played: its title and timeline.
@@ -142,6 +144,7 @@ impl App {
             sweep: None,
             sweep_requested: false,
             flash: 0,
+            notice_seen: 0,
             lesson: None,
             cues_seen: (0, 0),
             compare: None,
@@ -223,10 +226,7 @@ impl App {
                 self.message = Some(self.save_lesson());
                 vec![]
             }
-            Action::ExportCsv => {
-                self.message = Some(self.export_csv());
-                vec![]
-            }
+            Action::ExportCsv => self.export_csv(),
             Action::Help => flip(&mut self.help),
             Action::TogglePause => {
                 self.paused = !self.paused;

@@ -274,21 +274,41 @@ fn thousands_of_random_keys_and_resizes_never_panic() {
 }
 
 #[test]
-fn x_exports_the_curves_as_csv_that_parse_back() {
-    let mut app = app_after("close", 40, 2);
+fn x_exports_every_episode_as_csv_that_parses_back() {
+    let maze = presets::builtin("close").expect("built in").expect("valid");
+    let mut worker = Worker::new(maze.clone(), Params::default(), 2).expect("world");
+    let mut app = App::new(maze.clone(), Params::default(), 2, COLOR);
     let file = std::env::temp_dir().join(format!("qmaze-export-{}.csv", std::process::id()));
     app.export = Some(file.clone());
-    handle_event(&mut app, &Event::Key(KeyEvent::new(KeyCode::Char('x'), KeyModifiers::NONE)), Size::new(120, 40));
+    let key = |c| Event::Key(KeyEvent::new(KeyCode::Char(c), KeyModifiers::NONE));
+    // 3000 episodes, α up by one step, 2000 more: more than the curves keep
+    for _ in 0..3000 {
+        worker.apply(TrainerCmd::Episode);
+    }
+    for cmd in handle_event(&mut app, &key('A'), Size::new(120, 40)) {
+        worker.apply(cmd);
+    }
+    for _ in 0..2000 {
+        worker.apply(TrainerCmd::Episode);
+    }
+    app.receive(Box::new(worker.snapshot()));
+    assert!(app.snap.as_ref().expect("snapshot").history.len() < 5000, "the curves are thinned");
+    for cmd in handle_event(&mut app, &key('x'), Size::new(120, 40)) {
+        worker.apply(cmd);
+    }
+    app.receive(Box::new(worker.snapshot()));
     let msg = app.message.clone().unwrap_or_default();
-    assert!(msg.starts_with("40 episodes written to"), "{msg}");
+    assert!(msg.starts_with("5000 episodes, every one, written to"), "{msg}");
     let rows = qmaze::curve::parse(&std::fs::read_to_string(&file).expect("written")).expect("parses");
-    assert_eq!(rows, app.snap.as_ref().expect("snapshot").history);
-    // and they are the run's own numbers: the same seed headless gives the same rows
-    let maze = presets::builtin("close").expect("built in").expect("valid");
+    // the run's own numbers: the same seed headless, with the same change, gives the same rows
     let mut t = qmaze::train::Trainer::new(&maze, Params::default(), 2).expect("world");
     let mut headless = Vec::new();
-    t.run_episodes_each(40, |s| headless.push(qmaze::curve::Row::of(s, &Params::default())));
+    t.run_episodes_each(3000, |s| headless.push(qmaze::curve::Row::of(s, &Params::default())));
+    t.set_rates(0.55, 0.99, 0.1);
+    let changed = *t.params();
+    t.run_episodes_each(2000, |s| headless.push(qmaze::curve::Row::of(s, &changed)));
     assert_eq!(rows, headless);
+    assert_eq!((rows[2999].alpha, rows[3000].alpha), (0.5, 0.55));
     let _ = std::fs::remove_file(file);
 }
 

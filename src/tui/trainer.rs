@@ -39,6 +39,10 @@ pub const SPEEDS: [Option<u32>; 11] = [
     None,
 ];
 
+/// Runs of up to this many steps export every episode (recomputed, under a second); longer
+/// ones export the curves as drawn.
+const EXPORT_RECOMPUTE_STEPS: u64 = 50_000_000;
+
 /// Speeds (steps per second) up to which the step panel follows each update.
 const SLOW: u32 = 30;
 
@@ -68,6 +72,8 @@ pub enum TrainerCmd {
     Seed(u64),
     /// Switch between the learning and the operational stage.
     Stage(Stage),
+    /// Write the episode log as CSV to this file.
+    Export(std::path::PathBuf),
     /// Play a lesson's timeline from the run's start (its cues apply at their episodes).
     Lesson(Vec<qmaze::lesson::Cue>),
     /// Replay an episode, or move through it.
@@ -142,6 +148,8 @@ pub(crate) struct Worker {
     /// The parameters the run started with, and each change of rates since (at an episode).
     start: Params,
     changes: Vec<(u64, f64, f64, f64)>,
+    /// What the trainer has to say (a file written), numbered so the screen sees each once.
+    notice: (u64, String),
 }
 
 impl Worker {
@@ -158,6 +166,7 @@ impl Worker {
             cue_paused: 0,
             start: params,
             changes: Vec::new(),
+            notice: (0, String::new()),
             maze,
             trainer,
             paused: true,
@@ -214,6 +223,28 @@ impl Worker {
         }
     }
 
+    /// Writes the episode log to `path`: every episode of the run, recomputed from its log
+    /// (runs of up to [`EXPORT_RECOMPUTE_STEPS`] steps), else the curves as drawn.
+    fn export(&self, path: &std::path::Path) -> String {
+        let c = self.trainer.counters();
+        let (result, what) = if c.steps <= EXPORT_RECOMPUTE_STEPS {
+            let mut rows = Vec::with_capacity(usize::try_from(c.episodes).unwrap_or(0));
+            self.log.episodes(c.episodes, |s, p| rows.push(qmaze::curve::Row::of(s, p)));
+            let n = rows.len();
+            (qmaze::curve::save(path, rows), format!("{n} episodes, every one,"))
+        } else {
+            let n = self.history.len();
+            (
+                qmaze::curve::save(path, self.history.iter().copied()),
+                format!("{n} episodes (the curves as drawn, thinned evenly: the run is too long to recompute),"),
+            )
+        };
+        match result {
+            Ok(()) => format!("{what} written to {}", path.display()),
+            Err(e) => format!("could not write {}: {e}", path.display()),
+        }
+    }
+
     /// The run starts here as far as replays go.
     fn new_log(&mut self) {
         self.log = qmaze::replay::Log::new(self.trainer.clone_bare());
@@ -249,6 +280,10 @@ impl Worker {
         match cmd {
             TrainerCmd::SetPaused(p) => self.paused = p,
             TrainerCmd::Replay(r) => self.replay(r),
+            TrainerCmd::Export(path) => {
+                let said = self.export(&path);
+                self.notice = (self.notice.0 + 1, said);
+            }
             TrainerCmd::Lesson(cues) => {
                 self.cues = cues;
                 self.next_cue = 0;

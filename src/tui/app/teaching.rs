@@ -104,6 +104,10 @@ impl App {
 
     /// Follows a lesson's cues in a snapshot: the rates they set, and a pause they asked for.
     pub fn follow_cues(&mut self, snap: &Snapshot) {
+        if snap.notice.0 != self.notice_seen {
+            self.notice_seen = snap.notice.0;
+            self.message = Some(snap.notice.1.clone());
+        }
         if snap.cues_applied != self.cues_seen.0 {
             self.params.alpha = snap.params.alpha;
             self.params.gamma = snap.params.gamma;
@@ -116,22 +120,14 @@ impl App {
     }
 
     /// Writes the learning curves shown to the export file; says what it did.
-    pub(super) fn export_csv(&self) -> String {
+    pub(super) fn export_csv(&mut self) -> Vec<TrainerCmd> {
         let path = self.export.clone().unwrap_or_else(|| {
             let name: String =
                 self.maze.name.chars().map(|c| if c.is_alphanumeric() || c == '-' { c } else { '_' }).collect();
             std::path::PathBuf::from(format!("qmaze-curves-{name}-seed{}.csv", self.seed))
         });
-        let Some(snap) = &self.snap else { return String::from("nothing to export yet") };
-        let rows = &snap.history;
-        match qmaze::curve::save(&path, rows.iter().copied()) {
-            Ok(()) => {
-                let thinned = rows.len() as u64 != snap.episodes;
-                let note = if thinned { " (the curves as drawn: thinned evenly)" } else { "" };
-                format!("{} episodes written to {}{note}", rows.len(), path.display())
-            }
-            Err(e) => format!("could not write {}: {e}", path.display()),
-        }
+        self.message = Some(format!("writing {}…", path.display()));
+        vec![TrainerCmd::Export(path)]
     }
 
     /// A key while the replay's episode number is asked for.

@@ -85,6 +85,8 @@ pub struct Snapshot {
     pub start: Params,
     /// Each change of α, γ, ε since: (episodes finished, α, γ, ε).
     pub changes: Vec<(u64, f64, f64, f64)>,
+    /// The trainer's last notice and its number.
+    pub notice: (u64, String),
 }
 
 impl Worker {
@@ -151,6 +153,7 @@ impl Worker {
             cue_paused: self.cue_paused,
             start: self.start,
             changes: self.changes.clone(),
+            notice: self.notice.clone(),
             operation: self.operating.as_ref().map(|o| Operation {
                 runs: o.runs,
                 reached: o.reached,
