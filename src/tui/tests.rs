@@ -296,7 +296,14 @@ fn x_exports_every_episode_as_csv_that_parses_back() {
     for cmd in handle_event(&mut app, &key('x'), Size::new(120, 40)) {
         worker.apply(cmd);
     }
-    app.receive(Box::new(worker.snapshot()));
+    // it is written on a thread of its own, and said when done
+    for _ in 0..1000 {
+        app.receive(Box::new(worker.snapshot()));
+        if app.message.as_deref().is_some_and(|m| !m.starts_with("writing")) {
+            break;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(10));
+    }
     let msg = app.message.clone().unwrap_or_default();
     assert!(msg.starts_with("5000 episodes, every one, written to"), "{msg}");
     let rows = qmaze::curve::parse(&std::fs::read_to_string(&file).expect("written")).expect("parses");

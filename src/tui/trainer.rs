@@ -39,9 +39,9 @@ pub const SPEEDS: [Option<u32>; 11] = [
     None,
 ];
 
-/// Runs of up to this many steps export every episode (recomputed, under a second); longer
-/// ones export the curves as drawn.
-const EXPORT_RECOMPUTE_STEPS: u64 = 50_000_000;
+/// Runs of up to this many episodes export every one (recomputed off the trainer's thread, a
+/// CSV of up to ~50 MB); longer ones export the curves as drawn.
+const EXPORT_EVERY_EPISODE: u64 = 1_000_000;
 
 /// Speeds (steps per second) up to which the step panel follows each update.
 const SLOW: u32 = 30;
@@ -150,6 +150,10 @@ pub(crate) struct Worker {
     changes: Vec<(u64, f64, f64, f64)>,
     /// What the trainer has to say (a file written), numbered so the screen sees each once.
     notice: (u64, String),
+    /// Exports finished on their threads say so here.
+    exports: (std::sync::mpsc::Sender<String>, std::sync::mpsc::Receiver<String>),
+    /// Exports under way.
+    exporting: usize,
 }
 
 impl Worker {
@@ -167,6 +171,8 @@ impl Worker {
             start: params,
             changes: Vec::new(),
             notice: (0, String::new()),
+            exports: std::sync::mpsc::channel(),
+            exporting: 0,
             maze,
             trainer,
             paused: true,
@@ -225,23 +231,30 @@ impl Worker {
 
     /// Writes the episode log to `path`: every episode of the run, recomputed from its log
     /// (runs of up to [`EXPORT_RECOMPUTE_STEPS`] steps), else the curves as drawn.
-    fn export(&self, path: &std::path::Path) -> String {
-        let c = self.trainer.counters();
-        let (result, what) = if c.steps <= EXPORT_RECOMPUTE_STEPS {
-            let mut rows = Vec::with_capacity(usize::try_from(c.episodes).unwrap_or(0));
-            self.log.episodes(c.episodes, |s, p| rows.push(qmaze::curve::Row::of(s, p)));
-            let n = rows.len();
-            (qmaze::curve::save(path, rows), format!("{n} episodes, every one,"))
-        } else {
-            let n = self.history.len();
-            (
-                qmaze::curve::save(path, self.history.iter().copied()),
-                format!("{n} episodes (the curves as drawn, thinned evenly: the run is too long to recompute),"),
-            )
-        };
-        match result {
+    fn export(&mut self, path: std::path::PathBuf) {
+        let said = |result: std::io::Result<()>, what: String, path: &std::path::Path| match result {
             Ok(()) => format!("{what} written to {}", path.display()),
             Err(e) => format!("could not write {}: {e}", path.display()),
+        };
+        let episodes = self.trainer.counters().episodes;
+        if episodes > EXPORT_EVERY_EPISODE {
+            let n = self.history.len();
+            let result = qmaze::curve::save(&path, self.history.iter().copied());
+            let what = format!("{n} episodes (the curves as drawn, thinned evenly: the run has over a million),");
+            self.notice = (self.notice.0 + 1, said(result, what, &path));
+            return;
+        }
+        // recomputed on a thread of its own, so training goes on; it says when it is done
+        let (log, done) = (self.log.clone(), self.exports.0.clone());
+        let spawned = std::thread::Builder::new().name("export".into()).spawn(move || {
+            let mut rows = Vec::with_capacity(usize::try_from(episodes).unwrap_or(0));
+            log.episodes(episodes, |s, p| rows.push(qmaze::curve::Row::of(s, p)));
+            let n = rows.len();
+            let _ = done.send(said(qmaze::curve::save(&path, rows), format!("{n} episodes, every one,"), &path));
+        });
+        match spawned {
+            Ok(_) => self.exporting += 1,
+            Err(e) => self.notice = (self.notice.0 + 1, format!("could not export: {e}")),
         }
     }
 
@@ -280,10 +293,7 @@ impl Worker {
         match cmd {
             TrainerCmd::SetPaused(p) => self.paused = p,
             TrainerCmd::Replay(r) => self.replay(r),
-            TrainerCmd::Export(path) => {
-                let said = self.export(&path);
-                self.notice = (self.notice.0 + 1, said);
-            }
+            TrainerCmd::Export(path) => self.export(path),
             TrainerCmd::Lesson(cues) => {
                 self.cues = cues;
                 self.next_cue = 0;

@@ -91,6 +91,10 @@ pub struct Snapshot {
 
 impl Worker {
     pub(crate) fn snapshot(&mut self) -> Snapshot {
+        for said in self.exports.1.try_iter() {
+            self.exporting = self.exporting.saturating_sub(1);
+            self.notice = (self.notice.0 + 1, said);
+        }
         let live = &self.trainer;
         let t = self.replay.as_ref().map_or(live, |r| r.trainer());
         let world = t.world();

@@ -37,6 +37,11 @@ pub(crate) trait Runner {
     fn work(&mut self, started: Instant);
     /// A copy of what the screen shows.
     fn snapshot(&mut self) -> Self::Snap;
+    /// Something is under way off its thread (an export) whose end must be published even
+    /// while paused.
+    fn awaiting(&self) -> bool {
+        false
+    }
 }
 
 impl Runner for Worker {
@@ -52,6 +57,9 @@ impl Runner for Worker {
     }
     fn snapshot(&mut self) -> Snapshot {
         Self::snapshot(self)
+    }
+    fn awaiting(&self) -> bool {
+        self.exporting > 0
     }
 }
 
@@ -108,7 +116,7 @@ fn run<R: Runner>(w: &mut R, inbox: &Receiver<TrainerCmd>, outbox: &SyncSender<B
                     w.apply(cmd);
                     unsent = true;
                 }
-                Err(RecvTimeoutError::Timeout) => {}
+                Err(RecvTimeoutError::Timeout) => unsent |= w.awaiting(),
                 Err(RecvTimeoutError::Disconnected) => return,
             }
         }
