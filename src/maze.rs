@@ -87,6 +87,12 @@ pub struct Area {
 }
 
 impl Area {
+    /// The rectangle with corners `a` and `b`, any two opposite ones.
+    #[must_use]
+    pub fn spanning(a: Pos, b: Pos) -> Self {
+        Self { min: Pos::new(a.x.min(b.x), a.y.min(b.y)), max: Pos::new(a.x.max(b.x), a.y.max(b.y)) }
+    }
+
     /// Whether `p` lies inside.
     #[must_use]
     pub const fn contains(&self, p: Pos) -> bool {

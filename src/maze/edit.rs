@@ -51,8 +51,9 @@ pub fn check(maze: &Maze) -> Check {
 /// Fills the rectangle with corners `a` and `b` (any two opposite corners, both included)
 /// with walls or free cells; the start and the target's cell stay free.
 pub fn fill(maze: &mut Maze, a: Pos, b: Pos, wall: bool) {
-    for y in a.y.min(b.y)..=a.y.max(b.y) {
-        for x in a.x.min(b.x)..=a.x.max(b.x) {
+    let r = Area::spanning(a, b);
+    for y in r.min.y..=r.max.y {
+        for x in r.min.x..=r.max.x {
             let p = Pos::new(x, y);
             if !wall || (p != maze.start && p != maze.target.start()) {
                 maze.set_wall(p, wall);

@@ -11,7 +11,7 @@ use qmaze::maze::Maze;
 use qmaze::metrics::Report;
 use qmaze::train::Trainer;
 
-use super::trainer::{Runner, SPEEDS, Snapshot, TrainerCmd, Worker, turbo};
+use super::trainer::{Runner, SPEEDS, Snapshot, TrainerCmd, Worker, paced, turbo};
 
 /// What the side-by-side view shows: both sides, and the summary once it is known.
 #[derive(Debug, Clone, PartialEq)]
@@ -81,19 +81,14 @@ impl Runner for Pair {
         let [a, b] = &mut self.sides;
         match SPEEDS[a.speed] {
             None => turbo(started, |n| a.run_batch(n) & b.run_batch(n)),
-            Some(per_sec) => {
-                let (steps, pause) = Worker::pace(per_sec);
-                for _ in 0..steps {
-                    if a.paused {
-                        break;
-                    }
-                    a.step();
-                    b.step();
-                    if pause > 0.002 {
-                        std::thread::sleep(std::time::Duration::from_secs_f64(pause));
-                    }
+            Some(per_sec) => paced(per_sec, || {
+                if a.paused {
+                    return false;
                 }
-            }
+                a.step();
+                b.step();
+                true
+            }),
         }
     }
 

@@ -39,6 +39,22 @@ pub const SPEEDS: [Option<u32>; 11] = [
     None,
 ];
 
+/// One publishing period at `per_sec` steps a second: `step` as often as due, spread over the
+/// period; it returns `false` to stop early (paused).
+pub(crate) fn paced(per_sec: u32, mut step: impl FnMut() -> bool) {
+    let due = (PUBLISH_EVERY.as_secs_f64() * f64::from(per_sec)).round() as u64;
+    let steps = due.max(1);
+    let pause = PUBLISH_EVERY.as_secs_f64() / steps as f64;
+    for _ in 0..steps {
+        if !step() {
+            return;
+        }
+        if pause > 0.002 {
+            std::thread::sleep(Duration::from_secs_f64(pause));
+        }
+    }
+}
+
 /// Runs of up to this many episodes export every one (recomputed off the trainer's thread, a
 /// CSV of up to ~50 MB); longer ones export the curves as drawn.
 const EXPORT_EVERY_EPISODE: u64 = 1_000_000;
@@ -376,13 +392,6 @@ impl Worker {
         !self.paused
     }
 
-    /// Steps per publishing period at `per_sec`, and the pause after each.
-    pub(crate) fn pace(per_sec: u32) -> (u64, f64) {
-        let due = (PUBLISH_EVERY.as_secs_f64() * f64::from(per_sec)).round() as u64;
-        let steps = due.max(1);
-        (steps, PUBLISH_EVERY.as_secs_f64() / steps as f64)
-    }
-
     /// One step (of learning, or of the operational stage).
     pub(crate) fn step(&mut self) {
         if let Some(o) = &mut self.operating {
@@ -442,21 +451,16 @@ impl Worker {
                 }
             }
             None => turbo(started, |batch| self.run_batch(batch)),
-            Some(per_sec) => {
-                let (steps, pause) = Self::pace(per_sec);
-                for _ in 0..steps {
-                    if self.paused {
-                        break;
-                    }
-                    self.step();
-                    if self.trail.len() > 4 * self.maze.cells() {
-                        self.trail.clear();
-                    }
-                    if pause > 0.002 {
-                        std::thread::sleep(Duration::from_secs_f64(pause));
-                    }
+            Some(per_sec) => paced(per_sec, || {
+                if self.paused {
+                    return false;
                 }
-            }
+                self.step();
+                if self.trail.len() > 4 * self.maze.cells() {
+                    self.trail.clear();
+                }
+                true
+            }),
         }
     }
 }

@@ -9,6 +9,13 @@ use crate::tui::replay::ReplayCmd;
 use crate::tui::trainer::Snapshot;
 
 impl App {
+    /// `PREFIX-MAZE-seedN.EXT` in the current folder, the maze's name made safe for a file name.
+    fn file_name(&self, prefix: &str, seed: u64, ext: &str) -> std::path::PathBuf {
+        let name: String =
+            self.maze.name.chars().map(|c| if c.is_alphanumeric() || c == '-' { c } else { '_' }).collect();
+        std::path::PathBuf::from(format!("{prefix}-{name}-seed{seed}.{ext}"))
+    }
+
     /// Opens the side-by-side view of `params` (its thread is started by the loop), paused.
     pub fn open_compare(&mut self, params: [Params; 2]) {
         self.compare = Some(crate::tui::compare::Compare { params, snap: None });
@@ -93,9 +100,7 @@ impl App {
 
     pub(super) fn save_lesson(&self) -> String {
         let Some(lesson) = self.as_lesson() else { return String::from("nothing to save yet") };
-        let name: String =
-            self.maze.name.chars().map(|c| if c.is_alphanumeric() || c == '-' { c } else { '_' }).collect();
-        let path = std::path::PathBuf::from(format!("lesson-{name}-seed{}.toml", lesson.seed));
+        let path = self.file_name("lesson", lesson.seed, "toml");
         match qmaze::qfile::write_atomic(&path, lesson.to_toml().as_bytes()) {
             Ok(()) => format!("saved as a lesson: {} (qmaze tui --lesson {0})", path.display()),
             Err(e) => format!("could not write {}: {e}", path.display()),
@@ -121,11 +126,7 @@ impl App {
 
     /// Writes the learning curves shown to the export file; says what it did.
     pub(super) fn export_csv(&mut self) -> Vec<TrainerCmd> {
-        let path = self.export.clone().unwrap_or_else(|| {
-            let name: String =
-                self.maze.name.chars().map(|c| if c.is_alphanumeric() || c == '-' { c } else { '_' }).collect();
-            std::path::PathBuf::from(format!("qmaze-curves-{name}-seed{}.csv", self.seed))
-        });
+        let path = self.export.clone().unwrap_or_else(|| self.file_name("qmaze-curves", self.seed, "csv"));
         self.message = Some(format!("writing {}…", path.display()));
         vec![TrainerCmd::Export(path)]
     }

@@ -3,7 +3,7 @@
 //! level.
 
 use qmaze::maze::edit;
-use qmaze::maze::{Maze, Motion, Mover, Pos};
+use qmaze::maze::{Area, Maze, Motion, Mover, Pos};
 
 use super::{Editor, STROKE_CHECK_CELLS};
 
@@ -199,17 +199,23 @@ impl Editor {
         }
     }
 
-    /// Marks a rectangle's first corner, or fills the rectangle up to the cursor.
-    pub fn rectangle(&mut self, wall: bool) {
+    /// The rectangle from the marked corner to the cursor, or `None` after marking the cursor
+    /// as its first corner (`what` says what the rectangle is for).
+    fn corners(&mut self, what: &str) -> Option<Area> {
         match self.anchor.take() {
             None => {
                 self.anchor = Some(self.cursor);
-                self.message = Some(String::from("corner marked: move to the opposite corner and press again"));
+                self.message = Some(format!("{what} corner marked: move to the opposite corner and press again"));
+                None
             }
-            Some(a) => {
-                let b = self.cursor;
-                self.edit(|m| edit::fill(m, a, b, wall));
-            }
+            Some(a) => Some(Area::spanning(a, self.cursor)),
+        }
+    }
+
+    /// Marks a rectangle's first corner, or fills the rectangle up to the cursor.
+    pub fn rectangle(&mut self, wall: bool) {
+        if let Some(r) = self.corners("rectangle") {
+            self.edit(|m| edit::fill(m, r.min, r.max, wall));
         }
     }
 
@@ -224,19 +230,8 @@ impl Editor {
             self.with_selected(|m, _| m.area = None);
             return;
         }
-        match self.anchor.take() {
-            None => {
-                self.anchor = Some(self.cursor);
-                self.message = Some(String::from("area corner marked: move to the opposite corner and press b again"));
-            }
-            Some(a) => {
-                let b = self.cursor;
-                let area = qmaze::maze::Area {
-                    min: Pos::new(a.x.min(b.x), a.y.min(b.y)),
-                    max: Pos::new(a.x.max(b.x), a.y.max(b.y)),
-                };
-                self.with_selected(|m, _| m.area = Some(area));
-            }
+        if let Some(area) = self.corners("area") {
+            self.with_selected(|m, _| m.area = Some(area));
         }
     }
 

@@ -115,10 +115,7 @@ fn grid(ed: &Editor, looks: Looks, inner: Rect, buf: &mut Buffer) {
         routes.extend(route(o));
     }
     let picked: std::collections::HashSet<Pos> = selected.map(route).unwrap_or_default().into_iter().collect();
-    let rect = ed.anchor.map(|a| qmaze::maze::Area {
-        min: Pos::new(a.x.min(ed.cursor.x), a.y.min(ed.cursor.y)),
-        max: Pos::new(a.x.max(ed.cursor.x), a.y.max(ed.cursor.y)),
-    });
+    let rect = ed.anchor.map(|a| qmaze::maze::Area::spanning(a, ed.cursor));
     for vy in 0..rows.min(m.height() - oy) {
         for vx in 0..cols.min(m.width() - ox) {
             let p = Pos::new((ox + vx) as u32, (oy + vy) as u32);
