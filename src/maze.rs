@@ -97,6 +97,9 @@ pub enum Motion {
     Random,
     /// Steps away from the robot, inside its area (the target only).
     Evade,
+    /// Along its path once, then stays at its last waypoint (obstacles only): an obstacle that
+    /// drives in and parks.
+    Park,
 }
 
 impl Motion {
@@ -109,6 +112,7 @@ impl Motion {
             Self::Loop => "loop",
             Self::Random => "random",
             Self::Evade => "evade",
+            Self::Park => "park",
         }
     }
 }
@@ -148,19 +152,28 @@ pub struct Mover {
     pub area: Option<Area>,
     /// Ticks per move: it moves once every `period` ticks (at least 1).
     pub period: u32,
+    /// It is there in the operational stage only (`stage = "operational"` in the file): the
+    /// world the robot learned in does not have it.
+    pub operational_only: bool,
 }
 
 impl Mover {
     /// A mover that stays at `at`.
     #[must_use]
     pub fn fixed(at: Pos) -> Self {
-        Self { motion: Motion::Static, path: vec![at], area: None, period: 1 }
+        Self { motion: Motion::Static, path: vec![at], area: None, period: 1, operational_only: false }
     }
 
     /// Where it is at tick 0.
     #[must_use]
     pub fn start(&self) -> Pos {
         self.path[0]
+    }
+
+    /// Whether it follows its waypoints (patrol, loop, park).
+    #[must_use]
+    pub const fn follows_path(&self) -> bool {
+        matches!(self.motion, Motion::Patrol | Motion::Loop | Motion::Park)
     }
 }
 

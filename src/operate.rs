@@ -1,17 +1,50 @@
 //! The operational stage: ε = 0, the learned greedy policy drives the robot, possibly in a
-//! harder world than it learned in (moving obstacles, a moving target).
+//! harder world than it learned in (more walls, moving obstacles, a moving target).
 //!
-//! The robot senses only the cell it is about to enter. When a moving obstacle holds it, the
-//! robot waits up to `patience` ticks for it to pass; after that it takes its next-best move
-//! that is free (not a wall, not held), or waits again if there is none. It may keep learning
-//! online (plain Q-learning backups with ε = 0).
+//! The robot senses only the cell it is about to enter:
+//! - a moving obstacle there: it waits up to `patience` ticks for it to pass;
+//! - still held after that, or a wall there that it did not learn of: it *detours*. Off its
+//!   learned path the table knows little (those cells were seldom visited), so the robot does
+//!   not just take its next-best move and dither: it plans the fewest moves on the map, round
+//!   what blocks it, to the nearest cell the table values at least as much as the cell it
+//!   could not enter, and follows the learned policy again from there ([`detour`]).
+//!
+//! It may keep learning online (plain Q-learning backups with ε = 0). Beside it runs a baseline
+//! that knows no values: the potential field ([`Driver::Potential`]), which steps to the free
+//! neighbour nearest the target and is stuck where none is nearer.
+
+mod detour;
+pub mod experiment;
+mod potential;
 
 use rand::Rng;
 use serde::Serialize;
 
-use crate::learn::{QTable, backup};
+use crate::learn::QTable;
 use crate::maze::Pos;
 use crate::world::{Outcome, World, WorldState};
+
+/// Who picks the robot's moves.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Driver {
+    /// The learned Q-table's greedy policy.
+    #[default]
+    Learned,
+    /// Greedy to the target: the free neighbour nearest it (Manhattan), never a step away.
+    Potential,
+}
+
+impl Driver {
+    /// The name used on the command line and in output.
+    #[must_use]
+    pub const fn name(self) -> &'static str {
+        match self {
+            Self::Learned => "learned",
+            Self::Potential => "potential",
+        }
+    }
+}
 
 /// How the operational stage runs.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -22,11 +55,13 @@ pub struct Options {
     pub patience: u32,
     /// Keep learning online with these `(α, γ)`.
     pub learn: Option<(f64, f64)>,
+    /// Who picks the moves.
+    pub driver: Driver,
 }
 
 impl Default for Options {
     fn default() -> Self {
-        Self { max_steps: None, patience: 2, learn: None }
+        Self { max_steps: None, patience: 2, learn: None, driver: Driver::Learned }
     }
 }
 
@@ -35,6 +70,8 @@ impl Default for Options {
 pub struct Run {
     /// The maze's name.
     pub maze: String,
+    /// Who drove: `learned` or `potential`.
+    pub driver: Driver,
     /// The robot reached the target.
     pub reached: bool,
     /// Ticks taken.
@@ -43,10 +80,17 @@ pub struct Run {
     pub collisions: u64,
     /// Ticks spent waiting for an obstacle to pass.
     pub waits: u64,
-    /// Times it took a next-best move around an obstacle.
+    /// Times it took a next-best move around a block (an obstacle, or a wall it had not learned).
     pub detours: u64,
     /// Moves into a wall.
     pub bumps: u64,
+    /// Ticks the potential field stood in a local minimum (no free neighbour nearer the target).
+    pub stuck: u64,
+    /// The fewest ticks any robot needs to reach the target in this world, moving obstacles
+    /// ignored (for a moving target: the shortest catch; unknown for a random one).
+    pub shortest: Option<u64>,
+    /// Ticks over that shortest, once reached.
+    pub extra_steps: Option<u64>,
     /// The cells it was in, tick by tick, from the start: the first [`MAX_PATH`] of them.
     pub path: Vec<Pos>,
     /// The path holds every tick (a run longer than [`MAX_PATH`] keeps its first ones only).
@@ -56,6 +100,82 @@ pub struct Run {
 /// The most ticks of a run's path kept: the run goes on past them, its path does not grow.
 pub const MAX_PATH: usize = 1 << 20;
 
+/// What the robot sensed and chose in one tick: the step panel's first line.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Decision {
+    /// The greedy move, free.
+    Greedy {
+        /// The move.
+        m: usize,
+        /// Its value.
+        q: f64,
+    },
+    /// The move it wants is held by a moving obstacle: it waits.
+    Wait {
+        /// The move it wants.
+        m: usize,
+        /// The cell held.
+        cell: Pos,
+        /// Ticks waited for it so far, this one included.
+        waited: u32,
+        /// Ticks it waits at most (0: the potential field, which waits as long as it takes).
+        patience: u32,
+    },
+    /// The move it wants is blocked: it sets off on a detour.
+    Detour {
+        /// The move it wanted.
+        blocked: usize,
+        /// The cell in the way (`None`: the grid's edge).
+        cell: Option<Pos>,
+        /// A wall it had not learned of (else a moving obstacle it waited for).
+        wall: bool,
+        /// The detour's first move.
+        took: usize,
+        /// The value of the move it wanted.
+        q_blocked: f64,
+        /// The value of the move it takes.
+        q_took: f64,
+        /// Moves of the detour.
+        moves: usize,
+        /// Where it rejoins the learned policy.
+        rejoin: Pos,
+    },
+    /// A move of a detour under way.
+    Detouring {
+        /// The move.
+        m: usize,
+        /// Which move of the detour this is (from 1).
+        k: usize,
+        /// Moves of the detour.
+        moves: usize,
+        /// Where it rejoins the learned policy.
+        rejoin: Pos,
+    },
+    /// Nothing can be done now (no way round, every move blocked): it waits.
+    Boxed,
+    /// The potential field's move, to a cell nearer the target.
+    Descend {
+        /// The move.
+        m: usize,
+        /// Moves to the target (Manhattan) from the new cell.
+        distance: u32,
+    },
+    /// The potential field is in a local minimum: no free neighbour is nearer the target.
+    Stuck {
+        /// Moves to the target (Manhattan) from here.
+        distance: u32,
+    },
+}
+
+/// One tick of the operational stage.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Tick {
+    /// What the robot sensed and chose.
+    pub decision: Decision,
+    /// What the world did.
+    pub outcome: Outcome,
+}
+
 /// The operational stage one tick at a time (the screen animates it; [`run`] loops it).
 #[derive(Debug, Clone)]
 pub struct Operator {
@@ -64,26 +184,44 @@ pub struct Operator {
     waited: u32,
     opts: Options,
     max_steps: u64,
+    /// Moves to the target from every cell (static target only), for the extra steps so far.
+    to_goal: Vec<u32>,
+    /// The detour under way: its moves left (the next last), its length, where it rejoins.
+    detour: Option<detour::Detour>,
 }
 
 impl Operator {
     /// A run from the start of `world`.
     #[must_use]
     pub fn new(world: &World, opts: Options) -> Self {
-        let st = world.initial();
-        let run = Run {
-            maze: world.maze().name.clone(),
-            reached: false,
-            steps: 0,
-            collisions: 0,
-            waits: 0,
-            detours: 0,
-            bumps: 0,
-            path: vec![world.pos(st.robot)],
-            path_complete: true,
+        let shortest = shortest_catch(world);
+        let to_goal = if world.target_moves() {
+            Vec::new()
+        } else {
+            crate::plan::distances(world.maze(), world.pos(world.target_start()))
         };
         let max_steps = opts.max_steps.unwrap_or_else(|| (4 * world.cells() as u64).max(100));
-        Self { st, run, waited: 0, opts, max_steps }
+        let mut op = Self {
+            st: world.initial(),
+            run: blank_run(world, opts.driver, shortest),
+            waited: 0,
+            opts,
+            max_steps,
+            to_goal,
+            detour: None,
+        };
+        op.restart(world);
+        op
+    }
+
+    /// The next run from the start, with what this one worked out about the world (its
+    /// shortest catch).
+    pub fn restart(&mut self, world: &World) {
+        self.st = world.initial();
+        self.run = blank_run(world, self.opts.driver, self.run.shortest);
+        self.run.path.push(world.pos(self.st.robot));
+        self.waited = 0;
+        self.detour = None;
     }
 
     /// The world's state now.
@@ -98,6 +236,21 @@ impl Operator {
         &self.run
     }
 
+    /// How the run goes.
+    #[must_use]
+    pub const fn options(&self) -> &Options {
+        &self.opts
+    }
+
+    /// Ticks so far over a perfect run to where the robot is now: the ticks taken less the
+    /// progress made toward the target. Known for a static target only.
+    #[must_use]
+    pub fn extra_so_far(&self) -> Option<u64> {
+        let left = *self.to_goal.get(self.st.robot as usize)?;
+        let progress = self.run.shortest?.checked_sub(u64::from(left))?;
+        Some(self.run.steps.saturating_sub(progress))
+    }
+
     /// The run is over: the target reached, or the tick limit.
     #[must_use]
     pub const fn finished(&self) -> bool {
@@ -105,58 +258,144 @@ impl Operator {
     }
 
     /// One tick; `None` once the run is over.
-    pub fn step<R: Rng + ?Sized>(&mut self, world: &World, q: &mut QTable, rng: &mut R) -> Option<Outcome> {
+    pub fn step<R: Rng + ?Sized>(&mut self, world: &World, q: &mut QTable, rng: &mut R) -> Option<Tick> {
         if self.finished() {
             return None;
         }
-        let st = &mut self.st;
-        let s = world.state(st);
-        let mut ranked = [0usize, 1, 2, 3];
-        let row = *q.row(s);
-        ranked.sort_by(|&a, &b| row[b].total_cmp(&row[a]));
-        let blocked = |st: &WorldState, m: usize| world.blocked(st, world.next(st.robot, m));
-        let mut action = Some(ranked[0]);
-        if blocked(st, ranked[0]) {
-            action = if self.waited < self.opts.patience {
-                None
-            } else {
-                ranked[1..].iter().copied().find(|&m| world.next(st.robot, m) != st.robot && !blocked(st, m))
-            };
-            if action.is_some() {
-                self.run.detours += 1;
-            }
-        }
+        let s = world.state(&self.st);
+        let (decision, action) = match self.opts.driver {
+            Driver::Learned => self.decide(world, &*q, s),
+            Driver::Potential => potential::decide(world, &self.st),
+        };
         let outcome = match action {
             Some(m) => {
                 self.waited = 0;
-                let o = world.step(st, m, rng);
-                if let Some((alpha, gamma)) = self.opts.learn {
-                    let next = if o.reached { 0.0 } else { q.max(world.state(st)) };
-                    backup(q, s, m, o.reward, next, alpha, gamma);
+                let o = world.step(&mut self.st, m, rng);
+                if let Some((alpha, gamma)) = self.opts.learn.filter(|_| self.opts.driver == Driver::Learned) {
+                    let next = if o.reached { 0.0 } else { q.max(world.state(&self.st)) };
+                    crate::learn::backup(q, s, m, o.reward, next, alpha, gamma);
                 }
                 o
             }
             None => {
-                self.waited += 1;
-                self.run.waits += 1;
-                world.wait(st, rng)
+                if matches!(decision, Decision::Wait { .. }) {
+                    self.waited += 1;
+                    self.run.waits += 1;
+                }
+                world.wait(&mut self.st, rng)
             }
         };
+        if outcome.collided {
+            // knocked off its plan: it looks again next tick
+            self.detour = None;
+        }
+        self.count(world, decision, &outcome);
+        Some(Tick { decision, outcome })
+    }
+
+    /// The learned policy's choice in state `s`, with what it sensed.
+    fn decide(&mut self, world: &World, q: &QTable, s: usize) -> (Decision, Option<usize>) {
+        let robot = self.st.robot;
+        let row = *q.row(s);
+        let (want, detouring) = match self.detour.as_ref().and_then(detour::Detour::next) {
+            Some(step) => (step.m, Some(step)),
+            None => (q.best(s), None),
+        };
+        let to = world.next(robot, want);
+        let wall = to == robot;
+        if !wall && !world.blocked(&self.st, to) {
+            return match detouring {
+                Some(step) => {
+                    self.detour.as_mut().map(detour::Detour::advance);
+                    if self.detour.as_ref().is_some_and(detour::Detour::done) {
+                        self.detour = None;
+                    }
+                    (Decision::Detouring { m: want, k: step.k, moves: step.moves, rejoin: step.rejoin }, Some(want))
+                }
+                None => (Decision::Greedy { m: want, q: row[want] }, Some(want)),
+            };
+        }
+        if !wall && self.waited < self.opts.patience {
+            let d =
+                Decision::Wait { m: want, cell: world.pos(to), waited: self.waited + 1, patience: self.opts.patience };
+            return (d, None);
+        }
+        // a wall it did not learn of, or an obstacle that stays: round it
+        let goal = if wall {
+            detour::Goal::Above(q.max(s))
+        } else {
+            detour::Goal::AtLeast(to, q.max(world.state_of(to, self.st.target.cell)))
+        };
+        let Some(plan) = detour::plan(world, q, &self.st, to, goal) else {
+            self.detour = None;
+            return (Decision::Boxed, None);
+        };
+        let took = plan.first();
+        let d = Decision::Detour {
+            blocked: want,
+            cell: crate::maze::Move::from_index(want).apply(world.pos(robot)).filter(|&p| world.maze().contains(p)),
+            wall,
+            took,
+            q_blocked: row[want],
+            q_took: row[took],
+            moves: plan.len(),
+            rejoin: world.pos(plan.rejoin()),
+        };
+        let mut plan = plan;
+        plan.advance();
+        self.detour = (!plan.done()).then_some(plan);
+        (d, Some(took))
+    }
+
+    fn count(&mut self, world: &World, decision: Decision, outcome: &Outcome) {
         let r = &mut self.run;
         r.steps += 1;
         r.collisions += u64::from(outcome.collided);
         r.bumps += u64::from(outcome.bumped);
+        r.detours += u64::from(matches!(decision, Decision::Detour { .. }));
+        r.stuck += u64::from(matches!(decision, Decision::Stuck { .. }));
         r.reached = outcome.reached;
+        if r.reached {
+            r.extra_steps = r.shortest.map(|best| r.steps.saturating_sub(best));
+        }
         if r.path.len() < MAX_PATH {
             r.path.push(world.pos(outcome.to));
         } else {
             r.path_complete = false;
         }
-        Some(outcome)
     }
 }
 
-/// Runs the greedy policy of `q` in `world` once, from the start.
+fn blank_run(world: &World, driver: Driver, shortest: Option<u64>) -> Run {
+    Run {
+        maze: world.maze().name.clone(),
+        driver,
+        reached: false,
+        steps: 0,
+        collisions: 0,
+        waits: 0,
+        detours: 0,
+        bumps: 0,
+        stuck: 0,
+        shortest,
+        extra_steps: None,
+        path: Vec::new(),
+        path_complete: true,
+    }
+}
+
+/// The fewest ticks to the target in `world`, moving obstacles ignored: the static map's
+/// shortest path, or for a moving target the shortest catch (`None` for a random one).
+#[must_use]
+pub fn shortest_catch(world: &World) -> Option<u64> {
+    if world.target_moves() {
+        return world.fewest_moves_to_catch(1 << 21).map(|n| n as u64);
+    }
+    let maze = world.maze();
+    crate::plan::shortest_length(maze).map(|n| n as u64)
+}
+
+/// Runs `opts.driver` in `world` once, from the start.
 pub fn run<R: Rng + ?Sized>(world: &World, q: &mut QTable, opts: &Options, rng: &mut R) -> Run {
     let mut op = Operator::new(world, *opts);
     while op.step(world, q, rng).is_some() {}
@@ -175,13 +414,14 @@ mod tests {
 
     #[test]
     fn a_long_run_keeps_a_bounded_path() {
-        let world = World::new(&presets::builtin("open").expect("built in").expect("valid")).expect("world");
-        // an empty table never reaches the target: it runs to its budget
+        let world = World::new(&presets::builtin("trap").expect("built in").expect("valid")).expect("world");
+        // the potential field is stuck in the trap: it runs to its budget
         let mut q = crate::learn::QTable::new(world.states());
-        let opts = Options { max_steps: Some(MAX_PATH as u64 + 500), ..Options::default() };
+        let opts = Options { max_steps: Some(MAX_PATH as u64 + 500), driver: Driver::Potential, ..Options::default() };
         let mut rng = <rand::rngs::Xoshiro256PlusPlus as rand::SeedableRng>::seed_from_u64(1);
         let r = run(&world, &mut q, &opts, &mut rng);
-        assert!(!r.reached, "the empty table's greedy move bumps into the edge for ever");
+        assert!(!r.reached, "stuck inside the U for ever");
+        assert_eq!(r.stuck, r.steps - 7, "seven moves down into the U, then stuck");
         assert_eq!(r.steps, MAX_PATH as u64 + 500);
         assert_eq!(r.path.len(), MAX_PATH, "the path stops growing");
         assert!(!r.path_complete);
@@ -201,9 +441,10 @@ mod tests {
     }
 
     #[test]
-    fn an_untrained_robot_gives_up_at_the_cap() {
-        let maze = presets::builtin("trap").expect("built in").expect("valid");
-        let world = World::new(&maze).expect("world");
+    fn a_robot_that_cannot_get_there_gives_up_at_the_cap() {
+        // the target is behind a cart that parks in the only way there
+        let src = "map = '''\nS.#G\n....\n'''\n[[obstacle]]\nmotion = 'park'\npath = [[3, 1], [2, 1]]\n";
+        let world = World::new(&crate::maze::format::parse(src, "t", "t").expect("valid")).expect("world");
         let mut q = QTable::new(world.states());
         let mut rng = Xoshiro256PlusPlus::seed_from_u64(2);
         let opts = Options { max_steps: Some(50), ..Options::default() };
@@ -211,6 +452,7 @@ mod tests {
         assert!(!run.reached);
         assert_eq!(run.steps, 50);
         assert_eq!(run.path.len(), 51);
+        assert_eq!(run.collisions, 0, "it never drives into the parked cart");
     }
 
     #[test]

@@ -113,11 +113,24 @@ pub struct Outcome {
 }
 
 impl World {
-    /// Compiles a maze.
+    /// Compiles a maze for the learning stage: without the obstacles that are there in the
+    /// operational stage only.
     ///
     /// # Errors
     /// The target cannot be reached from the start, or the Q-table would be too large.
     pub fn new(maze: &Maze) -> Result<Self, WorldError> {
+        Self::compile(maze, false)
+    }
+
+    /// Compiles a maze for the operational stage: every moving obstacle.
+    ///
+    /// # Errors
+    /// As [`World::new`].
+    pub fn operational(maze: &Maze) -> Result<Self, WorldError> {
+        Self::compile(maze, true)
+    }
+
+    fn compile(maze: &Maze, operational: bool) -> Result<Self, WorldError> {
         let (w, h) = (maze.width(), maze.height());
         let cells = w * h;
         let next = (0..cells)
@@ -132,7 +145,7 @@ impl World {
         let whole = Area { min: Pos::new(0, 0), max: Pos::new(to_u32(w - 1), to_u32(h - 1)) };
         let plan = |m: &crate::maze::Mover| {
             let cycle: Vec<u32> = match m.motion {
-                Motion::Patrol | Motion::Loop => {
+                Motion::Patrol | Motion::Loop | Motion::Park => {
                     let mut run: Vec<Pos> = vec![m.path[0]];
                     for pair in m.path.windows(2) {
                         run.extend(segment(pair[0], pair[1]).into_iter().skip(1));
@@ -140,7 +153,7 @@ impl World {
                     if m.motion == Motion::Loop {
                         let back = segment(m.path[m.path.len() - 1], m.path[0]);
                         run.extend(back.iter().skip(1).take(back.len().saturating_sub(2)));
-                    } else {
+                    } else if m.motion == Motion::Patrol {
                         let back: Vec<Pos> =
                             run.iter().rev().skip(1).take(run.len().saturating_sub(2)).copied().collect();
                         run.extend(back);
@@ -152,7 +165,7 @@ impl World {
             Plan { motion: m.motion, cycle, area: m.area.unwrap_or(whole), period: m.period.max(1) }
         };
         let target = plan(&maze.target);
-        let obstacles = maze.obstacles.iter().map(plan).collect();
+        let obstacles = maze.obstacles.iter().filter(|o| operational || !o.operational_only).map(plan).collect();
         let reach = crate::plan::distances(maze, maze.start);
         let goal = maze.target.start();
         if reach[maze.index(goal)] == crate::plan::UNREACHABLE {
@@ -160,7 +173,7 @@ impl World {
         }
         let target_cells: Vec<u32> = match target.motion {
             Motion::Static => vec![target.cycle[0]],
-            Motion::Patrol | Motion::Loop => {
+            Motion::Patrol | Motion::Loop | Motion::Park => {
                 let mut c = target.cycle.clone();
                 c.sort_unstable();
                 c.dedup();
@@ -386,6 +399,10 @@ impl World {
             Motion::Static => {}
             Motion::Patrol | Motion::Loop => {
                 m.phase = (m.phase + 1) % to_u32(plan.cycle.len());
+                m.cell = plan.cycle[m.phase as usize];
+            }
+            Motion::Park => {
+                m.phase = (m.phase + 1).min(to_u32(plan.cycle.len() - 1));
                 m.cell = plan.cycle[m.phase as usize];
             }
             Motion::Random => {

@@ -132,8 +132,15 @@ fn arb_maze() -> impl Strategy<Value = Maze> {
                 path: vec![Pos::new(0, y), Pos::new(w as u32 - 1, y)],
                 area: None,
                 period,
+                operational_only: false,
             });
-            maze.obstacles.push(Mover { motion: Motion::Random, path: vec![Pos::new(1, y)], area: None, period: 1 });
+            maze.obstacles.push(Mover {
+                motion: Motion::Random,
+                path: vec![Pos::new(1, y)],
+                area: None,
+                period: 1,
+                operational_only: false,
+            });
         }
         maze.name = format!("m{seed}");
         maze

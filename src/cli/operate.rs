@@ -3,23 +3,45 @@
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use clap::Args;
+use clap::{Args, ValueEnum};
 use rand::SeedableRng;
 use rand::rngs::Xoshiro256PlusPlus;
 
+use qmaze::learn::{Algorithm, Params, QTable};
 use qmaze::maze::presets;
-use qmaze::{operate, qfile};
+use qmaze::operate::{self, Driver, experiment};
+use qmaze::train::Trainer;
+use qmaze::world::World;
+
+use super::sweep::Format;
+
+/// The baselines beside the learned policy.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum Baseline {
+    /// Greedy to the target: the free neighbour nearest it; stuck in local minima.
+    Potential,
+}
 
 /// Options of `operate`.
 #[derive(Debug, Args)]
 pub struct OperateArgs {
-    /// A maze file or built-in name: the one learned on, or a harder one of the same shape.
+    /// A maze file or built-in name: the one learned on (and operated in, without --operate-in).
     #[arg(long, short, default_value = presets::DEFAULT)]
     pub maze: String,
-    /// The Q-table saved by `qmaze train --save-q`.
+    /// Operate in this world instead: a harder maze of the same size and target cells.
+    #[arg(long, value_name = "MAZE")]
+    pub operate_in: Option<String>,
+    /// The Q-table saved by `qmaze train --save-q`; without it, qmaze learns on --maze first
+    /// (with --algorithm, --gamma and --seed).
     #[arg(long, value_name = "FILE")]
-    pub q: PathBuf,
-    /// Seed of the moving parts' randomness.
+    pub q: Option<PathBuf>,
+    /// The learner when there is no --q: q, improved or sarsa.
+    #[arg(long, default_value = "q", value_parser = super::parse_algorithm)]
+    pub algorithm: Algorithm,
+    /// Drive with a baseline that learns nothing, instead of the learned table.
+    #[arg(long, value_enum)]
+    pub baseline: Option<Baseline>,
+    /// Seed of the moving parts' randomness (and of learning, without --q).
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
     /// Ticks before giving up [default: 4 × cells, at least 100].
@@ -31,25 +53,66 @@ pub struct OperateArgs {
     /// Keep learning online with this α (γ from --gamma).
     #[arg(long, value_parser = super::parse_alpha_one)]
     pub learn_alpha: Option<f64>,
-    /// γ of online learning.
+    /// γ of learning (without --q) and of online learning.
     #[arg(long, default_value_t = qmaze::learn::params::DEFAULT_GAMMA, value_parser = super::parse_gamma_one)]
     pub gamma: f64,
     /// Print one JSON object instead of a summary.
     #[arg(long)]
     pub json: bool,
+    /// The experiment instead of one run: the paper's open, close and random mazes, each
+    /// operated in itself and in its harder variant, by q, improved and the potential field.
+    #[arg(long)]
+    pub experiment: bool,
+    /// Seeds of the experiment (1 to N): one learning and one run each.
+    #[arg(long, default_value_t = 10, value_parser = clap::value_parser!(u64).range(1..=1000))]
+    pub seeds: u64,
+    /// Threads of the experiment (0: all cores). The results do not depend on it.
+    #[arg(long, default_value_t = 0)]
+    pub jobs: usize,
+    /// Output format of the experiment.
+    #[arg(long, value_enum, default_value = "table")]
+    pub format: Format,
 }
 
-/// Runs the operational stage once and reports.
+/// Runs the operational stage once, or the experiment, and reports.
 ///
 /// # Errors
-/// A bad maze or Q-table file.
+/// A bad maze or Q-table file, or worlds that do not fit each other.
 pub fn run(args: &OperateArgs) -> anyhow::Result<ExitCode> {
-    let (_, world) = presets::load_usable(&args.maze)?;
-    let mut q = qfile::load(&args.q, &world)?;
+    if args.experiment {
+        let runs = (experiment::WORLDS.len() * 2 * experiment::Learner::ALL.len()) as u64 * args.seeds;
+        let bar = super::sweep::progress(runs);
+        let rows = experiment::run(args.seeds, args.jobs, &|| bar.inc(1))?;
+        bar.finish_and_clear();
+        out!("{}", render(&rows, args.format));
+        return Ok(ExitCode::SUCCESS);
+    }
+    let (maze, learned) = presets::load_usable(&args.maze)?;
+    let world = match &args.operate_in {
+        None => World::operational(&maze)?,
+        Some(spec) => {
+            let (other, _) = presets::load_usable(spec)?;
+            let world = World::operational(&other)?;
+            experiment::check_fit(&learned, &world).map_err(anyhow::Error::msg)?;
+            world
+        }
+    };
+    let driver = if args.baseline.is_some() { Driver::Potential } else { Driver::Learned };
+    let mut q = match (&args.q, driver) {
+        (_, Driver::Potential) => QTable::new(world.states()),
+        (Some(path), _) => qmaze::qfile::load(path, &learned)?,
+        (None, _) => {
+            let params = Params { algorithm: args.algorithm, gamma: args.gamma, ..Params::default() };
+            let mut t = Trainer::new(&maze, params, args.seed)?;
+            t.train();
+            t.q().clone()
+        }
+    };
     let opts = operate::Options {
         max_steps: args.max_steps,
         patience: args.patience,
         learn: args.learn_alpha.map(|a| (a, args.gamma)),
+        driver,
     };
     let mut rng = Xoshiro256PlusPlus::seed_from_u64(args.seed);
     let run = operate::run(&world, &mut q, &opts, &mut rng);
@@ -57,10 +120,77 @@ pub fn run(args: &OperateArgs) -> anyhow::Result<ExitCode> {
         out!("{}\n", serde_json::to_string(&run)?);
     } else {
         let verdict = if run.reached { "reached the target" } else { "did not reach the target" };
-        out!("operational stage on {}: {verdict} in {} steps\n", run.maze, run.steps);
-        out!("  collisions {}, waits {}, detours {}, bumps {}\n", run.collisions, run.waits, run.detours, run.bumps);
+        let place =
+            if run.maze == maze.name { run.maze.clone() } else { format!("{} (learned on {})", run.maze, maze.name) };
+        out!("operational stage on {place}, {} driving: {verdict} in {} steps\n", run.driver.name(), run.steps);
+        let extra = match (run.shortest, run.extra_steps) {
+            (Some(s), Some(e)) => format!(", {e} over the shortest {s}"),
+            (Some(s), None) => format!(", shortest {s}"),
+            _ => String::new(),
+        };
+        out!(
+            "  collisions {}, waits {}, detours {}, bumps {}, stuck {}{extra}\n",
+            run.collisions,
+            run.waits,
+            run.detours,
+            run.bumps,
+            run.stuck
+        );
         let path: Vec<String> = run.path.iter().map(|p| format!("{},{}", p.x, p.y)).collect();
         out!("  path: {}\n", path.join(" "));
     }
     Ok(ExitCode::SUCCESS)
+}
+
+/// The experiment's rows as text in `format`.
+#[must_use]
+pub fn render(rows: &[experiment::Row], format: Format) -> String {
+    use std::fmt::Write as _;
+    let opt = |v: Option<f64>| v.map_or_else(|| "-".to_owned(), |v| format!("{v:.1}"));
+    let mut out = String::new();
+    match format {
+        Format::Json => out = serde_json::to_string(rows).unwrap_or_default() + "\n",
+        Format::Csv => {
+            out.push_str("maze,world,learner,runs,reached,collisions,waits,detours,steps,extra_steps\n");
+            for r in rows {
+                let extra = r.extra_steps.map_or_else(String::new, |v| v.to_string());
+                let _ = writeln!(
+                    out,
+                    "{},{},{},{},{},{},{},{},{},{extra}",
+                    r.maze, r.world, r.learner, r.runs, r.reached, r.collisions, r.waits, r.detours, r.steps
+                );
+            }
+        }
+        Format::Table | Format::Markdown => {
+            let head = [
+                "maze",
+                "world",
+                "learner",
+                "runs",
+                "reached %",
+                "collisions",
+                "waits",
+                "detours",
+                "steps",
+                "extra steps",
+            ];
+            let mut table: Vec<Vec<String>> = vec![head.iter().map(|h| (*h).to_owned()).collect()];
+            for r in rows {
+                table.push(vec![
+                    r.maze.clone(),
+                    r.world.clone(),
+                    r.learner.clone(),
+                    r.runs.to_string(),
+                    format!("{:.0}", r.reached),
+                    format!("{:.1}", r.collisions),
+                    format!("{:.1}", r.waits),
+                    format!("{:.1}", r.detours),
+                    format!("{:.1}", r.steps),
+                    opt(r.extra_steps),
+                ]);
+            }
+            out = super::sweep::layout(&table, matches!(format, Format::Markdown));
+        }
+    }
+    out
 }

@@ -123,44 +123,49 @@ pub fn render(s: &Sweep, format: Format, color: bool) -> String {
                     std::iter::once(g.to_string()).chain((0..s.alphas.len()).map(|c| brief(s.cell(r, c)))).collect(),
                 );
             }
-            let widths: Vec<usize> =
-                (0..rows[0].len()).map(|k| rows.iter().map(|r| r[k].chars().count()).max().unwrap_or(0)).collect();
             let _ = writeln!(
                 out,
                 "{} on {}: median episodes to convergence (share of seeds converged), class",
                 s.algorithm, s.maze
             );
             let shades = super::svg::shade(s);
-            for (i, row) in rows.iter().enumerate() {
-                let cells: Vec<String> = row
-                    .iter()
-                    .zip(&widths)
-                    .enumerate()
-                    .map(|(k, (c, w))| {
-                        let text = format!("{c:<w$}");
-                        let shade = (color && !md && i > 0 && k > 0).then(|| shades[(i - 1) * s.alphas.len() + k - 1]);
-                        match shade {
-                            Some(Some(rgb @ (r, g, b))) => {
-                                let ink = if qmaze::palette::is_light(rgb) { "0;0;0" } else { "255;255;255" };
-                                format!("\x1b[48;2;{r};{g};{b}m\x1b[38;2;{ink}m{text}\x1b[0m")
-                            }
-                            _ => text,
-                        }
-                    })
-                    .collect();
-                if md {
-                    let _ = writeln!(out, "| {} |", cells.join(" | "));
-                    if i == 0 {
-                        let _ = writeln!(
-                            out,
-                            "|{}|",
-                            widths.iter().map(|w| "-".repeat(w + 2)).collect::<Vec<_>>().join("|")
-                        );
+            out.push_str(&layout_with(&rows, md, |i, k, text| {
+                let shade = (color && !md && i > 0 && k > 0).then(|| shades[(i - 1) * s.alphas.len() + k - 1]);
+                match shade {
+                    Some(Some(rgb @ (r, g, b))) => {
+                        let ink = if qmaze::palette::is_light(rgb) { "0;0;0" } else { "255;255;255" };
+                        format!("\x1b[48;2;{r};{g};{b}m\x1b[38;2;{ink}m{text}\x1b[0m")
                     }
-                } else {
-                    let _ = writeln!(out, "{}", cells.join("  "));
+                    _ => text,
                 }
+            }));
+        }
+    }
+    out
+}
+
+/// Rows of cells as aligned text, or as a Markdown table (the first row is the head).
+#[must_use]
+pub fn layout(rows: &[Vec<String>], md: bool) -> String {
+    layout_with(rows, md, |_, _, text| text)
+}
+
+/// [`layout`], with each padded cell (row `i`, column `k`) passed through `decorate`.
+fn layout_with(rows: &[Vec<String>], md: bool, decorate: impl Fn(usize, usize, String) -> String) -> String {
+    use std::fmt::Write as _;
+    let mut out = String::new();
+    let widths: Vec<usize> =
+        (0..rows[0].len()).map(|k| rows.iter().map(|r| r[k].chars().count()).max().unwrap_or(0)).collect();
+    for (i, row) in rows.iter().enumerate() {
+        let cells: Vec<String> =
+            row.iter().zip(&widths).enumerate().map(|(k, (c, w))| decorate(i, k, format!("{c:<w$}"))).collect();
+        if md {
+            let _ = writeln!(out, "| {} |", cells.join(" | "));
+            if i == 0 {
+                let _ = writeln!(out, "|{}|", widths.iter().map(|w| "-".repeat(w + 2)).collect::<Vec<_>>().join("|"));
             }
+        } else {
+            let _ = writeln!(out, "{}", cells.join("  ").trim_end());
         }
     }
     out

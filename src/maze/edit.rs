@@ -131,6 +131,7 @@ mod tests {
             path: vec![Pos::new(1, 1), Pos::new(3, 1)],
             area: None,
             period: 2,
+            operational_only: false,
         });
         assert_eq!(check(&m).problem, None);
         m.set_wall(Pos::new(3, 1), true);
@@ -160,12 +161,14 @@ mod tests {
             path: vec![Pos::new(6, 5), Pos::new(2, 5)],
             area: None,
             period: 1,
+            operational_only: false,
         });
         m.obstacles.push(Mover {
             motion: Motion::Random,
             path: vec![Pos::new(3, 3)],
             area: Some(Area { min: Pos::new(2, 2), max: Pos::new(7, 5) }),
             period: 1,
+            operational_only: false,
         });
         let small = resized(&m, 4, 4);
         assert_eq!((small.width(), small.height(), small.wall_count()), (4, 4, 1));

@@ -14,9 +14,10 @@
 //! period = 2            # ticks per move
 //!
 //! [[obstacle]]          # any number
-//! motion = "random"     # patrol | loop | random
+//! motion = "random"     # patrol | loop | random | park (along its path once, then stays)
 //! path = [[1, 1]]       # the first waypoint is where it starts
 //! area = [[0, 0], [2, 1]]
+//! stage = "operational" # optional: there in the operational stage only (default "both")
 //! ```
 
 use std::ops::Range;
@@ -56,6 +57,17 @@ struct RawMover {
     path: Vec<Spanned<Xy>>,
     area: Option<Spanned<Corners>>,
     period: Option<Spanned<i64>>,
+    stage: Option<Spanned<StageTag>>,
+}
+
+/// When a moving obstacle is there.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "lowercase")]
+enum StageTag {
+    /// Learning and operating.
+    Both,
+    /// The operational stage only.
+    Operational,
 }
 
 /// Exactly two of `T` from a TOML array (serde's fixed arrays let a third pass unseen);
@@ -319,10 +331,19 @@ fn mover(ctx: &Ctx<'_>, maze: &Maze, raw: &Spanned<RawMover>, role: Role) -> Res
         Role::Obstacle => "an obstacle",
     };
     if matches!(role, Role::Obstacle) && matches!(motion, Motion::Static | Motion::Evade) {
-        return Err(
-            ctx.err(&r.motion.span(), format!("an obstacle's motion is patrol, loop or random, not {}", motion.name()))
-        );
+        return Err(ctx.err(
+            &r.motion.span(),
+            format!("an obstacle's motion is patrol, loop, random or park, not {}", motion.name()),
+        ));
     }
+    if matches!(role, Role::Target(_)) && motion == Motion::Park {
+        return Err(ctx.err(&r.motion.span(), "the target's motion is static, patrol, loop, random or evade, not park"));
+    }
+    let operational_only = match (&r.stage, &role) {
+        (Some(t), Role::Target(_)) => return Err(ctx.err(&t.span(), "only a moving obstacle has a stage")),
+        (Some(t), Role::Obstacle) => *t.get_ref() == StageTag::Operational,
+        (None, _) => false,
+    };
     let period = match &r.period {
         None => 1,
         Some(p) => {
@@ -352,10 +373,10 @@ fn mover(ctx: &Ctx<'_>, maze: &Maze, raw: &Spanned<RawMover>, role: Role) -> Res
     let Some(&(first, _)) = path.first() else {
         return Err(ctx.err(&raw.span(), format!("{what} needs a path: its first waypoint is where it starts")));
     };
-    if matches!(motion, Motion::Patrol | Motion::Loop) && path.len() < 2 {
+    if matches!(motion, Motion::Patrol | Motion::Loop | Motion::Park) && path.len() < 2 {
         return Err(ctx.err(&raw.span(), format!("a {} needs at least two waypoints in its path", motion.name())));
     }
-    if matches!(motion, Motion::Patrol | Motion::Loop) {
+    if matches!(motion, Motion::Patrol | Motion::Loop | Motion::Park) {
         let closing = (motion == Motion::Loop).then(|| (path[0].0, path[path.len() - 1].1.clone()));
         // measured before it is walked: a small file must not spell out a route of billions
         let length = route_cells(&path.iter().map(|p| p.0).collect::<Vec<_>>(), motion);
@@ -390,7 +411,7 @@ fn mover(ctx: &Ctx<'_>, maze: &Maze, raw: &Spanned<RawMover>, role: Role) -> Res
             Some(area)
         }
     };
-    Ok(Mover { motion, path: path.into_iter().map(|w| w.0).collect(), area, period })
+    Ok(Mover { motion, path: path.into_iter().map(|w| w.0).collect(), area, period, operational_only })
 }
 
 fn cell(ctx: &Ctx<'_>, maze: &Maze, xy: &[i64; 2], span: &Range<usize>, what: &str) -> Result<Pos, MazeError> {
@@ -419,6 +440,7 @@ pub fn route_cells(path: &[Pos], motion: Motion) -> usize {
     let one_way: usize = path.windows(2).map(|w| steps(w[0], w[1])).sum();
     match motion {
         Motion::Patrol => 2 * one_way,
+        Motion::Park => one_way + 1,
         Motion::Loop => one_way + path.first().zip(path.last()).map_or(0, |(&a, &b)| steps(b, a)),
         _ => 0,
     }
@@ -515,5 +537,8 @@ fn write_mover(out: &mut String, m: &Mover) {
     }
     if m.period != 1 {
         let _ = writeln!(out, "period = {}", m.period);
+    }
+    if m.operational_only {
+        out.push_str("stage = \"operational\"\n");
     }
 }

@@ -91,7 +91,15 @@ impl Editor {
             self.message = Some(String::from("a moving obstacle starts on a free cell, not a wall"));
             return;
         }
-        self.edit(|m| m.obstacles.push(Mover { motion: Motion::Patrol, path: vec![p], area: None, period: 1 }));
+        self.edit(|m| {
+            m.obstacles.push(Mover {
+                motion: Motion::Patrol,
+                path: vec![p],
+                area: None,
+                period: 1,
+                operational_only: false,
+            })
+        });
         self.selected = Some(self.maze.obstacles.len() - 1);
         self.message = Some(String::from(
             "obstacle added: now add its waypoints (waypoint on the key bar), one per cell it patrols",
@@ -154,14 +162,14 @@ impl Editor {
         });
     }
 
-    /// The selected mover's next motion: obstacles patrol, loop or random; the target also
+    /// The selected mover's next motion: obstacles patrol, loop, random or park; the target also
     /// stays still or evades. A still target keeps only its cell.
     pub fn cycle_motion(&mut self) {
         self.with_selected(|m, target| {
             let order: &[Motion] = if target {
                 &[Motion::Static, Motion::Patrol, Motion::Loop, Motion::Random, Motion::Evade]
             } else {
-                &[Motion::Patrol, Motion::Loop, Motion::Random]
+                &[Motion::Patrol, Motion::Loop, Motion::Random, Motion::Park]
             };
             let k = order.iter().position(|&o| o == m.motion).map_or(0, |k| (k + 1) % order.len());
             m.motion = order[k];

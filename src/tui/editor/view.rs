@@ -61,7 +61,7 @@ pub fn cell_at(ed: &Editor, screen: Rect, col: u16, row: u16) -> Option<Pos> {
 /// The cells a mover goes through, waypoint to waypoint (patrol and loop).
 fn route(m: &Mover) -> Vec<Pos> {
     let mut cells = Vec::new();
-    if matches!(m.motion, Motion::Patrol | Motion::Loop) {
+    if m.follows_path() {
         for pair in m.path.windows(2) {
             cells.extend(segment(pair[0], pair[1]));
         }

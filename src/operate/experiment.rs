@@ -1,0 +1,194 @@
+//! The paper's claim put to the test: learn in a maze with plain and with improved Q-learning,
+//! then operate in that maze and in a harder one of the same size, and count what happens
+//! (`qmaze operate --experiment`, and a section of `qmaze paper`). The potential field, which
+//! learns nothing, is the row to beat.
+
+use serde::Serialize;
+
+use super::{Driver, Options, Run};
+use crate::learn::{Algorithm, Params};
+use crate::maze::{Maze, presets};
+use crate::train::Trainer;
+use crate::world::{World, WorldError};
+
+/// Each paper maze and the harder world it is operated in (`mazes/<name>-dynamic.toml`: more
+/// walls than in learning, and moving obstacles).
+pub const WORLDS: &[(&str, &str)] =
+    &[("open", "open-dynamic"), ("close", "close-dynamic"), ("random", "random-dynamic")];
+
+/// Who drives in a row: a learner's greedy policy, or the potential field.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Learner {
+    /// Learned with this algorithm (default parameters otherwise).
+    Learned(Algorithm),
+    /// The potential field: no learning.
+    Potential,
+}
+
+impl Learner {
+    /// The rows of an experiment, in order.
+    pub const ALL: [Self; 3] = [Self::Learned(Algorithm::Q), Self::Learned(Algorithm::Improved), Self::Potential];
+
+    /// Its name in the table.
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Learned(a) => a.name(),
+            Self::Potential => "potential",
+        }
+    }
+}
+
+/// One row: a learner operated in one world over seeds `1..=N` (the fields of `--format json`).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Row {
+    /// The maze learned in.
+    pub maze: String,
+    /// The world operated in.
+    pub world: String,
+    /// `q`, `improved` or `potential`.
+    pub learner: String,
+    /// Runs (one a seed).
+    pub runs: u64,
+    /// Runs that reached the target, in percent.
+    pub reached: f64,
+    /// Collisions with moving obstacles, mean a run.
+    pub collisions: f64,
+    /// Ticks waited for an obstacle, mean a run.
+    pub waits: f64,
+    /// Detours, mean a run.
+    pub detours: f64,
+    /// Ticks, mean a run (runs that did not reach count their whole budget).
+    pub steps: f64,
+    /// Ticks over the shortest catch, mean over the runs that reached (`null` if none did).
+    pub extra_steps: Option<f64>,
+}
+
+/// Why an experiment could not run.
+#[derive(Debug, thiserror::Error)]
+pub enum ExperimentError {
+    /// A built-in maze is broken.
+    #[error("built-in maze {0}: {1}")]
+    Maze(String, String),
+    /// A maze cannot be trained or operated on.
+    #[error(transparent)]
+    World(#[from] WorldError),
+    /// The worlds do not fit each other.
+    #[error("{0}")]
+    Mismatch(String),
+    /// The threads.
+    #[error("cannot start the experiment's threads: {0}")]
+    Pool(String),
+}
+
+/// Checks that `op` can be driven by a table learned on `learned`: the same grid and the same
+/// cells for the target, so the same states.
+///
+/// # Errors
+/// A different size, or a target that can be in other cells.
+pub fn check_fit(learned: &World, op: &World) -> Result<(), String> {
+    let (a, b) = (learned.maze(), op.maze());
+    if (a.width(), a.height()) != (b.width(), b.height()) {
+        return Err(format!(
+            "{} is {} x {} and {} is {} x {}: the operational world needs the size learned in",
+            b.name,
+            b.width(),
+            b.height(),
+            a.name,
+            a.width(),
+            a.height()
+        ));
+    }
+    if learned.states() != op.states() || learned.target_start() != op.target_start() {
+        return Err(format!(
+            "the target of {} moves over other cells than in {}: a table learned there has no values for them",
+            b.name, a.name
+        ));
+    }
+    Ok(())
+}
+
+fn builtin(name: &str) -> Result<Maze, ExperimentError> {
+    match presets::builtin(name) {
+        Some(Ok(m)) => Ok(m),
+        Some(Err(e)) => Err(ExperimentError::Maze(name.to_owned(), e.to_string())),
+        None => Err(ExperimentError::Maze(name.to_owned(), "not built in".to_owned())),
+    }
+}
+
+/// One run: learn with `seed` (unless the potential field drives), then operate once in `op`.
+fn one(learned: &Maze, op: &World, learner: Learner, seed: u64) -> Result<Run, WorldError> {
+    use rand::SeedableRng as _;
+    let mut rng = rand::rngs::Xoshiro256PlusPlus::seed_from_u64(seed);
+    let (mut q, opts) = match learner {
+        Learner::Potential => {
+            (crate::learn::QTable::new(op.states()), Options { driver: Driver::Potential, ..Options::default() })
+        }
+        Learner::Learned(algorithm) => {
+            let params = Params { algorithm, ..Params::default() };
+            let mut t = Trainer::new(learned, params, seed)?;
+            t.train();
+            (t.q().clone(), Options::default())
+        }
+    };
+    Ok(super::run(op, &mut q, &opts, &mut rng))
+}
+
+/// The row of `runs`.
+fn summarise(maze: &str, world: &str, learner: Learner, runs: &[Run]) -> Row {
+    let n = runs.len().max(1) as f64;
+    let mean = |f: fn(&Run) -> u64| runs.iter().map(|r| f(r) as f64).sum::<f64>() / n;
+    let extra: Vec<f64> = runs.iter().filter_map(|r| r.extra_steps).map(|e| e as f64).collect();
+    Row {
+        maze: maze.to_owned(),
+        world: world.to_owned(),
+        learner: learner.name().to_owned(),
+        runs: runs.len() as u64,
+        reached: 100.0 * runs.iter().filter(|r| r.reached).count() as f64 / n,
+        collisions: mean(|r| r.collisions),
+        waits: mean(|r| r.waits),
+        detours: mean(|r| r.detours),
+        steps: mean(|r| r.steps),
+        extra_steps: (!extra.is_empty()).then(|| extra.iter().sum::<f64>() / extra.len() as f64),
+    }
+}
+
+/// Runs the experiment over seeds `1..=seeds` on `jobs` threads (0: all cores); the rows do not
+/// depend on `jobs`. `done` is called after each run.
+///
+/// # Errors
+/// A broken built-in maze, or the threads cannot start.
+pub fn run(seeds: u64, jobs: usize, done: &(dyn Fn() + Sync)) -> Result<Vec<Row>, ExperimentError> {
+    use rayon::prelude::*;
+    let seeds = seeds.max(1);
+    let mut cases = Vec::new();
+    for &(maze, dynamic) in WORLDS {
+        let learned = builtin(maze)?;
+        for world_name in [maze, dynamic] {
+            let op = World::operational(&builtin(world_name)?)?;
+            check_fit(&World::new(&learned)?, &op).map_err(ExperimentError::Mismatch)?;
+            for learner in Learner::ALL {
+                cases.push((learned.clone(), world_name, op.clone(), learner));
+            }
+        }
+    }
+    let jobs = crate::sweep::jobs_for(jobs, cases.len() as u64 * seeds);
+    let pool =
+        rayon::ThreadPoolBuilder::new().num_threads(jobs).build().map_err(|e| ExperimentError::Pool(e.to_string()))?;
+    let runs: Vec<Run> = pool.install(|| {
+        (0..cases.len() as u64 * seeds)
+            .into_par_iter()
+            .map(|k| {
+                let (learned, _, op, learner) = &cases[(k / seeds) as usize];
+                let run = one(learned, op, *learner, k % seeds + 1);
+                done();
+                run
+            })
+            .collect::<Result<_, _>>()
+    })?;
+    Ok(cases
+        .iter()
+        .zip(runs.chunks(seeds as usize))
+        .map(|((learned, world, _, learner), r)| summarise(&learned.name, world, *learner, r))
+        .collect())
+}
