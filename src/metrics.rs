@@ -15,6 +15,9 @@ pub enum Smoothness {
     WithoutSmoothing,
     /// Longer than the shortest ("winding path").
     Winding,
+    /// The shortest catch of a moving target: its turns are not classed (no fewest-turns
+    /// baseline exists for a target that moves).
+    Shortest,
     /// The budget ran out first (the paper's "long time").
     NoConvergence,
 }
@@ -28,6 +31,7 @@ impl Smoothness {
             Self::LessSmooth => "less-smooth",
             Self::WithoutSmoothing => "without-smoothing",
             Self::Winding => "winding",
+            Self::Shortest => "shortest",
             Self::NoConvergence => "no-convergence",
         }
     }
@@ -45,12 +49,22 @@ impl Smoothness {
         match shortest {
             Some(best) if len > best => Self::Winding,
             _ => match fewest {
-                None => Self::Smooth,
+                None => Self::Shortest,
                 Some(f) if turns <= f => Self::Smooth,
                 Some(f) if turns <= f + 2 => Self::LessSmooth,
                 Some(_) => Self::WithoutSmoothing,
             },
         }
+    }
+}
+
+/// What a run that stopped learning is called: `converged` when its greedy path is as short as
+/// any can be, else `stable` (a moving target's catch that settled longer than the shortest).
+#[must_use]
+pub fn settled_name(length: Option<usize>, shortest: Option<usize>) -> &'static str {
+    match (length, shortest) {
+        (Some(l), Some(s)) if l <= s => "converged",
+        _ => "stable",
     }
 }
 
@@ -120,8 +134,13 @@ pub struct Report {
     pub maze: String,
     /// The algorithm.
     pub algorithm: String,
-    /// Converged within the budget.
+    /// Converged within the budget: the greedy path is a shortest path (for a moving target:
+    /// the shortest catch) and stayed so for [`CONVERGED_AFTER`] episodes.
     pub converged: bool,
+    /// The greedy path stayed the same for [`CONVERGED_AFTER`] episodes (learning stops there):
+    /// the same as `converged` for a static target; for a moving target a catch that is not
+    /// the shortest is `stable` but not `converged`.
+    pub stable: bool,
     /// Episodes until convergence (or all that ran).
     pub episodes: u64,
     /// Environment steps until convergence (or all).
@@ -175,6 +194,12 @@ mod tests {
         assert_eq!(c(true, Some((12, 2)), Some(10), Some(2)), Smoothness::Winding);
         assert_eq!(c(false, Some((10, 2)), Some(10), Some(2)), Smoothness::NoConvergence);
         assert_eq!(c(true, None, Some(10), Some(2)), Smoothness::NoConvergence);
+        assert_eq!(
+            c(true, Some((10, 7)), Some(10), None),
+            Smoothness::Shortest,
+            "a moving target's turns are not classed"
+        );
+        assert_eq!(c(true, Some((12, 2)), Some(10), None), Smoothness::Winding);
     }
 
     #[test]

@@ -389,17 +389,21 @@ impl Trainer {
     #[must_use]
     pub fn report(&self) -> Report {
         let c = &self.core;
-        let converged = c.conv.at.is_some();
+        let stable = c.conv.at.is_some();
         let at = c.conv.at.unwrap_or(c.counters);
         let path = self.greedy_path();
         let shape = path.as_ref().map(|p| (p.len() - 1, plan::turns(p)));
         let shortest = c.baseline.map(|b| b.shortest);
+        // a static target's stop is a shortest path; a moving target's only when it is the shortest catch
+        let converged =
+            stable && (c.eval.is_none() || crate::metrics::settled_name(shape.map(|s| s.0), shortest) == "converged");
         let fewest = c.baseline.map(|b| b.fewest_turns).filter(|&f| f != usize::MAX);
         let p = &c.params;
         Report {
             maze: c.world.maze().name.clone(),
             algorithm: p.algorithm.name().to_owned(),
             converged,
+            stable,
             episodes: at.episodes,
             steps: at.steps,
             backups: at.backups,
@@ -408,7 +412,7 @@ impl Trainer {
             shortest_length: shortest,
             turns: shape.map(|s| s.1),
             fewest_turns: fewest,
-            smoothness: Smoothness::classify(converged, shape, shortest, fewest),
+            smoothness: Smoothness::classify(stable, shape, shortest, fewest),
             alpha: p.alpha,
             gamma: p.gamma,
             epsilon: p.epsilon.start,

@@ -60,13 +60,24 @@ fn improved_q_learning_converges_in_fewer_steps_on_the_paper_mazes() {
 fn moving_targets_are_learned_and_reported() {
     for name in ["moving-target", "evading-target", "wandering-target"] {
         let r = Trainer::new(&builtin(name), Params::default(), 1).expect("world").train();
-        assert!(r.converged, "{name}: {r:?}");
+        assert!(r.stable, "{name}: {r:?}");
         assert!(r.states > 256, "{name}: the state includes the target's cell");
         assert!(r.fewest_turns.is_none(), "turns are not classed for a moving target");
+        assert_ne!(r.smoothness, Smoothness::Smooth, "{name}: turns are not classed, so never smooth");
         if let (Some(len), Some(best)) = (r.path_length, r.shortest_length) {
             assert!(len >= best, "{name}: no path beats the fewest moves to catch it");
+            assert_eq!(r.converged, len == best, "{name}: converged means the shortest catch");
         }
     }
+}
+
+#[test]
+fn a_catch_longer_than_the_shortest_is_stable_not_converged() {
+    // seed 1 on moving-target settles on a 39-move catch where 26 moves can do
+    let r = Trainer::new(&builtin("moving-target"), Params::default(), 1).expect("world").train();
+    assert_eq!((r.path_length, r.shortest_length), (Some(39), Some(26)));
+    assert!(r.stable && !r.converged);
+    assert_eq!(r.smoothness, Smoothness::Winding);
 }
 
 #[test]

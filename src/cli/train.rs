@@ -104,6 +104,8 @@ fn opt(v: Option<usize>) -> String {
 pub fn readable(r: &Report) -> String {
     let verdict = if r.converged {
         format!("converged after {} episodes", r.episodes)
+    } else if r.stable {
+        format!("stable after {} episodes (the catch it settled on is not the shortest)", r.episodes)
     } else {
         format!("did not converge in {} episodes", r.episodes)
     };

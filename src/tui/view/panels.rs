@@ -148,8 +148,12 @@ pub(super) fn progress(app: &App, area: Rect, buf: &mut Buffer) {
             lines
         }
         Some(s) => {
-            let converged =
-                s.converged_at.map_or_else(|| "not yet".to_owned(), |e| format!("at episode {}", grouped(e)));
+            // a moving target's catch can settle longer than the shortest: stable, not converged
+            let settled =
+                crate::metrics::settled_name(s.greedy.as_ref().map(|p| p.len() - 1), s.baseline.map(|b| b.shortest));
+            let converged = s
+                .converged_at
+                .map_or_else(|| "converged: not yet".to_owned(), |e| format!("{settled}: at episode {}", grouped(e)));
             let greedy = s.greedy.as_ref().map_or_else(
                 || "does not reach the target".to_owned(),
                 |p| format!("{} moves, {} turns", p.len() - 1, crate::plan::turns(p)),
@@ -165,7 +169,7 @@ pub(super) fn progress(app: &App, area: Rect, buf: &mut Buffer) {
                 Line::from(episode_line(s)),
                 Line::from(format!("steps {}   backups {}", grouped(s.steps), grouped(s.backups))),
                 Line::from(measured_rate(app, s.steps_per_sec)),
-                Line::from(format!("converged: {converged}")),
+                Line::from(converged),
                 Line::from(format!("greedy path: {greedy}")),
                 Line::from(format!("shortest {best} · {}", s.smoothness)),
             ]
