@@ -321,7 +321,9 @@ impl Operator {
             return (d, None);
         }
         // a wall it did not learn of, or an obstacle that stays: round it
-        let goal = if wall {
+        let goal = if !world.target_moves() {
+            detour::Goal::Reaches(to)
+        } else if wall {
             detour::Goal::Above(q.max(s))
         } else {
             detour::Goal::AtLeast(to, q.max(world.state_of(to, self.st.target.cell)))

@@ -19,6 +19,12 @@ pub const BUILTIN: &[(&str, &str)] = &[
     ("evading-target", include_str!("../../mazes/evading-target.toml")),
     ("wandering-target", include_str!("../../mazes/wandering-target.toml")),
     ("trap", include_str!("../../mazes/trap.toml")),
+    ("guard", include_str!("../../mazes/guard.toml")),
+    ("parked", include_str!("../../mazes/parked.toml")),
+    ("crossing", include_str!("../../mazes/crossing.toml")),
+    ("open-dynamic", include_str!("../../mazes/open-dynamic.toml")),
+    ("close-dynamic", include_str!("../../mazes/close-dynamic.toml")),
+    ("random-dynamic", include_str!("../../mazes/random-dynamic.toml")),
 ];
 
 /// The paper's five environments (its Fig. 3).

@@ -1,8 +1,9 @@
 //! A detour round what blocks the robot: the fewest moves on the map, past every cell a moving
-//! obstacle holds now and the cell it could not enter, to the nearest cell where the learned
-//! policy can take over again. "Take over" means the table values that cell at least as much
-//! as the cell it could not enter (or, round an unknown wall, more than where it stands): from
-//! there the greedy path climbs in value, so it does not lead back into the block.
+//! obstacle holds now and the cell it could not enter, to the nearest cell from which the
+//! learned policy takes it to the target again. For a static target that means the greedy path
+//! from there reaches the target on the map without entering the blocked cell or bumping into
+//! a wall; for a moving target (whose path cannot be followed ahead) a cell the table values at
+//! least as much as the blocked one (or, round a wall, more than where it stands).
 
 use crate::learn::QTable;
 use crate::maze::Pos;
@@ -11,6 +12,8 @@ use crate::world::{World, WorldState};
 /// Where a detour may end.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(super) enum Goal {
+    /// At a cell whose greedy path reaches the static target without entering cell `0`.
+    Reaches(u32),
     /// At a cell other than `0` whose value is at least `1` (round an obstacle in cell `0`).
     AtLeast(u32, f64),
     /// At a cell whose value is above this (round a wall it did not learn of).
@@ -80,6 +83,7 @@ pub(super) fn plan(world: &World, q: &QTable, st: &WorldState, blocked: u32, goa
     let meets = |c: u32| {
         c == st.target.cell
             || match goal {
+                Goal::Reaches(b) => greedy_reaches(world, q, c, st.target.cell, b),
                 Goal::AtLeast(b, v) => c != b && value(c) >= v,
                 Goal::Above(v) => value(c) > v,
             }
@@ -110,4 +114,21 @@ pub(super) fn plan(world: &World, q: &QTable, st: &WorldState, blocked: u32, goa
         }
     }
     None
+}
+
+/// Whether the greedy path from `cell` reaches `target` (static) on the map without entering
+/// `blocked`, bumping, or going round in circles.
+fn greedy_reaches(world: &World, q: &QTable, cell: u32, target: u32, blocked: u32) -> bool {
+    let mut at = cell;
+    for _ in 0..world.cells() {
+        if at == target {
+            return true;
+        }
+        let next = world.next(at, q.best(world.state_of(at, target)));
+        if next == at || next == blocked {
+            return false;
+        }
+        at = next;
+    }
+    false
 }

@@ -1,0 +1,179 @@
+//! The operational stage: every scenario does what its description says, the potential field
+//! falls into the trap the learned policy escapes, and the experiment's table reads back.
+
+use std::process::{Command, Output};
+
+use qmaze::learn::{Params, QTable};
+use qmaze::maze::{Maze, presets};
+use qmaze::operate::{self, Driver, Options, Run, experiment};
+use qmaze::train::Trainer;
+use qmaze::world::World;
+use rand::SeedableRng;
+use rand::rngs::Xoshiro256PlusPlus;
+
+fn builtin(name: &str) -> Maze {
+    presets::builtin(name).expect("built in").expect("valid")
+}
+
+/// Learns on `learn` with the defaults (seed 1), then operates once in `world` (seed 1).
+fn learned_run(learn: &str, world: &str) -> Run {
+    let mut t = Trainer::new(&builtin(learn), Params::default(), 1).expect("world");
+    t.train();
+    let op = World::operational(&builtin(world)).expect("world");
+    let mut q = t.q().clone();
+    operate::run(&op, &mut q, &Options::default(), &mut Xoshiro256PlusPlus::seed_from_u64(1))
+}
+
+#[test]
+fn every_scenario_says_what_it_shows() {
+    for name in
+        ["guard", "parked", "crossing", "evading-target", "trap", "open-dynamic", "close-dynamic", "random-dynamic"]
+    {
+        let d = builtin(name).description;
+        assert!(d.starts_with("Operational stage"), "{name}: {d}");
+        assert!(d.len() > 60, "{name} says what it shows: {d}");
+    }
+}
+
+#[test]
+fn the_guard_makes_the_robot_wait_at_the_crossing() {
+    let r = learned_run("guard", "guard");
+    assert!(r.reached, "{r:?}");
+    assert!(r.waits > 0, "it waits for the guard: {r:?}");
+    assert_eq!(r.collisions, 0, "it never walks into the guard: {r:?}");
+    assert_eq!(r.extra_steps, Some(r.waits), "the waits are all it loses");
+}
+
+#[test]
+fn the_parked_cart_makes_the_robot_detour() {
+    let r = learned_run("parked", "parked");
+    assert!(r.reached, "{r:?}");
+    assert_eq!(r.waits, 2, "it waits its patience out first: {r:?}");
+    assert!(r.detours > 0, "{r:?}");
+    assert_eq!(r.collisions, 0);
+    // the cart parks below the door; the robot goes round it, not back through the door
+    let door = qmaze::maze::Pos::new(7, 5);
+    assert_eq!(r.path.iter().filter(|&&p| p == door).count(), 1, "through the door once: {:?}", r.path);
+}
+
+#[test]
+fn the_parked_cart_is_not_there_while_learning() {
+    let maze = builtin("parked");
+    assert!(World::new(&maze).expect("world").is_dynamic() == maze.target.motion.ne(&qmaze::maze::Motion::Static));
+    assert!(World::operational(&maze).expect("world").is_dynamic());
+    let mut t = Trainer::new(&maze, Params::default(), 1).expect("world");
+    let report = t.train();
+    assert_eq!(report.path_length, Some(11), "it learned the straight way down");
+}
+
+#[test]
+fn the_crossing_loops_hold_the_way_and_hit_from_the_side() {
+    let r = learned_run("crossing", "crossing");
+    assert!(r.reached, "{r:?}");
+    assert!(r.waits > 0, "it waits for the loop ahead: {r:?}");
+    assert!(r.collisions > 0, "the other loop runs into it from the side: {r:?}");
+}
+
+#[test]
+fn the_evading_target_moves_from_the_first_tick() {
+    let world = World::new(&builtin("evading-target")).expect("world");
+    let mut st = world.initial();
+    let start = st.target.cell;
+    assert!(world.manhattan(st.robot, start) <= 4, "it starts near the robot");
+    world.step(&mut st, 1, &mut Xoshiro256PlusPlus::seed_from_u64(1));
+    assert_ne!(st.target.cell, start, "it moved on tick 1");
+    let r = learned_run("evading-target", "evading-target");
+    assert!(r.reached, "the learned policy corners it: {r:?}");
+}
+
+#[test]
+fn each_dynamic_variant_is_harder_and_fits_its_maze() {
+    for &(maze, dynamic) in experiment::WORLDS {
+        let (a, b) = (builtin(maze), builtin(dynamic));
+        assert!(b.wall_count() > a.wall_count(), "{dynamic} has more walls than {maze}");
+        assert!(!b.obstacles.is_empty(), "{dynamic} has moving obstacles");
+        assert_eq!((a.start, a.target.start()), (b.start, b.target.start()));
+        let (wa, wb) = (World::new(&a).expect("world"), World::operational(&b).expect("world"));
+        assert_eq!(experiment::check_fit(&wa, &wb), Ok(()));
+        let r = learned_run(maze, dynamic);
+        assert!(r.reached, "{maze} → {dynamic}: {r:?}");
+        assert!(r.detours > 0, "the new walls are on the learned path: {maze} → {dynamic}: {r:?}");
+    }
+}
+
+#[test]
+fn a_world_of_another_size_does_not_fit() {
+    let (a, b) = (World::new(&builtin("open")).expect("world"), World::operational(&builtin("guard")).expect("world"));
+    let e = experiment::check_fit(&a, &b).expect_err("16 x 16 against 16 x 9");
+    assert!(e.contains("16 x 9") && e.contains("16 x 16"), "{e}");
+}
+
+#[test]
+fn the_potential_field_is_trapped_where_the_learned_policy_is_not() {
+    let world = World::operational(&builtin("trap")).expect("world");
+    let mut q = QTable::new(world.states());
+    let opts = Options { driver: Driver::Potential, ..Options::default() };
+    let baseline = operate::run(&world, &mut q, &opts, &mut Xoshiro256PlusPlus::seed_from_u64(1));
+    assert!(!baseline.reached, "{baseline:?}");
+    assert!(baseline.stuck > 0);
+    let learned = learned_run("trap", "trap");
+    assert!(learned.reached);
+    assert_eq!(learned.extra_steps, Some(0));
+}
+
+fn qmaze(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_qmaze")).args(args).output().expect("runs")
+}
+
+fn stdout(o: &Output) -> String {
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    String::from_utf8(o.stdout.clone()).expect("utf-8")
+}
+
+#[test]
+fn operate_baseline_potential_gets_stuck_on_trap() {
+    let out = stdout(&qmaze(&["operate", "--maze", "trap", "--baseline", "potential", "--json"]));
+    let v: serde_json::Value = serde_json::from_str(&out).expect("json");
+    assert_eq!(v["driver"], "potential");
+    assert_eq!(v["reached"], false);
+    let learned: serde_json::Value =
+        serde_json::from_str(&stdout(&qmaze(&["operate", "--maze", "trap", "--json"]))).expect("json");
+    assert_eq!(learned["reached"], true);
+}
+
+#[test]
+fn operate_in_a_harder_world_names_both() {
+    let out = stdout(&qmaze(&["operate", "--maze", "open", "--operate-in", "open-dynamic"]));
+    assert!(out.contains("open-dynamic (learned on open)"), "{out}");
+    let bad = qmaze(&["operate", "--maze", "open", "--operate-in", "guard"]);
+    assert_eq!(bad.status.code(), Some(2), "bad input");
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("needs the size learned in"));
+}
+
+#[test]
+fn the_experiment_reads_back_and_does_not_depend_on_jobs() {
+    let json =
+        |jobs: &str| stdout(&qmaze(&["operate", "--experiment", "--seeds", "2", "--jobs", jobs, "--format", "json"]));
+    let one = json("1");
+    assert_eq!(one, json("2"), "the same rows on 1 and 2 threads");
+    let rows: Vec<serde_json::Value> = serde_json::from_str(&one).expect("json rows");
+    assert_eq!(rows.len(), 18, "3 mazes x 2 worlds x 3 learners");
+    for r in &rows {
+        for field in ["maze", "world", "learner", "reached", "collisions", "waits", "detours", "steps", "extra_steps"] {
+            assert!(r.get(field).is_some(), "{field} in {r}");
+        }
+    }
+    let potential: Vec<_> = rows.iter().filter(|r| r["learner"] == "potential").collect();
+    assert!(potential.iter().all(|r| r["reached"] == 0.0), "the potential field never gets there on these mazes");
+    let csv = stdout(&qmaze(&["operate", "--experiment", "--seeds", "2", "--format", "csv"]));
+    let lines: Vec<&str> = csv.lines().collect();
+    assert_eq!(lines[0], "maze,world,learner,runs,reached,collisions,waits,detours,steps,extra_steps");
+    assert_eq!(lines.len(), 19);
+    for (line, row) in lines[1..].iter().zip(&rows) {
+        let cells: Vec<&str> = line.split(',').collect();
+        assert_eq!(cells.len(), 10, "{line}");
+        assert_eq!(cells[0], row["maze"]);
+        assert_eq!(cells[2], row["learner"]);
+        assert_eq!(cells[4].parse::<f64>().expect("number"), row["reached"].as_f64().expect("number"));
+    }
+}
