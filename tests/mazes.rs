@@ -59,7 +59,9 @@ fn every_shipped_maze_loads_and_is_built_in() {
         let built_in = presets::builtin(name).expect("built in").expect("valid");
         assert_eq!(from_file, built_in, "{name}");
         assert!(world.states() > 0);
-        assert_eq!((from_file.width(), from_file.height()), (16, 16), "{name}: the paper's grid is 16 x 16");
+        if presets::PAPER.contains(&name) || name.ends_with("-dynamic") {
+            assert_eq!((from_file.width(), from_file.height()), (16, 16), "{name}: the paper's grid is 16 x 16");
+        }
     }
 }
 
@@ -179,8 +181,8 @@ proptest! {
 fn comments_are_told_from_walls_in_strings() {
     let with: Vec<&str> =
         presets::BUILTIN.iter().filter(|(_, src)| format::has_comments(src)).map(|(n, _)| *n).collect();
-    // every shipped map is full of `#` walls; only this one has comments
-    assert_eq!(with, ["moving-obstacles"]);
+    // every shipped map is full of `#` walls; only these have comments
+    assert_eq!(with, ["moving-obstacles", "guard", "parked", "crossing"]);
     for (_, src) in presets::BUILTIN {
         let maze = parse(src, "t", "t").expect("built in");
         assert!(!format::has_comments(&format::write(&maze)), "what we write has none");
