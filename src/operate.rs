@@ -14,6 +14,7 @@
 //! neighbour nearest the target and is stuck where none is nearer.
 
 mod detour;
+pub use detour::MAX_DETOUR;
 pub mod experiment;
 mod potential;
 
@@ -84,7 +85,9 @@ pub struct Run {
     pub detours: u64,
     /// Moves into a wall.
     pub bumps: u64,
-    /// Ticks the potential field stood in a local minimum (no free neighbour nearer the target).
+    /// Ticks it could not move on: the potential field in a local minimum (no free neighbour
+    /// nearer the target), or the learned policy with no way round a block within
+    /// [`MAX_DETOUR`] moves.
     pub stuck: u64,
     /// The fewest ticks any robot needs to reach the target in this world, moving obstacles
     /// ignored (for a moving target: the shortest catch; unknown for a random one).
@@ -355,7 +358,7 @@ impl Operator {
         r.collisions += u64::from(outcome.collided);
         r.bumps += u64::from(outcome.bumped);
         r.detours += u64::from(matches!(decision, Decision::Detour { .. }));
-        r.stuck += u64::from(matches!(decision, Decision::Stuck { .. }));
+        r.stuck += u64::from(matches!(decision, Decision::Stuck { .. } | Decision::Boxed));
         r.reached = outcome.reached;
         if r.reached {
             r.extra_steps = r.shortest.map(|best| r.steps.saturating_sub(best));

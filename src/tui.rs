@@ -50,6 +50,8 @@ pub struct Start {
     pub lesson: Option<(String, Vec<crate::lesson::Cue>)>,
     /// The live run pauses once when it converges (`--no-pause-at-convergence` turns it off).
     pub pause_at_convergence: bool,
+    /// The operational stage runs in this world (`--operate-in`), checked to fit the maze.
+    pub operate_in: Option<Maze>,
 }
 
 /// Turns one terminal event into an action through the current mode's keymap and applies it;

@@ -96,9 +96,30 @@ fn each_dynamic_variant_is_harder_and_fits_its_maze() {
         let (wa, wb) = (World::new(&a).expect("world"), World::operational(&b).expect("world"));
         assert_eq!(experiment::check_fit(&wa, &wb), Ok(()));
         let r = learned_run(maze, dynamic);
+        if dynamic == "random-dynamic" {
+            // the new wall at (3, 0) cuts the learned route at its start, and plain Q-learning's
+            // table knows no way round it within a short detour: the robot is stuck
+            assert!(!r.reached && r.stuck > 0, "{r:?}");
+            continue;
+        }
         assert!(r.reached, "{maze} → {dynamic}: {r:?}");
         assert!(r.detours > 0, "the new walls are on the learned path: {maze} → {dynamic}: {r:?}");
     }
+}
+
+#[test]
+fn improved_q_learnings_wider_table_finds_the_way_round_where_plain_does_not() {
+    let mut t = Trainer::new(
+        &builtin("random"),
+        Params { algorithm: qmaze::learn::Algorithm::Improved, ..Params::default() },
+        1,
+    )
+    .expect("world");
+    t.train();
+    let op = World::operational(&builtin("random-dynamic")).expect("world");
+    let mut q = t.q().clone();
+    let r = operate::run(&op, &mut q, &Options::default(), &mut Xoshiro256PlusPlus::seed_from_u64(1));
+    assert!(r.reached && r.detours > 0, "{r:?}");
 }
 
 #[test]

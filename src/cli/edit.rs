@@ -74,6 +74,7 @@ pub fn run(args: &EditArgs) -> anyhow::Result<ExitCode> {
         compare: None,
         lesson: None,
         pause_at_convergence: true,
+        operate_in: None,
     };
     qmaze::tui::run(start, params, args.learn.seed, args.ascii, keys)?;
     Ok(ExitCode::SUCCESS)

@@ -29,6 +29,10 @@ pub struct TuiArgs {
     /// Run on when the live run converges (by default it pauses there once; `C` switches).
     #[arg(long)]
     pub no_pause_at_convergence: bool,
+    /// Operate in this harder world (`m`): a maze of the same size and target cells, such as
+    /// open-dynamic for open.
+    #[arg(long, value_name = "MAZE")]
+    pub operate_in: Option<String>,
     /// Key bindings file [default: $XDG_CONFIG_HOME/qmaze/keys.toml or ~/.config/qmaze/keys.toml, if present].
     #[arg(long, value_name = "FILE")]
     pub keys: Option<std::path::PathBuf>,
@@ -121,6 +125,17 @@ pub fn run(args: &TuiArgs) -> anyhow::Result<ExitCode> {
             Some(sides)
         }
     };
+    let operate_in = match &args.operate_in {
+        None => None,
+        Some(spec) => {
+            let (other, world) = qmaze::maze::presets::load_usable(spec)?;
+            let learned = qmaze::world::World::new(&loaded.maze)?;
+            qmaze::operate::experiment::check_fit(&learned, &qmaze::world::World::operational(&other)?)
+                .map_err(anyhow::Error::msg)?;
+            drop(world);
+            Some(other)
+        }
+    };
     let keys = keymap(args.keys.as_deref())?;
     need_terminal()?;
     let start = qmaze::tui::Start {
@@ -132,6 +147,7 @@ pub fn run(args: &TuiArgs) -> anyhow::Result<ExitCode> {
         compare,
         lesson: None,
         pause_at_convergence: !args.no_pause_at_convergence,
+        operate_in,
     };
     qmaze::tui::run(start, params, args.learn.seed, args.ascii, keys)?;
     Ok(ExitCode::SUCCESS)
@@ -157,6 +173,7 @@ fn run_lesson(args: &TuiArgs, path: &std::path::Path) -> anyhow::Result<ExitCode
         compare,
         lesson: Some((lesson.title.clone(), lesson.timeline.clone())),
         pause_at_convergence: false,
+        operate_in: None,
     };
     qmaze::tui::run(start, first, lesson.seed, args.ascii, keys)?;
     Ok(ExitCode::SUCCESS)

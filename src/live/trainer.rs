@@ -68,6 +68,11 @@ pub enum TrainerCmd {
     /// Learn on another maze: from scratch, or keeping the Q-table when `keep_q` and the new
     /// maze has as many states (an edited maze of the same shape).
     Maze { maze: Box<Maze>, keep_q: bool },
+    /// The operational stage runs in this world (a harder maze of the same size and target
+    /// cells), not in the maze learned on.
+    OperateIn(Box<Maze>),
+    /// Who drives in the operational stage: the learned policy or the potential field.
+    Driver(operate::Driver),
 }
 
 /// The two stages of the paper.
@@ -82,11 +87,16 @@ pub enum Stage {
 /// The operational stage, owned by the worker.
 struct Operating {
     op: Operator,
+    /// The world it runs in: the maze's own operational world, or the `OperateIn` one.
+    world: crate::world::World,
     q: QTable,
     rng: Xoshiro256PlusPlus,
     runs: u64,
     reached: u64,
     last: Option<operate::Run>,
+    /// The last finished run of the other driver, to set beside this one's.
+    other: Option<operate::Run>,
+    tick: Option<operate::Tick>,
 }
 
 /// One point of the learning curves: an episode's row of the CSV export.
@@ -139,6 +149,10 @@ pub struct Worker {
     trail: Vec<Pos>,
     rate: (Instant, u64, f64),
     operating: Option<Operating>,
+    /// The world the operational stage runs in, when it is not the maze learned on.
+    operate_in: Option<Maze>,
+    /// Who drives in the operational stage.
+    driver: operate::Driver,
     last_step: Option<super::step::StepView>,
     /// Where the run started and the rate changes since, for replays.
     log: crate::replay::Log,
@@ -193,6 +207,8 @@ impl Worker {
             trail: Vec::new(),
             rate: (Instant::now(), 0, 0.0),
             operating: None,
+            operate_in: None,
+            driver: operate::Driver::Learned,
             last_step: None,
         })
     }
@@ -356,16 +372,22 @@ impl Worker {
                 }
             }
             TrainerCmd::Stage(Stage::Learning) => self.operating = None,
-            TrainerCmd::Stage(Stage::Operational) => {
-                let world = self.trainer.world();
-                self.operating = Some(Operating {
-                    op: Operator::new(world, operate::Options::default()),
-                    q: self.trainer.q().clone(),
-                    rng: Xoshiro256PlusPlus::seed_from_u64(self.trainer.seed()),
-                    runs: 0,
-                    reached: 0,
-                    last: None,
-                });
+            TrainerCmd::Stage(Stage::Operational) => self.operate(),
+            TrainerCmd::OperateIn(maze) => {
+                self.operate_in = Some(*maze);
+                if self.operating.is_some() {
+                    self.operate();
+                }
+            }
+            TrainerCmd::Driver(driver) => {
+                self.driver = driver;
+                if self.operating.is_some() {
+                    let other = self.operating.as_ref().and_then(|o| o.last.clone());
+                    self.operate();
+                    if let Some(o) = self.operating.as_mut() {
+                        o.other = other;
+                    }
+                }
             }
             TrainerCmd::Speed(i) => {
                 self.speed = i.min(SPEEDS.len() - 1);
@@ -395,6 +417,24 @@ impl Worker {
         }
     }
 
+    /// Starts the operational stage afresh: the table learned so far, in the world it runs in.
+    fn operate(&mut self) {
+        let maze = self.operate_in.as_ref().unwrap_or(&self.maze);
+        let Ok(world) = crate::world::World::operational(maze) else { return };
+        let opts = operate::Options { driver: self.driver, ..operate::Options::default() };
+        self.operating = Some(Operating {
+            op: Operator::new(&world, opts),
+            world,
+            q: self.trainer.q().clone(),
+            rng: Xoshiro256PlusPlus::seed_from_u64(self.trainer.seed()),
+            runs: 0,
+            reached: 0,
+            last: None,
+            other: None,
+            tick: None,
+        });
+    }
+
     /// Up to `n` whole episodes of learning, timed as one batch, into the curves; a batch stops
     /// at a lesson's cue. `false` when a cue paused training.
     pub fn run_batch(&mut self, n: u64) -> bool {
@@ -418,12 +458,12 @@ impl Worker {
     pub fn step(&mut self) {
         self.ticks += 1;
         if let Some(o) = &mut self.operating {
-            let world = self.trainer.world();
-            if o.op.step(world, &mut o.q, &mut o.rng).is_none() || o.op.finished() {
+            o.tick = o.op.step(&o.world, &mut o.q, &mut o.rng);
+            if o.tick.is_none() || o.op.finished() {
                 o.runs += 1;
                 o.reached += u64::from(o.op.run().reached);
                 o.last = Some(o.op.run().clone());
-                o.op = Operator::new(world, operate::Options::default());
+                o.op.restart(&o.world);
             }
             return;
         }

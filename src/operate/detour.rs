@@ -75,8 +75,13 @@ impl Detour {
     }
 }
 
+/// The longest detour the robot plans, in moves: round an obstacle or a new wall, not a route
+/// of its own across the map (the table is what knows the way).
+pub const MAX_DETOUR: u32 = 12;
+
 /// The shortest detour from the robot's cell to a cell that meets `goal` (or the target),
-/// never through `blocked` nor a cell held now; `None` when there is none.
+/// never through `blocked` nor a cell held now, of at most [`MAX_DETOUR`] moves; `None` when
+/// there is none.
 pub(super) fn plan(world: &World, q: &QTable, st: &WorldState, blocked: u32, goal: Goal) -> Option<Detour> {
     const NONE: u32 = u32::MAX;
     let value = |c: u32| q.max(world.state_of(c, st.target.cell));
@@ -91,8 +96,11 @@ pub(super) fn plan(world: &World, q: &QTable, st: &WorldState, blocked: u32, goa
     // parent cell and the move from it, for every cell reached
     let mut from = vec![(NONE, 0u8); world.cells()];
     from[st.robot as usize] = (st.robot, 0);
-    let mut queue = std::collections::VecDeque::from([st.robot]);
-    while let Some(c) = queue.pop_front() {
+    let mut queue = std::collections::VecDeque::from([(st.robot, 0u32)]);
+    while let Some((c, depth)) = queue.pop_front() {
+        if depth == MAX_DETOUR {
+            continue;
+        }
         for m in 0..4 {
             let n = world.next(c, m);
             if n == c || n == blocked || from[n as usize].0 != NONE || world.blocked(st, n) {
@@ -110,7 +118,7 @@ pub(super) fn plan(world: &World, q: &QTable, st: &WorldState, blocked: u32, goa
                 moves.reverse();
                 return Some(Detour { moves, done: 0, rejoin: n, rejoin_at: world.pos(n) });
             }
-            queue.push_back(n);
+            queue.push_back((n, depth + 1));
         }
     }
     None

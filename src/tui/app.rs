@@ -105,6 +105,11 @@ pub struct App {
     pub message: Option<String>,
     /// Learning or operational.
     pub stage: Stage,
+    /// The world of the operational stage, when it is not the maze learned on: while
+    /// operating it is swapped into `maze` (so the screen draws it) and the learned maze here.
+    pub operate_in: Option<Maze>,
+    /// Who drives in the operational stage (`c` switches).
+    pub driver: crate::operate::Driver,
     /// Glyphs and colours.
     pub looks: Looks,
     /// The key bindings of every mode.
@@ -176,6 +181,8 @@ impl App {
             editor: None,
             message: None,
             stage: Stage::Learning,
+            operate_in: None,
+            driver: crate::operate::Driver::Learned,
             keymap: super::keymap::Keymap::default(),
             looks,
             screen: Size::new(120, 40),
@@ -276,9 +283,25 @@ impl App {
     fn update_live(&mut self, action: Action) -> Vec<Effect> {
         match action {
             Action::Quit => self.quit_asked(),
+            Action::Edit if self.stage == Stage::Operational => {
+                let m = self.keymap.of(super::keymap::KeyMode::Live).main_keys(Action::ToggleStage);
+                self.message = Some(format!("the editor edits the maze learned on: {m} goes back to it first"));
+                vec![]
+            }
             Action::Edit => {
                 self.open_editor();
                 vec![]
+            }
+            Action::Compare if self.stage == Stage::Operational => {
+                use crate::operate::Driver;
+                self.driver = if self.driver == Driver::Learned { Driver::Potential } else { Driver::Learned };
+                self.message = Some(match self.driver {
+                    Driver::Potential => String::from(
+                        "the potential field drives: the nearest free cell to the target, never a step away",
+                    ),
+                    Driver::Learned => String::from("the learned policy drives again"),
+                });
+                vec![Effect::Live(TrainerCmd::Driver(self.driver))]
             }
             Action::Compare => {
                 let other = crate::live::pair::counterpart(self.params);

@@ -168,6 +168,10 @@ fn initial(start: Start, params: Params, seed: u64, looks: Looks, keys: super::k
         app.pause_at_convergence = false;
         effects.push(Effect::Live(TrainerCmd::PauseAtConvergence(false)));
     }
+    if let Some(other) = start.operate_in {
+        effects.push(Effect::Live(TrainerCmd::OperateIn(Box::new(other.clone()))));
+        app.operate_in = Some(other);
+    }
     if let Some((_, cues)) = &app.lesson {
         effects.push(Effect::Live(TrainerCmd::Lesson(cues.clone())));
     }

@@ -285,7 +285,7 @@ fn header(app: &App, area: Rect, buf: &mut Buffer) {
     let speed = panels::rate_label(app.speed_per_sec());
     let mut spans = vec![
         Span::styled(" qmaze ", Style::default().add_modifier(Modifier::BOLD | Modifier::REVERSED)),
-        Span::raw(format!("  {} · {state} · {speed}", stage_name(app.stage))),
+        Span::raw(format!("  {}{} · {state} · {speed}", stage_name(app.stage), worlds(app))),
     ];
     if let Some(r) = app.snap.as_ref().and_then(|s| s.replay.as_ref()) {
         let of = r.len.map_or_else(String::new, |n| format!(" of {n}"));
@@ -305,6 +305,16 @@ fn header(app: &App, area: Rect, buf: &mut Buffer) {
     }
     let line = Line::from(spans);
     line.render(area, buf);
+}
+
+/// Both worlds, when the robot learns in one and operates in another.
+fn worlds(app: &App) -> String {
+    let Some(other) = &app.operate_in else { return String::new() };
+    let (learned, operated) = match app.stage {
+        crate::live::trainer::Stage::Learning => (&app.maze.name, &other.name),
+        crate::live::trainer::Stage::Operational => (&other.name, &app.maze.name),
+    };
+    format!(" · learns in {learned}, operates in {operated}")
 }
 
 fn stage_name(stage: crate::live::trainer::Stage) -> &'static str {

@@ -22,6 +22,20 @@ pub struct Operation {
     pub current: operate::Run,
     /// The last finished run.
     pub last: Option<operate::Run>,
+    /// The other driver's last finished run, when it has had one (`c` switches them).
+    pub other: Option<operate::Run>,
+    /// The last tick: what the robot sensed and did.
+    pub tick: Option<operate::Tick>,
+    /// Ticks over a perfect run to where the robot is (static target only).
+    pub extra: Option<u64>,
+    /// Who drives.
+    pub driver: operate::Driver,
+    /// The world it runs in.
+    pub world: String,
+    /// Ticks it waits for an obstacle before a detour.
+    pub patience: u32,
+    /// The grid's width (cells are numbered row by row).
+    pub width: u32,
 }
 
 /// What the UI draws: a copy of everything it shows, made by the trainer.
@@ -105,10 +119,9 @@ impl Worker {
         }
         let live = &self.trainer;
         let t = self.replay.as_ref().map_or(live, |r| r.trainer());
-        let world = t.world();
-        let st = match (&self.replay, &self.operating) {
-            (None, Some(o)) => o.op.state(),
-            _ => t.state(),
+        let (world, st) = match (&self.replay, &self.operating) {
+            (None, Some(o)) => (&o.world, o.op.state()),
+            _ => (t.world(), t.state()),
         };
         let (at, steps, _) = self.rate;
         let dt = at.elapsed().as_secs_f64();
@@ -175,6 +188,13 @@ impl Worker {
                 reached: o.reached,
                 current: o.op.run().clone(),
                 last: o.last.clone(),
+                other: o.other.clone(),
+                tick: o.tick,
+                extra: o.op.extra_so_far(),
+                driver: o.op.options().driver,
+                world: o.world.maze().name.clone(),
+                patience: o.op.options().patience,
+                width: crate::maze::to_u32(o.world.width()),
             }),
         }
     }

@@ -55,6 +55,10 @@ impl App {
             }
             Action::ToggleStage => {
                 self.stage = if self.stage == Stage::Learning { Stage::Operational } else { Stage::Learning };
+                if let Some(other) = self.operate_in.as_mut() {
+                    // the screen draws the world the robot is in
+                    std::mem::swap(&mut self.maze, other);
+                }
                 vec![TrainerCmd::Stage(self.stage)]
             }
             Action::CycleParts => self.cycle_parts(),

@@ -17,6 +17,11 @@ use crate::tui::view::panels::grouped;
 
 /// The step panel's area (when a step is shown) and the charts' area, in `area`.
 pub(super) fn step_and_charts(app: &App, area: Rect) -> (Option<Rect>, Rect) {
+    if let Some(lines) = operating_lines(app) {
+        let h = step::text_height(&lines, area.width, area.height.saturating_sub(5)).max(4).min(area.height);
+        let [panel, rest] = Layout::vertical([Constraint::Length(h), Constraint::Min(0)]).areas(area);
+        return (Some(panel), rest);
+    }
     match app.snap.as_ref().and_then(|s| s.step.as_ref()) {
         Some(st) => {
             // at least the move and the equation, even when the charts must give way
@@ -52,8 +57,20 @@ pub fn episode_at(app: &App, screen: Rect, col: u16, row: u16) -> Option<u64> {
     Some(episode.clamp(x.lo.max(1.0) as u64, x.hi as u64))
 }
 
+/// The operational stage's step panel, when it has made a tick.
+fn operating_lines(app: &App) -> Option<Vec<String>> {
+    let o = app.snap.as_ref()?.operation.as_ref()?;
+    o.tick?;
+    Some(crate::live::operating::lines(o, &app.maze.rewards))
+}
+
 pub(super) fn chart_panel(app: &App, area: Rect, buf: &mut Buffer) {
     let (panel, area) = step_and_charts(app, area);
+    if let (Some(panel), Some(lines)) = (panel, operating_lines(app)) {
+        let keys = app.keymap.of(crate::tui::keymap::KeyMode::Live);
+        let title = super::keys::hint(keys, &[(Action::Step, "next tick"), (Action::Episode, "whole run")]);
+        step::render_text(&lines, &format!("Operating · {}", title.replace(", ", " · ")), panel, buf);
+    }
     if let (Some(panel), Some(st)) = (panel, app.snap.as_ref().and_then(|s| s.step.as_ref())) {
         // the keys that step, from the keymap in force (the replay's when replaying)
         let title = if app.mode == crate::tui::mode::Mode::Replay {

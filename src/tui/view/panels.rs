@@ -12,6 +12,7 @@ use crate::learn::Algorithm;
 use crate::learn::qtable::best_of;
 use crate::live::trainer::{Snapshot, Stage};
 use crate::tui::app::App;
+use crate::tui::keymap::{Action, KeyMode};
 
 pub use crate::live::grouped;
 
@@ -120,12 +121,31 @@ fn visits_line(app: &App) -> String {
     }
 }
 
+fn other_driver(d: crate::operate::Driver) -> crate::operate::Driver {
+    match d {
+        crate::operate::Driver::Learned => crate::operate::Driver::Potential,
+        crate::operate::Driver::Potential => crate::operate::Driver::Learned,
+    }
+}
+
+/// A finished run of the operational stage, in a line.
+fn last_run_line(who: crate::operate::Driver, l: &crate::operate::Run) -> String {
+    let verdict = if l.reached { format!("reached in {}", l.steps) } else { format!("did not reach in {}", l.steps) };
+    let extra = l.extra_steps.map_or_else(String::new, |e| format!(", +{e}"));
+    format!(
+        "last {}: {verdict}{extra} · waits {} detours {} collisions {}",
+        who.name(),
+        l.waits,
+        l.detours,
+        l.collisions
+    )
+}
+
 pub(super) fn progress(app: &App, area: Rect, buf: &mut Buffer) {
     let lines = match app.snap.as_ref() {
         None => vec![Line::from("starting…")],
         Some(s) if s.operation.is_some() => {
             let o = s.operation.as_ref().expect("checked");
-            let c = &o.current;
             let mut lines = vec![
                 Line::from(format!(
                     "run {}   reached in {} of {} runs   {}",
@@ -134,17 +154,26 @@ pub(super) fn progress(app: &App, area: Rect, buf: &mut Buffer) {
                     grouped(o.runs),
                     measured_rate(app, s.steps_per_sec)
                 )),
-                Line::from(format!("this run: step {}, collisions {}, waits {}", c.steps, c.collisions, c.waits)),
+                Line::from(format!(
+                    "this run: step {} · {}",
+                    o.current.steps,
+                    crate::live::operating::counters_line(o)
+                )),
             ];
-            if let Some(l) = &o.last {
-                let verdict = if l.reached { "reached the target" } else { "did not reach the target" };
-                lines.push(Line::from(format!("last run: {verdict} in {} steps", l.steps)));
-                lines.push(Line::from(format!(
-                    "  collisions {}, waits {}, detours {}",
-                    l.collisions, l.waits, l.detours
-                )));
+            for (who, run) in [(o.driver, &o.last), (other_driver(o.driver), &o.other)] {
+                if let Some(l) = run {
+                    lines.push(Line::from(last_run_line(who, l)));
+                }
             }
-            lines.push(Line::from("the Q-table learned so far drives the robot; m goes back"));
+            let c = app.keymap.of(KeyMode::Live).main_keys(Action::Compare);
+            lines.push(Line::from(match o.driver {
+                crate::operate::Driver::Learned => {
+                    format!("the learned Q-table drives in {}; {c}: the potential field", o.world)
+                }
+                crate::operate::Driver::Potential => {
+                    format!("the potential field drives in {}; {c}: the learned table", o.world)
+                }
+            }));
             lines
         }
         Some(s) => {

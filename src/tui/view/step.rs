@@ -20,6 +20,29 @@ pub fn height(step: &StepView, width: u16, max: u16) -> u16 {
     ((main + replayed + usize::from(step.ended.is_some()) + 2) as u16).min(max)
 }
 
+/// Rows a panel of plain `lines` wants in `width` columns (borders included, long lines
+/// wrapped), at most `max`.
+#[must_use]
+pub fn text_height(lines: &[String], width: u16, max: u16) -> u16 {
+    let inner = usize::from(width.saturating_sub(2)).max(1);
+    let rows: usize = lines.iter().map(|l| l.chars().count().div_ceil(inner).max(1)).sum();
+    ((rows + 2) as u16).min(max)
+}
+
+/// Draws a panel of plain `lines`, the first bold, wrapped.
+pub fn render_text(lines: &[String], title: &str, area: Rect, buf: &mut Buffer) {
+    let bold = Style::default().add_modifier(Modifier::BOLD);
+    let text: Vec<Line> = lines
+        .iter()
+        .enumerate()
+        .map(|(i, l)| if i == 1 { Line::styled(l.clone(), bold) } else { Line::raw(l.clone()) })
+        .collect();
+    Paragraph::new(text)
+        .wrap(Wrap { trim: false })
+        .block(Block::bordered().title(format!(" {title} ")))
+        .render(area, buf);
+}
+
 /// Draws the panel; `title` says which keys step on (from the keymap).
 pub fn render(step: &StepView, title: &str, area: Rect, buf: &mut Buffer) {
     let bold = Style::default().add_modifier(Modifier::BOLD);

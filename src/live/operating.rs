@@ -1,0 +1,105 @@
+//! The operational stage's step panel, as text: what the robot sensed and did in the last tick,
+//! what the world did, and the run's counters.
+
+use crate::live::step::{arrow, num};
+use crate::live::trainer::snapshot::Operation;
+use crate::maze::Rewards;
+use crate::operate::{Decision, Driver, Tick};
+
+/// What the robot sensed and chose.
+#[must_use]
+pub fn decision_line(d: &Decision) -> String {
+    match *d {
+        Decision::Greedy { m, q } => format!("greedy move {} (Q {})", arrow(m), num(q)),
+        Decision::Wait { m, cell, patience: 0, .. } => {
+            format!("potential field: the nearer cell {cell} ({}) is held: waiting for it to pass", arrow(m))
+        }
+        Decision::Wait { m, cell, waited, patience } => {
+            format!("sensed obstacle at {cell} on the greedy move {}: waiting {waited} of {patience}", arrow(m))
+        }
+        Decision::Detour { blocked, cell, wall, took, q_blocked, q_took, moves, rejoin } => {
+            let what = match (wall, cell) {
+                (true, Some(c)) => format!("sensed a wall it did not learn at {c}"),
+                (true, None) => String::from("sensed the grid's edge"),
+                (false, Some(c)) => format!("obstacle still at {c}"),
+                (false, None) => String::from("blocked"),
+            };
+            format!(
+                "{what} on the greedy move {}: detour: next-best {} (Q {} vs {}), {moves} move{} round it to {rejoin}",
+                arrow(blocked),
+                arrow(took),
+                num(q_took),
+                num(q_blocked),
+                if moves == 1 { "" } else { "s" }
+            )
+        }
+        Decision::Detouring { m, k, moves, rejoin } => {
+            format!("detour move {k} of {moves}: {}, rejoining the learned path at {rejoin}", arrow(m))
+        }
+        Decision::Boxed => format!("no way round what blocks it within {} moves: waiting", crate::operate::MAX_DETOUR),
+        Decision::Descend { m, distance } => {
+            format!("potential field: {} to the free neighbour nearest the target ({distance} to go)", arrow(m))
+        }
+        Decision::Stuck { distance } => {
+            format!("potential field stuck in a local minimum: no free neighbour nearer the target than {distance}")
+        }
+    }
+}
+
+/// What the world did: a collision, the catch, or the reward.
+#[must_use]
+pub fn outcome_line(t: &Tick, rewards: &Rewards) -> String {
+    let o = &t.outcome;
+    if o.reached {
+        return format!("caught the target: reward {}", num(o.reward));
+    }
+    if o.collided {
+        return format!("collision with a moving obstacle: {}", num(rewards.collision));
+    }
+    if o.bumped {
+        return format!("bumped into a wall: reward {}", num(o.reward));
+    }
+    format!("reward {}", num(o.reward))
+}
+
+/// The run's counters.
+#[must_use]
+pub fn counters_line(o: &Operation) -> String {
+    let c = &o.current;
+    let extra = match (o.extra, c.shortest) {
+        (Some(e), Some(s)) => format!(" · extra steps {e} (shortest {s})"),
+        (None, Some(s)) => format!(" · shortest catch {s}"),
+        _ => String::new(),
+    };
+    let stuck =
+        if o.driver == Driver::Potential || c.stuck > 0 { format!(" · stuck {}", c.stuck) } else { String::new() };
+    format!("waits {} · detours {} · collisions {}{stuck}{extra}", c.waits, c.detours, c.collisions)
+}
+
+/// Every line of the panel, the tick's first.
+#[must_use]
+pub fn lines(o: &Operation, rewards: &Rewards) -> Vec<String> {
+    let mut out = Vec::new();
+    if let Some(t) = &o.tick {
+        out.push(format!(
+            "tick {}: robot {} → {}",
+            // a finished run starts again at once: its last tick is the last run's
+            match (&o.last, o.current.steps) {
+                (Some(l), 0) => l.steps,
+                _ => o.current.steps,
+            },
+            pos_of(o, t.outcome.from),
+            pos_of(o, t.outcome.to)
+        ));
+        out.push(decision_line(&t.decision));
+        out.push(outcome_line(t, rewards));
+    }
+    out.push(counters_line(o));
+    out
+}
+
+/// A cell's position, from the run's path (the world is not in the snapshot).
+fn pos_of(o: &Operation, cell: u32) -> String {
+    let width = o.width.max(1);
+    format!("({}, {})", cell % width, cell / width)
+}
