@@ -198,3 +198,25 @@ fn the_experiment_reads_back_and_does_not_depend_on_jobs() {
         assert_eq!(cells[4].parse::<f64>().expect("number"), row["reached"].as_f64().expect("number"));
     }
 }
+
+#[test]
+fn the_step_panel_says_what_the_robot_sensed_and_did() {
+    use qmaze::live::operating::{decision_line, outcome_line};
+    let mut t = Trainer::new(&builtin("parked"), Params::default(), 1).expect("world");
+    t.train();
+    let world = World::operational(&builtin("parked")).expect("world");
+    let mut q = t.q().clone();
+    let mut op = operate::Operator::new(&world, Options::default());
+    let mut rng = Xoshiro256PlusPlus::seed_from_u64(1);
+    let mut said = Vec::new();
+    while let Some(tick) = op.step(&world, &mut q, &mut rng) {
+        said.push(decision_line(&tick.decision));
+        said.push(outcome_line(&tick, &world.maze().rewards));
+    }
+    let has = |s: &str| said.iter().any(|l| l.contains(s));
+    assert!(has("sensed obstacle at (7, 8) on the greedy move ↓: waiting 1 of 2"), "{said:#?}");
+    assert!(has("waiting 2 of 2"));
+    assert!(has("obstacle still at (7, 8) on the greedy move ↓: detour: next-best"), "{said:#?}");
+    assert!(has("(Q 69.82 vs 92.63), 1 move round it to (6, 7)"), "{said:#?}");
+    assert!(has("caught the target"));
+}

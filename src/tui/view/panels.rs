@@ -132,13 +132,7 @@ fn other_driver(d: crate::operate::Driver) -> crate::operate::Driver {
 fn last_run_line(who: crate::operate::Driver, l: &crate::operate::Run) -> String {
     let verdict = if l.reached { format!("reached in {}", l.steps) } else { format!("did not reach in {}", l.steps) };
     let extra = l.extra_steps.map_or_else(String::new, |e| format!(", +{e}"));
-    format!(
-        "last {}: {verdict}{extra} · waits {} detours {} collisions {}",
-        who.name(),
-        l.waits,
-        l.detours,
-        l.collisions
-    )
+    format!("last {}: {verdict}{extra}, waits {} detours {} hits {}", who.name(), l.waits, l.detours, l.collisions)
 }
 
 pub(super) fn progress(app: &App, area: Rect, buf: &mut Buffer) {
@@ -155,9 +149,8 @@ pub(super) fn progress(app: &App, area: Rect, buf: &mut Buffer) {
                     measured_rate(app, s.steps_per_sec)
                 )),
                 Line::from(format!(
-                    "this run: step {} · {}",
-                    o.current.steps,
-                    crate::live::operating::counters_line(o)
+                    "now: step {}, waits {}, detours {}, hits {}",
+                    o.current.steps, o.current.waits, o.current.detours, o.current.collisions
                 )),
             ];
             for (who, run) in [(o.driver, &o.last), (other_driver(o.driver), &o.other)] {
@@ -168,10 +161,10 @@ pub(super) fn progress(app: &App, area: Rect, buf: &mut Buffer) {
             let c = app.keymap.of(KeyMode::Live).main_keys(Action::Compare);
             lines.push(Line::from(match o.driver {
                 crate::operate::Driver::Learned => {
-                    format!("the learned Q-table drives in {}; {c}: the potential field", o.world)
+                    format!("the learned table drives · {c}: potential field")
                 }
                 crate::operate::Driver::Potential => {
-                    format!("the potential field drives in {}; {c}: the learned table", o.world)
+                    format!("the potential field drives · {c}: learned table")
                 }
             }));
             lines
