@@ -62,10 +62,13 @@ impl Smoothness {
 /// any can be, else `stable` (a moving target's catch that settled longer than the shortest).
 #[must_use]
 pub fn settled_name(length: Option<usize>, shortest: Option<usize>) -> &'static str {
-    match (length, shortest) {
-        (Some(l), Some(s)) if l <= s => "converged",
-        _ => "stable",
-    }
+    if is_shortest(length, shortest) { "converged" } else { "stable" }
+}
+
+/// Whether a path of `length` moves is as short as any can be (both known).
+#[must_use]
+pub fn is_shortest(length: Option<usize>, shortest: Option<usize>) -> bool {
+    matches!((length, shortest), (Some(l), Some(s)) if l <= s)
 }
 
 impl std::fmt::Display for Smoothness {

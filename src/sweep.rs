@@ -101,6 +101,22 @@ pub fn jobs_for(jobs: usize, runs: u64) -> usize {
     asked.min(cores).min(usize::try_from(runs).unwrap_or(usize::MAX)).max(1)
 }
 
+/// `run(k)` for every `k` in `0..runs`, on [`jobs_for`]`(jobs, runs)` threads, the results in
+/// the order of `k` (so they do not depend on the threads); the first error, if any. The outer
+/// error: the threads could not start.
+///
+/// # Errors
+/// The thread pool cannot start.
+pub fn in_order<T: Send, E: Send>(
+    jobs: usize,
+    runs: u64,
+    run: impl Fn(u64) -> Result<T, E> + Sync,
+) -> Result<Result<Vec<T>, E>, String> {
+    use rayon::prelude::*;
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(jobs_for(jobs, runs)).build().map_err(|e| e.to_string())?;
+    Ok(pool.install(|| (0..runs).into_par_iter().map(&run).collect()))
+}
+
 /// Runs the sweep: every (α, γ) over seeds `1..=seeds`, on `jobs` threads (0: all cores), at
 /// most one a core and one a run ([`jobs_for`]).
 ///
@@ -130,25 +146,17 @@ pub fn run_with_progress(
     jobs: usize,
     done: &(dyn Fn() + Sync),
 ) -> Result<Sweep, SweepError> {
-    use rayon::prelude::*;
     crate::world::World::new(maze)?;
     let cells: Vec<(f64, f64)> = gammas.iter().flat_map(|&g| alphas.iter().map(move |&a| (a, g))).collect();
     let seeds = seeds.max(1);
-    let jobs = jobs_for(jobs, cells.len() as u64 * seeds);
-    let pool =
-        rayon::ThreadPoolBuilder::new().num_threads(jobs).build().map_err(|e| SweepError::Pool(e.to_string()))?;
-    let runs: Vec<Report> = pool.install(|| {
-        (0..cells.len() as u64 * seeds)
-            .into_par_iter()
-            .map(|k| {
-                let (alpha, gamma) = cells[(k / seeds) as usize];
-                let params = Params { alpha, gamma, ..base };
-                let report = Trainer::new(maze, params, k % seeds + 1).map(|mut t| t.train());
-                done();
-                report
-            })
-            .collect::<Result<_, _>>()
-    })?;
+    let runs: Vec<Report> = in_order(jobs, cells.len() as u64 * seeds, |k| {
+        let (alpha, gamma) = cells[(k / seeds) as usize];
+        let params = Params { alpha, gamma, ..base };
+        let report = Trainer::new(maze, params, k % seeds + 1).map(|mut t| t.train());
+        done();
+        report
+    })
+    .map_err(SweepError::Pool)??;
     let cells = cells.iter().zip(runs.chunks(seeds as usize)).map(|(&(a, g), r)| summarise(a, g, r)).collect();
     Ok(Sweep {
         maze: maze.name.clone(),

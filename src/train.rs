@@ -395,8 +395,7 @@ impl Trainer {
         let shape = path.as_ref().map(|p| (p.len() - 1, plan::turns(p)));
         let shortest = c.baseline.map(|b| b.shortest);
         // a static target's stop is a shortest path; a moving target's only when it is the shortest catch
-        let converged =
-            stable && (c.eval.is_none() || crate::metrics::settled_name(shape.map(|s| s.0), shortest) == "converged");
+        let converged = stable && (c.eval.is_none() || crate::metrics::is_shortest(shape.map(|s| s.0), shortest));
         let fewest = c.baseline.map(|b| b.fewest_turns).filter(|&f| f != usize::MAX);
         let p = &c.params;
         Report {

@@ -90,12 +90,7 @@ pub fn run(args: &OperateArgs) -> anyhow::Result<ExitCode> {
     let (maze, learned) = presets::load_usable(&args.maze)?;
     let world = match &args.operate_in {
         None => World::operational(&maze)?,
-        Some(spec) => {
-            let (other, _) = presets::load_usable(spec)?;
-            let world = World::operational(&other)?;
-            experiment::check_fit(&learned, &world).map_err(anyhow::Error::msg)?;
-            world
-        }
+        Some(spec) => operate_in(spec, &learned)?.1,
     };
     let driver = if args.baseline.is_some() { Driver::Potential } else { Driver::Learned };
     let mut q = match (&args.q, driver) {
@@ -140,6 +135,17 @@ pub fn run(args: &OperateArgs) -> anyhow::Result<ExitCode> {
         out!("  path: {}\n", path.join(" "));
     }
     Ok(ExitCode::SUCCESS)
+}
+
+/// The harder world `spec` names (`--operate-in`), checked to fit the world learned in.
+///
+/// # Errors
+/// A bad maze, or one of another size or other target cells.
+pub fn operate_in(spec: &str, learned: &World) -> anyhow::Result<(qmaze::maze::Maze, World)> {
+    let (other, _) = presets::load_usable(spec)?;
+    let world = World::operational(&other)?;
+    experiment::check_fit(learned, &world).map_err(anyhow::Error::msg)?;
+    Ok((other, world))
 }
 
 /// The experiment's rows as text in `format`.

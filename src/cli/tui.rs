@@ -127,14 +127,7 @@ pub fn run(args: &TuiArgs) -> anyhow::Result<ExitCode> {
     };
     let operate_in = match &args.operate_in {
         None => None,
-        Some(spec) => {
-            let (other, world) = qmaze::maze::presets::load_usable(spec)?;
-            let learned = qmaze::world::World::new(&loaded.maze)?;
-            qmaze::operate::experiment::check_fit(&learned, &qmaze::world::World::operational(&other)?)
-                .map_err(anyhow::Error::msg)?;
-            drop(world);
-            Some(other)
-        }
+        Some(spec) => Some(super::operate::operate_in(spec, &qmaze::world::World::new(&loaded.maze)?)?.0),
     };
     let keys = keymap(args.keys.as_deref())?;
     need_terminal()?;

@@ -76,30 +76,20 @@ pub fn counters_line(o: &Operation) -> String {
     format!("waits {} · detours {} · collisions {}{stuck}{extra}", c.waits, c.detours, c.collisions)
 }
 
-/// Every line of the panel, the tick's first.
+/// Every line of the panel: what the robot sensed and chose first (a small screen shows at
+/// least that), then the tick's move and outcome, then the counters.
 #[must_use]
 pub fn lines(o: &Operation, rewards: &Rewards) -> Vec<String> {
     let mut out = Vec::new();
-    if let Some(t) = &o.tick {
-        out.push(format!(
-            "tick {}: robot {} → {}",
-            // a finished run starts again at once: its last tick is the last run's
-            match (&o.last, o.current.steps) {
-                (Some(l), 0) => l.steps,
-                _ => o.current.steps,
-            },
-            pos_of(o, t.outcome.from),
-            pos_of(o, t.outcome.to)
-        ));
+    if let (Some(t), Some((from, to))) = (&o.tick, o.moved) {
         out.push(decision_line(&t.decision));
-        out.push(outcome_line(t, rewards));
+        // a finished run starts again at once: its last tick is the last run's
+        let number = match (&o.last, o.current.steps) {
+            (Some(l), 0) => l.steps,
+            _ => o.current.steps,
+        };
+        out.push(format!("tick {number}: robot {from} → {to} · {}", outcome_line(t, rewards)));
     }
     out.push(counters_line(o));
     out
-}
-
-/// A cell's position, from the run's path (the world is not in the snapshot).
-fn pos_of(o: &Operation, cell: u32) -> String {
-    let width = o.width.max(1);
-    format!("({}, {})", cell % width, cell / width)
 }

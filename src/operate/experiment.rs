@@ -159,7 +159,6 @@ fn summarise(maze: &str, world: &str, learner: Learner, runs: &[Run]) -> Row {
 /// # Errors
 /// A broken built-in maze, or the threads cannot start.
 pub fn run(seeds: u64, jobs: usize, done: &(dyn Fn() + Sync)) -> Result<Vec<Row>, ExperimentError> {
-    use rayon::prelude::*;
     let seeds = seeds.max(1);
     let mut cases = Vec::new();
     for &(maze, dynamic) in WORLDS {
@@ -172,20 +171,13 @@ pub fn run(seeds: u64, jobs: usize, done: &(dyn Fn() + Sync)) -> Result<Vec<Row>
             }
         }
     }
-    let jobs = crate::sweep::jobs_for(jobs, cases.len() as u64 * seeds);
-    let pool =
-        rayon::ThreadPoolBuilder::new().num_threads(jobs).build().map_err(|e| ExperimentError::Pool(e.to_string()))?;
-    let runs: Vec<Run> = pool.install(|| {
-        (0..cases.len() as u64 * seeds)
-            .into_par_iter()
-            .map(|k| {
-                let (learned, _, op, learner) = &cases[(k / seeds) as usize];
-                let run = one(learned, op, *learner, k % seeds + 1);
-                done();
-                run
-            })
-            .collect::<Result<_, _>>()
-    })?;
+    let runs: Vec<Run> = crate::sweep::in_order(jobs, cases.len() as u64 * seeds, |k| {
+        let (learned, _, op, learner) = &cases[(k / seeds) as usize];
+        let run = one(learned, op, *learner, k % seeds + 1);
+        done();
+        run
+    })
+    .map_err(ExperimentError::Pool)??;
     Ok(cases
         .iter()
         .zip(runs.chunks(seeds as usize))

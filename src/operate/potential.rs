@@ -21,11 +21,11 @@ pub(super) fn decide(world: &World, st: &WorldState) -> (Decision, Option<usize>
             best = Some(key);
         }
     }
-    match best.map(|(held, d, m)| (d, m, held)) {
+    match best {
         None => (Decision::Stuck { distance: here }, None),
-        Some((_, m, true)) => {
+        Some((true, _, m)) => {
             (Decision::Wait { m, cell: world.pos(world.next(st.robot, m)), waited: 1, patience: 0 }, None)
         }
-        Some((distance, m, false)) => (Decision::Descend { m, distance }, Some(m)),
+        Some((false, distance, m)) => (Decision::Descend { m, distance }, Some(m)),
     }
 }

@@ -34,8 +34,8 @@ pub struct Operation {
     pub world: String,
     /// Ticks it waits for an obstacle before a detour.
     pub patience: u32,
-    /// The grid's width (cells are numbered row by row).
-    pub width: u32,
+    /// The last tick's move: the robot's cell before and after.
+    pub moved: Option<(Pos, Pos)>,
 }
 
 /// What the UI draws: a copy of everything it shows, made by the trainer.
@@ -194,7 +194,7 @@ impl Worker {
                 driver: o.op.options().driver,
                 world: o.world.maze().name.clone(),
                 patience: o.op.options().patience,
-                width: crate::maze::to_u32(o.world.width()),
+                moved: o.tick.map(|t| (o.world.pos(t.outcome.from), o.world.pos(t.outcome.to))),
             }),
         }
     }

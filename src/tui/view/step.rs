@@ -35,7 +35,7 @@ pub fn render_text(lines: &[String], title: &str, area: Rect, buf: &mut Buffer) 
     let text: Vec<Line> = lines
         .iter()
         .enumerate()
-        .map(|(i, l)| if i == 1 { Line::styled(l.clone(), bold) } else { Line::raw(l.clone()) })
+        .map(|(i, l)| if i == 0 { Line::styled(l.clone(), bold) } else { Line::raw(l.clone()) })
         .collect();
     Paragraph::new(text)
         .wrap(Wrap { trim: false })
