@@ -674,3 +674,48 @@ fn sweep_view_fills_in_as_cells_finish() {
     assert!(shown.contains("(13/70 done)") && shown.contains('…'), "pending cells show as such");
     snap!("sweep_view_open_seed1_120x40", t);
 }
+
+/// The operational stage on `maze` after learning to convergence, stepped until the last tick
+/// is one `is` accepts; the app shows that snapshot.
+fn operating_until(maze: &str, is: impl Fn(&crate::operate::Tick) -> bool) -> App {
+    let maze = presets::builtin(maze).expect("built in").expect("valid");
+    let mut w = Worker::new(maze.clone(), Params::default(), 1).expect("world");
+    for _ in 0..2000 {
+        w.apply(TrainerCmd::Episode);
+        if w.snapshot().converged_at.is_some() {
+            break;
+        }
+    }
+    let mut app = App::new(maze, Params::default(), 1, COLOR);
+    app.receive(Box::new(w.snapshot()));
+    app.update(Action::ToggleStage);
+    w.apply(TrainerCmd::Stage(crate::live::trainer::Stage::Operational));
+    for _ in 0..200 {
+        w.apply(TrainerCmd::Step);
+        let mut snap = w.snapshot();
+        let tick = snap.operation.as_ref().and_then(|o| o.tick);
+        if tick.as_ref().is_some_and(&is) {
+            snap.steps_per_sec = 0.0;
+            app.receive(Box::new(snap));
+            return app;
+        }
+    }
+    panic!("no such tick in 200");
+}
+
+#[test]
+fn operational_step_panel_at_a_wait_a_detour_a_collision_and_a_catch() {
+    use crate::operate::Decision;
+    let wait = operating_until("parked", |t| matches!(t.decision, Decision::Wait { waited: 1, .. }));
+    let shown = text(screen(&wait, 80, 24).backend().buffer());
+    assert!(shown.contains("waiting 1 of 2"), "80 x 24 shows the wait:\n{shown}");
+    snap!("operational_wait_parked_seed1_80x24", screen(&wait, 80, 24));
+    let detour = operating_until("parked", |t| matches!(t.decision, Decision::Detour { .. }));
+    snap!("operational_detour_parked_seed1_120x40", screen(&detour, 120, 40));
+    let hit = operating_until("crossing", |t| t.outcome.collided);
+    let shown = text(screen(&hit, 120, 40).backend().buffer());
+    assert!(shown.contains("collision with a"), "{shown}");
+    snap!("operational_collision_crossing_seed1_120x40", screen(&hit, 120, 40));
+    let catch = operating_until("parked", |t| t.outcome.reached);
+    snap!("operational_catch_parked_seed1_200x60", screen(&catch, 200, 60));
+}

@@ -142,12 +142,12 @@ pub(super) fn progress(app: &App, area: Rect, buf: &mut Buffer) {
             let o = s.operation.as_ref().expect("checked");
             let mut lines = vec![
                 Line::from(format!(
-                    "run {}   reached in {} of {} runs   {}",
+                    "run {}   reached in {} of {} runs",
                     grouped(o.runs + 1),
                     grouped(o.reached),
-                    grouped(o.runs),
-                    measured_rate(app, s.steps_per_sec)
+                    grouped(o.runs)
                 )),
+                Line::from(measured_rate(app, s.steps_per_sec)),
                 Line::from(format!(
                     "now: step {}, waits {}, detours {}, hits {}",
                     o.current.steps, o.current.waits, o.current.detours, o.current.collisions
