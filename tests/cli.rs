@@ -260,7 +260,22 @@ fn the_paper_report_names_every_table_and_cell_of_the_paper() {
         report.contains("**α = 1**")
             && report.contains("**Smooth paths**")
             && report.contains("**Improved against plain**")
+            && report.contains("**The operational stage**")
     );
+    // the second stage: a row for each learner in each paper maze and its harder world
+    let stage = report.split("## The operational stage").nth(1).expect("the operational stage's section");
+    for (maze, world) in qmaze::operate::experiment::WORLDS {
+        for w in [maze, world] {
+            for learner in ["q", "improved", "potential"] {
+                let row = stage.lines().find(|l| {
+                    let cells: Vec<&str> = l.split('|').map(str::trim).collect();
+                    cells.get(1..4) == Some(&[*maze, *w, learner][..])
+                });
+                let row = row.unwrap_or_else(|| panic!("{maze} in {w}, {learner}: a row"));
+                assert_eq!(row.split('|').nth(4).map(str::trim), Some("1"), "one run a seed: {row}");
+            }
+        }
+    }
     for t in qmaze::paper::tables() {
         for tag in ["q", "improved"] {
             let name = format!("report-{}-{tag}.svg", t.name.to_lowercase().replace(' ', ""));

@@ -80,8 +80,7 @@ pub struct OperateArgs {
 /// A bad maze or Q-table file, or worlds that do not fit each other.
 pub fn run(args: &OperateArgs) -> anyhow::Result<ExitCode> {
     if args.experiment {
-        let runs = (experiment::WORLDS.len() * 2 * experiment::Learner::ALL.len()) as u64 * args.seeds;
-        let bar = super::sweep::progress(runs);
+        let bar = super::sweep::progress(experiment::runs(args.seeds));
         let rows = experiment::run(args.seeds, args.jobs, &|| bar.inc(1))?;
         bar.finish_and_clear();
         out!("{}", render(&rows, args.format));

@@ -10,6 +10,7 @@ use clap::Args;
 use qmaze::learn::{Algorithm, Params};
 use qmaze::maze::presets;
 use qmaze::metrics::Smoothness;
+use qmaze::operate::experiment;
 use qmaze::paper::{self, SMOOTH_PAIRS, Table, Time};
 use qmaze::sweep::{self, Sweep};
 
@@ -93,7 +94,7 @@ fn capitalized(s: &str) -> String {
 }
 
 /// The report.
-fn report(runs: &[Rerun], args: &PaperArgs) -> String {
+fn report(runs: &[Rerun], operating: &[experiment::Row], args: &PaperArgs) -> String {
     let figs = args.out.as_deref().map(|o| figures(o, runs)).unwrap_or_default();
     let mut out = String::new();
     let _ = writeln!(out, "# The paper's α × γ experiments, rerun by qmaze\n");
@@ -117,11 +118,25 @@ fn report(runs: &[Rerun], args: &PaperArgs) -> String {
             }
         }
     }
-    conclusions(&mut out, runs);
+    operational_stage(&mut out, operating);
+    conclusions(&mut out, runs, operating);
     out
 }
 
-fn conclusions(out: &mut String, runs: &[Rerun]) {
+/// The paper's second stage: each learner operated in the maze it learned and in a harder one.
+fn operational_stage(out: &mut String, rows: &[experiment::Row]) {
+    let _ = writeln!(out, "## The operational stage\n");
+    let _ = writeln!(
+        out,
+        "Each learner learns in a paper maze (default parameters, seeds 1..{}), then drives its greedy policy there and in a harder world of the same size (`<maze>-dynamic`: more walls than in learning, and moving obstacles), waiting up to 2 ticks for an obstacle and then planning a detour of at most {} moves. The potential field learns nothing and heads for the free neighbour nearest the target. Rerun alone with `qmaze operate --experiment`.\n",
+        rows.first().map_or(0, |r| r.runs),
+        qmaze::operate::MAX_DETOUR
+    );
+    out.push_str(&super::operate::render(rows, super::sweep::Format::Markdown));
+    out.push('\n');
+}
+
+fn conclusions(out: &mut String, runs: &[Rerun], operating: &[experiment::Row]) {
     let _ = writeln!(out, "## The paper's conclusions, checked\n");
     // α = 1
     let at_one: Vec<&sweep::Cell> = runs
@@ -186,6 +201,37 @@ fn conclusions(out: &mut String, runs: &[Rerun]) {
         out,
         "- **Improved against plain** (the paper claims it faster, then finds Q faster in time): of the {both} cells where both converge, improved needs fewer environment steps in {fewer_steps} and less wall time in {faster}. Each of its steps costs 1 + 5 backups."
     );
+    operational_conclusion(out, operating);
+}
+
+/// The paper's claim for the second stage: the learned robot copes with a harder world, and the
+/// improved learner better than the plain one.
+fn operational_conclusion(out: &mut String, rows: &[experiment::Row]) {
+    let dynamic: Vec<&experiment::Row> = rows.iter().filter(|r| r.world != r.maze).collect();
+    let reached = |learner: &str| {
+        let of: Vec<f64> = dynamic.iter().filter(|r| r.learner == learner).map(|r| r.reached).collect();
+        if of.is_empty() { 0.0 } else { of.iter().sum::<f64>() / of.len() as f64 }
+    };
+    let per_world: Vec<String> = dynamic
+        .chunks(experiment::Learner::ALL.len())
+        .map(|c| {
+            let cells: Vec<String> = c.iter().map(|r| format!("{} {:.0} %", r.learner, r.reached)).collect();
+            format!("{}: {}", c[0].world, cells.join(", "))
+        })
+        .collect();
+    let (q, improved, potential) = (reached("q"), reached("improved"), reached("potential"));
+    let verdict = if improved > q {
+        "improved copes better than plain, as the paper says"
+    } else if improved < q {
+        "plain copes better than improved, against the paper"
+    } else {
+        "plain and improved cope alike"
+    };
+    let _ = writeln!(
+        out,
+        "- **The operational stage** (the paper: the learned robot avoids the new and moving obstacles): in the harder worlds the robot reaches the target in {q:.0} % of runs after plain Q-learning, {improved:.0} % after improved and {potential:.0} % with the potential field ({}); {verdict}.",
+        per_world.join("; ")
+    );
 }
 
 /// Runs every table for both learners and writes the report.
@@ -197,7 +243,9 @@ pub fn run(args: &PaperArgs) -> anyhow::Result<ExitCode> {
         qmaze::qfile::check_writable(path).with_context(|| format!("cannot write {}", path.display()))?;
     }
     let mut runs = Vec::new();
-    let total: u64 = paper::tables().iter().map(|t| (t.alphas.len() * t.gammas.len()) as u64 * args.seeds * 2).sum();
+    let total: u64 =
+        paper::tables().iter().map(|t| (t.alphas.len() * t.gammas.len()) as u64 * args.seeds * 2).sum::<u64>()
+            + experiment::runs(args.seeds);
     let bar = super::sweep::progress(total);
     for table in paper::tables() {
         let maze = presets::builtin(table.maze).context("a paper maze is built in")??;
@@ -209,8 +257,9 @@ pub fn run(args: &PaperArgs) -> anyhow::Result<ExitCode> {
         let (q, improved) = (sweep_of(Algorithm::Q)?, sweep_of(Algorithm::Improved)?);
         runs.push(Rerun { table, q, improved });
     }
+    let operating = experiment::run(args.seeds, args.jobs, &|| bar.inc(1))?;
     bar.finish_and_clear();
-    let text = report(&runs, args);
+    let text = report(&runs, &operating, args);
     match &args.out {
         None => out!("{text}"),
         Some(path) => {

@@ -153,6 +153,12 @@ fn summarise(maze: &str, world: &str, learner: Learner, runs: &[Run]) -> Row {
     }
 }
 
+/// The runs an experiment over `seeds` seeds makes (the calls of `done`).
+#[must_use]
+pub fn runs(seeds: u64) -> u64 {
+    (WORLDS.len() * 2 * Learner::ALL.len()) as u64 * seeds.max(1)
+}
+
 /// Runs the experiment over seeds `1..=seeds` on `jobs` threads (0: all cores); the rows do not
 /// depend on `jobs`. `done` is called after each run.
 ///
