@@ -265,8 +265,8 @@ fn steps(s: &str) -> Option<u64> {
 }
 
 /// Steps made over `secs` at the rung reached by `keys` from the default (100 steps/s), counted
-/// from the first step seen.
-fn steps_over(keys: &str, label: &str, secs: f64) -> u64 {
+/// from the first step seen, and the last screen.
+fn steps_over(keys: &str, label: &str, secs: f64) -> (u64, String) {
     let mut t = Term::spawn("--no-pause-at-convergence", &[], 120, 40);
     t.wait_for("the live screen", started);
     t.send(keys);
@@ -275,28 +275,32 @@ fn steps_over(keys: &str, label: &str, secs: f64) -> u64 {
     let first = t.wait_for("a first step", |s| steps(s).is_some_and(|n| n >= 1));
     let (s0, t0) = (steps(&first).expect("steps"), Instant::now());
     std::thread::sleep(Duration::from_secs_f64(secs).saturating_sub(t0.elapsed()));
-    let s1 = steps(&t.screen()).expect("steps");
+    let last = t.screen();
+    let s1 = steps(&last).expect("steps");
     t.send("q");
     t.wait_exit();
-    s1 - s0
+    (s1 - s0, last)
 }
 
 #[test]
 fn at_1_step_a_second_the_robot_makes_one_step_a_second() {
-    let n = steps_over("[[[[[", "· 1 step/s", 3.0);
+    let (n, last) = steps_over("[[[[[", "· 1 step/s", 3.0);
     assert!((1..=3).contains(&n), "{n} steps in 3 s at 1 step/s");
+    // the rate measured over a window that holds steps: a quarter second read 0 or 4 here
+    let measured = last.split(" (chosen: 1 step/s)").next().and_then(|l| l.rsplit('│').next()).unwrap_or_default();
+    assert!(["1 step/s", "2 steps/s"].contains(&measured.trim()), "measured {measured:?}");
 }
 
 #[test]
 fn at_10_steps_a_second_no_more_than_10_a_second() {
-    let n = steps_over("[[", "· 10 steps/s", 2.0);
+    let (n, _) = steps_over("[[", "· 10 steps/s", 2.0);
     // one step of slack for where the two readings of the screen fall
     assert!((1..=22).contains(&n), "{n} steps in 2 s at 10 steps/s");
 }
 
 #[test]
 fn a_fast_rung_never_runs_faster_than_its_label() {
-    let n = steps_over("]]", "· 1 000 steps/s", 2.0);
+    let (n, _) = steps_over("]]", "· 1 000 steps/s", 2.0);
     // slack for where the two readings of the screen fall (a frame and a snapshot each, about
     // 70 steps at this rung) and for the pace's first step; the old ladder ran 4 M steps/s here
     assert!((1..=2150).contains(&n), "{n} steps in 2 s at 1 000 steps/s");

@@ -125,9 +125,11 @@ impl Worker {
         };
         let (at, steps, _) = self.rate;
         let dt = at.elapsed().as_secs_f64();
-        if dt > 0.25 {
+        let now = self.ticks;
+        // a quarter second at speed; at a slow rung, long enough to hold a few steps (a quarter
+        // second holds 0 or 1 step at 1 step/s, which reads 0 or 4)
+        if dt > 2.0 || (dt > 0.25 && now.saturating_sub(steps) >= 4) {
             // every step the worker made: learning, operating or replaying
-            let now = self.ticks;
             self.rate = (Instant::now(), now, now.saturating_sub(steps) as f64 / dt);
         }
         let cells = world.cells();

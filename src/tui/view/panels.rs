@@ -5,7 +5,7 @@
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::text::Line;
-use ratatui::widgets::{Paragraph, Widget};
+use ratatui::widgets::{Paragraph, Widget, Wrap};
 
 use super::title;
 use crate::learn::Algorithm;
@@ -197,5 +197,8 @@ pub(super) fn progress(app: &App, area: Rect, buf: &mut Buffer) {
             ]
         }
     };
-    Paragraph::new(lines).block(title("Progress")).render(area, buf);
+    let p = Paragraph::new(lines).block(title("Progress"));
+    // the operational stage's lines of last runs are long and the panel has room below them
+    let operating = app.snap.as_ref().is_some_and(|s| s.operation.is_some());
+    if operating { p.wrap(Wrap { trim: false }) } else { p }.render(area, buf);
 }
