@@ -23,7 +23,7 @@ use std::process::ExitCode;
 use clap::{Args, Parser, Subcommand};
 
 use qmaze::learn::params::{self, check_alpha, check_unit};
-use qmaze::learn::{Algorithm, Epsilon, Improvements, Params, Shaping};
+use qmaze::learn::{Algorithm, Epsilon, Improvements, Params, PlanningOrder, Shaping};
 use qmaze::maze::presets;
 
 /// Q-learning for robot path planning, taught in the terminal.
@@ -103,6 +103,13 @@ pub struct LearnArgs {
     /// Improved: planning updates from memory per real step, 0 to 1000 (0 turns memory off).
     #[arg(long, default_value_t = Improvements::default().planning, value_parser = clap::value_parser!(u32).range(0..=1000))]
     pub planning: u32,
+    /// Improved: the order of the planning updates, random (Dyna-Q) or priority (prioritized
+    /// sweeping: the largest |TD error| first).
+    #[arg(long, default_value = "random", value_parser = parse_planning_order)]
+    pub planning_order: PlanningOrder,
+    /// Improved, priority order: queue a pair only when its |TD error| is above this, in [0, 1000].
+    #[arg(long, default_value_t = params::DEFAULT_PLANNING_THRESHOLD, value_parser = parse_threshold, allow_negative_numbers = true)]
+    pub planning_threshold: f64,
     /// Improved: keep α′ = α and γ′ = γ (no adaptive rates).
     #[arg(long)]
     pub no_adaptive: bool,
@@ -174,6 +181,8 @@ impl LearnArgs {
                 shaping: self.shaping,
                 planning: self.planning,
                 adaptive: !self.no_adaptive,
+                planning_order: self.planning_order,
+                planning_threshold: self.planning_threshold,
                 ..Improvements::default()
             },
         }
@@ -186,6 +195,14 @@ pub(crate) fn parse_algorithm(s: &str) -> Result<Algorithm, String> {
 
 fn parse_shaping(s: &str) -> Result<Shaping, String> {
     s.parse().map_err(|e: params::ParamError| e.0)
+}
+
+fn parse_planning_order(s: &str) -> Result<PlanningOrder, String> {
+    s.parse().map_err(|e: params::ParamError| e.0)
+}
+
+fn parse_threshold(s: &str) -> Result<f64, String> {
+    params::check_threshold(number(s)?).map_err(|e| e.0)
 }
 
 pub(crate) fn number(s: &str) -> Result<f64, String> {

@@ -12,7 +12,7 @@ pub mod sarsa;
 use rand::Rng;
 
 pub use improved::Improved;
-pub use params::{Algorithm, Epsilon, Improvements, ParamError, Params, Shaping};
+pub use params::{Algorithm, Epsilon, Improvements, ParamError, Params, PlanningOrder, Shaping};
 pub use q_learning::QLearning;
 pub use qtable::QTable;
 pub use sarsa::Sarsa;

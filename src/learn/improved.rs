@@ -16,17 +16,15 @@
 //!   the run (it depends on α, not on α′), so that shaping and backups discount alike and the
 //!   shaping stays potential-based (a γ′ varying per pair made the learned policy loop).
 
-use rand::{Rng, RngExt};
+pub mod memory;
+pub mod sweeping;
 
-use super::{Algorithm, Ctx, Improvements, Learner, QTable, Shaping, Transition, Update, backup};
+use rand::Rng;
+
+use super::{Algorithm, Ctx, Improvements, Learner, PlanningOrder, QTable, Shaping, Transition, Update, backup};
 use crate::world::World;
-
-#[derive(Debug, Clone, Copy, Default)]
-struct Remembered {
-    reward: f64,
-    s2: u32,
-    done: bool,
-}
+use memory::{Entry, Memory, NONE, Seen};
+use sweeping::Sweeping;
 
 /// One planning backup made from memory, for the step-through view.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -39,6 +37,17 @@ pub struct Replayed {
     pub old: f64,
     /// `Q(s, a)` after.
     pub new: f64,
+    /// Its |TD error| when it left the queue (prioritized planning).
+    pub priority: Option<f64>,
+}
+
+/// Prioritized planning's queue, as the step panel shows it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Queue {
+    /// Pairs queued.
+    pub len: usize,
+    /// The pair that leaves it next: its state, move and |TD error|.
+    pub next: Option<(usize, usize, f64)>,
 }
 
 /// Improved Q-learning. Its tables have one entry per `(s, a)`, like the Q-table.
@@ -46,9 +55,10 @@ pub struct Replayed {
 pub struct Improved {
     parts: Improvements,
     visits: Vec<[u32; 4]>,
-    model: Vec<[Remembered; 4]>,
-    /// `(s, a)` pairs in the model, as `4s + a`; reserved in full, so pushing never allocates.
-    seen: Vec<u32>,
+    /// The model of what each pair tried led to (empty without memory).
+    memory: Memory,
+    /// Prioritized planning's queue (`None`: uniform, or no memory).
+    sweeping: Option<Sweeping>,
     replayed: Vec<Replayed>,
     /// Manhattan distance from the robot to the target in each state (for shaping).
     distance: Vec<u32>,
@@ -73,13 +83,14 @@ impl Improved {
                 .collect()
         };
         let d_max = (world.width() + world.maze().height()) as f64;
+        let prioritized = memory && parts.planning_order == PlanningOrder::Priority;
         Self {
             weight_cap: world.rewards().step.abs() / (2.0 * d_max),
             distance,
             parts,
             visits: vec![[0; 4]; states],
-            model: if memory { vec![[Remembered::default(); 4]; states] } else { Vec::new() },
-            seen: Vec::with_capacity(if memory { states * 4 } else { 0 }),
+            memory: if memory { Memory::new(states) } else { Memory::default() },
+            sweeping: prioritized.then(|| Sweeping::new(states, parts.planning_threshold)),
             replayed: Vec::with_capacity(parts.planning as usize),
         }
     }
@@ -94,6 +105,17 @@ impl Improved {
     #[must_use]
     pub fn replayed(&self) -> &[Replayed] {
         &self.replayed
+    }
+
+    /// Prioritized planning's queue after the last step (`None` for uniform planning).
+    #[must_use]
+    pub fn queue(&self) -> Option<Queue> {
+        let sw = self.sweeping.as_ref()?;
+        let next = sw.top().map(|(slot, p)| {
+            let e = self.memory.entry(slot);
+            (e.s(), e.a(), p)
+        });
+        Some(Queue { len: sw.len(), next })
     }
 
     /// `(α′, γ′)` for a pair visited `n` times before.
@@ -131,14 +153,85 @@ impl Improved {
         }
     }
 
-    fn backup_one(&self, q: &mut QTable, s: usize, a: usize, r: Remembered, rates: (f64, f64)) -> Update {
-        let (alpha, gamma) = rates;
-        let s2 = r.s2 as usize;
-        let f = self.shaping(s, s2, r.done, gamma);
-        let next = if r.done { 0.0 } else { q.max(s2) };
-        let mut u = backup(q, s, a, r.reward + f, next, alpha, gamma);
-        u.shaping = f;
-        u
+    /// A backup's `(r + F, α′)` for `s → s2` after `seen.visits` visits, at the rates `(alpha, gamma)`.
+    fn numbers(&self, s: usize, s2: usize, done: bool, seen: &Seen, alpha: f64, gamma: f64) -> (f64, f64) {
+        let (a2, g2) = self.rates(seen.visits, alpha, gamma);
+        (seen.reward + self.shaping(s, s2, done, g2), a2)
+    }
+
+    /// Works the memory's numbers out again if α or γ changed since.
+    fn keep_up(&mut self, ctx: &Ctx<'_>) {
+        let mut memory = std::mem::take(&mut self.memory);
+        memory.keep_up(ctx.alpha, ctx.gamma, |e: &Entry, seen: &Seen| {
+            self.numbers(e.s(), e.s2(), e.done(), seen, ctx.alpha, ctx.gamma)
+        });
+        self.memory = memory;
+    }
+
+    /// The planning part of a step: backups replayed from memory, uniformly at random or by
+    /// priority; returns how many were made.
+    pub fn plan<R: Rng + ?Sized>(&mut self, q: &mut QTable, ctx: &Ctx<'_>, rng: &mut R) -> u32 {
+        self.replayed.clear();
+        if self.memory.is_empty() {
+            return 0;
+        }
+        self.keep_up(ctx);
+        let gamma = self.rates(0, ctx.alpha, ctx.gamma).1;
+        if self.sweeping.is_some() {
+            return self.sweep(q, gamma);
+        }
+        for _ in 0..self.parts.planning {
+            let e = *self.memory.entry(self.memory.draw(rng));
+            let (old, new) = replay(q, &e, gamma);
+            self.replayed.push(Replayed { s: e.s(), a: e.a(), old, new, priority: None });
+        }
+        self.parts.planning
+    }
+
+    /// Prioritized sweeping: up to `planning` backups, the largest |TD error| first.
+    fn sweep(&mut self, q: &mut QTable, gamma: f64) -> u32 {
+        let Some(sw) = self.sweeping.as_mut() else { return 0 };
+        let mut made = 0;
+        while made < self.parts.planning {
+            let Some((slot, p)) = sw.pop() else { break };
+            let e = *self.memory.entry(slot);
+            let before = q.max(e.s());
+            let (old, new) = replay(q, &e, gamma);
+            made += 1;
+            self.replayed.push(Replayed { s: e.s(), a: e.a(), old, new, priority: Some(p) });
+            // the pairs before it, if its value moved enough to matter to them (a change of
+            // V(s) moves their TD errors by γ times it); not the pair itself, as in Sutton and
+            // Barto (re-queueing its remainder (1 − α′)|δ| spent the budget on one pair)
+            if gamma * (q.max(e.s()) - before).abs() > sw.theta() {
+                queue_into(sw, &self.memory, q, e.s(), gamma);
+            }
+        }
+        made
+    }
+}
+
+/// A planning backup of entry `e` at discount `gamma`: `Q(s, a)` before and after.
+#[inline(always)]
+fn replay(q: &mut QTable, e: &Entry, gamma: f64) -> (f64, f64) {
+    let next = if e.done() { 0.0 } else { q.max(e.s2()) };
+    let u = backup(q, e.s(), e.a(), e.target, next, e.alpha, gamma);
+    (u.old, u.new)
+}
+
+/// Queues `slot` by its |TD error| now (or takes it out, below θ).
+fn queue(sw: &mut Sweeping, memory: &Memory, q: &QTable, slot: usize, gamma: f64) {
+    let e = memory.entry(slot);
+    let next = if e.done() { 0.0 } else { q.max(e.s2()) };
+    sw.set(slot, (e.target + gamma * next - q.get(e.s(), e.a())).abs());
+}
+
+/// Queues every remembered pair that leads into `state` (its value changed).
+fn queue_into(sw: &mut Sweeping, memory: &Memory, q: &QTable, state: usize, gamma: f64) {
+    let mut k = sw.first_into(state);
+    while k != NONE {
+        let after = sw.after(k);
+        queue(sw, memory, q, k as usize, gamma);
+        k = after;
     }
 }
 
@@ -150,31 +243,36 @@ impl Learner for Improved {
     fn learn<R: Rng + ?Sized>(&mut self, q: &mut QTable, t: &Transition, ctx: &Ctx<'_>, rng: &mut R) -> Update {
         let n = self.visits[t.s][t.a];
         self.visits[t.s][t.a] = n.saturating_add(1);
-        let seen = Remembered { reward: t.reward, s2: crate::maze::to_u32(t.s2), done: t.done };
-        let mut u = self.backup_one(q, t.s, t.a, seen, self.rates(n, ctx.alpha, ctx.gamma));
+        let rates = self.rates(n, ctx.alpha, ctx.gamma);
+        let f = self.shaping(t.s, t.s2, t.done, rates.1);
+        let before = q.max(t.s);
+        let next = if t.done { 0.0 } else { q.max(t.s2) };
+        let mut u = backup(q, t.s, t.a, t.reward + f, next, rates.0, rates.1);
+        u.shaping = f;
         self.replayed.clear();
         if self.parts.planning == 0 {
             return u;
         }
-        if self.visits[t.s][t.a] == 1 {
-            self.seen.push(crate::maze::to_u32(t.s * 4 + t.a));
+        self.keep_up(ctx);
+        let seen = Seen { reward: t.reward, visits: n };
+        let slot = self.memory.record(t.s, t.a, t.s2, t.done, seen, (t.reward + f, rates.0));
+        if let Some(sw) = self.sweeping.as_mut() {
+            sw.link(slot, (!t.done).then_some(t.s2));
+            queue(sw, &self.memory, q, slot, rates.1);
+            if rates.1 * (q.max(t.s) - before).abs() > sw.theta() {
+                queue_into(sw, &self.memory, q, t.s, rates.1);
+            }
         }
-        self.model[t.s][t.a] = seen;
-        for _ in 0..self.parts.planning {
-            let pair = self.seen[rng.random_range(0..self.seen.len())] as usize;
-            let (s, a) = (pair / 4, pair % 4);
-            let rates = self.rates(self.visits[s][a].saturating_sub(1), ctx.alpha, ctx.gamma);
-            let p = self.backup_one(q, s, a, self.model[s][a], rates);
-            self.replayed.push(Replayed { s, a, old: p.old, new: p.new });
-        }
-        u.backups += self.parts.planning;
+        u.backups += self.plan(q, ctx, rng);
         u
     }
 
     fn forget(&mut self) {
         self.visits.fill([0; 4]);
-        self.model.fill([Remembered::default(); 4]);
-        self.seen.clear();
+        self.memory.clear();
+        if let Some(sw) = self.sweeping.as_mut() {
+            sw.clear();
+        }
         self.replayed.clear();
     }
 }
@@ -218,5 +316,93 @@ mod tests {
         let radius = Improved::new(Improvements { shaping: Shaping::Radius, ..Improvements::default() }, &w);
         assert_eq!(radius.shaping(0, 1, false, 1.0), 0.5, "within 2 cells of the target");
         assert_eq!(radius.shaping(1, 0, false, 1.0), 0.0);
+    }
+
+    /// A corridor `S...G`: states 0 to 4 are its cells (the target does not move).
+    fn corridor() -> World {
+        let maze = crate::maze::format::parse("map = '''\nS...G\n'''", "t", "t").expect("valid");
+        World::new(&maze).expect("world")
+    }
+
+    #[test]
+    fn prioritized_sweeping_backs_up_in_the_hand_computed_order() {
+        use rand::SeedableRng;
+        let w = corridor();
+        let parts = Improvements {
+            shaping: Shaping::Off,
+            adaptive: false,
+            planning_order: PlanningOrder::Priority,
+            planning_threshold: 0.01,
+            ..Improvements::default()
+        };
+        let mut l = Improved::new(parts, &w);
+        let mut q = QTable::new(w.states());
+        let ctx = Ctx { world: &w, alpha: 1.0, gamma: 0.5, explore: crate::learn::Explore::new(0.0) };
+        let mut rng = rand::rngs::Xoshiro256PlusPlus::seed_from_u64(1);
+        let (left, right) = (2, 3);
+        // right, right, right, back left, right again, then right onto the target
+        let walk = [(0, right, 1), (1, right, 2), (2, right, 3), (3, left, 2), (2, right, 3)];
+        for (s, a, s2) in walk {
+            let t = Transition { s, a, reward: -1.0, s2, done: false };
+            let u = l.learn(&mut q, &t, &ctx, &mut rng);
+            assert_eq!(u.backups, 1, "nothing to sweep before the target: every value is -1 + 0.5 · 0");
+        }
+        let t = Transition { s: 3, a: right, reward: 100.0, s2: 4, done: true };
+        let u = l.learn(&mut q, &t, &ctx, &mut rng);
+        // V(3) goes 0 → 100, so (2, →) is queued with |δ| = −1 + 0.5 · 100 + 1 = 50; backed up
+        // to 49, V(2) queues the two pairs into 2, (3, ←) and (1, →), both 24.5 (the one linked
+        // last first); (1, →) to 23.5 queues (0, →) at 11.75; (3, ←) to 23.5 leaves V(3) at 100.
+        let order: Vec<(usize, usize, f64, f64)> =
+            l.replayed().iter().map(|r| (r.s, r.a, r.new, r.priority.expect("by priority"))).collect();
+        assert_eq!(
+            order,
+            vec![(2, right, 49.0, 50.0), (1, right, 23.5, 24.5), (3, left, 23.5, 24.5), (0, right, 10.75, 11.75)]
+        );
+        assert_eq!(u.backups, 1 + 4, "the queue ran dry before the 5 allowed");
+        assert_eq!(l.queue(), Some(Queue { len: 0, next: None }));
+    }
+
+    fn train_with(order: PlanningOrder, maze: &str, seed: u64) -> crate::metrics::Report {
+        let maze = crate::maze::presets::builtin(maze).expect("built in").expect("valid");
+        let mut p =
+            crate::learn::Params { algorithm: Algorithm::Improved, alpha: 0.3, gamma: 0.8, ..Default::default() };
+        p.improved.planning_order = order;
+        let mut t = crate::train::Trainer::new(&maze, p, seed).expect("world");
+        let r = t.train();
+        assert!(t.q().all_finite(), "{maze:?} {order:?}");
+        r
+    }
+
+    #[test]
+    fn each_order_gives_the_same_run_for_the_same_seed_and_converges_on_every_paper_maze() {
+        for order in PlanningOrder::ALL {
+            for maze in crate::maze::presets::PAPER {
+                let a = train_with(order, maze, 3);
+                assert!(a.converged, "{maze} {order:?}");
+                let b = train_with(order, maze, 3);
+                assert_eq!((a.episodes, a.steps, a.backups), (b.episodes, b.steps, b.backups), "{maze} {order:?}");
+            }
+        }
+        let (uniform, priority) =
+            (train_with(PlanningOrder::Random, "open", 3), train_with(PlanningOrder::Priority, "open", 3));
+        assert_ne!(uniform.steps, priority.steps, "the order changes the run");
+        assert!(priority.backups < uniform.backups, "sweeping spends fewer backups: {priority:?} {uniform:?}");
+    }
+
+    #[test]
+    fn a_change_of_rates_reworks_what_memory_replays() {
+        use rand::SeedableRng;
+        let w = corridor();
+        let mut l = Improved::new(Improvements { shaping: Shaping::Off, ..Improvements::default() }, &w);
+        let mut q = QTable::new(w.states());
+        let mut rng = rand::rngs::Xoshiro256PlusPlus::seed_from_u64(1);
+        let at = |alpha| Ctx { world: &w, alpha, gamma: 0.9, explore: crate::learn::Explore::new(0.0) };
+        let t = Transition { s: 0, a: 3, reward: -1.0, s2: 1, done: false };
+        l.learn(&mut q, &t, &at(0.5), &mut rng);
+        l.learn(&mut q, &t, &at(0.5), &mut rng);
+        // the pair's second visit: α′ = 0.5 + 0.5 / 2 at α 0.5, 0.2 + 0.8 / 2 at α 0.2
+        assert_eq!(l.memory.entry(0).alpha, 0.75);
+        l.plan(&mut q, &at(0.2), &mut rng);
+        assert!((l.memory.entry(0).alpha - 0.6).abs() < 1e-12);
     }
 }

@@ -66,6 +66,42 @@ impl std::str::FromStr for Algorithm {
     }
 }
 
+/// The order in which improved Q-learning's memory replays what it remembers.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum PlanningOrder {
+    /// Remembered pairs drawn uniformly at random (Dyna-Q).
+    #[default]
+    Random,
+    /// Prioritized sweeping: the pair with the largest |TD error| first, and the pairs leading
+    /// into a state whose value changed queued after it.
+    Priority,
+}
+
+impl PlanningOrder {
+    /// Both orders.
+    pub const ALL: [Self; 2] = [Self::Random, Self::Priority];
+
+    /// The name used on the command line and in output.
+    #[must_use]
+    pub const fn name(self) -> &'static str {
+        match self {
+            Self::Random => "random",
+            Self::Priority => "priority",
+        }
+    }
+}
+
+impl std::str::FromStr for PlanningOrder {
+    type Err = ParamError;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        Self::ALL
+            .into_iter()
+            .find(|a| a.name() == s)
+            .ok_or_else(|| ParamError(format!("unknown planning order {s:?}: use random or priority")))
+    }
+}
+
 /// The dynamic-reward part of improved Q-learning.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, Default)]
 #[serde(rename_all = "lowercase")]
@@ -118,6 +154,19 @@ pub struct Improvements {
     pub planning: u32,
     /// (c) α′ and γ′: `α′ = α + (1 − α)/(1 + n(s,a))`, `γ′ = max(γ, 1 − α)`.
     pub adaptive: bool,
+    /// The order of the planning backups.
+    #[serde(default)]
+    pub planning_order: PlanningOrder,
+    /// Prioritized planning queues a pair only when its |TD error| is above this (θ).
+    #[serde(default = "default_planning_threshold")]
+    pub planning_threshold: f64,
+}
+
+/// Default θ of prioritized planning.
+pub const DEFAULT_PLANNING_THRESHOLD: f64 = 1e-3;
+
+const fn default_planning_threshold() -> f64 {
+    DEFAULT_PLANNING_THRESHOLD
 }
 
 impl Default for Improvements {
@@ -129,6 +178,8 @@ impl Default for Improvements {
             radius_bonus: 0.5,
             planning: 5,
             adaptive: true,
+            planning_order: PlanningOrder::Random,
+            planning_threshold: DEFAULT_PLANNING_THRESHOLD,
         }
     }
 }
@@ -223,6 +274,18 @@ pub fn check_alpha(v: f64) -> Result<f64, ParamError> {
     if v > 0.0 && v <= 1.0 { Ok(v) } else { Err(ParamError(format!("alpha must be in (0, 1], got {v}"))) }
 }
 
+/// Checks that prioritized planning's threshold θ is in [0, 1000].
+///
+/// # Errors
+/// Out of range or not a number.
+pub fn check_threshold(v: f64) -> Result<f64, ParamError> {
+    if (0.0..=1000.0).contains(&v) {
+        Ok(v)
+    } else {
+        Err(ParamError(format!("planning threshold must be in [0, 1000], got {v}")))
+    }
+}
+
 /// Checks that a rate named `name` is in [0, 1].
 ///
 /// # Errors
@@ -255,6 +318,7 @@ impl Params {
         if self.improved.planning > 1000 {
             return Err(ParamError(format!("planning steps must be in [0, 1000], got {}", self.improved.planning)));
         }
+        check_threshold(self.improved.planning_threshold)?;
         Ok(())
     }
 
@@ -270,8 +334,14 @@ impl Params {
             ),
             Shaping::Radius => format!("radius, +{} within {} cells of the target", i.radius_bonus, i.radius),
         };
-        let memory =
-            if i.planning == 0 { "off".to_owned() } else { format!("{} planning updates per step", i.planning) };
+        let memory = match (i.planning, i.planning_order) {
+            (0, _) => "off".to_owned(),
+            (n, PlanningOrder::Random) => format!("{n} planning updates per step, drawn at random"),
+            (n, PlanningOrder::Priority) => format!(
+                "up to {n} planning updates per step, by priority (|TD error| above θ = {}, the pairs before a changed state queued)",
+                i.planning_threshold
+            ),
+        };
         let adaptive = if i.adaptive {
             "α′ = α + (1 − α)/(1 + n(s,a)), γ′ = max(γ, 1 − α)"
         } else {

@@ -17,6 +17,17 @@ pub struct Replay {
     pub old: f64,
     /// `Q(s, a)` after.
     pub new: f64,
+    /// Its |TD error| when it left the queue (prioritized planning).
+    pub priority: Option<f64>,
+}
+
+/// Prioritized planning's queue after a step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Queued {
+    /// Pairs queued.
+    pub len: usize,
+    /// The one that leaves next: its cell, move and |TD error|.
+    pub next: Option<(Pos, usize, f64)>,
 }
 
 /// One update with every number that went into it.
@@ -48,6 +59,8 @@ pub struct StepView {
     pub on_policy: bool,
     /// The planning backups of this step.
     pub replayed: Vec<Replay>,
+    /// Prioritized planning's queue after it (`None`: uniform planning, or none).
+    pub queue: Option<Queued>,
     /// The step ended the episode: at the target, or cut off.
     pub ended: Option<bool>,
 }
@@ -74,13 +87,16 @@ impl StepView {
         if o.reached {
             parts.push(("goal", rewards.goal));
         }
-        let replayed = match trainer.learner() {
-            AnyLearner::Improved(l) => l
-                .replayed()
-                .iter()
-                .map(|r| Replay { cell: world.pos(world.cells_of(r.s).0), action: r.a, old: r.old, new: r.new })
-                .collect(),
-            _ => Vec::new(),
+        let cell = |s: usize| world.pos(world.cells_of(s).0);
+        let (replayed, queue) = match trainer.learner() {
+            AnyLearner::Improved(l) => (
+                l.replayed()
+                    .iter()
+                    .map(|r| Replay { cell: cell(r.s), action: r.a, old: r.old, new: r.new, priority: r.priority })
+                    .collect(),
+                l.queue().map(|q| Queued { len: q.len, next: q.next.map(|(s, a, p)| (cell(s), a, p)) }),
+            ),
+            _ => (Vec::new(), None),
         };
         let (_, target) = world.cells_of(tick.s);
         Self {
@@ -98,6 +114,7 @@ impl StepView {
             update: tick.update,
             on_policy: matches!(trainer.learner(), AnyLearner::Sarsa(_)),
             replayed,
+            queue,
             ended: tick.episode_end.map(|_| o.reached),
         }
     }

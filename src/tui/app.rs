@@ -13,7 +13,7 @@ pub use picker::Picker;
 
 use ratatui::layout::Size;
 
-use crate::learn::Params;
+use crate::learn::{Params, PlanningOrder};
 use crate::maze::{Maze, Pos};
 
 use super::effect::{Effect, Outcome};
@@ -122,15 +122,16 @@ pub struct App {
 
 /// The combinations `p` steps through: (shaping, memory, adaptive rates), all on first, then
 /// each part off alone, then each part on alone, then none.
-pub const PARTS: [(bool, bool, bool); 8] = [
-    (true, true, true),
-    (false, true, true),
-    (true, false, true),
-    (true, true, false),
-    (true, false, false),
-    (false, true, false),
-    (false, false, true),
-    (false, false, false),
+pub const PARTS: [(bool, Option<PlanningOrder>, bool); 9] = [
+    (true, Some(PlanningOrder::Random), true),
+    (true, Some(PlanningOrder::Priority), true),
+    (false, Some(PlanningOrder::Random), true),
+    (true, None, true),
+    (true, Some(PlanningOrder::Random), false),
+    (true, None, false),
+    (false, Some(PlanningOrder::Random), false),
+    (false, None, true),
+    (false, None, false),
 ];
 
 /// Commands to the live run's trainer, as effects.

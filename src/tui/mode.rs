@@ -19,7 +19,7 @@ pub enum Mode {
     /// A replay on screen.
     Replay,
     /// The side-by-side view.
-    Compare(Compare),
+    Compare(Box<Compare>),
     /// The maze picker (over the live screen).
     Picker(Picker),
     /// The α × γ sweep view (over the live screen).

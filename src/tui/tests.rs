@@ -583,15 +583,16 @@ fn p_cycles_the_parts_of_improved_one_at_a_time() {
     let cmds = cmds(app.update(Action::CycleParts));
     assert_eq!(app.params.algorithm, Algorithm::Improved, "p switches to improved");
     assert!(
-        matches!(cmds.last(), Some(TrainerCmd::Improvements(i)) if i.shaping == crate::learn::Shaping::Off && i.planning == 5 && i.adaptive)
+        matches!(cmds.last(), Some(TrainerCmd::Improvements(i)) if i.shaping == crate::learn::Shaping::Potential && i.planning == 5 && i.planning_order == crate::learn::PlanningOrder::Priority && i.adaptive)
     );
     let mut seen = std::collections::HashSet::new();
-    for _ in 0..8 {
+    for _ in 0..9 {
         let i = app.params.improved;
-        seen.insert((i.shaping, i.planning, i.adaptive));
+        seen.insert((i.shaping, i.planning, i.planning_order, i.adaptive));
         app.update(Action::CycleParts);
     }
-    assert_eq!(seen.len(), 8, "every combination once");
+    assert_eq!(seen.len(), 9, "every combination once, and the memory by priority");
+    assert!(seen.contains(&(crate::learn::Shaping::Potential, 5, crate::learn::PlanningOrder::Priority, true)));
     let shown = text(screen(&app, 120, 40).backend().buffer());
     assert!(shown.contains("algorithm improved (shaping"), "the parts are on screen");
 }

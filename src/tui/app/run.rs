@@ -171,11 +171,12 @@ impl App {
         let p = &mut self.params;
         let defaults = crate::learn::Improvements::default();
         let i = &mut p.improved;
-        let now = (i.shaping != crate::learn::Shaping::Off, i.planning > 0, i.adaptive);
+        let now = (i.shaping != crate::learn::Shaping::Off, (i.planning > 0).then_some(i.planning_order), i.adaptive);
         let k = PARTS.iter().position(|&c| c == now).map_or(0, |k| (k + 1) % PARTS.len());
         let (shaping, memory, adaptive) = PARTS[k];
         i.shaping = if shaping { defaults.shaping } else { crate::learn::Shaping::Off };
-        i.planning = if memory { defaults.planning } else { 0 };
+        i.planning = if memory.is_some() { defaults.planning } else { 0 };
+        i.planning_order = memory.unwrap_or_default();
         i.adaptive = adaptive;
         p.algorithm = Algorithm::Improved;
         vec![TrainerCmd::Algorithm(Algorithm::Improved), TrainerCmd::Improvements(p.improved)]

@@ -21,7 +21,7 @@ impl App {
 
     /// Opens the side-by-side view of `params`, paused (the live run waits).
     pub fn open_compare(&mut self, params: [Params; 2]) -> Vec<Effect> {
-        self.mode = Mode::Compare(Compare { params, snap: None });
+        self.mode = Mode::Compare(Box::new(Compare { params, snap: None }));
         self.paused = true;
         vec![Effect::Live(TrainerCmd::SetPaused(true)), Effect::StartPair(params)]
     }

@@ -62,6 +62,41 @@ fn improved_steps_list_their_planning_backups() {
 }
 
 #[test]
+fn prioritized_steps_show_the_queue_and_each_backups_td_error() {
+    let mut params =
+        Params { algorithm: crate::learn::Algorithm::Improved, alpha: 0.3, gamma: 0.8, ..Params::default() };
+    params.improved.planning_order = crate::learn::PlanningOrder::Priority;
+    // the first step of an episode whose planning backs up several pairs
+    let (mut worker, _) = stepped("open", params, 0, 0, 1);
+    let mut steps = 0;
+    let st = loop {
+        worker.apply(TrainerCmd::Step);
+        steps += 1;
+        let snap = worker.snapshot();
+        let st = snap.step.clone().expect("a step");
+        if st.replayed.len() >= 3 {
+            break st;
+        }
+        assert!(steps < 5000, "some step sweeps");
+    };
+    let q = st.queue.expect("prioritized planning has a queue");
+    let p: Vec<f64> = st.replayed.iter().map(|r| r.priority.expect("by priority")).collect();
+    assert!(p.iter().all(|&p| p > params.improved.planning_threshold), "{p:?}");
+    assert_eq!(st.update.backups as usize, 1 + st.replayed.len());
+    let (_, app) = stepped("open", params, 0, steps, 1);
+    assert_eq!(step_of(&app).replayed, st.replayed, "the same seed, the same sweep");
+    let t = screen(&app, 120, 40);
+    let shown = text(t.backend().buffer());
+    let head = format!("planning by priority: {} backups", st.replayed.len());
+    assert!(shown.contains(&head), "{shown}");
+    assert!(shown.contains("|δ|"), "{shown}");
+    if q.len > 0 {
+        assert!(shown.contains(&format!("{} queued, next Q(", q.len)), "{shown}");
+    }
+    snap!("../../../snapshots", "step_panel_priority_open_seed1_120x40", t);
+}
+
+#[test]
 fn n_runs_ten_episodes_and_running_fast_hides_the_panel() {
     let (mut worker, mut app) = stepped("close", Params::default(), 0, 1, 2);
     let cmds = cmds(app.update(Action::TenEpisodes));

@@ -63,9 +63,14 @@ pub(super) fn parameters(app: &App, area: Rect, buf: &mut Buffer) {
     let p = &app.params;
     let parts = match p.algorithm {
         Algorithm::Improved => format!(
-            " (shaping {}, memory {}, rates {})",
+            " (shaping {}, memory {}{}, rates {})",
             p.improved.shaping.name(),
             p.improved.planning,
+            if p.improved.planning > 0 && p.improved.planning_order == crate::learn::PlanningOrder::Priority {
+                " by priority"
+            } else {
+                ""
+            },
             if p.improved.adaptive { "adaptive" } else { "fixed" }
         ),
         _ => String::new(),

@@ -16,7 +16,8 @@ pub fn height(step: &StepView, width: u16, max: u16) -> u16 {
     let inner = usize::from(width.saturating_sub(2)).max(1);
     let rows = |text: &str| text.chars().count().div_ceil(inner).max(1);
     let main = rows(&step.equation()) + rows(&step.why()) + rows(&reward_line(step)) + rows(&step.next_line()) + 1;
-    let replayed = if step.replayed.is_empty() { 0 } else { step.replayed.len().min(6) + 1 };
+    let heading = usize::from(step.queue.is_some() || !step.replayed.is_empty());
+    let replayed = step.replayed.len().min(6) + heading;
     ((main + replayed + usize::from(step.ended.is_some()) + 2) as u16).min(max)
 }
 
@@ -62,11 +63,15 @@ pub fn render(step: &StepView, title: &str, area: Rect, buf: &mut Buffer) {
         Line::raw(reward_line(step)),
         Line::raw(step.next_line()),
     ];
-    if !step.replayed.is_empty() {
+    if let Some(q) = step.queue {
+        lines.push(Line::raw(queue_line(&q, step.replayed.len())));
+    } else if !step.replayed.is_empty() {
         lines.push(Line::raw(format!(
             "planning from memory: {} backups (highlighted on the maze)",
             step.replayed.len()
         )));
+    }
+    if !step.replayed.is_empty() {
         for r in step.replayed.iter().take(6) {
             let d = r.new - r.old;
             let change = if d == 0.0 {
@@ -74,8 +79,9 @@ pub fn render(step: &StepView, title: &str, area: Rect, buf: &mut Buffer) {
             } else {
                 format!("{}{}", if d < 0.0 { "" } else { "+" }, num(d))
             };
+            let why = r.priority.map_or_else(String::new, |p| format!(", |δ| {}", num(p)));
             lines.push(Line::raw(format!(
-                "  Q({}, {}) {} → {} ({change})",
+                "  Q({}, {}) {} → {} ({change}{why})",
                 r.cell,
                 arrow(r.action),
                 num(r.old),
@@ -101,4 +107,13 @@ fn reward_line(step: &StepView) -> String {
     let shaping = step.update.shaping;
     let shaped = if shaping == 0.0 { String::new() } else { format!("; shaping adds {}", num(shaping)) };
     format!("reward {} = {}{shaped}", num(total), parts.join(" + "))
+}
+
+/// Prioritized planning's line: the backups it made, and what is queued next.
+fn queue_line(q: &crate::live::step::Queued, made: usize) -> String {
+    let next = q.next.map_or_else(
+        || String::from("the queue is empty"),
+        |(cell, a, p)| format!("{} queued, next Q({cell}, {}) at |δ| {}", q.len, arrow(a), num(p)),
+    );
+    format!("planning by priority: {made} backups, the largest |δ| first (highlighted); {next}")
 }
