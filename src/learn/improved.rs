@@ -64,6 +64,10 @@ pub struct Improved {
     distance: Vec<u32>,
     /// `|step| / (2 d_max)`: the shaping weight's cap is this over `1 − γ′`.
     weight_cap: f64,
+    /// Nothing in the world moves: what a pair led to once it always leads to.
+    exact: bool,
+    /// The bits of the last γ′ and the shaping weight at it (a division a step saved).
+    weight: (u64, f64),
 }
 
 impl Improved {
@@ -92,6 +96,8 @@ impl Improved {
             memory: if memory { Memory::new(states) } else { Memory::default() },
             sweeping: prioritized.then(|| Sweeping::new(states, parts.planning_threshold)),
             replayed: Vec::with_capacity(parts.planning as usize),
+            exact: !world.is_dynamic(),
+            weight: (u64::MAX, 0.0),
         }
     }
 
@@ -139,7 +145,7 @@ impl Improved {
         match self.parts.shaping {
             Shaping::Off => 0.0,
             Shaping::Potential => {
-                let w = self.shaping_weight(gamma);
+                let w = if self.weight.0 == gamma.to_bits() { self.weight.1 } else { self.shaping_weight(gamma) };
                 let next = if done { 0.0 } else { -w * f64::from(self.distance[s2]) };
                 gamma * next + w * f64::from(self.distance[s])
             }
@@ -161,6 +167,9 @@ impl Improved {
 
     /// Works the memory's numbers out again if α or γ changed since.
     fn keep_up(&mut self, ctx: &Ctx<'_>) {
+        if self.memory.is_for(ctx.alpha, ctx.gamma) {
+            return;
+        }
         let mut memory = std::mem::take(&mut self.memory);
         memory.keep_up(ctx.alpha, ctx.gamma, |e: &Entry, seen: &Seen| {
             self.numbers(e.s(), e.s2(), e.done(), seen, ctx.alpha, ctx.gamma)
@@ -194,7 +203,13 @@ impl Improved {
         let mut made = 0;
         while made < self.parts.planning {
             let Some((slot, p)) = sw.pop() else { break };
-            let e = *self.memory.entry(slot);
+            let mut e = *self.memory.entry(slot);
+            if self.exact {
+                // nothing moves, so the model is exact: its target is taken in full, as
+                // prioritized sweeping does in a deterministic task (α′ needs repeats that
+                // would only converge on the same number: twice the backups, measured)
+                e.alpha = 1.0;
+            }
             let before = q.max(e.s());
             let (old, new) = replay(q, &e, gamma);
             made += 1;
@@ -227,10 +242,14 @@ fn queue(sw: &mut Sweeping, memory: &Memory, q: &QTable, slot: usize, gamma: f64
 
 /// Queues every remembered pair that leads into `state` (its value changed).
 fn queue_into(sw: &mut Sweeping, memory: &Memory, q: &QTable, state: usize, gamma: f64) {
+    // every one of them leads into `state` and not to the episode's end
+    let next = gamma * q.max(state);
     let mut k = sw.first_into(state);
     while k != NONE {
+        let e = memory.entry(k as usize);
+        let p = (e.target + next - q.get(e.s(), e.a())).abs();
         let after = sw.after(k);
-        queue(sw, memory, q, k as usize, gamma);
+        sw.set(k as usize, p);
         k = after;
     }
 }
@@ -244,6 +263,9 @@ impl Learner for Improved {
         let n = self.visits[t.s][t.a];
         self.visits[t.s][t.a] = n.saturating_add(1);
         let rates = self.rates(n, ctx.alpha, ctx.gamma);
+        if self.weight.0 != rates.1.to_bits() {
+            self.weight = (rates.1.to_bits(), self.shaping_weight(rates.1));
+        }
         let f = self.shaping(t.s, t.s2, t.done, rates.1);
         let before = q.max(t.s);
         let next = if t.done { 0.0 } else { q.max(t.s2) };

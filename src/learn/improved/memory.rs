@@ -127,6 +127,12 @@ impl Memory {
         rng.random_range(0..self.entries.len())
     }
 
+    /// The entries' numbers are worked out for the rates `(alpha, gamma)`.
+    #[must_use]
+    pub fn is_for(&self, alpha: f64, gamma: f64) -> bool {
+        self.rates == Some((alpha.to_bits(), gamma.to_bits()))
+    }
+
     /// Works every entry's numbers out again if the rates are not `(alpha, gamma)`: `numbers`
     /// gives `(r + F, α′)` of an entry from what it was worked out from.
     pub fn keep_up(&mut self, alpha: f64, gamma: f64, numbers: impl Fn(&Entry, &Seen) -> (f64, f64)) {
