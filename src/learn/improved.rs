@@ -64,8 +64,6 @@ pub struct Improved {
     distance: Vec<u32>,
     /// `|step| / (2 d_max)`: the shaping weight's cap is this over `1 − γ′`.
     weight_cap: f64,
-    /// Nothing in the world moves: what a pair led to once it always leads to.
-    exact: bool,
     /// The bits of the last γ′ and the shaping weight at it (a division a step saved).
     weight: (u64, f64),
 }
@@ -96,7 +94,6 @@ impl Improved {
             memory: if memory { Memory::new(states) } else { Memory::default() },
             sweeping: prioritized.then(|| Sweeping::new(states, parts.planning_threshold)),
             replayed: Vec::with_capacity(parts.planning as usize),
-            exact: !world.is_dynamic(),
             weight: (u64::MAX, 0.0),
         }
     }
@@ -203,13 +200,7 @@ impl Improved {
         let mut made = 0;
         while made < self.parts.planning {
             let Some((slot, p)) = sw.pop() else { break };
-            let mut e = *self.memory.entry(slot);
-            if self.exact {
-                // nothing moves, so the model is exact: its target is taken in full, as
-                // prioritized sweeping does in a deterministic task (α′ needs repeats that
-                // would only converge on the same number: twice the backups, measured)
-                e.alpha = 1.0;
-            }
+            let e = *self.memory.entry(slot);
             let before = q.max(e.s());
             let (old, new) = replay(q, &e, gamma);
             made += 1;

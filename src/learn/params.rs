@@ -338,7 +338,7 @@ impl Params {
             (0, _) => "off".to_owned(),
             (n, PlanningOrder::Random) => format!("{n} planning updates per step, drawn at random"),
             (n, PlanningOrder::Priority) => format!(
-                "up to {n} planning updates per step, by priority (|TD error| above θ = {}, the pairs before a changed state queued; α = 1 where nothing moves)",
+                "up to {n} planning updates per step, by priority (|TD error| above θ = {}, the pairs before a changed state queued)",
                 i.planning_threshold
             ),
         };
