@@ -23,8 +23,9 @@ use std::process::ExitCode;
 use clap::{Args, Parser, Subcommand};
 
 use qmaze::learn::params::{self, check_alpha, check_unit};
-use qmaze::learn::{Algorithm, Epsilon, Improvements, Params, PlanningOrder, Shaping};
+use qmaze::learn::{Algorithm, Epsilon, Improvements, Params, PlanningOrder, Shaping, Until};
 use qmaze::maze::presets;
+use qmaze::maze::reading::Reading;
 
 /// Q-learning for robot path planning, taught in the terminal.
 #[derive(Debug, Parser)]
@@ -113,6 +114,17 @@ pub struct LearnArgs {
     /// Improved: keep α′ = α and γ′ = γ (no adaptive rates).
     #[arg(long)]
     pub no_adaptive: bool,
+    /// The reward reading: step-cost (−1 a step, −1 a bump, +100 at the target) or sparse
+    /// (0 a step, −1 a bump, +100 at the target) [default: the maze file's rewards].
+    #[arg(long, value_parser = parse_reading)]
+    pub rewards: Option<Reading>,
+    /// When learning stops: shortest (the greedy path is a shortest path) or stable (the greedy
+    /// path reaches the target and stays the same, whatever its length).
+    #[arg(long, default_value = "shortest", value_parser = parse_until)]
+    pub until: Until,
+    /// Episodes running the stopping rule must hold, 1 to 10 000.
+    #[arg(long, default_value_t = qmaze::metrics::CONVERGED_AFTER, value_parser = clap::value_parser!(u32).range(1..=10_000))]
+    pub stable_episodes: u32,
 }
 
 impl LearnArgs {
@@ -185,8 +197,25 @@ impl LearnArgs {
                 planning_threshold: self.planning_threshold,
                 ..Improvements::default()
             },
+            until: self.until,
+            stable_episodes: self.stable_episodes,
         }
     }
+
+    /// `maze` with the rewards of `--rewards`, if given.
+    #[must_use]
+    pub fn rewarded(&self, maze: qmaze::maze::Maze) -> qmaze::maze::Maze {
+        with_reading(maze, self.rewards)
+    }
+}
+
+/// `maze` with the rewards of `reading`, if any.
+#[must_use]
+pub fn with_reading(mut maze: qmaze::maze::Maze, reading: Option<Reading>) -> qmaze::maze::Maze {
+    if let Some(r) = reading {
+        maze.rewards = r.rewards();
+    }
+    maze
 }
 
 pub(crate) fn parse_algorithm(s: &str) -> Result<Algorithm, String> {
@@ -194,6 +223,14 @@ pub(crate) fn parse_algorithm(s: &str) -> Result<Algorithm, String> {
 }
 
 fn parse_shaping(s: &str) -> Result<Shaping, String> {
+    s.parse().map_err(|e: params::ParamError| e.0)
+}
+
+pub(crate) fn parse_reading(s: &str) -> Result<Reading, String> {
+    s.parse()
+}
+
+pub(crate) fn parse_until(s: &str) -> Result<Until, String> {
     s.parse().map_err(|e: params::ParamError| e.0)
 }
 

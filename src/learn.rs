@@ -12,7 +12,7 @@ pub mod sarsa;
 use rand::Rng;
 
 pub use improved::Improved;
-pub use params::{Algorithm, Epsilon, Improvements, ParamError, Params, PlanningOrder, Shaping};
+pub use params::{Algorithm, Epsilon, Improvements, ParamError, Params, PlanningOrder, Shaping, Until};
 pub use q_learning::QLearning;
 pub use qtable::QTable;
 pub use sarsa::Sarsa;
@@ -25,6 +25,8 @@ use crate::world::World;
 pub struct Explore {
     epsilon: f64,
     threshold: u64,
+    /// Equal best moves are drawn at random (else the first is taken).
+    random_ties: bool,
 }
 
 impl Explore {
@@ -35,7 +37,18 @@ impl Explore {
         // u64::MAX as f64 rounds to 2^64; the cast saturates, which is what ε = 1 needs
         #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss, clippy::cast_precision_loss)]
         let threshold = (e * u64::MAX as f64) as u64;
-        Self { epsilon: e, threshold }
+        Self { epsilon: e, threshold, random_ties: false }
+    }
+
+    /// The same, with equal best moves drawn at random when `on`: where a step costs nothing, a
+    /// fresh state's moves are all 0 and taking the first of them sends the robot up and down
+    /// between two cells forever (measured: the sparse reading never reached the target in
+    /// 3 000 episodes); with a step cost a tried move falls below the untried ones, so the
+    /// first of equals is enough and keeps every earlier run as it was.
+    #[must_use]
+    pub const fn with_random_ties(mut self, on: bool) -> Self {
+        self.random_ties = on;
+        self
     }
 
     /// ε.
@@ -50,6 +63,8 @@ impl Explore {
         let draw = rng.next_u64();
         if draw < self.threshold {
             Choice { action: (draw & 3) as usize, explored: true, draw }
+        } else if self.random_ties {
+            Choice { action: q.best_drawn(s, draw), explored: false, draw }
         } else {
             Choice { action: q.best(s), explored: false, draw }
         }

@@ -9,6 +9,7 @@ pub mod error;
 pub mod format;
 pub mod generate;
 pub mod presets;
+pub mod reading;
 
 use serde::{Deserialize, Serialize};
 

@@ -105,13 +105,13 @@ pub struct Counters {
 impl Convergence {
     /// Records one episode's check; `good` is whether the greedy path was right, `length` its
     /// length when it reached the target. Returns whether the run has now converged.
-    pub fn record(&mut self, good: bool, length: Option<usize>, now: Counters) -> bool {
+    pub fn record(&mut self, good: bool, length: Option<usize>, now: Counters, after: u32) -> bool {
         if self.at.is_some() {
             return true;
         }
         self.streak = if good { self.streak + 1 } else { 0 };
         self.last_length = length;
-        if self.streak >= CONVERGED_AFTER {
+        if self.streak >= after {
             self.at = Some(now);
         }
         self.at.is_some()
@@ -182,6 +182,15 @@ pub struct Report {
     pub q_bytes: usize,
     /// For improved Q-learning: the rule of each part.
     pub improved: Option<String>,
+    /// The reward reading (`step-cost`, `sparse`, or `custom (…)`).
+    #[serde(default)]
+    pub rewards: String,
+    /// The stopping rule: `shortest` or `stable`.
+    #[serde(default)]
+    pub until: String,
+    /// Episodes running the stopping rule's check must pass.
+    #[serde(default)]
+    pub stable_episodes: u32,
 }
 
 #[cfg(test)]
@@ -210,13 +219,13 @@ mod tests {
         let mut conv = Convergence::default();
         let now = |e| Counters { episodes: e, steps: e * 10, backups: e * 10 };
         for e in 1..=9 {
-            assert!(!conv.record(true, Some(5), now(e)));
+            assert!(!conv.record(true, Some(5), now(e), CONVERGED_AFTER));
         }
-        assert!(!conv.record(false, None, now(10)), "a miss resets the streak");
+        assert!(!conv.record(false, None, now(10), CONVERGED_AFTER), "a miss resets the streak");
         for e in 11..=19 {
-            assert!(!conv.record(true, Some(5), now(e)));
+            assert!(!conv.record(true, Some(5), now(e), CONVERGED_AFTER));
         }
-        assert!(conv.record(true, Some(5), now(20)));
+        assert!(conv.record(true, Some(5), now(20), CONVERGED_AFTER));
         assert_eq!(conv.at, Some(now(20)));
     }
 }

@@ -132,7 +132,7 @@ impl Trainer {
             st,
             q: QTable::new(states),
             rng: Xoshiro256PlusPlus::seed_from_u64(seed),
-            explore: Explore::new(params.epsilon.start),
+            explore: Explore::new(params.epsilon.start).with_random_ties(world.rewards().step == 0.0),
             params,
             seed,
             counters: Counters::default(),
@@ -282,7 +282,8 @@ impl Trainer {
         p.alpha = alpha.clamp(f64::MIN_POSITIVE, 1.0);
         p.gamma = gamma.clamp(0.0, 1.0);
         p.epsilon.start = epsilon.clamp(0.0, 1.0);
-        self.core.explore = Explore::new(p.epsilon.at(self.core.counters.episodes));
+        self.core.explore = Explore::new(p.epsilon.at(self.core.counters.episodes))
+            .with_random_ties(self.core.world.rewards().step == 0.0);
     }
 
     /// One step of the learning stage (starting an episode if none is under way).
@@ -394,8 +395,10 @@ impl Trainer {
         let path = self.greedy_path();
         let shape = path.as_ref().map(|p| (p.len() - 1, plan::turns(p)));
         let shortest = c.baseline.map(|b| b.shortest);
-        // a static target's stop is a shortest path; a moving target's only when it is the shortest catch
-        let converged = stable && (c.eval.is_none() || crate::metrics::is_shortest(shape.map(|s| s.0), shortest));
+        // the shortest rule stops a static target's run on a shortest path; a stable path, or a
+        // moving target's catch, is converged only when it is the shortest
+        let shortest_rule = c.eval.is_none() && c.params.until == crate::learn::Until::Shortest;
+        let converged = stable && (shortest_rule || crate::metrics::is_shortest(shape.map(|s| s.0), shortest));
         let fewest = c.baseline.map(|b| b.fewest_turns).filter(|&f| f != usize::MAX);
         let p = &c.params;
         Report {
@@ -422,6 +425,9 @@ impl Trainer {
             states: c.q.states(),
             q_bytes: c.q.states() * 32,
             improved: (p.algorithm == crate::learn::Algorithm::Improved).then(|| p.improved_rule()),
+            rewards: crate::maze::reading::Reading::describe(&c.world.maze().rewards),
+            until: p.until.name().to_owned(),
+            stable_episodes: p.stable_episodes,
         }
     }
 
@@ -447,7 +453,7 @@ impl Trainer {
         if let Some(r) = c.recorder.as_mut() {
             r.clear();
         }
-        c.explore = Explore::new(c.params.epsilon.start);
+        c.explore = Explore::new(c.params.epsilon.start).with_random_ties(c.world.rewards().step == 0.0);
         with_learner!(&mut self.learner, l => l.forget());
     }
 }

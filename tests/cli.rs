@@ -607,3 +607,24 @@ fn a_full_device_is_an_error_with_its_reason_not_a_panic() {
         assert!(err.contains("No space left on device") && !err.contains("panicked"), "{args:?}: {err}");
     }
 }
+
+#[test]
+fn train_takes_a_reward_reading_and_a_stopping_rule_and_says_which() {
+    let run = |extra: &[&str]| {
+        let mut args = vec!["train", "--maze", "open", "--gamma", "0.8", "--seed", "3", "--json"];
+        args.extend_from_slice(extra);
+        let o = qmaze(&args);
+        assert!(o.status.success(), "{}", text(&o.stderr));
+        serde_json::from_slice::<serde_json::Value>(&o.stdout).expect("json")
+    };
+    let plain = run(&[]);
+    assert_eq!((plain["rewards"].as_str(), plain["until"].as_str()), (Some("step-cost"), Some("shortest")));
+    assert_eq!(plain["stable_episodes"], 10);
+    let sparse = run(&["--rewards", "sparse", "--until", "stable", "--max-episodes", "2000"]);
+    assert_eq!((sparse["rewards"].as_str(), sparse["until"].as_str()), (Some("sparse"), Some("stable")));
+    assert_eq!(sparse["smoothness"], "winding", "{sparse}");
+    assert_eq!((sparse["stable"].as_bool(), sparse["converged"].as_bool()), (Some(true), Some(false)));
+    let o = qmaze(&["train", "--rewards", "dense"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(text(&o.stderr).contains("use step-cost or sparse"), "{}", text(&o.stderr));
+}

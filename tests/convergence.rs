@@ -136,3 +136,43 @@ fn worlds_build_for_every_built_in_maze() {
         assert!(World::new(&builtin(name)).is_ok(), "{name}");
     }
 }
+
+/// `maze` with the rewards of `reading`.
+fn read_as(name: &str, reading: qmaze::maze::reading::Reading) -> Maze {
+    let mut m = builtin(name);
+    m.rewards = reading.rewards();
+    m
+}
+
+#[test]
+fn under_the_stable_rule_a_winding_path_can_be_the_result_and_is_classed_winding() {
+    use qmaze::learn::Until;
+    use qmaze::maze::reading::Reading;
+    let maze = read_as("open", Reading::Sparse);
+    let params = Params { alpha: 0.5, gamma: 0.8, until: Until::Stable, max_episodes: 2000, ..Params::default() };
+    let r = Trainer::new(&maze, params, 3).expect("world").train();
+    assert!(r.stable, "{r:?}");
+    assert_eq!(r.smoothness, Smoothness::Winding, "{r:?}");
+    assert!(r.path_length > r.shortest_length, "{r:?}");
+    assert!(!r.converged, "a winding path is stable, not converged");
+    assert_eq!((r.until.as_str(), r.rewards.as_str()), ("stable", "sparse"));
+    // the same run under the shortest rule does not stop there: it goes on to its budget
+    let shortest = Trainer::new(&maze, Params { until: Until::Shortest, ..params }, 3).expect("world").train();
+    assert!(!shortest.stable && shortest.episodes == 2000, "{shortest:?}");
+    assert_eq!(shortest.smoothness, Smoothness::NoConvergence);
+}
+
+#[test]
+fn the_sparse_reading_converges_at_a_low_gamma_where_the_step_cost_never_does() {
+    use qmaze::maze::reading::Reading;
+    // at γ 0.3 the step cost's values far from the target differ below f64's resolution
+    // (−1/(1 − γ) plus 100·γ^d); without a step cost 100·γ^d alone still ranks the cells
+    let params = Params { gamma: 0.3, max_episodes: 400, ..Params::default() };
+    let converged = |reading| {
+        (1..=6)
+            .filter(|&seed| Trainer::new(&read_as("close", reading), params, seed).expect("world").train().converged)
+            .count()
+    };
+    assert_eq!(converged(Reading::StepCost), 0);
+    assert!(converged(Reading::Sparse) >= 3, "sparse converges in most seeds");
+}

@@ -32,6 +32,12 @@ pub struct PaperArgs {
     /// The step budget of each run (the paper's "long time" cells run to it).
     #[arg(long, default_value_t = 300_000, value_parser = clap::value_parser!(u64).range(1..))]
     pub max_steps: u64,
+    /// The reward reading, step-cost or sparse [default: the mazes' own, step-cost].
+    #[arg(long, value_parser = super::parse_reading)]
+    pub rewards: Option<qmaze::maze::reading::Reading>,
+    /// When each run stops: shortest or stable.
+    #[arg(long, default_value = "shortest", value_parser = super::parse_until)]
+    pub until: qmaze::learn::Until,
 }
 
 /// Both learners' sweeps of one table.
@@ -98,6 +104,21 @@ fn report(runs: &[Rerun], operating: &[experiment::Row], args: &PaperArgs) -> St
     let figs = args.out.as_deref().map(|o| figures(o, runs)).unwrap_or_default();
     let mut out = String::new();
     let _ = writeln!(out, "# The paper's α × γ experiments, rerun by qmaze\n");
+    let reading = args.rewards.unwrap_or(qmaze::maze::reading::Reading::StepCost);
+    let r = reading.rewards();
+    let _ = writeln!(
+        out,
+        "Settings: rewards `{}` (step {}, bump {}, collision {}, goal {}); stopping rule `{}` ({} episodes running); ε {}; planning {} backups a step for improved.\n",
+        reading.name(),
+        r.step,
+        r.bump,
+        r.collision,
+        r.goal,
+        args.until.name(),
+        qmaze::metrics::CONVERGED_AFTER,
+        qmaze::learn::params::DEFAULT_EPSILON,
+        qmaze::learn::Improvements::default().planning
+    );
     let _ = writeln!(
         out,
         "Each cell: the paper's time (MATLAB, its machine) / ours: median wall time, median episodes and environment steps to convergence, the share of {} seeds that converged, and the smoothness class of the median run. Budgets per run: {} episodes, {} steps (the paper's \"long time\" cells run to them). Rows γ, columns α, as in the paper.\n",
@@ -249,9 +270,15 @@ pub fn run(args: &PaperArgs) -> anyhow::Result<ExitCode> {
     let bar = super::sweep::progress(total);
     for table in paper::tables() {
         let maze = presets::builtin(table.maze).context("a paper maze is built in")??;
+        let maze = super::with_reading(maze, args.rewards);
         let sweep_of = |algorithm| {
-            let base =
-                Params { algorithm, max_episodes: args.max_episodes, max_steps: args.max_steps, ..Params::default() };
+            let base = Params {
+                algorithm,
+                max_episodes: args.max_episodes,
+                max_steps: args.max_steps,
+                until: args.until,
+                ..Params::default()
+            };
             sweep::run_with_progress(&maze, base, &table.alphas, &table.gammas, args.seeds, args.jobs, &|| bar.inc(1))
         };
         let (q, improved) = (sweep_of(Algorithm::Q)?, sweep_of(Algorithm::Improved)?);

@@ -55,6 +55,12 @@ pub struct SweepArgs {
     /// The step budget of each run.
     #[arg(long, default_value_t = 20_000_000, value_parser = clap::value_parser!(u64).range(1..))]
     pub max_steps: u64,
+    /// The reward reading, step-cost or sparse [default: the maze file's rewards].
+    #[arg(long, value_parser = super::parse_reading)]
+    pub rewards: Option<qmaze::maze::reading::Reading>,
+    /// When each run stops: shortest or stable.
+    #[arg(long, default_value = "shortest", value_parser = super::parse_until)]
+    pub until: qmaze::learn::Until,
 }
 
 /// The α values of a sweep.
@@ -188,11 +194,13 @@ pub fn progress(runs: u64) -> indicatif::ProgressBar {
 /// A bad maze or parameter.
 pub fn run(args: &SweepArgs) -> anyhow::Result<ExitCode> {
     let (maze, _) = presets::load_usable(&args.maze)?;
+    let maze = super::with_reading(maze, args.rewards);
     let base = Params {
         algorithm: args.algorithm,
         epsilon: Epsilon::fixed(args.epsilon),
         max_episodes: args.max_episodes,
         max_steps: args.max_steps,
+        until: args.until,
         ..Params::default()
     };
     base.validate()?;

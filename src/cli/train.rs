@@ -40,6 +40,7 @@ const INTERRUPTED: u8 = 130;
 pub fn run(args: &TrainArgs) -> anyhow::Result<ExitCode> {
     args.learn.one_side()?;
     let (maze, _) = presets::load_usable(&args.learn.maze)?;
+    let maze = args.learn.rewarded(maze);
     let params = args.learn.params();
     params.validate()?;
     // the output files are checked before the training, not found bad after it

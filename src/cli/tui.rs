@@ -106,7 +106,8 @@ pub fn run(args: &TuiArgs) -> anyhow::Result<ExitCode> {
     if let Some(path) = &args.lesson {
         return run_lesson(args, path);
     }
-    let loaded = qmaze::tui::effect::load(&args.learn.maze)?;
+    let mut loaded = qmaze::tui::effect::load(&args.learn.maze)?;
+    loaded.maze = args.learn.rewarded(loaded.maze);
     let params = args.learn.params();
     params.validate()?;
     let compare = match args.compare {

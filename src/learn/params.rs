@@ -213,6 +213,42 @@ impl Epsilon {
     }
 }
 
+/// When the learning stage stops (`--until`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum Until {
+    /// The greedy path from the start is a shortest path for K episodes running.
+    #[default]
+    Shortest,
+    /// The greedy path reaches the target in the same number of moves for K episodes running,
+    /// whatever that number (so a winding path can be the result).
+    Stable,
+}
+
+impl Until {
+    /// Both rules.
+    pub const ALL: [Self; 2] = [Self::Shortest, Self::Stable];
+
+    /// The name on the command line and in output.
+    #[must_use]
+    pub const fn name(self) -> &'static str {
+        match self {
+            Self::Shortest => "shortest",
+            Self::Stable => "stable",
+        }
+    }
+}
+
+impl std::str::FromStr for Until {
+    type Err = ParamError;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        Self::ALL
+            .into_iter()
+            .find(|a| a.name() == s)
+            .ok_or_else(|| ParamError(format!("unknown stopping rule {s:?}: use shortest or stable")))
+    }
+}
+
 /// Everything a learning run is set by.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Params {
@@ -233,6 +269,16 @@ pub struct Params {
     pub step_cap: Option<u64>,
     /// The parts of improved Q-learning.
     pub improved: Improvements,
+    /// When learning stops.
+    #[serde(default)]
+    pub until: Until,
+    /// Episodes running the greedy path must pass the stopping rule's check (K).
+    #[serde(default = "default_stable_episodes")]
+    pub stable_episodes: u32,
+}
+
+const fn default_stable_episodes() -> u32 {
+    crate::metrics::CONVERGED_AFTER
 }
 
 /// Default α.
@@ -257,6 +303,8 @@ impl Default for Params {
             max_steps: DEFAULT_MAX_STEPS,
             step_cap: None,
             improved: Improvements::default(),
+            until: Until::Shortest,
+            stable_episodes: crate::metrics::CONVERGED_AFTER,
         }
     }
 }
@@ -319,6 +367,9 @@ impl Params {
             return Err(ParamError(format!("planning steps must be in [0, 1000], got {}", self.improved.planning)));
         }
         check_threshold(self.improved.planning_threshold)?;
+        if !(1..=10_000).contains(&self.stable_episodes) {
+            return Err(ParamError(format!("stable episodes must be in [1, 10000], got {}", self.stable_episodes)));
+        }
         Ok(())
     }
 

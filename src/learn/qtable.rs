@@ -76,6 +76,17 @@ impl QTable {
     }
 
     /// `max_a Q(s, a)`.
+    /// One of the best moves of `s`, chosen by `draw` among equals.
+    #[must_use]
+    pub fn best_drawn(&self, s: usize, draw: u64) -> usize {
+        let row = &self.rows[s];
+        let best = row[self.best(s)];
+        let equal: [bool; 4] = std::array::from_fn(|a| row[a] == best);
+        let count = equal.iter().filter(|&&e| e).count() as u64;
+        let k = ((draw as u32) as u64 % count.max(1)) as usize;
+        (0..4).filter(|&a| equal[a]).nth(k).unwrap_or_else(|| self.best(s))
+    }
+
     #[inline(always)]
     #[must_use]
     pub fn max(&self, s: usize) -> f64 {

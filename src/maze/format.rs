@@ -43,6 +43,7 @@ struct RawMaze {
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawRewards {
+    preset: Option<Spanned<String>>,
     step: Option<Spanned<f64>>,
     bump: Option<Spanned<f64>>,
     collision: Option<Spanned<f64>>,
@@ -300,7 +301,14 @@ fn parse_map(ctx: &Ctx<'_>, map: &Spanned<String>) -> Result<Grid, MazeError> {
 }
 
 fn check_rewards(ctx: &Ctx<'_>, raw: &RawRewards) -> Result<Rewards, MazeError> {
-    let mut r = Rewards::default();
+    let mut r = match &raw.preset {
+        None => Rewards::default(),
+        Some(p) => p
+            .get_ref()
+            .parse::<super::reading::Reading>()
+            .map_err(|e| ctx.err(&p.span(), format!("rewards.preset: {e}")))?
+            .rewards(),
+    };
     for (name, given, slot) in [
         ("step", &raw.step, &mut r.step),
         ("bump", &raw.bump, &mut r.bump),
@@ -507,7 +515,9 @@ pub fn write(maze: &Maze) -> String {
         let _ = writeln!(out, "description = {}", quote(&maze.description));
     }
     let _ = write!(out, "map = '''\n{}'''\n", maze.map_text());
-    if maze.rewards != Rewards::default() {
+    if let Some(reading) = super::reading::Reading::of(&maze.rewards).filter(|_| maze.rewards != Rewards::default()) {
+        let _ = write!(out, "\n[rewards]\npreset = {}\n", quote(reading.name()));
+    } else if maze.rewards != Rewards::default() {
         let r = maze.rewards;
         let _ = write!(
             out,

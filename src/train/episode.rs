@@ -15,7 +15,8 @@ pub(super) fn step_with<L: Learner>(c: &mut Core, l: &mut L) -> Tick {
     if !c.ep.active {
         c.world.reset(&mut c.st);
         l.begin_episode();
-        c.explore = Explore::new(c.params.epsilon.at(c.counters.episodes));
+        c.explore =
+            Explore::new(c.params.epsilon.at(c.counters.episodes)).with_random_ties(c.world.rewards().step == 0.0);
         c.ep = EpisodeRun { active: true, s: c.world.state(&c.st), ..EpisodeRun::default() };
     }
     let ctx = Ctx { world: &c.world, alpha: c.params.alpha, gamma: c.params.gamma, explore: c.explore };
@@ -74,7 +75,7 @@ pub(super) fn run_episode_with<L: Learner>(c: &mut Core, l: &mut L) -> EpisodeSt
 pub(super) fn run_static_episode<L: Learner, const TRACK: bool>(c: &mut Core, l: &mut L) {
     c.world.reset(&mut c.st);
     l.begin_episode();
-    c.explore = Explore::new(c.params.epsilon.at(c.counters.episodes));
+    c.explore = Explore::new(c.params.epsilon.at(c.counters.episodes)).with_random_ties(c.world.rewards().step == 0.0);
     let ctx = Ctx { world: &c.world, alpha: c.params.alpha, gamma: c.params.gamma, explore: c.explore };
     let r = *c.world.rewards();
     // indexed by bumped | reached << 1: no branch on either
@@ -133,9 +134,15 @@ pub(super) fn finish_episode(c: &mut Core) -> EpisodeStats {
     let (good, length) = match (&c.eval, c.baseline) {
         // Convergence is final: no need to follow the path again.
         _ if c.conv.at.is_some() => (true, c.conv.last_length()),
-        (None, Some(b)) => {
+        (None, Some(b)) if c.params.until == crate::learn::Until::Shortest => {
             let good = on_shortest_path(&c.world, &c.q, &c.to_goal);
             (good, good.then_some(b.shortest))
+        }
+        (None, Some(_)) => {
+            // reaches the target in as many moves as at the last check (the cells may differ
+            // between paths of one length: equal values trade places for long after)
+            let len = greedy_static(&c.world, &c.q, c.world.cells(), |_| {});
+            (len.is_some() && len == c.conv.last_length(), len)
         }
         (Some(eval), _) => {
             let len = greedy_moving(eval, &c.q, c.seed, c.step_cap.min(4 * c.world.cells() as u64), |_| {});
@@ -143,7 +150,7 @@ pub(super) fn finish_episode(c: &mut Core) -> EpisodeStats {
         }
         (None, None) => (false, None),
     };
-    let converged = c.conv.record(good, length, c.counters);
+    let converged = c.conv.record(good, length, c.counters, c.params.stable_episodes);
     EpisodeStats {
         episode: c.counters.episodes,
         steps: c.ep.steps,

@@ -89,7 +89,11 @@ pub(super) fn parameters(app: &App, area: Rect, buf: &mut Buffer) {
         } else {
             format!("α {:.2}   γ {:.2}   {}", p.alpha, p.gamma, epsilon_line(app))
         }),
-        Line::from(format!("seed {}   {states}", app.seed)),
+        Line::from(format!(
+            "seed {}   rewards {}   {states}",
+            app.seed,
+            crate::maze::reading::Reading::describe(&app.maze.rewards)
+        )),
         Line::from(cursor_line(app)),
         Line::from(visits_line(app)),
     ];
