@@ -23,6 +23,10 @@ pub enum Smoothness {
 }
 
 impl Smoothness {
+    /// Every class, from the smoothest.
+    pub const ALL: [Self; 6] =
+        [Self::Smooth, Self::LessSmooth, Self::WithoutSmoothing, Self::Winding, Self::Shortest, Self::NoConvergence];
+
     /// The class's name in output.
     #[must_use]
     pub const fn name(self) -> &'static str {

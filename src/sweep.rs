@@ -35,8 +35,12 @@ pub struct Cell {
     pub backups: u64,
     /// Median wall time, in milliseconds.
     pub wall_ms: f64,
-    /// The smoothness class of the median run (by episodes).
+    /// The class most seeds fall in (a tie goes to the median run's class, by episodes).
     pub smoothness: Smoothness,
+    /// The share of the seeds in each class, 0 to 1, by the class's name (every class listed).
+    pub classes: std::collections::BTreeMap<String, f64>,
+    /// Turns over the fewest, mean over the runs that ended on a shortest path (`None`: none did).
+    pub extra_turns: Option<f64>,
 }
 
 /// A whole sweep: rows γ, columns α (the paper's layout).
@@ -52,6 +56,14 @@ pub struct Sweep {
     pub gammas: Vec<f64>,
     /// Cells, row by row: `cells[row * alphas.len() + column]`.
     pub cells: Vec<Cell>,
+}
+
+impl Cell {
+    /// The share of the seeds in the cell's class, 0 to 1.
+    #[must_use]
+    pub fn class_share(&self) -> f64 {
+        self.classes.get(self.smoothness.name()).copied().unwrap_or(0.0)
+    }
 }
 
 impl Sweep {
@@ -88,8 +100,36 @@ pub fn summarise(alpha: f64, gamma: f64, runs: &[Report]) -> Cell {
         steps: median(&mut steps),
         backups: median(&mut backups),
         wall_ms: median(&mut wall),
-        smoothness: by_episodes[by_episodes.len() / 2].smoothness,
+        smoothness: modal_class(runs, by_episodes[by_episodes.len() / 2].smoothness),
+        classes: Smoothness::ALL
+            .iter()
+            .map(|c| {
+                let n = runs.iter().filter(|r| r.smoothness == *c).count();
+                (c.name().to_owned(), n as f64 / runs.len().max(1) as f64)
+            })
+            .collect(),
+        extra_turns: mean_extra_turns(runs),
     }
+}
+
+/// The class most runs fall in; `median` (the median run's) when it is one of the most.
+fn modal_class(runs: &[Report], median: Smoothness) -> Smoothness {
+    let count = |c: Smoothness| runs.iter().filter(|r| r.smoothness == c).count();
+    let most = Smoothness::ALL.iter().map(|&c| count(c)).max().unwrap_or(0);
+    if count(median) == most {
+        return median;
+    }
+    Smoothness::ALL.into_iter().find(|&c| count(c) == most).unwrap_or(median)
+}
+
+/// Turns over the fewest, mean over the runs whose path is a shortest one.
+fn mean_extra_turns(runs: &[Report]) -> Option<f64> {
+    let extra: Vec<f64> = runs
+        .iter()
+        .filter(|r| r.stable && r.path_length.is_some() && r.path_length == r.shortest_length)
+        .filter_map(|r| Some(r.turns?.checked_sub(r.fewest_turns?)? as f64))
+        .collect();
+    (!extra.is_empty()).then(|| extra.iter().sum::<f64>() / extra.len() as f64)
 }
 
 /// The threads a sweep of `runs` runs uses for `jobs` asked (0: all cores): never more than
@@ -198,5 +238,32 @@ mod tests {
         assert_eq!(one.cell(1, 0).alpha, 0.3);
         assert_eq!(one.cell(1, 0).gamma, 0.9, "rows are γ, columns α");
         assert!(one.cells.iter().all(|c| c.seeds == 3 && (0.0..=1.0).contains(&c.converged)));
+    }
+
+    #[test]
+    fn a_cell_gives_the_share_of_its_seeds_in_each_class() {
+        let maze = presets::builtin("open").expect("built in").expect("valid");
+        let p = Params { max_episodes: 2000, ..Params::default() };
+        let s = run(&maze, p, &[0.7], &[0.99], 5, 1).expect("sweep");
+        let c = s.cell(0, 0);
+        assert_eq!(c.classes.len(), Smoothness::ALL.len(), "every class listed");
+        assert!((c.classes.values().sum::<f64>() - 1.0).abs() < 1e-12);
+        // each seed's own class, counted again
+        let reports: Vec<Report> = (1..=5)
+            .map(|seed| Trainer::new(&maze, Params { alpha: 0.7, gamma: 0.99, ..p }, seed).expect("world").train())
+            .collect();
+        for class in Smoothness::ALL {
+            let n = reports.iter().filter(|r| r.smoothness == class).count();
+            assert_eq!(c.classes[class.name()], n as f64 / 5.0, "{class}");
+        }
+        let most = c.classes.values().copied().fold(0.0, f64::max);
+        assert_eq!(c.class_share(), most, "the cell's class is the most common one");
+        assert!(c.class_share() < 1.0, "these seeds do not all agree: {:?}", c.classes);
+        let extra: Vec<f64> = reports
+            .iter()
+            .filter(|r| r.converged)
+            .map(|r| (r.turns.expect("turns") - r.fewest_turns.expect("fewest")) as f64)
+            .collect();
+        assert_eq!(c.extra_turns, Some(extra.iter().sum::<f64>() / extra.len() as f64));
     }
 }

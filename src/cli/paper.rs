@@ -52,12 +52,13 @@ fn cell_text(paper: Time, c: &sweep::Cell) -> String {
         "no-convergence".to_owned()
     } else {
         format!(
-            "{:.2} ms, {} ep, {} steps, {:.0}%, {}",
+            "{:.2} ms, {} ep, {} steps, {:.0}%, {} {:.0}%",
             c.wall_ms,
             c.episodes,
             c.steps,
             100.0 * c.converged,
-            c.smoothness
+            c.smoothness,
+            100.0 * c.class_share()
         )
     };
     format!("{paper} / {ours}")
@@ -121,7 +122,7 @@ fn report(runs: &[Rerun], operating: &[experiment::Row], args: &PaperArgs) -> St
     );
     let _ = writeln!(
         out,
-        "Each cell: the paper's time (MATLAB, its machine) / ours: median wall time, median episodes and environment steps to convergence, the share of {} seeds that converged, and the smoothness class of the median run. Budgets per run: {} episodes, {} steps (the paper's \"long time\" cells run to them). Rows γ, columns α, as in the paper.\n",
+        "Each cell: the paper's time (MATLAB, its machine) / ours: median wall time, median episodes and environment steps to convergence, the share of {} seeds that converged, and the class most seeds fall in with its share of the seeds. Budgets per run: {} episodes, {} steps (the paper's \"long time\" cells run to them). Rows γ, columns α, as in the paper.\n",
         args.seeds, args.max_episodes, args.max_steps
     );
     for (k, r) in runs.iter().enumerate() {

@@ -88,7 +88,7 @@ fn brief(c: &sweep::Cell) -> String {
     if c.converged == 0.0 {
         return "no-convergence".to_owned();
     }
-    format!("{} ({:.0}%) {}", c.episodes, 100.0 * c.converged, c.smoothness)
+    format!("{} ({:.0}%) {} {:.0}%", c.episodes, 100.0 * c.converged, c.smoothness, 100.0 * c.class_share())
 }
 
 /// The sweep as text in `format`; `color` shades the table's cells by episodes (ANSI 24-bit).
@@ -99,9 +99,13 @@ pub fn render(s: &Sweep, format: Format, color: bool) -> String {
     match format {
         Format::Json => out = serde_json::to_string(s).unwrap_or_default() + "\n",
         Format::Csv => {
-            out.push_str("alpha,gamma,seeds,converged,episodes,episodes_min,episodes_max,steps,steps_min,steps_max,backups,wall_ms,smoothness\n");
+            out.push_str("alpha,gamma,seeds,converged,episodes,episodes_min,episodes_max,steps,steps_min,steps_max,backups,wall_ms,smoothness");
+            for class in qmaze::metrics::Smoothness::ALL {
+                let _ = write!(out, ",share_{}", class.name().replace('-', "_"));
+            }
+            out.push_str(",extra_turns\n");
             for c in &s.cells {
-                let _ = writeln!(
+                let _ = write!(
                     out,
                     "{},{},{},{},{},{},{},{},{},{},{},{},{}",
                     c.alpha,
@@ -118,6 +122,10 @@ pub fn render(s: &Sweep, format: Format, color: bool) -> String {
                     c.wall_ms,
                     c.smoothness
                 );
+                for class in qmaze::metrics::Smoothness::ALL {
+                    let _ = write!(out, ",{}", c.classes.get(class.name()).copied().unwrap_or(0.0));
+                }
+                let _ = writeln!(out, ",{}", c.extra_turns.map_or_else(String::new, |v| v.to_string()));
             }
         }
         Format::Table | Format::Markdown => {
@@ -131,7 +139,7 @@ pub fn render(s: &Sweep, format: Format, color: bool) -> String {
             }
             let _ = writeln!(
                 out,
-                "{} on {}: median episodes to convergence (share of seeds converged), class",
+                "{} on {}: median episodes to convergence (share of seeds converged), the class most seeds fall in and its share",
                 s.algorithm, s.maze
             );
             let shades = super::svg::shade(s);
