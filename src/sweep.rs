@@ -3,7 +3,7 @@
 //! Each run is seeded by its seed number alone, so a cell's results do not depend on how many
 //! threads ran the sweep, nor in which order.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::learn::Params;
 use crate::maze::Maze;
@@ -12,7 +12,7 @@ use crate::train::Trainer;
 use crate::world::WorldError;
 
 /// One cell of a sweep: all its runs, summarised.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Cell {
     /// α.
     pub alpha: f64,
@@ -44,7 +44,7 @@ pub struct Cell {
 }
 
 /// A whole sweep: rows γ, columns α (the paper's layout).
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Sweep {
     /// The maze's name.
     pub maze: String,
@@ -54,8 +54,15 @@ pub struct Sweep {
     pub alphas: Vec<f64>,
     /// The γ of each row.
     pub gammas: Vec<f64>,
-    /// Cells, row by row: `cells[row * alphas.len() + column]`.
+    /// Cells, row by row: `cells[row * alphas.len() + column]` (a shard: its cells only, in
+    /// the same order).
     pub cells: Vec<Cell>,
+    /// Seeds per cell.
+    #[serde(default)]
+    pub seeds: u64,
+    /// A shard's place: `(I, N)`, the I-th of N (`None`: the whole sweep).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub shard: Option<(u64, u64)>,
 }
 
 impl Cell {
@@ -186,8 +193,31 @@ pub fn run_with_progress(
     jobs: usize,
     done: &(dyn Fn() + Sync),
 ) -> Result<Sweep, SweepError> {
+    run_shard(maze, base, alphas, gammas, seeds, jobs, None, done)
+}
+
+/// [`run_with_progress`] for shard `(I, N)` only (`None`: every cell): the cells whose place
+/// `k` in the table, row by row from 0, has `k % N == I − 1`.
+///
+/// # Errors
+/// As [`run`].
+#[allow(clippy::too_many_arguments)]
+pub fn run_shard(
+    maze: &Maze,
+    base: Params,
+    alphas: &[f64],
+    gammas: &[f64],
+    seeds: u64,
+    jobs: usize,
+    shard: Option<(u64, u64)>,
+    done: &(dyn Fn() + Sync),
+) -> Result<Sweep, SweepError> {
     crate::world::World::new(maze)?;
-    let cells: Vec<(f64, f64)> = gammas.iter().flat_map(|&g| alphas.iter().map(move |&a| (a, g))).collect();
+    let all = gammas.iter().flat_map(|&g| alphas.iter().map(move |&a| (a, g)));
+    let cells: Vec<(f64, f64)> = match shard {
+        None => all.collect(),
+        Some((i, n)) => all.enumerate().filter(|(k, _)| *k as u64 % n == i - 1).map(|(_, c)| c).collect(),
+    };
     let seeds = seeds.max(1);
     let runs: Vec<Report> = in_order(jobs, cells.len() as u64 * seeds, |k| {
         let (alpha, gamma) = cells[(k / seeds) as usize];
@@ -204,7 +234,76 @@ pub fn run_with_progress(
         alphas: alphas.to_vec(),
         gammas: gammas.to_vec(),
         cells,
+        seeds,
+        shard,
     })
+}
+
+/// The cells one sweep of `alphas × gammas` shard `(i, n)` runs.
+#[must_use]
+pub fn shard_size(alphas: usize, gammas: usize, (i, n): (u64, u64)) -> u64 {
+    (0..(alphas * gammas) as u64).filter(|k| k % n == i - 1).count() as u64
+}
+
+/// Why shards cannot be merged.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("{0}")]
+pub struct MergeError(pub String);
+
+/// Joins the shards of one sweep (in any order) into the sweep one machine would have made.
+///
+/// # Errors
+/// Shards of different sweeps, a shard given twice, or a cell missing.
+pub fn merge(shards: &[(String, Sweep)]) -> Result<Sweep, MergeError> {
+    let Some((first_name, first)) = shards.first() else { return Err(MergeError("no shards given".into())) };
+    let mut slots: Vec<Option<Cell>> = vec![None; first.alphas.len() * first.gammas.len()];
+    let mut seen = std::collections::BTreeSet::new();
+    for (name, s) in shards {
+        let same = s.maze == first.maze
+            && s.algorithm == first.algorithm
+            && s.alphas == first.alphas
+            && s.gammas == first.gammas
+            && s.seeds == first.seeds;
+        if !same {
+            return Err(MergeError(format!(
+                "{name} is a shard of another sweep than {first_name} (maze, learner, rates or seeds differ)"
+            )));
+        }
+        if let Some(place) = s.shard
+            && !seen.insert(place)
+        {
+            return Err(MergeError(format!("{name}: shard {}/{} is given twice", place.0, place.1)));
+        }
+        for c in &s.cells {
+            let (Some(col), Some(row)) =
+                (s.alphas.iter().position(|&a| a == c.alpha), s.gammas.iter().position(|&g| g == c.gamma))
+            else {
+                return Err(MergeError(format!("{name}: a cell at α {}, γ {} is not in its table", c.alpha, c.gamma)));
+            };
+            let slot = &mut slots[row * s.alphas.len() + col];
+            if slot.is_some() {
+                return Err(MergeError(format!("{name}: the cell α {}, γ {} is in two shards", c.alpha, c.gamma)));
+            }
+            *slot = Some(c.clone());
+        }
+    }
+    let missing: Vec<String> = slots
+        .iter()
+        .enumerate()
+        .filter(|(_, c)| c.is_none())
+        .map(|(k, _)| {
+            format!("(α {}, γ {})", first.alphas[k % first.alphas.len()], first.gammas[k / first.alphas.len()])
+        })
+        .collect();
+    if !missing.is_empty() {
+        return Err(MergeError(format!(
+            "{} of {} cells missing, a shard not given: {}",
+            missing.len(),
+            slots.len(),
+            missing.iter().take(6).cloned().collect::<Vec<_>>().join(", ")
+        )));
+    }
+    Ok(Sweep { cells: slots.into_iter().flatten().collect(), shard: None, ..first.clone() })
 }
 
 /// Why a sweep could not run.

@@ -628,3 +628,46 @@ fn train_takes_a_reward_reading_and_a_stopping_rule_and_says_which() {
     assert_eq!(o.status.code(), Some(2));
     assert!(text(&o.stderr).contains("use step-cost or sparse"), "{}", text(&o.stderr));
 }
+
+#[test]
+fn sweep_shards_merge_into_the_table_one_machine_prints() {
+    let d = dir("shards");
+    let sweep = ["sweep", "--maze", "close", "--alphas", "0.3,0.6,1", "--gammas", "0.8,0.99", "--seeds", "2"];
+    let strip = |mut v: serde_json::Value| {
+        for c in v["cells"].as_array_mut().expect("cells") {
+            c["wall_ms"] = serde_json::Value::Null;
+        }
+        v
+    };
+    let whole = qmaze(&[&sweep[..], &["--format", "json"]].concat());
+    assert!(whole.status.success(), "{}", text(&whole.stderr));
+    let mut files = Vec::new();
+    for i in [3, 1, 2] {
+        let shard = format!("{i}/3");
+        let o = qmaze(&[&sweep[..], &["--format", "json", "--shard", &shard]].concat());
+        assert!(o.status.success(), "{}", text(&o.stderr));
+        let v = json(&o);
+        assert_eq!(v["cells"].as_array().map(Vec::len), Some(2), "6 cells in 3 shards");
+        assert_eq!(v["shard"], serde_json::json!([i, 3]));
+        let f = d.join(format!("shard{i}.json"));
+        std::fs::write(&f, &o.stdout).expect("write");
+        files.push(f.to_str().expect("utf-8").to_owned());
+    }
+    let merged = qmaze(
+        &[&["sweep", "merge"], &files.iter().map(String::as_str).collect::<Vec<_>>()[..], &["--format", "json"]]
+            .concat(),
+    );
+    assert!(merged.status.success(), "{}", text(&merged.stderr));
+    assert_eq!(strip(json(&merged)), strip(json(&whole)), "the merged sweep is the single-machine one");
+    // the table too, but for nothing: it shows no times
+    let table = qmaze(&[&["sweep", "merge"], &files.iter().map(String::as_str).collect::<Vec<_>>()[..]].concat());
+    assert_eq!(text(&table.stdout), text(&qmaze(&sweep).stdout));
+    // a shard missing, or given twice, is named
+    let two = qmaze(&["sweep", "merge", &files[0], &files[1]]);
+    assert_eq!(two.status.code(), Some(2), "bad input");
+    assert!(text(&two.stderr).contains("2 of 6 cells missing"), "{}", text(&two.stderr));
+    let twice = qmaze(&["sweep", "merge", &files[0], &files[0], &files[1], &files[2]]);
+    assert!(text(&twice.stderr).contains("is given twice"), "{}", text(&twice.stderr));
+    let table_shard = qmaze(&[&sweep[..], &["--shard", "1/3"]].concat());
+    assert!(text(&table_shard.stderr).contains("add --format json"), "{}", text(&table_shard.stderr));
+}

@@ -2,7 +2,7 @@
 
 use std::process::ExitCode;
 
-use clap::{Args, ValueEnum};
+use clap::{Args, Subcommand, ValueEnum};
 
 use qmaze::learn::params::{self, check_alpha, check_unit};
 use qmaze::learn::{Algorithm, Epsilon, Params};
@@ -24,7 +24,15 @@ pub enum Format {
 
 /// Options of `sweep`.
 #[derive(Debug, Args)]
+#[command(args_conflicts_with_subcommands = true)]
 pub struct SweepArgs {
+    /// `sweep merge`: join shards.
+    #[command(subcommand)]
+    pub sub: Option<SweepSub>,
+    /// Run only shard I of N (1 ≤ I ≤ N): the cells whose place in the table, row by row from
+    /// 0, is I − 1 modulo N; printed as JSON for `qmaze sweep merge`.
+    #[arg(long, value_name = "I/N", value_parser = parse_shard)]
+    pub shard: Option<(u64, u64)>,
     /// A maze file, or a built-in maze's name.
     #[arg(long, short, default_value = presets::DEFAULT)]
     pub maze: String,
@@ -61,6 +69,50 @@ pub struct SweepArgs {
     /// When each run stops: shortest or stable.
     #[arg(long, default_value = "shortest", value_parser = super::parse_until)]
     pub until: qmaze::learn::Until,
+}
+
+/// What `sweep` can do besides running.
+#[derive(Debug, Subcommand)]
+pub enum SweepSub {
+    /// Join the JSON shards of `sweep --shard I/N … --format json` into the table one machine
+    /// would have printed.
+    Merge(MergeArgs),
+}
+
+/// Options of `sweep merge`.
+#[derive(Debug, Args)]
+pub struct MergeArgs {
+    /// The shards' JSON files, in any order.
+    #[arg(required = true)]
+    pub files: Vec<std::path::PathBuf>,
+    /// Output format.
+    #[arg(long, value_enum, default_value = "table")]
+    pub format: Format,
+}
+
+fn parse_shard(s: &str) -> Result<(u64, u64), String> {
+    let bad = || format!("{s:?}: give the shard as I/N with 1 ≤ I ≤ N ≤ 100000, as 2/8");
+    let (i, n) = s.split_once('/').ok_or_else(bad)?;
+    let (i, n) = (i.trim().parse::<u64>().map_err(|_| bad())?, n.trim().parse::<u64>().map_err(|_| bad())?);
+    if i >= 1 && i <= n && n <= 100_000 { Ok((i, n)) } else { Err(bad()) }
+}
+
+/// Joins shards and prints the table.
+///
+/// # Errors
+/// A file that cannot be read or is not a shard, or shards that do not make one sweep.
+pub fn merge(args: &MergeArgs) -> anyhow::Result<ExitCode> {
+    use anyhow::Context as _;
+    let mut shards = Vec::new();
+    for path in &args.files {
+        let name = path.display().to_string();
+        let text = qmaze::qfile::read_text(path).with_context(|| format!("cannot read {name}"))?;
+        let s: Sweep = serde_json::from_str(&text).with_context(|| format!("{name} is not the JSON of a sweep"))?;
+        shards.push((name, s));
+    }
+    let merged = sweep::merge(&shards)?;
+    out!("{}", render(&merged, args.format, false));
+    Ok(ExitCode::SUCCESS)
 }
 
 /// The α values of a sweep.
@@ -201,6 +253,12 @@ pub fn progress(runs: u64) -> indicatif::ProgressBar {
 /// # Errors
 /// A bad maze or parameter.
 pub fn run(args: &SweepArgs) -> anyhow::Result<ExitCode> {
+    if let Some(SweepSub::Merge(m)) = &args.sub {
+        return merge(m);
+    }
+    if args.shard.is_some() && !matches!(args.format, Format::Json) {
+        anyhow::bail!("a shard is printed as JSON for `qmaze sweep merge`: add --format json");
+    }
     let (maze, _) = presets::load_usable(&args.maze)?;
     let maze = super::with_reading(maze, args.rewards);
     let base = Params {
@@ -212,15 +270,16 @@ pub fn run(args: &SweepArgs) -> anyhow::Result<ExitCode> {
         ..Params::default()
     };
     base.validate()?;
-    let runs = (args.alphas.0.len() * args.gammas.0.len()) as u64 * args.seeds;
-    let bar = progress(runs);
+    let (a, g) = (args.alphas.0.len(), args.gammas.0.len());
+    let cells = args.shard.map_or((a * g) as u64, |sh| sweep::shard_size(a, g, sh));
+    let bar = progress(cells * args.seeds);
     let s = {
-        let runs = (args.alphas.0.len() * args.gammas.0.len()) as u64 * args.seeds.max(1);
+        let runs = cells * args.seeds.max(1);
         let jobs = sweep::jobs_for(args.jobs, runs);
         if args.jobs > jobs {
             eprintln!("--jobs {}: {jobs} threads do the work here (one a core, one a run at most)", args.jobs);
         }
-        sweep::run_with_progress(&maze, base, &args.alphas.0, &args.gammas.0, args.seeds, jobs, &|| bar.inc(1))?
+        sweep::run_shard(&maze, base, &args.alphas.0, &args.gammas.0, args.seeds, jobs, args.shard, &|| bar.inc(1))?
     };
     bar.finish_and_clear();
     let color = std::io::IsTerminal::is_terminal(&std::io::stdout())
