@@ -4,6 +4,8 @@
 //! Transcribed from `shared/seeds/000_04b37c55eb9d593c.txt` (lines 259–500). The extraction
 //! lost the layout; where a value is absent it is [`Time::Missing`].
 
+pub mod fit;
+
 /// One cell of the paper's tables.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Time {
@@ -168,6 +170,24 @@ pub fn tables() -> Vec<Table> {
 
 /// The (α, γ) pairs the paper's conclusion names as giving smooth paths.
 pub const SMOOTH_PAIRS: [(f64, f64); 5] = [(0.1, 0.9), (0.2, 0.8), (0.4, 0.6), (0.5, 0.5), (0.6, 0.4)];
+
+/// The (α, γ) pairs the paper's prose names smooth on `maze`: on open (under Table 2) (0.1,
+/// 0.9), (0.2, 0.8), (0.4, 0.4), (0.5, 0.5); on close and random (under Tables 3 and 4) (0.2,
+/// 0.8), (0.4, 0.6), (0.5, 0.5), (0.6, 0.4).
+#[must_use]
+pub fn smooth_pairs(maze: &str) -> &'static [(f64, f64)] {
+    match maze {
+        "open" => &[(0.1, 0.9), (0.2, 0.8), (0.4, 0.4), (0.5, 0.5)],
+        "close" | "random" => &[(0.2, 0.8), (0.4, 0.6), (0.5, 0.5), (0.6, 0.4)],
+        _ => &[],
+    }
+}
+
+/// The α the paper's prose calls "without smoothing" at every γ, on `maze` (open: 0.6).
+#[must_use]
+pub fn never_smooth_alpha(maze: &str) -> Option<f64> {
+    (maze == "open").then_some(0.6)
+}
 
 #[cfg(test)]
 mod tests {

@@ -256,12 +256,28 @@ fn the_paper_report_names_every_table_and_cell_of_the_paper() {
             }
         }
     }
-    assert!(
-        report.contains("**α = 1**")
-            && report.contains("**Smooth paths**")
-            && report.contains("**Improved against plain**")
-            && report.contains("**The operational stage**")
-    );
+    assert!(report.contains("**α = 1**") && report.contains("**The operational stage**"));
+    // the settings, each table's times against the paper's, and a verdict for every claim
+    assert!(report.contains("Settings: rewards `step-cost`") && report.contains("stopping rule `shortest`"));
+    assert_eq!(report.matches("#### Times against the paper's").count(), 4, "one per table");
+    assert_eq!(report.matches("Spearman ρ of the paper's times").count(), 8, "per table and learner");
+    for claim in [
+        "α = 1",
+        "γ = 1",
+        "γ = 0",
+        "γ near 1 learns faster",
+        "The α trend",
+        "The fastest cells",
+        "Smooth pairs",
+        "Q faster in time",
+        "Improved's path smoother and shorter",
+        "Table 1 against Table 2",
+    ] {
+        let line = report.lines().find(|l| l.starts_with(&format!("- **{claim}** — verdict: **")));
+        let line = line.unwrap_or_else(|| panic!("{claim}: no verdict"));
+        let word = line.split("verdict: **").nth(1).and_then(|r| r.split("**").next()).unwrap_or_default();
+        assert!(["agree", "disagree", "not testable", "stated"].contains(&word), "{claim}: {word}");
+    }
     // the second stage: a row for each learner in each paper maze and its harder world
     let stage = report.split("## The operational stage").nth(1).expect("the operational stage's section");
     for (maze, world) in qmaze::operate::experiment::WORLDS {

@@ -9,9 +9,10 @@ use clap::Args;
 
 use qmaze::learn::{Algorithm, Params};
 use qmaze::maze::presets;
-use qmaze::metrics::Smoothness;
 use qmaze::operate::experiment;
-use qmaze::paper::{self, SMOOTH_PAIRS, Table, Time};
+use qmaze::paper::{self, Table, Time};
+
+mod verdicts;
 use qmaze::sweep::{self, Sweep};
 
 /// Options of `paper`.
@@ -139,6 +140,7 @@ fn report(runs: &[Rerun], operating: &[experiment::Row], args: &PaperArgs) -> St
                 let _ = writeln!(out, "![{title}]({file})\n");
             }
         }
+        verdicts::times(&mut out, r);
     }
     operational_stage(&mut out, operating);
     conclusions(&mut out, runs, operating);
@@ -160,69 +162,7 @@ fn operational_stage(out: &mut String, rows: &[experiment::Row]) {
 
 fn conclusions(out: &mut String, runs: &[Rerun], operating: &[experiment::Row]) {
     let _ = writeln!(out, "## The paper's conclusions, checked\n");
-    // α = 1
-    let at_one: Vec<&sweep::Cell> = runs
-        .iter()
-        .flat_map(|r| {
-            r.table
-                .alphas
-                .iter()
-                .position(|&a| a == 1.0)
-                .map(|c| (0..r.table.gammas.len()).map(move |row| r.q.cell(row, c)))
-        })
-        .flatten()
-        .collect();
-    let converged = at_one.iter().filter(|c| c.converged > 0.5).count();
-    let failing: Vec<String> = at_one.iter().filter(|c| c.converged <= 0.5).map(|c| format!("γ {}", c.gamma)).collect();
-    let _ = writeln!(
-        out,
-        "- **α = 1** (the paper: 5–15 hours, or \"long time\"): here Q-learning converges (in most seeds) in {converged} of {} α = 1 cells across the tables; not at {}. In a deterministic grid, α = 1 takes each sample in full, which is exact.",
-        at_one.len(),
-        if failing.is_empty() { "any".to_owned() } else { failing.join(", ") }
-    );
-    // smooth pairs, on Table 2 (open)
-    if let Some(r) = runs.iter().find(|r| r.table.name == "Table 2") {
-        let mut lines = Vec::new();
-        for (a, g) in SMOOTH_PAIRS {
-            let (Some(col), Some(row)) =
-                (r.table.alphas.iter().position(|&x| x == a), r.table.gammas.iter().position(|&x| x == g))
-            else {
-                continue;
-            };
-            lines.push(format!(
-                "(α {a}, γ {g}): Q {}, improved {}",
-                r.q.cell(row, col).smoothness,
-                r.improved.cell(row, col).smoothness
-            ));
-        }
-        let smooth_here: Vec<String> =
-            r.q.cells
-                .iter()
-                .filter(|c| c.smoothness == Smoothness::Smooth)
-                .map(|c| format!("(α {}, γ {})", c.alpha, c.gamma))
-                .collect();
-        let _ = writeln!(out, "- **Smooth paths** at the paper's pairs, on open: {}.", lines.join("; "));
-        let _ = writeln!(
-            out,
-            "  Cells whose median Q-learning run is smooth here: {}.",
-            if smooth_here.is_empty() { "none".to_owned() } else { smooth_here.join(", ") }
-        );
-    }
-    // improved against plain
-    let (mut fewer_steps, mut faster, mut both) = (0, 0, 0);
-    for r in runs {
-        for (q, i) in r.q.cells.iter().zip(&r.improved.cells) {
-            if q.converged > 0.5 && i.converged > 0.5 {
-                both += 1;
-                fewer_steps += usize::from(i.steps < q.steps);
-                faster += usize::from(i.wall_ms < q.wall_ms);
-            }
-        }
-    }
-    let _ = writeln!(
-        out,
-        "- **Improved against plain** (the paper claims it faster, then finds Q faster in time): of the {both} cells where both converge, improved needs fewer environment steps in {fewer_steps} and less wall time in {faster}. Each of its steps costs 1 + 5 backups."
-    );
+    verdicts::claims(out, runs);
     operational_conclusion(out, operating);
 }
 
