@@ -687,3 +687,29 @@ fn sweep_shards_merge_into_the_table_one_machine_prints() {
     let table_shard = qmaze(&[&sweep[..], &["--shard", "1/3"]].concat());
     assert!(text(&table_shard.stderr).contains("add --format json"), "{}", text(&table_shard.stderr));
 }
+
+#[test]
+fn paper_fit_tries_every_reading_and_reruns_the_report_with_the_best() {
+    let d = dir("paper-fit");
+    let out = d.join("fit.md");
+    let o = qmaze(&["paper", "--fit", "--seeds", "1", "--max-steps", "20000", "--out", out.to_str().expect("utf-8")]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let report = std::fs::read_to_string(&out).expect("written");
+    let section = report.split("## Which reading fits the paper").nth(1).expect("the fit section");
+    let rows: Vec<&str> =
+        section.lines().filter(|l| l.starts_with("| step-cost |") || l.starts_with("| sparse |")).collect();
+    assert_eq!(rows.len(), 4, "2 readings x 2 rules: {section}");
+    let best = section.split("**Best reading: `--rewards ").nth(1).expect("a best reading");
+    let (rewards, rest) = best.split_once(" --until ").expect("both named");
+    let until = rest.split('`').next().unwrap_or_default();
+    // the best row has the highest mean rho, and the report says it ran with it
+    let mean = |row: &str| row.trim_end_matches(" |").rsplit("| ").next().and_then(|v| v.trim().parse::<f64>().ok());
+    let best_row = rows.iter().find(|r| r.starts_with(&format!("| {rewards} | {until} |"))).expect("its row");
+    assert!(rows.iter().all(|r| mean(r) <= mean(best_row)), "{rows:#?}");
+    assert!(
+        report.contains(&format!("Settings: rewards `{rewards}`"))
+            && report.contains(&format!("stopping rule `{until}`"))
+    );
+    let both = qmaze(&["paper", "--fit", "--rewards", "sparse"]);
+    assert_eq!(both.status.code(), Some(2), "--fit chooses the reading itself");
+}

@@ -12,6 +12,7 @@ use qmaze::maze::presets;
 use qmaze::operate::experiment;
 use qmaze::paper::{self, Table, Time};
 
+mod fitting;
 mod verdicts;
 use qmaze::sweep::{self, Sweep};
 
@@ -39,6 +40,10 @@ pub struct PaperArgs {
     /// When each run stops: shortest or stable.
     #[arg(long, default_value = "shortest", value_parser = super::parse_until)]
     pub until: qmaze::learn::Until,
+    /// Rerun every reward reading × stopping rule, say which fits the paper best, and write the
+    /// report with that one (`--rewards` and `--until` are then chosen, not taken).
+    #[arg(long, conflicts_with_all = ["rewards", "until"])]
+    pub fit: bool,
 }
 
 /// Both learners' sweeps of one table.
@@ -102,11 +107,20 @@ fn capitalized(s: &str) -> String {
 }
 
 /// The report.
-fn report(runs: &[Rerun], operating: &[experiment::Row], args: &PaperArgs) -> String {
+/// The reward reading and stopping rule of a rerun.
+type Setting = (qmaze::maze::reading::Reading, qmaze::learn::Until);
+
+fn report(
+    runs: &[Rerun],
+    operating: &[experiment::Row],
+    args: &PaperArgs,
+    setting: Setting,
+    fit: Option<&str>,
+) -> String {
     let figs = args.out.as_deref().map(|o| figures(o, runs)).unwrap_or_default();
     let mut out = String::new();
     let _ = writeln!(out, "# The paper's α × γ experiments, rerun by qmaze\n");
-    let reading = args.rewards.unwrap_or(qmaze::maze::reading::Reading::StepCost);
+    let (reading, until) = setting;
     let r = reading.rewards();
     let _ = writeln!(
         out,
@@ -116,7 +130,7 @@ fn report(runs: &[Rerun], operating: &[experiment::Row], args: &PaperArgs) -> St
         r.bump,
         r.collision,
         r.goal,
-        args.until.name(),
+        until.name(),
         qmaze::metrics::CONVERGED_AFTER,
         qmaze::learn::params::DEFAULT_EPSILON,
         qmaze::learn::Improvements::default().planning
@@ -126,6 +140,9 @@ fn report(runs: &[Rerun], operating: &[experiment::Row], args: &PaperArgs) -> St
         "Each cell: the paper's time (MATLAB, its machine) / ours: median wall time, median episodes and environment steps to convergence, the share of {} seeds that converged, and the class most seeds fall in with its share of the seeds. Budgets per run: {} episodes, {} steps (the paper's \"long time\" cells run to them). Rows γ, columns α, as in the paper.\n",
         args.seeds, args.max_episodes, args.max_steps
     );
+    if let Some(fit) = fit {
+        out.push_str(fit);
+    }
     for (k, r) in runs.iter().enumerate() {
         let t = &r.table;
         let _ = writeln!(out, "## {}: {} ({} obstacles)\n", t.name, t.maze, t.obstacles);
@@ -196,6 +213,28 @@ fn operational_conclusion(out: &mut String, rows: &[experiment::Row]) {
     );
 }
 
+/// Every table rerun for both learners under `setting`.
+fn rerun(args: &PaperArgs, setting: Setting, done: &(dyn Fn() + Sync)) -> anyhow::Result<Vec<Rerun>> {
+    let mut runs = Vec::new();
+    for table in paper::tables() {
+        let maze = presets::builtin(table.maze).context("a paper maze is built in")??;
+        let maze = super::with_reading(maze, Some(setting.0));
+        let sweep_of = |algorithm| {
+            let base = Params {
+                algorithm,
+                max_episodes: args.max_episodes,
+                max_steps: args.max_steps,
+                until: setting.1,
+                ..Params::default()
+            };
+            sweep::run_with_progress(&maze, base, &table.alphas, &table.gammas, args.seeds, args.jobs, done)
+        };
+        let (q, improved) = (sweep_of(Algorithm::Q)?, sweep_of(Algorithm::Improved)?);
+        runs.push(Rerun { table, q, improved });
+    }
+    Ok(runs)
+}
+
 /// Runs every table for both learners and writes the report.
 ///
 /// # Errors
@@ -204,30 +243,24 @@ pub fn run(args: &PaperArgs) -> anyhow::Result<ExitCode> {
     if let Some(path) = &args.out {
         qmaze::qfile::check_writable(path).with_context(|| format!("cannot write {}", path.display()))?;
     }
-    let mut runs = Vec::new();
-    let total: u64 =
-        paper::tables().iter().map(|t| (t.alphas.len() * t.gammas.len()) as u64 * args.seeds * 2).sum::<u64>()
-            + experiment::runs(args.seeds);
-    let bar = super::sweep::progress(total);
-    for table in paper::tables() {
-        let maze = presets::builtin(table.maze).context("a paper maze is built in")??;
-        let maze = super::with_reading(maze, args.rewards);
-        let sweep_of = |algorithm| {
-            let base = Params {
-                algorithm,
-                max_episodes: args.max_episodes,
-                max_steps: args.max_steps,
-                until: args.until,
-                ..Params::default()
-            };
-            sweep::run_with_progress(&maze, base, &table.alphas, &table.gammas, args.seeds, args.jobs, &|| bar.inc(1))
-        };
-        let (q, improved) = (sweep_of(Algorithm::Q)?, sweep_of(Algorithm::Improved)?);
-        runs.push(Rerun { table, q, improved });
+    let readings: Vec<Setting> = if args.fit {
+        fitting::READINGS.to_vec()
+    } else {
+        vec![(args.rewards.unwrap_or(qmaze::maze::reading::Reading::StepCost), args.until)]
+    };
+    let cells: u64 = paper::tables().iter().map(|t| (t.alphas.len() * t.gammas.len()) as u64).sum();
+    let bar = super::sweep::progress(cells * args.seeds * 2 * readings.len() as u64 + experiment::runs(args.seeds));
+    let mut reruns = Vec::new();
+    for &setting in &readings {
+        reruns.push(rerun(args, setting, &|| bar.inc(1))?);
     }
+    let scores: Vec<fitting::Score> = reruns.iter().map(|r| fitting::score(r)).collect();
+    let k = if args.fit { fitting::best(&scores) } else { 0 };
+    let fit = args.fit.then(|| fitting::section(&scores));
+    let runs = reruns.swap_remove(k);
     let operating = experiment::run(args.seeds, args.jobs, &|| bar.inc(1))?;
     bar.finish_and_clear();
-    let text = report(&runs, &operating, args);
+    let text = report(&runs, &operating, args, readings[k], fit.as_deref());
     match &args.out {
         None => out!("{text}"),
         Some(path) => {
