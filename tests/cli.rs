@@ -278,6 +278,13 @@ fn the_paper_report_names_every_table_and_cell_of_the_paper() {
         let word = line.split("verdict: **").nth(1).and_then(|r| r.split("**").next()).unwrap_or_default();
         assert!(["agree", "disagree", "not testable", "stated"].contains(&word), "{claim}: {word}");
     }
+    // improved's parts one at a time: 8 combinations on each of open, close and random
+    let parts = report.split("## Improved Q-learning's parts, one at a time").nth(1).expect("the ablation");
+    let parts = parts.split("\n## ").next().unwrap_or_default();
+    for maze in ["open", "close", "random"] {
+        assert_eq!(parts.lines().filter(|l| l.starts_with(&format!("| {maze} | "))).count(), 8, "{maze}");
+    }
+    assert!(parts.contains("the shaping weight is"), "{parts}");
     // the second stage: a row for each learner in each paper maze and its harder world
     let stage = report.split("## The operational stage").nth(1).expect("the operational stage's section");
     for (maze, world) in qmaze::operate::experiment::WORLDS {

@@ -12,6 +12,7 @@ use qmaze::maze::presets;
 use qmaze::operate::experiment;
 use qmaze::paper::{self, Table, Time};
 
+mod ablation;
 mod fitting;
 mod verdicts;
 use qmaze::sweep::{self, Sweep};
@@ -58,10 +59,11 @@ fn cell_text(paper: Time, c: &sweep::Cell) -> String {
         "no-convergence".to_owned()
     } else {
         format!(
-            "{:.2} ms, {} ep, {} steps, {:.0}%, {} {:.0}%",
+            "{:.2} ms, {} ep, {} steps, {} backups, {:.0}%, {} {:.0}%",
             c.wall_ms,
             c.episodes,
             c.steps,
+            c.backups,
             100.0 * c.converged,
             c.smoothness,
             100.0 * c.class_share()
@@ -110,13 +112,15 @@ fn capitalized(s: &str) -> String {
 /// The reward reading and stopping rule of a rerun.
 type Setting = (qmaze::maze::reading::Reading, qmaze::learn::Until);
 
-fn report(
-    runs: &[Rerun],
-    operating: &[experiment::Row],
-    args: &PaperArgs,
-    setting: Setting,
-    fit: Option<&str>,
-) -> String {
+/// What the report adds to the tables: the operational stage, the fit, the ablation.
+struct Extras<'a> {
+    operating: &'a [experiment::Row],
+    fit: Option<&'a str>,
+    ablation: &'a str,
+}
+
+fn report(runs: &[Rerun], extras: &Extras<'_>, args: &PaperArgs, setting: Setting) -> String {
+    let (operating, fit) = (extras.operating, extras.fit);
     let figs = args.out.as_deref().map(|o| figures(o, runs)).unwrap_or_default();
     let mut out = String::new();
     let _ = writeln!(out, "# The paper's α × γ experiments, rerun by qmaze\n");
@@ -137,7 +141,7 @@ fn report(
     );
     let _ = writeln!(
         out,
-        "Each cell: the paper's time (MATLAB, its machine) / ours: median wall time, median episodes and environment steps to convergence, the share of {} seeds that converged, and the class most seeds fall in with its share of the seeds. Budgets per run: {} episodes, {} steps (the paper's \"long time\" cells run to them). Rows γ, columns α, as in the paper.\n",
+        "Each cell: the paper's time (MATLAB, its machine) / ours: median wall time, median episodes, environment steps and backups to convergence, the share of {} seeds that converged, and the class most seeds fall in with its share of the seeds. Budgets per run: {} episodes, {} steps (the paper's \"long time\" cells run to them). Rows γ, columns α, as in the paper.\n",
         args.seeds, args.max_episodes, args.max_steps
     );
     if let Some(fit) = fit {
@@ -159,6 +163,7 @@ fn report(
         }
         verdicts::times(&mut out, r);
     }
+    out.push_str(extras.ablation);
     operational_stage(&mut out, operating);
     conclusions(&mut out, runs, operating);
     out
@@ -249,7 +254,9 @@ pub fn run(args: &PaperArgs) -> anyhow::Result<ExitCode> {
         vec![(args.rewards.unwrap_or(qmaze::maze::reading::Reading::StepCost), args.until)]
     };
     let cells: u64 = paper::tables().iter().map(|t| (t.alphas.len() * t.gammas.len()) as u64).sum();
-    let bar = super::sweep::progress(cells * args.seeds * 2 * readings.len() as u64 + experiment::runs(args.seeds));
+    let bar = super::sweep::progress(
+        cells * args.seeds * 2 * readings.len() as u64 + experiment::runs(args.seeds) + ablation::runs(3, args.seeds),
+    );
     let mut reruns = Vec::new();
     for &setting in &readings {
         reruns.push(rerun(args, setting, &|| bar.inc(1))?);
@@ -260,7 +267,32 @@ pub fn run(args: &PaperArgs) -> anyhow::Result<ExitCode> {
     let runs = reruns.swap_remove(k);
     let operating = experiment::run(args.seeds, args.jobs, &|| bar.inc(1))?;
     bar.finish_and_clear();
-    let text = report(&runs, &operating, args, readings[k], fit.as_deref());
+    let mazes: Vec<qmaze::maze::Maze> = ["open", "close", "random"]
+        .iter()
+        .map(|m| {
+            presets::builtin(m)
+                .context("a paper maze is built in")?
+                .map(|m| super::with_reading(m, Some(readings[k].0)))
+                .map_err(anyhow::Error::from)
+        })
+        .collect::<anyhow::Result<_>>()?;
+    let base = Params {
+        max_episodes: args.max_episodes,
+        max_steps: args.max_steps,
+        until: readings[k].1,
+        ..Params::default()
+    };
+    let rows = ablation::run(&mazes, base, args.seeds, args.jobs, &|| bar.inc(1))?;
+    let mut weights = Vec::new();
+    for m in &mazes {
+        let l = qmaze::learn::Improved::new(qmaze::learn::Improvements::default(), &qmaze::world::World::new(m)?);
+        for g in [0.8, 0.9, 0.99] {
+            weights.push((m.name.clone(), g, l.shaping_weight(g)));
+        }
+    }
+    let ablation = ablation::section(&rows, &weights);
+    let extras = Extras { operating: &operating, fit: fit.as_deref(), ablation: &ablation };
+    let text = report(&runs, &extras, args, readings[k]);
     match &args.out {
         None => out!("{text}"),
         Some(path) => {
