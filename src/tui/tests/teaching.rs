@@ -402,3 +402,13 @@ fn the_draw_explains_each_move_with_a_decaying_epsilon() {
         }
     }
 }
+
+#[test]
+fn the_parameters_panel_says_when_gamma_prime_overrides_gamma() {
+    let params = Params { algorithm: crate::learn::Algorithm::Improved, alpha: 0.3, gamma: 0.5, ..Params::default() };
+    let (_, app) = stepped("open", params, 0, 1, 1);
+    let shown = text(screen(&app, 120, 40).backend().buffer());
+    assert!(shown.contains("α 0.30   γ 0.50 → γ′ 0.70"), "{shown}");
+    let (_, plain) = stepped("open", Params { algorithm: crate::learn::Algorithm::Q, ..params }, 0, 1, 1);
+    assert!(!text(screen(&plain, 120, 40).backend().buffer()).contains("γ′"), "plain Q-learning uses γ");
+}

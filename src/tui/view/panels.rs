@@ -59,6 +59,12 @@ fn epsilon_line(app: &App) -> String {
     }
 }
 
+/// Improved's γ′ where it overrides γ (`γ′ = max(γ, 1 − α)` above γ), else nothing.
+fn gamma_used(p: &crate::learn::Params) -> String {
+    let overrides = p.algorithm == Algorithm::Improved && p.improved.adaptive && p.gamma < 1.0 - p.alpha;
+    if overrides { format!(" → γ′ {:.2}", 1.0 - p.alpha) } else { String::new() }
+}
+
 pub(super) fn parameters(app: &App, area: Rect, buf: &mut Buffer) {
     let p = &app.params;
     let parts = match p.algorithm {
@@ -85,9 +91,15 @@ pub(super) fn parameters(app: &App, area: Rect, buf: &mut Buffer) {
     let lines = vec![
         Line::from(format!("algorithm {}{parts}", p.algorithm)),
         Line::from(if app.looks.ascii {
-            format!("alpha {:.2}   gamma {:.2}   {}", p.alpha, p.gamma, epsilon_line(app).replace('ε', "epsilon"))
+            format!(
+                "alpha {:.2}   gamma {:.2}{}   {}",
+                p.alpha,
+                p.gamma,
+                gamma_used(p).replace('γ', "gamma"),
+                epsilon_line(app).replace('ε', "epsilon")
+            )
         } else {
-            format!("α {:.2}   γ {:.2}   {}", p.alpha, p.gamma, epsilon_line(app))
+            format!("α {:.2}   γ {:.2}{}   {}", p.alpha, p.gamma, gamma_used(p), epsilon_line(app))
         }),
         Line::from(format!(
             "seed {}   rewards {}   {states}",
