@@ -720,3 +720,59 @@ fn paper_fit_tries_every_reading_and_reruns_the_report_with_the_best() {
     let both = qmaze(&["paper", "--fit", "--rewards", "sparse"]);
     assert_eq!(both.status.code(), Some(2), "--fit chooses the reading itself");
 }
+
+/// Spearman's ρ with mean ranks for ties (a second implementation, to check the report's).
+fn spearman(x: &[f64], y: &[f64]) -> f64 {
+    let ranks = |v: &[f64]| -> Vec<f64> {
+        v.iter()
+            .map(|a| {
+                let below = v.iter().filter(|b| *b < a).count() as f64;
+                let equal = v.iter().filter(|b| *b == a).count() as f64;
+                below + (equal + 1.0) / 2.0
+            })
+            .collect()
+    };
+    let (rx, ry) = (ranks(x), ranks(y));
+    let n = x.len() as f64;
+    let (mx, my) = (rx.iter().sum::<f64>() / n, ry.iter().sum::<f64>() / n);
+    let cov: f64 = rx.iter().zip(&ry).map(|(a, b)| (a - mx) * (b - my)).sum();
+    let vx: f64 = rx.iter().map(|a| (a - mx).powi(2)).sum();
+    let vy: f64 = ry.iter().map(|b| (b - my).powi(2)).sum();
+    cov / (vx * vy).sqrt()
+}
+
+#[test]
+fn the_reports_correlations_match_its_own_csv_and_its_charts_are_drawn() {
+    let d = dir("paper-csv");
+    let out = d.join("r.md");
+    let o = qmaze(&["paper", "--seeds", "2", "--max-steps", "40000", "--out", out.to_str().expect("utf-8")]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let report = std::fs::read_to_string(&out).expect("written");
+    let mut checked = 0;
+    for t in qmaze::paper::tables() {
+        let tag = t.name.to_lowercase().replace(' ', "");
+        let csv = std::fs::read_to_string(d.join(format!("r-{tag}-q.csv"))).expect("the CSV beside the report");
+        let rows: Vec<Vec<String>> = csv.lines().skip(1).map(|l| l.split(',').map(str::to_owned).collect()).collect();
+        assert_eq!(rows.len(), t.alphas.len() * t.gammas.len(), "{}", t.name);
+        let pts: Vec<(f64, f64)> = rows
+            .iter()
+            .filter(|r| !r[2].is_empty() && r[5].parse::<f64>().expect("share") >= 0.5)
+            .map(|r| (r[2].parse().expect("seconds"), r[4].parse().expect("episodes")))
+            .collect();
+        let section = report.split(&format!("## {}:", t.name)).nth(1).expect("section");
+        let line = section.lines().find(|l| l.starts_with("- Q-learning, ")).expect("the times line");
+        assert!(line.contains(&format!("{} cells compared", pts.len())), "{line}");
+        let (x, y): (Vec<f64>, Vec<f64>) = pts.iter().copied().unzip();
+        let rho = spearman(&x, &y);
+        let said = line.split("with our episodes ").nth(1).and_then(|r| r.split(';').next()).expect("ρ with episodes");
+        if rho.is_finite() {
+            assert_eq!(said, format!("{rho:+.2}"), "{}: {line}", t.name);
+            checked += 1;
+        }
+        let chart = std::fs::read_to_string(d.join(format!("r-{tag}-time.svg"))).expect("the chart");
+        assert!(chart.starts_with("<svg") && chart.trim_end().ends_with("</svg>"));
+        assert_eq!(chart.matches("<polyline").count(), 2 * t.alphas.len(), "a line per α in each panel");
+        assert!(report.contains(&format!("](r-{tag}-time.svg)")), "the report shows the chart");
+    }
+    assert!(checked >= 3, "most tables have a ρ to check: {checked}");
+}

@@ -102,6 +102,26 @@ fn figures(out: &std::path::Path, runs: &[Rerun]) -> Vec<(PathBuf, String, usize
     v
 }
 
+/// The chart and the CSV of `table` written beside a report at `out`.
+fn side_files(out: &std::path::Path, table: &Table) -> (PathBuf, PathBuf) {
+    let stem = out.file_stem().map_or_else(|| "report".to_owned(), |s| s.to_string_lossy().into_owned());
+    let t = table.name.to_lowercase().replace(' ', "");
+    (out.with_file_name(format!("{stem}-{t}-time.svg")), out.with_file_name(format!("{stem}-{t}-q.csv")))
+}
+
+/// Q-learning's cells of a rerun beside the paper's seconds, as CSV.
+fn cells_csv(r: &Rerun) -> String {
+    let mut out = String::from("alpha,gamma,paper_seconds,ours_ms,episodes,converged\n");
+    for (row, g) in r.table.gammas.iter().enumerate() {
+        for (col, a) in r.table.alphas.iter().enumerate() {
+            let c = r.q.cell(row, col);
+            let paper = r.table.times[row][col].seconds().map_or_else(String::new, |v| v.to_string());
+            let _ = writeln!(out, "{a},{g},{paper},{},{},{}", c.wall_ms, c.episodes, c.converged);
+        }
+    }
+    out
+}
+
 /// A title with its first letter up: `Improved Q-learning`.
 fn capitalized(s: &str) -> String {
     let mut c = s.chars();
@@ -162,6 +182,19 @@ fn report(runs: &[Rerun], extras: &Extras<'_>, args: &PaperArgs, setting: Settin
             }
         }
         verdicts::times(&mut out, r);
+        if let Some(o) = args.out.as_deref() {
+            let (chart, csv) = side_files(o, &r.table);
+            let name =
+                |p: &std::path::Path| p.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+            let _ = writeln!(
+                out,
+                "![{}: time against γ, the paper's and ours]({})\n\nQ-learning's cells as CSV, from which the ratios and ρ above are computed: [{}]({})\n",
+                t.name,
+                name(&chart),
+                name(&csv),
+                name(&csv)
+            );
+        }
     }
     out.push_str(extras.ablation);
     operational_stage(&mut out, operating);
@@ -302,9 +335,18 @@ pub fn run(args: &PaperArgs) -> anyhow::Result<ExitCode> {
                 qmaze::qfile::write_atomic(&file, svg.as_bytes())
                     .with_context(|| format!("cannot write {}", file.display()))?;
             }
+            for r in &runs {
+                let (chart, csv) = side_files(path, &r.table);
+                let title = format!("{}, {}: seconds against γ, one line per α", r.table.name, r.table.maze);
+                let svg = super::svg::chart::time_against_gamma(&title, &r.table, &r.q);
+                for (file, body) in [(chart, svg), (csv, cells_csv(r))] {
+                    qmaze::qfile::write_atomic(&file, body.as_bytes())
+                        .with_context(|| format!("cannot write {}", file.display()))?;
+                }
+            }
             qmaze::qfile::write_atomic(path, text.as_bytes())
                 .with_context(|| format!("cannot write {}", path.display()))?;
-            eprintln!("report written to {}, with its heatmaps beside it", path.display());
+            eprintln!("report written to {}, with its heatmaps, charts and CSV beside it", path.display());
         }
     }
     Ok(ExitCode::SUCCESS)

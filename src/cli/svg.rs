@@ -6,6 +6,8 @@ use qmaze::sweep::Sweep;
 
 use qmaze::palette;
 
+pub mod chart;
+
 /// Each cell's colour: fewer episodes are lighter; `None` did not converge.
 #[must_use]
 pub fn shade(s: &Sweep) -> Vec<Option<(u8, u8, u8)>> {
@@ -59,6 +61,6 @@ pub fn heatmap(title: &str, s: &Sweep) -> String {
     out
 }
 
-fn escape(s: &str) -> String {
+pub fn escape(s: &str) -> String {
     s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
 }
