@@ -278,6 +278,26 @@ fn the_paper_report_names_every_table_and_cell_of_the_paper() {
         let word = line.split("verdict: **").nth(1).and_then(|r| r.split("**").next()).unwrap_or_default();
         assert!(["agree", "disagree", "not testable", "stated"].contains(&word), "{claim}: {word}");
     }
+    // the environments drawn, and a path of each table on its maze
+    for name in qmaze::maze::presets::PAPER {
+        let svg = std::fs::read_to_string(d.join(format!("report-env-{name}.svg"))).expect("drawn");
+        let walls =
+            qmaze::maze::presets::builtin(name).expect("built in").expect("valid").map_text().matches('#').count();
+        assert_eq!(svg.matches(r#"class="wall""#).count(), walls, "{name}: a square per wall");
+    }
+    for t in qmaze::paper::tables() {
+        let tag = t.name.to_lowercase().replace(' ', "");
+        let svg = std::fs::read_to_string(d.join(format!("report-path-{tag}.svg"))).expect("a path drawn");
+        let line = report.lines().find(|l| l.starts_with(&format!("- {}, {}, α ", t.name, t.maze))).expect("its line");
+        if let Some(moves) =
+            line.split(": ").nth(1).and_then(|r| r.split(" moves").next()).and_then(|m| m.parse::<usize>().ok())
+        {
+            let points =
+                svg.split(r#"class="path" points=""#).nth(1).and_then(|r| r.split('"').next()).expect("the path");
+            assert_eq!(points.split(' ').count(), moves + 1, "{}: a point per cell of the path", t.name);
+        }
+        assert!(report.contains(&format!("](report-path-{tag}.svg)")));
+    }
     // improved's parts one at a time: 8 combinations on each of open, close and random
     let parts = report.split("## Improved Q-learning's parts, one at a time").nth(1).expect("the ablation");
     let parts = parts.split("\n## ").next().unwrap_or_default();

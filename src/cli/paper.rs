@@ -13,6 +13,7 @@ use qmaze::operate::experiment;
 use qmaze::paper::{self, Table, Time};
 
 mod ablation;
+mod drawn;
 mod fitting;
 mod verdicts;
 use qmaze::sweep::{self, Sweep};
@@ -137,6 +138,7 @@ struct Extras<'a> {
     operating: &'a [experiment::Row],
     fit: Option<&'a str>,
     ablation: &'a str,
+    drawn: &'a str,
 }
 
 fn report(runs: &[Rerun], extras: &Extras<'_>, args: &PaperArgs, setting: Setting) -> String {
@@ -197,6 +199,7 @@ fn report(runs: &[Rerun], extras: &Extras<'_>, args: &PaperArgs, setting: Settin
         }
     }
     out.push_str(extras.ablation);
+    out.push_str(extras.drawn);
     operational_stage(&mut out, operating);
     conclusions(&mut out, runs, operating);
     out
@@ -324,7 +327,9 @@ pub fn run(args: &PaperArgs) -> anyhow::Result<ExitCode> {
         }
     }
     let ablation = ablation::section(&rows, &weights);
-    let extras = Extras { operating: &operating, fit: fit.as_deref(), ablation: &ablation };
+    let chosen = drawn::chosen(&runs, readings[k], base)?;
+    let drawn_text = drawn::section(args.out.as_deref(), &chosen);
+    let extras = Extras { operating: &operating, fit: fit.as_deref(), ablation: &ablation, drawn: &drawn_text };
     let text = report(&runs, &extras, args, readings[k]);
     match &args.out {
         None => out!("{text}"),
@@ -332,6 +337,10 @@ pub fn run(args: &PaperArgs) -> anyhow::Result<ExitCode> {
             for (file, title, k, improved) in figures(path, &runs) {
                 let s = if improved { &runs[k].improved } else { &runs[k].q };
                 let svg = super::svg::heatmap(&title, s);
+                qmaze::qfile::write_atomic(&file, svg.as_bytes())
+                    .with_context(|| format!("cannot write {}", file.display()))?;
+            }
+            for (file, svg) in drawn::files(path, &chosen) {
                 qmaze::qfile::write_atomic(&file, svg.as_bytes())
                     .with_context(|| format!("cannot write {}", file.display()))?;
             }

@@ -7,6 +7,7 @@ use qmaze::sweep::Sweep;
 use qmaze::palette;
 
 pub mod chart;
+pub mod maze;
 
 /// Each cell's colour: fewer episodes are lighter; `None` did not converge.
 #[must_use]

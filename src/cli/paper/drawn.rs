@@ -1,0 +1,102 @@
+//! The environments drawn, and the greedy path of one chosen cell per table drawn on its maze
+//! (the first of the paper's smooth pairs for that maze, seed 1), so a reader sees what the
+//! classes mean.
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+use qmaze::learn::Params;
+use qmaze::maze::{Maze, Pos, presets};
+use qmaze::metrics::Report;
+use qmaze::train::Trainer;
+
+use super::{Rerun, Setting};
+
+/// One chosen cell's run.
+pub struct Chosen {
+    table: &'static str,
+    maze: Maze,
+    alpha: f64,
+    gamma: f64,
+    report: Report,
+    path: Option<Vec<Pos>>,
+}
+
+/// The chosen cell of each table, learned with seed 1 under `setting` and `base`'s budgets.
+///
+/// # Errors
+/// A maze that cannot be trained on.
+pub fn chosen(runs: &[Rerun], setting: Setting, base: Params) -> anyhow::Result<Vec<Chosen>> {
+    let mut out = Vec::new();
+    for r in runs {
+        let t = &r.table;
+        let Some(&(alpha, gamma)) =
+            qmaze::paper::smooth_pairs(t.maze).iter().find(|(a, g)| t.alphas.contains(a) && t.gammas.contains(g))
+        else {
+            continue;
+        };
+        let maze = super::super::with_reading(
+            presets::builtin(t.maze).ok_or_else(|| anyhow::anyhow!("no maze"))??,
+            Some(setting.0),
+        );
+        let mut trainer = Trainer::new(&maze, Params { alpha, gamma, until: setting.1, ..base }, 1)?;
+        let report = trainer.train();
+        let path = trainer.greedy_path();
+        out.push(Chosen { table: t.name, maze, alpha, gamma, report, path });
+    }
+    Ok(out)
+}
+
+fn stem(out: &Path) -> String {
+    out.file_stem().map_or_else(|| "report".to_owned(), |s| s.to_string_lossy().into_owned())
+}
+
+/// The files drawn beside a report at `out`: (file, SVG).
+#[must_use]
+pub fn files(out: &Path, chosen: &[Chosen]) -> Vec<(PathBuf, String)> {
+    let mut v = Vec::new();
+    for name in presets::PAPER {
+        if let Some(Ok(m)) = presets::builtin(name) {
+            let file = out.with_file_name(format!("{}-env-{name}.svg", stem(out)));
+            v.push((file, super::super::svg::maze::maze(&format!("{name}: {}", m.description), &m, None)));
+        }
+    }
+    for c in chosen {
+        let file = out.with_file_name(format!("{}-path-{}.svg", stem(out), c.table.to_lowercase().replace(' ', "")));
+        v.push((file, super::super::svg::maze::maze(&title(c), &c.maze, c.path.as_deref())));
+    }
+    v
+}
+
+fn title(c: &Chosen) -> String {
+    let r = &c.report;
+    let path = match (r.path_length, r.turns) {
+        (Some(l), Some(t)) => format!(
+            "{l} moves, {t} turns (fewest {})",
+            r.fewest_turns.map_or_else(|| "–".to_owned(), |f| f.to_string())
+        ),
+        _ => "no path to the target".to_owned(),
+    };
+    format!("{}, {}, α {} γ {}, seed 1: {path}, {}", c.table, c.maze.name, c.alpha, c.gamma, r.smoothness)
+}
+
+/// The section: the environments and the chosen paths, linked when drawn beside `out`.
+#[must_use]
+pub fn section(out: Option<&Path>, chosen: &[Chosen]) -> String {
+    let mut s = String::from("## The environments, and a path of each table\n\n");
+    let file = |name: String| out.map(|o| format!("{}-{name}.svg", stem(o)));
+    for name in presets::PAPER {
+        if let Some(f) = file(format!("env-{name}")) {
+            let _ = write!(s, "![{name}]({f}) ");
+        }
+    }
+    s.push_str("\n\nThe greedy path of the first of the paper's smooth pairs for each maze, learned with seed 1:\n\n");
+    for c in chosen {
+        let _ = writeln!(s, "- {}", title(c));
+        if let Some(f) = file(format!("path-{}", c.table.to_lowercase().replace(' ', ""))) {
+            let _ = writeln!(s, "\n  ![{}]({f})\n", c.table);
+        }
+    }
+    s.push('\n');
+    s
+}
