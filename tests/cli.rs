@@ -774,14 +774,21 @@ fn the_reports_correlations_match_its_own_csv_and_its_charts_are_drawn() {
         let csv = std::fs::read_to_string(d.join(format!("r-{tag}-q.csv"))).expect("the CSV beside the report");
         let rows: Vec<Vec<String>> = csv.lines().skip(1).map(|l| l.split(',').map(str::to_owned).collect()).collect();
         assert_eq!(rows.len(), t.alphas.len() * t.gammas.len(), "{}", t.name);
-        let pts: Vec<(f64, f64)> = rows
+        let comparable: Vec<&Vec<String>> =
+            rows.iter().filter(|r| !r[2].is_empty() && r[5].parse::<f64>().expect("share") >= 0.5).collect();
+        let pts: Vec<(f64, f64)> =
+            comparable.iter().map(|r| (r[2].parse().expect("seconds"), r[4].parse().expect("episodes"))).collect();
+        let mut ratios: Vec<f64> = comparable
             .iter()
-            .filter(|r| !r[2].is_empty() && r[5].parse::<f64>().expect("share") >= 0.5)
-            .map(|r| (r[2].parse().expect("seconds"), r[4].parse().expect("episodes")))
+            .map(|r| r[2].parse::<f64>().expect("seconds") / (r[3].parse::<f64>().expect("ms") / 1000.0))
             .collect();
+        ratios.sort_by(f64::total_cmp);
         let section = report.split(&format!("## {}:", t.name)).nth(1).expect("section");
         let line = section.lines().find(|l| l.starts_with("- Q-learning, ")).expect("the times line");
         assert!(line.contains(&format!("{} cells compared", pts.len())), "{line}");
+        if let Some(m) = ratios.get(ratios.len() / 2) {
+            assert!(line.contains(&format!("median {m:.0}×")), "{}: median ratio {m:.0}: {line}", t.name);
+        }
         let (x, y): (Vec<f64>, Vec<f64>) = pts.iter().copied().unzip();
         let rho = spearman(&x, &y);
         let said = line.split("with our episodes ").nth(1).and_then(|r| r.split(';').next()).expect("ρ with episodes");

@@ -70,7 +70,12 @@ fn cell_text(paper: Time, c: &sweep::Cell) -> String {
             100.0 * c.class_share()
         )
     };
-    format!("{paper} / {ours}")
+    // the paper's seconds over our median wall time, where both are numbers
+    let ratio = match paper.seconds() {
+        Some(p) if c.converged > 0.0 && c.wall_ms > 0.0 => format!(", paper ÷ ours {:.0}×", p / (c.wall_ms / 1000.0)),
+        _ => String::new(),
+    };
+    format!("{paper} / {ours}{ratio}")
 }
 
 fn grid(out: &mut String, table: &Table, s: &Sweep) {
@@ -163,7 +168,7 @@ fn report(runs: &[Rerun], extras: &Extras<'_>, args: &PaperArgs, setting: Settin
     );
     let _ = writeln!(
         out,
-        "Each cell: the paper's time (MATLAB, its machine) / ours: median wall time, median episodes, environment steps and backups to convergence, the share of {} seeds that converged, and the class most seeds fall in with its share of the seeds. Budgets per run: {} episodes, {} steps (the paper's \"long time\" cells run to them). Rows γ, columns α, as in the paper.\n",
+        "Each cell: the paper's time (MATLAB, its machine) / ours: median wall time, median episodes, environment steps and backups to convergence, the share of {} seeds that converged, the class most seeds fall in with its share of the seeds, and the paper's seconds over our median wall time. Budgets per run: {} episodes, {} steps (the paper's \"long time\" cells run to them). Rows γ, columns α, as in the paper.\n",
         args.seeds, args.max_episodes, args.max_steps
     );
     if let Some(fit) = fit {
