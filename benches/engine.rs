@@ -2,8 +2,10 @@
 //!
 //! `cargo bench --bench engine` — figures quoted in the README and the issue notes.
 
+#[path = "support/config.rs"]
+mod common;
+
 use std::hint::black_box;
-use std::time::Duration;
 
 use criterion::{BatchSize, Criterion, Throughput, criterion_group, criterion_main};
 use qmaze::learn::{Algorithm, Epsilon, Params};
@@ -112,12 +114,5 @@ fn editor_check(c: &mut Criterion) {
     g.finish();
 }
 
-fn config() -> Criterion {
-    Criterion::default()
-        .warm_up_time(Duration::from_millis(500))
-        .measurement_time(Duration::from_secs(2))
-        .sample_size(20)
-}
-
-criterion_group! { name = benches; config = config(); targets = steps_per_second, to_convergence, replay_open, editor_check }
+criterion_group! { name = benches; config = common::config(); targets = steps_per_second, to_convergence, replay_open, editor_check }
 criterion_main!(benches);

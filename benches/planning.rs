@@ -8,8 +8,10 @@
 //!   same episodes from the same start each iteration. Prioritized planning does at most 5 a
 //!   step, fewer when its queue runs dry, and each one also requeues the pairs before it.
 
+#[path = "support/config.rs"]
+mod common;
+
 use std::hint::black_box;
-use std::time::Duration;
 
 use criterion::{BatchSize, Criterion, Throughput, criterion_group, criterion_main};
 use qmaze::learn::{Algorithm, AnyLearner, Ctx, Explore, Params, PlanningOrder};
@@ -83,12 +85,5 @@ fn learning(c: &mut Criterion) {
     g.finish();
 }
 
-fn config() -> Criterion {
-    Criterion::default()
-        .warm_up_time(Duration::from_millis(500))
-        .measurement_time(Duration::from_secs(2))
-        .sample_size(20)
-}
-
-criterion_group! { name = benches; config = config(); targets = planning, learning }
+criterion_group! { name = benches; config = common::config(); targets = planning, learning }
 criterion_main!(benches);

@@ -177,41 +177,33 @@ pub fn run(
     seeds: u64,
     jobs: usize,
 ) -> Result<Sweep, SweepError> {
-    run_with_progress(maze, base, alphas, gammas, seeds, jobs, &|| {})
+    run_grid(maze, base, &Grid { alphas, gammas, seeds, jobs, shard: None }, &|| {})
 }
 
-/// [`run`], calling `done` after each run (from the worker threads), for a progress bar.
+/// What a sweep runs: the rates of its columns and rows, the seeds of each cell, the threads,
+/// and which share of the cells (`shard`: `(I, N)`, the cells whose place `k` in the table,
+/// row by row from 0, has `k % N == I − 1`; `None`: all).
+#[derive(Debug, Clone, Copy)]
+pub struct Grid<'a> {
+    /// The α of each column.
+    pub alphas: &'a [f64],
+    /// The γ of each row.
+    pub gammas: &'a [f64],
+    /// Seeds per cell (1 to N).
+    pub seeds: u64,
+    /// Threads (0: all cores).
+    pub jobs: usize,
+    /// The share of the cells to run.
+    pub shard: Option<(u64, u64)>,
+}
+
+/// [`run`] over `grid`, calling `done` after each run (from the worker threads), for a
+/// progress bar.
 ///
 /// # Errors
 /// As [`run`].
-pub fn run_with_progress(
-    maze: &Maze,
-    base: Params,
-    alphas: &[f64],
-    gammas: &[f64],
-    seeds: u64,
-    jobs: usize,
-    done: &(dyn Fn() + Sync),
-) -> Result<Sweep, SweepError> {
-    run_shard(maze, base, alphas, gammas, seeds, jobs, None, done)
-}
-
-/// [`run_with_progress`] for shard `(I, N)` only (`None`: every cell): the cells whose place
-/// `k` in the table, row by row from 0, has `k % N == I − 1`.
-///
-/// # Errors
-/// As [`run`].
-#[allow(clippy::too_many_arguments)]
-pub fn run_shard(
-    maze: &Maze,
-    base: Params,
-    alphas: &[f64],
-    gammas: &[f64],
-    seeds: u64,
-    jobs: usize,
-    shard: Option<(u64, u64)>,
-    done: &(dyn Fn() + Sync),
-) -> Result<Sweep, SweepError> {
+pub fn run_grid(maze: &Maze, base: Params, grid: &Grid<'_>, done: &(dyn Fn() + Sync)) -> Result<Sweep, SweepError> {
+    let Grid { alphas, gammas, seeds, jobs, shard } = *grid;
     crate::world::World::new(maze)?;
     let all = gammas.iter().flat_map(|&g| alphas.iter().map(move |&a| (a, g)));
     let cells: Vec<(f64, f64)> = match shard {

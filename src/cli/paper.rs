@@ -273,7 +273,14 @@ fn rerun(args: &PaperArgs, setting: Setting, done: &(dyn Fn() + Sync)) -> anyhow
                 until: setting.1,
                 ..Params::default()
             };
-            sweep::run_with_progress(&maze, base, &table.alphas, &table.gammas, args.seeds, args.jobs, done)
+            let grid = sweep::Grid {
+                alphas: &table.alphas,
+                gammas: &table.gammas,
+                seeds: args.seeds,
+                jobs: args.jobs,
+                shard: None,
+            };
+            sweep::run_grid(&maze, base, &grid, done)
         };
         let (q, improved) = (sweep_of(Algorithm::Q)?, sweep_of(Algorithm::Improved)?);
         runs.push(Rerun { table, q, improved });

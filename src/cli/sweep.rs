@@ -279,7 +279,9 @@ pub fn run(args: &SweepArgs) -> anyhow::Result<ExitCode> {
         if args.jobs > jobs {
             eprintln!("--jobs {}: {jobs} threads do the work here (one a core, one a run at most)", args.jobs);
         }
-        sweep::run_shard(&maze, base, &args.alphas.0, &args.gammas.0, args.seeds, jobs, args.shard, &|| bar.inc(1))?
+        let grid =
+            sweep::Grid { alphas: &args.alphas.0, gammas: &args.gammas.0, seeds: args.seeds, jobs, shard: args.shard };
+        sweep::run_grid(&maze, base, &grid, &|| bar.inc(1))?
     };
     bar.finish_and_clear();
     let color = std::io::IsTerminal::is_terminal(&std::io::stdout())

@@ -53,7 +53,8 @@ pub fn run(
                 ..d
             };
             let p = Params { algorithm: Algorithm::Improved, alpha: 0.3, gamma: 0.8, improved, ..base };
-            let s = sweep::run_with_progress(maze, p, &[0.3], &[0.8], seeds, jobs, done)?;
+            let grid = sweep::Grid { alphas: &[0.3], gammas: &[0.8], seeds, jobs, shard: None };
+            let s = sweep::run_grid(maze, p, &grid, done)?;
             let c = &s.cells[0];
             rows.push(Row {
                 maze: maze.name.clone(),
