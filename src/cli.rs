@@ -13,6 +13,7 @@ pub mod edit;
 pub mod generate;
 pub mod operate;
 pub mod paper;
+pub mod solve;
 pub mod svg;
 pub mod sweep;
 pub mod train;
@@ -58,6 +59,8 @@ pub enum Command {
     Sweep(sweep::SweepArgs),
     /// Make a maze (random obstacles or a perfect maze) and print it as TOML.
     Generate(generate::GenerateArgs),
+    /// Value iteration on the maze's model: V*, the optimal policy, the sweeps it took.
+    Solve(solve::SolveArgs),
     /// List the built-in mazes.
     Mazes,
 }
@@ -312,6 +315,7 @@ pub fn run(cli: Cli) -> ExitCode {
         Some(Command::Train(a)) => train::run(&a),
         Some(Command::Operate(a)) => operate::run(&a),
         Some(Command::Generate(a)) => generate::run(&a),
+        Some(Command::Solve(a)) => solve::run(&a),
         Some(Command::Sweep(a)) => sweep::run(&a),
         Some(Command::Paper(a)) => paper::run(&a),
         Some(Command::Mazes) => {

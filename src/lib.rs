@@ -37,6 +37,7 @@ pub mod plan;
 pub mod qfile;
 pub mod record;
 pub mod replay;
+pub mod solve;
 pub mod sweep;
 pub mod train;
 #[cfg(feature = "tui")]

@@ -803,3 +803,29 @@ fn the_reports_correlations_match_its_own_csv_and_its_charts_are_drawn() {
     }
     assert!(checked >= 3, "most tables have a ρ to check: {checked}");
 }
+
+#[test]
+fn solve_prints_the_optimal_values_policy_and_sweeps() {
+    let o = qmaze(&["solve", "--maze", "close", "--json"]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let v = json(&o);
+    for field in ["sweeps", "value_start", "path_length", "shortest_length", "policy"] {
+        assert!(v.get(field).is_some(), "{field}");
+    }
+    assert_eq!(v["path_length"], v["shortest_length"], "the optimal policy is a shortest path");
+    let policy: Vec<&str> = v["policy"].as_array().expect("rows").iter().map(|r| r.as_str().expect("text")).collect();
+    assert_eq!(policy.len(), 16);
+    let maze = qmaze::maze::presets::builtin("close").expect("built in").expect("valid");
+    assert_eq!(
+        policy.concat().matches('#').count(),
+        maze.map_text().matches('#').count(),
+        "walls where the map has them"
+    );
+    // with no step cost and no discount every cell is worth the goal: no way to choose
+    let flat = json(&qmaze(&["solve", "--maze", "open", "--rewards", "sparse", "--gamma", "1", "--json"]));
+    assert_eq!(flat["value_start"], 100.0);
+    assert!(flat["path_length"].is_null(), "{flat}");
+    let moving = qmaze(&["solve", "--maze", "moving-obstacles"]);
+    assert_eq!(moving.status.code(), Some(2));
+    assert!(text(&moving.stderr).contains("nothing moves"), "{}", text(&moving.stderr));
+}

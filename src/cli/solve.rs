@@ -1,0 +1,91 @@
+//! `qmaze solve`: value iteration on the maze's model — `V*`, the optimal policy and the
+//! sweeps it took, the answer a learner's table is measured against.
+
+use std::process::ExitCode;
+
+use clap::Args;
+use serde::Serialize;
+
+use qmaze::learn::params;
+use qmaze::maze::presets;
+use qmaze::maze::reading::Reading;
+use qmaze::world::World;
+
+/// Options of `solve`.
+#[derive(Debug, Args)]
+pub struct SolveArgs {
+    /// A maze file, or a built-in maze's name (nothing in it may move).
+    #[arg(long, short, default_value = presets::DEFAULT)]
+    pub maze: String,
+    /// Discount γ, in [0, 1].
+    #[arg(long, default_value_t = params::DEFAULT_GAMMA, value_parser = super::parse_gamma_one, allow_negative_numbers = true)]
+    pub gamma: f64,
+    /// The reward reading, step-cost or sparse [default: the maze file's rewards].
+    #[arg(long, value_parser = super::parse_reading)]
+    pub rewards: Option<Reading>,
+    /// Stop when no value changes by more than this.
+    #[arg(long, default_value_t = 1e-9)]
+    pub tolerance: f64,
+    /// Sweeps at most, 1 to 1 000 000.
+    #[arg(long, default_value_t = 100_000, value_parser = clap::value_parser!(u32).range(1..=1_000_000))]
+    pub max_sweeps: u32,
+    /// Print one JSON object instead of the policy.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// The fields of `solve --json`.
+#[derive(Debug, Serialize)]
+struct Solved {
+    maze: String,
+    gamma: f64,
+    rewards: String,
+    sweeps: u32,
+    converged: bool,
+    value_start: f64,
+    path_length: Option<usize>,
+    shortest_length: Option<usize>,
+    policy: Vec<String>,
+}
+
+/// Solves and prints.
+///
+/// # Errors
+/// A bad maze, or one where something moves.
+pub fn run(args: &SolveArgs) -> anyhow::Result<ExitCode> {
+    if !(args.tolerance.is_finite() && args.tolerance >= 0.0) {
+        anyhow::bail!("--tolerance must be a number ≥ 0, got {}", args.tolerance);
+    }
+    let (maze, _) = presets::load_usable(&args.maze)?;
+    let maze = super::with_reading(maze, args.rewards);
+    let world = World::new(&maze)?;
+    let s = qmaze::solve::value_iteration(&world, args.gamma, args.tolerance, args.max_sweeps)?;
+    let solved = Solved {
+        maze: maze.name.clone(),
+        gamma: args.gamma,
+        rewards: Reading::describe(&maze.rewards),
+        sweeps: s.sweeps,
+        converged: s.converged,
+        value_start: s.value_start(&world),
+        path_length: s.greedy_path(&world).map(|p| p.len() - 1),
+        shortest_length: qmaze::plan::shortest_length(&maze),
+        policy: s.policy(&world),
+    };
+    if args.json {
+        out!("{}\n", serde_json::to_string(&solved)?);
+    } else {
+        let path = solved.path_length.map_or_else(|| "does not reach the target".to_owned(), |l| format!("{l} moves"));
+        out!(
+            "{}: value iteration at γ {} ({}) {} in {} sweeps; V*(start) = {:.3}; the optimal policy's path: {path} (shortest {})\n{}\n",
+            solved.maze,
+            solved.gamma,
+            solved.rewards,
+            if solved.converged { "settled" } else { "did not settle" },
+            solved.sweeps,
+            solved.value_start,
+            solved.shortest_length.map_or_else(|| "–".to_owned(), |l| l.to_string()),
+            solved.policy.join("\n")
+        );
+    }
+    Ok(ExitCode::SUCCESS)
+}

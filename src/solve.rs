@@ -1,0 +1,174 @@
+//! Value iteration on a world where nothing moves: `Q*` from the model (the moves, the rewards),
+//! the table a learner's `Q` should tend to, and its greedy policy (`qmaze solve`).
+//!
+//! Each sweep backs up every free cell once from the values of the sweep before (synchronous,
+//! as the textbooks number sweeps): `Q(s, a) = r(s, a) + γ V(s′)` with `V(s′) = 0` at the
+//! target, where the episode ends; `V(s) = max_a Q(s, a)`.
+
+use crate::learn::QTable;
+use crate::maze::Pos;
+use crate::world::World;
+
+/// What value iteration found.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Solution {
+    /// `Q*` (each row a state; the target's row and walls' rows stay 0).
+    pub q: QTable,
+    /// Sweeps made, the last one the sweep that changed no value by more than the tolerance.
+    pub sweeps: u32,
+    /// The values settled within the sweep budget.
+    pub converged: bool,
+}
+
+/// Why a world cannot be solved here.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("value iteration needs a world where nothing moves: {0} has moving obstacles or a moving target")]
+pub struct Dynamic(pub String);
+
+/// The reward of move `m` from `cell` and where it leads, as the world pays it when nothing moves.
+fn outcome(world: &World, cell: u32, m: usize) -> (f64, u32, bool) {
+    let r = world.rewards();
+    let to = world.next(cell, m);
+    let done = to == world.target_start();
+    let mut reward = r.step;
+    if to == cell {
+        reward += r.bump;
+    }
+    if done {
+        reward += r.goal;
+    }
+    (reward, to, done)
+}
+
+/// Runs value iteration at discount `gamma` until no value changes by more than `tolerance`, or
+/// `max_sweeps` sweeps.
+///
+/// # Errors
+/// A world where something moves.
+pub fn value_iteration(world: &World, gamma: f64, tolerance: f64, max_sweeps: u32) -> Result<Solution, Dynamic> {
+    if world.is_dynamic() {
+        return Err(Dynamic(world.maze().name.clone()));
+    }
+    let cells = world.cells();
+    let free: Vec<u32> = (0..cells)
+        .map(crate::maze::to_u32)
+        .filter(|&c| !world.maze().is_wall(world.pos(c)) && c != world.target_start())
+        .collect();
+    let mut v = vec![0.0; cells];
+    let mut rows = vec![[0.0; 4]; cells];
+    let mut sweeps = 0;
+    let mut converged = false;
+    while sweeps < max_sweeps {
+        sweeps += 1;
+        let mut change = 0.0f64;
+        let mut next = v.clone();
+        for &c in &free {
+            let row = &mut rows[c as usize];
+            for (m, q) in row.iter_mut().enumerate() {
+                let (reward, to, done) = outcome(world, c, m);
+                *q = reward + if done { 0.0 } else { gamma * v[to as usize] };
+            }
+            let best = row.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+            change = change.max((best - v[c as usize]).abs());
+            next[c as usize] = best;
+        }
+        v = next;
+        if change <= tolerance {
+            converged = true;
+            break;
+        }
+    }
+    Ok(Solution { q: QTable::from_rows(rows), sweeps, converged })
+}
+
+impl Solution {
+    /// `V*` of the start.
+    #[must_use]
+    pub fn value_start(&self, world: &World) -> f64 {
+        self.q.max(world.start() as usize)
+    }
+
+    /// The greedy path of `Q*` from the start (cells, start first), if it reaches the target
+    /// within as many moves as the grid has cells.
+    #[must_use]
+    pub fn greedy_path(&self, world: &World) -> Option<Vec<Pos>> {
+        let mut cell = world.start();
+        let mut path = vec![world.pos(cell)];
+        for _ in 0..world.cells() {
+            cell = world.next(cell, self.q.best(cell as usize));
+            path.push(world.pos(cell));
+            if cell == world.target_start() {
+                return Some(path);
+            }
+        }
+        None
+    }
+
+    /// The policy as rows of text: an arrow per free cell, `#` for a wall, `G` for the target.
+    #[must_use]
+    pub fn policy(&self, world: &World) -> Vec<String> {
+        let m = world.maze();
+        (0..m.height())
+            .map(|y| {
+                (0..m.width())
+                    .map(|x| {
+                        let p = Pos { x: crate::maze::to_u32(x), y: crate::maze::to_u32(y) };
+                        let cell = crate::maze::to_u32(y * m.width() + x);
+                        if m.is_wall(p) {
+                            '#'
+                        } else if cell == world.target_start() {
+                            'G'
+                        } else {
+                            ['↑', '↓', '←', '→'][self.q.best(cell as usize)]
+                        }
+                    })
+                    .collect()
+            })
+            .collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn corridor() -> World {
+        let maze = crate::maze::format::parse("map = '''\nS...G\n'''", "t", "t").expect("valid");
+        World::new(&maze).expect("world")
+    }
+
+    #[test]
+    fn a_corridor_gives_the_hand_computed_values_in_five_sweeps() {
+        let w = corridor();
+        let s = value_iteration(&w, 0.5, 1e-12, 100).expect("static");
+        // into the target: −1 + 100; then each cell back: −1 + 0.5 × the next
+        let v: Vec<f64> = (0..4).map(|c| s.q.max(c)).collect();
+        assert_eq!(v, vec![10.625, 23.25, 48.5, 99.0]);
+        assert_eq!(s.sweeps, 5, "four sweeps carry the target's value to the start, a fifth changes nothing");
+        assert!(s.converged);
+        assert_eq!(s.q.row(3)[2], -1.0 + 0.5 * 48.5, "moving back left from the last cell");
+        assert_eq!(s.q.row(0)[0], -2.0 + 0.5 * 10.625, "a bump costs the step and the bump");
+        assert_eq!(s.policy(&w), vec!["→→→→G".to_owned()]);
+        assert_eq!(s.greedy_path(&w).map(|p| p.len() - 1), Some(4));
+        assert_eq!(s.value_start(&w), 10.625);
+    }
+
+    #[test]
+    fn the_optimal_policy_follows_a_shortest_path_on_every_paper_maze() {
+        for name in crate::maze::presets::PAPER {
+            let maze = crate::maze::presets::builtin(name).expect("built in").expect("valid");
+            let w = World::new(&maze).expect("world");
+            let s = value_iteration(&w, 0.99, 1e-9, 10_000).expect("static");
+            assert!(s.converged, "{name}");
+            let len = s.greedy_path(&w).map(|p| p.len() - 1);
+            assert_eq!(len, crate::plan::shortest_length(&maze), "{name}");
+        }
+    }
+
+    #[test]
+    fn a_moving_world_is_refused_by_name() {
+        let maze = crate::maze::presets::builtin("moving-obstacles").expect("built in").expect("valid");
+        let err = value_iteration(&World::new(&maze).expect("world"), 0.9, 1e-9, 10).expect_err("dynamic");
+        assert!(err.to_string().contains("moving-obstacles"), "{err}");
+    }
+}
