@@ -81,7 +81,35 @@ pub fn value_iteration(world: &World, gamma: f64, tolerance: f64, max_sweeps: u3
     Ok(Solution { q: QTable::from_rows(rows), sweeps, converged })
 }
 
+/// How a learner's table stands against `Q*`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Against {
+    /// The share of the free cells (the target's aside) whose greedy move is an optimal one.
+    pub optimal_moves: f64,
+    /// The largest |Q(s, a) − Q*(s, a)| over those cells.
+    pub max_error: f64,
+}
+
 impl Solution {
+    /// `q` (a table of the same world) against `Q*`.
+    #[must_use]
+    pub fn against(&self, world: &World, q: &QTable) -> Against {
+        let (mut optimal, mut cells, mut max_error) = (0usize, 0usize, 0.0f64);
+        for c in 0..crate::maze::to_u32(world.cells()) {
+            if world.maze().is_wall(world.pos(c)) || c == world.target_start() {
+                continue;
+            }
+            let (star, ours) = (self.q.row(c as usize), q.row(c as usize));
+            let best = self.q.max(c as usize);
+            cells += 1;
+            optimal += usize::from((star[q.best(c as usize)] - best).abs() <= 1e-9 * best.abs().max(1.0));
+            for a in 0..4 {
+                max_error = max_error.max((ours[a] - star[a]).abs());
+            }
+        }
+        Against { optimal_moves: optimal as f64 / cells.max(1) as f64, max_error }
+    }
+
     /// `V*` of the start.
     #[must_use]
     pub fn value_start(&self, world: &World) -> f64 {
@@ -163,6 +191,17 @@ mod tests {
             let len = s.greedy_path(&w).map(|p| p.len() - 1);
             assert_eq!(len, crate::plan::shortest_length(&maze), "{name}");
         }
+    }
+
+    #[test]
+    fn a_table_stands_against_q_star_cell_by_cell() {
+        let w = corridor();
+        let s = value_iteration(&w, 0.5, 1e-12, 100).expect("static");
+        assert_eq!(s.against(&w, &s.q), Against { optimal_moves: 1.0, max_error: 0.0 });
+        let empty = QTable::new(w.states());
+        let a = s.against(&w, &empty);
+        // an empty table's first move, up, is a bump: optimal nowhere; the error is Q*'s largest
+        assert_eq!(a, Against { optimal_moves: 0.0, max_error: 99.0 });
     }
 
     #[test]

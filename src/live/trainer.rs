@@ -143,6 +143,8 @@ impl Curves {
 pub struct Worker {
     maze: Maze,
     trainer: Trainer,
+    /// `Q*` of the world learned in, with the key it was solved for (γ and the moves).
+    optimal: Option<(u64, crate::solve::Solution)>,
     pub paused: bool,
     pub speed: usize,
     curves: Curves,
@@ -206,6 +208,7 @@ impl Worker {
             curves: Curves::default(),
             trail: Vec::new(),
             rate: (Instant::now(), 0, 0.0),
+            optimal: None,
             operating: None,
             operate_in: None,
             driver: operate::Driver::Learned,

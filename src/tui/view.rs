@@ -379,5 +379,7 @@ fn heat_legend(app: &App, heat: Option<&heat::Heat>) -> Line<'static> {
 
 /// The right side's panels: parameters, progress, and the step panel with the charts.
 fn right_panels(right: Rect) -> [Rect; 3] {
-    Layout::vertical([Constraint::Length(7), Constraint::Length(8), Constraint::Min(5)]).areas(right)
+    // a tall screen has room for the line against Q* below the six of progress
+    let progress = if right.height >= 30 { 9 } else { 8 };
+    Layout::vertical([Constraint::Length(7), Constraint::Length(progress), Constraint::Min(5)]).areas(right)
 }

@@ -109,6 +109,38 @@ pub struct Snapshot {
     pub changes: Vec<(u64, f64, f64, f64)>,
     /// The trainer's last notice and its number.
     pub notice: (u64, String),
+    /// Q-learning's or SARSA's table against `Q*` (a world where nothing moves, of at most
+    /// [`OPTIMAL_CELLS`] cells).
+    pub optimal: Option<crate::solve::Against>,
+}
+
+/// The largest grid whose `Q*` the live screen works out (value iteration on the worker).
+pub const OPTIMAL_CELLS: usize = 16_384;
+
+impl Worker {
+    /// The table against `Q*`, solving again when γ or the moves changed.
+    fn against_optimal(&mut self) -> Option<crate::solve::Against> {
+        use std::hash::{Hash, Hasher};
+        let t = self.replay.as_ref().map_or(&self.trainer, |r| r.trainer());
+        let p = t.params();
+        let plain = matches!(p.algorithm, crate::learn::Algorithm::Q | crate::learn::Algorithm::Sarsa);
+        if !plain || t.world().is_dynamic() || t.world().cells() > OPTIMAL_CELLS || self.operating.is_some() {
+            return None;
+        }
+        let mut h = std::collections::hash_map::DefaultHasher::new();
+        p.gamma.to_bits().hash(&mut h);
+        t.world().transitions().hash(&mut h);
+        t.world().target_start().hash(&mut h);
+        let r = t.world().rewards();
+        [r.step, r.bump, r.goal].map(f64::to_bits).hash(&mut h);
+        let key = h.finish();
+        if self.optimal.as_ref().is_none_or(|(k, _)| *k != key) {
+            let solved = crate::solve::value_iteration(t.world(), p.gamma, 1e-9, 100_000).ok()?;
+            self.optimal = Some((key, solved));
+        }
+        let t = self.replay.as_ref().map_or(&self.trainer, |r| r.trainer());
+        self.optimal.as_ref().map(|(_, s)| s.against(t.world(), t.q()))
+    }
 }
 
 impl Worker {
@@ -117,6 +149,7 @@ impl Worker {
             self.exporting = self.exporting.saturating_sub(1);
             self.notice = (self.notice.0 + 1, said);
         }
+        let optimal = self.against_optimal();
         let live = &self.trainer;
         let t = self.replay.as_ref().map_or(live, |r| r.trainer());
         let (world, st) = match (&self.replay, &self.operating) {
@@ -185,6 +218,7 @@ impl Worker {
             start: self.start,
             changes: self.changes.clone(),
             notice: self.notice.clone(),
+            optimal,
             operation: self.operating.as_ref().map(|o| Operation {
                 runs: o.runs,
                 reached: o.reached,

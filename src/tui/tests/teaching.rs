@@ -412,3 +412,29 @@ fn the_parameters_panel_says_when_gamma_prime_overrides_gamma() {
     let (_, plain) = stepped("open", Params { algorithm: crate::learn::Algorithm::Q, ..params }, 0, 1, 1);
     assert!(!text(screen(&plain, 120, 40).backend().buffer()).contains("γ′"), "plain Q-learning uses γ");
 }
+
+#[test]
+fn the_live_screen_sets_the_table_against_q_star() {
+    use crate::solve::value_iteration;
+    let maze = presets::builtin("open").expect("built in").expect("valid");
+    let world = crate::world::World::new(&maze).expect("world");
+    let (mut worker, app) = stepped("open", Params::default(), 50, 0, 1);
+    let snap = worker.snapshot();
+    let against = |gamma: f64, values: &[[f64; 4]]| {
+        let q = crate::learn::QTable::from_rows(values.to_vec());
+        value_iteration(&world, gamma, 1e-9, 100_000).expect("static").against(&world, &q)
+    };
+    assert_eq!(snap.optimal, Some(against(0.99, &snap.values)), "the table against Q* at the run's γ");
+    let o = snap.optimal.expect("Q-learning on a static maze");
+    let shown = text(screen(&app, 120, 40).backend().buffer());
+    assert!(shown.contains(&format!("against Q*: {:.0} % of moves optimal", 100.0 * o.optimal_moves)), "{shown}");
+    // a new γ is a new Q*
+    worker.apply(TrainerCmd::Rates { alpha: 0.5, gamma: 0.8, epsilon: 0.1 });
+    let snap = worker.snapshot();
+    assert_eq!(snap.optimal, Some(against(0.8, &snap.values)));
+    let (mut improved, _) =
+        stepped("open", Params { algorithm: crate::learn::Algorithm::Improved, ..Params::default() }, 1, 0, 1);
+    assert_eq!(improved.snapshot().optimal, None, "improved's shaped values are not Q*'s");
+    let (mut moving, _) = stepped("moving-obstacles", Params::default(), 1, 0, 1);
+    assert_eq!(moving.snapshot().optimal, None, "no Q* where things move");
+}

@@ -208,14 +208,22 @@ pub(super) fn progress(app: &App, area: Rect, buf: &mut Buffer) {
                     format!("{} moves, {} turns", b.shortest, b.fewest_turns)
                 }
             });
-            vec![
+            let mut lines = vec![
                 Line::from(episode_line(s)),
                 Line::from(format!("steps {}   backups {}", grouped(s.steps), grouped(s.backups))),
                 Line::from(measured_rate(app, s.steps_per_sec)),
                 Line::from(converged),
                 Line::from(format!("greedy path: {greedy}")),
                 Line::from(format!("shortest {best} · {}", s.smoothness)),
-            ]
+            ];
+            if let Some(o) = s.optimal {
+                lines.push(Line::from(format!(
+                    "against Q*: {:.0} % of moves optimal, max |Q − Q*| {}",
+                    100.0 * o.optimal_moves,
+                    crate::live::step::num(o.max_error)
+                )));
+            }
+            lines
         }
     };
     let p = Paragraph::new(lines).block(title("Progress"));
