@@ -65,6 +65,8 @@ pub enum TrainerCmd {
     Replay(super::replaying::ReplayCmd),
     /// Pause once when the run converges (on by default), or not.
     PauseAtConvergence(bool),
+    /// Snapshots carry `Q*` (value iteration) in place of the learned values, or not.
+    ShowOptimal(bool),
     /// Learn on another maze: from scratch, or keeping the Q-table when `keep_q` and the new
     /// maze has as many states (an edited maze of the same shape).
     Maze { maze: Box<Maze>, keep_q: bool },
@@ -145,6 +147,8 @@ pub struct Worker {
     trainer: Trainer,
     /// `Q*` of the world learned in, with the key it was solved for (γ and the moves).
     optimal: Option<(u64, crate::solve::Solution)>,
+    /// Snapshots carry `Q*` in place of the learned values.
+    show_optimal: bool,
     pub paused: bool,
     pub speed: usize,
     curves: Curves,
@@ -209,6 +213,7 @@ impl Worker {
             trail: Vec::new(),
             rate: (Instant::now(), 0, 0.0),
             optimal: None,
+            show_optimal: false,
             operating: None,
             operate_in: None,
             driver: operate::Driver::Learned,
@@ -332,6 +337,7 @@ impl Worker {
                 }
             }
             TrainerCmd::PauseAtConvergence(on) => self.stops.at_convergence = on,
+            TrainerCmd::ShowOptimal(on) => self.show_optimal = on,
             TrainerCmd::Replay(r) => self.replay(r),
             TrainerCmd::Export(path) => self.export(path),
             TrainerCmd::Lesson(cues) => {

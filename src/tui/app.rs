@@ -86,6 +86,8 @@ pub struct App {
     stops_seen: u64,
     /// The live run pauses once when it converges.
     pub pause_at_convergence: bool,
+    /// The maze shows `Q*` in place of the learned table.
+    pub optimal: bool,
     /// The episodes the learning curves show.
     pub curve_window: super::curves::Window,
     /// The curves' episodes on a log scale.
@@ -173,6 +175,7 @@ impl App {
             cues_seen: (0, 0),
             stops_seen: 0,
             pause_at_convergence: true,
+            optimal: false,
             curve_window: super::curves::Window::All,
             log_x: false,
             export: None,

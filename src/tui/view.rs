@@ -156,6 +156,11 @@ fn panelled(app: &App, area: Rect, buf: &mut Buffer) {
     } else {
         app.maze.name.clone()
     };
+    let name = match (app.optimal, snap.is_some_and(|s| s.showing_optimal)) {
+        (true, true) => format!("{name} · Q* (value iteration)"),
+        (true, false) => format!("{name} · Q* needs Q-learning or SARSA in a maze where nothing moves"),
+        _ => name,
+    };
     title(&name).render(maze_area, buf);
     let heat = maze::render_in(app, snap, geo, buf);
     let legend = |area: Rect, buf: &mut Buffer| legend(app, heat.as_ref(), area, buf);

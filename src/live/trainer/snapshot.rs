@@ -112,6 +112,8 @@ pub struct Snapshot {
     /// Q-learning's or SARSA's table against `Q*` (a world where nothing moves, of at most
     /// [`OPTIMAL_CELLS`] cells).
     pub optimal: Option<crate::solve::Against>,
+    /// `values` and `greedy` are `Q*`'s (value iteration), not the learned table's.
+    pub showing_optimal: bool,
 }
 
 /// The largest grid whose `Q*` the live screen works out (value iteration on the worker).
@@ -167,14 +169,19 @@ impl Worker {
         }
         let cells = world.cells();
         let slice = world.state_of(0, st.target.cell);
-        let values = t.q().rows()[slice..slice + cells].to_vec();
+        // Q* in place of the learned values when asked and known (a static world: one slice)
+        let star = self.optimal.as_ref().filter(|_| self.show_optimal && optimal.is_some()).map(|(_, s)| s);
+        let values = star.map_or(t.q().rows(), |s| s.q.rows())[slice..slice + cells].to_vec();
         // a replay's run does not count visits: none are shown then
         let visits = if self.replay.is_some() {
             Vec::new()
         } else {
             (slice..slice + cells).map(|s| t.visits(s).unwrap_or_default()).collect()
         };
-        let greedy = t.greedy_path();
+        let greedy = match star {
+            Some(s) => s.greedy_path(world),
+            None => t.greedy_path(),
+        };
         let baseline = t.baseline();
         let fewest = baseline.map(|b| b.fewest_turns).filter(|&f| f != usize::MAX);
         let shape = greedy.as_ref().map(|p| (p.len() - 1, plan::turns(p)));
@@ -219,6 +226,7 @@ impl Worker {
             changes: self.changes.clone(),
             notice: self.notice.clone(),
             optimal,
+            showing_optimal: star.is_some(),
             operation: self.operating.as_ref().map(|o| Operation {
                 runs: o.runs,
                 reached: o.reached,

@@ -114,6 +114,15 @@ impl App {
                 vec![]
             }
             Action::ToggleArrows => self.flip(|l| &mut l.arrows),
+            Action::ToggleOptimal => {
+                self.optimal = !self.optimal;
+                self.message = Some(String::from(if self.optimal {
+                    "the maze shows Q*, the values of value iteration on the maze's model"
+                } else {
+                    "the maze shows the learned Q again"
+                }));
+                vec![TrainerCmd::ShowOptimal(self.optimal)]
+            }
             Action::TogglePath => self.flip(|l| &mut l.path),
             Action::ToggleZoom => {
                 self.zoom = !self.zoom;

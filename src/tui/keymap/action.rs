@@ -52,6 +52,8 @@ pub enum Action {
     ToggleHeatmap,
     /// Policy arrows on or off.
     ToggleArrows,
+    /// The maze shows `Q*` (value iteration) in place of the learned `Q`, or back.
+    ToggleOptimal,
     /// Greedy path on or off.
     TogglePath,
     /// Zoom out to the whole maze (aggregated cells) or back.

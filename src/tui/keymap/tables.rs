@@ -58,6 +58,7 @@ const LIVE: &[Def] = &[
     ch('s', A::NewSeed, "new seed", None),
     ch('H', A::ToggleHeatmap, "heatmap: off/linear/±/rank", None),
     ch('V', A::ToggleArrows, "policy arrows on/off", None),
+    ch('O', A::ToggleOptimal, "maze: Q* (value iteration) / Q", None),
     ch('P', A::TogglePath, "greedy path on/off", None),
     ch('F', A::TogglePresentation, "presentation: maze only", None),
     ch('Q', A::ToggleFourValues, "four values per cell", None),

@@ -438,3 +438,32 @@ fn the_live_screen_sets_the_table_against_q_star() {
     let (mut moving, _) = stepped("moving-obstacles", Params::default(), 1, 0, 1);
     assert_eq!(moving.snapshot().optimal, None, "no Q* where things move");
 }
+
+#[test]
+fn o_shows_q_star_on_the_maze_in_place_of_the_learned_table() {
+    let maze = presets::builtin("open").expect("built in").expect("valid");
+    let world = crate::world::World::new(&maze).expect("world");
+    let (mut worker, mut app) = stepped("open", Params::default(), 20, 0, 1);
+    let learned = worker.snapshot().values;
+    deliver(&mut worker, cmds(app.update(Action::ToggleOptimal)));
+    let snap = worker.snapshot();
+    assert!(snap.showing_optimal);
+    let star = crate::solve::value_iteration(&world, 0.99, 1e-9, 100_000).expect("static");
+    assert_eq!(snap.values, star.q.rows().to_vec(), "the maze's values are Q*'s");
+    assert_ne!(snap.values, learned);
+    assert_eq!(snap.greedy.as_ref().map(|p| p.len() - 1), Some(30), "Q*'s path is a shortest one");
+    app.receive(Box::new(snap));
+    let shown = text(screen(&app, 120, 40).backend().buffer());
+    assert!(shown.contains("open · Q* (value iteration)"), "{shown}");
+    deliver(&mut worker, cmds(app.update(Action::ToggleOptimal)));
+    let back = worker.snapshot();
+    assert!(!back.showing_optimal);
+    assert_eq!(back.values, learned, "and back to the learned table");
+    // where there is no Q*, the title says why
+    let params = Params { algorithm: crate::learn::Algorithm::Improved, ..Params::default() };
+    let (mut worker, mut app) = stepped("open", params, 1, 0, 1);
+    deliver(&mut worker, cmds(app.update(Action::ToggleOptimal)));
+    app.receive(Box::new(worker.snapshot()));
+    let shown = text(screen(&app, 200, 60).backend().buffer());
+    assert!(shown.contains("Q* needs Q-learning or SARSA"), "{shown}");
+}
