@@ -192,6 +192,25 @@ pub struct Rewards {
     pub goal: f64,
 }
 
+impl Rewards {
+    /// A tick's reward: the step, plus each part that applies (added in this order).
+    #[inline]
+    #[must_use]
+    pub fn of(&self, bumped: bool, collided: bool, reached: bool) -> f64 {
+        let mut reward = self.step;
+        if bumped {
+            reward += self.bump;
+        }
+        if collided {
+            reward += self.collision;
+        }
+        if reached {
+            reward += self.goal;
+        }
+        reward
+    }
+}
+
 impl Default for Rewards {
     fn default() -> Self {
         Self { step: -1.0, bump: -1.0, collision: -10.0, goal: 100.0 }

@@ -27,17 +27,9 @@ pub struct Dynamic(pub String);
 
 /// The reward of move `m` from `cell` and where it leads, as the world pays it when nothing moves.
 fn outcome(world: &World, cell: u32, m: usize) -> (f64, u32, bool) {
-    let r = world.rewards();
     let to = world.next(cell, m);
     let done = to == world.target_start();
-    let mut reward = r.step;
-    if to == cell {
-        reward += r.bump;
-    }
-    if done {
-        reward += r.goal;
-    }
-    (reward, to, done)
+    (world.rewards().of(to == cell, false, done), to, done)
 }
 
 /// Runs value iteration at discount `gamma` until no value changes by more than `tolerance`, or

@@ -70,6 +70,12 @@ struct EpisodeRun {
     max_dq: f64,
 }
 
+/// ε-greedy exploration in `world`: equal best moves drawn at random where a step costs
+/// nothing ([`Explore::with_random_ties`]), else the first of them.
+pub(crate) fn explore_in(world: &World, epsilon: f64) -> Explore {
+    Explore::new(epsilon).with_random_ties(world.rewards().step == 0.0)
+}
+
 /// Everything of a run but the learner (so the learner can be borrowed beside it).
 #[derive(Debug, Clone)]
 struct Core {
@@ -132,7 +138,7 @@ impl Trainer {
             st,
             q: QTable::new(states),
             rng: Xoshiro256PlusPlus::seed_from_u64(seed),
-            explore: Explore::new(params.epsilon.start).with_random_ties(world.rewards().step == 0.0),
+            explore: explore_in(&world, params.epsilon.start),
             params,
             seed,
             counters: Counters::default(),
@@ -282,8 +288,7 @@ impl Trainer {
         p.alpha = alpha.clamp(f64::MIN_POSITIVE, 1.0);
         p.gamma = gamma.clamp(0.0, 1.0);
         p.epsilon.start = epsilon.clamp(0.0, 1.0);
-        self.core.explore = Explore::new(p.epsilon.at(self.core.counters.episodes))
-            .with_random_ties(self.core.world.rewards().step == 0.0);
+        self.core.explore = explore_in(&self.core.world, p.epsilon.at(self.core.counters.episodes));
     }
 
     /// One step of the learning stage (starting an episode if none is under way).
@@ -453,7 +458,7 @@ impl Trainer {
         if let Some(r) = c.recorder.as_mut() {
             r.clear();
         }
-        c.explore = Explore::new(c.params.epsilon.start).with_random_ties(c.world.rewards().step == 0.0);
+        c.explore = explore_in(&c.world, c.params.epsilon.start);
         with_learner!(&mut self.learner, l => l.forget());
     }
 }

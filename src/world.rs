@@ -377,17 +377,7 @@ impl World {
             self.advance(&self.target, &mut st.target, to, st.tick, rng);
             reached = st.target.cell == to;
         }
-        let r = &self.rewards;
-        let mut reward = r.step;
-        if bumped {
-            reward += r.bump;
-        }
-        if collided {
-            reward += r.collision;
-        }
-        if reached {
-            reward += r.goal;
-        }
+        let reward = self.rewards.of(bumped, collided, reached);
         Outcome { from, to: st.robot, bumped, collided, reached, reward }
     }
 

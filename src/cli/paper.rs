@@ -90,7 +90,7 @@ fn grid(out: &mut String, table: &Table, s: &Sweep) {
 
 /// The SVG heatmap files written beside a report at `out`: (file, title, table, improved).
 fn figures(out: &std::path::Path, runs: &[Rerun]) -> Vec<(PathBuf, String, usize, bool)> {
-    let stem = out.file_stem().map_or_else(|| "report".to_owned(), |s| s.to_string_lossy().into_owned());
+    let stem = stem(out);
     let mut v = Vec::new();
     for (k, r) in runs.iter().enumerate() {
         for improved in [false, true] {
@@ -108,9 +108,14 @@ fn figures(out: &std::path::Path, runs: &[Rerun]) -> Vec<(PathBuf, String, usize
     v
 }
 
+/// The stem of the report's file, which the files written beside it start with.
+fn stem(out: &std::path::Path) -> String {
+    out.file_stem().map_or_else(|| "report".to_owned(), |s| s.to_string_lossy().into_owned())
+}
+
 /// The chart and the CSV of `table` written beside a report at `out`.
 fn side_files(out: &std::path::Path, table: &Table) -> (PathBuf, PathBuf) {
-    let stem = out.file_stem().map_or_else(|| "report".to_owned(), |s| s.to_string_lossy().into_owned());
+    let stem = stem(out);
     let t = table.name.to_lowercase().replace(' ', "");
     (out.with_file_name(format!("{stem}-{t}-time.svg")), out.with_file_name(format!("{stem}-{t}-q.csv")))
 }

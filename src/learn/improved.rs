@@ -216,19 +216,23 @@ impl Improved {
     }
 }
 
+/// The value entry `e` bootstraps from: `max Q(s′, ·)`, 0 where the episode ended.
+#[inline(always)]
+fn next_value(q: &QTable, e: &Entry) -> f64 {
+    if e.done() { 0.0 } else { q.max(e.s2()) }
+}
+
 /// A planning backup of entry `e` at discount `gamma`: `Q(s, a)` before and after.
 #[inline(always)]
 fn replay(q: &mut QTable, e: &Entry, gamma: f64) -> (f64, f64) {
-    let next = if e.done() { 0.0 } else { q.max(e.s2()) };
-    let u = backup(q, e.s(), e.a(), e.target, next, e.alpha, gamma);
+    let u = backup(q, e.s(), e.a(), e.target, next_value(q, e), e.alpha, gamma);
     (u.old, u.new)
 }
 
 /// Queues `slot` by its |TD error| now (or takes it out, below θ).
 fn queue(sw: &mut Sweeping, memory: &Memory, q: &QTable, slot: usize, gamma: f64) {
     let e = memory.entry(slot);
-    let next = if e.done() { 0.0 } else { q.max(e.s2()) };
-    sw.set(slot, (e.target + gamma * next - q.get(e.s(), e.a())).abs());
+    sw.set(slot, (e.target + gamma * next_value(q, e) - q.get(e.s(), e.a())).abs());
 }
 
 /// Queues every remembered pair that leads into `state` (its value changed).

@@ -145,7 +145,8 @@ impl Curves {
 pub struct Worker {
     maze: Maze,
     trainer: Trainer,
-    /// `Q*` of the world learned in, with the key it was solved for (γ and the moves).
+    /// `Q*` of the maze learned in, with the bits of the γ it was solved for (dropped with the
+    /// maze).
     optimal: Option<(u64, crate::solve::Solution)>,
     /// Snapshots carry `Q*` in place of the learned values.
     show_optimal: bool,
@@ -372,6 +373,7 @@ impl Worker {
             }
             TrainerCmd::Maze { maze, keep_q } => {
                 self.maze = *maze;
+                self.optimal = None;
                 self.operating = None;
                 let q = keep_q.then(|| self.trainer.q().clone());
                 self.restart(*self.trainer.params(), self.trainer.seed());

@@ -5,7 +5,7 @@ use rand::SeedableRng;
 use rand::rngs::Xoshiro256PlusPlus;
 
 use super::{Core, EVAL_SALT, EpisodeRun, EpisodeStats, Tick};
-use crate::learn::{Ctx, Explore, Learner, QTable, Transition};
+use crate::learn::{Ctx, Learner, QTable, Transition};
 use crate::world::World;
 
 /// One step: choose, act, learn. `episode_end` is `Some` (with placeholder stats) when the
@@ -15,8 +15,7 @@ pub(super) fn step_with<L: Learner>(c: &mut Core, l: &mut L) -> Tick {
     if !c.ep.active {
         c.world.reset(&mut c.st);
         l.begin_episode();
-        c.explore =
-            Explore::new(c.params.epsilon.at(c.counters.episodes)).with_random_ties(c.world.rewards().step == 0.0);
+        c.explore = super::explore_in(&c.world, c.params.epsilon.at(c.counters.episodes));
         c.ep = EpisodeRun { active: true, s: c.world.state(&c.st), ..EpisodeRun::default() };
     }
     let ctx = Ctx { world: &c.world, alpha: c.params.alpha, gamma: c.params.gamma, explore: c.explore };
@@ -75,11 +74,12 @@ pub(super) fn run_episode_with<L: Learner>(c: &mut Core, l: &mut L) -> EpisodeSt
 pub(super) fn run_static_episode<L: Learner, const TRACK: bool>(c: &mut Core, l: &mut L) {
     c.world.reset(&mut c.st);
     l.begin_episode();
-    c.explore = Explore::new(c.params.epsilon.at(c.counters.episodes)).with_random_ties(c.world.rewards().step == 0.0);
+    c.explore = super::explore_in(&c.world, c.params.epsilon.at(c.counters.episodes));
     let ctx = Ctx { world: &c.world, alpha: c.params.alpha, gamma: c.params.gamma, explore: c.explore };
     let r = *c.world.rewards();
     // indexed by bumped | reached << 1: no branch on either
-    let table = [r.step, r.step + r.bump, r.step + r.goal, r.step + r.bump + r.goal];
+    let table =
+        [r.of(false, false, false), r.of(true, false, false), r.of(false, false, true), r.of(true, false, true)];
     let goal = c.st.target.cell as usize;
     let (mut s, mut steps, mut ret, mut max_dq, mut backups) = (c.world.start() as usize, 0u64, 0.0f64, 0.0f64, 0u64);
     // The table and the RNG move into locals for the loop: behind `c` the compiler would reload

@@ -47,22 +47,19 @@ pub fn chosen(runs: &[Rerun], setting: Setting, base: Params) -> anyhow::Result<
     Ok(out)
 }
 
-fn stem(out: &Path) -> String {
-    out.file_stem().map_or_else(|| "report".to_owned(), |s| s.to_string_lossy().into_owned())
-}
-
 /// The files drawn beside a report at `out`: (file, SVG).
 #[must_use]
 pub fn files(out: &Path, chosen: &[Chosen]) -> Vec<(PathBuf, String)> {
     let mut v = Vec::new();
     for name in presets::PAPER {
         if let Some(Ok(m)) = presets::builtin(name) {
-            let file = out.with_file_name(format!("{}-env-{name}.svg", stem(out)));
+            let file = out.with_file_name(format!("{}-env-{name}.svg", super::stem(out)));
             v.push((file, super::super::svg::maze::maze(&format!("{name}: {}", m.description), &m, None)));
         }
     }
     for c in chosen {
-        let file = out.with_file_name(format!("{}-path-{}.svg", stem(out), c.table.to_lowercase().replace(' ', "")));
+        let file =
+            out.with_file_name(format!("{}-path-{}.svg", super::stem(out), c.table.to_lowercase().replace(' ', "")));
         v.push((file, super::super::svg::maze::maze(&title(c), &c.maze, c.path.as_deref())));
     }
     v
@@ -84,7 +81,7 @@ fn title(c: &Chosen) -> String {
 #[must_use]
 pub fn section(out: Option<&Path>, chosen: &[Chosen]) -> String {
     let mut s = String::from("## The environments, and a path of each table\n\n");
-    let file = |name: String| out.map(|o| format!("{}-{name}.svg", stem(o)));
+    let file = |name: String| out.map(|o| format!("{}-{name}.svg", super::stem(o)));
     for name in presets::PAPER {
         if let Some(f) = file(format!("env-{name}")) {
             let _ = write!(s, "![{name}]({f}) ");

@@ -120,22 +120,15 @@ pub struct Snapshot {
 pub const OPTIMAL_CELLS: usize = 16_384;
 
 impl Worker {
-    /// The table against `Q*`, solving again when γ or the moves changed.
+    /// The table against `Q*`, solving again when γ changed (a new maze drops the solution).
     fn against_optimal(&mut self) -> Option<crate::solve::Against> {
-        use std::hash::{Hash, Hasher};
         let t = self.replay.as_ref().map_or(&self.trainer, |r| r.trainer());
         let p = t.params();
         let plain = matches!(p.algorithm, crate::learn::Algorithm::Q | crate::learn::Algorithm::Sarsa);
         if !plain || t.world().is_dynamic() || t.world().cells() > OPTIMAL_CELLS || self.operating.is_some() {
             return None;
         }
-        let mut h = std::collections::hash_map::DefaultHasher::new();
-        p.gamma.to_bits().hash(&mut h);
-        t.world().transitions().hash(&mut h);
-        t.world().target_start().hash(&mut h);
-        let r = t.world().rewards();
-        [r.step, r.bump, r.goal].map(f64::to_bits).hash(&mut h);
-        let key = h.finish();
+        let key = p.gamma.to_bits();
         if self.optimal.as_ref().is_none_or(|(k, _)| *k != key) {
             let solved = crate::solve::value_iteration(t.world(), p.gamma, 1e-9, 100_000).ok()?;
             self.optimal = Some((key, solved));
