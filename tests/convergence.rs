@@ -176,3 +176,22 @@ fn the_sparse_reading_converges_at_a_low_gamma_where_the_step_cost_never_does() 
     assert_eq!(converged(Reading::StepCost), 0);
     assert!(converged(Reading::Sparse) >= 3, "sparse converges in most seeds");
 }
+
+#[test]
+fn under_the_sparse_reading_gamma_1_loses_the_path_it_found_while_gamma_099_keeps_it() {
+    use qmaze::learn::Until;
+    use qmaze::maze::reading::Reading;
+    // γ = 1 without a step cost: every state's value tends to the same 100, so the
+    // gradient that led the greedy path to the target flattens out and the path is lost
+    // after some 1 500 episodes (the paper's hours at γ = 1); at γ 0.99 it holds
+    let maze = read_as("open", Reading::Sparse);
+    let params =
+        Params { alpha: 0.5, until: Until::Stable, stable_episodes: 2000, max_episodes: 3000, ..Params::default() };
+    for seed in 1..=3 {
+        let flat = Trainer::new(&maze, Params { gamma: 1.0, ..params }, seed).expect("world").train();
+        assert!(!flat.stable && flat.episodes == 3000, "γ 1, seed {seed}: {flat:?}");
+        assert!(flat.steps > 3 * 3000 * 30, "its episodes wander, 3× the 30-move path and more: {flat:?}");
+        let discounted = Trainer::new(&maze, Params { gamma: 0.99, ..params }, seed).expect("world").train();
+        assert!(discounted.stable, "γ 0.99, seed {seed}: {discounted:?}");
+    }
+}

@@ -8,6 +8,11 @@
 //!   `(1 − γ′)·w·d` more for being `d` cells away, so far from the target, on a big grid, it
 //!   would pay for going round in circles (measured: every episode at the step cap on a 64 × 64
 //!   maze); `w` is therefore capped at `|step| / (2 (1 − γ′) d_max)`, `d_max` = width + height.
+//!   Read again (issue 14): the cap leaves `F` small below γ′ = 1 (0.06–0.56 a step at γ′ 0.8
+//!   on 16 × 16). The literal "high reward around the target" as a potential,
+//!   `Φ = w·(d_max − d)` uncapped (no loop pays, `(γ′ − 1)Φ ≤ 0`), was measured against it:
+//!   more episodes on 6 of 7 mazes (open α 0.5 γ 0.99: 31 against 11; close α 0.8 γ 0.3 no
+//!   longer converges), because an optimistic start explores every cell. The cap stays.
 //! - (b) **memory**: a Dyna-Q model of the transitions seen; after every real step, `n`
 //!   remembered `(s, a)` pairs drawn at random are backed up again from the model.
 //! - (c) **α′ and γ′**: `α′ = α + (1 − α)/(1 + n(s,a))` with `n(s,a)` the real visits of
