@@ -71,7 +71,7 @@ pub struct LearnArgs {
     /// A maze file, or a built-in maze's name (see `qmaze mazes`).
     #[arg(long, short, default_value = presets::DEFAULT)]
     pub maze: String,
-    /// The learner: q, improved or sarsa.
+    /// The learner: q, improved, sarsa, expected-sarsa, double-q, q-lambda or sarsa-lambda.
     #[arg(long, default_value = "q", value_parser = parse_algorithm)]
     pub algorithm: Algorithm,
     /// Learning rate α, in (0, 1] (`tui --compare`: one value per side, as 0.3,0.5).
@@ -128,6 +128,9 @@ pub struct LearnArgs {
     /// Episodes running the stopping rule must hold, 1 to 10 000.
     #[arg(long, default_value_t = qmaze::metrics::CONVERGED_AFTER, value_parser = clap::value_parser!(u32).range(1..=10_000))]
     pub stable_episodes: u32,
+    /// q-lambda and sarsa-lambda: the traces' decay λ, in [0, 1].
+    #[arg(long, default_value_t = params::DEFAULT_LAMBDA, value_parser = parse_lambda)]
+    pub lambda: f64,
 }
 
 impl LearnArgs {
@@ -202,6 +205,7 @@ impl LearnArgs {
             },
             until: self.until,
             stable_episodes: self.stable_episodes,
+            lambda: self.lambda,
         }
     }
 
@@ -231,6 +235,10 @@ fn parse_shaping(s: &str) -> Result<Shaping, String> {
 
 pub(crate) fn parse_reading(s: &str) -> Result<Reading, String> {
     s.parse()
+}
+
+fn parse_lambda(s: &str) -> Result<f64, String> {
+    check_unit("lambda", number(s)?).map_err(|e| e.0)
 }
 
 pub(crate) fn parse_until(s: &str) -> Result<Until, String> {

@@ -3,7 +3,10 @@
 //! A learner chooses the robot's move ([`Learner::act`]) and learns from the transition that
 //! followed ([`Learner::learn`]). The episode loop that calls them is in [`crate::train`].
 
+pub mod double_q;
+pub mod expected_sarsa;
 pub mod improved;
+pub mod lambda;
 pub mod params;
 pub mod q_learning;
 pub mod qtable;
@@ -11,7 +14,10 @@ pub mod sarsa;
 
 use rand::Rng;
 
+pub use double_q::DoubleQ;
+pub use expected_sarsa::ExpectedSarsa;
 pub use improved::Improved;
+pub use lambda::Lambda;
 pub use params::{Algorithm, Epsilon, Improvements, ParamError, Params, PlanningOrder, Shaping, Until};
 pub use q_learning::QLearning;
 pub use qtable::QTable;
@@ -177,6 +183,12 @@ pub enum AnyLearner {
     Improved(Box<Improved>),
     /// SARSA.
     Sarsa(Sarsa),
+    /// Expected SARSA.
+    ExpectedSarsa(ExpectedSarsa),
+    /// Double Q-learning.
+    DoubleQ(Box<DoubleQ>),
+    /// Q(λ) or SARSA(λ).
+    Lambda(Box<Lambda>),
 }
 
 impl AnyLearner {
@@ -187,6 +199,11 @@ impl AnyLearner {
             Algorithm::Q => Self::Q(QLearning),
             Algorithm::Improved => Self::Improved(Box::new(Improved::new(params.improved, world))),
             Algorithm::Sarsa => Self::Sarsa(Sarsa::default()),
+            Algorithm::ExpectedSarsa => Self::ExpectedSarsa(ExpectedSarsa),
+            Algorithm::DoubleQ => Self::DoubleQ(Box::default()),
+            Algorithm::QLambda | Algorithm::SarsaLambda => {
+                Self::Lambda(Box::new(Lambda::new(params.algorithm, params.lambda, world.states())))
+            }
         }
     }
 }
@@ -203,6 +220,15 @@ macro_rules! with_learner {
                 $body
             }
             $crate::learn::AnyLearner::Sarsa($l) => $body,
+            $crate::learn::AnyLearner::ExpectedSarsa($l) => $body,
+            $crate::learn::AnyLearner::DoubleQ($l) => {
+                let $l = &mut **$l;
+                $body
+            }
+            $crate::learn::AnyLearner::Lambda($l) => {
+                let $l = &mut **$l;
+                $body
+            }
         }
     };
 }

@@ -100,6 +100,7 @@ fn out_of_range_parameters_name_the_range() {
         ("--alpha", "0", "(0, 1]"),
         ("--gamma", "-0.1", "[0, 1]"),
         ("--epsilon", "2", "[0, 1]"),
+        ("--lambda", "2", "[0, 1]"),
     ] {
         let o = qmaze(&["train", flag, value]);
         assert_eq!(o.status.code(), Some(2), "{flag} {value}");
@@ -107,7 +108,13 @@ fn out_of_range_parameters_name_the_range() {
     }
     let o = qmaze(&["train", "--algorithm", "dqn"]);
     assert_eq!(o.status.code(), Some(2));
-    assert!(text(&o.stderr).contains("use q, improved or sarsa"));
+    assert!(text(&o.stderr).contains("use q, improved, sarsa, expected-sarsa, double-q, q-lambda or sarsa-lambda"));
+    // the four learners a course compares are there by their names
+    for name in ["expected-sarsa", "double-q", "q-lambda", "sarsa-lambda"] {
+        let o = qmaze(&["train", "--algorithm", name, "--json"]);
+        assert_eq!(o.status.code(), Some(0), "{name}: {}", text(&o.stderr));
+        assert!(text(&o.stdout).contains(&format!("\"algorithm\":\"{name}\"")), "{name}");
+    }
 }
 
 #[test]

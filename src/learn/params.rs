@@ -13,11 +13,24 @@ pub enum Algorithm {
     Improved,
     /// SARSA, on-policy.
     Sarsa,
+    /// Expected SARSA: bootstraps from the ε-greedy policy's expected value of the next state.
+    #[serde(rename = "expected-sarsa")]
+    ExpectedSarsa,
+    /// Double Q-learning: two tables, one chooses the next move and the other values it.
+    #[serde(rename = "double-q")]
+    DoubleQ,
+    /// Watkins's Q(λ): Q-learning with eligibility traces, cut after an exploring move.
+    #[serde(rename = "q-lambda")]
+    QLambda,
+    /// SARSA(λ): SARSA with eligibility traces.
+    #[serde(rename = "sarsa-lambda")]
+    SarsaLambda,
 }
 
 impl Algorithm {
     /// All algorithms.
-    pub const ALL: [Self; 3] = [Self::Q, Self::Improved, Self::Sarsa];
+    pub const ALL: [Self; 7] =
+        [Self::Q, Self::Improved, Self::Sarsa, Self::ExpectedSarsa, Self::DoubleQ, Self::QLambda, Self::SarsaLambda];
 
     /// The name used on the command line and in output.
     #[must_use]
@@ -26,6 +39,10 @@ impl Algorithm {
             Self::Q => "q",
             Self::Improved => "improved",
             Self::Sarsa => "sarsa",
+            Self::ExpectedSarsa => "expected-sarsa",
+            Self::DoubleQ => "double-q",
+            Self::QLambda => "q-lambda",
+            Self::SarsaLambda => "sarsa-lambda",
         }
     }
 
@@ -36,6 +53,10 @@ impl Algorithm {
             Self::Q => "Q-learning",
             Self::Improved => "improved Q-learning",
             Self::Sarsa => "SARSA",
+            Self::ExpectedSarsa => "expected SARSA",
+            Self::DoubleQ => "double Q-learning",
+            Self::QLambda => "Q(λ)",
+            Self::SarsaLambda => "SARSA(λ)",
         }
     }
 
@@ -46,7 +67,17 @@ impl Algorithm {
             Self::Q => "Q",
             Self::Improved => "improved",
             Self::Sarsa => "SARSA",
+            Self::ExpectedSarsa => "exp. SARSA",
+            Self::DoubleQ => "double Q",
+            Self::QLambda => "Q(λ)",
+            Self::SarsaLambda => "SARSA(λ)",
         }
+    }
+
+    /// Whether it learns with eligibility traces (and so reads λ).
+    #[must_use]
+    pub const fn traces(self) -> bool {
+        matches!(self, Self::QLambda | Self::SarsaLambda)
     }
 }
 
@@ -59,10 +90,11 @@ impl std::fmt::Display for Algorithm {
 impl std::str::FromStr for Algorithm {
     type Err = ParamError;
     fn from_str(s: &str) -> Result<Self, Self::Err> {
-        Self::ALL
-            .into_iter()
-            .find(|a| a.name() == s)
-            .ok_or_else(|| ParamError(format!("unknown algorithm {s:?}: use q, improved or sarsa")))
+        Self::ALL.into_iter().find(|a| a.name() == s).ok_or_else(|| {
+            ParamError(format!(
+                "unknown algorithm {s:?}: use q, improved, sarsa, expected-sarsa, double-q, q-lambda or sarsa-lambda"
+            ))
+        })
     }
 }
 
@@ -275,7 +307,17 @@ pub struct Params {
     /// Episodes running the greedy path must pass the stopping rule's check (K).
     #[serde(default = "default_stable_episodes")]
     pub stable_episodes: u32,
+    /// The traces' decay λ, in [0, 1] (Q(λ) and SARSA(λ)).
+    #[serde(default = "default_lambda")]
+    pub lambda: f64,
 }
+
+const fn default_lambda() -> f64 {
+    DEFAULT_LAMBDA
+}
+
+/// Default λ.
+pub const DEFAULT_LAMBDA: f64 = 0.5;
 
 const fn default_stable_episodes() -> u32 {
     crate::metrics::CONVERGED_AFTER
@@ -305,6 +347,7 @@ impl Default for Params {
             improved: Improvements::default(),
             until: Until::Shortest,
             stable_episodes: crate::metrics::CONVERGED_AFTER,
+            lambda: DEFAULT_LAMBDA,
         }
     }
 }
@@ -353,6 +396,7 @@ impl Params {
         check_unit("epsilon", self.epsilon.start)?;
         check_unit("epsilon decay", self.epsilon.decay)?;
         check_unit("epsilon minimum", self.epsilon.min)?;
+        check_unit("lambda", self.lambda)?;
         if self.max_episodes == 0 || self.max_steps == 0 {
             return Err(ParamError("max-episodes and max-steps must be at least 1".into()));
         }

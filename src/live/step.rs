@@ -30,6 +30,40 @@ pub struct Queued {
     pub next: Option<(Pos, usize, f64)>,
 }
 
+/// Where a learner's bootstrapped value comes from, with what its update did besides.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Bootstrap {
+    /// `max Q(s′, ·)` (Q-learning, improved).
+    Max,
+    /// `Q(s′, a′)`, the move taken next (SARSA).
+    NextMove,
+    /// The ε-greedy expectation of `Q(s′, ·)` (expected SARSA).
+    Expected {
+        /// ε of the policy.
+        epsilon: f64,
+    },
+    /// One table chooses, the other values (double Q-learning).
+    Double {
+        /// The half updated: "A" or "B".
+        half: &'static str,
+        /// The other.
+        other: &'static str,
+        /// The mean the Q-table shows now.
+        mean: f64,
+    },
+    /// Eligibility traces (Q(λ), SARSA(λ)).
+    Traces {
+        /// `max Q(s′, ·)` (Q(λ)) rather than `Q(s′, a′)`.
+        greedy: bool,
+        /// The TD error δ.
+        delta: f64,
+        /// The traces' decay γλ.
+        decay: f64,
+        /// Q(λ): the traces were cut (the next move explores).
+        cut: bool,
+    },
+}
+
 /// One update with every number that went into it.
 #[derive(Debug, Clone, PartialEq)]
 pub struct StepView {
@@ -55,8 +89,8 @@ pub struct StepView {
     pub parts: Vec<(&'static str, f64)>,
     /// The backup.
     pub update: Update,
-    /// The learner bootstraps from `Q(s′, a′)` (SARSA) rather than `max Q(s′, ·)`.
-    pub on_policy: bool,
+    /// Where the learner's bootstrapped value comes from, and what else its update did.
+    pub bootstrap: Bootstrap,
     /// The planning backups of this step.
     pub replayed: Vec<Replay>,
     /// Prioritized planning's queue after it (`None`: uniform planning, or none).
@@ -98,6 +132,9 @@ impl StepView {
             ),
             _ => (Vec::new(), None),
         };
+        // ε of this step's episode (a step that ended it has already counted it)
+        let epsilon = trainer.params().epsilon.at(trainer.counters().episodes - u64::from(tick.episode_end.is_some()));
+        let bootstrap = bootstrap_of(trainer, epsilon);
         let (_, target) = world.cells_of(tick.s);
         Self {
             number,
@@ -107,12 +144,11 @@ impl StepView {
             action: tick.choice.action,
             explored: tick.choice.explored,
             draw: tick.choice.draw_fraction(),
-            // ε of this step's episode (a step that ended it has already counted it)
-            epsilon: trainer.params().epsilon.at(trainer.counters().episodes - u64::from(tick.episode_end.is_some())),
+            epsilon,
             row: tick.row_before,
             parts,
             update: tick.update,
-            on_policy: matches!(trainer.learner(), AnyLearner::Sarsa(_)),
+            bootstrap,
             replayed,
             queue,
             ended: tick.episode_end.map(|_| o.reached),
@@ -125,10 +161,26 @@ impl StepView {
     pub fn equation(&self) -> String {
         let u = &self.update;
         let reward: f64 = self.parts.iter().map(|p| p.1).sum();
+        if let Bootstrap::Traces { delta, .. } = self.bootstrap {
+            return format!(
+                "δ = {} + {} × {} − {} = {}; Q({}, {}) ← {} + {} × δ = {}",
+                num(reward),
+                num(u.gamma),
+                factor(u.next_value),
+                factor(u.old),
+                num(delta),
+                self.from,
+                arrow(self.action),
+                num(u.old),
+                num(u.alpha),
+                num(u.new)
+            );
+        }
         let shaping =
             if u.shaping == 0.0 { String::new() } else { format!(" {} {}", sign(u.shaping), num(u.shaping.abs())) };
+        let table = if let Bootstrap::Double { half, .. } = self.bootstrap { format!("Q_{half}") } else { "Q".into() };
         format!(
-            "Q({}, {}) ← {} + {} × ({}{shaping} + {} × {} − {}) = {}",
+            "{table}({}, {}) ← {} + {} × ({}{shaping} + {} × {} − {}) = {}",
             self.from,
             arrow(self.action),
             num(u.old),
@@ -167,12 +219,33 @@ impl StepView {
     /// Where the bootstrapped value came from.
     #[must_use]
     pub fn next_line(&self) -> String {
-        match self.ended {
-            Some(true) => String::from("at the target: the episode ends, nothing to bootstrap (0)"),
-            _ if self.on_policy => {
-                format!("next: Q({}, a′) = {} for the move SARSA takes next", self.to, num(self.update.next_value))
+        let (to, v) = (self.to, num(self.update.next_value));
+        let traced = |greedy: bool, decay: f64, cut: bool| {
+            let moved = self.update.backups;
+            let pairs = if moved == 1 { "pair" } else { "pairs" };
+            let then = if cut {
+                String::from("then cut to 0: the next move explores")
+            } else {
+                format!("then × γλ = {}", num(decay))
+            };
+            let from = if greedy { format!("max Q({to}, ·)") } else { format!("Q({to}, a′), the move taken next,") };
+            format!("next: {from} = {v}; α·δ·e moved {moved} traced {pairs}, {then}")
+        };
+        match (self.ended, self.bootstrap) {
+            (Some(true), Bootstrap::Traces { .. }) => {
+                format!("at the target: nothing to bootstrap (0); α·δ·e moved {} traced pairs", self.update.backups)
             }
-            _ => format!("next: max Q({}, ·) = {}", self.to, num(self.update.next_value)),
+            (Some(true), _) => String::from("at the target: the episode ends, nothing to bootstrap (0)"),
+            (_, Bootstrap::NextMove) => format!("next: Q({to}, a′) = {v} for the move SARSA takes next"),
+            (_, Bootstrap::Expected { epsilon }) => {
+                format!("next: (1 − ε)·max Q({to}, ·) + ε·mean Q({to}, ·) = {v}, ε {epsilon:.2}")
+            }
+            (_, Bootstrap::Double { half, other, mean }) => format!(
+                "next: Q_{other}({to}, the best move of Q_{half}) = {v}; the table shows (Q_A + Q_B)/2 = {}",
+                num(mean)
+            ),
+            (_, Bootstrap::Traces { greedy, decay, cut, .. }) => traced(greedy, decay, cut),
+            (_, Bootstrap::Max) => format!("next: max Q({to}, ·) = {v}"),
         }
     }
 
@@ -184,6 +257,25 @@ impl StepView {
             Move::Down => "down",
             Move::Left => "left",
             Move::Right => "right",
+        }
+    }
+}
+
+/// How `trainer`'s learner bootstrapped its last update.
+fn bootstrap_of(trainer: &Trainer, epsilon: f64) -> Bootstrap {
+    use crate::learn::Learner;
+    match trainer.learner() {
+        AnyLearner::Q(_) | AnyLearner::Improved(_) => Bootstrap::Max,
+        AnyLearner::Sarsa(_) => Bootstrap::NextMove,
+        AnyLearner::ExpectedSarsa(_) => Bootstrap::Expected { epsilon },
+        AnyLearner::DoubleQ(l) => {
+            let (half, mean) = l.last().unwrap_or((crate::learn::double_q::Half::A, 0.0));
+            Bootstrap::Double { half: half.name(), other: half.other().name(), mean }
+        }
+        AnyLearner::Lambda(l) => {
+            let (delta, cut) = l.last().unwrap_or((0.0, false));
+            let greedy = l.algorithm() == crate::learn::Algorithm::QLambda;
+            Bootstrap::Traces { greedy, delta, decay: trainer.params().gamma * l.lambda(), cut }
         }
     }
 }

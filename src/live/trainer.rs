@@ -67,6 +67,8 @@ pub enum TrainerCmd {
     PauseAtConvergence(bool),
     /// Snapshots carry `Q*` (value iteration) in place of the learned values, or not.
     ShowOptimal(bool),
+    /// The maze shows the eligibility traces `e(s, a)` in place of Q (or Q again).
+    ShowTraces(bool),
     /// Learn on another maze: from scratch, or keeping the Q-table when `keep_q` and the new
     /// maze has as many states (an edited maze of the same shape).
     Maze { maze: Box<Maze>, keep_q: bool },
@@ -150,6 +152,8 @@ pub struct Worker {
     optimal: Option<(u64, crate::solve::Solution)>,
     /// Snapshots carry `Q*` in place of the learned values.
     show_optimal: bool,
+    /// The maze shows the eligibility traces (Q(λ), SARSA(λ)) in place of Q.
+    show_traces: bool,
     pub paused: bool,
     pub speed: usize,
     curves: Curves,
@@ -215,6 +219,7 @@ impl Worker {
             rate: (Instant::now(), 0, 0.0),
             optimal: None,
             show_optimal: false,
+            show_traces: false,
             operating: None,
             operate_in: None,
             driver: operate::Driver::Learned,
@@ -325,8 +330,17 @@ impl Worker {
     }
 
     pub fn apply(&mut self, cmd: TrainerCmd) {
-        if !matches!(cmd, TrainerCmd::Step | TrainerCmd::SetPaused(_) | TrainerCmd::Speed(_) | TrainerCmd::Rates { .. })
-        {
+        // what only changes the view, the pace or the rates keeps the step panel
+        let keeps_step = matches!(
+            cmd,
+            TrainerCmd::Step
+                | TrainerCmd::SetPaused(_)
+                | TrainerCmd::Speed(_)
+                | TrainerCmd::Rates { .. }
+                | TrainerCmd::ShowOptimal(_)
+                | TrainerCmd::ShowTraces(_)
+        );
+        if !keeps_step {
             self.last_step = None;
         }
         match cmd {
@@ -339,6 +353,7 @@ impl Worker {
             }
             TrainerCmd::PauseAtConvergence(on) => self.stops.at_convergence = on,
             TrainerCmd::ShowOptimal(on) => self.show_optimal = on,
+            TrainerCmd::ShowTraces(on) => self.show_traces = on,
             TrainerCmd::Replay(r) => self.replay(r),
             TrainerCmd::Export(path) => self.export(path),
             TrainerCmd::Lesson(cues) => {

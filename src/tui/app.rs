@@ -88,6 +88,8 @@ pub struct App {
     pub pause_at_convergence: bool,
     /// The maze shows `Q*` in place of the learned table.
     pub optimal: bool,
+    /// The maze shows the eligibility traces (asked for with `T`).
+    pub traces: bool,
     /// The episodes the learning curves show.
     pub curve_window: super::curves::Window,
     /// The curves' episodes on a log scale.
@@ -176,6 +178,7 @@ impl App {
             stops_seen: 0,
             pause_at_convergence: true,
             optimal: false,
+            traces: false,
             curve_window: super::curves::Window::All,
             log_x: false,
             export: None,
@@ -328,12 +331,8 @@ impl App {
             }
             Action::OpenPicker => vec![Effect::ListMazes],
             Action::Click(col, row) => self.click(col, row),
-            Action::ResetQ
-            | Action::NewSeed
-            | Action::CycleParts
-            | Action::UseQ
-            | Action::UseImproved
-            | Action::UseSarsa => {
+            // each of these starts learning afresh: asked first
+            a if matches!(a, Action::ResetQ | Action::NewSeed | Action::CycleParts) || a.algorithm().is_some() => {
                 self.ask_first(confirm::Pending::Action(action)).unwrap_or_else(|| live(self.run_action(action)))
             }
             other => live(self.run_action(other)),

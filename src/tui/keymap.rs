@@ -182,8 +182,18 @@ impl ModeKeys {
     }
 
     /// The help's lines: every action of the mode once, with its keys and what it does.
+    /// Actions next to each other with the same help (`α − / + 0.05`) share its line.
     pub fn help_lines(&self) -> impl Iterator<Item = (String, &'static str)> + '_ {
-        self.firsts().map(|d| (self.keys_of(d.action), d.help)).filter(|(keys, _)| !keys.is_empty())
+        let lines: Vec<(String, &'static str)> =
+            self.firsts().map(|d| (self.keys_of(d.action), d.help)).filter(|(keys, _)| !keys.is_empty()).collect();
+        let mut merged: Vec<(String, &'static str)> = Vec::with_capacity(lines.len());
+        for (keys, help) in lines {
+            match merged.last_mut() {
+                Some(last) if last.1 == help => *last = (format!("{} {keys}", last.0), help),
+                _ => merged.push((keys, help)),
+            }
+        }
+        merged.into_iter()
     }
 
     /// The key bar: the actions the mode shows there, with their main keys and short names.

@@ -158,7 +158,12 @@ fn panelled(app: &App, area: Rect, buf: &mut Buffer) {
     };
     let name = match (app.optimal, snap.is_some_and(|s| s.showing_optimal)) {
         (true, true) => format!("{name} · Q* (value iteration)"),
-        (true, false) => format!("{name} · Q* needs Q-learning or SARSA in a maze where nothing moves"),
+        (true, false) => format!("{name} · Q* needs a learner other than improved, in a maze where nothing moves"),
+        _ => name,
+    };
+    let name = match (app.traces, snap.is_some_and(|s| s.showing_traces)) {
+        (true, true) => format!("{name} · traces e(s,a), not Q"),
+        (true, false) if !app.optimal => format!("{name} · traces need Q(λ) or SARSA(λ)"),
         _ => name,
     };
     title(&name).render(maze_area, buf);

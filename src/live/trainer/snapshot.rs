@@ -114,6 +114,8 @@ pub struct Snapshot {
     pub optimal: Option<crate::solve::Against>,
     /// `values` and `greedy` are `Q*`'s (value iteration), not the learned table's.
     pub showing_optimal: bool,
+    /// `values` are the eligibility traces `e(s, a)`, not Q (the greedy path is still Q's).
+    pub showing_traces: bool,
 }
 
 /// The largest grid whose `Q*` the live screen works out (value iteration on the worker).
@@ -124,7 +126,8 @@ impl Worker {
     fn against_optimal(&mut self) -> Option<crate::solve::Against> {
         let t = self.replay.as_ref().map_or(&self.trainer, |r| r.trainer());
         let p = t.params();
-        let plain = matches!(p.algorithm, crate::learn::Algorithm::Q | crate::learn::Algorithm::Sarsa);
+        // improved learns shaped values at γ′: not Q* at γ
+        let plain = p.algorithm != crate::learn::Algorithm::Improved;
         if !plain || t.world().is_dynamic() || t.world().cells() > OPTIMAL_CELLS || self.operating.is_some() {
             return None;
         }
@@ -164,7 +167,11 @@ impl Worker {
         let slice = world.state_of(0, st.target.cell);
         // Q* in place of the learned values when asked and known (a static world: one slice)
         let star = self.optimal.as_ref().filter(|_| self.show_optimal && optimal.is_some()).map(|(_, s)| s);
-        let values = star.map_or(t.q().rows(), |s| s.q.rows())[slice..slice + cells].to_vec();
+        let traces = match t.learner() {
+            crate::learn::AnyLearner::Lambda(l) if self.show_traces && star.is_none() => Some(l.traces().rows()),
+            _ => None,
+        };
+        let values = traces.or(star.map(|s| s.q.rows())).unwrap_or(t.q().rows())[slice..slice + cells].to_vec();
         // a replay's run does not count visits: none are shown then
         let visits = if self.replay.is_some() {
             Vec::new()
@@ -220,6 +227,7 @@ impl Worker {
             notice: self.notice.clone(),
             optimal,
             showing_optimal: star.is_some(),
+            showing_traces: traces.is_some(),
             operation: self.operating.as_ref().map(|o| Operation {
                 runs: o.runs,
                 reached: o.reached,

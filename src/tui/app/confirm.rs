@@ -45,7 +45,7 @@ impl App {
             Pending::Action(Action::ResetQ) => String::from("Reset the Q-table?"),
             Pending::Action(Action::NewSeed) => format!("Start again with seed {}?", self.seed.wrapping_add(1)),
             Pending::Action(Action::CycleParts) => String::from("Switch improved Q-learning's parts?"),
-            Pending::Action(a @ (Action::UseQ | Action::UseImproved | Action::UseSarsa)) => {
+            Pending::Action(a) if a.algorithm().is_some() => {
                 let algorithm = a.algorithm()?;
                 if algorithm == self.params.algorithm {
                     return None;

@@ -45,8 +45,8 @@ impl App {
             | Action::GammaUp
             | Action::EpsilonDown
             | Action::EpsilonUp => self.change_rate(action),
-            Action::UseQ | Action::UseImproved | Action::UseSarsa => {
-                let algorithm = action.algorithm().unwrap_or(Algorithm::Q);
+            a if a.algorithm().is_some() => {
+                let algorithm = a.algorithm().unwrap_or(Algorithm::Q);
                 if p.algorithm == algorithm {
                     return vec![];
                 }
@@ -122,6 +122,15 @@ impl App {
                     "the maze shows the learned Q again"
                 }));
                 vec![TrainerCmd::ShowOptimal(self.optimal)]
+            }
+            Action::ToggleTraces => {
+                self.traces = !self.traces;
+                self.message = Some(String::from(if self.traces {
+                    "the maze shows the eligibility traces e(s, a): 1 for the pair just taken, × γλ a step after"
+                } else {
+                    "the maze shows the learned Q again"
+                }));
+                vec![TrainerCmd::ShowTraces(self.traces)]
             }
             Action::TogglePath => self.flip(|l| &mut l.path),
             Action::ToggleZoom => {

@@ -42,6 +42,14 @@ pub enum Action {
     UseImproved,
     /// SARSA.
     UseSarsa,
+    /// Expected SARSA.
+    UseExpectedSarsa,
+    /// Double Q-learning.
+    UseDoubleQ,
+    /// Q(λ).
+    UseQLambda,
+    /// SARSA(λ).
+    UseSarsaLambda,
     /// The next combination of improved Q-learning's parts.
     CycleParts,
     /// Zero the Q-table.
@@ -54,6 +62,8 @@ pub enum Action {
     ToggleArrows,
     /// The maze shows `Q*` (value iteration) in place of the learned `Q`, or back.
     ToggleOptimal,
+    /// The maze shows the eligibility traces in place of Q, and back.
+    ToggleTraces,
     /// Greedy path on or off.
     TogglePath,
     /// Zoom out to the whole maze (aggregated cells) or back.
@@ -207,6 +217,10 @@ impl Action {
             Self::UseQ => Some(Algorithm::Q),
             Self::UseImproved => Some(Algorithm::Improved),
             Self::UseSarsa => Some(Algorithm::Sarsa),
+            Self::UseExpectedSarsa => Some(Algorithm::ExpectedSarsa),
+            Self::UseDoubleQ => Some(Algorithm::DoubleQ),
+            Self::UseQLambda => Some(Algorithm::QLambda),
+            Self::UseSarsaLambda => Some(Algorithm::SarsaLambda),
             _ => None,
         }
     }

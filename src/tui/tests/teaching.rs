@@ -465,5 +465,84 @@ fn o_shows_q_star_on_the_maze_in_place_of_the_learned_table() {
     deliver(&mut worker, cmds(app.update(Action::ToggleOptimal)));
     app.receive(Box::new(worker.snapshot()));
     let shown = text(screen(&app, 200, 60).backend().buffer());
-    assert!(shown.contains("Q* needs Q-learning or SARSA"), "{shown}");
+    assert!(shown.contains("Q* needs a learner other than improved"), "{shown}");
+}
+
+#[test]
+fn each_new_learner_shows_its_own_update_in_the_step_panel() {
+    use crate::learn::Algorithm as A;
+    use crate::live::step::{Bootstrap, num};
+    for (algorithm, name) in [
+        (A::ExpectedSarsa, "expected_sarsa"),
+        (A::DoubleQ, "double_q"),
+        (A::QLambda, "q_lambda"),
+        (A::SarsaLambda, "sarsa_lambda"),
+    ] {
+        let params = Params { algorithm, alpha: 0.3, gamma: 0.8, ..Params::default() };
+        let (_, app) = stepped("open", params, 10, 5, 1);
+        let st = step_of(&app);
+        let u = st.update;
+        let reward: f64 = st.parts.iter().map(|p| p.1).sum();
+        let expected = u.old + u.alpha * (reward + u.gamma * u.next_value - u.old);
+        assert!((u.new - expected).abs() < 1e-9, "{algorithm}: the numbers are the update's");
+        let (eq, next) = (st.equation(), st.next_line());
+        let row = app.snap.as_ref().expect("snapshot").values[app.maze.index(st.to)];
+        match st.bootstrap {
+            Bootstrap::Expected { epsilon } => {
+                assert!(next.contains("(1 − ε)·max Q(") && next.contains("ε 0.10"), "{next}");
+                let max = row.iter().copied().fold(f64::MIN, f64::max);
+                let mean = row.iter().sum::<f64>() / 4.0;
+                assert!((u.next_value - ((1.0 - epsilon) * max + epsilon * mean)).abs() < 1e-9, "{next}");
+            }
+            Bootstrap::Double { half, mean, .. } => {
+                assert!(eq.starts_with(&format!("Q_{half}({}, ", st.from)), "{eq}");
+                let shown = app.snap.as_ref().expect("snapshot").values[app.maze.index(st.from)][st.action];
+                assert_eq!(shown, mean, "the heatmap shows the halves' mean");
+                assert!(next.contains(&format!("(Q_A + Q_B)/2 = {}", num(mean))), "{next}");
+            }
+            Bootstrap::Traces { delta, greedy, .. } => {
+                assert_eq!(greedy, algorithm == A::QLambda);
+                assert!(eq.starts_with("δ = ") && eq.contains(&format!("= {};", num(delta))), "{eq}");
+                assert!((u.new - u.old - u.alpha * delta).abs() < 1e-9);
+                assert!(next.contains("traced pair"), "{next}");
+                assert!(u.backups >= 1);
+            }
+            other => panic!("{algorithm}: {other:?}"),
+        }
+        let t = screen(&app, 120, 40);
+        let shown = text(t.backend().buffer());
+        assert!(shown.contains(&format!("algorithm {algorithm}")), "{shown}");
+        snap!("../../../snapshots", format!("step_panel_{name}_open_seed1_ep10_step5_120x40"), t);
+    }
+}
+
+#[test]
+fn t_shows_the_eligibility_traces_as_a_heatmap_and_back() {
+    let params =
+        Params { algorithm: crate::learn::Algorithm::SarsaLambda, alpha: 0.3, gamma: 0.8, ..Params::default() };
+    let (mut worker, mut app) = stepped("open", params, 3, 6, 1);
+    let learned = worker.snapshot().values;
+    deliver(&mut worker, cmds(app.update(Action::ToggleTraces)));
+    let snap = worker.snapshot();
+    assert!(snap.showing_traces);
+    let st = snap.step.clone().expect("a step");
+    // the pair just taken has trace 1 (before it decays by γλ = 0.4 for the next step)
+    let just = snap.values[app.maze.index(st.from)][st.action];
+    assert!((just - 0.4).abs() < 1e-12, "{just}");
+    let traced = snap.values.iter().flatten().filter(|&&e| e > 0.0).count();
+    assert!((2..=6).contains(&traced), "the pairs of the last steps are traced: {traced}");
+    assert!(snap.values.iter().flatten().all(|&e| (0.0..=1.0).contains(&e)));
+    app.receive(Box::new(snap));
+    let t = screen(&app, 120, 40);
+    assert!(text(t.backend().buffer()).contains("open · traces e(s,a), not Q"));
+    snap!("../../../snapshots", "traces_sarsa_lambda_open_seed1_ep3_step6_120x40", t);
+    deliver(&mut worker, cmds(app.update(Action::ToggleTraces)));
+    let back = worker.snapshot();
+    assert!(!back.showing_traces);
+    assert_eq!(back.values, learned, "and back to Q");
+    // a learner without traces says so
+    let (mut worker, mut app) = stepped("open", Params::default(), 1, 0, 1);
+    deliver(&mut worker, cmds(app.update(Action::ToggleTraces)));
+    app.receive(Box::new(worker.snapshot()));
+    assert!(text(screen(&app, 120, 40).backend().buffer()).contains("traces need Q(λ) or SARSA(λ)"));
 }

@@ -79,6 +79,7 @@ pub(super) fn parameters(app: &App, area: Rect, buf: &mut Buffer) {
             },
             if p.improved.adaptive { "adaptive" } else { "fixed" }
         ),
+        a if a.traces() => format!(" (λ {:.2}, γλ {:.2})", p.lambda, p.gamma * p.lambda),
         _ => String::new(),
     };
     let states = match app.snap.as_ref() {
