@@ -20,7 +20,7 @@ fn maze(name: &str) -> qmaze::maze::Maze {
 /// table (convergence checks included, as in a real run).
 fn steps_per_second(c: &mut Criterion) {
     let mut g = c.benchmark_group("steps");
-    for algorithm in [Algorithm::Q, Algorithm::Sarsa, Algorithm::Improved] {
+    for algorithm in Algorithm::ALL {
         let params = Params {
             algorithm,
             alpha: 0.3,

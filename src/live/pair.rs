@@ -6,7 +6,7 @@
 use std::sync::mpsc::{self, Receiver};
 use std::time::Instant;
 
-use crate::learn::{Algorithm, Params};
+use crate::learn::{Algorithm, Params, Until};
 use crate::maze::Maze;
 use crate::metrics::Report;
 use crate::train::Trainer;
@@ -61,7 +61,15 @@ impl Pair {
         let (tx, incoming) = mpsc::channel();
         let maze = maze.clone();
         std::thread::Builder::new().name("compare-summary".into()).spawn(move || {
-            let train = |p: Params| Trainer::new(&maze, p, seed).map(|mut t| t.train());
+            // a side that never finds the shortest path is trained again to the stable rule, so
+            // the summary can say where it settled (SARSA's safe path beside a hazard)
+            let train = |p: Params| -> Result<Report, crate::world::WorldError> {
+                let r = Trainer::new(&maze, p, seed)?.train();
+                if r.converged || p.until == Until::Stable {
+                    return Ok(r);
+                }
+                Trainer::new(&maze, Params { until: Until::Stable, ..p }, seed).map(|mut t| t.train())
+            };
             if let (Ok(a), Ok(b)) = (train(params[0]), train(params[1])) {
                 let _ = tx.send([a, b]);
             }

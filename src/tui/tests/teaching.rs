@@ -546,3 +546,31 @@ fn t_shows_the_eligibility_traces_as_a_heatmap_and_back() {
     app.receive(Box::new(worker.snapshot()));
     assert!(text(screen(&app, 120, 40).backend().buffer()).contains("traces need Q(λ) or SARSA(λ)"));
 }
+
+#[test]
+fn the_summary_names_where_a_side_that_never_took_the_shortest_path_settled() {
+    use crate::live::pair::Pair;
+    use crate::live::trainer::Runner;
+    let path = std::path::Path::new("lessons/q-vs-sarsa-hazard.toml");
+    let (maze, _, lesson) = crate::lesson::Lesson::load(path).expect("the lesson");
+    let params = [lesson.start_params(0).expect("left"), lesson.start_params(1).expect("right")];
+    let mut pair = Pair::new(&maze, params, lesson.seed).expect("pair");
+    let mut snap = pair.snapshot();
+    for _ in 0..1000 {
+        if snap.reports.is_some() {
+            break;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(10));
+        snap = pair.snapshot();
+    }
+    let reports = snap.reports.clone().expect("the summary");
+    assert!(reports[0].converged, "Q-learning takes the 11-move path: {:?}", reports[0]);
+    assert!(!reports[1].converged && reports[1].stable, "{:?}", reports[1]);
+    assert_eq!(reports[1].path_length, Some(17), "SARSA settles on the safe path");
+    let lines: Vec<String> = crate::tui::view::compare::summary_lines(&reports, &params)
+        .iter()
+        .map(|l| l.spans.iter().map(|s| s.content.as_ref()).collect())
+        .collect();
+    let shown = lines.join("\n");
+    assert!(shown.contains("SARSA: stable at 17 moves (episode "), "{shown}");
+}

@@ -28,13 +28,16 @@ pub fn render(app: &App, c: &Compare, area: Rect, buf: &mut Buffer) {
     let bold = Style::default().add_modifier(Modifier::BOLD);
     let note = c.snap.as_ref().and_then(|s| s.sides[0].note.clone());
     let note_h = if note.is_some() { 3 } else { 0 };
-    let maze_h = (app.maze.height() as u16 + 2).min(area.height.saturating_sub(13 + note_h));
+    // a row more for the summary where a side never took a shortest path (where it settled)
+    let settled_h =
+        u16::from(c.snap.as_ref().and_then(|s| s.reports.as_ref()).is_some_and(|r| r.iter().any(|rep| !rep.converged)));
+    let maze_h = (app.maze.height() as u16 + 2).min(area.height.saturating_sub(13 + note_h + settled_h));
     let [top, mazes, progress, charts, summary, lesson, bar] = Layout::vertical([
         Constraint::Length(1),
         Constraint::Length(maze_h),
         Constraint::Length(2),
         Constraint::Min(4),
-        Constraint::Length(4),
+        Constraint::Length(4 + settled_h),
         Constraint::Length(note_h),
         Constraint::Length(1),
     ])
@@ -115,6 +118,14 @@ pub fn summary_lines(r: &[Report; 2], params: &[Params; 2]) -> Vec<Line<'static>
         let show = |rep: &Report, v: f64| if rep.converged { fmt(v) } else { String::from("—") };
         format!("{what}: {winner} ({} vs {})", show(&r[0], a), show(&r[1], b))
     };
+    // a side that never took a shortest path, named by where it settled (the stable rule)
+    let settled: Vec<String> = (0..2)
+        .filter(|&i| !r[i].converged)
+        .map(|i| match (r[i].stable, r[i].path_length) {
+            (true, Some(len)) => format!("{}: stable at {len} moves (episode {})", names[i], r[i].episodes),
+            _ => format!("{}: no stable path in {} episodes", names[i], r[i].episodes),
+        })
+        .collect();
     let n = |v: f64| format!("{v:.0}");
     let ms = |v: f64| format!("{v:.2} ms");
     vec![
@@ -129,4 +140,7 @@ pub fn summary_lines(r: &[Report; 2], params: &[Params; 2]) -> Vec<Line<'static>
             measure("wall time", r[0].wall_ms, r[1].wall_ms, ms),
         )),
     ]
+    .into_iter()
+    .chain((!settled.is_empty()).then(|| Line::raw(format!(" {} (— : never the shortest path)", settled.join("; ")))))
+    .collect()
 }
