@@ -128,6 +128,10 @@ pub struct LearnArgs {
     /// Episodes running the stopping rule must hold, 1 to 10 000.
     #[arg(long, default_value_t = qmaze::metrics::CONVERGED_AFTER, value_parser = clap::value_parser!(u32).range(1..=10_000))]
     pub stable_episodes: u32,
+    /// Noisy moves: the chance, in [0, 1], that a move goes to a perpendicular cell instead
+    /// [default: the maze file's slip, 0 without one].
+    #[arg(long, value_parser = parse_slip)]
+    pub slip: Option<f64>,
     /// q-lambda and sarsa-lambda: the traces' decay λ, in [0, 1].
     #[arg(long, default_value_t = params::DEFAULT_LAMBDA, value_parser = parse_lambda)]
     pub lambda: f64,
@@ -209,11 +213,24 @@ impl LearnArgs {
         }
     }
 
-    /// `maze` with the rewards of `--rewards`, if given.
+    /// `maze` with the rewards of `--rewards` and the slip of `--slip`, if given.
     #[must_use]
     pub fn rewarded(&self, maze: qmaze::maze::Maze) -> qmaze::maze::Maze {
-        with_reading(maze, self.rewards)
+        with_slip(with_reading(maze, self.rewards), self.slip)
     }
+}
+
+/// `maze` with moves slipping by `slip`, if given.
+#[must_use]
+pub fn with_slip(mut maze: qmaze::maze::Maze, slip: Option<f64>) -> qmaze::maze::Maze {
+    if let Some(s) = slip {
+        maze.slip = s;
+    }
+    maze
+}
+
+pub(crate) fn parse_slip(s: &str) -> Result<f64, String> {
+    check_unit("slip", number(s)?).map_err(|e| e.0)
 }
 
 /// `maze` with the rewards of `reading`, if any.

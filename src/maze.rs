@@ -235,6 +235,9 @@ pub struct Maze {
     pub obstacles: Vec<Mover>,
     /// The reward of each kind of event.
     pub rewards: Rewards,
+    /// Noisy moves: the chance, in [0, 1], that a move goes to one of the two perpendicular
+    /// cells instead (half each), as in CS188's grid world (`slip = 0.2` in the file).
+    pub slip: f64,
 }
 
 impl Maze {
@@ -254,6 +257,7 @@ impl Maze {
             target: Mover::fixed(Pos::new(to_u32(width - 1), to_u32(height - 1))),
             obstacles: Vec::new(),
             rewards: Rewards::default(),
+            slip: 0.0,
         }
     }
 

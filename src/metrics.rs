@@ -189,6 +189,9 @@ pub struct Report {
     /// The reward reading (`step-cost`, `sparse`, or `custom (…)`).
     #[serde(default)]
     pub rewards: String,
+    /// The chance a move slips sideways (noisy moves; 0: none).
+    #[serde(default)]
+    pub slip: f64,
     /// The stopping rule: `shortest` or `stable`.
     #[serde(default)]
     pub until: String,

@@ -32,6 +32,22 @@ fn outcome(world: &World, cell: u32, m: usize) -> (f64, u32, bool) {
     (world.rewards().of(to == cell, false, done), to, done)
 }
 
+/// The Bellman backup of move `m` from `cell` against values `v`: the reward and the discounted
+/// value of where it leads, averaged over where it can lead (the move itself, or with the slip's
+/// chance either perpendicular, half each).
+#[must_use]
+pub fn expected_backup(world: &World, cell: u32, m: usize, gamma: f64, v: &[f64]) -> f64 {
+    let of = |m: usize| {
+        let (reward, to, done) = outcome(world, cell, m);
+        reward + if done { 0.0 } else { gamma * v[to as usize] }
+    };
+    let slip = world.slip();
+    if slip == 0.0 {
+        return of(m);
+    }
+    (1.0 - slip) * of(m) + slip / 2.0 * (of(crate::world::perpendicular(m, 0)) + of(crate::world::perpendicular(m, 1)))
+}
+
 /// Runs value iteration at discount `gamma` until no value changes by more than `tolerance`, or
 /// `max_sweeps` sweeps.
 ///
@@ -57,8 +73,7 @@ pub fn value_iteration(world: &World, gamma: f64, tolerance: f64, max_sweeps: u3
         for &c in &free {
             let row = &mut rows[c as usize];
             for (m, q) in row.iter_mut().enumerate() {
-                let (reward, to, done) = outcome(world, c, m);
-                *q = reward + if done { 0.0 } else { gamma * v[to as usize] };
+                *q = expected_backup(world, c, m, gamma, &v);
             }
             let best = row.iter().copied().fold(f64::NEG_INFINITY, f64::max);
             change = change.max((best - v[c as usize]).abs());
@@ -182,6 +197,46 @@ mod tests {
             assert!(s.converged, "{name}");
             let len = s.greedy_path(&w).map(|p| p.len() - 1);
             assert_eq!(len, crate::plan::shortest_length(&maze), "{name}");
+        }
+    }
+
+    #[test]
+    fn with_slip_a_move_is_worth_the_average_of_where_it_can_lead_by_hand() {
+        let maze = crate::maze::format::parse("slip = 0.2\nmap = '''\nS.G\n'''", "t", "t").expect("valid");
+        let w = World::new(&maze).expect("world");
+        let s = value_iteration(&w, 0.5, 1e-12, 1000).expect("static");
+        // next to the target, → reaches it 8 times in 10 (−1 + 100); else it slips up or down
+        // into the edge (−2) and stays: V = 0.8 × 99 + 0.2 × (−2 + 0.5 V), V = 78.8 / 0.9
+        let v1 = 78.8 / 0.9;
+        assert!((s.q.max(1) - v1).abs() < 1e-9, "{}", s.q.max(1));
+        assert!(s.converged && s.sweeps > 5, "the self-loops take more sweeps than the 3 of a sure world");
+    }
+
+    #[test]
+    fn q_learning_with_slip_learns_the_values_of_value_iteration_with_the_same_slip() {
+        use crate::learn::{Epsilon, Params, Until};
+        let src = "slip = 0.2\nmap = '''\nS...\n.#..\n...G\n'''";
+        let maze = crate::maze::format::parse(src, "t", "t").expect("valid");
+        let w = World::new(&maze).expect("world");
+        let star = value_iteration(&w, 0.9, 1e-12, 10_000).expect("static");
+        let params = Params {
+            alpha: 0.02,
+            gamma: 0.9,
+            epsilon: Epsilon::fixed(0.3),
+            until: Until::Stable,
+            stable_episodes: 10_000,
+            max_episodes: 6_000,
+            ..Params::default()
+        };
+        let mut t = crate::train::Trainer::new(&maze, params, 5).expect("world");
+        let r = t.train();
+        assert_eq!(r.episodes, 6_000, "it learns on to its budget");
+        for c in 0..crate::maze::to_u32(w.cells()) {
+            if maze.is_wall(w.pos(c)) || c == w.target_start() {
+                continue;
+            }
+            let (ours, best) = (t.q().max(c as usize), star.q.max(c as usize));
+            assert!((ours - best).abs() <= 0.05 * best.abs(), "cell {c}: {ours} against V* {best}");
         }
     }
 

@@ -161,6 +161,11 @@ impl Trainer {
         &self.core.world
     }
 
+    /// Moves slip sideways with chance `slip` from the next step on; what was learned stays.
+    pub fn set_slip(&mut self, slip: f64) {
+        self.core.world.set_slip(slip);
+    }
+
     /// The world's state now.
     #[must_use]
     pub const fn state(&self) -> &WorldState {
@@ -431,6 +436,7 @@ impl Trainer {
             q_bytes: c.q.states() * 32,
             improved: (p.algorithm == crate::learn::Algorithm::Improved).then(|| p.improved_rule()),
             rewards: crate::maze::reading::Reading::describe(&c.world.maze().rewards),
+            slip: c.world.slip(),
             until: p.until.name().to_owned(),
             stable_episodes: p.stable_episodes,
         }

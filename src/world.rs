@@ -80,6 +80,26 @@ pub struct World {
     /// Cell → index in `target_cells`, or `u32::MAX`.
     target_slot: Vec<u32>,
     rewards: Rewards,
+    /// A draw below this (of 2⁶⁴) slips the move sideways; 0: moves never slip.
+    slip_below: u64,
+}
+
+/// The move `m` slips to: one of its two perpendiculars, by `bit`.
+#[inline]
+#[must_use]
+pub const fn perpendicular(m: usize, bit: u64) -> usize {
+    // up/down slip left or right (2, 3); left/right slip up or down (0, 1)
+    let side = (bit & 1) as usize;
+    if m & 3 < 2 { 2 + side } else { side }
+}
+
+/// The threshold of a u64 draw for `p` (saturating at 1).
+#[must_use]
+fn threshold(p: f64) -> u64 {
+    // u64::MAX as f64 rounds to 2^64; the cast saturates, which is what p = 1 needs
+    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss, clippy::cast_precision_loss)]
+    let t = (p.clamp(0.0, 1.0) * u64::MAX as f64) as u64;
+    t
 }
 
 /// The changing part of a world.
@@ -202,7 +222,37 @@ impl World {
             target_cells,
             target_slot,
             rewards: maze.rewards,
+            slip_below: threshold(maze.slip),
         })
+    }
+
+    /// Moves slip sideways with chance `slip` (clamped to [0, 1]) from the next tick on.
+    pub fn set_slip(&mut self, slip: f64) {
+        self.maze.slip = slip.clamp(0.0, 1.0);
+        self.slip_below = threshold(self.maze.slip);
+    }
+
+    /// The chance a move slips sideways.
+    #[must_use]
+    pub fn slip(&self) -> f64 {
+        self.maze.slip
+    }
+
+    /// Whether moves can slip (then an episode is not a fixed function of the moves chosen).
+    #[must_use]
+    pub const fn slips(&self) -> bool {
+        self.slip_below > 0
+    }
+
+    /// The move really made when `m` is chosen: `m`, or with the slip's chance one of its
+    /// perpendiculars (one draw, only in a world that slips).
+    #[inline]
+    pub fn made<R: Rng + ?Sized>(&self, m: usize, rng: &mut R) -> usize {
+        if self.slip_below == 0 {
+            return m;
+        }
+        let draw = rng.next_u64();
+        if draw < self.slip_below { perpendicular(m, draw & 1) } else { m }
     }
 
     /// The maze this world was compiled from.
@@ -349,7 +399,7 @@ impl World {
     #[inline]
     pub fn step<R: Rng + ?Sized>(&self, st: &mut WorldState, m: usize, rng: &mut R) -> Outcome {
         let from = st.robot;
-        let to = self.next(from, m);
+        let to = self.next(from, self.made(m, rng));
         self.finish_tick(st, to, to == from, rng)
     }
 
@@ -469,6 +519,36 @@ mod tests {
 
     fn world(src: &str) -> World {
         World::new(&format::parse(src, "t", "t").expect("valid")).expect("world")
+    }
+
+    #[test]
+    fn a_move_slips_to_each_perpendicular_at_half_the_slip() {
+        let w = world("slip = 0.2\nmap = '''\nS..\n...\n..G\n'''");
+        assert!(w.slips() && (w.slip() - 0.2).abs() < 1e-12);
+        let mut rng = Xoshiro256PlusPlus::seed_from_u64(9);
+        let mut st = w.initial();
+        let centre = to_u32(4);
+        let (mut up, mut left, mut right) = (0u32, 0u32, 0u32);
+        let draws = 100_000;
+        for _ in 0..draws {
+            st.robot = centre;
+            let o = w.step(&mut st, Move::Up.index(), &mut rng);
+            match o.to {
+                1 => up += 1,
+                3 => left += 1,
+                5 => right += 1,
+                other => panic!("up from the centre never lands on {other}"),
+            }
+        }
+        let share = |n: u32| f64::from(n) / f64::from(draws);
+        assert!((share(up) - 0.8).abs() < 0.01, "{}", share(up));
+        assert!((share(left) - 0.1).abs() < 0.01, "{}", share(left));
+        assert!((share(right) - 0.1).abs() < 0.01, "{}", share(right));
+        // without slip no draw is made: the stream of a world that does not slip is unchanged
+        let still = world("map = '''\nS..\n...\n..G\n'''");
+        let (mut a, mut b) = (Xoshiro256PlusPlus::seed_from_u64(9), Xoshiro256PlusPlus::seed_from_u64(9));
+        assert_eq!(still.made(0, &mut a), 0);
+        assert_eq!(a.next_u64(), b.next_u64());
     }
 
     #[test]

@@ -56,6 +56,10 @@ pub struct OperateArgs {
     /// γ of learning (without --q) and of online learning.
     #[arg(long, default_value_t = qmaze::learn::params::DEFAULT_GAMMA, value_parser = super::parse_gamma_one)]
     pub gamma: f64,
+    /// Noisy moves, learning and operating: the chance, in [0, 1], that a move goes to a
+    /// perpendicular cell instead [default: the maze file's slip].
+    #[arg(long, value_parser = super::parse_slip)]
+    pub slip: Option<f64>,
     /// Print one JSON object instead of a summary.
     #[arg(long)]
     pub json: bool,
@@ -86,10 +90,12 @@ pub fn run(args: &OperateArgs) -> anyhow::Result<ExitCode> {
         out!("{}", render(&rows, args.format));
         return Ok(ExitCode::SUCCESS);
     }
-    let (maze, learned) = presets::load_usable(&args.maze)?;
+    let (maze, _) = presets::load_usable(&args.maze)?;
+    let maze = super::with_slip(maze, args.slip);
+    let learned = World::new(&maze)?;
     let world = match &args.operate_in {
         None => World::operational(&maze)?,
-        Some(spec) => operate_in(spec, &learned)?.1,
+        Some(spec) => operate_in(spec, &learned, args.slip)?.1,
     };
     let driver = if args.baseline.is_some() { Driver::Potential } else { Driver::Learned };
     let mut q = match (&args.q, driver) {
@@ -140,8 +146,9 @@ pub fn run(args: &OperateArgs) -> anyhow::Result<ExitCode> {
 ///
 /// # Errors
 /// A bad maze, or one of another size or other target cells.
-pub fn operate_in(spec: &str, learned: &World) -> anyhow::Result<(qmaze::maze::Maze, World)> {
+pub fn operate_in(spec: &str, learned: &World, slip: Option<f64>) -> anyhow::Result<(qmaze::maze::Maze, World)> {
     let (other, _) = presets::load_usable(spec)?;
+    let other = super::with_slip(other, slip);
     let world = World::operational(&other)?;
     experiment::check_fit(learned, &world).map_err(anyhow::Error::msg)?;
     Ok((other, world))

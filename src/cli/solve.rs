@@ -23,6 +23,10 @@ pub struct SolveArgs {
     /// The reward reading, step-cost or sparse [default: the maze file's rewards].
     #[arg(long, value_parser = super::parse_reading)]
     pub rewards: Option<Reading>,
+    /// Noisy moves: the chance, in [0, 1], that a move goes to a perpendicular cell instead
+    /// [default: the maze file's slip].
+    #[arg(long, value_parser = super::parse_slip)]
+    pub slip: Option<f64>,
     /// Stop when no value changes by more than this.
     #[arg(long, default_value_t = 1e-9)]
     pub tolerance: f64,
@@ -40,6 +44,7 @@ struct Solved {
     maze: String,
     gamma: f64,
     rewards: String,
+    slip: f64,
     sweeps: u32,
     converged: bool,
     value_start: f64,
@@ -57,13 +62,14 @@ pub fn run(args: &SolveArgs) -> anyhow::Result<ExitCode> {
         anyhow::bail!("--tolerance must be a number ≥ 0, got {}", args.tolerance);
     }
     let (maze, _) = presets::load_usable(&args.maze)?;
-    let maze = super::with_reading(maze, args.rewards);
+    let maze = super::with_slip(super::with_reading(maze, args.rewards), args.slip);
     let world = World::new(&maze)?;
     let s = qmaze::solve::value_iteration(&world, args.gamma, args.tolerance, args.max_sweeps)?;
     let solved = Solved {
         maze: maze.name.clone(),
         gamma: args.gamma,
         rewards: Reading::describe(&maze.rewards),
+        slip: maze.slip,
         sweeps: s.sweeps,
         converged: s.converged,
         value_start: s.value_start(&world),
@@ -76,10 +82,11 @@ pub fn run(args: &SolveArgs) -> anyhow::Result<ExitCode> {
     } else {
         let path = solved.path_length.map_or_else(|| "does not reach the target".to_owned(), |l| format!("{l} moves"));
         out!(
-            "{}: value iteration at γ {} ({}) {} in {} sweeps; V*(start) = {:.3}; the optimal policy's path: {path} (shortest {})\n{}\n",
+            "{}: value iteration at γ {} ({}{}) {} in {} sweeps; V*(start) = {:.3}; the optimal policy's path: {path} (shortest {})\n{}\n",
             solved.maze,
             solved.gamma,
             solved.rewards,
+            if solved.slip > 0.0 { format!(", moves slip {}", solved.slip) } else { String::new() },
             if solved.converged { "settled" } else { "did not settle" },
             solved.sweeps,
             solved.value_start,

@@ -128,7 +128,9 @@ pub fn run(args: &TuiArgs) -> anyhow::Result<ExitCode> {
     };
     let operate_in = match &args.operate_in {
         None => None,
-        Some(spec) => Some(super::operate::operate_in(spec, &qmaze::world::World::new(&loaded.maze)?)?.0),
+        Some(spec) => {
+            Some(super::operate::operate_in(spec, &qmaze::world::World::new(&loaded.maze)?, args.learn.slip)?.0)
+        }
     };
     let keys = keymap(args.keys.as_deref())?;
     need_terminal()?;

@@ -67,6 +67,8 @@ pub enum TrainerCmd {
     PauseAtConvergence(bool),
     /// Snapshots carry `Q*` (value iteration) in place of the learned values, or not.
     ShowOptimal(bool),
+    /// Moves slip sideways with this chance from now on (the table learned so far stays).
+    Slip(f64),
     /// The maze shows the eligibility traces `e(s, a)` in place of Q (or Q again).
     ShowTraces(bool),
     /// Learn on another maze: from scratch, or keeping the Q-table when `keep_q` and the new
@@ -339,6 +341,7 @@ impl Worker {
                 | TrainerCmd::Rates { .. }
                 | TrainerCmd::ShowOptimal(_)
                 | TrainerCmd::ShowTraces(_)
+                | TrainerCmd::Slip(_)
         );
         if !keeps_step {
             self.last_step = None;
@@ -396,6 +399,18 @@ impl Worker {
                     self.trainer.adopt_q(q);
                     self.new_log();
                 }
+            }
+            TrainerCmd::Slip(slip) => {
+                self.maze.slip = slip;
+                self.trainer.set_slip(slip);
+                if let Some(m) = self.operate_in.as_mut() {
+                    m.slip = slip;
+                }
+                if let Some(o) = self.operating.as_mut() {
+                    o.world.set_slip(slip);
+                }
+                // Q* with the new noise
+                self.optimal = None;
             }
             TrainerCmd::Stage(Stage::Learning) => self.operating = None,
             TrainerCmd::Stage(Stage::Operational) => self.operate(),

@@ -38,6 +38,7 @@ struct RawMaze {
     #[serde(default)]
     obstacle: Vec<Spanned<RawMover>>,
     rewards: Option<RawRewards>,
+    slip: Option<Spanned<f64>>,
 }
 
 #[derive(Deserialize)]
@@ -159,6 +160,10 @@ pub fn parse_located(src: &str, path: &str, default_name: &str) -> Result<(Maze,
     maze.description = raw.description.unwrap_or_default();
     if let Some(rewards) = &raw.rewards {
         maze.rewards = check_rewards(&ctx, rewards)?;
+    }
+    if let Some(slip) = &raw.slip {
+        maze.slip =
+            crate::learn::params::check_unit("slip", *slip.get_ref()).map_err(|e| ctx.err(&slip.span(), e.0))?;
     }
     maze.target = match raw.target {
         Some(t) => mover(&ctx, &maze, &t, Role::Target(grid.target))?,
@@ -513,6 +518,9 @@ pub fn write(maze: &Maze) -> String {
     let _ = writeln!(out, "name = {}", quote(&maze.name));
     if !maze.description.is_empty() {
         let _ = writeln!(out, "description = {}", quote(&maze.description));
+    }
+    if maze.slip > 0.0 {
+        let _ = writeln!(out, "slip = {:?}", maze.slip);
     }
     let _ = write!(out, "map = '''\n{}'''\n", maze.map_text());
     if let Some(reading) = super::reading::Reading::of(&maze.rewards).filter(|_| maze.rewards != Rewards::default()) {

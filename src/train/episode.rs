@@ -54,7 +54,8 @@ pub(super) fn step_with<L: Learner>(c: &mut Core, l: &mut L) -> Tick {
 }
 
 pub(super) fn run_episode_with<L: Learner>(c: &mut Core, l: &mut L) -> EpisodeStats {
-    if c.world.is_dynamic() || c.ep.active {
+    // the fast loop below reads the moves' cells from a table: not where moves slip
+    if c.world.is_dynamic() || c.ep.active || c.world.slips() {
         while step_with(c, l).episode_end.is_none() {}
     } else {
         if c.visits.is_empty() && c.recorder.is_none() {

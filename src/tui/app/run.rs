@@ -123,6 +123,20 @@ impl App {
                 }));
                 vec![TrainerCmd::ShowOptimal(self.optimal)]
             }
+            Action::SlipDown | Action::SlipUp => {
+                let d = if action == Action::SlipUp { 0.1 } else { -0.1 };
+                let slip = ((self.maze.slip + d) * 10.0).round().clamp(0.0, 10.0) / 10.0;
+                self.maze.slip = slip;
+                self.message = Some(if slip > 0.0 {
+                    format!(
+                        "slip {slip:.1}: a move goes to a perpendicular cell {} times in 100, half each way",
+                        (slip * 100.0).round()
+                    )
+                } else {
+                    String::from("slip 0: every move goes where it is meant to")
+                });
+                vec![TrainerCmd::Slip(slip)]
+            }
             Action::ToggleTraces => {
                 self.traces = !self.traces;
                 self.message = Some(String::from(if self.traces {

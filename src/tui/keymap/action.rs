@@ -64,6 +64,10 @@ pub enum Action {
     ToggleOptimal,
     /// The maze shows the eligibility traces in place of Q, and back.
     ToggleTraces,
+    /// Noisy moves: slip − 0.1.
+    SlipDown,
+    /// Slip + 0.1.
+    SlipUp,
     /// Greedy path on or off.
     TogglePath,
     /// Zoom out to the whole maze (aggregated cells) or back.

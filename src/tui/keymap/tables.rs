@@ -46,6 +46,8 @@ const LIVE: &[Def] = &[
     ch('G', A::GammaUp, "γ − / + 0.05", None),
     ch('e', A::EpsilonDown, "ε − / + 0.05", None),
     ch('E', A::EpsilonUp, "ε − / + 0.05", None),
+    ch('y', A::SlipDown, "slip (noisy moves) − / + 0.1", None),
+    ch('Y', A::SlipUp, "slip (noisy moves) − / + 0.1", None),
     ch('m', A::ToggleStage, "stage: learn ↔ operate", Some("stage")),
     ch('C', A::ToggleConvergencePause, "pause at convergence on/off", None),
     ch('W', A::CycleCurveWindow, "curves: all/last/since change", None),

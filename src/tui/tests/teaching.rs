@@ -574,3 +574,32 @@ fn the_summary_names_where_a_side_that_never_took_the_shortest_path_settled() {
     let shown = lines.join("\n");
     assert!(shown.contains("SARSA: stable at 17 moves (episode "), "{shown}");
 }
+
+#[test]
+fn y_and_shift_y_set_the_slip_and_the_learned_table_stays() {
+    let (mut worker, mut app) = stepped("open", Params::default(), 5, 0, 1);
+    let learned = worker.snapshot().values;
+    deliver(&mut worker, cmds(app.update(Action::SlipUp)));
+    deliver(&mut worker, cmds(app.update(Action::SlipUp)));
+    assert!((app.maze.slip - 0.2).abs() < 1e-12);
+    assert!(app.message.as_deref().is_some_and(|m| m.contains("20 times in 100")), "{:?}", app.message);
+    let snap = worker.snapshot();
+    assert_eq!(snap.values, learned, "the table learned so far stays");
+    assert_eq!(snap.episodes, 5, "and so do the counters");
+    app.receive(Box::new(snap));
+    let shown = text(screen(&app, 120, 40).backend().buffer());
+    assert!(shown.contains("rewards step-cost   slip 0.2"), "{shown}");
+    // the next episodes slip: the robot sometimes lands beside where it meant to go
+    let mut slipped = false;
+    for _ in 0..300 {
+        worker.apply(TrainerCmd::Step);
+        let st = worker.snapshot().step.expect("a step");
+        let meant = crate::maze::Move::from_index(st.action).apply(st.from);
+        slipped |= st.from != st.to && Some(st.to) != meant;
+    }
+    assert!(slipped, "some move went sideways");
+    for _ in 0..3 {
+        deliver(&mut worker, cmds(app.update(Action::SlipDown)));
+    }
+    assert_eq!(app.maze.slip, 0.0, "down to 0 and no further");
+}

@@ -103,9 +103,10 @@ pub(super) fn parameters(app: &App, area: Rect, buf: &mut Buffer) {
             format!("α {:.2}   γ {:.2}{}   {}", p.alpha, p.gamma, gamma_used(p), epsilon_line(app))
         }),
         Line::from(format!(
-            "seed {}   rewards {}   {states}",
+            "seed {}   rewards {}{}   {states}",
             app.seed,
-            crate::maze::reading::Reading::describe(&app.maze.rewards)
+            crate::maze::reading::Reading::describe(&app.maze.rewards),
+            if app.maze.slip > 0.0 { format!("   slip {:.1}", app.maze.slip) } else { String::new() }
         )),
         Line::from(cursor_line(app)),
         Line::from(visits_line(app)),
