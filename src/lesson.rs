@@ -25,6 +25,8 @@
 //! pause = true                   # stop here until Space
 //! ```
 
+pub mod play;
+
 use serde::{Deserialize, Serialize};
 
 use crate::learn::params::{check_alpha, check_unit};
@@ -53,6 +55,13 @@ pub struct Cue {
     /// Pause training here.
     #[serde(default, skip_serializing_if = "std::ops::Not::not")]
     pub pause: bool,
+    /// What the note says the screen shows now (of the only run, or the left one): each a
+    /// claim a test checks ([`play::check`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub expect: Option<play::Expect>,
+    /// The same, of the right side of a comparison.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub expect_right: Option<play::Expect>,
 }
 
 /// The starting parameters.
@@ -71,6 +80,18 @@ pub struct Start {
     /// ε.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub epsilon: Option<f64>,
+    /// λ of the traces (q-lambda, sarsa-lambda).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub lambda: Option<f64>,
+    /// The reward reading the maze is played with: step-cost or sparse.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rewards: Option<String>,
+    /// Noisy moves: the chance a move slips sideways, in [0, 1].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub slip: Option<f64>,
+    /// Improved Q-learning's planning updates per step (0 turns its memory off).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub planning: Option<u32>,
 }
 
 /// A lesson file.
@@ -90,6 +111,9 @@ pub struct Lesson {
     /// The starting parameters.
     #[serde(default)]
     pub params: Start,
+    /// The world of the operational stage (`m`), a built-in's name; the maze itself without it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub operate_in: Option<String>,
     /// The timeline, in episode order.
     #[serde(default, rename = "at")]
     pub timeline: Vec<Cue>,
@@ -145,9 +169,33 @@ impl Lesson {
             }
             file.display().to_string()
         };
-        let (maze, _) = crate::maze::presets::load_usable(&spec)?;
+        let (mut maze, _) = crate::maze::presets::load_usable(&spec)?;
+        lesson.set_world(&mut maze);
         let file = std::path::Path::new(&spec);
         Ok((maze, file.is_file().then(|| file.to_path_buf()), lesson))
+    }
+
+    /// `maze` with the lesson's rewards and slip, if it names them.
+    pub fn set_world(&self, maze: &mut crate::maze::Maze) {
+        if let Some(r) = self.params.rewards.as_deref().and_then(|r| r.parse::<crate::maze::reading::Reading>().ok()) {
+            maze.rewards = r.rewards();
+        }
+        if let Some(s) = self.params.slip {
+            maze.slip = s;
+        }
+    }
+
+    /// The world of the operational stage it names, with its rewards and slip.
+    ///
+    /// # Errors
+    /// Not a built-in's name.
+    pub fn operate_in(&self, path: &str) -> Result<Option<crate::maze::Maze>, MazeError> {
+        let Some(name) = &self.operate_in else { return Ok(None) };
+        let Some(Ok(mut maze)) = crate::maze::presets::builtin(name) else {
+            return Err(MazeError::whole(path, format!("operate_in {name:?} is not a built-in maze's name")));
+        };
+        self.set_world(&mut maze);
+        Ok(Some(maze))
     }
 
     /// Parses a lesson; `path` names it in errors, as `PATH:LINE:COL: what`.
@@ -164,6 +212,14 @@ impl Lesson {
             return Err(bad(path, src, at, format!("{} cues, over the limit of {MAX_CUES}", lesson.timeline.len())));
         }
         lesson.start_params(0).map_err(|e| bad(path, src, find("[params]", 0), e.0))?;
+        if let Some(r) = &lesson.params.rewards {
+            r.parse::<crate::maze::reading::Reading>()
+                .map_err(|e| bad(path, src, find("rewards", 0), e.to_string()))?;
+        }
+        if let Some(s) = lesson.params.slip {
+            check_unit("slip", s).map_err(|e| bad(path, src, find("slip", 0), e.0))?;
+        }
+        lesson.operate_in(path)?;
         if let Some(a) = &lesson.params.algorithm {
             // checked even when `compare` names the learners instead
             a.parse::<Algorithm>().map_err(|e| bad(path, src, find("algorithm", 0), e.0))?;
@@ -213,6 +269,11 @@ impl Lesson {
             alpha: self.params.alpha.unwrap_or(d.alpha),
             gamma: self.params.gamma.unwrap_or(d.gamma),
             epsilon: Epsilon { start: self.params.epsilon.unwrap_or(d.epsilon.start), ..d.epsilon },
+            lambda: self.params.lambda.unwrap_or(d.lambda),
+            improved: crate::learn::Improvements {
+                planning: self.params.planning.unwrap_or(d.improved.planning),
+                ..d.improved
+            },
             ..d
         };
         p.validate()?;

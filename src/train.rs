@@ -396,6 +396,16 @@ impl Trainer {
         reached.then_some(path)
     }
 
+    /// The class of `greedy` (the greedy path now, from [`Trainer::greedy_path`]), as the
+    /// screen shows it.
+    #[must_use]
+    pub fn smoothness_of(&self, greedy: Option<&[Pos]>) -> Smoothness {
+        let b = self.core.baseline;
+        let fewest = b.map(|b| b.fewest_turns).filter(|&f| f != usize::MAX);
+        let shape = greedy.map(|p| (p.len() - 1, plan::turns(p)));
+        Smoothness::classify(self.core.conv.at.is_some(), shape, b.map(|b| b.shortest), fewest)
+    }
+
     /// The report of the run so far.
     #[must_use]
     pub fn report(&self) -> Report {

@@ -836,3 +836,29 @@ fn solve_prints_the_optimal_values_policy_and_sweeps() {
     assert_eq!(moving.status.code(), Some(2));
     assert!(text(&moving.stderr).contains("nothing moves"), "{}", text(&moving.stderr));
 }
+
+#[test]
+fn check_plays_a_lesson_and_names_a_claim_that_does_not_hold() {
+    let o = qmaze(&["check", "lessons/discount-gamma.toml"]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stdout));
+    let out = text(&o.stdout);
+    assert!(out.contains("4 claims, 4 hold") && out.contains("ok   episode 400: greedy_path_length = 36"), "{out}");
+    // the same lesson claiming what the run does not show
+    let dir = tempfile::tempdir().expect("dir");
+    let wrong = std::fs::read_to_string("lessons/discount-gamma.toml").expect("lesson").replace(
+        "expect = { converged_at = 397, greedy_path_length = 36 }",
+        "expect = { converged_at = 397, greedy_path_length = 30 }",
+    );
+    let path = dir.path().join("wrong.toml");
+    std::fs::write(&path, wrong).expect("write");
+    let o = qmaze(&["check", path.to_str().expect("utf-8")]);
+    assert_eq!(o.status.code(), Some(2));
+    let out = text(&o.stdout);
+    assert!(out.contains("FAIL episode 400: greedy_path_length = 30 (the run shows greedy_path_length = 36)"), "{out}");
+    // a claim it does not know is refused at its place
+    std::fs::write(&path, "title = \"t\"\nmaze = \"open\"\n[[at]]\nepisode = 5\nexpect = { path = 3 }\n")
+        .expect("write");
+    let o = qmaze(&["check", path.to_str().expect("utf-8")]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(text(&o.stdout).contains("wrong.toml:5:"), "{}", text(&o.stdout));
+}

@@ -169,7 +169,7 @@ fn run_lesson(args: &TuiArgs, path: &std::path::Path) -> anyhow::Result<ExitCode
         compare,
         lesson: Some((lesson.title.clone(), lesson.timeline.clone())),
         pause_at_convergence: false,
-        operate_in: None,
+        operate_in: lesson.operate_in(&path.display().to_string())?,
     };
     qmaze::tui::run(start, first, lesson.seed, args.ascii, keys)?;
     Ok(ExitCode::SUCCESS)

@@ -263,8 +263,18 @@ fn lesson_panel(app: &App, title_text: &str, area: Rect, buf: &mut Buffer) {
     Paragraph::new(note)
         .wrap(Wrap { trim: true })
         .scroll((top, 0))
-        .block(title(&format!("Lesson: {title_text}{more}")))
+        // where the notes stand first: on a narrow frame the lesson's title is what is cut
+        .block(title(&format!("Lesson{}{more}: {title_text}", notes_line(app))))
         .render(area, buf);
+}
+
+/// ` · note 3 of 6 · next at episode 400`, or nothing outside a lesson.
+fn notes_line(app: &App) -> String {
+    match app.snap.as_ref().and_then(|s| s.notes) {
+        Some((shown, total, Some(next))) => format!(", note {shown} of {total} · next at episode {next}"),
+        Some((shown, total, None)) => format!(", note {shown} of {total}, the last"),
+        None => String::new(),
+    }
 }
 
 fn picker(p: &super::app::Picker, keys: &super::keymap::ModeKeys, area: Rect, buf: &mut Buffer) {

@@ -101,6 +101,9 @@ pub struct Snapshot {
     pub note: Option<String>,
     /// Cues of the lesson applied so far.
     pub cues_applied: usize,
+    /// Where the lesson's notes stand: the note shown (from 1), of how many, and the episode
+    /// of the next one (none after the last).
+    pub notes: Option<(usize, usize, Option<u64>)>,
     /// The cue that last paused training (its index + 1; 0 for none).
     pub cue_paused: usize,
     /// The parameters the run started with (after a new seed, learner, maze or reset).
@@ -142,6 +145,15 @@ impl Worker {
 }
 
 impl Worker {
+    /// The lesson's notes: the one shown (from 1), their number, and the next one's episode.
+    fn notes(&self) -> Option<(usize, usize, Option<u64>)> {
+        let noted = |c: &&crate::lesson::Cue| c.note.is_some();
+        let total = self.cues.iter().filter(noted).count();
+        let shown = self.cues[..self.next_cue.min(self.cues.len())].iter().filter(noted).count();
+        let next = self.cues.iter().skip(self.next_cue).find(noted).map(|c| c.episode);
+        (total > 0).then_some((shown, total, next))
+    }
+
     pub fn snapshot(&mut self) -> Snapshot {
         for said in self.exports.1.try_iter() {
             self.exporting = self.exporting.saturating_sub(1);
@@ -183,10 +195,7 @@ impl Worker {
             None => t.greedy_path(),
         };
         let baseline = t.baseline();
-        let fewest = baseline.map(|b| b.fewest_turns).filter(|&f| f != usize::MAX);
-        let shape = greedy.as_ref().map(|p| (p.len() - 1, plan::turns(p)));
-        let smoothness =
-            Smoothness::classify(t.convergence().at.is_some(), shape, baseline.map(|b| b.shortest), fewest);
+        let smoothness = t.smoothness_of(greedy.as_deref());
         Snapshot {
             params: *t.params(),
             seed: t.seed(),
@@ -221,6 +230,7 @@ impl Worker {
             replay_from: self.log.first_episode(),
             note: self.note.clone(),
             cues_applied: self.next_cue,
+            notes: self.notes(),
             cue_paused: self.cue_paused,
             start: self.start,
             changes: self.changes.clone(),

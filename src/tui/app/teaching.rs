@@ -69,6 +69,8 @@ impl App {
                 epsilon: Some(epsilon),
                 note: None,
                 pause: false,
+                expect: None,
+                expect_right: None,
             })
             .collect();
         if let Some((_, cues)) = &self.lesson {
@@ -92,7 +94,12 @@ impl App {
                 alpha: Some(p.alpha),
                 gamma: Some(p.gamma),
                 epsilon: Some(p.epsilon.start),
+                lambda: p.algorithm.traces().then_some(p.lambda),
+                rewards: crate::maze::reading::Reading::of(&self.maze.rewards).map(|r| r.name().to_owned()),
+                slip: (self.maze.slip > 0.0).then_some(self.maze.slip),
+                planning: (p.algorithm == crate::learn::Algorithm::Improved).then_some(p.improved.planning),
             },
+            operate_in: None,
             timeline,
         })
     }

@@ -232,9 +232,9 @@ fn a_long_lesson_note_wraps_and_scrolls_at_80x24() {
     app.receive(snap);
     let t = screen(&app, 80, 24);
     let shown = text(t.backend().buffer());
-    assert!(shown.contains("Lesson: a long note (Tab: more,"), "{shown}");
+    assert!(shown.contains("Lesson (Tab: more,"), "{shown}");
     assert!(shown.contains("First words"), "{shown}");
     app.update(Action::ScrollNote);
     let after = text(screen(&app, 80, 24).backend().buffer());
-    assert!(!after.contains("First words") && after.contains("Lesson: a long note (Tab: more,"), "{after}");
+    assert!(!after.contains("First words") && after.contains("Lesson (Tab: more,"), "{after}");
 }

@@ -287,9 +287,14 @@ fn play(path: &str, pauses: usize) -> Vec<(u64, String)> {
 #[test]
 fn a_lesson_played_twice_gives_the_same_screens() {
     let first = play("lessons/alpha-gamma-open.toml", 3);
-    assert_eq!(first.iter().map(|p| p.0).collect::<Vec<_>>(), [10, 300, 400], "it pauses at its cues, exactly");
-    assert!(first[1].1.contains("┌ Lesson: ") && first[1].1.contains("Now γ 0.1"), "{}", first[1].1);
-    assert!(first[1].1.contains("γ 0.10"), "the cue set γ, and the panel shows it");
+    assert_eq!(first.iter().map(|p| p.0).collect::<Vec<_>>(), [10, 150, 300], "it pauses at its cues, exactly");
+    assert!(
+        first[2].1.contains("┌ Lesson, note ") && first[2].1.contains("Converged (at episode 278)"),
+        "{}",
+        first[2].1
+    );
+    assert!(first[2].1.contains("γ 0.10"), "the cue set γ, and the panel shows it");
+    assert!(first[2].1.contains("note 4 of 6 · next at episode 400"), "where the notes stand: {}", first[2].1);
     assert_eq!(play("lessons/alpha-gamma-open.toml", 3), first);
 }
 
@@ -602,4 +607,89 @@ fn y_and_shift_y_set_the_slip_and_the_learned_table_stays() {
         deliver(&mut worker, cmds(app.update(Action::SlipDown)));
     }
     assert_eq!(app.maze.slip, 0.0, "down to 0 and no further");
+}
+
+/// The shipped lessons (the `.toml` files of `lessons/` that are lessons, not mazes).
+fn shipped_lessons() -> Vec<std::path::PathBuf> {
+    let mut v: Vec<_> = std::fs::read_dir("lessons")
+        .expect("lessons/")
+        .map(|e| e.expect("entry").path())
+        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+        .filter(|p| std::fs::read_to_string(p).is_ok_and(|t| !t.contains("map = ")))
+        .collect();
+    v.sort();
+    v
+}
+
+#[test]
+fn every_claim_of_every_lesson_holds_headless_and_on_the_screen() {
+    use crate::lesson::play::{Seen, check, judge};
+    use crate::live::trainer::Runner;
+    let lessons = shipped_lessons();
+    assert!(lessons.len() >= 9, "eight class segments and the paper's story: {lessons:?}");
+    for path in &lessons {
+        let name = path.display().to_string();
+        let (maze, _, lesson) = crate::lesson::Lesson::load(path).expect(&name);
+        let operate_in = lesson.operate_in(&name).expect("operate_in");
+        // headless: every claim of every note at its episode
+        let checked = check(&lesson, &maze, operate_in.as_ref()).expect("playable");
+        assert!(checked.len() >= 3, "{name}: its notes make claims");
+        for c in &checked {
+            assert!(
+                c.holds,
+                "{name}, episode {}, side {}: {} but the run shows {}",
+                c.episode, c.side, c.claim, c.seen
+            );
+        }
+        // on the screen: each side's worker, at turbo, paused at each claim's note
+        let sides = if lesson.compare.is_some() { 2 } else { 1 };
+        for side in 0..sides {
+            let params = lesson.start_params(side).expect("params");
+            let mut worker = Worker::new(maze.clone(), params, lesson.seed).expect("world");
+            if let Some(m) = &operate_in {
+                worker.apply(TrainerCmd::OperateIn(Box::new(m.clone())));
+            }
+            worker.apply(TrainerCmd::Lesson(lesson.timeline.clone()));
+            worker.apply(TrainerCmd::Speed(crate::live::trainer::SPEEDS.len() - 1));
+            for (k, cue) in lesson.timeline.iter().enumerate() {
+                let Some(e) = (if side == 0 { cue.expect.as_ref() } else { cue.expect_right.as_ref() }) else {
+                    continue;
+                };
+                assert!(cue.pause, "{name}: a note that makes a claim pauses, so the class can see it");
+                while worker.snapshot().cue_paused < k + 1 {
+                    worker.apply(TrainerCmd::SetPaused(false));
+                    while !Runner::paused(&worker) {
+                        Runner::work(&mut worker, std::time::Instant::now());
+                    }
+                }
+                let snap = worker.snapshot();
+                assert_eq!(snap.episodes, cue.episode, "{name}: paused at its note");
+                let mut seen = Seen {
+                    path: snap.greedy.as_ref().map(|p| p.len() - 1),
+                    class: snap.smoothness.name().to_owned(),
+                    converged_at: snap.converged_at,
+                    against: snap.optimal,
+                    operation: None,
+                };
+                if e.operation_reached.is_some() || e.operation_waits_at_least.is_some() {
+                    // m: the operational stage, run to its end tick by tick
+                    use crate::live::trainer::Stage;
+                    worker.apply(TrainerCmd::Stage(Stage::Operational));
+                    while worker.snapshot().operation.as_ref().is_some_and(|o| o.runs == 0) {
+                        worker.apply(TrainerCmd::Step);
+                    }
+                    seen.operation = worker.snapshot().operation.and_then(|o| o.last);
+                    // and back to learning, the table as it was
+                    worker.apply(TrainerCmd::Stage(Stage::Learning));
+                }
+                for (claim, shown, holds) in judge(e, &seen) {
+                    assert!(
+                        holds,
+                        "{name} on screen, episode {}, side {side}: {claim} but it shows {shown}",
+                        cue.episode
+                    );
+                }
+            }
+        }
+    }
 }
