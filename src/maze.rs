@@ -190,6 +190,24 @@ pub struct Rewards {
     pub collision: f64,
     /// Added when the robot reaches the target.
     pub goal: f64,
+    /// Added when the robot enters a hazard cell (`X` in the map).
+    pub hazard: f64,
+    /// Added when the robot enters an exit cell (`E` in the map), which ends the episode.
+    pub exit: f64,
+}
+
+/// What a free cell is besides free: a hazard or an exit (CS188's −1 and +1 cells).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum CellKind {
+    /// Nothing special.
+    #[default]
+    Plain,
+    /// A reward of `rewards.hazard` on entering (−100 by default); the episode ends there unless
+    /// the maze says `hazard_ends = false`.
+    Hazard,
+    /// A reward of `rewards.exit` on entering (+10 by default); the episode ends there.
+    Exit,
 }
 
 impl Rewards {
@@ -209,11 +227,22 @@ impl Rewards {
         }
         reward
     }
+
+    /// What entering a cell of `kind` adds.
+    #[inline]
+    #[must_use]
+    pub const fn entering(&self, kind: CellKind) -> f64 {
+        match kind {
+            CellKind::Plain => 0.0,
+            CellKind::Hazard => self.hazard,
+            CellKind::Exit => self.exit,
+        }
+    }
 }
 
 impl Default for Rewards {
     fn default() -> Self {
-        Self { step: -1.0, bump: -1.0, collision: -10.0, goal: 100.0 }
+        Self { step: -1.0, bump: -1.0, collision: -10.0, goal: 100.0, hazard: -100.0, exit: 10.0 }
     }
 }
 
@@ -235,6 +264,10 @@ pub struct Maze {
     pub obstacles: Vec<Mover>,
     /// The reward of each kind of event.
     pub rewards: Rewards,
+    /// Each cell's kind (hazard, exit), one per cell like the walls.
+    kinds: Vec<CellKind>,
+    /// Whether a hazard cell ends the episode (an exit always does).
+    pub hazard_ends: bool,
     /// Noisy moves: the chance, in [0, 1], that a move goes to one of the two perpendicular
     /// cells instead (half each), as in CS188's grid world (`slip = 0.2` in the file).
     pub slip: f64,
@@ -257,6 +290,8 @@ impl Maze {
             target: Mover::fixed(Pos::new(to_u32(width - 1), to_u32(height - 1))),
             obstacles: Vec::new(),
             rewards: Rewards::default(),
+            kinds: vec![CellKind::Plain; width * height],
+            hazard_ends: true,
             slip: 0.0,
         }
     }
@@ -303,11 +338,57 @@ impl Maze {
         !self.contains(p) || self.walls[self.index(p)]
     }
 
+    /// The kind of cell `p` (plain off the grid and on walls).
+    #[must_use]
+    pub fn kind(&self, p: Pos) -> CellKind {
+        if self.contains(p) { self.kinds[self.index(p)] } else { CellKind::Plain }
+    }
+
+    /// Makes `p` a cell of `kind` (ignored off the grid).
+    pub fn set_kind(&mut self, p: Pos, kind: CellKind) {
+        if self.contains(p) {
+            let i = self.index(p);
+            self.kinds[i] = kind;
+        }
+    }
+
+    /// Every cell's kind.
+    #[must_use]
+    pub fn kinds(&self) -> &[CellKind] {
+        &self.kinds
+    }
+
+    /// Whether any cell is a hazard or an exit.
+    #[must_use]
+    pub fn has_kinds(&self) -> bool {
+        self.kinds.iter().any(|&k| k != CellKind::Plain)
+    }
+
+    /// Whether entering `p` ends the episode (an exit, a hazard that ends it; the target aside).
+    #[must_use]
+    pub fn ends_at(&self, p: Pos) -> bool {
+        match self.kind(p) {
+            CellKind::Plain => false,
+            CellKind::Hazard => self.hazard_ends,
+            CellKind::Exit => true,
+        }
+    }
+
+    /// Whether a path cannot go through `p`: a wall, or a cell that ends the episode.
+    #[must_use]
+    pub fn blocks_paths(&self, p: Pos) -> bool {
+        self.is_wall(p) || self.ends_at(p)
+    }
+
     /// Makes `p` a wall or a free cell (ignored off the grid).
     pub fn set_wall(&mut self, p: Pos, wall: bool) {
         if self.contains(p) {
             let i = self.index(p);
             self.walls[i] = wall;
+            if wall {
+                // a wall is nothing else
+                self.kinds[i] = CellKind::Plain;
+            }
         }
     }
 
@@ -343,7 +424,11 @@ impl Maze {
                 } else if self.is_wall(p) {
                     '#'
                 } else {
-                    '.'
+                    match self.kind(p) {
+                        CellKind::Plain => '.',
+                        CellKind::Hazard => 'X',
+                        CellKind::Exit => 'E',
+                    }
                 });
             }
             out.push('\n');

@@ -191,6 +191,8 @@ pub struct Operator {
     to_goal: Vec<u32>,
     /// The detour under way: its moves left (the next last), its length, where it rejoins.
     detour: Option<detour::Detour>,
+    /// It entered an exit or a hazard that ends the run short of the target.
+    ended: bool,
 }
 
 impl Operator {
@@ -212,6 +214,7 @@ impl Operator {
             max_steps,
             to_goal,
             detour: None,
+            ended: false,
         };
         op.restart(world);
         op
@@ -225,6 +228,7 @@ impl Operator {
         self.run.path.push(world.pos(self.st.robot));
         self.waited = 0;
         self.detour = None;
+        self.ended = false;
     }
 
     /// The world's state now.
@@ -254,10 +258,10 @@ impl Operator {
         Some(self.run.steps.saturating_sub(progress))
     }
 
-    /// The run is over: the target reached, or the tick limit.
+    /// The run is over: the target reached, an exit or a hazard entered, or the tick limit.
     #[must_use]
     pub const fn finished(&self) -> bool {
-        self.run.reached || self.run.steps >= self.max_steps
+        self.run.reached || self.ended || self.run.steps >= self.max_steps
     }
 
     /// One tick; `None` once the run is over.
@@ -275,7 +279,7 @@ impl Operator {
                 self.waited = 0;
                 let o = world.step(&mut self.st, m, rng);
                 if let Some((alpha, gamma)) = self.opts.learn.filter(|_| self.opts.driver == Driver::Learned) {
-                    let next = if o.reached { 0.0 } else { q.max(world.state(&self.st)) };
+                    let next = if o.ended { 0.0 } else { q.max(world.state(&self.st)) };
                     crate::learn::backup(q, s, m, o.reward, next, alpha, gamma);
                 }
                 o
@@ -360,6 +364,7 @@ impl Operator {
         r.detours += u64::from(matches!(decision, Decision::Detour { .. }));
         r.stuck += u64::from(matches!(decision, Decision::Stuck { .. } | Decision::Boxed));
         r.reached = outcome.reached;
+        self.ended = outcome.ended;
         if r.reached {
             r.extra_steps = r.shortest.map(|best| r.steps.saturating_sub(best));
         }

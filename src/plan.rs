@@ -8,12 +8,12 @@ use crate::maze::{Maze, Move, Pos};
 /// Marks an unreachable cell in [`distances`].
 pub const UNREACHABLE: u32 = u32::MAX;
 
-/// Moves from `from` to every cell, on the static map (walls only); [`UNREACHABLE`] where there
-/// is no way.
+/// Moves from `from` to every cell, on the static map; [`UNREACHABLE`] where there is no way.
+/// No way goes through a wall or a cell that ends the episode (an exit, a hazard that ends it).
 #[must_use]
 pub fn distances(maze: &Maze, from: Pos) -> Vec<u32> {
     let mut dist = vec![UNREACHABLE; maze.cells()];
-    if maze.is_wall(from) {
+    if maze.blocks_paths(from) {
         return dist;
     }
     let mut queue = VecDeque::new();
@@ -22,7 +22,7 @@ pub fn distances(maze: &Maze, from: Pos) -> Vec<u32> {
     while let Some(p) = queue.pop_front() {
         let d = dist[maze.index(p)];
         for m in Move::ALL {
-            if let Some(n) = m.apply(p).filter(|&n| !maze.is_wall(n))
+            if let Some(n) = m.apply(p).filter(|&n| !maze.blocks_paths(n))
                 && dist[maze.index(n)] == UNREACHABLE
             {
                 dist[maze.index(n)] = d + 1;

@@ -28,8 +28,15 @@ pub struct Dynamic(pub String);
 /// The reward of move `m` from `cell` and where it leads, as the world pays it when nothing moves.
 fn outcome(world: &World, cell: u32, m: usize) -> (f64, u32, bool) {
     let to = world.next(cell, m);
-    let done = to == world.target_start();
-    (world.rewards().of(to == cell, false, done), to, done)
+    let reached = to == world.target_start();
+    let (kind, ends) = if to == cell { (crate::maze::CellKind::Plain, false) } else { world.kind_of(to) };
+    let reward = world.rewards().of(to == cell, false, reached) + world.rewards().entering(kind);
+    (reward, to, reached || ends)
+}
+
+/// Whether `cell` has no value to work out: a wall, the target, or a cell that ends the episode.
+fn settled(world: &World, cell: u32) -> bool {
+    world.maze().is_wall(world.pos(cell)) || cell == world.target_start() || world.kind_of(cell).1
 }
 
 /// The Bellman backup of move `m` from `cell` against values `v`: the reward and the discounted
@@ -58,10 +65,7 @@ pub fn value_iteration(world: &World, gamma: f64, tolerance: f64, max_sweeps: u3
         return Err(Dynamic(world.maze().name.clone()));
     }
     let cells = world.cells();
-    let free: Vec<u32> = (0..cells)
-        .map(crate::maze::to_u32)
-        .filter(|&c| !world.maze().is_wall(world.pos(c)) && c != world.target_start())
-        .collect();
+    let free: Vec<u32> = (0..cells).map(crate::maze::to_u32).filter(|&c| !settled(world, c)).collect();
     let mut v = vec![0.0; cells];
     let mut rows = vec![[0.0; 4]; cells];
     let mut sweeps = 0;
@@ -103,7 +107,7 @@ impl Solution {
     pub fn against(&self, world: &World, q: &QTable) -> Against {
         let (mut optimal, mut cells, mut max_error) = (0usize, 0usize, 0.0f64);
         for c in 0..crate::maze::to_u32(world.cells()) {
-            if world.maze().is_wall(world.pos(c)) || c == world.target_start() {
+            if settled(world, c) {
                 continue;
             }
             let (star, ours) = (self.q.row(c as usize), q.row(c as usize));
@@ -135,6 +139,9 @@ impl Solution {
             if cell == world.target_start() {
                 return Some(path);
             }
+            if world.kind_of(cell).1 {
+                return None;
+            }
         }
         None
     }
@@ -153,6 +160,8 @@ impl Solution {
                             '#'
                         } else if cell == world.target_start() {
                             'G'
+                        } else if world.kind_of(cell).1 {
+                            if m.kind(p) == crate::maze::CellKind::Exit { 'E' } else { 'X' }
                         } else {
                             ['↑', '↓', '←', '→'][self.q.best(cell as usize)]
                         }
@@ -238,6 +247,36 @@ mod tests {
             let (ours, best) = (t.q().max(c as usize), star.q.max(c as usize));
             assert!((ours - best).abs() <= 0.05 * best.abs(), "cell {c}: {ours} against V* {best}");
         }
+    }
+
+    #[test]
+    fn the_near_exit_wins_at_a_low_gamma_and_the_far_target_at_a_high_one() {
+        let maze = crate::maze::presets::builtin("exits").expect("built in").expect("valid");
+        let w = World::new(&maze).expect("world");
+        let near = value_iteration(&w, 0.3, 1e-12, 1000).expect("static");
+        assert_eq!(near.greedy_path(&w), None, "γ 0.3: the optimal policy leaves at the +10 exit");
+        assert!(near.policy(&w)[2].contains('E'));
+        let far = value_iteration(&w, 0.9, 1e-12, 1000).expect("static");
+        assert_eq!(far.greedy_path(&w).map(|p| p.len() - 1), Some(8), "γ 0.9: the +100 target, 8 moves away");
+        // exits and hazards are worth nothing after them: the value of a move into the exit
+        // from beside it is its reward alone, −1 + 10
+        let beside = w.maze().index(crate::maze::Pos::new(2, 3));
+        assert_eq!(far.q.row(beside)[0], 9.0);
+    }
+
+    #[test]
+    fn with_slip_the_optimal_path_keeps_away_from_the_cliff() {
+        let mut maze = crate::maze::presets::builtin("cliff").expect("built in").expect("valid");
+        let w = World::new(&maze).expect("world");
+        let sure = value_iteration(&w, 0.99, 1e-12, 10_000).expect("static");
+        assert_eq!(sure.greedy_path(&w).map(|p| p.len() - 1), Some(13), "along the edge");
+        maze.slip = 0.2;
+        let w = World::new(&maze).expect("world");
+        let noisy = value_iteration(&w, 0.99, 1e-12, 10_000).expect("static");
+        let path = noisy.greedy_path(&w).expect("it reaches the target");
+        assert_eq!(path.len() - 1, 15, "two rows up, out of the slips' reach");
+        // up from S and down into G, and between them never on the row beside the cliff
+        assert!(path[2..path.len() - 2].iter().all(|p| p.y <= 1), "{path:?}");
     }
 
     #[test]

@@ -31,8 +31,11 @@ pub struct EpisodeStats {
     pub ret: f64,
     /// The largest |ΔQ| of its real updates.
     pub max_dq: f64,
-    /// It reached the target (rather than hitting the step cap).
+    /// It reached the target (rather than hitting the step cap, or ending at an exit or in a
+    /// hazard).
     pub reached: bool,
+    /// It was cut off: the step cap, or the run's step budget.
+    pub cut_off: bool,
     /// ε during it.
     pub epsilon: f64,
     /// The greedy path's length after it, if it is a shortest path (static target) or reaches

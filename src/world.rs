@@ -17,7 +17,7 @@
 use rand::{Rng, RngExt, SeedableRng};
 
 use crate::maze::format::segment;
-use crate::maze::{Area, Maze, Motion, Move, Pos, Rewards, to_u32};
+use crate::maze::{Area, CellKind, Maze, Motion, Move, Pos, Rewards, to_u32};
 
 /// The most states (robot cells × target cells) a Q-table may have: 64 Mi rows, 2 GiB.
 pub const MAX_STATES: usize = 1 << 26;
@@ -82,6 +82,8 @@ pub struct World {
     rewards: Rewards,
     /// A draw below this (of 2⁶⁴) slips the move sideways; 0: moves never slip.
     slip_below: u64,
+    /// Per cell: its kind and whether entering it ends the episode (empty: every cell plain).
+    kinds: Vec<(CellKind, bool)>,
 }
 
 /// The move `m` slips to: one of its two perpendiculars, by `bit`.
@@ -128,6 +130,10 @@ pub struct Outcome {
     pub collided: bool,
     /// It reached the target: the episode ends.
     pub reached: bool,
+    /// The kind of cell it entered (plain where it stayed).
+    pub entered: CellKind,
+    /// The episode ends here: the target, an exit, or a hazard that ends it.
+    pub ended: bool,
     /// The reward (the sum of the parts that apply).
     pub reward: f64,
 }
@@ -223,6 +229,11 @@ impl World {
             target_slot,
             rewards: maze.rewards,
             slip_below: threshold(maze.slip),
+            kinds: if maze.has_kinds() {
+                (0..cells).map(|i| (maze.kinds()[i], maze.ends_at(maze.pos(i)))).collect()
+            } else {
+                Vec::new()
+            },
         })
     }
 
@@ -230,6 +241,26 @@ impl World {
     pub fn set_slip(&mut self, slip: f64) {
         self.maze.slip = slip.clamp(0.0, 1.0);
         self.slip_below = threshold(self.maze.slip);
+    }
+
+    /// Whether some cell is a hazard or an exit.
+    #[must_use]
+    pub fn has_kinds(&self) -> bool {
+        !self.kinds.is_empty()
+    }
+
+    /// Whether an episode can follow the fast loop of a world where nothing moves: no slip, no
+    /// hazard or exit cells.
+    #[must_use]
+    pub fn plain(&self) -> bool {
+        !self.slips() && self.kinds.is_empty() && !self.is_dynamic()
+    }
+
+    /// The kind of cell `cell` and whether entering it ends the episode (the target aside).
+    #[inline]
+    #[must_use]
+    pub fn kind_of(&self, cell: u32) -> (CellKind, bool) {
+        self.kinds.get(cell as usize).copied().unwrap_or((CellKind::Plain, false))
     }
 
     /// The chance a move slips sideways.
@@ -427,8 +458,12 @@ impl World {
             self.advance(&self.target, &mut st.target, to, st.tick, rng);
             reached = st.target.cell == to;
         }
-        let reward = self.rewards.of(bumped, collided, reached);
-        Outcome { from, to: st.robot, bumped, collided, reached, reward }
+        let mut reward = self.rewards.of(bumped, collided, reached);
+        let (entered, ends) = if to == from { (CellKind::Plain, false) } else { self.kind_of(to) };
+        if entered != CellKind::Plain {
+            reward += self.rewards.entering(entered);
+        }
+        Outcome { from, to: st.robot, bumped, collided, reached, entered, ended: reached || ends, reward }
     }
 
     fn advance<R: Rng + ?Sized>(&self, plan: &Plan, m: &mut MoverState, robot: u32, tick: u64, rng: &mut R) {
@@ -549,6 +584,32 @@ mod tests {
         let (mut a, mut b) = (Xoshiro256PlusPlus::seed_from_u64(9), Xoshiro256PlusPlus::seed_from_u64(9));
         assert_eq!(still.made(0, &mut a), 0);
         assert_eq!(a.next_u64(), b.next_u64());
+    }
+
+    #[test]
+    fn a_hazard_costs_and_ends_the_episode_and_an_exit_pays_and_ends_it() {
+        let w = world("map = '''\nSXG\n...\n.E.\n'''");
+        assert!(w.has_kinds() && !w.plain(), "no fast loop where cells end episodes");
+        let mut rng = Xoshiro256PlusPlus::seed_from_u64(1);
+        let mut st = w.initial();
+        let o = w.step(&mut st, Move::Right.index(), &mut rng);
+        assert_eq!((o.entered, o.ended, o.reached), (CellKind::Hazard, true, false));
+        assert_eq!(o.reward, -1.0 - 100.0, "the step and the hazard");
+        let mut st = w.initial();
+        w.step(&mut st, Move::Down.index(), &mut rng);
+        w.step(&mut st, Move::Down.index(), &mut rng);
+        let o = w.step(&mut st, Move::Right.index(), &mut rng);
+        assert_eq!((o.entered, o.ended, o.reward), (CellKind::Exit, true, -1.0 + 10.0));
+        // a hazard that does not end the episode is crossed, at its cost
+        let crossed = world("hazard_ends = false\nmap = '''\nSXG\n'''");
+        // (a path may go through it: the target is reachable, and 2 moves away)
+        assert_eq!(crate::plan::shortest_length(crossed.maze()), Some(2));
+        assert_eq!(crate::plan::shortest_length(w.maze()), Some(4), "round the hazard, not through it");
+        let mut st = crossed.initial();
+        let o = crossed.step(&mut st, Move::Right.index(), &mut rng);
+        assert_eq!((o.entered, o.ended, o.reward), (CellKind::Hazard, false, -101.0));
+        let o = crossed.step(&mut st, Move::Right.index(), &mut rng);
+        assert!(o.reached && o.ended && o.reward == 99.0);
     }
 
     #[test]

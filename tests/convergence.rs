@@ -195,3 +195,15 @@ fn under_the_sparse_reading_gamma_1_loses_the_path_it_found_while_gamma_099_keep
         assert!(discounted.stable, "γ 0.99, seed {seed}: {discounted:?}");
     }
 }
+
+#[test]
+fn on_the_cliff_q_learning_walks_the_edge_and_sarsa_keeps_away() {
+    use qmaze::learn::Until;
+    let cliff = builtin("cliff");
+    let q = Trainer::new(&cliff, Params::default(), 1).expect("world").train();
+    assert!(q.converged && q.path_length == Some(13), "the 13-move path along the edge: {q:?}");
+    let sarsa = Params { algorithm: Algorithm::Sarsa, until: Until::Stable, ..Params::default() };
+    let s = Trainer::new(&cliff, sarsa, 1).expect("world").train();
+    assert!(s.stable && !s.converged, "{s:?}");
+    assert!(s.path_length.is_some_and(|l| l > 13), "SARSA learns the value of its own slips off the edge: {s:?}");
+}

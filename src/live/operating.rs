@@ -56,6 +56,14 @@ pub fn outcome_line(t: &Tick, rewards: &Rewards) -> String {
     if o.collided {
         return format!("collision with a moving obstacle: {}", num(rewards.collision));
     }
+    match (o.entered, o.ended) {
+        (crate::maze::CellKind::Hazard, true) => {
+            return format!("into a hazard, the run ends: reward {}", num(o.reward));
+        }
+        (crate::maze::CellKind::Hazard, false) => return format!("across a hazard: reward {}", num(o.reward)),
+        (crate::maze::CellKind::Exit, _) => return format!("out at an exit, the run ends: reward {}", num(o.reward)),
+        (crate::maze::CellKind::Plain, _) => {}
+    }
     if o.bumped {
         return format!("bumped into a wall: reward {}", num(o.reward));
     }

@@ -95,8 +95,11 @@ pub struct StepView {
     pub replayed: Vec<Replay>,
     /// Prioritized planning's queue after it (`None`: uniform planning, or none).
     pub queue: Option<Queued>,
-    /// The step ended the episode: at the target, or cut off.
+    /// The step ended the episode: `true` where it ends (the target, an exit, a hazard), `false`
+    /// cut off at the step cap.
     pub ended: Option<bool>,
+    /// The kind of cell the robot entered (a hazard, an exit).
+    pub entered: crate::maze::CellKind,
 }
 
 /// A Q-table column's move as an arrow.
@@ -120,6 +123,11 @@ impl StepView {
         }
         if o.reached {
             parts.push(("goal", rewards.goal));
+        }
+        match o.entered {
+            crate::maze::CellKind::Plain => {}
+            crate::maze::CellKind::Hazard => parts.push(("hazard", rewards.hazard)),
+            crate::maze::CellKind::Exit => parts.push(("exit", rewards.exit)),
         }
         let cell = |s: usize| world.pos(world.cells_of(s).0);
         let (replayed, queue) = match trainer.learner() {
@@ -151,7 +159,8 @@ impl StepView {
             bootstrap,
             replayed,
             queue,
-            ended: tick.episode_end.map(|_| o.reached),
+            ended: tick.episode_end.map(|_| o.ended),
+            entered: o.entered,
         }
     }
 
@@ -233,9 +242,13 @@ impl StepView {
         };
         match (self.ended, self.bootstrap) {
             (Some(true), Bootstrap::Traces { .. }) => {
-                format!("at the target: nothing to bootstrap (0); α·δ·e moved {} traced pairs", self.update.backups)
+                format!(
+                    "{}: nothing to bootstrap (0); α·δ·e moved {} traced pairs",
+                    self.end_place(),
+                    self.update.backups
+                )
             }
-            (Some(true), _) => String::from("at the target: the episode ends, nothing to bootstrap (0)"),
+            (Some(true), _) => format!("{}: the episode ends, nothing to bootstrap (0)", self.end_place()),
             (_, Bootstrap::NextMove) => format!("next: Q({to}, a′) = {v} for the move SARSA takes next"),
             (_, Bootstrap::Expected { epsilon }) => {
                 format!("next: (1 − ε)·max Q({to}, ·) + ε·mean Q({to}, ·) = {v}, ε {epsilon:.2}")
@@ -246,6 +259,16 @@ impl StepView {
             ),
             (_, Bootstrap::Traces { greedy, decay, cut, .. }) => traced(greedy, decay, cut),
             (_, Bootstrap::Max) => format!("next: max Q({to}, ·) = {v}"),
+        }
+    }
+
+    /// Where the episode ended: `at the target`, `in a hazard`, `at an exit`.
+    #[must_use]
+    pub const fn end_place(&self) -> &'static str {
+        match self.entered {
+            crate::maze::CellKind::Hazard => "in a hazard",
+            crate::maze::CellKind::Exit => "at an exit",
+            crate::maze::CellKind::Plain => "at the target",
         }
     }
 

@@ -73,10 +73,13 @@ pub fn resized(maze: &Maze, width: usize, height: usize) -> Maze {
     out.name.clone_from(&maze.name);
     out.description.clone_from(&maze.description);
     out.rewards = maze.rewards;
+    out.slip = maze.slip;
+    out.hazard_ends = maze.hazard_ends;
     for y in 0..h.min(maze.height()) {
         for x in 0..w.min(maze.width()) {
             let p = Pos::new(to_u32(x), to_u32(y));
             out.set_wall(p, maze.is_wall(p));
+            out.set_kind(p, maze.kind(p));
         }
     }
     let inside = |p: Pos| Pos::new(p.x.min(to_u32(w - 1)), p.y.min(to_u32(h - 1)));
@@ -86,8 +89,10 @@ pub fn resized(maze: &Maze, width: usize, height: usize) -> Maze {
         // both squeezed into the same corner: the target goes to the other end
         goal = if out.start == Pos::new(0, 0) { Pos::new(to_u32(w - 1), to_u32(h - 1)) } else { Pos::new(0, 0) };
     }
-    out.set_wall(out.start, false);
-    out.set_wall(goal, false);
+    for p in [out.start, goal] {
+        out.set_wall(p, false);
+        out.set_kind(p, crate::maze::CellKind::Plain);
+    }
     let crop = |a: Area| {
         let (min, max) = (inside(a.min), inside(a.max));
         Area { min, max }

@@ -26,7 +26,7 @@ use serde::Deserialize;
 use toml::Spanned;
 
 use super::error::Location;
-use super::{Area, Maze, MazeError, Motion, Mover, Pos, Rewards, to_u32};
+use super::{Area, CellKind, Maze, MazeError, Motion, Mover, Pos, Rewards, to_u32};
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -39,6 +39,7 @@ struct RawMaze {
     obstacle: Vec<Spanned<RawMover>>,
     rewards: Option<RawRewards>,
     slip: Option<Spanned<f64>>,
+    hazard_ends: Option<bool>,
 }
 
 #[derive(Deserialize)]
@@ -49,6 +50,8 @@ struct RawRewards {
     bump: Option<Spanned<f64>>,
     collision: Option<Spanned<f64>>,
     goal: Option<Spanned<f64>>,
+    hazard: Option<Spanned<f64>>,
+    exit: Option<Spanned<f64>>,
 }
 
 #[derive(Deserialize)]
@@ -155,6 +158,10 @@ pub fn parse_located(src: &str, path: &str, default_name: &str) -> Result<(Maze,
     let grid = parse_map(&ctx, &raw.map)?;
     let mut maze = Maze::empty(grid.width, grid.height);
     maze.walls = grid.walls;
+    for (p, k) in grid.kinds {
+        maze.set_kind(p, k);
+    }
+    maze.hazard_ends = raw.hazard_ends.unwrap_or(true);
     maze.start = grid.start;
     maze.name = raw.name.unwrap_or_else(|| default_name.to_owned());
     maze.description = raw.description.unwrap_or_default();
@@ -209,6 +216,7 @@ struct Grid {
     width: usize,
     height: usize,
     walls: Vec<bool>,
+    kinds: Vec<(Pos, CellKind)>,
     start: Pos,
     target: Pos,
     spans: Spans,
@@ -268,6 +276,7 @@ fn parse_map(ctx: &Ctx<'_>, map: &Spanned<String>) -> Result<Grid, MazeError> {
     }
     let mut walls = Vec::with_capacity(width * height);
     let (mut start, mut target) = (None, None);
+    let mut kinds = Vec::new();
     let (mut start_at, mut target_at) = (0, 0);
     for (y, &(row_offset, row)) in rows.iter().enumerate() {
         let len = row.chars().count();
@@ -285,6 +294,8 @@ fn parse_map(ctx: &Ctx<'_>, map: &Spanned<String>) -> Result<Grid, MazeError> {
             walls.push(ch == '#');
             match ch {
                 '#' | '.' => {}
+                'X' => kinds.push((p, CellKind::Hazard)),
+                'E' => kinds.push((p, CellKind::Exit)),
                 'S' if start.is_some() => return Err(ctx.err_at(here, "a second start S: a maze has exactly one")),
                 'S' => (start, start_at) = (Some(p), here),
                 'G' if target.is_some() => return Err(ctx.err_at(here, "a second target G: a maze has exactly one")),
@@ -292,7 +303,9 @@ fn parse_map(ctx: &Ctx<'_>, map: &Spanned<String>) -> Result<Grid, MazeError> {
                 other => {
                     return Err(ctx.err_at(
                         here,
-                        format!("unknown character {other:?} in the map: use # wall, . free, S start, G target"),
+                        format!(
+                            "unknown character {other:?} in the map: use # wall, . free, S start, G target, X hazard, E exit"
+                        ),
                     ));
                 }
             }
@@ -302,7 +315,7 @@ fn parse_map(ctx: &Ctx<'_>, map: &Spanned<String>) -> Result<Grid, MazeError> {
     let target = target.ok_or_else(|| ctx.err(&span, "the map has no target G"))?;
     let loc = |offset| Location::of_offset(ctx.src, offset);
     let spans = Spans { map: loc(span.start), start: loc(start_at), target: loc(target_at) };
-    Ok(Grid { width, height, walls, start, target, spans })
+    Ok(Grid { width, height, walls, kinds, start, target, spans })
 }
 
 fn check_rewards(ctx: &Ctx<'_>, raw: &RawRewards) -> Result<Rewards, MazeError> {
@@ -319,6 +332,8 @@ fn check_rewards(ctx: &Ctx<'_>, raw: &RawRewards) -> Result<Rewards, MazeError> 
         ("bump", &raw.bump, &mut r.bump),
         ("collision", &raw.collision, &mut r.collision),
         ("goal", &raw.goal, &mut r.goal),
+        ("hazard", &raw.hazard, &mut r.hazard),
+        ("exit", &raw.exit, &mut r.exit),
     ] {
         if let Some(v) = given {
             let x = *v.get_ref();
@@ -522,6 +537,9 @@ pub fn write(maze: &Maze) -> String {
     if maze.slip > 0.0 {
         let _ = writeln!(out, "slip = {:?}", maze.slip);
     }
+    if !maze.hazard_ends {
+        out.push_str("hazard_ends = false\n");
+    }
     let _ = write!(out, "map = '''\n{}'''\n", maze.map_text());
     if let Some(reading) = super::reading::Reading::of(&maze.rewards).filter(|_| maze.rewards != Rewards::default()) {
         let _ = write!(out, "\n[rewards]\npreset = {}\n", quote(reading.name()));
@@ -529,8 +547,8 @@ pub fn write(maze: &Maze) -> String {
         let r = maze.rewards;
         let _ = write!(
             out,
-            "\n[rewards]\nstep = {:?}\nbump = {:?}\ncollision = {:?}\ngoal = {:?}\n",
-            r.step, r.bump, r.collision, r.goal
+            "\n[rewards]\nstep = {:?}\nbump = {:?}\ncollision = {:?}\ngoal = {:?}\nhazard = {:?}\nexit = {:?}\n",
+            r.step, r.bump, r.collision, r.goal, r.hazard, r.exit
         );
     }
     if maze.target.motion != Motion::Static {

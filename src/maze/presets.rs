@@ -25,6 +25,8 @@ pub const BUILTIN: &[(&str, &str)] = &[
     ("open-dynamic", include_str!("../../mazes/open-dynamic.toml")),
     ("close-dynamic", include_str!("../../mazes/close-dynamic.toml")),
     ("random-dynamic", include_str!("../../mazes/random-dynamic.toml")),
+    ("cliff", include_str!("../../mazes/cliff.toml")),
+    ("exits", include_str!("../../mazes/exits.toml")),
 ];
 
 /// The paper's five environments (its Fig. 3).

@@ -32,8 +32,12 @@ impl Reading {
     #[must_use]
     pub const fn rewards(self) -> Rewards {
         match self {
-            Self::StepCost => Rewards { step: -1.0, bump: -1.0, collision: -10.0, goal: 100.0 },
-            Self::Sparse => Rewards { step: 0.0, bump: -1.0, collision: -10.0, goal: 100.0 },
+            Self::StepCost => {
+                Rewards { step: -1.0, bump: -1.0, collision: -10.0, goal: 100.0, hazard: -100.0, exit: 10.0 }
+            }
+            Self::Sparse => {
+                Rewards { step: 0.0, bump: -1.0, collision: -10.0, goal: 100.0, hazard: -100.0, exit: 10.0 }
+            }
         }
     }
 

@@ -24,7 +24,7 @@ pub(super) fn step_with<L: Learner>(c: &mut Core, l: &mut L) -> Tick {
     let choice = l.act(&c.q, s, &ctx, &mut c.rng);
     let outcome = c.world.step(&mut c.st, choice.action, &mut c.rng);
     let s2 = c.world.state(&c.st);
-    let t = Transition { s, a: choice.action, reward: outcome.reward, s2, done: outcome.reached };
+    let t = Transition { s, a: choice.action, reward: outcome.reward, s2, done: outcome.ended };
     if let Some(v) = c.visits.get_mut(s) {
         v[choice.action & 3] += 1;
     }
@@ -39,13 +39,14 @@ pub(super) fn step_with<L: Learner>(c: &mut Core, l: &mut L) -> Tick {
     c.counters.steps += 1;
     c.counters.backups += u64::from(update.backups);
     // the step budget binds inside an episode too
-    let ended = outcome.reached || c.ep.steps >= c.step_cap || c.counters.steps >= c.params.max_steps;
+    let ended = outcome.ended || c.ep.steps >= c.step_cap || c.counters.steps >= c.params.max_steps;
     let placeholder = EpisodeStats {
         episode: 0,
         steps: 0,
         ret: 0.0,
         max_dq: 0.0,
         reached: false,
+        cut_off: false,
         epsilon: 0.0,
         greedy_length: None,
         converged: false,
@@ -54,8 +55,9 @@ pub(super) fn step_with<L: Learner>(c: &mut Core, l: &mut L) -> Tick {
 }
 
 pub(super) fn run_episode_with<L: Learner>(c: &mut Core, l: &mut L) -> EpisodeStats {
-    // the fast loop below reads the moves' cells from a table: not where moves slip
-    if c.world.is_dynamic() || c.ep.active || c.world.slips() {
+    // the fast loop below reads the moves' cells from a table and knows one end, the target:
+    // not where things move, moves slip or cells end the episode
+    if !c.world.plain() || c.ep.active {
         while step_with(c, l).episode_end.is_none() {}
     } else {
         if c.visits.is_empty() && c.recorder.is_none() {
@@ -152,12 +154,15 @@ pub(super) fn finish_episode(c: &mut Core) -> EpisodeStats {
         (None, None) => (false, None),
     };
     let converged = c.conv.record(good, length, c.counters, c.params.stable_episodes);
+    let cut_off = c.ep.steps >= c.step_cap || c.counters.steps >= c.params.max_steps;
     EpisodeStats {
         episode: c.counters.episodes,
         steps: c.ep.steps,
         ret: c.ep.ret,
         max_dq: c.ep.max_dq,
-        reached: c.st.robot == c.st.target.cell || (c.ep.steps < c.step_cap && c.counters.steps < c.params.max_steps),
+        // ended before the cap and not in an exit or a hazard: at the target (which may have moved)
+        reached: c.st.robot == c.st.target.cell || (!cut_off && !c.world.kind_of(c.st.robot).1),
+        cut_off,
         epsilon: c.explore.epsilon(),
         greedy_length: length,
         converged,
@@ -190,6 +195,10 @@ pub(super) fn greedy_static(world: &World, q: &QTable, limit: usize, mut visit: 
         if cell == goal {
             return Some(n);
         }
+        if world.kind_of(cell).1 {
+            // an exit or a hazard ends it short of the target
+            return None;
+        }
     }
     None
 }
@@ -211,6 +220,9 @@ pub(super) fn greedy_moving(
         visit(o.to);
         if o.reached {
             return usize::try_from(n).ok();
+        }
+        if o.ended {
+            return None;
         }
     }
     None

@@ -345,7 +345,7 @@ fn stage_name(stage: crate::live::trainer::Stage) -> &'static str {
 }
 
 fn legend(app: &App, heat: Option<&heat::Heat>, area: Rect, buf: &mut Buffer) {
-    let entries = maze::legend(app.looks.ascii);
+    let entries = maze::legend(app.looks.ascii, app.maze.has_kinds());
     let mut lines: Vec<Line> = entries
         .chunks(3)
         .map(|chunk| {

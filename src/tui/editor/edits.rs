@@ -15,6 +15,25 @@ impl Editor {
         }
     }
 
+    /// The cursor's cell: plain, then a hazard, then an exit, then plain again (the start and
+    /// the target stay as they are; a wall becomes free first).
+    pub fn cycle_kind(&mut self) {
+        use crate::maze::CellKind;
+        let p = self.cursor;
+        if p == self.maze.start || p == self.maze.target.start() {
+            return;
+        }
+        self.edit(|m| {
+            let next = match m.kind(p) {
+                CellKind::Plain => CellKind::Hazard,
+                CellKind::Hazard => CellKind::Exit,
+                CellKind::Exit => CellKind::Plain,
+            };
+            m.set_wall(p, false);
+            m.set_kind(p, next);
+        });
+    }
+
     /// Toggles the wall at the cursor.
     pub fn toggle_wall(&mut self) {
         let p = self.cursor;
@@ -66,6 +85,7 @@ impl Editor {
         }
         self.edit(|m| {
             m.set_wall(p, false);
+            m.set_kind(p, crate::maze::CellKind::Plain);
             m.start = p;
         });
     }
@@ -79,6 +99,7 @@ impl Editor {
         }
         self.edit(|m| {
             m.set_wall(p, false);
+            m.set_kind(p, crate::maze::CellKind::Plain);
             m.target.path[0] = p;
         });
     }
@@ -253,6 +274,9 @@ impl Editor {
     pub fn clear(&mut self) {
         self.edit(|m| {
             edit::fill(m, Pos::new(0, 0), m.pos(m.cells() - 1), false);
+            for i in 0..m.cells() {
+                m.set_kind(m.pos(i), crate::maze::CellKind::Plain);
+            }
             m.obstacles.clear();
             m.target = Mover::fixed(m.target.start());
         });

@@ -29,6 +29,7 @@ pub fn apply(ed: &mut Editor, action: Action, screen: Size) -> Option<SaveReques
         Action::CursorLeft => move_by(-1, 0),
         Action::CursorRight => move_by(1, 0),
         Action::ToggleWall => ed.toggle_wall(),
+        Action::CycleKind => ed.cycle_kind(),
         Action::PlaceStart => ed.place_start(),
         Action::PlaceTarget => ed.place_target(),
         Action::AddObstacle => ed.add_obstacle(),

@@ -123,8 +123,16 @@ fn grid(ed: &Editor, looks: Looks, inner: Rect, buf: &mut Buffer) {
         for vx in 0..cols.min(m.width() - ox) {
             let p = Pos::new((ox + vx) as u32, (oy + vy) as u32);
             let (x, y) = (inner.x + vx as u16 * 2, inner.y + vy as u16);
+            let kind = m.kind(p);
             let (mut text, mut style) = if m.is_wall(p) {
                 (g.wall.repeat(2), color(Color::Gray))
+            } else if kind != crate::maze::CellKind::Plain {
+                let (glyph, (r, gr, b)) = if kind == crate::maze::CellKind::Exit {
+                    (g.exit, crate::tui::view::maze::EXIT)
+                } else {
+                    (g.hazard, crate::tui::view::maze::HAZARD)
+                };
+                (format!("{glyph:<2}"), color(Color::Rgb(r, gr, b)).add_modifier(Modifier::BOLD))
             } else if picked.contains(&p) {
                 (format!("{:<2}", g.trail), color(Color::LightYellow).add_modifier(Modifier::BOLD))
             } else if routes.contains(&p) {

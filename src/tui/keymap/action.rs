@@ -64,6 +64,8 @@ pub enum Action {
     ToggleOptimal,
     /// The maze shows the eligibility traces in place of Q, and back.
     ToggleTraces,
+    /// Editor: the cursor's cell becomes a hazard, then an exit, then plain.
+    CycleKind,
     /// Noisy moves: slip − 0.1.
     SlipDown,
     /// Slip + 0.1.

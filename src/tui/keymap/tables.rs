@@ -172,6 +172,7 @@ const EDITOR: &[Def] = &[
     key(K::Right, A::CursorRight, "cursor right", None),
     ch('l', A::CursorRight, "cursor right", None),
     ch(' ', A::ToggleWall, "wall on/off", Some("wall")),
+    ch('X', A::CycleKind, "cell: hazard / exit / plain", None),
     ch('s', A::PlaceStart, "start here", Some("start")),
     ch('t', A::PlaceTarget, "target here", Some("target")),
     ch('o', A::AddObstacle, "new moving obstacle here", Some("obstacle")),

@@ -593,7 +593,7 @@ fn y_and_shift_y_set_the_slip_and_the_learned_table_stays() {
     assert_eq!(snap.episodes, 5, "and so do the counters");
     app.receive(Box::new(snap));
     let shown = text(screen(&app, 120, 40).backend().buffer());
-    assert!(shown.contains("rewards step-cost   slip 0.2"), "{shown}");
+    assert!(shown.contains("ε 0.10   slip 0.2"), "{shown}");
     // the next episodes slip: the robot sometimes lands beside where it meant to go
     let mut slipped = false;
     for _ in 0..300 {

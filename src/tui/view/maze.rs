@@ -15,7 +15,7 @@ use crate::maze::{Maze, Pos};
 use crate::tui::app::App;
 
 pub use crate::palette::VIRIDIS;
-pub use cell::{Glyphs, glyphs, legend, value_text};
+pub use cell::{EXIT, Glyphs, HAZARD, glyphs, legend, value_text};
 
 /// Where a maze's cells go in an area.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -37,7 +37,11 @@ fn measured_rate(app: &App, measured: f64) -> String {
 fn episode_line(s: &Snapshot) -> String {
     match s.last_episode {
         Some(last) if !s.mid_episode && last.episode == s.episodes => {
-            let how = if last.reached { "" } else { " (cut off)" };
+            let how = match (last.reached, last.cut_off) {
+                (true, _) => "",
+                (false, true) => " (cut off)",
+                (false, false) => " (out at an exit or a hazard)",
+            };
             format!("episode {} finished: {} steps{how}", grouped(last.episode), grouped(last.steps))
         }
         _ => format!("episode {}   step {} in this episode", grouped(s.episodes + 1), grouped(s.episode_steps)),
@@ -89,24 +93,25 @@ pub(super) fn parameters(app: &App, area: Rect, buf: &mut Buffer) {
         Some(s) => format!("states {}", s.states),
         None => String::new(),
     };
+    // noisy moves beside the rates: the line under them is full with the states
+    let slip = if app.maze.slip > 0.0 { format!("   slip {:.1}", app.maze.slip) } else { String::new() };
     let lines = vec![
         Line::from(format!("algorithm {}{parts}", p.algorithm)),
         Line::from(if app.looks.ascii {
             format!(
-                "alpha {:.2}   gamma {:.2}{}   {}",
+                "alpha {:.2}   gamma {:.2}{}   {}{slip}",
                 p.alpha,
                 p.gamma,
                 gamma_used(p).replace('γ', "gamma"),
                 epsilon_line(app).replace('ε', "epsilon")
             )
         } else {
-            format!("α {:.2}   γ {:.2}{}   {}", p.alpha, p.gamma, gamma_used(p), epsilon_line(app))
+            format!("α {:.2}   γ {:.2}{}   {}{slip}", p.alpha, p.gamma, gamma_used(p), epsilon_line(app))
         }),
         Line::from(format!(
-            "seed {}   rewards {}{}   {states}",
+            "seed {}   rewards {}   {states}",
             app.seed,
-            crate::maze::reading::Reading::describe(&app.maze.rewards),
-            if app.maze.slip > 0.0 { format!("   slip {:.1}", app.maze.slip) } else { String::new() }
+            crate::maze::reading::Reading::describe(&app.maze.rewards)
         )),
         Line::from(cursor_line(app)),
         Line::from(visits_line(app)),

@@ -89,11 +89,13 @@ pub fn render(step: &StepView, title: &str, area: Rect, buf: &mut Buffer) {
             )));
         }
     }
-    if let Some(reached) = step.ended {
-        lines.push(Line::styled(
-            if reached { "the episode ends at the target" } else { "the episode is cut off (step cap)" },
-            bold,
-        ));
+    if let Some(ends) = step.ended {
+        let line = if ends {
+            format!("the episode ends {}", step.end_place())
+        } else {
+            "the episode is cut off (step cap)".into()
+        };
+        lines.push(Line::styled(line, bold));
     }
     Paragraph::new(lines)
         .wrap(Wrap { trim: false })

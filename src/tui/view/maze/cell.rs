@@ -12,7 +12,7 @@ use ratatui::style::{Color, Modifier, Style};
 use super::super::heat::{Heat, value_of};
 use crate::learn::qtable::best_of;
 use crate::live::trainer::Snapshot;
-use crate::maze::Pos;
+use crate::maze::{CellKind, Pos};
 use crate::tui::app::App;
 
 /// The glyphs of the maze's parts.
@@ -33,6 +33,10 @@ pub struct Glyphs {
     pub trail: &'static str,
     /// Policy arrows, in the order of the moves.
     pub arrows: [&'static str; 4],
+    /// A hazard cell.
+    pub hazard: &'static str,
+    /// An exit cell.
+    pub exit: &'static str,
 }
 
 /// The glyphs for plain ASCII or Unicode.
@@ -50,6 +54,8 @@ const UNICODE: Glyphs = Glyphs {
     path: "◆",
     trail: "·",
     arrows: ["↑", "↓", "←", "→"],
+    hazard: "X",
+    exit: "E",
 };
 const ASCII: Glyphs = Glyphs {
     wall: "#",
@@ -60,23 +66,48 @@ const ASCII: Glyphs = Glyphs {
     path: "*",
     trail: ".",
     arrows: ["^", "v", "<", ">"],
+    hazard: "X",
+    exit: "E",
 };
 
 /// A moving obstacle's cell: a colour of its own, unlike any wall or heat.
 pub const OBSTACLE: (u8, u8, u8) = (255, 128, 0);
 
-/// The legend's entries: glyph and meaning.
+/// A hazard cell's colour: a red no heat takes.
+pub const HAZARD: (u8, u8, u8) = (190, 20, 40);
+
+/// An exit cell's colour: gold.
+pub const EXIT: (u8, u8, u8) = (240, 200, 40);
+
+/// The legend's entries: glyph and meaning (hazards and exits where the maze has some).
 #[must_use]
-pub fn legend(ascii: bool) -> Vec<(&'static str, &'static str)> {
+pub fn legend(ascii: bool, kinds: bool) -> Vec<(&'static str, &'static str)> {
     let g = glyphs(ascii);
-    vec![
+    let mut entries = vec![
         (g.robot, "robot"),
         (g.target, "target"),
         (g.obstacle, "obstacle"),
         (g.start, "start"),
         (g.path, "greedy path"),
         (g.trail, "trail"),
-    ]
+    ];
+    if kinds {
+        entries.extend([(g.hazard, "hazard"), (g.exit, "exit")]);
+    }
+    entries
+}
+
+/// Draws a hazard or an exit cell: its colour and letter, the robot over it when it is there.
+fn draw_kind(app: &App, snap: Option<&Snapshot>, p: Pos, kind: CellKind, r: Rect, buf: &mut Buffer) {
+    let g = glyphs(app.looks.ascii);
+    let (glyph, bg) = if kind == CellKind::Exit { (g.exit, EXIT) } else { (g.hazard, HAZARD) };
+    let style = if app.looks.color { on(Some(bg)) } else { Style::default() }.add_modifier(Modifier::BOLD);
+    fill(buf, r, " ", style);
+    let (text, style) = match snap {
+        Some(s) if s.robot == p => (g.robot, style.add_modifier(Modifier::REVERSED)),
+        _ => (glyph, style),
+    };
+    buf.set_string(r.x + (r.width / 2).saturating_sub(1), r.y + r.height / 2, text, style);
 }
 
 /// What is drawn over the cells of one frame: the heatmap, the greedy path, the trail, and the
@@ -122,6 +153,11 @@ pub fn draw(app: &App, snap: Option<&Snapshot>, o: &Overlay, p: Pos, r: Rect, bu
     if app.maze.is_wall(p) {
         let style = if color { Style::default().fg(Color::Gray) } else { Style::default() };
         fill(buf, r, g.wall, style);
+        return;
+    }
+    let kind = app.maze.kind(p);
+    if kind != CellKind::Plain {
+        draw_kind(app, snap, p, kind, r, buf);
         return;
     }
     let i = app.maze.index(p);
