@@ -18,6 +18,11 @@ pub enum Event {
         /// ε.
         epsilon: f64,
     },
+    /// The next step's move was chosen by hand ([`Trainer::step_by_hand`]).
+    Hand {
+        /// The move.
+        m: usize,
+    },
 }
 
 /// Where the run started and what was changed since, at which step.
@@ -27,16 +32,27 @@ pub struct Log {
     events: Vec<(u64, Event)>,
 }
 
-/// Applies the events due at the trainer's step count.
-fn apply_due(t: &mut Trainer, events: &[(u64, Event)], next: &mut usize) {
+/// Applies the events due at the trainer's step count; the move of the next step if it was
+/// chosen by hand.
+fn apply_due(t: &mut Trainer, events: &[(u64, Event)], next: &mut usize) -> Option<usize> {
     while let Some(&(at, e)) = events.get(*next) {
         if at != t.counters().steps {
             break;
         }
+        *next += 1;
         match e {
             Event::Rates { alpha, gamma, epsilon } => t.set_rates(alpha, gamma, epsilon),
+            Event::Hand { m } => return Some(m),
         }
-        *next += 1;
+    }
+    None
+}
+
+/// One step of `t`, by hand where the log says so.
+fn step(t: &mut Trainer, hand: Option<usize>) -> Tick {
+    match hand {
+        Some(m) => t.step_by_hand(m),
+        None => t.step(),
     }
 }
 
@@ -66,15 +82,16 @@ impl Log {
         let mut next = 0;
         // whole episodes while no change can fall inside one (an episode is at most the step cap)
         loop {
-            apply_due(&mut t, &self.events, &mut next);
+            let hand = apply_due(&mut t, &self.events, &mut next);
             if t.counters().episodes >= episodes && !t.mid_episode() {
-                return (t, next);
+                // a move by hand belongs to the step not taken yet: it stays due
+                return (t, next - usize::from(hand.is_some()));
             }
             let clear = self.events.get(next).is_none_or(|e| e.0 > t.counters().steps + t.step_cap());
             let params = *t.params();
-            if clear && !t.mid_episode() {
+            if clear && hand.is_none() && !t.mid_episode() {
                 each(&t.run_episode(), &params);
-            } else if let Some(stats) = t.step().episode_end {
+            } else if let Some(stats) = step(&mut t, hand).episode_end {
                 each(&stats, &params);
             }
         }
@@ -138,8 +155,8 @@ impl Replay {
         if self.ended {
             return None;
         }
-        apply_due(&mut self.cur, &self.events, &mut self.next);
-        let tick = self.cur.step();
+        let hand = apply_due(&mut self.cur, &self.events, &mut self.next);
+        let tick = step(&mut self.cur, hand);
         self.pos += 1;
         self.moves.push(tick.choice.action as u8);
         self.ended = tick.episode_end.is_some();

@@ -62,6 +62,8 @@ pub struct Tick {
     pub update: Update,
     /// Set when this step ended the episode.
     pub episode_end: Option<EpisodeStats>,
+    /// The move was chosen by hand (driving), not by the behaviour policy.
+    pub by_hand: bool,
 }
 
 #[derive(Debug, Clone, Copy, Default)]
@@ -301,10 +303,21 @@ impl Trainer {
 
     /// One step of the learning stage (starting an episode if none is under way).
     pub fn step(&mut self) -> Tick {
+        self.step_taking(None)
+    }
+
+    /// One step with the move `m` chosen by hand (driving the robot): a real step of the world
+    /// and a real update of the learner, as any other. The behaviour policy still draws its
+    /// choice (so the random stream is the same whatever the hand chooses) and is overruled.
+    pub fn step_by_hand(&mut self, m: usize) -> Tick {
+        self.step_taking(Some(m & 3))
+    }
+
+    fn step_taking(&mut self, by_hand: Option<usize>) -> Tick {
         let core = &mut self.core;
         let start = Instant::now();
         let tick = with_learner!(&mut self.learner, l => {
-            let mut t = step_with(core, l);
+            let mut t = step_with(core, l, by_hand);
             if t.episode_end.is_some() {
                 t.episode_end = Some(finish_episode(core));
             }

@@ -79,6 +79,8 @@ pub struct StepView {
     pub action: usize,
     /// Taken at random.
     pub explored: bool,
+    /// Chosen by hand (driving the robot).
+    pub by_hand: bool,
     /// The ε-draw, in [0, 1).
     pub draw: f64,
     /// ε.
@@ -151,6 +153,7 @@ impl StepView {
             target: world.target_moves().then(|| world.pos(target)),
             action: tick.choice.action,
             explored: tick.choice.explored,
+            by_hand: tick.by_hand,
             draw: tick.choice.draw_fraction(),
             epsilon,
             row: tick.row_before,
@@ -206,6 +209,14 @@ impl StepView {
     #[must_use]
     pub fn why(&self) -> String {
         let best = crate::learn::qtable::best_of(&self.row);
+        if self.by_hand {
+            let (mine, q) = (arrow(self.action), num(self.row[best]));
+            return if self.action == best {
+                format!("by hand: you chose {mine}, the greedy move (Q {q})")
+            } else {
+                format!("by hand: you chose {mine}; the greedy move is {} (Q {q})", arrow(best))
+            };
+        }
         if self.explored {
             format!(
                 "explore: draw {:.3} < ε {:.2}, a random move {} (greedy was {})",

@@ -67,6 +67,8 @@ pub enum TrainerCmd {
     PauseAtConvergence(bool),
     /// Snapshots carry `Q*` (value iteration) in place of the learned values, or not.
     ShowOptimal(bool),
+    /// One learning step with this move chosen by hand (0 up, 1 down, 2 left, 3 right).
+    Drive(usize),
     /// Moves slip sideways with this chance from now on (the table learned so far stays).
     Slip(f64),
     /// The maze shows the eligibility traces `e(s, a)` in place of Q (or Q again).
@@ -342,6 +344,7 @@ impl Worker {
                 | TrainerCmd::ShowOptimal(_)
                 | TrainerCmd::ShowTraces(_)
                 | TrainerCmd::Slip(_)
+                | TrainerCmd::Drive(_)
         );
         if !keeps_step {
             self.last_step = None;
@@ -400,6 +403,11 @@ impl Worker {
                     self.new_log();
                 }
             }
+            TrainerCmd::Drive(m) if self.operating.is_none() && self.replay.is_none() => {
+                self.log.push(self.trainer.counters().steps, crate::replay::Event::Hand { m });
+                self.step_as(Some(m));
+            }
+            TrainerCmd::Drive(_) => {}
             TrainerCmd::Slip(slip) => {
                 self.maze.slip = slip;
                 self.trainer.set_slip(slip);
@@ -497,6 +505,11 @@ impl Worker {
 
     /// One step (of learning, or of the operational stage).
     pub fn step(&mut self) {
+        self.step_as(None);
+    }
+
+    /// One step; a learning step's move chosen by hand if `hand` says so.
+    fn step_as(&mut self, hand: Option<usize>) {
         self.ticks += 1;
         if let Some(o) = &mut self.operating {
             o.tick = o.op.step(&o.world, &mut o.q, &mut o.rng);
@@ -508,7 +521,10 @@ impl Worker {
             }
             return;
         }
-        let tick = self.trainer.step();
+        let tick = match hand {
+            Some(m) => self.trainer.step_by_hand(m),
+            None => self.trainer.step(),
+        };
         // the step panel's numbers, when someone can read them
         self.last_step = (self.paused || SPEEDS[self.speed].is_some_and(|s| s <= SLOW))
             .then(|| super::step::StepView::of(&tick, &self.trainer, &self.maze.rewards, self.trainer.episode_steps()));

@@ -11,7 +11,7 @@ use crate::world::World;
 /// One step: choose, act, learn. `episode_end` is `Some` (with placeholder stats) when the
 /// episode ended here; the caller finishes it.
 #[inline]
-pub(super) fn step_with<L: Learner>(c: &mut Core, l: &mut L) -> Tick {
+pub(super) fn step_with<L: Learner>(c: &mut Core, l: &mut L, by_hand: Option<usize>) -> Tick {
     if !c.ep.active {
         c.world.reset(&mut c.st);
         l.begin_episode();
@@ -21,7 +21,11 @@ pub(super) fn step_with<L: Learner>(c: &mut Core, l: &mut L) -> Tick {
     let ctx = Ctx { world: &c.world, alpha: c.params.alpha, gamma: c.params.gamma, explore: c.explore };
     let s = c.ep.s;
     let row_before = *c.q.row(s);
-    let choice = l.act(&c.q, s, &ctx, &mut c.rng);
+    let mut choice = l.act(&c.q, s, &ctx, &mut c.rng);
+    if let Some(m) = by_hand {
+        choice.action = m;
+        choice.explored = false;
+    }
     let outcome = c.world.step(&mut c.st, choice.action, &mut c.rng);
     let s2 = c.world.state(&c.st);
     let t = Transition { s, a: choice.action, reward: outcome.reward, s2, done: outcome.ended };
@@ -51,14 +55,23 @@ pub(super) fn step_with<L: Learner>(c: &mut Core, l: &mut L) -> Tick {
         greedy_length: None,
         converged: false,
     };
-    Tick { s, row_before, choice, outcome, s2, update, episode_end: ended.then_some(placeholder) }
+    Tick {
+        s,
+        row_before,
+        choice,
+        outcome,
+        s2,
+        update,
+        episode_end: ended.then_some(placeholder),
+        by_hand: by_hand.is_some(),
+    }
 }
 
 pub(super) fn run_episode_with<L: Learner>(c: &mut Core, l: &mut L) -> EpisodeStats {
     // the fast loop below reads the moves' cells from a table and knows one end, the target:
     // not where things move, moves slip or cells end the episode
     if !c.world.plain() || c.ep.active {
-        while step_with(c, l).episode_end.is_none() {}
+        while step_with(c, l, None).episode_end.is_none() {}
     } else {
         if c.visits.is_empty() && c.recorder.is_none() {
             run_static_episode::<L, false>(c, l);

@@ -249,6 +249,7 @@ impl App {
             Mode::Sweep(_) => self.sweep_update(action),
             Mode::Editor => self.editor_update(action),
             Mode::Confirm(_) => self.confirm_update(action),
+            Mode::Drive => self.drive_update(action),
         }
     }
 
@@ -287,9 +288,42 @@ impl App {
         }
     }
 
+    /// Driving by hand: the arrows make real steps; the view's own keys work; Esc leaves.
+    fn drive_update(&mut self, action: Action) -> Vec<Effect> {
+        let m = match action {
+            Action::DriveUp => 0,
+            Action::DriveDown => 1,
+            Action::DriveLeft => 2,
+            Action::DriveRight => 3,
+            Action::Close => {
+                self.mode = Mode::Live;
+                self.message = Some(String::from("back to the live screen: Space runs the policy again"));
+                return vec![];
+            }
+            Action::Step | Action::ToggleHeatmap | Action::ToggleArrows | Action::Help => {
+                return self.update_live(action);
+            }
+            _ => return vec![],
+        };
+        vec![Effect::Live(TrainerCmd::Drive(m))]
+    }
+
     fn update_live(&mut self, action: Action) -> Vec<Effect> {
         match action {
             Action::Quit => self.quit_asked(),
+            Action::Drive if self.stage == Stage::Operational => {
+                let m = self.keymap.of(super::keymap::KeyMode::Live).main_keys(Action::ToggleStage);
+                self.message = Some(format!("driving by hand is learning: {m} goes back to the learning stage first"));
+                vec![]
+            }
+            Action::Drive => {
+                self.mode = Mode::Drive;
+                self.paused = true;
+                self.message = Some(String::from(
+                    "driving: the arrow keys move the robot, each move a real update (the step panel); Esc leaves",
+                ));
+                vec![Effect::Live(TrainerCmd::SetPaused(true))]
+            }
             Action::Edit if self.stage == Stage::Operational => {
                 let m = self.keymap.of(super::keymap::KeyMode::Live).main_keys(Action::ToggleStage);
                 self.message = Some(format!("the editor edits the maze learned on: {m} goes back to it first"));

@@ -38,11 +38,13 @@ pub enum KeyMode {
     Confirm,
     /// The editor's choice of maze to generate.
     Generate,
+    /// Driving the robot by hand.
+    Drive,
 }
 
 impl KeyMode {
     /// Every mode, in the order of the keys file's documentation.
-    pub const ALL: [Self; 9] = [
+    pub const ALL: [Self; 10] = [
         Self::Live,
         Self::Replay,
         Self::Compare,
@@ -52,6 +54,7 @@ impl KeyMode {
         Self::Prompt,
         Self::Confirm,
         Self::Generate,
+        Self::Drive,
     ];
 
     /// The mode's name: its section in the keys file.
@@ -67,6 +70,7 @@ impl KeyMode {
             Self::Prompt => "prompt",
             Self::Confirm => "confirm",
             Self::Generate => "generate",
+            Self::Drive => "drive",
         }
     }
 
@@ -252,6 +256,7 @@ struct KeysFile {
     prompt: Option<Section>,
     confirm: Option<Section>,
     generate: Option<Section>,
+    drive: Option<Section>,
 }
 
 type Section = BTreeMap<String, Action>;
@@ -271,6 +276,7 @@ impl KeysFile {
             (M::Prompt, "prompt", self.prompt),
             (M::Confirm, "confirm", self.confirm),
             (M::Generate, "generate", self.generate),
+            (M::Drive, "drive", self.drive),
         ]
         .into_iter()
         .filter_map(|(m, name, s)| s.map(|s| (m, name, s)))

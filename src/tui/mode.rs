@@ -28,6 +28,8 @@ pub enum Mode {
     Editor,
     /// A question before the run is thrown away (over the live screen).
     Confirm(Box<Confirm>),
+    /// Driving the robot by hand on the live screen: each move a real update.
+    Drive,
 }
 
 impl Mode {
@@ -42,6 +44,7 @@ impl Mode {
             Self::Picker(_) => KeyMode::Picker,
             Self::Sweep(_) => KeyMode::Sweep,
             Self::Confirm(_) => KeyMode::Confirm,
+            Self::Drive => KeyMode::Drive,
             Self::Editor => match editor.and_then(|e| e.prompt.as_ref()) {
                 None => KeyMode::Editor,
                 Some(Prompt::Size(_) | Prompt::SaveAs(_) | Prompt::Random(_)) => KeyMode::Prompt,

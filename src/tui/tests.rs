@@ -516,7 +516,8 @@ fn rebinding_works_in_every_mode_and_shows_in_its_bar_and_help() {
     use super::keymap::{KeyMode, Keymap};
     let file = "[live]\nF = \"toggle-pause\"\n[replay]\nF = \"close\"\n[compare]\nF = \"compare\"\n\
         [picker]\nF = \"choose\"\n[sweep]\nF = \"choose\"\n[editor]\nF = \"train\"\n\
-        [prompt]\nf1 = \"submit\"\n[confirm]\nF = \"yes\"\n[generate]\nF = \"generate-perfect\"\n";
+        [prompt]\nf1 = \"submit\"\n[confirm]\nF = \"yes\"\n[generate]\nF = \"generate-perfect\"\n\
+        [drive]\nF = \"drive-up\"\n";
     let map = Keymap::with_overrides(file, "keys.toml").expect("valid");
     for mode in KeyMode::ALL {
         let keys = map.of(mode);

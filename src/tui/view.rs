@@ -145,8 +145,12 @@ fn panelled(app: &App, area: Rect, buf: &mut Buffer) {
         (Action::GammaDown, Action::GammaUp, "γ"),
         (Action::EpsilonDown, Action::EpsilonUp, "ε"),
     ];
-    let bar_keys = app.keymap.of(if app.mode == Mode::Replay { KeyMode::Replay } else { KeyMode::Live });
-    keys::bar(bar_keys, if app.mode == Mode::Replay { &[] } else { &pairs }).render(bar, buf);
+    let bar_mode = match app.mode {
+        Mode::Replay => KeyMode::Replay,
+        Mode::Drive => KeyMode::Drive,
+        _ => KeyMode::Live,
+    };
+    keys::bar(app.keymap.of(bar_mode), if bar_mode == KeyMode::Live { &pairs } else { &[] }).render(bar, buf);
     let snap = app.snap.as_deref();
     let geo = maze::geometry(app, snap, Block::bordered().inner(maze_area));
     let k = geo.k;
@@ -318,6 +322,12 @@ fn header(app: &App, area: Rect, buf: &mut Buffer) {
         spans = vec![
             Span::styled(" REPLAY ", Style::default().add_modifier(Modifier::BOLD | Modifier::REVERSED)),
             Span::raw(format!(" episode {} · step {}{of}{end}{check} · {state} {speed}", r.episode, r.pos)),
+        ];
+    }
+    if app.mode == Mode::Drive {
+        spans = vec![
+            Span::styled(" DRIVING BY HAND ", Style::default().add_modifier(Modifier::BOLD | Modifier::REVERSED)),
+            Span::raw(format!("  {} · each move a real update · Esc: back", stage_name(app.stage))),
         ];
     }
     if let Some(m) = &app.message {

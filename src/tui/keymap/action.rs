@@ -64,6 +64,16 @@ pub enum Action {
     ToggleOptimal,
     /// The maze shows the eligibility traces in place of Q, and back.
     ToggleTraces,
+    /// Drive the robot by hand: the arrow keys choose its moves.
+    Drive,
+    /// Driving: move up.
+    DriveUp,
+    /// Driving: move down.
+    DriveDown,
+    /// Driving: move left.
+    DriveLeft,
+    /// Driving: move right.
+    DriveRight,
     /// Editor: the cursor's cell becomes a hazard, then an exit, then plain.
     CycleKind,
     /// Noisy moves: slip − 0.1.

@@ -65,6 +65,7 @@ const LIVE: &[Def] = &[
     ch('H', A::ToggleHeatmap, "heatmap: off/linear/±/rank", None),
     ch('V', A::ToggleArrows, "policy arrows on/off", None),
     ch('O', A::ToggleOptimal, "maze: Q* (value iteration) / Q", None),
+    ch('D', A::Drive, "drive the robot by hand", None),
     ch('T', A::ToggleTraces, "maze: traces e(s,a) / Q", None),
     ch('P', A::TogglePath, "greedy path on/off", None),
     ch('F', A::TogglePresentation, "presentation: maze only", None),
@@ -226,6 +227,24 @@ const GENERATE: &[Def] = &[
     key(K::Esc, A::Cancel, "cancel", None),
 ];
 
+const DRIVE: &[Def] = &[
+    key(K::Up, A::DriveUp, "move up: a real step and update", Some("move")),
+    ch('k', A::DriveUp, "move up: a real step and update", None),
+    key(K::Down, A::DriveDown, "move down", None),
+    ch('j', A::DriveDown, "move down", None),
+    key(K::Left, A::DriveLeft, "move left", None),
+    ch('h', A::DriveLeft, "move left", None),
+    key(K::Right, A::DriveRight, "move right", None),
+    ch('l', A::DriveRight, "move right", None),
+    ch('.', A::Step, "one step of the policy instead", Some("policy step")),
+    ch('H', A::ToggleHeatmap, "heatmap: off/linear/±/rank", None),
+    ch('V', A::ToggleArrows, "policy arrows on/off", None),
+    ch('?', A::Help, "help", Some("help")),
+    key(K::Esc, A::Close, "back to the live screen", Some("live")),
+    ch('D', A::Close, "back to the live screen", None),
+    ch('q', A::Close, "back to the live screen", None),
+];
+
 /// The default bindings of a mode.
 #[must_use]
 pub const fn defaults(mode: KeyMode) -> &'static [Def] {
@@ -239,5 +258,6 @@ pub const fn defaults(mode: KeyMode) -> &'static [Def] {
         KeyMode::Prompt => PROMPT,
         KeyMode::Confirm => CONFIRM,
         KeyMode::Generate => GENERATE,
+        KeyMode::Drive => DRIVE,
     }
 }

@@ -693,3 +693,40 @@ fn every_claim_of_every_lesson_holds_headless_and_on_the_screen() {
         }
     }
 }
+
+#[test]
+fn driving_by_hand_makes_real_updates_and_replays_as_driven() {
+    let (mut worker, mut app) = stepped("open", Params { alpha: 0.3, gamma: 0.8, ..Params::default() }, 3, 0, 1);
+    press(&mut app, &mut worker, &[KeyCode::Char('D')]);
+    assert_eq!(app.mode, Mode::Drive);
+    assert!(app.paused, "the policy stops while the class drives");
+    // down, down, right: the robot goes where it is told, each step an update
+    press(&mut app, &mut worker, &[KeyCode::Down]);
+    let st = worker.snapshot().step.expect("a step");
+    assert!(st.by_hand && st.action == 1, "{st:?}");
+    assert!(st.why().starts_with("by hand: you chose ↓"), "{}", st.why());
+    let u = st.update;
+    let reward: f64 = st.parts.iter().map(|p| p.1).sum();
+    assert_eq!(u.new, u.old + u.alpha * (reward + u.gamma * u.next_value - u.old), "a real Q-learning update");
+    assert_eq!((st.from, st.to), (Pos::new(0, 0), Pos::new(0, 1)));
+    press(&mut app, &mut worker, &[KeyCode::Down, KeyCode::Right]);
+    let snap = worker.snapshot();
+    assert_eq!(snap.robot, Pos::new(1, 2));
+    assert_eq!(snap.episode_steps, 3, "three steps into the episode, all by hand");
+    app.receive(Box::new(snap));
+    let t = screen(&app, 120, 40);
+    let shown = text(t.backend().buffer());
+    assert!(shown.contains("DRIVING BY HAND") && shown.contains("by hand: you chose →"), "{shown}");
+    snap!("../../../snapshots", "drive_open_seed1_ep3_120x40", t);
+    // Esc goes back; the policy finishes the episode; the replay shows the driven moves
+    press(&mut app, &mut worker, &[KeyCode::Esc]);
+    assert_eq!(app.mode, Mode::Live);
+    worker.apply(TrainerCmd::Episode);
+    app.receive(Box::new(worker.snapshot()));
+    press(&mut app, &mut worker, &[KeyCode::Char('R'), KeyCode::Enter]);
+    let info = app.snap.as_ref().and_then(|s| s.replay.clone()).expect("replaying");
+    assert_eq!((info.episode, info.matches), (4, Some(true)), "the replay's moves are those recorded");
+    press(&mut app, &mut worker, &[KeyCode::Right, KeyCode::Right, KeyCode::Right]);
+    let third = app.snap.as_ref().and_then(|s| s.step.clone()).expect("a step");
+    assert!(third.by_hand && third.action == 3 && third.to == Pos::new(1, 2), "{third:?}");
+}
