@@ -2,6 +2,7 @@
 //! publishes, one update as the step panel reads it, the replay of an episode, the pair of
 //! learners of the side-by-side view, and the α × γ grid of the sweep view. No terminal code.
 
+pub mod bellman;
 pub mod operating;
 pub mod pace;
 pub mod pair;

@@ -25,8 +25,10 @@ pub struct Solution {
 #[error("value iteration needs a world where nothing moves: {0} has moving obstacles or a moving target")]
 pub struct Dynamic(pub String);
 
-/// The reward of move `m` from `cell` and where it leads, as the world pays it when nothing moves.
-fn outcome(world: &World, cell: u32, m: usize) -> (f64, u32, bool) {
+/// What move `m` from `cell` does where nothing moves: its reward as the world pays it, the cell
+/// it leads to, and whether the episode ends there.
+#[must_use]
+pub fn outcome(world: &World, cell: u32, m: usize) -> (f64, u32, bool) {
     let to = world.next(cell, m);
     let reached = to == world.target_start();
     let (kind, ends) = if to == cell { (crate::maze::CellKind::Plain, false) } else { world.kind_of(to) };
@@ -277,6 +279,29 @@ mod tests {
         assert_eq!(path.len() - 1, 15, "two rows up, out of the slips' reach");
         // up from S and down into G, and between them never on the row beside the cliff
         assert!(path[2..path.len() - 2].iter().all(|p| p.y <= 1), "{path:?}");
+    }
+
+    #[test]
+    fn q_learning_comes_within_a_millionth_of_q_star_on_open_given_enough_episodes() {
+        use crate::learn::{Epsilon, Params, Until};
+        let maze = crate::maze::presets::builtin("open").expect("built in").expect("valid");
+        let w = World::new(&maze).expect("world");
+        let star = value_iteration(&w, 0.9, 1e-12, 10_000).expect("static");
+        // every pair tried again and again: a random walk (ε 1), learning at α 0.5
+        let params = Params {
+            alpha: 0.5,
+            gamma: 0.9,
+            epsilon: Epsilon::fixed(1.0),
+            until: Until::Stable,
+            stable_episodes: 10_000,
+            max_episodes: 400,
+            ..Params::default()
+        };
+        let mut t = crate::train::Trainer::new(&maze, params, 7).expect("world");
+        t.train();
+        let a = star.against(&w, t.q());
+        assert!(a.max_error < 1e-6, "max |Q − Q*| = {}", a.max_error);
+        assert_eq!(a.optimal_moves, 1.0);
     }
 
     #[test]

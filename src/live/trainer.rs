@@ -158,6 +158,8 @@ pub struct Worker {
     show_optimal: bool,
     /// The maze shows the eligibility traces (Q(λ), SARSA(λ)) in place of Q.
     show_traces: bool,
+    /// `max |Q − Q*|` as the snapshots found it: (episodes finished, the error), thinned.
+    optimal_curve: Vec<(u64, f64)>,
     pub paused: bool,
     pub speed: usize,
     curves: Curves,
@@ -224,6 +226,7 @@ impl Worker {
             optimal: None,
             show_optimal: false,
             show_traces: false,
+            optimal_curve: Vec::new(),
             operating: None,
             operate_in: None,
             driver: operate::Driver::Learned,
@@ -243,6 +246,7 @@ impl Worker {
     /// The run's curves start again: no points, no trail, every episode kept.
     fn clear_curves(&mut self) {
         self.curves = Curves::default();
+        self.optimal_curve.clear();
         self.trail.clear();
     }
 

@@ -108,15 +108,39 @@ pub fn marks(s: &Snapshot) -> Vec<Mark> {
 #[must_use]
 pub fn points(s: &Snapshot, window: Window) -> Vec<EpisodePoint> {
     let first_recent = s.recent.first().map_or(u64::MAX, |p| p.episode);
-    let from = match window {
-        Window::All => 0,
-        Window::Last => s.episodes.saturating_sub(LAST) + 1,
-        Window::SinceChange => marks(s).last().map_or(0, |m| m.episode + 1),
-    };
+    let from = window_start(s, window);
     let mut out: Vec<EpisodePoint> =
         s.history.iter().filter(|p| p.episode >= from && p.episode < first_recent).copied().collect();
     out.extend(s.recent.iter().filter(|p| p.episode >= from).copied());
     out
+}
+
+/// The table's error against `Q*` in `window`, as points whose `max_dq` is `max |Q − Q*|`.
+#[must_use]
+pub fn optimal_points(s: &Snapshot, window: Window) -> Vec<EpisodePoint> {
+    let from = window_start(s, window);
+    s.optimal_curve
+        .iter()
+        .filter(|p| p.0 >= from)
+        .map(|&(episode, error)| EpisodePoint {
+            episode,
+            steps: 0,
+            ret: 0.0,
+            max_dq: error,
+            epsilon: 0.0,
+            alpha: 0.0,
+            gamma: 0.0,
+        })
+        .collect()
+}
+
+/// The first episode `window` shows.
+fn window_start(s: &Snapshot, window: Window) -> u64 {
+    match window {
+        Window::All => 0,
+        Window::Last => s.episodes.saturating_sub(LAST) + 1,
+        Window::SinceChange => marks(s).last().map_or(0, |m| m.episode + 1),
+    }
 }
 
 /// The x axis: episodes from `lo` to `hi`, linear or log.

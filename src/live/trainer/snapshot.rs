@@ -115,6 +115,9 @@ pub struct Snapshot {
     /// Q-learning's or SARSA's table against `Q*` (a world where nothing moves, of at most
     /// [`OPTIMAL_CELLS`] cells).
     pub optimal: Option<crate::solve::Against>,
+    /// `max |Q − Q*|` over the run, one point per snapshot that found a new episode finished
+    /// (every episode at a slow pace, a few a second in turbo): (episodes, the error).
+    pub optimal_curve: Vec<(u64, f64)>,
     /// `values` and `greedy` are `Q*`'s (value iteration), not the learned table's.
     pub showing_optimal: bool,
     /// `values` are the eligibility traces `e(s, a)`, not Q (the greedy path is still Q's).
@@ -145,6 +148,24 @@ impl Worker {
 }
 
 impl Worker {
+    /// Adds the table's error against `Q*` now to its curve, once per episode count; thins the
+    /// curve to at most [`super::HISTORY`] points.
+    fn sample_error(&mut self, against: Option<crate::solve::Against>) {
+        let episodes = self.trainer.counters().episodes;
+        let Some(a) = against.filter(|_| episodes > 0 && self.replay.is_none()) else { return };
+        if self.optimal_curve.last().is_some_and(|&(e, _)| e >= episodes) {
+            return;
+        }
+        self.optimal_curve.push((episodes, a.max_error));
+        if self.optimal_curve.len() >= super::HISTORY {
+            let mut k = 0;
+            self.optimal_curve.retain(|_| {
+                k += 1;
+                k % 2 == 1
+            });
+        }
+    }
+
     /// The lesson's notes: the one shown (from 1), their number, and the next one's episode.
     fn notes(&self) -> Option<(usize, usize, Option<u64>)> {
         let noted = |c: &&crate::lesson::Cue| c.note.is_some();
@@ -160,6 +181,7 @@ impl Worker {
             self.notice = (self.notice.0 + 1, said);
         }
         let optimal = self.against_optimal();
+        self.sample_error(optimal);
         let live = &self.trainer;
         let t = self.replay.as_ref().map_or(live, |r| r.trainer());
         let (world, st) = match (&self.replay, &self.operating) {
@@ -236,6 +258,7 @@ impl Worker {
             changes: self.changes.clone(),
             notice: self.notice.clone(),
             optimal,
+            optimal_curve: self.optimal_curve.clone(),
             showing_optimal: star.is_some(),
             showing_traces: traces.is_some(),
             operation: self.operating.as_ref().map(|o| Operation {

@@ -730,3 +730,29 @@ fn driving_by_hand_makes_real_updates_and_replays_as_driven() {
     let third = app.snap.as_ref().and_then(|s| s.step.clone()).expect("a step");
     assert!(third.by_hand && third.action == 3 && third.to == Pos::new(1, 2), "{third:?}");
 }
+
+#[test]
+fn with_q_star_shown_the_panel_is_value_iterations_backup_and_the_chart_its_error() {
+    let params = Params { alpha: 0.3, gamma: 0.9, ..Params::default() };
+    let (mut worker, mut app) = stepped("open", params, 0, 0, 1);
+    // the error's curve: one point per snapshot that finds new episodes
+    for _ in 0..40 {
+        worker.apply(TrainerCmd::Episode);
+        worker.snapshot();
+    }
+    deliver(&mut worker, cmds(app.update(Action::ToggleOptimal)));
+    let mut snap = worker.snapshot();
+    snap.steps_per_sec = 0.0;
+    assert_eq!(snap.optimal_curve.len(), 40, "every episode sampled at this pace");
+    assert!(snap.optimal_curve.windows(2).all(|w| w[0].0 < w[1].0));
+    let last = snap.optimal_curve.last().expect("a point").1;
+    assert_eq!(Some(last), snap.optimal.map(|a| a.max_error), "the curve ends at the Progress panel's number");
+    app.receive(Box::new(snap));
+    app.cursor = Pos::new(13, 15);
+    let t = screen(&app, 120, 40);
+    let shown = text(t.backend().buffer());
+    assert!(shown.contains("Value iteration") && shown.contains("value iteration at (13, 15), γ 0.90"), "{shown}");
+    assert!(shown.contains("→ to (14, 15): −1.00 + 0.90 × "), "{shown}");
+    assert!(shown.contains("Max |Q − Q*| (sampled)"), "{shown}");
+    snap!("../../../snapshots", "value_iteration_panel_open_ep40_120x40", t);
+}

@@ -17,7 +17,7 @@ use crate::tui::view::panels::grouped;
 
 /// The step panel's area (when a step is shown) and the charts' area, in `area`.
 pub(super) fn step_and_charts(app: &App, area: Rect) -> (Option<Rect>, Rect) {
-    if let Some(lines) = operating_lines(app) {
+    if let Some(lines) = operating_lines(app).or_else(|| bellman_lines(app)) {
         let h = step::text_height(&lines, area.width, area.height.saturating_sub(5)).max(4).min(area.height);
         let [panel, rest] = Layout::vertical([Constraint::Length(h), Constraint::Min(0)]).areas(area);
         return (Some(panel), rest);
@@ -57,6 +57,13 @@ pub fn episode_at(app: &App, screen: Rect, col: u16, row: u16) -> Option<u64> {
     Some(episode.clamp(x.lo.max(1.0) as u64, x.hi as u64))
 }
 
+/// With `O` on and `Q*` shown: value iteration's backup at the cursor, in place of the step.
+fn bellman_lines(app: &App) -> Option<Vec<String>> {
+    let s = app.snap.as_ref().filter(|s| app.optimal && s.showing_optimal)?;
+    let world = crate::world::World::new(&app.maze).ok()?;
+    Some(crate::live::bellman::lines(&world, app.cursor, s.params.gamma, &s.values))
+}
+
 /// The operational stage's step panel, when it has made a tick.
 fn operating_lines(app: &App) -> Option<Vec<String>> {
     let o = app.snap.as_ref()?.operation.as_ref()?;
@@ -71,7 +78,9 @@ pub(super) fn chart_panel(app: &App, area: Rect, buf: &mut Buffer) {
         let title = super::keys::hint(keys, &[(Action::Step, "next tick"), (Action::Episode, "whole run")]);
         step::render_text(&lines, &format!("Operating · {}", title.replace(", ", " · ")), panel, buf);
     }
-    if let (Some(panel), Some(st)) = (panel, app.snap.as_ref().and_then(|s| s.step.as_ref())) {
+    if let (Some(panel), Some(lines)) = (panel, bellman_lines(app)) {
+        step::render_text(&lines, "Value iteration · the cursor's cell (arrows move it)", panel, buf);
+    } else if let (Some(panel), Some(st)) = (panel, app.snap.as_ref().and_then(|s| s.step.as_ref())) {
         // the keys that step, from the keymap in force (the replay's when replaying)
         let title = if app.mode == crate::tui::mode::Mode::Replay {
             let keys = app.keymap.of(crate::tui::keymap::KeyMode::Replay);
@@ -94,8 +103,17 @@ pub(super) fn chart_panel(app: &App, area: Rect, buf: &mut Buffer) {
     // all three when there is room, else the first
     let shown = if area.height >= 21 { 3 } else { 1 };
     let areas = Layout::vertical(vec![Constraint::Ratio(1, shown); shown as usize]).split(area);
-    for (&(name, value), &a) in curves.iter().zip(areas.iter()) {
-        curve(app, a, buf, name, value);
+    // with O on and Q* known, the last chart shown is the table's error against it instead
+    let against = app.snap.as_deref().filter(|s| app.optimal && !s.optimal_curve.is_empty());
+    for (k, (&(name, value), &a)) in curves.iter().zip(areas.iter()).enumerate() {
+        match against {
+            // the last chart there is room for (the only one on a small screen)
+            Some(s) if k + 1 == shown as usize => {
+                let series: Series<'_> = ("Max |Q − Q*| (sampled)", |p| p.max_dq, curves::optimal_points);
+                plot_of(app, a, buf, series, &[(s, Color::LightYellow)]);
+            }
+            _ => curve(app, a, buf, name, value),
+        }
     }
 }
 
@@ -138,8 +156,26 @@ pub fn plot(
     value: fn(&crate::live::trainer::EpisodePoint) -> f64,
     runs: &[(&crate::live::trainer::Snapshot, Color)],
 ) {
+    plot_of(app, area, buf, (name, value, curves::points), runs);
+}
+
+/// What a chart draws: its name, the value of a point, and the points of a run in a window.
+pub type Series<'a> = (
+    &'a str,
+    fn(&crate::live::trainer::EpisodePoint) -> f64,
+    fn(&crate::live::trainer::Snapshot, Window) -> Vec<crate::live::trainer::EpisodePoint>,
+);
+
+/// [`plot`] of any series of points (the episodes', or the samples of the error against Q*).
+pub fn plot_of(
+    app: &App,
+    area: Rect,
+    buf: &mut Buffer,
+    (name, value, points_of): Series<'_>,
+    runs: &[(&crate::live::trainer::Snapshot, Color)],
+) {
     let window = app.curve_window;
-    let shown: Vec<_> = runs.iter().map(|r| (curves::points(r.0, window), r.1)).filter(|r| !r.0.is_empty()).collect();
+    let shown: Vec<_> = runs.iter().map(|r| (points_of(r.0, window), r.1)).filter(|r| !r.0.is_empty()).collect();
     let heading = if window == Window::All { name.to_owned() } else { format!("{name} · {}", window.name()) };
     let mut block = title(&heading);
     if shown.is_empty() {
