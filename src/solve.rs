@@ -305,6 +305,27 @@ mod tests {
     }
 
     #[test]
+    fn at_gamma_1_v_star_is_the_goal_less_the_moves_to_it_exactly_on_every_paper_maze() {
+        for name in crate::maze::presets::PAPER {
+            let maze = crate::maze::presets::builtin(name).expect("built in").expect("valid");
+            let w = World::new(&maze).expect("world");
+            let to_goal = crate::plan::distances(&maze, maze.target.start());
+            let far = to_goal.iter().filter(|&&d| d != crate::plan::UNREACHABLE).max().copied().unwrap_or(0);
+            // as many sweeps as the farthest cell is moves away settle every cell that can reach
+            // the target (a walled-in cell cannot: at γ 1 its value falls without end)
+            let s = value_iteration(&w, 1.0, 0.0, far).expect("static");
+            for c in 0..crate::maze::to_u32(w.cells()) {
+                let d = to_goal[c as usize];
+                if d == crate::plan::UNREACHABLE || d == 0 {
+                    continue;
+                }
+                // each move costs 1, the last one pays 100: V* = 100 − d, to the last bit
+                assert_eq!(s.q.max(c as usize), 100.0 - f64::from(d), "{name}, cell {c}");
+            }
+        }
+    }
+
+    #[test]
     fn a_table_stands_against_q_star_cell_by_cell() {
         let w = corridor();
         let s = value_iteration(&w, 0.5, 1e-12, 100).expect("static");

@@ -108,10 +108,12 @@ pub(super) fn parameters(app: &App, area: Rect, buf: &mut Buffer) {
         } else {
             format!("α {:.2}   γ {:.2}{}   {}{slip}", p.alpha, p.gamma, gamma_used(p), epsilon_line(app))
         }),
+        // the living reward (CS188's name for the step's), and the reading it belongs to
         Line::from(format!(
-            "seed {}   rewards {}   {states}",
+            "seed {}  step {} ({})  {states}",
             app.seed,
-            crate::maze::reading::Reading::describe(&app.maze.rewards)
+            format!("{}", app.maze.rewards.step).replace('-', "−"),
+            crate::maze::reading::Reading::of(&app.maze.rewards).map_or("custom rewards", |r| r.name())
         )),
         Line::from(cursor_line(app)),
         Line::from(visits_line(app)),
