@@ -31,7 +31,7 @@ pub fn lines(world: &World, p: Pos, gamma: f64, star: &[[f64; 4]]) -> Vec<String
     };
     let slip = world.slip();
     let mut out = vec![format!(
-        "value iteration at {p}, γ {}: Q*(s, a) = r + γ·V*(next){}",
+        "{p}, γ {}: each move's r + γ·V*(next){}",
         num(gamma),
         if slip > 0.0 { format!(", averaged over the slips ({:.0} %)", slip * 100.0) } else { String::new() }
     )];

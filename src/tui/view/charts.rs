@@ -79,7 +79,7 @@ pub(super) fn chart_panel(app: &App, area: Rect, buf: &mut Buffer) {
         step::render_text(&lines, &format!("Operating · {}", title.replace(", ", " · ")), panel, buf);
     }
     if let (Some(panel), Some(lines)) = (panel, bellman_lines(app)) {
-        step::render_text(&lines, "Value iteration · the cursor's cell (arrows move it)", panel, buf);
+        step::render_text(&lines, "Value iteration at the cursor (arrows move it)", panel, buf);
     } else if let (Some(panel), Some(st)) = (panel, app.snap.as_ref().and_then(|s| s.step.as_ref())) {
         // the keys that step, from the keymap in force (the replay's when replaying)
         let title = if app.mode == crate::tui::mode::Mode::Replay {
