@@ -12,6 +12,7 @@ pub mod input;
 pub mod keymap;
 pub mod mode;
 pub mod runner;
+pub mod svg;
 pub mod sweep_view;
 pub mod term_input;
 pub mod terminal;

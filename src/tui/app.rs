@@ -237,6 +237,10 @@ impl App {
 
     /// Applies an action in the current mode; returns what must happen outside the app.
     pub fn update(&mut self, action: Action) -> Vec<Effect> {
+        if action == Action::SaveScreen {
+            // before the message line changes: the picture is the screen as it is
+            return vec![self.save_screen()];
+        }
         if !matches!(self.mode, Mode::Editor) && !matches!(action, Action::Click(..)) {
             self.message = None;
         }
@@ -271,6 +275,16 @@ impl App {
                 self.message = Some(match result {
                     Ok(()) => format!("saved as a lesson: {} (qmaze tui --lesson {0})", path.display()),
                     Err(e) => format!("could not save the lesson to {}: {e}", path.display()),
+                });
+                vec![]
+            }
+            Outcome::PictureSaved { path, taken, result } => {
+                self.message = Some(match result {
+                    Ok(()) if taken => {
+                        format!("the screen as a picture: {} (the first name was taken)", path.display())
+                    }
+                    Ok(()) => format!("the screen as a picture: {}", path.display()),
+                    Err(e) => format!("could not write {}: {e}", path.display()),
                 });
                 vec![]
             }

@@ -35,6 +35,9 @@ pub enum Effect {
     SaveMaze { path: PathBuf, text: String, overwrite: bool, stamp: Option<Stamp> },
     /// Save a run as a lesson file.
     SaveLesson { path: PathBuf, text: String },
+    /// Write a picture (SVG) under `path`, or under the next free name after it
+    /// (`NAME-2.svg`, …): an existing file is never replaced.
+    SavePicture { path: PathBuf, text: String },
     /// Make random obstacles for the editor (off the screen's thread).
     GenerateMaze(crate::tui::editor::GenerateRequest),
 }
@@ -64,6 +67,8 @@ pub enum Outcome {
     MazeSaved { path: PathBuf, result: Result<Option<Stamp>, SaveError> },
     /// A lesson written, or why not.
     LessonSaved { path: PathBuf, result: Result<(), String> },
+    /// A picture was written (where, and whether that name was taken first), or not.
+    PictureSaved { path: PathBuf, taken: bool, result: Result<(), String> },
     /// The side-by-side pair could not start.
     PairFailed(String),
     /// The editor's random obstacles, made (or `None`: no placement keeps the target reachable).
@@ -106,6 +111,21 @@ pub enum SaveError {
     Failed(String),
 }
 
+/// `path`, or the first of `NAME-2.EXT`, `NAME-3.EXT`, … that nothing is at.
+#[must_use]
+pub fn free_name(path: &Path) -> PathBuf {
+    let taken = |p: &Path| std::fs::symlink_metadata(p).is_ok();
+    if !taken(path) {
+        return path.to_path_buf();
+    }
+    let stem = path.file_stem().map_or_else(String::new, |s| s.to_string_lossy().into_owned());
+    let ext = path.extension().map_or_else(String::new, |e| format!(".{}", e.to_string_lossy()));
+    (2..)
+        .map(|k| path.with_file_name(format!("{stem}-{k}{ext}")))
+        .find(|p| !taken(p))
+        .unwrap_or_else(|| path.to_path_buf())
+}
+
 /// Where the picker looks for maze files.
 pub const MAZES_DIR: &str = "mazes";
 
@@ -132,6 +152,14 @@ pub fn perform_io(effect: &Effect) -> Option<Outcome> {
             path: path.clone(),
             result: crate::qfile::write_atomic(path, text.as_bytes()).map_err(|e| e.to_string()),
         },
+        Effect::SavePicture { path, text } => {
+            let free = free_name(path);
+            Outcome::PictureSaved {
+                taken: &free != path,
+                result: crate::qfile::write_atomic(&free, text.as_bytes()).map_err(|e| e.to_string()),
+                path: free,
+            }
+        }
         Effect::GenerateMaze(r) => Outcome::Generated(
             *r,
             crate::maze::generate::random_obstacles(r.width, r.height, r.count, r.seed).map(Box::new),

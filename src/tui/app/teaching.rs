@@ -19,6 +19,20 @@ impl App {
         std::path::PathBuf::from(format!("{prefix}-{name}-seed{seed}.{ext}"))
     }
 
+    /// `P`: the screen as it is now, drawn again off screen and written as SVG.
+    pub(super) fn save_screen(&self) -> Effect {
+        let area = ratatui::layout::Rect::new(0, 0, self.screen.width, self.screen.height);
+        let mut buf = ratatui::buffer::Buffer::empty(area);
+        ratatui::widgets::Widget::render(self, area, &mut buf);
+        let episodes = self.snap.as_ref().map_or(0, |s| s.episodes);
+        let path = self.file_name("qmaze-screen", self.seed, "svg");
+        let path = path.with_file_name(format!(
+            "{}-ep{episodes}.svg",
+            path.file_stem().map_or_else(String::new, |s| s.to_string_lossy().into_owned())
+        ));
+        Effect::SavePicture { path, text: crate::tui::svg::screen(&buf) }
+    }
+
     /// Opens the side-by-side view of `params`, paused (the live run waits).
     pub fn open_compare(&mut self, params: [Params; 2]) -> Vec<Effect> {
         self.mode = Mode::Compare(Box::new(Compare { params, snap: None }));

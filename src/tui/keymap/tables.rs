@@ -36,8 +36,8 @@ use KeyCode as K;
 const LIVE: &[Def] = &[
     ch(' ', A::TogglePause, "pause / resume", Some("run")),
     ch('.', A::Step, "one step", Some("step")),
-    ch('n', A::Episode, "one episode", Some("episode")),
-    ch('N', A::TenEpisodes, "ten episodes", None),
+    ch('n', A::Episode, "one / ten episodes", Some("episode")),
+    ch('N', A::TenEpisodes, "one / ten episodes", None),
     ch('[', A::Slower, "slower / faster (up to turbo)", Some("slow")),
     ch(']', A::Faster, "slower / faster (up to turbo)", Some("fast")),
     ch('a', A::AlphaDown, "α − / + 0.05", None),
@@ -67,7 +67,8 @@ const LIVE: &[Def] = &[
     ch('O', A::ToggleOptimal, "maze: Q* (value iteration) / Q", None),
     ch('D', A::Drive, "drive the robot by hand", None),
     ch('T', A::ToggleTraces, "maze: traces e(s,a) / Q", None),
-    ch('P', A::TogglePath, "greedy path on/off", None),
+    ch('t', A::TogglePath, "greedy path on/off", None),
+    ch('P', A::SaveScreen, "the screen as an SVG picture", None),
     ch('F', A::TogglePresentation, "presentation: maze only", None),
     ch('Q', A::ToggleFourValues, "four values per cell", None),
     ch('f', A::Follow, "view follows the robot", None),
@@ -109,6 +110,7 @@ const REPLAY: &[Def] = &[
     ch('?', A::Help, "help", Some("help")),
     key(K::Esc, A::Close, "back to live training", Some("live")),
     ch('R', A::Close, "back to live training", None),
+    ch('P', A::SaveScreen, "the screen as an SVG picture", None),
     ch('q', A::Close, "back to live training", None),
 ];
 
@@ -122,7 +124,8 @@ const COMPARE: &[Def] = &[
     ch('r', A::ResetQ, "reset both Q-tables", Some("reset both")),
     ch('H', A::ToggleHeatmap, "heatmap: off/linear/±/rank", None),
     ch('V', A::ToggleArrows, "policy arrows on/off", None),
-    ch('P', A::TogglePath, "greedy path on/off", None),
+    ch('t', A::TogglePath, "greedy path on/off", None),
+    ch('P', A::SaveScreen, "the screen as an SVG picture", None),
     ch('z', A::ToggleZoom, "zoom out / in", None),
     ch('f', A::Follow, "view follows the robots", None),
     ch('W', A::CycleCurveWindow, "curves: all/last/since change", None),
@@ -198,6 +201,7 @@ const EDITOR: &[Def] = &[
     ctrl('y', A::Redo, "redo"),
     ch('S', A::SaveAs, "save as", None),
     ch('T', A::Train, "train on this maze", Some("train")),
+    ch('P', A::SaveScreen, "the screen as an SVG picture", None),
     key(K::Enter, A::Train, "train on this maze", None),
     key(K::Esc, A::Cancel, "drop corner and selection", None),
 ];
@@ -242,6 +246,7 @@ const DRIVE: &[Def] = &[
     ch('?', A::Help, "help", Some("help")),
     key(K::Esc, A::Close, "back to the live screen", Some("live")),
     ch('D', A::Close, "back to the live screen", None),
+    ch('P', A::SaveScreen, "the screen as an SVG picture", None),
     ch('q', A::Close, "back to the live screen", None),
 ];
 

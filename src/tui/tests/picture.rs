@@ -238,3 +238,102 @@ fn a_long_lesson_note_wraps_and_scrolls_at_80x24() {
     let after = text(screen(&app, 80, 24).backend().buffer());
     assert!(!after.contains("First words") && after.contains("Lesson (Tab: more,"), "{after}");
 }
+
+/// Glyphs of an SVG by (x, y) in tenths of a px, with their ink.
+type Glyphs = std::collections::HashMap<(i64, i64), (char, String)>;
+/// Rectangles of an SVG: x, y, width and fill.
+type Rects = Vec<(f64, f64, f64, String)>;
+
+/// The SVG of a screen: its `<text>` glyphs by position, its `<rect>`s, its number of texts.
+fn read_svg(svg: &str) -> (Glyphs, Rects, usize) {
+    let doc = roxmltree::Document::parse(svg).expect("the SVG parses as XML");
+    let (mut glyphs, mut rects, mut texts) = (std::collections::HashMap::new(), Vec::new(), 0);
+    for n in doc.descendants() {
+        match n.tag_name().name() {
+            "text" => {
+                texts += 1;
+                let y: f64 = n.attribute("y").expect("y").parse().expect("number");
+                let xs: Vec<f64> =
+                    n.attribute("x").expect("x").split(' ').map(|v| v.parse().expect("number")).collect();
+                let fill = n.attribute("fill").expect("fill").to_owned();
+                let text: Vec<char> = n.text().unwrap_or_default().chars().collect();
+                assert_eq!(xs.len(), text.len(), "one position per character");
+                for (x, c) in xs.iter().zip(text) {
+                    glyphs.insert(((x * 10.0).round() as i64, (y * 10.0).round() as i64), (c, fill.clone()));
+                }
+            }
+            "rect" if n.attribute("x").is_some() => {
+                let num = |a: &str| n.attribute(a).expect(a).parse::<f64>().expect("number");
+                rects.push((num("x"), num("y"), num("width"), n.attribute("fill").expect("fill").to_owned()));
+            }
+            _ => {}
+        }
+    }
+    (glyphs, rects, texts)
+}
+
+#[test]
+fn the_screen_as_svg_has_the_buffers_glyphs_and_colours_and_a_text_per_run() {
+    use crate::tui::svg::{CELL, colours, inked, screen as svg_of, text_runs};
+    let hex = |(r, g, b): (u8, u8, u8)| format!("#{r:02x}{g:02x}{b:02x}");
+    let app = app_after("open", 30, 1);
+    let t = screen(&app, 120, 40);
+    let buf = t.backend().buffer();
+    let svg = svg_of(buf);
+    let (glyphs, rects, texts) = read_svg(&svg);
+    let runs: usize = (0..buf.area.height).map(|y| text_runs(buf, y).len()).sum();
+    assert_eq!(texts, runs, "one text element per run of one style");
+    let mut checked = 0;
+    for y in 0..buf.area.height {
+        for x in 0..buf.area.width {
+            let cell = &buf[(x, y)];
+            let (bg, ink) = colours(cell);
+            let (px, py) = (f64::from(x) * CELL.0, f64::from(y) * CELL.1);
+            if inked(cell) {
+                let key = ((px * 10.0).round() as i64, ((py + CELL.1 * 0.75) * 10.0).round() as i64);
+                let (c, fill) =
+                    glyphs.get(&key).unwrap_or_else(|| panic!("({x}, {y}) {:?} is in the picture", cell.symbol()));
+                assert_eq!(c.to_string(), cell.symbol(), "({x}, {y})");
+                assert_eq!(fill, &hex(ink), "({x}, {y}) in its ink");
+                checked += 1;
+            }
+            // the background: the rectangle over the cell, or the terminal's own
+            let over = rects.iter().find(|r| (r.1 - py).abs() < 0.01 && r.0 <= px + 0.01 && px < r.0 + r.2 - 0.01);
+            assert_eq!(over.map_or(hex(crate::tui::svg::DEFAULT.0), |r| r.3.clone()), hex(bg), "({x}, {y}) background");
+        }
+    }
+    assert!(checked > 1000, "the screen has text: {checked}");
+    // the heatmap's colours are there: some cell of the maze has a background of its own
+    assert!(rects.len() > 50, "{}", rects.len());
+}
+
+#[test]
+fn a_small_screens_svg_snapshot() {
+    let app = app_after("open", 5, 1);
+    let t = screen(&app, 80, 24);
+    insta::with_settings!({ snapshot_path => "../../../snapshots", prepend_module_to_snapshot => false }, {
+        insta::assert_snapshot!("svg_open_ep5_80x24", crate::tui::svg::screen(t.backend().buffer()));
+    });
+}
+
+#[test]
+fn p_writes_the_screen_to_a_new_file_and_never_replaces_one() {
+    let dir = tempfile::tempdir().expect("dir");
+    let mut app = app_after("open", 3, 1);
+    app.screen = ratatui::layout::Size::new(80, 24);
+    let effects = app.update(Action::SaveScreen);
+    let [Effect::SavePicture { path, text }] = effects.as_slice() else { panic!("{effects:?}") };
+    assert_eq!(path.to_str(), Some("qmaze-screen-open-seed1-ep3.svg"));
+    assert!(text.starts_with("<svg ") && text.contains("qmaze"));
+    // run in a folder where the name is taken: the picture goes under the next free name
+    let taken = dir.path().join("qmaze-screen-open-seed1-ep3.svg");
+    std::fs::write(&taken, "mine").expect("write");
+    let effect = Effect::SavePicture { path: taken.clone(), text: text.clone() };
+    let outcome = crate::tui::effect::perform_io(&effect).expect("a file effect");
+    app.outcome(outcome);
+    assert_eq!(std::fs::read_to_string(&taken).expect("read"), "mine", "the old file is untouched");
+    let again = dir.path().join("qmaze-screen-open-seed1-ep3-2.svg");
+    assert_eq!(std::fs::read_to_string(&again).expect("the new one"), *text);
+    let said = app.message.clone().unwrap_or_default();
+    assert!(said.contains("ep3-2.svg") && said.contains("the first name was taken"), "{said}");
+}
