@@ -13,6 +13,7 @@ pub mod edit;
 pub mod generate;
 pub mod operate;
 pub mod paper;
+pub mod render;
 pub mod solve;
 pub mod svg;
 pub mod sweep;
@@ -61,6 +62,8 @@ pub enum Command {
     Generate(generate::GenerateArgs),
     /// Value iteration on the maze's model: V*, the optimal policy, the sweeps it took.
     Solve(solve::SolveArgs),
+    /// A learned policy as an SVG figure: the heatmap with its colour bar, the arrows, the path.
+    Render(render::RenderArgs),
     /// List the built-in mazes.
     Mazes,
 }
@@ -341,6 +344,7 @@ pub fn run(cli: Cli) -> ExitCode {
         Some(Command::Operate(a)) => operate::run(&a),
         Some(Command::Generate(a)) => generate::run(&a),
         Some(Command::Solve(a)) => solve::run(&a),
+        Some(Command::Render(a)) => render::run(&a),
         Some(Command::Sweep(a)) => sweep::run(&a),
         Some(Command::Paper(a)) => paper::run(&a),
         Some(Command::Mazes) => {

@@ -36,6 +36,25 @@ pub fn outcome(world: &World, cell: u32, m: usize) -> (f64, u32, bool) {
     (reward, to, reached || ends)
 }
 
+/// The greedy path of `q` from the start of `world` (a static one), if it reaches the target
+/// within as many moves as there are cells.
+#[must_use]
+pub fn greedy_path(world: &World, q: &QTable) -> Option<Vec<Pos>> {
+    let mut cell = world.start();
+    let mut path = vec![world.pos(cell)];
+    for _ in 0..world.cells() {
+        cell = world.next(cell, q.best(cell as usize));
+        path.push(world.pos(cell));
+        if cell == world.target_start() {
+            return Some(path);
+        }
+        if world.kind_of(cell).1 {
+            return None;
+        }
+    }
+    None
+}
+
 /// Whether `cell` has no value to work out: a wall, the target, or a cell that ends the episode.
 fn settled(world: &World, cell: u32) -> bool {
     world.maze().is_wall(world.pos(cell)) || cell == world.target_start() || world.kind_of(cell).1
@@ -133,19 +152,7 @@ impl Solution {
     /// within as many moves as the grid has cells.
     #[must_use]
     pub fn greedy_path(&self, world: &World) -> Option<Vec<Pos>> {
-        let mut cell = world.start();
-        let mut path = vec![world.pos(cell)];
-        for _ in 0..world.cells() {
-            cell = world.next(cell, self.q.best(cell as usize));
-            path.push(world.pos(cell));
-            if cell == world.target_start() {
-                return Some(path);
-            }
-            if world.kind_of(cell).1 {
-                return None;
-            }
-        }
-        None
+        greedy_path(world, &self.q)
     }
 
     /// The policy as rows of text: an arrow per free cell, `#` for a wall, `G` for the target.

@@ -862,3 +862,53 @@ fn check_plays_a_lesson_and_names_a_claim_that_does_not_hold() {
     assert_eq!(o.status.code(), Some(2));
     assert!(text(&o.stdout).contains("wrong.toml:5:"), "{}", text(&o.stdout));
 }
+
+/// The `(cell, move)` of every arrow of a `render` figure.
+fn arrows_of(svg: &str) -> Vec<((u32, u32), usize)> {
+    let doc = roxmltree::Document::parse(svg).expect("the figure parses as XML");
+    doc.descendants()
+        .filter(|n| n.attribute("class") == Some("arrow"))
+        .map(|n| {
+            let (x, y) = n.attribute("data-cell").and_then(|c| c.split_once(',')).expect("data-cell");
+            let m = n.attribute("data-move").and_then(|m| m.parse().ok()).expect("data-move");
+            ((x.parse().expect("x"), y.parse().expect("y")), m)
+        })
+        .collect()
+}
+
+#[test]
+fn render_draws_the_greedy_policy_of_the_table_and_the_same_picture_for_the_same_seed() {
+    let dir = tempfile::tempdir().expect("dir");
+    let (q, fig, again) = (dir.path().join("run.q"), dir.path().join("fig.svg"), dir.path().join("again.svg"));
+    let path = |p: &std::path::Path| p.to_str().expect("utf-8").to_owned();
+    let o = qmaze(&["train", "--maze", "close", "--seed", "3", "--save-q", &path(&q), "--render", &path(&fig)]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    assert!(text(&o.stdout).contains("figure written to"), "{}", text(&o.stdout));
+    let o = qmaze(&["render", "--maze", "close", "--q", &path(&q), "--out", &path(&again), "--title", "x"]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    let (first, second) =
+        (std::fs::read_to_string(&fig).expect("fig"), std::fs::read_to_string(&again).expect("again"));
+    // the arrows equal the greedy policy of the table, cell by cell
+    let maze = qmaze::maze::presets::builtin("close").expect("built in").expect("valid");
+    let world = qmaze::world::World::new(&maze).expect("world");
+    let table = qmaze::qfile::load(&q, &world).expect("the table");
+    let arrows = arrows_of(&first);
+    assert!(arrows.len() > 100, "{}", arrows.len());
+    for ((x, y), m) in &arrows {
+        let cell = maze.index(qmaze::maze::Pos::new(*x, *y));
+        assert_eq!(*m, table.best(cell), "({x}, {y})");
+    }
+    assert_eq!(arrows_of(&second), arrows, "render draws what train --render drew");
+    assert!(first.contains(r#"class="path""#), "the greedy path, converged");
+    // the same seed, the same picture
+    let o = qmaze(&["train", "--maze", "close", "--seed", "3", "--render", &path(&again)]);
+    assert!(text(&o.stdout).contains("(it replaced the file that was there)"), "{}", text(&o.stdout));
+    assert_eq!(std::fs::read_to_string(&again).expect("again"), first);
+    // four values a cell
+    let o = qmaze(&["render", "--maze", "close", "--q", &path(&q), "--out", &path(&fig), "--four-values"]);
+    assert_eq!(o.status.code(), Some(0));
+    let four = std::fs::read_to_string(&fig).expect("fig");
+    let free = (0..maze.cells()).filter(|&i| !maze.is_wall(maze.pos(i)) && maze.pos(i) != maze.target.start()).count();
+    assert_eq!(four.matches(r#"class="value""#).count(), 4 * free, "four values on every free cell");
+    assert!(!four.contains(r#"class="arrow""#));
+}

@@ -8,6 +8,7 @@ use qmaze::palette;
 
 pub mod chart;
 pub mod maze;
+pub mod policy;
 
 /// Each cell's colour: fewer episodes are lighter; `None` did not converge.
 #[must_use]

@@ -28,6 +28,12 @@ pub struct TrainArgs {
     /// Save the learned Q-table to this file (for `qmaze operate`).
     #[arg(long, value_name = "FILE")]
     pub save_q: Option<PathBuf>,
+    /// Draw the learned policy as an SVG figure in this file (as `qmaze render`).
+    #[arg(long, value_name = "FILE")]
+    pub render: Option<PathBuf>,
+    /// With --render: CS188's four values a cell instead of the arrows.
+    #[arg(long, requires = "render")]
+    pub four_values: bool,
 }
 
 /// The exit code of a run interrupted by a signal (as a shell reports SIGINT).
@@ -47,7 +53,7 @@ pub fn run(args: &TrainArgs) -> anyhow::Result<ExitCode> {
     if let Some(path) = &args.save_q {
         qfile::check_writable(path).with_context(|| format!("cannot save the Q-table to {}", path.display()))?;
     }
-    if let Some(path) = &args.curve_csv {
+    for path in [&args.curve_csv, &args.render].into_iter().flatten() {
         qfile::check_writable(path).with_context(|| format!("cannot write {}", path.display()))?;
     }
     let mut trainer = Trainer::new(&maze, params, args.learn.seed)?;
@@ -85,6 +91,21 @@ pub fn run(args: &TrainArgs) -> anyhow::Result<ExitCode> {
     if let Some(path) = &args.save_q {
         qfile::save(path, trainer.world(), trainer.q()).context("cannot save the Q-table")?;
     }
+    let mut figure = String::new();
+    if let Some(path) = &args.render {
+        let p = trainer.params();
+        let title = format!(
+            "{} · {} · α {} γ {} ε {} · seed {} · {} episodes",
+            trainer.world().maze().name,
+            p.algorithm.title(),
+            p.alpha,
+            p.gamma,
+            p.epsilon.start,
+            args.learn.seed,
+            report.episodes
+        );
+        figure = super::render::write_figure(path, &title, trainer.world(), trainer.q(), args.four_values)?;
+    }
     if args.json {
         out!("{}\n", serde_json::to_string(&report)?);
     } else {
@@ -92,6 +113,7 @@ pub fn run(args: &TrainArgs) -> anyhow::Result<ExitCode> {
         if let Some(path) = &args.save_q {
             out!("Q-table saved to {}\n", path.display());
         }
+        out!("{figure}");
     }
     Ok(ExitCode::SUCCESS)
 }
