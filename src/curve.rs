@@ -2,6 +2,8 @@
 //! alpha,gamma`. Numbers are written in Rust's shortest form that reads back to the same
 //! `f64`, so a file parses back to exactly the numbers of the run.
 
+pub mod plot;
+
 use std::io::Write;
 
 use crate::learn::Params;

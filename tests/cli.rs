@@ -912,3 +912,21 @@ fn render_draws_the_greedy_policy_of_the_table_and_the_same_picture_for_the_same
     assert_eq!(four.matches(r#"class="value""#).count(), 4 * free, "four values on every free cell");
     assert!(!four.contains(r#"class="arrow""#));
 }
+
+#[test]
+fn train_plot_draws_the_csvs_rows() {
+    let dir = tempfile::tempdir().expect("dir");
+    let (csv, plot) = (dir.path().join("c.csv"), dir.path().join("c.svg"));
+    let p = |p: &std::path::Path| p.to_str().expect("utf-8").to_owned();
+    let o = qmaze(&["train", "--maze", "open", "--curve-csv", &p(&csv), "--plot", &p(&plot)]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    assert!(text(&o.stdout).contains("curves written to"), "{}", text(&o.stdout));
+    let rows = qmaze::curve::parse(&std::fs::read_to_string(&csv).expect("csv")).expect("parses");
+    let svg = std::fs::read_to_string(&plot).expect("svg");
+    let doc = roxmltree::Document::parse(&svg).expect("XML");
+    let curves: Vec<_> = doc.descendants().filter(|n| n.attribute("class") == Some("curve")).collect();
+    assert_eq!(curves.len(), 3, "steps, return, max |ΔQ|");
+    for c in curves {
+        assert_eq!(c.attribute("points").expect("points").split(' ').count(), rows.len(), "a point a row");
+    }
+}

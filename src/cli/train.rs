@@ -31,6 +31,10 @@ pub struct TrainArgs {
     /// Draw the learned policy as an SVG figure in this file (as `qmaze render`).
     #[arg(long, value_name = "FILE")]
     pub render: Option<PathBuf>,
+    /// Draw the learning curves (steps, return, max |ΔQ| per episode, the same rows as the CSV)
+    /// as an SVG figure in this file.
+    #[arg(long, value_name = "FILE")]
+    pub plot: Option<PathBuf>,
     /// With --render: CS188's four values a cell instead of the arrows.
     #[arg(long, requires = "render")]
     pub four_values: bool,
@@ -53,11 +57,18 @@ pub fn run(args: &TrainArgs) -> anyhow::Result<ExitCode> {
     if let Some(path) = &args.save_q {
         qfile::check_writable(path).with_context(|| format!("cannot save the Q-table to {}", path.display()))?;
     }
-    for path in [&args.curve_csv, &args.render].into_iter().flatten() {
+    for path in [&args.curve_csv, &args.render, &args.plot].into_iter().flatten() {
         qfile::check_writable(path).with_context(|| format!("cannot write {}", path.display()))?;
     }
     let mut trainer = Trainer::new(&maze, params, args.learn.seed)?;
+    // the rows of the curves, kept for the figure when one is asked for
+    let mut rows: Vec<qmaze::curve::Row> = Vec::new();
+    let keep = args.plot.is_some();
     let report = match &args.curve_csv {
+        None if keep => trainer.train_each(|s, p| {
+            rows.push(qmaze::curve::Row::of(s, p));
+            true
+        }),
         None => trainer.train(),
         Some(path) => {
             // streamed as the episodes run, into a file aside that is renamed at the end; an
@@ -74,7 +85,11 @@ pub fn run(args: &TrainArgs) -> anyhow::Result<ExitCode> {
                     if interrupted.load(std::sync::atomic::Ordering::Relaxed) {
                         written = Err(std::io::Error::from(std::io::ErrorKind::Interrupted));
                     } else if written.is_ok() {
-                        written = qmaze::curve::write_row(f, &qmaze::curve::Row::of(s, p));
+                        let row = qmaze::curve::Row::of(s, p);
+                        written = qmaze::curve::write_row(f, &row);
+                        if keep {
+                            rows.push(row);
+                        }
                     }
                     written.is_ok()
                 }));
@@ -92,6 +107,19 @@ pub fn run(args: &TrainArgs) -> anyhow::Result<ExitCode> {
         qfile::save(path, trainer.world(), trainer.q()).context("cannot save the Q-table")?;
     }
     let mut figure = String::new();
+    if let Some(path) = &args.plot {
+        let p = trainer.params();
+        let title = format!(
+            "{} · {} · α {} γ {} ε {} · seed {}",
+            trainer.world().maze().name,
+            p.algorithm.title(),
+            p.alpha,
+            p.gamma,
+            p.epsilon.start,
+            args.learn.seed
+        );
+        figure.push_str(&super::render::write_svg(path, "curves", &qmaze::curve::plot::svg(&title, &rows))?);
+    }
     if let Some(path) = &args.render {
         let p = trainer.params();
         let title = format!(
@@ -104,7 +132,7 @@ pub fn run(args: &TrainArgs) -> anyhow::Result<ExitCode> {
             args.learn.seed,
             report.episodes
         );
-        figure = super::render::write_figure(path, &title, trainer.world(), trainer.q(), args.four_values)?;
+        figure.push_str(&super::render::write_figure(path, &title, trainer.world(), trainer.q(), args.four_values)?);
     }
     if args.json {
         out!("{}\n", serde_json::to_string(&report)?);

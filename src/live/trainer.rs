@@ -147,6 +147,24 @@ impl Curves {
     }
 }
 
+/// `rows` as CSV at `path` and as a figure titled `title` beside it (`.svg`), each through the
+/// atomic writer.
+fn save_with_figure(path: &std::path::Path, title: &str, rows: Vec<EpisodePoint>) -> std::io::Result<()> {
+    let figure = crate::curve::plot::svg(title, &rows);
+    crate::curve::save(path, rows)?;
+    crate::qfile::write_atomic(&figure_path(path), figure.as_bytes())
+}
+
+/// Where the figure of the curves exported to `path` goes: beside it, `.svg` for its extension.
+#[must_use]
+pub fn figure_path(path: &std::path::Path) -> std::path::PathBuf {
+    if path.extension().is_some_and(|e| e == "svg") {
+        path.with_extension("curves.svg")
+    } else {
+        path.with_extension("svg")
+    }
+}
+
 /// The trainer's end of things, owned by its thread.
 pub struct Worker {
     maze: Maze,
@@ -281,18 +299,21 @@ impl Worker {
     }
 
     /// Writes the episode log to `path`: every episode of the run, recomputed from its log
-    /// (runs of up to [`EXPORT_RECOMPUTE_STEPS`] steps), else the curves as drawn.
+    /// (runs of up to [`EXPORT_RECOMPUTE_STEPS`] steps), else the curves as drawn; and the
+    /// curves as a figure beside it (the same name, `.svg`).
     fn export(&mut self, path: std::path::PathBuf) {
         let said = |result: std::io::Result<()>, what: String, path: &std::path::Path| match result {
-            Ok(()) => format!("{what} written to {}", path.display()),
+            Ok(()) => format!("{what} written to {}, drawn in {}", path.display(), figure_path(path).display()),
             Err(e) => format!("could not write {}: {e}", path.display()),
         };
         let episodes = self.trainer.counters().episodes;
+        let title =
+            format!("{} · {} · seed {}", self.maze.name, self.trainer.params().algorithm.title(), self.trainer.seed());
         if episodes > EXPORT_EVERY_EPISODE {
-            let n = self.curves.history.len();
-            let result = crate::curve::save(&path, self.curves.history.iter().copied());
-            let what = format!("{n} episodes (the curves as drawn, thinned evenly: the run has over a million),");
-            self.notice = (self.notice.0 + 1, said(result, what, &path));
+            let rows = self.curves.history.clone();
+            let what =
+                format!("{} episodes (the curves as drawn, thinned evenly: the run has over a million),", rows.len());
+            self.notice = (self.notice.0 + 1, said(save_with_figure(&path, &title, rows), what, &path));
             return;
         }
         // recomputed on a thread of its own, so training goes on; it says when it is done
@@ -301,7 +322,7 @@ impl Worker {
             let mut rows = Vec::with_capacity(usize::try_from(episodes).unwrap_or(0));
             log.episodes(episodes, |s, p| rows.push(crate::curve::Row::of(s, p)));
             let n = rows.len();
-            let _ = done.send(said(crate::curve::save(&path, rows), format!("{n} episodes, every one,"), &path));
+            let _ = done.send(said(save_with_figure(&path, &title, rows), format!("{n} episodes, every one,"), &path));
         });
         match spawned {
             Ok(_) => self.exporting += 1,

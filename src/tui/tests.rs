@@ -382,7 +382,13 @@ fn x_exports_every_episode_as_csv_that_parses_back() {
     });
     assert_eq!(rows, headless);
     assert_eq!((rows[2999].alpha, rows[3000].alpha), (0.5, 0.55));
+    // and drawn beside it, with the change of α marked where it was made
+    let figure = crate::live::trainer::figure_path(&file);
+    assert!(msg.contains(&format!("drawn in {}", figure.display())), "{msg}");
+    let svg = std::fs::read_to_string(&figure).expect("the figure");
+    assert!(svg.contains("α 0.50 → 0.55 at 3001") && svg.matches(r#"class="curve""#).count() == 3, "{svg}");
     let _ = std::fs::remove_file(file);
+    let _ = std::fs::remove_file(figure);
 }
 
 #[test]
