@@ -10,8 +10,11 @@ use super::Row;
 /// The figure's width, a panel's height, the margins (left, top of a panel).
 const SIZE: (f64, f64, f64, f64) = (760.0, 170.0, 64.0, 28.0);
 
-/// The panels: title and value.
-const PANELS: [(&str, fn(&Row) -> f64); 3] = [
+/// A panel: its title and the value of a row it draws.
+type Panel = (&'static str, fn(&Row) -> f64);
+
+/// The panels.
+const PANELS: [Panel; 3] = [
     ("Steps per episode", |r| r.steps as f64),
     ("Return per episode", |r| r.ret),
     ("Max |ΔQ| per episode", |r| r.max_dq),
