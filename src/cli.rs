@@ -14,6 +14,7 @@ pub mod generate;
 pub mod operate;
 pub mod paper;
 pub mod render;
+pub mod replay;
 pub mod solve;
 pub mod svg;
 pub mod sweep;
@@ -64,6 +65,8 @@ pub enum Command {
     Solve(solve::SolveArgs),
     /// A learned policy as an SVG figure: the heatmap with its colour bar, the arrows, the path.
     Render(render::RenderArgs),
+    /// An episode of a run as a recording, a frame a step: asciicast (.cast) or animated SVG.
+    Replay(replay::ReplayArgs),
     /// List the built-in mazes.
     Mazes,
 }
@@ -345,6 +348,7 @@ pub fn run(cli: Cli) -> ExitCode {
         Some(Command::Generate(a)) => generate::run(&a),
         Some(Command::Solve(a)) => solve::run(&a),
         Some(Command::Render(a)) => render::run(&a),
+        Some(Command::Replay(a)) => replay::run(&a),
         Some(Command::Sweep(a)) => sweep::run(&a),
         Some(Command::Paper(a)) => paper::run(&a),
         Some(Command::Mazes) => {

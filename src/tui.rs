@@ -11,6 +11,7 @@ pub mod effect;
 pub mod input;
 pub mod keymap;
 pub mod mode;
+pub mod recording;
 pub mod runner;
 pub mod svg;
 pub mod sweep_view;

@@ -39,8 +39,8 @@ pub fn write_figure(out: &Path, title: &str, world: &World, q: &QTable, four_val
     write_svg(out, "figure", &crate::cli::svg::policy::policy(title, world, q, four_values))
 }
 
-/// Writes `svg` to `out` through the atomic writer; `WHAT written to OUT`, and whether it
-/// replaced a file that was there.
+/// Writes `svg` (or any text) to `out` through the atomic writer; `WHAT written to OUT`, and
+/// whether it replaced a file that was there.
 ///
 /// # Errors
 /// The file cannot be written (an old one is then untouched).

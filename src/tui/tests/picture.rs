@@ -337,3 +337,58 @@ fn p_writes_the_screen_to_a_new_file_and_never_replaces_one() {
     let said = app.message.clone().unwrap_or_default();
     assert!(said.contains("ep3-2.svg") && said.contains("the first name was taken"), "{said}");
 }
+
+#[test]
+fn an_episode_as_a_cast_plays_back_to_the_replays_last_screen_one_frame_a_step() {
+    use crate::tui::recording::{animated_svg, cast, frames};
+    let maze = presets::builtin("cliff").expect("built in").expect("valid");
+    let params = Params::default();
+    let shots = frames(&maze, params, 1, 60, (100, 30)).expect("frames");
+    // the episode's steps, headless: one frame each
+    let mut t = crate::train::Trainer::new(&maze, params, 1).expect("world");
+    for _ in 0..59 {
+        t.run_episode();
+    }
+    assert_eq!(shots.len() as u64, t.run_episode().steps, "one frame a step");
+    let text = cast(&shots, 8.0, "cliff, episode 60");
+    let mut lines = text.lines();
+    let header: serde_json::Value = serde_json::from_str(lines.next().expect("a header")).expect("JSON");
+    assert_eq!(
+        (header["version"].as_u64(), header["width"].as_u64(), header["height"].as_u64()),
+        (Some(2), Some(100), Some(30))
+    );
+    let nz = |n: u16| std::num::NonZeroU16::new(n).expect("non-zero");
+    let mut parser = vt100::Parser::new(nz(30), nz(100), 0);
+    let mut events = 0;
+    let mut last_time = -1.0;
+    for l in lines {
+        let e: serde_json::Value = serde_json::from_str(l).expect("an event line");
+        let (time, kind, data) = (e[0].as_f64().expect("time"), e[1].as_str(), e[2].as_str().expect("data"));
+        assert!(time > last_time && kind == Some("o"), "{l:.80}");
+        last_time = time;
+        parser.process(data.as_bytes());
+        events += 1;
+    }
+    assert_eq!(events, shots.len());
+    // what a terminal shows after playing it is the replay's last screen, cell by cell
+    let last = shots.last().expect("a frame");
+    let screen = parser.screen();
+    for y in 0..30u16 {
+        for x in 0..100u16 {
+            let want = match last[(x, y)].symbol() {
+                "" => continue,
+                "█" => " ",
+                s => s,
+            };
+            let got = screen.cell(y, x).map(|c| c.contents().to_owned()).unwrap_or_default();
+            let got = if got.is_empty() { " ".to_owned() } else { got };
+            assert_eq!(got, want, "({x}, {y})");
+        }
+    }
+    let top: String = (0..100u16).map(|x| last[(x, 0)].symbol().to_owned()).collect();
+    assert!(top.contains("REPLAY"), "the replay's own screen: {top}");
+    // the animated SVG: a frame each, and it parses
+    let svg = animated_svg(&shots, 8.0);
+    roxmltree::Document::parse(&svg).expect("XML");
+    assert_eq!(svg.matches(r#"class="frame""#).count(), shots.len());
+}
