@@ -392,3 +392,78 @@ fn an_episode_as_a_cast_plays_back_to_the_replays_last_screen_one_frame_a_step()
     roxmltree::Document::parse(&svg).expect("XML");
     assert_eq!(svg.matches(r#"class="frame""#).count(), shots.len());
 }
+
+/// The README's pictures: the screens as SVG, made by qmaze itself, kept in
+/// `snapshots/readme/`. When a screen changes this fails; `QMAZE_PICTURES=write cargo test
+/// readme_pictures` draws them again (and the diff shows what changed).
+#[test]
+fn readme_pictures_are_the_screens_as_they_are() {
+    use crate::live::pair::Pair;
+    use crate::live::trainer::Runner as _;
+    let mut pictures: Vec<(&str, String)> = Vec::new();
+    // the live screen, paused on a step, with the step panel
+    let maze = presets::builtin("open").expect("built in").expect("valid");
+    let params = Params { alpha: 0.3, gamma: 0.8, ..Params::default() };
+    let mut worker = Worker::new(maze.clone(), params, 1).expect("world");
+    for _ in 0..60 {
+        worker.apply(TrainerCmd::Episode);
+    }
+    for _ in 0..4 {
+        worker.apply(TrainerCmd::Step);
+    }
+    let mut snap = worker.snapshot();
+    snap.steps_per_sec = 0.0;
+    let mut app = App::new(maze.clone(), params, 1, COLOR);
+    app.receive(Box::new(snap));
+    pictures.push(("live-step-panel", crate::tui::svg::screen(screen(&app, 120, 40).backend().buffer())));
+    // Q* beside it: value iteration's panel and the error's curve
+    app.optimal = true;
+    worker.apply(TrainerCmd::ShowOptimal(true));
+    let mut snap = worker.snapshot();
+    snap.steps_per_sec = 0.0;
+    app.receive(Box::new(snap));
+    app.cursor = Pos::new(12, 14);
+    pictures.push(("live-q-star", crate::tui::svg::screen(screen(&app, 120, 40).backend().buffer())));
+    // side by side
+    let mut app = App::new(maze.clone(), Params::default(), 1, COLOR);
+    app.update(Action::Compare);
+    let Mode::Compare(c) = &app.mode else { panic!("open") };
+    let mut pair = Pair::new(&maze, c.params, 1).expect("pair");
+    for _ in 0..20 {
+        pair.apply(TrainerCmd::Episode);
+    }
+    let mut snap = pair.snapshot();
+    snap.reports = None;
+    for s in &mut snap.sides {
+        s.steps_per_sec = 0.0;
+    }
+    app.receive_pair(Box::new(snap));
+    pictures.push(("side-by-side", crate::tui::svg::screen(screen(&app, 120, 40).backend().buffer())));
+    // the editor
+    let cliff = presets::builtin("moving-obstacles").expect("built in").expect("valid");
+    let mut ed =
+        crate::tui::editor::Editor::new(cliff, Some(std::path::PathBuf::from("mazes/moving-obstacles.toml")), true);
+    ed.selected = Some(0);
+    let mut app = App::new(ed.maze.clone(), Params::default(), 1, COLOR);
+    app.editor = Some(ed);
+    app.mode = Mode::Editor;
+    pictures.push(("editor", crate::tui::svg::screen(screen(&app, 120, 40).backend().buffer())));
+    let dir = std::path::Path::new("snapshots/readme");
+    let write = std::env::var_os("QMAZE_PICTURES").is_some_and(|v| v == "write");
+    let readme = include_str!("../../../README.md");
+    for (name, svg) in pictures {
+        let file = dir.join(format!("{name}.svg"));
+        assert!(readme.contains(&format!("snapshots/readme/{name}.svg")), "the README shows {name}");
+        if write {
+            std::fs::create_dir_all(dir).expect("dir");
+            std::fs::write(&file, &svg).expect("write");
+        } else {
+            let kept = std::fs::read_to_string(&file).unwrap_or_default();
+            assert!(
+                kept == svg,
+                "{} is not the screen as it is: QMAZE_PICTURES=write cargo test readme_pictures",
+                file.display()
+            );
+        }
+    }
+}
