@@ -107,31 +107,22 @@ pub fn run(args: &TrainArgs) -> anyhow::Result<ExitCode> {
         qfile::save(path, trainer.world(), trainer.q()).context("cannot save the Q-table")?;
     }
     let mut figure = String::new();
+    // the figures' title: the run, its learner and rates, its length
+    let p = trainer.params();
+    let title = format!(
+        "{} · {} · α {} γ {} ε {} · seed {} · {} episodes",
+        trainer.world().maze().name,
+        p.algorithm.title(),
+        p.alpha,
+        p.gamma,
+        p.epsilon.start,
+        args.learn.seed,
+        report.episodes
+    );
     if let Some(path) = &args.plot {
-        let p = trainer.params();
-        let title = format!(
-            "{} · {} · α {} γ {} ε {} · seed {}",
-            trainer.world().maze().name,
-            p.algorithm.title(),
-            p.alpha,
-            p.gamma,
-            p.epsilon.start,
-            args.learn.seed
-        );
         figure.push_str(&super::render::write_svg(path, "curves", &qmaze::curve::plot::svg(&title, &rows))?);
     }
     if let Some(path) = &args.render {
-        let p = trainer.params();
-        let title = format!(
-            "{} · {} · α {} γ {} ε {} · seed {} · {} episodes",
-            trainer.world().maze().name,
-            p.algorithm.title(),
-            p.alpha,
-            p.gamma,
-            p.epsilon.start,
-            args.learn.seed,
-            report.episodes
-        );
         figure.push_str(&super::render::write_figure(path, &title, trainer.world(), trainer.q(), args.four_values)?);
     }
     if args.json {

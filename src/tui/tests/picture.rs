@@ -190,8 +190,9 @@ fn screens_at_three_sizes() {
 }
 
 /// The side-by-side view at three sizes: both whole mazes, zoomed out where they must be.
-#[test]
-fn side_by_side_at_three_sizes() {
+/// The side-by-side view of plain and improved Q-learning on open, seed 1, after 20 episodes
+/// (the headless summary left out: its wall times depend on the machine).
+fn side_by_side_after_20() -> App {
     use crate::live::pair::Pair;
     use crate::live::trainer::Runner as _;
     let maze = presets::builtin("open").expect("built in").expect("valid");
@@ -203,11 +204,17 @@ fn side_by_side_at_three_sizes() {
         pair.apply(TrainerCmd::Episode);
     }
     let mut snap = pair.snapshot();
-    snap.reports = None; // the headless summary's wall times depend on the machine
+    snap.reports = None;
     for s in &mut snap.sides {
         s.steps_per_sec = 0.0;
     }
     app.receive_pair(Box::new(snap));
+    app
+}
+
+#[test]
+fn side_by_side_at_three_sizes() {
+    let app = side_by_side_after_20();
     for (w, h) in SIZES {
         let t = screen(&app, w, h);
         let shown = text(t.backend().buffer());
@@ -398,8 +405,6 @@ fn an_episode_as_a_cast_plays_back_to_the_replays_last_screen_one_frame_a_step()
 /// readme_pictures` draws them again (and the diff shows what changed).
 #[test]
 fn readme_pictures_are_the_screens_as_they_are() {
-    use crate::live::pair::Pair;
-    use crate::live::trainer::Runner as _;
     let mut pictures: Vec<(&str, String)> = Vec::new();
     // the live screen, paused on a step, with the step panel
     let maze = presets::builtin("open").expect("built in").expect("valid");
@@ -425,19 +430,7 @@ fn readme_pictures_are_the_screens_as_they_are() {
     app.cursor = Pos::new(12, 14);
     pictures.push(("live-q-star", crate::tui::svg::screen(screen(&app, 120, 40).backend().buffer())));
     // side by side
-    let mut app = App::new(maze.clone(), Params::default(), 1, COLOR);
-    app.update(Action::Compare);
-    let Mode::Compare(c) = &app.mode else { panic!("open") };
-    let mut pair = Pair::new(&maze, c.params, 1).expect("pair");
-    for _ in 0..20 {
-        pair.apply(TrainerCmd::Episode);
-    }
-    let mut snap = pair.snapshot();
-    snap.reports = None;
-    for s in &mut snap.sides {
-        s.steps_per_sec = 0.0;
-    }
-    app.receive_pair(Box::new(snap));
+    let app = side_by_side_after_20();
     pictures.push(("side-by-side", crate::tui::svg::screen(screen(&app, 120, 40).backend().buffer())));
     // the editor
     let cliff = presets::builtin("moving-obstacles").expect("built in").expect("valid");
