@@ -177,11 +177,12 @@ pub fn screen(buf: &Buffer) -> String {
             let (ink, bold, italic, underline) = text_style(&buf[(start, y)]);
             let (mut xs, mut text) = (Vec::new(), String::new());
             for k in start..end {
-                // only glyphs: every one has its own x, so blanks need not be written
-                if !inked(&buf[(k, y)]) {
+                // the glyphs and the spaces between them (so the text reads and copies as it
+                // shows); not a wide character's blank half, nor a solid block (a rectangle)
+                let s = buf[(k, y)].symbol();
+                if s.is_empty() || solid(&buf[(k, y)]) {
                     continue;
                 }
-                let s = buf[(k, y)].symbol();
                 // one position per character: a cell's symbol is one grapheme, mostly one char
                 for c in s.chars() {
                     xs.push(format!("{:.1}", f64::from(k - area.x) * CELL.0));

@@ -78,6 +78,15 @@ pub(super) fn settle(app: &mut App, mut effects: Vec<Effect>) -> Vec<TrainerCmd>
     while !effects.is_empty() {
         let mut next = Vec::new();
         for e in effects {
+            // pictures go to a folder of the tests' own, not where the tests run
+            let e = match e {
+                Effect::SavePicture { path, text } => {
+                    let dir = std::env::temp_dir().join(format!("qmaze-test-pictures-{}", std::process::id()));
+                    let _ = std::fs::create_dir_all(&dir);
+                    Effect::SavePicture { path: dir.join(path.file_name().unwrap_or_default()), text }
+                }
+                other => other,
+            };
             match perform_io(&e) {
                 Some(outcome) => next.extend(app.outcome(outcome)),
                 None => out.extend(cmds(vec![e])),

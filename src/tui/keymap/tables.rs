@@ -145,6 +145,7 @@ const PICKER: &[Def] = &[
     ch('o', A::Close, "close", None),
     ch('q', A::Close, "close", None),
     ch('?', A::Help, "help", None),
+    ch('P', A::SaveScreen, "the screen as an SVG picture", None),
 ];
 
 const SWEEP: &[Def] = &[
@@ -160,6 +161,7 @@ const SWEEP: &[Def] = &[
     key(K::Esc, A::Close, "close", Some("closes")),
     ch('w', A::Close, "close", None),
     ch('q', A::Close, "close", None),
+    ch('P', A::SaveScreen, "the screen as an SVG picture", None),
     ch('?', A::Help, "help", None),
 ];
 

@@ -460,3 +460,24 @@ fn readme_pictures_are_the_screens_as_they_are() {
         }
     }
 }
+
+#[test]
+fn p_is_bound_to_the_picture_in_every_mode_without_text_input_and_makes_it_there() {
+    use crate::tui::keymap::{Key, KeyMode, Keymap};
+    let map = Keymap::default();
+    let p = Key { code: KeyCode::Char('P'), ctrl: false };
+    for mode in KeyMode::ALL {
+        let bound = map.of(mode).action_of(p);
+        match mode {
+            // a letter there: typed, or a question's answer
+            KeyMode::Prompt | KeyMode::Confirm | KeyMode::Generate => assert_ne!(bound, Some(Action::SaveScreen)),
+            _ => assert_eq!(bound, Some(Action::SaveScreen), "{}", mode.name()),
+        }
+    }
+    let mut app = side_by_side_after_20();
+    app.screen = ratatui::layout::Size::new(120, 40);
+    let effects = app.update(Action::SaveScreen);
+    let [Effect::SavePicture { text, .. }] = effects.as_slice() else { panic!("{effects:?}") };
+    assert!(text.contains(">SIDE BY SIDE<"), "the side-by-side screen, as it is");
+    assert!(matches!(app.mode, Mode::Compare(_)), "and it stays where it was");
+}
