@@ -930,3 +930,30 @@ fn train_plot_draws_the_csvs_rows() {
         assert_eq!(c.attribute("points").expect("points").split(' ').count(), rows.len(), "a point a row");
     }
 }
+
+#[test]
+fn replay_records_an_episode_and_refuses_what_it_cannot() {
+    let dir = tempfile::tempdir().expect("dir");
+    let cast = dir.path().join("ep.cast");
+    let p = |p: &std::path::Path| p.to_str().expect("utf-8").to_owned();
+    let o = qmaze(&["replay", "--maze", "cliff", "--episode", "60", "--out", &p(&cast)]);
+    if text(&o.stderr).contains("built without the terminal app") {
+        return; // a build without the tui feature has no screens to record
+    }
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    let recorded = std::fs::read_to_string(&cast).expect("the recording");
+    let frames = recorded.lines().count() - 1;
+    assert!(text(&o.stdout).starts_with(&format!("{frames} frames of episode 60 written to")), "{}", text(&o.stdout));
+    for (args, why) in [
+        (vec!["--episode", "3", "--out", "x.txt"], "--out must end in .cast"),
+        (vec!["--episode", "30000", "--out", "x.cast"], "past the run's budget"),
+        (vec!["--episode", "3", "--out", "x.cast", "--size", "40x10"], "--size must be from 80x24"),
+        (vec!["--episode", "3", "--out", "x.cast", "--fps", "0"], "--fps must be in"),
+    ] {
+        let mut all = vec!["replay", "--maze", "cliff"];
+        all.extend(args);
+        let o = qmaze(&all);
+        assert_eq!(o.status.code(), Some(2), "{all:?}");
+        assert!(text(&o.stderr).contains(why), "{all:?}: {}", text(&o.stderr));
+    }
+}

@@ -16,11 +16,16 @@ use crate::live::replaying::ReplayCmd;
 use crate::live::trainer::{TrainerCmd, Worker};
 use crate::maze::Maze;
 
+/// The most frames a recording holds (an episode cut off at the step cap runs to thousands of
+/// steps, and each frame of an animated SVG is tens of kilobytes).
+pub const MAX_FRAMES: usize = 2000;
+
 /// The replay of episode `episode` of the run on `maze` with `params` and `seed`, as the screen
 /// of `size` shows it after each of its steps.
 ///
 /// # Errors
-/// The maze cannot be trained on, or the episode is not one the run reaches.
+/// The maze cannot be trained on, the episode is not one the run reaches, or it is longer than
+/// [`MAX_FRAMES`] steps.
 pub fn frames(maze: &Maze, params: Params, seed: u64, episode: u64, size: (u16, u16)) -> anyhow::Result<Vec<Buffer>> {
     anyhow::ensure!(episode >= 1, "episodes count from 1");
     let mut worker = Worker::new(maze.clone(), params, seed)?;
@@ -54,6 +59,10 @@ pub fn frames(maze: &Maze, params: Params, seed: u64, episode: u64, size: (u16, 
         if info.ended {
             break;
         }
+        anyhow::ensure!(
+            out.len() < MAX_FRAMES,
+            "episode {episode} runs past {MAX_FRAMES} steps: a recording holds at most {MAX_FRAMES} frames (pick a later episode)"
+        );
     }
     Ok(out)
 }
