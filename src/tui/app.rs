@@ -90,6 +90,10 @@ pub struct App {
     pub optimal: bool,
     /// The maze shows the eligibility traces (asked for with `T`).
     pub traces: bool,
+    /// The episode being recorded from the replay (`w`), frame by frame.
+    pub recording: Option<super::app::teaching::Recording>,
+    /// Effects raised while receiving snapshots ([`App::take_effects`]).
+    pub pending: Vec<Effect>,
     /// The episodes the learning curves show.
     pub curve_window: super::curves::Window,
     /// The curves' episodes on a log scale.
@@ -179,6 +183,8 @@ impl App {
             pause_at_convergence: true,
             optimal: false,
             traces: false,
+            recording: None,
+            pending: Vec::new(),
             curve_window: super::curves::Window::All,
             log_x: false,
             export: None,
@@ -281,9 +287,9 @@ impl App {
             Outcome::PictureSaved { path, taken, result } => {
                 self.message = Some(match result {
                     Ok(()) if taken => {
-                        format!("the screen as a picture: {} (the first name was taken)", path.display())
+                        format!("written: {} (the first name was taken)", path.display())
                     }
-                    Ok(()) => format!("the screen as a picture: {}", path.display()),
+                    Ok(()) => format!("written: {}", path.display()),
                     Err(e) => format!("could not write {}: {e}", path.display()),
                 });
                 vec![]
@@ -418,6 +424,12 @@ impl App {
         vec![]
     }
 
+    /// What receiving snapshots raised (the recording's next step, its files), for the
+    /// runner to carry out.
+    pub fn take_effects(&mut self) -> Vec<Effect> {
+        std::mem::take(&mut self.pending)
+    }
+
     /// Takes a snapshot from the trainer.
     pub fn receive(&mut self, snap: Box<Snapshot>) {
         // one published before a switch of maze is for the old grid: drop it
@@ -432,6 +444,7 @@ impl App {
                 self.flash = FLASH_FRAMES;
             }
             self.snap = Some(snap);
+            self.record_frame();
         }
     }
 

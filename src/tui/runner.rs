@@ -107,6 +107,8 @@ impl Workers {
             latest(&self.live.snapshots).map_err(|()| died("the trainer", self.live.stopped_because()))?
         {
             app.receive(snap);
+            let effects = app.take_effects();
+            self.perform(app, effects);
         }
         if let Some(p) = &mut self.pair {
             match latest(&p.snapshots) {

@@ -11,12 +11,78 @@ use crate::tui::effect::Effect;
 use crate::tui::keymap::Action;
 use crate::tui::mode::Mode;
 
+/// An episode being recorded from the replay: its frames so far.
+#[derive(Debug, Clone)]
+pub struct Recording {
+    /// The episode.
+    pub episode: u64,
+    /// A frame a step so far.
+    pub frames: Vec<ratatui::buffer::Buffer>,
+    /// The replay is at the episode's start (the frames follow its steps).
+    pub started: bool,
+}
+
 impl App {
     /// `PREFIX-MAZE-seedN.EXT` in the current folder, the maze's name made safe for a file name.
     fn file_name(&self, prefix: &str, seed: u64, ext: &str) -> std::path::PathBuf {
         let name: String =
             self.maze.name.chars().map(|c| if c.is_alphanumeric() || c == '-' { c } else { '_' }).collect();
         std::path::PathBuf::from(format!("{prefix}-{name}-seed{seed}.{ext}"))
+    }
+
+    /// `w` in the replay: records the episode from its start, one step a snapshot.
+    fn start_recording(&mut self) -> Vec<Effect> {
+        let Some(info) = self.snap.as_ref().and_then(|s| s.replay.clone()) else { return vec![] };
+        self.recording = Some(Recording { episode: info.episode, frames: Vec::new(), started: false });
+        self.paused = true;
+        self.message = Some(format!("recording episode {}…", info.episode));
+        live([TrainerCmd::SetPaused(true), TrainerCmd::Replay(ReplayCmd::Start)])
+    }
+
+    /// A snapshot arrived: while recording, the frame of the step it shows, and the next step;
+    /// at the episode's end, the files.
+    pub(super) fn record_frame(&mut self) {
+        let Some(info) = self.snap.as_ref().and_then(|s| s.replay.clone()) else { return };
+        let Some(rec) = self.recording.as_ref() else { return };
+        // the episode's start first, then each step after the frames so far
+        let want = if rec.started { rec.frames.len() as u64 + 1 } else { 0 };
+        if info.episode != rec.episode || info.pos != want {
+            return; // not the step awaited (an older snapshot): wait for the next
+        }
+        if rec.started {
+            let area = ratatui::layout::Rect::new(0, 0, self.screen.width, self.screen.height);
+            let mut buf = ratatui::buffer::Buffer::empty(area);
+            // the frame as the replay shows it, without the recording's own message
+            let said = self.message.take();
+            ratatui::widgets::Widget::render(&*self, area, &mut buf);
+            self.message = said;
+            let Some(rec) = self.recording.as_mut() else { return };
+            rec.frames.push(buf);
+        }
+        let Some(rec) = self.recording.as_mut() else { return };
+        rec.started = true;
+        if info.ended || rec.frames.len() >= crate::tui::recording::MAX_FRAMES {
+            let Some(rec) = self.recording.take() else { return };
+            let stem = self.file_name("qmaze-episode", self.seed, "cast");
+            let stem = stem.with_file_name(format!(
+                "{}-ep{}",
+                stem.file_stem().map_or_else(String::new, |s| s.to_string_lossy().into_owned()),
+                rec.episode
+            ));
+            let title = format!("{}, episode {}", self.maze.name, rec.episode);
+            self.message = Some(format!("episode {}: {} frames recorded", rec.episode, rec.frames.len()));
+            self.pending.push(Effect::SavePicture {
+                path: stem.with_extension("cast"),
+                text: crate::tui::recording::cast(&rec.frames, 8.0, &title),
+            });
+            self.pending.push(Effect::SavePicture {
+                path: stem.with_extension("svg"),
+                text: crate::tui::recording::animated_svg(&rec.frames, 8.0),
+            });
+        } else {
+            self.message = Some(format!("recording episode {}: {} frames…", rec.episode, rec.frames.len()));
+            self.pending.push(Effect::Live(TrainerCmd::Replay(ReplayCmd::Forward)));
+        }
     }
 
     /// `P`: the screen as it is now, drawn again off screen and written as SVG.
@@ -200,6 +266,7 @@ impl App {
             }
             Action::Quit => return self.quit_asked(),
             Action::Click(col, row) => return self.click(col, row),
+            Action::RecordEpisode => return self.start_recording(),
             other => return live(self.run_action(other)),
         };
         let mut cmds = if self.paused { vec![] } else { vec![TrainerCmd::SetPaused(true)] };

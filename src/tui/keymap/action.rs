@@ -64,6 +64,8 @@ pub enum Action {
     ToggleOptimal,
     /// The maze shows the eligibility traces in place of Q, and back.
     ToggleTraces,
+    /// Replay: record the episode, a frame a step, as .cast and animated SVG.
+    RecordEpisode,
     /// What is on screen now, as an SVG picture.
     SaveScreen,
     /// Drive the robot by hand: the arrow keys choose its moves.

@@ -111,6 +111,7 @@ const REPLAY: &[Def] = &[
     key(K::Esc, A::Close, "back to live training", Some("live")),
     ch('R', A::Close, "back to live training", None),
     ch('P', A::SaveScreen, "the screen as an SVG picture", None),
+    ch('w', A::RecordEpisode, "record the episode (.cast, animated .svg)", None),
     ch('q', A::Close, "back to live training", None),
 ];
 

@@ -760,3 +760,42 @@ fn with_q_star_shown_the_panel_is_value_iterations_backup_and_the_chart_its_erro
     assert!(shown.contains("Max |Q − Q*| (sampled)"), "{shown}");
     snap!("../../../snapshots", "value_iteration_panel_open_ep40_120x40", t);
 }
+
+#[test]
+fn w_in_the_replay_records_the_episode_as_the_command_line_does() {
+    let maze = presets::builtin("cliff").expect("built in").expect("valid");
+    let params = Params::default();
+    let mut worker = Worker::new(maze.clone(), params, 1).expect("world");
+    // the keys come from a 120 x 40 screen: the recording is of that size
+    let mut app = App::new(maze.clone(), params, 1, COLOR);
+    deliver(&mut worker, vec![TrainerCmd::Episode; 60]);
+    app.receive(Box::new(worker.snapshot()));
+    press(&mut app, &mut worker, &[KeyCode::Char('R'), KeyCode::Enter]);
+    assert_eq!(app.mode, Mode::Replay);
+    press(&mut app, &mut worker, &[KeyCode::Char('w')]);
+    // the runner's part: what receiving raised is carried out, snapshot after snapshot
+    let mut files = Vec::new();
+    for _ in 0..200 {
+        let mut snap = worker.snapshot();
+        snap.steps_per_sec = 0.0;
+        app.receive(Box::new(snap));
+        for e in app.take_effects() {
+            match e {
+                Effect::Live(cmd) => worker.apply(cmd),
+                Effect::SavePicture { path, text } => files.push((path, text)),
+                other => panic!("{other:?}"),
+            }
+        }
+        if app.recording.is_none() {
+            break;
+        }
+    }
+    let [(cast_path, cast_text), (svg_path, svg_text)] = files.as_slice() else { panic!("{files:?}") };
+    assert_eq!(cast_path.to_str(), Some("qmaze-episode-cliff-seed1-ep60.cast"));
+    assert_eq!(svg_path.to_str(), Some("qmaze-episode-cliff-seed1-ep60.svg"));
+    // the very recording `qmaze replay --maze cliff --episode 60 --size 120x40` makes
+    let frames = crate::tui::recording::frames(&maze, params, 1, 60, (120, 40)).expect("frames");
+    assert_eq!(*cast_text, crate::tui::recording::cast(&frames, 8.0, "cliff, episode 60"));
+    assert_eq!(svg_text.matches(r#"class="frame""#).count(), frames.len());
+    assert!(app.message.as_deref().is_some_and(|m| m.contains(&format!("{} frames recorded", frames.len()))));
+}
