@@ -174,10 +174,13 @@ fn panelled(app: &App, area: Rect, buf: &mut Buffer) {
     let heat = maze::render_in(app, snap, geo, buf);
     let legend = |area: Rect, buf: &mut Buffer| legend(app, heat.as_ref(), area, buf);
     match &app.lesson {
-        // a lesson's note goes under the legend, or in its place when there is no room
-        Some((title, _)) if below.height >= 3 => {
-            legend(legend_area, buf);
-            lesson_panel(app, title, below, buf);
+        // a lesson's note takes the legend's rows too, but for the heatmap's scale: a class
+        // reads the note, the glyphs it knows by then; with no room below, the legend's place
+        Some((title, _)) if below.height > 0 => {
+            let [scale, note] =
+                Layout::vertical([Constraint::Length(1), Constraint::Min(0)]).areas(legend_area.union(below));
+            heat_legend(app, heat.as_ref()).render(scale, buf);
+            lesson_panel(app, title, note, buf);
         }
         Some((title, _)) => lesson_panel(app, title, legend_area, buf),
         None => legend(legend_area, buf),

@@ -481,3 +481,18 @@ fn p_is_bound_to_the_picture_in_every_mode_without_text_input_and_makes_it_there
     assert!(text.contains(">SIDE BY SIDE<"), "the side-by-side screen, as it is");
     assert!(matches!(app.mode, Mode::Compare(_)), "and it stays where it was");
 }
+
+#[test]
+fn on_a_big_screen_a_lesson_note_takes_the_legends_rows_but_the_heat_scale() {
+    let mut app = app_after("open", 3, 1);
+    app.lesson = Some((String::from("a long note"), Vec::new()));
+    let mut snap = app.snap.clone().expect("snapshot");
+    let note = "First words of a note that goes on and on, about alpha and gamma and the way the values spread back from the target, one cell at a time, over the whole maze, until the last words.";
+    snap.note = Some(note.to_owned());
+    app.receive(snap);
+    let shown = text(screen(&app, 200, 60).backend().buffer());
+    assert!(shown.contains("First words") && shown.contains("until the last words."), "the whole note: {shown}");
+    assert!(!shown.contains("Tab: more"), "no scrolling needed");
+    assert!(shown.contains("linear "), "the heatmap's scale stays");
+    assert!(!shown.contains("● robot"), "the glyphs' legend gives way");
+}
