@@ -38,6 +38,7 @@ pub mod qfile;
 pub mod record;
 pub mod replay;
 pub mod solve;
+pub mod svg;
 pub mod sweep;
 pub mod train;
 #[cfg(feature = "tui")]

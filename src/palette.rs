@@ -38,6 +38,12 @@ pub fn viridis(v: f64, lo: f64, hi: f64) -> (u8, u8, u8) {
     VIRIDIS[((t * 9.0).round() as usize).min(9)]
 }
 
+/// A hazard cell's colour: a red no heat takes.
+pub const HAZARD: (u8, u8, u8) = (190, 20, 40);
+
+/// An exit cell's colour: gold.
+pub const EXIT: (u8, u8, u8) = (240, 200, 40);
+
 /// A diverging scale for values around 0 (cool for below, warm for above, light grey at 0):
 /// the sign of a value reads at a glance.
 pub const COOLWARM: [(u8, u8, u8); 9] = [

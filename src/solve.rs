@@ -31,7 +31,7 @@ pub struct Dynamic(pub String);
 pub fn outcome(world: &World, cell: u32, m: usize) -> (f64, u32, bool) {
     let to = world.next(cell, m);
     let reached = to == world.target_start();
-    let (kind, ends) = if to == cell { (crate::maze::CellKind::Plain, false) } else { world.kind_of(to) };
+    let (kind, ends) = world.entered(cell, to);
     let reward = world.rewards().of(to == cell, false, reached) + world.rewards().entering(kind);
     (reward, to, reached || ends)
 }
@@ -40,19 +40,8 @@ pub fn outcome(world: &World, cell: u32, m: usize) -> (f64, u32, bool) {
 /// within as many moves as there are cells.
 #[must_use]
 pub fn greedy_path(world: &World, q: &QTable) -> Option<Vec<Pos>> {
-    let mut cell = world.start();
-    let mut path = vec![world.pos(cell)];
-    for _ in 0..world.cells() {
-        cell = world.next(cell, q.best(cell as usize));
-        path.push(world.pos(cell));
-        if cell == world.target_start() {
-            return Some(path);
-        }
-        if world.kind_of(cell).1 {
-            return None;
-        }
-    }
-    None
+    let mut path = vec![world.pos(world.start())];
+    crate::train::greedy_static(world, q, world.cells(), |c| path.push(world.pos(c))).map(|_| path)
 }
 
 /// Whether `cell` has no value to work out: a wall, the target, or a cell that ends the episode.

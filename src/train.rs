@@ -6,7 +6,8 @@
 
 mod episode;
 
-use episode::{finish_episode, greedy_moving, greedy_static, run_episode_with, step_with};
+pub(crate) use episode::greedy_static;
+use episode::{finish_episode, greedy_moving, run_episode_with, step_with};
 
 use std::time::{Duration, Instant};
 
@@ -404,12 +405,9 @@ impl Trainer {
     #[must_use]
     pub fn greedy_path(&self) -> Option<Vec<Pos>> {
         let c = &self.core;
+        let Some(eval) = &c.eval else { return crate::solve::greedy_path(&c.world, &c.q) };
         let mut path = vec![c.world.pos(c.world.start())];
-        let reached = match &c.eval {
-            None => greedy_static(&c.world, &c.q, c.world.cells(), |cell| path.push(c.world.pos(cell))).is_some(),
-            Some(eval) => greedy_moving(eval, &c.q, c.seed, c.step_cap, |cell| path.push(eval.pos(cell))).is_some(),
-        };
-        reached.then_some(path)
+        greedy_moving(eval, &c.q, c.seed, c.step_cap, |cell| path.push(eval.pos(cell))).map(|_| path)
     }
 
     /// The class of `greedy` (the greedy path now, from [`Trainer::greedy_path`]), as the

@@ -263,6 +263,14 @@ impl World {
         self.kinds.get(cell as usize).copied().unwrap_or((CellKind::Plain, false))
     }
 
+    /// What a move from `from` to `to` entered: the kind of cell and whether the episode ends
+    /// there (the target aside); plain where the robot stayed.
+    #[inline]
+    #[must_use]
+    pub fn entered(&self, from: u32, to: u32) -> (CellKind, bool) {
+        if to == from { (CellKind::Plain, false) } else { self.kind_of(to) }
+    }
+
     /// The chance a move slips sideways.
     #[must_use]
     pub fn slip(&self) -> f64 {
@@ -459,7 +467,7 @@ impl World {
             reached = st.target.cell == to;
         }
         let mut reward = self.rewards.of(bumped, collided, reached);
-        let (entered, ends) = if to == from { (CellKind::Plain, false) } else { self.kind_of(to) };
+        let (entered, ends) = self.entered(from, to);
         if entered != CellKind::Plain {
             reward += self.rewards.entering(entered);
         }

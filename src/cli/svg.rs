@@ -40,9 +40,9 @@ pub fn heatmap(title: &str, s: &Sweep) -> String {
             let x = left + c * cw;
             let cell = s.cell(r, c);
             let (fill, text, ink) = match shades[r * s.alphas.len() + c] {
-                Some(rgb @ (cr, cg, cb)) => {
-                    let ink = if palette::is_light(rgb) { "black" } else { "white" };
-                    (format!("rgb({cr},{cg},{cb})"), cell.episodes.to_string(), ink)
+                Some(colour) => {
+                    let ink = if palette::is_light(colour) { "black" } else { "white" };
+                    (rgb(colour), cell.episodes.to_string(), ink)
                 }
                 None => ("#bbbbbb".to_owned(), "no conv.".to_owned(), "black"),
             };
@@ -63,6 +63,13 @@ pub fn heatmap(title: &str, s: &Sweep) -> String {
     out
 }
 
-pub fn escape(s: &str) -> String {
-    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
-}
+pub use qmaze::svg::{escape, rgb};
+
+/// The figures' colours of a wall, the greedy path, the start and the target.
+pub const WALL: &str = "rgb(51,51,51)";
+/// The greedy path's stroke.
+pub const PATH: &str = "rgb(217,95,2)";
+/// The start's disc.
+pub const START: &str = "rgb(27,158,119)";
+/// The target's disc.
+pub const TARGET: &str = "rgb(117,112,179)";

@@ -6,6 +6,7 @@
 use std::fmt::Write as _;
 
 use super::Row;
+use crate::svg::escape;
 
 /// The figure's width, a panel's height, the margins (left, top of a panel).
 const SIZE: (f64, f64, f64, f64) = (760.0, 170.0, 64.0, 28.0);
@@ -19,10 +20,6 @@ const PANELS: [Panel; 3] = [
     ("Return per episode", |r| r.ret),
     ("Max |ΔQ| per episode", |r| r.max_dq),
 ];
-
-fn escape(s: &str) -> String {
-    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
-}
 
 /// Where a rate changed: the episode and what changed, as `γ 0.80 → 0.10`.
 #[must_use]

@@ -199,7 +199,7 @@ pub(super) fn on_shortest_path(world: &World, q: &QTable, to_goal: &[u32]) -> bo
 
 /// Follows the greedy policy on the static map from the start for at most `limit` moves;
 /// `visit` sees each cell entered. The number of moves if it reaches the target.
-pub(super) fn greedy_static(world: &World, q: &QTable, limit: usize, mut visit: impl FnMut(u32)) -> Option<usize> {
+pub(crate) fn greedy_static(world: &World, q: &QTable, limit: usize, mut visit: impl FnMut(u32)) -> Option<usize> {
     let goal = world.target_start();
     let mut cell = world.start();
     for n in 1..=limit {

@@ -9,6 +9,8 @@ use std::fmt::Write as _;
 use ratatui::buffer::{Buffer, Cell};
 use ratatui::style::{Color, Modifier};
 
+use crate::svg::escape;
+
 /// A cell's width and height in the picture, in px.
 pub const CELL: (f64, f64) = (9.6, 20.0);
 /// The terminal's own colours where a cell has none: the background and the text.
@@ -100,10 +102,6 @@ fn hex((r, g, b): (u8, u8, u8)) -> String {
 fn text_style(cell: &Cell) -> ((u8, u8, u8), bool, bool, bool) {
     let m = cell.modifier;
     (colours(cell).1, m.contains(Modifier::BOLD), m.contains(Modifier::ITALIC), m.contains(Modifier::UNDERLINED))
-}
-
-fn escape(s: &str) -> String {
-    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
 }
 
 /// Whether a cell shows a glyph (not a space, not the blank half of a wide character).

@@ -27,9 +27,10 @@ pub fn maze(title: &str, maze: &Maze, path: Option<&[Pos]>) -> String {
             if maze.is_wall(p) {
                 let _ = writeln!(
                     out,
-                    r#"<rect class="wall" x="{}" y="{}" width="{CELL}" height="{CELL}" fill="rgb(51,51,51)"/>"#,
+                    r#"<rect class="wall" x="{}" y="{}" width="{CELL}" height="{CELL}" fill="{}"/>"#,
                     left + x * CELL,
-                    top + y * CELL
+                    top + y * CELL,
+                    super::WALL
                 );
             }
         }
@@ -39,12 +40,13 @@ pub fn maze(title: &str, maze: &Maze, path: Option<&[Pos]>) -> String {
         let pts: Vec<String> = path.iter().map(|&p| centre(p)).map(|(x, y)| format!("{x},{y}")).collect();
         let _ = writeln!(
             out,
-            r#"<polyline class="path" points="{}" fill="none" stroke="rgb(217,95,2)" stroke-width="4" stroke-linejoin="round"/>"#,
-            pts.join(" ")
+            r#"<polyline class="path" points="{}" fill="none" stroke="{}" stroke-width="4" stroke-linejoin="round"/>"#,
+            pts.join(" "),
+            super::PATH
         );
     }
     let target = maze.target.path.first().copied().unwrap_or(maze.start);
-    for (p, label, fill) in [(maze.start, "S", "rgb(27,158,119)"), (target, "G", "rgb(117,112,179)")] {
+    for (p, label, fill) in [(maze.start, "S", super::START), (target, "G", super::TARGET)] {
         let (x, y) = centre(p);
         let _ = writeln!(out, r#"<circle cx="{x}" cy="{y}" r="{}" fill="{fill}"/>"#, CELL / 2 - 1);
         let _ = writeln!(

@@ -5,6 +5,8 @@
 
 use std::fmt::Write as _;
 
+use super::rgb;
+
 use qmaze::learn::QTable;
 use qmaze::maze::{CellKind, Pos};
 use qmaze::world::World;
@@ -17,10 +19,6 @@ const MARGIN: (usize, usize, usize) = (10, 40, 80);
 /// The world's cells, as the cell numbers the world uses.
 fn cell_count(world: &World) -> u32 {
     u32::try_from(world.cells()).unwrap_or(u32::MAX)
-}
-
-fn rgb((r, g, b): (u8, u8, u8)) -> String {
-    format!("rgb({r},{g},{b})")
 }
 
 /// The figure of `q` on `world`, titled `title`; four values a cell with `four_values`.
@@ -51,13 +49,13 @@ pub fn policy(title: &str, world: &World, q: &QTable, four_values: bool) -> Stri
         let p = world.pos(c);
         let (x, y) = at(p);
         let fill = if maze.is_wall(p) {
-            "rgb(51,51,51)".to_owned()
+            super::WALL.to_owned()
         } else if c == world.target_start() {
             "rgb(128,128,128)".to_owned()
         } else {
             match maze.kind(p) {
-                CellKind::Hazard => rgb((190, 20, 40)),
-                CellKind::Exit => rgb((240, 200, 40)),
+                CellKind::Hazard => rgb(qmaze::palette::HAZARD),
+                CellKind::Exit => rgb(qmaze::palette::EXIT),
                 CellKind::Plain => rgb(qmaze::palette::viridis(q.max(c as usize), lo, hi)),
             }
         };
@@ -120,13 +118,12 @@ pub fn policy(title: &str, world: &World, q: &QTable, four_values: bool) -> Stri
         let pts: Vec<String> = path.iter().map(|&p| centre(p)).map(|(x, y)| format!("{x},{y}")).collect();
         let _ = writeln!(
             out,
-            r#"<polyline class="path" points="{}" fill="none" stroke="rgb(217,95,2)" stroke-width="4" stroke-opacity="0.8" stroke-linejoin="round"/>"#,
-            pts.join(" ")
+            r#"<polyline class="path" points="{}" fill="none" stroke="{}" stroke-width="4" stroke-opacity="0.8" stroke-linejoin="round"/>"#,
+            pts.join(" "),
+            super::PATH
         );
     }
-    for (p, label, fill) in
-        [(maze.start, "S", "rgb(27,158,119)"), (world.pos(world.target_start()), "G", "rgb(117,112,179)")]
-    {
+    for (p, label, fill) in [(maze.start, "S", super::START), (world.pos(world.target_start()), "G", super::TARGET)] {
         let (x, y) = centre(p);
         // small among four values, which it must not hide
         let r = if four_values { cell_px / 9 } else { cell_px / 4 };

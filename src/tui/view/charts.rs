@@ -15,22 +15,39 @@ use crate::tui::curves::{self, Mark, Rate, Window, XScale};
 use crate::tui::keymap::Action;
 use crate::tui::view::panels::grouped;
 
-/// The step panel's area (when a step is shown) and the charts' area, in `area`.
-pub(super) fn step_and_charts(app: &App, area: Rect) -> (Option<Rect>, Rect) {
-    if let Some(lines) = operating_lines(app).or_else(|| bellman_lines(app)) {
-        let h = step::text_height(&lines, area.width, area.height.saturating_sub(5)).max(4).min(area.height);
-        let [panel, rest] = Layout::vertical([Constraint::Length(h), Constraint::Min(0)]).areas(area);
-        return (Some(panel), rest);
+/// What the panel above the charts shows: lines of text with their title (the operational
+/// stage's tick, value iteration's backup), or the last update.
+enum Panel<'a> {
+    Text(Vec<String>, String),
+    Step(&'a crate::live::step::StepView),
+}
+
+/// The panel there is to show, worked out once a frame: the operational stage's tick, else
+/// value iteration's backup at the cursor with `Q*` shown, else the last update.
+fn panel(app: &App) -> Option<Panel<'_>> {
+    if let Some(lines) = operating_lines(app) {
+        let keys = app.keymap.of(crate::tui::keymap::KeyMode::Live);
+        let title = super::keys::hint(keys, &[(Action::Step, "next tick"), (Action::Episode, "whole run")]);
+        return Some(Panel::Text(lines, format!("Operating · {}", title.replace(", ", " · "))));
     }
-    match app.snap.as_ref().and_then(|s| s.step.as_ref()) {
-        Some(st) => {
-            // at least the move and the equation, even when the charts must give way
-            let h = step::height(st, area.width, area.height.saturating_sub(5)).max(4).min(area.height);
-            let [panel, rest] = Layout::vertical([Constraint::Length(h), Constraint::Min(0)]).areas(area);
-            (Some(panel), rest)
-        }
-        None => (None, area),
+    if let Some(lines) = bellman_lines(app) {
+        return Some(Panel::Text(lines, "Value iteration at the cursor (arrows move it)".to_owned()));
     }
+    app.snap.as_ref().and_then(|s| s.step.as_ref()).map(Panel::Step)
+}
+
+/// The panel's area (when there is one) and the charts' area, in `area`.
+fn step_and_charts(panel: Option<&Panel<'_>>, area: Rect) -> (Option<Rect>, Rect) {
+    // at least the move and the equation, even when the charts must give way
+    let max = area.height.saturating_sub(5);
+    let h = match panel {
+        None => return (None, area),
+        Some(Panel::Text(lines, _)) => step::text_height(lines, area.width, max),
+        Some(Panel::Step(st)) => step::height(st, area.width, max),
+    };
+    let [panel, rest] =
+        Layout::vertical([Constraint::Length(h.max(4).min(area.height)), Constraint::Min(0)]).areas(area);
+    (Some(panel), rest)
 }
 
 /// The episode under screen position (`col`, `row`) on a learning curve, if any (the screen
@@ -43,7 +60,7 @@ pub fn episode_at(app: &App, screen: Rect, col: u16, row: u16) -> Option<u64> {
         return None;
     }
     let x = XScale::of(&shown, app.log_x);
-    let (_, charts) = step_and_charts(app, right_panels(areas(app, screen).right)[2]);
+    let (_, charts) = step_and_charts(panel(app).as_ref(), right_panels(areas(app, screen).right)[2]);
     let inner = Block::bordered().inner(charts);
     if !inner.contains(ratatui::layout::Position::new(col, row)) {
         return None;
@@ -72,27 +89,29 @@ fn operating_lines(app: &App) -> Option<Vec<String>> {
 }
 
 pub(super) fn chart_panel(app: &App, area: Rect, buf: &mut Buffer) {
-    let (panel, area) = step_and_charts(app, area);
-    if let (Some(panel), Some(lines)) = (panel, operating_lines(app)) {
-        let keys = app.keymap.of(crate::tui::keymap::KeyMode::Live);
-        let title = super::keys::hint(keys, &[(Action::Step, "next tick"), (Action::Episode, "whole run")]);
-        step::render_text(&lines, &format!("Operating · {}", title.replace(", ", " · ")), panel, buf);
-    }
-    if let (Some(panel), Some(lines)) = (panel, bellman_lines(app)) {
-        step::render_text(&lines, "Value iteration at the cursor (arrows move it)", panel, buf);
-    } else if let (Some(panel), Some(st)) = (panel, app.snap.as_ref().and_then(|s| s.step.as_ref())) {
-        // the keys that step, from the keymap in force (the replay's when replaying)
-        let title = if app.mode == crate::tui::mode::Mode::Replay {
-            let keys = app.keymap.of(crate::tui::keymap::KeyMode::Replay);
-            super::keys::hint(keys, &[(Action::Back, "back"), (Action::Forward, "next update")])
-        } else {
-            let keys = app.keymap.of(crate::tui::keymap::KeyMode::Live);
-            super::keys::hint(
-                keys,
-                &[(Action::Step, "next update"), (Action::Episode, "episode"), (Action::TenEpisodes, "ten episodes")],
-            )
-        };
-        step::render(st, &title.replace(", ", " · "), panel, buf);
+    let shown = panel(app);
+    let (at, area) = step_and_charts(shown.as_ref(), area);
+    match (at, &shown) {
+        (Some(at), Some(Panel::Text(lines, title))) => step::render_text(lines, title, at, buf),
+        (Some(at), Some(Panel::Step(st))) => {
+            // the keys that step, from the keymap in force (the replay's when replaying)
+            let title = if app.mode == crate::tui::mode::Mode::Replay {
+                let keys = app.keymap.of(crate::tui::keymap::KeyMode::Replay);
+                super::keys::hint(keys, &[(Action::Back, "back"), (Action::Forward, "next update")])
+            } else {
+                let keys = app.keymap.of(crate::tui::keymap::KeyMode::Live);
+                super::keys::hint(
+                    keys,
+                    &[
+                        (Action::Step, "next update"),
+                        (Action::Episode, "episode"),
+                        (Action::TenEpisodes, "ten episodes"),
+                    ],
+                )
+            };
+            step::render(st, &title.replace(", ", " · "), at, buf);
+        }
+        _ => {}
     }
     type Curve = (&'static str, fn(&crate::live::trainer::EpisodePoint) -> f64);
     let curves: [Curve; 3] = [

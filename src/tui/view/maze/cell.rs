@@ -73,11 +73,7 @@ const ASCII: Glyphs = Glyphs {
 /// A moving obstacle's cell: a colour of its own, unlike any wall or heat.
 pub const OBSTACLE: (u8, u8, u8) = (255, 128, 0);
 
-/// A hazard cell's colour: a red no heat takes.
-pub const HAZARD: (u8, u8, u8) = (190, 20, 40);
-
-/// An exit cell's colour: gold.
-pub const EXIT: (u8, u8, u8) = (240, 200, 40);
+pub use crate::palette::{EXIT, HAZARD};
 
 /// The legend's entries: glyph and meaning (hazards and exits where the maze has some).
 #[must_use]
