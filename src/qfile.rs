@@ -6,7 +6,7 @@
 //! half a file.
 
 use std::io::Write as _;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use crate::learn::QTable;
 use crate::world::World;
@@ -196,6 +196,41 @@ pub fn write_atomic_with(
     tmp.as_file().sync_all()?;
     tmp.persist(path).map_err(|e| e.error)?;
     Ok(())
+}
+
+/// Writes `bytes` as a new file: at `path` if nothing is there, else at the first of
+/// `NAME-2.EXT`, `NAME-3.EXT`, … that nothing is at. Nothing is ever replaced (the rename into
+/// place refuses a name that was taken meanwhile, and the next is tried). Where it was written.
+///
+/// # Errors
+/// Any I/O failure; nothing is then left behind.
+pub fn write_new(path: &Path, bytes: &[u8]) -> std::io::Result<PathBuf> {
+    let dir = match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => Path::new("."),
+    };
+    let mut builder = tempfile::Builder::new();
+    builder.prefix(".qmaze-");
+    #[cfg(unix)]
+    builder.permissions(std::os::unix::fs::PermissionsExt::from_mode(0o666));
+    let mut tmp = builder.tempfile_in(dir)?;
+    tmp.as_file_mut().write_all(bytes)?;
+    tmp.as_file().sync_all()?;
+    let stem = path.file_stem().map_or_else(String::new, |s| s.to_string_lossy().into_owned());
+    let ext = path.extension().map_or_else(String::new, |e| format!(".{}", e.to_string_lossy()));
+    let names = std::iter::once(path.to_path_buf())
+        .chain((2..=10_000).map(|k| path.with_file_name(format!("{stem}-{k}{ext}"))));
+    for name in names {
+        if std::fs::symlink_metadata(&name).is_ok() {
+            continue;
+        }
+        match tmp.persist_noclobber(&name) {
+            Ok(_) => return Ok(name),
+            Err(e) if e.error.kind() == std::io::ErrorKind::AlreadyExists => tmp = e.file,
+            Err(e) => return Err(e.error),
+        }
+    }
+    Err(std::io::Error::other(format!("{} and 9 999 names after it are taken", path.display())))
 }
 
 /// Checks, before long work, that a save to `path` can happen: its folder is there, and what is

@@ -173,9 +173,16 @@ fn episode(s: &str) -> u64 {
 #[test]
 fn space_runs_the_episodes_and_q_quits_with_the_terminal_restored() {
     let mut t = Term::spawn("", &[], 80, 24);
-    let first = t.wait_for("the live screen", started);
+    // the first frame may come before the trainer's first snapshot ("starting…"): wait for the
+    // snapshot, then read what a paused start shows
+    let first = t.wait_for("the first snapshot", |s| started(s) && steps(s).is_some());
     assert!(first.contains("paused"), "it starts paused:\n{first}");
-    assert_eq!(episode(&first), 0);
+    assert_eq!(steps(&first), Some(0), "no step before Space:\n{first}");
+    assert!(episode(&first) <= 1, "the first episode at most:\n{first}");
+    // paused stays paused: a later snapshot still counts no step
+    std::thread::sleep(Duration::from_millis(300));
+    let later = t.screen();
+    assert_eq!(steps(&later), Some(0), "paused, yet it stepped:\n{later}");
     // run, then up the ladder to turbo: the episode counter moves
     t.send(" ]]]]]]");
     t.wait_for("episodes counted", |s| episode(s) >= 3);
@@ -197,7 +204,7 @@ fn ctrl_c_quits_with_the_terminal_restored() {
 
 #[test]
 fn sigterm_and_sighup_restore_the_terminal() {
-    for signal in ["TERM", "HUP", "INT", "QUIT"] {
+    for (signal, number) in [("TERM", 15), ("HUP", 1), ("INT", 2), ("QUIT", 3)] {
         let mut t = Term::spawn("", &[], 80, 24);
         t.wait_for("the live screen", started);
         t.send(" ");
@@ -205,7 +212,7 @@ fn sigterm_and_sighup_restore_the_terminal() {
         let sent = std::process::Command::new("kill").args([&format!("-{signal}"), &pid.to_string()]).status();
         assert!(sent.expect("kill").success());
         let (code, stty) = t.wait_exit();
-        assert_eq!(code, 0, "SIG{signal} ends the app as q does");
+        assert_eq!(code, 128 + number, "SIG{signal} ends the app as q does, with the status a shell expects");
         t.assert_restored(&stty);
     }
 }
@@ -400,4 +407,66 @@ fn arrows_and_clicks_still_read() {
     t.send("q");
     let (code, _) = t.wait_exit();
     assert_eq!(code, 0);
+}
+
+/// A 1024 × 1024 open maze with 4 096 obstacles moving at random anywhere: one episode may take
+/// hours (a step ticks every obstacle).
+fn huge_moving_maze(dir: &std::path::Path) -> std::path::PathBuf {
+    use std::fmt::Write as _;
+    let n = 1024;
+    let mut text = String::from("name = \"huge\"\nmap = \"\"\"\n");
+    for y in 0..n {
+        let row: String = (0..n)
+            .map(|x| match (x, y) {
+                (0, 0) => 'S',
+                (x, y) if x == n - 1 && y == n - 1 => 'G',
+                _ => '.',
+            })
+            .collect();
+        text.push_str(&row);
+        text.push('\n');
+    }
+    text.push_str("\"\"\"\n");
+    for k in 0..4096_u32 {
+        let (x, y) = (1 + k * 7919 % (n - 2), 1 + k * 104_729 % (n - 2));
+        let _ = write!(
+            text,
+            "\n[[obstacle]]\nmotion = \"random\"\npath = [[{x}, {y}]]\narea = [[0, 0], [{}, {}]]\n",
+            n - 1,
+            n - 1
+        );
+    }
+    let file = dir.join("huge.toml");
+    std::fs::write(&file, text).expect("write the maze");
+    file
+}
+
+#[test]
+fn on_a_huge_moving_maze_turbo_pauses_and_q_quits_at_once() {
+    let dir = std::env::temp_dir().join(format!("qmaze-pty-huge-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("dir");
+    let file = huge_moving_maze(&dir);
+    let mut t = Term::spawn(&format!("--maze {}", file.display()), &[], 120, 40);
+    t.wait_for("the live screen", |s| started(s) && steps(s).is_some());
+    t.send(" ]]]]]]]");
+    t.wait_for("turbo under way", |s| s.contains("turbo") && steps(s).is_some_and(|n| n >= 10));
+    // pause answers mid-episode: the header says so and the steps stand still
+    t.send(" ");
+    t.wait_for("the pause", |s| s.lines().next().is_some_and(|l| l.contains("paused")));
+    std::thread::sleep(Duration::from_millis(300));
+    let paused = t.screen();
+    std::thread::sleep(Duration::from_millis(500));
+    let later = t.screen();
+    assert_eq!(steps(&later), steps(&paused), "paused, yet it stepped:\n{later}");
+    // running again, then q: the process ends, not just the screen
+    t.send(" ");
+    t.wait_for("running again", |s| s.lines().next().is_some_and(|l| l.contains("running")));
+    let asked = Instant::now();
+    t.send("q");
+    let (code, stty) = t.wait_exit();
+    let took = asked.elapsed();
+    assert_eq!(code, 0);
+    assert!(took < Duration::from_secs(1), "q took {took:?} to end the process");
+    t.assert_restored(&stty);
+    let _ = std::fs::remove_dir_all(dir);
 }

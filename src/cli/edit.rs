@@ -76,6 +76,5 @@ pub fn run(args: &EditArgs) -> anyhow::Result<ExitCode> {
         pause_at_convergence: true,
         operate_in: None,
     };
-    qmaze::tui::run(start, params, args.learn.seed, args.ascii, keys)?;
-    Ok(ExitCode::SUCCESS)
+    Ok(qmaze::tui::run(start, params, args.learn.seed, args.ascii, keys)?.exit_code())
 }

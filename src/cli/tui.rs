@@ -145,8 +145,7 @@ pub fn run(args: &TuiArgs) -> anyhow::Result<ExitCode> {
         pause_at_convergence: !args.no_pause_at_convergence,
         operate_in,
     };
-    qmaze::tui::run(start, params, args.learn.seed, args.ascii, keys)?;
-    Ok(ExitCode::SUCCESS)
+    Ok(qmaze::tui::run(start, params, args.learn.seed, args.ascii, keys)?.exit_code())
 }
 
 #[cfg(feature = "tui")]
@@ -171,6 +170,5 @@ fn run_lesson(args: &TuiArgs, path: &std::path::Path) -> anyhow::Result<ExitCode
         pause_at_convergence: false,
         operate_in: lesson.operate_in(&path.display().to_string())?,
     };
-    qmaze::tui::run(start, first, lesson.seed, args.ascii, keys)?;
-    Ok(ExitCode::SUCCESS)
+    Ok(qmaze::tui::run(start, first, lesson.seed, args.ascii, keys)?.exit_code())
 }

@@ -31,6 +31,13 @@ const EXPORT_EVERY_EPISODE: u64 = 1_000_000;
 /// Speeds (steps per second) up to which the step panel follows each update.
 const SLOW: u32 = 30;
 
+/// The longest step cap at which turbo runs whole episodes (about 0.1 s in the fast loop).
+const LONGEST_WHOLE_EPISODE: u64 = 1 << 22;
+
+/// Steps between two reads of the clock when turbo steps one at a time (a step ticking
+/// thousands of movers takes about a millisecond).
+const STEPS_BETWEEN_CLOCK_READS: u32 = 32;
+
 /// Points kept per learning curve; older episodes are thinned out, never dropped at random.
 const HISTORY: usize = 4000;
 
@@ -573,13 +580,7 @@ impl Worker {
             return;
         }
         match SPEEDS[self.speed] {
-            None if self.operating.is_some() => {
-                while started.elapsed() < PUBLISH_EVERY {
-                    for _ in 0..1000 {
-                        self.step();
-                    }
-                }
-            }
+            None if self.operating.is_some() || self.episodes_may_outlast_a_period() => self.step_for_a_period(started),
             None => turbo(started, |batch| self.run_batch(batch)),
             Some(per_sec) => {
                 let mut pace = std::mem::take(&mut self.pace);
@@ -594,6 +595,30 @@ impl Worker {
                     !self.paused
                 });
                 self.pace = pace;
+            }
+        }
+    }
+
+    /// Whether one episode may take longer than a publishing period, so that turbo steps with
+    /// the clock in view instead of running whole episodes: where things move (each step ticks
+    /// every mover) or an episode may be very long (the fast loop makes ~40 M steps/s).
+    fn episodes_may_outlast_a_period(&self) -> bool {
+        !self.trainer.world().plain() || self.trainer.step_cap() > LONGEST_WHOLE_EPISODE
+    }
+
+    /// Turbo one step at a time until the period is over or the run pauses, the clock read
+    /// every few steps: commands, pause and quit are answered within a period whatever an
+    /// episode's length.
+    fn step_for_a_period(&mut self, started: Instant) {
+        while started.elapsed() < PUBLISH_EVERY && !self.paused {
+            for _ in 0..STEPS_BETWEEN_CLOCK_READS {
+                self.step();
+                if self.paused {
+                    break;
+                }
+            }
+            if self.trail.len() > 4 * self.maze.cells() {
+                self.trail.clear();
             }
         }
     }

@@ -277,9 +277,10 @@ impl App {
                 }
                 self.editor_exit()
             }
-            Outcome::LessonSaved { path, result } => {
+            Outcome::LessonSaved { path, taken, result } => {
+                let taken = if taken { "; the first name was taken" } else { "" };
                 self.message = Some(match result {
-                    Ok(()) => format!("saved as a lesson: {} (qmaze tui --lesson {0})", path.display()),
+                    Ok(()) => format!("saved as a lesson: {} (qmaze tui --lesson {0}{taken})", path.display()),
                     Err(e) => format!("could not save the lesson to {}: {e}", path.display()),
                 });
                 vec![]

@@ -33,7 +33,8 @@ pub enum Effect {
     /// is how the file looked when the editor last read or wrote it (a save refuses to write
     /// over changes made on disk meanwhile).
     SaveMaze { path: PathBuf, text: String, overwrite: bool, stamp: Option<Stamp> },
-    /// Save a run as a lesson file.
+    /// Save a run as a lesson file under `path`, or under the next free name after it: an
+    /// existing file is never replaced.
     SaveLesson { path: PathBuf, text: String },
     /// Write a picture (SVG) under `path`, or under the next free name after it
     /// (`NAME-2.svg`, …): an existing file is never replaced.
@@ -65,8 +66,8 @@ pub enum Outcome {
     /// The editor's save: done (with the file's stamp now), refused because another file is
     /// there or it changed on disk, or failed.
     MazeSaved { path: PathBuf, result: Result<Option<Stamp>, SaveError> },
-    /// A lesson written, or why not.
-    LessonSaved { path: PathBuf, result: Result<(), String> },
+    /// A lesson was written (where, and whether that name was taken first), or not.
+    LessonSaved { path: PathBuf, taken: bool, result: Result<(), String> },
     /// A picture was written (where, and whether that name was taken first), or not.
     PictureSaved { path: PathBuf, taken: bool, result: Result<(), String> },
     /// The side-by-side pair could not start.
@@ -111,19 +112,13 @@ pub enum SaveError {
     Failed(String),
 }
 
-/// `path`, or the first of `NAME-2.EXT`, `NAME-3.EXT`, … that nothing is at.
-#[must_use]
-pub fn free_name(path: &Path) -> PathBuf {
-    let taken = |p: &Path| std::fs::symlink_metadata(p).is_ok();
-    if !taken(path) {
-        return path.to_path_buf();
+/// Writes `text` as a new file at `path` or the next free name after it: where, whether the
+/// first name was taken, and how it went.
+fn write_new(path: &Path, text: &str) -> (PathBuf, bool, Result<(), String>) {
+    match crate::qfile::write_new(path, text.as_bytes()) {
+        Ok(written) => (written.clone(), written != *path, Ok(())),
+        Err(e) => (path.to_path_buf(), false, Err(e.to_string())),
     }
-    let stem = path.file_stem().map_or_else(String::new, |s| s.to_string_lossy().into_owned());
-    let ext = path.extension().map_or_else(String::new, |e| format!(".{}", e.to_string_lossy()));
-    (2..)
-        .map(|k| path.with_file_name(format!("{stem}-{k}{ext}")))
-        .find(|p| !taken(p))
-        .unwrap_or_else(|| path.to_path_buf())
 }
 
 /// Where the picker looks for maze files.
@@ -148,17 +143,13 @@ pub fn perform_io(effect: &Effect) -> Option<Outcome> {
             };
             Outcome::MazeSaved { path: path.clone(), result }
         }
-        Effect::SaveLesson { path, text } => Outcome::LessonSaved {
-            path: path.clone(),
-            result: crate::qfile::write_atomic(path, text.as_bytes()).map_err(|e| e.to_string()),
-        },
+        Effect::SaveLesson { path, text } => {
+            let (path, taken, result) = write_new(path, text);
+            Outcome::LessonSaved { path, taken, result }
+        }
         Effect::SavePicture { path, text } => {
-            let free = free_name(path);
-            Outcome::PictureSaved {
-                taken: &free != path,
-                result: crate::qfile::write_atomic(&free, text.as_bytes()).map_err(|e| e.to_string()),
-                path: free,
-            }
+            let (path, taken, result) = write_new(path, text);
+            Outcome::PictureSaved { path, taken, result }
         }
         Effect::GenerateMaze(r) => Outcome::Generated(
             *r,

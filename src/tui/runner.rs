@@ -195,7 +195,7 @@ fn initial(start: Start, params: Params, seed: u64, looks: Looks, keys: super::k
 /// # Errors
 /// The maze cannot be trained on, the terminal fails, or a worker thread stopped
 /// ([`WorkerDied`]).
-pub fn run(start: Start, params: Params, seed: u64, ascii: bool, keys: super::keymap::Keymap) -> anyhow::Result<()> {
+pub fn run(start: Start, params: Params, seed: u64, ascii: bool, keys: super::keymap::Keymap) -> anyhow::Result<Ended> {
     let color = std::env::var_os("NO_COLOR").is_none_or(|v| v.is_empty());
     let live = trainer::spawn(start.maze.clone(), params, seed)?;
     let (mut app, effects) = initial(start, params, seed, Looks { ascii, color }, keys);
@@ -211,7 +211,27 @@ pub fn run(start: Start, params: Params, seed: u64, ascii: bool, keys: super::ke
         p.stop();
     }
     workers.live.stop();
-    result
+    result.map(|()| terminal::stopped(&stop).map_or(Ended::Quit, Ended::Signal))
+}
+
+/// How the app ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Ended {
+    /// The user quit.
+    Quit,
+    /// A stop signal ended it (its number).
+    Signal(i32),
+}
+
+impl Ended {
+    /// The exit status a shell expects: 0 after quitting, 128 + the signal's number after one.
+    #[must_use]
+    pub fn exit_code(self) -> std::process::ExitCode {
+        match self {
+            Self::Quit => std::process::ExitCode::SUCCESS,
+            Self::Signal(n) => std::process::ExitCode::from(u8::try_from(128 + n).unwrap_or(u8::MAX)),
+        }
+    }
 }
 
 fn event_loop(
@@ -219,11 +239,11 @@ fn event_loop(
     app: &mut App,
     workers: &mut Workers,
     input: &Receiver<Event>,
-    (stop, suspend): (&std::sync::atomic::AtomicBool, &std::sync::atomic::AtomicBool),
+    (stop, suspend): (&std::sync::atomic::AtomicUsize, &std::sync::atomic::AtomicBool),
 ) -> anyhow::Result<()> {
     let mut heartbeat = Instant::now();
     let mut size = guard.terminal.size()?;
-    while !app.quit && !terminal::stopped(stop) {
+    while !app.quit && terminal::stopped(stop).is_none() {
         let frame_start = Instant::now();
         if terminal::take(suspend) {
             guard.suspend()?;

@@ -5,7 +5,7 @@
 
 use std::io::Write as _;
 use std::sync::Arc;
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
 use ratatui::DefaultTerminal;
 use ratatui::crossterm::cursor::Show;
@@ -81,24 +81,24 @@ impl Drop for Guard {
     }
 }
 
-/// A flag that SIGTERM, SIGHUP, SIGINT and SIGQUIT raise: the loop sees it and ends as `q`
-/// does, so the terminal is restored then too.
+/// Where SIGTERM, SIGHUP, SIGINT and SIGQUIT leave their number: the loop sees it and ends as
+/// `q` does, so the terminal is restored then too, and the app exits with 128 + the number.
 ///
 /// # Errors
 /// The handlers cannot be installed.
-pub fn stop_signals() -> std::io::Result<Arc<AtomicBool>> {
+pub fn stop_signals() -> std::io::Result<Arc<AtomicUsize>> {
     use signal_hook::consts::{SIGHUP, SIGINT, SIGQUIT, SIGTERM};
-    let stop = Arc::new(AtomicBool::new(false));
+    let stop = Arc::new(AtomicUsize::new(0));
     for sig in [SIGTERM, SIGHUP, SIGINT, SIGQUIT] {
-        signal_hook::flag::register(sig, Arc::clone(&stop))?;
+        signal_hook::flag::register_usize(sig, Arc::clone(&stop), sig as usize)?;
     }
     Ok(stop)
 }
 
-/// Whether a stop signal has come.
+/// The stop signal that has come, if one has.
 #[must_use]
-pub fn stopped(flag: &AtomicBool) -> bool {
-    flag.load(Ordering::Relaxed)
+pub fn stopped(flag: &AtomicUsize) -> Option<i32> {
+    i32::try_from(flag.load(Ordering::Relaxed)).ok().filter(|&n| n != 0)
 }
 
 /// A flag that SIGTSTP raises: the loop suspends the app ([`Guard::suspend`]).

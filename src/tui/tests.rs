@@ -60,6 +60,16 @@ pub(super) fn cell_xy(app: &App, w: u16, h: u16, p: Pos) -> (u16, u16) {
     (r.x, r.y)
 }
 
+/// Polls `ready` every 10 ms until it holds; fails, naming `what`, after a minute (what runs on
+/// a thread of its own is slow on a loaded machine, never that slow).
+pub(super) fn poll_until(what: &str, mut ready: impl FnMut() -> bool) {
+    let start = std::time::Instant::now();
+    while !ready() {
+        assert!(start.elapsed() < std::time::Duration::from_secs(60), "waited a minute for {what}");
+        std::thread::sleep(std::time::Duration::from_millis(10));
+    }
+}
+
 /// The trainer's commands among effects (the live run's and the pair's).
 pub(super) fn cmds(effects: Vec<Effect>) -> Vec<TrainerCmd> {
     effects
@@ -366,13 +376,10 @@ fn x_exports_every_episode_as_csv_that_parses_back() {
         worker.apply(cmd);
     }
     // it is written on a thread of its own, and said when done
-    for _ in 0..1000 {
+    poll_until("the export's message", || {
         app.receive(Box::new(worker.snapshot()));
-        if app.message.as_deref().is_some_and(|m| !m.starts_with("writing")) {
-            break;
-        }
-        std::thread::sleep(std::time::Duration::from_millis(10));
-    }
+        app.message.as_deref().is_some_and(|m| !m.starts_with("writing"))
+    });
     let msg = app.message.clone().unwrap_or_default();
     assert!(msg.starts_with("5000 episodes, every one, written to"), "{msg}");
     let rows = crate::curve::parse(&std::fs::read_to_string(&file).expect("written")).expect("parses");

@@ -3,12 +3,15 @@
 
 use std::sync::mpsc::{self, Receiver, RecvTimeoutError, Sender, SyncSender, TryRecvError};
 use std::thread::JoinHandle;
-use std::time::Instant;
+use std::time::{Duration, Instant};
 
 use crate::learn::Params;
 use crate::maze::Maze;
 
 use super::{PUBLISH_EVERY, Snapshot, TrainerCmd, Worker};
+
+/// How long [`Handle::stop`] waits for the trainer to end.
+const STOP_WAIT: Duration = Duration::from_millis(50);
 
 /// What a trainer thread runs: one worker, or two side by side.
 pub trait Runner {
@@ -73,12 +76,20 @@ impl<S> Handle<S> {
         }
     }
 
-    /// Stops the trainer and waits for it.
+    /// Stops the trainer: it ends when it next looks at its commands (within a publishing
+    /// period). Waits for that a little while, then leaves it to end on its own, so that
+    /// quitting never waits on the trainer (a process that exits takes it along).
     pub fn stop(mut self) {
         let (dead, _) = mpsc::channel();
         drop(std::mem::replace(&mut self.commands, dead));
         if let Some(t) = self.thread.take() {
-            let _ = t.join();
+            let deadline = Instant::now() + STOP_WAIT;
+            while !t.is_finished() && Instant::now() < deadline {
+                std::thread::sleep(Duration::from_millis(2));
+            }
+            if t.is_finished() {
+                let _ = t.join();
+            }
         }
     }
 }

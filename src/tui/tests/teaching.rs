@@ -221,13 +221,10 @@ fn side_by_side_runs_both_in_lockstep_and_says_who_converged_first() {
     }
     // the headless summary arrives from its own thread
     let mut snap = pair.snapshot();
-    for _ in 0..500 {
-        if snap.reports.is_some() {
-            break;
-        }
-        std::thread::sleep(std::time::Duration::from_millis(10));
+    poll_until("the headless summary", || {
         snap = pair.snapshot();
-    }
+        snap.reports.is_some()
+    });
     let [a, b] = &snap.sides;
     assert_eq!((a.episodes, b.episodes), (3, 3), "the same episodes on both sides");
     assert_eq!((a.episode_steps, b.episode_steps), (2, 2), "and the same steps");
@@ -325,6 +322,28 @@ fn lesson_screen_and_saving_a_run_as_a_lesson() {
     assert_eq!(back.params.alpha, Some(0.3));
     assert!(back.timeline.iter().any(|c| c.episode == 10 && c.alpha == Some(0.35)), "{:?}", back.timeline);
     assert!(back.timeline.iter().any(|c| c.episode == 300 && c.pause && c.note.is_some()));
+}
+
+#[test]
+fn l_never_replaces_a_lesson_file_it_goes_under_the_next_free_name() {
+    let (_, mut app) = stepped("open", Params::default(), 3, 0, 1);
+    let effects = app.update(Action::SaveLesson);
+    let [Effect::SaveLesson { path, text }] = effects.as_slice() else { panic!("{effects:?}") };
+    let dir = tempfile::tempdir().expect("dir");
+    let taken = dir.path().join(path.file_name().expect("a name"));
+    std::fs::write(&taken, "# my own lesson, with comments\ntitle = \"mine\"\n").expect("write");
+    for _ in 0..2 {
+        let effect = Effect::SaveLesson { path: taken.clone(), text: text.clone() };
+        app.outcome(crate::tui::effect::perform_io(&effect).expect("a file effect"));
+    }
+    assert!(std::fs::read_to_string(&taken).expect("read").starts_with("# my own lesson"), "the old file is untouched");
+    let stem = taken.file_stem().and_then(|s| s.to_str()).expect("stem").to_owned();
+    for k in [2, 3] {
+        let next = dir.path().join(format!("{stem}-{k}.toml"));
+        assert_eq!(std::fs::read_to_string(&next).expect("the new one"), *text, "{}", next.display());
+    }
+    let said = app.message.clone().unwrap_or_default();
+    assert!(said.contains(&format!("{stem}-3.toml")) && said.contains("the first name was taken"), "{said}");
 }
 
 #[test]
@@ -561,13 +580,10 @@ fn the_summary_names_where_a_side_that_never_took_the_shortest_path_settled() {
     let params = [lesson.start_params(0).expect("left"), lesson.start_params(1).expect("right")];
     let mut pair = Pair::new(&maze, params, lesson.seed).expect("pair");
     let mut snap = pair.snapshot();
-    for _ in 0..1000 {
-        if snap.reports.is_some() {
-            break;
-        }
-        std::thread::sleep(std::time::Duration::from_millis(10));
+    poll_until("the headless summary", || {
         snap = pair.snapshot();
-    }
+        snap.reports.is_some()
+    });
     let reports = snap.reports.clone().expect("the summary");
     assert!(reports[0].converged, "Q-learning takes the 11-move path: {:?}", reports[0]);
     assert!(!reports[1].converged && reports[1].stable, "{:?}", reports[1]);
