@@ -40,6 +40,11 @@ pub struct Cli {
     /// What to do.
     #[command(subcommand)]
     pub command: Option<Command>,
+    /// The most memory a run may take (Q-tables, learners' models, recordings), as 4G or 512M;
+    /// what would need more is refused before it starts [default: half the machine's memory,
+    /// at most 8G].
+    #[arg(long, global = true, value_name = "SIZE", value_parser = qmaze::budget::parse_size)]
+    pub memory_limit: Option<u64>,
 }
 
 /// The subcommands.
@@ -338,6 +343,9 @@ pub const BAD_INPUT: u8 = 2;
 /// Runs a parsed command line.
 #[must_use]
 pub fn run(cli: Cli) -> ExitCode {
+    if let Some(bytes) = cli.memory_limit {
+        qmaze::budget::set_limit(bytes);
+    }
     let result = match cli.command {
         None => tui::run(&cli.tui),
         Some(Command::Tui(a)) => tui::run(&a),

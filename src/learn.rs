@@ -192,6 +192,20 @@ pub enum AnyLearner {
 }
 
 impl AnyLearner {
+    /// Bytes the learner `params` names takes beside the Q-table for `states` states, and what
+    /// for (0 for the learners that keep nothing per state).
+    #[must_use]
+    pub fn bytes(params: &Params, states: usize) -> (&'static str, u64) {
+        match params.algorithm {
+            Algorithm::Q | Algorithm::Sarsa | Algorithm::ExpectedSarsa => ("", 0),
+            Algorithm::Improved => ("improved's counts, model and queue", Improved::bytes(params.improved, states)),
+            Algorithm::DoubleQ => {
+                ("double Q's two tables", 2 * crate::budget::per_state(states, QTable::BYTES_PER_STATE))
+            }
+            Algorithm::QLambda | Algorithm::SarsaLambda => ("the eligibility traces", lambda::Traces::bytes(states)),
+        }
+    }
+
     /// The learner `params` names, for `world`'s Q-table.
     #[must_use]
     pub fn new(params: &Params, world: &World) -> Self {

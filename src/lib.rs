@@ -6,6 +6,7 @@
 //! - [`learn`]: Q-learning, improved Q-learning and SARSA over one dense Q-table;
 //! - [`train`]: the learning stage; [`operate`]: the operational stage;
 //! - [`plan`]: shortest paths and fewest turns; [`metrics`]: convergence and smoothness;
+//! - [`budget`]: the memory budget every input-sized structure is checked against;
 //! - [`qfile`]: saved Q-tables; [`sweep`]: α × γ sweeps over seeds;
 //! - [`curve`]: the learning curves as CSV, one row per episode; [`record`]: every episode's
 //!   moves, in bounded memory, for replay; [`replay`]: an episode recomputed with the Q-table
@@ -24,6 +25,7 @@
 //! println!("{} episodes, {} steps, {}", report.episodes, report.steps, report.smoothness);
 //! ```
 
+pub mod budget;
 pub mod curve;
 pub mod learn;
 pub mod lesson;

@@ -118,6 +118,21 @@ pub struct Trainer {
 /// Seed of the evaluation world's RNG (random targets), derived from the run's seed.
 const EVAL_SALT: u64 = 0x9E37_79B9_7F4A_7C15;
 
+/// Memory a run of `params` on `world` takes: its Q-table and its learner's own, and with
+/// `counted`, the visit counts and the copy a replay starts from that the live screen keeps.
+#[must_use]
+pub fn memory_need(world: &World, params: &Params, counted: bool) -> crate::budget::Need {
+    let states = world.states();
+    let q = crate::budget::per_state(states, QTable::BYTES_PER_STATE);
+    let (learner, learner_bytes) = AnyLearner::bytes(params, states);
+    let need = crate::budget::Need::default().with("the Q-table", q).with(learner, learner_bytes);
+    if !counted {
+        return need;
+    }
+    need.with("the visit counts", crate::budget::per_state(states, size_of::<[u32; 4]>()))
+        .with("the replay's starting copy", q + learner_bytes)
+}
+
 impl Trainer {
     /// A run on `maze` with `params` and `seed`.
     ///
@@ -137,12 +152,15 @@ impl Trainer {
             Some(e) => e.fewest_moves_to_catch(1 << 21).map(|shortest| Baseline { shortest, fewest_turns: usize::MAX }),
         };
         let states = world.states();
+        let need = memory_need(&world, &params, false);
+        need.check(&format!("{} on {}", params.algorithm, maze.name), &world.states_reason())?;
+        let q = QTable::try_new(states).map_err(|_| WorldError::OutOfMemory { bytes: need.bytes() })?;
         let step_cap = params.step_cap.unwrap_or_else(|| (20 * world.cells() as u64).max(1000));
         let st = world.initial();
         let core = Core {
             eval,
             st,
-            q: QTable::new(states),
+            q,
             rng: Xoshiro256PlusPlus::seed_from_u64(seed),
             explore: explore_in(&world, params.epsilon.start),
             params,

@@ -63,6 +63,15 @@ pub enum WorldError {
         /// Cells the target can be in.
         targets: usize,
     },
+    /// A run on it would need more memory than the budget.
+    #[error(transparent)]
+    OverBudget(#[from] crate::budget::OverBudget),
+    /// The machine could not give the memory of a run on it.
+    #[error("the machine could not give the {} a run on this maze needs", crate::budget::size(*bytes))]
+    OutOfMemory {
+        /// Bytes asked for.
+        bytes: u64,
+    },
 }
 
 /// A maze compiled for fast ticks.
@@ -235,6 +244,23 @@ impl World {
                 Vec::new()
             },
         })
+    }
+
+    /// What makes the state count what it is: `67 076 100 states = 8 190 robot cells × 8 190
+    /// target cells`, or `1 048 576 states, one a cell`.
+    #[must_use]
+    pub fn states_reason(&self) -> String {
+        let n = |v: usize| crate::live::grouped(v as u64);
+        if self.target_cells.len() > 1 {
+            format!(
+                "{} states = {} robot cells × {} target cells",
+                n(self.states()),
+                n(self.cells),
+                n(self.target_cells.len())
+            )
+        } else {
+            format!("{} states, one a cell", n(self.states()))
+        }
     }
 
     /// Moves slip sideways with chance `slip` (clamped to [0, 1]) from the next tick on.

@@ -74,6 +74,23 @@ pub struct Improved {
 }
 
 impl Improved {
+    /// Bytes the learner with `parts` takes beside the Q-table for `states` states: its visit
+    /// counts, the distances shaping reads, the memory planning replays and its queue.
+    #[must_use]
+    pub const fn bytes(parts: Improvements, states: usize) -> u64 {
+        let mut bytes = crate::budget::per_state(states, size_of::<[u32; 4]>());
+        if !matches!(parts.shaping, Shaping::Off) {
+            bytes += crate::budget::per_state(states, size_of::<u32>());
+        }
+        if parts.planning > 0 {
+            bytes += Memory::bytes(states);
+            if matches!(parts.planning_order, PlanningOrder::Priority) {
+                bytes += Sweeping::bytes(states);
+            }
+        }
+        bytes
+    }
+
     /// A learner for `world`'s Q-table.
     #[must_use]
     pub fn new(parts: Improvements, world: &World) -> Self {

@@ -25,6 +25,12 @@ pub struct Traces {
 }
 
 impl Traces {
+    /// Bytes the traces of `states` states take: a row each, and room for every pair traced.
+    #[must_use]
+    pub const fn bytes(states: usize) -> u64 {
+        crate::budget::per_state(states, size_of::<[f64; 4]>() + 4 * size_of::<u32>())
+    }
+
     fn new(states: usize) -> Self {
         Self { e: vec![[0.0; 4]; states], live: Vec::with_capacity(states * 4) }
     }

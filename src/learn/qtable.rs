@@ -21,6 +21,17 @@ impl PartialEq for QTable {
 }
 
 impl QTable {
+    /// Bytes a row takes: its four values and its greedy move.
+    pub const BYTES_PER_STATE: usize = size_of::<[f64; 4]>() + size_of::<u8>();
+
+    /// A table of `states` rows, all zero, its memory reserved first.
+    ///
+    /// # Errors
+    /// The machine cannot give the memory.
+    pub fn try_new(states: usize) -> Result<Self, std::collections::TryReserveError> {
+        Ok(Self { rows: crate::budget::filled(states, [0.0; 4])?, greedy: crate::budget::filled(states, 0)? })
+    }
+
     /// A table of `states` rows, all zero.
     #[must_use]
     pub fn new(states: usize) -> Self {

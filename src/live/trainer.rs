@@ -31,12 +31,21 @@ const EXPORT_EVERY_EPISODE: u64 = 1_000_000;
 /// Speeds (steps per second) up to which the step panel follows each update.
 const SLOW: u32 = 30;
 
+/// A trainer for the live screen, which counts visits and records every episode for replay;
+/// refused when that, with the copy a replay starts from, is over the memory budget.
+fn live_trainer(maze: &Maze, params: Params, seed: u64) -> anyhow::Result<Trainer> {
+    let mut trainer = Trainer::new(maze, params, seed)?;
+    let world = trainer.world();
+    crate::train::memory_need(world, &params, true).check(
+        &format!("the live screen's {params_algorithm} on {}", maze.name, params_algorithm = params.algorithm),
+        &world.states_reason(),
+    )?;
+    trainer.record_episodes();
+    Ok(trainer)
+}
+
 /// The longest step cap at which turbo runs whole episodes (about 0.1 s in the fast loop).
 const LONGEST_WHOLE_EPISODE: u64 = 1 << 22;
-
-/// Steps between two reads of the clock when turbo steps one at a time (a step ticking
-/// thousands of movers takes about a millisecond).
-const STEPS_BETWEEN_CLOCK_READS: u32 = 32;
 
 /// Points kept per learning curve; older episodes are thinned out, never dropped at random.
 const HISTORY: usize = 4000;
@@ -224,8 +233,7 @@ pub struct Worker {
 
 impl Worker {
     pub fn new(maze: Maze, params: Params, seed: u64) -> anyhow::Result<Self> {
-        let mut trainer = Trainer::new(&maze, params, seed)?;
-        trainer.record_episodes();
+        let trainer = live_trainer(&maze, params, seed)?;
         Ok(Self {
             log: crate::replay::Log::new(trainer.clone_bare()),
             replay: None,
@@ -259,12 +267,16 @@ impl Worker {
         })
     }
 
+    /// A new run with `params` and `seed`; one that cannot be had (over the memory budget)
+    /// leaves the run as it was and says why.
     fn restart(&mut self, params: Params, seed: u64) {
-        if let Ok(mut t) = Trainer::new(&self.maze, params, seed) {
-            t.record_episodes();
-            self.trainer = t;
-            self.new_log();
-            self.clear_curves();
+        match live_trainer(&self.maze, params, seed) {
+            Ok(t) => {
+                self.trainer = t;
+                self.new_log();
+                self.clear_curves();
+            }
+            Err(e) => self.notice = (self.notice.0 + 1, format!("{e}; the run goes on as it was")),
         }
     }
 
@@ -607,20 +619,21 @@ impl Worker {
     }
 
     /// Turbo one step at a time until the period is over or the run pauses, the clock read
-    /// every few steps: commands, pause and quit are answered within a period whatever an
-    /// episode's length.
+    /// between batches of steps that take about a millisecond (as whole episodes are batched):
+    /// commands, pause and quit are answered within a period whatever an episode's length.
     fn step_for_a_period(&mut self, started: Instant) {
-        while started.elapsed() < PUBLISH_EVERY && !self.paused {
-            for _ in 0..STEPS_BETWEEN_CLOCK_READS {
+        turbo(started, |steps| {
+            for _ in 0..steps {
                 self.step();
                 if self.paused {
-                    break;
+                    return false;
                 }
             }
             if self.trail.len() > 4 * self.maze.cells() {
                 self.trail.clear();
             }
-        }
+            true
+        });
     }
 
     /// A replay playing at the chosen speed (turbo: to the end at once); live training waits.

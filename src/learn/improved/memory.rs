@@ -71,6 +71,12 @@ pub struct Memory {
 }
 
 impl Memory {
+    /// Bytes a memory for `states` states takes (reserved in full at the start).
+    #[must_use]
+    pub const fn bytes(states: usize) -> u64 {
+        crate::budget::per_state(states, 4 * (size_of::<Entry>() + size_of::<Seen>() + size_of::<u32>()))
+    }
+
     /// A memory for `states` states, reserved in full: recording never allocates.
     #[must_use]
     pub fn new(states: usize) -> Self {

@@ -89,6 +89,14 @@ fn exponent(p: f64) -> i32 {
 }
 
 impl Sweeping {
+    /// Bytes a queue for `states` states takes (sized for every pair at the start): per state,
+    /// the lists into it and 4 slots, each in two lists with its bucket and priority.
+    #[must_use]
+    pub const fn bytes(states: usize) -> u64 {
+        let per_slot = 2 * 2 * size_of::<u32>() + size_of::<u32>() + size_of::<u8>() + size_of::<f64>();
+        crate::budget::per_state(states, size_of::<u32>() + 4 * per_slot)
+    }
+
     /// For `states` states (and so `4 · states` slots at most), queueing above `theta`.
     #[must_use]
     pub fn new(states: usize, theta: f64) -> Self {

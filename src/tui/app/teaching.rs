@@ -199,6 +199,8 @@ impl App {
         if snap.notice.0 != self.notice_seen {
             self.notice_seen = snap.notice.0;
             self.message = Some(snap.notice.1.clone());
+            // the trainer's run is the one shown: a change it refused is not in force
+            self.params = snap.params;
         }
         if snap.cues_applied != self.cues_seen.0 {
             self.params.alpha = snap.params.alpha;

@@ -1,0 +1,94 @@
+//! Small inputs that ask for a lot: each is refused with what it would need, or bounded, never
+//! an abort, a panic or a hang.
+//!
+//! The memory budget is the process's; every test here that sets it sets the same one.
+
+use std::process::Command;
+
+use qmaze::learn::{Algorithm, Params};
+use qmaze::maze::Maze;
+
+/// The budget the in-process tests run under.
+const BUDGET: u64 = 64 << 20;
+
+/// An open `w` × `h` maze whose target moves at random anywhere: `(w·h)²` states.
+fn wandering_target(w: usize, h: usize) -> String {
+    let mut map = String::new();
+    for y in 0..h {
+        for x in 0..w {
+            map.push(match (x, y) {
+                (0, 0) => 'S',
+                _ if x == w - 1 && y == h - 1 => 'G',
+                _ => '.',
+            });
+        }
+        map.push('\n');
+    }
+    format!(
+        "name = \"wander\"\nmap = '''\n{map}'''\n\n[target]\nmotion = \"random\"\npath = [[{}, {}]]\narea = [[0, 0], [{}, {}]]\n",
+        w - 1,
+        h - 1,
+        w - 1,
+        h - 1
+    )
+}
+
+fn maze(text: &str) -> Maze {
+    qmaze::maze::format::parse(text, "wander.toml", "wander").expect("a maze")
+}
+
+fn dir(name: &str) -> std::path::PathBuf {
+    let d = std::env::temp_dir().join(format!("qmaze-hostile-{name}-{}", std::process::id()));
+    std::fs::create_dir_all(&d).expect("dir");
+    d
+}
+
+#[test]
+fn an_8_kb_maze_of_67_m_states_is_refused_for_improved_with_its_size_and_cause() {
+    let d = dir("states");
+    let file = d.join("states.toml");
+    std::fs::write(&file, wandering_target(90, 91)).expect("write");
+    assert!(std::fs::metadata(&file).expect("written").len() < 9000, "a small file");
+    let out = Command::new(env!("CARGO_BIN_EXE_qmaze"))
+        .args(["train", "--algorithm", "improved", "--memory-limit", "4G", "--maze"])
+        .arg(&file)
+        .output()
+        .expect("qmaze runs");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "refused, not aborted: {err}");
+    assert!(err.contains("67 076 100 states = 8 190 robot cells × 8 190 target cells"), "{err}");
+    assert!(err.contains("would need 14.3 GiB") && err.contains("over the budget of 4.0 GiB"), "{err}");
+    let _ = std::fs::remove_dir_all(d);
+}
+
+#[test]
+fn every_learner_refuses_a_run_over_the_budget_before_allocating_it() {
+    qmaze::budget::set_limit(BUDGET);
+    // 1 521 × 1 521 states: 72.8 MiB for a Q-table alone
+    let m = maze(&wandering_target(39, 39));
+    for algorithm in Algorithm::ALL {
+        let params = Params { algorithm, ..Params::default() };
+        let Err(e) = qmaze::train::Trainer::new(&m, params, 1) else { panic!("{algorithm} was let through") };
+        let text = e.to_string();
+        assert!(text.contains("2 313 441 states = 1 521 robot cells × 1 521 target cells"), "{text}");
+        assert!(text.contains("the Q-table 72.8 MiB"), "{text}");
+    }
+}
+
+#[test]
+fn the_live_screen_refuses_a_learner_over_the_budget_and_keeps_its_run() {
+    qmaze::budget::set_limit(BUDGET);
+    use qmaze::live::trainer::{TrainerCmd, Worker};
+    // 552 × 552 states: Q-learning's live run fits in 64 MiB, improved's does not
+    let m = maze(&wandering_target(24, 23));
+    let mut w = Worker::new(m, Params::default(), 1).expect("Q-learning fits");
+    w.apply(TrainerCmd::Episode);
+    let before = w.snapshot();
+    w.apply(TrainerCmd::Algorithm(Algorithm::Improved));
+    let after = w.snapshot();
+    assert!(after.notice.1.contains("improved on wander would need"), "{}", after.notice.1);
+    assert!(after.notice.1.contains("304 704 states = 552 robot cells × 552 target cells"), "{}", after.notice.1);
+    assert!(after.notice.1.ends_with("the run goes on as it was"), "{}", after.notice.1);
+    assert_eq!(after.params.algorithm, Algorithm::Q, "the run is still Q-learning's");
+    assert_eq!(after.episodes, before.episodes, "and it goes on where it was");
+}
