@@ -5,6 +5,9 @@
 #[path = "support/config.rs"]
 mod common;
 
+#[path = "support/bound.rs"]
+mod bound;
+
 use std::hint::black_box;
 
 use criterion::{BatchSize, Criterion, Throughput, criterion_group, criterion_main};
@@ -114,5 +117,103 @@ fn editor_check(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group! { name = benches; config = common::config(); targets = steps_per_second, to_convergence, replay_open, editor_check }
+/// The big mazes, where the Q-table does not sit in the caches (a 256 × 256 table is 2 MiB, this
+/// machine's L2 1 MiB a core): random walls at 20 %, the episodes of a fresh run, and the step
+/// cap that the default would be but at most 1 M (a fresh 1024 × 1024 run's first episode is
+/// otherwise 20 M steps). `cargo test --benches` runs one episode of each, to keep it alive.
+const BIG: [(usize, u64, u64); 3] = [(64, 300, 81_920), (256, 10, 1_000_000), (1024, 2, 1_000_000)];
+
+/// A random `n` × `n` maze, 20 % walls (the 64 × 64 one is `qmaze generate --kind random --size
+/// 64x64 --obstacles 800 --seed 5`).
+fn big_maze(n: usize) -> qmaze::maze::Maze {
+    let walls = if n == 64 { 800 } else { n * n / 5 };
+    qmaze::maze::generate::random_obstacles(n, n, walls, 5).expect("a maze")
+}
+
+/// Whether this is `cargo bench` (criterion is passed `--bench`) rather than the quick test run.
+fn measuring() -> bool {
+    std::env::args().any(|a| a == "--bench")
+}
+
+/// Steps per second of a closure that returns the steps it made: the median of 5 runs.
+fn rate(mut run: impl FnMut() -> u64) -> f64 {
+    let mut rates: Vec<f64> = (0..5)
+        .map(|_| {
+            let t = std::time::Instant::now();
+            let steps = run();
+            steps as f64 / t.elapsed().as_secs_f64()
+        })
+        .collect();
+    rates.sort_by(f64::total_cmp);
+    rates[2]
+}
+
+/// Every learner on 64 × 64, 256 × 256 and 1024 × 1024, and plain Q-learning against the bound
+/// loop of `support/bound.rs` on each, in the same run: the share printed is qmaze's rate over
+/// the bound's (the bench's own timing, the median of 5 runs each, alternated).
+fn big_mazes(c: &mut Criterion) {
+    let mut g = c.benchmark_group("big");
+    g.sample_size(10);
+    for (n, episodes, cap) in BIG {
+        let episodes = if measuring() { episodes } else { 1 };
+        let m = big_maze(n);
+        let params = |algorithm| Params {
+            algorithm,
+            alpha: 0.3,
+            gamma: 0.99,
+            epsilon: Epsilon::fixed(0.1),
+            max_episodes: u64::MAX,
+            step_cap: Some(cap),
+            ..Params::default()
+        };
+        let q = Trainer::new(&m, params(Algorithm::Q), 1).expect("world");
+        let b = bound::Bound::of(q.world(), cap);
+        let mut probe = q.clone();
+        probe.run_episodes(episodes, false);
+        let (bound_steps, bound_q) = b.run(episodes, 0.3, 0.99, 0.1, 1);
+        assert_eq!(probe.counters().steps, bound_steps, "the bound walks qmaze's episodes");
+        assert_eq!(probe.q().rows(), &bound_q[..], "and learns the same table");
+        if measuring() {
+            let (mut ours, mut theirs) = (Vec::new(), Vec::new());
+            for _ in 0..3 {
+                ours.push(rate(|| {
+                    let mut t = q.clone();
+                    t.run_episodes(episodes, false);
+                    t.counters().steps
+                }));
+                theirs.push(rate(|| b.run(episodes, 0.3, 0.99, 0.1, 1).0));
+            }
+            let (o, t) = (ours.iter().sum::<f64>() / 3.0, theirs.iter().sum::<f64>() / 3.0);
+            println!(
+                "big/{n}x{n}: q {:.1} M steps/s, bound {:.1} M steps/s: {:.3} of the bound",
+                o / 1e6,
+                t / 1e6,
+                o / t
+            );
+        }
+        for algorithm in Algorithm::ALL {
+            let fresh = Trainer::new(&m, params(algorithm), 1).expect("world");
+            let mut probe = fresh.clone();
+            probe.run_episodes(episodes, false);
+            g.throughput(Throughput::Elements(probe.counters().steps));
+            g.bench_function(format!("{algorithm}_{n}x{n}_{episodes}_episodes"), |bench| {
+                bench.iter_batched(
+                    || fresh.clone(),
+                    |mut t| {
+                        black_box(t.run_episodes(episodes, false));
+                        t
+                    },
+                    BatchSize::LargeInput,
+                );
+            });
+        }
+        g.throughput(Throughput::Elements(bound_steps));
+        g.bench_function(format!("bound_{n}x{n}_{episodes}_episodes"), |bench| {
+            bench.iter(|| black_box(b.run(episodes, 0.3, 0.99, 0.1, 1)));
+        });
+    }
+    g.finish();
+}
+
+criterion_group! { name = benches; config = common::config(); targets = steps_per_second, to_convergence, replay_open, editor_check, big_mazes }
 criterion_main!(benches);

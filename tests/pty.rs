@@ -450,18 +450,19 @@ fn on_a_huge_moving_maze_turbo_pauses_and_q_quits_at_once() {
     t.wait_for("the live screen", |s| started(s) && steps(s).is_some());
     t.send(" ]]]]]]]");
     t.wait_for("turbo under way", |s| s.contains("turbo") && steps(s).is_some_and(|n| n >= 10));
-    // pause answers mid-episode: the header says so and the steps come to stand still
+    // pause answers mid-episode: the header says so and the steps come to stand still (for
+    // 2 s: a frame of this maze in a debug build on a loaded machine takes a good part of one)
     t.send(" ");
     t.wait_for("the pause", |s| s.lines().next().is_some_and(|l| l.contains("paused")));
     let seen = std::cell::Cell::new((None, Instant::now()));
-    let paused = t.wait_for("the steps to stand still for 0.5 s", |s| {
+    let paused = t.wait_for("the steps to stand still for 2 s", |s| {
         let (last, since) = seen.get();
         if steps(s) != last {
             seen.set((steps(s), Instant::now()));
         }
-        since.elapsed() > Duration::from_millis(500) && steps(s) == last
+        since.elapsed() > Duration::from_secs(2) && steps(s) == last
     });
-    std::thread::sleep(Duration::from_millis(500));
+    std::thread::sleep(Duration::from_secs(1));
     let later = t.screen();
     assert_eq!(steps(&later), steps(&paused), "paused, yet it stepped:\n{later}");
     // running again, then q: the process ends, not just the screen

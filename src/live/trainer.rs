@@ -31,6 +31,27 @@ const EXPORT_EVERY_EPISODE: u64 = 1_000_000;
 /// Speeds (steps per second) up to which the step panel follows each update.
 const SLOW: u32 = 30;
 
+/// What the maze's cells show.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Shown {
+    /// The learned Q-table.
+    #[default]
+    Learned,
+    /// `Q*`, value iteration's values on the maze's model (a learner other than improved, in a
+    /// maze where nothing moves).
+    Optimal,
+    /// The eligibility traces `e(s, a)` of Q(λ) and SARSA(λ) (the greedy path is still Q's).
+    Traces,
+}
+
+impl Shown {
+    /// `other`, or the learned Q again when `other` is what is shown: what its key does.
+    #[must_use]
+    pub fn toggled(self, other: Self) -> Self {
+        if self == other { Self::Learned } else { other }
+    }
+}
+
 /// A trainer for the live screen, which counts visits and records every episode for replay;
 /// refused when that, with the copy a replay starts from, is over the memory budget.
 fn live_trainer(maze: &Maze, params: Params, seed: u64) -> anyhow::Result<Trainer> {
@@ -81,14 +102,12 @@ pub enum TrainerCmd {
     Replay(super::replaying::ReplayCmd),
     /// Pause once when the run converges (on by default), or not.
     PauseAtConvergence(bool),
-    /// Snapshots carry `Q*` (value iteration) in place of the learned values, or not.
-    ShowOptimal(bool),
+    /// What the maze's cells show: the learned Q, `Q*` (value iteration) or the traces.
+    Show(Shown),
     /// One learning step with this move chosen by hand (0 up, 1 down, 2 left, 3 right).
     Drive(usize),
     /// Moves slip sideways with this chance from now on (the table learned so far stays).
     Slip(f64),
-    /// The maze shows the eligibility traces `e(s, a)` in place of Q (or Q again).
-    ShowTraces(bool),
     /// Learn on another maze: from scratch, or keeping the Q-table when `keep_q` and the new
     /// maze has as many states (an edited maze of the same shape).
     Maze { maze: Box<Maze>, keep_q: bool },
@@ -188,10 +207,8 @@ pub struct Worker {
     /// `Q*` of the maze learned in, with the bits of the γ it was solved for (dropped with the
     /// maze).
     optimal: Option<(u64, crate::solve::Solution)>,
-    /// Snapshots carry `Q*` in place of the learned values.
-    show_optimal: bool,
-    /// The maze shows the eligibility traces (Q(λ), SARSA(λ)) in place of Q.
-    show_traces: bool,
+    /// What the maze is asked to show.
+    shown: Shown,
     /// `max |Q − Q*|` as the snapshots found it: (episodes finished, the error), thinned.
     optimal_curve: Vec<(u64, f64)>,
     pub paused: bool,
@@ -257,8 +274,7 @@ impl Worker {
             trail: Vec::new(),
             rate: (Instant::now(), 0, 0.0),
             optimal: None,
-            show_optimal: false,
-            show_traces: false,
+            shown: Shown::Learned,
             optimal_curve: Vec::new(),
             operating: None,
             operate_in: None,
@@ -385,8 +401,7 @@ impl Worker {
                 | TrainerCmd::SetPaused(_)
                 | TrainerCmd::Speed(_)
                 | TrainerCmd::Rates { .. }
-                | TrainerCmd::ShowOptimal(_)
-                | TrainerCmd::ShowTraces(_)
+                | TrainerCmd::Show(_)
                 | TrainerCmd::Slip(_)
                 | TrainerCmd::Drive(_)
         );
@@ -402,8 +417,7 @@ impl Worker {
                 }
             }
             TrainerCmd::PauseAtConvergence(on) => self.stops.at_convergence = on,
-            TrainerCmd::ShowOptimal(on) => self.show_optimal = on,
-            TrainerCmd::ShowTraces(on) => self.show_traces = on,
+            TrainerCmd::Show(shown) => self.shown = shown,
             TrainerCmd::Replay(r) => self.replay(r),
             TrainerCmd::Export(path) => self.export(path),
             TrainerCmd::Lesson(cues) => {

@@ -19,7 +19,7 @@ use crate::maze::{Maze, Pos};
 use super::effect::{Effect, Outcome};
 use super::keymap::Action;
 use super::mode::Mode;
-use crate::live::trainer::{SPEEDS, Snapshot, Stage, TrainerCmd};
+use crate::live::trainer::{SPEEDS, Shown, Snapshot, Stage, TrainerCmd};
 
 /// How the screen is drawn.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -86,10 +86,8 @@ pub struct App {
     stops_seen: u64,
     /// The live run pauses once when it converges.
     pub pause_at_convergence: bool,
-    /// The maze shows `Q*` in place of the learned table.
-    pub optimal: bool,
-    /// The maze shows the eligibility traces (asked for with `T`).
-    pub traces: bool,
+    /// What the maze is asked to show (`O`: `Q*`, `T`: the traces, else the learned Q).
+    pub shown: Shown,
     /// The episode being recorded from the replay (`w`), frame by frame.
     pub recording: Option<super::app::teaching::Recording>,
     /// Effects raised while receiving snapshots ([`App::take_effects`]).
@@ -181,8 +179,7 @@ impl App {
             cues_seen: (0, 0),
             stops_seen: 0,
             pause_at_convergence: true,
-            optimal: false,
-            traces: false,
+            shown: Shown::Learned,
             recording: None,
             pending: Vec::new(),
             curve_window: super::curves::Window::All,

@@ -19,6 +19,7 @@ use ratatui::widgets::{Block, Borders, Clear, Paragraph, Widget, Wrap};
 use super::app::App;
 use super::keymap::{Action, KeyMode};
 use super::mode::Mode;
+use crate::live::trainer::Shown;
 
 /// The smallest full layout.
 pub const MIN_WIDTH: u16 = 80;
@@ -160,15 +161,14 @@ fn panelled(app: &App, area: Rect, buf: &mut Buffer) {
     } else {
         app.maze.name.clone()
     };
-    let name = match (app.optimal, snap.is_some_and(|s| s.showing_optimal)) {
-        (true, true) => format!("{name} · Q* (value iteration)"),
-        (true, false) => format!("{name} · Q* needs a learner other than improved, in a maze where nothing moves"),
-        _ => name,
-    };
-    let name = match (app.traces, snap.is_some_and(|s| s.showing_traces)) {
-        (true, true) => format!("{name} · traces e(s,a), not Q"),
-        (true, false) if !app.optimal => format!("{name} · traces need Q(λ) or SARSA(λ)"),
-        _ => name,
+    let name = match (app.shown, snap.map(|s| s.shown)) {
+        (Shown::Learned, _) => name,
+        (Shown::Optimal, Some(Shown::Optimal)) => format!("{name} · Q* (value iteration)"),
+        (Shown::Optimal, _) => {
+            format!("{name} · Q* needs a learner other than improved, in a maze where nothing moves")
+        }
+        (Shown::Traces, Some(Shown::Traces)) => format!("{name} · traces e(s,a), not Q"),
+        (Shown::Traces, _) => format!("{name} · traces need Q(λ) or SARSA(λ)"),
     };
     title(&name).render(maze_area, buf);
     let heat = maze::render_in(app, snap, geo, buf);

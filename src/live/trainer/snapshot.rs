@@ -118,10 +118,8 @@ pub struct Snapshot {
     /// `max |Q − Q*|` over the run, one point per snapshot that found a new episode finished
     /// (every episode at a slow pace, a few a second in turbo): (episodes, the error).
     pub optimal_curve: Vec<(u64, f64)>,
-    /// `values` and `greedy` are `Q*`'s (value iteration), not the learned table's.
-    pub showing_optimal: bool,
-    /// `values` are the eligibility traces `e(s, a)`, not Q (the greedy path is still Q's).
-    pub showing_traces: bool,
+    /// What `values` are: the learned table's, `Q*`'s (and `greedy` too), or the traces.
+    pub shown: super::Shown,
 }
 
 /// The largest grid whose `Q*` the live screen works out (value iteration on the worker).
@@ -200,9 +198,10 @@ impl Worker {
         let cells = world.cells();
         let slice = world.state_of(0, st.target.cell);
         // Q* in place of the learned values when asked and known (a static world: one slice)
-        let star = self.optimal.as_ref().filter(|_| self.show_optimal && optimal.is_some()).map(|(_, s)| s);
+        let star =
+            self.optimal.as_ref().filter(|_| self.shown == super::Shown::Optimal && optimal.is_some()).map(|(_, s)| s);
         let traces = match t.learner() {
-            crate::learn::AnyLearner::Lambda(l) if self.show_traces && star.is_none() => Some(l.traces().rows()),
+            crate::learn::AnyLearner::Lambda(l) if self.shown == super::Shown::Traces => Some(l.traces().rows()),
             _ => None,
         };
         let values = traces.or(star.map(|s| s.q.rows())).unwrap_or(t.q().rows())[slice..slice + cells].to_vec();
@@ -259,8 +258,11 @@ impl Worker {
             notice: self.notice.clone(),
             optimal,
             optimal_curve: self.optimal_curve.clone(),
-            showing_optimal: star.is_some(),
-            showing_traces: traces.is_some(),
+            shown: match (star, traces) {
+                (Some(_), _) => super::Shown::Optimal,
+                (None, Some(_)) => super::Shown::Traces,
+                (None, None) => super::Shown::Learned,
+            },
             operation: self.operating.as_ref().map(|o| Operation {
                 runs: o.runs,
                 reached: o.reached,

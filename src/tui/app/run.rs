@@ -3,7 +3,7 @@
 
 use super::{App, Layers, PARTS, RATE_STEP};
 use crate::learn::Algorithm;
-use crate::live::trainer::{SPEEDS, Stage, TrainerCmd};
+use crate::live::trainer::{SPEEDS, Shown, Stage, TrainerCmd};
 use crate::tui::keymap::Action;
 
 impl App {
@@ -115,13 +115,13 @@ impl App {
             }
             Action::ToggleArrows => self.flip(|l| &mut l.arrows),
             Action::ToggleOptimal => {
-                self.optimal = !self.optimal;
-                self.message = Some(String::from(if self.optimal {
+                self.shown = self.shown.toggled(Shown::Optimal);
+                self.message = Some(String::from(if self.shown == Shown::Optimal {
                     "the maze shows Q*, the values of value iteration on the maze's model"
                 } else {
                     "the maze shows the learned Q again"
                 }));
-                vec![TrainerCmd::ShowOptimal(self.optimal)]
+                vec![TrainerCmd::Show(self.shown)]
             }
             Action::SlipDown | Action::SlipUp => {
                 let d = if action == Action::SlipUp { 0.1 } else { -0.1 };
@@ -138,13 +138,13 @@ impl App {
                 vec![TrainerCmd::Slip(slip)]
             }
             Action::ToggleTraces => {
-                self.traces = !self.traces;
-                self.message = Some(String::from(if self.traces {
+                self.shown = self.shown.toggled(Shown::Traces);
+                self.message = Some(String::from(if self.shown == Shown::Traces {
                     "the maze shows the eligibility traces e(s, a): 1 for the pair just taken, × γλ a step after"
                 } else {
                     "the maze shows the learned Q again"
                 }));
-                vec![TrainerCmd::ShowTraces(self.traces)]
+                vec![TrainerCmd::Show(self.shown)]
             }
             Action::TogglePath => self.flip(|l| &mut l.path),
             Action::ToggleZoom => {

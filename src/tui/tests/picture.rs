@@ -422,8 +422,8 @@ fn readme_pictures_are_the_screens_as_they_are() {
     app.receive(Box::new(snap));
     pictures.push(("live-step-panel", crate::tui::svg::screen(screen(&app, 120, 40).backend().buffer())));
     // Q* beside it: value iteration's panel and the error's curve
-    app.optimal = true;
-    worker.apply(TrainerCmd::ShowOptimal(true));
+    app.shown = crate::live::trainer::Shown::Optimal;
+    worker.apply(TrainerCmd::Show(app.shown));
     let mut snap = worker.snapshot();
     snap.steps_per_sec = 0.0;
     app.receive(Box::new(snap));

@@ -471,7 +471,7 @@ fn o_shows_q_star_on_the_maze_in_place_of_the_learned_table() {
     let learned = worker.snapshot().values;
     deliver(&mut worker, cmds(app.update(Action::ToggleOptimal)));
     let snap = worker.snapshot();
-    assert!(snap.showing_optimal);
+    assert_eq!(snap.shown, crate::live::trainer::Shown::Optimal);
     let star = crate::solve::value_iteration(&world, 0.99, 1e-9, 100_000).expect("static");
     assert_eq!(snap.values, star.q.rows().to_vec(), "the maze's values are Q*'s");
     assert_ne!(snap.values, learned);
@@ -481,7 +481,7 @@ fn o_shows_q_star_on_the_maze_in_place_of_the_learned_table() {
     assert!(shown.contains("open · Q* (value iteration)"), "{shown}");
     deliver(&mut worker, cmds(app.update(Action::ToggleOptimal)));
     let back = worker.snapshot();
-    assert!(!back.showing_optimal);
+    assert_eq!(back.shown, crate::live::trainer::Shown::Learned);
     assert_eq!(back.values, learned, "and back to the learned table");
     // where there is no Q*, the title says why
     let params = Params { algorithm: crate::learn::Algorithm::Improved, ..Params::default() };
@@ -548,7 +548,7 @@ fn t_shows_the_eligibility_traces_as_a_heatmap_and_back() {
     let learned = worker.snapshot().values;
     deliver(&mut worker, cmds(app.update(Action::ToggleTraces)));
     let snap = worker.snapshot();
-    assert!(snap.showing_traces);
+    assert_eq!(snap.shown, crate::live::trainer::Shown::Traces);
     let st = snap.step.clone().expect("a step");
     // the pair just taken has trace 1 (before it decays by γλ = 0.4 for the next step)
     let just = snap.values[app.maze.index(st.from)][st.action];
@@ -562,13 +562,30 @@ fn t_shows_the_eligibility_traces_as_a_heatmap_and_back() {
     snap!("../../../snapshots", "traces_sarsa_lambda_open_seed1_ep3_step6_120x40", t);
     deliver(&mut worker, cmds(app.update(Action::ToggleTraces)));
     let back = worker.snapshot();
-    assert!(!back.showing_traces);
+    assert_eq!(back.shown, crate::live::trainer::Shown::Learned);
     assert_eq!(back.values, learned, "and back to Q");
     // a learner without traces says so
     let (mut worker, mut app) = stepped("open", Params::default(), 1, 0, 1);
     deliver(&mut worker, cmds(app.update(Action::ToggleTraces)));
     app.receive(Box::new(worker.snapshot()));
     assert!(text(screen(&app, 120, 40).backend().buffer()).contains("traces need Q(λ) or SARSA(λ)"));
+}
+
+#[test]
+fn the_maze_shows_one_thing_at_a_time_o_and_t_switch_between_them() {
+    use crate::live::trainer::Shown;
+    let params = Params { algorithm: crate::learn::Algorithm::QLambda, ..Params::default() };
+    let (mut worker, mut app) = stepped("open", params, 3, 2, 1);
+    let mut press = |app: &mut App, a| {
+        let effects = app.update(a);
+        assert_eq!(effects, vec![TrainerCmd::Show(app.shown)], "the trainer is told");
+        deliver(&mut worker, cmds(effects));
+        worker.snapshot().shown
+    };
+    assert_eq!(press(&mut app, Action::ToggleOptimal), Shown::Optimal);
+    assert_eq!(press(&mut app, Action::ToggleTraces), Shown::Traces, "T from Q* shows the traces");
+    assert_eq!(press(&mut app, Action::ToggleOptimal), Shown::Optimal, "O from the traces shows Q*");
+    assert_eq!(press(&mut app, Action::ToggleOptimal), Shown::Learned, "O again: the learned Q");
 }
 
 #[test]

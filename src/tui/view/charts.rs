@@ -76,7 +76,8 @@ pub fn episode_at(app: &App, screen: Rect, col: u16, row: u16) -> Option<u64> {
 
 /// With `O` on and `Q*` shown: value iteration's backup at the cursor, in place of the step.
 fn bellman_lines(app: &App) -> Option<Vec<String>> {
-    let s = app.snap.as_ref().filter(|s| app.optimal && s.showing_optimal)?;
+    let optimal = crate::live::trainer::Shown::Optimal;
+    let s = app.snap.as_ref().filter(|s| app.shown == optimal && s.shown == optimal)?;
     let world = crate::world::World::new(&app.maze).ok()?;
     Some(crate::live::bellman::lines(&world, app.cursor, s.params.gamma, &s.values))
 }
@@ -123,7 +124,10 @@ pub(super) fn chart_panel(app: &App, area: Rect, buf: &mut Buffer) {
     let shown = if area.height >= 21 { 3 } else { 1 };
     let areas = Layout::vertical(vec![Constraint::Ratio(1, shown); shown as usize]).split(area);
     // with O on and Q* known, the last chart shown is the table's error against it instead
-    let against = app.snap.as_deref().filter(|s| app.optimal && !s.optimal_curve.is_empty());
+    let against = app
+        .snap
+        .as_deref()
+        .filter(|s| app.shown == crate::live::trainer::Shown::Optimal && !s.optimal_curve.is_empty());
     for (k, (&(name, value), &a)) in curves.iter().zip(areas.iter()).enumerate() {
         match against {
             // the last chart there is room for (the only one on a small screen)
