@@ -62,11 +62,50 @@ impl Smoothness {
     }
 }
 
-/// What a run that stopped learning is called: `converged` when its greedy path is as short as
-/// any can be, else `stable` (a moving target's catch that settled longer than the shortest).
-#[must_use]
-pub fn settled_name(length: Option<usize>, shortest: Option<usize>) -> &'static str {
-    if is_shortest(length, shortest) { "converged" } else { "stable" }
+/// What a run's learning has come to, in the one vocabulary of the screen, the reports and
+/// the lessons: *converged* only when the greedy path is a shortest path (a shortest catch for
+/// a moving target), *stable* when it has stopped changing but is not.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Settled {
+    /// The stopping rule has not held yet.
+    NotYet,
+    /// The greedy path has stopped changing, longer than the shortest.
+    Stable,
+    /// The greedy path is a shortest path.
+    Converged,
+}
+
+impl Settled {
+    /// A run that has held its stopping rule (`stable`), its greedy path `length` moves long
+    /// against the `shortest`; `shortest_rule` when the rule itself is "a shortest path".
+    #[must_use]
+    pub fn of(stable: bool, shortest_rule: bool, length: Option<usize>, shortest: Option<usize>) -> Self {
+        match stable {
+            false => Self::NotYet,
+            true if shortest_rule || is_shortest(length, shortest) => Self::Converged,
+            true => Self::Stable,
+        }
+    }
+
+    /// Its word: `converged`, `stable`, or `not yet`.
+    #[must_use]
+    pub const fn word(self) -> &'static str {
+        match self {
+            Self::NotYet => "not yet",
+            Self::Stable => "stable",
+            Self::Converged => "converged",
+        }
+    }
+
+    /// What the word means, said after it.
+    #[must_use]
+    pub const fn meaning(self) -> &'static str {
+        match self {
+            Self::NotYet => "the stopping rule has not held yet",
+            Self::Stable => "the greedy path has stopped changing, but it is not a shortest path",
+            Self::Converged => "the greedy path is a shortest path",
+        }
+    }
 }
 
 /// Whether a path of `length` moves is as short as any can be (both known).

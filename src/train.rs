@@ -438,6 +438,17 @@ impl Trainer {
         Smoothness::classify(self.core.conv.at.is_some(), shape, b.map(|b| b.shortest), fewest)
     }
 
+    /// What the run's learning has come to, its greedy path now `length` moves long (from
+    /// [`Trainer::greedy_path`]): the word the screen, the reports and the lessons use.
+    #[must_use]
+    pub fn settled(&self, length: Option<usize>) -> crate::metrics::Settled {
+        let c = &self.core;
+        // the shortest rule stops a static target's run on a shortest path; a stable path, or a
+        // moving target's catch, is converged only when it is the shortest
+        let shortest_rule = c.eval.is_none() && c.params.until == crate::learn::Until::Shortest;
+        crate::metrics::Settled::of(c.conv.at.is_some(), shortest_rule, length, c.baseline.map(|b| b.shortest))
+    }
+
     /// The report of the run so far.
     #[must_use]
     pub fn report(&self) -> Report {
@@ -447,10 +458,7 @@ impl Trainer {
         let path = self.greedy_path();
         let shape = path.as_ref().map(|p| (p.len() - 1, plan::turns(p)));
         let shortest = c.baseline.map(|b| b.shortest);
-        // the shortest rule stops a static target's run on a shortest path; a stable path, or a
-        // moving target's catch, is converged only when it is the shortest
-        let shortest_rule = c.eval.is_none() && c.params.until == crate::learn::Until::Shortest;
-        let converged = stable && (shortest_rule || crate::metrics::is_shortest(shape.map(|s| s.0), shortest));
+        let converged = self.settled(shape.map(|s| s.0)) == crate::metrics::Settled::Converged;
         let fewest = c.baseline.map(|b| b.fewest_turns).filter(|&f| f != usize::MAX);
         let p = &c.params;
         Report {

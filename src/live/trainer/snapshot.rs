@@ -55,8 +55,10 @@ pub struct Snapshot {
     pub episode_steps: u64,
     /// An episode is under way (else the last one has just finished).
     pub mid_episode: bool,
-    /// Episode at which the run converged.
+    /// Episode at which the run's stopping rule held.
     pub converged_at: Option<u64>,
+    /// What that is called: converged (a shortest path), stable, or not yet.
+    pub settled: crate::metrics::Settled,
     /// The robot, the target and the moving obstacles.
     pub robot: Pos,
     /// The target's cell.
@@ -217,6 +219,12 @@ impl Worker {
         };
         let baseline = t.baseline();
         let smoothness = t.smoothness_of(greedy.as_deref());
+        // the learned table's word, whatever the maze shows
+        let learned_length = match star {
+            None => greedy.as_ref().map(|p| p.len() - 1),
+            Some(_) => t.greedy_path().map(|p| p.len() - 1),
+        };
+        let settled = t.settled(learned_length);
         Snapshot {
             params: *t.params(),
             seed: t.seed(),
@@ -226,6 +234,7 @@ impl Worker {
             episode_steps: t.episode_steps(),
             mid_episode: t.mid_episode(),
             converged_at: t.convergence().at.map(|c| c.episodes),
+            settled,
             robot: world.pos(st.robot),
             target: world.pos(st.target.cell),
             obstacles: world.obstacle_positions(st),

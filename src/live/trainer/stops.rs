@@ -61,9 +61,13 @@ impl Worker {
         let why = match converged {
             Some(at) if self.stops.stops_for(true) => {
                 self.stops.converged_seen = true;
+                let path = self.trainer.greedy_path();
+                let settled = self.trainer.settled(path.as_ref().map(|p| p.len() - 1));
                 Some(format!(
-                    "converged at episode {}: the greedy path is a shortest path. Space goes on",
-                    crate::live::grouped(at)
+                    "{} at episode {}: {}. Space goes on",
+                    settled.word(),
+                    crate::live::grouped(at),
+                    settled.meaning()
                 ))
             }
             _ => self.budget_spent(),

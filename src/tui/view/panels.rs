@@ -201,11 +201,10 @@ pub(super) fn progress(app: &App, area: Rect, buf: &mut Buffer) {
         }
         Some(s) => {
             // a moving target's catch can settle longer than the shortest: stable, not converged
-            let settled =
-                crate::metrics::settled_name(s.greedy.as_ref().map(|p| p.len() - 1), s.baseline.map(|b| b.shortest));
-            let converged = s
-                .converged_at
-                .map_or_else(|| "converged: not yet".to_owned(), |e| format!("{settled}: at episode {}", grouped(e)));
+            let converged = s.converged_at.map_or_else(
+                || "converged: not yet".to_owned(),
+                |e| format!("{}: at episode {}", s.settled.word(), grouped(e)),
+            );
             let greedy = s.greedy.as_ref().map_or_else(
                 || "does not reach the target".to_owned(),
                 |p| format!("{} moves, {} turns", p.len() - 1, crate::plan::turns(p)),
