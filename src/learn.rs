@@ -63,6 +63,12 @@ impl Explore {
         self.epsilon
     }
 
+    /// Whether equal best moves are drawn at random.
+    #[must_use]
+    pub const fn random_ties(&self) -> bool {
+        self.random_ties
+    }
+
     /// The ε-greedy move in state `s`.
     #[inline(always)]
     pub fn choose<R: Rng + ?Sized>(&self, q: &QTable, s: usize, rng: &mut R) -> Choice {

@@ -73,10 +73,14 @@ pub(super) fn run_episode_with<L: Learner>(c: &mut Core, l: &mut L) -> EpisodeSt
     if !c.world.plain() || c.ep.active {
         while step_with(c, l, None).episode_end.is_none() {}
     } else {
-        if c.visits.is_empty() && c.recorder.is_none() {
-            run_static_episode::<L, false>(c, l);
-        } else {
-            run_static_episode::<L, true>(c, l);
+        // the tie rule is the loop's constant: a branch on it each step cost plain Q-learning
+        // 17 % of its speed on a 64 x 64 maze (bench engine big/)
+        let ties = super::explore_in(&c.world, 0.0).random_ties();
+        match (c.visits.is_empty() && c.recorder.is_none(), ties) {
+            (true, false) => run_static_episode::<L, false, false>(c, l),
+            (true, true) => run_static_episode::<L, false, true>(c, l),
+            (false, false) => run_static_episode::<L, true, false>(c, l),
+            (false, true) => run_static_episode::<L, true, true>(c, l),
         }
     }
     finish_episode(c)
@@ -86,12 +90,14 @@ pub(super) fn run_episode_with<L: Learner>(c: &mut Core, l: &mut L) -> EpisodeSt
 /// holds them equal), without the moving parts' bookkeeping, so the loop-carried chain is only
 /// `Q row → move → next cell`.
 /// `TRACK` counts the real visits of each pair and records the moves; a constant, so headless
-/// runs pay nothing.
-pub(super) fn run_static_episode<L: Learner, const TRACK: bool>(c: &mut Core, l: &mut L) {
+/// runs pay nothing. `TIES` is the world's tie rule ([`super::explore_in`]), a constant for the
+/// same reason: the greedy choice is then one load.
+pub(super) fn run_static_episode<L: Learner, const TRACK: bool, const TIES: bool>(c: &mut Core, l: &mut L) {
     c.world.reset(&mut c.st);
     l.begin_episode();
-    c.explore = super::explore_in(&c.world, c.params.epsilon.at(c.counters.episodes));
-    let ctx = Ctx { world: &c.world, alpha: c.params.alpha, gamma: c.params.gamma, explore: c.explore };
+    let explore = crate::learn::Explore::new(c.params.epsilon.at(c.counters.episodes)).with_random_ties(TIES);
+    c.explore = explore;
+    let ctx = Ctx { world: &c.world, alpha: c.params.alpha, gamma: c.params.gamma, explore };
     let r = *c.world.rewards();
     // indexed by bumped | reached << 1: no branch on either
     let table =

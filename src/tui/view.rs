@@ -177,15 +177,17 @@ fn panelled(app: &App, area: Rect, buf: &mut Buffer) {
         // a lesson's note takes the legend's rows too, but for the heatmap's scale: a class
         // reads the note, the glyphs it knows by then; with no room below, the legend's place
         Some((title, _)) if below.height > 0 => {
-            let [scale, note] =
-                Layout::vertical([Constraint::Length(1), Constraint::Min(0)]).areas(legend_area.union(below));
-            heat_legend(app, heat.as_ref()).render(scale, buf);
+            let scale = heat_legend(app, heat.as_ref(), legend_area.width);
+            let rows = scale.len() as u16;
+            let [at, note] =
+                Layout::vertical([Constraint::Length(rows), Constraint::Min(0)]).areas(legend_area.union(below));
+            Paragraph::new(scale).render(at, buf);
             lesson_panel(app, title, note, buf);
         }
         Some((title, _)) => lesson_panel(app, title, legend_area, buf),
         None => legend(legend_area, buf),
     }
-    let [params, progress, chart] = right_panels(right);
+    let [params, progress, chart] = right_panels(app, right);
     panels::parameters(app, params, buf);
     panels::progress(app, progress, buf);
     charts::chart_panel(app, chart, buf);
@@ -374,20 +376,21 @@ fn legend(app: &App, heat: Option<&heat::Heat>, area: Rect, buf: &mut Buffer) {
             Line::from(spans)
         })
         .collect();
-    lines.push(heat_legend(app, heat));
+    lines.extend(heat_legend(app, heat, area.width));
     Paragraph::new(lines).render(area, buf);
 }
 
 /// The heatmap's line of the legend: its scale, and a colour bar (or shading) with the values
-/// at its ends; grey for cells not reached yet.
-fn heat_legend(app: &App, heat: Option<&heat::Heat>) -> Line<'static> {
+/// at its ends; grey for cells not reached yet, on a line of its own when `width` has no room
+/// for it beside the bar.
+fn heat_legend(app: &App, heat: Option<&heat::Heat>, width: u16) -> Vec<Line<'static>> {
     let key = app.keymap.of(KeyMode::Live).main_keys(Action::ToggleHeatmap);
     let Some(h) = heat else {
-        return Line::from(if app.heat == heat::Scale::Off {
+        return vec![Line::from(if app.heat == heat::Scale::Off {
             format!("heatmap off ({key} cycles the scales)")
         } else {
             format!("heatmap {}: no values yet", app.heat.name())
-        });
+        })];
     };
     let (lo, hi) = h.range;
     let mut spans = vec![Span::raw(format!("{} {lo:.1} ", app.heat.name()))];
@@ -401,18 +404,33 @@ fn heat_legend(app: &App, heat: Option<&heat::Heat>) -> Line<'static> {
         }
     }
     spans.push(Span::raw(format!(" {hi:.1}")));
-    if app.looks.color {
-        let (r, g, b) = crate::palette::UNVISITED;
-        spans.push(Span::raw("  "));
-        spans.push(Span::styled(" ", Style::default().bg(Color::Rgb(r, g, b))));
-        spans.push(Span::raw(" not reached"));
+    if !app.looks.color {
+        return vec![Line::from(spans)];
     }
-    Line::from(spans)
+    let (r, g, b) = crate::palette::UNVISITED;
+    let unvisited = [Span::styled(" ", Style::default().bg(Color::Rgb(r, g, b))), Span::raw(" not reached")];
+    let bar = Line::from(spans.clone()).width();
+    if bar + 2 + 12 <= usize::from(width) {
+        spans.push(Span::raw("  "));
+        spans.extend(unvisited);
+        vec![Line::from(spans)]
+    } else {
+        vec![Line::from(spans), Line::from(unvisited.to_vec())]
+    }
 }
 
-/// The right side's panels: parameters, progress, and the step panel with the charts.
-fn right_panels(right: Rect) -> [Rect; 3] {
-    // a tall screen has room for the line against Q* below the six of progress
-    let progress = if right.height >= 30 { 9 } else { 8 };
-    Layout::vertical([Constraint::Length(7), Constraint::Length(progress), Constraint::Min(5)]).areas(right)
+/// The right side's panels: parameters, progress, and the step panel with the charts. A short
+/// screen that shows a step (or a tick) gives it Progress's last lines: the update whole, with
+/// its result, is what the class reads then.
+fn right_panels(app: &App, right: Rect) -> [Rect; 3] {
+    // a tall screen has room for the line against Q* below the six of progress; a short one
+    // gives up to four of Progress's lines to a panel that would not fit whole
+    let progress = if right.height >= 30 {
+        9
+    } else {
+        let room = right.height.saturating_sub(7 + 8);
+        let wanted = charts::panel_height(app, right.width, right.height).unwrap_or(0);
+        8 - wanted.saturating_sub(room).min(4)
+    };
+    Layout::vertical([Constraint::Length(7), Constraint::Length(progress), Constraint::Min(4)]).areas(right)
 }

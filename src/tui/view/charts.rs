@@ -38,16 +38,46 @@ fn panel(app: &App) -> Option<Panel<'_>> {
 
 /// The panel's area (when there is one) and the charts' area, in `area`.
 fn step_and_charts(panel: Option<&Panel<'_>>, area: Rect) -> (Option<Rect>, Rect) {
-    // at least the move and the equation, even when the charts must give way
-    let max = area.height.saturating_sub(5);
-    let h = match panel {
-        None => return (None, area),
-        Some(Panel::Text(lines, _)) => step::text_height(lines, area.width, max),
-        Some(Panel::Step(st)) => step::height(st, area.width, max),
-    };
-    let [panel, rest] =
-        Layout::vertical([Constraint::Length(h.max(4).min(area.height)), Constraint::Min(0)]).areas(area);
+    let Some(h) = panel.map(|p| height_of(p, area.width, area.height)) else { return (None, area) };
+    // the panel whole; the charts below it when a chart (4 rows at least) still fits, else the
+    // panel takes their room too
+    let h = if area.height.saturating_sub(h) < 4 { area.height } else { h.max(4) };
+    let [panel, rest] = Layout::vertical([Constraint::Length(h), Constraint::Min(0)]).areas(area);
     (Some(panel), rest)
+}
+
+/// The keys that step, from the keymap in force (the replay's when replaying); `short` in
+/// fewer words.
+fn step_keys(app: &App, short: bool) -> String {
+    let pick = |long, brief| if short { brief } else { long };
+    if app.mode == crate::tui::mode::Mode::Replay {
+        let keys = app.keymap.of(crate::tui::keymap::KeyMode::Replay);
+        super::keys::hint(keys, &[(Action::Back, "back"), (Action::Forward, pick("next update", "next"))])
+    } else {
+        let keys = app.keymap.of(crate::tui::keymap::KeyMode::Live);
+        super::keys::hint(
+            keys,
+            &[
+                (Action::Step, pick("next update", "next")),
+                (Action::Episode, "episode"),
+                (Action::TenEpisodes, pick("ten episodes", "ten")),
+            ],
+        )
+    }
+}
+
+/// Rows the panel wants in `width` columns, at most `max`.
+fn height_of(panel: &Panel<'_>, width: u16, max: u16) -> u16 {
+    match panel {
+        Panel::Text(lines, _) => step::text_height(lines, width, max),
+        Panel::Step(st) => step::height(st, width, max),
+    }
+}
+
+/// Rows the step's or the tick's panel above the charts wants in `width` columns, at most
+/// `max`, if one is shown.
+pub(super) fn panel_height(app: &App, width: u16, max: u16) -> Option<u16> {
+    panel(app).map(|p| height_of(&p, width, max))
 }
 
 /// The episode under screen position (`col`, `row`) on a learning curve, if any (the screen
@@ -60,7 +90,7 @@ pub fn episode_at(app: &App, screen: Rect, col: u16, row: u16) -> Option<u64> {
         return None;
     }
     let x = XScale::of(&shown, app.log_x);
-    let (_, charts) = step_and_charts(panel(app).as_ref(), right_panels(areas(app, screen).right)[2]);
+    let (_, charts) = step_and_charts(panel(app).as_ref(), right_panels(app, areas(app, screen).right)[2]);
     let inner = Block::bordered().inner(charts);
     if !inner.contains(ratatui::layout::Position::new(col, row)) {
         return None;
@@ -96,21 +126,14 @@ pub(super) fn chart_panel(app: &App, area: Rect, buf: &mut Buffer) {
         (Some(at), Some(Panel::Text(lines, title))) => step::render_text(lines, title, at, buf),
         (Some(at), Some(Panel::Step(st))) => {
             // the keys that step, from the keymap in force (the replay's when replaying)
-            let title = if app.mode == crate::tui::mode::Mode::Replay {
-                let keys = app.keymap.of(crate::tui::keymap::KeyMode::Replay);
-                super::keys::hint(keys, &[(Action::Back, "back"), (Action::Forward, "next update")])
-            } else {
-                let keys = app.keymap.of(crate::tui::keymap::KeyMode::Live);
-                super::keys::hint(
-                    keys,
-                    &[
-                        (Action::Step, "next update"),
-                        (Action::Episode, "episode"),
-                        (Action::TenEpisodes, "ten episodes"),
-                    ],
-                )
-            };
-            step::render(st, &title.replace(", ", " · "), at, buf);
+            // the keys that step, in words that fit the frame (" Step (…) " and its corners)
+            let room = usize::from(at.width.saturating_sub(10));
+            let title = [false, true]
+                .map(|short| step_keys(app, short).replace(", ", " · "))
+                .into_iter()
+                .find(|t| t.chars().count() <= room)
+                .unwrap_or_else(|| step_keys(app, true).replace(", ", " · "));
+            step::render(st, &title, at, buf);
         }
         _ => {}
     }
