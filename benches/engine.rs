@@ -135,12 +135,14 @@ fn measuring() -> bool {
     std::env::args().any(|a| a == "--bench")
 }
 
-/// Steps per second of a closure that returns the steps it made: the median of 5 runs.
-fn rate(mut run: impl FnMut() -> u64) -> f64 {
+/// Steps per second of `run` on what `setup` made (untimed), `run` returning the steps it
+/// made: the median of 5 runs.
+fn rate<T>(mut setup: impl FnMut() -> T, mut run: impl FnMut(&mut T) -> u64) -> f64 {
     let mut rates: Vec<f64> = (0..5)
         .map(|_| {
+            let mut fresh = setup();
             let t = std::time::Instant::now();
-            let steps = run();
+            let steps = run(&mut fresh);
             steps as f64 / t.elapsed().as_secs_f64()
         })
         .collect();
@@ -176,12 +178,14 @@ fn big_mazes(c: &mut Criterion) {
         if measuring() {
             let (mut ours, mut theirs) = (Vec::new(), Vec::new());
             for _ in 0..3 {
-                ours.push(rate(|| {
-                    let mut t = q.clone();
-                    t.run_episodes(episodes, false);
-                    t.counters().steps
-                }));
-                theirs.push(rate(|| b.run(episodes, 0.3, 0.99, 0.1, 1).0));
+                ours.push(rate(
+                    || q.clone(),
+                    |t| {
+                        t.run_episodes(episodes, false);
+                        t.counters().steps
+                    },
+                ));
+                theirs.push(rate(|| b.table(), |table| b.run_on(table, episodes, 0.3, 0.99, 0.1, 1)));
             }
             let (o, t) = (ours.iter().sum::<f64>() / 3.0, theirs.iter().sum::<f64>() / 3.0);
             println!(
@@ -209,7 +213,11 @@ fn big_mazes(c: &mut Criterion) {
         }
         g.throughput(Throughput::Elements(bound_steps));
         g.bench_function(format!("bound_{n}x{n}_{episodes}_episodes"), |bench| {
-            bench.iter(|| black_box(b.run(episodes, 0.3, 0.99, 0.1, 1)));
+            bench.iter_batched(
+                || b.table(),
+                |mut table| black_box(b.run_on(&mut table, episodes, 0.3, 0.99, 0.1, 1)),
+                BatchSize::LargeInput,
+            );
         });
     }
     g.finish();

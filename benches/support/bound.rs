@@ -36,9 +36,21 @@ impl Bound {
         }
     }
 
+    /// An empty table for it, every page touched (as qmaze's is when it is made).
+    pub fn table(&self) -> Vec<[f64; 4]> {
+        let mut q = Vec::with_capacity(self.next.len());
+        q.resize(self.next.len(), [0.0f64; 4]);
+        q
+    }
+
     /// `episodes` episodes of Q-learning from an empty table: the steps made, and the table.
     pub fn run(&self, episodes: u64, alpha: f64, gamma: f64, epsilon: f64, seed: u64) -> (u64, Vec<[f64; 4]>) {
-        let mut q = vec![[0.0f64; 4]; self.next.len()];
+        let mut q = self.table();
+        (self.run_on(&mut q, episodes, alpha, gamma, epsilon, seed), q)
+    }
+
+    /// The same on the table `q`: the steps made.
+    pub fn run_on(&self, q: &mut [[f64; 4]], episodes: u64, alpha: f64, gamma: f64, epsilon: f64, seed: u64) -> u64 {
         let mut rng = Xoshiro256PlusPlus::seed_from_u64(seed);
         #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss, clippy::cast_precision_loss)]
         let threshold = (epsilon * u64::MAX as f64) as u64;
@@ -61,7 +73,7 @@ impl Bound {
                 }
             }
         }
-        (steps, q)
+        steps
     }
 }
 

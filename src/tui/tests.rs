@@ -88,12 +88,18 @@ pub(super) fn settle(app: &mut App, mut effects: Vec<Effect>) -> Vec<TrainerCmd>
     while !effects.is_empty() {
         let mut next = Vec::new();
         for e in effects {
-            // pictures go to a folder of the tests' own, not where the tests run
+            // pictures and lessons go to a folder of the tests' own, not where the tests run
+            let dir = || {
+                let dir = std::env::temp_dir().join(format!("qmaze-test-pictures-{}", std::process::id()));
+                let _ = std::fs::create_dir_all(&dir);
+                dir
+            };
             let e = match e {
                 Effect::SavePicture { path, text } => {
-                    let dir = std::env::temp_dir().join(format!("qmaze-test-pictures-{}", std::process::id()));
-                    let _ = std::fs::create_dir_all(&dir);
-                    Effect::SavePicture { path: dir.join(path.file_name().unwrap_or_default()), text }
+                    Effect::SavePicture { path: dir().join(path.file_name().unwrap_or_default()), text }
+                }
+                Effect::SaveLesson { path, text } => {
+                    Effect::SaveLesson { path: dir().join(path.file_name().unwrap_or_default()), text }
                 }
                 other => other,
             };
@@ -196,6 +202,44 @@ fn a_big_maze_scrolls_with_the_cursor_and_zooms_out_whole() {
     let t = screen(&app, 120, 40);
     assert!(text(t.backend().buffer()).contains("(2 x 2 cells a square"), "64 rows into 34: two cells a square");
     snap!("zoomed_random64_seed1_ep1_120x40", t);
+}
+
+#[test]
+fn a_128x128_perfect_maze_zoomed_out_shows_its_walls_its_path_and_the_robot() {
+    let mut rng = <rand::rngs::Xoshiro256PlusPlus as rand::SeedableRng>::seed_from_u64(3);
+    let maze = crate::maze::generate::perfect(128, 128, &mut rng);
+    let mut w = Worker::new(maze.clone(), Params::default(), 1).expect("world");
+    w.apply(TrainerCmd::Episode);
+    let mut app = App::new(maze.clone(), Params::default(), 1, COLOR);
+    app.receive(Box::new(w.snapshot()));
+    app.update(Action::ToggleZoom);
+    let t = screen(&app, 120, 40);
+    let buf = t.backend().buffer();
+    let geo = super::view::maze::geometry(&app, app.snap.as_deref(), super::view::maze_area(&app, buf.area));
+    assert!(geo.k >= 4, "zoomed out: {} cells a square", geo.k);
+    // every drawn block whose maze cells hold walls shows them: a wall or a shading
+    let (mut with_walls, mut shown) = (0, 0);
+    for by in 0..geo.shown.1 {
+        for bx in 0..geo.shown.0 {
+            let (w, h) = (maze.width(), maze.height());
+            let walls = (by * geo.k..((by + 1) * geo.k).min(h))
+                .flat_map(|y| (bx * geo.k..((bx + 1) * geo.k).min(w)).map(move |x| Pos::new(x as u32, y as u32)))
+                .filter(|&p| maze.is_wall(p))
+                .count();
+            let r = geo.rect(bx, by);
+            let second = buf[(r.x + 1, r.y)].symbol();
+            if walls > 0 {
+                with_walls += 1;
+                shown += usize::from(["█", "░", "▒", "▓"].contains(&second));
+            } else {
+                assert!(!["░", "▒", "▓"].contains(&second), "no shading without walls at block ({bx}, {by})");
+            }
+        }
+    }
+    assert!(with_walls > 100 && shown == with_walls, "{shown} of {with_walls} blocks with walls show them");
+    let all = text(buf);
+    assert!(all.contains('●'), "the robot is drawn");
+    assert!(app.snap.as_ref().is_none_or(|s| s.greedy.is_none()) || all.contains('◆'), "and the greedy path");
 }
 
 #[test]
@@ -313,12 +357,16 @@ fn thousands_of_random_keys_and_resizes_never_panic() {
     let mut app = App::new(maze, Params::default(), 3, Looks { ascii: true, color: false });
     let export = std::env::temp_dir().join(format!("qmaze-fuzz-{}.csv", std::process::id()));
     app.export = Some(export.clone());
-    let keys: Vec<char> = " .nN[]aAgGeE123rsHVPhjkl?x!mpowfzcR0123456789".chars().collect();
+    // every size, the small ones often (the layout asks for cell sizes below the minimum too)
+    let keys: Vec<char> = " .nN[]aAgGeE123rsHVPhjkl?x!mpowfzcR0123456789QOTDFtyYCL".chars().collect();
     let mut size = Size::new(80, 24);
     for i in 0..3000 {
         let ev = match rng.random_range(0..10) {
             0 => {
-                size = Size::new(rng.random_range(0..200), rng.random_range(0..70));
+                size = match rng.random_range(0..4) {
+                    0 => [Size::new(40, 12), Size::new(64, 20), Size::new(80, 24)][rng.random_range(0..3)],
+                    _ => Size::new(rng.random_range(0..200), rng.random_range(0..70)),
+                };
                 Event::Resize(size.width, size.height)
             }
             1 => Event::Mouse(MouseEvent {

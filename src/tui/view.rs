@@ -69,7 +69,9 @@ pub fn areas(app: &App, area: Rect) -> Areas {
     let s = maze::fit(mw, mh, room.0, room.1);
     let (maze_w, maze_h) =
         if s == 0 { (room.0 + 2, (mh as u16).min(room.1) + 2) } else { (mw as u16 * 2 * s + 2, mh as u16 * s + 2) };
-    let maze_w = maze_w.clamp(24, body.width.saturating_sub(40));
+    // (a screen under the minimum is never drawn this way, but the keys ask for cell sizes
+    // at any size: no panic there)
+    let maze_w = maze_w.clamp(24, body.width.saturating_sub(40).max(24));
     let [left, right] = Layout::horizontal([Constraint::Length(maze_w), Constraint::Min(40)]).areas(body);
     let maze_h = maze_h.min(left.height.saturating_sub(4));
     let [maze, legend, below] =

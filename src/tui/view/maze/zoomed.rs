@@ -1,9 +1,10 @@
-//! A big maze zoomed out to fit: `k` × `k` maze cells to a drawn cell, a wall only where all
-//! are walls, the heat of the block's best value, and the robot, target or an obstacle where one
-//! is inside.
+//! A big maze zoomed out to fit: `k` × `k` maze cells to a drawn cell. A block all walls is a
+//! wall; a block partly walls is shaded by their share (░ ▒ ▓ over the heat), so corridors and
+//! rooms still read; the heat is the block's best value, its arrow that cell's greedy move; the
+//! greedy path, the robot, the target and an obstacle show where one is inside.
 
 use ratatui::buffer::Buffer;
-use ratatui::style::{Modifier, Style};
+use ratatui::style::{Color, Modifier, Style};
 
 use super::Geometry;
 use super::cell::glyphs;
@@ -13,74 +14,130 @@ use crate::maze::Pos;
 use crate::tui::app::App;
 use crate::tui::view::heat::Heat;
 
-/// The best value of a block and whether any of it is free.
-fn block_value(app: &App, snap: Option<&Snapshot>, bx: usize, by: usize, k: usize) -> (bool, f64) {
-    let (w, h) = (app.maze.width(), app.maze.height());
-    let (mut all_walls, mut best) = (true, f64::NEG_INFINITY);
-    for y in by * k..((by + 1) * k).min(h) {
-        for x in bx * k..((bx + 1) * k).min(w) {
-            let p = Pos::new(x as u32, y as u32);
-            if !app.maze.is_wall(p) {
-                all_walls = false;
+/// What a block of `k` × `k` maze cells holds.
+#[derive(Clone, Copy)]
+struct Block {
+    /// The share of its cells that are walls.
+    walls: f64,
+    /// Its free cells' best value (−∞ without values).
+    best: f64,
+    /// The greedy move of the cell with that value.
+    best_move: Option<usize>,
+}
+
+impl Block {
+    fn of(app: &App, snap: Option<&Snapshot>, bx: usize, by: usize, k: usize) -> Self {
+        let (w, h) = (app.maze.width(), app.maze.height());
+        let (mut walls, mut cells) = (0usize, 0usize);
+        let mut block = Self { walls: 0.0, best: f64::NEG_INFINITY, best_move: None };
+        for y in by * k..((by + 1) * k).min(h) {
+            for x in bx * k..((bx + 1) * k).min(w) {
+                let p = Pos::new(x as u32, y as u32);
+                cells += 1;
+                if app.maze.is_wall(p) {
+                    walls += 1;
+                    continue;
+                }
                 if let Some(s) = snap {
                     let row = &s.values[app.maze.index(p)];
-                    best = best.max(row[best_of(row)]);
+                    let a = best_of(row);
+                    if row[a] > block.best {
+                        block.best = row[a];
+                        block.best_move = (row.iter().any(|&v| v != 0.0)).then_some(a);
+                    }
                 }
             }
         }
+        block.walls = walls as f64 / cells.max(1) as f64;
+        block
     }
-    (all_walls, best)
+
+    /// The shading of its walls' share: none, light, medium or dark.
+    fn shade(&self, ascii: bool) -> Option<&'static str> {
+        let shades = if ascii { [".", ":", "%"] } else { ["░", "▒", "▓"] };
+        match self.walls {
+            w if w <= 0.0 => None,
+            w if w <= 1.0 / 3.0 => Some(shades[0]),
+            w if w <= 2.0 / 3.0 => Some(shades[1]),
+            _ => Some(shades[2]),
+        }
+    }
 }
 
 /// Draws the zoomed-out maze; returns its heatmap (over the blocks drawn).
 pub fn render(app: &App, snap: Option<&Snapshot>, geo: &Geometry, buf: &mut Buffer) -> Option<Heat> {
     let g = glyphs(app.looks.ascii);
     let k = geo.k;
-    let block = |p: Pos| (p.x as usize / k, p.y as usize / k);
-    // each block's best value once, and the scale over the blocks shown
-    let blocks: Vec<(bool, f64)> = (0..geo.shown.1)
-        .flat_map(|by| (0..geo.shown.0).map(move |bx| (bx, by)))
-        .map(|(bx, by)| block_value(app, snap, bx, by, k))
+    let (cols, rows) = geo.shown;
+    let block_of = |p: Pos| (p.x as usize / k, p.y as usize / k);
+    let index = |(bx, by): (usize, usize)| (bx < cols && by < rows).then_some(by * cols + bx);
+    // each block once, and the scale over the blocks shown
+    let blocks: Vec<Block> = (0..rows)
+        .flat_map(|by| (0..cols).map(move |bx| (bx, by)))
+        .map(|(bx, by)| Block::of(app, snap, bx, by, k))
         .collect();
-    let heat = Heat::of_values(app.heat, blocks.iter().filter(|b| !b.0 && b.1.is_finite()).map(|b| b.1))
+    let heat = Heat::of_values(app.heat, blocks.iter().filter(|b| b.walls < 1.0 && b.best.is_finite()).map(|b| b.best))
         .filter(|_| snap.is_some());
     let colour = heat.as_ref().filter(|_| app.looks.color);
-    for by in 0..geo.shown.1 {
-        for bx in 0..geo.shown.0 {
+    // the blocks the greedy path passes through
+    let mut on_path = vec![false; blocks.len()];
+    if app.layers.path
+        && let Some(path) = snap.and_then(|s| s.greedy.as_ref())
+    {
+        for &p in path {
+            if let Some(i) = index(block_of(p)) {
+                on_path[i] = true;
+            }
+        }
+    }
+    for by in 0..rows {
+        for bx in 0..cols {
             let r = geo.rect(bx, by);
-            let (all_walls, best) = blocks[by * geo.shown.0 + bx];
-            if all_walls {
+            let b = blocks[by * cols + bx];
+            if b.walls >= 1.0 {
                 buf.set_string(r.x, r.y, g.wall.repeat(2), Style::default());
                 continue;
             }
             let mut style = Style::default();
-            if let Some(h) = colour.filter(|_| best.is_finite()) {
-                let (red, green, blue) = h.colour(best, best != 0.0);
+            if let Some(h) = colour.filter(|_| b.best.is_finite()) {
+                let (red, green, blue) = h.colour(b.best, b.best != 0.0);
                 let ink = crate::palette::ink((red, green, blue));
-                style = style
-                    .bg(ratatui::style::Color::Rgb(red, green, blue))
-                    .fg(ratatui::style::Color::Rgb(ink.0, ink.1, ink.2));
+                style = style.bg(Color::Rgb(red, green, blue)).fg(Color::Rgb(ink.0, ink.1, ink.2));
             }
-            let mut text = " ";
-            if block(app.maze.start) == (bx, by) {
-                text = g.start;
+            // the block's mark in the first column (the robot over the target over an obstacle
+            // over the start over the path over the arrow), its walls' shading in the second
+            let mut mark = app.layers.arrows.then_some(b.best_move).flatten().map(|a| g.arrows[a]);
+            if on_path[by * cols + bx] {
+                mark = Some(g.path);
+            }
+            if block_of(app.maze.start) == (bx, by) {
+                mark = Some(g.start);
             }
             if let Some(s) = snap {
-                if s.obstacles.iter().any(|&o| block(o) == (bx, by)) {
-                    text = g.obstacle;
+                if s.obstacles.iter().any(|&o| block_of(o) == (bx, by)) {
+                    mark = Some(g.obstacle);
                 }
-                if block(s.target) == (bx, by) {
-                    text = g.target;
+                if block_of(s.target) == (bx, by) {
+                    mark = Some(g.target);
                 }
-                if block(s.robot) == (bx, by) {
-                    text = g.robot;
+                if block_of(s.robot) == (bx, by) {
+                    mark = Some(g.robot);
                     style = style.add_modifier(Modifier::REVERSED);
                 }
             }
-            if block(app.cursor) == (bx, by) {
+            let text = match (mark, b.shade(app.looks.ascii)) {
+                (Some(m), Some(s)) => format!("{m}{s}"),
+                (Some(m), None) => format!("{m} "),
+                (None, Some(s)) => s.repeat(2),
+                (None, None) => String::from("  "),
+            };
+            if block_of(app.cursor) == (bx, by) {
                 style = style.add_modifier(Modifier::REVERSED);
             }
-            buf.set_string(r.x, r.y, format!("{text:<2}"), style.add_modifier(Modifier::BOLD));
+            if mark.is_some() {
+                style = style.add_modifier(Modifier::BOLD);
+            }
+            buf.set_string(r.x, r.y, text, style);
         }
     }
     heat
