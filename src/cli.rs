@@ -101,7 +101,7 @@ pub struct LearnArgs {
     #[arg(long, default_value_t = 0.0, value_parser = parse_epsilon, allow_negative_numbers = true)]
     pub epsilon_min: f64,
     /// The seed: the same seed and inputs give the same episodes.
-    #[arg(long, default_value_t = 1)]
+    #[arg(long, default_value_t = 1, value_parser = parse_seed, allow_negative_numbers = true)]
     pub seed: u64,
     /// The episode budget of the learning stage.
     #[arg(long, default_value_t = params::DEFAULT_MAX_EPISODES, value_parser = clap::value_parser!(u64).range(1..))]
@@ -141,7 +141,7 @@ pub struct LearnArgs {
     pub stable_episodes: u32,
     /// Noisy moves: the chance, in [0, 1], that a move goes to a perpendicular cell instead
     /// [default: the maze file's slip, 0 without one].
-    #[arg(long, value_parser = parse_slip)]
+    #[arg(long, value_parser = parse_slip, allow_negative_numbers = true)]
     pub slip: Option<f64>,
     /// q-lambda and sarsa-lambda: the traces' decay λ, in [0, 1].
     #[arg(long, default_value_t = params::DEFAULT_LAMBDA, value_parser = parse_lambda)]
@@ -238,6 +238,12 @@ pub fn with_slip(mut maze: qmaze::maze::Maze, slip: Option<f64>) -> qmaze::maze:
         maze.slip = s;
     }
     maze
+}
+
+/// A seed: a whole number from 0 to 2⁶⁴ − 1 (a negative one gets this range, not clap's
+/// "unexpected argument").
+pub(crate) fn parse_seed(s: &str) -> Result<u64, String> {
+    s.trim().parse().map_err(|_| format!("{s:?}: the seed is a whole number from 0 to {}", u64::MAX))
 }
 
 pub(crate) fn parse_slip(s: &str) -> Result<f64, String> {

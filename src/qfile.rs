@@ -216,11 +216,7 @@ pub fn write_new(path: &Path, bytes: &[u8]) -> std::io::Result<PathBuf> {
     let mut tmp = builder.tempfile_in(dir)?;
     tmp.as_file_mut().write_all(bytes)?;
     tmp.as_file().sync_all()?;
-    let stem = path.file_stem().map_or_else(String::new, |s| s.to_string_lossy().into_owned());
-    let ext = path.extension().map_or_else(String::new, |e| format!(".{}", e.to_string_lossy()));
-    let names = std::iter::once(path.to_path_buf())
-        .chain((2..=10_000).map(|k| path.with_file_name(format!("{stem}-{k}{ext}"))));
-    for name in names {
+    for name in candidates(path) {
         if std::fs::symlink_metadata(&name).is_ok() {
             continue;
         }
@@ -231,6 +227,57 @@ pub fn write_new(path: &Path, bytes: &[u8]) -> std::io::Result<PathBuf> {
         }
     }
     Err(std::io::Error::other(format!("{} and 9 999 names after it are taken", path.display())))
+}
+
+/// `path`, then `NAME-2.EXT`, `NAME-3.EXT`, … up to `NAME-10000.EXT`.
+fn candidates(path: &Path) -> impl Iterator<Item = PathBuf> + '_ {
+    let stem = path.file_stem().map_or_else(String::new, |s| s.to_string_lossy().into_owned());
+    let ext = path.extension().map_or_else(String::new, |e| format!(".{}", e.to_string_lossy()));
+    std::iter::once(path.to_path_buf())
+        .chain((2..=10_000).map(move |k| path.with_file_name(format!("{stem}-{k}{ext}"))))
+}
+
+/// The first of `path`, `NAME-2.EXT`, … at which nothing is, nor at the file that goes beside
+/// it (`beside` of the name): a pair of new files that replaces nothing.
+#[must_use]
+pub fn free_name_beside(path: &Path, beside: impl Fn(&Path) -> PathBuf) -> PathBuf {
+    let taken = |p: &Path| std::fs::symlink_metadata(p).is_ok();
+    candidates(path).find(|p| !taken(p) && !taken(&beside(p))).unwrap_or_else(|| path.to_path_buf())
+}
+
+/// The path as the file system resolves it: a file that exists canonicalized, else its folder
+/// canonicalized with its name kept (so that a file still to be written compares too).
+fn resolved(p: &Path) -> Option<PathBuf> {
+    if let Ok(c) = std::fs::canonicalize(p) {
+        return Some(c);
+    }
+    let dir = match p.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => Path::new("."),
+    };
+    Some(std::fs::canonicalize(dir).ok()?.join(p.file_name()?))
+}
+
+/// Refuses a command's files where two of them are one: an output that is an input, or two
+/// outputs of one name (the second would replace the first). `files` are (the option that
+/// named it, the path), the inputs first; `inputs` of them are read.
+///
+/// # Errors
+/// The two options and their file.
+pub fn check_distinct(files: &[(&str, &Path)], inputs: usize) -> Result<(), String> {
+    let resolved: Vec<Option<PathBuf>> = files.iter().map(|(_, p)| resolved(p)).collect();
+    for (j, (second, path)) in files.iter().enumerate().skip(inputs.min(files.len())) {
+        for (i, (first, _)) in files.iter().enumerate().take(j) {
+            if resolved[j].is_some() && resolved[i] == resolved[j] {
+                let what = if i < inputs { "is read" } else { "is written" };
+                return Err(format!(
+                    "{second} {} is the file that {first} names, which {what}: give each output a name of its own",
+                    path.display()
+                ));
+            }
+        }
+    }
+    Ok(())
 }
 
 /// Checks, before long work, that a save to `path` can happen: its folder is there, and what is

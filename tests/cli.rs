@@ -957,3 +957,39 @@ fn replay_records_an_episode_and_refuses_what_it_cannot() {
         assert!(text(&o.stderr).contains(why), "{all:?}: {}", text(&o.stderr));
     }
 }
+
+#[test]
+fn negative_numbers_reach_their_range_message() {
+    for (args, says) in [
+        (vec!["train", "--slip", "-1"], "[0, 1]"),
+        (vec!["train", "--seed", "-1"], "the seed is a whole number from 0 to 18446744073709551615"),
+        (vec!["operate", "--seed", "-3"], "the seed is a whole number"),
+        (vec!["generate", "--seed", "-2"], "the seed is a whole number"),
+        (vec!["solve", "--slip", "-0.5"], "[0, 1]"),
+    ] {
+        let out = qmaze(&args);
+        let err = text(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.contains(says) && !err.contains("unexpected argument"), "{args:?}: {err}");
+    }
+}
+
+#[test]
+fn an_output_that_is_an_input_or_another_output_is_refused_before_the_work() {
+    let d = dir("distinct");
+    let maze = d.join("m.toml");
+    std::fs::write(&maze, "map = '''\nS.\n.G\n'''\n").expect("write");
+    let m = maze.to_str().expect("utf-8");
+    let out = qmaze(&["train", "--maze", m, "--curve-csv", m]);
+    let err = text(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.contains("--curve-csv") && err.contains("--maze") && err.contains("is read"), "{err}");
+    assert_eq!(std::fs::read_to_string(&maze).expect("read"), "map = '''\nS.\n.G\n'''\n", "the maze is untouched");
+    let q = d.join("out.bin");
+    let q = q.to_str().expect("utf-8");
+    let out = qmaze(&["train", "--maze", "open", "--save-q", q, "--plot", q]);
+    let err = text(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.contains("--plot") && err.contains("--save-q") && err.contains("is written"), "{err}");
+    assert!(!std::path::Path::new(q).exists(), "nothing written");
+}

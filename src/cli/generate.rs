@@ -31,7 +31,7 @@ pub struct GenerateArgs {
     #[arg(long, default_value_t = 77)]
     pub obstacles: usize,
     /// The seed.
-    #[arg(long, default_value_t = 1)]
+    #[arg(long, default_value_t = 1, value_parser = super::parse_seed, allow_negative_numbers = true)]
     pub seed: u64,
     /// The maze's name.
     #[arg(long)]

@@ -42,7 +42,7 @@ pub struct OperateArgs {
     #[arg(long, value_enum)]
     pub baseline: Option<Baseline>,
     /// Seed of the moving parts' randomness (and of learning, without --q).
-    #[arg(long, default_value_t = 1)]
+    #[arg(long, default_value_t = 1, value_parser = super::parse_seed, allow_negative_numbers = true)]
     pub seed: u64,
     /// Ticks before giving up [default: 4 × cells, at least 100].
     #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
@@ -58,7 +58,7 @@ pub struct OperateArgs {
     pub gamma: f64,
     /// Noisy moves, learning and operating: the chance, in [0, 1], that a move goes to a
     /// perpendicular cell instead [default: the maze file's slip].
-    #[arg(long, value_parser = super::parse_slip)]
+    #[arg(long, value_parser = super::parse_slip, allow_negative_numbers = true)]
     pub slip: Option<f64>,
     /// Print one JSON object instead of a summary.
     #[arg(long)]

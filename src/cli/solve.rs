@@ -25,7 +25,7 @@ pub struct SolveArgs {
     pub rewards: Option<Reading>,
     /// Noisy moves: the chance, in [0, 1], that a move goes to a perpendicular cell instead
     /// [default: the maze file's slip].
-    #[arg(long, value_parser = super::parse_slip)]
+    #[arg(long, value_parser = super::parse_slip, allow_negative_numbers = true)]
     pub slip: Option<f64>,
     /// Stop when no value changes by more than this.
     #[arg(long, default_value_t = 1e-9)]

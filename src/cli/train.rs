@@ -53,7 +53,25 @@ pub fn run(args: &TrainArgs) -> anyhow::Result<ExitCode> {
     let maze = args.learn.rewarded(maze);
     let params = args.learn.params();
     params.validate()?;
-    // the output files are checked before the training, not found bad after it
+    // the output files are checked before the training, not found bad after it: each a file of
+    // its own, none the maze read
+    let maze_file = std::path::Path::new(&args.learn.maze);
+    let mut files: Vec<(&str, &std::path::Path)> = Vec::new();
+    if maze_file.is_file() {
+        files.push(("--maze", maze_file));
+    }
+    let inputs = files.len();
+    for (flag, path) in [
+        ("--curve-csv", &args.curve_csv),
+        ("--save-q", &args.save_q),
+        ("--render", &args.render),
+        ("--plot", &args.plot),
+    ] {
+        if let Some(p) = path {
+            files.push((flag, p));
+        }
+    }
+    qfile::check_distinct(&files, inputs).map_err(anyhow::Error::msg)?;
     if let Some(path) = &args.save_q {
         qfile::check_writable(path).with_context(|| format!("cannot save the Q-table to {}", path.display()))?;
     }

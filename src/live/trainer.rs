@@ -95,7 +95,13 @@ pub enum TrainerCmd {
     /// Switch between the learning and the operational stage.
     Stage(Stage),
     /// Write the episode log as CSV to this file.
-    Export(std::path::PathBuf),
+    Export {
+        /// Where.
+        path: std::path::PathBuf,
+        /// The name is the default one: the first free pair of names after it is taken (an
+        /// existing file is never replaced); else the named file is replaced.
+        free: bool,
+    },
     /// Play a lesson's timeline from the run's start (its cues apply at their episodes).
     Lesson(Vec<crate::lesson::Cue>),
     /// Replay an episode, or move through it.
@@ -184,10 +190,19 @@ impl Curves {
 
 /// `rows` as CSV at `path` and as a figure titled `title` beside it (`.svg`), each through the
 /// atomic writer.
-fn save_with_figure(path: &std::path::Path, title: &str, rows: Vec<EpisodePoint>) -> std::io::Result<()> {
+fn save_with_figure(
+    path: &std::path::Path,
+    title: &str,
+    rows: Vec<EpisodePoint>,
+) -> Result<(), (std::path::PathBuf, std::io::Error)> {
+    let figure_file = figure_path(path);
+    // both checked before either is written: a figure that cannot be written leaves the CSV
+    for p in [path, figure_file.as_path()] {
+        crate::qfile::check_writable(p).map_err(|e| (p.to_path_buf(), e))?;
+    }
     let figure = crate::curve::plot::svg(title, &rows);
-    crate::curve::save(path, rows)?;
-    crate::qfile::write_atomic(&figure_path(path), figure.as_bytes())
+    crate::curve::save(path, rows).map_err(|e| (path.to_path_buf(), e))?;
+    crate::qfile::write_atomic(&figure_file, figure.as_bytes()).map_err(|e| (figure_file.clone(), e))
 }
 
 /// Where the figure of the curves exported to `path` goes: beside it, `.svg` for its extension.
@@ -337,9 +352,11 @@ impl Worker {
     /// (runs of up to [`EXPORT_RECOMPUTE_STEPS`] steps), else the curves as drawn; and the
     /// curves as a figure beside it (the same name, `.svg`).
     fn export(&mut self, path: std::path::PathBuf) {
-        let said = |result: std::io::Result<()>, what: String, path: &std::path::Path| match result {
-            Ok(()) => format!("{what} written to {}, drawn in {}", path.display(), figure_path(path).display()),
-            Err(e) => format!("could not write {}: {e}", path.display()),
+        let said = |result: Result<(), (std::path::PathBuf, std::io::Error)>, what: String, path: &std::path::Path| {
+            match result {
+                Ok(()) => format!("{what} written to {}, drawn in {}", path.display(), figure_path(path).display()),
+                Err((file, e)) => format!("could not write {}: {e} (nothing written)", file.display()),
+            }
         };
         let episodes = self.trainer.counters().episodes;
         let title =
@@ -419,7 +436,10 @@ impl Worker {
             TrainerCmd::PauseAtConvergence(on) => self.stops.at_convergence = on,
             TrainerCmd::Show(shown) => self.shown = shown,
             TrainerCmd::Replay(r) => self.replay(r),
-            TrainerCmd::Export(path) => self.export(path),
+            TrainerCmd::Export { path, free } => {
+                let path = if free { crate::qfile::free_name_beside(&path, figure_path) } else { path };
+                self.export(path);
+            }
             TrainerCmd::Lesson(cues) => {
                 // a lesson's timeline makes its own pauses
                 self.stops.at_convergence = false;

@@ -79,6 +79,9 @@ impl KeyMode {
     }
 }
 
+/// Ctrl-C: it quits in every mode, whatever a keys file says.
+const CTRL_C: Key = Key { code: KeyCode::Char('c'), ctrl: true };
+
 /// A key: its code and whether Ctrl is held.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Key {
@@ -150,7 +153,7 @@ impl ModeKeys {
     /// The action of a key, if the mode has one. Ctrl-C always quits.
     #[must_use]
     pub fn action_of(&self, key: Key) -> Option<Action> {
-        if key == (Key { code: KeyCode::Char('c'), ctrl: true }) {
+        if key == CTRL_C {
             return Some(Action::Quit);
         }
         self.bindings.iter().find(|b| b.key == key).map(|b| b.action)
@@ -332,9 +335,14 @@ impl Keymap {
         let mut map = Self::default();
         for (mode, section, keys) in file.sections() {
             for (name, action) in keys {
-                let at = src.find(&format!("[{section}]")).map_or(0, |i| i + 1);
+                // the key's own line: its name after its section's header
+                let header = src.find(&format!("[{section}]")).map_or(0, |i| i + 1);
+                let at = src[header..].find(name.as_str()).map_or(header, |i| header + i);
                 let bad = |what: String| MazeError::at(path, Location::of_offset(src, at), what);
                 let key = parse_key(&name).ok_or_else(|| bad(format!("unknown key {name:?} ({KEY_NAMES})")))?;
+                if key == CTRL_C && action != Action::Quit {
+                    return Err(bad(format!("{name:?} always quits, in every mode; bind another key")));
+                }
                 let keys = &mut map.modes[mode.index()];
                 if !keys.has(action) {
                     let actions: Vec<String> = keys.firsts().map(|d| kebab(d.action)).collect();

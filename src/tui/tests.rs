@@ -456,6 +456,41 @@ fn x_exports_every_episode_as_csv_that_parses_back() {
 }
 
 #[test]
+fn x_never_replaces_a_pair_of_files_and_names_the_one_it_could_not_write() {
+    let maze = presets::builtin("open").expect("built in").expect("valid");
+    let mut worker = Worker::new(maze, Params::default(), 1).expect("world");
+    worker.apply(TrainerCmd::Episode);
+    let dir = tempfile::tempdir().expect("dir");
+    let csv = dir.path().join("qmaze-curves.csv");
+    let export = |worker: &mut Worker, free| {
+        worker.apply(TrainerCmd::Export { path: csv.clone(), free });
+        let mut said = String::new();
+        poll_until("the export's word", || {
+            said = worker.snapshot().notice.1;
+            said.contains("written to") || said.contains("could not")
+        });
+        said
+    };
+    // the default name, its figure's name taken: the export takes the next free pair
+    std::fs::write(dir.path().join("qmaze-curves.svg"), "mine").expect("write");
+    let said = export(&mut worker, true);
+    assert!(said.contains("qmaze-curves-2.csv") && said.contains("qmaze-curves-2.svg"), "{said}");
+    assert_eq!(std::fs::read_to_string(dir.path().join("qmaze-curves.svg")).expect("kept"), "mine");
+    assert!(!csv.exists(), "a CSV whose figure's name is taken is not written either");
+    // a figure that cannot be written: the message names it, and the CSV is not written
+    let (csv3, svg3) = (dir.path().join("qmaze-curves-3.csv"), dir.path().join("qmaze-curves-3.svg"));
+    std::fs::create_dir(&svg3).expect("a folder where the figure would go");
+    worker.apply(TrainerCmd::Export { path: csv3.clone(), free: false });
+    let mut said = String::new();
+    poll_until("the refusal", || {
+        said = worker.snapshot().notice.1;
+        said.contains("could not")
+    });
+    assert!(said.contains("qmaze-curves-3.svg") && said.contains("nothing written"), "{said}");
+    assert!(!csv3.exists(), "the CSV is left unwritten");
+}
+
+#[test]
 fn every_action_has_a_key_and_keys_are_unique() {
     use super::keymap::{Key, KeyMode, Keymap, kebab};
     let map = Keymap::default();
@@ -524,6 +559,13 @@ fn every_action_has_a_key_and_keys_are_unique() {
     assert!(bad.contains("\"toggle-wall\" is not an action of the picker keys"), "{bad}");
     let bad = Keymap::with_overrides("[nowhere]\nx = \"quit\"\n", "keys.toml").unwrap_err().to_string();
     assert!(bad.contains("unknown field `nowhere`"), "{bad}");
+    // Ctrl-C cannot be bound away from quitting; a bad key is found on its own line
+    let file = "[keys]\nx = \"toggle-pause\"\n\"ctrl-c\" = \"step\"\n";
+    let bad = Keymap::with_overrides(file, "keys.toml").unwrap_err().to_string();
+    assert!(bad.starts_with("keys.toml:3:") && bad.contains("\"ctrl-c\" always quits"), "{bad}");
+    let bad =
+        Keymap::with_overrides("[keys]\nx = \"step\"\nctrl-ctrl-x = \"quit\"\n", "keys.toml").unwrap_err().to_string();
+    assert!(bad.starts_with("keys.toml:3:"), "{bad}");
 }
 
 /// The README lists each keys-file section's actions: exactly those of the mode's keymap.

@@ -222,7 +222,7 @@ impl App {
     pub(super) fn export_csv(&mut self) -> Vec<Effect> {
         let path = self.export.clone().unwrap_or_else(|| self.file_name("qmaze-curves", self.seed, "csv"));
         self.message = Some(format!("writing {}…", path.display()));
-        live([TrainerCmd::Export(path)])
+        live([TrainerCmd::Export { path, free: self.export.is_none() }])
     }
 
     /// An action while the replay's episode number is asked for.
