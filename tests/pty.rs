@@ -477,3 +477,44 @@ fn on_a_huge_moving_maze_turbo_pauses_and_q_quits_at_once() {
     t.assert_restored(&stty);
     let _ = std::fs::remove_dir_all(dir);
 }
+
+/// CPU time (user + system, in clock ticks) a process has used so far.
+fn cpu_ticks(pid: i32) -> u64 {
+    let stat = std::fs::read_to_string(format!("/proc/{pid}/stat")).expect("the app's stat");
+    // the fields after the command's closing parenthesis: utime and stime are the 12th and 13th
+    let rest = &stat[stat.rfind(')').expect("a stat line") + 2..];
+    let fields: Vec<&str> = rest.split_whitespace().collect();
+    fields[11].parse::<u64>().expect("utime") + fields[12].parse::<u64>().expect("stime")
+}
+
+#[test]
+fn paused_on_a_1024x1024_maze_the_app_is_idle() {
+    let dir = std::env::temp_dir().join(format!("qmaze-pty-idle-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("dir");
+    let n = 1024;
+    let mut text = String::from("name = \"plain\"\nmap = \"\"\"\nS");
+    for y in 0..n {
+        let row = ".".repeat(if y == 0 {
+            n - 1
+        } else if y == n - 1 {
+            n - 1
+        } else {
+            n
+        });
+        text.push_str(&row);
+        text.push_str(if y == n - 1 { "G\n" } else { "\n" });
+    }
+    text.push_str("\"\"\"\n");
+    let file = dir.join("plain.toml");
+    std::fs::write(&file, text).expect("write");
+    let t = Term::spawn(&format!("--maze {}", file.display()), &[], 120, 40);
+    t.wait_for("the live screen", |s| started(s) && steps(s).is_some());
+    let pid = t.app_pid();
+    std::thread::sleep(Duration::from_millis(500));
+    let (c0, t0) = (cpu_ticks(pid), Instant::now());
+    std::thread::sleep(Duration::from_secs(3));
+    let used = (cpu_ticks(pid) - c0) as f64 / 100.0 / t0.elapsed().as_secs_f64();
+    // nothing changes while paused: no frame is drawn (it used 30 % a core drawing 30 a second)
+    assert!(used < 0.05, "paused, it used {:.1} % of a core", used * 100.0);
+    let _ = std::fs::remove_dir_all(dir);
+}

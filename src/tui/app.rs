@@ -446,6 +446,12 @@ impl App {
         }
     }
 
+    /// Whether the screen changes by itself from frame to frame (the changed cells' flash).
+    #[must_use]
+    pub const fn animating(&self) -> bool {
+        self.flash > 0
+    }
+
     /// One frame has been drawn: the flash fades.
     pub fn frame_drawn(&mut self) {
         self.flash = self.flash.saturating_sub(1);

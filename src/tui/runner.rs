@@ -99,26 +99,32 @@ impl Workers {
         }
     }
 
-    /// Hands what the workers published to the app. A trainer thread that has stopped ends
-    /// the app, with its panic's message.
-    fn collect(&mut self, app: &mut App) -> Result<(), WorkerDied> {
+    /// Hands what the workers published to the app: whether anything came. A trainer thread
+    /// that has stopped ends the app, with its panic's message.
+    fn collect(&mut self, app: &mut App) -> Result<bool, WorkerDied> {
         let died = |what: &str, because: String| WorkerDied(format!("{what} thread stopped ({because})"));
+        let mut came = false;
         if let Some(snap) =
             latest(&self.live.snapshots).map_err(|()| died("the trainer", self.live.stopped_because()))?
         {
+            came = true;
             app.receive(snap);
             let effects = app.take_effects();
             self.perform(app, effects);
         }
         if let Some(p) = &mut self.pair {
             match latest(&p.snapshots) {
-                Ok(Some(s)) => app.receive_pair(s),
+                Ok(Some(s)) => {
+                    came = true;
+                    app.receive_pair(s);
+                }
                 Ok(None) => {}
                 Err(()) => return Err(died("the side-by-side view's trainer", p.stopped_because())),
             }
         }
         if let Some(rx) = &self.sweep {
             for (i, cell) in rx.try_iter() {
+                came = true;
                 app.sweep_cell(i, cell);
             }
         }
@@ -131,11 +137,12 @@ impl Workers {
             Err(TryRecvError::Empty) => true,
             Err(TryRecvError::Disconnected) => false,
         });
+        came |= !done.is_empty();
         for o in done {
             let effects = app.outcome(o);
             self.perform(app, effects);
         }
-        Ok(())
+        Ok(came)
     }
 }
 
@@ -243,15 +250,22 @@ fn event_loop(
 ) -> anyhow::Result<()> {
     let mut heartbeat = Instant::now();
     let mut size = guard.terminal.size()?;
+    // a frame is drawn when something changed (what the workers sent, a key, a resize) or the
+    // screen is animating, at most at the frame rate: idle is idle
+    let mut changed = true;
     while !app.quit && terminal::stopped(stop).is_none() {
         let frame_start = Instant::now();
         if terminal::take(suspend) {
             guard.suspend()?;
             size = guard.terminal.size()?;
+            changed = true;
         }
-        workers.collect(app)?;
-        guard.terminal.draw(|f| f.render_widget(&*app, f.area()))?;
-        app.frame_drawn();
+        changed |= workers.collect(app)?;
+        if changed || app.animating() {
+            guard.terminal.draw(|f| f.render_widget(&*app, f.area()))?;
+            app.frame_drawn();
+            changed = false;
+        }
         // A frame with no change writes nothing: write something harmless once a second, so
         // that a terminal that has gone away shows as a failed write.
         if heartbeat.elapsed() >= Duration::from_secs(1) {
@@ -265,6 +279,7 @@ fn event_loop(
         loop {
             match next {
                 Ok(ev) => {
+                    changed = true;
                     if let Event::Resize(w, h) = ev {
                         size = ratatui::layout::Size::new(w, h);
                     }
