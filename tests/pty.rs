@@ -518,3 +518,29 @@ fn paused_on_a_1024x1024_maze_the_app_is_idle() {
     assert!(used < 0.05, "paused, it used {:.1} % of a core", used * 100.0);
     let _ = std::fs::remove_dir_all(dir);
 }
+
+#[test]
+fn a_stop_signal_keeps_the_editors_unsaved_edits_in_a_recovery_file_and_says_so_next_time() {
+    let dir = std::env::temp_dir().join(format!("qmaze-pty-recover-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("dir");
+    let file = dir.join("mine.toml");
+    let mut t = Term::spawn(&format!("edit {} --size 8x6", file.display()), &[], 120, 40);
+    t.wait_for("the editor", |s| s.contains("qmaze editor"));
+    t.send("l ");
+    t.wait_for("the edit", |s| s.contains("modified"));
+    let pid = t.app_pid();
+    assert!(std::process::Command::new("kill").args(["-TERM", &pid.to_string()]).status().expect("kill").success());
+    let (code, stty) = t.wait_exit();
+    assert_eq!(code, 143);
+    t.assert_restored(&stty);
+    let out = t.output.lock().expect("output").clone();
+    let saved = dir.join("mine.toml.save");
+    assert!(out.contains("unsaved edits are in") && out.contains("mine.toml.save"), "{out}");
+    assert!(!file.exists(), "the file itself is not written without a word");
+    let kept = std::fs::read_to_string(&saved).expect("the recovery file");
+    assert!(kept.contains("map = "), "{kept}");
+    // the next session on the file says so
+    let t = Term::spawn(&format!("edit {} --size 8x6", file.display()), &[], 120, 40);
+    t.wait_for("the note", |s| s.contains("mine.toml.save holds unsaved edits"));
+    let _ = std::fs::remove_dir_all(dir);
+}

@@ -80,6 +80,25 @@ pub enum Prompt {
     KeepQ,
 }
 
+/// The recovery file of the maze file at `path` (or of an untitled maze).
+fn recovery_path(path: Option<&Path>) -> PathBuf {
+    let file = path.map_or_else(|| PathBuf::from("untitled.toml"), Path::to_path_buf);
+    let mut name = file.file_name().map_or_else(|| "untitled.toml".into(), std::ffi::OsStr::to_os_string);
+    name.push(".save");
+    file.with_file_name(name)
+}
+
+/// What the editor says on opening `path` when a stopped session left its edits beside it.
+fn recovered_note(path: &Path) -> Option<String> {
+    let saved = recovery_path(Some(path));
+    saved.is_file().then(|| {
+        format!(
+            "{} holds unsaved edits from a session that was stopped: open it to take them back, then remove it",
+            saved.display()
+        )
+    })
+}
+
 /// The editor's state.
 #[derive(Debug, Clone)]
 pub struct Editor {
@@ -182,6 +201,7 @@ impl Editor {
             let comments = std::str::from_utf8(&bytes).is_ok_and(format::has_comments);
             let mut ed = Self::new(maze, Some(path.to_path_buf()), comments);
             ed.stamp = crate::tui::effect::Stamp::of(path);
+            ed.message = recovered_note(path);
             return Ok(ed);
         }
         // a built-in maze's name: a copy, to save as a file of its own
@@ -196,10 +216,26 @@ impl Editor {
         let mut maze = Maze::empty(w, h);
         maze.name = stem;
         let mut ed = Self::new(maze, Some(path.to_path_buf()), false);
+        ed.message = recovered_note(path);
         if size.is_none() {
             ed.prompt = Some(Prompt::Size(crate::maze::format_size(w, h)));
         }
         Ok(ed)
+    }
+
+    /// Where the unsaved edits go when a stop signal ends the app (`FILE.toml.save`, as nano
+    /// does; `untitled.toml.save` for a maze never saved).
+    #[must_use]
+    pub fn recovery_path(&self) -> PathBuf {
+        recovery_path(self.path.as_deref())
+    }
+
+    /// Writes the unsaved edits to a recovery file of a free name (never replacing one); where.
+    ///
+    /// # Errors
+    /// The file cannot be written.
+    pub fn write_recovery(&self) -> std::io::Result<PathBuf> {
+        crate::qfile::write_new(&self.recovery_path(), format::write(&self.maze).as_bytes())
     }
 
     /// Whether there are edits not saved.

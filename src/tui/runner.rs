@@ -218,7 +218,15 @@ pub fn run(start: Start, params: Params, seed: u64, ascii: bool, keys: super::ke
         p.stop();
     }
     workers.live.stop();
-    result.map(|()| terminal::stopped(&stop).map_or(Ended::Quit, Ended::Signal))
+    let ended = terminal::stopped(&stop).map_or(Ended::Quit, Ended::Signal);
+    if let (Ended::Signal(n), Some(ed)) = (ended, app.editor.as_ref().filter(|e| e.dirty())) {
+        // a stop signal ends the app without asking: the unsaved edits are kept aside
+        match ed.write_recovery() {
+            Ok(path) => eprintln!("qmaze: stopped by signal {n}: the editor's unsaved edits are in {}", path.display()),
+            Err(e) => eprintln!("qmaze: stopped by signal {n}: the editor's unsaved edits could not be kept: {e}"),
+        }
+    }
+    result.map(|()| ended)
 }
 
 /// How the app ended.
