@@ -494,13 +494,8 @@ fn paused_on_a_1024x1024_maze_the_app_is_idle() {
     let n = 1024;
     let mut text = String::from("name = \"plain\"\nmap = \"\"\"\nS");
     for y in 0..n {
-        let row = ".".repeat(if y == 0 {
-            n - 1
-        } else if y == n - 1 {
-            n - 1
-        } else {
-            n
-        });
+        // the first row starts with S, the last ends with G
+        let row = ".".repeat(if y == 0 || y == n - 1 { n - 1 } else { n });
         text.push_str(&row);
         text.push_str(if y == n - 1 { "G\n" } else { "\n" });
     }
