@@ -311,9 +311,17 @@ fn replaceable(path: &Path) -> std::io::Result<Option<std::fs::Permissions>> {
     }
 }
 
-/// The largest input file read whole: a maze, a lesson or a keys file (a Q-table is bounded by
-/// the shape its header claims).
-pub const MAX_INPUT: u64 = 64 << 20;
+/// The largest maze file read: the largest map (1024 × 1024 cells, 1 MiB) with room for 4 096
+/// obstacles' routes and comments. Parsing TOML takes about 40 bytes of memory a byte read, so
+/// each kind of file has a limit of its own, near what it can need (a Q-table is bounded by the
+/// shape its header claims).
+pub const MAX_MAZE: u64 = 8 << 20;
+/// The largest lesson file read (a note is at most 4 KiB).
+pub const MAX_LESSON: u64 = 1 << 20;
+/// The largest keys file read.
+pub const MAX_KEYS: u64 = 64 << 10;
+/// The largest sweep shard read.
+pub const MAX_SHARD: u64 = 64 << 20;
 
 /// Reads a file that must be a regular one of at most `max` bytes: a FIFO, a device or a folder
 /// is refused at once (never waited on, never read without end), and so is a bigger file.
@@ -346,12 +354,12 @@ pub fn read_bounded(path: &Path, max: u64) -> std::io::Result<Vec<u8>> {
     Ok(bytes)
 }
 
-/// Reads a text file as [`read_bounded`] does, within [`MAX_INPUT`].
+/// Reads a text file as [`read_bounded`] does, within `max` bytes (one of the limits above).
 ///
 /// # Errors
 /// As [`read_bounded`], and text that is not UTF-8.
-pub fn read_text(path: &Path) -> std::io::Result<String> {
-    String::from_utf8(read_bounded(path, MAX_INPUT)?)
+pub fn read_text(path: &Path, max: u64) -> std::io::Result<String> {
+    String::from_utf8(read_bounded(path, max)?)
         .map_err(|_| std::io::Error::new(std::io::ErrorKind::InvalidData, "not UTF-8 text"))
 }
 

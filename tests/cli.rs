@@ -479,7 +479,7 @@ fn fifos_devices_and_huge_files_are_refused_at_once() {
     let _ = std::fs::remove_file(&keys);
     assert!(std::process::Command::new("mkfifo").arg(&keys).status().expect("mkfifo").success());
     let huge = d.join("huge.toml");
-    std::fs::File::create(&huge).expect("file").set_len(65 << 20).expect("sparse");
+    std::fs::File::create(&huge).expect("file").set_len(9 << 20).expect("sparse");
     let h = huge.to_string_lossy().into_owned();
     let k = keys.to_string_lossy().into_owned();
     for args in [
@@ -499,7 +499,16 @@ fn fifos_devices_and_huge_files_are_refused_at_once() {
         assert!(err.contains("not a regular file") || err.contains("over the limit"), "{args:?}: {err}");
     }
     let err = text(&qmaze_within(&["check", h.as_str()], 10).stdout);
-    assert!(err.contains("over the limit of 67108864 bytes"), "{err}");
+    assert!(err.contains("over the limit of 8388608 bytes"), "a maze file is at most 8 MiB: {err}");
+    // each kind of file has a limit near what it can need: a keys file 64 KiB, a lesson 1 MiB
+    let big_keys = d.join("big-keys.toml");
+    std::fs::write(&big_keys, format!("[keys]\n#{}\n", "x".repeat(70 << 10))).expect("write");
+    let err = text(&qmaze_within(&["tui", "--keys", big_keys.to_str().expect("utf-8")], 10).stderr);
+    assert!(err.contains("over the limit of 65536 bytes"), "{err}");
+    let big_lesson = d.join("big-lesson.toml");
+    std::fs::write(&big_lesson, format!("title = \"t\"\n#{}\n", "x".repeat(2 << 20))).expect("write");
+    let err = text(&qmaze_within(&["tui", "--lesson", big_lesson.to_str().expect("utf-8")], 10).stderr);
+    assert!(err.contains("over the limit of 1048576 bytes"), "{err}");
     let _ = std::fs::remove_dir_all(d);
 }
 

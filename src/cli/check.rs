@@ -62,7 +62,7 @@ pub fn run(args: &CheckArgs) -> anyhow::Result<ExitCode> {
 fn is_lesson(f: &str) -> bool {
     let path = std::path::Path::new(f);
     path.is_file()
-        && qmaze::qfile::read_text(path)
+        && qmaze::qfile::read_text(path, qmaze::qfile::MAX_LESSON)
             .ok()
             .and_then(|t| t.parse::<toml::Table>().ok())
             .is_some_and(|t| t.contains_key("title") && !t.contains_key("map"))

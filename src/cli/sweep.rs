@@ -106,7 +106,8 @@ pub fn merge(args: &MergeArgs) -> anyhow::Result<ExitCode> {
     let mut shards = Vec::new();
     for path in &args.files {
         let name = path.display().to_string();
-        let text = qmaze::qfile::read_text(path).with_context(|| format!("cannot read {name}"))?;
+        let text =
+            qmaze::qfile::read_text(path, qmaze::qfile::MAX_SHARD).with_context(|| format!("cannot read {name}"))?;
         let s: Sweep = serde_json::from_str(&text).with_context(|| format!("{name} is not the JSON of a sweep"))?;
         shards.push((name, s));
     }

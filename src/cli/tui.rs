@@ -53,7 +53,8 @@ pub fn keymap(given: Option<&std::path::Path>) -> anyhow::Result<qmaze::tui::key
         None => qmaze::tui::keymap::Keymap::default(),
         Some(path) => {
             let name = path.display().to_string();
-            let src = qmaze::qfile::read_text(&path).map_err(|e| anyhow::anyhow!("{name}: cannot read: {e}"))?;
+            let src = qmaze::qfile::read_text(&path, qmaze::qfile::MAX_KEYS)
+                .map_err(|e| anyhow::anyhow!("{name}: cannot read: {e}"))?;
             qmaze::tui::keymap::Keymap::with_overrides(&src, &name)?
         }
     })

@@ -73,7 +73,7 @@ pub fn load_usable(spec: &str) -> Result<(Maze, World), MazeError> {
 fn source(spec: &str) -> Result<(String, String, String), MazeError> {
     let path = std::path::Path::new(spec);
     if std::fs::symlink_metadata(path).is_ok() {
-        let bytes = crate::qfile::read_bounded(path, crate::qfile::MAX_INPUT)
+        let bytes = crate::qfile::read_bounded(path, crate::qfile::MAX_MAZE)
             .map_err(|e| MazeError::whole(spec, format!("cannot read: {e}")))?;
         let stem = path.file_stem().map_or_else(|| spec.to_owned(), |s| s.to_string_lossy().into_owned());
         return match String::from_utf8(bytes) {

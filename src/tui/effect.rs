@@ -169,7 +169,7 @@ pub const fn is_slow(effect: &Effect) -> bool {
 /// Whether the maze file at `path` has comments (which an editor's save would drop).
 #[must_use]
 pub fn has_comments(path: &Path) -> bool {
-    crate::qfile::read_text(path).is_ok_and(|src| crate::maze::format::has_comments(&src))
+    crate::qfile::read_text(path, crate::qfile::MAX_MAZE).is_ok_and(|src| crate::maze::format::has_comments(&src))
 }
 
 /// Loads a maze for the live screen: a file (with whether it has comments) or a built-in.
