@@ -71,17 +71,45 @@ pub fn run(args: &ReplayArgs) -> anyhow::Result<ExitCode> {
         args.episode,
         params.max_episodes
     );
-    let frames = qmaze::tui::recording::frames(&maze, params, args.learn.seed, args.episode, size)?;
-    let title =
-        format!("{}, episode {} ({}, seed {})", maze.name, args.episode, params.algorithm.title(), args.learn.seed);
-    let text = if kind == "cast" {
-        qmaze::tui::recording::cast(&frames, args.fps, &title)
-    } else {
-        qmaze::tui::recording::animated_svg(&frames, args.fps)
-    };
-    out!(
-        "{}",
-        super::render::write_svg(&args.out, &format!("{} frames of episode {}", frames.len(), args.episode), &text)?
-    );
+    // the file is checked before the work, and written as the frames are made: memory stays
+    // flat in the episode's length
+    use anyhow::Context as _;
+    use qmaze::tui::recording as rec;
+    use std::io::Write as _;
+    qmaze::qfile::check_writable(&args.out).with_context(|| format!("cannot write {}", args.out.display()))?;
+    let (seed, episode) = (args.learn.seed, args.episode);
+    let title = format!("{}, episode {episode} ({}, seed {seed})", maze.name, params.algorithm.title());
+    // an animated SVG's timing needs the number of frames before the first
+    let n = if kind == "svg" { usize::try_from(rec::steps_of(&maze, params, seed, episode)?)? } else { 0 };
+    let existed = std::fs::symlink_metadata(&args.out).is_ok();
+    let mut made = Ok(0);
+    let mut prev: Option<ratatui::buffer::Buffer> = None;
+    qmaze::qfile::write_atomic_with(&args.out, |f| {
+        if kind == "cast" {
+            f.write_all(rec::cast_header(size, &title).as_bytes())?;
+        }
+        made = rec::each_frame(&maze, params, seed, episode, size, |k, frame| {
+            let text = if kind == "cast" {
+                rec::cast_frame(k, args.fps, prev.as_ref(), frame)
+            } else {
+                rec::svg_frame(k, n, args.fps, frame)
+            };
+            prev = Some(frame.clone());
+            f.write_all(text.as_bytes())
+        });
+        match &made {
+            Ok(_) if kind == "svg" => f.write_all(rec::SVG_END.as_bytes()),
+            Ok(_) => Ok(()),
+            Err(e) => Err(std::io::Error::other(e.to_string())),
+        }
+    })
+    .or_else(|e| match made {
+        // the recording's own refusal (too long, not replayable), not the file's
+        Err(ref why) => Err(anyhow::anyhow!("{why}")),
+        Ok(_) => Err(anyhow::Error::new(e).context(format!("cannot write {}", args.out.display()))),
+    })?;
+    let frames = made?;
+    let replaced = if existed { " (it replaced the file that was there)" } else { "" };
+    out!("{frames} frames of episode {episode} written to {}{replaced}\n", args.out.display());
     Ok(ExitCode::SUCCESS)
 }

@@ -382,6 +382,12 @@ impl Worker {
         }
     }
 
+    /// Where the replay under way is, if one is.
+    #[must_use]
+    pub fn replay_info(&self) -> Option<super::replaying::ReplayInfo> {
+        self.replay.as_ref().map(super::replaying::Replaying::info)
+    }
+
     /// The run starts here as far as replays go.
     fn new_log(&mut self) {
         self.log = crate::replay::Log::new(self.trainer.clone_bare());

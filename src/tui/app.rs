@@ -283,12 +283,21 @@ impl App {
                 vec![]
             }
             Outcome::PictureSaved { path, taken, result } => {
-                self.message = Some(match result {
-                    Ok(()) if taken => {
-                        format!("written: {} (the first name was taken)", path.display())
-                    }
-                    Ok(()) => format!("written: {}", path.display()),
+                let said = match result {
+                    Ok(()) if taken => format!("{} (the first name was taken)", path.display()),
+                    Ok(()) => path.display().to_string(),
                     Err(e) => format!("could not write {}: {e}", path.display()),
+                };
+                // a recording's files arrive one after the other: the message names each
+                self.message = Some(match self.message.take() {
+                    Some(m) if m.starts_with("written: ") && !said.starts_with("could not") => {
+                        format!("{m} and {said}")
+                    }
+                    Some(m) if m.contains("frames recorded") && !said.starts_with("could not") => {
+                        format!("written: {said} ({m})")
+                    }
+                    _ if said.starts_with("could not") => said,
+                    _ => format!("written: {said}"),
                 });
                 vec![]
             }

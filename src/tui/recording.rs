@@ -27,6 +27,41 @@ pub const MAX_FRAMES: usize = 2000;
 /// The maze cannot be trained on, the episode is not one the run reaches, or it is longer than
 /// [`MAX_FRAMES`] steps.
 pub fn frames(maze: &Maze, params: Params, seed: u64, episode: u64, size: (u16, u16)) -> anyhow::Result<Vec<Buffer>> {
+    let mut out = Vec::new();
+    each_frame(maze, params, seed, episode, size, |_, buf| {
+        out.push(buf.clone());
+        Ok(())
+    })?;
+    Ok(out)
+}
+
+/// The episode's length in steps (a frame each), replayed without drawing: what an animated
+/// SVG's timing needs before its first frame is written.
+///
+/// # Errors
+/// As [`frames`].
+pub fn steps_of(maze: &Maze, params: Params, seed: u64, episode: u64) -> anyhow::Result<u64> {
+    let mut worker = replay_of(maze, params, seed, episode)?;
+    let mut steps = 0;
+    loop {
+        worker.apply(TrainerCmd::Replay(ReplayCmd::Forward));
+        let Some(info) = worker.replay_info() else { anyhow::bail!("episode {episode} cannot be replayed") };
+        if steps == info.pos {
+            return Ok(steps);
+        }
+        steps = info.pos;
+        anyhow::ensure!(
+            steps < MAX_FRAMES as u64 || info.ended,
+            "episode {episode} runs past {MAX_FRAMES} steps: a recording holds at most {MAX_FRAMES} frames (pick a later episode)"
+        );
+        if info.ended {
+            return Ok(steps);
+        }
+    }
+}
+
+/// A worker that has run `episode` episodes and opened the last one's replay.
+fn replay_of(maze: &Maze, params: Params, seed: u64, episode: u64) -> anyhow::Result<Worker> {
     anyhow::ensure!(episode >= 1, "episodes count from 1");
     let mut worker = Worker::new(maze.clone(), params, seed)?;
     for _ in 0..episode {
@@ -34,12 +69,30 @@ pub fn frames(maze: &Maze, params: Params, seed: u64, episode: u64, size: (u16, 
     }
     worker.apply(TrainerCmd::SetPaused(true));
     worker.apply(TrainerCmd::Replay(ReplayCmd::Open(episode)));
+    Ok(worker)
+}
+
+/// The frames of [`frames`], handed to `each` one at a time as they are drawn (with their
+/// number from 0), so that a recording is written as it is made, in memory flat in the
+/// episode's length. The frames handed.
+///
+/// # Errors
+/// As [`frames`], and what `each` returns.
+pub fn each_frame(
+    maze: &Maze,
+    params: Params,
+    seed: u64,
+    episode: u64,
+    size: (u16, u16),
+    mut each: impl FnMut(usize, &Buffer) -> std::io::Result<()>,
+) -> anyhow::Result<usize> {
+    let mut worker = replay_of(maze, params, seed, episode)?;
     let mut app = App::new(maze.clone(), params, seed, Looks { ascii: false, color: true });
     app.screen = ratatui::layout::Size::new(size.0, size.1);
     app.mode = Mode::Replay;
     app.paused = true;
     let area = Rect::new(0, 0, size.0, size.1);
-    let mut out = Vec::new();
+    let mut made = 0;
     loop {
         worker.apply(TrainerCmd::Replay(ReplayCmd::Forward));
         let mut snap = worker.snapshot();
@@ -47,7 +100,7 @@ pub fn frames(maze: &Maze, params: Params, seed: u64, episode: u64, size: (u16, 
         snap.steps_per_sec = 0.0;
         let info = snap.replay.clone();
         let Some(info) = info else { anyhow::bail!("episode {episode} cannot be replayed") };
-        if out.len() as u64 == info.pos {
+        if made as u64 == info.pos {
             break; // no step more: the episode's end was the last frame
         }
         app.receive(Box::new(snap));
@@ -55,16 +108,17 @@ pub fn frames(maze: &Maze, params: Params, seed: u64, episode: u64, size: (u16, 
         app.message = None;
         let mut buf = Buffer::empty(area);
         ratatui::widgets::Widget::render(&app, area, &mut buf);
-        out.push(buf);
+        each(made, &buf)?;
+        made += 1;
         if info.ended {
             break;
         }
         anyhow::ensure!(
-            out.len() < MAX_FRAMES,
+            made < MAX_FRAMES,
             "episode {episode} runs past {MAX_FRAMES} steps: a recording holds at most {MAX_FRAMES} frames (pick a later episode)"
         );
     }
-    Ok(out)
+    Ok(made)
 }
 
 /// The ANSI bytes that draw `buf` on a terminal of its size from the top-left corner.
@@ -78,76 +132,139 @@ pub fn ansi(buf: &Buffer) -> String {
             out.push_str("\r\n");
         }
         for x in area.left()..area.right() {
-            let cell = &buf[(x, y)];
-            if cell.symbol().is_empty() {
-                continue; // the blank half of a wide character
-            }
-            let (bg, fg) = super::svg::colours(cell);
-            let m = cell.modifier;
-            let mut sgr = format!("\x1b[0;38;2;{};{};{};48;2;{};{};{}", fg.0, fg.1, fg.2, bg.0, bg.1, bg.2);
-            for (flag, code) in [(Modifier::BOLD, ";1"), (Modifier::ITALIC, ";3"), (Modifier::UNDERLINED, ";4")] {
-                if m.contains(flag) {
-                    sgr.push_str(code);
-                }
-            }
-            sgr.push('m');
-            if last.as_ref() != Some(&sgr) {
-                out.push_str(&sgr);
-                last = Some(sgr);
-            }
-            // a full block is drawn in its colour (the SVG's rule), as a space on it
-            out.push_str(if cell.symbol() == "█" { " " } else { cell.symbol() });
+            put_cell(&mut out, &mut last, &buf[(x, y)]);
         }
     }
     out.push_str("\x1b[0m");
     out
 }
 
+/// The ANSI bytes that turn a terminal showing `prev` into `buf` (of the same size): only the
+/// cells that changed, each run of them after a move of the cursor to its start.
+#[must_use]
+pub fn ansi_diff(prev: &Buffer, buf: &Buffer) -> String {
+    let area = buf.area;
+    let mut out = String::new();
+    let mut last: Option<String> = None;
+    for y in area.top()..area.bottom() {
+        let mut x = area.left();
+        while x < area.right() {
+            if prev[(x, y)] == buf[(x, y)] {
+                x += 1;
+                continue;
+            }
+            let _ = write!(out, "\x1b[{};{}H", y - area.top() + 1, x - area.left() + 1);
+            while x < area.right() && prev[(x, y)] != buf[(x, y)] {
+                put_cell(&mut out, &mut last, &buf[(x, y)]);
+                x += 1;
+            }
+        }
+    }
+    if last.is_some() {
+        out.push_str("\x1b[0m");
+    }
+    out
+}
+
+/// One cell's bytes: its colours and modifiers when they differ from the last cell's, then its
+/// symbol (nothing for the blank half of a wide character).
+fn put_cell(out: &mut String, last: &mut Option<String>, cell: &ratatui::buffer::Cell) {
+    if cell.symbol().is_empty() {
+        return;
+    }
+    let (bg, fg) = super::svg::colours(cell);
+    let m = cell.modifier;
+    let mut sgr = format!("\x1b[0;38;2;{};{};{};48;2;{};{};{}", fg.0, fg.1, fg.2, bg.0, bg.1, bg.2);
+    for (flag, code) in [(Modifier::BOLD, ";1"), (Modifier::ITALIC, ";3"), (Modifier::UNDERLINED, ";4")] {
+        if m.contains(flag) {
+            sgr.push_str(code);
+        }
+    }
+    sgr.push('m');
+    if last.as_ref() != Some(&sgr) {
+        out.push_str(&sgr);
+        *last = Some(sgr);
+    }
+    // a full block is drawn in its colour (the SVG's rule), as a space on it
+    out.push_str(if cell.symbol() == "█" { " " } else { cell.symbol() });
+}
+
+/// A whole frame every this many, so that a player can seek; the others carry what changed.
+pub const FULL_FRAME_EVERY: usize = 100;
+
 /// `frames` as an asciicast v2 recording, `fps` frames a second, titled `title`.
 #[must_use]
 pub fn cast(frames: &[Buffer], fps: f64, title: &str) -> String {
-    let (w, h) = frames.first().map_or((80, 24), |b| (b.area.width, b.area.height));
+    let size = frames.first().map_or((80, 24), |b| (b.area.width, b.area.height));
+    let mut out = cast_header(size, title);
+    for (k, f) in frames.iter().enumerate() {
+        out.push_str(&cast_frame(k, fps, k.checked_sub(1).map(|p| &frames[p]), f));
+    }
+    out
+}
+
+/// An asciicast v2 recording's header line, for a screen of `size` titled `title`.
+#[must_use]
+pub fn cast_header(size: (u16, u16), title: &str) -> String {
     let header = serde_json::json!({
         "version": 2,
-        "width": w,
-        "height": h,
+        "width": size.0,
+        "height": size.1,
         "title": title,
         "env": { "TERM": "xterm-256color" }
     });
-    let mut out = format!("{header}\n");
-    for (k, f) in frames.iter().enumerate() {
-        let event = serde_json::json!([k as f64 / fps, "o", ansi(f)]);
-        let _ = writeln!(out, "{event}");
-    }
-    out
+    format!("{header}\n")
+}
+
+/// Frame `k` of an asciicast recording at `fps` frames a second, after `prev`: its event line,
+/// the whole screen every [`FULL_FRAME_EVERY`] frames, else what changed since `prev`.
+#[must_use]
+pub fn cast_frame(k: usize, fps: f64, prev: Option<&Buffer>, frame: &Buffer) -> String {
+    let data = match prev {
+        Some(p) if k % FULL_FRAME_EVERY != 0 && p.area == frame.area => ansi_diff(p, frame),
+        _ => ansi(frame),
+    };
+    let mut line = serde_json::json!([k as f64 / fps, "o", data]).to_string();
+    line.push('\n');
+    line
 }
 
 /// `frames` as an animated SVG, `fps` frames a second, looping.
 #[must_use]
 pub fn animated_svg(frames: &[Buffer], fps: f64) -> String {
-    let n = frames.len().max(1);
-    let dur = n as f64 / fps;
-    let mut body = String::new();
-    let mut head = String::new();
+    let n = frames.len();
+    let mut out = String::new();
     for (k, f) in frames.iter().enumerate() {
-        let one = super::svg::screen(f);
-        let (start, end) = (one.find('>').map_or(0, |i| i + 1), one.rfind("</svg>").unwrap_or(one.len()));
-        if k == 0 {
-            head = one[..start].to_owned();
-        }
-        // shown from its step's time to the next one's, hidden the rest of the loop
-        let (from, to) = (k as f64 / n as f64, (k + 1) as f64 / n as f64);
-        let (values, times) = if k == 0 {
-            ("visible;hidden".to_owned(), format!("0;{to:.6}"))
-        } else {
-            ("hidden;visible;hidden".to_owned(), format!("0;{from:.6};{to:.6}"))
-        };
-        let _ = writeln!(
-            body,
-            r#"<g class="frame" visibility="{}"><animate attributeName="visibility" values="{values}" keyTimes="{times}" dur="{dur:.3}s" calcMode="discrete" repeatCount="indefinite"/>{}</g>"#,
-            if k == 0 { "visible" } else { "hidden" },
-            &one[start..end]
-        );
+        out.push_str(&svg_frame(k, n, fps, f));
     }
-    format!("{head}\n{body}</svg>\n")
+    out.push_str(SVG_END);
+    out
+}
+
+/// What ends an animated SVG, after its last frame.
+pub const SVG_END: &str = "</svg>\n";
+
+/// Frame `k` of `n` of an animated SVG at `fps` frames a second, looping: the SVG's head first
+/// (before frame 0), then the frame, shown from its step's time to the next one's and hidden
+/// the rest of the loop. [`SVG_END`] follows the last.
+#[must_use]
+pub fn svg_frame(k: usize, n: usize, fps: f64, frame: &Buffer) -> String {
+    let n = n.max(1);
+    let dur = n as f64 / fps;
+    let one = super::svg::screen(frame);
+    let (start, end) = (one.find('>').map_or(0, |i| i + 1), one.rfind("</svg>").unwrap_or(one.len()));
+    let mut out = if k == 0 { format!("{}\n", &one[..start]) } else { String::new() };
+    let (from, to) = (k as f64 / n as f64, (k + 1) as f64 / n as f64);
+    let (values, times) = if k == 0 {
+        ("visible;hidden".to_owned(), format!("0;{to:.6}"))
+    } else {
+        ("hidden;visible;hidden".to_owned(), format!("0;{from:.6};{to:.6}"))
+    };
+    let _ = writeln!(
+        out,
+        r#"<g class="frame" visibility="{}"><animate attributeName="visibility" values="{values}" keyTimes="{times}" dur="{dur:.3}s" calcMode="discrete" repeatCount="indefinite"/>{}</g>"#,
+        if k == 0 { "visible" } else { "hidden" },
+        &one[start..end]
+    );
+    out
 }

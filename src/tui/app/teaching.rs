@@ -11,16 +11,28 @@ use crate::tui::effect::Effect;
 use crate::tui::keymap::Action;
 use crate::tui::mode::Mode;
 
-/// An episode being recorded from the replay: its frames so far.
+/// An episode being recorded from the replay: the recordings' text so far, a frame a step
+/// (only the last frame is kept as a screen: memory grows by what changed, not by screens).
 #[derive(Debug, Clone)]
 pub struct Recording {
     /// The episode.
     pub episode: u64,
-    /// A frame a step so far.
-    pub frames: Vec<ratatui::buffer::Buffer>,
+    /// Frames so far.
+    pub frames: usize,
+    /// The last frame, which the next one's changes are taken against.
+    last: Option<ratatui::buffer::Buffer>,
+    /// The asciicast so far.
+    cast: String,
+    /// The animated SVG so far, made where the episode's length is known and short enough
+    /// (each frame of it is a whole screen).
+    svg: Option<(usize, String)>,
     /// The replay is at the episode's start (the frames follow its steps).
     pub started: bool,
 }
+
+/// The longest episode `w` also makes an animated SVG of (a frame of one is a whole screen,
+/// tens of kilobytes); the `.cast` holds any.
+pub const SVG_MOST_FRAMES: u64 = 400;
 
 impl App {
     /// `PREFIX-MAZE-seedN.EXT` in the current folder, the maze's name made safe for a file name.
@@ -33,7 +45,17 @@ impl App {
     /// `w` in the replay: records the episode from its start, one step a snapshot.
     fn start_recording(&mut self) -> Vec<Effect> {
         let Some(info) = self.snap.as_ref().and_then(|s| s.replay.clone()) else { return vec![] };
-        self.recording = Some(Recording { episode: info.episode, frames: Vec::new(), started: false });
+        let size = (self.screen.width, self.screen.height);
+        let title = format!("{}, episode {}", self.maze.name, info.episode);
+        let svg = info.len.filter(|&n| n <= SVG_MOST_FRAMES).map(|n| (n as usize, String::new()));
+        self.recording = Some(Recording {
+            episode: info.episode,
+            frames: 0,
+            last: None,
+            cast: crate::tui::recording::cast_header(size, &title),
+            svg,
+            started: false,
+        });
         self.paused = true;
         self.message = Some(format!("recording episode {}…", info.episode));
         live([TrainerCmd::SetPaused(true), TrainerCmd::Replay(ReplayCmd::Start)])
@@ -45,7 +67,7 @@ impl App {
         let Some(info) = self.snap.as_ref().and_then(|s| s.replay.clone()) else { return };
         let Some(rec) = self.recording.as_ref() else { return };
         // the episode's start first, then each step after the frames so far
-        let want = if rec.started { rec.frames.len() as u64 + 1 } else { 0 };
+        let want = if rec.started { rec.frames as u64 + 1 } else { 0 };
         if info.episode != rec.episode || info.pos != want {
             return; // not the step awaited (an older snapshot): wait for the next
         }
@@ -57,30 +79,39 @@ impl App {
             ratatui::widgets::Widget::render(&*self, area, &mut buf);
             self.message = said;
             let Some(rec) = self.recording.as_mut() else { return };
-            rec.frames.push(buf);
+            rec.cast.push_str(&crate::tui::recording::cast_frame(rec.frames, 8.0, rec.last.as_ref(), &buf));
+            if let Some((n, svg)) = rec.svg.as_mut() {
+                svg.push_str(&crate::tui::recording::svg_frame(rec.frames, *n, 8.0, &buf));
+            }
+            rec.frames += 1;
+            rec.last = Some(buf);
         }
         let Some(rec) = self.recording.as_mut() else { return };
         rec.started = true;
-        if info.ended || rec.frames.len() >= crate::tui::recording::MAX_FRAMES {
-            let Some(rec) = self.recording.take() else { return };
+        if info.ended || rec.frames >= crate::tui::recording::MAX_FRAMES {
+            let Some(mut rec) = self.recording.take() else { return };
             let stem = self.file_name("qmaze-episode", self.seed, "cast");
             let stem = stem.with_file_name(format!(
                 "{}-ep{}",
                 stem.file_stem().map_or_else(String::new, |s| s.to_string_lossy().into_owned()),
                 rec.episode
             ));
-            let title = format!("{}, episode {}", self.maze.name, rec.episode);
-            self.message = Some(format!("episode {}: {} frames recorded", rec.episode, rec.frames.len()));
-            self.pending.push(Effect::SavePicture {
-                path: stem.with_extension("cast"),
-                text: crate::tui::recording::cast(&rec.frames, 8.0, &title),
-            });
-            self.pending.push(Effect::SavePicture {
-                path: stem.with_extension("svg"),
-                text: crate::tui::recording::animated_svg(&rec.frames, 8.0),
-            });
+            self.message = Some(format!("episode {}: {} frames recorded", rec.episode, rec.frames));
+            self.pending.push(Effect::SavePicture { path: stem.with_extension("cast"), text: rec.cast });
+            match rec.svg.take() {
+                Some((n, mut svg)) if n == rec.frames => {
+                    svg.push_str(crate::tui::recording::SVG_END);
+                    self.pending.push(Effect::SavePicture { path: stem.with_extension("svg"), text: svg });
+                }
+                _ => {
+                    self.message = Some(format!(
+                        "episode {}: {} frames recorded (the .cast only: an animated SVG is made of episodes of up to {SVG_MOST_FRAMES} steps)",
+                        rec.episode, rec.frames
+                    ));
+                }
+            }
         } else {
-            self.message = Some(format!("recording episode {}: {} frames…", rec.episode, rec.frames.len()));
+            self.message = Some(format!("recording episode {}: {} frames…", rec.episode, rec.frames));
             self.pending.push(Effect::Live(TrainerCmd::Replay(ReplayCmd::Forward)));
         }
     }

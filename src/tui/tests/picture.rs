@@ -368,30 +368,35 @@ fn an_episode_as_a_cast_plays_back_to_the_replays_last_screen_one_frame_a_step()
     let mut parser = vt100::Parser::new(nz(30), nz(100), 0);
     let mut events = 0;
     let mut last_time = -1.0;
-    for l in lines {
+    let mut sizes = Vec::new();
+    for (l, shot) in lines.zip(&shots) {
         let e: serde_json::Value = serde_json::from_str(l).expect("an event line");
         let (time, kind, data) = (e[0].as_f64().expect("time"), e[1].as_str(), e[2].as_str().expect("data"));
         assert!(time > last_time && kind == Some("o"), "{l:.80}");
         last_time = time;
         parser.process(data.as_bytes());
+        sizes.push(data.len());
         events += 1;
-    }
-    assert_eq!(events, shots.len());
-    // what a terminal shows after playing it is the replay's last screen, cell by cell
-    let last = shots.last().expect("a frame");
-    let screen = parser.screen();
-    for y in 0..30u16 {
-        for x in 0..100u16 {
-            let want = match last[(x, y)].symbol() {
-                "" => continue,
-                "█" => " ",
-                s => s,
-            };
-            let got = screen.cell(y, x).map(|c| c.contents().to_owned()).unwrap_or_default();
-            let got = if got.is_empty() { " ".to_owned() } else { got };
-            assert_eq!(got, want, "({x}, {y})");
+        // after each frame (a whole screen, or what changed since the last) a terminal shows
+        // that step's screen, cell by cell
+        let screen = parser.screen();
+        for y in 0..30u16 {
+            for x in 0..100u16 {
+                let want = match shot[(x, y)].symbol() {
+                    "" => continue,
+                    "█" => " ",
+                    s => s,
+                };
+                let got = screen.cell(y, x).map(|c| c.contents().to_owned()).unwrap_or_default();
+                let got = if got.is_empty() { " ".to_owned() } else { got };
+                assert_eq!(got, want, "frame {events}, ({x}, {y})");
+            }
         }
     }
+    assert_eq!(events, shots.len());
+    // the frames after the first carry only what changed: a fraction of a whole screen
+    assert!(sizes[1..].iter().all(|&s| s * 4 < sizes[0]), "{sizes:?}");
+    let last = shots.last().expect("a frame");
     let top: String = (0..100u16).map(|x| last[(x, 0)].symbol().to_owned()).collect();
     assert!(top.contains("REPLAY"), "the replay's own screen: {top}");
     // the animated SVG: a frame each, and it parses
