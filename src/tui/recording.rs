@@ -221,7 +221,7 @@ pub fn cast_header(size: (u16, u16), title: &str) -> String {
 #[must_use]
 pub fn cast_frame(k: usize, fps: f64, prev: Option<&Buffer>, frame: &Buffer) -> String {
     let data = match prev {
-        Some(p) if k % FULL_FRAME_EVERY != 0 && p.area == frame.area => ansi_diff(p, frame),
+        Some(p) if !k.is_multiple_of(FULL_FRAME_EVERY) && p.area == frame.area => ansi_diff(p, frame),
         _ => ansi(frame),
     };
     let mut line = serde_json::json!([k as f64 / fps, "o", data]).to_string();
