@@ -103,10 +103,10 @@ pub fn run(args: &ReplayArgs) -> anyhow::Result<ExitCode> {
             Err(e) => Err(std::io::Error::other(e.to_string())),
         }
     })
-    .or_else(|e| match made {
+    .map_err(|e| match made {
         // the recording's own refusal (too long, not replayable), not the file's
-        Err(ref why) => Err(anyhow::anyhow!("{why}")),
-        Ok(_) => Err(anyhow::Error::new(e).context(format!("cannot write {}", args.out.display()))),
+        Err(ref why) => anyhow::anyhow!("{why}"),
+        Ok(_) => anyhow::Error::new(e).context(format!("cannot write {}", args.out.display())),
     })?;
     let frames = made?;
     let replaced = if existed { " (it replaced the file that was there)" } else { "" };
