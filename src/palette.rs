@@ -38,6 +38,35 @@ pub fn viridis(v: f64, lo: f64, hi: f64) -> (u8, u8, u8) {
     VIRIDIS[((t * 9.0).round() as usize).min(9)]
 }
 
+/// The screen's heat scale: viridis without its darkest fifth, so that every heat colour stands
+/// at least 1.5:1 from the walls, which are near black (no solid wall colour stands that far
+/// from every colour of the full viridis, whose luminance runs through them all).
+pub const SCREEN_VIRIDIS: [(u8, u8, u8); 8] =
+    [VIRIDIS[2], VIRIDIS[3], VIRIDIS[4], VIRIDIS[5], VIRIDIS[6], VIRIDIS[7], VIRIDIS[8], VIRIDIS[9]];
+
+/// The colour of `t` (0 to 1) on the screen's heat scale.
+#[must_use]
+pub fn screen_viridis(t: f64) -> (u8, u8, u8) {
+    let last = SCREEN_VIRIDIS.len() - 1;
+    SCREEN_VIRIDIS[((t.clamp(0.0, 1.0) * last as f64).round() as usize).min(last)]
+}
+
+/// The walls on the screen: near black (see [`SCREEN_VIRIDIS`]).
+pub const WALL: (u8, u8, u8) = (28, 28, 34);
+
+/// The robot: a hot pink that no heat colour, wall, obstacle, hazard, exit, flash or path
+/// takes, its cell filled with it, more than 3:1 from the walls.
+pub const ROBOT: (u8, u8, u8) = (230, 0, 140);
+
+/// A moving obstacle's cell: a colour of its own, unlike any wall or heat.
+pub const OBSTACLE: (u8, u8, u8) = (255, 128, 0);
+
+/// The flash of the cell the last update changed (cyan: apart from the robot's pink).
+pub const UPDATED: (u8, u8, u8) = (0, 225, 255);
+
+/// The flash of the cells planning replayed.
+pub const REPLAYED: (u8, u8, u8) = (0, 140, 190);
+
 /// A hazard cell's colour: a red no heat takes.
 pub const HAZARD: (u8, u8, u8) = (190, 20, 40);
 
@@ -114,5 +143,32 @@ mod tests {
             }
         }
         assert!((contrast((0, 0, 0), (255, 255, 255)) - 21.0).abs() < 1e-9);
+    }
+
+    /// Every colour a cell of the screen's heatmap can take, in every scale: the screen's
+    /// viridis, the diverging scale finely sampled (near 0 included), and the unreached grey.
+    fn heat_colours() -> Vec<(u8, u8, u8)> {
+        let mut all: Vec<(u8, u8, u8)> = SCREEN_VIRIDIS.to_vec();
+        all.extend((0..=400).map(|k| diverging(f64::from(k) / 200.0 - 1.0, 1.0)));
+        all.push(UNVISITED);
+        all
+    }
+
+    #[test]
+    fn walls_stand_out_from_every_heat_colour_and_the_robot_from_everything() {
+        for c in heat_colours() {
+            assert!(contrast(c, WALL) >= 1.5, "heat {c:?} against the wall: {:.2}", contrast(c, WALL));
+        }
+        assert!(contrast(ROBOT, WALL) >= 3.0, "robot against wall: {:.2}", contrast(ROBOT, WALL));
+        // the robot's colour is no other thing's: far in colour from every heat colour and
+        // every other part's
+        let distance = |a: (u8, u8, u8), b: (u8, u8, u8)| {
+            let d = |x: u8, y: u8| (f64::from(x) - f64::from(y)).powi(2);
+            (d(a.0, b.0) + d(a.1, b.1) + d(a.2, b.2)).sqrt()
+        };
+        let others = [WALL, HAZARD, EXIT, UPDATED, REPLAYED, crate::palette::OBSTACLE];
+        for c in heat_colours().into_iter().chain(others) {
+            assert!(distance(ROBOT, c) >= 90.0, "the robot {ROBOT:?} is near {c:?}: {:.0}", distance(ROBOT, c));
+        }
     }
 }

@@ -18,7 +18,6 @@ use super::effect::{Effect, perform_io};
 use super::handle_event;
 use super::keymap::Action;
 use super::mode::Mode;
-use super::view::maze::VIRIDIS;
 use crate::live::trainer::{TrainerCmd, Worker};
 
 const COLOR: Looks = Looks { ascii: false, color: true };
@@ -251,7 +250,7 @@ fn heatmap_colours_follow_the_values() {
         let (x, y) = cell_xy(&app, 120, 40, p);
         buf[(x, y)].bg
     };
-    let viridis: Vec<Color> = VIRIDIS.iter().map(|&(r, g, b)| Color::Rgb(r, g, b)).collect();
+    let viridis: Vec<Color> = crate::palette::SCREEN_VIRIDIS.iter().map(|&(r, g, b)| Color::Rgb(r, g, b)).collect();
     let near = bg(Pos::new(14, 15)); // next to the target: the highest values
     let far = bg(Pos::new(0, 0)); // the start: far lower
     assert!(viridis.contains(&near) && viridis.contains(&far), "{near:?} {far:?}");
@@ -264,7 +263,30 @@ fn heatmap_colours_follow_the_values() {
     assert_eq!(off.heat, super::view::heat::Scale::Off, "linear, diverging, rank, off");
     let t = screen(&off, 120, 40);
     let (x, y) = cell_xy(&off, 120, 40, Pos::new(14, 15));
-    assert_eq!(t.backend().buffer()[(x, y)].bg, Color::Reset, "heatmap off");
+    let (r, g, b) = crate::palette::UNVISITED;
+    assert_eq!(t.backend().buffer()[(x, y)].bg, Color::Rgb(r, g, b), "heatmap off: the floor's grey");
+}
+
+#[test]
+fn the_robot_is_the_one_thing_in_its_colour_in_every_scale() {
+    use crate::palette::{ROBOT, WALL};
+    let rgb = |(r, g, b): (u8, u8, u8)| Color::Rgb(r, g, b);
+    let mut app = app_after("open", 200, 1);
+    let robot = app.snap.as_ref().expect("snapshot").robot;
+    for _ in 0..4 {
+        let t = screen(&app, 120, 40);
+        let buf = t.backend().buffer();
+        let (x, y) = cell_xy(&app, 120, 40, robot);
+        assert_eq!(buf[(x, y)].bg, rgb(ROBOT), "the robot's cell in {}", app.heat.name());
+        let pink = buf.content().iter().filter(|c| c.bg == rgb(ROBOT) || c.fg == rgb(ROBOT)).count();
+        // the robot's cell (4 x 2 characters here), and nothing else
+        let (w, h) = super::view::maze::cell_size(&app.maze, super::view::maze_area(&app, buf.area));
+        assert_eq!(pink, usize::from(w * h), "{pink} characters in the robot's colour in {}", app.heat.name());
+        let wall = cell_xy(&app, 120, 40, Pos::new(8, 0));
+        assert!(app.maze.is_wall(Pos::new(8, 0)));
+        assert_eq!(buf[wall].fg, rgb(WALL));
+        app.update(Action::ToggleHeatmap);
+    }
 }
 
 #[test]

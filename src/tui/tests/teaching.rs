@@ -395,16 +395,20 @@ fn the_cells_an_update_changed_flash_then_stay_underlined() {
         let b = t.backend().buffer().clone();
         b[(1 + 2 * from.x as u16, 2 + from.y as u16)].clone()
     };
+    let flash = {
+        let (r, g, b) = crate::palette::UPDATED;
+        Color::Rgb(r, g, b)
+    };
     let mut lit = 0;
     for _ in 0..crate::tui::app::FLASH_FRAMES {
-        if cell(&app).bg == Color::LightMagenta {
+        if cell(&app).bg == flash {
             lit += 1;
         }
         app.frame_drawn();
     }
     assert!(lit > 0 && lit < crate::tui::app::FLASH_FRAMES as usize, "on and off: lit {lit} frames");
     let after = cell(&app);
-    assert_ne!(after.bg, Color::LightMagenta, "the flash is over");
+    assert_ne!(after.bg, flash, "the flash is over");
     assert!(after.modifier.contains(Modifier::UNDERLINED), "the cell stays marked");
 }
 

@@ -136,7 +136,7 @@ impl Heat {
                 let (lo, hi) = self.range;
                 palette::diverging(v, lo.abs().max(hi.abs()))
             }
-            _ => palette::viridis(self.position(v), 0.0, 1.0),
+            _ => palette::screen_viridis(self.position(v)),
         }
     }
 
@@ -145,7 +145,7 @@ impl Heat {
     pub fn colour_at(&self, t: f64) -> (u8, u8, u8) {
         match self.scale {
             Scale::Diverging => palette::diverging(2.0 * t - 1.0, 1.0),
-            _ => palette::viridis(t, 0.0, 1.0),
+            _ => palette::screen_viridis(t),
         }
     }
 

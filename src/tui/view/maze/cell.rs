@@ -70,8 +70,7 @@ const ASCII: Glyphs = Glyphs {
     exit: "E",
 };
 
-/// A moving obstacle's cell: a colour of its own, unlike any wall or heat.
-pub const OBSTACLE: (u8, u8, u8) = (255, 128, 0);
+pub use crate::palette::OBSTACLE;
 
 pub use crate::palette::{EXIT, HAZARD};
 
@@ -100,10 +99,20 @@ fn draw_kind(app: &App, snap: Option<&Snapshot>, p: Pos, kind: CellKind, r: Rect
     let style = if app.looks.color { on(Some(bg)) } else { Style::default() }.add_modifier(Modifier::BOLD);
     fill(buf, r, " ", style);
     let (text, style) = match snap {
-        Some(s) if s.robot == p => (g.robot, style.add_modifier(Modifier::REVERSED)),
+        Some(s) if s.robot == p => (g.robot, robot_style(app.looks.color)),
         _ => (glyph, style),
     };
     buf.set_string(r.x + (r.width / 2).saturating_sub(1), r.y + r.height / 2, text, style);
+}
+
+/// The robot's cell: filled with its own colour and its best ink, or reversed without colour.
+#[must_use]
+pub fn robot_style(color: bool) -> Style {
+    if color {
+        on(Some(crate::palette::ROBOT)).add_modifier(Modifier::BOLD)
+    } else {
+        Style::default().add_modifier(Modifier::REVERSED | Modifier::BOLD)
+    }
 }
 
 /// What is drawn over the cells of one frame: the heatmap, the greedy path, the trail, and the
@@ -147,7 +156,7 @@ pub fn draw(app: &App, snap: Option<&Snapshot>, o: &Overlay, p: Pos, r: Rect, bu
     let g = glyphs(app.looks.ascii);
     let color = app.looks.color;
     if app.maze.is_wall(p) {
-        let style = if color { Style::default().fg(Color::Gray) } else { Style::default() };
+        let style = if color { Style::default().fg(rgb(crate::palette::WALL)) } else { Style::default() };
         fill(buf, r, g.wall, style);
         return;
     }
@@ -158,8 +167,11 @@ pub fn draw(app: &App, snap: Option<&Snapshot>, o: &Overlay, p: Pos, r: Rect, bu
     }
     let i = app.maze.index(p);
     let value = snap.map(|s| value_of(s, i));
+    // in colour, a cell without a heat colour (no values yet, or the heatmap off) is the
+    // floor's grey: the near-black walls stand out from every cell
     let bg = match (&o.heat, value) {
         (Some(h), Some((v, reached))) if color => Some(h.colour(v, reached)),
+        _ if color => Some(crate::palette::UNVISITED),
         _ => None,
     };
     let shade = match (&o.heat, value) {
@@ -190,10 +202,10 @@ pub fn draw(app: &App, snap: Option<&Snapshot>, o: &Overlay, p: Pos, r: Rect, bu
     }
     let mut whole = None;
     match snap {
-        // the robot: the cell in reverse, a solid block of the best ink
+        // the robot: its cell filled with its own colour (without colour, in reverse)
         Some(s) if s.robot == p => {
             text = g.robot;
-            style = style.add_modifier(Modifier::REVERSED | Modifier::BOLD);
+            style = robot_style(color);
             whole = Some(style);
         }
         Some(s) if s.target == p => {
@@ -273,19 +285,21 @@ fn changed_marks(app: &App, o: &Overlay, p: Pos, mut style: Style) -> Style {
     if o.replayed.contains(&p) {
         style = style.add_modifier(Modifier::UNDERLINED);
         if app.looks.color && lit {
-            style = style.bg(Color::Magenta);
+            style = style.bg(rgb(crate::palette::REPLAYED));
         }
     }
     if o.updated == Some(p) {
         style = style.add_modifier(Modifier::UNDERLINED | Modifier::BOLD);
         if app.looks.color && lit {
-            style = style.bg(Color::LightMagenta).fg(Color::Black);
+            style = style.bg(rgb(crate::palette::UPDATED)).fg(Color::Black);
         } else if !app.looks.color && lit {
             style = style.add_modifier(Modifier::REVERSED);
         }
     }
+    // the cursor reverses a cell, but for the robot's, which keeps its colour (underlined)
+    let robot = app.snap.as_ref().is_some_and(|s| s.robot == p);
     if p == app.cursor {
-        style = style.add_modifier(Modifier::REVERSED);
+        style = style.add_modifier(if robot { Modifier::UNDERLINED } else { Modifier::REVERSED });
     }
     style
 }

@@ -95,7 +95,13 @@ pub fn render(app: &App, snap: Option<&Snapshot>, geo: &Geometry, buf: &mut Buff
             let r = geo.rect(bx, by);
             let b = blocks[by * cols + bx];
             if b.walls >= 1.0 {
-                buf.set_string(r.x, r.y, g.wall.repeat(2), Style::default());
+                let wall = if app.looks.color {
+                    let (wr, wg, wb) = crate::palette::WALL;
+                    Style::default().fg(Color::Rgb(wr, wg, wb))
+                } else {
+                    Style::default()
+                };
+                buf.set_string(r.x, r.y, g.wall.repeat(2), wall);
                 continue;
             }
             let mut style = Style::default();
@@ -122,7 +128,7 @@ pub fn render(app: &App, snap: Option<&Snapshot>, geo: &Geometry, buf: &mut Buff
                 }
                 if block_of(s.robot) == (bx, by) {
                     mark = Some(g.robot);
-                    style = style.add_modifier(Modifier::REVERSED);
+                    style = super::cell::robot_style(app.looks.color);
                 }
             }
             let text = match (mark, b.shade(app.looks.ascii)) {
