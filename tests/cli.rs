@@ -855,8 +855,8 @@ fn check_plays_a_lesson_and_names_a_claim_that_does_not_hold() {
     // the same lesson claiming what the run does not show
     let dir = tempfile::tempdir().expect("dir");
     let wrong = std::fs::read_to_string("lessons/discount-gamma.toml").expect("lesson").replace(
-        "expect = { converged_at = 397, greedy_path_length = 36 }",
-        "expect = { converged_at = 397, greedy_path_length = 30 }",
+        "expect = { converged_within = 400, greedy_path_length = 36 }",
+        "expect = { converged_within = 400, greedy_path_length = 30 }",
     );
     let path = dir.path().join("wrong.toml");
     std::fs::write(&path, wrong).expect("write");
@@ -870,6 +870,41 @@ fn check_plays_a_lesson_and_names_a_claim_that_does_not_hold() {
     let o = qmaze(&["check", path.to_str().expect("utf-8")]);
     assert_eq!(o.status.code(), Some(2));
     assert!(text(&o.stdout).contains("wrong.toml:5:"), "{}", text(&o.stdout));
+}
+
+#[test]
+fn check_on_seeds_gives_each_claims_hold_rate_and_fails_one_of_a_single_seed() {
+    // every shipped lesson's claims hold on 9 in 10 of seeds 1-10 and of 11-20, which most
+    // were not written on
+    let lessons: Vec<String> = std::fs::read_dir("lessons")
+        .expect("lessons")
+        .filter_map(Result::ok)
+        .map(|e| e.path().display().to_string())
+        .filter(|p| p.ends_with(".toml") && !p.ends_with("hazard.toml"))
+        .collect();
+    for seeds in ["1-10", "11-20"] {
+        let mut args = vec!["check", "--seeds", seeds];
+        args.extend(lessons.iter().map(String::as_str));
+        let o = qmaze(&args);
+        assert_eq!(o.status.code(), Some(0), "seeds {seeds}: {}", text(&o.stdout));
+        let out = text(&o.stdout);
+        assert!(out.contains(&format!("on seeds {seeds}")) && out.contains(" 10/10 episode "), "{out}");
+    }
+    // a claim of one seed's own number fails on ten; marked seed_only it is checked on its seed
+    let dir = tempfile::tempdir().expect("dir");
+    let lesson = "title = \"t\"\nmaze = \"open\"\nseed = 1\n[params]\nalpha = 0.3\ngamma = 0.8\n[[at]]\nepisode = 400\npause = true\nexpect = { converged_at = 278 }\n";
+    let path = dir.path().join("one.toml");
+    std::fs::write(&path, lesson).expect("write");
+    let o = qmaze(&["check", "--seeds", "1-10", path.to_str().expect("utf-8")]);
+    assert_eq!(o.status.code(), Some(2), "{}", text(&o.stdout));
+    assert!(text(&o.stdout).contains("FAIL  1/10 episode 400: converged_at = 278"), "{}", text(&o.stdout));
+    std::fs::write(&path, lesson.replace("converged_at = 278", "converged_at = 278, seed_only = true")).expect("write");
+    let o = qmaze(&["check", "--seeds", "1-10", path.to_str().expect("utf-8")]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stdout));
+    assert!(text(&o.stdout).contains("ok   seed 1 only episode 400: converged_at = 278"), "{}", text(&o.stdout));
+    let o = qmaze(&["check", "--seeds", "10-1", path.to_str().expect("utf-8")]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(text(&o.stderr).contains("seeds are a range"), "{}", text(&o.stderr));
 }
 
 /// The `(cell, move)` of every arrow of a `render` figure.

@@ -15,6 +15,22 @@ pub struct CheckArgs {
     /// `title` and no `map`): a lesson is played headless and every claim of its notes checked.
     #[arg(required = true)]
     pub files: Vec<String>,
+    /// Play each lesson on these seeds too, as `1-10` (or one seed): each claim's hold rate is
+    /// printed, and a claim that holds on fewer than 9 in 10 of them fails (those marked
+    /// `seed_only` are checked on the lesson's own seed).
+    #[arg(long, value_name = "A-B", value_parser = parse_seeds)]
+    pub seeds: Option<(u64, u64)>,
+}
+
+/// `A-B` (A ≤ B, at most 1000 seeds) or `A`.
+fn parse_seeds(s: &str) -> Result<(u64, u64), String> {
+    let bad = || format!("{s:?}: seeds are a range A-B (as 1-10, at most 1000 seeds) or one seed");
+    let (a, b) = s.split_once('-').unwrap_or((s, s));
+    let (a, b): (u64, u64) = (a.trim().parse().map_err(|_| bad())?, b.trim().parse().map_err(|_| bad())?);
+    if a > b || b - a >= 1000 {
+        return Err(bad());
+    }
+    Ok((a, b))
 }
 
 /// One line about a usable maze.
@@ -44,7 +60,7 @@ pub fn run(args: &CheckArgs) -> anyhow::Result<ExitCode> {
     let mut bad = false;
     for f in &args.files {
         if is_lesson(f) {
-            bad |= !check_lesson(f)?;
+            bad |= !check_lesson(f, args.seeds)?;
             continue;
         }
         match presets::load_usable(f) {
@@ -69,8 +85,8 @@ fn is_lesson(f: &str) -> bool {
 }
 
 /// Plays the lesson `f` headless and prints each claim of its notes; `false` if one fails or
-/// the lesson is bad.
-fn check_lesson(f: &str) -> anyhow::Result<bool> {
+/// the lesson is bad. With `seeds`, on each of them.
+fn check_lesson(f: &str, seeds: Option<(u64, u64)>) -> anyhow::Result<bool> {
     let path = std::path::Path::new(f);
     let loaded = qmaze::lesson::Lesson::load(path).and_then(|(m, _, l)| Ok((m, l.operate_in(f)?, l)));
     let (maze, operate_in, lesson) = match loaded {
@@ -80,6 +96,9 @@ fn check_lesson(f: &str) -> anyhow::Result<bool> {
             return Ok(false);
         }
     };
+    if let Some(range) = seeds {
+        return on_seeds(f, &lesson, &maze, operate_in.as_ref(), range);
+    }
     let checked = qmaze::lesson::play::check(&lesson, &maze, operate_in.as_ref())?;
     let failed = checked.iter().filter(|c| !c.holds).count();
     out!("{f}: lesson {:?}, {} claims, {} hold\n", lesson.title, checked.len(), checked.len() - failed);
@@ -90,4 +109,65 @@ fn check_lesson(f: &str) -> anyhow::Result<bool> {
         out!("  {mark} episode {}: {side}{}{seen}\n", c.episode, c.claim);
     }
     Ok(failed == 0)
+}
+
+/// A claim's tally over seeds: where it is (episode, side, claim), the seeds it held on, the
+/// seeds it was checked on, and what the first few that failed showed.
+struct Tally {
+    at: (u64, usize, String),
+    held: u64,
+    of: u64,
+    seed_only: bool,
+    failed: Vec<(u64, String)>,
+}
+
+/// The lesson on every seed of `range` (and its own, for its `seed_only` claims): each claim's
+/// hold rate; `false` if one holds on fewer than 9 in 10.
+fn on_seeds(
+    f: &str,
+    lesson: &qmaze::lesson::Lesson,
+    maze: &Maze,
+    operate_in: Option<&Maze>,
+    (first, last): (u64, u64),
+) -> anyhow::Result<bool> {
+    let mut tallies: Vec<Tally> = Vec::new();
+    let own = lesson.seed;
+    let seeds: Vec<u64> = (first..=last).chain((!(first..=last).contains(&own)).then_some(own)).collect();
+    for &seed in &seeds {
+        for c in qmaze::lesson::play::check_on(lesson, maze, operate_in, seed)? {
+            // the lesson's own seed outside the range counts for its own claims only
+            if !(first..=last).contains(&seed) && !c.seed_only {
+                continue;
+            }
+            let at = (c.episode, c.side, c.claim.clone());
+            let i = tallies.iter().position(|t| t.at == at).unwrap_or_else(|| {
+                tallies.push(Tally { at, held: 0, of: 0, seed_only: c.seed_only, failed: Vec::new() });
+                tallies.len() - 1
+            });
+            let t = &mut tallies[i];
+            t.of += 1;
+            t.held += u64::from(c.holds);
+            if !c.holds && t.failed.len() < 3 {
+                t.failed.push((seed, c.seen));
+            }
+        }
+    }
+    // at least 9 in 10 of the seeds
+    let enough = |t: &Tally| if t.seed_only { t.held == t.of } else { t.held * 10 >= t.of * 9 };
+    let good = tallies.iter().filter(|t| enough(t)).count();
+    out!(
+        "{f}: lesson {:?} on seeds {first}-{last}: {} claims, {good} hold on at least 9 in 10 (seed-only claims: on seed {own})\n",
+        lesson.title,
+        tallies.len()
+    );
+    for t in &tallies {
+        let (episode, side, claim) = &t.at;
+        let side = if lesson.compare.is_some() { ["left: ", "right: "][(*side).min(1)] } else { "" };
+        let mark = if enough(t) { "ok  " } else { "FAIL" };
+        let rate = if t.seed_only { format!("seed {own} only") } else { format!("{}/{}", t.held, t.of) };
+        let seen: Vec<String> = t.failed.iter().map(|(s, what)| format!("seed {s}: {what}")).collect();
+        let seen = if seen.is_empty() { String::new() } else { format!(" ({})", seen.join("; ")) };
+        out!("  {mark} {rate:>5} episode {episode}: {side}{claim}{seen}\n");
+    }
+    Ok(good == tallies.len())
 }

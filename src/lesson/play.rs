@@ -20,6 +20,10 @@ pub struct Expect {
     /// Whether the greedy path reaches the target.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub reaches: Option<bool>,
+    /// The greedy path is not one of this many moves (it reaches the target some other way, or
+    /// not at all): "it does not take the 11-move path along the hazard".
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub greedy_path_length_not: Option<usize>,
     /// The path's class as the Progress panel names it (`smooth`, `less-smooth`,
     /// `without-smoothing`, `winding`, `shortest`, `no-convergence`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -45,6 +49,11 @@ pub struct Expect {
     /// `m` now: the first operational run waits at least this often for a moving obstacle.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub operation_waits_at_least: Option<u64>,
+    /// These claims name this seed's own numbers (an episode, a length that another seed's run
+    /// differs in): `check --seeds` checks them on the lesson's seed only, and the note says
+    /// "in this run".
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub seed_only: bool,
 }
 
 /// One claim and what the run showed.
@@ -60,6 +69,8 @@ pub struct Checked {
     pub seen: String,
     /// Whether they agree.
     pub holds: bool,
+    /// The claim is of the lesson's own seed only (`seed_only`).
+    pub seed_only: bool,
 }
 
 /// What the screen shows of a run at a moment, as far as the claims go.
@@ -114,6 +125,13 @@ pub fn judge(e: &Expect, s: &Seen) -> Vec<(String, String, bool)> {
             format!("greedy_path_length = {n}"),
             format!("greedy_path_length = {}", opt(s.path)),
             s.path == Some(n),
+        ));
+    }
+    if let Some(n) = e.greedy_path_length_not {
+        out.push((
+            format!("greedy_path_length_not = {n}"),
+            format!("greedy_path_length = {}", opt(s.path)),
+            s.path != Some(n),
         ));
     }
     if let Some(r) = e.reaches {
@@ -180,11 +198,25 @@ fn apply(t: &mut Trainer, c: &Cue) {
 /// # Errors
 /// The lesson's parameters or maze cannot be trained on.
 pub fn check(lesson: &Lesson, maze: &Maze, operate_in: Option<&Maze>) -> Result<Vec<Checked>, ParamError> {
+    check_on(lesson, maze, operate_in, lesson.seed)
+}
+
+/// [`check`] with another seed, as a teacher pressing `s` would see the lesson: the claims
+/// marked `seed_only` are left out on any seed but the lesson's own.
+///
+/// # Errors
+/// As [`check`].
+pub fn check_on(
+    lesson: &Lesson,
+    maze: &Maze,
+    operate_in: Option<&Maze>,
+    seed: u64,
+) -> Result<Vec<Checked>, ParamError> {
     let sides = if lesson.compare.is_some() { 2 } else { 1 };
     let mut runs = (0..sides)
         .map(|side| {
             let p = lesson.start_params(side)?;
-            Trainer::new(maze, p, lesson.seed).map_err(|e| ParamError(e.to_string()))
+            Trainer::new(maze, p, seed).map_err(|e| ParamError(e.to_string()))
         })
         .collect::<Result<Vec<_>, _>>()?;
     let mut out = Vec::new();
@@ -195,10 +227,10 @@ pub fn check(lesson: &Lesson, maze: &Maze, operate_in: Option<&Maze>) -> Result<
             }
             apply(t, c);
             let wanted = if side == 0 { c.expect.as_ref() } else { c.expect_right.as_ref() };
-            if let Some(e) = wanted {
+            if let Some(e) = wanted.filter(|e| !e.seed_only || seed == lesson.seed) {
                 let s = seen(t, operate_in, e);
                 for (claim, shown, holds) in judge(e, &s) {
-                    out.push(Checked { episode: c.episode, side, claim, seen: shown, holds });
+                    out.push(Checked { episode: c.episode, side, claim, seen: shown, holds, seed_only: e.seed_only });
                 }
             }
         }

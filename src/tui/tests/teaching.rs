@@ -284,14 +284,14 @@ fn play(path: &str, pauses: usize) -> Vec<(u64, String)> {
 #[test]
 fn a_lesson_played_twice_gives_the_same_screens() {
     let first = play("lessons/alpha-gamma-open.toml", 3);
-    assert_eq!(first.iter().map(|p| p.0).collect::<Vec<_>>(), [10, 150, 300], "it pauses at its cues, exactly");
+    assert_eq!(first.iter().map(|p| p.0).collect::<Vec<_>>(), [10, 150, 400], "it pauses at its cues, exactly");
     assert!(
-        first[2].1.contains("┌ Lesson, note ") && first[2].1.contains("Converged (at episode 278)"),
+        first[2].1.contains("┌ Lesson, note ") && first[2].1.contains("Converged: a 30-move path"),
         "{}",
         first[2].1
     );
     assert!(first[2].1.contains("γ 0.10"), "the cue set γ, and the panel shows it");
-    assert!(first[2].1.contains("note 4 of 6 · next at episode 400"), "where the notes stand: {}", first[2].1);
+    assert!(first[2].1.contains("note 4 of 6 · next at episode 700"), "where the notes stand: {}", first[2].1);
     assert_eq!(play("lessons/alpha-gamma-open.toml", 3), first);
 }
 
@@ -321,7 +321,7 @@ fn lesson_screen_and_saving_a_run_as_a_lesson() {
     assert_eq!(back, saved);
     assert_eq!(back.params.alpha, Some(0.3));
     assert!(back.timeline.iter().any(|c| c.episode == 10 && c.alpha == Some(0.35)), "{:?}", back.timeline);
-    assert!(back.timeline.iter().any(|c| c.episode == 300 && c.pause && c.note.is_some()));
+    assert!(back.timeline.iter().any(|c| c.episode == 400 && c.pause && c.note.is_some()));
 }
 
 #[test]
@@ -670,7 +670,8 @@ fn every_claim_of_every_lesson_holds_headless_and_on_the_screen() {
         let operate_in = lesson.operate_in(&name).expect("operate_in");
         // headless: every claim of every note at its episode
         let checked = check(&lesson, &maze, operate_in.as_ref()).expect("playable");
-        assert!(checked.len() >= 3, "{name}: its notes make claims");
+        // (two at least: a claim that held on one seed only was no claim to keep)
+        assert!(checked.len() >= 2, "{name}: its notes make claims");
         for c in &checked {
             assert!(
                 c.holds,
