@@ -63,6 +63,31 @@ pub struct Sweep {
     /// A shard's place: `(I, N)`, the I-th of N (`None`: the whole sweep).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub shard: Option<(u64, u64)>,
+    /// Every other setting its runs had (budgets, ε, the stopping rule, the rewards, slip,
+    /// improved's parts, λ, the step cap) and the version of qmaze that ran them: shards whose
+    /// settings differ are not one sweep.
+    #[serde(default)]
+    pub settings: std::collections::BTreeMap<String, String>,
+}
+
+/// The settings of a sweep's runs besides the maze, the learner, the rates and the seeds.
+fn settings_of(maze: &Maze, base: &Params) -> std::collections::BTreeMap<String, String> {
+    [
+        ("epsilon", format!("{:?}", base.epsilon)),
+        ("max_episodes", base.max_episodes.to_string()),
+        ("max_steps", base.max_steps.to_string()),
+        ("step_cap", format!("{:?}", base.step_cap)),
+        ("until", base.until.name().to_owned()),
+        ("stable_episodes", base.stable_episodes.to_string()),
+        ("improved", format!("{:?}", base.improved)),
+        ("lambda", base.lambda.to_string()),
+        ("rewards", format!("{:?}", maze.rewards)),
+        ("slip", maze.slip.to_string()),
+        ("version", env!("CARGO_PKG_VERSION").to_owned()),
+    ]
+    .into_iter()
+    .map(|(k, v)| (k.to_owned(), v))
+    .collect()
 }
 
 impl Cell {
@@ -228,6 +253,7 @@ pub fn run_grid(maze: &Maze, base: Params, grid: &Grid<'_>, done: &(dyn Fn() + S
         cells,
         seeds,
         shard,
+        settings: settings_of(maze, &base),
     })
 }
 
@@ -246,11 +272,65 @@ pub struct MergeError(pub String);
 ///
 /// # Errors
 /// Shards of different sweeps, a shard given twice, or a cell missing.
+/// The first setting two shards differ in: its name and the two values.
+fn differing(
+    first: &std::collections::BTreeMap<String, String>,
+    other: &std::collections::BTreeMap<String, String>,
+) -> Option<(String, String, String)> {
+    let none = String::from("(not recorded)");
+    first.keys().chain(other.keys()).find_map(|k| {
+        let (a, b) = (other.get(k).unwrap_or(&none), first.get(k).unwrap_or(&none));
+        (a != b).then(|| (k.clone(), a.clone(), b.clone()))
+    })
+}
+
+/// Refuses a shard whose numbers cannot be: a place I/N outside 1 ≤ I ≤ N, shares outside
+/// [0, 1], ranges that run backwards, a cell with more seeds than the sweep.
+fn check_shard(name: &str, s: &Sweep) -> Result<(), MergeError> {
+    let bad = |what: String| Err(MergeError(format!("{name}: {what}: not a shard qmaze wrote")));
+    if let Some((i, n)) = s.shard
+        && !(1 <= i && i <= n)
+    {
+        return bad(format!("its place [{i}, {n}] is not I/N with 1 ≤ I ≤ N"));
+    }
+    if s.seeds == 0 || s.alphas.is_empty() || s.gammas.is_empty() {
+        return bad(String::from("no seeds, α or γ"));
+    }
+    let budget = s.settings.get("max_episodes").and_then(|b| b.parse::<u64>().ok()).unwrap_or(u64::MAX);
+    for c in &s.cells {
+        let share = |v: f64| v.is_finite() && (0.0..=1.0).contains(&v);
+        let at = format!("the cell α {}, γ {}", c.alpha, c.gamma);
+        if !share(c.converged) || !c.classes.values().all(|&v| share(v)) {
+            return bad(format!("{at} has a share outside [0, 1]"));
+        }
+        if c.seeds != s.seeds {
+            return bad(format!("{at} ran {} seeds where the sweep ran {}", c.seeds, s.seeds));
+        }
+        let backwards = |(lo, hi): (u64, u64), median: u64| lo > hi || median < lo || median > hi;
+        if backwards(c.episodes_range, c.episodes) || backwards(c.steps_range, c.steps) {
+            return bad(format!("{at} has a range that runs backwards or misses its median"));
+        }
+        if c.episodes_range.1 > budget {
+            return bad(format!("{at} took {} episodes, past the budget of {budget}", c.episodes_range.1));
+        }
+        if !c.wall_ms.is_finite() || c.wall_ms < 0.0 {
+            return bad(format!("{at} has a wall time that cannot be"));
+        }
+    }
+    Ok(())
+}
+
 pub fn merge(shards: &[(String, Sweep)]) -> Result<Sweep, MergeError> {
     let Some((first_name, first)) = shards.first() else { return Err(MergeError("no shards given".into())) };
     let mut slots: Vec<Option<Cell>> = vec![None; first.alphas.len() * first.gammas.len()];
     let mut seen = std::collections::BTreeSet::new();
     for (name, s) in shards {
+        check_shard(name, s)?;
+        if let Some((key, here, there)) = differing(&first.settings, &s.settings) {
+            return Err(MergeError(format!(
+                "{name} was run with {key} {here}, {first_name} with {there}: shards of one sweep share every setting"
+            )));
+        }
         let same = s.maze == first.maze
             && s.algorithm == first.algorithm
             && s.alphas == first.alphas

@@ -729,6 +729,33 @@ fn sweep_shards_merge_into_the_table_one_machine_prints() {
     assert!(text(&twice.stderr).contains("is given twice"), "{}", text(&twice.stderr));
     let table_shard = qmaze(&[&sweep[..], &["--shard", "1/3"]].concat());
     assert!(text(&table_shard.stderr).contains("add --format json"), "{}", text(&table_shard.stderr));
+    // a shard run with another budget is not of this sweep, and the setting is named
+    let other = qmaze(&[&sweep[..], &["--format", "json", "--shard", "3/3", "--max-episodes", "500"]].concat());
+    let f = d.join("other.json");
+    std::fs::write(&f, &other.stdout).expect("write");
+    let mixed = qmaze(&["sweep", "merge", &files[1], &files[2], f.to_str().expect("utf-8")]);
+    assert_eq!(mixed.status.code(), Some(2));
+    assert!(
+        text(&mixed.stderr).contains("with max_episodes 500") && text(&mixed.stderr).contains("2000"),
+        "{}",
+        text(&mixed.stderr)
+    );
+    // numbers that cannot be are refused, each at its cell or place
+    let good = std::fs::read_to_string(&files[0]).expect("read");
+    for (what, from, to, says) in [
+        ("a share of 7.5", r#""converged":"#, r#""converged":7.5,"was":"#, "a share outside [0, 1]"),
+        ("a place 5 of 3", r#""shard":["#, r#""shard":[5,3],"was":["#, "is not I/N"),
+        ("a place 0 of 0", r#""shard":["#, r#""shard":[0,0],"was":["#, "is not I/N"),
+        ("a range backwards", r#""episodes_range":["#, r#""episodes_range":[500,1],"was":["#, "runs backwards"),
+    ] {
+        let broken = good.replacen(from, to, 1);
+        assert_ne!(broken, good, "{what}: the shard was changed");
+        let f = d.join("broken.json");
+        std::fs::write(&f, broken).expect("write");
+        let o = qmaze(&["sweep", "merge", f.to_str().expect("utf-8"), &files[1], &files[2]]);
+        assert_eq!(o.status.code(), Some(2), "{what}: {}", text(&o.stderr));
+        assert!(text(&o.stderr).contains(says), "{what}: {}", text(&o.stderr));
+    }
 }
 
 #[test]
