@@ -199,7 +199,8 @@ impl Lesson {
         Ok(Some(maze))
     }
 
-    /// Parses a lesson; `path` names it in errors, as `PATH:LINE:COL: what`.
+    /// Parses a lesson; `path` names it in errors, as `PATH:LINE:COL: what` (a bad value at its
+    /// own line and column).
     ///
     /// # Errors
     /// Not TOML, an unknown field, a rate out of range, a timeline out of order.
@@ -212,7 +213,15 @@ impl Lesson {
             let at = ats.get(MAX_CUES).cloned();
             return Err(bad(path, src, at, format!("{} cues, over the limit of {MAX_CUES}", lesson.timeline.len())));
         }
-        lesson.start_params(0).map_err(|e| bad(path, src, find("[params]", 0), e.0))?;
+        // a bad value is found at its own line: the key the message names, in its section
+        let params_at = src.find("[params]");
+        let section_end = |from: usize| src[from + 1..].find("\n[").map_or(src.len(), |i| from + 1 + i);
+        let in_params =
+            |key: &str| params_at.and_then(|p| key_at(src, p, section_end(p), key)).or_else(|| find("[params]", 0));
+        lesson.start_params(0).map_err(|e| {
+            let key = e.0.split_whitespace().next().unwrap_or_default().to_owned();
+            bad(path, src, in_params(&key), e.0)
+        })?;
         if let Some(r) = &lesson.params.rewards {
             r.parse::<crate::maze::reading::Reading>()
                 .map_err(|e| bad(path, src, find("rewards", 0), e.to_string()))?;
@@ -243,12 +252,14 @@ impl Lesson {
             }
             last = c.episode;
             let checks = [
-                c.alpha.map(|v| check_alpha(v).map(|_| ())),
-                c.gamma.map(|v| check_unit("gamma", v).map(|_| ())),
-                c.epsilon.map(|v| check_unit("epsilon", v).map(|_| ())),
+                ("alpha", c.alpha.map(|v| check_alpha(v).map(|_| ()))),
+                ("gamma", c.gamma.map(|v| check_unit("gamma", v).map(|_| ()))),
+                ("epsilon", c.epsilon.map(|v| check_unit("epsilon", v).map(|_| ()))),
             ];
-            for r in checks.into_iter().flatten() {
-                r.map_err(|e| bad(path, src, at.clone(), e.0))?;
+            let end = ats.get(i + 1).map_or(src.len(), |r| r.start);
+            for (key, r) in checks.into_iter().filter_map(|(k, r)| r.map(|r| (k, r))) {
+                let here = at.as_ref().and_then(|a| key_at(src, a.start, end, key)).or_else(|| at.clone());
+                r.map_err(|e| bad(path, src, here, e.0))?;
             }
         }
         Ok(lesson)
@@ -288,6 +299,25 @@ impl Lesson {
     }
 }
 
+/// Where `key = …` is written in `src[from..to]` (a line that starts with the key): the value's
+/// first character.
+fn key_at(src: &str, from: usize, to: usize, key: &str) -> Option<std::ops::Range<usize>> {
+    let mut offset = from;
+    for line in src[from..to.min(src.len())].split_inclusive('\n') {
+        let trimmed = line.trim_start();
+        if let Some(rest) = trimmed.strip_prefix(key)
+            && rest.trim_start().starts_with('=')
+        {
+            let eq = line.find('=').unwrap_or(0);
+            let value = line[eq + 1..].len() - line[eq + 1..].trim_start().len();
+            let at = offset + eq + 1 + value;
+            return Some(at..at + 1);
+        }
+        offset += line.len();
+    }
+    None
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -300,7 +330,8 @@ mod tests {
         assert_eq!(l.start_params(0).expect("params").alpha, 0.3);
         assert_eq!(Lesson::parse(&l.to_toml(), "again").expect("round trip"), l);
         let e = Lesson::parse(&src.replace("gamma = 0.5", "gamma = 1.5"), "l.toml").unwrap_err();
-        assert_eq!(e.to_string(), "l.toml:8:1: gamma must be in [0, 1], got 1.5");
+        // at the value itself, not its cue's header
+        assert_eq!(e.to_string(), "l.toml:10:9: gamma must be in [0, 1], got 1.5");
         let e = Lesson::parse(
             &src.replace("episode = 5", "episode = 0\n[[at]]\nepisode = 3\n[[at]]\nepisode = 1"),
             "l.toml",

@@ -20,12 +20,13 @@ const HEADER: usize = 8 + 4 * 4 + 8;
 #[derive(Debug, thiserror::Error)]
 pub enum QFileError {
     /// Reading or writing failed.
-    #[error("{path}: {source}")]
+    #[error("{path}: {error}")]
     Io {
         /// The file.
         path: String,
-        /// The error.
-        source: std::io::Error,
+        /// The error (said in the message, not kept as a source: a chain printed whole would
+        /// say it twice).
+        error: std::io::Error,
     },
     /// Not a Q-table file, or a damaged one.
     #[error("{path}: {why}")]
@@ -368,7 +369,7 @@ pub fn read_text(path: &Path, max: u64) -> std::io::Result<String> {
 /// # Errors
 /// Any I/O failure.
 pub fn save(path: &Path, world: &World, q: &QTable) -> Result<(), QFileError> {
-    write_atomic(path, &encode(world, q)).map_err(|source| QFileError::Io { path: path.display().to_string(), source })
+    write_atomic(path, &encode(world, q)).map_err(|error| QFileError::Io { path: path.display().to_string(), error })
 }
 
 /// Loads a table from `path` and checks it fits `world`.
@@ -380,7 +381,7 @@ pub fn load(path: &Path, world: &World) -> Result<QTable, QFileError> {
     // a table's size follows from its shape: the world's, at most
     let limit = (world.states() as u64).saturating_mul(32).saturating_add(HEADER as u64);
     let bytes =
-        read_bounded(path, limit.max(HEADER as u64)).map_err(|source| QFileError::Io { path: name.clone(), source })?;
+        read_bounded(path, limit.max(HEADER as u64)).map_err(|error| QFileError::Io { path: name.clone(), error })?;
     let (shape, q) = decode(&bytes, &name)?;
     check_fits(shape, world, &name)?;
     Ok(q)

@@ -1064,3 +1064,30 @@ fn an_output_that_is_an_input_or_another_output_is_refused_before_the_work() {
     assert!(err.contains("--plot") && err.contains("--save-q") && err.contains("is written"), "{err}");
     assert!(!std::path::Path::new(q).exists(), "nothing written");
 }
+
+#[test]
+fn a_bad_value_is_found_at_its_own_line_and_a_cause_is_said_once() {
+    let d = tempfile::tempdir().expect("dir");
+    let lesson = d.path().join("l.toml");
+    // a bad rate in [params] on line 6, and in a cue on line 10
+    std::fs::write(&lesson, "title = \"t\"\nmaze = \"open\"\nseed = 1\n\n[params]\nalpha = 7\n").expect("write");
+    let out = text(&qmaze(&["check", lesson.to_str().expect("utf-8")]).stdout);
+    assert!(out.contains("l.toml:6:9: alpha must be in (0, 1]"), "{out}");
+    std::fs::write(
+        &lesson,
+        "title = \"t\"\nmaze = \"open\"\n\n[[at]]\nepisode = 5\n\n[[at]]\nepisode = 9\nnote = \"n\"\ngamma = 3.0\n",
+    )
+    .expect("write");
+    let out = text(&qmaze(&["check", lesson.to_str().expect("utf-8")]).stdout);
+    assert!(out.contains("l.toml:10:9: gamma must be in [0, 1]"), "{out}");
+    // a keys file's bad key on line 3
+    let keys = d.path().join("k.toml");
+    std::fs::write(&keys, "[keys]\nx = \"step\"\nctrl-ctrl-y = \"quit\"\n").expect("write");
+    let err = text(&qmaze(&["tui", "--keys", keys.to_str().expect("utf-8")]).stderr);
+    assert!(err.contains("k.toml:3:"), "{err}");
+    // a missing Q-table: the file and its cause, once
+    let missing = d.path().join("none.q");
+    let err = text(&qmaze(&["operate", "--maze", "open", "--q", missing.to_str().expect("utf-8")]).stderr);
+    assert_eq!(err.matches("No such file or directory").count(), 1, "{err}");
+    assert!(err.contains("none.q"), "{err}");
+}
