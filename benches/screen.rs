@@ -33,10 +33,10 @@ fn frames(c: &mut Criterion) {
     let open = app_for(presets::builtin("open").expect("built in").expect("valid"), 100);
     let big = app_for(generate::random_obstacles(512, 512, 50_000, 1).expect("maze"), 1);
     let mut zoomed = big.clone();
-    zoomed.zoom = true;
+    zoomed.view.zoom = true;
     let mut four = open.clone();
-    four.four_values = true;
-    four.present = true;
+    four.view.four_values = true;
+    four.view.present = true;
     let mut g = c.benchmark_group("frame");
     for (name, app, (w, h)) in [
         ("open_120x40", &open, (120, 40)),

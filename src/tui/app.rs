@@ -39,7 +39,7 @@ pub struct Layers {
     pub path: bool,
 }
 
-/// The app's state.
+/// The app's state: what every mode shares.
 #[derive(Debug, Clone)]
 pub struct App {
     /// What the screen is in.
@@ -48,74 +48,25 @@ pub struct App {
     pub maze: Maze,
     /// The latest snapshot from the trainer.
     pub snap: Option<Box<Snapshot>>,
-    /// Training paused.
-    pub paused: bool,
-    /// Index into the speed ladder.
-    pub speed: usize,
-    /// The parameters as the user set them (shown at once, before the trainer confirms).
-    pub params: Params,
-    /// The seed.
-    pub seed: u64,
-    /// The cell under the cursor.
-    pub cursor: Pos,
-    /// What is drawn over the maze.
-    pub layers: Layers,
-    /// The heatmap's scale (`H` cycles off, linear, diverging, rank).
-    pub heat: super::view::heat::Scale,
-    /// Each cell's four action values on the maze, where cells are large enough (`Q`).
-    pub four_values: bool,
-    /// Presentation mode: the maze takes the whole screen (`F`).
-    pub present: bool,
-    /// The first line of the lesson's note shown (a long note scrolls).
-    pub note_scroll: u16,
-    /// Zoomed out: the whole maze, several cells to a screen cell.
-    pub zoom: bool,
-    /// The view of a big maze follows the robot (else the cursor).
-    pub follow: bool,
+    /// The live run as the app knows it: pace, rates, seed, stage, lesson.
+    pub run: Run,
+    /// How the maze and the charts are drawn, and where the cursor is.
+    pub view: View,
+    /// The files of the run: the maze's, the export's.
+    pub files: Files,
+    /// What of the trainer's snapshots has been followed.
+    followed: Followed,
     /// The help overlay of the mode's keys is open (any key closes it).
     pub help: bool,
-    /// The trainer's last notice seen (its count).
-    notice_seen: u64,
-    /// Frames left of the flash of the cells the last update changed.
-    pub flash: u8,
-    /// The lesson being played: its title and timeline.
-    pub lesson: Option<(String, Vec<crate::lesson::Cue>)>,
-    /// The trainer's cue count and cue pause last seen (to follow a lesson's changes).
-    cues_seen: (usize, usize),
-    /// The trainer's own pauses last seen (convergence, budgets).
-    stops_seen: u64,
-    /// The live run pauses once when it converges.
-    pub pause_at_convergence: bool,
-    /// What the maze is asked to show (`O`: `Q*`, `T`: the traces, else the learned Q).
-    pub shown: Shown,
     /// The episode being recorded from the replay (`w`), frame by frame.
     pub recording: Option<super::app::teaching::Recording>,
     /// Effects raised while receiving snapshots ([`App::take_effects`]).
     pub pending: Vec<Effect>,
-    /// The episodes the learning curves show.
-    pub curve_window: super::curves::Window,
-    /// The curves' episodes on a log scale.
-    pub log_x: bool,
-    /// Where `x` writes the curves; `None` for `qmaze-curves-MAZE-seedN.csv` here.
-    pub export: Option<std::path::PathBuf>,
-    /// The file the maze came from, if any (the editor saves there).
-    pub maze_file: Option<std::path::PathBuf>,
-    /// That file has comments (which an editor's save would drop).
-    pub maze_comments: bool,
-    /// How that file looked when read (the editor refuses to write over changes made since).
-    pub maze_stamp: Option<super::effect::Stamp>,
     /// The maze editor: on screen in [`Mode::Editor`]; kept when closed for training on
     /// unsaved edits.
     pub editor: Option<super::editor::Editor>,
     /// A message for the user (an error), until the next key.
     pub message: Option<String>,
-    /// Learning or operational.
-    pub stage: Stage,
-    /// The world of the operational stage, when it is not the maze learned on: while
-    /// operating it is swapped into `maze` (so the screen draws it) and the learned maze here.
-    pub operate_in: Option<Maze>,
-    /// Who drives in the operational stage (`c` switches).
-    pub driver: crate::operate::Driver,
     /// Glyphs and colours.
     pub looks: Looks,
     /// The key bindings of every mode.
@@ -124,6 +75,84 @@ pub struct App {
     pub screen: Size,
     /// The user asked to quit.
     pub quit: bool,
+}
+
+/// The live run as the app knows it (the parameters shown at once, before the trainer
+/// confirms them).
+#[derive(Debug, Clone)]
+pub struct Run {
+    /// Training paused.
+    pub paused: bool,
+    /// Index into the speed ladder.
+    pub speed: usize,
+    /// The parameters as the user set them.
+    pub params: Params,
+    /// The seed.
+    pub seed: u64,
+    /// The live run pauses once when it converges.
+    pub pause_at_convergence: bool,
+    /// Learning or operational.
+    pub stage: Stage,
+    /// The world of the operational stage, when it is not the maze learned on: while
+    /// operating it is swapped into `maze` (so the screen draws it) and the learned maze here.
+    pub operate_in: Option<Maze>,
+    /// Who drives in the operational stage (`c` switches).
+    pub driver: crate::operate::Driver,
+    /// The lesson being played: its title and timeline.
+    pub lesson: Option<(String, Vec<crate::lesson::Cue>)>,
+}
+
+/// How the maze and the charts are drawn.
+#[derive(Debug, Clone)]
+pub struct View {
+    /// The cell under the cursor.
+    pub cursor: Pos,
+    /// What is drawn over the maze.
+    pub layers: Layers,
+    /// The heatmap's scale (`H` cycles off, linear, diverging, rank).
+    pub heat: super::view::heat::Scale,
+    /// What the maze is asked to show (`O`: `Q*`, `T`: the traces, else the learned Q).
+    pub shown: Shown,
+    /// Each cell's four action values on the maze, where cells are large enough (`Q`).
+    pub four_values: bool,
+    /// Presentation mode: the maze takes the whole screen (`F`).
+    pub present: bool,
+    /// Zoomed out: the whole maze, several cells to a screen cell.
+    pub zoom: bool,
+    /// The view of a big maze follows the robot (else the cursor).
+    pub follow: bool,
+    /// The first line of the lesson's note shown (a long note scrolls).
+    pub note_scroll: u16,
+    /// Frames left of the flash of the cells the last update changed.
+    pub flash: u8,
+    /// The episodes the learning curves show.
+    pub curve_window: super::curves::Window,
+    /// The curves' episodes on a log scale.
+    pub log_x: bool,
+}
+
+/// The run's files.
+#[derive(Debug, Clone, Default)]
+pub struct Files {
+    /// Where `x` writes the curves; `None` for `qmaze-curves-MAZE-seedN.csv` here.
+    pub export: Option<std::path::PathBuf>,
+    /// The file the maze came from, if any (the editor saves there).
+    pub maze: Option<std::path::PathBuf>,
+    /// That file has comments (which an editor's save would drop).
+    pub comments: bool,
+    /// How that file looked when read (the editor refuses to write over changes made since).
+    pub stamp: Option<super::effect::Stamp>,
+}
+
+/// What of the trainer's snapshots the app has followed (their counters last seen).
+#[derive(Debug, Clone, Copy, Default)]
+struct Followed {
+    /// The trainer's last notice (its count).
+    notice: u64,
+    /// The cue count and cue pause (to follow a lesson's changes).
+    cues: (usize, usize),
+    /// The trainer's own pauses (convergence, budgets).
+    stops: u64,
 }
 
 /// The combinations `p` steps through: (shaping, memory, adaptive rates), all on first, then
@@ -160,39 +189,38 @@ impl App {
             mode: Mode::Live,
             maze,
             snap: None,
-            paused: true,
-            speed: 5,
-            params,
-            seed,
-            cursor,
-            layers: Layers { arrows: true, path: true },
-            heat: super::view::heat::Scale::Linear,
-            four_values: false,
-            present: false,
-            note_scroll: 0,
-            zoom: false,
-            follow: true,
+            run: Run {
+                paused: true,
+                speed: 5,
+                params,
+                seed,
+                pause_at_convergence: true,
+                stage: Stage::Learning,
+                operate_in: None,
+                driver: crate::operate::Driver::Learned,
+                lesson: None,
+            },
+            view: View {
+                cursor,
+                layers: Layers { arrows: true, path: true },
+                heat: super::view::heat::Scale::Linear,
+                shown: Shown::Learned,
+                four_values: false,
+                present: false,
+                zoom: false,
+                follow: true,
+                note_scroll: 0,
+                flash: 0,
+                curve_window: super::curves::Window::All,
+                log_x: false,
+            },
+            files: Files::default(),
+            followed: Followed::default(),
             help: false,
-            flash: 0,
-            notice_seen: 0,
-            lesson: None,
-            cues_seen: (0, 0),
-            stops_seen: 0,
-            pause_at_convergence: true,
-            shown: Shown::Learned,
             recording: None,
             pending: Vec::new(),
-            curve_window: super::curves::Window::All,
-            log_x: false,
-            export: None,
-            maze_file: None,
-            maze_comments: false,
-            maze_stamp: None,
             editor: None,
             message: None,
-            stage: Stage::Learning,
-            operate_in: None,
-            driver: crate::operate::Driver::Learned,
             keymap: super::keymap::Keymap::default(),
             looks,
             screen: Size::new(120, 40),
@@ -203,17 +231,21 @@ impl App {
     /// Steps per second at the current speed, `None` for turbo.
     #[must_use]
     pub fn speed_per_sec(&self) -> Option<u32> {
-        SPEEDS[self.speed]
+        SPEEDS[self.run.speed]
     }
 
     fn rates(&self) -> TrainerCmd {
-        TrainerCmd::Rates { alpha: self.params.alpha, gamma: self.params.gamma, epsilon: self.params.epsilon.start }
+        TrainerCmd::Rates {
+            alpha: self.run.params.alpha,
+            gamma: self.run.params.gamma,
+            epsilon: self.run.params.epsilon.start,
+        }
     }
 
     fn move_cursor(&mut self, dx: i64, dy: i64) {
-        let x = (i64::from(self.cursor.x) + dx).clamp(0, self.maze.width() as i64 - 1);
-        let y = (i64::from(self.cursor.y) + dy).clamp(0, self.maze.height() as i64 - 1);
-        self.cursor = Pos::new(x as u32, y as u32);
+        let x = (i64::from(self.view.cursor.x) + dx).clamp(0, self.maze.width() as i64 - 1);
+        let y = (i64::from(self.view.cursor.y) + dy).clamp(0, self.maze.height() as i64 - 1);
+        self.view.cursor = Pos::new(x as u32, y as u32);
     }
 
     /// Whether a help overlay is open (the app's or the editor's).
@@ -338,20 +370,20 @@ impl App {
     fn update_live(&mut self, action: Action) -> Vec<Effect> {
         match action {
             Action::Quit => self.quit_asked(),
-            Action::Drive if self.stage == Stage::Operational => {
+            Action::Drive if self.run.stage == Stage::Operational => {
                 let m = self.keymap.of(super::keymap::KeyMode::Live).main_keys(Action::ToggleStage);
                 self.message = Some(format!("driving by hand is learning: {m} goes back to the learning stage first"));
                 vec![]
             }
             Action::Drive => {
                 self.mode = Mode::Drive;
-                self.paused = true;
+                self.run.paused = true;
                 self.message = Some(String::from(
                     "driving: the arrow keys move the robot, each move a real update (the step panel); Esc leaves",
                 ));
                 vec![Effect::Live(TrainerCmd::SetPaused(true))]
             }
-            Action::Edit if self.stage == Stage::Operational => {
+            Action::Edit if self.run.stage == Stage::Operational => {
                 let m = self.keymap.of(super::keymap::KeyMode::Live).main_keys(Action::ToggleStage);
                 self.message = Some(format!("the editor edits the maze learned on: {m} goes back to it first"));
                 vec![]
@@ -360,20 +392,20 @@ impl App {
                 self.open_editor();
                 vec![]
             }
-            Action::Compare if self.stage == Stage::Operational => {
+            Action::Compare if self.run.stage == Stage::Operational => {
                 use crate::operate::Driver;
-                self.driver = if self.driver == Driver::Learned { Driver::Potential } else { Driver::Learned };
-                self.message = Some(match self.driver {
+                self.run.driver = if self.run.driver == Driver::Learned { Driver::Potential } else { Driver::Learned };
+                self.message = Some(match self.run.driver {
                     Driver::Potential => String::from(
                         "the potential field drives: the nearest free cell to the target, never a step away",
                     ),
                     Driver::Learned => String::from("the learned policy drives again"),
                 });
-                vec![Effect::Live(TrainerCmd::Driver(self.driver))]
+                vec![Effect::Live(TrainerCmd::Driver(self.run.driver))]
             }
             Action::Compare => {
-                let other = crate::live::pair::counterpart(self.params);
-                self.open_compare([self.params, other])
+                let other = crate::live::pair::counterpart(self.run.params);
+                self.open_compare([self.run.params, other])
             }
             Action::Replay => {
                 let last = self.snap.as_ref().map_or(0, |s| s.episodes);
@@ -422,7 +454,7 @@ impl App {
         }
         let screen = ratatui::layout::Rect::new(0, 0, size.width, size.height);
         if let Some(p) = super::view::maze_cell_at(self, screen, col, row) {
-            self.cursor = p;
+            self.view.cursor = p;
         } else if self.mode == Mode::Live
             && let Some(e) = super::view::charts::episode_at(self, screen, col, row)
         {
@@ -445,10 +477,10 @@ impl App {
             let before = self.snap.as_ref().and_then(|s| s.step.as_ref()).map(|s| (s.number, s.from, s.update.new));
             let now = snap.step.as_ref().map(|s| (s.number, s.from, s.update.new));
             if self.snap.as_ref().map(|s| &s.note) != Some(&snap.note) {
-                self.note_scroll = 0; // a new note starts at its top
+                self.view.note_scroll = 0; // a new note starts at its top
             }
             if now.is_some() && now != before {
-                self.flash = FLASH_FRAMES;
+                self.view.flash = FLASH_FRAMES;
             }
             self.snap = Some(snap);
             self.record_frame();
@@ -458,17 +490,17 @@ impl App {
     /// Whether the screen changes by itself from frame to frame (the changed cells' flash).
     #[must_use]
     pub const fn animating(&self) -> bool {
-        self.flash > 0
+        self.view.flash > 0
     }
 
     /// One frame has been drawn: the flash fades.
     pub fn frame_drawn(&mut self) {
-        self.flash = self.flash.saturating_sub(1);
+        self.view.flash = self.view.flash.saturating_sub(1);
     }
 
     /// Whether the changed cells are lit in this frame (on and off while the flash lasts).
     #[must_use]
     pub const fn flash_on(&self) -> bool {
-        self.flash > 0 && (self.flash / 4) % 2 == 1
+        self.view.flash > 0 && (self.view.flash / 4) % 2 == 1
     }
 }

@@ -90,7 +90,7 @@ pub fn each_frame(
     let mut app = App::new(maze.clone(), params, seed, Looks { ascii: false, color: true });
     app.screen = ratatui::layout::Size::new(size.0, size.1);
     app.mode = Mode::Replay;
-    app.paused = true;
+    app.run.paused = true;
     let area = Rect::new(0, 0, size.0, size.1);
     let mut made = 0;
     loop {

@@ -76,7 +76,7 @@ impl Workers {
                         }
                     }
                     Effect::StartSweep => {
-                        self.sweep = Some(crate::live::sweep_grid::start(app.maze.clone(), app.params))
+                        self.sweep = Some(crate::live::sweep_grid::start(app.maze.clone(), app.run.params))
                     }
                     Effect::StopSweep => self.sweep = None,
                     _ => {}
@@ -87,9 +87,9 @@ impl Workers {
     }
 
     fn start_pair(&mut self, app: &mut App, params: [Params; 2]) -> Vec<Effect> {
-        match Pair::new(&app.maze, params, app.seed).and_then(trainer::spawn_runner) {
+        match Pair::new(&app.maze, params, app.run.seed).and_then(trainer::spawn_runner) {
             Ok(h) => {
-                if let Some((_, cues)) = &app.lesson {
+                if let Some((_, cues)) = &app.run.lesson {
                     let _ = h.commands.send(TrainerCmd::Lesson(cues.clone()));
                 }
                 self.pair = Some(h);
@@ -163,25 +163,25 @@ fn initial(start: Start, params: Params, seed: u64, looks: Looks, keys: super::k
     let maze = start.maze;
     let mut app = App::new(maze.clone(), params, seed, looks);
     app.keymap = keys;
-    app.maze_stamp = start.file.as_deref().and_then(super::effect::Stamp::of);
-    app.maze_file = start.file;
-    app.maze_comments = start.comments;
-    app.export = start.export;
-    app.lesson = start.lesson;
-    if app.lesson.is_some() {
+    app.files.stamp = start.file.as_deref().and_then(super::effect::Stamp::of);
+    app.files.maze = start.file;
+    app.files.comments = start.comments;
+    app.files.export = start.export;
+    app.run.lesson = start.lesson;
+    if app.run.lesson.is_some() {
         // a lesson's timeline makes its own pauses (the trainer turns this stop off)
-        app.pause_at_convergence = false;
+        app.run.pause_at_convergence = false;
     }
     let mut effects = Vec::new();
     if !start.pause_at_convergence {
-        app.pause_at_convergence = false;
+        app.run.pause_at_convergence = false;
         effects.push(Effect::Live(TrainerCmd::PauseAtConvergence(false)));
     }
     if let Some(other) = start.operate_in {
         effects.push(Effect::Live(TrainerCmd::OperateIn(Box::new(other.clone()))));
-        app.operate_in = Some(other);
+        app.run.operate_in = Some(other);
     }
-    if let Some((_, cues)) = &app.lesson {
+    if let Some((_, cues)) = &app.run.lesson {
         effects.push(Effect::Live(TrainerCmd::Lesson(cues.clone())));
     }
     if let Some(sides) = start.compare {

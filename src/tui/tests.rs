@@ -185,18 +185,18 @@ fn a_big_maze_scrolls_with_the_cursor_and_zooms_out_whole() {
             && (origin.1..origin.1 + 34).contains(&(robot.y as usize)),
         "the view follows the robot"
     );
-    app.cursor = Pos::new(0, 0);
+    app.view.cursor = Pos::new(0, 0);
     app.update(Action::CursorRight);
     assert_eq!(
         super::view::maze::origin(&app, app.snap.as_deref(), 39, 34),
         (0, 0),
         "moving the cursor takes the view with it"
     );
-    app.cursor = Pos::new(60, 60);
+    app.view.cursor = Pos::new(60, 60);
     let scrolled = text(screen(&app, 120, 40).backend().buffer());
     assert!(scrolled.contains("(60,60)"), "the inspector follows the cursor");
     app.update(Action::Follow);
-    assert!(app.follow);
+    assert!(app.view.follow);
     app.update(Action::ToggleZoom);
     let t = screen(&app, 120, 40);
     assert!(text(t.backend().buffer()).contains("(2 x 2 cells a square"), "64 rows into 34: two cells a square");
@@ -260,7 +260,7 @@ fn heatmap_colours_follow_the_values() {
     for _ in 0..3 {
         off.update(Action::ToggleHeatmap);
     }
-    assert_eq!(off.heat, super::view::heat::Scale::Off, "linear, diverging, rank, off");
+    assert_eq!(off.view.heat, super::view::heat::Scale::Off, "linear, diverging, rank, off");
     let t = screen(&off, 120, 40);
     let (x, y) = cell_xy(&off, 120, 40, Pos::new(14, 15));
     let (r, g, b) = crate::palette::UNVISITED;
@@ -277,11 +277,11 @@ fn the_robot_is_the_one_thing_in_its_colour_in_every_scale() {
         let t = screen(&app, 120, 40);
         let buf = t.backend().buffer();
         let (x, y) = cell_xy(&app, 120, 40, robot);
-        assert_eq!(buf[(x, y)].bg, rgb(ROBOT), "the robot's cell in {}", app.heat.name());
+        assert_eq!(buf[(x, y)].bg, rgb(ROBOT), "the robot's cell in {}", app.view.heat.name());
         let pink = buf.content().iter().filter(|c| c.bg == rgb(ROBOT) || c.fg == rgb(ROBOT)).count();
         // the robot's cell (4 x 2 characters here), and nothing else
         let (w, h) = super::view::maze::cell_size(&app.maze, super::view::maze_area(&app, buf.area));
-        assert_eq!(pink, usize::from(w * h), "{pink} characters in the robot's colour in {}", app.heat.name());
+        assert_eq!(pink, usize::from(w * h), "{pink} characters in the robot's colour in {}", app.view.heat.name());
         let wall = cell_xy(&app, 120, 40, Pos::new(8, 0));
         assert!(app.maze.is_wall(Pos::new(8, 0)));
         assert_eq!(buf[wall].fg, rgb(WALL));
@@ -295,18 +295,18 @@ fn actions_change_state_and_reach_the_trainer() {
     assert_eq!(app.update(Action::AlphaUp), vec![TrainerCmd::Rates { alpha: 0.55, gamma: 0.99, epsilon: 0.1 }]);
     assert!(text(screen(&app, 120, 40).backend().buffer()).contains("α 0.55"), "shown at once");
     assert_eq!(app.update(Action::TogglePause), vec![TrainerCmd::SetPaused(false)]);
-    assert!(!app.paused);
+    assert!(!app.run.paused);
     assert_eq!(app.update(Action::Step), vec![TrainerCmd::SetPaused(true), TrainerCmd::Step], "a step pauses first");
     assert_eq!(app.update(Action::UseImproved), vec![TrainerCmd::Algorithm(Algorithm::Improved)]);
     assert!(app.update(Action::UseImproved).is_empty(), "already improved");
     for _ in 0..30 {
         app.update(Action::GammaUp);
     }
-    assert_eq!(app.params.gamma, 1.0, "clamped to the range");
+    assert_eq!(app.run.params.gamma, 1.0, "clamped to the range");
     for _ in 0..30 {
         app.update(Action::AlphaDown);
     }
-    assert_eq!(app.params.alpha, 0.05, "α stays above 0");
+    assert_eq!(app.run.params.alpha, 0.05, "α stays above 0");
     for _ in 0..20 {
         app.update(Action::Faster);
     }
@@ -352,12 +352,12 @@ fn keys_and_clicks_drive_the_app() {
     assert_eq!(handle_event(&mut app, &key(' '), size), vec![TrainerCmd::SetPaused(false)]);
     handle_event(&mut app, &key('l'), size);
     handle_event(&mut app, &Event::Key(KeyEvent::new(KeyCode::Down, KeyModifiers::NONE)), size);
-    assert_eq!(app.cursor, Pos::new(1, 1));
+    assert_eq!(app.view.cursor, Pos::new(1, 1));
     let (column, row) = cell_xy(&app, 120, 40, Pos::new(5, 7));
     let click =
         MouseEvent { kind: MouseEventKind::Down(MouseButton::Left), column, row, modifiers: KeyModifiers::NONE };
     handle_event(&mut app, &Event::Mouse(click), size);
-    assert_eq!(app.cursor, Pos::new(5, 7));
+    assert_eq!(app.view.cursor, Pos::new(5, 7));
     let release = Event::Key(KeyEvent {
         code: KeyCode::Char('q'),
         modifiers: KeyModifiers::NONE,
@@ -378,7 +378,7 @@ fn thousands_of_random_keys_and_resizes_never_panic() {
     let mut worker = Worker::new(maze.clone(), Params::default(), 3).expect("world");
     let mut app = App::new(maze, Params::default(), 3, Looks { ascii: true, color: false });
     let export = std::env::temp_dir().join(format!("qmaze-fuzz-{}.csv", std::process::id()));
-    app.export = Some(export.clone());
+    app.files.export = Some(export.clone());
     // every size, the small ones often (the layout asks for cell sizes below the minimum too)
     let keys: Vec<char> = " .nN[]aAgGeE123rsHVPhjkl?x!mpowfzcR0123456789QOTDFtyYCL".chars().collect();
     let mut size = Size::new(80, 24);
@@ -428,7 +428,7 @@ fn x_exports_every_episode_as_csv_that_parses_back() {
     let mut worker = Worker::new(maze.clone(), Params::default(), 2).expect("world");
     let mut app = App::new(maze.clone(), Params::default(), 2, COLOR);
     let file = std::env::temp_dir().join(format!("qmaze-export-{}.csv", std::process::id()));
-    app.export = Some(file.clone());
+    app.files.export = Some(file.clone());
     let key = |c| Event::Key(KeyEvent::new(KeyCode::Char(c), KeyModifiers::NONE));
     // 3000 episodes, α up by one step, 2000 more: more than the curves keep
     for _ in 0..3000 {
@@ -716,13 +716,13 @@ fn operational_stage_runs_the_learned_policy_and_repeats() {
 fn p_cycles_the_parts_of_improved_one_at_a_time() {
     let mut app = app_after("open", 0, 1);
     let cmds = cmds(app.update(Action::CycleParts));
-    assert_eq!(app.params.algorithm, Algorithm::Improved, "p switches to improved");
+    assert_eq!(app.run.params.algorithm, Algorithm::Improved, "p switches to improved");
     assert!(
         matches!(cmds.last(), Some(TrainerCmd::Improvements(i)) if i.shaping == crate::learn::Shaping::Potential && i.planning == 5 && i.planning_order == crate::learn::PlanningOrder::Priority && i.adaptive)
     );
     let mut seen = std::collections::HashSet::new();
     for _ in 0..9 {
-        let i = app.params.improved;
+        let i = app.run.params.improved;
         seen.insert((i.shaping, i.planning, i.planning_order, i.adaptive));
         app.update(Action::CycleParts);
     }
@@ -773,7 +773,7 @@ fn the_picker_and_the_sweep_view_take_the_keys_while_open() {
     handle_event(&mut app, &key(KeyCode::Down), size);
     handle_event(&mut app, &key(KeyCode::Char('q')), size);
     assert!(!app.quit && app.mode == Mode::Live, "q closes the picker, it does not quit");
-    assert_eq!(app.cursor, app.maze.start, "arrows moved the picker, not the cursor");
+    assert_eq!(app.view.cursor, app.maze.start, "arrows moved the picker, not the cursor");
     let effects = handle_event(&mut app, &key(KeyCode::Char('w')), size);
     assert!(matches!(app.mode, Mode::Sweep(_)) && effects == vec![Effect::StartSweep]);
     handle_event(&mut app, &key(KeyCode::Right), size);
@@ -781,7 +781,7 @@ fn the_picker_and_the_sweep_view_take_the_keys_while_open() {
     let effects = handle_event(&mut app, &key(KeyCode::Enter), size);
     assert_eq!(app.mode, Mode::Live);
     // the view opens on γ 0.95, α 0.3: right, then up, is α 0.4, γ 0.9
-    assert_eq!((app.params.alpha, app.params.gamma), (0.4, 0.9), "the selected cell's rates are loaded");
+    assert_eq!((app.run.params.alpha, app.run.params.gamma), (0.4, 0.9), "the selected cell's rates are loaded");
     assert_eq!(
         effects,
         vec![Effect::StopSweep, Effect::Live(TrainerCmd::Rates { alpha: 0.4, gamma: 0.9, epsilon: 0.1 })]

@@ -124,7 +124,7 @@ pub fn popup(area: Rect, w: u16, h: u16) -> Rect {
 /// The live screen (and the replay), with the picker, the replay's question or the sweep view
 /// over it.
 fn live_screen(app: &App, area: Rect, buf: &mut Buffer) {
-    if app.present {
+    if app.view.present {
         present::render(app, area, buf);
     } else {
         panelled(app, area, buf);
@@ -136,7 +136,7 @@ fn live_screen(app: &App, area: Rect, buf: &mut Buffer) {
 /// presentation mode.
 #[must_use]
 pub fn maze_area(app: &App, screen: Rect) -> Rect {
-    if app.present { present::maze_area(screen) } else { Block::bordered().inner(areas(app, screen).maze) }
+    if app.view.present { present::maze_area(screen) } else { Block::bordered().inner(areas(app, screen).maze) }
 }
 
 /// The live screen with its panels.
@@ -163,7 +163,7 @@ fn panelled(app: &App, area: Rect, buf: &mut Buffer) {
     } else {
         app.maze.name.clone()
     };
-    let name = match (app.shown, snap.map(|s| s.shown)) {
+    let name = match (app.view.shown, snap.map(|s| s.shown)) {
         (Shown::Learned, _) => name,
         (Shown::Optimal, Some(Shown::Optimal)) => format!("{name} · Q* (value iteration)"),
         (Shown::Optimal, _) => {
@@ -175,7 +175,7 @@ fn panelled(app: &App, area: Rect, buf: &mut Buffer) {
     title(&name).render(maze_area, buf);
     let heat = maze::render_in(app, snap, geo, buf);
     let legend = |area: Rect, buf: &mut Buffer| legend(app, heat.as_ref(), area, buf);
-    match &app.lesson {
+    match &app.run.lesson {
         // a lesson's note takes the legend's rows too, but for the heatmap's scale: a class
         // reads the note, the glyphs it knows by then; with no room below, the legend's place
         Some((title, _)) if below.height > 0 => {
@@ -264,7 +264,7 @@ fn lesson_panel(app: &App, title_text: &str, area: Rect, buf: &mut Buffer) {
     let inner = Block::bordered().inner(area);
     let lines = wrapped_lines(&note, inner.width);
     let last_top = lines.saturating_sub(inner.height);
-    let top = app.note_scroll % (last_top + 1);
+    let top = app.view.note_scroll % (last_top + 1);
     let key = app.keymap.of(KeyMode::Live).main_keys(Action::ScrollNote);
     let more = if last_top > 0 {
         format!(" ({key}: more, {}/{})", top + inner.height.min(lines), lines)
@@ -312,11 +312,11 @@ fn picker(p: &super::app::Picker, keys: &super::keymap::ModeKeys, area: Rect, bu
 }
 
 fn header(app: &App, area: Rect, buf: &mut Buffer) {
-    let state = if app.paused { "paused" } else { "running" };
+    let state = if app.run.paused { "paused" } else { "running" };
     let speed = panels::rate_label(app.speed_per_sec());
     let mut spans = vec![
         Span::styled(" qmaze ", Style::default().add_modifier(Modifier::BOLD | Modifier::REVERSED)),
-        Span::raw(format!("  {}{} · {state} · {speed}", stage_name(app.stage), worlds(app))),
+        Span::raw(format!("  {}{} · {state} · {speed}", stage_name(app.run.stage), worlds(app))),
     ];
     if let Some(r) = app.snap.as_ref().and_then(|s| s.replay.as_ref()) {
         let of = r.len.map_or_else(String::new, |n| format!(" of {n}"));
@@ -334,7 +334,7 @@ fn header(app: &App, area: Rect, buf: &mut Buffer) {
     if app.mode == Mode::Drive {
         spans = vec![
             Span::styled(" DRIVING BY HAND ", Style::default().add_modifier(Modifier::BOLD | Modifier::REVERSED)),
-            Span::raw(format!("  {} · each move a real update · Esc: back", stage_name(app.stage))),
+            Span::raw(format!("  {} · each move a real update · Esc: back", stage_name(app.run.stage))),
         ];
     }
     if let Some(m) = &app.message {
@@ -346,8 +346,8 @@ fn header(app: &App, area: Rect, buf: &mut Buffer) {
 
 /// Both worlds, when the robot learns in one and operates in another.
 fn worlds(app: &App) -> String {
-    let Some(other) = &app.operate_in else { return String::new() };
-    let (learned, operated) = match app.stage {
+    let Some(other) = &app.run.operate_in else { return String::new() };
+    let (learned, operated) = match app.run.stage {
         crate::live::trainer::Stage::Learning => (&app.maze.name, &other.name),
         crate::live::trainer::Stage::Operational => (&other.name, &app.maze.name),
     };
@@ -388,14 +388,14 @@ fn legend(app: &App, heat: Option<&heat::Heat>, area: Rect, buf: &mut Buffer) {
 fn heat_legend(app: &App, heat: Option<&heat::Heat>, width: u16) -> Vec<Line<'static>> {
     let key = app.keymap.of(KeyMode::Live).main_keys(Action::ToggleHeatmap);
     let Some(h) = heat else {
-        return vec![Line::from(if app.heat == heat::Scale::Off {
+        return vec![Line::from(if app.view.heat == heat::Scale::Off {
             format!("heatmap off ({key} cycles the scales)")
         } else {
-            format!("heatmap {}: no values yet", app.heat.name())
+            format!("heatmap {}: no values yet", app.view.heat.name())
         })];
     };
     let (lo, hi) = h.range;
-    let mut spans = vec![Span::raw(format!("{} {lo:.1} ", app.heat.name()))];
+    let mut spans = vec![Span::raw(format!("{} {lo:.1} ", app.view.heat.name()))];
     for k in 0..10 {
         let t = f64::from(k) / 9.0;
         if app.looks.color {

@@ -28,7 +28,7 @@ pub struct Confirm {
 impl App {
     /// Episodes the run has trained (what a reset would lose).
     fn trained(&self) -> u64 {
-        if self.stage == crate::live::trainer::Stage::Operational {
+        if self.run.stage == crate::live::trainer::Stage::Operational {
             return self.snap.as_ref().map_or(0, |s| s.episodes.max(1));
         }
         self.snap.as_ref().map_or(0, |s| s.episodes)
@@ -43,11 +43,11 @@ impl App {
         }
         let what = match &pending {
             Pending::Action(Action::ResetQ) => String::from("Reset the Q-table?"),
-            Pending::Action(Action::NewSeed) => format!("Start again with seed {}?", self.seed.wrapping_add(1)),
+            Pending::Action(Action::NewSeed) => format!("Start again with seed {}?", self.run.seed.wrapping_add(1)),
             Pending::Action(Action::CycleParts) => String::from("Switch improved Q-learning's parts?"),
             Pending::Action(a) if a.algorithm().is_some() => {
                 let algorithm = a.algorithm()?;
-                if algorithm == self.params.algorithm {
+                if algorithm == self.run.params.algorithm {
                     return None;
                 }
                 format!("Switch to {}?", algorithm.title())
@@ -73,10 +73,10 @@ impl App {
                 };
                 self.message = Some(match pending {
                     Pending::Action(Action::ResetQ) => String::from("reset: the Q-table starts afresh"),
-                    Pending::Action(Action::NewSeed) => format!("reset: a new seed, {}", self.seed),
+                    Pending::Action(Action::NewSeed) => format!("reset: a new seed, {}", self.run.seed),
                     Pending::Action(Action::CycleParts) => String::from("reset: improved Q-learning's parts changed"),
                     Pending::Maze(spec) => format!("reset: learning starts on {spec}"),
-                    Pending::Action(_) => format!("reset: {} starts afresh", self.params.algorithm.title()),
+                    Pending::Action(_) => format!("reset: {} starts afresh", self.run.params.algorithm.title()),
                 });
                 effects
             }

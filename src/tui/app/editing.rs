@@ -13,8 +13,8 @@ impl App {
     pub fn open_editor(&mut self) {
         let learning = editor::states(&self.maze).map(|s| (self.maze.width(), self.maze.height(), s));
         if self.editor.as_ref().is_none_or(|e| e.maze != self.maze) {
-            let mut ed = editor::Editor::new(self.maze.clone(), self.maze_file.clone(), self.maze_comments);
-            ed.stamp = self.maze_stamp;
+            let mut ed = editor::Editor::new(self.maze.clone(), self.files.maze.clone(), self.files.comments);
+            ed.stamp = self.files.stamp;
             self.editor = Some(ed);
         }
         if let Some(ed) = self.editor.as_mut() {
@@ -64,13 +64,13 @@ impl App {
                 // from now on leaving the editor goes back to training, even if `qmaze edit` opened it
                 ed.alone = false;
                 if !ed.dirty() {
-                    self.maze_file.clone_from(&ed.path);
-                    self.maze_comments = false;
-                    self.maze_stamp = ed.stamp;
+                    self.files.maze.clone_from(&ed.path);
+                    self.files.comments = false;
+                    self.files.stamp = ed.stamp;
                 }
-                self.cursor = maze.start;
+                self.view.cursor = maze.start;
                 self.maze = (*maze).clone();
-                self.stage = Stage::Learning;
+                self.run.stage = Stage::Learning;
                 self.snap = None;
                 live([TrainerCmd::Maze { maze, keep_q }])
             }

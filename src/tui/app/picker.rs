@@ -73,12 +73,12 @@ impl App {
         match result {
             Ok(loaded) => {
                 let Loaded { maze, file, comments, stamp } = *loaded;
-                self.maze_file = file;
-                self.maze_comments = comments;
-                self.maze_stamp = stamp;
-                self.cursor = maze.start;
+                self.files.maze = file;
+                self.files.comments = comments;
+                self.files.stamp = stamp;
+                self.view.cursor = maze.start;
                 self.maze = maze.clone();
-                self.stage = Stage::Learning;
+                self.run.stage = Stage::Learning;
                 self.snap = None;
                 vec![Effect::Live(TrainerCmd::Maze { maze: Box::new(maze), keep_q: false })]
             }

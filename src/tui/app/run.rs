@@ -11,15 +11,15 @@ impl App {
     /// side-by-side view: time, speed, rates, learners, resets and the view's switches.
     /// Returns the trainer's commands.
     pub(crate) fn run_action(&mut self, action: Action) -> Vec<TrainerCmd> {
-        let p = &mut self.params;
+        let p = &mut self.run.params;
         match action {
             Action::Help => {
                 self.help = !self.help;
                 vec![]
             }
             Action::TogglePause => {
-                self.paused = !self.paused;
-                vec![TrainerCmd::SetPaused(self.paused)]
+                self.run.paused = !self.run.paused;
+                vec![TrainerCmd::SetPaused(self.run.paused)]
             }
             Action::Step | Action::Episode | Action::TenEpisodes => {
                 let (cmd, n) = match action {
@@ -27,17 +27,17 @@ impl App {
                     Action::Episode => (TrainerCmd::Episode, 1),
                     _ => (TrainerCmd::Episode, 10),
                 };
-                let was = std::mem::replace(&mut self.paused, true);
+                let was = std::mem::replace(&mut self.run.paused, true);
                 let pause = (!was).then_some(TrainerCmd::SetPaused(true));
                 pause.into_iter().chain(std::iter::repeat_n(cmd, n)).collect()
             }
             Action::Slower | Action::Faster => {
-                self.speed = if action == Action::Slower {
-                    self.speed.saturating_sub(1)
+                self.run.speed = if action == Action::Slower {
+                    self.run.speed.saturating_sub(1)
                 } else {
-                    (self.speed + 1).min(SPEEDS.len() - 1)
+                    (self.run.speed + 1).min(SPEEDS.len() - 1)
                 };
-                vec![TrainerCmd::Speed(self.speed)]
+                vec![TrainerCmd::Speed(self.run.speed)]
             }
             Action::AlphaDown
             | Action::AlphaUp
@@ -54,27 +54,27 @@ impl App {
                 vec![TrainerCmd::Algorithm(algorithm)]
             }
             Action::ToggleStage => {
-                self.stage = if self.stage == Stage::Learning { Stage::Operational } else { Stage::Learning };
-                if let Some(other) = self.operate_in.as_mut() {
+                self.run.stage = if self.run.stage == Stage::Learning { Stage::Operational } else { Stage::Learning };
+                if let Some(other) = self.run.operate_in.as_mut() {
                     // the screen draws the world the robot is in
                     std::mem::swap(&mut self.maze, other);
                 }
-                vec![TrainerCmd::Stage(self.stage)]
+                vec![TrainerCmd::Stage(self.run.stage)]
             }
             Action::CycleParts => self.cycle_parts(),
             Action::ScrollNote => {
                 // the view shows the lines from here, round to the top again after the last
-                self.note_scroll = self.note_scroll.wrapping_add(1);
+                self.view.note_scroll = self.view.note_scroll.wrapping_add(1);
                 vec![]
             }
             Action::TogglePresentation => {
-                self.present = !self.present;
+                self.view.present = !self.view.present;
                 vec![]
             }
             Action::ToggleFourValues => {
-                self.four_values = !self.four_values;
+                self.view.four_values = !self.view.four_values;
                 let (w, h) = self.cell_size();
-                self.message = Some(match (self.four_values, w >= 6 && h >= 3) {
+                self.message = Some(match (self.view.four_values, w >= 6 && h >= 3) {
                     (false, _) => String::from("four values per cell: off"),
                     (true, true) => String::from("four values per cell: up, down, left, right around each arrow"),
                     (true, false) => format!(
@@ -84,13 +84,13 @@ impl App {
                 vec![]
             }
             Action::CycleCurveWindow => {
-                self.curve_window = self.curve_window.next();
-                self.message = Some(format!("curves: {}", self.curve_window.name()));
+                self.view.curve_window = self.view.curve_window.next();
+                self.message = Some(format!("curves: {}", self.view.curve_window.name()));
                 vec![]
             }
             Action::ToggleLogX => {
-                self.log_x = !self.log_x;
-                self.message = Some(String::from(if self.log_x {
+                self.view.log_x = !self.view.log_x;
+                self.message = Some(String::from(if self.view.log_x {
                     "curves: episodes on a log scale"
                 } else {
                     "curves: episodes on a linear scale"
@@ -98,30 +98,30 @@ impl App {
                 vec![]
             }
             Action::ToggleConvergencePause => {
-                self.pause_at_convergence = !self.pause_at_convergence;
-                let on = if self.pause_at_convergence { "on" } else { "off" };
+                self.run.pause_at_convergence = !self.run.pause_at_convergence;
+                let on = if self.run.pause_at_convergence { "on" } else { "off" };
                 self.message = Some(format!("pause at convergence: {on}"));
-                vec![TrainerCmd::PauseAtConvergence(self.pause_at_convergence)]
+                vec![TrainerCmd::PauseAtConvergence(self.run.pause_at_convergence)]
             }
             Action::ResetQ => vec![TrainerCmd::Reset],
             Action::NewSeed => {
-                self.seed = self.seed.wrapping_add(1);
-                vec![TrainerCmd::Seed(self.seed)]
+                self.run.seed = self.run.seed.wrapping_add(1);
+                vec![TrainerCmd::Seed(self.run.seed)]
             }
             Action::ToggleHeatmap => {
-                self.heat = self.heat.next();
-                self.message = Some(format!("heatmap: {}", self.heat.name()));
+                self.view.heat = self.view.heat.next();
+                self.message = Some(format!("heatmap: {}", self.view.heat.name()));
                 vec![]
             }
             Action::ToggleArrows => self.flip(|l| &mut l.arrows),
             Action::ToggleOptimal => {
-                self.shown = self.shown.toggled(Shown::Optimal);
-                self.message = Some(String::from(if self.shown == Shown::Optimal {
+                self.view.shown = self.view.shown.toggled(Shown::Optimal);
+                self.message = Some(String::from(if self.view.shown == Shown::Optimal {
                     "the maze shows Q*, the values of value iteration on the maze's model"
                 } else {
                     "the maze shows the learned Q again"
                 }));
-                vec![TrainerCmd::Show(self.shown)]
+                vec![TrainerCmd::Show(self.view.shown)]
             }
             Action::SlipDown | Action::SlipUp => {
                 let d = if action == Action::SlipUp { 0.1 } else { -0.1 };
@@ -138,21 +138,21 @@ impl App {
                 vec![TrainerCmd::Slip(slip)]
             }
             Action::ToggleTraces => {
-                self.shown = self.shown.toggled(Shown::Traces);
-                self.message = Some(String::from(if self.shown == Shown::Traces {
+                self.view.shown = self.view.shown.toggled(Shown::Traces);
+                self.message = Some(String::from(if self.view.shown == Shown::Traces {
                     "the maze shows the eligibility traces e(s, a): 1 for the pair just taken, × γλ a step after"
                 } else {
                     "the maze shows the learned Q again"
                 }));
-                vec![TrainerCmd::Show(self.shown)]
+                vec![TrainerCmd::Show(self.view.shown)]
             }
             Action::TogglePath => self.flip(|l| &mut l.path),
             Action::ToggleZoom => {
-                self.zoom = !self.zoom;
+                self.view.zoom = !self.view.zoom;
                 vec![]
             }
             Action::Follow => {
-                self.follow = true;
+                self.view.follow = true;
                 vec![]
             }
             Action::CursorUp | Action::CursorDown | Action::CursorLeft | Action::CursorRight => {
@@ -163,7 +163,7 @@ impl App {
                     _ => (1, 0),
                 };
                 self.move_cursor(dx, dy);
-                self.follow = false;
+                self.view.follow = false;
                 vec![]
             }
             _ => vec![],
@@ -175,7 +175,7 @@ impl App {
         let round = |v: f64| (v * 100.0).round() / 100.0;
         let up = matches!(action, Action::AlphaUp | Action::GammaUp | Action::EpsilonUp);
         let d = if up { RATE_STEP } else { -RATE_STEP };
-        let p = &mut self.params;
+        let p = &mut self.run.params;
         match action {
             Action::AlphaDown | Action::AlphaUp => p.alpha = round(p.alpha + d).clamp(RATE_STEP, 1.0),
             Action::GammaDown | Action::GammaUp => p.gamma = round(p.gamma + d).clamp(0.0, 1.0),
@@ -193,14 +193,14 @@ impl App {
     }
 
     fn flip(&mut self, layer: impl FnOnce(&mut Layers) -> &mut bool) -> Vec<TrainerCmd> {
-        let switch = layer(&mut self.layers);
+        let switch = layer(&mut self.view.layers);
         *switch = !*switch;
         vec![]
     }
 
     /// `p`: improved Q-learning with the next combination of its parts.
     fn cycle_parts(&mut self) -> Vec<TrainerCmd> {
-        let p = &mut self.params;
+        let p = &mut self.run.params;
         let defaults = crate::learn::Improvements::default();
         let i = &mut p.improved;
         let now = (i.shaping != crate::learn::Shaping::Off, (i.planning > 0).then_some(i.planning_order), i.adaptive);

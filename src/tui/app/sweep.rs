@@ -29,8 +29,8 @@ impl App {
             Action::Choose => {
                 let (alpha, gamma) = view.rates();
                 self.mode = Mode::Live;
-                self.params.alpha = alpha;
-                self.params.gamma = gamma;
+                self.run.params.alpha = alpha;
+                self.run.params.gamma = gamma;
                 return vec![Effect::StopSweep, Effect::Live(self.rates())];
             }
             _ => {}

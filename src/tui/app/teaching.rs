@@ -56,7 +56,7 @@ impl App {
             svg,
             started: false,
         });
-        self.paused = true;
+        self.run.paused = true;
         self.message = Some(format!("recording episode {}…", info.episode));
         live([TrainerCmd::SetPaused(true), TrainerCmd::Replay(ReplayCmd::Start)])
     }
@@ -90,7 +90,7 @@ impl App {
         rec.started = true;
         if info.ended || rec.frames >= crate::tui::recording::MAX_FRAMES {
             let Some(mut rec) = self.recording.take() else { return };
-            let stem = self.file_name("qmaze-episode", self.seed, "cast");
+            let stem = self.file_name("qmaze-episode", self.run.seed, "cast");
             let stem = stem.with_file_name(format!(
                 "{}-ep{}",
                 stem.file_stem().map_or_else(String::new, |s| s.to_string_lossy().into_owned()),
@@ -122,7 +122,7 @@ impl App {
         let mut buf = ratatui::buffer::Buffer::empty(area);
         ratatui::widgets::Widget::render(self, area, &mut buf);
         let episodes = self.snap.as_ref().map_or(0, |s| s.episodes);
-        let path = self.file_name("qmaze-screen", self.seed, "svg");
+        let path = self.file_name("qmaze-screen", self.run.seed, "svg");
         let path = path.with_file_name(format!(
             "{}-ep{episodes}.svg",
             path.file_stem().map_or_else(String::new, |s| s.to_string_lossy().into_owned())
@@ -133,7 +133,7 @@ impl App {
     /// Opens the side-by-side view of `params`, paused (the live run waits).
     pub fn open_compare(&mut self, params: [Params; 2]) -> Vec<Effect> {
         self.mode = Mode::Compare(Box::new(Compare { params, snap: None }));
-        self.paused = true;
+        self.run.paused = true;
         vec![Effect::Live(TrainerCmd::SetPaused(true)), Effect::StartPair(params)]
     }
 
@@ -152,11 +152,11 @@ impl App {
             Action::Compare => {
                 // back to the live run, which waited: tell it the speed chosen meanwhile
                 self.mode = Mode::Live;
-                self.paused = true;
+                self.run.paused = true;
                 vec![
                     Effect::StopPair,
                     Effect::Live(TrainerCmd::SetPaused(true)),
-                    Effect::Live(TrainerCmd::Speed(self.speed)),
+                    Effect::Live(TrainerCmd::Speed(self.run.speed)),
                 ]
             }
             Action::Quit => self.quit_asked(),
@@ -184,7 +184,7 @@ impl App {
                 expect_right: None,
             })
             .collect();
-        if let Some((_, cues)) = &self.lesson {
+        if let Some((_, cues)) = &self.run.lesson {
             timeline.extend(cues.iter().filter(|c| c.note.is_some() || c.pause).map(|c| Cue {
                 alpha: None,
                 gamma: None,
@@ -193,10 +193,10 @@ impl App {
             }));
         }
         timeline.sort_by_key(|c| c.episode);
-        let maze = self.maze_file.as_ref().map_or_else(|| self.maze.name.clone(), |p| p.display().to_string());
+        let maze = self.files.maze.as_ref().map_or_else(|| self.maze.name.clone(), |p| p.display().to_string());
         let p = &s.start;
         Some(Lesson {
-            title: self.lesson.as_ref().map_or_else(|| format!("a run on {}", self.maze.name), |l| l.0.clone()),
+            title: self.run.lesson.as_ref().map_or_else(|| format!("a run on {}", self.maze.name), |l| l.0.clone()),
             maze,
             seed: s.seed,
             compare: None,
@@ -227,33 +227,33 @@ impl App {
 
     /// Follows a lesson's cues in a snapshot: the rates they set, and a pause they asked for.
     pub fn follow_cues(&mut self, snap: &Snapshot) {
-        if snap.notice.0 != self.notice_seen {
-            self.notice_seen = snap.notice.0;
+        if snap.notice.0 != self.followed.notice {
+            self.followed.notice = snap.notice.0;
             self.message = Some(snap.notice.1.clone());
             // the trainer's run is the one shown: a change it refused is not in force
-            self.params = snap.params;
+            self.run.params = snap.params;
         }
-        if snap.cues_applied != self.cues_seen.0 {
-            self.params.alpha = snap.params.alpha;
-            self.params.gamma = snap.params.gamma;
-            self.params.epsilon.start = snap.params.epsilon.start;
+        if snap.cues_applied != self.followed.cues.0 {
+            self.run.params.alpha = snap.params.alpha;
+            self.run.params.gamma = snap.params.gamma;
+            self.run.params.epsilon.start = snap.params.epsilon.start;
         }
-        if snap.cue_paused != self.cues_seen.1 && snap.cue_paused > 0 {
-            self.paused = true;
+        if snap.cue_paused != self.followed.cues.1 && snap.cue_paused > 0 {
+            self.run.paused = true;
         }
         // the run paused by itself (convergence, a budget): its notice says why
-        if snap.stops_made != self.stops_seen {
-            self.stops_seen = snap.stops_made;
-            self.paused = true;
+        if snap.stops_made != self.followed.stops {
+            self.followed.stops = snap.stops_made;
+            self.run.paused = true;
         }
-        self.cues_seen = (snap.cues_applied, snap.cue_paused);
+        self.followed.cues = (snap.cues_applied, snap.cue_paused);
     }
 
     /// Writes the learning curves shown to the export file; says what it did.
     pub(super) fn export_csv(&mut self) -> Vec<Effect> {
-        let path = self.export.clone().unwrap_or_else(|| self.file_name("qmaze-curves", self.seed, "csv"));
+        let path = self.files.export.clone().unwrap_or_else(|| self.file_name("qmaze-curves", self.run.seed, "csv"));
         self.message = Some(format!("writing {}…", path.display()));
-        live([TrainerCmd::Export { path, free: self.export.is_none() }])
+        live([TrainerCmd::Export { path, free: self.files.export.is_none() }])
     }
 
     /// An action while the replay's episode number is asked for.
@@ -274,7 +274,7 @@ impl App {
                 match text.parse::<u64>() {
                     Ok(k) if (first..=last).contains(&k) => {
                         self.mode = Mode::Replay;
-                        self.paused = true;
+                        self.run.paused = true;
                         return live([TrainerCmd::SetPaused(true), TrainerCmd::Replay(ReplayCmd::Open(k))]);
                     }
                     _ => self.message = Some(format!("episodes {first} to {last} can be replayed")),
@@ -294,7 +294,7 @@ impl App {
             Action::ToEnd => ReplayCmd::End,
             Action::Close => {
                 self.mode = Mode::Live;
-                self.paused = true;
+                self.run.paused = true;
                 return live([TrainerCmd::SetPaused(true), TrainerCmd::Replay(ReplayCmd::Close)]);
             }
             Action::Quit => return self.quit_asked(),
@@ -302,8 +302,8 @@ impl App {
             Action::RecordEpisode => return self.start_recording(),
             other => return live(self.run_action(other)),
         };
-        let mut cmds = if self.paused { vec![] } else { vec![TrainerCmd::SetPaused(true)] };
-        self.paused = true;
+        let mut cmds = if self.run.paused { vec![] } else { vec![TrainerCmd::SetPaused(true)] };
+        self.run.paused = true;
         cmds.push(TrainerCmd::Replay(cmd));
         live(cmds)
     }

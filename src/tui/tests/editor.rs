@@ -274,7 +274,7 @@ fn random_keys_and_clicks_in_the_editor_never_panic() {
     let maze = presets::builtin("moving-obstacles").expect("built in").expect("valid");
     let mut app = App::new(maze, Params::default(), 3, Looks { ascii: true, color: false });
     // saves land in the scratch directory, whatever is typed after its name
-    app.maze_file = Some(dir.join("m.toml"));
+    app.files.maze = Some(dir.join("m.toml"));
     let keys: Vec<char> = " stoo+=-m<>xrRcgpuU123456Tyn?qdhjkl iq".chars().collect();
     let mut size = Size::new(80, 24);
     for _ in 0..3000 {

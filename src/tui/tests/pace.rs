@@ -21,9 +21,9 @@ fn the_run_pauses_once_at_convergence_and_says_so() {
     assert!(s.notice.1.contains("Space goes on"));
     // the screen follows: paused, with the message
     let mut app = App::new(presets::builtin("open").expect("built in").expect("valid"), Params::default(), 1, COLOR);
-    app.paused = false;
+    app.run.paused = false;
     app.receive(Box::new(s));
-    assert!(app.paused, "the screen shows the pause");
+    assert!(app.run.paused, "the screen shows the pause");
     assert!(app.message.as_deref().is_some_and(|m| m.contains("converged at episode")));
     // Space goes on: once only
     w.apply(TrainerCmd::SetPaused(false));
@@ -92,7 +92,7 @@ fn keys_that_throw_the_run_away_ask_first() {
         (Action::CycleParts, "reset: improved Q-learning's parts changed"),
     ] {
         let mut app = app_after("open", 3, 1);
-        let before = app.params;
+        let before = app.run.params;
         assert!(app.update(action).is_empty(), "{action:?} asks first, nothing is sent");
         assert!(matches!(app.mode, Mode::Confirm(_)), "{action:?}");
         let Mode::Confirm(c) = &app.mode else { panic!("a question") };
@@ -101,7 +101,7 @@ fn keys_that_throw_the_run_away_ask_first() {
         assert!(shown.contains("The Q-table of 3 episodes starts afresh"), "{shown}");
         assert!(shown.contains("y goes ahead") && shown.contains("n keeps the run"), "{shown}");
         assert!(app.update(Action::No).is_empty());
-        assert_eq!((app.mode.clone(), app.params, app.seed), (Mode::Live, before, 1), "n keeps the run");
+        assert_eq!((app.mode.clone(), app.run.params, app.run.seed), (Mode::Live, before, 1), "n keeps the run");
         assert_eq!(app.message.as_deref(), Some("kept the run"));
         app.update(action);
         assert!(!cmds(app.update(Action::Yes)).is_empty(), "{action:?}: y does it");
@@ -184,7 +184,7 @@ fn curves_stay_readable_after_a_long_run_in_each_window() {
         .collect();
     assert_eq!(colours.len(), 3, "α, γ and ε labels in their own colours: {colours:?}");
     app.update(Action::CycleCurveWindow);
-    assert_eq!(app.curve_window, crate::tui::curves::Window::Last);
+    assert_eq!(app.view.curve_window, crate::tui::curves::Window::Last);
     let t = screen(&app, 120, 40);
     assert!(bottom(&t).contains("the last 500 episodes") && bottom(&t).contains("5 501"), "{}", bottom(&t));
     snap!("../../../snapshots", "curves_last500_close_ep6000_120x40", t);
@@ -195,7 +195,7 @@ fn curves_stay_readable_after_a_long_run_in_each_window() {
     snap!("../../../snapshots", "curves_since_change_close_ep6000_120x40", t);
     snap!("../../../snapshots", "curves_since_change_close_ep6000_80x24", screen(&app, 80, 24));
     app.update(Action::CycleCurveWindow);
-    assert_eq!(app.curve_window, crate::tui::curves::Window::All);
+    assert_eq!(app.view.curve_window, crate::tui::curves::Window::All);
     app.update(Action::ToggleLogX);
     snap!("../../../snapshots", "curves_all_logx_close_ep6000_120x40", screen(&app, 120, 40));
 }

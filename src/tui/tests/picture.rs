@@ -45,7 +45,7 @@ fn every_glyph_reads_on_the_colour_behind_it() {
         _ => None,
     };
     for scale in [Scale::Linear, Scale::Diverging, Scale::Rank] {
-        app.heat = scale;
+        app.view.heat = scale;
         let t = screen(&app, 120, 40);
         let buf = t.backend().buffer();
         let area = crate::tui::view::maze_area(&app, buf.area);
@@ -166,9 +166,9 @@ fn screens_at_three_sizes() {
     let mut present = trained.clone();
     present.update(Action::TogglePresentation);
     let mut diverging = trained.clone();
-    diverging.heat = Scale::Diverging;
+    diverging.view.heat = Scale::Diverging;
     let mut rank = trained.clone();
-    rank.heat = Scale::Rank;
+    rank.view.heat = Scale::Rank;
     let mut plain = trained.clone();
     plain.looks = Looks { ascii: false, color: false };
     let mut ascii = trained.clone();
@@ -231,7 +231,7 @@ fn side_by_side_at_three_sizes() {
 #[test]
 fn a_long_lesson_note_wraps_and_scrolls_at_80x24() {
     let mut app = app_after("open", 3, 1);
-    app.lesson = Some((String::from("a long note"), Vec::new()));
+    app.run.lesson = Some((String::from("a long note"), Vec::new()));
     let mut snap = app.snap.clone().expect("snapshot");
     snap.note = Some(String::from(
         "First words of a note that goes on and on, about alpha and gamma and the way the values spread back from the target, one cell at a time, until the last words.",
@@ -427,12 +427,12 @@ fn readme_pictures_are_the_screens_as_they_are() {
     app.receive(Box::new(snap));
     pictures.push(("live-step-panel", crate::tui::svg::screen(screen(&app, 120, 40).backend().buffer())));
     // Q* beside it: value iteration's panel and the error's curve
-    app.shown = crate::live::trainer::Shown::Optimal;
-    worker.apply(TrainerCmd::Show(app.shown));
+    app.view.shown = crate::live::trainer::Shown::Optimal;
+    worker.apply(TrainerCmd::Show(app.view.shown));
     let mut snap = worker.snapshot();
     snap.steps_per_sec = 0.0;
     app.receive(Box::new(snap));
-    app.cursor = Pos::new(12, 14);
+    app.view.cursor = Pos::new(12, 14);
     pictures.push(("live-q-star", crate::tui::svg::screen(screen(&app, 120, 40).backend().buffer())));
     // side by side
     let app = side_by_side_after_20();
@@ -490,7 +490,7 @@ fn p_is_bound_to_the_picture_in_every_mode_without_text_input_and_makes_it_there
 #[test]
 fn on_a_big_screen_a_lesson_note_takes_the_legends_rows_but_the_heat_scale() {
     let mut app = app_after("open", 3, 1);
-    app.lesson = Some((String::from("a long note"), Vec::new()));
+    app.run.lesson = Some((String::from("a long note"), Vec::new()));
     let mut snap = app.snap.clone().expect("snapshot");
     let note = "First words of a note that goes on and on, about alpha and gamma and the way the values spread back from the target, one cell at a time, over the whole maze, until the last words.";
     snap.note = Some(note.to_owned());

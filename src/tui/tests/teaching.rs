@@ -264,7 +264,7 @@ fn play(path: &str, pauses: usize) -> Vec<(u64, String)> {
     let params = lesson.start_params(0).expect("params");
     let mut worker = Worker::new(maze.clone(), params, lesson.seed).expect("world");
     let mut app = App::new(maze, params, lesson.seed, COLOR);
-    app.lesson = Some((lesson.title.clone(), lesson.timeline.clone()));
+    app.run.lesson = Some((lesson.title.clone(), lesson.timeline.clone()));
     worker.apply(TrainerCmd::Lesson(lesson.timeline.clone()));
     worker.apply(TrainerCmd::Speed(crate::live::trainer::SPEEDS.len() - 1));
     let mut seen = Vec::new();
@@ -302,16 +302,16 @@ fn lesson_screen_and_saving_a_run_as_a_lesson() {
     let params = lesson.start_params(0).expect("params");
     let mut worker = Worker::new(maze.clone(), params, 1).expect("world");
     let mut app = App::new(maze, params, 1, COLOR);
-    app.lesson = Some((lesson.title.clone(), lesson.timeline.clone()));
+    app.run.lesson = Some((lesson.title.clone(), lesson.timeline.clone()));
     worker.apply(TrainerCmd::Lesson(lesson.timeline.clone()));
     deliver(&mut worker, vec![TrainerCmd::Episode; 10]);
     let mut snap = worker.snapshot();
     snap.steps_per_sec = 0.0;
     app.receive(Box::new(snap));
-    assert!(app.paused);
+    assert!(app.run.paused);
     snap!("../../../snapshots", "lesson_alpha_gamma_open_ep10_120x40", screen(&app, 120, 40));
     // a change of α by hand, then the run saved as a lesson reads back with both timelines
-    app.paused = false;
+    app.run.paused = false;
     let effects = app.update(Action::AlphaUp);
     deliver(&mut worker, cmds(effects));
     deliver(&mut worker, vec![TrainerCmd::Episode; 3]);
@@ -389,7 +389,7 @@ fn the_cells_an_update_changed_flash_then_stay_underlined() {
     use ratatui::style::Modifier;
     let (_, mut app) = stepped("open", Params::default(), 3, 1, 1);
     let from = step_of(&app).from;
-    assert_eq!(app.flash, crate::tui::app::FLASH_FRAMES, "a new update starts the flash");
+    assert_eq!(app.view.flash, crate::tui::app::FLASH_FRAMES, "a new update starts the flash");
     let cell = |app: &App| {
         let t = screen(app, 120, 40);
         let b = t.backend().buffer().clone();
@@ -582,7 +582,7 @@ fn the_maze_shows_one_thing_at_a_time_o_and_t_switch_between_them() {
     let (mut worker, mut app) = stepped("open", params, 3, 2, 1);
     let mut press = |app: &mut App, a| {
         let effects = app.update(a);
-        assert_eq!(effects, vec![TrainerCmd::Show(app.shown)], "the trainer is told");
+        assert_eq!(effects, vec![TrainerCmd::Show(app.view.shown)], "the trainer is told");
         deliver(&mut worker, cmds(effects));
         worker.snapshot().shown
     };
@@ -737,7 +737,7 @@ fn driving_by_hand_makes_real_updates_and_replays_as_driven() {
     let (mut worker, mut app) = stepped("open", Params { alpha: 0.3, gamma: 0.8, ..Params::default() }, 3, 0, 1);
     press(&mut app, &mut worker, &[KeyCode::Char('D')]);
     assert_eq!(app.mode, Mode::Drive);
-    assert!(app.paused, "the policy stops while the class drives");
+    assert!(app.run.paused, "the policy stops while the class drives");
     // down, down, right: the robot goes where it is told, each step an update
     press(&mut app, &mut worker, &[KeyCode::Down]);
     let st = worker.snapshot().step.expect("a step");
@@ -786,7 +786,7 @@ fn with_q_star_shown_the_panel_is_value_iterations_backup_and_the_chart_its_erro
     let last = snap.optimal_curve.last().expect("a point").1;
     assert_eq!(Some(last), snap.optimal.map(|a| a.max_error), "the curve ends at the Progress panel's number");
     app.receive(Box::new(snap));
-    app.cursor = Pos::new(13, 15);
+    app.view.cursor = Pos::new(13, 15);
     let t = screen(&app, 120, 40);
     let shown = text(t.backend().buffer());
     assert!(

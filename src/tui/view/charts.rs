@@ -85,11 +85,11 @@ pub(super) fn panel_height(app: &App, width: u16, max: u16) -> Option<u16> {
 #[must_use]
 pub fn episode_at(app: &App, screen: Rect, col: u16, row: u16) -> Option<u64> {
     let s = app.snap.as_ref()?;
-    let shown = curves::points(s, app.curve_window);
+    let shown = curves::points(s, app.view.curve_window);
     if shown.is_empty() {
         return None;
     }
-    let x = XScale::of(&shown, app.log_x);
+    let x = XScale::of(&shown, app.view.log_x);
     let (_, charts) = step_and_charts(panel(app).as_ref(), right_panels(app, areas(app, screen).right)[2]);
     let inner = Block::bordered().inner(charts);
     if !inner.contains(ratatui::layout::Position::new(col, row)) {
@@ -107,9 +107,9 @@ pub fn episode_at(app: &App, screen: Rect, col: u16, row: u16) -> Option<u64> {
 /// With `O` on and `Q*` shown: value iteration's backup at the cursor, in place of the step.
 fn bellman_lines(app: &App) -> Option<Vec<String>> {
     let optimal = crate::live::trainer::Shown::Optimal;
-    let s = app.snap.as_ref().filter(|s| app.shown == optimal && s.shown == optimal)?;
+    let s = app.snap.as_ref().filter(|s| app.view.shown == optimal && s.shown == optimal)?;
     let world = crate::world::World::new(&app.maze).ok()?;
-    Some(crate::live::bellman::lines(&world, app.cursor, s.params.gamma, &s.values))
+    Some(crate::live::bellman::lines(&world, app.view.cursor, s.params.gamma, &s.values))
 }
 
 /// The operational stage's step panel, when it has made a tick.
@@ -150,7 +150,7 @@ pub(super) fn chart_panel(app: &App, area: Rect, buf: &mut Buffer) {
     let against = app
         .snap
         .as_deref()
-        .filter(|s| app.shown == crate::live::trainer::Shown::Optimal && !s.optimal_curve.is_empty());
+        .filter(|s| app.view.shown == crate::live::trainer::Shown::Optimal && !s.optimal_curve.is_empty());
     for (k, (&(name, value), &a)) in curves.iter().zip(areas.iter()).enumerate() {
         match against {
             // the last chart there is room for (the only one on a small screen)
@@ -220,7 +220,7 @@ pub fn plot_of(
     (name, value, points_of): Series<'_>,
     runs: &[(&crate::live::trainer::Snapshot, Color)],
 ) {
-    let window = app.curve_window;
+    let window = app.view.curve_window;
     let shown: Vec<_> = runs.iter().map(|r| (points_of(r.0, window), r.1)).filter(|r| !r.0.is_empty()).collect();
     let heading = if window == Window::All { name.to_owned() } else { format!("{name} · {}", window.name()) };
     let mut block = title(&heading);
@@ -233,7 +233,7 @@ pub fn plot_of(
         Paragraph::new(empty).block(block).render(area, buf);
         return;
     }
-    let x = XScale::of(shown.iter().flat_map(|r| r.0.iter()), app.log_x);
+    let x = XScale::of(shown.iter().flat_map(|r| r.0.iter()), app.view.log_x);
     let points: Vec<Vec<(f64, f64)>> =
         shown.iter().map(|r| r.0.iter().map(|p| (x.at(p.episode as f64), value(p))).collect()).collect();
     let (y_min, y_max) =

@@ -42,11 +42,11 @@ pub fn render(app: &App, c: &Compare, area: Rect, buf: &mut Buffer) {
         Constraint::Length(1),
     ])
     .areas(area);
-    let state = if app.paused { "paused" } else { "running" };
+    let state = if app.run.paused { "paused" } else { "running" };
     let speed = crate::tui::view::panels::rate_label(app.speed_per_sec());
     Line::from(vec![
         Span::styled(" SIDE BY SIDE ", bold.add_modifier(Modifier::REVERSED)),
-        Span::raw(format!(" {} · seed {} · lockstep · {state} · {speed}", app.maze.name, app.seed)),
+        Span::raw(format!(" {} · seed {} · lockstep · {state} · {speed}", app.maze.name, app.run.seed)),
     ])
     .render(top, buf);
     let halves: [Rect; 2] = Layout::horizontal([Constraint::Ratio(1, 2); 2]).areas(mazes);
@@ -98,7 +98,7 @@ pub fn render(app: &App, c: &Compare, area: Rect, buf: &mut Buffer) {
         .map_or_else(|| vec![Line::raw("training both to the end, headless…")], |r| summary_lines(r, &c.params));
     Paragraph::new(text).block(Block::bordered().title(" Who converged first ")).render(summary, buf);
     if let Some(note) = note {
-        let title = app.lesson.as_ref().map_or("Lesson", |l| l.0.as_str());
+        let title = app.run.lesson.as_ref().map_or("Lesson", |l| l.0.as_str());
         Paragraph::new(vec![Line::styled(format!(" {title}"), bold), Line::raw(format!(" {note}"))])
             .wrap(ratatui::widgets::Wrap { trim: false })
             .render(lesson, buf);

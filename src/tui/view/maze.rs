@@ -55,7 +55,7 @@ pub fn cell_size(maze: &Maze, area: Rect) -> (u16, u16) {
 /// The geometry of the app's maze (with the robot of `snap`) in `area`.
 #[must_use]
 pub fn geometry(app: &App, snap: Option<&Snapshot>, area: Rect) -> Geometry {
-    geometry_zoomed(app, snap, area, app.zoom)
+    geometry_zoomed(app, snap, area, app.view.zoom)
 }
 
 /// The geometry in `area`, zoomed out to the whole maze when `zoom` and it does not fit.
@@ -69,7 +69,7 @@ pub fn geometry_zoomed(app: &App, snap: Option<&Snapshot>, area: Rect, zoom: boo
     let shown = (cells_w.min(cols), cells_h.min(rows));
     let origin = if k > 1 { (0, 0) } else { origin(app, snap, cols, rows) };
     let mut pitch = (f64::from(cw), f64::from(ch));
-    if app.present && k == 1 && shown == (maze.width(), maze.height()) {
+    if app.view.present && k == 1 && shown == (maze.width(), maze.height()) {
         // presentation: the whole maze stretched to fill the area, cells about twice as wide
         // as high
         let h = (f64::from(area.height) / shown.1 as f64).min(f64::from(area.width) / (2.0 * shown.0 as f64));
@@ -108,8 +108,8 @@ impl Geometry {
 #[must_use]
 pub fn origin(app: &App, snap: Option<&Snapshot>, cols: usize, rows: usize) -> (usize, usize) {
     let centre = match snap {
-        Some(s) if app.follow => s.robot,
-        _ => app.cursor,
+        Some(s) if app.view.follow => s.robot,
+        _ => app.view.cursor,
     };
     window(centre, &app.maze, cols, rows)
 }
@@ -159,7 +159,7 @@ pub fn render_in(app: &App, snap: Option<&Snapshot>, g: Geometry, buf: &mut Buff
     if g.k > 1 {
         return zoomed::render(app, snap, &g, buf);
     }
-    let heat = snap.and_then(|s| super::heat::Heat::of(app.heat, &app.maze, s));
+    let heat = snap.and_then(|s| super::heat::Heat::of(app.view.heat, &app.maze, s));
     let overlay = cell::Overlay::of(app, snap, heat);
     for vy in 0..g.shown.1 {
         for vx in 0..g.shown.0 {

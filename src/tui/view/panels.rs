@@ -50,8 +50,8 @@ fn episode_line(s: &Snapshot) -> String {
 
 /// The ε in use now: the current episode's (it decays from its start), 0 while operating.
 fn epsilon_line(app: &App) -> String {
-    let p = &app.params;
-    if app.stage == Stage::Operational {
+    let p = &app.run.params;
+    if app.run.stage == Stage::Operational {
         return String::from("ε 0 (operating: greedy)");
     }
     let episode = app.snap.as_ref().map_or(0, |s| s.episodes);
@@ -70,7 +70,7 @@ fn gamma_used(p: &crate::learn::Params) -> String {
 }
 
 pub(super) fn parameters(app: &App, area: Rect, buf: &mut Buffer) {
-    let p = &app.params;
+    let p = &app.run.params;
     let parts = match p.algorithm {
         Algorithm::Improved => format!(
             " (shaping {}, memory {}{}, rates {})",
@@ -111,7 +111,7 @@ pub(super) fn parameters(app: &App, area: Rect, buf: &mut Buffer) {
         // the living reward (CS188's name for the step's), and the reading it belongs to
         Line::from(format!(
             "seed {}  step {} ({})  {states}",
-            app.seed,
+            app.run.seed,
             format!("{}", app.maze.rewards.step).replace('-', "−"),
             crate::maze::reading::Reading::of(&app.maze.rewards).map_or("custom rewards", |r| r.name())
         )),
@@ -122,7 +122,7 @@ pub(super) fn parameters(app: &App, area: Rect, buf: &mut Buffer) {
 }
 
 fn cursor_line(app: &App) -> String {
-    let c = app.cursor;
+    let c = app.view.cursor;
     match app.snap.as_ref() {
         _ if app.maze.is_wall(c) => format!("({},{}) wall", c.x, c.y),
         Some(s) => {
@@ -144,8 +144,8 @@ fn cursor_line(app: &App) -> String {
 }
 
 fn visits_line(app: &App) -> String {
-    match app.snap.as_ref().and_then(|s| s.visits.get(app.maze.index(app.cursor))) {
-        Some(v) if !app.maze.is_wall(app.cursor) => format!("visits ↑{} ↓{} ←{} →{}", v[0], v[1], v[2], v[3]),
+    match app.snap.as_ref().and_then(|s| s.visits.get(app.maze.index(app.view.cursor))) {
+        Some(v) if !app.maze.is_wall(app.view.cursor) => format!("visits ↑{} ↓{} ←{} →{}", v[0], v[1], v[2], v[3]),
         None if app.snap.as_ref().is_some_and(|s| s.replay.is_some()) => String::from("visits: counted live only"),
         _ => String::new(),
     }

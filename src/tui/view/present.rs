@@ -21,10 +21,10 @@ pub fn maze_area(screen: Rect) -> Rect {
 /// Draws presentation mode.
 pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
     let bold = Style::default().add_modifier(Modifier::BOLD);
-    let p = &app.params;
+    let p = &app.run.params;
     let episode = app.snap.as_ref().map_or(1, |s| s.episodes + u64::from(s.mid_episode));
-    let state = if app.paused { "paused" } else { "running" };
-    let stage = if app.stage == crate::live::trainer::Stage::Learning { "learning" } else { "operating" };
+    let state = if app.run.paused { "paused" } else { "running" };
+    let stage = if app.run.stage == crate::live::trainer::Stage::Learning { "learning" } else { "operating" };
     let status = format!(
         " {} · episode {} · α {:.2} γ {:.2} ε {:.2} · {} · {stage} · {state}",
         app.maze.name,

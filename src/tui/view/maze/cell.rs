@@ -129,7 +129,7 @@ pub struct Overlay {
 impl Overlay {
     /// The overlay of `snap` on the app's maze, with the frame's heatmap.
     pub fn of(app: &App, snap: Option<&Snapshot>, heat: Option<Heat>) -> Self {
-        let on_path = match (app.layers.path, snap.and_then(|s| s.greedy.as_ref())) {
+        let on_path = match (app.view.layers.path, snap.and_then(|s| s.greedy.as_ref())) {
             (true, Some(p)) => p.iter().copied().collect(),
             _ => HashSet::new(),
         };
@@ -180,9 +180,9 @@ pub fn draw(app: &App, snap: Option<&Snapshot>, o: &Overlay, p: Pos, r: Rect, bu
     };
     let mut style = on(bg);
     let mut text: &'static str = " ";
-    let values_shown = app.four_values && r.width >= 6 && r.height >= 3;
+    let values_shown = app.view.four_values && r.width >= 6 && r.height >= 3;
     // with the four values around it, the best one highlighted is the arrow
-    if app.layers.arrows
+    if app.view.layers.arrows
         && !values_shown
         && let Some(s) = snap
         && s.values[i].iter().any(|&v| v != 0.0)
@@ -298,7 +298,7 @@ fn changed_marks(app: &App, o: &Overlay, p: Pos, mut style: Style) -> Style {
     }
     // the cursor reverses a cell, but for the robot's, which keeps its colour (underlined)
     let robot = app.snap.as_ref().is_some_and(|s| s.robot == p);
-    if p == app.cursor {
+    if p == app.view.cursor {
         style = style.add_modifier(if robot { Modifier::UNDERLINED } else { Modifier::REVERSED });
     }
     style

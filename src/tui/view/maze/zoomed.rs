@@ -76,12 +76,13 @@ pub fn render(app: &App, snap: Option<&Snapshot>, geo: &Geometry, buf: &mut Buff
         .flat_map(|by| (0..cols).map(move |bx| (bx, by)))
         .map(|(bx, by)| Block::of(app, snap, bx, by, k))
         .collect();
-    let heat = Heat::of_values(app.heat, blocks.iter().filter(|b| b.walls < 1.0 && b.best.is_finite()).map(|b| b.best))
-        .filter(|_| snap.is_some());
+    let heat =
+        Heat::of_values(app.view.heat, blocks.iter().filter(|b| b.walls < 1.0 && b.best.is_finite()).map(|b| b.best))
+            .filter(|_| snap.is_some());
     let colour = heat.as_ref().filter(|_| app.looks.color);
     // the blocks the greedy path passes through
     let mut on_path = vec![false; blocks.len()];
-    if app.layers.path
+    if app.view.layers.path
         && let Some(path) = snap.and_then(|s| s.greedy.as_ref())
     {
         for &p in path {
@@ -112,7 +113,7 @@ pub fn render(app: &App, snap: Option<&Snapshot>, geo: &Geometry, buf: &mut Buff
             }
             // the block's mark in the first column (the robot over the target over an obstacle
             // over the start over the path over the arrow), its walls' shading in the second
-            let mut mark = app.layers.arrows.then_some(b.best_move).flatten().map(|a| g.arrows[a]);
+            let mut mark = app.view.layers.arrows.then_some(b.best_move).flatten().map(|a| g.arrows[a]);
             if on_path[by * cols + bx] {
                 mark = Some(g.path);
             }
@@ -137,7 +138,7 @@ pub fn render(app: &App, snap: Option<&Snapshot>, geo: &Geometry, buf: &mut Buff
                 (None, Some(s)) => s.repeat(2),
                 (None, None) => String::from("  "),
             };
-            if block_of(app.cursor) == (bx, by) {
+            if block_of(app.view.cursor) == (bx, by) {
                 style = style.add_modifier(Modifier::REVERSED);
             }
             if mark.is_some() {
