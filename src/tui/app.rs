@@ -301,10 +301,8 @@ impl App {
             }
             Outcome::MazeLoaded(result) => self.maze_loaded(result),
             Outcome::MazeSaved { path, result } => {
-                if let Some(ed) = self.editor.as_mut() {
-                    ed.saved(path, result);
-                }
-                self.editor_exit()
+                let requests = self.editor.as_mut().map(|ed| ed.saved(path, result)).unwrap_or_default();
+                self.editor_requests(requests)
             }
             Outcome::LessonSaved { path, taken, result } => {
                 let taken = if taken { "; the first name was taken" } else { "" };

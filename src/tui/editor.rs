@@ -99,6 +99,18 @@ fn recovered_note(path: &Path) -> Option<String> {
     })
 }
 
+/// What the editor asks of the app, returned by each of its actions: a save, random obstacles
+/// to make off the screen's thread, or leaving.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Request {
+    /// Save the maze.
+    Save(SaveRequest),
+    /// Make random obstacles.
+    Generate(GenerateRequest),
+    /// The editor has closed.
+    Exit(Exit),
+}
+
 /// The editor's state.
 #[derive(Debug, Clone)]
 pub struct Editor {
@@ -140,10 +152,8 @@ pub struct Editor {
     pub fresh_input: bool,
     /// Leave once the save under way has succeeded (unsaved edits: `s`).
     pub close_after_save: bool,
-    /// Random obstacles asked for and not yet made; the app takes it.
-    pub generate: Option<GenerateRequest>,
-    /// Set when the editor has closed; the app takes it.
-    pub exit: Option<Exit>,
+    /// What the editor asks of the app since its last action (returned by the action).
+    requests: Vec<Request>,
     /// The seed of the next perfect maze generated.
     pub seed: u64,
 }
@@ -180,8 +190,7 @@ impl Editor {
             quit_app: false,
             close_after_save: false,
             fresh_input: false,
-            generate: None,
-            exit: None,
+            requests: Vec::new(),
             seed: 1,
         }
     }
@@ -327,13 +336,24 @@ impl Editor {
         Some(SaveRequest { path, text: format::write(&self.maze), overwrite: same_file || confirmed, stamp })
     }
 
+    /// Asks the app for `r` (returned with the action's other requests).
+    pub(crate) fn request(&mut self, r: Request) {
+        self.requests.push(r);
+    }
+
+    /// What the editor has asked of the app since this was last called.
+    #[must_use]
+    pub fn take_requests(&mut self) -> Vec<Request> {
+        std::mem::take(&mut self.requests)
+    }
+
     /// How a save went: saved (and left, if that was asked), another file in the way (asks
-    /// whether to overwrite it), or failed with its reason.
+    /// whether to overwrite it), or failed with its reason. What it asks of the app then.
     pub fn saved(
         &mut self,
         path: PathBuf,
         result: Result<Option<crate::tui::effect::Stamp>, crate::tui::effect::SaveError>,
-    ) {
+    ) -> Vec<Request> {
         use crate::tui::effect::SaveError;
         match result {
             Ok(stamp) => {
@@ -354,6 +374,7 @@ impl Editor {
                 self.message = Some(format!("could not save {}: {e}; nothing on disk was changed", path.display()));
             }
         }
+        self.take_requests()
     }
 
     /// Ctrl-S: save to the file, or ask where when there is none.
@@ -390,7 +411,7 @@ impl Editor {
         if self.dirty() && !confirmed {
             self.prompt = Some(Prompt::Unsaved);
         } else {
-            self.exit = Some(Exit::Close);
+            self.requests.push(Request::Exit(Exit::Close));
         }
     }
 
@@ -407,7 +428,8 @@ impl Editor {
         match keep_q {
             None if same => self.prompt = Some(Prompt::KeepQ),
             keep => {
-                self.exit = Some(Exit::Train { maze: Box::new(self.maze.clone()), keep_q: same && keep == Some(true) })
+                let keep_q = same && keep == Some(true);
+                self.requests.push(Request::Exit(Exit::Train { maze: Box::new(self.maze.clone()), keep_q }));
             }
         }
     }

@@ -36,23 +36,35 @@ impl App {
             ed.help = false;
             return vec![];
         }
-        let save = editor::keys::apply(ed, action, screen);
-        let mut effects: Vec<Effect> = save
-            .map(|r| Effect::SaveMaze { path: r.path, text: r.text, overwrite: r.overwrite, stamp: r.stamp })
-            .into_iter()
-            .collect();
-        if let Some(r) = self.editor.as_mut().and_then(|e| e.generate.take()) {
-            effects.push(Effect::GenerateMaze(r));
+        let requests = editor::keys::apply(ed, action, screen);
+        self.editor_requests(requests)
+    }
+
+    /// What the editor asked for, as effects: saves and random obstacles for the runner, and
+    /// what leaving asks for.
+    pub(super) fn editor_requests(&mut self, requests: Vec<editor::Request>) -> Vec<Effect> {
+        let mut effects = Vec::new();
+        for r in requests {
+            match r {
+                editor::Request::Save(r) => {
+                    effects.push(Effect::SaveMaze {
+                        path: r.path,
+                        text: r.text,
+                        overwrite: r.overwrite,
+                        stamp: r.stamp,
+                    });
+                }
+                editor::Request::Generate(r) => effects.push(Effect::GenerateMaze(r)),
+                editor::Request::Exit(exit) => effects.extend(self.editor_exit(exit)),
+            }
         }
-        effects.extend(self.editor_exit());
         effects
     }
 
-    /// What the editor asked for when it closed: back to the live screen, out of the app, or
-    /// training on the edited maze.
-    pub fn editor_exit(&mut self) -> Vec<Effect> {
+    /// The editor has closed: back to the live screen, out of the app, or training on the
+    /// edited maze.
+    fn editor_exit(&mut self, exit: Exit) -> Vec<Effect> {
         let Some(ed) = self.editor.as_mut() else { return vec![] };
-        let Some(exit) = ed.exit.take() else { return vec![] };
         self.mode = Mode::Live;
         match exit {
             Exit::Close => {

@@ -11,7 +11,15 @@ use super::{Editor, Prompt, SaveRequest};
 
 /// Carries out an action; a save it asks for is returned, for the app to write.
 #[must_use]
-pub fn apply(ed: &mut Editor, action: Action, screen: Size) -> Option<SaveRequest> {
+pub fn apply(ed: &mut Editor, action: Action, screen: Size) -> Vec<super::Request> {
+    let save = apply_action(ed, action, screen);
+    let mut requests: Vec<super::Request> = save.map(super::Request::Save).into_iter().collect();
+    requests.extend(ed.take_requests());
+    requests
+}
+
+/// The action's own work; a save it asks for.
+fn apply_action(ed: &mut Editor, action: Action, screen: Size) -> Option<SaveRequest> {
     if !matches!(action, Action::StrokeTo(..) | Action::StrokeEnd) {
         ed.message = None;
     }
@@ -227,7 +235,7 @@ fn random(ed: &mut Editor, text: &str) -> bool {
     let (width, height) = (ed.maze.width(), ed.maze.height());
     let count = ((width * height - 2) as f64 * density / 100.0).round() as usize;
     // made off the screen's thread: the screen goes on while it is made
-    ed.generate = Some(super::GenerateRequest { width, height, count, seed });
+    ed.request(super::Request::Generate(super::GenerateRequest { width, height, count, seed }));
     ed.message = Some(format!("placing {count} random obstacles…"));
     true
 }

@@ -112,9 +112,12 @@ fn keeping_the_q_table_is_asked_only_for_the_same_shape() {
     assert_eq!(ed.prompt, Some(Prompt::KeepQ));
     ed.prompt = None;
     ed.train(Some(true));
-    assert!(matches!(ed.exit, Some(Exit::Train { keep_q: true, .. })));
+    assert!(matches!(ed.take_requests().as_slice(), [super::Request::Exit(Exit::Train { keep_q: true, .. })]));
     let mut ed = editor();
     ed.learning = Some((8, 8, 64));
     ed.train(None);
-    assert!(matches!(ed.exit, Some(Exit::Train { keep_q: false, .. })), "another shape starts fresh");
+    assert!(
+        matches!(ed.take_requests().as_slice(), [super::Request::Exit(Exit::Train { keep_q: false, .. })]),
+        "another shape starts fresh"
+    );
 }
