@@ -298,8 +298,9 @@ pub fn check_writable(path: &Path) -> std::io::Result<()> {
     Ok(())
 }
 
-/// Whether `path` may be replaced: it does not exist, or is a regular file (whose permissions
-/// the new file keeps). A symbolic link, a device, a folder or a FIFO is refused.
+/// Whether `path` may be replaced: it does not exist, or is a regular file that may be written
+/// (whose permissions the new file keeps). A symbolic link, a device, a folder, a FIFO and a
+/// read-only file (no write bit, whoever runs qmaze: root too) are refused.
 fn replaceable(path: &Path) -> std::io::Result<Option<std::fs::Permissions>> {
     match std::fs::symlink_metadata(path) {
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(None),
@@ -308,6 +309,9 @@ fn replaceable(path: &Path) -> std::io::Result<Option<std::fs::Permissions>> {
             Err(std::io::Error::other("it is a symbolic link, which a save does not replace"))
         }
         Ok(m) if !m.is_file() => Err(std::io::Error::other("it is not a regular file, which a save does not replace")),
+        Ok(m) if m.permissions().readonly() => Err(std::io::Error::other(
+            "it is read-only (no write bit), which a save does not replace: give it one (chmod u+w) to let it be",
+        )),
         Ok(m) => Ok(Some(m.permissions())),
     }
 }

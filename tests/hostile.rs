@@ -92,3 +92,21 @@ fn the_live_screen_refuses_a_learner_over_the_budget_and_keeps_its_run() {
     assert_eq!(after.params.algorithm, Algorithm::Q, "the run is still Q-learning's");
     assert_eq!(after.episodes, before.episodes, "and it goes on where it was");
 }
+
+#[test]
+fn a_read_only_file_is_never_replaced_even_by_root() {
+    use std::os::unix::fs::PermissionsExt as _;
+    let d = tempfile::tempdir().expect("dir");
+    let file = d.path().join("kept.csv");
+    std::fs::write(&file, "mine").expect("write");
+    std::fs::set_permissions(&file, std::fs::Permissions::from_mode(0o444)).expect("chmod");
+    let out = Command::new(env!("CARGO_BIN_EXE_qmaze"))
+        .args(["train", "--maze", "open", "--max-episodes", "3", "--curve-csv"])
+        .arg(&file)
+        .output()
+        .expect("qmaze runs");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.contains("read-only"), "{err}");
+    assert_eq!(std::fs::read_to_string(&file).expect("read"), "mine", "byte for byte");
+}
