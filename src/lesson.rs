@@ -126,6 +126,9 @@ const fn one() -> u64 {
 /// The most cues a lesson's timeline may hold.
 pub const MAX_CUES: usize = 10_000;
 
+/// The longest note, in bytes: about a screen's worth (a longer one is no note a class reads).
+pub const MAX_NOTE: usize = 4096;
+
 /// `compare`: exactly two learners' names.
 fn two_names<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Option<[String; 2]>, D::Error> {
     crate::maze::format::exactly_two(d, |n| format!("compare names two learners, not {n}")).map(Some)
@@ -251,6 +254,26 @@ impl Lesson {
                 ));
             }
             last = c.episode;
+            if let Some(n) = c.note.as_ref().filter(|n| n.len() > MAX_NOTE) {
+                let here = at
+                    .as_ref()
+                    .and_then(|a| key_at(src, a.start, ats.get(i + 1).map_or(src.len(), |r| r.start), "note"));
+                return Err(bad(
+                    path,
+                    src,
+                    here.or_else(|| at.clone()),
+                    format!("a note of {} bytes, over the limit of {MAX_NOTE} (about a screen's worth)", n.len()),
+                ));
+            }
+            let budget = lesson.start_params(0).map_or(u64::MAX, |p| p.max_episodes);
+            if c.episode > budget {
+                return Err(bad(
+                    path,
+                    src,
+                    at.clone(),
+                    format!("episode {} is past the run's budget of {budget} episodes: it would never come", c.episode),
+                ));
+            }
             let checks = [
                 ("alpha", c.alpha.map(|v| check_alpha(v).map(|_| ()))),
                 ("gamma", c.gamma.map(|v| check_unit("gamma", v).map(|_| ()))),
@@ -343,6 +366,17 @@ mod tests {
 
     #[test]
     fn hostile_lessons_are_refused_with_their_place() {
+        // a note past a screen's worth, and a cue the run would never reach, at their places
+        let long = format!("title = \"t\"\nmaze = \"open\"\n[[at]]\nepisode = 5\nnote = \"{}\"\n", "x".repeat(5000));
+        let e = Lesson::parse(&long, "l.toml").unwrap_err().to_string();
+        assert!(e.starts_with("l.toml:5:8: a note of 5000 bytes, over the limit of 4096"), "{e}");
+        let far = "title = \"t\"\nmaze = \"open\"\n[[at]]\nepisode = 9200000000000000000\n";
+        let e = Lesson::parse(far, "l.toml").unwrap_err().to_string();
+        let budget = crate::learn::Params::default().max_episodes;
+        assert!(
+            e.starts_with(&format!("l.toml:3:1: episode 9200000000000000000 is past the run's budget of {budget}")),
+            "{e}"
+        );
         let three = "title = \"t\"\nmaze = \"open\"\ncompare = [\"q\", \"sarsa\", \"improved\"]\n";
         let e = Lesson::parse(three, "l.toml").unwrap_err().to_string();
         assert!(e.contains("compare names two learners, not 3"), "{e}");
