@@ -1,11 +1,14 @@
 //! The α × γ grid of the sweep view: the cells for the current maze, filled in as they finish
 //! on a thread of their own; the selected cell's α and γ can be loaded into the live run.
 
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc::{Receiver, channel};
 
 use crate::learn::Params;
 use crate::maze::Maze;
 use crate::sweep::{self, Cell};
+use crate::train::Trainer;
 
 /// The α of the view's columns.
 pub const ALPHAS: [f64; 10] = [0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0];
@@ -50,18 +53,80 @@ impl SweepView {
     }
 }
 
-/// Starts the sweep of `maze` on a thread: each finished cell arrives as `(index, cell)`.
-pub fn start(maze: Maze, base: Params) -> Receiver<(usize, Cell)> {
+/// The sweep view's runs under way: the cells as they finish; dropped, the runs stop within an
+/// episode (closing the view leaves nothing running).
+pub struct SweepRun {
+    /// Each finished cell, as `(index, cell)`.
+    pub cells: Receiver<(usize, Cell)>,
+    stop: Arc<AtomicBool>,
+    thread: Option<std::thread::JoinHandle<()>>,
+}
+
+impl SweepRun {
+    /// Stops the runs and waits for their thread to end.
+    pub fn close(mut self) {
+        self.stop.store(true, Ordering::Relaxed);
+        if let Some(t) = self.thread.take() {
+            let _ = t.join();
+        }
+    }
+}
+
+impl Drop for SweepRun {
+    fn drop(&mut self) {
+        self.stop.store(true, Ordering::Relaxed);
+    }
+}
+
+/// Starts the sweep of `maze` on a thread: each finished cell arrives as `(index, cell)`, its
+/// runs seeded as `qmaze sweep` seeds them (1 to [`SEEDS`]).
+#[must_use]
+pub fn start(maze: Maze, base: Params) -> SweepRun {
     let (tx, rx) = channel();
-    std::thread::spawn(move || {
+    let stop = Arc::new(AtomicBool::new(false));
+    let stopped = Arc::clone(&stop);
+    let thread = std::thread::spawn(move || {
         for (r, &g) in GAMMAS.iter().enumerate() {
             for (c, &a) in ALPHAS.iter().enumerate() {
-                let Ok(s) = sweep::run(&maze, base, &[a], &[g], SEEDS, 1) else { return };
-                if tx.send((r * ALPHAS.len() + c, s.cells[0].clone())).is_err() {
-                    return; // the view was closed
+                let params = Params { alpha: a, gamma: g, ..base };
+                let mut reports = Vec::new();
+                for seed in 1..=SEEDS {
+                    let Ok(mut t) = Trainer::new(&maze, params, seed) else { return };
+                    let report = t.train_each(|_, _| !stopped.load(Ordering::Relaxed));
+                    if stopped.load(Ordering::Relaxed) {
+                        return; // the view was closed
+                    }
+                    reports.push(report);
+                }
+                if tx.send((r * ALPHAS.len() + c, sweep::summarise(a, g, &reports))).is_err() {
+                    return;
                 }
             }
         }
     });
-    rx
+    SweepRun { cells: rx, stop, thread: Some(thread) }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_views_cells_are_the_sweeps_and_closing_it_stops_its_runs_at_once() {
+        let open = crate::maze::presets::builtin("open").expect("built in").expect("valid");
+        let base = Params::default();
+        let run = start(open.clone(), base);
+        let (i, mut cell) = run.cells.recv().expect("the first cell");
+        let mut alone = sweep::run(&open, base, &[ALPHAS[0]], &[GAMMAS[0]], SEEDS, 1).expect("sweep").cells[0].clone();
+        (cell.wall_ms, alone.wall_ms) = (0.0, 0.0);
+        assert_eq!((i, cell), (0, alone), "the cell qmaze sweep makes");
+        run.close();
+        // a big maze whose runs take long: closed, they stop within an episode
+        let big = crate::maze::generate::random_obstacles(128, 128, 3000, 5).expect("a maze");
+        let run = start(big, Params { gamma: 1.0, ..base });
+        std::thread::sleep(std::time::Duration::from_millis(200));
+        let asked = std::time::Instant::now();
+        run.close();
+        assert!(asked.elapsed() < std::time::Duration::from_secs(2), "closed in {:?}", asked.elapsed());
+    }
 }

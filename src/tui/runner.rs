@@ -10,7 +10,6 @@ use ratatui::crossterm::event::Event;
 use crate::learn::Params;
 use crate::live::pair::{Pair, PairSnapshot};
 use crate::live::trainer::{self, Handle, TrainerCmd};
-use crate::sweep::Cell;
 
 use super::app::{App, Looks};
 use super::effect::{Effect, perform_io};
@@ -32,7 +31,7 @@ pub struct WorkerDied(pub String);
 struct Workers {
     live: Handle,
     pair: Option<Handle<PairSnapshot>>,
-    sweep: Option<Receiver<(usize, Cell)>>,
+    sweep: Option<crate::live::sweep_grid::SweepRun>,
     /// Slow effects under way on threads of their own (listing the mazes, generating one).
     background: Vec<Receiver<super::effect::Outcome>>,
 }
@@ -122,8 +121,8 @@ impl Workers {
                 Err(()) => return Err(died("the side-by-side view's trainer", p.stopped_because())),
             }
         }
-        if let Some(rx) = &self.sweep {
-            for (i, cell) in rx.try_iter() {
+        if let Some(run) = &self.sweep {
+            for (i, cell) in run.cells.try_iter() {
                 came = true;
                 app.sweep_cell(i, cell);
             }
