@@ -1091,3 +1091,18 @@ fn a_bad_value_is_found_at_its_own_line_and_a_cause_is_said_once() {
     assert_eq!(err.matches("No such file or directory").count(), 1, "{err}");
     assert!(err.contains("none.q"), "{err}");
 }
+
+#[test]
+fn a_built_in_name_wins_over_a_folder_or_file_of_that_name_unless_it_looks_like_a_path() {
+    let d = tempfile::tempdir().expect("dir");
+    std::fs::create_dir(d.path().join("cliff")).expect("a folder named like the built-in");
+    let run = |arg: &str| {
+        Command::new(env!("CARGO_BIN_EXE_qmaze")).args(["check", arg]).current_dir(d.path()).output().expect("runs")
+    };
+    let o = run("cliff");
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stdout));
+    assert!(text(&o.stdout).contains("12 x 4"), "the built-in: {}", text(&o.stdout));
+    let o = run("./cliff");
+    assert_eq!(o.status.code(), Some(2));
+    assert!(text(&o.stdout).contains("not a regular file"), "a path is a path: {}", text(&o.stdout));
+}

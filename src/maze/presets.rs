@@ -69,10 +69,14 @@ pub fn load_usable(spec: &str) -> Result<(Maze, World), MazeError> {
     }
 }
 
-/// The text of a maze file or a built-in, its default name, and how errors name it.
+/// The text of a maze file or a built-in, its default name, and how errors name it. A
+/// built-in's name is the built-in, even where a file or folder of that name is here, unless
+/// the argument has a `/` or ends in `.toml` (`./cliff`, `cliff.toml` are files).
 fn source(spec: &str) -> Result<(String, String, String), MazeError> {
     let path = std::path::Path::new(spec);
-    if std::fs::symlink_metadata(path).is_ok() {
+    let file_like = spec.contains('/') || spec.ends_with(".toml");
+    let builtin = BUILTIN.iter().any(|(n, _)| *n == spec);
+    if (file_like || !builtin) && std::fs::symlink_metadata(path).is_ok() {
         let bytes = crate::qfile::read_bounded(path, crate::qfile::MAX_MAZE)
             .map_err(|e| MazeError::whole(spec, format!("cannot read: {e}")))?;
         let stem = path.file_stem().map_or_else(|| spec.to_owned(), |s| s.to_string_lossy().into_owned());
