@@ -203,11 +203,37 @@ pub enum CellKind {
     /// Nothing special.
     #[default]
     Plain,
-    /// A reward of `rewards.hazard` on entering (−100 by default); the episode ends there unless
-    /// the maze says `hazard_ends = false`.
+    /// A reward of `rewards.hazard` on entering (−100 by default, added to the step's); what
+    /// happens then is the maze's `on_hazard`.
     Hazard,
     /// A reward of `rewards.exit` on entering (+10 by default); the episode ends there.
     Exit,
+}
+
+/// What entering a hazard cell does (`on_hazard` in a maze file).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum OnHazard {
+    /// The episode ends there (`"end"`, the default).
+    #[default]
+    End,
+    /// The robot is put back on the start and the episode goes on (`"restart"`: Sutton & Barto's
+    /// cliff).
+    Restart,
+    /// The robot stays there and goes on (`"stay"`; `hazard_ends = false` says the same).
+    Stay,
+}
+
+impl OnHazard {
+    /// Its name in a maze file.
+    #[must_use]
+    pub const fn name(self) -> &'static str {
+        match self {
+            Self::End => "end",
+            Self::Restart => "restart",
+            Self::Stay => "stay",
+        }
+    }
 }
 
 impl Rewards {
@@ -266,8 +292,8 @@ pub struct Maze {
     pub rewards: Rewards,
     /// Each cell's kind (hazard, exit), one per cell like the walls.
     kinds: Vec<CellKind>,
-    /// Whether a hazard cell ends the episode (an exit always does).
-    pub hazard_ends: bool,
+    /// What entering a hazard cell does (an exit always ends the episode).
+    pub on_hazard: OnHazard,
     /// Noisy moves: the chance, in [0, 1], that a move goes to one of the two perpendicular
     /// cells instead (half each), as in CS188's grid world (`slip = 0.2` in the file).
     pub slip: f64,
@@ -291,7 +317,7 @@ impl Maze {
             obstacles: Vec::new(),
             rewards: Rewards::default(),
             kinds: vec![CellKind::Plain; width * height],
-            hazard_ends: true,
+            on_hazard: OnHazard::End,
             slip: 0.0,
         }
     }
@@ -369,15 +395,22 @@ impl Maze {
     pub fn ends_at(&self, p: Pos) -> bool {
         match self.kind(p) {
             CellKind::Plain => false,
-            CellKind::Hazard => self.hazard_ends,
+            CellKind::Hazard => self.on_hazard == OnHazard::End,
             CellKind::Exit => true,
         }
     }
 
-    /// Whether a path cannot go through `p`: a wall, or a cell that ends the episode.
+    /// Whether a path cannot go through `p`: a wall, a cell that ends the episode, or a hazard
+    /// that sends the robot back to the start.
     #[must_use]
     pub fn blocks_paths(&self, p: Pos) -> bool {
-        self.is_wall(p) || self.ends_at(p)
+        self.is_wall(p) || self.ends_at(p) || self.restarts_at(p)
+    }
+
+    /// Whether entering `p` sends the robot back to the start (a hazard, `on_hazard = "restart"`).
+    #[must_use]
+    pub fn restarts_at(&self, p: Pos) -> bool {
+        self.kind(p) == CellKind::Hazard && self.on_hazard == OnHazard::Restart
     }
 
     /// Makes `p` a wall or a free cell (ignored off the grid).

@@ -33,7 +33,7 @@ pub fn outcome(world: &World, cell: u32, m: usize) -> (f64, u32, bool) {
     let reached = to == world.target_start();
     let (kind, ends) = world.entered(cell, to);
     let reward = world.rewards().of(to == cell, false, reached) + world.rewards().entering(kind);
-    (reward, to, reached || ends)
+    (reward, world.landing(cell, to), reached || ends)
 }
 
 /// The greedy path of `q` from the start of `world` (a static one), if it reaches the target
@@ -264,7 +264,10 @@ mod tests {
 
     #[test]
     fn with_slip_the_optimal_path_keeps_away_from_the_cliff() {
+        // the cliff with a hazard that ends the episode (the built-in sends the robot back)
         let mut maze = crate::maze::presets::builtin("cliff").expect("built in").expect("valid");
+        maze.on_hazard = crate::maze::OnHazard::End;
+        maze.rewards = crate::maze::Rewards::default();
         let w = World::new(&maze).expect("world");
         let sure = value_iteration(&w, 0.99, 1e-12, 10_000).expect("static");
         assert_eq!(sure.greedy_path(&w).map(|p| p.len() - 1), Some(13), "along the edge");

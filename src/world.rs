@@ -289,6 +289,19 @@ impl World {
         self.kinds.get(cell as usize).copied().unwrap_or((CellKind::Plain, false))
     }
 
+    /// Where a move from `from` that entered `to` leaves the robot: `to`, or the start where `to`
+    /// is a hazard that sends it back (`on_hazard = "restart"`).
+    #[inline]
+    #[must_use]
+    pub fn landing(&self, from: u32, to: u32) -> u32 {
+        if to != from && self.maze.on_hazard == crate::maze::OnHazard::Restart && self.kind_of(to).0 == CellKind::Hazard
+        {
+            self.start
+        } else {
+            to
+        }
+    }
+
     /// What a move from `from` to `to` entered: the kind of cell and whether the episode ends
     /// there (the target aside); plain where the robot stayed.
     #[inline]
@@ -496,6 +509,8 @@ impl World {
         let (entered, ends) = self.entered(from, to);
         if entered != CellKind::Plain {
             reward += self.rewards.entering(entered);
+            // a hazard that sends the robot back: it is on the start for the next step
+            st.robot = self.landing(from, to);
         }
         Outcome { from, to: st.robot, bumped, collided, reached, entered, ended: reached || ends, reward }
     }

@@ -68,8 +68,15 @@ mod tests {
 
     #[test]
     fn the_panel_recomputes_q_star_from_the_values_it_names() {
-        for slip in [0.0, 0.2] {
+        // a cliff whose hazard ends the episode, at the default rewards
+        let ending = || {
             let mut maze = crate::maze::presets::builtin("cliff").expect("built in").expect("valid");
+            maze.on_hazard = crate::maze::OnHazard::End;
+            maze.rewards = crate::maze::Rewards::default();
+            maze
+        };
+        for slip in [0.0, 0.2] {
+            let mut maze = ending();
             maze.slip = slip;
             let w = World::new(&maze).expect("world");
             let s = crate::solve::value_iteration(&w, 0.9, 1e-12, 10_000).expect("static");
@@ -86,9 +93,15 @@ mod tests {
                 assert!(lines[4].starts_with("  → to (4, 2): −1.00 + 0.90 × "), "{lines:?}");
             }
         }
-        let maze = crate::maze::presets::builtin("cliff").expect("built in").expect("valid");
-        let w = World::new(&maze).expect("world");
+        let w = World::new(&ending()).expect("world");
         let s = crate::solve::value_iteration(&w, 0.9, 1e-12, 10_000).expect("static");
         assert!(lines(&w, Pos::new(2, 3), 0.9, s.q.rows())[0].contains("the episode ends at (2, 3)"));
+        // the book's cliff: down into it costs 100 and leads back to the start, whose value follows
+        let book = crate::maze::presets::builtin("cliff").expect("built in").expect("valid");
+        let w = World::new(&book).expect("world");
+        let s = crate::solve::value_iteration(&w, 0.9, 1e-12, 10_000).expect("static");
+        let l = lines(&w, Pos::new(3, 2), 0.9, s.q.rows());
+        let start = s.q.max(book.index(book.start));
+        assert!(l[2].contains(&format!("to (0, 3): −100.00 + 0.90 × {}", num(start))), "{l:?}");
     }
 }

@@ -128,6 +128,9 @@ impl StepView {
         }
         match o.entered {
             crate::maze::CellKind::Plain => {}
+            crate::maze::CellKind::Hazard if world.maze().on_hazard == crate::maze::OnHazard::Restart => {
+                parts.push(("hazard (back to the start)", rewards.hazard));
+            }
             crate::maze::CellKind::Hazard => parts.push(("hazard", rewards.hazard)),
             crate::maze::CellKind::Exit => parts.push(("exit", rewards.exit)),
         }

@@ -74,7 +74,7 @@ pub fn resized(maze: &Maze, width: usize, height: usize) -> Maze {
     out.description.clone_from(&maze.description);
     out.rewards = maze.rewards;
     out.slip = maze.slip;
-    out.hazard_ends = maze.hazard_ends;
+    out.on_hazard = maze.on_hazard;
     for y in 0..h.min(maze.height()) {
         for x in 0..w.min(maze.width()) {
             let p = Pos::new(to_u32(x), to_u32(y));

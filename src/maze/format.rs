@@ -40,6 +40,7 @@ struct RawMaze {
     rewards: Option<RawRewards>,
     slip: Option<Spanned<f64>>,
     hazard_ends: Option<bool>,
+    on_hazard: Option<Spanned<String>>,
 }
 
 #[derive(Deserialize)]
@@ -161,7 +162,18 @@ pub fn parse_located(src: &str, path: &str, default_name: &str) -> Result<(Maze,
     for (p, k) in grid.kinds {
         maze.set_kind(p, k);
     }
-    maze.hazard_ends = raw.hazard_ends.unwrap_or(true);
+    maze.on_hazard = match (&raw.on_hazard, raw.hazard_ends) {
+        (Some(s), _) => match s.get_ref().as_str() {
+            "end" => super::OnHazard::End,
+            "restart" => super::OnHazard::Restart,
+            "stay" => super::OnHazard::Stay,
+            other => {
+                return Err(ctx.err(&s.span(), &format!("on_hazard is end, restart or stay, not {other:?}")));
+            }
+        },
+        (None, Some(false)) => super::OnHazard::Stay,
+        (None, _) => super::OnHazard::End,
+    };
     maze.start = grid.start;
     maze.name = raw.name.unwrap_or_else(|| default_name.to_owned());
     maze.description = raw.description.unwrap_or_default();
@@ -537,8 +549,8 @@ pub fn write(maze: &Maze) -> String {
     if maze.slip > 0.0 {
         let _ = writeln!(out, "slip = {:?}", maze.slip);
     }
-    if !maze.hazard_ends {
-        out.push_str("hazard_ends = false\n");
+    if maze.on_hazard != super::OnHazard::End {
+        let _ = writeln!(out, "on_hazard = {}", quote(maze.on_hazard.name()));
     }
     let _ = write!(out, "map = '''\n{}'''\n", maze.map_text());
     if let Some(reading) = super::reading::Reading::of(&maze.rewards).filter(|_| maze.rewards != Rewards::default()) {

@@ -214,8 +214,9 @@ pub(crate) fn greedy_static(world: &World, q: &QTable, limit: usize, mut visit: 
         if cell == goal {
             return Some(n);
         }
-        if world.kind_of(cell).1 {
-            // an exit or a hazard ends it short of the target
+        if world.kind_of(cell).1 || world.maze().restarts_at(world.pos(cell)) {
+            // an exit or a hazard ends it short of the target, or sends it back to the start
+            // (where a greedy walk would go round again)
             return None;
         }
     }

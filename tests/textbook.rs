@@ -1,0 +1,88 @@
+//! The textbooks' worlds, exactly as the books define them, and their figures rerun.
+
+use qmaze::learn::{Algorithm, Epsilon, Params};
+use qmaze::maze::presets;
+use qmaze::train::Trainer;
+
+/// Mean online return over episodes `from..=to` of `algorithm` on the built-in cliff, over
+/// `seeds` seeds (α 0.5, ε 0.1, γ 1, as the book's Figure 6.4), and its standard error.
+fn cliff_return(algorithm: Algorithm, seeds: u64, from: u64, to: u64) -> (f64, f64) {
+    let maze = presets::builtin("cliff").expect("built in").expect("valid");
+    let params = Params {
+        algorithm,
+        alpha: 0.5,
+        gamma: 1.0,
+        epsilon: Epsilon::fixed(0.1),
+        max_episodes: u64::MAX,
+        // the book's episodes run to the goal, however long
+        step_cap: Some(1_000_000),
+        ..Params::default()
+    };
+    let means: Vec<f64> = (1..=seeds)
+        .map(|seed| {
+            let mut t = Trainer::new(&maze, params, seed).expect("world");
+            let mut sum = 0.0;
+            let mut n = 0.0;
+            for k in 1..=to {
+                let s = t.run_episode();
+                assert!(!s.cut_off || k < from, "episode {k} of seed {seed} was cut off");
+                if k >= from {
+                    sum += s.ret;
+                    n += 1.0;
+                }
+            }
+            sum / n
+        })
+        .collect();
+    let mean = means.iter().sum::<f64>() / means.len() as f64;
+    let var = means.iter().map(|m| (m - mean).powi(2)).sum::<f64>() / (means.len() as f64 - 1.0);
+    (mean, (var / means.len() as f64).sqrt())
+}
+
+#[test]
+fn the_cliff_is_the_books_and_gives_its_figure_6_4() {
+    // the world: a step into the cliff costs 100 and sends the robot back; every other step 1
+    let maze = presets::builtin("cliff").expect("built in").expect("valid");
+    let world = qmaze::world::World::new(&maze).expect("world");
+    let mut st = world.initial();
+    let mut rng = <rand::rngs::Xoshiro256PlusPlus as rand::SeedableRng>::seed_from_u64(1);
+    let right = 3; // from S, right is the first cliff cell
+    let o = world.step(&mut st, right, &mut rng);
+    assert_eq!((o.reward, o.ended, o.to), (-100.0, false, world.start()), "into the cliff: -100, back to S");
+    let up = 0;
+    let o = world.step(&mut st, up, &mut rng);
+    assert_eq!((o.reward, o.ended), (-1.0, false));
+    let o = world.step(&mut st, 2, &mut rng); // left, into the edge: stays, -1 only
+    assert_eq!((o.reward, o.bumped), (-1.0, true));
+    // Figure 6.4: online return over episodes 100-500, 100 seeds; an independent implementation
+    // of the book's world gives -50.0 (Q-learning) and -27.8 (SARSA); the book's plot reads
+    // about -50 and -25
+    let (q, q_err) = cliff_return(Algorithm::Q, 100, 100, 500);
+    let (sarsa, s_err) = cliff_return(Algorithm::Sarsa, 100, 100, 500);
+    eprintln!("Figure 6.4, 100 seeds: Q-learning {q:.2} ± {q_err:.2}, SARSA {sarsa:.2} ± {s_err:.2}");
+    assert!((q - -50.0).abs() <= 2.0 + 2.0 * q_err, "Q-learning {q:.1} ± {q_err:.1}");
+    assert!((sarsa - -28.0).abs() <= 2.0 + 2.0 * s_err, "SARSA {sarsa:.1} ± {s_err:.1}");
+    assert!(sarsa > q + 10.0, "SARSA's safe path pays more while exploring");
+}
+
+#[test]
+fn on_the_books_cliff_q_learning_walks_the_edge_and_sarsa_keeps_away() {
+    let maze = presets::builtin("cliff").expect("built in").expect("valid");
+    let params = |algorithm| Params {
+        algorithm,
+        alpha: 0.5,
+        gamma: 1.0,
+        epsilon: Epsilon::fixed(0.1),
+        max_episodes: 500,
+        until: qmaze::learn::Until::Stable,
+        ..Params::default()
+    };
+    let mut sarsa_safe = 0;
+    for seed in 1..=10 {
+        let q = Trainer::new(&maze, params(Algorithm::Q), seed).expect("world").train();
+        assert_eq!(q.path_length, Some(13), "seed {seed}: Q-learning's path along the edge");
+        let s = Trainer::new(&maze, params(Algorithm::Sarsa), seed).expect("world").train();
+        sarsa_safe += usize::from(s.path_length.is_some_and(|l| l > 13));
+    }
+    assert!(sarsa_safe >= 7, "SARSA keeps away from the edge on {sarsa_safe} of 10 seeds");
+}
