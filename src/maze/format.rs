@@ -168,7 +168,7 @@ pub fn parse_located(src: &str, path: &str, default_name: &str) -> Result<(Maze,
             "restart" => super::OnHazard::Restart,
             "stay" => super::OnHazard::Stay,
             other => {
-                return Err(ctx.err(&s.span(), &format!("on_hazard is end, restart or stay, not {other:?}")));
+                return Err(ctx.err(&s.span(), format!("on_hazard is end, restart or stay, not {other:?}")));
             }
         },
         (None, Some(false)) => super::OnHazard::Stay,
