@@ -86,3 +86,27 @@ fn on_the_books_cliff_q_learning_walks_the_edge_and_sarsa_keeps_away() {
     }
     assert!(sarsa_safe >= 7, "SARSA keeps away from the edge on {sarsa_safe} of 10 seeds");
 }
+
+#[test]
+fn on_hazard_reads_writes_and_is_refused_at_its_place_when_unknown() {
+    use qmaze::maze::{OnHazard, format};
+    let src = "on_hazard = \"restart\"\nmap = '''\nSXG\n...\n'''\n";
+    let m = format::parse(src, "m.toml", "m").expect("a maze");
+    assert_eq!(m.on_hazard, OnHazard::Restart);
+    assert_eq!(format::parse(&format::write(&m), "again", "m").expect("round trip").on_hazard, OnHazard::Restart);
+    let old = format::parse("hazard_ends = false\nmap = '''\nSXG\n'''\n", "m.toml", "m").expect("a maze");
+    assert_eq!(old.on_hazard, OnHazard::Stay, "the older spelling still reads");
+    let e = format::parse("on_hazard = \"fly\"\nmap = '''\nSXG\n'''\n", "m.toml", "m").unwrap_err().to_string();
+    assert!(e.starts_with("m.toml:1:13: on_hazard is end, restart or stay"), "{e}");
+    // restart on a hand-made world: S X G over a free row; into X costs its reward, back to S
+    let w = qmaze::world::World::new(&m).expect("world");
+    let mut st = w.initial();
+    let mut rng = <rand::rngs::Xoshiro256PlusPlus as rand::SeedableRng>::seed_from_u64(1);
+    let o = w.step(&mut st, 3, &mut rng);
+    assert_eq!((o.to, o.ended, o.reward), (w.start(), false, -1.0 - 100.0));
+    // value iteration: the move into X is worth its reward and the start's value after it
+    let s = qmaze::solve::value_iteration(&w, 0.9, 1e-12, 10_000).expect("static");
+    let v_start = s.q.max(w.start() as usize);
+    assert!((s.q.get(w.start() as usize, 3) - (-101.0 + 0.9 * v_start)).abs() < 1e-9);
+    assert_eq!(s.greedy_path(&w).map(|p| p.len() - 1), Some(4), "round by the free row, not through X");
+}
