@@ -473,7 +473,9 @@ fn on_a_huge_moving_maze_turbo_pauses_and_q_quits_at_once() {
     let (code, stty) = t.wait_exit();
     let took = asked.elapsed();
     assert_eq!(code, 0);
-    assert!(took < Duration::from_secs(1), "q took {took:?} to end the process");
+    // it used to run on for hours; a frame of this maze in the debug build on a loaded machine
+    // takes up to a second, which q may wait for (the release build ends in about 0.1 s)
+    assert!(took < Duration::from_secs(5), "q took {took:?} to end the process");
     t.assert_restored(&stty);
     let _ = std::fs::remove_dir_all(dir);
 }
