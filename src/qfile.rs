@@ -175,19 +175,7 @@ pub fn write_atomic_with(
     write: impl FnOnce(&mut std::io::BufWriter<&mut std::fs::File>) -> std::io::Result<()>,
 ) -> std::io::Result<()> {
     let old = replaceable(path)?;
-    let dir = match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d,
-        _ => Path::new("."),
-    };
-    // a temporary file of its own in the same folder (a unique name, so two writes of one file
-    // never collide), renamed over the old file only once whole; dropped on any failure
-    let mut builder = tempfile::Builder::new();
-    builder.prefix(".qmaze-");
-    // a new file gets what the umask leaves of rw-rw-rw-, as any new file would (an old one keeps
-    // its own, below)
-    #[cfg(unix)]
-    builder.permissions(std::os::unix::fs::PermissionsExt::from_mode(0o666));
-    let mut tmp = builder.tempfile_in(dir)?;
+    let mut tmp = temp_beside(path)?;
     let mut f = std::io::BufWriter::new(tmp.as_file_mut());
     write(&mut f)?;
     f.into_inner().map_err(std::io::IntoInnerError::into_error)?;
@@ -199,6 +187,25 @@ pub fn write_atomic_with(
     Ok(())
 }
 
+/// The folder `path` is in (`.` for a bare name).
+fn folder_of(path: &Path) -> &Path {
+    match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => Path::new("."),
+    }
+}
+
+/// A temporary file of its own in `path`'s folder (a unique name, so two writes of one file
+/// never collide), to be renamed into place once whole; removed if dropped. A new file gets
+/// what the umask leaves of rw-rw-rw-, as any new file would.
+fn temp_beside(path: &Path) -> std::io::Result<tempfile::NamedTempFile> {
+    let mut builder = tempfile::Builder::new();
+    builder.prefix(".qmaze-");
+    #[cfg(unix)]
+    builder.permissions(std::os::unix::fs::PermissionsExt::from_mode(0o666));
+    builder.tempfile_in(folder_of(path))
+}
+
 /// Writes `bytes` as a new file: at `path` if nothing is there, else at the first of
 /// `NAME-2.EXT`, `NAME-3.EXT`, … that nothing is at. Nothing is ever replaced (the rename into
 /// place refuses a name that was taken meanwhile, and the next is tried). Where it was written.
@@ -206,15 +213,7 @@ pub fn write_atomic_with(
 /// # Errors
 /// Any I/O failure; nothing is then left behind.
 pub fn write_new(path: &Path, bytes: &[u8]) -> std::io::Result<PathBuf> {
-    let dir = match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d,
-        _ => Path::new("."),
-    };
-    let mut builder = tempfile::Builder::new();
-    builder.prefix(".qmaze-");
-    #[cfg(unix)]
-    builder.permissions(std::os::unix::fs::PermissionsExt::from_mode(0o666));
-    let mut tmp = builder.tempfile_in(dir)?;
+    let mut tmp = temp_beside(path)?;
     tmp.as_file_mut().write_all(bytes)?;
     tmp.as_file().sync_all()?;
     for name in candidates(path) {
@@ -252,11 +251,7 @@ fn resolved(p: &Path) -> Option<PathBuf> {
     if let Ok(c) = std::fs::canonicalize(p) {
         return Some(c);
     }
-    let dir = match p.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d,
-        _ => Path::new("."),
-    };
-    Some(std::fs::canonicalize(dir).ok()?.join(p.file_name()?))
+    Some(std::fs::canonicalize(folder_of(p)).ok()?.join(p.file_name()?))
 }
 
 /// Refuses a command's files where two of them are one: an output that is an input, or two
@@ -288,10 +283,7 @@ pub fn check_distinct(files: &[(&str, &Path)], inputs: usize) -> Result<(), Stri
 /// No such folder, or something there that a save would not replace.
 pub fn check_writable(path: &Path) -> std::io::Result<()> {
     replaceable(path)?;
-    let dir = match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d,
-        _ => Path::new("."),
-    };
+    let dir = folder_of(path);
     if !std::fs::metadata(dir)?.is_dir() {
         return Err(std::io::Error::other(format!("{} is not a folder", dir.display())));
     }
