@@ -717,8 +717,10 @@ fn p_cycles_the_parts_of_improved_one_at_a_time() {
     let mut app = app_after("open", 0, 1);
     let cmds = cmds(app.update(Action::CycleParts));
     assert_eq!(app.run.params.algorithm, Algorithm::Improved, "p switches to improved");
+    // from another learner: improved with every part on, as 2 gives it
     assert!(
-        matches!(cmds.last(), Some(TrainerCmd::Improvements(i)) if i.shaping == crate::learn::Shaping::Potential && i.planning == 5 && i.planning_order == crate::learn::PlanningOrder::Priority && i.adaptive)
+        matches!(cmds.last(), Some(TrainerCmd::Improvements(i)) if *i == crate::learn::Improvements::default()),
+        "{cmds:?}"
     );
     let mut seen = std::collections::HashSet::new();
     for _ in 0..9 {
@@ -730,6 +732,18 @@ fn p_cycles_the_parts_of_improved_one_at_a_time() {
     assert!(seen.contains(&(crate::learn::Shaping::Potential, 5, crate::learn::PlanningOrder::Priority, true)));
     let shown = text(screen(&app, 120, 40).backend().buffer());
     assert!(shown.contains("algorithm improved (shaping"), "the parts are on screen");
+}
+
+#[test]
+fn p_on_another_learner_asks_to_switch_to_improved_and_says_so() {
+    let mut app = app_after("open", 5, 1);
+    assert!(app.update(Action::CycleParts).is_empty(), "it asks first: 5 episodes would be lost");
+    let Mode::Confirm(c) = &app.mode else { panic!("a question: {:?}", app.mode) };
+    assert!(
+        c.question.starts_with("Switch from Q-learning to improved Q-learning, all its parts on?"),
+        "{}",
+        c.question
+    );
 }
 
 #[test]

@@ -44,6 +44,10 @@ impl App {
         let what = match &pending {
             Pending::Action(Action::ResetQ) => String::from("Reset the Q-table?"),
             Pending::Action(Action::NewSeed) => format!("Start again with seed {}?", self.run.seed.wrapping_add(1)),
+            Pending::Action(Action::CycleParts) if self.run.params.algorithm != crate::learn::Algorithm::Improved => {
+                // p on another learner switches to improved: the question says so
+                format!("Switch from {} to improved Q-learning, all its parts on?", self.run.params.algorithm.title())
+            }
             Pending::Action(Action::CycleParts) => String::from("Switch improved Q-learning's parts?"),
             Pending::Action(a) if a.algorithm().is_some() => {
                 let algorithm = a.algorithm()?;

@@ -204,7 +204,12 @@ impl App {
         let defaults = crate::learn::Improvements::default();
         let i = &mut p.improved;
         let now = (i.shaping != crate::learn::Shaping::Off, (i.planning > 0).then_some(i.planning_order), i.adaptive);
-        let k = PARTS.iter().position(|&c| c == now).map_or(0, |k| (k + 1) % PARTS.len());
+        // from another learner, improved with all its parts first; then the next of the cycle
+        let k = if p.algorithm == Algorithm::Improved {
+            PARTS.iter().position(|&c| c == now).map_or(0, |k| (k + 1) % PARTS.len())
+        } else {
+            0
+        };
         let (shaping, memory, adaptive) = PARTS[k];
         i.shaping = if shaping { defaults.shaping } else { crate::learn::Shaping::Off };
         i.planning = if memory.is_some() { defaults.planning } else { 0 };
