@@ -58,6 +58,15 @@ fn an_8_kb_maze_of_67_m_states_is_refused_for_improved_with_its_size_and_cause()
     assert_eq!(out.status.code(), Some(2), "refused, not aborted: {err}");
     assert!(err.contains("67 076 100 states = 8 190 robot cells × 8 190 target cells"), "{err}");
     assert!(err.contains("would need 14.3 GiB") && err.contains("over the budget of 4.0 GiB"), "{err}");
+    // check says beforehand what each learner would need on the live screen
+    let out = Command::new(env!("CARGO_BIN_EXE_qmaze"))
+        .args(["check", "--memory-limit", "8G"])
+        .arg(&file)
+        .output()
+        .expect("qmaze runs");
+    let said = String::from_utf8_lossy(&out.stdout);
+    assert!(said.contains("memory, live: q 5.1 GiB, improved 29.6 GiB (over the budget)"), "{said}");
+    assert!(said.contains("the budget 8.0 GiB"), "{said}");
     let _ = std::fs::remove_dir_all(d);
 }
 

@@ -52,6 +52,21 @@ pub fn summary(maze: &Maze, world: &World) -> String {
     )
 }
 
+/// What each learner would need on the live screen (the most any command needs), against the
+/// budget: `memory, live: q 21.0 KiB, improved 79.5 KiB, …; the budget 8.0 GiB`.
+fn memory(world: &World) -> String {
+    let needs: Vec<String> = qmaze::learn::Algorithm::ALL
+        .iter()
+        .map(|&algorithm| {
+            let params = qmaze::learn::Params { algorithm, ..qmaze::learn::Params::default() };
+            let need = qmaze::train::memory_need(world, &params, true).bytes();
+            let over = if need > qmaze::budget::limit() { " (over the budget)" } else { "" };
+            format!("{algorithm} {}{over}", qmaze::budget::size(need))
+        })
+        .collect();
+    format!("memory, live: {}; the budget {}", needs.join(", "), qmaze::budget::size(qmaze::budget::limit()))
+}
+
 /// Checks every file; exit 2 if any is bad.
 ///
 /// # Errors
@@ -64,7 +79,7 @@ pub fn run(args: &CheckArgs) -> anyhow::Result<ExitCode> {
             continue;
         }
         match presets::load_usable(f) {
-            Ok((maze, world)) => out!("{f}: {}\n", summary(&maze, &world)),
+            Ok((maze, world)) => out!("{f}: {}\n  {}\n", summary(&maze, &world), memory(&world)),
             Err(e) => {
                 bad = true;
                 out!("{e}\n");
