@@ -155,6 +155,9 @@ impl Trainer {
         let need = memory_need(&world, &params, false);
         need.check(&format!("{} on {}", params.algorithm, maze.name), &world.states_reason())?;
         let q = QTable::try_new(states).map_err(|_| WorldError::OutOfMemory { bytes: need.bytes() })?;
+        if let Some(cap) = params.step_cap.filter(|&c| c > world.most_steps()) {
+            return Err(WorldError::StepCapTooLong { cap, most: world.most_steps() });
+        }
         let step_cap = params.step_cap.unwrap_or_else(|| (20 * world.cells() as u64).max(1000));
         let st = world.initial();
         let core = Core {

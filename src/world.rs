@@ -66,6 +66,16 @@ pub enum WorldError {
     /// A run on it would need more memory than the budget.
     #[error(transparent)]
     OverBudget(#[from] crate::budget::OverBudget),
+    /// A step cap longer than any episode in this world can need.
+    #[error(
+        "a step cap of {cap} steps is more than an episode here can need: at most {most} (1 000 a state, at least 1 000 000)"
+    )]
+    StepCapTooLong {
+        /// The cap asked for.
+        cap: u64,
+        /// The most allowed.
+        most: u64,
+    },
     /// The machine could not give the memory of a run on it.
     #[error("the machine could not give the {} a run on this maze needs", crate::budget::size(*bytes))]
     OutOfMemory {
@@ -244,6 +254,13 @@ impl World {
                 Vec::new()
             },
         })
+    }
+
+    /// The most steps an episode (or an operational run) in this world may be given: 1 000 a
+    /// state, at least 1 000 000. A longer cap can only make a stuck run last longer.
+    #[must_use]
+    pub fn most_steps(&self) -> u64 {
+        (self.states() as u64).saturating_mul(1000).max(1_000_000)
     }
 
     /// What makes the state count what it is: `67 076 100 states = 8 190 robot cells × 8 190

@@ -1106,3 +1106,15 @@ fn a_built_in_name_wins_over_a_folder_or_file_of_that_name_unless_it_looks_like_
     assert_eq!(o.status.code(), Some(2));
     assert!(text(&o.stdout).contains("not a regular file"), "a path is a path: {}", text(&o.stdout));
 }
+
+#[test]
+fn a_step_cap_or_an_operational_budget_past_what_the_world_can_need_is_refused_at_once() {
+    for args in [
+        vec!["train", "--maze", "open", "--step-cap", "18446744073709551615"],
+        vec!["operate", "--maze", "open", "--max-steps", "18446744073709551615"],
+    ] {
+        let o = qmaze_within(&args, 10);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {}", text(&o.stderr));
+        assert!(text(&o.stderr).contains("at most 1000000 (1 000 a state, at least 1 000 000)"), "{}", text(&o.stderr));
+    }
+}

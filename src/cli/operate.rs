@@ -97,6 +97,13 @@ pub fn run(args: &OperateArgs) -> anyhow::Result<ExitCode> {
         None => World::operational(&maze)?,
         Some(spec) => operate_in(spec, &learned, args.slip)?.1,
     };
+    // refused before any learning, not after it
+    if let Some(n) = args.max_steps.filter(|&n| n > world.most_steps()) {
+        anyhow::bail!(
+            "--max-steps {n} is more than a run here can need: at most {} (1 000 a state, at least 1 000 000)",
+            world.most_steps()
+        );
+    }
     let driver = if args.baseline.is_some() { Driver::Potential } else { Driver::Learned };
     let mut q = match (&args.q, driver) {
         (_, Driver::Potential) => QTable::new(world.states()),
