@@ -1118,3 +1118,13 @@ fn a_step_cap_or_an_operational_budget_past_what_the_world_can_need_is_refused_a
         assert!(text(&o.stderr).contains("at most 1000000 (1 000 a state, at least 1 000 000)"), "{}", text(&o.stderr));
     }
 }
+
+#[test]
+fn a_lesson_is_known_by_its_title_even_when_a_value_would_stop_a_toml_table() {
+    let d = tempfile::tempdir().expect("dir");
+    let f = d.path().join("big-seed.toml");
+    std::fs::write(&f, "title = \"t\"\nmaze = \"open\"\nseed = 18446744073709551615\n").expect("write");
+    let o = qmaze(&["check", f.to_str().expect("utf-8")]);
+    let out = text(&o.stdout);
+    assert!(out.contains("lesson \"t\"") && !out.contains("unknown field `maze`"), "{out}");
+}
