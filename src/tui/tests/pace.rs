@@ -168,10 +168,21 @@ fn curves_stay_readable_after_a_long_run_in_each_window() {
     app.message = None;
     let bottom = |t: &Terminal<TestBackend>| text(t.backend().buffer());
     let wide = bottom(&screen(&app, 200, 60));
-    assert!(wide.contains("α 0.50→0.30 at 5 200"), "each mark says what changed:\n{wide}");
+    assert!(wide.contains("α 0.50→0.30 at 5 201"), "each mark says what changed:\n{wide}");
+    // the same episode as the exported CSV's first row at the new rate, and the figure's mark
+    let dir = tempfile::tempdir().expect("dir");
+    let csv = dir.path().join("curves.csv");
+    w.apply(TrainerCmd::Export { path: csv.clone(), free: false });
+    super::poll_until("the export", || csv.exists() && crate::live::trainer::figure_path(&csv).exists());
+    let rows = crate::curve::parse(&std::fs::read_to_string(&csv).expect("csv")).expect("rows");
+    let first_new = rows.iter().find(|r| (r.alpha - 0.3).abs() < 1e-12).map(|r| r.episode);
+    assert_eq!(first_new, Some(5201), "the CSV's first row at α 0.3");
+    assert_eq!(crate::curve::plot::changes(&rows).first().map(|c| c.0), Some(5201), "the figure's mark");
+    let figure = std::fs::read_to_string(crate::live::trainer::figure_path(&csv)).expect("figure");
+    assert!(figure.contains("α 0.50 → 0.30 at 5201"), "the figure's label");
     let t = screen(&app, 120, 40);
     let shown = bottom(&t);
-    assert!(shown.contains("γ 0.99→0.90 at 5 600") && shown.contains("ε 0.10→0.20 at 5 600"), "{shown}");
+    assert!(shown.contains("γ 0.99→0.90 at 5 601") && shown.contains("ε 0.10→0.20 at 5 601"), "{shown}");
     assert!(shown.contains("6 000"), "the last episode, an integer with its thousands apart");
     snap!("../../../snapshots", "curves_all_close_ep6000_120x40", t);
     // the marks differ in colour

@@ -272,7 +272,8 @@ pub fn plot_of(
         let mut labels: Vec<(String, Color)> = Vec::new();
         let mut used = 0;
         for m in marks.iter().rev() {
-            let text = format!("{} at {}", m.label(), grouped(m.episode));
+            // the first episode run with the new rate, as the CSV's rows and the figure say it
+            let text = format!("{} at {}", m.label(), grouped(m.episode + 1));
             if used + text.chars().count() + 1 > room {
                 break;
             }
