@@ -37,6 +37,12 @@ fn maze(text: &str) -> Maze {
     qmaze::maze::format::parse(text, "wander.toml", "wander").expect("a maze")
 }
 
+/// `qmaze ARGS FILE`: its exit code and what it said on standard error.
+fn refusal(args: &[&str], file: &std::path::Path) -> (Option<i32>, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_qmaze")).args(args).arg(file).output().expect("qmaze runs");
+    (out.status.code(), String::from_utf8_lossy(&out.stderr).into_owned())
+}
+
 fn dir(name: &str) -> std::path::PathBuf {
     let d = std::env::temp_dir().join(format!("qmaze-hostile-{name}-{}", std::process::id()));
     std::fs::create_dir_all(&d).expect("dir");
@@ -49,13 +55,8 @@ fn an_8_kb_maze_of_67_m_states_is_refused_for_improved_with_its_size_and_cause()
     let file = d.join("states.toml");
     std::fs::write(&file, wandering_target(90, 91)).expect("write");
     assert!(std::fs::metadata(&file).expect("written").len() < 9000, "a small file");
-    let out = Command::new(env!("CARGO_BIN_EXE_qmaze"))
-        .args(["train", "--algorithm", "improved", "--memory-limit", "4G", "--maze"])
-        .arg(&file)
-        .output()
-        .expect("qmaze runs");
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(2), "refused, not aborted: {err}");
+    let (code, err) = refusal(&["train", "--algorithm", "improved", "--memory-limit", "4G", "--maze"], &file);
+    assert_eq!(code, Some(2), "refused, not aborted: {err}");
     assert!(err.contains("67 076 100 states = 8 190 robot cells × 8 190 target cells"), "{err}");
     assert!(err.contains("would need 14.3 GiB") && err.contains("over the budget of 4.0 GiB"), "{err}");
     // check says beforehand what each learner would need on the live screen
@@ -109,13 +110,8 @@ fn a_read_only_file_is_never_replaced_even_by_root() {
     let file = d.path().join("kept.csv");
     std::fs::write(&file, "mine").expect("write");
     std::fs::set_permissions(&file, std::fs::Permissions::from_mode(0o444)).expect("chmod");
-    let out = Command::new(env!("CARGO_BIN_EXE_qmaze"))
-        .args(["train", "--maze", "open", "--max-episodes", "3", "--curve-csv"])
-        .arg(&file)
-        .output()
-        .expect("qmaze runs");
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(2), "{err}");
+    let (code, err) = refusal(&["train", "--maze", "open", "--max-episodes", "3", "--curve-csv"], &file);
+    assert_eq!(code, Some(2), "{err}");
     assert!(err.contains("read-only"), "{err}");
     assert_eq!(std::fs::read_to_string(&file).expect("read"), "mine", "byte for byte");
 }

@@ -245,15 +245,22 @@ fn a_panic_in_the_trainer_ends_the_app_with_a_message_and_the_terminal_restored(
     t.assert_restored(&stty);
 }
 
-#[test]
-fn the_editor_asks_before_quitting_with_unsaved_edits() {
-    let dir = std::env::temp_dir().join(format!("qmaze-pty-{}", std::process::id()));
+/// `qmaze edit DIR/NAME --size 8x6` in a folder of the test's own (`tag` names it), with one
+/// wall drawn and not saved: the terminal, the folder and the file.
+fn editor_with_an_unsaved_edit(tag: &str, name: &str) -> (Term, std::path::PathBuf, std::path::PathBuf) {
+    let dir = std::env::temp_dir().join(format!("qmaze-pty-{tag}-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("dir");
-    let file = dir.join("new.toml");
+    let file = dir.join(name);
     let mut t = Term::spawn(&format!("edit {} --size 8x6", file.display()), &[], 120, 40);
     t.wait_for("the editor", |s| s.contains("qmaze editor"));
     t.send("l ");
     t.wait_for("the edit", |s| s.contains("modified"));
+    (t, dir, file)
+}
+
+#[test]
+fn the_editor_asks_before_quitting_with_unsaved_edits() {
+    let (mut t, dir, file) = editor_with_an_unsaved_edit("ask", "new.toml");
     t.send("q");
     t.wait_for("the question", |s| s.contains("unsaved changes"));
     t.send("d");
@@ -518,13 +525,7 @@ fn paused_on_a_1024x1024_maze_the_app_is_idle() {
 
 #[test]
 fn a_stop_signal_keeps_the_editors_unsaved_edits_in_a_recovery_file_and_says_so_next_time() {
-    let dir = std::env::temp_dir().join(format!("qmaze-pty-recover-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("dir");
-    let file = dir.join("mine.toml");
-    let mut t = Term::spawn(&format!("edit {} --size 8x6", file.display()), &[], 120, 40);
-    t.wait_for("the editor", |s| s.contains("qmaze editor"));
-    t.send("l ");
-    t.wait_for("the edit", |s| s.contains("modified"));
+    let (t, dir, file) = editor_with_an_unsaved_edit("recover", "mine.toml");
     let pid = t.app_pid();
     assert!(std::process::Command::new("kill").args(["-TERM", &pid.to_string()]).status().expect("kill").success());
     let (code, stty) = t.wait_exit();
