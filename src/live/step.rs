@@ -320,7 +320,13 @@ fn bootstrap_of(trainer: &Trainer, epsilon: f64) -> Bootstrap {
 /// A number with two decimals and a real minus sign.
 #[must_use]
 pub fn num(v: f64) -> String {
-    let s = format!("{v:.2}");
+    fixed(v, 2)
+}
+
+/// A number with `decimals` decimals and a real minus sign (none when it rounds to zero).
+#[must_use]
+pub fn fixed(v: f64, decimals: usize) -> String {
+    let s = format!("{v:.decimals$}");
     s.strip_prefix('-').map_or(s.clone(), |rest| {
         if rest.chars().all(|c| c == '0' || c == '.') { rest.to_owned() } else { format!("−{rest}") }
     })

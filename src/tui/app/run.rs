@@ -73,14 +73,7 @@ impl App {
             }
             Action::ToggleFourValues => {
                 self.view.four_values = !self.view.four_values;
-                let (w, h) = self.cell_size();
-                self.message = Some(match (self.view.four_values, w >= 6 && h >= 3) {
-                    (false, _) => String::from("four values per cell: off"),
-                    (true, true) => String::from("four values per cell: up, down, left, right around each arrow"),
-                    (true, false) => format!(
-                        "the cells are too small for four values ({w} x {h}; they need 6 x 3): F for presentation mode, or a bigger terminal"
-                    ),
-                });
+                self.message = Some(self.four_values_message());
                 vec![]
             }
             Action::CycleCurveWindow => {
@@ -190,6 +183,33 @@ impl App {
         let screen = ratatui::layout::Rect::new(0, 0, self.screen.width, self.screen.height);
         let area = crate::tui::view::maze_area(self, screen);
         crate::tui::view::maze::cell_size(&self.maze, area)
+    }
+
+    /// What `Q` says: off, on, or the cell size the table's values need.
+    fn four_values_message(&self) -> String {
+        use crate::tui::view::maze::four;
+        if !self.view.four_values {
+            return String::from("four values per cell: off");
+        }
+        let screen = ratatui::layout::Rect::new(0, 0, self.screen.width, self.screen.height);
+        let area = crate::tui::view::maze_area(self, screen);
+        let (w, h) = crate::tui::view::maze::geometry(self, self.snap.as_deref(), area).smallest_cell();
+        let needed = self.snap.as_ref().map_or(four::MIN.0, |s| {
+            s.values.iter().map(four::width_needed).max().unwrap_or(four::MIN.0)
+        });
+        let alone = if self.snap.is_some() { "" } else { " (before the first values)" };
+        if w >= needed && h >= four::MIN.1 {
+            return String::from("four values per cell: up, down, left and right around the best move's arrow");
+        }
+        if four::Slots::of(w, h).is_some() {
+            return format!(
+                "four values per cell: some cells' values need cells {needed} wide (these are {w} × {h}) and show their arrow alone: F for presentation mode, or a bigger terminal"
+            );
+        }
+        format!(
+            "the cells are too small for four values ({w} × {h}; they need {needed} × {}{alone}): F for presentation mode, or a bigger terminal",
+            four::MIN.1
+        )
     }
 
     fn flip(&mut self, layer: impl FnOnce(&mut Layers) -> &mut bool) -> Vec<TrainerCmd> {

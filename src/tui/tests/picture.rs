@@ -67,32 +67,68 @@ fn every_glyph_reads_on_the_colour_behind_it() {
     }
 }
 
+/// The words of row `y` of `r` in `buf`.
+fn words(buf: &Buffer, r: Rect, y: u16) -> Vec<String> {
+    let row: String = (r.left()..r.right()).map(|x| buf[(x, y)].symbol().to_owned()).collect();
+    row.split_whitespace().map(String::from).collect()
+}
+
+/// A value as drawn (a real minus sign) and its decimals.
+fn parse_value(t: &str) -> (f64, usize) {
+    let v: f64 = t.replace('−', "-").parse().unwrap_or_else(|_| panic!("{t:?} is not a number"));
+    (v, t.split_once('.').map_or(0, |(_, d)| d.len()))
+}
+
 #[test]
-fn four_values_per_cell_where_cells_are_large_enough() {
+fn four_values_per_cell_read_back_from_the_screen() {
     let mut app = app_after("open", 50, 1);
     app.screen = Size::new(80, 24);
     app.update(Action::ToggleFourValues);
-    assert!(app.message.as_deref().is_some_and(|m| m.contains("too small") && m.contains("F")), "{:?}", app.message);
+    let said = app.message.clone().unwrap_or_default();
+    assert!(said.contains("too small") && said.contains("need 10 × 3") && said.contains('F'), "{said}");
     app.update(Action::TogglePresentation);
     app.screen = Size::new(200, 60);
-    assert!(app.cell_size().0 >= 6, "{:?}", app.cell_size());
     let t = screen(&app, 200, 60);
-    let shown = text(t.backend().buffer());
-    // a free cell's four values are written around it, up and down across the cell, left and
-    // right in half of it each
-    let (cw, _) = app.cell_size();
-    let s = app.snap.as_ref().expect("snapshot");
-    let plain = |i: usize| {
-        let p = app.maze.pos(i);
-        !app.maze.walls()[i] && p != app.maze.start && p != s.robot && p != s.target && s.values[i][0] != 0.0
-    };
-    let i = (0..app.maze.cells()).find(|&i| plain(i)).expect("a cell learned");
-    let row = s.values[i];
-    let (up, left) = (
-        crate::tui::view::maze::value_text(row[0], usize::from(cw)),
-        crate::tui::view::maze::value_text(row[2], usize::from(cw / 2)),
-    );
-    assert!(shown.contains(&up) && shown.contains(&left), "{up} and {left} on screen:\n{shown}");
+    let buf = t.backend().buffer();
+    let area = crate::tui::view::maze_area(&app, buf.area);
+    let s = app.snap.as_deref().expect("snapshot");
+    let g = crate::tui::view::maze::geometry(&app, Some(s), area);
+    let slots = g.four_slots(&app).expect("cells large enough in presentation mode");
+    let (mut read, mut decimals) = (0, std::collections::BTreeSet::new());
+    for vy in 0..g.shown.1 {
+        for vx in 0..g.shown.0 {
+            let p = Pos::new(vx as u32, vy as u32);
+            if app.maze.is_wall(p) {
+                continue;
+            }
+            let r = g.rect(vx, vy);
+            let (c, m) = (r.x + slots.centre.0, r.y + slots.centre.1);
+            let (up, down, middle) = (words(buf, r, m - 1), words(buf, r, m + 1), words(buf, r, m));
+            let row = s.values[app.maze.index(p)];
+            // left, the glyph or arrow at the centre (blank before a cell's first value), right
+            let (left, right) = (&middle[0], &middle[middle.len() - 1]);
+            assert!(up.len() == 1 && down.len() == 1 && (2..=3).contains(&middle.len()), "{p:?}: {up:?} {middle:?} {down:?}");
+            let shown = [&up[0], &down[0], left, right].map(|t| parse_value(t));
+            let d = shown[0].1;
+            assert!(shown.iter().all(|x| x.1 == d), "{p:?}: one rounding for all four: {shown:?}");
+            for (a, (v, _)) in shown.iter().enumerate() {
+                let unit = 0.5 * 10f64.powi(-(d as i32)) + 1e-9;
+                assert!((v - row[a]).abs() <= unit, "{p:?} move {a}: {v} shown for {}", row[a]);
+            }
+            // a blank each side of the centre: the values never touch the glyph or each other
+            assert_eq!(buf[(c - 1, m)].symbol(), " ", "{p:?}");
+            assert_eq!(buf[(c + 1, m)].symbol(), " ", "{p:?}");
+            assert_eq!(buf[(r.x, m)].symbol(), " ", "{p:?}: the cell's first column is blank");
+            if p == app.maze.start || p == s.robot {
+                let glyph = if p == s.robot { "●" } else { "S" };
+                assert_eq!(buf[(c, m)].symbol(), glyph, "{p:?}: the glyph takes the centre");
+            }
+            decimals.insert(d);
+            read += 1;
+        }
+    }
+    assert!(read > 200, "{read} cells read back");
+    assert!(decimals.contains(&1), "decimals where they fit: {decimals:?}");
     snap!("../../../snapshots", "four_values_open_ep50_present_200x60", t);
 }
 

@@ -1,10 +1,11 @@
 //! The maze with its heatmap, policy arrows, greedy path, trail and moving parts. Cells are
 //! twice as wide as they are high, so they look square, and as large as the space allows
 //! (2 × 1, 4 × 2, 6 × 3 … characters), centred; a maze too big for 2 × 1 scrolls with the cursor
-//! or the robot, or zooms out (`z`, several cells to a square). At 6 × 3 and more, `Q` shows each
-//! cell's four action values around its centre.
+//! or the robot, or zooms out (`z`, several cells to a square). From 8 × 3, `Q` shows each
+//! cell's four action values around its centre (see [`four`]).
 
 mod cell;
+pub mod four;
 mod zoomed;
 
 use ratatui::buffer::Buffer;
@@ -15,7 +16,7 @@ use crate::maze::{Maze, Pos};
 use crate::tui::app::App;
 
 pub use crate::palette::VIRIDIS;
-pub use cell::{EXIT, Glyphs, HAZARD, glyphs, legend, value_text};
+pub use cell::{EXIT, Glyphs, HAZARD, glyphs, legend};
 
 /// Where a maze's cells go in an area.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -74,6 +75,10 @@ pub fn geometry_zoomed(app: &App, snap: Option<&Snapshot>, area: Rect, zoom: boo
         // as high
         let h = (f64::from(area.height) / shown.1 as f64).min(f64::from(area.width) / (2.0 * shown.0 as f64));
         pitch = (pitch.0.max(2.0 * h), pitch.1.max(h));
+        if app.view.four_values {
+            // four values a cell: as wide as the area allows, for the numbers' sake
+            pitch.0 = pitch.0.max(f64::from(area.width) / shown.0 as f64);
+        }
     }
     let used = ((shown.0 as f64 * pitch.0) as u16, (shown.1 as f64 * pitch.1) as u16);
     let at = (area.x + area.width.saturating_sub(used.0) / 2, area.y + area.height.saturating_sub(used.1) / 2);
@@ -81,6 +86,19 @@ pub fn geometry_zoomed(app: &App, snap: Option<&Snapshot>, area: Rect, zoom: boo
 }
 
 impl Geometry {
+    /// Where the four values go in each cell, when `Q` is on and the smallest cell holds them.
+    #[must_use]
+    pub fn four_slots(&self, app: &App) -> Option<four::Slots> {
+        let (w, h) = self.smallest_cell();
+        (app.view.four_values && self.k == 1).then(|| four::Slots::of(w, h)).flatten()
+    }
+
+    /// The smallest drawn cell's width and height (cells of a stretched maze differ by one).
+    #[must_use]
+    pub fn smallest_cell(&self) -> (u16, u16) {
+        (self.pitch.0.floor() as u16, self.pitch.1.floor() as u16)
+    }
+
     /// The screen rectangle of a drawn cell (`vx`, `vy` from the top-left drawn cell).
     #[must_use]
     pub fn rect(&self, vx: usize, vy: usize) -> Rect {
@@ -160,7 +178,8 @@ pub fn render_in(app: &App, snap: Option<&Snapshot>, g: Geometry, buf: &mut Buff
         return zoomed::render(app, snap, &g, buf);
     }
     let heat = snap.and_then(|s| super::heat::Heat::of(app.view.heat, &app.maze, s));
-    let overlay = cell::Overlay::of(app, snap, heat);
+    let mut overlay = cell::Overlay::of(app, snap, heat);
+    overlay.four = g.four_slots(app);
     for vy in 0..g.shown.1 {
         for vx in 0..g.shown.0 {
             let p = Pos::new((g.origin.0 + vx) as u32, (g.origin.1 + vy) as u32);

@@ -9,6 +9,7 @@ use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::style::{Color, Modifier, Style};
 
+use super::four;
 use super::super::heat::{Heat, value_of};
 use crate::learn::qtable::best_of;
 use crate::live::trainer::Snapshot;
@@ -124,6 +125,9 @@ pub struct Overlay {
     trail: HashSet<Pos>,
     updated: Option<Pos>,
     replayed: HashSet<Pos>,
+    /// Where the four values go in every cell (the smallest cell's slots, so that all cells
+    /// agree), when `Q` is on and the cells hold them.
+    pub four: Option<four::Slots>,
 }
 
 impl Overlay {
@@ -138,7 +142,7 @@ impl Overlay {
             Some(st) => (Some(st.from), st.replayed.iter().map(|r| r.cell).collect()),
             None => (None, HashSet::new()),
         };
-        Self { heat, on_path, trail, updated, replayed }
+        Self { heat, on_path, trail, updated, replayed, four: None }
     }
 }
 
@@ -180,21 +184,22 @@ pub fn draw(app: &App, snap: Option<&Snapshot>, o: &Overlay, p: Pos, r: Rect, bu
     };
     let mut style = on(bg);
     let mut text: &'static str = " ";
-    let values_shown = app.view.four_values && r.width >= 6 && r.height >= 3;
-    // with the four values around it, the best one highlighted is the arrow
+    let values = o.four.zip(snap).and_then(|(slots, s)| four::texts(&s.values[i], &slots).map(|(t, _)| (slots, t)));
     if app.view.layers.arrows
-        && !values_shown
         && let Some(s) = snap
         && s.values[i].iter().any(|&v| v != 0.0)
     {
         text = g.arrows[best_of(&s.values[i])];
     }
-    // with the four values around it, the trail and the path give way to the numbers
-    if o.trail.contains(&p) && !values_shown {
+    // with the four values around it, the trail gives way to the numbers and the path is the
+    // arrow in bold
+    if o.trail.contains(&p) && values.is_none() {
         text = g.trail;
     }
-    if o.on_path.contains(&p) && !values_shown {
-        text = g.path;
+    if o.on_path.contains(&p) {
+        if values.is_none() {
+            text = g.path;
+        }
         style = style.add_modifier(Modifier::BOLD);
     }
     if p == app.maze.start {
@@ -221,15 +226,35 @@ pub fn draw(app: &App, snap: Option<&Snapshot>, o: &Overlay, p: Pos, r: Rect, bu
         _ => {}
     }
     let style = changed_marks(app, o, p, style);
-    fill(buf, r, shade, whole.map_or(changed_marks(app, o, p, on(bg)), |w| changed_marks(app, o, p, w)));
-    if values_shown && let Some(s) = snap {
-        four_values(buf, r, &s.values[i], on(bg));
-    }
-    // the glyph at the centre; among the four values, the start, the target or a moving part
-    // sits at the cell's foot, so that the row of left and right values stays whole
-    let row = if values_shown { r.bottom() - 1 } else { r.y + r.height / 2 };
-    if text != " " || !values_shown {
-        buf.set_string(r.x + (r.width / 2).saturating_sub(1), row, text, style);
+    let under = whole.map_or(changed_marks(app, o, p, on(bg)), |w| changed_marks(app, o, p, w));
+    fill(buf, r, shade, under);
+    // the glyph at the centre: among the four values, the one between them
+    let (x, y) = match &values {
+        Some((slots, texts)) => {
+            let best = snap.map_or(0, |s| best_of(&s.values[i]));
+            write_four(buf, r, slots, texts, best, under);
+            (r.x + slots.centre.0, r.y + slots.centre.1)
+        }
+        None => (r.x + (r.width / 2).saturating_sub(1), r.y + r.height / 2),
+    };
+    buf.set_string(x, y, text, style);
+}
+
+/// Writes the four values `texts` into their `slots` of `r`; the best move's bold and
+/// underlined.
+fn write_four(buf: &mut Buffer, r: Rect, slots: &four::Slots, texts: &[String; 4], best: usize, style: Style) {
+    let (c, m) = slots.centre;
+    let len = |t: &String| t.chars().count() as u16;
+    let across = |t: &String| r.x + 1 + (slots.across - len(t)) / 2;
+    let places = [
+        (across(&texts[0]), r.y + m.saturating_sub(1)),
+        (across(&texts[1]), (r.y + m + 1).min(r.bottom() - 1)),
+        (r.x + c - 1 - len(&texts[2]), r.y + m),
+        (r.x + c + 2, r.y + m),
+    ];
+    for (a, ((x, y), t)) in places.into_iter().zip(texts).enumerate() {
+        let s = if a == best { style.add_modifier(Modifier::BOLD | Modifier::UNDERLINED) } else { style };
+        buf.set_string(x, y, t, s);
     }
 }
 
@@ -240,42 +265,6 @@ fn fill(buf: &mut Buffer, r: Rect, symbol: &str, style: Style) {
             buf[(x, y)].set_symbol(symbol).set_style(style);
         }
     }
-}
-
-/// A value in at most `w` characters: one decimal when it fits, else whole, else cut to its
-/// sign and nines.
-pub fn value_text(v: f64, w: usize) -> String {
-    let one = format!("{v:.1}");
-    if one.chars().count() <= w {
-        return one;
-    }
-    let whole = format!("{v:.0}");
-    if whole.chars().count() <= w {
-        return whole;
-    }
-    let nines = "9".repeat(w.saturating_sub(1).max(1));
-    if v < 0.0 { format!("-{nines}") } else { format!("+{nines}") }
-}
-
-/// The four action values around the cell's centre, CS188-style: up on top, down below, left
-/// and right beside the middle; the best one bold and underlined.
-fn four_values(buf: &mut Buffer, r: Rect, row: &[f64; 4], style: Style) {
-    let best = best_of(row);
-    let half = usize::from(r.width / 2).max(1);
-    let full = usize::from(r.width);
-    let mid = r.y + r.height / 2;
-    let put = |buf: &mut Buffer, a: usize, x: u16, y: u16| {
-        let s = if a == best { style.add_modifier(Modifier::BOLD | Modifier::UNDERLINED) } else { style };
-        buf.set_string(x, y, value_text(row[a], if a < 2 { full } else { half }), s);
-    };
-    let centred = |t: &str| r.x + (r.width.saturating_sub(t.chars().count() as u16)) / 2;
-    let up = value_text(row[0], full);
-    put(buf, 0, centred(&up), r.y);
-    let down = value_text(row[1], full);
-    put(buf, 1, centred(&down), r.bottom() - 1);
-    put(buf, 2, r.x, mid);
-    let right = value_text(row[3], usize::from(r.width) - half);
-    put(buf, 3, r.right() - right.chars().count() as u16, mid);
 }
 
 /// The cells just changed: underlined, and flashing for a moment after the update; the cursor
@@ -302,18 +291,4 @@ fn changed_marks(app: &App, o: &Overlay, p: Pos, mut style: Style) -> Style {
         style = style.add_modifier(if robot { Modifier::UNDERLINED } else { Modifier::REVERSED });
     }
     style
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn values_fit_their_room() {
-        assert_eq!(value_text(-3.456, 6), "-3.5");
-        assert_eq!(value_text(-12.3, 3), "-12");
-        assert_eq!(value_text(99.0, 2), "99");
-        assert_eq!(value_text(-1234.0, 3), "-99");
-        assert_eq!(value_text(0.0, 2), "0");
-    }
 }
