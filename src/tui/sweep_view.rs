@@ -11,9 +11,13 @@ use crate::tui::keymap::{Action, ModeKeys};
 use crate::tui::view::keys::hint;
 
 /// Draws the view over `area`.
-pub fn render(v: &SweepView, keys: &ModeKeys, color: bool, area: Rect, buf: &mut Buffer) {
+pub fn render(v: &SweepView, keys: &ModeKeys, looks: crate::tui::app::Looks, area: Rect, buf: &mut Buffer) {
+    let (color, ascii) = (looks.color, looks.ascii);
     let cw = 7u16;
-    let popup = crate::tui::view::popup(area, 8 + cw * ALPHAS.len() as u16 + 2, GAMMAS.len() as u16 + 6);
+    // the corner names the axes (spelled out with --ascii, the rows' labels as wide)
+    let corner = crate::tui::view::ascii::spell_if(ascii, "  γ \\ α ");
+    let lw = corner.chars().count();
+    let popup = crate::tui::view::popup(area, lw as u16 + cw * ALPHAS.len() as u16 + 2, GAMMAS.len() as u16 + 6);
     let episodes: Vec<Option<u64>> =
         v.cells.iter().map(|c| c.as_ref().filter(|c| c.converged > 0.0).map(|c| c.episodes)).collect();
     let shades = crate::palette::fewer_is_lighter(&episodes);
@@ -23,11 +27,11 @@ pub fn render(v: &SweepView, keys: &ModeKeys, color: bool, area: Rect, buf: &mut
         v.cells.len(),
         hint(keys, &[(Action::Choose, "loads α, γ")])
     ))];
-    let mut head = vec![Span::raw("  γ \\ α ")];
+    let mut head = vec![Span::raw(corner)];
     head.extend(ALPHAS.iter().map(|a| Span::raw(format!("{a:^7}"))));
     lines.push(Line::from(head));
     for (r, g) in GAMMAS.iter().enumerate() {
-        let mut spans = vec![Span::raw(format!("{g:>6}  "))];
+        let mut spans = vec![Span::raw(format!("{g:>w$}  ", w = lw - 2))];
         for c in 0..ALPHAS.len() {
             let cell = &v.cells[r * ALPHAS.len() + c];
             let (text, mut style) = match cell {
@@ -57,6 +61,8 @@ pub fn render(v: &SweepView, keys: &ModeKeys, color: bool, area: Rect, buf: &mut
         hint(keys, &[(Action::Choose, "loads"), (Action::Close, "closes")])
     )));
     Clear.render(popup, buf);
-    let block = Block::default().borders(Borders::ALL).title(" α × γ sweep of this maze ");
-    Paragraph::new(lines).block(block).render(popup, buf);
+    let block = Block::default()
+        .borders(Borders::ALL)
+        .title(crate::tui::view::ascii::spell_if(ascii, " α × γ sweep of this maze "));
+    Paragraph::new(super::view::ascii::text(ascii, lines)).block(block).render(popup, buf);
 }

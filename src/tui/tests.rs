@@ -37,6 +37,13 @@ fn app_after(maze: &str, episodes: u64, seed: u64) -> App {
     app
 }
 
+/// Carries out `cmds` in `worker`, in order.
+fn deliver(worker: &mut Worker, cmds: impl IntoIterator<Item = TrainerCmd>) {
+    for c in cmds {
+        worker.apply(c);
+    }
+}
+
 fn screen(app: &App, w: u16, h: u16) -> Terminal<TestBackend> {
     let mut t = Terminal::new(TestBackend::new(w, h)).expect("terminal");
     t.draw(|f| f.render_widget(app, f.area())).expect("draw");

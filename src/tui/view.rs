@@ -103,15 +103,16 @@ pub fn draw(app: &App, area: Rect, buf: &mut Buffer) {
         Mode::Compare(c) => {
             compare::render(app, c, area, buf);
             if let Some(m) = &app.message {
-                Line::styled(format!(" {m}"), Style::default().fg(Color::LightRed).add_modifier(Modifier::BOLD))
-                    .render(Rect { height: 1, ..area }, buf);
+                let line =
+                    Line::styled(format!(" {m}"), Style::default().fg(Color::LightRed).add_modifier(Modifier::BOLD));
+                ascii::line(app.looks.ascii, line).render(Rect { height: 1, ..area }, buf);
             }
         }
         _ => live_screen(app, area, buf),
     }
     if app.help {
         let mode = app.key_mode();
-        keys::help(app.keymap.of(mode), &format!("{} keys", mode.name()), &[], area, buf);
+        keys::help(app.keymap.of(mode), &format!("{} keys", mode.name()), &[], app.looks.ascii, area, buf);
     }
 }
 
@@ -153,7 +154,8 @@ fn panelled(app: &App, area: Rect, buf: &mut Buffer) {
         Mode::Drive => KeyMode::Drive,
         _ => KeyMode::Live,
     };
-    keys::bar(app.keymap.of(bar_mode), if bar_mode == KeyMode::Live { &pairs } else { &[] }).render(bar, buf);
+    keys::bar(app.keymap.of(bar_mode), if bar_mode == KeyMode::Live { &pairs } else { &[] }, app.looks.ascii)
+        .render(bar, buf);
     let snap = app.snap.as_deref();
     let geo = maze::geometry(app, snap, Block::bordered().inner(maze_area));
     let k = geo.k;
@@ -172,7 +174,7 @@ fn panelled(app: &App, area: Rect, buf: &mut Buffer) {
         (Shown::Traces, Some(Shown::Traces)) => format!("{name} · traces e(s,a), not Q"),
         (Shown::Traces, _) => format!("{name} · traces need Q(λ) or SARSA(λ)"),
     };
-    title(&name).render(maze_area, buf);
+    title(&ascii::spell_if(app.looks.ascii, &name)).render(maze_area, buf);
     let heat = maze::render_in(app, snap, geo, buf);
     let legend = |area: Rect, buf: &mut Buffer| legend(app, heat.as_ref(), area, buf);
     match &app.run.lesson {
@@ -183,7 +185,7 @@ fn panelled(app: &App, area: Rect, buf: &mut Buffer) {
             let rows = scale.len() as u16;
             let [at, note] =
                 Layout::vertical([Constraint::Length(rows), Constraint::Min(0)]).areas(legend_area.union(below));
-            Paragraph::new(scale).render(at, buf);
+            Paragraph::new(ascii::text(app.looks.ascii, scale)).render(at, buf);
             lesson_panel(app, title, note, buf);
         }
         Some((title, _)) => lesson_panel(app, title, legend_area, buf),
@@ -199,7 +201,7 @@ fn panelled(app: &App, area: Rect, buf: &mut Buffer) {
 /// question before a reset.
 fn overlays(app: &App, area: Rect, buf: &mut Buffer) {
     match &app.mode {
-        Mode::Picker(p) => picker(p, app.keymap.of(KeyMode::Picker), area, buf),
+        Mode::Picker(p) => picker(p, app.keymap.of(KeyMode::Picker), app.looks.ascii, area, buf),
         Mode::ReplayPrompt(input) => {
             let text = &input.text;
             let (first, last) = app.snap.as_ref().map_or((1, 0), |s| (s.replay_from, s.episodes));
@@ -208,16 +210,17 @@ fn overlays(app: &App, area: Rect, buf: &mut Buffer) {
             let lines = vec![Line::raw(format!("episode: {text}▏")), Line::raw(format!("{first} to {last}; {hint}"))];
             let r = popup(area, 44, 4);
             Clear.render(r, buf);
-            Paragraph::new(lines).block(title("Replay")).render(r, buf);
+            Paragraph::new(ascii::text(app.looks.ascii, lines)).block(title("Replay")).render(r, buf);
         }
-        Mode::Sweep(v) => super::sweep_view::render(v, app.keymap.of(KeyMode::Sweep), app.looks.color, area, buf),
+        Mode::Sweep(v) => super::sweep_view::render(v, app.keymap.of(KeyMode::Sweep), app.looks, area, buf),
         Mode::Confirm(c) => {
             let hint = keys::hint(
                 app.keymap.of(KeyMode::Confirm),
                 &[(Action::Yes, "goes ahead"), (Action::No, "keeps the run")],
             );
-            let w = (c.question.chars().count().max(hint.chars().count()) as u16 + 4).min(area.width.saturating_sub(4));
-            let text = vec![Line::raw(c.question.clone()), Line::raw(""), Line::raw(hint)];
+            let question = ascii::spell_if(app.looks.ascii, &c.question);
+            let w = (question.chars().count().max(hint.chars().count()) as u16 + 4).min(area.width.saturating_sub(4));
+            let text = vec![Line::raw(question), Line::raw(""), Line::raw(hint)];
             let r = popup(area, w.max(30), 6);
             Clear.render(r, buf);
             Paragraph::new(text).wrap(Wrap { trim: true }).block(title("Start afresh?")).render(r, buf);
@@ -260,7 +263,7 @@ fn wrapped_lines(text: &str, width: u16) -> u16 {
 fn lesson_panel(app: &App, title_text: &str, area: Rect, buf: &mut Buffer) {
     // the title on the frame, so that every inner line is the note's, wrapped at words; a note
     // longer than the panel scrolls with its key, and the frame says so
-    let note = app.snap.as_ref().and_then(|s| s.note.clone()).unwrap_or_default();
+    let note = ascii::spell_if(app.looks.ascii, app.snap.as_ref().and_then(|s| s.note.as_deref()).unwrap_or_default());
     let inner = Block::bordered().inner(area);
     let lines = wrapped_lines(&note, inner.width);
     let last_top = lines.saturating_sub(inner.height);
@@ -288,7 +291,7 @@ fn notes_line(app: &App) -> String {
     }
 }
 
-fn picker(p: &super::app::Picker, keys: &super::keymap::ModeKeys, area: Rect, buf: &mut Buffer) {
+fn picker(p: &super::app::Picker, keys: &super::keymap::ModeKeys, ascii: bool, area: Rect, buf: &mut Buffer) {
     let h = (p.items.len() as u16 + 2).min(area.height.saturating_sub(2)).max(3);
     let r = popup(area, 50, h);
     let rows = usize::from(r.height.saturating_sub(2));
@@ -308,7 +311,7 @@ fn picker(p: &super::app::Picker, keys: &super::keymap::ModeKeys, area: Rect, bu
     Clear.render(r, buf);
     let moves = format!("{}{} move", keys.main_keys(Action::CursorUp), keys.main_keys(Action::CursorDown));
     let hint = keys::hint(keys, &[(Action::Choose, "opens"), (Action::Close, "closes")]);
-    Paragraph::new(lines).block(title(&format!("Open a maze ({moves}, {hint})"))).render(r, buf);
+    Paragraph::new(ascii::text(ascii, lines)).block(title(&format!("Open a maze ({moves}, {hint})"))).render(r, buf);
 }
 
 fn header(app: &App, area: Rect, buf: &mut Buffer) {
@@ -340,8 +343,7 @@ fn header(app: &App, area: Rect, buf: &mut Buffer) {
     if let Some(m) = &app.message {
         spans = vec![Span::styled(format!(" {m}"), Style::default().fg(Color::LightRed).add_modifier(Modifier::BOLD))];
     }
-    let line = Line::from(spans);
-    line.render(area, buf);
+    ascii::line(app.looks.ascii, Line::from(spans)).render(area, buf);
 }
 
 /// Both worlds, when the robot learns in one and operates in another.
@@ -379,7 +381,7 @@ fn legend(app: &App, heat: Option<&heat::Heat>, area: Rect, buf: &mut Buffer) {
         })
         .collect();
     lines.extend(heat_legend(app, heat, area.width));
-    Paragraph::new(lines).render(area, buf);
+    Paragraph::new(ascii::text(app.looks.ascii, lines)).render(area, buf);
 }
 
 /// The heatmap's line of the legend: its scale, and a colour bar (or shading) with the values

@@ -194,9 +194,10 @@ impl App {
         let screen = ratatui::layout::Rect::new(0, 0, self.screen.width, self.screen.height);
         let area = crate::tui::view::maze_area(self, screen);
         let (w, h) = crate::tui::view::maze::geometry(self, self.snap.as_deref(), area).smallest_cell();
-        let needed = self.snap.as_ref().map_or(four::MIN.0, |s| {
-            s.values.iter().map(four::width_needed).max().unwrap_or(four::MIN.0)
-        });
+        let needed = self
+            .snap
+            .as_ref()
+            .map_or(four::MIN.0, |s| s.values.iter().map(four::width_needed).max().unwrap_or(four::MIN.0));
         let alone = if self.snap.is_some() { "" } else { " (before the first values)" };
         if w >= needed && h >= four::MIN.1 {
             return String::from("four values per cell: up, down, left and right around the best move's arrow");

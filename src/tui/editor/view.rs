@@ -95,14 +95,14 @@ pub fn render(ed: &Editor, keymap: &Keymap, looks: Looks, area: Rect, buf: &mut 
     status(ed, looks, a.status, buf);
     match &ed.message {
         Some(m) => Line::styled(format!(" {m}"), bold).render(a.bar, buf),
-        None => keys::bar(keymap.of(KeyMode::Editor), &[]).render(a.bar, buf),
+        None => keys::bar(keymap.of(KeyMode::Editor), &[], looks.ascii).render(a.bar, buf),
     }
     if let Some(p) = &ed.prompt {
         prompt(p, ed.fresh_input, keymap, area, buf);
     }
     if ed.help {
         let mouse = [("mouse", "left: walls, right: erase")];
-        keys::help(keymap.of(KeyMode::Editor), "editor keys", &mouse, area, buf);
+        keys::help(keymap.of(KeyMode::Editor), "editor keys", &mouse, looks.ascii, area, buf);
     }
 }
 

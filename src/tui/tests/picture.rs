@@ -107,7 +107,10 @@ fn four_values_per_cell_read_back_from_the_screen() {
             let row = s.values[app.maze.index(p)];
             // left, the glyph or arrow at the centre (blank before a cell's first value), right
             let (left, right) = (&middle[0], &middle[middle.len() - 1]);
-            assert!(up.len() == 1 && down.len() == 1 && (2..=3).contains(&middle.len()), "{p:?}: {up:?} {middle:?} {down:?}");
+            assert!(
+                up.len() == 1 && down.len() == 1 && (2..=3).contains(&middle.len()),
+                "{p:?}: {up:?} {middle:?} {down:?}"
+            );
             let shown = [&up[0], &down[0], left, right].map(|t| parse_value(t));
             let d = shown[0].1;
             assert!(shown.iter().all(|x| x.1 == d), "{p:?}: one rounding for all four: {shown:?}");
@@ -159,6 +162,23 @@ fn ascii_screens_hold_nothing_but_ascii() {
         a
     };
     let mut modes: Vec<(&str, App)> = vec![("live", base.clone()), ("step", with_step.clone())];
+    // each learner's update, and the operational stage's tick
+    for (name, algorithm) in [("improved step", Algorithm::Improved), ("q-lambda step", Algorithm::QLambda)] {
+        let params = Params { algorithm, ..Params::default() };
+        let mut w = Worker::new(base.maze.clone(), params, 1).expect("world");
+        deliver(&mut w, [vec![TrainerCmd::Episode; 30], vec![TrainerCmd::Step]].concat());
+        let mut a = App::new(base.maze.clone(), params, 1, base.looks);
+        a.receive(Box::new(w.snapshot()));
+        modes.push((name, a));
+    }
+    let mut operating = base.clone();
+    deliver(
+        &mut w,
+        [vec![TrainerCmd::Stage(crate::live::trainer::Stage::Operational)], vec![TrainerCmd::Step; 5]].concat(),
+    );
+    operating.run.stage = crate::live::trainer::Stage::Operational;
+    operating.receive(Box::new(w.snapshot()));
+    modes.push(("operating", operating));
     let mut help = base.clone();
     help.update(Action::Help);
     modes.push(("help", help));
@@ -188,11 +208,61 @@ fn ascii_screens_hold_nothing_but_ascii() {
     modes.push(("editor help", editor));
     for (name, app) in &modes {
         for (w, h) in SIZES {
-            let shown = text(screen(app, w, h).backend().buffer());
+            let t = screen(app, w, h);
+            let shown = text(t.backend().buffer());
             let odd: String = shown.chars().filter(|c| !c.is_ascii()).collect();
             assert!(odd.is_empty(), "{name} at {w}x{h}: {odd:?}\n{shown}");
+            if !name.starts_with("editor") && *name != "compare" {
+                let maze = crate::tui::view::maze_area(app, Rect::new(0, 0, w, h));
+                let words = text_outside(t.backend().buffer(), maze);
+                // as many lone < and > as the same screen in Unicode has (comparisons), no more
+                let mut unicode = app.clone();
+                unicode.looks.ascii = false;
+                let literal = text_outside(screen(&unicode, w, h).backend().buffer(), maze);
+                let lone = |t: &str| (lone_angles(t), t.matches(['<', '>']).count());
+                assert!(lone(&words).0 <= lone(&literal).1, "{name} at {w}x{h}: < or > for an arrow or ≥:\n{words}");
+                assert!(!words.contains("(?)"), "{name} at {w}x{h}: a glyph without a stand-in\n{words}");
+            }
         }
     }
+}
+
+/// The screen's text outside `maze` (its cells blanked), a line a row.
+fn text_outside(buf: &Buffer, maze: Rect) -> String {
+    let area = buf.area;
+    (0..area.height)
+        .map(|y| {
+            (0..area.width)
+                .map(|x| {
+                    let inside = maze.contains(ratatui::layout::Position::new(x, y));
+                    if inside { " ".to_owned() } else { buf[(x, y)].symbol().to_owned() }
+                })
+                .collect::<String>()
+        })
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+/// How many `<` and `>` in `shown` are not parts of `<-`, `->`, `<=`, `>=` (or `<->`), nor cut
+/// by a popup's frame.
+fn lone_angles(shown: &str) -> usize {
+    shown
+        .lines()
+        .map(|line| {
+            let c: Vec<char> = line.chars().collect();
+            (0..c.len())
+                .filter(|&i| {
+                    let (prev, next) = (i.checked_sub(1).map(|j| c[j]), c.get(i + 1).copied());
+                    // beside a frame's line, an arrow may be half covered by a popup
+                    match c[i] {
+                        '<' => !matches!(next, Some('-' | '=' | '|' | '+')),
+                        '>' => !matches!(prev, Some('-' | '|' | '+')) && next != Some('='),
+                        _ => false,
+                    }
+                })
+                .count()
+        })
+        .sum()
 }
 
 /// The screens a teacher shows, at three sizes.

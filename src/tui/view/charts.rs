@@ -15,29 +15,34 @@ use crate::tui::curves::{self, Mark, Rate, Window, XScale};
 use crate::tui::keymap::Action;
 use crate::tui::view::panels::grouped;
 
-/// What the panel above the charts shows: lines of text with their title (the operational
-/// stage's tick, value iteration's backup), or the last update.
-enum Panel<'a> {
-    Text(Vec<String>, String),
-    Step(&'a crate::live::step::StepView),
+/// What the panel above the charts shows: its lines (spelled out with `--ascii`, so that they
+/// are measured as drawn) and its title, or `None` for the last update's panel, whose title
+/// names the keys that step in the words that fit.
+struct Panel {
+    lines: Vec<ratatui::text::Line<'static>>,
+    title: Option<String>,
 }
 
 /// The panel there is to show, worked out once a frame: the operational stage's tick, else
 /// value iteration's backup at the cursor with `Q*` shown, else the last update.
-fn panel(app: &App) -> Option<Panel<'_>> {
-    if let Some(lines) = operating_lines(app) {
+fn panel(app: &App) -> Option<Panel> {
+    let text = |lines: Vec<String>, title: String| Panel { lines: step::text_lines(&lines), title: Some(title) };
+    let shown = if let Some(lines) = operating_lines(app) {
         let keys = app.keymap.of(crate::tui::keymap::KeyMode::Live);
         let title = super::keys::hint(keys, &[(Action::Step, "next tick"), (Action::Episode, "whole run")]);
-        return Some(Panel::Text(lines, format!("Operating · {}", title.replace(", ", " · "))));
-    }
-    if let Some(lines) = bellman_lines(app) {
-        return Some(Panel::Text(lines, "Value iteration at the cursor (arrows move it)".to_owned()));
-    }
-    app.snap.as_ref().and_then(|s| s.step.as_ref()).map(Panel::Step)
+        text(lines, format!("Operating · {}", title.replace(", ", " · ")))
+    } else if let Some(lines) = bellman_lines(app) {
+        text(lines, "Value iteration at the cursor (arrows move it)".to_owned())
+    } else {
+        let st = app.snap.as_ref().and_then(|s| s.step.as_ref())?;
+        Panel { lines: step::lines(st), title: None }
+    };
+    let ascii = app.looks.ascii;
+    Some(Panel { lines: shown.lines.into_iter().map(|l| super::ascii::line(ascii, l)).collect(), ..shown })
 }
 
 /// The panel's area (when there is one) and the charts' area, in `area`.
-fn step_and_charts(panel: Option<&Panel<'_>>, area: Rect) -> (Option<Rect>, Rect) {
+fn step_and_charts(panel: Option<&Panel>, area: Rect) -> (Option<Rect>, Rect) {
     let Some(h) = panel.map(|p| height_of(p, area.width, area.height)) else { return (None, area) };
     // the panel whole; the charts below it when a chart (4 rows at least) still fits, else the
     // panel takes their room too
@@ -67,11 +72,8 @@ fn step_keys(app: &App, short: bool) -> String {
 }
 
 /// Rows the panel wants in `width` columns, at most `max`.
-fn height_of(panel: &Panel<'_>, width: u16, max: u16) -> u16 {
-    match panel {
-        Panel::Text(lines, _) => step::text_height(lines, width, max),
-        Panel::Step(st) => step::height(st, width, max),
-    }
+fn height_of(panel: &Panel, width: u16, max: u16) -> u16 {
+    step::height(&panel.lines, width, max)
 }
 
 /// Rows the step's or the tick's panel above the charts wants in `width` columns, at most
@@ -122,20 +124,19 @@ fn operating_lines(app: &App) -> Option<Vec<String>> {
 pub(super) fn chart_panel(app: &App, area: Rect, buf: &mut Buffer) {
     let shown = panel(app);
     let (at, area) = step_and_charts(shown.as_ref(), area);
-    match (at, &shown) {
-        (Some(at), Some(Panel::Text(lines, title))) => step::render_text(lines, title, at, buf),
-        (Some(at), Some(Panel::Step(st))) => {
-            // the keys that step, from the keymap in force (the replay's when replaying)
-            // the keys that step, in words that fit the frame (" Step (…) " and its corners)
+    if let (Some(at), Some(Panel { lines, title })) = (at, shown) {
+        let title = title.unwrap_or_else(|| {
+            // the keys that step, from the keymap in force (the replay's when replaying), in
+            // words that fit the frame (" Step (…) " and its corners)
             let room = usize::from(at.width.saturating_sub(10));
-            let title = [false, true]
+            let keys = [false, true]
                 .map(|short| step_keys(app, short).replace(", ", " · "))
                 .into_iter()
                 .find(|t| t.chars().count() <= room)
                 .unwrap_or_else(|| step_keys(app, true).replace(", ", " · "));
-            step::render(st, &title, at, buf);
-        }
-        _ => {}
+            format!("Step ({keys})")
+        });
+        step::render(lines, &title, at, buf);
     }
     type Curve = (&'static str, fn(&crate::live::trainer::EpisodePoint) -> f64);
     let curves: [Curve; 3] = [

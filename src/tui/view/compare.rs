@@ -77,7 +77,7 @@ pub fn render(app: &App, c: &Compare, area: Rect, buf: &mut Buffer) {
                 ]
             }
         };
-        Paragraph::new(lines).render(below[i], buf);
+        Paragraph::new(crate::tui::view::ascii::text(app.looks.ascii, lines)).render(below[i], buf);
     }
     let runs: Vec<(&Snapshot, Color)> =
         snaps.iter().enumerate().filter_map(|(i, s)| s.map(|s| (s, COLOURS[i]))).collect();
@@ -96,14 +96,17 @@ pub fn render(app: &App, c: &Compare, area: Rect, buf: &mut Buffer) {
         .as_ref()
         .and_then(|s| s.reports.as_ref())
         .map_or_else(|| vec![Line::raw("training both to the end, headless…")], |r| summary_lines(r, &c.params));
+    let text = crate::tui::view::ascii::text(app.looks.ascii, text);
     Paragraph::new(text).block(Block::bordered().title(" Who converged first ")).render(summary, buf);
     if let Some(note) = note {
         let title = app.run.lesson.as_ref().map_or("Lesson", |l| l.0.as_str());
-        Paragraph::new(vec![Line::styled(format!(" {title}"), bold), Line::raw(format!(" {note}"))])
+        let note = vec![Line::styled(format!(" {title}"), bold), Line::raw(format!(" {note}"))];
+        Paragraph::new(crate::tui::view::ascii::text(app.looks.ascii, note))
             .wrap(ratatui::widgets::Wrap { trim: false })
             .render(lesson, buf);
     }
-    crate::tui::view::keys::bar(app.keymap.of(crate::tui::keymap::KeyMode::Compare), &[]).render(bar, buf);
+    crate::tui::view::keys::bar(app.keymap.of(crate::tui::keymap::KeyMode::Compare), &[], app.looks.ascii)
+        .render(bar, buf);
 }
 
 /// The summary: for each measure, the side that converged first and both figures.

@@ -12,7 +12,7 @@ use crate::tui::keymap::{Action, ModeKeys};
 /// The key bar's spans: each key (reversed) with its short name; `extra` pairs of actions
 /// (down, up) follow with their names (`a/A α`).
 #[must_use]
-pub fn bar(keys: &ModeKeys, pairs: &[(Action, Action, &str)]) -> Line<'static> {
+pub fn bar(keys: &ModeKeys, pairs: &[(Action, Action, &str)], ascii: bool) -> Line<'static> {
     let mut spans = Vec::new();
     for (label, name) in keys.bar() {
         spans.push(Span::raw(" "));
@@ -25,7 +25,7 @@ pub fn bar(keys: &ModeKeys, pairs: &[(Action, Action, &str)]) -> Line<'static> {
             spans.push(Span::raw(format!(" {d}/{u} {name}")));
         }
     }
-    Line::from(spans)
+    super::ascii::line(ascii, Line::from(spans))
 }
 
 /// A hint: each action's keys and what it does here, as `Enter replays, Esc cancels`.
@@ -41,9 +41,10 @@ pub fn hint(keys: &ModeKeys, what: &[(Action, &str)]) -> String {
 
 /// The help overlay: every key of the mode with what it does (two columns when one does not
 /// fit), and `extra` lines after them (the mouse).
-pub fn help(keys: &ModeKeys, title: &str, extra: &[(&str, &str)], area: Rect, buf: &mut Buffer) {
-    let mut entries: Vec<(String, String)> = keys.help_lines().map(|(k, h)| (k, h.to_owned())).collect();
-    entries.extend(extra.iter().map(|&(k, h)| (k.to_owned(), h.to_owned())));
+pub fn help(keys: &ModeKeys, title: &str, extra: &[(&str, &str)], ascii: bool, area: Rect, buf: &mut Buffer) {
+    let spell = |t: &str| if ascii { super::ascii::spell(t).into_owned() } else { t.to_owned() };
+    let mut entries: Vec<(String, String)> = keys.help_lines().map(|(k, h)| (spell(&k), spell(h))).collect();
+    entries.extend(extra.iter().map(|&(k, h)| (spell(k), spell(h))));
     let key_w = entries.iter().map(|(k, _)| k.chars().count()).max().unwrap_or(0).min(12);
     let help_w = entries.iter().map(|(_, h)| h.chars().count()).max().unwrap_or(0);
     // as many columns as the height needs; each cell cut to the width there is

@@ -97,17 +97,7 @@ pub(super) fn parameters(app: &App, area: Rect, buf: &mut Buffer) {
     let slip = if app.maze.slip > 0.0 { format!("   slip {:.1}", app.maze.slip) } else { String::new() };
     let lines = vec![
         Line::from(format!("algorithm {}{parts}", p.algorithm)),
-        Line::from(if app.looks.ascii {
-            format!(
-                "alpha {:.2}   gamma {:.2}{}   {}{slip}",
-                p.alpha,
-                p.gamma,
-                gamma_used(p).replace('γ', "gamma"),
-                epsilon_line(app).replace('ε', "epsilon")
-            )
-        } else {
-            format!("α {:.2}   γ {:.2}{}   {}{slip}", p.alpha, p.gamma, gamma_used(p), epsilon_line(app))
-        }),
+        Line::from(format!("α {:.2}   γ {:.2}{}   {}{slip}", p.alpha, p.gamma, gamma_used(p), epsilon_line(app))),
         // the living reward (CS188's name for the step's), and the reading it belongs to
         Line::from(format!(
             "seed {}  step {} ({})  {states}",
@@ -118,7 +108,7 @@ pub(super) fn parameters(app: &App, area: Rect, buf: &mut Buffer) {
         Line::from(cursor_line(app)),
         Line::from(visits_line(app)),
     ];
-    Paragraph::new(lines).block(title("Parameters")).render(area, buf);
+    Paragraph::new(super::ascii::text(app.looks.ascii, lines)).block(title("Parameters")).render(area, buf);
 }
 
 fn cursor_line(app: &App) -> String {
@@ -234,7 +224,7 @@ pub(super) fn progress(app: &App, area: Rect, buf: &mut Buffer) {
             lines
         }
     };
-    let p = Paragraph::new(lines).block(title("Progress"));
+    let p = Paragraph::new(super::ascii::text(app.looks.ascii, lines)).block(title("Progress"));
     // the operational stage's lines of last runs are long and the panel has room below them
     let operating = app.snap.as_ref().is_some_and(|s| s.operation.is_some());
     if operating { p.wrap(Wrap { trim: false }) } else { p }.render(area, buf);

@@ -35,7 +35,7 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
         rate_label(app.speed_per_sec())
     );
     let status = app.message.as_ref().map_or(status, |m| format!(" {m}"));
-    Line::styled(status, bold).render(Rect { height: 1, ..area }, buf);
+    super::ascii::line(app.looks.ascii, Line::styled(status, bold)).render(Rect { height: 1, ..area }, buf);
     super::maze::render(app, app.snap.as_deref(), maze_area(area), buf);
     let foot = match app.snap.as_ref().and_then(|s| s.step.as_ref()) {
         Some(step) => format!(" {}", step.equation()),
@@ -54,5 +54,6 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
             )
         }
     };
-    Line::styled(foot, bold).render(Rect { y: area.bottom() - 1, height: 1, ..area }, buf);
+    let foot = super::ascii::line(app.looks.ascii, Line::styled(foot, bold));
+    foot.render(Rect { y: area.bottom() - 1, height: 1, ..area }, buf);
 }

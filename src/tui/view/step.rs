@@ -9,43 +9,38 @@ use ratatui::widgets::{Block, Paragraph, Widget, Wrap};
 
 use crate::live::step::{StepView, arrow, num};
 
-/// Rows the panel wants for `step` in `width` columns (borders included, its long lines
-/// wrapped), at most `max`.
+/// Rows a panel of `lines` wants in `width` columns (borders included, long lines wrapped), at
+/// most `max`.
 #[must_use]
-pub fn height(step: &StepView, width: u16, max: u16) -> u16 {
+pub fn height(lines: &[Line<'_>], width: u16, max: u16) -> u16 {
     let inner = usize::from(width.saturating_sub(2)).max(1);
-    let rows = |text: &str| text.chars().count().div_ceil(inner).max(1);
-    let main = rows(&step.equation()) + rows(&step.why()) + rows(&reward_line(step)) + rows(&step.next_line()) + 1;
-    let heading = usize::from(step.queue.is_some() || !step.replayed.is_empty());
-    let replayed = step.replayed.len().min(6) + heading;
-    ((main + replayed + usize::from(step.ended.is_some()) + 2) as u16).min(max)
-}
-
-/// Rows a panel of plain `lines` wants in `width` columns (borders included, long lines
-/// wrapped), at most `max`.
-#[must_use]
-pub fn text_height(lines: &[String], width: u16, max: u16) -> u16 {
-    let inner = usize::from(width.saturating_sub(2)).max(1);
-    let rows: usize = lines.iter().map(|l| l.chars().count().div_ceil(inner).max(1)).sum();
+    let rows: usize = lines.iter().map(|l| l.width().div_ceil(inner).max(1)).sum();
     ((rows + 2) as u16).min(max)
 }
 
-/// Draws a panel of plain `lines`, the first bold, wrapped.
-pub fn render_text(lines: &[String], title: &str, area: Rect, buf: &mut Buffer) {
+/// A panel of plain `lines`, the first bold.
+#[must_use]
+pub fn text_lines(lines: &[String]) -> Vec<Line<'static>> {
     let bold = Style::default().add_modifier(Modifier::BOLD);
-    let text: Vec<Line> = lines
+    lines
         .iter()
         .enumerate()
         .map(|(i, l)| if i == 0 { Line::styled(l.clone(), bold) } else { Line::raw(l.clone()) })
-        .collect();
-    Paragraph::new(text)
+        .collect()
+}
+
+/// Draws a panel of `lines` titled `title`, wrapped.
+pub fn render(lines: Vec<Line<'static>>, title: &str, area: Rect, buf: &mut Buffer) {
+    Paragraph::new(lines)
         .wrap(Wrap { trim: false })
         .block(Block::bordered().title(format!(" {title} ")))
         .render(area, buf);
 }
 
-/// Draws the panel; `title` says which keys step on (from the keymap).
-pub fn render(step: &StepView, title: &str, area: Rect, buf: &mut Buffer) {
+/// The step panel's lines: the move, the update with its result, why the move, the reward's
+/// parts, what comes next, the planning backups and the episode's end.
+#[must_use]
+pub fn lines(step: &StepView) -> Vec<Line<'static>> {
     let bold = Style::default().add_modifier(Modifier::BOLD);
     let target = step.target.map_or_else(String::new, |t| format!(", the target at {t}"));
     let mut lines = vec![
@@ -71,23 +66,18 @@ pub fn render(step: &StepView, title: &str, area: Rect, buf: &mut Buffer) {
             step.replayed.len()
         )));
     }
-    if !step.replayed.is_empty() {
-        for r in step.replayed.iter().take(6) {
-            let d = r.new - r.old;
-            let change = if d == 0.0 {
-                String::from("unchanged")
-            } else {
-                format!("{}{}", if d < 0.0 { "" } else { "+" }, num(d))
-            };
-            let why = r.priority.map_or_else(String::new, |p| format!(", |δ| {}", num(p)));
-            lines.push(Line::raw(format!(
-                "  Q({}, {}) {} → {} ({change}{why})",
-                r.cell,
-                arrow(r.action),
-                num(r.old),
-                num(r.new)
-            )));
-        }
+    for r in step.replayed.iter().take(6) {
+        let d = r.new - r.old;
+        let change =
+            if d == 0.0 { String::from("unchanged") } else { format!("{}{}", if d < 0.0 { "" } else { "+" }, num(d)) };
+        let why = r.priority.map_or_else(String::new, |p| format!(", |δ| {}", num(p)));
+        lines.push(Line::raw(format!(
+            "  Q({}, {}) {} → {} ({change}{why})",
+            r.cell,
+            arrow(r.action),
+            num(r.old),
+            num(r.new)
+        )));
     }
     if let Some(ends) = step.ended {
         let line = if ends {
@@ -97,10 +87,7 @@ pub fn render(step: &StepView, title: &str, area: Rect, buf: &mut Buffer) {
         };
         lines.push(Line::styled(line, bold));
     }
-    Paragraph::new(lines)
-        .wrap(Wrap { trim: false })
-        .block(Block::bordered().title(format!(" Step ({title}) ")))
-        .render(area, buf);
+    lines
 }
 
 fn reward_line(step: &StepView) -> String {

@@ -9,8 +9,8 @@ use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::style::{Color, Modifier, Style};
 
-use super::four;
 use super::super::heat::{Heat, value_of};
+use super::four;
 use crate::learn::qtable::best_of;
 use crate::live::trainer::Snapshot;
 use crate::maze::{CellKind, Pos};
