@@ -85,6 +85,67 @@ impl Mark {
     }
 }
 
+/// The labels of `marks` at the chart's foot, each with its rate (for its colour), in at most
+/// `room` characters: every mark (`α 0.50→0.55 at 21`) when they fit, else the marks of a rate
+/// together (`α 0.50→0.55→0.60 at 21, 41`), else without the values before (`α→0.60 at 21,
+/// 41`), else each rate's first and last value with its
+/// episodes' range (`α 0.50→0.70 at 21–81 (4)`), else each rate's last value and count
+/// (`α→0.70 ×4`), else the count alone (`α ×4`). A label's
+/// episode is the first run with the new rate, as the CSV's rows and the figure say it.
+#[must_use]
+pub fn mark_labels(marks: &[Mark], room: usize) -> Vec<(String, Rate)> {
+    let at = |m: &Mark| crate::live::grouped(m.episode + 1);
+    let each = || marks.iter().map(|m| (format!("{} at {}", m.label(), at(m)), m.rate)).collect::<Vec<_>>();
+    let rates: Vec<(Rate, Vec<&Mark>)> = [Rate::Alpha, Rate::Gamma, Rate::Epsilon]
+        .into_iter()
+        .map(|r| (r, marks.iter().filter(|m| m.rate == r).collect::<Vec<_>>()))
+        .filter(|(_, ms)| !ms.is_empty())
+        .collect();
+    let together = || {
+        rates
+            .iter()
+            .map(|(r, ms)| {
+                let values: Vec<String> =
+                    std::iter::once(ms[0].from).chain(ms.iter().map(|m| m.to)).map(|v| format!("{v:.2}")).collect();
+                let episodes: Vec<String> = ms.iter().map(|m| at(m)).collect();
+                (format!("{} {} at {}", r.symbol(), values.join("→"), episodes.join(", ")), *r)
+            })
+            .collect::<Vec<_>>()
+    };
+    let arrive = || {
+        rates
+            .iter()
+            .map(|(r, ms)| {
+                let episodes: Vec<String> = ms.iter().map(|m| at(m)).collect();
+                (format!("{}→{:.2} at {}", r.symbol(), ms[ms.len() - 1].to, episodes.join(", ")), *r)
+            })
+            .collect::<Vec<_>>()
+    };
+    let ranges = || {
+        rates
+            .iter()
+            .map(|(r, ms)| {
+                let (first, last) = (ms[0], ms[ms.len() - 1]);
+                let span =
+                    if ms.len() == 1 { at(first) } else { format!("{}–{} ({})", at(first), at(last), ms.len()) };
+                (format!("{} {:.2}→{:.2} at {span}", r.symbol(), first.from, last.to), *r)
+            })
+            .collect::<Vec<_>>()
+    };
+    let last = || {
+        rates
+            .iter()
+            .map(|(r, ms)| {
+                let times = if ms.len() > 1 { format!(" ×{}", ms.len()) } else { String::new() };
+                (format!("{}→{:.2}{times}", r.symbol(), ms[ms.len() - 1].to), *r)
+            })
+            .collect::<Vec<_>>()
+    };
+    let counts = || rates.iter().map(|(r, ms)| (format!("{} ×{}", r.symbol(), ms.len()), *r)).collect::<Vec<_>>();
+    let width = |ls: &[(String, Rate)]| ls.iter().map(|(t, _)| t.chars().count() + 1).sum::<usize>();
+    [each(), together(), arrive(), ranges(), last()].into_iter().find(|ls| width(ls) <= room).unwrap_or_else(counts)
+}
+
 /// Every change of a rate in the run, from its start and its log of changes.
 #[must_use]
 pub fn marks(s: &Snapshot) -> Vec<Mark> {
@@ -190,6 +251,36 @@ mod tests {
     use crate::learn::Params;
     use crate::live::trainer::{TrainerCmd, Worker};
     use crate::maze::presets;
+
+    #[test]
+    fn every_change_is_labelled_in_the_room_there_is() {
+        let m = |episode, rate, from, to| Mark { episode, rate, from, to };
+        let marks = [
+            m(20, Rate::Alpha, 0.5, 0.55),
+            m(30, Rate::Gamma, 0.99, 0.94),
+            m(40, Rate::Alpha, 0.55, 0.6),
+            m(80, Rate::Alpha, 0.6, 0.65),
+        ];
+        let text = |room| mark_labels(&marks, room).into_iter().map(|l| l.0).collect::<Vec<_>>().join(" ");
+        assert_eq!(text(200), "α 0.50→0.55 at 21 γ 0.99→0.94 at 31 α 0.55→0.60 at 41 α 0.60→0.65 at 81");
+        assert_eq!(text(60), "α 0.50→0.55→0.60→0.65 at 21, 41, 81 γ 0.99→0.94 at 31");
+        assert_eq!(text(50), "α→0.65 at 21, 41, 81 γ→0.94 at 31");
+        assert_eq!(text(30), "α→0.65 ×3 γ→0.94");
+        assert_eq!(text(20), "α→0.65 ×3 γ→0.94");
+        assert_eq!(text(12), "α ×3 γ ×1");
+        // many changes of one rate: its range
+        let many: Vec<Mark> =
+            (0..12).map(|k| m(10 * k, Rate::Alpha, 0.5 + 0.01 * k as f64, 0.51 + 0.01 * k as f64)).collect();
+        assert_eq!(mark_labels(&many, 40)[0].0, "α 0.50→0.62 at 1–111 (12)");
+        // each rate's changes in one label, every change counted, at every size
+        for room in [10, 20, 40, 54, 80, 120] {
+            let labels = mark_labels(&marks, room);
+            assert!(
+                labels.len() >= 2 && [Rate::Alpha, Rate::Gamma].iter().all(|r| labels.iter().any(|l| l.1 == *r)),
+                "{room}"
+            );
+        }
+    }
 
     fn run(episodes: u64, change_at: u64) -> Snapshot {
         let maze = presets::builtin("close").expect("built in").expect("valid");

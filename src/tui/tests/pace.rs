@@ -182,7 +182,8 @@ fn curves_stay_readable_after_a_long_run_in_each_window() {
     assert!(figure.contains("α 0.50 → 0.30 at 5201"), "the figure's label");
     let t = screen(&app, 120, 40);
     let shown = bottom(&t);
-    assert!(shown.contains("γ 0.99→0.90 at 5 601") && shown.contains("ε 0.10→0.20 at 5 601"), "{shown}");
+    // every change labelled in the room of 120 x 40: each rate's new value and episode
+    assert!(shown.contains("α→0.30 at 5 201 γ→0.90 at 5 601 ε→0.20 at 5 601"), "{shown}");
     assert!(shown.contains("6 000"), "the last episode, an integer with its thousands apart");
     snap!("../../../snapshots", "curves_all_close_ep6000_120x40", t);
     // the marks differ in colour

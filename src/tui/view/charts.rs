@@ -268,22 +268,12 @@ pub fn plot_of(
         );
     }
     if !marks.is_empty() {
-        // the last changes that fit, labelled, at the chart's foot in their colours
+        // every change labelled at the chart's foot in its colour, together where they are many
         let room = usize::from(area.width.saturating_sub(4));
-        let mut labels: Vec<(String, Color)> = Vec::new();
-        let mut used = 0;
-        for m in marks.iter().rev() {
-            // the first episode run with the new rate, as the CSV's rows and the figure say it
-            let text = format!("{} at {}", m.label(), grouped(m.episode + 1));
-            if used + text.chars().count() + 1 > room {
-                break;
-            }
-            used += text.chars().count() + 1;
-            labels.push((text, mark_look(m.rate, app.looks.color).0));
-        }
         let mut spans = vec![Span::raw(" ")];
-        for (text, colour) in labels.into_iter().rev() {
-            spans.push(Span::styled(text, Style::default().fg(colour)));
+        for (text, rate) in curves::mark_labels(&marks, room) {
+            let text = super::ascii::spell_if(app.looks.ascii, &text);
+            spans.push(Span::styled(text, Style::default().fg(mark_look(rate, app.looks.color).0)));
             spans.push(Span::raw(" "));
         }
         block = block.title_bottom(ratatui::text::Line::from(spans));
