@@ -1,8 +1,10 @@
 //! The live screen's costs. `cargo bench --bench screen`.
 //!
 //! Drawing one full frame into ratatui's `TestBackend`: `open` and a 512 × 512 maze at 120 × 40
-//! and 200 × 60, with four values per cell, zoomed out. Turbo with the screen open against
-//! headless `train` is `cargo bench --bench ladder`.
+//! and 200 × 60, with four values per cell, zoomed out. Recording an episode (`qmaze replay`,
+//! `w`): `open`'s first episode, 1 702 steps, at the default 100 × 30, as `.cast` and as an
+//! animated SVG (the sizes printed). Turbo with the screen open against headless `train` is
+//! `cargo bench --bench ladder`.
 //!
 //! The terminal app is reached through the library (`qmaze::tui`, the default feature).
 
@@ -52,9 +54,31 @@ fn frames(c: &mut Criterion) {
     g.finish();
 }
 
+/// `open`'s first episode recorded: the frames drawn and written as asciicast, or as SVG.
+fn recordings(c: &mut Criterion) {
+    use qmaze::tui::recording::{animated_svg, cast, frames};
+    let maze = presets::builtin("open").expect("built in").expect("valid");
+    let shots = frames(&maze, Params::default(), 1, 1, (100, 30)).expect("frames");
+    let (n, cast_len, svg_len) = (shots.len(), cast(&shots, 8.0, "open").len(), animated_svg(&shots, 8.0).len());
+    eprintln!(
+        "recording open, episode 1: {n} frames; .cast {cast_len} bytes ({} a frame); .svg {svg_len} bytes ({} a frame)",
+        cast_len / n,
+        svg_len / n
+    );
+    let mut g = c.benchmark_group("recording");
+    g.sample_size(10);
+    g.bench_function("open_ep1_cast", |b| {
+        b.iter(|| cast(&frames(&maze, Params::default(), 1, 1, (100, 30)).expect("frames"), 8.0, "open").len());
+    });
+    g.bench_function("open_ep1_svg", |b| {
+        b.iter(|| animated_svg(&frames(&maze, Params::default(), 1, 1, (100, 30)).expect("frames"), 8.0).len());
+    });
+    g.finish();
+}
+
 criterion_group! {
     name = benches;
     config = Criterion::default().warm_up_time(Duration::from_millis(500)).measurement_time(Duration::from_secs(2));
-    targets = frames
+    targets = frames, recordings
 }
 criterion_main!(benches);

@@ -92,7 +92,7 @@ pub fn run(args: &ReplayArgs) -> anyhow::Result<ExitCode> {
             let text = if kind == "cast" {
                 rec::cast_frame(k, args.fps, prev.as_ref(), frame)
             } else {
-                rec::svg_frame(k, n, args.fps, frame)
+                rec::svg_frame(k, n, args.fps, prev.as_ref(), frame)
             };
             prev = Some(frame.clone());
             f.write_all(text.as_bytes())

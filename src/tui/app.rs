@@ -129,6 +129,9 @@ pub struct View {
     pub curve_window: super::curves::Window,
     /// The curves' episodes on a log scale.
     pub log_x: bool,
+    /// The screen is drawn as a frame of a recording: the replay's header says so where it
+    /// says paused or running and the pace.
+    pub recorded: bool,
 }
 
 /// The run's files.
@@ -213,6 +216,7 @@ impl App {
                 flash: 0,
                 curve_window: super::curves::Window::All,
                 log_x: false,
+                recorded: false,
             },
             files: Files::default(),
             followed: Followed::default(),

@@ -91,6 +91,7 @@ pub fn each_frame(
     app.screen = ratatui::layout::Size::new(size.0, size.1);
     app.mode = Mode::Replay;
     app.run.paused = true;
+    app.view.recorded = true;
     let area = Rect::new(0, 0, size.0, size.1);
     let mut made = 0;
     loop {
@@ -235,7 +236,7 @@ pub fn animated_svg(frames: &[Buffer], fps: f64) -> String {
     let n = frames.len();
     let mut out = String::new();
     for (k, f) in frames.iter().enumerate() {
-        out.push_str(&svg_frame(k, n, fps, f));
+        out.push_str(&svg_frame(k, n, fps, k.checked_sub(1).map(|p| &frames[p]), f));
     }
     out.push_str(SVG_END);
     out
@@ -244,17 +245,21 @@ pub fn animated_svg(frames: &[Buffer], fps: f64) -> String {
 /// What ends an animated SVG, after its last frame.
 pub const SVG_END: &str = "</svg>\n";
 
-/// Frame `k` of `n` of an animated SVG at `fps` frames a second, looping: the SVG's head first
-/// (before frame 0), then the frame, shown from its step's time to the next one's and hidden
-/// the rest of the loop. [`SVG_END`] follows the last.
+/// Frame `k` of `n` of an animated SVG at `fps` frames a second, looping, after `prev`: the
+/// SVG's head first (before frame 0), then the frame as a group shown from its step's time. A
+/// whole frame every [`FULL_FRAME_EVERY`] (or without `prev`) is shown until the next whole
+/// one; the frames between carry only the cells that changed since the frame before and stay
+/// shown, each over the last, until then too: the static parts are drawn once a stretch.
+/// [`SVG_END`] follows the last.
 #[must_use]
-pub fn svg_frame(k: usize, n: usize, fps: f64, frame: &Buffer) -> String {
+pub fn svg_frame(k: usize, n: usize, fps: f64, prev: Option<&Buffer>, frame: &Buffer) -> String {
     let n = n.max(1);
     let dur = n as f64 / fps;
-    let one = super::svg::screen(frame);
-    let (start, end) = (one.find('>').map_or(0, |i| i + 1), one.rfind("</svg>").unwrap_or(one.len()));
-    let mut out = if k == 0 { format!("{}\n", &one[..start]) } else { String::new() };
-    let (from, to) = (k as f64 / n as f64, (k + 1) as f64 / n as f64);
+    let whole = k.is_multiple_of(FULL_FRAME_EVERY) || prev.is_none_or(|p| p.area != frame.area);
+    let body = super::svg::body(frame, if whole { None } else { prev });
+    let mut out = if k == 0 { super::svg::head(frame.area) } else { String::new() };
+    let stretch_end = ((k / FULL_FRAME_EVERY + 1) * FULL_FRAME_EVERY).min(n).max(k + 1);
+    let (from, to) = (k as f64 / n as f64, stretch_end as f64 / n as f64);
     let (values, times) = if k == 0 {
         ("visible;hidden".to_owned(), format!("0;{to:.6}"))
     } else {
@@ -262,9 +267,8 @@ pub fn svg_frame(k: usize, n: usize, fps: f64, frame: &Buffer) -> String {
     };
     let _ = writeln!(
         out,
-        r#"<g class="frame" visibility="{}"><animate attributeName="visibility" values="{values}" keyTimes="{times}" dur="{dur:.3}s" calcMode="discrete" repeatCount="indefinite"/>{}</g>"#,
+        r#"<g class="frame" visibility="{}"><animate attributeName="visibility" values="{values}" keyTimes="{times}" dur="{dur:.3}s" calcMode="discrete" repeatCount="indefinite"/>{body}</g>"#,
         if k == 0 { "visible" } else { "hidden" },
-        &one[start..end]
     );
     out
 }

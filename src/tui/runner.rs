@@ -19,6 +19,10 @@ use super::{Start, handle_event};
 /// Frames per second the screen is drawn at, whatever the training speed.
 const FRAME: Duration = Duration::from_millis(33);
 
+/// While an episode is recorded (`w`), the share of each frame its steps may take (a step a
+/// snapshot, as fast as the trainer answers); input is read in the rest.
+const RECORDING_SHARE: Duration = Duration::from_millis(25);
+
 /// Input events handled between two frames at most.
 const MAX_EVENTS_PER_FRAME: u32 = 1000;
 
@@ -146,6 +150,31 @@ impl Workers {
 }
 
 /// The latest of what a worker published, if anything; `Err` when it has stopped.
+impl Workers {
+    /// While the app records an episode: the trainer's snapshots as they come (each makes the
+    /// next step's frame and asks for the step after), for up to `budget`.
+    fn record_for(&mut self, app: &mut App, budget: Duration) -> Result<bool, WorkerDied> {
+        let until = Instant::now() + budget;
+        let mut came = false;
+        while app.recording.is_some() {
+            let left = until.saturating_duration_since(Instant::now());
+            match self.live.snapshots.recv_timeout(left) {
+                Ok(snap) => {
+                    came = true;
+                    app.receive(snap);
+                    let effects = app.take_effects();
+                    self.perform(app, effects);
+                }
+                Err(RecvTimeoutError::Timeout) => break,
+                Err(RecvTimeoutError::Disconnected) => {
+                    return Err(WorkerDied(format!("the trainer thread stopped ({})", self.live.stopped_because())));
+                }
+            }
+        }
+        Ok(came)
+    }
+}
+
 fn latest<T>(rx: &Receiver<Box<T>>) -> Result<Option<Box<T>>, ()> {
     let mut last = None;
     loop {
@@ -279,6 +308,9 @@ fn event_loop(
             heartbeat = Instant::now();
             ratatui::crossterm::execute!(std::io::stdout(), ratatui::crossterm::cursor::Hide)
                 .map_err(|e| anyhow::anyhow!("the terminal has gone away: {e}"))?;
+        }
+        if app.recording.is_some() {
+            changed |= workers.record_for(app, RECORDING_SHARE.saturating_sub(frame_start.elapsed()))?;
         }
         // wait for input until the next frame is due, then take what is pending (bounded)
         let mut next = input.recv_timeout(FRAME.saturating_sub(frame_start.elapsed()));

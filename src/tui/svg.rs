@@ -115,10 +115,14 @@ pub fn inked(cell: &Cell) -> bool {
 /// cells of one text style with a glyph at both ends (the spaces inside a run belong to it).
 #[must_use]
 pub fn text_runs(buf: &Buffer, y: u16) -> Vec<(u16, u16)> {
-    let area = buf.area;
+    text_runs_in(buf, y, buf.area.left(), buf.area.right())
+}
+
+/// [`text_runs`] in the columns `from..to` of row `y`.
+fn text_runs_in(buf: &Buffer, y: u16, from: u16, to: u16) -> Vec<(u16, u16)> {
     let mut runs = Vec::new();
-    let mut x = area.x;
-    while x < area.right() {
+    let mut x = from;
+    while x < to {
         if !inked(&buf[(x, y)]) {
             x += 1;
             continue;
@@ -126,7 +130,7 @@ pub fn text_runs(buf: &Buffer, y: u16) -> Vec<(u16, u16)> {
         let style = text_style(&buf[(x, y)]);
         let (start, mut end) = (x, x + 1);
         let mut k = x + 1;
-        while k < area.right() && (text_style(&buf[(k, y)]) == style || buf[(k, y)].symbol().is_empty()) {
+        while k < to && (text_style(&buf[(k, y)]) == style || buf[(k, y)].symbol().is_empty()) {
             if inked(&buf[(k, y)]) {
                 end = k + 1;
             }
@@ -138,68 +142,128 @@ pub fn text_runs(buf: &Buffer, y: u16) -> Vec<(u16, u16)> {
     runs
 }
 
+/// The SVG head of a picture of `area`: the element and the terminal's background.
+#[must_use]
+pub fn head(area: ratatui::layout::Rect) -> String {
+    let (w, h) = (f64::from(area.width) * CELL.0, f64::from(area.height) * CELL.1);
+    format!(
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{w}\" height=\"{h}\" viewBox=\"0 0 {w} {h}\" font-family=\"DejaVu Sans Mono, Menlo, Consolas, monospace\" font-size=\"16\">\n<rect width=\"100%\" height=\"100%\" fill=\"{}\"/>\n",
+        hex(DEFAULT.0)
+    )
+}
+
 /// The buffer as an SVG picture.
 #[must_use]
 pub fn screen(buf: &Buffer) -> String {
-    let area = buf.area;
-    let (w, h) = (f64::from(area.width) * CELL.0, f64::from(area.height) * CELL.1);
-    let mut out = String::new();
-    let _ = writeln!(
-        out,
-        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}" font-family="DejaVu Sans Mono, Menlo, Consolas, monospace" font-size="16">"#
-    );
-    let _ = writeln!(out, r#"<rect width="100%" height="100%" fill="{}"/>"#, hex(DEFAULT.0));
-    for y in area.top()..area.bottom() {
-        let top = f64::from(y - area.y) * CELL.1;
-        // the backgrounds, a rectangle per run of one colour other than the terminal's
-        let mut x = area.x;
-        while x < area.right() {
-            let bg = colours(&buf[(x, y)]).0;
-            let mut k = x + 1;
-            while k < area.right() && colours(&buf[(k, y)]).0 == bg {
-                k += 1;
-            }
-            if bg != DEFAULT.0 {
-                let _ = writeln!(
-                    out,
-                    r#"<rect x="{:.1}" y="{top}" width="{:.1}" height="{}" fill="{}"/>"#,
-                    f64::from(x - area.x) * CELL.0,
-                    f64::from(k - x) * CELL.0,
-                    CELL.1,
-                    hex(bg)
-                );
-            }
-            x = k;
-        }
-        for (start, end) in text_runs(buf, y) {
-            let (ink, bold, italic, underline) = text_style(&buf[(start, y)]);
-            let (mut xs, mut text) = (Vec::new(), String::new());
-            for k in start..end {
-                // the glyphs and the spaces between them (so the text reads and copies as it
-                // shows); not a wide character's blank half, nor a solid block (a rectangle)
-                let s = buf[(k, y)].symbol();
-                if s.is_empty() || solid(&buf[(k, y)]) {
-                    continue;
-                }
-                // one position per character: a cell's symbol is one grapheme, mostly one char
-                for c in s.chars() {
-                    xs.push(format!("{:.1}", f64::from(k - area.x) * CELL.0));
-                    text.push(c);
-                }
-            }
-            let mut attrs = format!(r#"x="{}" y="{:.1}" fill="{}""#, xs.join(" "), top + CELL.1 * 0.75, hex(ink));
-            if bold {
-                attrs.push_str(r#" font-weight="bold""#);
-            }
-            if italic {
-                attrs.push_str(r#" font-style="italic""#);
-            }
-            if underline {
-                attrs.push_str(r#" text-decoration="underline""#);
-            }
-            let _ = writeln!(out, r#"<text {attrs} xml:space="preserve">{}</text>"#, escape(&text));
-        }
-    }
+    let mut out = head(buf.area);
+    out.push_str(&body(buf, None));
     out.push_str("</svg>\n");
     out
+}
+
+/// The SVG elements that draw `buf`: every cell over the terminal's background, or with `prev`
+/// only the cells that differ from it, their backgrounds included (to cover what was there), so
+/// that a frame of an animation carries only what changed.
+#[must_use]
+pub fn body(buf: &Buffer, prev: Option<&Buffer>) -> String {
+    let area = buf.area;
+    let mut out = String::new();
+    for y in area.top()..area.bottom() {
+        let runs = match prev {
+            Some(p) if p.area == area => changed_runs(p, buf, y),
+            _ => vec![(area.left(), area.right())],
+        };
+        let cover = prev.is_some_and(|p| p.area == area);
+        for (from, to) in runs {
+            backgrounds(&mut out, buf, y, (from, to), cover);
+            for (start, end) in text_runs_in(buf, y, from, to) {
+                text(&mut out, buf, y, (start, end));
+            }
+        }
+    }
+    out
+}
+
+/// The runs of row `y` whose cells differ between `prev` and `buf`, a wide character whole.
+fn changed_runs(prev: &Buffer, buf: &Buffer, y: u16) -> Vec<(u16, u16)> {
+    let area = buf.area;
+    let mut runs = Vec::new();
+    let mut x = area.left();
+    while x < area.right() {
+        if prev[(x, y)] == buf[(x, y)] {
+            x += 1;
+            continue;
+        }
+        let mut start = x;
+        while x < area.right() && prev[(x, y)] != buf[(x, y)] {
+            x += 1;
+        }
+        // a wide character's blank half goes with the character before it, and after it
+        if start > area.left() && buf[(start, y)].symbol().is_empty() {
+            start -= 1;
+        }
+        while x < area.right() && buf[(x, y)].symbol().is_empty() {
+            x += 1;
+        }
+        runs.push((start, x));
+    }
+    runs
+}
+
+/// A rectangle per run of one background in columns `from..to` of row `y`: those other than
+/// the terminal's, or all of them where they `cover` an earlier frame.
+fn backgrounds(out: &mut String, buf: &Buffer, y: u16, (from, to): (u16, u16), cover: bool) {
+    let area = buf.area;
+    let top = f64::from(y - area.y) * CELL.1;
+    let mut x = from;
+    while x < to {
+        let bg = colours(&buf[(x, y)]).0;
+        let mut k = x + 1;
+        while k < to && colours(&buf[(k, y)]).0 == bg {
+            k += 1;
+        }
+        if cover || bg != DEFAULT.0 {
+            let _ = writeln!(
+                out,
+                r#"<rect x="{:.1}" y="{top}" width="{:.1}" height="{}" fill="{}"/>"#,
+                f64::from(x - area.x) * CELL.0,
+                f64::from(k - x) * CELL.0,
+                CELL.1,
+                hex(bg)
+            );
+        }
+        x = k;
+    }
+}
+
+/// The `<text>` of the run `start..end` of row `y`.
+fn text(out: &mut String, buf: &Buffer, y: u16, (start, end): (u16, u16)) {
+    let area = buf.area;
+    let top = f64::from(y - area.y) * CELL.1;
+    let (ink, bold, italic, underline) = text_style(&buf[(start, y)]);
+    let (mut xs, mut text) = (Vec::new(), String::new());
+    for k in start..end {
+        // the glyphs and the spaces between them (so the text reads and copies as it shows);
+        // not a wide character's blank half, nor a solid block (a rectangle)
+        let s = buf[(k, y)].symbol();
+        if s.is_empty() || solid(&buf[(k, y)]) {
+            continue;
+        }
+        // one position per character: a cell's symbol is one grapheme, mostly one char
+        for c in s.chars() {
+            xs.push(format!("{:.1}", f64::from(k - area.x) * CELL.0));
+            text.push(c);
+        }
+    }
+    let mut attrs = format!(r#"x="{}" y="{:.1}" fill="{}""#, xs.join(" "), top + CELL.1 * 0.75, hex(ink));
+    if bold {
+        attrs.push_str(r#" font-weight="bold""#);
+    }
+    if italic {
+        attrs.push_str(r#" font-style="italic""#);
+    }
+    if underline {
+        attrs.push_str(r#" text-decoration="underline""#);
+    }
+    let _ = writeln!(out, r#"<text {attrs} xml:space="preserve">{}</text>"#, escape(&text));
 }

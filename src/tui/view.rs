@@ -331,7 +331,11 @@ fn header(app: &App, area: Rect, buf: &mut Buffer) {
         let end = if r.ended { " · end" } else { "" };
         spans = vec![
             Span::styled(" REPLAY ", Style::default().add_modifier(Modifier::BOLD | Modifier::REVERSED)),
-            Span::raw(format!(" episode {} · step {}{of}{end}{check} · {state} {speed}", r.episode, r.pos)),
+            Span::raw(if app.view.recorded {
+                format!(" episode {} · step {}{of}{end}{check} · a frame a step", r.episode, r.pos)
+            } else {
+                format!(" episode {} · step {}{of}{end}{check} · {state} {speed}", r.episode, r.pos)
+            }),
         ];
     }
     if app.mode == Mode::Drive {

@@ -30,9 +30,9 @@ pub struct Recording {
     pub started: bool,
 }
 
-/// The longest episode `w` also makes an animated SVG of (a frame of one is a whole screen,
-/// tens of kilobytes); the `.cast` holds any.
-pub const SVG_MOST_FRAMES: u64 = 400;
+/// The longest episode `w` also makes an animated SVG of: every one a recording holds (its
+/// frames carry what changed, about 3.5 KB each at 100 × 30).
+pub const SVG_MOST_FRAMES: u64 = crate::tui::recording::MAX_FRAMES as u64;
 
 impl App {
     /// `PREFIX-MAZE-seedN.EXT` in the current folder, the maze's name made safe for a file name.
@@ -76,12 +76,14 @@ impl App {
             let mut buf = ratatui::buffer::Buffer::empty(area);
             // the frame as the replay shows it, without the recording's own message
             let said = self.message.take();
+            self.view.recorded = true;
             ratatui::widgets::Widget::render(&*self, area, &mut buf);
+            self.view.recorded = false;
             self.message = said;
             let Some(rec) = self.recording.as_mut() else { return };
             rec.cast.push_str(&crate::tui::recording::cast_frame(rec.frames, 8.0, rec.last.as_ref(), &buf));
             if let Some((n, svg)) = rec.svg.as_mut() {
-                svg.push_str(&crate::tui::recording::svg_frame(rec.frames, *n, 8.0, &buf));
+                svg.push_str(&crate::tui::recording::svg_frame(rec.frames, *n, 8.0, rec.last.as_ref(), &buf));
             }
             rec.frames += 1;
             rec.last = Some(buf);

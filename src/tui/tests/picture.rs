@@ -505,10 +505,82 @@ fn an_episode_as_a_cast_plays_back_to_the_replays_last_screen_one_frame_a_step()
     let last = shots.last().expect("a frame");
     let top: String = (0..100u16).map(|x| last[(x, 0)].symbol().to_owned()).collect();
     assert!(top.contains("REPLAY"), "the replay's own screen: {top}");
+    assert!(top.contains("a frame a step") && !top.contains("paused"), "a recording's frame says so: {top}");
     // the animated SVG: a frame each, and it parses
     let svg = animated_svg(&shots, 8.0);
     roxmltree::Document::parse(&svg).expect("XML");
     assert_eq!(svg.matches(r#"class="frame""#).count(), shots.len());
+}
+
+/// The cells an animated SVG shows at frame `k` of `n`: each visible group's rectangles
+/// (a background, covering the glyphs under it) and texts (a glyph a position), in order.
+fn svg_cells_at(svg: &roxmltree::Document<'_>, k: usize, n: usize, size: (u16, u16)) -> Vec<((u8, u8, u8), String)> {
+    use crate::tui::svg::{CELL, DEFAULT};
+    let t = (k as f64 + 0.5) / n as f64;
+    let mut cells = vec![(DEFAULT.0, " ".to_owned()); usize::from(size.0) * usize::from(size.1)];
+    let colour = |h: &str| {
+        let v = u32::from_str_radix(h.trim_start_matches('#'), 16).expect("a colour");
+        ((v >> 16) as u8, (v >> 8) as u8, v as u8)
+    };
+    let at = |x: f64, y: f64| usize::from((y / CELL.1) as u16) * usize::from(size.0) + (x / CELL.0).round() as usize;
+    for g in svg.root_element().children().filter(|c| c.has_tag_name("g")) {
+        let anim = g.children().find(|c| c.has_tag_name("animate")).expect("an animation");
+        let values: Vec<&str> = anim.attribute("values").expect("values").split(';').collect();
+        let times: Vec<f64> =
+            anim.attribute("keyTimes").expect("times").split(';').map(|v| v.parse().expect("a time")).collect();
+        let shown =
+            times.iter().zip(&values).filter(|(time, _)| **time <= t).last().is_some_and(|(_, v)| *v == "visible");
+        if !shown {
+            continue;
+        }
+        for e in g.children().filter(|c| c.is_element()) {
+            let num = |a: &str| e.attribute(a).map(|v| v.parse::<f64>().expect("a number"));
+            if e.has_tag_name("rect") {
+                let (x, y, w) = (num("x").expect("x"), num("y").expect("y"), num("width").expect("w"));
+                let fill = colour(e.attribute("fill").expect("fill"));
+                let from = at(x, y);
+                for c in &mut cells[from..from + (w / CELL.0).round() as usize] {
+                    *c = (fill, " ".to_owned());
+                }
+            } else if e.has_tag_name("text") {
+                let y = num("y").expect("y") - CELL.1 * 0.75;
+                let xs = e.attribute("x").expect("x").split(' ').map(|v| v.parse::<f64>().expect("x"));
+                for (x, ch) in xs.zip(e.text().unwrap_or_default().chars()) {
+                    cells[at(x, y)].1 = ch.to_string();
+                }
+            }
+        }
+    }
+    cells
+}
+
+#[test]
+fn an_animated_svg_shows_each_step_s_screen_drawing_only_what_changed() {
+    use crate::tui::recording::{FULL_FRAME_EVERY, animated_svg, frames};
+    use crate::tui::svg::{colours, inked};
+    let maze = presets::builtin("open").expect("built in").expect("valid");
+    let size = (100, 30);
+    let shots = frames(&maze, Params::default(), 1, 3, size).expect("frames");
+    assert!(shots.len() > 2 * FULL_FRAME_EVERY, "{} frames: the test crosses whole frames", shots.len());
+    let svg = animated_svg(&shots, 8.0);
+    let doc = roxmltree::Document::parse(&svg).expect("XML");
+    for (k, shot) in shots.iter().enumerate() {
+        let shown = svg_cells_at(&doc, k, shots.len(), size);
+        for y in 0..size.1 {
+            for x in 0..size.0 {
+                let cell = &shot[(x, y)];
+                if cell.symbol().is_empty() {
+                    continue;
+                }
+                let (bg, glyph) = &shown[usize::from(y) * usize::from(size.0) + usize::from(x)];
+                let want = if inked(cell) { cell.symbol() } else { " " };
+                assert_eq!((*bg, glyph.as_str()), (colours(cell).0, want), "frame {k} at ({x}, {y})");
+            }
+        }
+    }
+    // the static parts once a stretch: the whole is a fraction of a frame a step
+    let one = crate::tui::svg::screen(&shots[0]).len();
+    assert!(svg.len() * 4 < one * shots.len(), "{} bytes for {} frames of {one}", svg.len(), shots.len());
 }
 
 /// The README's pictures: the screens as SVG, made by qmaze itself, kept in
