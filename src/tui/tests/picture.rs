@@ -528,8 +528,7 @@ fn svg_cells_at(svg: &roxmltree::Document<'_>, k: usize, n: usize, size: (u16, u
         let values: Vec<&str> = anim.attribute("values").expect("values").split(';').collect();
         let times: Vec<f64> =
             anim.attribute("keyTimes").expect("times").split(';').map(|v| v.parse().expect("a time")).collect();
-        let shown =
-            times.iter().zip(&values).filter(|(time, _)| **time <= t).last().is_some_and(|(_, v)| *v == "visible");
+        let shown = times.iter().zip(&values).rfind(|(time, _)| **time <= t).is_some_and(|(_, v)| *v == "visible");
         if !shown {
             continue;
         }
