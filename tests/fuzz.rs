@@ -31,6 +31,7 @@ fn mutated(seed: &'static str) -> impl Strategy<Value = Vec<u8>> {
 
 const MAZE: &str = include_str!("../mazes/moving-obstacles.toml");
 const LESSON: &str = include_str!("../lessons/alpha-gamma-open.toml");
+#[cfg(feature = "tui")]
 const KEYS: &str =
     "[keys]\nx = \"toggle-pause\"\nf1 = \"help\"\n[editor]\nw = \"toggle-wall\"\n[replay]\nb = \"back\"\n";
 
