@@ -120,6 +120,12 @@ impl Improved {
         }
     }
 
+    /// Whether the rates adapt (α′ and γ′, part c).
+    #[must_use]
+    pub const fn adaptive(&self) -> bool {
+        self.parts.adaptive
+    }
+
     /// Real visits of `(s, a)` so far.
     #[must_use]
     pub fn visits(&self, s: usize, a: usize) -> u32 {

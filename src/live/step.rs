@@ -64,6 +64,18 @@ pub enum Bootstrap {
     },
 }
 
+/// Improved Q-learning's own rates in an update: α′ and γ′ from the rates set and the pair's
+/// visits.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Adapted {
+    /// α as set.
+    pub alpha: f64,
+    /// γ as set.
+    pub gamma: f64,
+    /// Real visits of the pair before this one.
+    pub visits: u32,
+}
+
 /// One update with every number that went into it.
 #[derive(Debug, Clone, PartialEq)]
 pub struct StepView {
@@ -93,6 +105,8 @@ pub struct StepView {
     pub update: Update,
     /// Where the learner's bootstrapped value comes from, and what else its update did.
     pub bootstrap: Bootstrap,
+    /// Improved Q-learning's α′ and γ′, where they adapt.
+    pub adapted: Option<Adapted>,
     /// The planning backups of this step.
     pub replayed: Vec<Replay>,
     /// Prioritized planning's queue after it (`None`: uniform planning, or none).
@@ -149,6 +163,17 @@ impl StepView {
         let epsilon = trainer.params().epsilon.at(trainer.counters().episodes - u64::from(tick.episode_end.is_some()));
         let bootstrap = bootstrap_of(trainer, epsilon);
         let (_, target) = world.cells_of(tick.s);
+        let adapted = match trainer.learner() {
+            AnyLearner::Improved(l) if l.adaptive() => {
+                let p = trainer.params();
+                Some(Adapted {
+                    alpha: p.alpha,
+                    gamma: p.gamma,
+                    visits: l.visits(tick.s, tick.choice.action).saturating_sub(1),
+                })
+            }
+            _ => None,
+        };
         Self {
             number,
             from: world.pos(o.from),
@@ -163,6 +188,7 @@ impl StepView {
             parts,
             update: tick.update,
             bootstrap,
+            adapted,
             replayed,
             queue,
             ended: tick.episode_end.map(|_| o.ended),
@@ -206,6 +232,22 @@ impl StepView {
             factor(u.old),
             num(u.new)
         )
+    }
+
+    /// Improved Q-learning's rates named: `α′ 1.00 = α + (1 − α)/(1 + 0 visits before), γ′ 0.70
+    /// = max(γ, 1 − α), α 0.30 γ 0.50`, where they adapt.
+    #[must_use]
+    pub fn rates_line(&self) -> Option<String> {
+        let a = self.adapted?;
+        let n = a.visits;
+        let visits = if n == 1 { "visit" } else { "visits" };
+        Some(format!(
+            "α′ {} = α + (1 − α)/(1 + {n} {visits} before), γ′ {} = max(γ, 1 − α), α {} γ {}",
+            num(self.update.alpha),
+            num(self.update.gamma),
+            num(a.alpha),
+            num(a.gamma),
+        ))
     }
 
     /// Why this move: the ε-draw against ε, and the greedy move.

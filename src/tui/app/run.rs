@@ -132,11 +132,14 @@ impl App {
             }
             Action::ToggleTraces => {
                 self.view.shown = self.view.shown.toggled(Shown::Traces);
-                self.message = Some(String::from(if self.view.shown == Shown::Traces {
-                    "the maze shows the eligibility traces e(s, a): 1 for the pair just taken, × γλ a step after"
+                let decay = self.run.params.gamma * self.run.params.lambda;
+                self.message = Some(if self.view.shown == Shown::Traces {
+                    format!(
+                        "traces e(s, a) after the step: the pair just taken 1 × γλ = {decay:.2}, each older one × γλ a step"
+                    )
                 } else {
-                    "the maze shows the learned Q again"
-                }));
+                    String::from("the maze shows the learned Q again")
+                });
                 vec![TrainerCmd::Show(self.view.shown)]
             }
             Action::TogglePath => self.flip(|l| &mut l.path),

@@ -58,6 +58,15 @@ fn improved_steps_list_their_planning_backups() {
     let shown = text(t.backend().buffer());
     assert!(shown.contains("planning from memory: 5 backups"), "{shown}");
     assert!(shown.contains("shaping adds"), "{shown}");
+    // the equation's rate and discount are α′ and γ′, and the panel names them with their rule
+    let a = st.adapted.expect("improved adapts its rates by default");
+    let alpha = 0.3 + 0.7 / (1.0 + f64::from(a.visits));
+    assert!((st.update.alpha - alpha).abs() < 1e-12 && st.update.gamma == 0.8, "{:?}", st.update);
+    let named = format!("α′ {} = α + (1 − α)/(1 + {} visits before), γ′ 0.80", crate::live::step::num(alpha), a.visits);
+    assert!(
+        shown.replace("│\n", "").contains(&named[..30]) && st.rates_line().is_some_and(|l| l.starts_with(&named)),
+        "{named}\n{shown}"
+    );
     snap!("../../../snapshots", "step_panel_improved_open_seed1_ep5_step1_120x40", t);
 }
 
@@ -545,6 +554,8 @@ fn t_shows_the_eligibility_traces_as_a_heatmap_and_back() {
     let (mut worker, mut app) = stepped("open", params, 3, 6, 1);
     let learned = worker.snapshot().values;
     deliver(&mut worker, cmds(app.update(Action::ToggleTraces)));
+    let said = app.message.clone().unwrap_or_default();
+    assert!(said.contains("the pair just taken 1 × γλ = 0.40"), "the value the cursor shows: {said}");
     let snap = worker.snapshot();
     assert_eq!(snap.shown, crate::live::trainer::Shown::Traces);
     let st = snap.step.clone().expect("a step");

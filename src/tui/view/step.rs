@@ -56,8 +56,10 @@ pub fn lines(step: &StepView) -> Vec<Line<'static>> {
         Line::styled(step.equation(), bold),
         Line::raw(step.why()),
         Line::raw(reward_line(step)),
-        Line::raw(step.next_line()),
     ];
+    // improved's own rates named, after what every small screen shows
+    lines.extend(step.rates_line().map(Line::raw));
+    lines.push(Line::raw(step.next_line()));
     if let Some(q) = step.queue {
         lines.push(Line::raw(queue_line(&q, step.replayed.len())));
     } else if !step.replayed.is_empty() {
@@ -66,7 +68,8 @@ pub fn lines(step: &StepView) -> Vec<Line<'static>> {
             step.replayed.len()
         )));
     }
-    for r in step.replayed.iter().take(6) {
+    let listed = 6;
+    for r in step.replayed.iter().take(listed) {
         let d = r.new - r.old;
         let change =
             if d == 0.0 { String::from("unchanged") } else { format!("{}{}", if d < 0.0 { "" } else { "+" }, num(d)) };
@@ -78,6 +81,9 @@ pub fn lines(step: &StepView) -> Vec<Line<'static>> {
             num(r.old),
             num(r.new)
         )));
+    }
+    if step.replayed.len() > listed {
+        lines.push(Line::raw(format!("  +{} more (all highlighted on the maze)", step.replayed.len() - listed)));
     }
     if let Some(ends) = step.ended {
         let line = if ends {
