@@ -250,12 +250,19 @@ impl Operator {
     }
 
     /// Ticks so far over a perfect run to where the robot is now: the ticks taken less the
-    /// progress made toward the target. Known for a static target only.
+    /// progress made toward the target (`steps + left − shortest`, never below 0: no path
+    /// reaches a cell sooner). Known for a static target only.
     #[must_use]
     pub fn extra_so_far(&self) -> Option<u64> {
-        let left = *self.to_goal.get(self.st.robot as usize)?;
-        let progress = self.run.shortest?.checked_sub(u64::from(left))?;
-        Some(self.run.steps.saturating_sub(progress))
+        let left = self.moves_left(self.st.robot as usize)?;
+        Some((self.run.steps + u64::from(left)).saturating_sub(self.run.shortest?))
+    }
+
+    /// Moves from `cell` to the (static) target, walls only; `None` for a moving target or a
+    /// cell that cannot reach it.
+    #[must_use]
+    pub fn moves_left(&self, cell: usize) -> Option<u32> {
+        self.to_goal.get(cell).copied().filter(|&d| d != crate::plan::UNREACHABLE)
     }
 
     /// The run is over: the target reached, an exit or a hazard entered, or the tick limit.

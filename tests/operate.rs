@@ -211,12 +211,12 @@ fn the_step_panel_says_what_the_robot_sensed_and_did() {
     let mut said = Vec::new();
     while let Some(tick) = op.step(&world, &mut q, &mut rng) {
         said.push(decision_line(&tick.decision));
-        said.push(outcome_line(&tick, &world.maze().rewards));
+        said.push(outcome_line(&tick, &world.maze().rewards, world.target_moves()));
     }
     let has = |s: &str| said.iter().any(|l| l.contains(s));
     assert!(has("sensed obstacle at (7, 8) on the greedy move ↓: waiting 1 of 2"), "{said:#?}");
     assert!(has("waiting 2 of 2"));
     assert!(has("obstacle still at (7, 8) on the greedy move ↓: detour: next-best"), "{said:#?}");
     assert!(has("(Q 69.82 vs 92.63), 1 move round it to (6, 7)"), "{said:#?}");
-    assert!(has("caught the target"));
+    assert!(has("reached the target"), "a static target is reached, not caught: {said:#?}");
 }

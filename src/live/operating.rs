@@ -46,12 +46,14 @@ pub fn decision_line(d: &Decision) -> String {
     }
 }
 
-/// What the world did: a collision, the catch, or the reward.
+/// What the world did: a collision, the catch (of a moving target: `moving`) or the target
+/// reached, or the reward.
 #[must_use]
-pub fn outcome_line(t: &Tick, rewards: &Rewards) -> String {
+pub fn outcome_line(t: &Tick, rewards: &Rewards, moving: bool) -> String {
     let o = &t.outcome;
     if o.reached {
-        return format!("caught the target: reward {}", num(o.reward));
+        let what = if moving { "caught the target" } else { "reached the target" };
+        return format!("{what}: reward {}", num(o.reward));
     }
     if o.collided {
         return format!("collision with a moving obstacle: {}", num(rewards.collision));
@@ -74,9 +76,16 @@ pub fn outcome_line(t: &Tick, rewards: &Rewards) -> String {
 #[must_use]
 pub fn counters_line(o: &Operation) -> String {
     let c = &o.current;
-    let extra = match (o.extra, c.shortest) {
-        (Some(e), Some(s)) => format!(" · extra steps {e} (shortest {s})"),
-        (None, Some(s)) => format!(" · shortest catch {s}"),
+    // ticks over a shortest path to where the robot is: each move one nearer adds none
+    let why = match o.extra_added {
+        Some(1) => " (+1: a tick without a move)",
+        Some(2) => " (+2: a move away from the target)",
+        _ => "",
+    };
+    let extra = match (o.target, o.extra, c.shortest) {
+        (None, Some(e), Some(s)) => format!(" · extra steps {e} over the shortest {s}{why}"),
+        (None, None, Some(s)) => format!(" · shortest {s}"),
+        (Some(_), _, Some(s)) => format!(" · shortest catch {s}"),
         _ => String::new(),
     };
     let stuck =
@@ -96,7 +105,11 @@ pub fn lines(o: &Operation, rewards: &Rewards) -> Vec<String> {
             (Some(l), 0) => l.steps,
             _ => o.current.steps,
         };
-        out.push(format!("tick {number}: robot {from} → {to} · {}", outcome_line(t, rewards)));
+        let target = o.target.map_or_else(String::new, |c| format!(", the target at {c}"));
+        out.push(format!(
+            "tick {number}: robot {from} → {to}{target} · {}",
+            outcome_line(t, rewards, o.target.is_some())
+        ));
     }
     out.push(counters_line(o));
     out

@@ -683,6 +683,58 @@ fn rebinding_works_in_every_mode_and_shows_in_its_bar_and_help() {
     assert!(bar(&app).contains("T/F train"), "{}", bar(&app));
 }
 
+/// The operational panel's lines after each tick of a run (learned for `episodes` first).
+fn operating_panel(
+    maze: &str,
+    episodes: usize,
+    ticks: usize,
+) -> Vec<(crate::live::trainer::snapshot::Operation, Vec<String>)> {
+    let maze = presets::builtin(maze).expect("built in").expect("valid");
+    let mut w = Worker::new(maze.clone(), Params::default(), 1).expect("world");
+    deliver(
+        &mut w,
+        [vec![TrainerCmd::Episode; episodes], vec![TrainerCmd::Stage(crate::live::trainer::Stage::Operational)]]
+            .concat(),
+    );
+    (0..ticks)
+        .map(|_| {
+            w.apply(TrainerCmd::Step);
+            let o = w.snapshot().operation.expect("operating");
+            let lines = crate::live::operating::lines(&o, &maze.rewards);
+            (o, lines)
+        })
+        .collect()
+}
+
+#[test]
+fn the_operational_panel_says_what_its_numbers_count() {
+    // a static target: "reached", and each growth of the extra steps with its reason
+    // (a policy learned in 20 episodes, which wanders)
+    let ticks = operating_panel("moving-obstacles", 20, 300);
+    for (o, lines) in &ticks {
+        let counters = lines.last().expect("counters");
+        assert!(o.target.is_none() && !counters.contains("catch"), "{counters}");
+        match o.extra_added {
+            Some(1) => assert!(counters.contains("(+1: a tick without a move)"), "{counters}"),
+            Some(2) => assert!(counters.contains("(+2: a move away from the target)"), "{counters}"),
+            _ => assert!(!counters.contains("(+"), "{counters}"),
+        }
+    }
+    let added: Vec<_> = ticks.iter().map(|(o, _)| o.extra_added).collect();
+    assert!(added.iter().any(|a| a.is_some_and(|a| a > 0)), "some tick adds to the extra steps: {added:?}");
+    let ticks = operating_panel("moving-obstacles", 300, 300);
+    let reached =
+        ticks.iter().find(|(o, _)| o.tick.is_some_and(|t| t.outcome.reached)).expect("a run reaches the target");
+    assert!(reached.1.iter().any(|l| l.contains("reached the target")), "{:?}", reached.1);
+    // a moving target: its cell every tick, "caught", the shortest catch
+    let ticks = operating_panel("moving-target", 400, 60);
+    for (o, lines) in &ticks {
+        let at = o.target.expect("the target moves");
+        assert!(lines.iter().any(|l| l.contains(&format!("the target at {at}"))), "{lines:?}");
+        assert!(lines.last().is_some_and(|c| c.contains("shortest catch")), "{lines:?}");
+    }
+}
+
 #[test]
 fn operational_stage_runs_the_learned_policy_and_repeats() {
     let maze = presets::builtin("moving-obstacles").expect("built in").expect("valid");

@@ -28,6 +28,11 @@ pub struct Operation {
     pub tick: Option<operate::Tick>,
     /// Ticks over a perfect run to where the robot is (static target only).
     pub extra: Option<u64>,
+    /// What the last tick added to them: 0 for a move one nearer the target, 1 for a tick
+    /// without a move, 2 for a move away from it (static target only).
+    pub extra_added: Option<u64>,
+    /// The target's cell, when it moves.
+    pub target: Option<Pos>,
     /// Who drives.
     pub driver: operate::Driver,
     /// The world it runs in.
@@ -280,6 +285,12 @@ impl Worker {
                 other: o.other.clone(),
                 tick: o.tick,
                 extra: o.op.extra_so_far(),
+                extra_added: o.tick.and_then(|t| {
+                    let (before, after) =
+                        (o.op.moves_left(t.outcome.from as usize), o.op.moves_left(t.outcome.to as usize));
+                    Some((1 + i64::from(after?) - i64::from(before?)).max(0) as u64)
+                }),
+                target: o.world.target_moves().then(|| o.world.pos(o.op.state().target.cell)),
                 driver: o.op.options().driver,
                 world: o.world.maze().name.clone(),
                 patience: o.op.options().patience,
