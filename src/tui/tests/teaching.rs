@@ -363,6 +363,38 @@ fn the_shipped_lessons_load() {
 }
 
 #[test]
+fn side_by_side_scales_each_maze_and_shows_each_sides_step() {
+    use crate::live::pair::Pair;
+    use crate::live::trainer::Runner;
+    let maze = presets::builtin("cliff").expect("built in").expect("valid");
+    let mut app = App::new(maze.clone(), Params::default(), 1, COLOR);
+    app.update(Action::Compare);
+    let Mode::Compare(c) = &app.mode else { panic!("open") };
+    let mut pair = Pair::new(&maze, c.params, 1).expect("pair");
+    pair.apply(TrainerCmd::Step);
+    pair.apply(TrainerCmd::Step);
+    let snap = pair.snapshot();
+    let steps = snap.sides.clone().map(|s| s.step.expect("a step a side"));
+    app.receive_pair(Box::new(snap));
+    for (w, h, cell) in [(80, 24, 2), (120, 40, 4), (200, 60, 6)] {
+        let shown = text(screen(&app, w, h).backend().buffer());
+        // the 12 x 4 maze's bottom row: start, ten hazards, target, `cell` columns apart
+        let row = shown.lines().find(|l| l.contains('S') && l.contains('◎')).expect("the cliff's row");
+        let half: String = row.chars().take(usize::from(w / 2)).collect();
+        let (s, g) = (half.find('S').expect("S"), half.find('◎').expect("◎"));
+        let apart = half[s..g].chars().count();
+        assert!(apart >= 11 * cell, "{w}x{h}: cells at least {cell} wide ({apart} columns S to ◎)\n{shown}");
+        // each side's step, with its own numbers
+        for st in &steps {
+            let q = format!("{}→{}", crate::live::step::num(st.update.old), crate::live::step::num(st.update.new));
+            let spaced =
+                format!("{} → {}", crate::live::step::num(st.update.old), crate::live::step::num(st.update.new));
+            assert!(shown.contains(&q) || shown.contains(&spaced), "{w}x{h}: {q}\n{shown}");
+        }
+    }
+}
+
+#[test]
 fn side_by_side_fits_small_terminals_and_big_mazes() {
     use crate::live::pair::{Pair, PairSnapshot};
     use crate::live::trainer::Runner;
@@ -380,8 +412,11 @@ fn side_by_side_fits_small_terminals_and_big_mazes() {
         app.receive_pair(Box::new(snap));
         for (w, h) in [(80, 24), (120, 40), (200, 60)] {
             let shown = text(screen(&app, w, h).backend().buffer());
-            // drawn in ASCII: α is an a
-            assert!(shown.contains("Q-learning a 0.50") && shown.contains("improved a 0.50"), "{w}x{h}:\n{shown}");
+            // drawn in ASCII: α spelled out
+            assert!(
+                shown.contains("Q-learning alpha 0.50") && shown.contains("improved alpha 0.50"),
+                "{w}x{h}:\n{shown}"
+            );
             assert!(shown.is_ascii(), "{w}x{h}: nothing outside ASCII");
         }
     }

@@ -23,6 +23,31 @@ fn side_name(p: &Params) -> String {
     format!("{name} α {:.2} γ {:.2} ε {:.2}", p.alpha, p.gamma, p.epsilon.start)
 }
 
+/// The rows of each half's maze box: its cells as large as the half's width and the rows left
+/// allow (the live screen's 2s × s), the charts keeping 4 rows; all those rows when the maze
+/// must zoom out. `fixed` rows go to the rest of the view.
+fn maze_rows(app: &App, area: Rect, fixed: u16) -> u16 {
+    let room = area.height.saturating_sub(fixed + 4).max(3);
+    let s =
+        crate::tui::view::maze::fit(app.maze.width(), app.maze.height(), (area.width / 2).saturating_sub(2), room - 2);
+    if s == 0 { room } else { (s * app.maze.height() as u16 + 2).min(room) }
+}
+
+/// A side's last update in a line of at most `width` characters, in the most words that fit:
+/// `step 3: (0, 1) → (0, 2) ↓ (greedy) · Q −1.00 → −1.50`, down to `3: ↓ Q −1.00→−1.50`.
+fn step_line(st: &crate::live::step::StepView, width: usize) -> String {
+    use crate::live::step::{arrow, num};
+    let how = if st.explored { "explore" } else { "greedy" };
+    let (n, from, to, a, old, new) =
+        (st.number, st.from, st.to, arrow(st.action), num(st.update.old), num(st.update.new));
+    let forms = [
+        format!("step {n}: {from} → {to} {a} ({how}) · Q {old} → {new}"),
+        format!("step {n}: {from} → {to} {a} · Q {old} → {new}"),
+        format!("{n}: {from}→{to} {a} Q {old}→{new}"),
+    ];
+    forms.iter().find(|f| f.chars().count() <= width).cloned().unwrap_or_else(|| format!("{n}: {a} Q {old}→{new}"))
+}
+
 /// Draws the view.
 pub fn render(app: &App, c: &Compare, area: Rect, buf: &mut Buffer) {
     let bold = Style::default().add_modifier(Modifier::BOLD);
@@ -31,11 +56,14 @@ pub fn render(app: &App, c: &Compare, area: Rect, buf: &mut Buffer) {
     // a row more for the summary where a side never took a shortest path (where it settled)
     let settled_h =
         u16::from(c.snap.as_ref().and_then(|s| s.reports.as_ref()).is_some_and(|r| r.iter().any(|rep| !rep.converged)));
-    let maze_h = (app.maze.height() as u16 + 2).min(area.height.saturating_sub(13 + note_h + settled_h));
+    let snaps: [Option<&Snapshot>; 2] = [0, 1].map(|i| c.snap.as_ref().map(|s| &s.sides[i]));
+    // a step line a side when paused on an update
+    let progress_h = 2 + u16::from(snaps.iter().any(|s| s.is_some_and(|s| s.step.is_some())));
+    let maze_h = maze_rows(app, area, 1 + progress_h + 4 + settled_h + note_h + 1);
     let [top, mazes, progress, charts, summary, lesson, bar] = Layout::vertical([
         Constraint::Length(1),
         Constraint::Length(maze_h),
-        Constraint::Length(2),
+        Constraint::Length(progress_h),
         Constraint::Min(4),
         Constraint::Length(4 + settled_h),
         Constraint::Length(note_h),
@@ -51,15 +79,16 @@ pub fn render(app: &App, c: &Compare, area: Rect, buf: &mut Buffer) {
     .render(top, buf);
     let halves: [Rect; 2] = Layout::horizontal([Constraint::Ratio(1, 2); 2]).areas(mazes);
     let below: [Rect; 2] = Layout::horizontal([Constraint::Ratio(1, 2); 2]).areas(progress);
-    let snaps: [Option<&Snapshot>; 2] = [0, 1].map(|i| c.snap.as_ref().map(|s| &s.sides[i]));
     for i in 0..2 {
         let colour = if app.looks.color { COLOURS[i] } else { Color::Reset };
         // each half shows its whole maze, zoomed out when it must be, and says so
         let inner = Block::bordered().inner(halves[i]);
         let geo = crate::tui::view::maze::geometry_zoomed(app, snaps[i], inner, true);
         let zoomed = if geo.k > 1 { format!(" ({0} x {0} cells a square)", geo.k) } else { String::new() };
-        let block =
-            Block::bordered().title(Span::styled(format!(" {}{zoomed} ", side_name(&c.params[i])), bold.fg(colour)));
+        let block = Block::bordered().title(Span::styled(
+            crate::tui::view::ascii::spell_if(app.looks.ascii, &format!(" {}{zoomed} ", side_name(&c.params[i]))),
+            bold.fg(colour),
+        ));
         block.render(halves[i], buf);
         crate::tui::view::maze::render_in(app, snaps[i], geo, buf);
         let lines = match snaps[i] {
@@ -75,6 +104,12 @@ pub fn render(app: &App, c: &Compare, area: Rect, buf: &mut Buffer) {
                     )),
                     Line::raw(format!(" converged: {conv}")),
                 ]
+                .into_iter()
+                .chain(s.step.as_ref().map(|st| {
+                    let room = usize::from(below[i].width).saturating_sub(2);
+                    Line::raw(format!(" {}", step_line(st, room)))
+                }))
+                .collect()
             }
         };
         Paragraph::new(crate::tui::view::ascii::text(app.looks.ascii, lines)).render(below[i], buf);
