@@ -50,6 +50,8 @@ pub struct Start {
     pub compare: Option<[Params; 2]>,
     /// A lesson to play: its title and timeline.
     pub lesson: Option<(String, Vec<crate::lesson::Cue>)>,
+    /// The lesson's file (the picker offers the lesson after it).
+    pub lesson_file: Option<std::path::PathBuf>,
     /// The live run pauses once when it converges (`--no-pause-at-convergence` turns it off).
     pub pause_at_convergence: bool,
     /// The operational stage runs in this world (`--operate-in`), checked to fit the maze.

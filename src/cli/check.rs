@@ -92,13 +92,8 @@ pub fn run(args: &CheckArgs) -> anyhow::Result<ExitCode> {
 /// Whether `f` is a lesson file rather than a maze: a file with a `title` and no `map`.
 fn is_lesson(f: &str) -> bool {
     let path = std::path::Path::new(f);
-    // by its keys' lines, not by parsing: a lesson with a bad value (a seed past what TOML's
-    // integers hold) is still a lesson, and its own error is located
-    let key = |t: &str, k: &str| {
-        t.lines().any(|l| l.trim_start().strip_prefix(k).is_some_and(|rest| rest.trim_start().starts_with('=')))
-    };
     path.is_file()
-        && qmaze::qfile::read_text(path, qmaze::qfile::MAX_LESSON).is_ok_and(|t| key(&t, "title") && !key(&t, "map"))
+        && qmaze::qfile::read_text(path, qmaze::qfile::MAX_LESSON).is_ok_and(|t| qmaze::lesson::is_lesson_text(&t))
 }
 
 /// Plays the lesson `f` headless and prints each claim of its notes; `false` if one fails or

@@ -66,6 +66,7 @@ pub fn run(args: &EditArgs) -> anyhow::Result<ExitCode> {
         (presets::load_usable(presets::DEFAULT)?.0, None)
     };
     let start = qmaze::tui::Start {
+        lesson_file: None,
         maze,
         file,
         comments: false,

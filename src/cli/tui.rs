@@ -143,6 +143,7 @@ pub fn run(args: &TuiArgs) -> anyhow::Result<ExitCode> {
         export: args.export.clone(),
         compare,
         lesson: None,
+        lesson_file: None,
         pause_at_convergence: !args.no_pause_at_convergence,
         operate_in,
     };
@@ -151,25 +152,20 @@ pub fn run(args: &TuiArgs) -> anyhow::Result<ExitCode> {
 
 #[cfg(feature = "tui")]
 fn run_lesson(args: &TuiArgs, path: &std::path::Path) -> anyhow::Result<ExitCode> {
-    let (maze, file, lesson) = qmaze::lesson::Lesson::load(path)?;
-    let first = lesson.start_params(0)?;
-    let compare = match &lesson.compare {
-        Some(_) => Some([first, lesson.start_params(1)?]),
-        None => None,
-    };
+    let l = qmaze::tui::effect::load_lesson(path)?;
     let keys = keymap(args.keys.as_deref())?;
     need_terminal()?;
-    let comments = file.as_deref().is_some_and(qmaze::tui::effect::has_comments);
     let start = qmaze::tui::Start {
-        maze,
-        file,
-        comments,
+        maze: l.maze.maze,
+        file: l.maze.file,
+        comments: l.maze.comments,
         editor: None,
         export: args.export.clone(),
-        compare,
-        lesson: Some((lesson.title.clone(), lesson.timeline.clone())),
+        compare: l.compare,
+        lesson: Some((l.title, l.cues)),
+        lesson_file: Some(l.path),
         pause_at_convergence: false,
-        operate_in: lesson.operate_in(&path.display().to_string())?,
+        operate_in: l.operate_in,
     };
-    Ok(qmaze::tui::run(start, first, lesson.seed, args.ascii, keys)?.exit_code())
+    Ok(qmaze::tui::run(start, l.params, l.seed, args.ascii, keys)?.exit_code())
 }

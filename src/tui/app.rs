@@ -9,7 +9,7 @@ mod sweep;
 mod teaching;
 
 pub use confirm::{Confirm, Pending};
-pub use picker::Picker;
+pub use picker::{Item, Open, Picker};
 
 use ratatui::layout::Size;
 
@@ -145,6 +145,8 @@ pub struct Files {
     pub comments: bool,
     /// How that file looked when read (the editor refuses to write over changes made since).
     pub stamp: Option<super::effect::Stamp>,
+    /// The lesson's file, when one is playing (the picker offers the next after it).
+    pub lesson: Option<std::path::PathBuf>,
 }
 
 /// What of the trainer's snapshots the app has followed (their counters last seen).
@@ -300,10 +302,16 @@ impl App {
     pub fn outcome(&mut self, outcome: Outcome) -> Vec<Effect> {
         match outcome {
             Outcome::Mazes(picker) => {
+                // during a lesson, the next one is offered first
+                let picker = match &self.files.lesson {
+                    Some(current) => picker.after_lesson(current),
+                    None => picker,
+                };
                 self.mode = Mode::Picker(picker);
                 vec![]
             }
             Outcome::MazeLoaded(result) => self.maze_loaded(result),
+            Outcome::LessonLoaded(result) => self.lesson_loaded(result),
             Outcome::MazeSaved { path, result } => {
                 let requests = self.editor.as_mut().map(|ed| ed.saved(path, result)).unwrap_or_default();
                 self.editor_requests(requests)

@@ -25,6 +25,11 @@ pub enum Effect {
     StartSweep,
     /// Stop them.
     StopSweep,
+    /// Start the live run afresh in a trainer of its own: a lesson opened from the picker
+    /// brings its maze, parameters and seed.
+    StartLive { maze: Box<Maze>, params: Params, seed: u64 },
+    /// Load a lesson file (from the picker).
+    LoadLesson(PathBuf),
     /// List the mazes that can be opened (the built-ins and the files of `mazes/`).
     ListMazes,
     /// Load a maze: a file or a built-in's name.
@@ -63,6 +68,8 @@ pub enum Outcome {
     Mazes(Picker),
     /// A maze loaded, or why not.
     MazeLoaded(Result<Box<Loaded>, String>),
+    /// A lesson loaded, or why not.
+    LessonLoaded(Result<Box<LessonStart>, String>),
     /// The editor's save: done (with the file's stamp now), refused because another file is
     /// there or it changed on disk, or failed.
     MazeSaved { path: PathBuf, result: Result<Option<Stamp>, SaveError> },
@@ -123,14 +130,66 @@ fn write_new(path: &Path, text: &str) -> (PathBuf, bool, Result<(), String>) {
 
 /// Where the picker looks for maze files.
 pub const MAZES_DIR: &str = "mazes";
+/// Where the picker looks for lessons.
+pub const LESSONS_DIR: &str = "lessons";
+
+/// A lesson ready to play: its file, maze, parameters (one a side when it compares), seed,
+/// title and timeline, and the world it operates in.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LessonStart {
+    /// The lesson's file.
+    pub path: PathBuf,
+    /// Its maze, with the maze's file when it names one.
+    pub maze: Loaded,
+    /// The learner's parameters at the start (the first side's when it compares).
+    pub params: Params,
+    /// The side-by-side view's two, when it compares.
+    pub compare: Option<[Params; 2]>,
+    /// The seed.
+    pub seed: u64,
+    /// Its title.
+    pub title: String,
+    /// Its timeline.
+    pub cues: Vec<crate::lesson::Cue>,
+    /// The world of its operational stage, when it is another.
+    pub operate_in: Option<Maze>,
+}
+
+/// Reads the lesson at `path`, ready to play.
+///
+/// # Errors
+/// The file cannot be read, is not a valid lesson, or names a maze or parameters that are not.
+pub fn load_lesson(path: &Path) -> anyhow::Result<LessonStart> {
+    let (maze, file, lesson) = crate::lesson::Lesson::load(path)?;
+    let params = lesson.start_params(0)?;
+    let compare = match &lesson.compare {
+        Some(_) => Some([params, lesson.start_params(1)?]),
+        None => None,
+    };
+    let comments = file.as_deref().is_some_and(has_comments);
+    let stamp = file.as_deref().and_then(Stamp::of);
+    Ok(LessonStart {
+        path: path.to_path_buf(),
+        maze: Loaded { maze, file, comments, stamp },
+        params,
+        compare,
+        seed: lesson.seed,
+        title: lesson.title.clone(),
+        cues: lesson.timeline.clone(),
+        operate_in: lesson.operate_in(&path.display().to_string())?,
+    })
+}
 
 /// Carries out a file effect and says how it went; `None` for the effects that are not about
 /// files (the runner's own).
 #[must_use]
 pub fn perform_io(effect: &Effect) -> Option<Outcome> {
     Some(match effect {
-        Effect::ListMazes => Outcome::Mazes(Picker::new(Path::new(MAZES_DIR))),
+        Effect::ListMazes => Outcome::Mazes(Picker::new(Path::new(MAZES_DIR), Path::new(LESSONS_DIR))),
         Effect::LoadMaze(spec) => Outcome::MazeLoaded(load(spec).map(Box::new).map_err(|e| e.to_string())),
+        Effect::LoadLesson(path) => {
+            Outcome::LessonLoaded(load_lesson(path).map(Box::new).map_err(|e| format!("{e:#}")))
+        }
         Effect::SaveMaze { path, text, overwrite, stamp } => {
             let result = if !overwrite && std::fs::symlink_metadata(path).is_ok() {
                 Err(SaveError::Exists)

@@ -82,6 +82,10 @@ impl Workers {
                         self.sweep = Some(crate::live::sweep_grid::start(app.maze.clone(), app.run.params))
                     }
                     Effect::StopSweep => self.sweep = None,
+                    Effect::StartLive { maze, params, seed } => match trainer::spawn(*maze, params, seed) {
+                        Ok(h) => std::mem::replace(&mut self.live, h).stop(),
+                        Err(e) => app.message = Some(format!("cannot start the lesson: {e}")),
+                    },
                     _ => {}
                 }
             }
@@ -196,6 +200,7 @@ fn initial(start: Start, params: Params, seed: u64, looks: Looks, keys: super::k
     app.files.comments = start.comments;
     app.files.export = start.export;
     app.run.lesson = start.lesson;
+    app.files.lesson = start.lesson_file;
     if app.run.lesson.is_some() {
         // a lesson's timeline makes its own pauses (the trainer turns this stop off)
         app.run.pause_at_convergence = false;

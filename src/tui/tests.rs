@@ -14,7 +14,7 @@ use crate::learn::{Algorithm, Params};
 use crate::maze::{Pos, presets};
 
 use super::app::{App, Looks};
-use super::effect::{Effect, perform_io};
+use super::effect::{Effect, Outcome, perform_io};
 use super::handle_event;
 use super::keymap::Action;
 use super::mode::Mode;
@@ -812,8 +812,9 @@ fn the_picker_opens_another_maze_and_reports_a_bad_one() {
     assert_eq!(app.update(Action::OpenPicker), vec![Effect::ListMazes]);
     settle(&mut app, vec![Effect::ListMazes]);
     let Mode::Picker(picker) = app.mode.clone() else { panic!("the picker is open") };
-    assert!(picker.items.iter().any(|i| i.1 == "close"), "built-ins are listed");
-    let close = picker.items.iter().position(|i| i.1 == "close").expect("close");
+    let is = |i: &super::app::Item, spec: &str| i.open == super::app::Open::Maze(spec.into());
+    assert!(picker.items.iter().any(|i| is(i, "close") && i.about.contains("102 obstacles")), "built-ins, described");
+    let close = picker.items.iter().position(|i| is(i, "close")).expect("close");
     for _ in 0..close {
         app.update(Action::CursorDown);
     }
@@ -825,7 +826,7 @@ fn the_picker_opens_another_maze_and_reports_a_bad_one() {
     assert!(matches!(cmds.as_slice(), [TrainerCmd::Maze { maze: m, keep_q: false }] if m.name == "close"));
     // a bad file: the error is shown, nothing else changes
     app.mode = Mode::Picker(super::app::Picker {
-        items: vec![("bad".into(), "tests/invalid_mazes/two-starts.toml".into())],
+        items: vec![super::app::Item::maze("bad", "", "tests/invalid_mazes/two-starts.toml")],
         selected: 0,
     });
     let effects = app.update(Action::Choose);
@@ -833,6 +834,49 @@ fn the_picker_opens_another_maze_and_reports_a_bad_one() {
     assert_eq!(app.maze.name, "close");
     let shown = text(screen(&app, 120, 40).backend().buffer());
     assert!(shown.contains("two-starts.toml:4:3: a second start S"), "{shown}");
+}
+
+#[test]
+fn the_picker_opens_a_lesson_and_then_offers_the_next() {
+    use super::app::Open;
+    let mut app = app_after("open", 0, 1);
+    settle(&mut app, vec![Effect::ListMazes]);
+    let Mode::Picker(picker) = app.mode.clone() else { panic!("the picker is open") };
+    // the lessons by file name, each with its title; the maze files beside them are not lessons
+    let lessons: Vec<&super::app::Item> = picker.items.iter().filter(|i| matches!(i.open, Open::Lesson(_))).collect();
+    assert_eq!(lessons.len(), 10, "{lessons:#?}");
+    assert!(lessons.iter().all(|i| i.about.starts_with("lesson · ")), "{lessons:#?}");
+    assert!(lessons.iter().any(|i| i.about == "lesson · α and γ on the open maze"));
+    let first = picker.items.iter().position(|i| matches!(i.open, Open::Lesson(_))).expect("a lesson");
+    for _ in 0..first {
+        app.update(Action::CursorDown);
+    }
+    let path = std::path::PathBuf::from("lessons/alpha-gamma-open.toml");
+    let effects = app.update(Action::Choose);
+    assert_eq!(effects, vec![Effect::LoadLesson(path.clone())], "update reads no file itself");
+    let Some(Outcome::LessonLoaded(Ok(loaded))) = perform_io(&effects[0]) else { panic!("the lesson loads") };
+    let effects = app.outcome(Outcome::LessonLoaded(Ok(loaded.clone())));
+    // a trainer of its own with the lesson's maze, parameters and seed, then its timeline
+    assert!(
+        matches!(&effects[0], Effect::StartLive { maze, params, seed } if maze.name == "open" && params.alpha == 0.3 && params.gamma == 0.8 && *seed == loaded.seed),
+        "{effects:?}"
+    );
+    assert!(effects.contains(&Effect::Live(TrainerCmd::Lesson(loaded.cues.clone()))));
+    assert_eq!((app.run.params.alpha, app.run.params.gamma), (0.3, 0.8));
+    assert_eq!(app.run.lesson.as_ref().map(|l| l.0.as_str()), Some("α and γ on the open maze"));
+    // the picker again: the next lesson is selected
+    settle(&mut app, vec![Effect::ListMazes]);
+    let Mode::Picker(picker) = &app.mode else { panic!("the picker is open") };
+    assert_eq!(picker.items[picker.selected].open, Open::Lesson("lessons/discount-gamma.toml".into()));
+    // a bad lesson: its error, nothing else changes
+    app.mode = Mode::Live;
+    let bad = std::env::temp_dir().join(format!("qmaze-bad-lesson-{}.toml", std::process::id()));
+    std::fs::write(&bad, "title = \"x\"\nmaze = \"open\"\nslip = 2.0\n").expect("write");
+    let Some(outcome) = perform_io(&Effect::LoadLesson(bad.clone())) else { panic!("an outcome") };
+    assert!(app.outcome(outcome).is_empty());
+    assert!(app.message.as_deref().is_some_and(|m| m.contains("3:")), "located: {:?}", app.message);
+    assert_eq!(app.run.lesson.as_ref().map(|l| l.0.as_str()), Some("α and γ on the open maze"));
+    let _ = std::fs::remove_file(bad);
 }
 
 #[test]

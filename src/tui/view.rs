@@ -142,7 +142,7 @@ pub fn maze_area(app: &App, screen: Rect) -> Rect {
 
 /// The live screen with its panels.
 fn panelled(app: &App, area: Rect, buf: &mut Buffer) {
-    let Areas { top, bar, maze: maze_area, legend: legend_area, below, right } = areas(app, area);
+    let Areas { top, bar, maze: maze_area, legend: legend_area, right, .. } = areas(app, area);
     header(app, top, buf);
     let pairs = [
         (Action::AlphaDown, Action::AlphaUp, "α"),
@@ -176,24 +176,13 @@ fn panelled(app: &App, area: Rect, buf: &mut Buffer) {
     };
     title(&ascii::spell_if(app.looks.ascii, &name)).render(maze_area, buf);
     let heat = maze::render_in(app, snap, geo, buf);
-    let legend = |area: Rect, buf: &mut Buffer| legend(app, heat.as_ref(), area, buf);
-    match &app.run.lesson {
-        // a lesson's note takes the legend's rows too, but for the heatmap's scale: a class
-        // reads the note, the glyphs it knows by then; with no room below, the legend's place
-        Some((title, _)) if below.height > 0 => {
-            let scale = heat_legend(app, heat.as_ref(), legend_area.width);
-            let rows = scale.len() as u16;
-            let [at, note] =
-                Layout::vertical([Constraint::Length(rows), Constraint::Min(0)]).areas(legend_area.union(below));
-            Paragraph::new(ascii::text(app.looks.ascii, scale)).render(at, buf);
-            lesson_panel(app, title, note, buf);
-        }
-        Some((title, _)) => lesson_panel(app, title, legend_area, buf),
-        None => legend(legend_area, buf),
-    }
-    let [params, progress, chart] = right_panels(app, right);
+    legend(app, heat.as_ref(), legend_area, buf);
+    let [params, progress, lesson, chart] = right_panels(app, right);
     panels::parameters(app, params, buf);
     panels::progress(app, progress, buf);
+    if let Some((title, _)) = &app.run.lesson {
+        lesson_panel(app, title, lesson, buf);
+    }
     charts::chart_panel(app, chart, buf);
 }
 
@@ -260,41 +249,65 @@ fn wrapped_lines(text: &str, width: u16) -> u16 {
     lines
 }
 
+/// The lesson's box: its title (bold) and the note shown, wrapped at words; a note longer than
+/// the box scrolls with its key, and the frame says so, with where the notes stand and, after
+/// the last, how to open the next lesson.
 fn lesson_panel(app: &App, title_text: &str, area: Rect, buf: &mut Buffer) {
-    // the title on the frame, so that every inner line is the note's, wrapped at words; a note
-    // longer than the panel scrolls with its key, and the frame says so
     let note = ascii::spell_if(app.looks.ascii, app.snap.as_ref().and_then(|s| s.note.as_deref()).unwrap_or_default());
     let inner = Block::bordered().inner(area);
     let lines = wrapped_lines(&note, inner.width);
-    let last_top = lines.saturating_sub(inner.height);
+    let room = inner.height.saturating_sub(1);
+    let last_top = lines.saturating_sub(room);
     let top = app.view.note_scroll % (last_top + 1);
     let key = app.keymap.of(KeyMode::Live).main_keys(Action::ScrollNote);
-    let more = if last_top > 0 {
-        format!(" ({key}: more, {}/{})", top + inner.height.min(lines), lines)
-    } else {
-        String::new()
-    };
-    Paragraph::new(note)
-        .wrap(Wrap { trim: true })
-        .scroll((top, 0))
-        // where the notes stand first: on a narrow frame the lesson's title is what is cut
-        .block(title(&format!("Lesson{}{more}: {title_text}", notes_line(app))))
-        .render(area, buf);
+    let more =
+        if last_top > 0 { format!(" · {key}: more {}/{}", top + room.min(lines), lines) } else { String::new() };
+    let text =
+        vec![Line::styled(ascii::spell_if(app.looks.ascii, title_text), Style::default().add_modifier(Modifier::BOLD))];
+    let body = Paragraph::new(note).wrap(Wrap { trim: true }).scroll((top, 0));
+    Paragraph::new(text).block(title(&format!("Lesson{}{more}", notes_line(app)))).render(area, buf);
+    body.render(Rect { y: inner.y + 1, height: room, ..inner }, buf);
 }
 
-/// ` · note 3 of 6 · next at episode 400`, or nothing outside a lesson.
+/// ` · note 3 of 6 · next at 400`, after the last how to open the next lesson, or nothing
+/// outside a lesson.
 fn notes_line(app: &App) -> String {
+    let key = app.keymap.of(KeyMode::Live).main_keys(Action::OpenPicker);
     match app.snap.as_ref().and_then(|s| s.notes) {
-        Some((shown, total, Some(next))) => format!(", note {shown} of {total} · next at episode {next}"),
-        Some((shown, total, None)) => format!(", note {shown} of {total}, the last"),
+        Some((shown, total, Some(next))) => {
+            format!(" · note {shown} of {total} · next at {}", crate::live::grouped(next))
+        }
+        Some((shown, total, None)) => format!(" · note {shown} of {total}, the last · {key}: next lesson"),
         None => String::new(),
     }
 }
 
+/// The rows of the lesson's box in a right column of `height` rows: its title and five lines
+/// of the note on a tall screen (up to seven as the note needs); three on a short one, where
+/// it gives its room to a step or tick panel while one is shown (the whole update first).
+fn lesson_rows(app: &App, width: u16, height: u16) -> u16 {
+    let Some(snap) = app.snap.as_ref().filter(|_| app.run.lesson.is_some()) else {
+        return u16::from(app.run.lesson.is_some()) * 3;
+    };
+    let lines = wrapped_lines(snap.note.as_deref().unwrap_or_default(), width.saturating_sub(2));
+    if height >= 30 {
+        (lines + 3).clamp(8, 10)
+    } else if charts::panel_height(app, width, height).is_some() {
+        0
+    } else {
+        6
+    }
+}
+
 fn picker(p: &super::app::Picker, keys: &super::keymap::ModeKeys, ascii: bool, area: Rect, buf: &mut Buffer) {
+    // each maze with its description, each lesson with its title, as wide as the screen allows
+    let label_w = p.items.iter().map(|i| i.label.chars().count()).max().unwrap_or(0).min(34);
+    let want = p.items.iter().map(|i| label_w + i.about.chars().count() + 5).max().unwrap_or(50);
+    let w = (want as u16).clamp(50, area.width.saturating_sub(4).max(50));
     let h = (p.items.len() as u16 + 2).min(area.height.saturating_sub(2)).max(3);
-    let r = popup(area, 50, h);
+    let r = popup(area, w, h);
     let rows = usize::from(r.height.saturating_sub(2));
+    let room = usize::from(r.width.saturating_sub(2));
     let first = p.selected.saturating_sub(rows.saturating_sub(1));
     let lines: Vec<Line> = p
         .items
@@ -302,16 +315,19 @@ fn picker(p: &super::app::Picker, keys: &super::keymap::ModeKeys, ascii: bool, a
         .enumerate()
         .skip(first)
         .take(rows)
-        .map(|(i, (name, _))| {
+        .map(|(i, item)| {
             let style =
                 if i == p.selected { Style::default().add_modifier(Modifier::REVERSED) } else { Style::default() };
-            Line::styled(format!(" {name}"), style)
+            let label: String = item.label.chars().take(label_w).collect();
+            let about = ascii::spell_if(ascii, &item.about);
+            let line: String = format!(" {label:<label_w$}  {about}").chars().take(room).collect();
+            Line::styled(format!("{line:<room$}"), style)
         })
         .collect();
     Clear.render(r, buf);
     let moves = format!("{}{} move", keys.main_keys(Action::CursorUp), keys.main_keys(Action::CursorDown));
     let hint = keys::hint(keys, &[(Action::Choose, "opens"), (Action::Close, "closes")]);
-    Paragraph::new(ascii::text(ascii, lines)).block(title(&format!("Open a maze ({moves}, {hint})"))).render(r, buf);
+    Paragraph::new(lines).block(title(&format!("Open a maze or a lesson ({moves}, {hint})"))).render(r, buf);
 }
 
 fn header(app: &App, area: Rect, buf: &mut Buffer) {
@@ -430,15 +446,25 @@ fn heat_legend(app: &App, heat: Option<&heat::Heat>, width: u16) -> Vec<Line<'st
 /// The right side's panels: parameters, progress, and the step panel with the charts. A short
 /// screen that shows a step (or a tick) gives it Progress's last lines: the update whole, with
 /// its result, is what the class reads then.
-fn right_panels(app: &App, right: Rect) -> [Rect; 3] {
+fn right_panels(app: &App, right: Rect) -> [Rect; 4] {
     // a tall screen has room for the line against Q* below the six of progress; a short one
-    // gives up to four of Progress's lines to a panel that would not fit whole
+    // gives up to four of Progress's lines to a panel that would not fit whole; a lesson's box
+    // comes between Progress and the charts
+    let lesson = lesson_rows(app, right.width, right.height);
     let progress = if right.height >= 30 {
         9
     } else {
-        let room = right.height.saturating_sub(7 + 8);
+        let room = right.height.saturating_sub(7 + 8 + lesson);
         let wanted = charts::panel_height(app, right.width, right.height).unwrap_or(0);
         8 - wanted.saturating_sub(room).min(4)
     };
-    Layout::vertical([Constraint::Length(7), Constraint::Length(progress), Constraint::Min(4)]).areas(right)
+    // beside a lesson on a short screen the charts take what is left, if anything
+    let charts = if lesson > 0 && right.height < 30 { 0 } else { 4 };
+    Layout::vertical([
+        Constraint::Length(7),
+        Constraint::Length(progress),
+        Constraint::Length(lesson),
+        Constraint::Min(charts),
+    ])
+    .areas(right)
 }

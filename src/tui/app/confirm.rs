@@ -12,8 +12,8 @@ use crate::tui::mode::Mode;
 pub enum Pending {
     /// A live-screen action that starts the run afresh.
     Action(Action),
-    /// Another maze to load (from the picker).
-    Maze(String),
+    /// Another maze or a lesson to open (from the picker).
+    Open(super::picker::Open),
 }
 
 /// A question before the run is thrown away.
@@ -56,7 +56,7 @@ impl App {
                 }
                 format!("Switch to {}?", algorithm.title())
             }
-            Pending::Maze(spec) => format!("Open {spec}?"),
+            Pending::Open(open) => format!("Open {}?", open.name()),
             Pending::Action(_) => return None,
         };
         let question = format!("{what} The Q-table of {} episodes starts afresh.", crate::live::grouped(episodes));
@@ -73,13 +73,13 @@ impl App {
                 self.mode = Mode::Live;
                 let effects = match &pending {
                     Pending::Action(a) => super::live(self.run_action(*a)),
-                    Pending::Maze(spec) => vec![Effect::LoadMaze(spec.clone())],
+                    Pending::Open(open) => vec![open.effect()],
                 };
                 self.message = Some(match pending {
                     Pending::Action(Action::ResetQ) => String::from("reset: the Q-table starts afresh"),
                     Pending::Action(Action::NewSeed) => format!("reset: a new seed, {}", self.run.seed),
                     Pending::Action(Action::CycleParts) => String::from("reset: improved Q-learning's parts changed"),
-                    Pending::Maze(spec) => format!("reset: learning starts on {spec}"),
+                    Pending::Open(open) => format!("reset: learning starts on {}", open.name()),
                     Pending::Action(_) => format!("reset: {} starts afresh", self.run.params.algorithm.title()),
                 });
                 effects

@@ -82,7 +82,7 @@ const LIVE: &[Def] = &[
     key(K::Right, A::CursorRight, "cursor right", None),
     ch('l', A::CursorRight, "cursor right", None),
     ch('w', A::OpenSweep, "α × γ sweep view", None),
-    ch('o', A::OpenPicker, "open another maze", Some("maze")),
+    ch('o', A::OpenPicker, "open another maze or a lesson", Some("open")),
     ch('i', A::Edit, "edit this maze", None),
     ch('x', A::ExportCsv, "curves to a CSV file", None),
     ch('R', A::Replay, "replay an episode", None),

@@ -112,7 +112,8 @@ fn keys_that_throw_the_run_away_ask_first() {
     assert_eq!(fresh.update(Action::ResetQ), vec![TrainerCmd::Reset]);
     // another maze from the picker asks too
     let mut app = app_after("open", 3, 1);
-    app.mode = Mode::Picker(super::super::app::Picker { items: vec![("close".into(), "close".into())], selected: 0 });
+    let close = super::super::app::Item::maze("close", "", "close");
+    app.mode = Mode::Picker(super::super::app::Picker { items: vec![close], selected: 0 });
     assert!(app.update(Action::Choose).is_empty());
     assert!(matches!(&app.mode, Mode::Confirm(c) if c.question.starts_with("Open close?")));
     assert_eq!(app.update(Action::Yes), vec![Effect::LoadMaze(String::from("close"))]);

@@ -345,11 +345,11 @@ fn a_long_lesson_note_wraps_and_scrolls_at_80x24() {
     app.receive(snap);
     let t = screen(&app, 80, 24);
     let shown = text(t.backend().buffer());
-    assert!(shown.contains("Lesson (Tab: more,"), "{shown}");
+    assert!(shown.contains("Lesson · Tab: more 3/"), "{shown}");
     assert!(shown.contains("First words"), "{shown}");
     app.update(Action::ScrollNote);
     let after = text(screen(&app, 80, 24).backend().buffer());
-    assert!(!after.contains("First words") && after.contains("Lesson (Tab: more,"), "{after}");
+    assert!(!after.contains("First words") && after.contains("Lesson · Tab: more 4/"), "{after}");
 }
 
 /// Glyphs of an SVG by (x, y) in tenths of a px, with their ink.
@@ -664,8 +664,20 @@ fn p_is_bound_to_the_picture_in_every_mode_without_text_input_and_makes_it_there
     assert!(matches!(app.mode, Mode::Compare(_)), "and it stays where it was");
 }
 
+/// The lines of the lesson's box on a screen: from its frame's top to its foot, inside.
+fn lesson_box_lines(shown: &str) -> Vec<String> {
+    let lines: Vec<Vec<char>> = shown.lines().map(|l| l.chars().collect()).collect();
+    let starts = |l: &[char], k: usize| l[k..].iter().collect::<String>().starts_with("┌ Lesson");
+    let (top, col) = lines
+        .iter()
+        .enumerate()
+        .find_map(|(y, l)| (0..l.len()).find(|&k| starts(l, k)).map(|k| (y, k)))
+        .expect("the lesson's box");
+    lines[top + 1..].iter().map(|l| l[col..].iter().collect::<String>()).take_while(|l| !l.starts_with('└')).collect()
+}
+
 #[test]
-fn on_a_big_screen_a_lesson_note_takes_the_legends_rows_but_the_heat_scale() {
+fn a_lesson_note_has_its_rows_beside_the_legend_and_the_heat_scale() {
     let mut app = app_after("open", 3, 1);
     app.run.lesson = Some((String::from("a long note"), Vec::new()));
     let mut snap = app.snap.clone().expect("snapshot");
@@ -676,5 +688,16 @@ fn on_a_big_screen_a_lesson_note_takes_the_legends_rows_but_the_heat_scale() {
     assert!(shown.contains("First words") && shown.contains("until the last words."), "the whole note: {shown}");
     assert!(!shown.contains("Tab: more"), "no scrolling needed");
     assert!(shown.contains("linear "), "the heatmap's scale stays");
-    assert!(!shown.contains("● robot"), "the glyphs' legend gives way");
+    assert!(shown.contains("● robot"), "and the glyphs' legend");
+    // its title and at least five lines of the note at 120 x 40, three at 80 x 24
+    for (w, h, lines) in [(120, 40, 5), (80, 24, 3)] {
+        let shown = text(screen(&app, w, h).backend().buffer());
+        let inside = lesson_box_lines(&shown);
+        assert!(inside[0].contains("a long note"), "{w}x{h}: the title first: {inside:?}");
+        assert!(inside.len() > lines, "{w}x{h}: {} lines: {inside:?}\n{shown}", inside.len());
+        assert!(
+            shown.contains("linear ") && shown.contains("● robot"),
+            "{w}x{h}: the legend and the scale stay\n{shown}"
+        );
+    }
 }

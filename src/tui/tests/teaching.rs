@@ -289,12 +289,12 @@ fn a_lesson_played_twice_gives_the_same_screens() {
     let first = play("lessons/alpha-gamma-open.toml", 3);
     assert_eq!(first.iter().map(|p| p.0).collect::<Vec<_>>(), [10, 150, 400], "it pauses at its cues, exactly");
     assert!(
-        first[2].1.contains("┌ Lesson, note ") && first[2].1.contains("Converged: a 30-move path"),
+        first[2].1.contains("┌ Lesson · note ") && first[2].1.contains("Converged: a 30-move path"),
         "{}",
         first[2].1
     );
     assert!(first[2].1.contains("γ 0.10"), "the cue set γ, and the panel shows it");
-    assert!(first[2].1.contains("note 4 of 6 · next at episode 700"), "where the notes stand: {}", first[2].1);
+    assert!(first[2].1.contains("note 4 of 6 · next at 700"), "where the notes stand: {}", first[2].1);
     assert_eq!(play("lessons/alpha-gamma-open.toml", 3), first);
 }
 

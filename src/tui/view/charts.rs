@@ -92,7 +92,7 @@ pub fn episode_at(app: &App, screen: Rect, col: u16, row: u16) -> Option<u64> {
         return None;
     }
     let x = XScale::of(&shown, app.view.log_x);
-    let (_, charts) = step_and_charts(panel(app).as_ref(), right_panels(app, areas(app, screen).right)[2]);
+    let (_, charts) = step_and_charts(panel(app).as_ref(), right_panels(app, areas(app, screen).right)[3]);
     let inner = Block::bordered().inner(charts);
     if !inner.contains(ratatui::layout::Position::new(col, row)) {
         return None;
@@ -144,7 +144,10 @@ pub(super) fn chart_panel(app: &App, area: Rect, buf: &mut Buffer) {
         ("Return per episode", |p| p.ret),
         ("Max |ΔQ| per episode", |p| p.max_dq),
     ];
-    // all three when there is room, else the first
+    // all three when there is room, else the first; none in fewer rows than a chart needs
+    if area.height < 4 {
+        return;
+    }
     let shown = if area.height >= 21 { 3 } else { 1 };
     let areas = Layout::vertical(vec![Constraint::Ratio(1, shown); shown as usize]).split(area);
     // with O on and Q* known, the last chart shown is the table's error against it instead
