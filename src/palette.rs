@@ -58,6 +58,10 @@ pub const WALL: (u8, u8, u8) = (28, 28, 34);
 /// takes, its cell filled with it, more than 3:1 from the walls.
 pub const ROBOT: (u8, u8, u8) = (230, 0, 140);
 
+/// A wall of the operational world that the robot did not learn on: a brown of its own, drawn
+/// hatched (`▒`) over the near-black.
+pub const NEW_WALL: (u8, u8, u8) = (176, 112, 48);
+
 /// A moving obstacle's cell: a colour of its own, unlike any wall or heat.
 pub const OBSTACLE: (u8, u8, u8) = (255, 128, 0);
 
@@ -166,7 +170,9 @@ mod tests {
             let d = |x: u8, y: u8| (f64::from(x) - f64::from(y)).powi(2);
             (d(a.0, b.0) + d(a.1, b.1) + d(a.2, b.2)).sqrt()
         };
-        let others = [WALL, HAZARD, EXIT, UPDATED, REPLAYED, crate::palette::OBSTACLE];
+        let others = [WALL, HAZARD, EXIT, UPDATED, REPLAYED, OBSTACLE, NEW_WALL];
+        // a wall the robot did not learn on reads as hatching on the near-black
+        assert!(contrast(NEW_WALL, WALL) >= 3.0, "new walls: {:.2}", contrast(NEW_WALL, WALL));
         for c in heat_colours().into_iter().chain(others) {
             assert!(distance(ROBOT, c) >= 90.0, "the robot {ROBOT:?} is near {c:?}: {:.0}", distance(ROBOT, c));
         }

@@ -736,6 +736,30 @@ fn the_operational_panel_says_what_its_numbers_count() {
 }
 
 #[test]
+fn the_walls_of_the_operational_world_the_robot_did_not_learn_on_are_marked() {
+    let learned = presets::builtin("open").expect("built in").expect("valid");
+    let harder = presets::builtin("open-dynamic").expect("built in").expect("valid");
+    let mut app = App::new(learned.clone(), Params::default(), 1, COLOR);
+    app.run.operate_in = Some(harder.clone());
+    let added: Vec<Pos> =
+        (0..harder.cells()).map(|i| harder.pos(i)).filter(|&p| harder.is_wall(p) && !learned.is_wall(p)).collect();
+    assert!(!added.is_empty());
+    let shown = |app: &App| text(screen(app, 120, 40).backend().buffer());
+    assert!(!shown(&app).contains('▒'), "learning: the learned maze, nothing marked");
+    app.update(Action::ToggleStage);
+    let t = screen(&app, 120, 40);
+    let all = text(t.backend().buffer());
+    assert!(all.contains(&format!("open-dynamic · ▒ {} walls it did not learn on", added.len())), "{all}");
+    for p in added {
+        let (x, y) = cell_xy(&app, 120, 40, p);
+        assert_eq!(t.backend().buffer()[(x, y)].symbol(), "▒", "{p:?}");
+    }
+    let old = (0..learned.cells()).map(|i| learned.pos(i)).find(|&p| learned.is_wall(p)).expect("a wall");
+    let (x, y) = cell_xy(&app, 120, 40, old);
+    assert_eq!(t.backend().buffer()[(x, y)].symbol(), "█", "a learned wall as ever");
+}
+
+#[test]
 fn operational_stage_runs_the_learned_policy_and_repeats() {
     let maze = presets::builtin("moving-obstacles").expect("built in").expect("valid");
     let mut w = Worker::new(maze.clone(), Params::default(), 1).expect("world");

@@ -174,6 +174,13 @@ fn panelled(app: &App, area: Rect, buf: &mut Buffer) {
         (Shown::Traces, Some(Shown::Traces)) => format!("{name} · traces e(s,a), not Q"),
         (Shown::Traces, _) => format!("{name} · traces need Q(λ) or SARSA(λ)"),
     };
+    let new_walls = (0..app.maze.cells()).filter(|&i| maze::new_wall(app, app.maze.pos(i))).count();
+    let name = if new_walls > 0 {
+        let g = maze::glyphs(app.looks.ascii).new_wall;
+        format!("{name} · {g} {new_walls} walls it did not learn on")
+    } else {
+        name
+    };
     title(&ascii::spell_if(app.looks.ascii, &name)).render(maze_area, buf);
     let heat = maze::render_in(app, snap, geo, buf);
     legend(app, heat.as_ref(), legend_area, buf);

@@ -38,6 +38,8 @@ pub struct Glyphs {
     pub hazard: &'static str,
     /// An exit cell.
     pub exit: &'static str,
+    /// A wall of the operational world that the robot did not learn on.
+    pub new_wall: &'static str,
 }
 
 /// The glyphs for plain ASCII or Unicode.
@@ -57,6 +59,7 @@ const UNICODE: Glyphs = Glyphs {
     arrows: ["↑", "↓", "←", "→"],
     hazard: "X",
     exit: "E",
+    new_wall: "▒",
 };
 const ASCII: Glyphs = Glyphs {
     wall: "#",
@@ -69,6 +72,7 @@ const ASCII: Glyphs = Glyphs {
     arrows: ["^", "v", "<", ">"],
     hazard: "X",
     exit: "E",
+    new_wall: "%",
 };
 
 pub use crate::palette::OBSTACLE;
@@ -160,6 +164,15 @@ pub fn draw(app: &App, snap: Option<&Snapshot>, o: &Overlay, p: Pos, r: Rect, bu
     let g = glyphs(app.looks.ascii);
     let color = app.looks.color;
     if app.maze.is_wall(p) {
+        if new_wall(app, p) {
+            let style = if color {
+                Style::default().fg(rgb(crate::palette::NEW_WALL)).bg(rgb(crate::palette::WALL))
+            } else {
+                Style::default()
+            };
+            fill(buf, r, g.new_wall, style);
+            return;
+        }
         let style = if color { Style::default().fg(rgb(crate::palette::WALL)) } else { Style::default() };
         fill(buf, r, g.wall, style);
         return;
@@ -256,6 +269,15 @@ fn write_four(buf: &mut Buffer, r: Rect, slots: &four::Slots, texts: &[String; 4
         let s = if a == best { style.add_modifier(Modifier::BOLD | Modifier::UNDERLINED) } else { style };
         buf.set_string(x, y, t, s);
     }
+}
+
+/// Whether `p` is a wall of the operational world (`--operate-in`, a lesson's `operate_in`)
+/// that the maze the robot learned on does not have.
+#[must_use]
+pub fn new_wall(app: &App, p: Pos) -> bool {
+    app.run.stage == crate::live::trainer::Stage::Operational
+        && app.run.operate_in.as_ref().is_some_and(|learned| learned.contains(p) && !learned.is_wall(p))
+        && app.maze.is_wall(p)
 }
 
 /// Fills `r` with `symbol` in `style`.
