@@ -174,7 +174,12 @@ fn panelled(app: &App, area: Rect, buf: &mut Buffer) {
         (Shown::Traces, Some(Shown::Traces)) => format!("{name} · traces e(s,a), not Q"),
         (Shown::Traces, _) => format!("{name} · traces need Q(λ) or SARSA(λ)"),
     };
-    let new_walls = (0..app.maze.cells()).filter(|&i| maze::new_wall(app, app.maze.pos(i))).count();
+    let operating_elsewhere = app.run.stage == crate::live::trainer::Stage::Operational && app.run.operate_in.is_some();
+    let new_walls = if operating_elsewhere {
+        (0..app.maze.cells()).filter(|&i| maze::new_wall(app, app.maze.pos(i))).count()
+    } else {
+        0
+    };
     let name = if new_walls > 0 {
         let g = maze::glyphs(app.looks.ascii).new_wall;
         format!("{name} · {g} {new_walls} walls it did not learn on")
