@@ -41,6 +41,9 @@ pub struct Cell {
     pub classes: std::collections::BTreeMap<String, f64>,
     /// Turns over the fewest, mean over the runs that ended on a shortest path (`None`: none did).
     pub extra_turns: Option<f64>,
+    /// Each run's episodes, seed 1 first (for a bootstrap over the seeds; not written out).
+    #[serde(skip)]
+    pub runs: Vec<u64>,
 }
 
 /// A whole sweep: rows γ, columns α (the paper's layout).
@@ -141,6 +144,11 @@ pub fn summarise(alpha: f64, gamma: f64, runs: &[Report]) -> Cell {
             })
             .collect(),
         extra_turns: mean_extra_turns(runs),
+        runs: {
+            let mut by_seed: Vec<&Report> = runs.iter().collect();
+            by_seed.sort_by_key(|r| r.seed);
+            by_seed.iter().map(|r| r.episodes).collect()
+        },
     }
 }
 

@@ -56,9 +56,12 @@ pub struct Fit {
     pub rho_gamma: Option<f64>,
     /// The paper's trend along α (mean over rows of ρ of its time with α) and ours.
     pub alpha_trend: (Option<f64>, Option<f64>),
-    /// Cells that never converged here at a γ below 0.5, where the step cost's values fall
+    /// Cells that never converged here at 0 < γ < 0.5, where the step cost's values fall
     /// below f64's resolution (numeric, not the paper's "long time").
     pub numeric_failures: usize,
+    /// Cells that never converged here at γ = 0, where every value is the move's own reward
+    /// and the moves tie exactly (no resolution involved).
+    pub tied_failures: usize,
 }
 
 fn mean(v: &[f64]) -> Option<f64> {
@@ -95,16 +98,16 @@ fn along(
 /// The fit of `ours` (the sweep of `table`'s grid) to `table`.
 #[must_use]
 pub fn fit(table: &Table, ours: &Sweep) -> Fit {
-    let mut pts = Vec::new();
-    let mut numeric_failures = 0;
+    let pts = points(table, ours, None);
+    let (mut numeric_failures, mut tied_failures) = (0, 0);
     for (row, g) in table.gammas.iter().enumerate() {
         for col in 0..table.alphas.len() {
-            let cell = ours.cell(row, col);
-            if cell.converged == 0.0 && *g < 0.5 {
-                numeric_failures += 1;
-            }
-            if let (Some(paper), true) = (table.times[row][col].seconds(), cell.converged >= 0.5) {
-                pts.push(Point { row, col, paper, ms: cell.wall_ms, episodes: cell.episodes as f64 });
+            if ours.cell(row, col).converged == 0.0 {
+                if *g == 0.0 {
+                    tied_failures += 1;
+                } else if *g < 0.5 {
+                    numeric_failures += 1;
+                }
             }
         }
     }
@@ -122,12 +125,104 @@ pub fn fit(table: &Table, ours: &Sweep) -> Fit {
         rho_gamma: along(&pts, cols, |p| p.col, |p| p.paper, |p| p.ms),
         alpha_trend: (along(&pts, rows, |p| p.row, alpha, |p| p.paper), along(&pts, rows, |p| p.row, alpha, |p| p.ms)),
         numeric_failures,
+        tied_failures,
     }
+}
+
+/// The cells to compare: where the paper gives seconds and most of our seeds converged; our
+/// episodes the cell's median, or with `picks` (seed indices, repeats allowed: a bootstrap
+/// resample, the same for every cell) the median of those runs.
+fn points(table: &Table, ours: &Sweep, picks: Option<&[usize]>) -> Vec<Point> {
+    let mut pts = Vec::new();
+    for row in 0..table.gammas.len() {
+        for col in 0..table.alphas.len() {
+            let cell = ours.cell(row, col);
+            let Some(paper) = table.times[row][col].seconds().filter(|_| cell.converged >= 0.5) else { continue };
+            let episodes = match picks {
+                Some(p) if !cell.runs.is_empty() => {
+                    let mut v: Vec<u64> = p.iter().map(|&k| cell.runs[k % cell.runs.len()]).collect();
+                    v.sort_unstable();
+                    v[v.len() / 2] as f64
+                }
+                _ => cell.episodes as f64,
+            };
+            pts.push(Point { row, col, paper, ms: cell.wall_ms, episodes });
+        }
+    }
+    pts
+}
+
+/// Spearman ρ of the paper's times with our median episodes over the seeds `picks` (indices,
+/// repeats allowed), the cells compared being [`fit`]'s.
+#[must_use]
+pub fn rho_episodes_resampled(table: &Table, ours: &Sweep, picks: &[usize]) -> Option<f64> {
+    let pts = points(table, ours, Some(picks));
+    spearman(&pts.iter().map(|p| p.paper).collect::<Vec<_>>(), &pts.iter().map(|p| p.episodes).collect::<Vec<_>>())
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::paper::Time;
+
+    /// A 1 × 4 table of the paper's seconds, and our cells with each seed's episodes.
+    fn table_and_sweep(runs: [[u64; 3]; 4]) -> (Table, Sweep) {
+        let table = Table {
+            name: "T",
+            maze: "open",
+            obstacles: 0,
+            alphas: vec![0.1, 0.2, 0.3, 0.4],
+            gammas: vec![0.9],
+            times: vec![vec![Time::Seconds(1.0), Time::Seconds(2.0), Time::Seconds(3.0), Time::Seconds(4.0)]],
+            paths: None,
+        };
+        let cells = runs
+            .iter()
+            .enumerate()
+            .map(|(k, r)| {
+                let mut s = r.to_vec();
+                s.sort_unstable();
+                crate::sweep::Cell {
+                    alpha: table.alphas[k],
+                    gamma: 0.9,
+                    seeds: 3,
+                    converged: 1.0,
+                    episodes: s[1],
+                    episodes_range: (s[0], s[2]),
+                    steps: 0,
+                    steps_range: (0, 0),
+                    backups: 0,
+                    wall_ms: 1.0,
+                    smoothness: crate::metrics::Smoothness::Smooth,
+                    classes: std::collections::BTreeMap::new(),
+                    extra_turns: None,
+                    runs: r.to_vec(),
+                }
+            })
+            .collect();
+        let sweep = Sweep {
+            maze: "open".into(),
+            algorithm: "q".into(),
+            alphas: table.alphas.clone(),
+            gammas: table.gammas.clone(),
+            cells,
+            seeds: 3,
+            shard: None,
+            settings: std::collections::BTreeMap::new(),
+        };
+        (table, sweep)
+    }
+
+    #[test]
+    fn a_resample_of_the_seeds_is_the_median_of_those_runs() {
+        let (table, sweep) = table_and_sweep([[10, 20, 30], [25, 15, 35], [40, 5, 50], [60, 70, 1]]);
+        // every seed once: the medians 20, 25, 40, 60 rise with the paper's seconds
+        assert_eq!(rho_episodes_resampled(&table, &sweep, &[0, 1, 2]), fit(&table, &sweep).rho_episodes);
+        assert_eq!(fit(&table, &sweep).rho_episodes, Some(1.0));
+        // the second seed three times: 20, 15, 5, 70
+        let rho = rho_episodes_resampled(&table, &sweep, &[1, 1, 1]).expect("spread");
+        assert!((rho - 0.2).abs() < 1e-12, "ranks 3 2 1 4 against 1 2 3 4: {rho}");
+    }
 
     #[test]
     fn spearman_ranks_with_ties_and_needs_spread() {

@@ -57,15 +57,33 @@ fn fit_line(name: &str, f: &Fit) -> String {
         rho(f.rho_gamma),
         rho(f.alpha_trend.0),
         rho(f.alpha_trend.1),
-        if f.numeric_failures > 0 {
-            format!(
-                "; {} cells at γ < 0.5 never converge here for a numeric reason (values that differ below f64's resolution), not the paper's \"long time\"",
-                f.numeric_failures
-            )
-        } else {
-            String::new()
-        }
+        failures(f)
     )
+}
+
+/// Why cells at a low γ never converge here: at γ 0 every value is the move's own reward, so
+/// the moves tie exactly; below 0.5 the values differ below f64's resolution. Neither is the
+/// paper's "long time".
+fn failures(f: &Fit) -> String {
+    let mut out = String::new();
+    if f.tied_failures > 0 {
+        let _ = write!(
+            out,
+            "; {} cells at γ 0 never converge here: each value is the move's own reward, so the moves tie exactly (no resolution involved)",
+            f.tied_failures
+        );
+    }
+    if f.numeric_failures > 0 {
+        let _ = write!(
+            out,
+            "; {} cells at 0 < γ < 0.5 never converge here for a numeric reason (values that differ below f64's resolution)",
+            f.numeric_failures
+        );
+    }
+    if !out.is_empty() {
+        out.push_str(", not the paper's \"long time\"");
+    }
+    out
 }
 
 /// The times paragraph of one table.
