@@ -11,6 +11,12 @@ pub mod step;
 pub mod sweep_grid;
 pub mod trainer;
 
+/// A count with its noun, singular for one: `1 episode`, `2 episodes`, `392 849 222 steps`.
+#[must_use]
+pub fn count(n: u64, noun: &str) -> String {
+    if n == 1 { format!("1 {noun}") } else { format!("{} {noun}s", grouped(n)) }
+}
+
 /// A count with its thousands apart, as the screen shows counters: `392 849 222`.
 #[must_use]
 pub fn grouped(n: u64) -> String {

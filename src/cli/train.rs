@@ -163,11 +163,14 @@ fn opt(v: Option<usize>) -> String {
 #[must_use]
 pub fn readable(r: &Report) -> String {
     let verdict = if r.converged {
-        format!("converged after {} episodes", r.episodes)
+        format!("converged after {}", qmaze::live::count(r.episodes, "episode"))
     } else if r.stable {
-        format!("stable after {} episodes (the catch it settled on is not the shortest)", r.episodes)
+        format!(
+            "stable after {} (the catch it settled on is not the shortest)",
+            qmaze::live::count(r.episodes, "episode")
+        )
     } else {
-        format!("did not converge in {} episodes", r.episodes)
+        format!("did not converge in {}", qmaze::live::count(r.episodes, "episode"))
     };
     let mut out = format!(
         "{} on {}: {verdict}\n  α {} γ {} ε {} (decay {}), seed {}\n  steps {}, backups {}, {:.3} ms\n  greedy path {} moves, {} turns; shortest {} moves, fewest turns {}\n  smoothness: {}\n  Q-table: {} states, {} bytes\n",

@@ -814,7 +814,10 @@ fn p_cycles_the_parts_of_improved_one_at_a_time() {
     assert_eq!(seen.len(), 9, "every combination once, and the memory by priority");
     assert!(seen.contains(&(crate::learn::Shaping::Potential, 5, crate::learn::PlanningOrder::Priority, true)));
     let shown = text(screen(&app, 120, 40).backend().buffer());
-    assert!(shown.contains("algorithm improved (shaping"), "the parts are on screen");
+    // in the words that fit 120 x 40, none cut
+    let i = app.run.params.improved;
+    let parts = format!("improved: {}, memory {}", i.shaping.name(), i.planning);
+    assert!(shown.contains(&parts), "the parts are on screen: {parts}\n{shown}");
 }
 
 #[test]

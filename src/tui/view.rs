@@ -182,7 +182,7 @@ fn panelled(app: &App, area: Rect, buf: &mut Buffer) {
     };
     let name = if new_walls > 0 {
         let g = maze::glyphs(app.looks.ascii).new_wall;
-        format!("{name} · {g} {new_walls} walls it did not learn on")
+        format!("{name} · {g} {} it did not learn on", crate::live::count(new_walls as u64, "wall"))
     } else {
         name
     };

@@ -59,7 +59,7 @@ impl App {
             Pending::Open(open) => format!("Open {}?", open.name()),
             Pending::Action(_) => return None,
         };
-        let question = format!("{what} The Q-table of {} episodes starts afresh.", crate::live::grouped(episodes));
+        let question = format!("{what} The Q-table of {} starts afresh.", crate::live::count(episodes, "episode"));
         self.mode = Mode::Confirm(Box::new(Confirm { question, pending }));
         Some(vec![])
     }

@@ -98,7 +98,8 @@ impl App {
                 stem.file_stem().map_or_else(String::new, |s| s.to_string_lossy().into_owned()),
                 rec.episode
             ));
-            self.message = Some(format!("episode {}: {} frames recorded", rec.episode, rec.frames));
+            self.message =
+                Some(format!("episode {}: {} recorded", rec.episode, crate::live::count(rec.frames as u64, "frame")));
             self.pending.push(Effect::SavePicture { path: stem.with_extension("cast"), text: rec.cast });
             match rec.svg.take() {
                 Some((n, mut svg)) if n == rec.frames => {
@@ -113,7 +114,8 @@ impl App {
                 }
             }
         } else {
-            self.message = Some(format!("recording episode {}: {} frames…", rec.episode, rec.frames));
+            self.message =
+                Some(format!("recording episode {}: {}…", rec.episode, crate::live::count(rec.frames as u64, "frame")));
             self.pending.push(Effect::Live(TrainerCmd::Replay(ReplayCmd::Forward)));
         }
     }

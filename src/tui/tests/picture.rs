@@ -265,6 +265,35 @@ fn lone_angles(shown: &str) -> usize {
         .sum()
 }
 
+#[test]
+fn no_parameters_line_is_cut_inside_a_word_at_any_size() {
+    use crate::tui::view::panels::{fitted, parameter_lines};
+    let learners = [Algorithm::Q, Algorithm::Improved, Algorithm::Sarsa, Algorithm::QLambda];
+    let mut checked = 0;
+    for name in presets::names() {
+        let maze = presets::builtin(name).expect("built in").expect("valid");
+        for algorithm in learners {
+            let params = Params { algorithm, ..Params::default() };
+            let Ok(mut worker) = Worker::new(maze.clone(), params, 1) else { continue };
+            let mut app = App::new(maze.clone(), params, 1, COLOR);
+            app.receive(Box::new(worker.snapshot()));
+            for (w, h) in SIZES {
+                let right = crate::tui::view::areas(&app, Rect::new(0, 0, w, h)).right;
+                let width = usize::from(right.width - 2);
+                for line in parameter_lines(&app, width) {
+                    assert!(line.chars().count() <= width, "{name} {algorithm:?} at {w}x{h}: {line:?} in {width}");
+                    checked += 1;
+                }
+            }
+        }
+    }
+    assert!(checked > 500, "{checked}");
+    // past every form, the last is cut after a whole word
+    let forms = vec![String::from("algorithm improved (shaping potential, memory 5)")];
+    assert_eq!(fitted(&forms, 30, false), "algorithm improved (shaping…");
+    assert_eq!(fitted(&forms, 60, false), forms[0]);
+}
+
 /// The screens a teacher shows, at three sizes.
 #[test]
 fn screens_at_three_sizes() {

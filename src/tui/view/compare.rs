@@ -161,7 +161,7 @@ pub fn summary_lines(r: &[Report; 2], params: &[Params; 2]) -> Vec<Line<'static>
         .filter(|&i| !r[i].converged)
         .map(|i| match (r[i].stable, r[i].path_length) {
             (true, Some(len)) => format!("{}: stable at {len} moves (episode {})", names[i], r[i].episodes),
-            _ => format!("{}: no stable path in {} episodes", names[i], r[i].episodes),
+            _ => format!("{}: no stable path in {}", names[i], crate::live::count(r[i].episodes, "episode")),
         })
         .collect();
     let n = |v: f64| format!("{v:.0}");

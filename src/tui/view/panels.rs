@@ -10,6 +10,7 @@ use ratatui::widgets::{Paragraph, Widget, Wrap};
 use super::title;
 use crate::learn::Algorithm;
 use crate::learn::qtable::best_of;
+use crate::live::count;
 use crate::live::trainer::{Snapshot, Stage};
 use crate::tui::app::App;
 use crate::tui::keymap::{Action, KeyMode};
@@ -70,64 +71,109 @@ fn gamma_used(p: &crate::learn::Params) -> String {
 }
 
 pub(super) fn parameters(app: &App, area: Rect, buf: &mut Buffer) {
-    let p = &app.run.params;
-    let parts = match p.algorithm {
-        Algorithm::Improved => format!(
-            " (shaping {}, memory {}{}, rates {})",
-            p.improved.shaping.name(),
-            p.improved.planning,
-            if p.improved.planning > 0 && p.improved.planning_order == crate::learn::PlanningOrder::Priority {
-                " by priority"
-            } else {
-                ""
-            },
-            if p.improved.adaptive { "adaptive" } else { "fixed" }
-        ),
-        a if a.traces() => format!(" (λ {:.2}, γλ {:.2})", p.lambda, p.gamma * p.lambda),
-        _ => String::new(),
-    };
-    let states = match app.snap.as_ref() {
-        Some(s) if s.states > app.maze.cells() => {
-            format!("states {} (robot × target); shown: target at ({}, {})", s.states, s.target.x, s.target.y)
-        }
-        Some(s) => format!("states {}", s.states),
-        None => String::new(),
-    };
-    // noisy moves beside the rates: the line under them is full with the states
-    let slip = if app.maze.slip > 0.0 { format!("   slip {:.1}", app.maze.slip) } else { String::new() };
-    let lines = vec![
-        Line::from(format!("algorithm {}{parts}", p.algorithm)),
-        Line::from(format!("α {:.2}   γ {:.2}{}   {}{slip}", p.alpha, p.gamma, gamma_used(p), epsilon_line(app))),
-        // the living reward (CS188's name for the step's), and the reading it belongs to
-        Line::from(format!(
-            "seed {}  step {} ({})  {states}",
-            app.run.seed,
-            format!("{}", app.maze.rewards.step).replace('-', "−"),
-            crate::maze::reading::Reading::of(&app.maze.rewards).map_or("custom rewards", |r| r.name())
-        )),
-        Line::from(cursor_line(app)),
-        Line::from(visits_line(app)),
-    ];
+    let lines: Vec<Line> =
+        parameter_lines(app, usize::from(area.width.saturating_sub(2))).into_iter().map(Line::from).collect();
     Paragraph::new(super::ascii::text(app.looks.ascii, lines)).block(title("Parameters")).render(area, buf);
 }
 
-fn cursor_line(app: &App) -> String {
+/// The first of `forms` (longest first) that fits `width` columns as drawn (spelled out with
+/// `--ascii`); past the last, it cut at a word's end with `…`: a label is shortened by a rule,
+/// never cut inside a word.
+#[must_use]
+pub fn fitted(forms: &[String], width: usize, ascii: bool) -> String {
+    let drawn = |t: &str| super::ascii::spell_if(ascii, t).chars().count();
+    if let Some(f) = forms.iter().find(|f| drawn(f) <= width) {
+        return f.clone();
+    }
+    let last = forms.last().map_or("", String::as_str);
+    let mut out = String::new();
+    for word in last.split(' ') {
+        let next = if out.is_empty() { word.to_owned() } else { format!("{out} {word}") };
+        if drawn(&next) + 1 > width {
+            break;
+        }
+        out = next;
+    }
+    format!("{out}…")
+}
+
+/// The Parameters panel's lines, each fitted to `width` ([`fitted`]).
+#[must_use]
+pub fn parameter_lines(app: &App, width: usize) -> Vec<String> {
+    let p = &app.run.params;
+    let ascii = app.looks.ascii;
+    let algorithm = match p.algorithm {
+        Algorithm::Improved => {
+            let i = &p.improved;
+            let order = if i.planning > 0 && i.planning_order == crate::learn::PlanningOrder::Priority {
+                " by priority"
+            } else {
+                ""
+            };
+            let rates = if i.adaptive { "adaptive" } else { "fixed" };
+            let shaping = i.shaping.name();
+            vec![
+                format!("algorithm improved (shaping {shaping}, memory {}{order}, rates {rates})", i.planning),
+                format!("improved (shaping {shaping}, memory {}{order}, rates {rates})", i.planning),
+                format!("improved: {shaping}, memory {}{order}, {rates}", i.planning),
+                format!("improved: {shaping}, mem. {}, {rates}", i.planning),
+            ]
+        }
+        a if a.traces() => vec![
+            format!("algorithm {a} (λ {:.2}, γλ {:.2})", p.lambda, p.gamma * p.lambda),
+            format!("{a} (λ {:.2}, γλ {:.2})", p.lambda, p.gamma * p.lambda),
+        ],
+        a => vec![format!("algorithm {a}"), a.to_string()],
+    };
+    // noisy moves beside the rates: the line under them is full with the states
+    let slip = if app.maze.slip > 0.0 { format!("   slip {:.1}", app.maze.slip) } else { String::new() };
+    let rates = vec![
+        format!("α {:.2}   γ {:.2}{}   {}{slip}", p.alpha, p.gamma, gamma_used(p), epsilon_line(app)),
+        format!("α {:.2} γ {:.2}{} {}{slip}", p.alpha, p.gamma, gamma_used(p), epsilon_line(app)),
+    ];
+    // the living reward (CS188's name for the step's), and the reading it belongs to
+    let step = format!("{}", app.maze.rewards.step).replace('-', "−");
+    let reading = crate::maze::reading::Reading::of(&app.maze.rewards).map_or("custom rewards", |r| r.name());
+    let seed = app.run.seed;
+    let run = match app.snap.as_ref() {
+        Some(s) if s.states > app.maze.cells() => {
+            let (n, t) = (s.states, s.target);
+            vec![
+                format!(
+                    "seed {seed}  step {step} ({reading})  states {n} (robot × target); shown: target at ({}, {})",
+                    t.x, t.y
+                ),
+                format!("seed {seed}  step {step}  states {n} (robot × target), target at ({}, {})", t.x, t.y),
+                format!("seed {seed}  {n} states (robot × target) at ({}, {})", t.x, t.y),
+                format!("seed {seed}  step {step}  {n} states, target ({}, {})", t.x, t.y),
+                format!("seed {seed}  {n} states, target ({}, {})", t.x, t.y),
+            ]
+        }
+        Some(s) => vec![
+            format!("seed {seed}  step {step} ({reading})  states {}", s.states),
+            format!("seed {seed}  step {step}  states {}", s.states),
+        ],
+        None => vec![format!("seed {seed}  step {step} ({reading})"), format!("seed {seed}  step {step}")],
+    };
+    let cursor = vec![cursor_line(app, width)];
+    let visits = vec![visits_line(app)];
+    [algorithm, rates, run, cursor, visits].iter().map(|forms| fitted(forms, width, ascii)).collect()
+}
+
+/// The cursor's cell and its four values, in the step panel's number format (two decimals, a
+/// real minus sign), with the best move where `width` allows.
+fn cursor_line(app: &App, width: usize) -> String {
     let c = app.view.cursor;
     match app.snap.as_ref() {
         _ if app.maze.is_wall(c) => format!("({},{}) wall", c.x, c.y),
         Some(s) => {
             let row = &s.values[app.maze.index(c)];
+            let num = crate::live::step::num;
             let arrows = ["↑", "↓", "←", "→"];
-            format!(
-                "({},{}) ↑{:.1} ↓{:.1} ←{:.1} →{:.1} best {}",
-                c.x,
-                c.y,
-                row[0],
-                row[1],
-                row[2],
-                row[3],
-                arrows[best_of(row)]
-            )
+            let values =
+                format!("({},{}) ↑{} ↓{} ←{} →{}", c.x, c.y, num(row[0]), num(row[1]), num(row[2]), num(row[3]));
+            let best = format!("{values} best {}", arrows[best_of(row)]);
+            if best.chars().count() <= width { best } else { values }
         }
         None => format!("cell ({}, {})", c.x, c.y),
     }
@@ -162,10 +208,10 @@ pub(super) fn progress(app: &App, area: Rect, buf: &mut Buffer) {
             let o = s.operation.as_ref().expect("checked");
             let mut lines = vec![
                 Line::from(format!(
-                    "run {}   reached in {} of {} runs",
+                    "run {}   reached in {} of {}",
                     grouped(o.runs + 1),
                     grouped(o.reached),
-                    grouped(o.runs)
+                    count(o.runs, "run")
                 )),
                 Line::from(measured_rate(app, s.steps_per_sec)),
                 Line::from(format!(
@@ -197,13 +243,13 @@ pub(super) fn progress(app: &App, area: Rect, buf: &mut Buffer) {
             );
             let greedy = s.greedy.as_ref().map_or_else(
                 || "does not reach the target".to_owned(),
-                |p| format!("{} moves, {} turns", p.len() - 1, crate::plan::turns(p)),
+                |p| format!("{}, {}", count((p.len() - 1) as u64, "move"), count(crate::plan::turns(p) as u64, "turn")),
             );
             let best = s.baseline.map_or_else(String::new, |b| {
                 if b.fewest_turns == usize::MAX {
-                    format!("{} moves", b.shortest)
+                    count(b.shortest as u64, "move")
                 } else {
-                    format!("{} moves, {} turns", b.shortest, b.fewest_turns)
+                    format!("{}, {}", count(b.shortest as u64, "move"), count(b.fewest_turns as u64, "turn"))
                 }
             });
             let mut lines = vec![

@@ -64,8 +64,8 @@ pub fn lines(step: &StepView) -> Vec<Line<'static>> {
         lines.push(Line::raw(queue_line(&q, step.replayed.len())));
     } else if !step.replayed.is_empty() {
         lines.push(Line::raw(format!(
-            "planning from memory: {} backups (highlighted on the maze)",
-            step.replayed.len()
+            "planning from memory: {} (highlighted on the maze)",
+            crate::live::count(step.replayed.len() as u64, "backup")
         )));
     }
     let listed = 6;
@@ -110,5 +110,6 @@ fn queue_line(q: &crate::live::step::Queued, made: usize) -> String {
         || String::from("the queue is empty"),
         |(cell, a, p)| format!("{} queued, next Q({cell}, {}) at |δ| {}", q.len, arrow(a), num(p)),
     );
-    format!("planning by priority: {made} backups, the largest |δ| first (highlighted); {next}")
+    let made = crate::live::count(made as u64, "backup");
+    format!("planning by priority: {made}, the largest |δ| first (highlighted); {next}")
 }
