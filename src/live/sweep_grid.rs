@@ -13,7 +13,7 @@ use crate::train::Trainer;
 /// The α of the view's columns.
 pub const ALPHAS: [f64; 10] = [0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0];
 /// The γ of the view's rows (the paper's range).
-pub const GAMMAS: [f64; 7] = [0.5, 0.6, 0.7, 0.8, 0.9, 0.95, 1.0];
+pub const GAMMAS: [f64; 8] = [0.5, 0.6, 0.7, 0.8, 0.9, 0.95, 0.99, 1.0];
 /// Seeds per cell in the view (a quick look; `qmaze sweep` for more).
 pub const SEEDS: u64 = 3;
 
@@ -33,6 +33,16 @@ impl Default for SweepView {
 }
 
 impl SweepView {
+    /// The grid with the cell nearest the run's `alpha` and `gamma` selected (the default γ
+    /// 0.99 has a row of its own).
+    #[must_use]
+    pub fn near(alpha: f64, gamma: f64) -> Self {
+        let nearest = |v: &[f64], x: f64| {
+            (0..v.len()).min_by(|&i, &j| (v[i] - x).abs().total_cmp(&(v[j] - x).abs())).unwrap_or(0)
+        };
+        Self { selected: (nearest(&GAMMAS, gamma), nearest(&ALPHAS, alpha)), ..Self::default() }
+    }
+
     /// Moves the selection.
     pub fn select(&mut self, drow: i64, dcol: i64) {
         let r = (self.selected.0 as i64 + drow).clamp(0, GAMMAS.len() as i64 - 1);

@@ -530,8 +530,16 @@ impl Worker {
                 self.trainer.set_rates(alpha, gamma, epsilon);
                 let p = self.trainer.params();
                 let event = crate::replay::Event::Rates { alpha: p.alpha, gamma: p.gamma, epsilon: p.epsilon.start };
-                self.changes.push((self.trainer.counters().episodes, p.alpha, p.gamma, p.epsilon.start));
-                self.log.push(self.trainer.counters().steps, event);
+                if let Some(spent) = self.budget_spent() {
+                    // no episode runs at the new rates: no mark on the curves, a word instead
+                    self.notice = (
+                        self.notice.0 + 1,
+                        format!("the run has ended ({spent}): the new rates apply to the next run"),
+                    );
+                } else {
+                    self.changes.push((self.trainer.counters().episodes, p.alpha, p.gamma, p.epsilon.start));
+                    self.log.push(self.trainer.counters().steps, event);
+                }
             }
             TrainerCmd::Algorithm(algorithm) => {
                 let params = Params { algorithm, ..*self.trainer.params() };

@@ -429,7 +429,8 @@ impl App {
             Action::SaveLesson => self.save_lesson(),
             Action::ExportCsv => self.export_csv(),
             Action::OpenSweep => {
-                self.mode = Mode::Sweep(crate::live::sweep_grid::SweepView::default());
+                let p = &self.run.params;
+                self.mode = Mode::Sweep(crate::live::sweep_grid::SweepView::near(p.alpha, p.gamma));
                 vec![Effect::StartSweep]
             }
             Action::OpenPicker => vec![Effect::ListMazes],

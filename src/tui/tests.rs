@@ -924,12 +924,30 @@ fn the_picker_and_the_sweep_view_take_the_keys_while_open() {
     handle_event(&mut app, &key(KeyCode::Up), size);
     let effects = handle_event(&mut app, &key(KeyCode::Enter), size);
     assert_eq!(app.mode, Mode::Live);
-    // the view opens on γ 0.95, α 0.3: right, then up, is α 0.4, γ 0.9
-    assert_eq!((app.run.params.alpha, app.run.params.gamma), (0.4, 0.9), "the selected cell's rates are loaded");
+    // the view opens on the run's own α 0.5, γ 0.99: right, then up, is α 0.6, γ 0.95
+    assert_eq!((app.run.params.alpha, app.run.params.gamma), (0.6, 0.95), "the selected cell's rates are loaded");
     assert_eq!(
         effects,
-        vec![Effect::StopSweep, Effect::Live(TrainerCmd::Rates { alpha: 0.4, gamma: 0.9, epsilon: 0.1 })]
+        vec![Effect::StopSweep, Effect::Live(TrainerCmd::Rates { alpha: 0.6, gamma: 0.95, epsilon: 0.1 })]
     );
+}
+
+#[test]
+fn a_change_of_rates_after_the_budget_ends_the_run_is_not_marked_at_an_episode_that_never_runs() {
+    let maze = presets::builtin("open").expect("built in").expect("valid");
+    let params = Params { max_episodes: 3, ..Params::default() };
+    let mut w = Worker::new(maze, params, 1).expect("world");
+    deliver(&mut w, vec![TrainerCmd::Episode; 3]);
+    w.apply(TrainerCmd::Rates { alpha: 0.3, gamma: 0.99, epsilon: 0.1 });
+    let snap = w.snapshot();
+    assert!(snap.changes.is_empty(), "no mark: {:?}", snap.changes);
+    assert!(snap.notice.1.starts_with("the run has ended (the episode budget is spent"), "{:?}", snap.notice);
+    assert_eq!(snap.params.alpha, 0.3, "the rates are set for the next run");
+    // within the budget a change is marked as ever
+    let mut w = Worker::new(presets::builtin("open").expect("built in").expect("valid"), params, 1).expect("world");
+    w.apply(TrainerCmd::Episode);
+    w.apply(TrainerCmd::Rates { alpha: 0.3, gamma: 0.99, epsilon: 0.1 });
+    assert_eq!(w.snapshot().changes.len(), 1);
 }
 
 #[test]
@@ -951,8 +969,18 @@ fn sweep_view_fills_in_as_cells_finish() {
     app.mode = Mode::Sweep(view);
     let t = screen(&app, 120, 40);
     let shown = text(t.backend().buffer());
-    assert!(shown.contains("(13/70 done)") && shown.contains('…'), "pending cells show as such");
+    assert!(shown.contains("(13/80 done)") && shown.contains('…'), "pending cells show as such");
     snap!("sweep_view_open_seed1_120x40", t);
+    // opened on a run, the cell nearest its rates is selected: the default α 0.5, γ 0.99 has
+    // a row of its own; α 0.33, γ 0.82 is nearest 0.3, 0.8
+    let mut app = app_after("open", 0, 1);
+    app.update(Action::OpenSweep);
+    assert!(matches!(&app.mode, Mode::Sweep(v) if v.rates() == (0.5, 0.99)), "{:?}", app.mode);
+    app.mode = Mode::Live;
+    app.run.params.alpha = 0.33;
+    app.run.params.gamma = 0.82;
+    app.update(Action::OpenSweep);
+    assert!(matches!(&app.mode, Mode::Sweep(v) if v.rates() == (0.3, 0.8)));
 }
 
 /// The operational stage on `maze` after learning to convergence, stepped until the last tick
