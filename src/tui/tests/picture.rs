@@ -23,9 +23,26 @@ fn the_maze_fills_its_share_of_the_screen() {
         assert!(share >= 0.6, "{w}x{h}: the maze takes {:.0} % of the height", 100.0 * share);
     }
     app.update(Action::TogglePresentation);
-    for (w, h) in [(120, 40), (200, 60)] {
-        let share = f64::from(maze_rows(&app, w, h)) / f64::from(h);
-        assert!(share >= 0.9, "{w}x{h} presenting: {:.0} %", 100.0 * share);
+    for (w, h) in [(80, 24), (120, 40), (200, 60)] {
+        // presenting: cells of one size, whole characters, the largest whose rows fit
+        let area = crate::tui::view::maze_area(&app, Rect::new(0, 0, w, h));
+        let g = crate::tui::view::maze::geometry(&app, app.snap.as_deref(), area);
+        let sizes: std::collections::BTreeSet<(u16, u16)> = (0..g.shown.1)
+            .flat_map(|y| (0..g.shown.0).map(move |x| (x, y)))
+            .map(|(x, y)| {
+                let r = g.rect(x, y);
+                (r.width, r.height)
+            })
+            .collect();
+        assert_eq!(sizes.len(), 1, "{w}x{h} presenting: one cell size, {sizes:?}");
+        let rows = maze_rows(&app, w, h);
+        let (_, ch) = sizes.first().copied().expect("a cell");
+        assert!(
+            rows + g.shown.1 as u16 > area.height,
+            "{w}x{h}: cells one row higher would not fit ({rows} rows of {})",
+            area.height
+        );
+        assert!(f64::from(rows) / f64::from(h) >= 0.65 && ch >= 1, "{w}x{h} presenting: {rows} rows");
     }
     // a wide, flat maze grows too
     let mut flat = app_after("moving-obstacles", 0, 1);

@@ -24,8 +24,7 @@ pub struct Geometry {
     /// A cell's width and height in whole characters (`2s` × `s`, at least), or 2 × 1 zoomed out.
     pub cell: (u16, u16),
     /// The distance from one cell to the next, across and down: the cell's size, or more when
-    /// the maze is stretched to fill its area (presentation mode; cells then differ by a
-    /// character at most).
+    /// the maze is stretched to fill its area (presentation mode), in whole characters.
     pub pitch: (f64, f64),
     /// Maze cells per drawn cell on each side (1 unless zoomed out).
     pub k: usize,
@@ -73,11 +72,13 @@ pub fn geometry_zoomed(app: &App, snap: Option<&Snapshot>, area: Rect, zoom: boo
     if app.view.present && k == 1 && shown == (maze.width(), maze.height()) {
         // presentation: the whole maze stretched to fill the area, cells about twice as wide
         // as high
+        // as high as the area allows and twice as wide, in whole characters: every cell of one
+        // size, the spare rows and columns a margin round the maze
         let h = (f64::from(area.height) / shown.1 as f64).min(f64::from(area.width) / (2.0 * shown.0 as f64));
-        pitch = (pitch.0.max(2.0 * h), pitch.1.max(h));
+        pitch = (pitch.0.max((2.0 * h).floor()), pitch.1.max(h.floor()));
         if app.view.four_values {
             // four values a cell: as wide as the area allows, for the numbers' sake
-            pitch.0 = pitch.0.max(f64::from(area.width) / shown.0 as f64);
+            pitch.0 = pitch.0.max((f64::from(area.width) / shown.0 as f64).floor());
         }
     }
     let used = ((shown.0 as f64 * pitch.0) as u16, (shown.1 as f64 * pitch.1) as u16);

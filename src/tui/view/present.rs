@@ -25,16 +25,18 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
     let episode = app.snap.as_ref().map_or(1, |s| s.episodes + u64::from(s.mid_episode));
     let state = if app.run.paused { "paused" } else { "running" };
     let stage = if app.run.stage == crate::live::trainer::Stage::Learning { "learning" } else { "operating" };
-    let status = format!(
-        " {} · episode {} · α {:.2} γ {:.2} ε {:.2} · {} · {stage} · {state}",
-        app.maze.name,
-        grouped(episode),
-        p.alpha,
-        p.gamma,
-        p.epsilon.start,
-        rate_label(app.speed_per_sec())
-    );
-    let status = app.message.as_ref().map_or(status, |m| format!(" {m}"));
+    let (name, e, speed) = (&app.maze.name, grouped(episode), rate_label(app.speed_per_sec()));
+    let rates = format!("α {:.2} γ {:.2} ε {:.2}", p.alpha, p.gamma, p.epsilon.start);
+    // the words that fit, none cut: the speed goes first, then the maze's name
+    let forms = [
+        format!(" {name} · episode {e} · {rates} · {speed} · {stage} · {state}"),
+        format!(" {name} · episode {e} · {rates} · {stage} · {state}"),
+        format!(" episode {e} · {rates} · {stage} · {state}"),
+        format!(" episode {e} · {rates} · {state}"),
+    ];
+    let width = usize::from(area.width);
+    let status =
+        app.message.as_ref().map_or_else(|| super::panels::fitted(&forms, width, app.looks.ascii), |m| format!(" {m}"));
     super::ascii::line(app.looks.ascii, Line::styled(status, bold)).render(Rect { height: 1, ..area }, buf);
     super::maze::render(app, app.snap.as_deref(), maze_area(area), buf);
     let foot = match app.snap.as_ref().and_then(|s| s.step.as_ref()) {
