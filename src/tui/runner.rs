@@ -221,7 +221,8 @@ fn initial(start: Start, params: Params, seed: u64, looks: Looks, keys: super::k
         effects.extend(app.open_compare(sides));
     }
     if let Some(mut ed) = start.editor {
-        ed.learning = super::editor::states(&maze).map(|s| (maze.width(), maze.height(), s));
+        // `qmaze edit`: nothing is being learned yet, so T trains at once, with no question
+        ed.learning = None;
         ed.alone = true;
         app.editor = Some(*ed);
         app.mode = super::mode::Mode::Editor;

@@ -27,7 +27,7 @@ pub struct Confirm {
 
 impl App {
     /// Episodes the run has trained (what a reset would lose).
-    fn trained(&self) -> u64 {
+    pub(super) fn trained(&self) -> u64 {
         if self.run.stage == crate::live::trainer::Stage::Operational {
             return self.snap.as_ref().map_or(0, |s| s.episodes.max(1));
         }

@@ -9,9 +9,12 @@ use crate::tui::mode::Mode;
 
 impl App {
     /// Opens the editor on the maze being learned: the one kept from before if it holds this
-    /// maze (with its undo history), else a new one on the maze's file.
+    /// maze (with its undo history), else a new one on the maze's file. With nothing learned
+    /// yet, T in it trains at once (there is no Q-table to keep).
     pub fn open_editor(&mut self) {
-        let learning = editor::states(&self.maze).map(|s| (self.maze.width(), self.maze.height(), s));
+        let learning = (self.trained() > 0)
+            .then(|| editor::states(&self.maze).map(|s| (self.maze.width(), self.maze.height(), s)))
+            .flatten();
         if self.editor.as_ref().is_none_or(|e| e.maze != self.maze) {
             let mut ed = editor::Editor::new(self.maze.clone(), self.files.maze.clone(), self.files.comments);
             ed.stamp = self.files.stamp;

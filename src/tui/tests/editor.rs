@@ -204,6 +204,20 @@ fn an_invalid_maze_is_not_saved_and_the_status_line_says_why() {
 }
 
 #[test]
+fn with_nothing_learned_yet_t_in_the_editor_trains_at_once() {
+    // the live screen before any episode: no Q-table to keep, no question
+    let mut app = app_after("open", 0, 1);
+    send(&mut app, &[key('i'), key('l'), key(' ')]);
+    let cmds = send(&mut app, &[key('T')]);
+    assert!(ed_prompt_none(&app) && app.mode != Mode::Editor, "trains at once: {:?}", app.mode);
+    assert!(matches!(cmds.as_slice(), [TrainerCmd::Maze { keep_q: false, .. }]), "{cmds:?}");
+}
+
+fn ed_prompt_none(app: &App) -> bool {
+    app.editor.as_ref().is_none_or(|e| e.prompt.is_none())
+}
+
+#[test]
 fn from_the_live_screen_edit_then_train_keeping_the_q_table() {
     let mut app = app_after("open", 30, 1);
     let mut worker = Worker::new(app.maze.clone(), Params::default(), 1).expect("world");
