@@ -143,7 +143,8 @@ fn grid(ed: &Editor, looks: Looks, inner: Rect, buf: &mut Buffer) {
             if let Some(s) = selected {
                 for (i, &w) in s.path.iter().enumerate().skip(1) {
                     if w == p {
-                        text = format!("{:<2}", i % 100);
+                        // counted from 1, the start (the obstacle's own cell) being the first
+                        text = format!("{:<2}", (i + 1) % 100);
                         style = color(Color::LightYellow).add_modifier(Modifier::BOLD);
                     }
                 }
@@ -217,7 +218,7 @@ fn side(ed: &Editor, keys: &crate::tui::keymap::ModeKeys, looks: Looks, area: Re
     lines.push(Line::raw(""));
     let g = glyphs(looks.ascii);
     lines.push(Line::raw(format!("{} start  {} target  {} moving obstacle", g.start, g.target, g.obstacle)));
-    lines.push(Line::raw(format!("{} route  1-9 waypoints of the selected", g.trail)));
+    lines.push(Line::raw(format!("{} route  2-9 waypoints after the start", g.trail)));
     if ed.comments {
         lines.push(Line::raw("this file has comments: saving drops them (asks first)"));
     }

@@ -330,7 +330,12 @@ fn editor_screens() {
     ed.selected = Some(0);
     ed.cursor = Pos::new(3, 3);
     let app = editing(ed);
-    snap!("../../../snapshots", "editor_moving_obstacles_selected_120x40", screen(&app, 120, 40));
+    // the selected obstacle's waypoints counted from 1, its start the first: the second is 2
+    let second = app.editor.as_ref().expect("the editor").maze.obstacles[0].path[1];
+    let t = screen(&app, 120, 40);
+    let (x, y) = editor_cell_xy(&app, 120, 40, second);
+    assert_eq!(t.backend().buffer()[(x, y)].symbol(), "2", "{second:?}");
+    snap!("../../../snapshots", "editor_moving_obstacles_selected_120x40", t);
     let mut app = editing(Editor::open(std::path::Path::new("new-maze.toml"), None).expect("new"));
     assert!(matches!(self::ed(&app).prompt, Some(Prompt::Size(_))), "a new file without --size asks for one");
     snap!("../../../snapshots", "editor_new_asks_size_80x24", screen(&app, 80, 24));
@@ -424,4 +429,14 @@ fn a_file_changed_on_disk_meanwhile_is_not_overwritten_without_asking() {
     send(&mut mine, &[key(' '), ctrl('s')]);
     assert!(ed(&mine).prompt.is_none() && !ed(&mine).dirty(), "{:?}", ed(&mine).prompt);
     let _ = std::fs::remove_dir_all(dir);
+}
+
+/// The screen position of the first column of the editor's cell `p` on a `w` × `h` screen.
+fn editor_cell_xy(app: &App, w: u16, h: u16, p: Pos) -> (u16, u16) {
+    let ed = app.editor.as_ref().expect("the editor");
+    let screen = Rect::new(0, 0, w, h);
+    (0..h)
+        .flat_map(|y| (0..w).map(move |x| (x, y)))
+        .find(|&(x, y)| crate::tui::editor::view::cell_at(ed, screen, x, y) == Some(p))
+        .expect("the cell is on screen")
 }
