@@ -43,6 +43,14 @@ pub fn areas(ed: &Editor, area: Rect) -> Areas {
     Areas { top, maze, side, status, bar }
 }
 
+/// The part of the maze box's `inner` the grid takes: two columns and one row a cell, centred
+/// (all of it when the maze is bigger and scrolls).
+fn grid_area(ed: &Editor, inner: Rect) -> Rect {
+    let w = (ed.maze.width() as u16).saturating_mul(2).min(inner.width);
+    let h = (ed.maze.height() as u16).min(inner.height);
+    Rect::new(inner.x + (inner.width - w) / 2, inner.y + (inner.height - h) / 2, w, h)
+}
+
 /// The window's top-left cell: the cursor stays in view.
 fn origin(ed: &Editor, inner: Rect) -> (usize, usize) {
     window(ed.cursor, &ed.maze, usize::from(inner.width / 2), usize::from(inner.height))
@@ -54,7 +62,7 @@ pub fn cell_at(ed: &Editor, screen: Rect, col: u16, row: u16) -> Option<Pos> {
     if screen.width < crate::tui::view::MIN_WIDTH || screen.height < crate::tui::view::MIN_HEIGHT {
         return None;
     }
-    let inner = Block::bordered().inner(areas(ed, screen).maze);
+    let inner = grid_area(ed, Block::bordered().inner(areas(ed, screen).maze));
     grid_cell_at(&ed.maze, inner, origin(ed, inner), col, row)
 }
 
@@ -88,7 +96,7 @@ pub fn render(ed: &Editor, keymap: &Keymap, looks: Looks, area: Rect, buf: &mut 
     ])
     .render(a.top, buf);
     let block = Block::bordered().title(Span::styled(format!(" {} ", ed.maze.name), bold));
-    let inner = block.inner(a.maze);
+    let inner = grid_area(ed, block.inner(a.maze));
     block.render(a.maze, buf);
     grid(ed, looks, inner, buf);
     side(ed, editor_keys, looks, a.side, buf);
@@ -174,6 +182,11 @@ fn grid(ed: &Editor, looks: Looks, inner: Rect, buf: &mut Buffer) {
                 style = style.bg(if looks.color { Color::Blue } else { Color::Reset }).add_modifier(Modifier::DIM);
             }
             if p == ed.cursor {
+                // on a wall, reversed, the block would read as a hole: brackets instead
+                if m.is_wall(p) {
+                    text = String::from("[]");
+                    style = Style::default().add_modifier(Modifier::BOLD);
+                }
                 style = style.add_modifier(Modifier::REVERSED);
             }
             buf.set_string(x, y, text, style);

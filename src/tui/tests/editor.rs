@@ -25,10 +25,11 @@ fn ctrl(c: char) -> Event {
 }
 
 fn mouse(kind: MouseEventKind, cell: Pos) -> Event {
-    // the maze's box starts on row 1, column 0; cells are two columns wide
+    // an 8 x 6 maze at 120 x 40: its box starts on row 1, column 0, 24 wide, the grid centred
+    // in it (3 columns in), cells two columns wide
     Event::Mouse(MouseEvent {
         kind,
-        column: 1 + 2 * cell.x as u16,
+        column: 1 + 3 + 2 * cell.x as u16,
         row: 2 + cell.y as u16,
         modifiers: KeyModifiers::NONE,
     })
@@ -335,6 +336,17 @@ fn editor_screens() {
     let t = screen(&app, 120, 40);
     let (x, y) = editor_cell_xy(&app, 120, 40, second);
     assert_eq!(t.backend().buffer()[(x, y)].symbol(), "2", "{second:?}");
+    // the cursor on a wall shows as brackets, not as the hole a reversed block makes
+    let mut on_wall = app.clone();
+    let wall = {
+        let m = &on_wall.editor.as_ref().expect("the editor").maze;
+        (0..m.cells()).map(|i| m.pos(i)).find(|&p| m.is_wall(p)).expect("a wall")
+    };
+    on_wall.editor.as_mut().expect("the editor").cursor = wall;
+    let (x, y) = editor_cell_xy(&on_wall, 120, 40, wall);
+    let shown = screen(&on_wall, 120, 40);
+    let b = shown.backend().buffer();
+    assert_eq!((b[(x, y)].symbol(), b[(x + 1, y)].symbol()), ("[", "]"), "{wall:?}");
     snap!("../../../snapshots", "editor_moving_obstacles_selected_120x40", t);
     let mut app = editing(Editor::open(std::path::Path::new("new-maze.toml"), None).expect("new"));
     assert!(matches!(self::ed(&app).prompt, Some(Prompt::Size(_))), "a new file without --size asks for one");
