@@ -110,3 +110,31 @@ fn on_hazard_reads_writes_and_is_refused_at_its_place_when_unknown() {
     assert!((s.q.get(w.start() as usize, 3) - (-101.0 + 0.9 * v_start)).abs() < 1e-9);
     assert_eq!(s.greedy_path(&w).map(|p| p.len() - 1), Some(4), "round by the free row, not through X");
 }
+
+/// Russell and Norvig's 4 × 3 world (AIMA, Figures 17.1–17.3): value iteration at γ 1 gives the
+/// book's utilities to three decimals and its optimal policy.
+#[test]
+fn the_aima_4x3_world_gives_the_books_utilities_and_policy() {
+    let maze = presets::builtin("aima-4x3").expect("built in").expect("valid");
+    let world = qmaze::world::World::new(&maze).expect("world");
+    let solved = qmaze::solve::value_iteration(&world, 1.0, 1e-12, 100_000).expect("static");
+    assert!(solved.converged);
+    // the book's Figure 17.3, row by row from the top (None: the wall; the terminals' own
+    // utilities, +1 and -1, are the rewards of entering them here)
+    let book: [[Option<f64>; 4]; 3] = [
+        [Some(0.812), Some(0.868), Some(0.918), None],
+        [Some(0.762), None, Some(0.660), None],
+        [Some(0.705), Some(0.655), Some(0.611), Some(0.388)],
+    ];
+    for (y, row) in book.iter().enumerate() {
+        for (x, want) in row.iter().enumerate() {
+            let Some(want) = want else { continue };
+            let p = qmaze::maze::Pos::new(x as u32, y as u32);
+            let v = solved.q.row(maze.index(p)).iter().copied().fold(f64::NEG_INFINITY, f64::max);
+            assert!((v - want).abs() < 0.0005, "({x}, {y}): {v:.4}, the book {want}");
+        }
+    }
+    // Figure 17.2: right along the top, up the left side, left along the bottom (the long way
+    // round the -1 from the bottom-right corner)
+    assert_eq!(solved.policy(&world), ["→→→G", "↑#↑X", "↑←←←"]);
+}

@@ -27,6 +27,7 @@ pub const BUILTIN: &[(&str, &str)] = &[
     ("random-dynamic", include_str!("../../mazes/random-dynamic.toml")),
     ("cliff", include_str!("../../mazes/cliff.toml")),
     ("exits", include_str!("../../mazes/exits.toml")),
+    ("aima-4x3", include_str!("../../mazes/aima-4x3.toml")),
 ];
 
 /// The paper's five environments (its Fig. 3).
