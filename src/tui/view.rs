@@ -429,7 +429,8 @@ fn heat_legend(app: &App, heat: Option<&heat::Heat>, width: u16) -> Vec<Line<'st
         })];
     };
     let (lo, hi) = h.range;
-    let mut spans = vec![Span::raw(format!("{} {lo:.1} ", app.view.heat.name()))];
+    let one = |v: f64| crate::live::step::fixed(v, 1);
+    let mut spans = vec![Span::raw(format!("{} {} ", app.view.heat.name(), one(lo)))];
     for k in 0..10 {
         let t = f64::from(k) / 9.0;
         if app.looks.color {
@@ -439,7 +440,7 @@ fn heat_legend(app: &App, heat: Option<&heat::Heat>, width: u16) -> Vec<Line<'st
             spans.push(Span::raw(h.shade(lo + t * (hi - lo), true, app.looks.ascii)));
         }
     }
-    spans.push(Span::raw(format!(" {hi:.1}")));
+    spans.push(Span::raw(format!(" {}", one(hi))));
     if !app.looks.color {
         return vec![Line::from(spans)];
     }
