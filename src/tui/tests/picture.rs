@@ -283,8 +283,8 @@ fn lone_angles(shown: &str) -> usize {
 }
 
 #[test]
-fn no_parameters_line_is_cut_inside_a_word_at_any_size() {
-    use crate::tui::view::panels::{fitted, parameter_lines};
+fn no_parameters_or_progress_line_is_cut_inside_a_word_at_any_size() {
+    use crate::tui::view::panels::{fitted, parameter_lines, progress_lines};
     let learners = [Algorithm::Q, Algorithm::Improved, Algorithm::Sarsa, Algorithm::QLambda];
     let mut checked = 0;
     for name in presets::names() {
@@ -292,19 +292,25 @@ fn no_parameters_line_is_cut_inside_a_word_at_any_size() {
         for algorithm in learners {
             let params = Params { algorithm, ..Params::default() };
             let Ok(mut worker) = Worker::new(maze.clone(), params, 1) else { continue };
+            // a few episodes: a greedy path, and Q* where the world is static
+            deliver(&mut worker, vec![TrainerCmd::Episode; 3]);
             let mut app = App::new(maze.clone(), params, 1, COLOR);
-            app.receive(Box::new(worker.snapshot()));
+            let mut snap = worker.snapshot();
+            // the widest the rate's line gets
+            snap.steps_per_sec = 123_456_789.0;
+            app.receive(Box::new(snap));
+            let s = app.snap.clone().expect("a snapshot");
             for (w, h) in SIZES {
                 let right = crate::tui::view::areas(&app, Rect::new(0, 0, w, h)).right;
                 let width = usize::from(right.width - 2);
-                for line in parameter_lines(&app, width) {
+                for line in parameter_lines(&app, width).into_iter().chain(progress_lines(&app, &s, width)) {
                     assert!(line.chars().count() <= width, "{name} {algorithm:?} at {w}x{h}: {line:?} in {width}");
                     checked += 1;
                 }
             }
         }
     }
-    assert!(checked > 500, "{checked}");
+    assert!(checked > 1000, "{checked}");
     // past every form, the last is cut after a whole word
     let forms = vec![String::from("algorithm improved (shaping potential, memory 5)")];
     assert_eq!(fitted(&forms, 30, false), "algorithm improved (shaping…");

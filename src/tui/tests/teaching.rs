@@ -493,7 +493,13 @@ fn the_live_screen_sets_the_table_against_q_star() {
     assert_eq!(snap.optimal, Some(against(0.99, &snap.values)), "the table against Q* at the run's γ");
     let o = snap.optimal.expect("Q-learning on a static maze");
     let shown = text(screen(&app, 120, 40).backend().buffer());
-    assert!(shown.contains(&format!("against Q*: {:.0} % of moves optimal", 100.0 * o.optimal_moves)), "{shown}");
+    // in the words that fit 120 x 40, the error whole
+    let line = format!(
+        "against Q*: {:.0} % optimal, max |Q − Q*| {}",
+        100.0 * o.optimal_moves,
+        crate::live::step::num(o.max_error)
+    );
+    assert!(shown.contains(&line), "{line}\n{shown}");
     // a new γ is a new Q*
     worker.apply(TrainerCmd::Rates { alpha: 0.5, gamma: 0.8, epsilon: 0.1 });
     let snap = worker.snapshot();

@@ -201,6 +201,46 @@ fn last_run_line(who: crate::operate::Driver, l: &crate::operate::Run) -> String
     format!("last {}: {verdict}{extra}, waits {} detours {} hits {}", who.name(), l.waits, l.detours, l.collisions)
 }
 
+/// Progress's lines in the learning stage, each fitted to `width` ([`fitted`]): the episode,
+/// the counters, the pace, the stopping word, the greedy path, the shortest and, with `Q*`
+/// known, the table against it.
+#[must_use]
+pub fn progress_lines(app: &App, s: &Snapshot, width: usize) -> Vec<String> {
+    // a moving target's catch can settle longer than the shortest: stable, not converged
+    let converged = s.converged_at.map_or_else(
+        || "converged: not yet".to_owned(),
+        |e| format!("{}: at episode {}", s.settled.word(), grouped(e)),
+    );
+    let greedy = s.greedy.as_ref().map_or_else(
+        || "does not reach the target".to_owned(),
+        |p| format!("{}, {}", count((p.len() - 1) as u64, "move"), count(crate::plan::turns(p) as u64, "turn")),
+    );
+    let best = s.baseline.map_or_else(String::new, |b| {
+        if b.fewest_turns == usize::MAX {
+            count(b.shortest as u64, "move")
+        } else {
+            format!("{}, {}", count(b.shortest as u64, "move"), count(b.fewest_turns as u64, "turn"))
+        }
+    });
+    let mut forms = vec![
+        vec![episode_line(s)],
+        vec![format!("steps {}   backups {}", grouped(s.steps), grouped(s.backups))],
+        vec![measured_rate(app, s.steps_per_sec)],
+        vec![converged],
+        vec![format!("greedy path: {greedy}"), format!("greedy: {greedy}")],
+        vec![format!("shortest {best} · {}", s.smoothness), format!("shortest {best}")],
+    ];
+    if let Some(o) = s.optimal {
+        let (share, error) = (100.0 * o.optimal_moves, crate::live::step::num(o.max_error));
+        forms.push(vec![
+            format!("against Q*: {share:.0} % of moves optimal, max |Q − Q*| {error}"),
+            format!("against Q*: {share:.0} % optimal, max |Q − Q*| {error}"),
+            format!("Q*: {share:.0} % optimal, max error {error}"),
+        ]);
+    }
+    forms.iter().map(|f| fitted(f, width, app.looks.ascii)).collect()
+}
+
 pub(super) fn progress(app: &App, area: Rect, buf: &mut Buffer) {
     let lines = match app.snap.as_ref() {
         None => vec![Line::from("starting…")],
@@ -236,38 +276,7 @@ pub(super) fn progress(app: &App, area: Rect, buf: &mut Buffer) {
             lines
         }
         Some(s) => {
-            // a moving target's catch can settle longer than the shortest: stable, not converged
-            let converged = s.converged_at.map_or_else(
-                || "converged: not yet".to_owned(),
-                |e| format!("{}: at episode {}", s.settled.word(), grouped(e)),
-            );
-            let greedy = s.greedy.as_ref().map_or_else(
-                || "does not reach the target".to_owned(),
-                |p| format!("{}, {}", count((p.len() - 1) as u64, "move"), count(crate::plan::turns(p) as u64, "turn")),
-            );
-            let best = s.baseline.map_or_else(String::new, |b| {
-                if b.fewest_turns == usize::MAX {
-                    count(b.shortest as u64, "move")
-                } else {
-                    format!("{}, {}", count(b.shortest as u64, "move"), count(b.fewest_turns as u64, "turn"))
-                }
-            });
-            let mut lines = vec![
-                Line::from(episode_line(s)),
-                Line::from(format!("steps {}   backups {}", grouped(s.steps), grouped(s.backups))),
-                Line::from(measured_rate(app, s.steps_per_sec)),
-                Line::from(converged),
-                Line::from(format!("greedy path: {greedy}")),
-                Line::from(format!("shortest {best} · {}", s.smoothness)),
-            ];
-            if let Some(o) = s.optimal {
-                lines.push(Line::from(format!(
-                    "against Q*: {:.0} % of moves optimal, max |Q − Q*| {}",
-                    100.0 * o.optimal_moves,
-                    crate::live::step::num(o.max_error)
-                )));
-            }
-            lines
+            progress_lines(app, s, usize::from(area.width.saturating_sub(2))).into_iter().map(Line::from).collect()
         }
     };
     let p = Paragraph::new(super::ascii::text(app.looks.ascii, lines)).block(title("Progress"));
