@@ -64,7 +64,9 @@ pub struct Fit {
     pub tied_failures: usize,
 }
 
-fn mean(v: &[f64]) -> Option<f64> {
+/// The mean of `v`, `None` when it is empty.
+#[must_use]
+pub fn mean(v: &[f64]) -> Option<f64> {
     (!v.is_empty()).then(|| v.iter().sum::<f64>() / v.len() as f64)
 }
 

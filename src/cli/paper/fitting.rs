@@ -11,7 +11,7 @@ use std::fmt::Write as _;
 use qmaze::learn::Until;
 use qmaze::maze::reading::Reading;
 use qmaze::metrics::Smoothness;
-use qmaze::paper::fit::fit;
+use qmaze::paper::fit::{fit, mean};
 
 use super::Rerun;
 
@@ -43,10 +43,6 @@ pub const RESAMPLES: usize = 1000;
 
 /// A mean ρ "fits" the paper's times from here up (a strong rank agreement).
 pub const FITS: f64 = 0.5;
-
-fn mean(v: &[f64]) -> Option<f64> {
-    (!v.is_empty()).then(|| v.iter().sum::<f64>() / v.len() as f64)
-}
 
 /// The 95 % interval of the mean ρ of episodes over the tables of `runs` that have one
 /// (`with`), resampling the seeds (seeded, so the report is the same each time; a resample
