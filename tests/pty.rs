@@ -388,6 +388,31 @@ fn q_answers_while_the_editor_generates_a_big_maze() {
 }
 
 #[test]
+fn t_in_the_editor_asks_about_the_q_table_at_once() {
+    // a run with something learned (two episodes), then the editor on the same maze: T asks
+    // whether to keep the Q-table, on the frame drawn for the key, not a tick later
+    let mut t = Term::spawn("", &[], 120, 40);
+    t.wait_for("the live screen", started);
+    t.send("nn");
+    t.wait_for("two episodes", |s| s.contains("episode 2 finished"));
+    t.send("i");
+    t.wait_for("the editor", |s| s.contains("qmaze editor"));
+    let asked = Instant::now();
+    t.send("T");
+    t.wait_for("the question", |s| s.contains("Same shape as the maze being learned"));
+    let took = asked.elapsed();
+    assert!(took < Duration::from_millis(700), "the question took {took:?} (the app ticks once a second)");
+    // Esc stays in the editor, q leaves it, q quits
+    t.send("\u{1b}");
+    t.wait_for("the question gone", |s| !s.contains("Same shape"));
+    t.send("q");
+    t.wait_for("the live screen", started);
+    t.send("q");
+    let (code, _) = t.wait_exit();
+    assert_eq!(code, 0);
+}
+
+#[test]
 fn a_partial_escape_sequence_does_not_wedge_the_keys() {
     for junk in ["\u{1b}[?", "\u{1b}[200~", "\u{1b}[?12;"] {
         let mut t = Term::spawn("", &[], 80, 24);

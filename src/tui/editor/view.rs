@@ -14,7 +14,7 @@ use super::{Editor, Prompt};
 use crate::tui::app::Looks;
 use crate::tui::keymap::{Action, KeyMode, Keymap};
 use crate::tui::view::keys;
-use crate::tui::view::maze::{cell_at as grid_cell_at, glyphs, window};
+use crate::tui::view::maze::{glyphs, window};
 
 /// Where the editor's screen puts things.
 pub struct Areas {
@@ -30,30 +30,56 @@ pub struct Areas {
     pub bar: Rect,
 }
 
-/// The layout of `area`.
+/// The layout of `area`: the maze's box takes what the panel leaves, its grid scaled in it.
 #[must_use]
 pub fn areas(ed: &Editor, area: Rect) -> Areas {
     let [top, body, status, bar] =
         Layout::vertical([Constraint::Length(1), Constraint::Min(0), Constraint::Length(1), Constraint::Length(1)])
             .areas(area);
-    let maze_w = (ed.maze.width() as u16 * 2 + 2).max(24).min(body.width.saturating_sub(36));
-    let [left, side] = Layout::horizontal([Constraint::Length(maze_w), Constraint::Min(36)]).areas(body);
-    let maze_h = (ed.maze.height() as u16 + 2).min(left.height);
-    let [maze, _] = Layout::vertical([Constraint::Length(maze_h), Constraint::Min(0)]).areas(left);
+    // the box round the grid scaled in what the panel leaves (at least as wide as its title
+    // needs); the panel takes the rest
+    let left = Rect { width: body.width.saturating_sub(36).max(24.min(body.width)), ..body };
+    let grid = Grid::of(ed, Block::bordered().inner(left));
+    let w = (grid.rect.width + 2).max(24).min(left.width);
+    let [maze, side] = Layout::horizontal([Constraint::Length(w), Constraint::Min(0)]).areas(body);
+    let maze = Rect { height: (grid.rect.height + 2).min(body.height), ..maze };
     Areas { top, maze, side, status, bar }
 }
 
-/// The part of the maze box's `inner` the grid takes: two columns and one row a cell, centred
-/// (all of it when the maze is bigger and scrolls).
-fn grid_area(ed: &Editor, inner: Rect) -> Rect {
-    let w = (ed.maze.width() as u16).saturating_mul(2).min(inner.width);
-    let h = (ed.maze.height() as u16).min(inner.height);
-    Rect::new(inner.x + (inner.width - w) / 2, inner.y + (inner.height - h) / 2, w, h)
+/// Where the editor's grid goes: cells of `2s` × `s` characters as on the live screen (the
+/// largest `s` the box holds, 1 when the maze is bigger and scrolls), centred in the box.
+#[derive(Debug, Clone, Copy)]
+struct Grid {
+    /// The characters the shown cells take.
+    rect: Rect,
+    /// A cell's width and height.
+    cell: (u16, u16),
+    /// The top-left maze cell shown.
+    origin: (usize, usize),
 }
 
-/// The window's top-left cell: the cursor stays in view.
-fn origin(ed: &Editor, inner: Rect) -> (usize, usize) {
-    window(ed.cursor, &ed.maze, usize::from(inner.width / 2), usize::from(inner.height))
+impl Grid {
+    fn of(ed: &Editor, inner: Rect) -> Self {
+        let (w, h) = (ed.maze.width(), ed.maze.height());
+        let s = crate::tui::view::maze::fit(w, h, inner.width, inner.height).max(1);
+        let cell = (2 * s, s);
+        let (cols, rows) = (usize::from(inner.width / cell.0), usize::from(inner.height / cell.1));
+        let origin = window(ed.cursor, &ed.maze, cols, rows);
+        let shown = (cols.min(w) as u16, rows.min(h) as u16);
+        let (gw, gh) = (shown.0 * cell.0, shown.1 * cell.1);
+        let rect = Rect::new(inner.x + (inner.width - gw) / 2, inner.y + (inner.height - gh) / 2, gw, gh);
+        Self { rect, cell, origin }
+    }
+
+    /// The maze cell at screen position (`col`, `row`), if one is drawn there.
+    fn cell_at(&self, maze: &crate::maze::Maze, col: u16, row: u16) -> Option<Pos> {
+        if !self.rect.contains(ratatui::layout::Position::new(col, row)) {
+            return None;
+        }
+        let (vx, vy) = (usize::from((col - self.rect.x) / self.cell.0), usize::from((row - self.rect.y) / self.cell.1));
+        let p = Pos::new((self.origin.0 + vx) as u32, (self.origin.1 + vy) as u32);
+        maze.contains(p).then_some(p)
+    }
 }
 
 /// The maze cell under screen position (`col`, `row`), on a screen of `screen`.
@@ -62,8 +88,8 @@ pub fn cell_at(ed: &Editor, screen: Rect, col: u16, row: u16) -> Option<Pos> {
     if screen.width < crate::tui::view::MIN_WIDTH || screen.height < crate::tui::view::MIN_HEIGHT {
         return None;
     }
-    let inner = grid_area(ed, Block::bordered().inner(areas(ed, screen).maze));
-    grid_cell_at(&ed.maze, inner, origin(ed, inner), col, row)
+    let grid = Grid::of(ed, Block::bordered().inner(areas(ed, screen).maze));
+    grid.cell_at(&ed.maze, col, row)
 }
 
 /// The cells a mover goes through, waypoint to waypoint (patrol and loop).
@@ -96,9 +122,9 @@ pub fn render(ed: &Editor, keymap: &Keymap, looks: Looks, area: Rect, buf: &mut 
     ])
     .render(a.top, buf);
     let block = Block::bordered().title(Span::styled(format!(" {} ", ed.maze.name), bold));
-    let inner = grid_area(ed, block.inner(a.maze));
+    let grid = Grid::of(ed, block.inner(a.maze));
     block.render(a.maze, buf);
-    grid(ed, looks, inner, buf);
+    draw_grid(ed, looks, grid, buf);
     side(ed, editor_keys, looks, a.side, buf);
     status(ed, looks, a.status, buf);
     match &ed.message {
@@ -114,11 +140,12 @@ pub fn render(ed: &Editor, keymap: &Keymap, looks: Looks, area: Rect, buf: &mut 
     }
 }
 
-fn grid(ed: &Editor, looks: Looks, inner: Rect, buf: &mut Buffer) {
+fn draw_grid(ed: &Editor, looks: Looks, grid: Grid, buf: &mut Buffer) {
     let g = glyphs(looks.ascii);
     let color = |c: Color| if looks.color { Style::default().fg(c) } else { Style::default() };
-    let (ox, oy) = origin(ed, inner);
-    let (cols, rows) = (usize::from(inner.width / 2), usize::from(inner.height));
+    let (ox, oy) = grid.origin;
+    let (cw, ch) = grid.cell;
+    let (cols, rows) = (usize::from(grid.rect.width / cw), usize::from(grid.rect.height / ch));
     let m = &ed.maze;
     let selected = ed.selected_mover();
     let mut routes: std::collections::HashSet<Pos> = std::collections::HashSet::new();
@@ -130,7 +157,7 @@ fn grid(ed: &Editor, looks: Looks, inner: Rect, buf: &mut Buffer) {
     for vy in 0..rows.min(m.height() - oy) {
         for vx in 0..cols.min(m.width() - ox) {
             let p = Pos::new((ox + vx) as u32, (oy + vy) as u32);
-            let (x, y) = (inner.x + vx as u16 * 2, inner.y + vy as u16);
+            let cell = Rect::new(grid.rect.x + vx as u16 * cw, grid.rect.y + vy as u16 * ch, cw, ch);
             let kind = m.kind(p);
             let (mut text, mut style) = if m.is_wall(p) {
                 (g.wall.repeat(2), color(Color::Gray))
@@ -189,8 +216,20 @@ fn grid(ed: &Editor, looks: Looks, inner: Rect, buf: &mut Buffer) {
                 }
                 style = style.add_modifier(Modifier::REVERSED);
             }
-            buf.set_string(x, y, text, style);
+            paint_cell(buf, cell, m.is_wall(p) && text == g.wall.repeat(2), &text, style);
         }
+    }
+}
+
+/// Fills `cell` in `style`: with the wall glyph when `wall`, else blank with the two-character
+/// `label` at its centre.
+fn paint_cell(buf: &mut Buffer, cell: Rect, wall: bool, label: &str, style: Style) {
+    let fill = if wall { label.chars().next().map_or_else(String::new, |c| c.to_string()) } else { String::from(" ") };
+    for y in cell.top()..cell.bottom() {
+        buf.set_string(cell.x, y, fill.repeat(usize::from(cell.width)), style);
+    }
+    if !wall {
+        buf.set_string(cell.x + (cell.width - 2) / 2, cell.y + (cell.height - 1) / 2, label, style);
     }
 }
 

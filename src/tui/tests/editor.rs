@@ -24,15 +24,10 @@ fn ctrl(c: char) -> Event {
     Event::Key(KeyEvent::new(KeyCode::Char(c), KeyModifiers::CONTROL))
 }
 
-fn mouse(kind: MouseEventKind, cell: Pos) -> Event {
-    // an 8 x 6 maze at 120 x 40: its box starts on row 1, column 0, 24 wide, the grid centred
-    // in it (3 columns in), cells two columns wide
-    Event::Mouse(MouseEvent {
-        kind,
-        column: 1 + 3 + 2 * cell.x as u16,
-        row: 2 + cell.y as u16,
-        modifiers: KeyModifiers::NONE,
-    })
+fn mouse(app: &App, kind: MouseEventKind, cell: Pos) -> Event {
+    // the middle of the cell as drawn at SIZE (cells are scaled, several characters each)
+    let (column, row) = editor_cell_xy(app, SIZE.width, SIZE.height, cell);
+    Event::Mouse(MouseEvent { kind, column: column + 1, row: row + 1, modifiers: KeyModifiers::NONE })
 }
 
 const SIZE: Size = Size::new(120, 40);
@@ -72,17 +67,15 @@ fn paint_place_undo_save_and_reload_through_keys_and_mouse() {
     // a wall with Space, then a stroke of three painted cells and one erased by right-click
     send(&mut app, &[key('l'), key('l'), key(' ')]);
     assert!(ed(&app).maze.is_wall(Pos::new(2, 0)));
-    send(
-        &mut app,
-        &[
-            mouse(MouseEventKind::Down(MouseButton::Left), Pos::new(4, 1)),
-            mouse(MouseEventKind::Drag(MouseButton::Left), Pos::new(4, 2)),
-            mouse(MouseEventKind::Drag(MouseButton::Left), Pos::new(4, 3)),
-            mouse(MouseEventKind::Up(MouseButton::Left), Pos::new(4, 3)),
-            mouse(MouseEventKind::Down(MouseButton::Right), Pos::new(4, 2)),
-            mouse(MouseEventKind::Up(MouseButton::Right), Pos::new(4, 2)),
-        ],
-    );
+    let stroke = [
+        mouse(&app, MouseEventKind::Down(MouseButton::Left), Pos::new(4, 1)),
+        mouse(&app, MouseEventKind::Drag(MouseButton::Left), Pos::new(4, 2)),
+        mouse(&app, MouseEventKind::Drag(MouseButton::Left), Pos::new(4, 3)),
+        mouse(&app, MouseEventKind::Up(MouseButton::Left), Pos::new(4, 3)),
+        mouse(&app, MouseEventKind::Down(MouseButton::Right), Pos::new(4, 2)),
+        mouse(&app, MouseEventKind::Up(MouseButton::Right), Pos::new(4, 2)),
+    ];
+    send(&mut app, &stroke);
     let walls: Vec<Pos> = (0..48).map(|i| ed(&app).maze.pos(i)).filter(|&p| ed(&app).maze.is_wall(p)).collect();
     assert_eq!(walls, [Pos::new(2, 0), Pos::new(4, 1), Pos::new(4, 3)]);
     // start and target with s and t
@@ -334,8 +327,7 @@ fn editor_screens() {
     // the selected obstacle's waypoints counted from 1, its start the first: the second is 2
     let second = app.editor.as_ref().expect("the editor").maze.obstacles[0].path[1];
     let t = screen(&app, 120, 40);
-    let (x, y) = editor_cell_xy(&app, 120, 40, second);
-    assert_eq!(t.backend().buffer()[(x, y)].symbol(), "2", "{second:?}");
+    assert_eq!(editor_cell_text(&app, t.backend().buffer(), second), "2", "{second:?}");
     // the cursor on a wall shows as brackets, not as the hole a reversed block makes
     let mut on_wall = app.clone();
     let wall = {
@@ -343,10 +335,8 @@ fn editor_screens() {
         (0..m.cells()).map(|i| m.pos(i)).find(|&p| m.is_wall(p)).expect("a wall")
     };
     on_wall.editor.as_mut().expect("the editor").cursor = wall;
-    let (x, y) = editor_cell_xy(&on_wall, 120, 40, wall);
     let shown = screen(&on_wall, 120, 40);
-    let b = shown.backend().buffer();
-    assert_eq!((b[(x, y)].symbol(), b[(x + 1, y)].symbol()), ("[", "]"), "{wall:?}");
+    assert_eq!(editor_cell_text(&on_wall, shown.backend().buffer(), wall), "[]", "{wall:?}");
     snap!("../../../snapshots", "editor_moving_obstacles_selected_120x40", t);
     let mut app = editing(Editor::open(std::path::Path::new("new-maze.toml"), None).expect("new"));
     assert!(matches!(self::ed(&app).prompt, Some(Prompt::Size(_))), "a new file without --size asks for one");
@@ -451,4 +441,43 @@ fn editor_cell_xy(app: &App, w: u16, h: u16, p: Pos) -> (u16, u16) {
         .flat_map(|y| (0..w).map(move |x| (x, y)))
         .find(|&(x, y)| crate::tui::editor::view::cell_at(ed, screen, x, y) == Some(p))
         .expect("the cell is on screen")
+}
+
+/// What the editor's cell `p` shows on the screen `buf`, its blanks left out (a label of one or
+/// two characters, whatever the cell's size).
+fn editor_cell_text(app: &App, buf: &Buffer, p: Pos) -> String {
+    let ed = app.editor.as_ref().expect("the editor");
+    let screen = buf.area;
+    (0..screen.height)
+        .flat_map(|y| (0..screen.width).map(move |x| (x, y)))
+        .filter(|&(x, y)| crate::tui::editor::view::cell_at(ed, screen, x, y) == Some(p))
+        .map(|xy| buf[xy].symbol().to_string())
+        .collect::<String>()
+        .replace(' ', "")
+}
+
+#[test]
+fn the_editor_scales_a_small_maze_like_the_live_screen() {
+    // an 8 x 6 maze at 120 x 40: cells of 10 x 5 (the largest 2s x s the box holds), centred
+    let app = editing(Editor::open(std::path::Path::new("small.toml"), Some((8, 6))).expect("a new file"));
+    let ed = app.editor.as_ref().expect("the editor");
+    let whole = Rect::new(0, 0, 120, 40);
+    let cells: Vec<(u16, u16)> = (0..40)
+        .flat_map(|y| (0..120).map(move |x| (x, y)))
+        .filter(|&(x, y)| crate::tui::editor::view::cell_at(ed, whole, x, y) == Some(Pos::new(0, 0)))
+        .collect();
+    assert_eq!(cells.len(), 50, "a cell of 10 x 5 characters");
+    let (x0, x1) = (editor_cell_xy(&app, 120, 40, Pos::new(0, 0)).0, editor_cell_xy(&app, 120, 40, Pos::new(7, 0)).0);
+    let t = screen(&app, 120, 40).backend().buffer().clone();
+    let row = editor_cell_xy(&app, 120, 40, Pos::new(0, 0)).1;
+    let line: Vec<&str> = (0..120).map(|x| t[(x, row - 1)].symbol()).collect();
+    let (left, right) =
+        (line.iter().position(|&c| c == "┌").expect("box"), line.iter().position(|&c| c == "┐").expect("box"));
+    assert_eq!(
+        usize::from(x0) - left - 1,
+        right - 1 - usize::from(x1 + 9),
+        "grid centred in its box: {}",
+        line.concat()
+    );
+    assert_eq!(editor_cell_text(&app, &t, Pos::new(0, 0)), "S");
 }

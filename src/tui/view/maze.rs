@@ -143,18 +143,6 @@ pub fn window(centre: Pos, maze: &Maze, cols: usize, rows: usize) -> (usize, usi
     (fit(centre.x, maze.width(), cols), fit(centre.y, maze.height(), rows))
 }
 
-/// The maze cell drawn at screen position (`col`, `row`) in `inner` (two columns a cell) with
-/// the window's top-left cell at `origin`, if any (the editor's grid, which is always 2 × 1).
-#[must_use]
-pub fn cell_at(maze: &Maze, inner: Rect, origin: (usize, usize), col: u16, row: u16) -> Option<Pos> {
-    if !inner.contains(ratatui::layout::Position::new(col, row)) {
-        return None;
-    }
-    let p =
-        Pos::new((origin.0 + usize::from((col - inner.x) / 2)) as u32, (origin.1 + usize::from(row - inner.y)) as u32);
-    maze.contains(p).then_some(p)
-}
-
 /// Maze cells per drawn cell (on each side) to fit the whole maze into `cols` × `rows`; 1 when
 /// it fits.
 #[must_use]
