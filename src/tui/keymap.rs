@@ -205,9 +205,14 @@ impl ModeKeys {
 
     /// The key bar: the actions the mode shows there, with their main keys and short names.
     pub fn bar(&self) -> impl Iterator<Item = (String, &'static str)> + '_ {
+        self.bar_entries().map(|(_, keys, name)| (keys, name))
+    }
+
+    /// The key bar's entries with their actions.
+    pub fn bar_entries(&self) -> impl Iterator<Item = (Action, String, &'static str)> + '_ {
         self.firsts()
-            .filter_map(|d| d.bar.map(|name| (self.main_keys(d.action), name)))
-            .filter(|(keys, _)| !keys.is_empty())
+            .filter_map(|d| d.bar.map(|name| (d.action, self.main_keys(d.action), name)))
+            .filter(|(_, keys, _)| !keys.is_empty())
     }
 
     /// The first definition of each action.

@@ -9,6 +9,7 @@ pub mod maze;
 pub mod panels;
 pub mod present;
 pub mod step;
+pub mod titles;
 
 use ratatui::buffer::Buffer;
 use ratatui::layout::{Alignment, Constraint, Layout, Rect};
@@ -102,14 +103,13 @@ pub fn draw(app: &App, area: Rect, buf: &mut Buffer) {
         }
         Mode::Compare(c) => {
             compare::render(app, c, area, buf);
-            if let Some(m) = &app.message {
-                let line =
-                    Line::styled(format!(" {m}"), Style::default().fg(Color::LightRed).add_modifier(Modifier::BOLD));
-                ascii::line(app.looks.ascii, line).render(Rect { height: 1, ..area }, buf);
+            if app.message.is_some() {
+                titles::header(app, Rect { height: 1, ..area }, buf);
             }
         }
         _ => live_screen(app, area, buf),
     }
+    titles::long_message(app, area, buf);
     if app.help {
         let mode = app.key_mode();
         keys::help(app.keymap.of(mode), &format!("{} keys", mode.name()), &[], app.looks.ascii, area, buf);
@@ -143,7 +143,7 @@ pub fn maze_area(app: &App, screen: Rect) -> Rect {
 /// The live screen with its panels.
 fn panelled(app: &App, area: Rect, buf: &mut Buffer) {
     let Areas { top, bar, maze: maze_area, legend: legend_area, right, .. } = areas(app, area);
-    header(app, top, buf);
+    titles::header(app, top, buf);
     let pairs = [
         (Action::AlphaDown, Action::AlphaUp, "α"),
         (Action::GammaDown, Action::GammaUp, "γ"),
@@ -154,38 +154,12 @@ fn panelled(app: &App, area: Rect, buf: &mut Buffer) {
         Mode::Drive => KeyMode::Drive,
         _ => KeyMode::Live,
     };
-    keys::bar(app.keymap.of(bar_mode), if bar_mode == KeyMode::Live { &pairs } else { &[] }, app.looks.ascii)
-        .render(bar, buf);
+    let pairs: &[_] = if bar_mode == KeyMode::Live { &pairs } else { &[] };
+    keys::bar(app.keymap.of(bar_mode), pairs, app.looks.ascii, bar.width).render(bar, buf);
     let snap = app.snap.as_deref();
     let geo = maze::geometry(app, snap, Block::bordered().inner(maze_area));
     let k = geo.k;
-    let zoom_key = app.keymap.of(KeyMode::Live).main_keys(Action::ToggleZoom);
-    let name = if k > 1 {
-        format!("{} ({k} x {k} cells a square, {zoom_key}: zoom in)", app.maze.name)
-    } else {
-        app.maze.name.clone()
-    };
-    let name = match (app.view.shown, snap.map(|s| s.shown)) {
-        (Shown::Learned, _) => name,
-        (Shown::Optimal, Some(Shown::Optimal)) => format!("{name} · Q* (value iteration)"),
-        (Shown::Optimal, _) => {
-            format!("{name} · Q* needs a learner other than improved, in a maze where nothing moves")
-        }
-        (Shown::Traces, Some(Shown::Traces)) => format!("{name} · traces e(s,a), not Q"),
-        (Shown::Traces, _) => format!("{name} · traces need Q(λ) or SARSA(λ)"),
-    };
-    let operating_elsewhere = app.run.stage == crate::live::trainer::Stage::Operational && app.run.operate_in.is_some();
-    let new_walls = if operating_elsewhere {
-        (0..app.maze.cells()).filter(|&i| maze::new_wall(app, app.maze.pos(i))).count()
-    } else {
-        0
-    };
-    let name = if new_walls > 0 {
-        let g = maze::glyphs(app.looks.ascii).new_wall;
-        format!("{name} · {g} {} it did not learn on", crate::live::count(new_walls as u64, "wall"))
-    } else {
-        name
-    };
+    let name = titles::maze_title(app, snap, k, usize::from(maze_area.width.saturating_sub(4)));
     title(&ascii::spell_if(app.looks.ascii, &name)).render(maze_area, buf);
     let heat = maze::render_in(app, snap, geo, buf);
     legend(app, heat.as_ref(), legend_area, buf);
@@ -340,59 +314,6 @@ fn picker(p: &super::app::Picker, keys: &super::keymap::ModeKeys, ascii: bool, a
     let moves = format!("{}{} move", keys.main_keys(Action::CursorUp), keys.main_keys(Action::CursorDown));
     let hint = keys::hint(keys, &[(Action::Choose, "opens"), (Action::Close, "closes")]);
     Paragraph::new(lines).block(title(&format!("Open a maze or a lesson ({moves}, {hint})"))).render(r, buf);
-}
-
-fn header(app: &App, area: Rect, buf: &mut Buffer) {
-    let state = if app.run.paused { "paused" } else { "running" };
-    let speed = panels::rate_label(app.speed_per_sec());
-    let mut spans = vec![
-        Span::styled(" qmaze ", Style::default().add_modifier(Modifier::BOLD | Modifier::REVERSED)),
-        Span::raw(format!("  {}{} · {state} · {speed}", stage_name(app.run.stage), worlds(app))),
-    ];
-    if let Some(r) = app.snap.as_ref().and_then(|s| s.replay.as_ref()) {
-        let of = r.len.map_or_else(String::new, |n| format!(" of {n}"));
-        let check = match r.matches {
-            Some(true) => " · same moves as recorded",
-            Some(false) => " · DIFFERS from the recorded moves",
-            None => " · (no longer recorded: recomputed)",
-        };
-        let end = if r.ended { " · end" } else { "" };
-        spans = vec![
-            Span::styled(" REPLAY ", Style::default().add_modifier(Modifier::BOLD | Modifier::REVERSED)),
-            Span::raw(if app.view.recorded {
-                format!(" episode {} · step {}{of}{end}{check} · a frame a step", r.episode, r.pos)
-            } else {
-                format!(" episode {} · step {}{of}{end}{check} · {state} {speed}", r.episode, r.pos)
-            }),
-        ];
-    }
-    if app.mode == Mode::Drive {
-        spans = vec![
-            Span::styled(" DRIVING BY HAND ", Style::default().add_modifier(Modifier::BOLD | Modifier::REVERSED)),
-            Span::raw(format!("  {} · each move a real update · Esc: back", stage_name(app.run.stage))),
-        ];
-    }
-    if let Some(m) = &app.message {
-        spans = vec![Span::styled(format!(" {m}"), Style::default().fg(Color::LightRed).add_modifier(Modifier::BOLD))];
-    }
-    ascii::line(app.looks.ascii, Line::from(spans)).render(area, buf);
-}
-
-/// Both worlds, when the robot learns in one and operates in another.
-fn worlds(app: &App) -> String {
-    let Some(other) = &app.run.operate_in else { return String::new() };
-    let (learned, operated) = match app.run.stage {
-        crate::live::trainer::Stage::Learning => (&app.maze.name, &other.name),
-        crate::live::trainer::Stage::Operational => (&other.name, &app.maze.name),
-    };
-    format!(" · learns in {learned}, operates in {operated}")
-}
-
-fn stage_name(stage: crate::live::trainer::Stage) -> &'static str {
-    match stage {
-        crate::live::trainer::Stage::Learning => "learning stage",
-        crate::live::trainer::Stage::Operational => "operational stage (ε = 0, greedy policy)",
-    }
 }
 
 fn legend(app: &App, heat: Option<&heat::Heat>, area: Rect, buf: &mut Buffer) {

@@ -129,7 +129,7 @@ pub fn render(ed: &Editor, keymap: &Keymap, looks: Looks, area: Rect, buf: &mut 
     status(ed, looks, a.status, buf);
     match &ed.message {
         Some(m) => Line::styled(format!(" {m}"), bold).render(a.bar, buf),
-        None => keys::bar(keymap.of(KeyMode::Editor), &[], looks.ascii).render(a.bar, buf),
+        None => keys::bar(keymap.of(KeyMode::Editor), &[], looks.ascii, a.bar.width).render(a.bar, buf),
     }
     if let Some(p) = &ed.prompt {
         prompt(p, ed.fresh_input, keymap, area, buf);

@@ -145,7 +145,7 @@ fn numbers_read_as_a_student_reads_them() {
     let mut app = App::new(presets::builtin("close").expect("built in").expect("valid"), decaying, 1, COLOR);
     app.receive(Box::new(w.snapshot()));
     let shown = text(screen(&app, 120, 40).backend().buffer());
-    assert!(shown.contains("ε 0.12 now (from 0.50"), "{shown}");
+    assert!(shown.contains("ε 0.12 now (from 0.50, × 0.5)"), "{shown}");
 }
 
 /// A long run with two changes of rates: its curves in each window, labelled marks, log x.

@@ -282,39 +282,110 @@ fn lone_angles(shown: &str) -> usize {
         .sum()
 }
 
+/// Every line of the live screen that grows with what is shown (Parameters, Progress in both
+/// stages, the header, the maze's title, the key bar) at `w` × `h`: each as drawn, with the
+/// width it has.
+fn grown_lines(app: &App, w: u16, h: u16) -> Vec<(String, usize)> {
+    use crate::tui::view::panels::{operation_lines, parameter_lines, progress_lines};
+    use crate::tui::view::{keys, panels::fitted, titles};
+    let a = crate::tui::view::areas(app, Rect::new(0, 0, w, h));
+    let width = usize::from(a.right.width - 2);
+    let s = app.snap.as_deref().expect("a snapshot");
+    let mut lines: Vec<(String, usize)> = parameter_lines(app, width).into_iter().map(|l| (l, width)).collect();
+    let progress = if s.operation.is_some() { operation_lines(app, s, width) } else { progress_lines(app, s, width) };
+    lines.extend(progress.into_iter().map(|l| (l, width)));
+    let (label, forms) = titles::header_forms(app);
+    let room = usize::from(w) - label.chars().count();
+    lines.push((fitted(&forms, room, app.looks.ascii), room));
+    let k = crate::tui::view::maze::geometry(app, Some(s), ratatui::widgets::Block::bordered().inner(a.maze)).k;
+    let room = usize::from(a.maze.width - 4);
+    lines.push((titles::maze_title(app, Some(s), k, room), room));
+    let bar = keys::bar(app.keymap.of(crate::tui::keymap::KeyMode::Live), &[], app.looks.ascii, w);
+    lines.push((bar.spans.iter().map(|s| s.content.as_ref()).collect(), usize::from(w)));
+    lines
+}
+
 #[test]
-fn no_parameters_or_progress_line_is_cut_inside_a_word_at_any_size() {
-    use crate::tui::view::panels::{fitted, parameter_lines, progress_lines};
+fn no_line_of_the_live_screen_is_cut_inside_a_word_at_any_size() {
+    use crate::live::trainer::Stage;
     let learners = [Algorithm::Q, Algorithm::Improved, Algorithm::Sarsa, Algorithm::QLambda];
     let mut checked = 0;
     for name in presets::names() {
         let maze = presets::builtin(name).expect("built in").expect("valid");
-        for algorithm in learners {
+        for (i, algorithm) in learners.into_iter().enumerate() {
             let params = Params { algorithm, ..Params::default() };
             let Ok(mut worker) = Worker::new(maze.clone(), params, 1) else { continue };
             // a few episodes: a greedy path, and Q* where the world is static
             deliver(&mut worker, vec![TrainerCmd::Episode; 3]);
             let mut app = App::new(maze.clone(), params, 1, COLOR);
+            // one learner in four operates in another world: the header names both
+            if i == 1 {
+                app.run.operate_in = Some(presets::builtin("open-dynamic").expect("built in").expect("valid"));
+            }
             let mut snap = worker.snapshot();
             // the widest the rate's line gets
             snap.steps_per_sec = 123_456_789.0;
             app.receive(Box::new(snap));
-            let s = app.snap.clone().expect("a snapshot");
-            for (w, h) in SIZES {
-                let right = crate::tui::view::areas(&app, Rect::new(0, 0, w, h)).right;
-                let width = usize::from(right.width - 2);
-                for line in parameter_lines(&app, width).into_iter().chain(progress_lines(&app, &s, width)) {
-                    assert!(line.chars().count() <= width, "{name} {algorithm:?} at {w}x{h}: {line:?} in {width}");
-                    checked += 1;
+            // and the operational stage, after one run of the learned table
+            let mut operating = app.clone();
+            worker.apply(TrainerCmd::Stage(Stage::Operational));
+            for _ in 0..5000 {
+                if worker.snapshot().operation.as_ref().is_some_and(|o| o.runs > 0) {
+                    break;
+                }
+                worker.apply(TrainerCmd::Step);
+            }
+            operating.run.stage = Stage::Operational;
+            operating.receive(Box::new(worker.snapshot()));
+            let mut spelled = [app.clone(), operating.clone()];
+            for a in &mut spelled {
+                a.looks.ascii = true;
+            }
+            for app in [&app, &operating].into_iter().chain(&spelled) {
+                for (w, h) in SIZES {
+                    for (line, width) in grown_lines(app, w, h) {
+                        assert!(
+                            crate::tui::view::ascii::spell_if(app.looks.ascii, &line).chars().count() <= width
+                                && !line.ends_with('…'),
+                            "{name} {algorithm:?} {:?} (ascii {}) at {w}x{h}: {line:?} in {width}",
+                            app.run.stage,
+                            app.looks.ascii
+                        );
+                        checked += 1;
+                    }
                 }
             }
         }
     }
-    assert!(checked > 1000, "{checked}");
-    // past every form, the last is cut after a whole word
+    assert!(checked > 6000, "{checked}");
+}
+
+#[test]
+fn a_label_past_its_forms_is_cut_after_a_whole_word() {
+    use crate::tui::view::panels::fitted;
     let forms = vec![String::from("algorithm improved (shaping potential, memory 5)")];
     assert_eq!(fitted(&forms, 30, false), "algorithm improved (shaping…");
     assert_eq!(fitted(&forms, 60, false), forms[0]);
+}
+
+#[test]
+fn the_key_bar_leaves_out_whole_entries_never_part_of_one() {
+    let app = App::new(presets::builtin("open").expect("built in").expect("valid"), Params::default(), 1, COLOR);
+    let keys = app.keymap.of(crate::tui::keymap::KeyMode::Live);
+    let full: String =
+        crate::tui::view::keys::bar(keys, &[], false, 500).spans.iter().map(|s| s.content.as_ref()).collect();
+    for w in [20, 40, 60, 79, 80, 119] {
+        let bar: String =
+            crate::tui::view::keys::bar(keys, &[], false, w).spans.iter().map(|s| s.content.as_ref()).collect();
+        assert!(bar.chars().count() <= usize::from(w), "{bar:?} in {w}");
+        // what shows is whole entries of the full bar, in its order
+        let entries =
+            |b: &str| b.split("  ").map(|e| e.trim().to_owned()).filter(|e| !e.is_empty()).collect::<Vec<_>>();
+        let (all, shown) = (entries(&full), entries(&bar));
+        let mut rest = all.iter();
+        assert!(shown.iter().all(|e| rest.any(|a| a == e)), "{bar:?} in {w}: not whole entries of {full:?}");
+        assert!(bar.contains("? help") && bar.contains("q quit"), "help and quit always show: {bar:?}");
+    }
 }
 
 /// The screens a teacher shows, at three sizes.

@@ -140,7 +140,7 @@ pub fn render(app: &App, c: &Compare, area: Rect, buf: &mut Buffer) {
             .wrap(ratatui::widgets::Wrap { trim: false })
             .render(lesson, buf);
     }
-    crate::tui::view::keys::bar(app.keymap.of(crate::tui::keymap::KeyMode::Compare), &[], app.looks.ascii)
+    crate::tui::view::keys::bar(app.keymap.of(crate::tui::keymap::KeyMode::Compare), &[], app.looks.ascii, bar.width)
         .render(bar, buf);
 }
 

@@ -10,22 +10,47 @@ use ratatui::widgets::{Block, Borders, Clear, Paragraph, Widget};
 use crate::tui::keymap::{Action, ModeKeys};
 
 /// The key bar's spans: each key (reversed) with its short name; `extra` pairs of actions
-/// (down, up) follow with their names (`a/A α`).
+/// (down, up) follow with their names (`a/A α`). Entries that do not fit `width` columns (as
+/// drawn, spelled out with `--ascii`) are left out whole, the last first, help and quit kept
+/// longest: a bar is never cut inside an entry.
 #[must_use]
-pub fn bar(keys: &ModeKeys, pairs: &[(Action, Action, &str)], ascii: bool) -> Line<'static> {
-    let mut spans = Vec::new();
-    for (label, name) in keys.bar() {
-        spans.push(Span::raw(" "));
-        spans.push(Span::styled(label, Style::default().add_modifier(Modifier::REVERSED)));
-        spans.push(Span::raw(format!(" {name} ")));
-    }
+pub fn bar(keys: &ModeKeys, pairs: &[(Action, Action, &str)], ascii: bool, width: u16) -> Line<'static> {
+    // each entry: its spans, its width, and whether it is kept to the last
+    let mut entries: Vec<(Vec<Span<'static>>, bool)> = keys
+        .bar_entries()
+        .map(|(action, label, name)| {
+            let spans = vec![
+                Span::raw(" "),
+                Span::styled(label, Style::default().add_modifier(Modifier::REVERSED)),
+                Span::raw(format!(" {name} ")),
+            ];
+            (spans, matches!(action, Action::Help | Action::Quit))
+        })
+        .collect();
     for &(down, up, name) in pairs {
         let (d, u) = (keys.main_keys(down), keys.main_keys(up));
         if !d.is_empty() || !u.is_empty() {
-            spans.push(Span::raw(format!(" {d}/{u} {name}")));
+            entries.push((vec![Span::raw(format!(" {d}/{u} {name}"))], false));
         }
     }
-    super::ascii::line(ascii, Line::from(spans))
+    let mut entries: Vec<(Vec<Span<'static>>, usize, bool)> = entries
+        .into_iter()
+        .map(|(spans, keep)| {
+            let spans = super::ascii::line(ascii, Line::from(spans)).spans;
+            let w = spans.iter().map(|s| s.content.chars().count()).sum();
+            (spans, w, keep)
+        })
+        .collect();
+    // the last entry's trailing blank may fall off the edge
+    let drawn = |e: &[(Vec<Span<'static>>, usize, bool)]| {
+        let trailing = e.last().is_some_and(|(s, _, _)| s.last().is_some_and(|s| s.content.ends_with(' ')));
+        e.iter().map(|(_, w, _)| w).sum::<usize>() - usize::from(trailing)
+    };
+    while drawn(&entries) > usize::from(width) {
+        let drop = entries.iter().rposition(|(_, _, keep)| !keep).unwrap_or(entries.len() - 1);
+        entries.remove(drop);
+    }
+    Line::from(entries.into_iter().flat_map(|(spans, _, _)| spans).collect::<Vec<_>>())
 }
 
 /// A hint: each action's keys and what it does here, as `Enter replays, Esc cancels`.

@@ -5,7 +5,7 @@
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::text::Line;
-use ratatui::widgets::{Paragraph, Widget, Wrap};
+use ratatui::widgets::{Paragraph, Widget};
 
 use super::title;
 use crate::learn::Algorithm;
@@ -27,40 +27,57 @@ pub fn rate_label(per_sec: Option<u32>) -> String {
     }
 }
 
-/// The rate measured, beside the one chosen.
-fn measured_rate(app: &App, measured: f64) -> String {
+/// The rate measured, beside the one chosen: its forms, longest first.
+fn measured_rate(app: &App, measured: f64) -> Vec<String> {
     let m = measured.round() as u64;
     let unit = if m == 1 { "step/s" } else { "steps/s" };
-    format!("{} {unit} (chosen: {})", grouped(m), rate_label(app.speed_per_sec()))
+    let (m, chosen) = (grouped(m), rate_label(app.speed_per_sec()));
+    vec![format!("{m} {unit} (chosen: {chosen})"), format!("{m} {unit} (of {chosen})"), format!("{m} {unit}")]
 }
 
 /// The episode under way, or the one just finished (until the next step starts another).
-fn episode_line(s: &Snapshot) -> String {
+fn episode_forms(s: &Snapshot) -> Vec<String> {
     match s.last_episode {
         Some(last) if !s.mid_episode && last.episode == s.episodes => {
-            let how = match (last.reached, last.cut_off) {
-                (true, _) => "",
-                (false, true) => " (cut off)",
-                (false, false) => " (out at an exit or a hazard)",
-            };
-            format!("episode {} finished: {} steps{how}", grouped(last.episode), grouped(last.steps))
+            let (e, steps) = (grouped(last.episode), count(last.steps, "step"));
+            match (last.reached, last.cut_off) {
+                (true, _) => vec![format!("episode {e} finished: {steps}"), format!("episode {e}: {steps}")],
+                (false, true) => {
+                    vec![format!("episode {e} finished: {steps} (cut off)"), format!("episode {e}: {steps}, cut off")]
+                }
+                (false, false) => vec![
+                    format!("episode {e} finished: {steps} (out at an exit or a hazard)"),
+                    format!("episode {e}: {steps}, out at an exit or a hazard"),
+                    format!("episode {e}: {steps}, out (exit or hazard)"),
+                    format!("episode {e}: {steps}, out"),
+                ],
+            }
         }
-        _ => format!("episode {}   step {} in this episode", grouped(s.episodes + 1), grouped(s.episode_steps)),
+        _ => {
+            let (e, step) = (grouped(s.episodes + 1), grouped(s.episode_steps));
+            vec![format!("episode {e}   step {step} in this episode"), format!("episode {e}, step {step}")]
+        }
     }
 }
 
-/// The ε in use now: the current episode's (it decays from its start), 0 while operating.
-fn epsilon_line(app: &App) -> String {
+/// The ε in use now: the current episode's (it decays from its start), 0 while operating; in
+/// a long and a short form.
+fn epsilon_forms(app: &App) -> Vec<String> {
     let p = &app.run.params;
     if app.run.stage == Stage::Operational {
-        return String::from("ε 0 (operating: greedy)");
+        return vec![String::from("ε 0 (operating: greedy)"), String::from("ε 0")];
     }
     let episode = app.snap.as_ref().map_or(0, |s| s.episodes);
     let now = p.epsilon.at(episode);
-    if p.epsilon.decay < 1.0 {
-        format!("ε {now:.2} now (from {:.2}, × {} an episode)", p.epsilon.start, p.epsilon.decay)
+    let (start, decay) = (p.epsilon.start, p.epsilon.decay);
+    if decay < 1.0 {
+        vec![
+            format!("ε {now:.2} now (from {start:.2}, × {decay} an episode)"),
+            format!("ε {now:.2} now (from {start:.2}, × {decay})"),
+            format!("ε {now:.2}"),
+        ]
     } else {
-        format!("ε {now:.2}")
+        vec![format!("ε {now:.2}")]
     }
 }
 
@@ -122,15 +139,21 @@ pub fn parameter_lines(app: &App, width: usize) -> Vec<String> {
         a if a.traces() => vec![
             format!("algorithm {a} (λ {:.2}, γλ {:.2})", p.lambda, p.gamma * p.lambda),
             format!("{a} (λ {:.2}, γλ {:.2})", p.lambda, p.gamma * p.lambda),
+            format!("{a} (λ {:.2})", p.lambda),
         ],
         a => vec![format!("algorithm {a}"), a.to_string()],
     };
     // noisy moves beside the rates: the line under them is full with the states
     let slip = if app.maze.slip > 0.0 { format!("   slip {:.1}", app.maze.slip) } else { String::new() };
-    let rates = vec![
-        format!("α {:.2}   γ {:.2}{}   {}{slip}", p.alpha, p.gamma, gamma_used(p), epsilon_line(app)),
-        format!("α {:.2} γ {:.2}{} {}{slip}", p.alpha, p.gamma, gamma_used(p), epsilon_line(app)),
-    ];
+    let epsilon = epsilon_forms(app);
+    let (a, g, used) = (p.alpha, p.gamma, gamma_used(p));
+    let mut rates: Vec<String> = epsilon
+        .iter()
+        .flat_map(|e| [format!("α {a:.2}   γ {g:.2}{used}   {e}{slip}"), format!("α {a:.2} γ {g:.2}{used} {e}{slip}")])
+        .collect();
+    if !slip.is_empty() {
+        rates.push(format!("α {a:.2} γ {g:.2}{used} {} {}", epsilon[epsilon.len() - 1], slip.trim_start()));
+    }
     // the living reward (CS188's name for the step's), and the reading it belongs to
     let step = format!("{}", app.maze.rewards.step).replace('-', "−");
     let reading = crate::maze::reading::Reading::of(&app.maze.rewards).map_or("custom rewards", |r| r.name());
@@ -155,27 +178,29 @@ pub fn parameter_lines(app: &App, width: usize) -> Vec<String> {
         ],
         None => vec![format!("seed {seed}  step {step} ({reading})"), format!("seed {seed}  step {step}")],
     };
-    let cursor = vec![cursor_line(app, width)];
+    let cursor = cursor_forms(app);
     let visits = vec![visits_line(app)];
     [algorithm, rates, run, cursor, visits].iter().map(|forms| fitted(forms, width, ascii)).collect()
 }
 
 /// The cursor's cell and its four values, in the step panel's number format (two decimals, a
-/// real minus sign), with the best move where `width` allows.
-fn cursor_line(app: &App, width: usize) -> String {
+/// real minus sign), with the best move: its forms, longest first (fewer decimals where two do
+/// not fit).
+fn cursor_forms(app: &App) -> Vec<String> {
     let c = app.view.cursor;
     match app.snap.as_ref() {
-        _ if app.maze.is_wall(c) => format!("({},{}) wall", c.x, c.y),
+        _ if app.maze.is_wall(c) => vec![format!("({},{}) wall", c.x, c.y)],
         Some(s) => {
             let row = &s.values[app.maze.index(c)];
-            let num = crate::live::step::num;
             let arrows = ["↑", "↓", "←", "→"];
-            let values =
-                format!("({},{}) ↑{} ↓{} ←{} →{}", c.x, c.y, num(row[0]), num(row[1]), num(row[2]), num(row[3]));
-            let best = format!("{values} best {}", arrows[best_of(row)]);
-            if best.chars().count() <= width { best } else { values }
+            let values = |decimals: usize| {
+                let num = |v: f64| crate::live::step::fixed(v, decimals);
+                format!("({},{}) ↑{} ↓{} ←{} →{}", c.x, c.y, num(row[0]), num(row[1]), num(row[2]), num(row[3]))
+            };
+            let best = arrows[best_of(row)];
+            vec![format!("{} best {best}", values(2)), values(2), values(1), values(0)]
         }
-        None => format!("cell ({}, {})", c.x, c.y),
+        None => vec![format!("cell ({}, {})", c.x, c.y)],
     }
 }
 
@@ -194,11 +219,57 @@ fn other_driver(d: crate::operate::Driver) -> crate::operate::Driver {
     }
 }
 
-/// A finished run of the operational stage, in a line.
-fn last_run_line(who: crate::operate::Driver, l: &crate::operate::Run) -> String {
-    let verdict = if l.reached { format!("reached in {}", l.steps) } else { format!("did not reach in {}", l.steps) };
+/// A finished run of the operational stage, in a line: its forms, longest first.
+fn last_run_forms(who: crate::operate::Driver, l: &crate::operate::Run) -> Vec<String> {
+    let (reached, steps) = (if l.reached { "reached in" } else { "did not reach in" }, l.steps);
     let extra = l.extra_steps.map_or_else(String::new, |e| format!(", +{e}"));
-    format!("last {}: {verdict}{extra}, waits {} detours {} hits {}", who.name(), l.waits, l.detours, l.collisions)
+    let extra_short = l.extra_steps.map_or_else(String::new, |e| format!(" (+{e})"));
+    let (w, d, c) = (l.waits, l.detours, l.collisions);
+    let who = who.name();
+    vec![
+        format!("last {who}: {reached} {}{extra}, waits {w} detours {d} hits {c}", count(steps, "step")),
+        format!("last {who}: {reached} {steps}{extra}, waits {w} detours {d} hits {c}"),
+        format!("{who}: {reached} {steps}{extra_short}, waits {w} detours {d} hits {c}"),
+        format!("{who}: {reached} {steps}{extra_short}"),
+    ]
+}
+
+/// Progress's lines in the operational stage, each fitted to `width` ([`fitted`]): the runs,
+/// the pace, the run under way, the last run of each driver, and who drives.
+#[must_use]
+pub fn operation_lines(app: &App, s: &Snapshot, width: usize) -> Vec<String> {
+    let Some(o) = s.operation.as_ref() else { return Vec::new() };
+    let now = &o.current;
+    let (w, d, c) = (now.waits, now.detours, now.collisions);
+    let mut forms = vec![
+        vec![
+            format!("run {}   reached in {} of {}", grouped(o.runs + 1), grouped(o.reached), count(o.runs, "run")),
+            format!("run {}, reached {} of {}", grouped(o.runs + 1), grouped(o.reached), grouped(o.runs)),
+        ],
+        measured_rate(app, s.steps_per_sec),
+        vec![
+            format!("now: step {}, waits {w}, detours {d}, hits {c}", now.steps),
+            format!("now: step {}, waits {w} detours {d} hits {c}", now.steps),
+            format!("now: step {}", now.steps),
+        ],
+    ];
+    for (who, run) in [(o.driver, &o.last), (other_driver(o.driver), &o.other)] {
+        if let Some(l) = run {
+            forms.push(last_run_forms(who, l));
+        }
+    }
+    let key = app.keymap.of(KeyMode::Live).main_keys(Action::Compare);
+    let (drives, other) = match o.driver {
+        crate::operate::Driver::Learned => ("the learned table", "potential field"),
+        crate::operate::Driver::Potential => ("the potential field", "learned table"),
+    };
+    let short = drives.trim_start_matches("the ");
+    forms.push(vec![
+        format!("{drives} drives · {key}: {other}"),
+        format!("{short} drives · {key}: {other}"),
+        format!("{short} drives"),
+    ]);
+    forms.iter().map(|f| fitted(f, width, app.looks.ascii)).collect()
 }
 
 /// Progress's lines in the learning stage, each fitted to `width` ([`fitted`]): the episode,
@@ -223,9 +294,9 @@ pub fn progress_lines(app: &App, s: &Snapshot, width: usize) -> Vec<String> {
         }
     });
     let mut forms = vec![
-        vec![episode_line(s)],
+        episode_forms(s),
         vec![format!("steps {}   backups {}", grouped(s.steps), grouped(s.backups))],
-        vec![measured_rate(app, s.steps_per_sec)],
+        measured_rate(app, s.steps_per_sec),
         vec![converged],
         vec![format!("greedy path: {greedy}"), format!("greedy: {greedy}")],
         vec![format!("shortest {best} · {}", s.smoothness), format!("shortest {best}")],
@@ -245,42 +316,11 @@ pub(super) fn progress(app: &App, area: Rect, buf: &mut Buffer) {
     let lines = match app.snap.as_ref() {
         None => vec![Line::from("starting…")],
         Some(s) if s.operation.is_some() => {
-            let o = s.operation.as_ref().expect("checked");
-            let mut lines = vec![
-                Line::from(format!(
-                    "run {}   reached in {} of {}",
-                    grouped(o.runs + 1),
-                    grouped(o.reached),
-                    count(o.runs, "run")
-                )),
-                Line::from(measured_rate(app, s.steps_per_sec)),
-                Line::from(format!(
-                    "now: step {}, waits {}, detours {}, hits {}",
-                    o.current.steps, o.current.waits, o.current.detours, o.current.collisions
-                )),
-            ];
-            for (who, run) in [(o.driver, &o.last), (other_driver(o.driver), &o.other)] {
-                if let Some(l) = run {
-                    lines.push(Line::from(last_run_line(who, l)));
-                }
-            }
-            let c = app.keymap.of(KeyMode::Live).main_keys(Action::Compare);
-            lines.push(Line::from(match o.driver {
-                crate::operate::Driver::Learned => {
-                    format!("the learned table drives · {c}: potential field")
-                }
-                crate::operate::Driver::Potential => {
-                    format!("the potential field drives · {c}: learned table")
-                }
-            }));
-            lines
+            operation_lines(app, s, usize::from(area.width.saturating_sub(2))).into_iter().map(Line::from).collect()
         }
         Some(s) => {
             progress_lines(app, s, usize::from(area.width.saturating_sub(2))).into_iter().map(Line::from).collect()
         }
     };
-    let p = Paragraph::new(super::ascii::text(app.looks.ascii, lines)).block(title("Progress"));
-    // the operational stage's lines of last runs are long and the panel has room below them
-    let operating = app.snap.as_ref().is_some_and(|s| s.operation.is_some());
-    if operating { p.wrap(Wrap { trim: false }) } else { p }.render(area, buf);
+    Paragraph::new(super::ascii::text(app.looks.ascii, lines)).block(title("Progress")).render(area, buf);
 }
