@@ -1027,3 +1027,36 @@ fn operational_step_panel_at_a_wait_a_detour_a_collision_and_a_catch() {
     let catch = operating_until("parked", |t| t.outcome.reached);
     snap!("operational_catch_parked_seed1_200x60", screen(&catch, 200, 60));
 }
+
+/// The small things issue 32 listed, each at the size where it showed.
+#[test]
+fn the_small_things_at_the_sizes_they_showed() {
+    // improved on a moving target at 120 x 40: its algorithm line and the states' slice label
+    // were cut inside a word
+    let maze = presets::builtin("moving-target").expect("built in").expect("valid");
+    let params = Params { algorithm: Algorithm::Improved, ..Params::default() };
+    let mut worker = Worker::new(maze.clone(), params, 1).expect("world");
+    worker.apply(TrainerCmd::Episode);
+    let mut snap = worker.snapshot();
+    snap.steps_per_sec = 0.0;
+    let mut app = App::new(maze, params, 1, COLOR);
+    app.receive(Box::new(snap));
+    let t = screen(&app, 120, 40);
+    let shown = text(t.backend().buffer());
+    assert!(!shown.contains('…'), "nothing cut: {shown}");
+    snap!("small_improved_moving_target_ep1_120x40", t);
+    // a change of rates after the budget: no mark, the screen says the run has ended
+    let maze = presets::builtin("open").expect("built in").expect("valid");
+    let params = Params { max_episodes: 3, ..Params::default() };
+    let mut worker = Worker::new(maze.clone(), params, 1).expect("world");
+    deliver(&mut worker, vec![TrainerCmd::Episode; 3]);
+    worker.apply(TrainerCmd::Rates { alpha: 0.3, gamma: 0.99, epsilon: 0.1 });
+    let mut snap = worker.snapshot();
+    snap.steps_per_sec = 0.0;
+    let mut app = App::new(maze, params, 1, COLOR);
+    app.receive(Box::new(snap));
+    let t = screen(&app, 80, 24);
+    let shown = text(t.backend().buffer());
+    assert!(shown.contains("the run has ended") && !shown.contains("at 1 000 000"), "{shown}");
+    snap!("small_rates_after_the_budget_open_80x24", t);
+}

@@ -255,7 +255,9 @@ fn side(ed: &Editor, keys: &crate::tui::keymap::ModeKeys, looks: Looks, area: Re
             if let Some(a) = s.area {
                 lines.push(Line::raw(format!("area {} to {}", a.min, a.max)));
             }
-            lines.push(Line::raw("+ waypoint  - drop last  m motion  < > period  b area  x delete"));
+            // two lines, so no hint is wrapped inside itself
+            lines.push(Line::raw("+ waypoint  - drop last  m motion"));
+            lines.push(Line::raw("< > period  b area  x delete"));
         }
         _ => {
             lines.push(Line::raw("nothing selected: Tab selects a mover"));
@@ -290,11 +292,16 @@ fn status(ed: &Editor, looks: Looks, area: Rect, buf: &mut Buffer) {
     let (text, colour) = match &c.problem {
         Some(p) => (format!(" ✗ {p}"), Color::LightRed),
         None => {
-            let length = c.shortest.map_or_else(String::new, |n| format!(" in {n} moves"));
+            let length =
+                c.shortest.map_or_else(String::new, |n| format!(" in {}", crate::live::count(n as u64, "move")));
             let target =
                 if c.target == Motion::Static { String::new() } else { format!(" · target {}", c.target.name()) };
             (
-                format!(" ✓ start, target · reachable{length} · {} obstacles · {} moving{target}", c.walls, c.moving),
+                format!(
+                    " ✓ start, target · reachable{length} · {} · {} moving{target}",
+                    crate::live::count(c.walls as u64, "obstacle"),
+                    c.moving
+                ),
                 Color::LightGreen,
             )
         }

@@ -481,3 +481,11 @@ fn the_editor_scales_a_small_maze_like_the_live_screen() {
     );
     assert_eq!(editor_cell_text(&app, &t, Pos::new(0, 0)), "S");
 }
+
+#[test]
+fn a_small_maze_in_the_editor_at_120x40() {
+    // 8 x 6 drew as 16 x 6 characters in a 22-wide box; now scaled and centred
+    let mut app = editing(Editor::open(std::path::Path::new("small.toml"), Some((8, 6))).expect("a new file"));
+    send(&mut app, &[key('l'), key('l'), key(' '), key('j'), key('o'), key('l'), key('l'), key('+')]);
+    snap!("../../../snapshots", "editor_small_8x6_120x40", screen(&app, 120, 40));
+}

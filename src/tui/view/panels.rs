@@ -160,21 +160,21 @@ pub fn parameter_lines(app: &App, width: usize) -> Vec<String> {
     let seed = app.run.seed;
     let run = match app.snap.as_ref() {
         Some(s) if s.states > app.maze.cells() => {
-            let (n, t) = (s.states, s.target);
+            let (n, t) = (grouped(s.states as u64), s.target);
             vec![
                 format!(
                     "seed {seed}  step {step} ({reading})  states {n} (robot × target); shown: target at ({}, {})",
                     t.x, t.y
                 ),
                 format!("seed {seed}  step {step}  states {n} (robot × target), target at ({}, {})", t.x, t.y),
-                format!("seed {seed}  {n} states (robot × target) at ({}, {})", t.x, t.y),
+                format!("seed {seed}  {n} states (robot × target), target ({}, {})", t.x, t.y),
                 format!("seed {seed}  step {step}  {n} states, target ({}, {})", t.x, t.y),
                 format!("seed {seed}  {n} states, target ({}, {})", t.x, t.y),
             ]
         }
         Some(s) => vec![
-            format!("seed {seed}  step {step} ({reading})  states {}", s.states),
-            format!("seed {seed}  step {step}  states {}", s.states),
+            format!("seed {seed}  step {step} ({reading})  states {}", grouped(s.states as u64)),
+            format!("seed {seed}  step {step}  states {}", grouped(s.states as u64)),
         ],
         None => vec![format!("seed {seed}  step {step} ({reading})"), format!("seed {seed}  step {step}")],
     };
