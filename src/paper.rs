@@ -168,25 +168,85 @@ pub fn tables() -> Vec<Table> {
     ]
 }
 
-/// The (α, γ) pairs the paper's conclusion names as giving smooth paths.
-pub const SMOOTH_PAIRS: [(f64, f64); 5] = [(0.1, 0.9), (0.2, 0.8), (0.4, 0.6), (0.5, 0.5), (0.6, 0.4)];
+/// A path class the paper's prose (under Tables 2–4) gives an (α, γ) pair of a table.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ProseLabel {
+    /// "Table 2" …
+    pub table: &'static str,
+    /// α.
+    pub alpha: f64,
+    /// γ.
+    pub gamma: f64,
+    /// The label, in the paper's words: "smoothing", "without smoothing", "winding path".
+    pub label: &'static str,
+}
+
+/// Every label of the prose under Tables 2–4, in the paper's order (lines 371–377, 484–487,
+/// 536–538 of its text): each pair it names, once per naming. 51 in all: Table 2's "α = 0.6
+/// and γ = 0.1 to 0.9" is read as every tenth from 0.1 to 0.9, two of which (0.1, 0.2) the
+/// table has no row for; Table 3 calls (0.2, 0.8) both winding and smooth.
+#[must_use]
+pub fn prose_labels() -> Vec<ProseLabel> {
+    const W: &str = "without smoothing";
+    const SM: &str = "smoothing";
+    const WP: &str = "winding path";
+    let mut out = Vec::new();
+    let mut name = |table: &'static str, alphas: &[f64], gammas: &[f64], label: &'static str| {
+        for &alpha in alphas {
+            for &gamma in gammas {
+                out.push(ProseLabel { table, alpha, gamma, label });
+            }
+        }
+    };
+    // Table 2, open
+    name("Table 2", &[0.4], &[0.8, 0.9], WP);
+    name("Table 2", &[0.6], &[0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9], W);
+    for (a, g) in [(0.1, 0.9), (0.2, 0.8), (0.4, 0.4), (0.5, 0.5)] {
+        name("Table 2", &[a], &[g], SM);
+    }
+    // Table 3, close
+    name("Table 3", &[0.2, 0.4, 0.6], &[0.8, 0.9, 0.95], WP);
+    name("Table 3", &[0.4, 0.5, 0.6], &[0.3, 0.1], W);
+    name("Table 3", &[0.5], &[0.8, 0.9], W);
+    name("Table 3", &[0.9], &[0.5, 0.4, 0.3, 0.1], W);
+    for (a, g) in [(0.2, 0.8), (0.4, 0.6), (0.5, 0.5), (0.6, 0.4)] {
+        name("Table 3", &[a], &[g], SM);
+    }
+    // Table 4, random
+    name("Table 4", &[0.2, 0.5], &[0.9, 0.95], WP);
+    name("Table 4", &[0.2], &[0.6, 0.5, 0.4], W);
+    for (a, g) in [(0.2, 0.8), (0.4, 0.6), (0.5, 0.5), (0.6, 0.4)] {
+        name("Table 4", &[a], &[g], SM);
+    }
+    out
+}
+
+/// Why a prose label is left out of the judging, if it is: its table has no such cell, or the
+/// prose gives its pair two different labels.
+#[must_use]
+pub fn left_out(label: &ProseLabel, tables: &[Table], labels: &[ProseLabel]) -> Option<&'static str> {
+    let t = tables.iter().find(|t| t.name == label.table)?;
+    if !t.alphas.contains(&label.alpha) || !t.gammas.contains(&label.gamma) {
+        return Some("the table has no such cell");
+    }
+    let twice = labels
+        .iter()
+        .any(|o| o.table == label.table && o.alpha == label.alpha && o.gamma == label.gamma && o.label != label.label);
+    twice.then_some("the prose gives this pair two labels")
+}
 
 /// The (α, γ) pairs the paper's prose names smooth on `maze`: on open (under Table 2) (0.1,
 /// 0.9), (0.2, 0.8), (0.4, 0.4), (0.5, 0.5); on close and random (under Tables 3 and 4) (0.2,
 /// 0.8), (0.4, 0.6), (0.5, 0.5), (0.6, 0.4).
 #[must_use]
-pub fn smooth_pairs(maze: &str) -> &'static [(f64, f64)] {
-    match maze {
-        "open" => &[(0.1, 0.9), (0.2, 0.8), (0.4, 0.4), (0.5, 0.5)],
-        "close" | "random" => &[(0.2, 0.8), (0.4, 0.6), (0.5, 0.5), (0.6, 0.4)],
-        _ => &[],
-    }
-}
-
-/// The α the paper's prose calls "without smoothing" at every γ, on `maze` (open: 0.6).
-#[must_use]
-pub fn never_smooth_alpha(maze: &str) -> Option<f64> {
-    (maze == "open").then_some(0.6)
+pub fn smooth_pairs(maze: &str) -> Vec<(f64, f64)> {
+    let table = match maze {
+        "open" => "Table 2",
+        "close" => "Table 3",
+        "random" => "Table 4",
+        _ => return Vec::new(),
+    };
+    prose_labels().iter().filter(|l| l.table == table && l.label == "smoothing").map(|l| (l.alpha, l.gamma)).collect()
 }
 
 #[cfg(test)]
@@ -218,5 +278,23 @@ mod tests {
         assert_eq!(t[0].paths.as_ref().map(|p| p[3][1]), Some("smoothing"), "Table 1: α 0.2, γ 0.8");
         let cells: usize = t.iter().map(|t| t.alphas.len() * t.gammas.len()).sum();
         assert_eq!(cells, 24 + 64 + 54 + 54);
+    }
+
+    #[test]
+    fn the_prose_labels_as_the_paper_counts_them() {
+        let labels = prose_labels();
+        let count = |label: &str| labels.iter().filter(|l| l.label == label).count();
+        // winding: 2 + 9 + 4; without smoothing: 9 (open's α 0.6) + 12 + 3; smoothing: 4 a table
+        assert_eq!((count("winding path"), count("without smoothing"), count("smoothing")), (15, 24, 12));
+        let tables = tables();
+        let out: Vec<(&ProseLabel, &str)> =
+            labels.iter().filter_map(|l| left_out(l, &tables, &labels).map(|why| (l, why))).collect();
+        let pairs: Vec<(&str, f64, f64)> = out.iter().map(|(l, _)| (l.table, l.alpha, l.gamma)).collect();
+        assert_eq!(
+            pairs,
+            [("Table 2", 0.6, 0.1), ("Table 2", 0.6, 0.2), ("Table 3", 0.2, 0.8), ("Table 3", 0.2, 0.8)],
+            "no row for γ 0.1 and 0.2 in Table 2; close (0.2, 0.8) both winding and smooth"
+        );
+        assert_eq!(smooth_pairs("open"), [(0.1, 0.9), (0.2, 0.8), (0.4, 0.4), (0.5, 0.5)]);
     }
 }

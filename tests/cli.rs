@@ -276,8 +276,16 @@ fn the_paper_report_names_every_table_and_cell_of_the_paper() {
         "The α trend",
         "The fastest cells",
         "Smooth pairs",
+        "Winding pairs",
+        "Pairs without smoothing",
+        "The prose labels",
+        "Close (α 0.2, γ 0.8): winding and smooth",
+        "Keep α and γ apart",
+        "Smooth paths take less time",
         "Q faster in time",
-        "Improved's path smoother and shorter",
+        "Improved marginally faster",
+        "Improved's path smoother",
+        "Improved's path shorter",
         "Table 1 against Table 2",
     ] {
         let line = report.lines().find(|l| l.starts_with(&format!("- **{claim}** — verdict: **")));
@@ -285,6 +293,28 @@ fn the_paper_report_names_every_table_and_cell_of_the_paper() {
         let word = line.split("verdict: **").nth(1).and_then(|r| r.split("**").next()).unwrap_or_default();
         assert!(["agree", "disagree", "not testable", "stated"].contains(&word), "{claim}: {word}");
     }
+    // one seed is one timing a cell: verdicts on time are judged on backups, and say so; the
+    // winding labels and "shorter" need the stable rule; every prose label judged or named
+    let verdict = |claim: &str| {
+        let line = report.lines().find(|l| l.starts_with(&format!("- **{claim}** — verdict: **"))).expect("a verdict");
+        line.to_owned()
+    };
+    for claim in ["Q faster in time", "Smooth paths take less time", "Improved marginally faster", "The fastest cells"]
+    {
+        assert!(
+            verdict(claim).contains("judged on backups")
+                && verdict(claim).contains("1 timings a cell are fewer than 5"),
+            "{}",
+            verdict(claim)
+        );
+    }
+    assert!(
+        verdict("Winding pairs").contains("verdict: **not testable**")
+            && verdict("Winding pairs").contains("--until stable")
+    );
+    assert!(verdict("Improved's path shorter").contains("verdict: **not testable**"));
+    assert!(verdict("The prose labels").contains("47 of 51 are judged"), "{}", verdict("The prose labels"));
+    assert!(report.contains("Each verdict is under `step-cost / shortest` only; `--fit` gives each"));
     // the environments drawn, and a path of each table on its maze
     for name in qmaze::maze::presets::PAPER {
         let svg = std::fs::read_to_string(d.join(format!("report-env-{name}.svg"))).expect("drawn");
@@ -780,6 +810,20 @@ fn paper_fit_tries_every_reading_and_reruns_the_report_with_the_best() {
         report.contains(&format!("Settings: rewards `{rewards}`"))
             && report.contains(&format!("stopping rule `{until}`"))
     );
+    // each verdict says whether it depends on the reading; the winding pairs can only be judged
+    // under the stable rule, so theirs always does
+    let claims = report.split("## The paper's conclusions, checked").nth(1).expect("the claims");
+    let verdicts: Vec<&str> =
+        claims.lines().filter(|l| l.contains(" — verdict: **") && !l.contains("**stated**")).collect();
+    assert!(verdicts.len() >= 15, "{claims}");
+    for v in &verdicts {
+        assert!(
+            v.contains("The same verdict under every reading.") || v.contains("The verdict depends on the reading: "),
+            "{v}"
+        );
+    }
+    let winding = verdicts.iter().find(|l| l.starts_with("- **Winding pairs**")).expect("winding");
+    assert!(winding.contains("not testable under step-cost / shortest, sparse / shortest"), "{winding}");
     let both = qmaze(&["paper", "--fit", "--rewards", "sparse"]);
     assert_eq!(both.status.code(), Some(2), "--fit chooses the reading itself");
 }

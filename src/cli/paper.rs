@@ -149,6 +149,9 @@ struct Extras<'a> {
     fit: Option<&'a str>,
     ablation: &'a str,
     drawn: &'a str,
+    /// Every reading run, with its reruns (the chosen one's are the report's).
+    readings: &'a [verdicts::Reading<'a>],
+    chosen: usize,
 }
 
 fn report(runs: &[Rerun], extras: &Extras<'_>, args: &PaperArgs, setting: Setting) -> String {
@@ -211,7 +214,7 @@ fn report(runs: &[Rerun], extras: &Extras<'_>, args: &PaperArgs, setting: Settin
     out.push_str(extras.ablation);
     out.push_str(extras.drawn);
     operational_stage(&mut out, operating);
-    conclusions(&mut out, runs, operating);
+    conclusions(&mut out, extras.readings, extras.chosen, operating);
     out
 }
 
@@ -228,9 +231,9 @@ fn operational_stage(out: &mut String, rows: &[experiment::Row]) {
     out.push('\n');
 }
 
-fn conclusions(out: &mut String, runs: &[Rerun], operating: &[experiment::Row]) {
+fn conclusions(out: &mut String, readings: &[verdicts::Reading<'_>], chosen: usize, operating: &[experiment::Row]) {
     let _ = writeln!(out, "## The paper's conclusions, checked\n");
-    verdicts::claims(out, runs);
+    verdicts::claims(out, readings, chosen);
     operational_conclusion(out, operating);
 }
 
@@ -310,14 +313,13 @@ pub fn run(args: &PaperArgs) -> anyhow::Result<ExitCode> {
     let bar = super::sweep::progress(
         cells * args.seeds * 2 * readings.len() as u64 + experiment::runs(args.seeds) + ablation::runs(3, args.seeds),
     );
-    let mut reruns = Vec::new();
+    let mut reruns: Vec<Vec<Rerun>> = Vec::new();
     for &setting in &readings {
         reruns.push(rerun(args, setting, &|| bar.inc(1))?);
     }
     let scores: Vec<fitting::Score> = reruns.iter().map(|r| fitting::score(r)).collect();
     let k = if args.fit { fitting::best(&scores) } else { 0 };
     let fit = args.fit.then(|| fitting::section(&scores));
-    let runs = reruns.swap_remove(k);
     let operating = experiment::run(args.seeds, args.jobs, &|| bar.inc(1))?;
     bar.finish_and_clear();
     let mazes: Vec<qmaze::maze::Maze> = ["open", "close", "random"]
@@ -344,14 +346,27 @@ pub fn run(args: &PaperArgs) -> anyhow::Result<ExitCode> {
         }
     }
     let ablation = ablation::section(&rows, &weights);
-    let chosen = drawn::chosen(&runs, readings[k], base)?;
+    let runs = &reruns[k];
+    let chosen = drawn::chosen(runs, readings[k], base)?;
     let drawn_text = drawn::section(args.out.as_deref(), &chosen);
-    let extras = Extras { operating: &operating, fit: fit.as_deref(), ablation: &ablation, drawn: &drawn_text };
-    let text = report(&runs, &extras, args, readings[k]);
+    let judged: Vec<verdicts::Reading<'_>> = readings
+        .iter()
+        .zip(&reruns)
+        .map(|(&setting, runs)| (setting, verdicts::Ctx { runs, seeds: args.seeds, until: setting.1 }))
+        .collect();
+    let extras = Extras {
+        operating: &operating,
+        fit: fit.as_deref(),
+        ablation: &ablation,
+        drawn: &drawn_text,
+        readings: &judged,
+        chosen: k,
+    };
+    let text = report(runs, &extras, args, readings[k]);
     match &args.out {
         None => out!("{text}"),
         Some(path) => {
-            for (file, title, k, improved) in figures(path, &runs) {
+            for (file, title, k, improved) in figures(path, runs) {
                 let s = if improved { &runs[k].improved } else { &runs[k].q };
                 let svg = super::svg::heatmap(&title, s);
                 qmaze::qfile::write_atomic(&file, svg.as_bytes())
@@ -361,7 +376,7 @@ pub fn run(args: &PaperArgs) -> anyhow::Result<ExitCode> {
                 qmaze::qfile::write_atomic(&file, svg.as_bytes())
                     .with_context(|| format!("cannot write {}", file.display()))?;
             }
-            for r in &runs {
+            for r in runs {
                 let (chart, csv) = side_files(path, &r.table);
                 let title = format!("{}, {}: seconds against γ, one line per α", r.table.name, r.table.maze);
                 let svg = super::svg::chart::time_against_gamma(&title, &r.table, &r.q);

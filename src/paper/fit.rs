@@ -56,6 +56,8 @@ pub struct Fit {
     pub rho_gamma: Option<f64>,
     /// The paper's trend along α (mean over rows of ρ of its time with α) and ours.
     pub alpha_trend: (Option<f64>, Option<f64>),
+    /// Our trend along α in episodes (machine-independent), as `alpha_trend.1` is in wall time.
+    pub alpha_trend_episodes: Option<f64>,
     /// Cells that never converged here at 0 < γ < 0.5, where the step cost's values fall
     /// below f64's resolution (numeric, not the paper's "long time").
     pub numeric_failures: usize,
@@ -126,6 +128,7 @@ pub fn fit(table: &Table, ours: &Sweep) -> Fit {
         rho_alpha: along(&pts, rows, |p| p.row, |p| p.paper, |p| p.ms),
         rho_gamma: along(&pts, cols, |p| p.col, |p| p.paper, |p| p.ms),
         alpha_trend: (along(&pts, rows, |p| p.row, alpha, |p| p.paper), along(&pts, rows, |p| p.row, alpha, |p| p.ms)),
+        alpha_trend_episodes: along(&pts, rows, |p| p.row, alpha, |p| p.episodes),
         numeric_failures,
         tied_failures,
     }

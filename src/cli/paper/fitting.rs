@@ -83,6 +83,7 @@ fn class_of(label: &str) -> Option<Smoothness> {
 /// How `runs` fit the paper.
 #[must_use]
 pub fn score(runs: &[Rerun]) -> Score {
+    let (prose, paper_tables) = (qmaze::paper::prose_labels(), qmaze::paper::tables());
     let mut tables = Vec::new();
     let (mut matched, mut judged) = (0, 0);
     for r in runs {
@@ -99,22 +100,19 @@ pub fn score(runs: &[Rerun]) -> Score {
                 }
             }
         } else {
-            for &(a, g) in qmaze::paper::smooth_pairs(t.maze) {
-                let (Some(col), Some(row)) =
-                    (t.alphas.iter().position(|&x| x == a), t.gammas.iter().position(|&x| x == g))
-                else {
+            for label in prose.iter().filter(|l| l.table == t.name) {
+                if qmaze::paper::left_out(label, &paper_tables, &prose).is_some() {
+                    continue;
+                }
+                let (Some(col), Some(row), Some(want)) = (
+                    t.alphas.iter().position(|&x| x == label.alpha),
+                    t.gammas.iter().position(|&x| x == label.gamma),
+                    class_of(label.label),
+                ) else {
                     continue;
                 };
                 judged += 1;
-                matched += usize::from(r.q.cell(row, col).smoothness == Smoothness::Smooth);
-            }
-            if let Some(col) =
-                qmaze::paper::never_smooth_alpha(t.maze).and_then(|a| t.alphas.iter().position(|&x| x == a))
-            {
-                for row in 0..t.gammas.len() {
-                    judged += 1;
-                    matched += usize::from(r.q.cell(row, col).smoothness == Smoothness::WithoutSmoothing);
-                }
+                matched += usize::from(r.q.cell(row, col).smoothness == want);
             }
         }
     }
