@@ -124,6 +124,24 @@ pub enum TrainerCmd {
     Driver(operate::Driver),
 }
 
+impl TrainerCmd {
+    /// What only changes the view, the pace or the rates (or takes the next step) keeps the
+    /// step panel's last update.
+    #[must_use]
+    pub const fn keeps_step(&self) -> bool {
+        matches!(
+            self,
+            Self::Step
+                | Self::SetPaused(_)
+                | Self::Speed(_)
+                | Self::Rates { .. }
+                | Self::Show(_)
+                | Self::Slip(_)
+                | Self::Drive(_)
+        )
+    }
+}
+
 /// The two stages of the paper.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Stage {
@@ -417,28 +435,11 @@ impl Worker {
     }
 
     pub fn apply(&mut self, cmd: TrainerCmd) {
-        // what only changes the view, the pace or the rates keeps the step panel
-        let keeps_step = matches!(
-            cmd,
-            TrainerCmd::Step
-                | TrainerCmd::SetPaused(_)
-                | TrainerCmd::Speed(_)
-                | TrainerCmd::Rates { .. }
-                | TrainerCmd::Show(_)
-                | TrainerCmd::Slip(_)
-                | TrainerCmd::Drive(_)
-        );
-        if !keeps_step {
+        if !cmd.keeps_step() {
             self.last_step = None;
         }
         match cmd {
-            TrainerCmd::SetPaused(p) => {
-                self.paused = p;
-                self.pace.restart();
-                if !p && self.replay.is_none() {
-                    self.refuse_past_budget();
-                }
-            }
+            TrainerCmd::SetPaused(p) => self.set_paused(p),
             TrainerCmd::PauseAtConvergence(on) => self.stops.at_convergence = on,
             TrainerCmd::Show(shown) => self.shown = shown,
             TrainerCmd::Replay(r) => self.replay(r),
@@ -446,101 +447,31 @@ impl Worker {
                 let path = if free { crate::qfile::free_name_beside(&path, figure_path) } else { path };
                 self.export(path);
             }
-            TrainerCmd::Lesson(cues) => {
-                // a lesson's timeline makes its own pauses
-                self.stops.at_convergence = false;
-                self.cues = cues;
-                self.next_cue = 0;
-                self.note = None;
-                self.apply_cues();
-            }
+            TrainerCmd::Lesson(cues) => self.start_lesson(cues),
             TrainerCmd::Step if self.replay.is_some() => self.replay(super::replaying::ReplayCmd::Forward),
             TrainerCmd::Step => {
                 if !self.refuse_past_budget() {
                     self.step();
                 }
             }
-            TrainerCmd::Episode if self.operating.is_some() => {
-                let runs = self.operating.as_ref().map_or(0, |o| o.runs);
-                while self.operating.as_ref().is_some_and(|o| o.runs == runs) {
-                    self.step();
-                }
-            }
-            TrainerCmd::Episode => {
-                if self.refuse_past_budget() {
-                    return;
-                }
-                let stats = self.trainer.run_episode();
-                self.record(stats);
-                self.trail.clear();
-                self.apply_cues();
-                self.stop_if_due();
-            }
-            TrainerCmd::Maze { maze, keep_q } => {
-                self.maze = *maze;
-                self.optimal = None;
-                self.operating = None;
-                let q = keep_q.then(|| self.trainer.q().clone());
-                self.restart(*self.trainer.params(), self.trainer.seed());
-                if let Some(q) = q {
-                    self.trainer.adopt_q(q);
-                    self.new_log();
-                }
-            }
+            TrainerCmd::Episode if self.operating.is_some() => self.operating_run(),
+            TrainerCmd::Episode => self.episode(),
+            TrainerCmd::Maze { maze, keep_q } => self.new_maze(*maze, keep_q),
             TrainerCmd::Drive(m) if self.operating.is_none() && self.replay.is_none() => {
                 self.log.push(self.trainer.counters().steps, crate::replay::Event::Hand { m });
                 self.step_as(Some(m));
             }
             TrainerCmd::Drive(_) => {}
-            TrainerCmd::Slip(slip) => {
-                self.maze.slip = slip;
-                self.trainer.set_slip(slip);
-                if let Some(m) = self.operate_in.as_mut() {
-                    m.slip = slip;
-                }
-                if let Some(o) = self.operating.as_mut() {
-                    o.world.set_slip(slip);
-                }
-                // Q* with the new noise
-                self.optimal = None;
-            }
+            TrainerCmd::Slip(slip) => self.set_slip(slip),
             TrainerCmd::Stage(Stage::Learning) => self.operating = None,
             TrainerCmd::Stage(Stage::Operational) => self.operate(),
-            TrainerCmd::OperateIn(maze) => {
-                self.operate_in = Some(*maze);
-                if self.operating.is_some() {
-                    self.operate();
-                }
-            }
-            TrainerCmd::Driver(driver) => {
-                self.driver = driver;
-                if self.operating.is_some() {
-                    let other = self.operating.as_ref().and_then(|o| o.last.clone());
-                    self.operate();
-                    if let Some(o) = self.operating.as_mut() {
-                        o.other = other;
-                    }
-                }
-            }
+            TrainerCmd::OperateIn(maze) => self.set_operate_in(*maze),
+            TrainerCmd::Driver(driver) => self.set_driver(driver),
             TrainerCmd::Speed(i) => {
                 self.speed = i.min(SPEEDS.len() - 1);
                 self.pace.restart();
             }
-            TrainerCmd::Rates { alpha, gamma, epsilon } => {
-                self.trainer.set_rates(alpha, gamma, epsilon);
-                let p = self.trainer.params();
-                let event = crate::replay::Event::Rates { alpha: p.alpha, gamma: p.gamma, epsilon: p.epsilon.start };
-                if let Some(spent) = self.budget_spent() {
-                    // no episode runs at the new rates: no mark on the curves, a word instead
-                    self.notice = (
-                        self.notice.0 + 1,
-                        format!("the run has ended ({spent}): the new rates apply to the next run"),
-                    );
-                } else {
-                    self.changes.push((self.trainer.counters().episodes, p.alpha, p.gamma, p.epsilon.start));
-                    self.log.push(self.trainer.counters().steps, event);
-                }
-            }
+            TrainerCmd::Rates { alpha, gamma, epsilon } => self.set_rates(alpha, gamma, epsilon),
             TrainerCmd::Algorithm(algorithm) => {
                 let params = Params { algorithm, ..*self.trainer.params() };
                 self.restart(params, self.trainer.seed());
@@ -555,6 +486,105 @@ impl Worker {
                 self.clear_curves();
             }
             TrainerCmd::Seed(seed) => self.restart(*self.trainer.params(), seed),
+        }
+    }
+
+    /// Paused or running; the pace counts afresh, and a run past its budget is refused.
+    fn set_paused(&mut self, paused: bool) {
+        self.paused = paused;
+        self.pace.restart();
+        if !paused && self.replay.is_none() {
+            self.refuse_past_budget();
+        }
+    }
+
+    /// The operational stage's run under way, to its end, tick by tick.
+    fn operating_run(&mut self) {
+        let runs = self.operating.as_ref().map_or(0, |o| o.runs);
+        while self.operating.as_ref().is_some_and(|o| o.runs == runs) {
+            self.step();
+        }
+    }
+
+    /// The world the robot operates in; the operational stage, if on, starts again there.
+    fn set_operate_in(&mut self, maze: Maze) {
+        self.operate_in = Some(maze);
+        if self.operating.is_some() {
+            self.operate();
+        }
+    }
+
+    /// A lesson's cues: its timeline makes its own pauses.
+    fn start_lesson(&mut self, cues: Vec<crate::lesson::Cue>) {
+        self.stops.at_convergence = false;
+        self.cues = cues;
+        self.next_cue = 0;
+        self.note = None;
+        self.apply_cues();
+    }
+
+    /// A whole episode of learning, unless a budget is spent.
+    fn episode(&mut self) {
+        if self.refuse_past_budget() {
+            return;
+        }
+        let stats = self.trainer.run_episode();
+        self.record(stats);
+        self.trail.clear();
+        self.apply_cues();
+        self.stop_if_due();
+    }
+
+    /// Learning on another maze, keeping the Q-table when `keep_q` (the same shape).
+    fn new_maze(&mut self, maze: Maze, keep_q: bool) {
+        self.maze = maze;
+        self.optimal = None;
+        self.operating = None;
+        let q = keep_q.then(|| self.trainer.q().clone());
+        self.restart(*self.trainer.params(), self.trainer.seed());
+        if let Some(q) = q {
+            self.trainer.adopt_q(q);
+            self.new_log();
+        }
+    }
+
+    /// The slip of every world the robot is in; `Q*` is solved again with the new noise.
+    fn set_slip(&mut self, slip: f64) {
+        self.maze.slip = slip;
+        self.trainer.set_slip(slip);
+        if let Some(m) = self.operate_in.as_mut() {
+            m.slip = slip;
+        }
+        if let Some(o) = self.operating.as_mut() {
+            o.world.set_slip(slip);
+        }
+        self.optimal = None;
+    }
+
+    /// Another driver for the operational stage, which starts again (the other's last run kept).
+    fn set_driver(&mut self, driver: crate::operate::Driver) {
+        self.driver = driver;
+        if self.operating.is_some() {
+            let other = self.operating.as_ref().and_then(|o| o.last.clone());
+            self.operate();
+            if let Some(o) = self.operating.as_mut() {
+                o.other = other;
+            }
+        }
+    }
+
+    /// New rates from the next update: marked on the curves and logged, or, after a budget
+    /// ended the run, said instead (no episode runs at them).
+    fn set_rates(&mut self, alpha: f64, gamma: f64, epsilon: f64) {
+        self.trainer.set_rates(alpha, gamma, epsilon);
+        let p = self.trainer.params();
+        let event = crate::replay::Event::Rates { alpha: p.alpha, gamma: p.gamma, epsilon: p.epsilon.start };
+        if let Some(spent) = self.budget_spent() {
+            self.notice =
+                (self.notice.0 + 1, format!("the run has ended ({spent}): the new rates apply to the next run"));
+        } else {
+            self.changes.push((self.trainer.counters().episodes, p.alpha, p.gamma, p.epsilon.start));
+            self.log.push(self.trainer.counters().steps, event);
         }
     }
 

@@ -181,10 +181,8 @@ impl Worker {
     }
 
     pub fn snapshot(&mut self) -> Snapshot {
-        for said in self.exports.1.try_iter() {
-            self.exporting = self.exporting.saturating_sub(1);
-            self.notice = (self.notice.0 + 1, said);
-        }
+        self.collect_exports();
+        self.measure_rate();
         let optimal = self.against_optimal();
         self.sample_error(optimal);
         let live = &self.trainer;
@@ -193,43 +191,12 @@ impl Worker {
             (None, Some(o)) => (&o.world, o.op.state()),
             _ => (t.world(), t.state()),
         };
-        let (at, steps, _) = self.rate;
-        let dt = at.elapsed().as_secs_f64();
-        let now = self.ticks;
-        // a quarter second at speed; at a slow rung, long enough to hold a few steps (a quarter
-        // second holds 0 or 1 step at 1 step/s, which reads 0 or 4)
-        if dt > 2.0 || (dt > 0.25 && now.saturating_sub(steps) >= 4) {
-            // every step the worker made: learning, operating or replaying
-            self.rate = (Instant::now(), now, now.saturating_sub(steps) as f64 / dt);
-        }
-        let cells = world.cells();
-        let slice = world.state_of(0, st.target.cell);
         // Q* in place of the learned values when asked and known (a static world: one slice)
         let star =
             self.optimal.as_ref().filter(|_| self.shown == super::Shown::Optimal && optimal.is_some()).map(|(_, s)| s);
-        let traces = match t.learner() {
-            crate::learn::AnyLearner::Lambda(l) if self.shown == super::Shown::Traces => Some(l.traces().rows()),
-            _ => None,
-        };
-        let values = traces.or(star.map(|s| s.q.rows())).unwrap_or(t.q().rows())[slice..slice + cells].to_vec();
-        // a replay's run does not count visits: none are shown then
-        let visits = if self.replay.is_some() {
-            Vec::new()
-        } else {
-            (slice..slice + cells).map(|s| t.visits(s).unwrap_or_default()).collect()
-        };
-        let greedy = match star {
-            Some(s) => s.greedy_path(world),
-            None => t.greedy_path(),
-        };
+        let (values, visits, shown) = self.table_shown(t, world.cells(), world.state_of(0, st.target.cell), star);
+        let (greedy, smoothness, settled) = path_shown(t, world, star);
         let baseline = t.baseline();
-        let smoothness = t.smoothness_of(greedy.as_deref());
-        // the learned table's word, whatever the maze shows
-        let learned_length = match star {
-            None => greedy.as_ref().map(|p| p.len() - 1),
-            Some(_) => t.greedy_path().map(|p| p.len() - 1),
-        };
-        let settled = t.settled(learned_length);
         Snapshot {
             params: *t.params(),
             seed: t.seed(),
@@ -243,11 +210,7 @@ impl Worker {
             robot: world.pos(st.robot),
             target: world.pos(st.target.cell),
             obstacles: world.obstacle_positions(st),
-            trail: match (&self.replay, &self.operating) {
-                (Some(r), _) => r.trail.clone(),
-                (None, Some(o)) => o.op.run().path.clone(),
-                (None, None) => self.trail.clone(),
-            },
+            trail: self.shown_trail(),
             values,
             greedy,
             baseline,
@@ -272,30 +235,106 @@ impl Worker {
             notice: self.notice.clone(),
             optimal,
             optimal_curve: self.optimal_curve.clone(),
-            shown: match (star, traces) {
-                (Some(_), _) => super::Shown::Optimal,
-                (None, Some(_)) => super::Shown::Traces,
-                (None, None) => super::Shown::Learned,
-            },
-            operation: self.operating.as_ref().map(|o| Operation {
-                runs: o.runs,
-                reached: o.reached,
-                current: o.op.run().clone(),
-                last: o.last.clone(),
-                other: o.other.clone(),
-                tick: o.tick,
-                extra: o.op.extra_so_far(),
-                extra_added: o.tick.and_then(|t| {
-                    let (before, after) =
-                        (o.op.moves_left(t.outcome.from as usize), o.op.moves_left(t.outcome.to as usize));
-                    Some((1 + i64::from(after?) - i64::from(before?)).max(0) as u64)
-                }),
-                target: o.world.target_moves().then(|| o.world.pos(o.op.state().target.cell)),
-                driver: o.op.options().driver,
-                world: o.world.maze().name.clone(),
-                patience: o.op.options().patience,
-                moved: o.tick.map(|t| (o.world.pos(t.outcome.from), o.world.pos(t.outcome.to))),
-            }),
+            shown,
+            operation: self.operating.as_ref().map(operation_of),
         }
+    }
+
+    /// The values the maze shows for the `cells` states from `slice` (the target's cell's
+    /// slice): the traces or `star` (`Q*`) when asked for and known, else the learned table;
+    /// the visits (none in a replay, whose run does not count them); and which they are.
+    fn table_shown(
+        &self,
+        t: &super::Trainer,
+        cells: usize,
+        slice: usize,
+        star: Option<&crate::solve::Solution>,
+    ) -> (Vec<[f64; 4]>, Vec<[u32; 4]>, super::Shown) {
+        let traces = match t.learner() {
+            crate::learn::AnyLearner::Lambda(l) if self.shown == super::Shown::Traces => Some(l.traces().rows()),
+            _ => None,
+        };
+        let values = traces.or(star.map(|s| s.q.rows())).unwrap_or(t.q().rows())[slice..slice + cells].to_vec();
+        let visits = if self.replay.is_some() {
+            Vec::new()
+        } else {
+            (slice..slice + cells).map(|s| t.visits(s).unwrap_or_default()).collect()
+        };
+        let shown = match (star, traces) {
+            (Some(_), _) => super::Shown::Optimal,
+            (None, Some(_)) => super::Shown::Traces,
+            (None, None) => super::Shown::Learned,
+        };
+        (values, visits, shown)
+    }
+
+    /// The exports finished since the last snapshot, each said as a notice.
+    fn collect_exports(&mut self) {
+        for said in self.exports.1.try_iter() {
+            self.exporting = self.exporting.saturating_sub(1);
+            self.notice = (self.notice.0 + 1, said);
+        }
+    }
+
+    /// The measured rate, every step the worker made (learning, operating or replaying): over a
+    /// quarter second at speed; at a slow rung, long enough to hold a few steps (a quarter
+    /// second holds 0 or 1 step at 1 step/s, which reads 0 or 4).
+    fn measure_rate(&mut self) {
+        let (at, steps, _) = self.rate;
+        let dt = at.elapsed().as_secs_f64();
+        let now = self.ticks;
+        if dt > 2.0 || (dt > 0.25 && now.saturating_sub(steps) >= 4) {
+            self.rate = (Instant::now(), now, now.saturating_sub(steps) as f64 / dt);
+        }
+    }
+
+    /// The robot's cells shown: the replay's, the operational run's, or this episode's.
+    fn shown_trail(&self) -> Vec<Pos> {
+        match (&self.replay, &self.operating) {
+            (Some(r), _) => r.trail.clone(),
+            (None, Some(o)) => o.op.run().path.clone(),
+            (None, None) => self.trail.clone(),
+        }
+    }
+}
+
+/// The greedy path shown (`Q*`'s when `star`, else the table's), its class, and the stopping
+/// word, which is the learned table's whatever the maze shows.
+fn path_shown(
+    t: &super::Trainer,
+    world: &crate::world::World,
+    star: Option<&crate::solve::Solution>,
+) -> (Option<Vec<Pos>>, Smoothness, crate::metrics::Settled) {
+    let greedy = match star {
+        Some(s) => s.greedy_path(world),
+        None => t.greedy_path(),
+    };
+    let smoothness = t.smoothness_of(greedy.as_deref());
+    let learned_length = match star {
+        None => greedy.as_ref().map(|p| p.len() - 1),
+        Some(_) => t.greedy_path().map(|p| p.len() - 1),
+    };
+    (greedy, smoothness, t.settled(learned_length))
+}
+
+/// What the screen shows of the operational stage.
+fn operation_of(o: &super::Operating) -> Operation {
+    Operation {
+        runs: o.runs,
+        reached: o.reached,
+        current: o.op.run().clone(),
+        last: o.last.clone(),
+        other: o.other.clone(),
+        tick: o.tick,
+        extra: o.op.extra_so_far(),
+        extra_added: o.tick.and_then(|t| {
+            let (before, after) = (o.op.moves_left(t.outcome.from as usize), o.op.moves_left(t.outcome.to as usize));
+            Some((1 + i64::from(after?) - i64::from(before?)).max(0) as u64)
+        }),
+        target: o.world.target_moves().then(|| o.world.pos(o.op.state().target.cell)),
+        driver: o.op.options().driver,
+        world: o.world.maze().name.clone(),
+        patience: o.op.options().patience,
+        moved: o.tick.map(|t| (o.world.pos(t.outcome.from), o.world.pos(t.outcome.to))),
     }
 }

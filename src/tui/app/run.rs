@@ -11,12 +11,20 @@ impl App {
     /// side-by-side view: time, speed, rates, learners, resets and the view's switches.
     /// Returns the trainer's commands.
     pub(crate) fn run_action(&mut self, action: Action) -> Vec<TrainerCmd> {
-        let p = &mut self.run.params;
-        match action {
-            Action::Help => {
-                self.help = !self.help;
-                vec![]
-            }
+        if action == Action::Help {
+            self.help = !self.help;
+            return vec![];
+        }
+        self.pace_action(action)
+            .or_else(|| self.learner_action(action))
+            .or_else(|| self.values_action(action))
+            .or_else(|| self.view_action(action))
+            .unwrap_or_default()
+    }
+
+    /// Time: pause, step, an episode or ten, the speed, the pause at convergence.
+    fn pace_action(&mut self, action: Action) -> Option<Vec<TrainerCmd>> {
+        let cmds = match action {
             Action::TogglePause => {
                 self.run.paused = !self.run.paused;
                 vec![TrainerCmd::SetPaused(self.run.paused)]
@@ -39,6 +47,21 @@ impl App {
                 };
                 vec![TrainerCmd::Speed(self.run.speed)]
             }
+            Action::ToggleConvergencePause => {
+                self.run.pause_at_convergence = !self.run.pause_at_convergence;
+                let on = if self.run.pause_at_convergence { "on" } else { "off" };
+                self.message = Some(format!("pause at convergence: {on}"));
+                vec![TrainerCmd::PauseAtConvergence(self.run.pause_at_convergence)]
+            }
+            _ => return None,
+        };
+        Some(cmds)
+    }
+
+    /// What learns: the rates, the learner, the stage, improved's parts, a reset, a new seed, the slip.
+    fn learner_action(&mut self, action: Action) -> Option<Vec<TrainerCmd>> {
+        let p = &mut self.run.params;
+        let cmds = match action {
             Action::AlphaDown
             | Action::AlphaUp
             | Action::GammaDown
@@ -48,7 +71,7 @@ impl App {
             a if a.algorithm().is_some() => {
                 let algorithm = a.algorithm().unwrap_or(Algorithm::Q);
                 if p.algorithm == algorithm {
-                    return vec![];
+                    return Some(vec![]);
                 }
                 p.algorithm = algorithm;
                 vec![TrainerCmd::Algorithm(algorithm)]
@@ -62,44 +85,37 @@ impl App {
                 vec![TrainerCmd::Stage(self.run.stage)]
             }
             Action::CycleParts => self.cycle_parts(),
-            Action::ScrollNote => {
-                // the view shows the lines from here, round to the top again after the last
-                self.view.note_scroll = self.view.note_scroll.wrapping_add(1);
-                vec![]
-            }
-            Action::TogglePresentation => {
-                self.view.present = !self.view.present;
-                vec![]
-            }
-            Action::ToggleFourValues => {
-                self.view.four_values = !self.view.four_values;
-                self.message = Some(self.four_values_message());
-                vec![]
-            }
-            Action::CycleCurveWindow => {
-                self.view.curve_window = self.view.curve_window.next();
-                self.message = Some(format!("curves: {}", self.view.curve_window.name()));
-                vec![]
-            }
-            Action::ToggleLogX => {
-                self.view.log_x = !self.view.log_x;
-                self.message = Some(String::from(if self.view.log_x {
-                    "curves: episodes on a log scale"
-                } else {
-                    "curves: episodes on a linear scale"
-                }));
-                vec![]
-            }
-            Action::ToggleConvergencePause => {
-                self.run.pause_at_convergence = !self.run.pause_at_convergence;
-                let on = if self.run.pause_at_convergence { "on" } else { "off" };
-                self.message = Some(format!("pause at convergence: {on}"));
-                vec![TrainerCmd::PauseAtConvergence(self.run.pause_at_convergence)]
-            }
             Action::ResetQ => vec![TrainerCmd::Reset],
             Action::NewSeed => {
                 self.run.seed = self.run.seed.wrapping_add(1);
                 vec![TrainerCmd::Seed(self.run.seed)]
+            }
+            Action::SlipDown | Action::SlipUp => {
+                let d = if action == Action::SlipUp { 0.1 } else { -0.1 };
+                let slip = ((self.maze.slip + d) * 10.0).round().clamp(0.0, 10.0) / 10.0;
+                self.maze.slip = slip;
+                self.message = Some(if slip > 0.0 {
+                    format!(
+                        "slip {slip:.1}: a move goes to a perpendicular cell {} times in 100, half each way",
+                        (slip * 100.0).round()
+                    )
+                } else {
+                    String::from("slip 0: every move goes where it is meant to")
+                });
+                vec![TrainerCmd::Slip(slip)]
+            }
+            _ => return None,
+        };
+        Some(cmds)
+    }
+
+    /// What the maze shows: the heatmap, the arrows, the path, the four values, Q* or the traces.
+    fn values_action(&mut self, action: Action) -> Option<Vec<TrainerCmd>> {
+        let cmds = match action {
+            Action::ToggleFourValues => {
+                self.view.four_values = !self.view.four_values;
+                self.message = Some(self.four_values_message());
+                vec![]
             }
             Action::ToggleHeatmap => {
                 self.view.heat = self.view.heat.next();
@@ -116,20 +132,6 @@ impl App {
                 }));
                 vec![TrainerCmd::Show(self.view.shown)]
             }
-            Action::SlipDown | Action::SlipUp => {
-                let d = if action == Action::SlipUp { 0.1 } else { -0.1 };
-                let slip = ((self.maze.slip + d) * 10.0).round().clamp(0.0, 10.0) / 10.0;
-                self.maze.slip = slip;
-                self.message = Some(if slip > 0.0 {
-                    format!(
-                        "slip {slip:.1}: a move goes to a perpendicular cell {} times in 100, half each way",
-                        (slip * 100.0).round()
-                    )
-                } else {
-                    String::from("slip 0: every move goes where it is meant to")
-                });
-                vec![TrainerCmd::Slip(slip)]
-            }
             Action::ToggleTraces => {
                 self.view.shown = self.view.shown.toggled(Shown::Traces);
                 let decay = self.run.params.gamma * self.run.params.lambda;
@@ -143,6 +145,37 @@ impl App {
                 vec![TrainerCmd::Show(self.view.shown)]
             }
             Action::TogglePath => self.flip(|l| &mut l.path),
+            _ => return None,
+        };
+        Some(cmds)
+    }
+
+    /// How the screen shows it: the note, presentation, the curves, the zoom, the cursor.
+    fn view_action(&mut self, action: Action) -> Option<Vec<TrainerCmd>> {
+        let cmds = match action {
+            Action::ScrollNote => {
+                // the view shows the lines from here, round to the top again after the last
+                self.view.note_scroll = self.view.note_scroll.wrapping_add(1);
+                vec![]
+            }
+            Action::TogglePresentation => {
+                self.view.present = !self.view.present;
+                vec![]
+            }
+            Action::CycleCurveWindow => {
+                self.view.curve_window = self.view.curve_window.next();
+                self.message = Some(format!("curves: {}", self.view.curve_window.name()));
+                vec![]
+            }
+            Action::ToggleLogX => {
+                self.view.log_x = !self.view.log_x;
+                self.message = Some(String::from(if self.view.log_x {
+                    "curves: episodes on a log scale"
+                } else {
+                    "curves: episodes on a linear scale"
+                }));
+                vec![]
+            }
             Action::ToggleZoom => {
                 self.view.zoom = !self.view.zoom;
                 vec![]
@@ -162,8 +195,9 @@ impl App {
                 self.view.follow = false;
                 vec![]
             }
-            _ => vec![],
-        }
+            _ => return None,
+        };
+        Some(cmds)
     }
 
     /// α, γ or ε up or down by [`RATE_STEP`], clamped to its range, used from the next update.
