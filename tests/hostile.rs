@@ -96,9 +96,9 @@ fn the_live_screen_refuses_a_learner_over_the_budget_and_keeps_its_run() {
     let before = w.snapshot();
     w.apply(TrainerCmd::Algorithm(Algorithm::Improved));
     let after = w.snapshot();
-    assert!(after.notice.1.contains("improved on wander would need"), "{}", after.notice.1);
-    assert!(after.notice.1.contains("304 704 states = 552 robot cells × 552 target cells"), "{}", after.notice.1);
-    assert!(after.notice.1.ends_with("the run goes on as it was"), "{}", after.notice.1);
+    assert!(after.notice.text.contains("improved on wander would need"), "{}", after.notice.text);
+    assert!(after.notice.text.contains("304 704 states = 552 robot cells × 552 target cells"), "{}", after.notice.text);
+    assert!(after.notice.text.ends_with("the run goes on as it was"), "{}", after.notice.text);
     assert_eq!(after.params.algorithm, Algorithm::Q, "the run is still Q-learning's");
     assert_eq!(after.episodes, before.episodes, "and it goes on where it was");
 }

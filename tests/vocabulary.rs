@@ -18,7 +18,7 @@ fn the_live_pause_says_what_the_headless_report_says_on_every_built_in_maze() {
         live.apply(TrainerCmd::SetPaused(false));
         while live.run_batch(64) {}
         let snap = live.snapshot();
-        let said = &snap.notice.1;
+        let said = &snap.notice.text;
         let word = match (report.converged, report.stable) {
             (true, _) => Settled::Converged,
             (false, true) => Settled::Stable,

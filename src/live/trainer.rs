@@ -124,6 +124,35 @@ pub enum TrainerCmd {
     Driver(operate::Driver),
 }
 
+/// What the trainer last said, numbered so that the screen shows each once.
+#[derive(Debug, Clone, PartialEq, Eq, Default)]
+pub struct Notice {
+    /// Notices so far.
+    pub count: u64,
+    /// The last one.
+    pub text: String,
+    /// What the user may do next: the screen names the key for it in the keys in force.
+    pub then: Option<Then>,
+}
+
+impl Notice {
+    /// Says `text`, with what may follow.
+    pub fn say(&mut self, text: String, then: Option<Then>) {
+        self.count += 1;
+        self.text = text;
+        self.then = then;
+    }
+}
+
+/// What may follow a notice that paused the run.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Then {
+    /// Running on (after convergence).
+    GoOn,
+    /// Starting again (after a budget is spent).
+    StartAgain,
+}
+
 impl TrainerCmd {
     /// What only changes the view, the pace or the rates (or takes the next step) keeps the
     /// step panel's last update.
@@ -272,7 +301,7 @@ pub struct Worker {
     start: Params,
     changes: Vec<(u64, f64, f64, f64)>,
     /// What the trainer has to say (a file written), numbered so the screen sees each once.
-    notice: (u64, String),
+    notice: Notice,
     /// Exports finished on their threads say so here.
     exports: (std::sync::mpsc::Sender<String>, std::sync::mpsc::Receiver<String>),
     /// Exports under way.
@@ -295,7 +324,7 @@ impl Worker {
             cue_paused: 0,
             start: params,
             changes: Vec::new(),
-            notice: (0, String::new()),
+            notice: Notice::default(),
             exports: std::sync::mpsc::channel(),
             exporting: 0,
             stops: Stops::default(),
@@ -325,7 +354,7 @@ impl Worker {
                 self.new_log();
                 self.clear_curves();
             }
-            Err(e) => self.notice = (self.notice.0 + 1, format!("{e}; the run goes on as it was")),
+            Err(e) => self.notice.say(format!("{e}; the run goes on as it was"), None),
         }
     }
 
@@ -383,7 +412,7 @@ impl Worker {
             let rows = self.curves.history.clone();
             let what =
                 format!("{} episodes (the curves as drawn, thinned evenly: the run has over a million),", rows.len());
-            self.notice = (self.notice.0 + 1, said(save_with_figure(&path, &title, rows), what, &path));
+            self.notice.say(said(save_with_figure(&path, &title, rows), what, &path), None);
             return;
         }
         // recomputed on a thread of its own, so training goes on; it says when it is done
@@ -396,7 +425,7 @@ impl Worker {
         });
         match spawned {
             Ok(_) => self.exporting += 1,
-            Err(e) => self.notice = (self.notice.0 + 1, format!("could not export: {e}")),
+            Err(e) => self.notice.say(format!("could not export: {e}"), None),
         }
     }
 
@@ -580,8 +609,8 @@ impl Worker {
         let p = self.trainer.params();
         let event = crate::replay::Event::Rates { alpha: p.alpha, gamma: p.gamma, epsilon: p.epsilon.start };
         if let Some(spent) = self.budget_spent() {
-            self.notice =
-                (self.notice.0 + 1, format!("the run has ended ({spent}): the new rates apply to the next run"));
+            let said = format!("the run has ended ({spent}): the new rates apply to the next run");
+            self.notice.say(said, Some(Then::StartAgain));
         } else {
             self.changes.push((self.trainer.counters().episodes, p.alpha, p.gamma, p.epsilon.start));
             self.log.push(self.trainer.counters().steps, event);

@@ -17,7 +17,7 @@ use crate::learn::{Params, PlanningOrder};
 use crate::maze::{Maze, Pos};
 
 use super::effect::{Effect, Outcome};
-use super::keymap::Action;
+use super::keymap::{Action, KeyMode};
 use super::mode::Mode;
 use crate::live::trainer::{SPEEDS, Shown, Snapshot, Stage, TrainerCmd};
 
@@ -366,7 +366,8 @@ impl App {
             Action::DriveRight => 3,
             Action::Close => {
                 self.mode = Mode::Live;
-                self.message = Some(String::from("back to the live screen: Space runs the policy again"));
+                let run = self.keymap.of(KeyMode::Live).main_keys(Action::TogglePause);
+                self.message = Some(format!("back to the live screen: {run} runs the policy again"));
                 return vec![];
             }
             Action::Step | Action::ToggleHeatmap | Action::ToggleArrows | Action::Help => {
@@ -381,20 +382,21 @@ impl App {
         match action {
             Action::Quit => self.quit_asked(),
             Action::Drive if self.run.stage == Stage::Operational => {
-                let m = self.keymap.of(super::keymap::KeyMode::Live).main_keys(Action::ToggleStage);
+                let m = self.keymap.of(KeyMode::Live).main_keys(Action::ToggleStage);
                 self.message = Some(format!("driving by hand is learning: {m} goes back to the learning stage first"));
                 vec![]
             }
             Action::Drive => {
                 self.mode = Mode::Drive;
                 self.run.paused = true;
-                self.message = Some(String::from(
-                    "driving: the arrow keys move the robot, each move a real update (the step panel); Esc leaves",
+                let leave = self.keymap.of(KeyMode::Drive).main_keys(Action::Close);
+                self.message = Some(format!(
+                    "driving: the arrow keys move the robot, each move a real update (the step panel); {leave} leaves"
                 ));
                 vec![Effect::Live(TrainerCmd::SetPaused(true))]
             }
             Action::Edit if self.run.stage == Stage::Operational => {
-                let m = self.keymap.of(super::keymap::KeyMode::Live).main_keys(Action::ToggleStage);
+                let m = self.keymap.of(KeyMode::Live).main_keys(Action::ToggleStage);
                 self.message = Some(format!("the editor edits the maze learned on: {m} goes back to it first"));
                 vec![]
             }

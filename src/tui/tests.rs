@@ -495,7 +495,7 @@ fn x_never_replaces_a_pair_of_files_and_names_the_one_it_could_not_write() {
         worker.apply(TrainerCmd::Export { path: csv.clone(), free });
         let mut said = String::new();
         poll_until("the export's word", || {
-            said = worker.snapshot().notice.1;
+            said = worker.snapshot().notice.text;
             said.contains("written to") || said.contains("could not")
         });
         said
@@ -512,7 +512,7 @@ fn x_never_replaces_a_pair_of_files_and_names_the_one_it_could_not_write() {
     worker.apply(TrainerCmd::Export { path: csv3.clone(), free: false });
     let mut said = String::new();
     poll_until("the refusal", || {
-        said = worker.snapshot().notice.1;
+        said = worker.snapshot().notice.text;
         said.contains("could not")
     });
     assert!(said.contains("qmaze-curves-3.svg") && said.contains("nothing written"), "{said}");
@@ -941,7 +941,7 @@ fn a_change_of_rates_after_the_budget_ends_the_run_is_not_marked_at_an_episode_t
     w.apply(TrainerCmd::Rates { alpha: 0.3, gamma: 0.99, epsilon: 0.1 });
     let snap = w.snapshot();
     assert!(snap.changes.is_empty(), "no mark: {:?}", snap.changes);
-    assert!(snap.notice.1.starts_with("the run has ended (the episode budget is spent"), "{:?}", snap.notice);
+    assert!(snap.notice.text.starts_with("the run has ended (the episode budget is spent"), "{:?}", snap.notice);
     assert_eq!(snap.params.alpha, 0.3, "the rates are set for the next run");
     // within the budget a change is marked as ever
     let mut w = Worker::new(presets::builtin("open").expect("built in").expect("valid"), params, 1).expect("world");

@@ -117,8 +117,8 @@ pub struct Snapshot {
     pub start: Params,
     /// Each change of α, γ, ε since: (episodes finished, α, γ, ε).
     pub changes: Vec<(u64, f64, f64, f64)>,
-    /// The trainer's last notice and its number.
-    pub notice: (u64, String),
+    /// The trainer's last notice, numbered.
+    pub notice: super::Notice,
     /// Q-learning's or SARSA's table against `Q*` (a world where nothing moves, of at most
     /// [`OPTIMAL_CELLS`] cells).
     pub optimal: Option<crate::solve::Against>,
@@ -272,7 +272,7 @@ impl Worker {
     fn collect_exports(&mut self) {
         for said in self.exports.1.try_iter() {
             self.exporting = self.exporting.saturating_sub(1);
-            self.notice = (self.notice.0 + 1, said);
+            self.notice.say(said, None);
         }
     }
 

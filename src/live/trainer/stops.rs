@@ -45,13 +45,10 @@ impl Worker {
         let (p, c) = (self.trainer.params(), self.trainer.counters());
         let n = crate::live::grouped;
         if c.episodes >= p.max_episodes {
-            return Some(format!(
-                "the episode budget is spent: {} episodes (--max-episodes); r starts again",
-                n(p.max_episodes)
-            ));
+            return Some(format!("the episode budget is spent: {} episodes (--max-episodes)", n(p.max_episodes)));
         }
         (c.steps >= p.max_steps && !self.trainer.mid_episode())
-            .then(|| format!("the step budget is spent: {} steps (--max-steps); r starts again", n(p.max_steps)))
+            .then(|| format!("the step budget is spent: {} steps (--max-steps)", n(p.max_steps)))
     }
 
     /// After an episode has ended: pauses, and says why, at convergence (once) or a budget.
@@ -63,30 +60,28 @@ impl Worker {
                 self.stops.converged_seen = true;
                 let path = self.trainer.greedy_path();
                 let settled = self.trainer.settled(path.as_ref().map(|p| p.len() - 1));
-                Some(format!(
-                    "{} at episode {}: {}. Space goes on",
-                    settled.word(),
-                    crate::live::grouped(at),
-                    settled.meaning()
+                Some((
+                    format!("{} at episode {}: {}", settled.word(), crate::live::grouped(at), settled.meaning()),
+                    super::Then::GoOn,
                 ))
             }
-            _ => self.budget_spent(),
+            _ => self.budget_spent().map(|spent| (spent, super::Then::StartAgain)),
         };
         self.pause_saying(why)
     }
 
     /// Refuses to run on past a spent budget: says so and stays paused. Whether it refused.
     pub(super) fn refuse_past_budget(&mut self) -> bool {
-        let why = self.budget_spent();
+        let why = self.budget_spent().map(|spent| (spent, super::Then::StartAgain));
         self.pause_saying(why)
     }
 
     /// Pauses by itself and says why, if there is a why. Whether it paused.
-    fn pause_saying(&mut self, why: Option<String>) -> bool {
-        let Some(why) = why else { return false };
+    fn pause_saying(&mut self, why: Option<(String, super::Then)>) -> bool {
+        let Some((why, then)) = why else { return false };
         self.paused = true;
         self.stops.made += 1;
-        self.notice = (self.notice.0 + 1, why);
+        self.notice.say(why, Some(then));
         true
     }
 }

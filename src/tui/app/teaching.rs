@@ -6,9 +6,9 @@ use crate::learn::Params;
 use super::{App, TrainerCmd, live};
 use crate::live::pair::{Compare, PairSnapshot};
 use crate::live::replaying::ReplayCmd;
-use crate::live::trainer::Snapshot;
+use crate::live::trainer::{Snapshot, Then};
 use crate::tui::effect::Effect;
-use crate::tui::keymap::Action;
+use crate::tui::keymap::{Action, KeyMode};
 use crate::tui::mode::Mode;
 
 /// An episode being recorded from the replay: the recordings' text so far, a frame a step
@@ -229,11 +229,21 @@ impl App {
         vec![Effect::SaveLesson { path, text: lesson.to_toml() }]
     }
 
+    /// A notice as the screen says it: what may follow named with its key in the keys in force.
+    fn notice_message(&self, n: &crate::live::trainer::Notice) -> String {
+        let key = |a| self.keymap.of(KeyMode::Live).main_keys(a);
+        match n.then {
+            None => n.text.clone(),
+            Some(Then::GoOn) => format!("{}. {} goes on", n.text, key(Action::TogglePause)),
+            Some(Then::StartAgain) => format!("{}; {} starts again", n.text, key(Action::ResetQ)),
+        }
+    }
+
     /// Follows a lesson's cues in a snapshot: the rates they set, and a pause they asked for.
     pub fn follow_cues(&mut self, snap: &Snapshot) {
-        if snap.notice.0 != self.followed.notice {
-            self.followed.notice = snap.notice.0;
-            self.message = Some(snap.notice.1.clone());
+        if snap.notice.count != self.followed.notice {
+            self.followed.notice = snap.notice.count;
+            self.message = Some(self.notice_message(&snap.notice));
             // the trainer's run is the one shown: a change it refused is not in force
             self.run.params = snap.params;
         }

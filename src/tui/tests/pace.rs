@@ -17,14 +17,21 @@ fn the_run_pauses_once_at_convergence_and_says_so() {
     let s = w.snapshot();
     let at = s.converged_at.expect("converged");
     assert_eq!(s.episodes, at, "the batch ended at the episode of convergence");
-    assert!(s.notice.1.starts_with(&format!("converged at episode {at}")), "{}", s.notice.1);
-    assert!(s.notice.1.contains("Space goes on"));
-    // the screen follows: paused, with the message
+    assert!(s.notice.text.starts_with(&format!("converged at episode {at}")), "{}", s.notice.text);
+    // the screen follows: paused, with the message, naming the key that goes on in the keys in
+    // force (a keys file's too)
     let mut app = App::new(presets::builtin("open").expect("built in").expect("valid"), Params::default(), 1, COLOR);
     app.run.paused = false;
-    app.receive(Box::new(s));
+    let mut rebound = app.clone();
+    rebound.keymap =
+        crate::tui::keymap::Keymap::with_overrides("[keys]\nx = \"toggle-pause\"\n", "keys.toml").expect("valid");
+    app.receive(Box::new(s.clone()));
     assert!(app.run.paused, "the screen shows the pause");
-    assert!(app.message.as_deref().is_some_and(|m| m.contains("converged at episode")));
+    assert!(
+        app.message.as_deref().is_some_and(|m| m.contains("converged at episode") && m.ends_with(". Space goes on"))
+    );
+    rebound.receive(Box::new(s));
+    assert!(rebound.message.as_deref().is_some_and(|m| m.ends_with(". Space/x goes on")), "{:?}", rebound.message);
     // Space goes on: once only
     w.apply(TrainerCmd::SetPaused(false));
     assert!(w.run_batch(50), "no second stop at convergence");
@@ -61,7 +68,14 @@ fn the_episode_budget_stops_the_run_and_ten_episodes_cannot_pass_it() {
     }
     let s = w.snapshot();
     assert_eq!(s.episodes, 50, "the budget holds");
-    assert!(s.notice.1.contains("episode budget is spent: 50 episodes (--max-episodes)"), "{}", s.notice.1);
+    assert!(s.notice.text.contains("episode budget is spent: 50 episodes (--max-episodes)"), "{}", s.notice.text);
+    // the screen names the key that starts again
+    app.receive(Box::new(s.clone()));
+    assert!(
+        app.message.as_deref().is_some_and(|m| m.ends_with("(--max-episodes); r starts again")),
+        "{:?}",
+        app.message
+    );
     // running on is refused, and says so
     w.apply(TrainerCmd::SetPaused(false));
     assert!(w.paused(), "it stays paused");
@@ -79,7 +93,7 @@ fn the_step_budget_stops_a_turbo_run() {
     while w.run_batch(1 << 16) {}
     let s = w.snapshot();
     assert!(s.steps >= 5000 && !s.mid_episode, "stopped at an episode's end past the budget");
-    assert!(s.notice.1.contains("step budget is spent: 5 000 steps (--max-steps)"), "{}", s.notice.1);
+    assert!(s.notice.text.contains("step budget is spent: 5 000 steps (--max-steps)"), "{}", s.notice.text);
 }
 
 /// Every key that would throw the run away asks first: n keeps it, y resets and says what.

@@ -22,9 +22,10 @@ pub fn header_forms(app: &App) -> (&'static str, Vec<String>) {
     let state = if app.run.paused { "paused" } else { "running" };
     let speed = super::panels::rate_label(app.speed_per_sec());
     if app.mode == Mode::Drive {
+        let back = app.keymap.of(KeyMode::Drive).main_keys(Action::Close);
         let forms = [stage_name(app.run.stage), stage_short(app.run.stage)]
-            .map(|stage| format!("  {stage} · each move a real update · Esc: back"));
-        return (" DRIVING BY HAND ", forms.into_iter().chain([String::from(" Esc: back")]).collect());
+            .map(|stage| format!("  {stage} · each move a real update · {back}: back"));
+        return (" DRIVING BY HAND ", forms.into_iter().chain([format!(" {back}: back")]).collect());
     }
     if let Some(r) = app.snap.as_ref().and_then(|s| s.replay.as_ref()) {
         let of = r.len.map_or_else(String::new, |n| format!(" of {n}"));
