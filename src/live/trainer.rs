@@ -2,10 +2,12 @@
 //! a channel; snapshots go out at a steady rate through a one-slot channel, and a snapshot the
 //! UI has not taken yet is simply dropped, so training never waits for drawing.
 
+mod export;
 pub mod snapshot;
 mod stops;
 mod thread;
 
+pub use export::{EXPORT_EVERY_EPISODE, ExportJob, figure_path};
 pub use snapshot::Snapshot;
 pub use stops::Stops;
 pub use thread::{Handle, spawn};
@@ -23,10 +25,6 @@ use crate::train::Trainer;
 
 pub use super::pace::{PUBLISH_EVERY, SPEEDS};
 use super::pace::{Pace, turbo};
-
-/// Runs of up to this many episodes export every one (recomputed off the trainer's thread, a
-/// CSV of up to ~50 MB); longer ones export the curves as drawn.
-const EXPORT_EVERY_EPISODE: u64 = 1_000_000;
 
 /// Speeds (steps per second) up to which the step panel follows each update.
 const SLOW: u32 = 30;
@@ -235,33 +233,6 @@ impl Curves {
     }
 }
 
-/// `rows` as CSV at `path` and as a figure titled `title` beside it (`.svg`), each through the
-/// atomic writer.
-fn save_with_figure(
-    path: &std::path::Path,
-    title: &str,
-    rows: Vec<EpisodePoint>,
-) -> Result<(), (std::path::PathBuf, std::io::Error)> {
-    let figure_file = figure_path(path);
-    // both checked before either is written: a figure that cannot be written leaves the CSV
-    for p in [path, figure_file.as_path()] {
-        crate::qfile::check_writable(p).map_err(|e| (p.to_path_buf(), e))?;
-    }
-    let figure = crate::curve::plot::svg(title, &rows);
-    crate::curve::save(path, rows).map_err(|e| (path.to_path_buf(), e))?;
-    crate::qfile::write_atomic(&figure_file, figure.as_bytes()).map_err(|e| (figure_file.clone(), e))
-}
-
-/// Where the figure of the curves exported to `path` goes: beside it, `.svg` for its extension.
-#[must_use]
-pub fn figure_path(path: &std::path::Path) -> std::path::PathBuf {
-    if path.extension().is_some_and(|e| e == "svg") {
-        path.with_extension("curves.svg")
-    } else {
-        path.with_extension("svg")
-    }
-}
-
 /// The trainer's end of things, owned by its thread.
 pub struct Worker {
     maze: Maze,
@@ -302,10 +273,8 @@ pub struct Worker {
     changes: Vec<(u64, f64, f64, f64)>,
     /// What the trainer has to say (a file written), numbered so the screen sees each once.
     notice: Notice,
-    /// Exports finished on their threads say so here.
-    exports: (std::sync::mpsc::Sender<String>, std::sync::mpsc::Receiver<String>),
-    /// Exports under way.
-    exporting: usize,
+    /// The export asked for, handed to the screen in every snapshot until one is delivered.
+    export: Option<std::sync::Arc<ExportJob>>,
     /// When the run pauses by itself (convergence, budgets).
     pub stops: Stops,
 }
@@ -325,8 +294,7 @@ impl Worker {
             start: params,
             changes: Vec::new(),
             notice: Notice::default(),
-            exports: std::sync::mpsc::channel(),
-            exporting: 0,
+            export: None,
             stops: Stops::default(),
             maze,
             trainer,
@@ -395,38 +363,20 @@ impl Worker {
         }
     }
 
-    /// Writes the episode log to `path`: every episode of the run, recomputed from its log
-    /// (runs of up to [`EXPORT_RECOMPUTE_STEPS`] steps), else the curves as drawn; and the
-    /// curves as a figure beside it (the same name, `.svg`).
+    /// The export of the curves to `path`, for the screen to write: every episode of the run,
+    /// recomputed from its log (runs of up to [`EXPORT_EVERY_EPISODE`] episodes), else the
+    /// curves as drawn; and the curves as a figure beside it (the same name, `.svg`).
     fn export(&mut self, path: std::path::PathBuf) {
-        let said = |result: Result<(), (std::path::PathBuf, std::io::Error)>, what: String, path: &std::path::Path| {
-            match result {
-                Ok(()) => format!("{what} written to {}, drawn in {}", path.display(), figure_path(path).display()),
-                Err((file, e)) => format!("could not write {}: {e} (nothing written)", file.display()),
-            }
-        };
         let episodes = self.trainer.counters().episodes;
         let title =
             format!("{} · {} · seed {}", self.maze.name, self.trainer.params().algorithm.title(), self.trainer.seed());
-        if episodes > EXPORT_EVERY_EPISODE {
-            let rows = self.curves.history.clone();
-            let what =
-                format!("{} episodes (the curves as drawn, thinned evenly: the run has over a million),", rows.len());
-            self.notice.say(said(save_with_figure(&path, &title, rows), what, &path), None);
-            return;
-        }
-        // recomputed on a thread of its own, so training goes on; it says when it is done
-        let (log, done) = (self.log.clone(), self.exports.0.clone());
-        let spawned = std::thread::Builder::new().name("export".into()).spawn(move || {
-            let mut rows = Vec::with_capacity(usize::try_from(episodes).unwrap_or(0));
-            log.episodes(episodes, |s, p| rows.push(crate::curve::Row::of(s, p)));
-            let n = rows.len();
-            let _ = done.send(said(save_with_figure(&path, &title, rows), format!("{n} episodes, every one,"), &path));
-        });
-        match spawned {
-            Ok(_) => self.exporting += 1,
-            Err(e) => self.notice.say(format!("could not export: {e}"), None),
-        }
+        let job = ExportJob::new(path, title, &self.log, episodes, &self.curves.history);
+        self.export = Some(std::sync::Arc::new(job));
+    }
+
+    /// A snapshot has reached the screen: the export it carried is the screen's now.
+    pub fn published(&mut self) {
+        self.export = None;
     }
 
     /// Where the replay under way is, if one is.

@@ -343,6 +343,10 @@ impl App {
                 });
                 vec![]
             }
+            Outcome::Exported(said) => {
+                self.message = Some(said);
+                vec![]
+            }
             Outcome::Generated(request, maze) => {
                 if let Some(ed) = self.editor.as_mut() {
                     ed.generated(request, maze.map(|m| *m));
@@ -483,7 +487,11 @@ impl App {
     }
 
     /// Takes a snapshot from the trainer.
-    pub fn receive(&mut self, snap: Box<Snapshot>) {
+    pub fn receive(&mut self, mut snap: Box<Snapshot>) {
+        // an export asked for is written by the runner, off the screen's thread
+        if let Some(job) = snap.export.take() {
+            self.pending.push(Effect::Export(job));
+        }
         // one published before a switch of maze is for the old grid: drop it
         if snap.values.len() == self.maze.cells() {
             self.follow_cues(&snap);

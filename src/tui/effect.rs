@@ -46,6 +46,9 @@ pub enum Effect {
     SavePicture { path: PathBuf, text: String },
     /// Make random obstacles for the editor (off the screen's thread).
     GenerateMaze(crate::tui::editor::GenerateRequest),
+    /// Write the curves' CSV and figure that the trainer handed over (off the screen's thread:
+    /// recomputing a long run's episodes takes seconds).
+    Export(std::sync::Arc<crate::live::trainer::ExportJob>),
 }
 
 /// A maze loaded for the live screen.
@@ -81,6 +84,8 @@ pub enum Outcome {
     PairFailed(String),
     /// The editor's random obstacles, made (or `None`: no placement keeps the target reachable).
     Generated(crate::tui::editor::GenerateRequest, Option<Box<Maze>>),
+    /// The curves' export: what to say of it, written or not.
+    Exported(String),
 }
 
 /// How a file looked on disk: its modification time, length and inode (a save that renames a
@@ -210,6 +215,7 @@ pub fn perform_io(effect: &Effect) -> Option<Outcome> {
             let (path, taken, result) = write_new(path, text);
             Outcome::PictureSaved { path, taken, result }
         }
+        Effect::Export(job) => Outcome::Exported(job.write()),
         Effect::GenerateMaze(r) => Outcome::Generated(
             *r,
             crate::maze::generate::random_obstacles(r.width, r.height, r.count, r.seed).map(Box::new),
@@ -222,7 +228,7 @@ pub fn perform_io(effect: &Effect) -> Option<Outcome> {
 /// runner then does it on a thread of its own and hands its outcome back later).
 #[must_use]
 pub const fn is_slow(effect: &Effect) -> bool {
-    matches!(effect, Effect::GenerateMaze(_) | Effect::ListMazes)
+    matches!(effect, Effect::GenerateMaze(_) | Effect::ListMazes | Effect::Export(_))
 }
 
 /// Whether the maze file at `path` has comments (which an editor's save would drop).

@@ -452,11 +452,12 @@ fn x_exports_every_episode_as_csv_that_parses_back() {
     for cmd in cmds(handle_event(&mut app, &key('x'), Size::new(120, 40))) {
         worker.apply(cmd);
     }
-    // it is written on a thread of its own, and said when done
-    poll_until("the export's message", || {
-        app.receive(Box::new(worker.snapshot()));
-        app.message.as_deref().is_some_and(|m| !m.starts_with("writing"))
-    });
+    // the trainer hands the export over in its snapshot; the runner writes it (off the screen's
+    // thread) and the app says how it went
+    app.receive(Box::new(worker.snapshot()));
+    let effects = app.take_effects();
+    assert!(matches!(effects.as_slice(), [Effect::Export(_)]), "{effects:?}");
+    settle(&mut app, effects);
     let msg = app.message.clone().unwrap_or_default();
     assert!(msg.starts_with("5000 episodes, every one, written to"), "{msg}");
     let rows = crate::curve::parse(&std::fs::read_to_string(&file).expect("written")).expect("parses");
@@ -484,6 +485,20 @@ fn x_exports_every_episode_as_csv_that_parses_back() {
     let _ = std::fs::remove_file(figure);
 }
 
+/// An export asked of `worker` (`cmd`), written as the runner writes it: what it says. The job
+/// rides in every snapshot until one is delivered, then in none.
+fn written(worker: &mut Worker, cmd: TrainerCmd) -> String {
+    worker.apply(cmd);
+    let job = worker.snapshot().export.expect("the export handed over");
+    assert_eq!(worker.snapshot().export.as_deref(), Some(&*job), "until a snapshot is delivered");
+    worker.published();
+    assert!(worker.snapshot().export.is_none(), "and then not again");
+    match perform_io(&Effect::Export(job)) {
+        Some(crate::tui::effect::Outcome::Exported(said)) => said,
+        other => panic!("{other:?}"),
+    }
+}
+
 #[test]
 fn x_never_replaces_a_pair_of_files_and_names_the_one_it_could_not_write() {
     let maze = presets::builtin("open").expect("built in").expect("valid");
@@ -491,15 +506,7 @@ fn x_never_replaces_a_pair_of_files_and_names_the_one_it_could_not_write() {
     worker.apply(TrainerCmd::Episode);
     let dir = tempfile::tempdir().expect("dir");
     let csv = dir.path().join("qmaze-curves.csv");
-    let export = |worker: &mut Worker, free| {
-        worker.apply(TrainerCmd::Export { path: csv.clone(), free });
-        let mut said = String::new();
-        poll_until("the export's word", || {
-            said = worker.snapshot().notice.text;
-            said.contains("written to") || said.contains("could not")
-        });
-        said
-    };
+    let export = |worker: &mut Worker, free| written(worker, TrainerCmd::Export { path: csv.clone(), free });
     // the default name, its figure's name taken: the export takes the next free pair
     std::fs::write(dir.path().join("qmaze-curves.svg"), "mine").expect("write");
     let said = export(&mut worker, true);
@@ -509,12 +516,7 @@ fn x_never_replaces_a_pair_of_files_and_names_the_one_it_could_not_write() {
     // a figure that cannot be written: the message names it, and the CSV is not written
     let (csv3, svg3) = (dir.path().join("qmaze-curves-3.csv"), dir.path().join("qmaze-curves-3.svg"));
     std::fs::create_dir(&svg3).expect("a folder where the figure would go");
-    worker.apply(TrainerCmd::Export { path: csv3.clone(), free: false });
-    let mut said = String::new();
-    poll_until("the refusal", || {
-        said = worker.snapshot().notice.text;
-        said.contains("could not")
-    });
+    let said = written(&mut worker, TrainerCmd::Export { path: csv3.clone(), free: false });
     assert!(said.contains("qmaze-curves-3.svg") && said.contains("nothing written"), "{said}");
     assert!(!csv3.exists(), "the CSV is left unwritten");
 }

@@ -127,6 +127,8 @@ pub struct Snapshot {
     pub optimal_curve: Vec<(u64, f64)>,
     /// What `values` are: the learned table's, `Q*`'s (and `greedy` too), or the traces.
     pub shown: super::Shown,
+    /// An export for the screen to write (in every snapshot until one reaches the screen).
+    pub export: Option<std::sync::Arc<super::ExportJob>>,
 }
 
 /// The largest grid whose `Q*` the live screen works out (value iteration on the worker).
@@ -181,7 +183,6 @@ impl Worker {
     }
 
     pub fn snapshot(&mut self) -> Snapshot {
-        self.collect_exports();
         self.measure_rate();
         let optimal = self.against_optimal();
         self.sample_error(optimal);
@@ -237,6 +238,7 @@ impl Worker {
             optimal_curve: self.optimal_curve.clone(),
             shown,
             operation: self.operating.as_ref().map(operation_of),
+            export: self.export.clone(),
         }
     }
 
@@ -266,14 +268,6 @@ impl Worker {
             (None, None) => super::Shown::Learned,
         };
         (values, visits, shown)
-    }
-
-    /// The exports finished since the last snapshot, each said as a notice.
-    fn collect_exports(&mut self) {
-        for said in self.exports.1.try_iter() {
-            self.exporting = self.exporting.saturating_sub(1);
-            self.notice.say(said, None);
-        }
     }
 
     /// The measured rate, every step the worker made (learning, operating or replaying): over a

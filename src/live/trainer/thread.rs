@@ -25,11 +25,8 @@ pub trait Runner {
     fn work(&mut self, started: Instant);
     /// A copy of what the screen shows.
     fn snapshot(&mut self) -> Self::Snap;
-    /// Something is under way off its thread (an export) whose end must be published even
-    /// while paused.
-    fn awaiting(&self) -> bool {
-        false
-    }
+    /// A snapshot has reached the screen (what it carried once, it need not carry again).
+    fn published(&mut self) {}
 }
 
 impl Runner for Worker {
@@ -46,8 +43,8 @@ impl Runner for Worker {
     fn snapshot(&mut self) -> Snapshot {
         Self::snapshot(self)
     }
-    fn awaiting(&self) -> bool {
-        self.exporting > 0
+    fn published(&mut self) {
+        Self::published(self);
     }
 }
 
@@ -132,7 +129,7 @@ fn run<R: Runner>(w: &mut R, inbox: &Receiver<TrainerCmd>, outbox: &SyncSender<B
                     w.apply(cmd);
                     unsent = true;
                 }
-                Err(RecvTimeoutError::Timeout) => unsent |= w.awaiting(),
+                Err(RecvTimeoutError::Timeout) => {}
                 Err(RecvTimeoutError::Disconnected) => return,
             }
         }
@@ -153,6 +150,9 @@ fn run<R: Runner>(w: &mut R, inbox: &Receiver<TrainerCmd>, outbox: &SyncSender<B
         }
         if unsent {
             unsent = outbox.try_send(Box::new(w.snapshot())).is_err();
+            if !unsent {
+                w.published();
+            }
         }
     }
 }

@@ -187,8 +187,8 @@ fn curves_stay_readable_after_a_long_run_in_each_window() {
     // the same episode as the exported CSV's first row at the new rate, and the figure's mark
     let dir = tempfile::tempdir().expect("dir");
     let csv = dir.path().join("curves.csv");
-    w.apply(TrainerCmd::Export { path: csv.clone(), free: false });
-    super::poll_until("the export", || csv.exists() && crate::live::trainer::figure_path(&csv).exists());
+    let said = super::written(&mut w, TrainerCmd::Export { path: csv.clone(), free: false });
+    assert!(said.contains("written to"), "{said}");
     let rows = crate::curve::parse(&std::fs::read_to_string(&csv).expect("csv")).expect("rows");
     let first_new = rows.iter().find(|r| (r.alpha - 0.3).abs() < 1e-12).map(|r| r.episode);
     assert_eq!(first_new, Some(5201), "the CSV's first row at α 0.3");
