@@ -406,7 +406,8 @@ mod tests {
 
     #[test]
     fn a_lessons_maze_is_a_built_in_or_a_file_in_its_folder() {
-        let dir = std::env::temp_dir().join(format!("qmaze-lesson-{}", std::process::id()));
+        let tmp = tempfile::Builder::new().prefix("qmaze-lesson-").tempdir().expect("a temporary folder");
+        let dir = tmp.path();
         std::fs::create_dir_all(dir.join("sub")).expect("dir");
         std::fs::copy("mazes/open.toml", dir.join("sub/mine.toml")).expect("copy");
         for (maze, ok) in [("open", true), ("sub/mine.toml", true), ("/etc/passwd", false), ("../../etc/passwd", false)]
@@ -419,6 +420,5 @@ mod tests {
                 assert!(e.to_string().contains("neither a built-in's name nor a file in the lesson's folder"), "{e}");
             }
         }
-        let _ = std::fs::remove_dir_all(dir);
     }
 }

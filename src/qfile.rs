@@ -419,16 +419,15 @@ mod tests {
         assert!(e.contains("16 x 16 maze with 1 target cell(s)"), "{e}");
     }
 
-    fn scratch(name: &str) -> std::path::PathBuf {
-        let dir = std::env::temp_dir().join(format!("qmaze-qfile-{name}-{}", std::process::id()));
-        let _ = std::fs::remove_dir_all(&dir);
-        std::fs::create_dir_all(&dir).expect("dir");
-        dir
+    /// A fresh folder of the test's own, removed when dropped.
+    fn scratch(name: &str) -> tempfile::TempDir {
+        tempfile::Builder::new().prefix(&format!("qmaze-qfile-{name}-")).tempdir().expect("a temporary folder")
     }
 
     #[test]
     fn overlapping_writes_of_one_file_all_succeed_and_leave_no_temporary_file() {
-        let dir = scratch("overlap");
+        let tmp = scratch("overlap");
+        let dir = tmp.path();
         let file = dir.join("curves.csv");
         let writers: Vec<_> = (0..4u8)
             .map(|k| {
@@ -452,16 +451,15 @@ mod tests {
         let text = std::fs::read(&file).expect("written");
         assert_eq!(text.len(), 2000);
         assert!(text.iter().all(|&b| b == text[0]), "one whole write won, not a mix");
-        let left: Vec<_> =
-            std::fs::read_dir(&dir).expect("dir").filter_map(Result::ok).map(|e| e.file_name()).collect();
+        let left: Vec<_> = std::fs::read_dir(dir).expect("dir").filter_map(Result::ok).map(|e| e.file_name()).collect();
         assert_eq!(left, vec![std::ffi::OsString::from("curves.csv")], "no temporary file is left");
-        let _ = std::fs::remove_dir_all(dir);
     }
 
     #[test]
     fn a_save_keeps_the_permissions_and_replaces_no_link_or_device() {
         use std::os::unix::fs::PermissionsExt as _;
-        let dir = scratch("perms");
+        let tmp = scratch("perms");
+        let dir = tmp.path();
         let file = dir.join("run.q");
         std::fs::write(&file, b"old").expect("write");
         std::fs::set_permissions(&file, std::fs::Permissions::from_mode(0o600)).expect("chmod");
@@ -476,16 +474,16 @@ mod tests {
         assert_eq!(std::fs::read(&file).expect("read"), b"new", "its target is untouched");
         let err = write_atomic(Path::new("/dev/null"), b"x").expect_err("refused");
         assert!(err.to_string().contains("not a regular file"), "{err}");
-        let err = write_atomic(&dir, b"x").expect_err("a folder is refused");
+        let err = write_atomic(dir, b"x").expect_err("a folder is refused");
         assert!(err.to_string().contains("not a regular file"), "{err}");
-        let _ = std::fs::remove_dir_all(dir);
     }
 
     #[test]
     #[cfg(unix)]
     fn a_new_file_gets_the_umasks_permissions() {
         use std::os::unix::fs::PermissionsExt as _;
-        let dir = scratch("umask");
+        let tmp = scratch("umask");
+        let dir = tmp.path();
         let file = dir.join("new.q");
         write_atomic(&file, b"x").expect("saved");
         // as any new file here: a plain file made beside it the ordinary way
@@ -493,6 +491,5 @@ mod tests {
         std::fs::write(&plain, b"x").expect("write");
         let mode = |p: &Path| std::fs::metadata(p).expect("meta").permissions().mode() & 0o777;
         assert_eq!(mode(&file), mode(&plain), "not the temporary file's 0600");
-        let _ = std::fs::remove_dir_all(dir);
     }
 }

@@ -16,10 +16,9 @@ fn json(o: &Output) -> serde_json::Value {
     serde_json::from_slice(&o.stdout).expect("one JSON object")
 }
 
-fn dir(name: &str) -> std::path::PathBuf {
-    let d = std::env::temp_dir().join(format!("qmaze-cli-{name}-{}", std::process::id()));
-    std::fs::create_dir_all(&d).expect("temp dir");
-    d
+/// A fresh folder of the test's own, removed when dropped.
+fn dir(name: &str) -> tempfile::TempDir {
+    tempfile::Builder::new().prefix(&format!("qmaze-cli-{name}-")).tempdir().expect("a temporary folder")
 }
 
 #[test]
@@ -128,7 +127,8 @@ fn an_unreachable_target_is_reported_at_its_cell() {
 
 #[test]
 fn saved_tables_drive_the_operational_stage() {
-    let d = dir("operate");
+    let tmp = dir("operate");
+    let d = tmp.path();
     let q = d.join("open.q");
     let q = q.to_str().expect("utf-8");
     assert!(qmaze(&["train", "--maze", "open", "--save-q", q, "--json"]).status.success());
@@ -153,7 +153,8 @@ fn saved_tables_drive_the_operational_stage() {
 
 #[test]
 fn generated_mazes_check_clean() {
-    let d = dir("generate");
+    let tmp = dir("generate");
+    let d = tmp.path();
     for args in [
         vec!["generate", "--size", "20x10", "--obstacles", "40", "--seed", "5"],
         vec!["generate", "--kind", "perfect", "--size", "21x21"],
@@ -233,7 +234,8 @@ fn sweeps_parse_back_the_same_in_csv_and_json_with_any_number_of_jobs() {
 
 #[test]
 fn the_paper_report_names_every_table_and_cell_of_the_paper() {
-    let d = dir("paper");
+    let tmp = dir("paper");
+    let d = tmp.path();
     let out = d.join("report.md");
     let o = qmaze(&["paper", "--seeds", "1", "--max-steps", "20000", "--out", out.to_str().expect("utf-8")]);
     assert!(o.status.success(), "{}", text(&o.stderr));
@@ -386,7 +388,8 @@ fn edit_refuses_a_broken_file_with_its_location_and_a_bad_size_with_the_range() 
         assert!(text(&out.stderr).contains("1 x 1 cells: each side is 1 to 1024"), "{cmd:?}: {}", text(&out.stderr));
     }
     // a good file, but no terminal: it says so and writes nothing
-    let d = dir("edit");
+    let tmp = dir("edit");
+    let d = tmp.path();
     let file = d.join("new.toml");
     let none = qmaze(&["edit", &file.to_string_lossy(), "--size", "8x8"]);
     assert_eq!(none.status.code(), Some(2));
@@ -396,7 +399,8 @@ fn edit_refuses_a_broken_file_with_its_location_and_a_bad_size_with_the_range() 
 
 #[test]
 fn train_writes_the_curve_as_csv_that_parses_back_to_the_run() {
-    let d = dir("curve");
+    let tmp = dir("curve");
+    let d = tmp.path();
     let file = d.join("curve.csv");
     let args = ["train", "--maze", "close", "--alpha", "0.3", "--gamma", "0.8", "--seed", "4", "--json"];
     let plain = json(&qmaze(&args));
@@ -500,7 +504,8 @@ fn qmaze_within(args: &[&str], secs: u64) -> Output {
 
 #[test]
 fn fifos_devices_and_huge_files_are_refused_at_once() {
-    let d = dir("reads");
+    let tmp = dir("reads");
+    let d = tmp.path();
     let fifo = d.join("maze.toml");
     let _ = std::fs::remove_file(&fifo);
     assert!(std::process::Command::new("mkfifo").arg(&fifo).status().expect("mkfifo").success());
@@ -539,12 +544,12 @@ fn fifos_devices_and_huge_files_are_refused_at_once() {
     std::fs::write(&big_lesson, format!("title = \"t\"\n#{}\n", "x".repeat(2 << 20))).expect("write");
     let err = text(&qmaze_within(&["tui", "--lesson", big_lesson.to_str().expect("utf-8")], 10).stderr);
     assert!(err.contains("over the limit of 1048576 bytes"), "{err}");
-    let _ = std::fs::remove_dir_all(d);
 }
 
 #[test]
 fn a_tiny_q_table_claiming_a_huge_shape_is_an_error_not_a_panic() {
-    let d = dir("qtable");
+    let tmp = dir("qtable");
+    let d = tmp.path();
     let file = d.join("huge.q");
     let mut bytes = b"QMAZE-Q\0".to_vec();
     for v in [1u32, 1 << 20, 1 << 20, 1 << 19] {
@@ -555,7 +560,6 @@ fn a_tiny_q_table_claiming_a_huge_shape_is_an_error_not_a_panic() {
     let out = qmaze_within(&["operate", "--maze", "open", "--q", &file.to_string_lossy()], 10);
     assert_eq!(out.status.code(), Some(2), "{}", text(&out.stderr));
     assert!(!text(&out.stderr).contains("panicked"), "{}", text(&out.stderr));
-    let _ = std::fs::remove_dir_all(d);
 }
 
 #[test]
@@ -610,7 +614,8 @@ fn a_huge_jobs_count_is_capped_and_said() {
 
 #[test]
 fn a_small_file_cannot_spell_out_a_huge_route() {
-    let d = dir("route");
+    let tmp = dir("route");
+    let d = tmp.path();
     let file = d.join("long-route.toml");
     // 1024 x 1024, one obstacle patrolling 3000 times between opposite corners: 12 M cells
     let row = ".".repeat(1024);
@@ -630,7 +635,6 @@ fn a_small_file_cannot_spell_out_a_huge_route() {
     let said = text_of(&out);
     assert!(said.contains("over the limit of 4194304 cells"), "{said}");
     assert!(said.contains("long-route.toml:1028:1"), "located at the obstacle: {said}");
-    let _ = std::fs::remove_dir_all(d);
 }
 
 fn text_of(out: &Output) -> String {
@@ -639,7 +643,8 @@ fn text_of(out: &Output) -> String {
 
 #[test]
 fn the_step_budget_binds_inside_an_episode() {
-    let d = dir("budget");
+    let tmp = dir("budget");
+    let d = tmp.path();
     let file = d.join("empty.toml");
     let maze = qmaze(&["generate", "--size", "256x256", "--obstacles", "0"]);
     std::fs::write(&file, &maze.stdout).expect("write");
@@ -649,12 +654,12 @@ fn the_step_budget_binds_inside_an_episode() {
         let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("json");
         assert_eq!(v["steps"].as_u64().map(|s| s.to_string()).as_deref(), Some(budget), "{v}");
     }
-    let _ = std::fs::remove_dir_all(d);
 }
 
 #[test]
 fn an_interrupted_curve_export_leaves_no_file_behind() {
-    let d = dir("interrupt");
+    let tmp = dir("interrupt");
+    let d = tmp.path();
     let file = d.join("curves.csv");
     // γ 0 never converges: this would run for minutes
     let child = std::process::Command::new(env!("CARGO_BIN_EXE_qmaze"))
@@ -666,7 +671,7 @@ fn an_interrupted_curve_export_leaves_no_file_behind() {
         .expect("qmaze runs");
     // once its file aside is there, the export is under way (and the handlers are in place)
     let start = std::time::Instant::now();
-    while std::fs::read_dir(&d).expect("dir").next().is_none() {
+    while std::fs::read_dir(d).expect("dir").next().is_none() {
         assert!(start.elapsed().as_secs() < 20, "the export never started");
         std::thread::sleep(std::time::Duration::from_millis(20));
     }
@@ -676,9 +681,8 @@ fn an_interrupted_curve_export_leaves_no_file_behind() {
     let out = child.wait_with_output().expect("output");
     assert_eq!(out.status.code(), Some(130), "{}", text(&out.stderr));
     assert!(text(&out.stderr).contains("was not written"), "{}", text(&out.stderr));
-    let left: Vec<_> = std::fs::read_dir(&d).expect("dir").filter_map(Result::ok).map(|e| e.file_name()).collect();
+    let left: Vec<_> = std::fs::read_dir(d).expect("dir").filter_map(Result::ok).map(|e| e.file_name()).collect();
     assert!(left.is_empty(), "nothing left behind: {left:?}");
-    let _ = std::fs::remove_dir_all(d);
 }
 
 #[test]
@@ -720,7 +724,8 @@ fn train_takes_a_reward_reading_and_a_stopping_rule_and_says_which() {
 
 #[test]
 fn sweep_shards_merge_into_the_table_one_machine_prints() {
-    let d = dir("shards");
+    let tmp = dir("shards");
+    let d = tmp.path();
     let sweep = ["sweep", "--maze", "close", "--alphas", "0.3,0.6,1", "--gammas", "0.8,0.99", "--seeds", "2"];
     let strip = |mut v: serde_json::Value| {
         for c in v["cells"].as_array_mut().expect("cells") {
@@ -790,7 +795,8 @@ fn sweep_shards_merge_into_the_table_one_machine_prints() {
 
 #[test]
 fn paper_fit_tries_every_reading_and_reruns_the_report_with_the_best() {
-    let d = dir("paper-fit");
+    let tmp = dir("paper-fit");
+    let d = tmp.path();
     let out = d.join("fit.md");
     let o = qmaze(&["paper", "--fit", "--seeds", "1", "--max-steps", "20000", "--out", out.to_str().expect("utf-8")]);
     assert!(o.status.success(), "{}", text(&o.stderr));
@@ -850,7 +856,8 @@ fn spearman(x: &[f64], y: &[f64]) -> f64 {
 
 #[test]
 fn the_reports_correlations_match_its_own_csv_and_its_charts_are_drawn() {
-    let d = dir("paper-csv");
+    let tmp = dir("paper-csv");
+    let d = tmp.path();
     let out = d.join("r.md");
     let o = qmaze(&["paper", "--seeds", "2", "--max-steps", "40000", "--out", out.to_str().expect("utf-8")]);
     assert!(o.status.success(), "{}", text(&o.stderr));
@@ -1091,7 +1098,8 @@ fn negative_numbers_reach_their_range_message() {
 
 #[test]
 fn an_output_that_is_an_input_or_another_output_is_refused_before_the_work() {
-    let d = dir("distinct");
+    let tmp = dir("distinct");
+    let d = tmp.path();
     let maze = d.join("m.toml");
     std::fs::write(&maze, "map = '''\nS.\n.G\n'''\n").expect("write");
     let m = maze.to_str().expect("utf-8");

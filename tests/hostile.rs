@@ -43,15 +43,15 @@ fn refusal(args: &[&str], file: &std::path::Path) -> (Option<i32>, String) {
     (out.status.code(), String::from_utf8_lossy(&out.stderr).into_owned())
 }
 
-fn dir(name: &str) -> std::path::PathBuf {
-    let d = std::env::temp_dir().join(format!("qmaze-hostile-{name}-{}", std::process::id()));
-    std::fs::create_dir_all(&d).expect("dir");
-    d
+/// A fresh folder of the test's own, removed when dropped.
+fn dir(name: &str) -> tempfile::TempDir {
+    tempfile::Builder::new().prefix(&format!("qmaze-hostile-{name}-")).tempdir().expect("a temporary folder")
 }
 
 #[test]
 fn an_8_kb_maze_of_67_m_states_is_refused_for_improved_with_its_size_and_cause() {
-    let d = dir("states");
+    let tmp = dir("states");
+    let d = tmp.path();
     let file = d.join("states.toml");
     std::fs::write(&file, wandering_target(90, 91)).expect("write");
     assert!(std::fs::metadata(&file).expect("written").len() < 9000, "a small file");
@@ -68,7 +68,6 @@ fn an_8_kb_maze_of_67_m_states_is_refused_for_improved_with_its_size_and_cause()
     let said = String::from_utf8_lossy(&out.stdout);
     assert!(said.contains("memory, live: q 5.1 GiB, improved 29.6 GiB (over the budget)"), "{said}");
     assert!(said.contains("the budget 8.0 GiB"), "{said}");
-    let _ = std::fs::remove_dir_all(d);
 }
 
 #[test]

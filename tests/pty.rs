@@ -145,6 +145,11 @@ impl Drop for Term {
     }
 }
 
+/// A fresh folder of the test's own, removed when dropped.
+fn scratch(tag: &str) -> tempfile::TempDir {
+    tempfile::Builder::new().prefix(&format!("qmaze-pty-{tag}-")).tempdir().expect("a temporary folder")
+}
+
 /// The live screen's first frame is up.
 fn started(s: &str) -> bool {
     s.contains("qmaze") && s.contains("learning stage") && s.contains("Progress")
@@ -247,10 +252,9 @@ fn a_panic_in_the_trainer_ends_the_app_with_a_message_and_the_terminal_restored(
 
 /// `qmaze edit DIR/NAME --size 8x6` in a folder of the test's own (`tag` names it), with one
 /// wall drawn and not saved: the terminal, the folder and the file.
-fn editor_with_an_unsaved_edit(tag: &str, name: &str) -> (Term, std::path::PathBuf, std::path::PathBuf) {
-    let dir = std::env::temp_dir().join(format!("qmaze-pty-{tag}-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("dir");
-    let file = dir.join(name);
+fn editor_with_an_unsaved_edit(tag: &str, name: &str) -> (Term, tempfile::TempDir, std::path::PathBuf) {
+    let dir = scratch(tag);
+    let file = dir.path().join(name);
     let mut t = Term::spawn(&format!("edit {} --size 8x6", file.display()), &[], 120, 40);
     t.wait_for("the editor", |s| s.contains("qmaze editor"));
     t.send("l ");
@@ -260,7 +264,7 @@ fn editor_with_an_unsaved_edit(tag: &str, name: &str) -> (Term, std::path::PathB
 
 #[test]
 fn the_editor_asks_before_quitting_with_unsaved_edits() {
-    let (mut t, dir, file) = editor_with_an_unsaved_edit("ask", "new.toml");
+    let (mut t, _dir, file) = editor_with_an_unsaved_edit("ask", "new.toml");
     t.send("q");
     t.wait_for("the question", |s| s.contains("unsaved changes"));
     t.send("d");
@@ -268,7 +272,6 @@ fn the_editor_asks_before_quitting_with_unsaved_edits() {
     assert_eq!(code, 0);
     t.assert_restored(&stty);
     assert!(!file.exists(), "discarded: nothing written");
-    let _ = std::fs::remove_dir_all(dir);
 }
 
 /// The steps counter of the Progress panel (`steps 12 481   backups …`).
@@ -368,8 +371,8 @@ fn sigtstp_gives_the_terminal_back_and_sigcont_takes_it_again() {
 
 #[test]
 fn q_answers_while_the_editor_generates_a_big_maze() {
-    let dir = std::env::temp_dir().join(format!("qmaze-pty-gen-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("dir");
+    let tmp = scratch("gen");
+    let dir = tmp.path();
     let file = dir.join("big.toml");
     let mut t = Term::spawn(&format!("edit {} --size 1024x1024", file.display()), &[], 120, 40);
     t.wait_for("the editor", |s| s.contains("qmaze editor"));
@@ -384,7 +387,6 @@ fn q_answers_while_the_editor_generates_a_big_maze() {
     assert_eq!(code, 0);
     assert!(asked.elapsed() < PATIENCE, "q answered");
     t.assert_restored(&stty);
-    let _ = std::fs::remove_dir_all(dir);
 }
 
 #[test]
@@ -475,9 +477,9 @@ fn huge_moving_maze(dir: &std::path::Path) -> std::path::PathBuf {
 
 #[test]
 fn on_a_huge_moving_maze_turbo_pauses_and_q_quits_at_once() {
-    let dir = std::env::temp_dir().join(format!("qmaze-pty-huge-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("dir");
-    let file = huge_moving_maze(&dir);
+    let tmp = scratch("huge");
+    let dir = tmp.path();
+    let file = huge_moving_maze(dir);
     let mut t = Term::spawn(&format!("--maze {}", file.display()), &[], 120, 40);
     t.wait_for("the live screen", |s| started(s) && steps(s).is_some());
     t.send(" ]]]]]]]");
@@ -509,7 +511,6 @@ fn on_a_huge_moving_maze_turbo_pauses_and_q_quits_at_once() {
     // takes up to a second, which q may wait for (the release build ends in about 0.1 s)
     assert!(took < Duration::from_secs(5), "q took {took:?} to end the process");
     t.assert_restored(&stty);
-    let _ = std::fs::remove_dir_all(dir);
 }
 
 /// CPU time (user + system, in clock ticks) a process has used so far.
@@ -523,8 +524,8 @@ fn cpu_ticks(pid: i32) -> u64 {
 
 #[test]
 fn paused_on_a_1024x1024_maze_the_app_is_idle() {
-    let dir = std::env::temp_dir().join(format!("qmaze-pty-idle-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("dir");
+    let tmp = scratch("idle");
+    let dir = tmp.path();
     let n = 1024;
     let mut text = String::from("name = \"plain\"\nmap = \"\"\"\nS");
     for y in 0..n {
@@ -545,7 +546,6 @@ fn paused_on_a_1024x1024_maze_the_app_is_idle() {
     let used = (cpu_ticks(pid) - c0) as f64 / 100.0 / t0.elapsed().as_secs_f64();
     // nothing changes while paused: no frame is drawn (it used 30 % a core drawing 30 a second)
     assert!(used < 0.05, "paused, it used {:.1} % of a core", used * 100.0);
-    let _ = std::fs::remove_dir_all(dir);
 }
 
 #[test]
@@ -557,7 +557,7 @@ fn a_stop_signal_keeps_the_editors_unsaved_edits_in_a_recovery_file_and_says_so_
     assert_eq!(code, 143);
     t.assert_restored(&stty);
     let out = t.output.lock().expect("output").clone();
-    let saved = dir.join("mine.toml.save");
+    let saved = dir.path().join("mine.toml.save");
     assert!(out.contains("unsaved edits are in") && out.contains("mine.toml.save"), "{out}");
     assert!(!file.exists(), "the file itself is not written without a word");
     let kept = std::fs::read_to_string(&saved).expect("the recovery file");
@@ -565,5 +565,4 @@ fn a_stop_signal_keeps_the_editors_unsaved_edits_in_a_recovery_file_and_says_so_
     // the next session on the file says so
     let t = Term::spawn(&format!("edit {} --size 8x6", file.display()), &[], 120, 40);
     t.wait_for("the note", |s| s.contains("mine.toml.save holds unsaved edits"));
-    let _ = std::fs::remove_dir_all(dir);
 }

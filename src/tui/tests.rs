@@ -384,7 +384,8 @@ fn thousands_of_random_keys_and_resizes_never_panic() {
     let maze = presets::builtin("moving-obstacles").expect("built in").expect("valid");
     let mut worker = Worker::new(maze.clone(), Params::default(), 3).expect("world");
     let mut app = App::new(maze, Params::default(), 3, Looks { ascii: true, color: false });
-    let export = std::env::temp_dir().join(format!("qmaze-fuzz-{}.csv", std::process::id()));
+    let tmp = tempfile::tempdir().expect("a temporary folder");
+    let export = tmp.path().join("qmaze-fuzz.csv");
     app.files.export = Some(export.clone());
     // every size, the small ones often (the layout asks for cell sizes below the minimum too)
     let keys: Vec<char> = " .nN[]aAgGeE123rsHVPhjkl?x!mpowfzcR0123456789QOTDFtyYCL".chars().collect();
@@ -426,7 +427,6 @@ fn thousands_of_random_keys_and_resizes_never_panic() {
         let mut buf = Buffer::empty(Rect::new(0, 0, size.width, size.height));
         super::view::draw(&app, buf.area, &mut buf);
     }
-    let _ = std::fs::remove_file(export);
 }
 
 #[test]
@@ -434,7 +434,8 @@ fn x_exports_every_episode_as_csv_that_parses_back() {
     let maze = presets::builtin("close").expect("built in").expect("valid");
     let mut worker = Worker::new(maze.clone(), Params::default(), 2).expect("world");
     let mut app = App::new(maze.clone(), Params::default(), 2, COLOR);
-    let file = std::env::temp_dir().join(format!("qmaze-export-{}.csv", std::process::id()));
+    let tmp = tempfile::tempdir().expect("a temporary folder");
+    let file = tmp.path().join("qmaze-export.csv");
     app.files.export = Some(file.clone());
     let key = |c| Event::Key(KeyEvent::new(KeyCode::Char(c), KeyModifiers::NONE));
     // 3000 episodes, α up by one step, 2000 more: more than the curves keep
@@ -481,8 +482,6 @@ fn x_exports_every_episode_as_csv_that_parses_back() {
     assert!(msg.contains(&format!("drawn in {}", figure.display())), "{msg}");
     let svg = std::fs::read_to_string(&figure).expect("the figure");
     assert!(svg.contains("α 0.50 → 0.55 at 3001") && svg.matches(r#"class="curve""#).count() == 3, "{svg}");
-    let _ = std::fs::remove_file(file);
-    let _ = std::fs::remove_file(figure);
 }
 
 /// An export asked of `worker` (`cmd`), written as the runner writes it: what it says. The job
@@ -899,13 +898,13 @@ fn the_picker_opens_a_lesson_and_then_offers_the_next() {
     assert_eq!(picker.items[picker.selected].open, Open::Lesson("lessons/discount-gamma.toml".into()));
     // a bad lesson: its error, nothing else changes
     app.mode = Mode::Live;
-    let bad = std::env::temp_dir().join(format!("qmaze-bad-lesson-{}.toml", std::process::id()));
+    let tmp = tempfile::tempdir().expect("a temporary folder");
+    let bad = tmp.path().join("bad-lesson.toml");
     std::fs::write(&bad, "title = \"x\"\nmaze = \"open\"\nslip = 2.0\n").expect("write");
     let Some(outcome) = perform_io(&Effect::LoadLesson(bad.clone())) else { panic!("an outcome") };
     assert!(app.outcome(outcome).is_empty());
     assert!(app.message.as_deref().is_some_and(|m| m.contains("3:")), "located: {:?}", app.message);
     assert_eq!(app.run.lesson.as_ref().map(|l| l.0.as_str()), Some("α and γ on the open maze"));
-    let _ = std::fs::remove_file(bad);
 }
 
 #[test]

@@ -4,12 +4,9 @@
 use super::*;
 use crate::tui::editor::{Editor, Prompt};
 
-/// A fresh directory under the system's temporary one.
-fn scratch(name: &str) -> std::path::PathBuf {
-    let dir = std::env::temp_dir().join(format!("qmaze-editor-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).expect("temporary directory");
-    dir
+/// A fresh folder of the test's own, removed when dropped.
+fn scratch(name: &str) -> tempfile::TempDir {
+    tempfile::Builder::new().prefix(&format!("qmaze-editor-{name}-")).tempdir().expect("a temporary folder")
 }
 
 fn key(c: char) -> Event {
@@ -60,7 +57,8 @@ fn ed(app: &App) -> &Editor {
 
 #[test]
 fn paint_place_undo_save_and_reload_through_keys_and_mouse() {
-    let dir = scratch("paint");
+    let tmp = scratch("paint");
+    let dir = tmp.path();
     let file = dir.join("small.toml");
     let mut app = editing(Editor::open(&file, Some((8, 6))).expect("a new file"));
     assert_eq!(ed(&app).maze.width(), 8);
@@ -109,17 +107,17 @@ fn paint_place_undo_save_and_reload_through_keys_and_mouse() {
     let back = presets::load(&file.to_string_lossy()).expect("loads");
     assert_eq!(back, ed(&app).maze);
     let others =
-        std::fs::read_dir(&dir).expect("dir").filter(|e| e.as_ref().is_ok_and(|e| e.file_name() != "small.toml"));
+        std::fs::read_dir(dir).expect("dir").filter(|e| e.as_ref().is_ok_and(|e| e.file_name() != "small.toml"));
     assert_eq!(others.count(), 0, "no temporary file left");
     // saved: q leaves at once
     send(&mut app, &[key('q')]);
     assert!(app.quit);
-    let _ = std::fs::remove_dir_all(dir);
 }
 
 #[test]
 fn a_failed_save_leaves_the_old_file_intact() {
-    let dir = scratch("failed");
+    let tmp = scratch("failed");
+    let dir = tmp.path();
     let file = dir.join("keep.toml");
     let good = crate::maze::format::write(&crate::maze::Maze::empty(5, 5));
     std::fs::write(&file, &good).expect("write");
@@ -146,12 +144,12 @@ fn a_failed_save_leaves_the_old_file_intact() {
     std::fs::rename(&other, &file).expect("back");
     send(&mut app, &[ctrl('s')]);
     assert!(presets::load(&file.to_string_lossy()).expect("loads").is_wall(Pos::new(1, 0)));
-    let _ = std::fs::remove_dir_all(dir);
 }
 
 #[test]
 fn quitting_with_unsaved_edits_asks_and_discard_loses_only_the_edits() {
-    let dir = scratch("discard");
+    let tmp = scratch("discard");
+    let dir = tmp.path();
     let file = dir.join("d.toml");
     let mut app = editing(Editor::open(&file, Some((6, 6))).expect("new"));
     send(&mut app, &[key('j'), key(' ')]);
@@ -161,12 +159,12 @@ fn quitting_with_unsaved_edits_asks_and_discard_loses_only_the_edits() {
     send(&mut app, &[key('d')]);
     assert!(app.quit);
     assert!(!file.exists(), "discarding writes nothing");
-    let _ = std::fs::remove_dir_all(dir);
 }
 
 #[test]
 fn comments_are_warned_about_before_a_save_drops_them() {
-    let dir = scratch("comments");
+    let tmp = scratch("comments");
+    let dir = tmp.path();
     let file = dir.join("c.toml");
     let src = presets::BUILTIN.iter().find(|(n, _)| *n == "moving-obstacles").expect("built in").1;
     std::fs::write(&file, src).expect("write");
@@ -179,12 +177,12 @@ fn comments_are_warned_about_before_a_save_drops_them() {
     let saved = std::fs::read_to_string(&file).expect("read");
     assert!(!crate::maze::format::has_comments(&saved));
     assert_eq!(presets::load(&file.to_string_lossy()).expect("loads"), ed(&app).maze);
-    let _ = std::fs::remove_dir_all(dir);
 }
 
 #[test]
 fn an_invalid_maze_is_not_saved_and_the_status_line_says_why() {
-    let dir = scratch("invalid");
+    let tmp = scratch("invalid");
+    let dir = tmp.path();
     let file = dir.join("bad.toml");
     let mut app = editing(Editor::open(&file, Some((6, 4))).expect("new"));
     // an obstacle with one waypoint cannot patrol
@@ -194,7 +192,6 @@ fn an_invalid_maze_is_not_saved_and_the_status_line_says_why() {
     assert!(!file.exists());
     let t = screen(&app, 120, 40);
     assert!(text(t.backend().buffer()).contains("✗ a patrol needs at least two waypoints"));
-    let _ = std::fs::remove_dir_all(dir);
 }
 
 #[test]
@@ -277,7 +274,8 @@ fn generate_random_perfect_and_the_papers_mazes() {
 #[test]
 fn random_keys_and_clicks_in_the_editor_never_panic() {
     use rand::{RngExt, SeedableRng};
-    let dir = scratch("fuzz");
+    let tmp = scratch("fuzz");
+    let dir = tmp.path();
     let mut rng = rand::rngs::Xoshiro256PlusPlus::seed_from_u64(5);
     let maze = presets::builtin("moving-obstacles").expect("built in").expect("valid");
     let mut app = App::new(maze, Params::default(), 3, Looks { ascii: true, color: false });
@@ -314,7 +312,6 @@ fn random_keys_and_clicks_in_the_editor_never_panic() {
         let mut buf = Buffer::empty(Rect::new(0, 0, size.width, size.height));
         crate::tui::view::draw(&app, buf.area, &mut buf);
     }
-    let _ = std::fs::remove_dir_all(dir);
 }
 
 #[test]
@@ -357,7 +354,8 @@ fn a_built_in_name_opens_a_copy_to_save_beside() {
 
 #[test]
 fn a_maze_whose_target_cannot_be_reached_is_not_saved() {
-    let dir = scratch("unreachable");
+    let tmp = scratch("unreachable");
+    let dir = tmp.path();
     let file = dir.join("walled.toml");
     // 3 x 3, target at the bottom right: walls on its two neighbours shut it in
     let mut app = editing(Editor::open(&file, Some((3, 3))).expect("new"));
@@ -370,12 +368,12 @@ fn a_maze_whose_target_cannot_be_reached_is_not_saved() {
     // one wall off: it saves, and loads back
     send(&mut app, &[key(' '), ctrl('s')]);
     assert!(crate::maze::presets::load_usable(&file.to_string_lossy()).is_ok());
-    let _ = std::fs::remove_dir_all(dir);
 }
 
 #[test]
 fn save_as_replaces_the_suggested_name_with_what_is_typed() {
-    let dir = scratch("save-as");
+    let tmp = scratch("save-as");
+    let dir = tmp.path();
     let mut ed0 = Editor::new(crate::maze::Maze::empty(4, 3), None, false);
     ed0.maze.name = String::from("open");
     let mut app = editing(ed0);
@@ -390,7 +388,6 @@ fn save_as_replaces_the_suggested_name_with_what_is_typed() {
     // Backspace first keeps the suggestion to edit
     send(&mut app, &[key('S'), code(KeyCode::Backspace)]);
     assert_eq!(ed(&app).prompt, Some(Prompt::SaveAs(String::new())), "Backspace on a suggestion clears it");
-    let _ = std::fs::remove_dir_all(dir);
 }
 
 #[test]
@@ -408,7 +405,8 @@ fn a_movers_period_goes_up_to_the_file_formats_limit() {
 
 #[test]
 fn a_file_changed_on_disk_meanwhile_is_not_overwritten_without_asking() {
-    let dir = scratch("changed");
+    let tmp = scratch("changed");
+    let dir = tmp.path();
     let file = dir.join("shared.toml");
     std::fs::write(&file, crate::maze::format::write(&crate::maze::Maze::empty(5, 4))).expect("write");
     // two editors on one file: the other one saves first
@@ -430,7 +428,6 @@ fn a_file_changed_on_disk_meanwhile_is_not_overwritten_without_asking() {
     // and my next save needs no question: the file is as I left it
     send(&mut mine, &[key(' '), ctrl('s')]);
     assert!(ed(&mine).prompt.is_none() && !ed(&mine).dirty(), "{:?}", ed(&mine).prompt);
-    let _ = std::fs::remove_dir_all(dir);
 }
 
 /// The screen position of the first column of the editor's cell `p` on a `w` × `h` screen.
