@@ -388,7 +388,7 @@ pub fn run(cli: Cli) -> ExitCode {
         // with its causes: `cannot save the Q-table: run.q: Permission denied`
         eprintln!("{e:#}");
         #[cfg(feature = "tui")]
-        if e.downcast_ref::<qmaze::tui::WorkerDied>().is_some() {
+        if matches!(e.downcast_ref::<qmaze::tui::AppError>(), Some(qmaze::tui::AppError::Worker(_))) {
             return ExitCode::FAILURE;
         }
         ExitCode::from(BAD_INPUT)

@@ -233,24 +233,29 @@ impl Lesson {
         let in_params =
             |key: &str| params_at.and_then(|p| key_at(src, p, section_end(p), key)).or_else(|| find("[params]", 0));
         lesson.start_params(0).map_err(|e| {
-            let key = e.0.split_whitespace().next().unwrap_or_default().to_owned();
+            // the key the message names: its first word, or the second after "unknown"
+            let mut words = e.0.split_whitespace();
+            let first = words.next().unwrap_or_default();
+            let key = if first == "unknown" { words.next().unwrap_or_default() } else { first }.to_owned();
             bad(path, src, in_params(&key), e.0)
         })?;
         if let Some(r) = &lesson.params.rewards {
             r.parse::<crate::maze::reading::Reading>()
-                .map_err(|e| bad(path, src, find("rewards", 0), e.to_string()))?;
+                .map_err(|e| bad(path, src, in_params("rewards"), e.to_string()))?;
         }
         if let Some(s) = lesson.params.slip {
-            check_unit("slip", s).map_err(|e| bad(path, src, find("slip", 0), e.0))?;
+            check_unit("slip", s).map_err(|e| bad(path, src, in_params("slip"), e.0))?;
         }
         lesson.operate_in(path)?;
         if let Some(a) = &lesson.params.algorithm {
             // checked even when `compare` names the learners instead
-            a.parse::<Algorithm>().map_err(|e| bad(path, src, find("algorithm", 0), e.0))?;
+            a.parse::<Algorithm>().map_err(|e| bad(path, src, in_params("algorithm"), e.0))?;
         }
         if let Some(names) = &lesson.compare {
             for n in names {
-                n.parse::<Algorithm>().map_err(|e| bad(path, src, find("compare", 0), e.0))?;
+                // a top-level key: before the first section
+                let top = src.find("\n[").map_or(src.len(), |i| i + 1);
+                n.parse::<Algorithm>().map_err(|e| bad(path, src, key_at(src, 0, top, "compare"), e.0))?;
             }
         }
         let mut last = 0;

@@ -32,7 +32,7 @@ use app::App;
 use effect::Effect;
 use keymap::KeyMode;
 
-pub use runner::{Ended, WorkerDied, run};
+pub use runner::{AppError, Ended, WorkerDied, run};
 
 /// What the app opens on.
 pub struct Start {

@@ -1180,3 +1180,40 @@ fn a_lesson_is_known_by_its_title_even_when_a_value_would_stop_a_toml_table() {
     let out = text(&o.stdout);
     assert!(out.contains("lesson \"t\"") && !out.contains("unknown field `maze`"), "{out}");
 }
+
+#[test]
+fn a_bad_value_in_a_lesson_or_a_keys_file_is_reported_at_its_own_line_and_a_cause_once() {
+    let tmp = dir("located");
+    let d = tmp.path();
+    // the lesson's bad value is on line 6 (not the title's line that holds the word "slip")
+    let lesson = d.join("slip.toml");
+    std::fs::write(&lesson, "title = \"slip\"\nmaze = \"open\"\n\n[params]\nalgorithm = \"q\"\nslip = 2.0\n")
+        .expect("write");
+    let o = qmaze(&["check", lesson.to_str().expect("utf-8")]);
+    assert_eq!(o.status.code(), Some(2));
+    let said = format!("{}{}", text(&o.stdout), text(&o.stderr));
+    assert!(said.contains("slip.toml:6:") && said.contains("slip must be in [0, 1], got 2"), "{said}");
+    // the same for a bad learner, in the parameters and in `compare`, under titles that name them
+    for (name, body, line) in [
+        ("algorithm", "title = \"algorithm\"\nmaze = \"open\"\n\n[params]\nalgorithm = \"fly\"\n", ":5:"),
+        ("compare", "title = \"compare\"\nmaze = \"open\"\ncompare = [\"q\", \"fly\"]\n", ":3:"),
+    ] {
+        let file = d.join(format!("{name}.toml"));
+        std::fs::write(&file, body).expect("write");
+        let said = text(&qmaze(&["check", file.to_str().expect("utf-8")]).stdout);
+        assert!(said.contains(&format!("{name}.toml{line}")) && said.contains("unknown algorithm \"fly\""), "{said}");
+    }
+    // the keys file's bad action is on line 7, under the section header of line 5
+    let keys = d.join("keys.toml");
+    std::fs::write(&keys, "[live]\nx = \"step\"\n\n\n[editor]\n\nw = \"fly\"\n").expect("write");
+    let o = qmaze(&["tui", "--keys", keys.to_str().expect("utf-8")]);
+    assert_eq!(o.status.code(), Some(2));
+    let said = format!("{}{}", text(&o.stdout), text(&o.stderr));
+    assert!(said.contains("keys.toml:7:") && said.contains("unknown variant `fly`"), "{said}");
+    // a missing Q-table: its cause said once
+    let missing = d.join("missing.q");
+    let o = qmaze(&["operate", "--maze", "open", "--q", missing.to_str().expect("utf-8")]);
+    assert_eq!(o.status.code(), Some(2));
+    let said = format!("{}{}", text(&o.stdout), text(&o.stderr));
+    assert_eq!(said.matches("No such file or directory").count(), 1, "{said}");
+}

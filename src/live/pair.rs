@@ -52,7 +52,7 @@ impl Pair {
     ///
     /// # Errors
     /// The maze cannot be trained on.
-    pub fn new(maze: &Maze, params: [Params; 2], seed: u64) -> anyhow::Result<Self> {
+    pub fn new(maze: &Maze, params: [Params; 2], seed: u64) -> Result<Self, super::trainer::StartError> {
         let mut sides = [Worker::new(maze.clone(), params[0], seed)?, Worker::new(maze.clone(), params[1], seed)?];
         for side in &mut sides {
             // the two run on in lockstep: neither stops alone at its convergence or a budget

@@ -52,7 +52,21 @@ impl Shown {
 
 /// A trainer for the live screen, which counts visits and records every episode for replay;
 /// refused when that, with the copy a replay starts from, is over the memory budget.
-fn live_trainer(maze: &Maze, params: Params, seed: u64) -> anyhow::Result<Trainer> {
+/// Why a live run cannot start.
+#[derive(Debug, thiserror::Error)]
+pub enum StartError {
+    /// The maze cannot be trained on.
+    #[error(transparent)]
+    World(#[from] crate::world::WorldError),
+    /// Its learner would need more memory than the budget allows.
+    #[error(transparent)]
+    Memory(#[from] crate::budget::OverBudget),
+    /// The trainer's thread cannot be started.
+    #[error("cannot start the trainer's thread: {0}")]
+    Thread(#[from] std::io::Error),
+}
+
+fn live_trainer(maze: &Maze, params: Params, seed: u64) -> Result<Trainer, StartError> {
     let mut trainer = Trainer::new(maze, params, seed)?;
     let world = trainer.world();
     crate::train::memory_need(world, &params, true).check(
@@ -280,7 +294,7 @@ pub struct Worker {
 }
 
 impl Worker {
-    pub fn new(maze: Maze, params: Params, seed: u64) -> anyhow::Result<Self> {
+    pub fn new(maze: Maze, params: Params, seed: u64) -> Result<Self, StartError> {
         let trainer = live_trainer(&maze, params, seed)?;
         Ok(Self {
             log: crate::replay::Log::new(trainer.clone_bare()),

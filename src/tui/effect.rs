@@ -160,15 +160,27 @@ pub struct LessonStart {
     pub operate_in: Option<Maze>,
 }
 
+/// Why a lesson cannot be played.
+#[derive(Debug, thiserror::Error)]
+pub enum LessonError {
+    /// The file cannot be read, is not a valid lesson, or names a maze that is not.
+    #[error(transparent)]
+    File(#[from] crate::maze::MazeError),
+    /// Its parameters are not valid.
+    #[error("{path}: {source}")]
+    Params { path: String, source: crate::learn::ParamError },
+}
+
 /// Reads the lesson at `path`, ready to play.
 ///
 /// # Errors
 /// The file cannot be read, is not a valid lesson, or names a maze or parameters that are not.
-pub fn load_lesson(path: &Path) -> anyhow::Result<LessonStart> {
+pub fn load_lesson(path: &Path) -> Result<LessonStart, LessonError> {
+    let params_error = |source| LessonError::Params { path: path.display().to_string(), source };
     let (maze, file, lesson) = crate::lesson::Lesson::load(path)?;
-    let params = lesson.start_params(0)?;
+    let params = lesson.start_params(0).map_err(params_error)?;
     let compare = match &lesson.compare {
-        Some(_) => Some([params, lesson.start_params(1)?]),
+        Some(_) => Some([params, lesson.start_params(1).map_err(params_error)?]),
         None => None,
     };
     let comments = file.as_deref().is_some_and(has_comments);
@@ -192,9 +204,7 @@ pub fn perform_io(effect: &Effect) -> Option<Outcome> {
     Some(match effect {
         Effect::ListMazes => Outcome::Mazes(Picker::new(Path::new(MAZES_DIR), Path::new(LESSONS_DIR))),
         Effect::LoadMaze(spec) => Outcome::MazeLoaded(load(spec).map(Box::new).map_err(|e| e.to_string())),
-        Effect::LoadLesson(path) => {
-            Outcome::LessonLoaded(load_lesson(path).map(Box::new).map_err(|e| format!("{e:#}")))
-        }
+        Effect::LoadLesson(path) => Outcome::LessonLoaded(load_lesson(path).map(Box::new).map_err(|e| e.to_string())),
         Effect::SaveMaze { path, text, overwrite, stamp } => {
             let result = if !overwrite && std::fs::symlink_metadata(path).is_ok() {
                 Err(SaveError::Exists)

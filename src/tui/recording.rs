@@ -20,13 +20,41 @@ use crate::maze::Maze;
 /// steps, and each frame of an animated SVG is tens of kilobytes).
 pub const MAX_FRAMES: usize = 2000;
 
+/// Why an episode cannot be recorded.
+#[derive(Debug, thiserror::Error)]
+pub enum RecordingError {
+    /// The run cannot start.
+    #[error(transparent)]
+    Start(#[from] crate::live::trainer::StartError),
+    /// Episodes count from 1.
+    #[error("episodes count from 1")]
+    EpisodeZero,
+    /// The run does not reach that episode, or it cannot be replayed.
+    #[error("episode {0} cannot be replayed")]
+    NotReplayable(u64),
+    /// It is longer than a recording holds.
+    #[error(
+        "episode {0} runs past {MAX_FRAMES} steps: a recording holds at most {MAX_FRAMES} frames (pick a later episode)"
+    )]
+    TooLong(u64),
+    /// Writing a frame failed.
+    #[error(transparent)]
+    Write(#[from] std::io::Error),
+}
+
 /// The replay of episode `episode` of the run on `maze` with `params` and `seed`, as the screen
 /// of `size` shows it after each of its steps.
 ///
 /// # Errors
 /// The maze cannot be trained on, the episode is not one the run reaches, or it is longer than
 /// [`MAX_FRAMES`] steps.
-pub fn frames(maze: &Maze, params: Params, seed: u64, episode: u64, size: (u16, u16)) -> anyhow::Result<Vec<Buffer>> {
+pub fn frames(
+    maze: &Maze,
+    params: Params,
+    seed: u64,
+    episode: u64,
+    size: (u16, u16),
+) -> Result<Vec<Buffer>, RecordingError> {
     let mut out = Vec::new();
     each_frame(maze, params, seed, episode, size, |_, buf| {
         out.push(buf.clone());
@@ -40,20 +68,19 @@ pub fn frames(maze: &Maze, params: Params, seed: u64, episode: u64, size: (u16, 
 ///
 /// # Errors
 /// As [`frames`].
-pub fn steps_of(maze: &Maze, params: Params, seed: u64, episode: u64) -> anyhow::Result<u64> {
+pub fn steps_of(maze: &Maze, params: Params, seed: u64, episode: u64) -> Result<u64, RecordingError> {
     let mut worker = replay_of(maze, params, seed, episode)?;
     let mut steps = 0;
     loop {
         worker.apply(TrainerCmd::Replay(ReplayCmd::Forward));
-        let Some(info) = worker.replay_info() else { anyhow::bail!("episode {episode} cannot be replayed") };
+        let Some(info) = worker.replay_info() else { return Err(RecordingError::NotReplayable(episode)) };
         if steps == info.pos {
             return Ok(steps);
         }
         steps = info.pos;
-        anyhow::ensure!(
-            steps < MAX_FRAMES as u64 || info.ended,
-            "episode {episode} runs past {MAX_FRAMES} steps: a recording holds at most {MAX_FRAMES} frames (pick a later episode)"
-        );
+        if steps >= MAX_FRAMES as u64 && !info.ended {
+            return Err(RecordingError::TooLong(episode));
+        }
         if info.ended {
             return Ok(steps);
         }
@@ -61,8 +88,10 @@ pub fn steps_of(maze: &Maze, params: Params, seed: u64, episode: u64) -> anyhow:
 }
 
 /// A worker that has run `episode` episodes and opened the last one's replay.
-fn replay_of(maze: &Maze, params: Params, seed: u64, episode: u64) -> anyhow::Result<Worker> {
-    anyhow::ensure!(episode >= 1, "episodes count from 1");
+fn replay_of(maze: &Maze, params: Params, seed: u64, episode: u64) -> Result<Worker, RecordingError> {
+    if episode == 0 {
+        return Err(RecordingError::EpisodeZero);
+    }
     let mut worker = Worker::new(maze.clone(), params, seed)?;
     for _ in 0..episode {
         worker.apply(TrainerCmd::Episode);
@@ -85,7 +114,7 @@ pub fn each_frame(
     episode: u64,
     size: (u16, u16),
     mut each: impl FnMut(usize, &Buffer) -> std::io::Result<()>,
-) -> anyhow::Result<usize> {
+) -> Result<usize, RecordingError> {
     let mut worker = replay_of(maze, params, seed, episode)?;
     let mut app = App::new(maze.clone(), params, seed, Looks { ascii: false, color: true });
     app.screen = ratatui::layout::Size::new(size.0, size.1);
@@ -100,7 +129,7 @@ pub fn each_frame(
         // the one number that depends on the machine
         snap.steps_per_sec = 0.0;
         let info = snap.replay.clone();
-        let Some(info) = info else { anyhow::bail!("episode {episode} cannot be replayed") };
+        let Some(info) = info else { return Err(RecordingError::NotReplayable(episode)) };
         if made as u64 == info.pos {
             break; // no step more: the episode's end was the last frame
         }
@@ -114,10 +143,9 @@ pub fn each_frame(
         if info.ended {
             break;
         }
-        anyhow::ensure!(
-            made < MAX_FRAMES,
-            "episode {episode} runs past {MAX_FRAMES} steps: a recording holds at most {MAX_FRAMES} frames (pick a later episode)"
-        );
+        if made >= MAX_FRAMES {
+            return Err(RecordingError::TooLong(episode));
+        }
     }
     Ok(made)
 }

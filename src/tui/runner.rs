@@ -31,6 +31,26 @@ const MAX_EVENTS_PER_FRAME: u32 = 1000;
 #[error("qmaze stopped: {0}")]
 pub struct WorkerDied(pub String);
 
+/// Why the app ended other than by quitting.
+#[derive(Debug, thiserror::Error)]
+pub enum AppError {
+    /// The live run could not start.
+    #[error(transparent)]
+    Start(#[from] trainer::StartError),
+    /// The terminal failed (setting it up, drawing, its size, its signals).
+    #[error(transparent)]
+    Terminal(#[from] std::io::Error),
+    /// A write to the terminal failed: it has gone away.
+    #[error("the terminal has gone away: {0}")]
+    Gone(std::io::Error),
+    /// The terminal's input has closed.
+    #[error("the terminal's input has closed")]
+    InputClosed,
+    /// A worker thread stopped.
+    #[error(transparent)]
+    Worker(#[from] WorkerDied),
+}
+
 /// The workers the app runs, and where their results arrive.
 struct Workers {
     live: Handle,
@@ -236,7 +256,13 @@ fn initial(start: Start, params: Params, seed: u64, looks: Looks, keys: super::k
 /// # Errors
 /// The maze cannot be trained on, the terminal fails, or a worker thread stopped
 /// ([`WorkerDied`]).
-pub fn run(start: Start, params: Params, seed: u64, ascii: bool, keys: super::keymap::Keymap) -> anyhow::Result<Ended> {
+pub fn run(
+    start: Start,
+    params: Params,
+    seed: u64,
+    ascii: bool,
+    keys: super::keymap::Keymap,
+) -> Result<Ended, AppError> {
     let color = std::env::var_os("NO_COLOR").is_none_or(|v| v.is_empty());
     let live = trainer::spawn(start.maze.clone(), params, seed)?;
     let (mut app, effects) = initial(start, params, seed, Looks { ascii, color }, keys);
@@ -289,7 +315,7 @@ fn event_loop(
     workers: &mut Workers,
     input: &Receiver<Event>,
     (stop, suspend): (&std::sync::atomic::AtomicUsize, &std::sync::atomic::AtomicBool),
-) -> anyhow::Result<()> {
+) -> Result<(), AppError> {
     let mut heartbeat = Instant::now();
     let mut size = guard.terminal.size()?;
     // a frame is drawn when something changed (what the workers sent, a key, a resize) or the
@@ -313,7 +339,7 @@ fn event_loop(
         if heartbeat.elapsed() >= Duration::from_secs(1) {
             heartbeat = Instant::now();
             ratatui::crossterm::execute!(std::io::stdout(), ratatui::crossterm::cursor::Hide)
-                .map_err(|e| anyhow::anyhow!("the terminal has gone away: {e}"))?;
+                .map_err(AppError::Gone)?;
         }
         if app.recording.is_some() {
             changed |= workers.record_for(app, RECORDING_SHARE.saturating_sub(frame_start.elapsed()))?;
@@ -332,7 +358,7 @@ fn event_loop(
                     workers.perform(app, effects);
                 }
                 Err(RecvTimeoutError::Timeout) => break,
-                Err(RecvTimeoutError::Disconnected) => anyhow::bail!("the terminal's input has closed"),
+                Err(RecvTimeoutError::Disconnected) => return Err(AppError::InputClosed),
             }
             taken += 1;
             if taken >= MAX_EVENTS_PER_FRAME || app.quit {

@@ -95,7 +95,7 @@ impl<S> Handle<S> {
 ///
 /// # Errors
 /// The maze cannot be trained on.
-pub fn spawn(maze: Maze, params: Params, seed: u64) -> anyhow::Result<Handle> {
+pub fn spawn(maze: Maze, params: Params, seed: u64) -> Result<Handle, super::StartError> {
     spawn_runner(Worker::new(maze, params, seed)?)
 }
 
@@ -103,7 +103,7 @@ pub fn spawn(maze: Maze, params: Params, seed: u64) -> anyhow::Result<Handle> {
 ///
 /// # Errors
 /// The thread cannot be started.
-pub fn spawn_runner<R: Runner + Send + 'static>(mut runner: R) -> anyhow::Result<Handle<R::Snap>>
+pub fn spawn_runner<R: Runner + Send + 'static>(mut runner: R) -> Result<Handle<R::Snap>, super::StartError>
 where
     R::Snap: Send,
 {
