@@ -140,85 +140,97 @@ pub fn render(ed: &Editor, keymap: &Keymap, looks: Looks, area: Rect, buf: &mut 
     }
 }
 
+/// The routes drawn on the grid: every mover's, and the selected one's (drawn brighter).
+struct Routes {
+    all: std::collections::HashSet<Pos>,
+    picked: std::collections::HashSet<Pos>,
+}
+
+impl Routes {
+    fn of(ed: &Editor) -> Self {
+        let m = &ed.maze;
+        let all = m.obstacles.iter().chain(std::iter::once(&m.target)).flat_map(route).collect();
+        let picked = ed.selected_mover().map(route).unwrap_or_default().into_iter().collect();
+        Self { all, picked }
+    }
+}
+
 fn draw_grid(ed: &Editor, looks: Looks, grid: Grid, buf: &mut Buffer) {
-    let g = glyphs(looks.ascii);
-    let color = |c: Color| if looks.color { Style::default().fg(c) } else { Style::default() };
     let (ox, oy) = grid.origin;
     let (cw, ch) = grid.cell;
     let (cols, rows) = (usize::from(grid.rect.width / cw), usize::from(grid.rect.height / ch));
     let m = &ed.maze;
-    let selected = ed.selected_mover();
-    let mut routes: std::collections::HashSet<Pos> = std::collections::HashSet::new();
-    for o in m.obstacles.iter().chain(std::iter::once(&m.target)) {
-        routes.extend(route(o));
-    }
-    let picked: std::collections::HashSet<Pos> = selected.map(route).unwrap_or_default().into_iter().collect();
-    let rect = ed.anchor.map(|a| crate::maze::Area::spanning(a, ed.cursor));
+    let routes = Routes::of(ed);
     for vy in 0..rows.min(m.height() - oy) {
         for vx in 0..cols.min(m.width() - ox) {
             let p = Pos::new((ox + vx) as u32, (oy + vy) as u32);
             let cell = Rect::new(grid.rect.x + vx as u16 * cw, grid.rect.y + vy as u16 * ch, cw, ch);
-            let kind = m.kind(p);
-            let (mut text, mut style) = if m.is_wall(p) {
-                (g.wall.repeat(2), color(Color::Gray))
-            } else if kind != crate::maze::CellKind::Plain {
-                let (glyph, (r, gr, b)) = if kind == crate::maze::CellKind::Exit {
-                    (g.exit, crate::tui::view::maze::EXIT)
-                } else {
-                    (g.hazard, crate::tui::view::maze::HAZARD)
-                };
-                (format!("{glyph:<2}"), color(Color::Rgb(r, gr, b)).add_modifier(Modifier::BOLD))
-            } else if picked.contains(&p) {
-                (format!("{:<2}", g.trail), color(Color::LightYellow).add_modifier(Modifier::BOLD))
-            } else if routes.contains(&p) {
-                (format!("{:<2}", g.trail), color(Color::DarkGray))
-            } else {
-                (String::from("  "), Style::default())
-            };
-            if let Some(s) = selected {
-                for (i, &w) in s.path.iter().enumerate().skip(1) {
-                    if w == p {
-                        // counted from 1, the start (the obstacle's own cell) being the first
-                        text = format!("{:<2}", (i + 1) % 100);
-                        style = color(Color::LightYellow).add_modifier(Modifier::BOLD);
-                    }
-                }
-            }
-            for (i, o) in m.obstacles.iter().enumerate() {
-                if o.start() == p {
-                    text = format!("{:<2}", g.obstacle);
-                    style = color(Color::LightRed).add_modifier(Modifier::BOLD);
-                    if ed.selected == Some(i) {
-                        style = style.add_modifier(Modifier::UNDERLINED);
-                    }
-                }
-            }
-            if p == m.start {
-                (text, style) = (format!("{:<2}", g.start), Style::default().add_modifier(Modifier::BOLD));
-            }
-            if p == m.target.start() {
-                (text, style) = (format!("{:<2}", g.target), color(Color::LightGreen).add_modifier(Modifier::BOLD));
-                if ed.selected == Some(m.obstacles.len()) {
-                    style = style.add_modifier(Modifier::UNDERLINED);
-                }
-            }
-            if selected.and_then(|s| s.area).is_some_and(|a| a.contains(p)) && looks.color {
-                style = style.bg(Color::Indexed(236));
-            }
-            if rect.is_some_and(|r| r.contains(p)) {
-                style = style.bg(if looks.color { Color::Blue } else { Color::Reset }).add_modifier(Modifier::DIM);
-            }
-            if p == ed.cursor {
-                // on a wall, reversed, the block would read as a hole: brackets instead
-                if m.is_wall(p) {
-                    text = String::from("[]");
-                    style = Style::default().add_modifier(Modifier::BOLD);
-                }
-                style = style.add_modifier(Modifier::REVERSED);
-            }
-            paint_cell(buf, cell, m.is_wall(p) && text == g.wall.repeat(2), &text, style);
+            let (text, style) = cell_look(ed, looks, &routes, p);
+            let wall = m.is_wall(p) && text == glyphs(looks.ascii).wall.repeat(2);
+            paint_cell(buf, cell, wall, &text, style);
         }
     }
+}
+
+/// What the editor draws in cell `p`: the ground (wall, kind, route), then what stands on it
+/// (a waypoint's number, an obstacle, the start, the target), then the marks over it (the
+/// selected mover's area, the rectangle being marked, the cursor).
+fn cell_look(ed: &Editor, looks: Looks, routes: &Routes, p: Pos) -> (String, Style) {
+    let g = glyphs(looks.ascii);
+    let color = |c: Color| if looks.color { Style::default().fg(c) } else { Style::default() };
+    let bold = |c: Color| color(c).add_modifier(Modifier::BOLD);
+    let m = &ed.maze;
+    let selected = ed.selected_mover();
+    let kind = m.kind(p);
+    let (mut text, mut style) = if m.is_wall(p) {
+        (g.wall.repeat(2), color(Color::Gray))
+    } else if kind != crate::maze::CellKind::Plain {
+        let (glyph, (r, gr, b)) = if kind == crate::maze::CellKind::Exit {
+            (g.exit, crate::tui::view::maze::EXIT)
+        } else {
+            (g.hazard, crate::tui::view::maze::HAZARD)
+        };
+        (format!("{glyph:<2}"), bold(Color::Rgb(r, gr, b)))
+    } else if routes.picked.contains(&p) {
+        (format!("{:<2}", g.trail), bold(Color::LightYellow))
+    } else if routes.all.contains(&p) {
+        (format!("{:<2}", g.trail), color(Color::DarkGray))
+    } else {
+        (String::from("  "), Style::default())
+    };
+    // waypoints counted from 1, the start (the obstacle's own cell) being the first
+    if let Some(i) = selected.and_then(|s| s.path.iter().skip(1).rposition(|&w| w == p)) {
+        (text, style) = (format!("{:<2}", (i + 2) % 100), bold(Color::LightYellow));
+    }
+    if let Some(i) = m.obstacles.iter().rposition(|o| o.start() == p) {
+        (text, style) = (format!("{:<2}", g.obstacle), bold(Color::LightRed));
+        if ed.selected == Some(i) {
+            style = style.add_modifier(Modifier::UNDERLINED);
+        }
+    }
+    if p == m.start {
+        (text, style) = (format!("{:<2}", g.start), Style::default().add_modifier(Modifier::BOLD));
+    }
+    if p == m.target.start() {
+        (text, style) = (format!("{:<2}", g.target), bold(Color::LightGreen));
+        if ed.selected == Some(m.obstacles.len()) {
+            style = style.add_modifier(Modifier::UNDERLINED);
+        }
+    }
+    if selected.and_then(|s| s.area).is_some_and(|a| a.contains(p)) && looks.color {
+        style = style.bg(Color::Indexed(236));
+    }
+    if ed.anchor.is_some_and(|a| crate::maze::Area::spanning(a, ed.cursor).contains(p)) {
+        style = style.bg(if looks.color { Color::Blue } else { Color::Reset }).add_modifier(Modifier::DIM);
+    }
+    if p == ed.cursor {
+        // on a wall, reversed, the block would read as a hole: brackets instead
+        if m.is_wall(p) {
+            (text, style) = (String::from("[]"), Style::default().add_modifier(Modifier::BOLD));
+        }
+        style = style.add_modifier(Modifier::REVERSED);
+    }
+    (text, style)
 }
 
 /// Fills `cell` in `style`: with the wall glyph when `wall`, else blank with the two-character

@@ -80,40 +80,70 @@ pub fn render(app: &App, c: &Compare, area: Rect, buf: &mut Buffer) {
     let halves: [Rect; 2] = Layout::horizontal([Constraint::Ratio(1, 2); 2]).areas(mazes);
     let below: [Rect; 2] = Layout::horizontal([Constraint::Ratio(1, 2); 2]).areas(progress);
     for i in 0..2 {
-        let colour = if app.looks.color { COLOURS[i] } else { Color::Reset };
-        // each half shows its whole maze, zoomed out when it must be, and says so
-        let inner = Block::bordered().inner(halves[i]);
-        let geo = crate::tui::view::maze::geometry_zoomed(app, snaps[i], inner, true);
-        let zoomed = if geo.k > 1 { format!(" ({0} x {0} cells a square)", geo.k) } else { String::new() };
-        let block = Block::bordered().title(Span::styled(
-            crate::tui::view::ascii::spell_if(app.looks.ascii, &format!(" {}{zoomed} ", side_name(&c.params[i]))),
-            bold.fg(colour),
-        ));
-        block.render(halves[i], buf);
-        crate::tui::view::maze::render_in(app, snaps[i], geo, buf);
-        let lines = match snaps[i] {
-            None => vec![Line::raw(" starting…")],
-            Some(s) => {
-                let conv = s.converged_at.map_or_else(|| String::from("not yet"), |e| format!("at episode {e}"));
-                vec![
-                    Line::raw(format!(
-                        " episode {}   steps {}   backups {}",
-                        grouped(s.episodes + 1),
-                        grouped(s.steps),
-                        grouped(s.backups)
-                    )),
-                    Line::raw(format!(" converged: {conv}")),
-                ]
-                .into_iter()
-                .chain(s.step.as_ref().map(|st| {
-                    let room = usize::from(below[i].width).saturating_sub(2);
-                    Line::raw(format!(" {}", step_line(st, room)))
-                }))
-                .collect()
-            }
-        };
-        Paragraph::new(crate::tui::view::ascii::text(app.looks.ascii, lines)).render(below[i], buf);
+        side(app, c, i, snaps[i], (halves[i], below[i]), buf);
     }
+    curves_and_summary(app, c, &snaps, (charts, summary), buf);
+    if let Some(note) = note {
+        let title = app.run.lesson.as_ref().map_or("Lesson", |l| l.0.as_str());
+        let note = vec![Line::styled(format!(" {title}"), bold), Line::raw(format!(" {note}"))];
+        Paragraph::new(crate::tui::view::ascii::text(app.looks.ascii, note))
+            .wrap(ratatui::widgets::Wrap { trim: false })
+            .render(lesson, buf);
+    }
+    crate::tui::view::keys::bar(app.keymap.of(crate::tui::keymap::KeyMode::Compare), &[], app.looks.ascii, bar.width)
+        .render(bar, buf);
+}
+
+/// One side: its maze (whole, zoomed out when it must be, and saying so) under its learner's
+/// name, and its progress below (with the update, when paused on one).
+fn side(app: &App, c: &Compare, i: usize, snap: Option<&Snapshot>, (half, below): (Rect, Rect), buf: &mut Buffer) {
+    let bold = Style::default().add_modifier(Modifier::BOLD);
+    let colour = if app.looks.color { COLOURS[i] } else { Color::Reset };
+    let inner = Block::bordered().inner(half);
+    let geo = crate::tui::view::maze::geometry_zoomed(app, snap, inner, true);
+    let zoomed = if geo.k > 1 { format!(" ({0} x {0} cells a square)", geo.k) } else { String::new() };
+    let block = Block::bordered().title(Span::styled(
+        crate::tui::view::ascii::spell_if(app.looks.ascii, &format!(" {}{zoomed} ", side_name(&c.params[i]))),
+        bold.fg(colour),
+    ));
+    block.render(half, buf);
+    crate::tui::view::maze::render_in(app, snap, geo, buf);
+    let lines = match snap {
+        None => vec![Line::raw(" starting…")],
+        Some(s) => {
+            // the stopping rule's word, as on the live screen: converged, or only stable
+            let settled = s.converged_at.map_or_else(
+                || String::from("converged: not yet"),
+                |e| format!("{}: at episode {}", s.settled.word(), grouped(e)),
+            );
+            vec![
+                Line::raw(format!(
+                    " episode {}   steps {}   backups {}",
+                    grouped(s.episodes + 1),
+                    grouped(s.steps),
+                    grouped(s.backups)
+                )),
+                Line::raw(format!(" {settled}")),
+            ]
+            .into_iter()
+            .chain(s.step.as_ref().map(|st| {
+                let room = usize::from(below.width).saturating_sub(2);
+                Line::raw(format!(" {}", step_line(st, room)))
+            }))
+            .collect()
+        }
+    };
+    Paragraph::new(crate::tui::view::ascii::text(app.looks.ascii, lines)).render(below, buf);
+}
+
+/// Both sides' curves, and the summary of who converged first.
+fn curves_and_summary(
+    app: &App,
+    c: &Compare,
+    snaps: &[Option<&Snapshot>; 2],
+    (charts, summary): (Rect, Rect),
+    buf: &mut Buffer,
+) {
     let runs: Vec<(&Snapshot, Color)> =
         snaps.iter().enumerate().filter_map(|(i, s)| s.map(|s| (s, COLOURS[i]))).collect();
     let two: [Rect; 2] = Layout::horizontal([Constraint::Ratio(1, 2); 2]).areas(charts);
@@ -133,15 +163,6 @@ pub fn render(app: &App, c: &Compare, area: Rect, buf: &mut Buffer) {
         .map_or_else(|| vec![Line::raw("training both to the end, headless…")], |r| summary_lines(r, &c.params));
     let text = crate::tui::view::ascii::text(app.looks.ascii, text);
     Paragraph::new(text).block(Block::bordered().title(" Who converged first ")).render(summary, buf);
-    if let Some(note) = note {
-        let title = app.run.lesson.as_ref().map_or("Lesson", |l| l.0.as_str());
-        let note = vec![Line::styled(format!(" {title}"), bold), Line::raw(format!(" {note}"))];
-        Paragraph::new(crate::tui::view::ascii::text(app.looks.ascii, note))
-            .wrap(ratatui::widgets::Wrap { trim: false })
-            .render(lesson, buf);
-    }
-    crate::tui::view::keys::bar(app.keymap.of(crate::tui::keymap::KeyMode::Compare), &[], app.looks.ascii, bar.width)
-        .render(bar, buf);
 }
 
 /// The summary: for each measure, the side that converged first and both figures.

@@ -164,17 +164,7 @@ pub fn draw(app: &App, snap: Option<&Snapshot>, o: &Overlay, p: Pos, r: Rect, bu
     let g = glyphs(app.looks.ascii);
     let color = app.looks.color;
     if app.maze.is_wall(p) {
-        if new_wall(app, p) {
-            let style = if color {
-                Style::default().fg(rgb(crate::palette::NEW_WALL)).bg(rgb(crate::palette::WALL))
-            } else {
-                Style::default()
-            };
-            fill(buf, r, g.new_wall, style);
-            return;
-        }
-        let style = if color { Style::default().fg(rgb(crate::palette::WALL)) } else { Style::default() };
-        fill(buf, r, g.wall, style);
+        draw_wall(app, p, r, buf);
         return;
     }
     let kind = app.maze.kind(p);
@@ -218,26 +208,7 @@ pub fn draw(app: &App, snap: Option<&Snapshot>, o: &Overlay, p: Pos, r: Rect, bu
     if p == app.maze.start {
         text = g.start;
     }
-    let mut whole = None;
-    match snap {
-        // the robot: its cell filled with its own colour (without colour, in reverse)
-        Some(s) if s.robot == p => {
-            text = g.robot;
-            style = robot_style(color);
-            whole = Some(style);
-        }
-        Some(s) if s.target == p => {
-            text = g.target;
-            style = style.add_modifier(Modifier::BOLD);
-        }
-        Some(s) if s.obstacles.contains(&p) => {
-            text = g.obstacle;
-            style = if color { on(Some(OBSTACLE)) } else { Style::default() }.add_modifier(Modifier::BOLD);
-            whole = Some(style);
-        }
-        None if p == app.maze.target.start() => text = g.target,
-        _ => {}
-    }
+    let (text, style, whole) = what_moves(app, snap, p, (text, style));
     let style = changed_marks(app, o, p, style);
     let under = whole.map_or(changed_marks(app, o, p, on(bg)), |w| changed_marks(app, o, p, w));
     fill(buf, r, shade, under);
@@ -251,6 +222,40 @@ pub fn draw(app: &App, snap: Option<&Snapshot>, o: &Overlay, p: Pos, r: Rect, bu
         None => (r.x + (r.width / 2).saturating_sub(1), r.y + r.height / 2),
     };
     buf.set_string(x, y, text, style);
+}
+
+/// A wall: filled with its glyph, a wall the robot did not learn on hatched.
+fn draw_wall(app: &App, p: Pos, r: Rect, buf: &mut Buffer) {
+    let (g, color) = (glyphs(app.looks.ascii), app.looks.color);
+    let (glyph, style) = match (new_wall(app, p), color) {
+        (true, true) => (g.new_wall, Style::default().fg(rgb(crate::palette::NEW_WALL)).bg(rgb(crate::palette::WALL))),
+        (true, false) => (g.new_wall, Style::default()),
+        (false, true) => (g.wall, Style::default().fg(rgb(crate::palette::WALL))),
+        (false, false) => (g.wall, Style::default()),
+    };
+    fill(buf, r, glyph, style);
+}
+
+/// What moves over cell `p`'s glyph and style: the robot (its cell filled with its own
+/// colour, or in reverse without colour), the target, a moving obstacle (its cell filled);
+/// with the style that fills the whole cell when one does.
+fn what_moves(
+    app: &App,
+    snap: Option<&Snapshot>,
+    p: Pos,
+    (text, style): (&'static str, Style),
+) -> (&'static str, Style, Option<Style>) {
+    let (g, color) = (glyphs(app.looks.ascii), app.looks.color);
+    match snap {
+        Some(s) if s.robot == p => (g.robot, robot_style(color), Some(robot_style(color))),
+        Some(s) if s.target == p => (g.target, style.add_modifier(Modifier::BOLD), None),
+        Some(s) if s.obstacles.contains(&p) => {
+            let style = if color { on(Some(OBSTACLE)) } else { Style::default() }.add_modifier(Modifier::BOLD);
+            (g.obstacle, style, Some(style))
+        }
+        None if p == app.maze.target.start() => (g.target, style, None),
+        _ => (text, style, None),
+    }
 }
 
 /// Writes the four values `texts` into their `slots` of `r`; the best move's bold and
