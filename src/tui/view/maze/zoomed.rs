@@ -66,7 +66,6 @@ impl Block {
 
 /// Draws the zoomed-out maze; returns its heatmap (over the blocks drawn).
 pub fn render(app: &App, snap: Option<&Snapshot>, geo: &Geometry, buf: &mut Buffer) -> Option<Heat> {
-    let g = glyphs(app.looks.ascii);
     let k = geo.k;
     let (cols, rows) = geo.shown;
     let block_of = |p: Pos| (p.x as usize / k, p.y as usize / k);
@@ -91,61 +90,83 @@ pub fn render(app: &App, snap: Option<&Snapshot>, geo: &Geometry, buf: &mut Buff
             }
         }
     }
+    let look = Look { k, colour, on_path: &on_path, cols };
     for by in 0..rows {
         for bx in 0..cols {
             let r = geo.rect(bx, by);
-            let b = blocks[by * cols + bx];
-            if b.walls >= 1.0 {
-                let wall = if app.looks.color {
-                    let (wr, wg, wb) = crate::palette::WALL;
-                    Style::default().fg(Color::Rgb(wr, wg, wb))
-                } else {
-                    Style::default()
-                };
-                buf.set_string(r.x, r.y, g.wall.repeat(2), wall);
-                continue;
-            }
-            let mut style = Style::default();
-            if let Some(h) = colour.filter(|_| b.best.is_finite()) {
-                let (red, green, blue) = h.colour(b.best, b.best != 0.0);
-                let ink = crate::palette::ink((red, green, blue));
-                style = style.bg(Color::Rgb(red, green, blue)).fg(Color::Rgb(ink.0, ink.1, ink.2));
-            }
-            // the block's mark in the first column (the robot over the target over an obstacle
-            // over the start over the path over the arrow), its walls' shading in the second
-            let mut mark = app.view.layers.arrows.then_some(b.best_move).flatten().map(|a| g.arrows[a]);
-            if on_path[by * cols + bx] {
-                mark = Some(g.path);
-            }
-            if block_of(app.maze.start) == (bx, by) {
-                mark = Some(g.start);
-            }
-            if let Some(s) = snap {
-                if s.obstacles.iter().any(|&o| block_of(o) == (bx, by)) {
-                    mark = Some(g.obstacle);
-                }
-                if block_of(s.target) == (bx, by) {
-                    mark = Some(g.target);
-                }
-                if block_of(s.robot) == (bx, by) {
-                    mark = Some(g.robot);
-                    style = super::cell::robot_style(app.looks.color);
-                }
-            }
-            let text = match (mark, b.shade(app.looks.ascii)) {
-                (Some(m), Some(s)) => format!("{m}{s}"),
-                (Some(m), None) => format!("{m} "),
-                (None, Some(s)) => s.repeat(2),
-                (None, None) => String::from("  "),
-            };
-            if block_of(app.view.cursor) == (bx, by) {
-                style = style.add_modifier(Modifier::REVERSED);
-            }
-            if mark.is_some() {
-                style = style.add_modifier(Modifier::BOLD);
-            }
+            let (text, style) = block_look(app, snap, &look, blocks[by * cols + bx], (bx, by));
             buf.set_string(r.x, r.y, text, style);
         }
     }
     heat
+}
+
+/// What every block's look depends on beside the block: the zoom, the heat scale (in colour),
+/// the blocks on the greedy path, the blocks a row.
+struct Look<'a> {
+    k: usize,
+    colour: Option<&'a Heat>,
+    on_path: &'a [bool],
+    cols: usize,
+}
+
+/// What the zoomed-out block at (`bx`, `by`) shows: a wall's glyph when it is all walls; else
+/// its mark in the first column (the robot over the target over an obstacle over the start
+/// over the path over the arrow) and its walls' shading in the second, on its heat colour.
+fn block_look(
+    app: &App,
+    snap: Option<&Snapshot>,
+    look: &Look<'_>,
+    b: Block,
+    (bx, by): (usize, usize),
+) -> (String, Style) {
+    let g = glyphs(app.looks.ascii);
+    let block_of = |p: Pos| (p.x as usize / look.k, p.y as usize / look.k);
+    if b.walls >= 1.0 {
+        let wall = if app.looks.color {
+            let (wr, wg, wb) = crate::palette::WALL;
+            Style::default().fg(Color::Rgb(wr, wg, wb))
+        } else {
+            Style::default()
+        };
+        return (g.wall.repeat(2), wall);
+    }
+    let mut style = Style::default();
+    if let Some(h) = look.colour.filter(|_| b.best.is_finite()) {
+        let (red, green, blue) = h.colour(b.best, b.best != 0.0);
+        let ink = crate::palette::ink((red, green, blue));
+        style = style.bg(Color::Rgb(red, green, blue)).fg(Color::Rgb(ink.0, ink.1, ink.2));
+    }
+    let mut mark = app.view.layers.arrows.then_some(b.best_move).flatten().map(|a| g.arrows[a]);
+    if look.on_path[by * look.cols + bx] {
+        mark = Some(g.path);
+    }
+    if block_of(app.maze.start) == (bx, by) {
+        mark = Some(g.start);
+    }
+    if let Some(s) = snap {
+        if s.obstacles.iter().any(|&o| block_of(o) == (bx, by)) {
+            mark = Some(g.obstacle);
+        }
+        if block_of(s.target) == (bx, by) {
+            mark = Some(g.target);
+        }
+        if block_of(s.robot) == (bx, by) {
+            mark = Some(g.robot);
+            style = super::cell::robot_style(app.looks.color);
+        }
+    }
+    let text = match (mark, b.shade(app.looks.ascii)) {
+        (Some(m), Some(s)) => format!("{m}{s}"),
+        (Some(m), None) => format!("{m} "),
+        (None, Some(s)) => s.repeat(2),
+        (None, None) => String::from("  "),
+    };
+    if block_of(app.view.cursor) == (bx, by) {
+        style = style.add_modifier(Modifier::REVERSED);
+    }
+    if mark.is_some() {
+        style = style.add_modifier(Modifier::BOLD);
+    }
+    (text, style)
 }
