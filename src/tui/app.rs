@@ -385,20 +385,7 @@ impl App {
     fn update_live(&mut self, action: Action) -> Vec<Effect> {
         match action {
             Action::Quit => self.quit_asked(),
-            Action::Drive if self.run.stage == Stage::Operational => {
-                let m = self.keymap.of(KeyMode::Live).main_keys(Action::ToggleStage);
-                self.message = Some(format!("driving by hand is learning: {m} goes back to the learning stage first"));
-                vec![]
-            }
-            Action::Drive => {
-                self.mode = Mode::Drive;
-                self.run.paused = true;
-                let leave = self.keymap.of(KeyMode::Drive).main_keys(Action::Close);
-                self.message = Some(format!(
-                    "driving: the arrow keys move the robot, each move a real update (the step panel); {leave} leaves"
-                ));
-                vec![Effect::Live(TrainerCmd::SetPaused(true))]
-            }
+            Action::Drive => self.start_driving(),
             Action::Edit if self.run.stage == Stage::Operational => {
                 let m = self.keymap.of(KeyMode::Live).main_keys(Action::ToggleStage);
                 self.message = Some(format!("the editor edits the maze learned on: {m} goes back to it first"));
@@ -408,28 +395,13 @@ impl App {
                 self.open_editor();
                 vec![]
             }
-            Action::Compare if self.run.stage == Stage::Operational => {
-                use crate::operate::Driver;
-                self.run.driver = if self.run.driver == Driver::Learned { Driver::Potential } else { Driver::Learned };
-                self.message = Some(match self.run.driver {
-                    Driver::Potential => String::from(
-                        "the potential field drives: the nearest free cell to the target, never a step away",
-                    ),
-                    Driver::Learned => String::from("the learned policy drives again"),
-                });
-                vec![Effect::Live(TrainerCmd::Driver(self.run.driver))]
-            }
+            Action::Compare if self.run.stage == Stage::Operational => self.switch_driver(),
             Action::Compare => {
                 let other = crate::live::pair::counterpart(self.run.params);
                 self.open_compare([self.run.params, other])
             }
             Action::Replay => {
-                let last = self.snap.as_ref().map_or(0, |s| s.episodes);
-                if last == 0 {
-                    self.message = Some(String::from("no episode to replay yet"));
-                } else {
-                    self.mode = Mode::ReplayPrompt(super::input::Input::suggest(last.to_string()));
-                }
+                self.ask_replay();
                 vec![]
             }
             Action::SaveLesson => self.save_lesson(),
@@ -446,6 +418,45 @@ impl App {
                 self.ask_first(confirm::Pending::Action(action)).unwrap_or_else(|| live(self.run_action(action)))
             }
             other => live(self.run_action(other)),
+        }
+    }
+
+    /// Driving by hand, in the learning stage only (each move is an update).
+    fn start_driving(&mut self) -> Vec<Effect> {
+        if self.run.stage == Stage::Operational {
+            let m = self.keymap.of(KeyMode::Live).main_keys(Action::ToggleStage);
+            self.message = Some(format!("driving by hand is learning: {m} goes back to the learning stage first"));
+            return vec![];
+        }
+        self.mode = Mode::Drive;
+        self.run.paused = true;
+        let leave = self.keymap.of(KeyMode::Drive).main_keys(Action::Close);
+        self.message = Some(format!(
+            "driving: the arrow keys move the robot, each move a real update (the step panel); {leave} leaves"
+        ));
+        vec![Effect::Live(TrainerCmd::SetPaused(true))]
+    }
+
+    /// In the operational stage, the other driver: the learned policy or the potential field.
+    fn switch_driver(&mut self) -> Vec<Effect> {
+        use crate::operate::Driver;
+        self.run.driver = if self.run.driver == Driver::Learned { Driver::Potential } else { Driver::Learned };
+        self.message = Some(match self.run.driver {
+            Driver::Potential => {
+                String::from("the potential field drives: the nearest free cell to the target, never a step away")
+            }
+            Driver::Learned => String::from("the learned policy drives again"),
+        });
+        vec![Effect::Live(TrainerCmd::Driver(self.run.driver))]
+    }
+
+    /// Asks which episode to replay (the last one offered), once there is one.
+    fn ask_replay(&mut self) {
+        let last = self.snap.as_ref().map_or(0, |s| s.episodes);
+        if last == 0 {
+            self.message = Some(String::from("no episode to replay yet"));
+        } else {
+            self.mode = Mode::ReplayPrompt(super::input::Input::suggest(last.to_string()));
         }
     }
 
