@@ -325,22 +325,7 @@ impl App {
                 vec![]
             }
             Outcome::PictureSaved { path, taken, result } => {
-                let said = match result {
-                    Ok(()) if taken => format!("{} (the first name was taken)", path.display()),
-                    Ok(()) => path.display().to_string(),
-                    Err(e) => format!("could not write {}: {e}", path.display()),
-                };
-                // a recording's files arrive one after the other: the message names each
-                self.message = Some(match self.message.take() {
-                    Some(m) if m.starts_with("written: ") && !said.starts_with("could not") => {
-                        format!("{m} and {said}")
-                    }
-                    Some(m) if m.contains("frames recorded") && !said.starts_with("could not") => {
-                        format!("written: {said} ({m})")
-                    }
-                    _ if said.starts_with("could not") => said,
-                    _ => format!("written: {said}"),
-                });
+                self.picture_saved(&path, taken, result);
                 vec![]
             }
             Outcome::Exported(said) => {
@@ -359,6 +344,24 @@ impl App {
                 vec![]
             }
         }
+    }
+
+    /// A picture written (or not): said, and a recording's files, which arrive one after the
+    /// other, named together.
+    fn picture_saved(&mut self, path: &std::path::Path, taken: bool, result: Result<(), String>) {
+        let said = match result {
+            Ok(()) if taken => format!("{} (the first name was taken)", path.display()),
+            Ok(()) => path.display().to_string(),
+            Err(e) => format!("could not write {}: {e}", path.display()),
+        };
+        self.message = Some(match self.message.take() {
+            Some(m) if m.starts_with("written: ") && !said.starts_with("could not") => format!("{m} and {said}"),
+            Some(m) if m.contains("frames recorded") && !said.starts_with("could not") => {
+                format!("written: {said} ({m})")
+            }
+            _ if said.starts_with("could not") => said,
+            _ => format!("written: {said}"),
+        });
     }
 
     /// Driving by hand: the arrows make real steps; the view's own keys work; Esc leaves.

@@ -324,10 +324,20 @@ fn status(ed: &Editor, looks: Looks, area: Rect, buf: &mut Buffer) {
 }
 
 fn prompt(p: &Prompt, fresh: bool, keymap: &Keymap, area: Rect, buf: &mut Buffer) {
+    let (title, lines) = prompt_text(p, fresh, keymap);
+    let w = lines.iter().map(|l| l.chars().count()).max().unwrap_or(0) as u16 + 4;
+    let r = crate::tui::view::popup(area, w.max(30), lines.len() as u16 + 2);
+    Clear.render(r, buf);
+    let text: Vec<Line> = lines.into_iter().map(Line::raw).collect();
+    Paragraph::new(text).block(Block::bordered().title(format!(" {title} "))).render(r, buf);
+}
+
+/// A question's title and lines, its keys named from the keys in force.
+fn prompt_text(p: &Prompt, fresh: bool, keymap: &Keymap) -> (&'static str, Vec<String>) {
     let line = keymap.of(KeyMode::Prompt);
     let ask = keymap.of(KeyMode::Confirm);
     let line_hint = |does: &str| keys::hint(line, &[(Action::Submit, does), (Action::Cancel, "cancels")]);
-    let (title, lines): (&str, Vec<String>) = match p {
+    match p {
         Prompt::Size(t) => ("resize", vec![format!("size (width x height): {t}▏"), line_hint("resizes")]),
         Prompt::SaveAs(t) => {
             let note = if fresh { "   (typing replaces it)" } else { "" };
@@ -377,10 +387,5 @@ fn prompt(p: &Prompt, fresh: bool, keymap: &Keymap, area: Rect, buf: &mut Buffer
                 ),
             ],
         ),
-    };
-    let w = lines.iter().map(|l| l.chars().count()).max().unwrap_or(0) as u16 + 4;
-    let r = crate::tui::view::popup(area, w.max(30), lines.len() as u16 + 2);
-    Clear.render(r, buf);
-    let text: Vec<Line> = lines.into_iter().map(Line::raw).collect();
-    Paragraph::new(text).block(Block::bordered().title(format!(" {title} "))).render(r, buf);
+    }
 }

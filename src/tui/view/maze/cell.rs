@@ -162,7 +162,6 @@ fn on(bg: Option<(u8, u8, u8)>) -> Style {
 /// Draws cell `p` into `r`.
 pub fn draw(app: &App, snap: Option<&Snapshot>, o: &Overlay, p: Pos, r: Rect, buf: &mut Buffer) {
     let g = glyphs(app.looks.ascii);
-    let color = app.looks.color;
     if app.maze.is_wall(p) {
         draw_wall(app, p, r, buf);
         return;
@@ -174,17 +173,7 @@ pub fn draw(app: &App, snap: Option<&Snapshot>, o: &Overlay, p: Pos, r: Rect, bu
     }
     let i = app.maze.index(p);
     let value = snap.map(|s| value_of(s, i));
-    // in colour, a cell without a heat colour (no values yet, or the heatmap off) is the
-    // floor's grey: the near-black walls stand out from every cell
-    let bg = match (&o.heat, value) {
-        (Some(h), Some((v, reached))) if color => Some(h.colour(v, reached)),
-        _ if color => Some(crate::palette::UNVISITED),
-        _ => None,
-    };
-    let shade = match (&o.heat, value) {
-        (Some(h), Some((v, reached))) if !color => h.shade(v, reached, app.looks.ascii),
-        _ => " ",
-    };
+    let (bg, shade) = ground(app, o, value);
     let mut style = on(bg);
     let mut text: &'static str = " ";
     let values = o.four.zip(snap).and_then(|(slots, s)| four::texts(&s.values[i], &slots).map(|(t, _)| (slots, t)));
@@ -222,6 +211,19 @@ pub fn draw(app: &App, snap: Option<&Snapshot>, o: &Overlay, p: Pos, r: Rect, bu
         None => (r.x + (r.width / 2).saturating_sub(1), r.y + r.height / 2),
     };
     buf.set_string(x, y, text, style);
+}
+
+/// A free cell's ground for its `value`: in colour, its heat colour (or, without values or the
+/// heatmap, the floor's grey, so that the near-black walls stand out from every cell); without
+/// colour, the heat's shade.
+fn ground(app: &App, o: &Overlay, value: Option<(f64, bool)>) -> (Option<(u8, u8, u8)>, &'static str) {
+    let color = app.looks.color;
+    match (&o.heat, value) {
+        (Some(h), Some((v, reached))) if color => (Some(h.colour(v, reached)), " "),
+        (Some(h), Some((v, reached))) => (None, h.shade(v, reached, app.looks.ascii)),
+        _ if color => (Some(crate::palette::UNVISITED), " "),
+        _ => (None, " "),
+    }
 }
 
 /// A wall: filled with its glyph, a wall the robot did not learn on hatched.
