@@ -117,9 +117,14 @@ pub fn fitted(forms: &[String], width: usize, ascii: bool) -> String {
 /// The Parameters panel's lines, each fitted to `width` ([`fitted`]).
 #[must_use]
 pub fn parameter_lines(app: &App, width: usize) -> Vec<String> {
-    let p = &app.run.params;
-    let ascii = app.looks.ascii;
-    let algorithm = match p.algorithm {
+    let forms =
+        [algorithm_forms(&app.run.params), rates_forms(app), run_forms(app), cursor_forms(app), vec![visits_line(app)]];
+    forms.iter().map(|forms| fitted(forms, width, app.looks.ascii)).collect()
+}
+
+/// The learner, with improved's parts or the traces' λ.
+fn algorithm_forms(p: &crate::learn::Params) -> Vec<String> {
+    match p.algorithm {
         Algorithm::Improved => {
             let i = &p.improved;
             let order = if i.planning > 0 && i.planning_order == crate::learn::PlanningOrder::Priority {
@@ -142,7 +147,12 @@ pub fn parameter_lines(app: &App, width: usize) -> Vec<String> {
             format!("{a} (λ {:.2})", p.lambda),
         ],
         a => vec![format!("algorithm {a}"), a.to_string()],
-    };
+    }
+}
+
+/// The rates in use (γ′ where it overrides γ, ε now), and the slip.
+fn rates_forms(app: &App) -> Vec<String> {
+    let p = &app.run.params;
     // noisy moves beside the rates: the line under them is full with the states
     let slip = if app.maze.slip > 0.0 { format!("   slip {:.1}", app.maze.slip) } else { String::new() };
     let epsilon = epsilon_forms(app);
@@ -154,11 +164,16 @@ pub fn parameter_lines(app: &App, width: usize) -> Vec<String> {
     if !slip.is_empty() {
         rates.push(format!("α {a:.2} γ {g:.2}{used} {} {}", epsilon[epsilon.len() - 1], slip.trim_start()));
     }
+    rates
+}
+
+/// The seed, the step's reward and its reading, the states (a moving target's slice shown).
+fn run_forms(app: &App) -> Vec<String> {
     // the living reward (CS188's name for the step's), and the reading it belongs to
     let step = format!("{}", app.maze.rewards.step).replace('-', "−");
     let reading = crate::maze::reading::Reading::of(&app.maze.rewards).map_or("custom rewards", |r| r.name());
     let seed = app.run.seed;
-    let run = match app.snap.as_ref() {
+    match app.snap.as_ref() {
         Some(s) if s.states > app.maze.cells() => {
             let (n, t) = (grouped(s.states as u64), s.target);
             vec![
@@ -177,10 +192,7 @@ pub fn parameter_lines(app: &App, width: usize) -> Vec<String> {
             format!("seed {seed}  step {step}  states {}", grouped(s.states as u64)),
         ],
         None => vec![format!("seed {seed}  step {step} ({reading})"), format!("seed {seed}  step {step}")],
-    };
-    let cursor = cursor_forms(app);
-    let visits = vec![visits_line(app)];
-    [algorithm, rates, run, cursor, visits].iter().map(|forms| fitted(forms, width, ascii)).collect()
+    }
 }
 
 /// The cursor's cell and its four values, in the step panel's number format (two decimals, a
