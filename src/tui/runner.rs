@@ -309,6 +309,40 @@ impl Ended {
     }
 }
 
+/// Waits up to `wait` for input, then handles what is pending, at most
+/// [`MAX_EVENTS_PER_FRAME`] events (a resize sets `size`). Whether any came.
+fn take_input(
+    app: &mut App,
+    workers: &mut Workers,
+    input: &Receiver<Event>,
+    size: &mut ratatui::layout::Size,
+    wait: Duration,
+) -> Result<bool, AppError> {
+    let mut next = input.recv_timeout(wait);
+    let mut taken = 0;
+    loop {
+        match next {
+            Ok(ev) => {
+                if let Event::Resize(w, h) = ev {
+                    *size = ratatui::layout::Size::new(w, h);
+                }
+                let effects = handle_event(app, &ev, *size);
+                workers.perform(app, effects);
+            }
+            Err(RecvTimeoutError::Timeout) => return Ok(taken > 0),
+            Err(RecvTimeoutError::Disconnected) => return Err(AppError::InputClosed),
+        }
+        taken += 1;
+        if taken >= MAX_EVENTS_PER_FRAME || app.quit {
+            return Ok(true);
+        }
+        next = input.try_recv().map_err(|e| match e {
+            TryRecvError::Empty => RecvTimeoutError::Timeout,
+            TryRecvError::Disconnected => RecvTimeoutError::Disconnected,
+        });
+    }
+}
+
 fn event_loop(
     guard: &mut Guard,
     app: &mut App,
@@ -345,30 +379,7 @@ fn event_loop(
             changed |= workers.record_for(app, RECORDING_SHARE.saturating_sub(frame_start.elapsed()))?;
         }
         // wait for input until the next frame is due, then take what is pending (bounded)
-        let mut next = input.recv_timeout(FRAME.saturating_sub(frame_start.elapsed()));
-        let mut taken = 0;
-        loop {
-            match next {
-                Ok(ev) => {
-                    changed = true;
-                    if let Event::Resize(w, h) = ev {
-                        size = ratatui::layout::Size::new(w, h);
-                    }
-                    let effects = handle_event(app, &ev, size);
-                    workers.perform(app, effects);
-                }
-                Err(RecvTimeoutError::Timeout) => break,
-                Err(RecvTimeoutError::Disconnected) => return Err(AppError::InputClosed),
-            }
-            taken += 1;
-            if taken >= MAX_EVENTS_PER_FRAME || app.quit {
-                break;
-            }
-            next = input.try_recv().map_err(|e| match e {
-                TryRecvError::Empty => RecvTimeoutError::Timeout,
-                TryRecvError::Disconnected => RecvTimeoutError::Disconnected,
-            });
-        }
+        changed |= take_input(app, workers, input, &mut size, FRAME.saturating_sub(frame_start.elapsed()))?;
     }
     Ok(())
 }
