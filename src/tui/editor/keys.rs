@@ -70,6 +70,15 @@ fn apply_action(ed: &mut Editor, action: Action, screen: Size) -> Option<SaveReq
             ed.anchor = None;
             ed.selected = None;
         }
+        Action::StrokeBegin(..) | Action::StrokeTo(..) | Action::StrokeEnd => stroke(ed, action, screen),
+        _ => {}
+    }
+    None
+}
+
+/// The mouse's stroke of walls (left) or free cells (right) over the grid.
+fn stroke(ed: &mut Editor, action: Action, screen: Size) {
+    match action {
         Action::StrokeBegin(col, row, walls) => {
             if let Some(p) = cell(ed, screen, col, row) {
                 ed.stroke_begin(p, walls);
@@ -83,7 +92,6 @@ fn apply_action(ed: &mut Editor, action: Action, screen: Size) -> Option<SaveReq
         Action::StrokeEnd => ed.stroke_end(),
         _ => {}
     }
-    None
 }
 
 /// The maze cell under a screen position.
