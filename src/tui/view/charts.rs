@@ -217,6 +217,27 @@ pub type Series<'a> = (
 );
 
 /// [`plot`] of any series of points (the episodes', or the samples of the error against Q*).
+/// Every change of rates labelled at a chart's foot in its colour, together where they are many.
+fn mark_labels_line(app: &App, marks: &[Mark], width: u16) -> ratatui::text::Line<'static> {
+    let room = usize::from(width.saturating_sub(4));
+    let mut spans = vec![Span::raw(" ")];
+    for (text, rate) in curves::mark_labels(marks, room) {
+        let text = super::ascii::spell_if(app.looks.ascii, &text);
+        spans.push(Span::styled(text, Style::default().fg(mark_look(rate, app.looks.color).0)));
+        spans.push(Span::raw(" "));
+    }
+    ratatui::text::Line::from(spans)
+}
+
+/// One run's curve through `points`, in its colour (the terminal's own without colour).
+fn run_curve<'a>(app: &App, colour: Color, points: &'a [(f64, f64)]) -> Dataset<'a> {
+    Dataset::default()
+        .marker(if app.looks.ascii { symbols::Marker::Dot } else { symbols::Marker::Braille })
+        .graph_type(GraphType::Line)
+        .style(Style::default().fg(if app.looks.color { colour } else { Color::Reset }))
+        .data(points)
+}
+
 pub fn plot_of(
     app: &App,
     area: Rect,
@@ -253,17 +274,7 @@ pub fn plot_of(
         .collect();
     let lines: Vec<[(f64, f64); 2]> =
         marks.iter().map(|m| [(x.at(m.episode as f64), y_min), (x.at(m.episode as f64), y_max)]).collect();
-    let mut sets: Vec<Dataset> = shown
-        .iter()
-        .zip(&points)
-        .map(|(r, p)| {
-            Dataset::default()
-                .marker(if app.looks.ascii { symbols::Marker::Dot } else { symbols::Marker::Braille })
-                .graph_type(GraphType::Line)
-                .style(Style::default().fg(if app.looks.color { r.1 } else { Color::Reset }))
-                .data(p)
-        })
-        .collect();
+    let mut sets: Vec<Dataset> = shown.iter().zip(&points).map(|(r, p)| run_curve(app, r.1, p)).collect();
     for (m, line) in marks.iter().zip(&lines) {
         let (colour, marker) = mark_look(m.rate, app.looks.color);
         sets.push(
@@ -271,15 +282,7 @@ pub fn plot_of(
         );
     }
     if !marks.is_empty() {
-        // every change labelled at the chart's foot in its colour, together where they are many
-        let room = usize::from(area.width.saturating_sub(4));
-        let mut spans = vec![Span::raw(" ")];
-        for (text, rate) in curves::mark_labels(&marks, room) {
-            let text = super::ascii::spell_if(app.looks.ascii, &text);
-            spans.push(Span::styled(text, Style::default().fg(mark_look(rate, app.looks.color).0)));
-            spans.push(Span::raw(" "));
-        }
-        block = block.title_bottom(ratatui::text::Line::from(spans));
+        block = block.title_bottom(mark_labels_line(app, &marks, area.width));
     }
     let x_label = |v: f64| label(x.episode(v), true);
     let [x_lo, x_hi] = x.bounds();
