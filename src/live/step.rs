@@ -124,41 +124,58 @@ pub const fn arrow(a: usize) -> &'static str {
     ["↑", "↓", "←", "→"][a % 4]
 }
 
+/// The reward's parts: the step's, and a bump's, a collision's, the goal's, a hazard's or an
+/// exit's where the step had one.
+fn reward_parts(
+    o: &crate::world::Outcome,
+    rewards: &Rewards,
+    on_hazard: crate::maze::OnHazard,
+) -> Vec<(&'static str, f64)> {
+    let mut parts = vec![("step", rewards.step)];
+    if o.bumped {
+        parts.push(("bump", rewards.bump));
+    }
+    if o.collided {
+        parts.push(("collision", rewards.collision));
+    }
+    if o.reached {
+        parts.push(("goal", rewards.goal));
+    }
+    match o.entered {
+        crate::maze::CellKind::Plain => {}
+        crate::maze::CellKind::Hazard if on_hazard == crate::maze::OnHazard::Restart => {
+            parts.push(("hazard (back to the start)", rewards.hazard));
+        }
+        crate::maze::CellKind::Hazard => parts.push(("hazard", rewards.hazard)),
+        crate::maze::CellKind::Exit => parts.push(("exit", rewards.exit)),
+    }
+    parts
+}
+
+/// Improved's planning after the step: the backups it replayed, and its priority queue.
+fn planning_of(trainer: &Trainer) -> (Vec<Replay>, Option<Queued>) {
+    let world = trainer.world();
+    let cell = |s: usize| world.pos(world.cells_of(s).0);
+    match trainer.learner() {
+        AnyLearner::Improved(l) => (
+            l.replayed()
+                .iter()
+                .map(|r| Replay { cell: cell(r.s), action: r.a, old: r.old, new: r.new, priority: r.priority })
+                .collect(),
+            l.queue().map(|q| Queued { len: q.len, next: q.next.map(|(s, a, p)| (cell(s), a, p)) }),
+        ),
+        _ => (Vec::new(), None),
+    }
+}
+
 impl StepView {
     /// The view of `tick`, just made by `trainer` (its episode's `number`th step).
     #[must_use]
     pub fn of(tick: &Tick, trainer: &Trainer, rewards: &Rewards, number: u64) -> Self {
         let world = trainer.world();
         let o = &tick.outcome;
-        let mut parts = vec![("step", rewards.step)];
-        if o.bumped {
-            parts.push(("bump", rewards.bump));
-        }
-        if o.collided {
-            parts.push(("collision", rewards.collision));
-        }
-        if o.reached {
-            parts.push(("goal", rewards.goal));
-        }
-        match o.entered {
-            crate::maze::CellKind::Plain => {}
-            crate::maze::CellKind::Hazard if world.maze().on_hazard == crate::maze::OnHazard::Restart => {
-                parts.push(("hazard (back to the start)", rewards.hazard));
-            }
-            crate::maze::CellKind::Hazard => parts.push(("hazard", rewards.hazard)),
-            crate::maze::CellKind::Exit => parts.push(("exit", rewards.exit)),
-        }
-        let cell = |s: usize| world.pos(world.cells_of(s).0);
-        let (replayed, queue) = match trainer.learner() {
-            AnyLearner::Improved(l) => (
-                l.replayed()
-                    .iter()
-                    .map(|r| Replay { cell: cell(r.s), action: r.a, old: r.old, new: r.new, priority: r.priority })
-                    .collect(),
-                l.queue().map(|q| Queued { len: q.len, next: q.next.map(|(s, a, p)| (cell(s), a, p)) }),
-            ),
-            _ => (Vec::new(), None),
-        };
+        let parts = reward_parts(o, rewards, world.maze().on_hazard);
+        let (replayed, queue) = planning_of(trainer);
         // ε of this step's episode (a step that ended it has already counted it)
         let epsilon = trainer.params().epsilon.at(trainer.counters().episodes - u64::from(tick.episode_end.is_some()));
         let bootstrap = bootstrap_of(trainer, epsilon);
