@@ -258,6 +258,14 @@ impl Lesson {
                 n.parse::<Algorithm>().map_err(|e| bad(path, src, key_at(src, 0, top, "compare"), e.0))?;
             }
         }
+        lesson.check_timeline(src, path, &ats)?;
+        Ok(lesson)
+    }
+
+    /// The timeline in order, each note within its size, each cue within the run's budget, and
+    /// each rate it sets in range; an error at the cue's line (`ats`: where each cue starts).
+    fn check_timeline(&self, src: &str, path: &str, ats: &[std::ops::Range<usize>]) -> Result<(), MazeError> {
+        let lesson = self;
         let mut last = 0;
         for (i, c) in lesson.timeline.iter().enumerate() {
             let at = ats.get(i).cloned();
@@ -301,7 +309,7 @@ impl Lesson {
                 r.map_err(|e| bad(path, src, here, e.0))?;
             }
         }
-        Ok(lesson)
+        Ok(())
     }
 
     /// The parameters side `side` starts with (the compared learners differ in algorithm only).
