@@ -118,8 +118,20 @@ fn operation(t: &Trainer, operate_in: Option<&Maze>) -> Option<crate::operate::R
 /// Each claim of `e` against `s`: the claim, what was seen, and whether they agree.
 #[must_use]
 pub fn judge(e: &Expect, s: &Seen) -> Vec<(String, String, bool)> {
-    let opt = |v: Option<usize>| v.map_or_else(|| "none (it does not reach the target)".to_owned(), |v| v.to_string());
     let mut out = Vec::new();
+    judge_path(e, s, &mut out);
+    judge_convergence(e, s, &mut out);
+    judge_against_optimal(e, s, &mut out);
+    judge_operation(e, s, &mut out);
+    out
+}
+
+/// A claim, what was seen, and whether it holds.
+type Judged = Vec<(String, String, bool)>;
+
+/// The greedy path's claims: its length (or not that length), whether it reaches, its class.
+fn judge_path(e: &Expect, s: &Seen, out: &mut Judged) {
+    let opt = |v: Option<usize>| v.map_or_else(|| "none (it does not reach the target)".to_owned(), |v| v.to_string());
     if let Some(n) = e.greedy_path_length {
         out.push((
             format!("greedy_path_length = {n}"),
@@ -140,6 +152,10 @@ pub fn judge(e: &Expect, s: &Seen) -> Vec<(String, String, bool)> {
     if let Some(c) = &e.class {
         out.push((format!("class = {c:?}"), format!("class = {:?}", s.class), &s.class == c));
     }
+}
+
+/// The stopping rule's claims: converged or not, at or within an episode.
+fn judge_convergence(e: &Expect, s: &Seen, out: &mut Judged) {
     if let Some(c) = e.converged {
         let now = s.converged_at.is_some();
         out.push((format!("converged = {c}"), format!("converged = {now}"), now == c));
@@ -156,6 +172,10 @@ pub fn judge(e: &Expect, s: &Seen) -> Vec<(String, String, bool)> {
             s.converged_at.is_some_and(|a| a <= k),
         ));
     }
+}
+
+/// The claims against `Q*`: the share of optimal moves, the largest error.
+fn judge_against_optimal(e: &Expect, s: &Seen, out: &mut Judged) {
     if let Some(share) = e.optimal_moves_at_least {
         let got = s.against.map(|a| a.optimal_moves);
         let shown = got.map_or_else(|| "no Q* here".to_owned(), |g| format!("{g:.3}"));
@@ -174,6 +194,10 @@ pub fn judge(e: &Expect, s: &Seen) -> Vec<(String, String, bool)> {
             got.is_some_and(|g| g <= most),
         ));
     }
+}
+
+/// The operational stage's claims: reached, waits.
+fn judge_operation(e: &Expect, s: &Seen, out: &mut Judged) {
     if let Some(r) = e.operation_reached {
         let got = s.operation.as_ref().map(|o| o.reached);
         out.push((format!("operation_reached = {r}"), format!("operation_reached = {got:?}"), got == Some(r)));
@@ -182,7 +206,6 @@ pub fn judge(e: &Expect, s: &Seen) -> Vec<(String, String, bool)> {
         let got = s.operation.as_ref().map(|o| o.waits);
         out.push((format!("operation_waits_at_least = {w}"), format!("waits {got:?}"), got.is_some_and(|g| g >= w)));
     }
-    out
 }
 
 /// Applies cue `c`'s rates to `t`, as the screen does at its episode.
