@@ -53,31 +53,7 @@ pub fn run(args: &TrainArgs) -> anyhow::Result<ExitCode> {
     let maze = args.learn.rewarded(maze);
     let params = args.learn.params();
     params.validate()?;
-    // the output files are checked before the training, not found bad after it: each a file of
-    // its own, none the maze read
-    let maze_file = std::path::Path::new(&args.learn.maze);
-    let mut files: Vec<(&str, &std::path::Path)> = Vec::new();
-    if maze_file.is_file() {
-        files.push(("--maze", maze_file));
-    }
-    let inputs = files.len();
-    for (flag, path) in [
-        ("--curve-csv", &args.curve_csv),
-        ("--save-q", &args.save_q),
-        ("--render", &args.render),
-        ("--plot", &args.plot),
-    ] {
-        if let Some(p) = path {
-            files.push((flag, p));
-        }
-    }
-    qfile::check_distinct(&files, inputs).map_err(anyhow::Error::msg)?;
-    if let Some(path) = &args.save_q {
-        qfile::check_writable(path).with_context(|| format!("cannot save the Q-table to {}", path.display()))?;
-    }
-    for path in [&args.curve_csv, &args.render, &args.plot].into_iter().flatten() {
-        qfile::check_writable(path).with_context(|| format!("cannot write {}", path.display()))?;
-    }
+    check_outputs(args)?;
     let mut trainer = Trainer::new(&maze, params, args.learn.seed)?;
     // the rows of the curves, kept for the figure when one is asked for
     let mut rows: Vec<qmaze::curve::Row> = Vec::new();
@@ -88,38 +64,10 @@ pub fn run(args: &TrainArgs) -> anyhow::Result<ExitCode> {
             true
         }),
         None => trainer.train(),
-        Some(path) => {
-            // streamed as the episodes run, into a file aside that is renamed at the end; an
-            // interrupt (Ctrl-C, SIGTERM, SIGHUP) stops it there, and the file aside is removed
-            let interrupted = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false));
-            for sig in [signal_hook::consts::SIGINT, signal_hook::consts::SIGTERM, signal_hook::consts::SIGHUP] {
-                signal_hook::flag::register(sig, std::sync::Arc::clone(&interrupted))?;
-            }
-            let mut report = None;
-            let result = qfile::write_atomic_with(path, |f| {
-                qmaze::curve::write_header(f)?;
-                let mut written = Ok(());
-                report = Some(trainer.train_each(|s, p| {
-                    if interrupted.load(std::sync::atomic::Ordering::Relaxed) {
-                        written = Err(std::io::Error::from(std::io::ErrorKind::Interrupted));
-                    } else if written.is_ok() {
-                        let row = qmaze::curve::Row::of(s, p);
-                        written = qmaze::curve::write_row(f, &row);
-                        if keep {
-                            rows.push(row);
-                        }
-                    }
-                    written.is_ok()
-                }));
-                written
-            });
-            if interrupted.load(std::sync::atomic::Ordering::Relaxed) {
-                eprintln!("interrupted: {} was not written", path.display());
-                return Ok(ExitCode::from(INTERRUPTED));
-            }
-            result.with_context(|| format!("cannot write {}", path.display()))?;
-            report.unwrap_or_else(|| trainer.report())
-        }
+        Some(path) => match streamed(&mut trainer, path, keep.then_some(&mut rows))? {
+            Some(report) => report,
+            None => return Ok(ExitCode::from(INTERRUPTED)),
+        },
     };
     if let Some(path) = &args.save_q {
         qfile::save(path, trainer.world(), trainer.q()).context("cannot save the Q-table")?;
@@ -153,6 +101,73 @@ pub fn run(args: &TrainArgs) -> anyhow::Result<ExitCode> {
         out!("{figure}");
     }
     Ok(ExitCode::SUCCESS)
+}
+
+/// The output files, checked before the training rather than found bad after it: each a file of
+/// its own, none the maze read, each writable.
+fn check_outputs(args: &TrainArgs) -> anyhow::Result<()> {
+    let maze_file = std::path::Path::new(&args.learn.maze);
+    let mut files: Vec<(&str, &std::path::Path)> = Vec::new();
+    if maze_file.is_file() {
+        files.push(("--maze", maze_file));
+    }
+    let inputs = files.len();
+    for (flag, path) in [
+        ("--curve-csv", &args.curve_csv),
+        ("--save-q", &args.save_q),
+        ("--render", &args.render),
+        ("--plot", &args.plot),
+    ] {
+        if let Some(p) = path {
+            files.push((flag, p));
+        }
+    }
+    qfile::check_distinct(&files, inputs).map_err(anyhow::Error::msg)?;
+    if let Some(path) = &args.save_q {
+        qfile::check_writable(path).with_context(|| format!("cannot save the Q-table to {}", path.display()))?;
+    }
+    for path in [&args.curve_csv, &args.render, &args.plot].into_iter().flatten() {
+        qfile::check_writable(path).with_context(|| format!("cannot write {}", path.display()))?;
+    }
+    Ok(())
+}
+
+/// Trains with the curves streamed to `path` as the episodes run, into a file aside renamed at
+/// the end (each row kept in `rows` too, when given); an interrupt (Ctrl-C, SIGTERM, SIGHUP)
+/// stops it there, removes the file aside and gives `None`.
+fn streamed(
+    trainer: &mut Trainer,
+    path: &std::path::Path,
+    mut rows: Option<&mut Vec<qmaze::curve::Row>>,
+) -> anyhow::Result<Option<qmaze::metrics::Report>> {
+    let interrupted = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false));
+    for sig in [signal_hook::consts::SIGINT, signal_hook::consts::SIGTERM, signal_hook::consts::SIGHUP] {
+        signal_hook::flag::register(sig, std::sync::Arc::clone(&interrupted))?;
+    }
+    let mut report = None;
+    let result = qfile::write_atomic_with(path, |f| {
+        qmaze::curve::write_header(f)?;
+        let mut written = Ok(());
+        report = Some(trainer.train_each(|s, p| {
+            if interrupted.load(std::sync::atomic::Ordering::Relaxed) {
+                written = Err(std::io::Error::from(std::io::ErrorKind::Interrupted));
+            } else if written.is_ok() {
+                let row = qmaze::curve::Row::of(s, p);
+                written = qmaze::curve::write_row(f, &row);
+                if let Some(rows) = rows.as_mut() {
+                    rows.push(row);
+                }
+            }
+            written.is_ok()
+        }));
+        written
+    });
+    if interrupted.load(std::sync::atomic::Ordering::Relaxed) {
+        eprintln!("interrupted: {} was not written", path.display());
+        return Ok(None);
+    }
+    result.with_context(|| format!("cannot write {}", path.display()))?;
+    Ok(Some(report.unwrap_or_else(|| trainer.report())))
 }
 
 fn opt(v: Option<usize>) -> String {
