@@ -28,13 +28,13 @@ pub fn policy(title: &str, world: &World, q: &QTable, four_values: bool) -> Stri
     let cell_px = if four_values { CELLS.1 } else { CELLS.0 };
     let (w, h) = (maze.width() * cell_px, maze.height() * cell_px);
     let (left, top, right) = MARGIN;
-    let free = |c: u32| !maze.is_wall(world.pos(c)) && c != world.target_start() && !world.kind_of(c).1;
-    let cells: Vec<u32> = (0..cell_count(world)).filter(|&c| free(c)).collect();
+    let mut sheet = Sheet { world, q, cell_px, four_values, range: (0.0, 0.0) };
+    let cells: Vec<u32> = (0..cell_count(world)).filter(|&c| sheet.free(c)).collect();
     let (lo, hi) = cells
         .iter()
         .map(|&c| q.max(c as usize))
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), v| (l.min(v), h.max(v)));
-    let (lo, hi) = if lo.is_finite() { (lo, hi) } else { (0.0, 0.0) };
+    sheet.range = if lo.is_finite() { (lo, hi) } else { (0.0, 0.0) };
     let mut out = String::new();
     let _ = writeln!(
         out,
@@ -44,13 +44,48 @@ pub fn policy(title: &str, world: &World, q: &QTable, four_values: bool) -> Stri
     );
     let _ = writeln!(out, r#"<rect width="100%" height="100%" fill="white"/>"#);
     let _ = writeln!(out, r#"<text x="{left}" y="24" font-size="15">{}</text>"#, super::escape(title));
-    let at = |p: Pos| (left + p.x as usize * cell_px, top + p.y as usize * cell_px);
     for c in 0..cell_count(world) {
-        let p = world.pos(c);
-        let (x, y) = at(p);
+        sheet.cell(&mut out, c);
+    }
+    sheet.path_and_ends(&mut out);
+    colour_bar(&mut out, left + w + 16, top, h, sheet.range);
+    out.push_str("</svg>\n");
+    out
+}
+
+/// What the policy's figure is drawn from: the world, its table, the cells' size, whether each
+/// cell holds its four values, and the heatmap's range.
+struct Sheet<'a> {
+    world: &'a World,
+    q: &'a QTable,
+    cell_px: usize,
+    four_values: bool,
+    range: (f64, f64),
+}
+
+impl Sheet<'_> {
+    /// A cell the heatmap colours: not a wall, the target, a hazard or an exit.
+    fn free(&self, c: u32) -> bool {
+        let w = self.world;
+        !w.maze().is_wall(w.pos(c)) && c != w.target_start() && !w.kind_of(c).1
+    }
+
+    /// The top-left corner of `p`'s square.
+    fn at(&self, p: Pos) -> (usize, usize) {
+        let (left, top, _) = MARGIN;
+        (left + p.x as usize * self.cell_px, top + p.y as usize * self.cell_px)
+    }
+
+    /// Cell `c`'s square (a wall's, the target's, a kind's colour, or its value's), a kind's
+    /// letter, and a free cell's arrow or four values.
+    fn cell(&self, out: &mut String, c: u32) {
+        let (maze, q, cell_px) = (self.world.maze(), self.q, self.cell_px);
+        let (lo, hi) = self.range;
+        let p = self.world.pos(c);
+        let (x, y) = self.at(p);
         let fill = if maze.is_wall(p) {
             super::WALL.to_owned()
-        } else if c == world.target_start() {
+        } else if c == self.world.target_start() {
             "rgb(128,128,128)".to_owned()
         } else {
             match maze.kind(p) {
@@ -63,9 +98,8 @@ pub fn policy(title: &str, world: &World, q: &QTable, four_values: bool) -> Stri
             out,
             r#"<rect x="{x}" y="{y}" width="{cell_px}" height="{cell_px}" fill="{fill}" stroke="white" stroke-width="0.5"/>"#
         );
-        if !free(c) {
+        if !self.free(c) {
             let label = match (maze.is_wall(p), maze.kind(p)) {
-                (true, _) => None,
                 (false, CellKind::Hazard) => Some("X"),
                 (false, CellKind::Exit) => Some("E"),
                 _ => None,
@@ -78,12 +112,20 @@ pub fn policy(title: &str, world: &World, q: &QTable, four_values: bool) -> Stri
                     y + cell_px / 2 + 6
                 );
             }
-            continue;
+            return;
         }
+        self.values(out, c, (x, y));
+    }
+
+    /// A free cell's four values (CS188's layout: each on the side of its move, the best in
+    /// bold), or its best move's arrow once it has values.
+    fn values(&self, out: &mut String, c: u32, (x, y): (usize, usize)) {
+        let (q, cell_px) = (self.q, self.cell_px);
+        let (lo, hi) = self.range;
+        let p = self.world.pos(c);
         let ink = rgb(qmaze::palette::ink(qmaze::palette::viridis(q.max(c as usize), lo, hi)));
         let row = q.row(c as usize);
-        if four_values {
-            // CS188's layout: each value on the side of its move, the best in bold
+        if self.four_values {
             let best = q.best(c as usize);
             let spots = [
                 (x + cell_px / 2, y + 14),
@@ -113,30 +155,36 @@ pub fn policy(title: &str, world: &World, q: &QTable, four_values: bool) -> Stri
             );
         }
     }
-    let centre = |p: Pos| (left + p.x as usize * cell_px + cell_px / 2, top + p.y as usize * cell_px + cell_px / 2);
-    if let Some(path) = qmaze::solve::greedy_path(world, q) {
-        let pts: Vec<String> = path.iter().map(|&p| centre(p)).map(|(x, y)| format!("{x},{y}")).collect();
-        let _ = writeln!(
-            out,
-            r#"<polyline class="path" points="{}" fill="none" stroke="{}" stroke-width="4" stroke-opacity="0.8" stroke-linejoin="round"/>"#,
-            pts.join(" "),
-            super::PATH
-        );
+
+    /// The greedy path, and the start and the target over it.
+    fn path_and_ends(&self, out: &mut String) {
+        let (world, cell_px) = (self.world, self.cell_px);
+        let centre = |p: Pos| {
+            let (x, y) = self.at(p);
+            (x + cell_px / 2, y + cell_px / 2)
+        };
+        if let Some(path) = qmaze::solve::greedy_path(world, self.q) {
+            let pts: Vec<String> = path.iter().map(|&p| centre(p)).map(|(x, y)| format!("{x},{y}")).collect();
+            let _ = writeln!(
+                out,
+                r#"<polyline class="path" points="{}" fill="none" stroke="{}" stroke-width="4" stroke-opacity="0.8" stroke-linejoin="round"/>"#,
+                pts.join(" "),
+                super::PATH
+            );
+        }
+        let ends = [(world.maze().start, "S", super::START), (world.pos(world.target_start()), "G", super::TARGET)];
+        for (p, label, fill) in ends {
+            let (x, y) = centre(p);
+            // small among four values, which it must not hide
+            let r = if self.four_values { cell_px / 9 } else { cell_px / 4 };
+            let _ = writeln!(out, r#"<circle cx="{x}" cy="{y}" r="{r}" fill="{fill}" stroke="white"/>"#);
+            let _ = writeln!(
+                out,
+                r#"<text x="{x}" y="{}" text-anchor="middle" fill="white" font-size="12" font-weight="bold">{label}</text>"#,
+                y + 4
+            );
+        }
     }
-    for (p, label, fill) in [(maze.start, "S", super::START), (world.pos(world.target_start()), "G", super::TARGET)] {
-        let (x, y) = centre(p);
-        // small among four values, which it must not hide
-        let r = if four_values { cell_px / 9 } else { cell_px / 4 };
-        let _ = writeln!(out, r#"<circle cx="{x}" cy="{y}" r="{r}" fill="{fill}" stroke="white"/>"#);
-        let _ = writeln!(
-            out,
-            r#"<text x="{x}" y="{}" text-anchor="middle" fill="white" font-size="12" font-weight="bold">{label}</text>"#,
-            y + 4
-        );
-    }
-    colour_bar(&mut out, left + w + 16, top, h, (lo, hi));
-    out.push_str("</svg>\n");
-    out
 }
 
 /// The heatmap's scale at `x`: the palette from `lo` (bottom) to `hi` (top), labelled.
