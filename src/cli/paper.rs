@@ -296,6 +296,28 @@ fn rerun(args: &PaperArgs, setting: Setting, done: &(dyn Fn() + Sync)) -> anyhow
     Ok(runs)
 }
 
+/// The report at `path`, its heatmaps, the drawn environments and paths, and each table's chart
+/// and CSV beside it, each through the atomic writer.
+fn write_files(path: &std::path::Path, runs: &[Rerun], chosen: &[drawn::Chosen], text: &str) -> anyhow::Result<()> {
+    let write = |file: &std::path::Path, body: &str| {
+        qmaze::qfile::write_atomic(file, body.as_bytes()).with_context(|| format!("cannot write {}", file.display()))
+    };
+    for (file, title, k, improved) in figures(path, runs) {
+        let s = if improved { &runs[k].improved } else { &runs[k].q };
+        write(&file, &super::svg::heatmap(&title, s))?;
+    }
+    for (file, svg) in drawn::files(path, chosen) {
+        write(&file, &svg)?;
+    }
+    for r in runs {
+        let (chart, csv) = side_files(path, &r.table);
+        let title = format!("{}, {}: seconds against γ, one line per α", r.table.name, r.table.maze);
+        write(&chart, &super::svg::chart::time_against_gamma(&title, &r.table, &r.q))?;
+        write(&csv, &cells_csv(r))?;
+    }
+    write(path, text)
+}
+
 /// Runs every table for both learners and writes the report.
 ///
 /// # Errors
@@ -366,27 +388,7 @@ pub fn run(args: &PaperArgs) -> anyhow::Result<ExitCode> {
     match &args.out {
         None => out!("{text}"),
         Some(path) => {
-            for (file, title, k, improved) in figures(path, runs) {
-                let s = if improved { &runs[k].improved } else { &runs[k].q };
-                let svg = super::svg::heatmap(&title, s);
-                qmaze::qfile::write_atomic(&file, svg.as_bytes())
-                    .with_context(|| format!("cannot write {}", file.display()))?;
-            }
-            for (file, svg) in drawn::files(path, &chosen) {
-                qmaze::qfile::write_atomic(&file, svg.as_bytes())
-                    .with_context(|| format!("cannot write {}", file.display()))?;
-            }
-            for r in runs {
-                let (chart, csv) = side_files(path, &r.table);
-                let title = format!("{}, {}: seconds against γ, one line per α", r.table.name, r.table.maze);
-                let svg = super::svg::chart::time_against_gamma(&title, &r.table, &r.q);
-                for (file, body) in [(chart, svg), (csv, cells_csv(r))] {
-                    qmaze::qfile::write_atomic(&file, body.as_bytes())
-                        .with_context(|| format!("cannot write {}", file.display()))?;
-                }
-            }
-            qmaze::qfile::write_atomic(path, text.as_bytes())
-                .with_context(|| format!("cannot write {}", path.display()))?;
+            write_files(path, runs, &chosen, &text)?;
             eprintln!("report written to {}, with its heatmaps, charts and CSV beside it", path.display());
         }
     }
