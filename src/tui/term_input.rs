@@ -3,8 +3,12 @@
 //! [`MAX_SEQUENCE`] bytes) is given up (read as Esc, its bytes dropped), and what follows reads
 //! as usual.
 //! (crossterm's own parser waits for ever after `ESC [ ?` for a `u` or a `c`, swallowing every
-//! key, `q` and Ctrl-C included.) It knows what the app reads: characters, control keys,
-//! arrows, Home, End, the function keys and SGR mouse reports; other sequences are dropped.
+//! key, `q` and Ctrl-C included: why this parser exists.) It knows what the app reads:
+//! characters, control keys, arrows, Home, End, the function keys with their modifiers
+//! (`ESC [ 1 ; 5 A` is Ctrl-Up, `ESC [ 3 ; 2 ~` Shift-Delete), Alt and a key (`ESC x`), SGR mouse
+//! reports, bracketed paste (`ESC [ 200 ~` … `ESC [ 201 ~`, up to [`MAX_PASTE`] bytes) and focus
+//! reports (`ESC [ I`, `ESC [ O`); other sequences are dropped. A property test holds that any
+//! bytes parse without a panic and, flushed, are all taken.
 
 use std::io::Read as _;
 use std::sync::mpsc::{self, Receiver, RecvTimeoutError, Sender};
@@ -18,6 +22,13 @@ pub const FLUSH_AFTER: Duration = Duration::from_millis(50);
 /// The longest escape sequence read; a longer one is given up.
 pub const MAX_SEQUENCE: usize = 64;
 
+/// The longest bracketed paste read; a longer one is given up (its start dropped, the rest read
+/// as keys).
+pub const MAX_PASTE: usize = 1 << 20;
+
+/// How a bracketed paste starts and ends.
+const PASTE: (&[u8], &[u8]) = (b"\x1b[200~", b"\x1b[201~");
+
 /// What the bytes so far make: events, and how many bytes they took; the rest waits for more
 /// (unless `flush`, when an unfinished sequence is given up as keys).
 #[must_use]
@@ -29,6 +40,13 @@ pub fn parse(bytes: &[u8], flush: bool) -> (Vec<Event>, usize) {
             Parsed::Event(e, n) => {
                 events.extend(e);
                 at += n;
+            }
+            Parsed::More if bytes[at..].starts_with(PASTE.0) => {
+                if !flush && bytes.len() - at <= MAX_PASTE {
+                    break;
+                }
+                // a paste that never ends: its start dropped, what follows read as keys
+                at += PASTE.0.len();
             }
             Parsed::More if flush || bytes.len() - at > MAX_SEQUENCE => {
                 // given up: a lone escape is the Esc key; the bytes of a sequence that never
@@ -112,8 +130,12 @@ fn escape(b: &[u8]) -> Parsed {
         },
         // Esc then Esc: the first is a key of its own
         Some(0x1b) => Parsed::Event(Some(key(KeyCode::Esc, KeyModifiers::NONE)), 1),
-        // Alt and a key: the key (the app has no Alt bindings)
+        // Alt and a key: the key with Alt
         Some(_) => match one(&b[1..]) {
+            Parsed::Event(Some(Event::Key(mut k)), n) => {
+                k.modifiers |= KeyModifiers::ALT;
+                Parsed::Event(Some(Event::Key(k)), n + 1)
+            }
             Parsed::Event(e, n) => Parsed::Event(e, n + 1),
             Parsed::More => Parsed::More,
         },
@@ -122,13 +144,22 @@ fn escape(b: &[u8]) -> Parsed {
 
 /// `ESC [` parameters and a final byte (0x40–0x7e).
 fn csi(b: &[u8]) -> Parsed {
+    if b.starts_with(PASTE.0) {
+        return paste(b);
+    }
     let Some(end) = b.iter().skip(2).position(|c| (0x40..=0x7e).contains(c)).map(|i| i + 2) else {
         return Parsed::More;
     };
     let params = &b[2..end];
     let n = end + 1;
+    // the numbers between `;`, the second (when there is one) the modifiers plus one
+    let numbers: Vec<Option<u16>> =
+        params.split(|&c| c == b';').map(|p| std::str::from_utf8(p).ok().and_then(|s| s.parse().ok())).collect();
+    let modifiers = numbers.get(1).copied().flatten().map_or(KeyModifiers::NONE, modifiers_of);
     let code = match (b[end], params) {
         (b'M' | b'm', [b'<', rest @ ..]) => return Parsed::Event(sgr_mouse(rest, b[end] == b'm'), n),
+        (b'I', []) => return Parsed::Event(Some(Event::FocusGained), n),
+        (b'O', []) => return Parsed::Event(Some(Event::FocusLost), n),
         (b'A', _) => Some(KeyCode::Up),
         (b'B', _) => Some(KeyCode::Down),
         (b'C', _) => Some(KeyCode::Right),
@@ -136,24 +167,46 @@ fn csi(b: &[u8]) -> Parsed {
         (b'H', _) => Some(KeyCode::Home),
         (b'F', _) => Some(KeyCode::End),
         (b'Z', _) => Some(KeyCode::BackTab),
-        (b'~', p) => {
-            let first = p.split(|&c| c == b';').next().unwrap_or_default();
-            match std::str::from_utf8(first).ok().and_then(|s| s.parse::<u8>().ok()) {
-                Some(1 | 7) => Some(KeyCode::Home),
-                Some(4 | 8) => Some(KeyCode::End),
-                Some(2) => Some(KeyCode::Insert),
-                Some(3) => Some(KeyCode::Delete),
-                Some(5) => Some(KeyCode::PageUp),
-                Some(6) => Some(KeyCode::PageDown),
-                Some(k @ 11..=15) => Some(KeyCode::F(k - 10)),
-                Some(k @ 17..=21) => Some(KeyCode::F(k - 11)),
-                Some(k @ 23..=24) => Some(KeyCode::F(k - 12)),
-                _ => None,
-            }
-        }
+        (b'~', _) => match numbers.first().copied().flatten() {
+            Some(1 | 7) => Some(KeyCode::Home),
+            Some(4 | 8) => Some(KeyCode::End),
+            Some(2) => Some(KeyCode::Insert),
+            Some(3) => Some(KeyCode::Delete),
+            Some(5) => Some(KeyCode::PageUp),
+            Some(6) => Some(KeyCode::PageDown),
+            Some(k @ 11..=15) => Some(KeyCode::F((k - 10) as u8)),
+            Some(k @ 17..=21) => Some(KeyCode::F((k - 11) as u8)),
+            Some(k @ 23..=24) => Some(KeyCode::F((k - 12) as u8)),
+            _ => None,
+        },
         _ => None,
     };
-    Parsed::Event(code.map(|k| key(k, KeyModifiers::NONE)), n)
+    Parsed::Event(code.map(|k| key(k, modifiers)), n)
+}
+
+/// The modifiers a sequence's parameter names (xterm's: one more than a bit set of Shift 1,
+/// Alt 2, Ctrl 4).
+fn modifiers_of(m: u16) -> KeyModifiers {
+    let bits = m.saturating_sub(1);
+    let mut out = KeyModifiers::NONE;
+    for (bit, modifier) in [(1, KeyModifiers::SHIFT), (2, KeyModifiers::ALT), (4, KeyModifiers::CONTROL)] {
+        if bits & bit != 0 {
+            out |= modifier;
+        }
+    }
+    out
+}
+
+/// A bracketed paste: its text (invalid UTF-8 replaced), once its end has come.
+fn paste(b: &[u8]) -> Parsed {
+    let body = &b[PASTE.0.len()..];
+    match body.windows(PASTE.1.len()).position(|w| w == PASTE.1) {
+        Some(i) => Parsed::Event(
+            Some(Event::Paste(String::from_utf8_lossy(&body[..i]).into_owned())),
+            PASTE.0.len() + i + PASTE.1.len(),
+        ),
+        None => Parsed::More,
+    }
 }
 
 /// An SGR mouse report: `button;column;row`, 1-based, `M` pressed (or moved) and `m` released.
@@ -277,7 +330,9 @@ mod tests {
         assert_eq!(keys(b"\x1b[?", true), [KeyCode::Esc], "given up: Esc, the rest dropped");
         // a sequence that ends is dropped whole; q after it reads
         assert_eq!(keys(b"\x1b[?1049hq", false), [KeyCode::Char('q')]);
-        assert_eq!(keys(b"\x1b[200~q", false), [KeyCode::Char('q')]);
+        // a paste's start waits for its end; given up, only the start is dropped
+        assert!(keys(b"\x1b[200~q", false).is_empty());
+        assert_eq!(keys(b"\x1b[200~q", true), [KeyCode::Char('q')]);
         // one that never ends gives up past its length
         let long: Vec<u8> = b"\x1b[".iter().chain(std::iter::repeat_n(&b'1', 100)).copied().collect();
         let (events, used) = parse(&long, false);
@@ -300,5 +355,59 @@ mod tests {
                 (MouseEventKind::Down(MouseButton::Right), 0, 0),
             ]
         );
+    }
+
+    fn events(bytes: &[u8]) -> Vec<Event> {
+        parse(bytes, false).0
+    }
+
+    fn with(code: KeyCode, modifiers: KeyModifiers) -> Event {
+        key(code, modifiers)
+    }
+
+    #[test]
+    fn modifiers_alt_paste_and_focus_are_read() {
+        assert_eq!(
+            events(b"\x1b[1;5A\x1b[1;2B\x1b[1;3C\x1b[3;5~\x1b[1;6H\x1b[D"),
+            [
+                with(KeyCode::Up, KeyModifiers::CONTROL),
+                with(KeyCode::Down, KeyModifiers::SHIFT),
+                with(KeyCode::Right, KeyModifiers::ALT),
+                with(KeyCode::Delete, KeyModifiers::CONTROL),
+                with(KeyCode::Home, KeyModifiers::CONTROL | KeyModifiers::SHIFT),
+                with(KeyCode::Left, KeyModifiers::NONE),
+            ]
+        );
+        assert_eq!(events(b"\x1bx"), [with(KeyCode::Char('x'), KeyModifiers::ALT)]);
+        // a paste, whole, even past the length of a sequence, and in two reads
+        let text = "a line\nand a longer one, past the sixty-four bytes of a sequence: é ✓";
+        let pasted = [b"\x1b[200~".as_slice(), text.as_bytes(), b"\x1b[201~q"].concat();
+        assert_eq!(events(&pasted), [Event::Paste(text.to_owned()), with(KeyCode::Char('q'), KeyModifiers::NONE)]);
+        let (first, used) = parse(&pasted[..20], false);
+        assert!(first.is_empty() && used == 0, "a paste waits for its end");
+        assert_eq!(events(b"\x1b[I\x1b[O"), [Event::FocusGained, Event::FocusLost]);
+    }
+
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(2000))]
+
+        /// Any bytes parse without a panic; flushed, they are all taken; unflushed, what is
+        /// left starts an unfinished sequence or character.
+        #[test]
+        fn any_bytes_parse_and_flushed_are_all_taken(bytes in proptest::collection::vec(
+            proptest::prop_oneof![
+                proptest::prelude::any::<u8>(),
+                proptest::sample::select(b"\x1b[;0123456789~ABCDHFIOMm<".to_vec()),
+            ],
+            0..200,
+        )) {
+            let (_, used) = parse(&bytes, true);
+            proptest::prop_assert_eq!(used, bytes.len());
+            let (_, used) = parse(&bytes, false);
+            proptest::prop_assert!(used <= bytes.len());
+            if used < bytes.len() {
+                proptest::prop_assert!(bytes[used] == 0x1b || bytes[used] >= 0xc0, "what waits starts a sequence");
+            }
+        }
     }
 }
