@@ -221,6 +221,20 @@ pub fn prose_labels() -> Vec<ProseLabel> {
     out
 }
 
+/// The paper's label in words as our class (`None`: a label with no class, "critical
+/// smoothing").
+#[must_use]
+pub fn class_of(label: &str) -> Option<crate::metrics::Smoothness> {
+    use crate::metrics::Smoothness;
+    match label {
+        "smoothing" => Some(Smoothness::Smooth),
+        "less smoothing" => Some(Smoothness::LessSmooth),
+        "without smoothing" => Some(Smoothness::WithoutSmoothing),
+        "winding path" => Some(Smoothness::Winding),
+        _ => None,
+    }
+}
+
 /// Why a prose label is left out of the judging, if it is: its table has no such cell, or the
 /// prose gives its pair two different labels.
 #[must_use]

@@ -10,7 +10,6 @@ use std::fmt::Write as _;
 
 use qmaze::learn::Until;
 use qmaze::maze::reading::Reading;
-use qmaze::metrics::Smoothness;
 use qmaze::paper::fit::{fit, mean};
 
 use super::Rerun;
@@ -68,18 +67,6 @@ fn interval(runs: &[Rerun], with: &[bool]) -> Option<(f64, f64)> {
     (!means.is_empty()).then(|| (at(0.025), at(0.975)))
 }
 
-/// The paper's label in words, as our class (`None`: a label with no class, "critical
-/// smoothing").
-fn class_of(label: &str) -> Option<Smoothness> {
-    match label {
-        "smoothing" => Some(Smoothness::Smooth),
-        "less smoothing" => Some(Smoothness::LessSmooth),
-        "without smoothing" => Some(Smoothness::WithoutSmoothing),
-        "winding path" => Some(Smoothness::Winding),
-        _ => None,
-    }
-}
-
 /// How `runs` fit the paper.
 #[must_use]
 pub fn score(runs: &[Rerun]) -> Score {
@@ -93,7 +80,7 @@ pub fn score(runs: &[Rerun]) -> Score {
         if let Some(paths) = &t.paths {
             for (row, labels) in paths.iter().enumerate() {
                 for (col, label) in labels.iter().enumerate() {
-                    if let Some(want) = class_of(label) {
+                    if let Some(want) = qmaze::paper::class_of(label) {
                         judged += 1;
                         matched += usize::from(r.q.cell(row, col).smoothness == want);
                     }
@@ -107,7 +94,7 @@ pub fn score(runs: &[Rerun]) -> Score {
                 let (Some(col), Some(row), Some(want)) = (
                     t.alphas.iter().position(|&x| x == label.alpha),
                     t.gammas.iter().position(|&x| x == label.gamma),
-                    class_of(label.label),
+                    qmaze::paper::class_of(label.label),
                 ) else {
                     continue;
                 };

@@ -400,9 +400,12 @@ fn labelled<'a>(ctx: &Ctx<'a>, label: &str) -> Vec<(&'a Rerun, qmaze::paper::Pro
         .collect()
 }
 
-/// How the pairs the paper gives `label` come out here: how many are `class` in most seeds,
+/// How the pairs the paper gives `label` come out here: how many are its class in most seeds,
 /// and each pair's share.
-fn pairs_verdict(ctx: &Ctx<'_>, label: &str, class: Smoothness) -> Judged {
+fn pairs_verdict(ctx: &Ctx<'_>, label: &str) -> Judged {
+    let Some(class) = qmaze::paper::class_of(label) else {
+        return judged(Verdict::NotTestable, format!("\"{label}\" is no class of ours."));
+    };
     let pairs = labelled(ctx, label);
     let hits = pairs.iter().filter(|(_, _, c)| c.smoothness == class).count();
     let each: Vec<String> = pairs
@@ -434,7 +437,7 @@ fn pairs_verdict(ctx: &Ctx<'_>, label: &str, class: Smoothness) -> Judged {
 }
 
 fn smooth_pairs(ctx: &Ctx<'_>) -> Judged {
-    pairs_verdict(ctx, "smoothing", Smoothness::Smooth)
+    pairs_verdict(ctx, "smoothing")
 }
 
 fn winding_pairs(ctx: &Ctx<'_>) -> Judged {
@@ -446,11 +449,11 @@ fn winding_pairs(ctx: &Ctx<'_>) -> Judged {
             ),
         );
     }
-    pairs_verdict(ctx, "winding path", Smoothness::Winding)
+    pairs_verdict(ctx, "winding path")
 }
 
 fn without_pairs(ctx: &Ctx<'_>) -> Judged {
-    pairs_verdict(ctx, "without smoothing", Smoothness::WithoutSmoothing)
+    pairs_verdict(ctx, "without smoothing")
 }
 
 fn labels_left_out(_: &Ctx<'_>) -> Judged {

@@ -64,7 +64,7 @@ pub fn header_forms(app: &App) -> (&'static str, Vec<String>) {
 pub fn header(app: &App, area: Rect, buf: &mut Buffer) {
     let ascii = app.looks.ascii;
     if let Some(m) = &app.message {
-        if ascii::spell_if(ascii, m).chars().count() < usize::from(area.width) {
+        if fits_header(app, m, area.width) {
             message_line(app, m).render(area, buf);
         }
         return;
@@ -78,6 +78,12 @@ pub fn header(app: &App, area: Rect, buf: &mut Buffer) {
     ascii::line(ascii, Line::from(spans)).render(area, buf);
 }
 
+/// Whether message `m` (as drawn, after its leading blank) fits a header `width` wide; a longer
+/// one is wrapped over the top rows instead ([`long_message`]).
+fn fits_header(app: &App, m: &str, width: u16) -> bool {
+    ascii::spell_if(app.looks.ascii, m).chars().count() < usize::from(width)
+}
+
 fn message_line<'a>(app: &App, m: &str) -> Line<'a> {
     let style = Style::default().fg(Color::LightRed).add_modifier(Modifier::BOLD);
     ascii::line(app.looks.ascii, Line::styled(format!(" {m}"), style))
@@ -86,11 +92,8 @@ fn message_line<'a>(app: &App, m: &str) -> Line<'a> {
 /// A message longer than the header's line, wrapped over the top rows of `screen` (drawn last,
 /// over the panels); nothing when there is none or it fits the header.
 pub fn long_message(app: &App, screen: Rect, buf: &mut Buffer) {
-    let Some(m) = &app.message else { return };
+    let Some(m) = app.message.as_deref().filter(|m| !fits_header(app, m, screen.width)) else { return };
     let spelled = ascii::spell_if(app.looks.ascii, m);
-    if spelled.chars().count() < usize::from(screen.width) {
-        return;
-    }
     let para = Paragraph::new(message_line(app, m)).wrap(Wrap { trim: true });
     let rows = (wrapped_rows(&format!(" {spelled}"), usize::from(screen.width)) as u16).min(screen.height);
     let r = Rect { height: rows, ..screen };
@@ -156,7 +159,7 @@ pub fn maze_title(app: &App, snap: Option<&Snapshot>, k: usize, width: usize) ->
 
 /// The stage's name in the header.
 #[must_use]
-pub fn stage_name(stage: Stage) -> &'static str {
+fn stage_name(stage: Stage) -> &'static str {
     match stage {
         Stage::Learning => "learning stage",
         Stage::Operational => "operational stage (ε = 0, greedy policy)",
