@@ -456,6 +456,7 @@ mod tests {
     }
 
     #[test]
+    #[cfg(unix)]
     fn a_save_keeps_the_permissions_and_replaces_no_link_or_device() {
         use std::os::unix::fs::PermissionsExt as _;
         let tmp = scratch("perms");

@@ -452,6 +452,7 @@ fn two_rates_are_for_the_comparison_only() {
 }
 
 #[test]
+#[cfg(unix)]
 fn a_failed_save_names_the_file_and_the_reason_and_replaces_no_device() {
     let train = |to: &str| qmaze(&["train", "--maze", "open", "--max-episodes", "3", "--save-q", to]);
     let out = train("/nonexistent-qmaze-dir/run.q");
@@ -503,6 +504,7 @@ fn qmaze_within(args: &[&str], secs: u64) -> Output {
 }
 
 #[test]
+#[cfg(unix)]
 fn fifos_devices_and_huge_files_are_refused_at_once() {
     let tmp = dir("reads");
     let d = tmp.path();

@@ -103,6 +103,7 @@ fn the_live_screen_refuses_a_learner_over_the_budget_and_keeps_its_run() {
 }
 
 #[test]
+#[cfg(unix)]
 fn a_read_only_file_is_never_replaced_even_by_root() {
     use std::os::unix::fs::PermissionsExt as _;
     let d = tempfile::tempdir().expect("dir");

@@ -132,6 +132,14 @@ fn check_outputs(args: &TrainArgs) -> anyhow::Result<()> {
     Ok(())
 }
 
+/// The signals that interrupt a headless run: Ctrl-C, SIGTERM and, where there is one (Unix),
+/// SIGHUP.
+#[cfg(unix)]
+const INTERRUPTING: [std::ffi::c_int; 3] =
+    [signal_hook::consts::SIGINT, signal_hook::consts::SIGTERM, signal_hook::consts::SIGHUP];
+#[cfg(not(unix))]
+const INTERRUPTING: [std::ffi::c_int; 2] = [signal_hook::consts::SIGINT, signal_hook::consts::SIGTERM];
+
 /// Trains with the curves streamed to `path` as the episodes run, into a file aside renamed at
 /// the end (each row kept in `rows` too, when given); an interrupt (Ctrl-C, SIGTERM, SIGHUP)
 /// stops it there, removes the file aside and gives `None`.
@@ -141,7 +149,7 @@ fn streamed(
     mut rows: Option<&mut Vec<qmaze::curve::Row>>,
 ) -> anyhow::Result<Option<qmaze::metrics::Report>> {
     let interrupted = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false));
-    for sig in [signal_hook::consts::SIGINT, signal_hook::consts::SIGTERM, signal_hook::consts::SIGHUP] {
+    for sig in INTERRUPTING {
         signal_hook::flag::register(sig, std::sync::Arc::clone(&interrupted))?;
     }
     let mut report = None;

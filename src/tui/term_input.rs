@@ -10,8 +10,11 @@
 //! reports (`ESC [ I`, `ESC [ O`); other sequences are dropped. A property test holds that any
 //! bytes parse without a panic and, flushed, are all taken.
 
+#[cfg(unix)]
 use std::io::Read as _;
-use std::sync::mpsc::{self, Receiver, RecvTimeoutError, Sender};
+use std::sync::mpsc::{self, Receiver};
+#[cfg(unix)]
+use std::sync::mpsc::{RecvTimeoutError, Sender};
 use std::time::Duration;
 
 use ratatui::crossterm::event::{Event, KeyCode, KeyEvent, KeyModifiers, MouseButton, MouseEvent, MouseEventKind};
@@ -241,6 +244,7 @@ fn sgr_mouse(params: &[u8], released: bool) -> Option<Event> {
 ///
 /// # Errors
 /// A thread or the resize handler cannot be started.
+#[cfg(unix)]
 pub fn spawn() -> std::io::Result<Receiver<Event>> {
     let (events, rx) = mpsc::channel::<Event>();
     let (bytes_tx, bytes) = mpsc::channel::<Vec<u8>>();
@@ -262,6 +266,25 @@ pub fn spawn() -> std::io::Result<Receiver<Event>> {
     Ok(rx)
 }
 
+/// Where the terminal is not a byte stream of escape sequences (Windows' console gives input
+/// records), crossterm's own reader, on a thread of its own, sends what it reads.
+///
+/// # Errors
+/// The thread cannot be started.
+#[cfg(not(unix))]
+pub fn spawn() -> std::io::Result<Receiver<Event>> {
+    let (events, rx) = mpsc::channel::<Event>();
+    std::thread::Builder::new().name("input".into()).spawn(move || {
+        while let Ok(e) = ratatui::crossterm::event::read() {
+            if events.send(e).is_err() {
+                return;
+            }
+        }
+    })?;
+    Ok(rx)
+}
+
+#[cfg(unix)]
 fn parse_loop(bytes: &Receiver<Vec<u8>>, events: &Sender<Event>, resized: &std::sync::atomic::AtomicBool) {
     let mut pending: Vec<u8> = Vec::new();
     loop {

@@ -51,6 +51,7 @@ impl Guard {
     /// The terminal cannot be taken again.
     pub fn suspend(&mut self) -> std::io::Result<()> {
         restore();
+        #[cfg(unix)]
         signal_hook::low_level::emulate_default_handler(signal_hook::consts::SIGTSTP)?;
         // continued
         ratatui::crossterm::terminal::enable_raw_mode()?;
@@ -81,15 +82,25 @@ impl Drop for Guard {
     }
 }
 
-/// Where SIGTERM, SIGHUP, SIGINT and SIGQUIT leave their number: the loop sees it and ends as
-/// `q` does, so the terminal is restored then too, and the app exits with 128 + the number.
+/// The signals that end the app as `q` does: SIGTERM and SIGINT everywhere, SIGHUP and SIGQUIT
+/// on Unix.
+#[cfg(unix)]
+const STOPPING: [std::ffi::c_int; 4] = {
+    use signal_hook::consts::{SIGHUP, SIGINT, SIGQUIT, SIGTERM};
+    [SIGTERM, SIGHUP, SIGINT, SIGQUIT]
+};
+#[cfg(not(unix))]
+const STOPPING: [std::ffi::c_int; 2] = [signal_hook::consts::SIGTERM, signal_hook::consts::SIGINT];
+
+/// Where the stopping signals (SIGTERM, SIGHUP, SIGINT and SIGQUIT on Unix) leave their number:
+/// the loop sees it and ends as `q` does, so the terminal is restored then too, and the app
+/// exits with 128 + the number.
 ///
 /// # Errors
 /// The handlers cannot be installed.
 pub fn stop_signals() -> std::io::Result<Arc<AtomicUsize>> {
-    use signal_hook::consts::{SIGHUP, SIGINT, SIGQUIT, SIGTERM};
     let stop = Arc::new(AtomicUsize::new(0));
-    for sig in [SIGTERM, SIGHUP, SIGINT, SIGQUIT] {
+    for sig in STOPPING {
         signal_hook::flag::register_usize(sig, Arc::clone(&stop), sig as usize)?;
     }
     Ok(stop)
@@ -101,12 +112,14 @@ pub fn stopped(flag: &AtomicUsize) -> Option<i32> {
     i32::try_from(flag.load(Ordering::Relaxed)).ok().filter(|&n| n != 0)
 }
 
-/// A flag that SIGTSTP raises: the loop suspends the app ([`Guard::suspend`]).
+/// A flag that SIGTSTP raises: the loop suspends the app ([`Guard::suspend`]). Where there is
+/// no SIGTSTP (Windows) the flag is never raised.
 ///
 /// # Errors
 /// The handler cannot be installed.
 pub fn suspend_signal() -> std::io::Result<Arc<AtomicBool>> {
     let flag = Arc::new(AtomicBool::new(false));
+    #[cfg(unix)]
     signal_hook::flag::register(signal_hook::consts::SIGTSTP, Arc::clone(&flag))?;
     Ok(flag)
 }

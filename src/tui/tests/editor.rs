@@ -115,6 +115,7 @@ fn paint_place_undo_save_and_reload_through_keys_and_mouse() {
 }
 
 #[test]
+#[cfg(unix)]
 fn a_failed_save_leaves_the_old_file_intact() {
     let tmp = scratch("failed");
     let dir = tmp.path();
