@@ -83,7 +83,7 @@ pub struct LearnArgs {
     #[arg(long, short, default_value = presets::DEFAULT)]
     pub maze: String,
     /// The learner: q, improved, sarsa, expected-sarsa, double-q, q-lambda or sarsa-lambda.
-    #[arg(long, default_value = "q", value_parser = parse_algorithm)]
+    #[arg(long, default_value = "q")]
     pub algorithm: Algorithm,
     /// Learning rate α, in (0, 1] (`tui --compare`: one value per side, as 0.3,0.5).
     #[arg(long, default_value_t = Sides(params::DEFAULT_ALPHA, None), value_parser = parse_alpha, allow_negative_numbers = true)]
@@ -113,14 +113,14 @@ pub struct LearnArgs {
     #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
     pub step_cap: Option<u64>,
     /// Improved: the dynamic reward, off, potential or radius.
-    #[arg(long, default_value = "potential", value_parser = parse_shaping)]
+    #[arg(long, default_value = "potential")]
     pub shaping: Shaping,
     /// Improved: planning updates from memory per real step, 0 to 1000 (0 turns memory off).
     #[arg(long, default_value_t = Improvements::default().planning, value_parser = clap::value_parser!(u32).range(0..=1000))]
     pub planning: u32,
     /// Improved: the order of the planning updates, random (Dyna-Q) or priority (prioritized
     /// sweeping: the largest |TD error| first).
-    #[arg(long, default_value = "random", value_parser = parse_planning_order)]
+    #[arg(long, default_value = "random")]
     pub planning_order: PlanningOrder,
     /// Improved, priority order: queue a pair only when its |TD error| is above this, in [0, 1000].
     #[arg(long, default_value_t = params::DEFAULT_PLANNING_THRESHOLD, value_parser = parse_threshold, allow_negative_numbers = true)]
@@ -130,11 +130,11 @@ pub struct LearnArgs {
     pub no_adaptive: bool,
     /// The reward reading: step-cost (−1 a step, −1 a bump, +100 at the target) or sparse
     /// (0 a step, −1 a bump, +100 at the target) [default: the maze file's rewards].
-    #[arg(long, value_parser = parse_reading)]
+    #[arg(long)]
     pub rewards: Option<Reading>,
     /// When learning stops: shortest (the greedy path is a shortest path) or stable (the greedy
     /// path reaches the target and stays the same, whatever its length).
-    #[arg(long, default_value = "shortest", value_parser = parse_until)]
+    #[arg(long, default_value = "shortest")]
     pub until: Until,
     /// Episodes running the stopping rule must hold, 1 to 10 000.
     #[arg(long, default_value_t = qmaze::metrics::CONVERGED_AFTER, value_parser = clap::value_parser!(u32).range(1..=10_000))]
@@ -259,28 +259,8 @@ pub fn with_reading(mut maze: qmaze::maze::Maze, reading: Option<Reading>) -> qm
     maze
 }
 
-pub(crate) fn parse_algorithm(s: &str) -> Result<Algorithm, String> {
-    s.parse().map_err(|e: params::ParamError| e.0)
-}
-
-fn parse_shaping(s: &str) -> Result<Shaping, String> {
-    s.parse().map_err(|e: params::ParamError| e.0)
-}
-
-pub(crate) fn parse_reading(s: &str) -> Result<Reading, String> {
-    s.parse()
-}
-
 fn parse_lambda(s: &str) -> Result<f64, String> {
     check_unit("lambda", number(s)?).map_err(|e| e.0)
-}
-
-pub(crate) fn parse_until(s: &str) -> Result<Until, String> {
-    s.parse().map_err(|e: params::ParamError| e.0)
-}
-
-fn parse_planning_order(s: &str) -> Result<PlanningOrder, String> {
-    s.parse().map_err(|e: params::ParamError| e.0)
 }
 
 fn parse_threshold(s: &str) -> Result<f64, String> {

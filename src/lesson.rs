@@ -249,13 +249,13 @@ impl Lesson {
         lesson.operate_in(path)?;
         if let Some(a) = &lesson.params.algorithm {
             // checked even when `compare` names the learners instead
-            a.parse::<Algorithm>().map_err(|e| bad(path, src, in_params("algorithm"), e.0))?;
+            a.parse::<Algorithm>().map_err(|e| bad(path, src, in_params("algorithm"), e.to_string()))?;
         }
         if let Some(names) = &lesson.compare {
             for n in names {
                 // a top-level key: before the first section
                 let top = src.find("\n[").map_or(src.len(), |i| i + 1);
-                n.parse::<Algorithm>().map_err(|e| bad(path, src, key_at(src, 0, top, "compare"), e.0))?;
+                n.parse::<Algorithm>().map_err(|e| bad(path, src, key_at(src, 0, top, "compare"), e.to_string()))?;
             }
         }
         lesson.check_timeline(src, path, &ats)?;

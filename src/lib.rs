@@ -32,6 +32,7 @@ pub mod lesson;
 pub mod live;
 pub mod maze;
 pub mod metrics;
+pub mod names;
 pub mod operate;
 pub mod palette;
 pub mod paper;

@@ -83,38 +83,24 @@ impl std::fmt::Display for Pos {
     }
 }
 
-/// How a moving obstacle or the target moves.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, Default)]
-#[serde(rename_all = "lowercase")]
-pub enum Motion {
-    /// Does not move (the target only).
-    #[default]
-    Static,
-    /// Along its path to the end, then back, and again.
-    Patrol,
-    /// Along its path, from the last waypoint back to the first, and again.
-    Loop,
-    /// A random walk inside its area.
-    Random,
-    /// Steps away from the robot, inside its area (the target only).
-    Evade,
-    /// Along its path once, then stays at its last waypoint (obstacles only): an obstacle that
-    /// drives in and parks.
-    Park,
-}
-
-impl Motion {
-    /// The motion's name as written in maze files.
-    #[must_use]
-    pub const fn name(self) -> &'static str {
-        match self {
-            Self::Static => "static",
-            Self::Patrol => "patrol",
-            Self::Loop => "loop",
-            Self::Random => "random",
-            Self::Evade => "evade",
-            Self::Park => "park",
-        }
+crate::named_enum! {
+    /// How a moving obstacle or the target moves.
+    #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+    pub enum Motion ("motion") {
+        /// Does not move (the target only).
+        #[default]
+        Static = "static",
+        /// Along its path to the end, then back, and again.
+        Patrol = "patrol",
+        /// Along its path, from the last waypoint back to the first, and again.
+        Loop = "loop",
+        /// A random walk inside its area.
+        Random = "random",
+        /// Steps away from the robot, inside its area (the target only).
+        Evade = "evade",
+        /// Along its path once, then stays at its last waypoint (obstacles only): an obstacle that
+        /// drives in and parks.
+        Park = "park",
     }
 }
 
@@ -210,29 +196,18 @@ pub enum CellKind {
     Exit,
 }
 
-/// What entering a hazard cell does (`on_hazard` in a maze file).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum OnHazard {
-    /// The episode ends there (`"end"`, the default).
-    #[default]
-    End,
-    /// The robot is put back on the start and the episode goes on (`"restart"`: Sutton & Barto's
-    /// cliff).
-    Restart,
-    /// The robot stays there and goes on (`"stay"`; `hazard_ends = false` says the same).
-    Stay,
-}
-
-impl OnHazard {
-    /// Its name in a maze file.
-    #[must_use]
-    pub const fn name(self) -> &'static str {
-        match self {
-            Self::End => "end",
-            Self::Restart => "restart",
-            Self::Stay => "stay",
-        }
+crate::named_enum! {
+    /// What entering a hazard cell does (`on_hazard` in a maze file).
+    #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+    pub enum OnHazard ("on_hazard value") {
+        /// The episode ends there (`"end"`, the default).
+        #[default]
+        End = "end",
+        /// The robot is put back on the start and the episode goes on (`"restart"`: Sutton & Barto's
+        /// cliff).
+        Restart = "restart",
+        /// The robot stays there and goes on (`"stay"`; `hazard_ends = false` says the same).
+        Stay = "stay",
     }
 }
 

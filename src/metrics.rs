@@ -3,43 +3,27 @@
 
 use serde::{Deserialize, Serialize};
 
-/// How smooth the learned path is, after the paper's labels.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum Smoothness {
-    /// Shortest, and as few turns as any shortest path (the paper's "smoothing").
-    Smooth,
-    /// Shortest, at most two turns more than the fewest ("less smoothing").
-    LessSmooth,
-    /// Shortest, more turns than that ("without smoothing").
-    WithoutSmoothing,
-    /// Longer than the shortest ("winding path").
-    Winding,
-    /// The shortest catch of a moving target: its turns are not classed (no fewest-turns
-    /// baseline exists for a target that moves).
-    Shortest,
-    /// The budget ran out first (the paper's "long time").
-    NoConvergence,
+crate::named_enum! {
+    /// How smooth the learned path is, after the paper's labels.
+    #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+    pub enum Smoothness ("smoothness class") {
+        /// Shortest, and as few turns as any shortest path (the paper's "smoothing").
+        Smooth = "smooth",
+        /// Shortest, at most two turns more than the fewest ("less smoothing").
+        LessSmooth = "less-smooth",
+        /// Shortest, more turns than that ("without smoothing").
+        WithoutSmoothing = "without-smoothing",
+        /// Longer than the shortest ("winding path").
+        Winding = "winding",
+        /// The shortest catch of a moving target: its turns are not classed (no fewest-turns
+        /// baseline exists for a target that moves).
+        Shortest = "shortest",
+        /// The budget ran out first (the paper's "long time").
+        NoConvergence = "no-convergence",
+    }
 }
 
 impl Smoothness {
-    /// Every class, from the smoothest.
-    pub const ALL: [Self; 6] =
-        [Self::Smooth, Self::LessSmooth, Self::WithoutSmoothing, Self::Winding, Self::Shortest, Self::NoConvergence];
-
-    /// The class's name in output.
-    #[must_use]
-    pub const fn name(self) -> &'static str {
-        match self {
-            Self::Smooth => "smooth",
-            Self::LessSmooth => "less-smooth",
-            Self::WithoutSmoothing => "without-smoothing",
-            Self::Winding => "winding",
-            Self::Shortest => "shortest",
-            Self::NoConvergence => "no-convergence",
-        }
-    }
-
     /// Classifies a run: `path` is the greedy path's (length, turns), `shortest` the best
     /// length, `fewest` the fewest turns of a shortest path (unknown for a moving target).
     #[must_use]
@@ -112,12 +96,6 @@ impl Settled {
 #[must_use]
 pub fn is_shortest(length: Option<usize>, shortest: Option<usize>) -> bool {
     matches!((length, shortest), (Some(l), Some(s)) if l <= s)
-}
-
-impl std::fmt::Display for Smoothness {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(self.name())
-    }
 }
 
 /// Consecutive episodes the greedy path must stay right for a run to have converged.

@@ -25,25 +25,15 @@ use crate::learn::QTable;
 use crate::maze::Pos;
 use crate::world::{Outcome, World, WorldState};
 
-/// Who picks the robot's moves.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Driver {
-    /// The learned Q-table's greedy policy.
-    #[default]
-    Learned,
-    /// Greedy to the target: the free neighbour nearest it (Manhattan), never a step away.
-    Potential,
-}
-
-impl Driver {
-    /// The name used on the command line and in output.
-    #[must_use]
-    pub const fn name(self) -> &'static str {
-        match self {
-            Self::Learned => "learned",
-            Self::Potential => "potential",
-        }
+crate::named_enum! {
+    /// Who picks the robot's moves.
+    #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+    pub enum Driver ("driver") {
+        /// The learned Q-table's greedy policy.
+        #[default]
+        Learned = "learned",
+        /// Greedy to the target: the free neighbour nearest it (Manhattan), never a step away.
+        Potential = "potential",
     }
 }
 

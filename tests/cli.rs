@@ -1211,7 +1211,7 @@ fn a_bad_value_in_a_lesson_or_a_keys_file_is_reported_at_its_own_line_and_a_caus
     let o = qmaze(&["tui", "--keys", keys.to_str().expect("utf-8")]);
     assert_eq!(o.status.code(), Some(2));
     let said = format!("{}{}", text(&o.stdout), text(&o.stderr));
-    assert!(said.contains("keys.toml:7:") && said.contains("unknown variant `fly`"), "{said}");
+    assert!(said.contains("keys.toml:7:") && said.contains("unknown action \"fly\""), "{said}");
     // a missing Q-table: its cause said once
     let missing = d.join("missing.q");
     let o = qmaze(&["operate", "--maze", "open", "--q", missing.to_str().expect("utf-8")]);

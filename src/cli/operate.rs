@@ -36,7 +36,7 @@ pub struct OperateArgs {
     #[arg(long, value_name = "FILE")]
     pub q: Option<PathBuf>,
     /// The learner when there is no --q: q, improved or sarsa.
-    #[arg(long, default_value = "q", value_parser = super::parse_algorithm)]
+    #[arg(long, default_value = "q")]
     pub algorithm: Algorithm,
     /// Drive with a baseline that learns nothing, instead of the learned table.
     #[arg(long, value_enum)]

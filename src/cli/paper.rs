@@ -37,10 +37,10 @@ pub struct PaperArgs {
     #[arg(long, default_value_t = 300_000, value_parser = clap::value_parser!(u64).range(1..))]
     pub max_steps: u64,
     /// The reward reading, step-cost or sparse [default: the mazes' own, step-cost].
-    #[arg(long, value_parser = super::parse_reading)]
+    #[arg(long)]
     pub rewards: Option<qmaze::maze::reading::Reading>,
     /// When each run stops: shortest or stable.
-    #[arg(long, default_value = "shortest", value_parser = super::parse_until)]
+    #[arg(long, default_value = "shortest")]
     pub until: qmaze::learn::Until,
     /// Rerun every reward reading × stopping rule, say which fits the paper best, and write the
     /// report with that one (`--rewards` and `--until` are then chosen, not taken).

@@ -21,7 +21,7 @@ pub struct SolveArgs {
     #[arg(long, default_value_t = params::DEFAULT_GAMMA, value_parser = super::parse_gamma_one, allow_negative_numbers = true)]
     pub gamma: f64,
     /// The reward reading, step-cost or sparse [default: the maze file's rewards].
-    #[arg(long, value_parser = super::parse_reading)]
+    #[arg(long)]
     pub rewards: Option<Reading>,
     /// Noisy moves: the chance, in [0, 1], that a move goes to a perpendicular cell instead
     /// [default: the maze file's slip].

@@ -37,7 +37,7 @@ pub struct SweepArgs {
     #[arg(long, short, default_value = presets::DEFAULT)]
     pub maze: String,
     /// The learner: q, improved or sarsa.
-    #[arg(long, default_value = "q", value_parser = super::parse_algorithm)]
+    #[arg(long, default_value = "q")]
     pub algorithm: Algorithm,
     /// The α of each column, comma-separated, each in (0, 1].
     #[arg(long, default_value = "0.1,0.2,0.3,0.4,0.5,0.6,0.7,0.8,0.9,1", value_parser = parse_alphas)]
@@ -64,10 +64,10 @@ pub struct SweepArgs {
     #[arg(long, default_value_t = 20_000_000, value_parser = clap::value_parser!(u64).range(1..))]
     pub max_steps: u64,
     /// The reward reading, step-cost or sparse [default: the maze file's rewards].
-    #[arg(long, value_parser = super::parse_reading)]
+    #[arg(long)]
     pub rewards: Option<qmaze::maze::reading::Reading>,
     /// When each run stops: shortest or stable.
-    #[arg(long, default_value = "shortest", value_parser = super::parse_until)]
+    #[arg(long, default_value = "shortest")]
     pub until: qmaze::learn::Until,
 }
 

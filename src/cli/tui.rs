@@ -40,7 +40,8 @@ pub struct TuiArgs {
 
 fn parse_pair(s: &str) -> Result<[qmaze::learn::Algorithm; 2], String> {
     let (a, b) = s.split_once(',').ok_or_else(|| format!("{s:?}: name two learners, as q,improved"))?;
-    Ok([super::parse_algorithm(a.trim())?, super::parse_algorithm(b.trim())?])
+    let learner = |s: &str| s.trim().parse().map_err(|e: qmaze::names::UnknownName| e.to_string());
+    Ok([learner(a)?, learner(b)?])
 }
 
 #[cfg(feature = "tui")]

@@ -2,50 +2,29 @@
 
 use serde::{Deserialize, Serialize};
 
-/// Which learner.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, Default)]
-#[serde(rename_all = "lowercase")]
-pub enum Algorithm {
-    /// Plain Q-learning, the paper's Algorithm 1 with its eq. (3).
-    #[default]
-    Q,
-    /// Improved Q-learning after the paper's eq. (4).
-    Improved,
-    /// SARSA, on-policy.
-    Sarsa,
-    /// Expected SARSA: bootstraps from the ε-greedy policy's expected value of the next state.
-    #[serde(rename = "expected-sarsa")]
-    ExpectedSarsa,
-    /// Double Q-learning: two tables, one chooses the next move and the other values it.
-    #[serde(rename = "double-q")]
-    DoubleQ,
-    /// Watkins's Q(λ): Q-learning with eligibility traces, cut after an exploring move.
-    #[serde(rename = "q-lambda")]
-    QLambda,
-    /// SARSA(λ): SARSA with eligibility traces.
-    #[serde(rename = "sarsa-lambda")]
-    SarsaLambda,
+crate::named_enum! {
+    /// Which learner.
+    #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+    pub enum Algorithm ("algorithm") {
+        /// Plain Q-learning, the paper's Algorithm 1 with its eq. (3).
+        #[default]
+        Q = "q",
+        /// Improved Q-learning after the paper's eq. (4).
+        Improved = "improved",
+        /// SARSA, on-policy.
+        Sarsa = "sarsa",
+        /// Expected SARSA: bootstraps from the ε-greedy policy's expected value of the next state.
+        ExpectedSarsa = "expected-sarsa",
+        /// Double Q-learning: two tables, one chooses the next move and the other values it.
+        DoubleQ = "double-q",
+        /// Watkins's Q(λ): Q-learning with eligibility traces, cut after an exploring move.
+        QLambda = "q-lambda",
+        /// SARSA(λ): SARSA with eligibility traces.
+        SarsaLambda = "sarsa-lambda",
+    }
 }
 
 impl Algorithm {
-    /// All algorithms.
-    pub const ALL: [Self; 7] =
-        [Self::Q, Self::Improved, Self::Sarsa, Self::ExpectedSarsa, Self::DoubleQ, Self::QLambda, Self::SarsaLambda];
-
-    /// The name used on the command line and in output.
-    #[must_use]
-    pub const fn name(self) -> &'static str {
-        match self {
-            Self::Q => "q",
-            Self::Improved => "improved",
-            Self::Sarsa => "sarsa",
-            Self::ExpectedSarsa => "expected-sarsa",
-            Self::DoubleQ => "double-q",
-            Self::QLambda => "q-lambda",
-            Self::SarsaLambda => "sarsa-lambda",
-        }
-    }
-
     /// The learner's name in prose and titles: `Q-learning`, `improved Q-learning`, `SARSA`.
     #[must_use]
     pub const fn title(self) -> &'static str {
@@ -81,93 +60,32 @@ impl Algorithm {
     }
 }
 
-impl std::fmt::Display for Algorithm {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(self.name())
+crate::named_enum! {
+    /// The order in which improved Q-learning's memory replays what it remembers.
+    #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+    pub enum PlanningOrder ("planning order") {
+        /// Remembered pairs drawn uniformly at random (Dyna-Q).
+        #[default]
+        Random = "random",
+        /// Prioritized sweeping: the pair with the largest |TD error| first, and the pairs leading
+        /// into a state whose value changed queued after it.
+        Priority = "priority",
     }
 }
 
-impl std::str::FromStr for Algorithm {
-    type Err = ParamError;
-    fn from_str(s: &str) -> Result<Self, Self::Err> {
-        Self::ALL.into_iter().find(|a| a.name() == s).ok_or_else(|| {
-            ParamError(format!(
-                "unknown algorithm {s:?}: use q, improved, sarsa, expected-sarsa, double-q, q-lambda or sarsa-lambda"
-            ))
-        })
-    }
-}
-
-/// The order in which improved Q-learning's memory replays what it remembers.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, Default)]
-#[serde(rename_all = "lowercase")]
-pub enum PlanningOrder {
-    /// Remembered pairs drawn uniformly at random (Dyna-Q).
-    #[default]
-    Random,
-    /// Prioritized sweeping: the pair with the largest |TD error| first, and the pairs leading
-    /// into a state whose value changed queued after it.
-    Priority,
-}
-
-impl PlanningOrder {
-    /// Both orders.
-    pub const ALL: [Self; 2] = [Self::Random, Self::Priority];
-
-    /// The name used on the command line and in output.
-    #[must_use]
-    pub const fn name(self) -> &'static str {
-        match self {
-            Self::Random => "random",
-            Self::Priority => "priority",
-        }
-    }
-}
-
-impl std::str::FromStr for PlanningOrder {
-    type Err = ParamError;
-    fn from_str(s: &str) -> Result<Self, Self::Err> {
-        Self::ALL
-            .into_iter()
-            .find(|a| a.name() == s)
-            .ok_or_else(|| ParamError(format!("unknown planning order {s:?}: use random or priority")))
-    }
-}
-
-/// The dynamic-reward part of improved Q-learning.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, Default)]
-#[serde(rename_all = "lowercase")]
-pub enum Shaping {
-    /// No shaping.
-    Off,
-    /// Potential-based: `F = γ′·Φ(s′) − Φ(s)` with `Φ = −w·(Manhattan distance to the target)`;
-    /// keeps the optimal policy.
-    #[default]
-    Potential,
-    /// The paper's literal reading: a bonus on every cell within a radius of the target (can
-    /// change the optimal policy).
-    Radius,
-}
-
-impl Shaping {
-    /// The name used on the command line and in output.
-    #[must_use]
-    pub const fn name(self) -> &'static str {
-        match self {
-            Self::Off => "off",
-            Self::Potential => "potential",
-            Self::Radius => "radius",
-        }
-    }
-}
-
-impl std::str::FromStr for Shaping {
-    type Err = ParamError;
-    fn from_str(s: &str) -> Result<Self, Self::Err> {
-        [Self::Off, Self::Potential, Self::Radius]
-            .into_iter()
-            .find(|a| a.name() == s)
-            .ok_or_else(|| ParamError(format!("unknown shaping {s:?}: use off, potential or radius")))
+crate::named_enum! {
+    /// The dynamic-reward part of improved Q-learning.
+    #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+    pub enum Shaping ("shaping") {
+        /// No shaping.
+        Off = "off",
+        /// Potential-based: `F = γ′·Φ(s′) − Φ(s)` with `Φ = −w·(Manhattan distance to the target)`;
+        /// keeps the optimal policy.
+        #[default]
+        Potential = "potential",
+        /// The paper's literal reading: a bonus on every cell within a radius of the target (can
+        /// change the optimal policy).
+        Radius = "radius",
     }
 }
 
@@ -245,39 +163,16 @@ impl Epsilon {
     }
 }
 
-/// When the learning stage stops (`--until`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, Default)]
-#[serde(rename_all = "lowercase")]
-pub enum Until {
-    /// The greedy path from the start is a shortest path for K episodes running.
-    #[default]
-    Shortest,
-    /// The greedy path reaches the target in the same number of moves for K episodes running,
-    /// whatever that number (so a winding path can be the result).
-    Stable,
-}
-
-impl Until {
-    /// Both rules.
-    pub const ALL: [Self; 2] = [Self::Shortest, Self::Stable];
-
-    /// The name on the command line and in output.
-    #[must_use]
-    pub const fn name(self) -> &'static str {
-        match self {
-            Self::Shortest => "shortest",
-            Self::Stable => "stable",
-        }
-    }
-}
-
-impl std::str::FromStr for Until {
-    type Err = ParamError;
-    fn from_str(s: &str) -> Result<Self, Self::Err> {
-        Self::ALL
-            .into_iter()
-            .find(|a| a.name() == s)
-            .ok_or_else(|| ParamError(format!("unknown stopping rule {s:?}: use shortest or stable")))
+crate::named_enum! {
+    /// When the learning stage stops (`--until`).
+    #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+    pub enum Until ("stopping rule") {
+        /// The greedy path from the start is a shortest path for K episodes running.
+        #[default]
+        Shortest = "shortest",
+        /// The greedy path reaches the target in the same number of moves for K episodes running,
+        /// whatever that number (so a winding path can be the result).
+        Stable = "stable",
     }
 }
 
@@ -356,6 +251,12 @@ impl Default for Params {
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 #[error("{0}")]
 pub struct ParamError(pub String);
+
+impl From<crate::names::UnknownName> for ParamError {
+    fn from(e: crate::names::UnknownName) -> Self {
+        Self(e.to_string())
+    }
+}
 
 /// Checks that `alpha` is in (0, 1].
 ///

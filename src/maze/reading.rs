@@ -3,31 +3,21 @@
 
 use super::Rewards;
 
-/// A named set of rewards (`--rewards`, and `preset` in a maze file's `[rewards]`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum Reading {
-    /// −1 a step, −1 more for a bump, −10 for a collision, +100 at the target: every step costs,
-    /// so an empty table (all 0) is optimistic and the robot explores systematically.
-    StepCost,
-    /// 0 a step, −1 for a bump, −10 for a collision, +100 at the target: only the target pays,
-    /// so the robot finds its way at random until the reward spreads back (at γ = 1 every
-    /// state is worth the same and the greedy path never settles).
-    Sparse,
+crate::named_enum! {
+    /// A named set of rewards (`--rewards`, and `preset` in a maze file's `[rewards]`).
+    #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+    pub enum Reading ("reward reading") {
+        /// −1 a step, −1 more for a bump, −10 for a collision, +100 at the target: every step
+        /// costs, so an empty table (all 0) is optimistic and the robot explores systematically.
+        StepCost = "step-cost",
+        /// 0 a step, −1 for a bump, −10 for a collision, +100 at the target: only the target
+        /// pays, so the robot finds its way at random until the reward spreads back (at γ = 1
+        /// every state is worth the same and the greedy path never settles).
+        Sparse = "sparse",
+    }
 }
 
 impl Reading {
-    /// Both readings.
-    pub const ALL: [Self; 2] = [Self::StepCost, Self::Sparse];
-
-    /// The name on the command line and in files.
-    #[must_use]
-    pub const fn name(self) -> &'static str {
-        match self {
-            Self::StepCost => "step-cost",
-            Self::Sparse => "sparse",
-        }
-    }
-
     /// Its rewards.
     #[must_use]
     pub const fn rewards(self) -> Rewards {
@@ -54,22 +44,6 @@ impl Reading {
             || format!("custom (step {}, bump {}, goal {})", rewards.step, rewards.bump, rewards.goal),
             |r| r.name().to_owned(),
         )
-    }
-}
-
-impl std::fmt::Display for Reading {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(self.name())
-    }
-}
-
-impl std::str::FromStr for Reading {
-    type Err = String;
-    fn from_str(s: &str) -> Result<Self, Self::Err> {
-        Self::ALL
-            .into_iter()
-            .find(|r| r.name() == s)
-            .ok_or_else(|| format!("unknown reward reading {s:?}: use step-cost or sparse"))
     }
 }
 

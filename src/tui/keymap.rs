@@ -8,7 +8,6 @@ mod tables;
 use std::collections::BTreeMap;
 
 use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyModifiers, MouseButton, MouseEvent, MouseEventKind};
-use serde::Deserialize;
 
 use crate::maze::MazeError;
 use crate::maze::error::Location;
@@ -16,64 +15,35 @@ use crate::maze::error::Location;
 pub use action::Action;
 pub use tables::Def;
 
-/// Which keymap is in force: one per mode (and one per kind of question).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum KeyMode {
-    /// The live training screen (the keys file's `[keys]`, or `[live]`).
-    Live,
-    /// A replay.
-    Replay,
-    /// The side-by-side view.
-    Compare,
-    /// The maze picker.
-    Picker,
-    /// The sweep view.
-    Sweep,
-    /// The maze editor.
-    Editor,
-    /// A line of input (a replay's episode, a size, a file name).
-    Prompt,
-    /// A question (overwrite, unsaved edits, keep the Q-table).
-    Confirm,
-    /// The editor's choice of maze to generate.
-    Generate,
-    /// Driving the robot by hand.
-    Drive,
+crate::named_enum! {
+    /// Which keymap is in force: one per mode (and one per kind of question). The names are the
+    /// keys file's sections, in the order of its documentation.
+    #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+    pub enum KeyMode ("keys section") {
+        /// The live training screen (the keys file's `[keys]`, or `[live]`).
+        Live = "live",
+        /// A replay.
+        Replay = "replay",
+        /// The side-by-side view.
+        Compare = "compare",
+        /// The maze picker.
+        Picker = "picker",
+        /// The sweep view.
+        Sweep = "sweep",
+        /// The maze editor.
+        Editor = "editor",
+        /// A line of input (a replay's episode, a size, a file name).
+        Prompt = "prompt",
+        /// A question (overwrite, unsaved edits, keep the Q-table).
+        Confirm = "confirm",
+        /// The editor's choice of maze to generate.
+        Generate = "generate",
+        /// Driving the robot by hand.
+        Drive = "drive",
+    }
 }
 
 impl KeyMode {
-    /// Every mode, in the order of the keys file's documentation.
-    pub const ALL: [Self; 10] = [
-        Self::Live,
-        Self::Replay,
-        Self::Compare,
-        Self::Picker,
-        Self::Sweep,
-        Self::Editor,
-        Self::Prompt,
-        Self::Confirm,
-        Self::Generate,
-        Self::Drive,
-    ];
-
-    /// The mode's name: its section in the keys file.
-    #[must_use]
-    pub const fn name(self) -> &'static str {
-        match self {
-            Self::Live => "live",
-            Self::Replay => "replay",
-            Self::Compare => "compare",
-            Self::Picker => "picker",
-            Self::Sweep => "sweep",
-            Self::Editor => "editor",
-            Self::Prompt => "prompt",
-            Self::Confirm => "confirm",
-            Self::Generate => "generate",
-            Self::Drive => "drive",
-        }
-    }
-
     const fn index(self) -> usize {
         self as usize
     }
@@ -249,47 +219,15 @@ impl Default for Keymap {
     }
 }
 
-/// A keys file: a section per mode, each mapping a key to an action (`x = "toggle-pause"`);
-/// `[keys]` is the live screen's, as `[live]` is.
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct KeysFile {
-    keys: Option<Section>,
-    live: Option<Section>,
-    replay: Option<Section>,
-    compare: Option<Section>,
-    picker: Option<Section>,
-    sweep: Option<Section>,
-    editor: Option<Section>,
-    prompt: Option<Section>,
-    confirm: Option<Section>,
-    generate: Option<Section>,
-    drive: Option<Section>,
-}
+/// A keys file: a section per mode, named as the mode is, each mapping a key to an action
+/// (`x = "toggle-pause"`); `[keys]` is the live screen's, as `[live]` is.
+type KeysFile = BTreeMap<String, Section>;
 
 type Section = BTreeMap<String, Action>;
 
-impl KeysFile {
-    /// Each section given: its mode, its name, its bindings.
-    fn sections(self) -> Vec<(KeyMode, &'static str, Section)> {
-        use KeyMode as M;
-        [
-            (M::Live, "keys", self.keys),
-            (M::Live, "live", self.live),
-            (M::Replay, "replay", self.replay),
-            (M::Compare, "compare", self.compare),
-            (M::Picker, "picker", self.picker),
-            (M::Sweep, "sweep", self.sweep),
-            (M::Editor, "editor", self.editor),
-            (M::Prompt, "prompt", self.prompt),
-            (M::Confirm, "confirm", self.confirm),
-            (M::Generate, "generate", self.generate),
-            (M::Drive, "drive", self.drive),
-        ]
-        .into_iter()
-        .filter_map(|(m, name, s)| s.map(|s| (m, name, s)))
-        .collect()
-    }
+/// The mode of a keys file's section: the mode of that name, or the live screen's for `[keys]`.
+fn section_mode(name: &str) -> Result<KeyMode, crate::names::UnknownName> {
+    if name == "keys" { Ok(KeyMode::Live) } else { name.parse() }
 }
 
 /// Key names a keys file may use.
@@ -338,10 +276,13 @@ impl Keymap {
             MazeError::at(path, at, e.message().trim())
         })?;
         let mut map = Self::default();
-        for (mode, section, keys) in file.sections() {
+        for (section, keys) in file {
+            let header = src.find(&format!("[{section}]")).map_or(0, |i| i + 1);
+            let mode = section_mode(&section).map_err(|e| {
+                MazeError::at(path, Location::of_offset(src, header), format!("{e} (or keys, as live)"))
+            })?;
             for (name, action) in keys {
                 // the key's own line: its name after its section's header
-                let header = src.find(&format!("[{section}]")).map_or(0, |i| i + 1);
                 let at = src[header..].find(name.as_str()).map_or(header, |i| header + i);
                 let bad = |what: String| MazeError::at(path, Location::of_offset(src, at), what);
                 let key = parse_key(&name).ok_or_else(|| bad(format!("unknown key {name:?} ({KEY_NAMES})")))?;
@@ -371,18 +312,11 @@ impl Keymap {
     }
 }
 
-/// An action's name in the keys file (`toggle-pause`).
+/// An action's name in the keys file (`toggle-pause`); an action that has none (a click, a
+/// typed character) by its variant.
 #[must_use]
 pub fn kebab(action: Action) -> String {
-    let debug = format!("{action:?}");
-    let mut out = String::new();
-    for (i, c) in debug.chars().take_while(|c| c.is_alphanumeric()).enumerate() {
-        if c.is_ascii_uppercase() && i > 0 {
-            out.push('-');
-        }
-        out.push(c.to_ascii_lowercase());
-    }
-    out
+    action.name().map_or_else(|| format!("{action:?}"), str::to_owned)
 }
 
 /// The action of a mouse event in a mode: the live screens take left clicks, the editor paints

@@ -535,33 +535,10 @@ fn every_action_has_a_key_and_keys_are_unique() {
         }
     }
     // every action a keys file can name has a key in some mode
-    let all = include_str!("keymap/action.rs");
-    let named: Vec<&str> = all
-        .split("pub enum Action {")
-        .nth(1)
-        .and_then(|rest| rest.split("\n}").next())
-        .map(|body| {
-            let mut skip = false;
-            let mut names = Vec::new();
-            for l in body.lines().map(str::trim).filter(|l| !l.starts_with("//")) {
-                if l.starts_with('#') {
-                    skip = l.contains("skip");
-                } else if l.ends_with(',') {
-                    if !skip {
-                        names.push(l);
-                    }
-                    skip = false;
-                }
-            }
-            names
-        })
-        .unwrap_or_default();
-    assert!(named.len() > 60, "the Action enum was read: {}", named.len());
-    for variant in named {
-        let name = variant.trim_end_matches(',');
-        let bound =
-            KeyMode::ALL.iter().any(|&m| map.of(m).bindings().iter().any(|b| format!("{:?}", b.action) == name));
-        assert!(bound, "the action {name} has a key in some mode");
+    assert!(Action::ALL.len() > 60, "the named actions: {}", Action::ALL.len());
+    for action in Action::ALL {
+        let bound = KeyMode::ALL.iter().any(|&m| map.of(m).bindings().iter().any(|b| b.action == action));
+        assert!(bound, "the action {} has a key in some mode", kebab(action));
     }
     let press = |m: &Keymap, mode, c| m.of(mode).action_of(Key { code: KeyCode::Char(c), ctrl: false });
     assert_eq!(press(&map, KeyMode::Live, 'q'), Some(Action::Quit));
@@ -582,13 +559,13 @@ fn every_action_has_a_key_and_keys_are_unique() {
     assert!(custom.of(KeyMode::Live).help_lines().any(|(k, h)| k == "Space/x" && h == "pause / resume"));
     assert!(custom.of(KeyMode::Live).bar().any(|(k, name)| k == "Space/x" && name == "run"));
     let bad = Keymap::with_overrides("[keys]\nx = \"fly\"\n", "keys.toml").unwrap_err().to_string();
-    assert!(bad.starts_with("keys.toml:2:5: unknown variant `fly`"), "{bad}");
+    assert!(bad.starts_with("keys.toml:2:5: unknown action \"fly\": use quit, toggle-pause,"), "{bad}");
     let bad = Keymap::with_overrides("[keys]\nctrl-ctrl-x = \"quit\"\n", "keys.toml").unwrap_err().to_string();
     assert!(bad.contains("unknown key \"ctrl-ctrl-x\""), "{bad}");
     let bad = Keymap::with_overrides("[picker]\nx = \"toggle-wall\"\n", "keys.toml").unwrap_err().to_string();
     assert!(bad.contains("\"toggle-wall\" is not an action of the picker keys"), "{bad}");
     let bad = Keymap::with_overrides("[nowhere]\nx = \"quit\"\n", "keys.toml").unwrap_err().to_string();
-    assert!(bad.contains("unknown field `nowhere`"), "{bad}");
+    assert!(bad.starts_with("keys.toml:1:2: unknown keys section \"nowhere\": use live, replay,"), "{bad}");
     // Ctrl-C cannot be bound away from quitting; a bad key is found on its own line
     let file = "[keys]\nx = \"toggle-pause\"\n\"ctrl-c\" = \"step\"\n";
     let bad = Keymap::with_overrides(file, "keys.toml").unwrap_err().to_string();
