@@ -31,9 +31,9 @@ fn rung(speed: usize, secs: f64) -> f64 {
     let mut last = (start, 0);
     while start.elapsed().as_secs_f64() < secs {
         if let Some(s) = h.snapshots.try_iter().last() {
-            if first.is_none_or(|f| s.steps != f.1) && s.steps != last.1 {
-                first.get_or_insert((Instant::now(), s.steps));
-                last = (Instant::now(), s.steps);
+            if first.is_none_or(|f| s.counts.steps != f.1) && s.counts.steps != last.1 {
+                first.get_or_insert((Instant::now(), s.counts.steps));
+                last = (Instant::now(), s.counts.steps);
             }
             app.receive(s);
         }

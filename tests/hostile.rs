@@ -99,7 +99,7 @@ fn the_live_screen_refuses_a_learner_over_the_budget_and_keeps_its_run() {
     assert!(after.notice.text.contains("304 704 states = 552 robot cells × 552 target cells"), "{}", after.notice.text);
     assert!(after.notice.text.ends_with("the run goes on as it was"), "{}", after.notice.text);
     assert_eq!(after.params.algorithm, Algorithm::Q, "the run is still Q-learning's");
-    assert_eq!(after.episodes, before.episodes, "and it goes on where it was");
+    assert_eq!(after.counts.episodes, before.counts.episodes, "and it goes on where it was");
 }
 
 #[test]

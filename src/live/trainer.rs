@@ -8,7 +8,7 @@ mod stops;
 mod thread;
 
 pub use export::{EXPORT_EVERY_EPISODE, ExportJob, figure_path};
-pub use snapshot::Snapshot;
+pub use snapshot::{Counts, LessonState, Plotted, Scene, Snapshot};
 pub use stops::Stops;
 pub use thread::{Handle, spawn};
 pub use thread::{Runner, spawn_runner};
@@ -251,23 +251,17 @@ impl Curves {
 pub struct Worker {
     maze: Maze,
     trainer: Trainer,
-    /// `Q*` of the maze learned in, with the bits of the γ it was solved for (dropped with the
-    /// maze).
-    optimal: Option<(u64, crate::solve::Solution)>,
+    /// `Q*` and the error against it.
+    q_star: QStar,
     /// What the maze is asked to show.
     shown: Shown,
-    /// `max |Q − Q*|` as the snapshots found it: (episodes finished, the error), thinned.
-    optimal_curve: Vec<(u64, f64)>,
     pub paused: bool,
     pub speed: usize,
     curves: Curves,
     trail: Vec<Pos>,
     rate: (Instant, u64, f64),
-    operating: Option<Operating>,
-    /// The world the operational stage runs in, when it is not the maze learned on.
-    operate_in: Option<Maze>,
-    /// Who drives in the operational stage.
-    driver: operate::Driver,
+    /// The operational stage: running, where, and who drives.
+    operational: Operational,
     last_step: Option<super::step::StepView>,
     /// Where the run started and the rate changes since, for replays.
     log: crate::replay::Log,
@@ -277,20 +271,51 @@ pub struct Worker {
     /// Every step made (learning, operating, replaying): the measured rate counts these.
     pub ticks: u64,
     /// A lesson's timeline, and how much of it has been applied.
-    cues: Vec<crate::lesson::Cue>,
-    next_cue: usize,
-    note: Option<String>,
-    /// The cue that last paused training (its index + 1).
-    cue_paused: usize,
-    /// The parameters the run started with, and each change of rates since (at an episode).
-    start: Params,
-    changes: Vec<(u64, f64, f64, f64)>,
+    lesson: Timeline,
+    /// The parameters the run started with, and each change of rates since.
+    run_start: RunStart,
     /// What the trainer has to say (a file written), numbered so the screen sees each once.
     notice: Notice,
     /// The export asked for, handed to the screen in every snapshot until one is delivered.
     export: Option<std::sync::Arc<ExportJob>>,
     /// When the run pauses by itself (convergence, budgets).
     pub stops: Stops,
+}
+
+/// `Q*` of the maze learned in, and the table's error against it over the run.
+#[derive(Default)]
+struct QStar {
+    /// The solution, with the bits of the γ it was solved for (dropped with the maze).
+    solved: Option<(u64, crate::solve::Solution)>,
+    /// `max |Q − Q*|` as the snapshots found it: (episodes finished, the error), thinned.
+    curve: Vec<(u64, f64)>,
+}
+
+/// The operational stage.
+#[derive(Default)]
+struct Operational {
+    /// The stage under way, when it is on.
+    operating: Option<Operating>,
+    /// The world the operational stage runs in, when it is not the maze learned on.
+    operate_in: Option<Maze>,
+    /// Who drives in the operational stage.
+    driver: operate::Driver,
+}
+
+/// A lesson's timeline, and how much of it has been applied.
+#[derive(Default)]
+struct Timeline {
+    cues: Vec<crate::lesson::Cue>,
+    next_cue: usize,
+    note: Option<String>,
+    /// The cue that last paused training (its index + 1).
+    cue_paused: usize,
+}
+
+/// The parameters the run started with, and each change of rates since (at an episode).
+struct RunStart {
+    params: Params,
+    changes: Vec<(u64, f64, f64, f64)>,
 }
 
 impl Worker {
@@ -301,12 +326,8 @@ impl Worker {
             replay: None,
             pace: Pace::default(),
             ticks: 0,
-            cues: Vec::new(),
-            next_cue: 0,
-            note: None,
-            cue_paused: 0,
-            start: params,
-            changes: Vec::new(),
+            lesson: Timeline::default(),
+            run_start: RunStart { params, changes: Vec::new() },
             notice: Notice::default(),
             export: None,
             stops: Stops::default(),
@@ -317,12 +338,9 @@ impl Worker {
             curves: Curves::default(),
             trail: Vec::new(),
             rate: (Instant::now(), 0, 0.0),
-            optimal: None,
+            q_star: QStar::default(),
             shown: Shown::Learned,
-            optimal_curve: Vec::new(),
-            operating: None,
-            operate_in: None,
-            driver: operate::Driver::Learned,
+            operational: Operational::default(),
             last_step: None,
         })
     }
@@ -343,22 +361,23 @@ impl Worker {
     /// The run's curves start again: no points, no trail, every episode kept.
     fn clear_curves(&mut self) {
         self.curves = Curves::default();
-        self.optimal_curve.clear();
+        self.q_star.curve.clear();
         self.trail.clear();
     }
 
     /// Episodes until the next cue, if one is pending.
     fn until_cue(&self) -> Option<u64> {
-        self.cues.get(self.next_cue).map(|c| c.episode.saturating_sub(self.trainer.counters().episodes))
+        self.lesson.cues.get(self.lesson.next_cue).map(|c| c.episode.saturating_sub(self.trainer.counters().episodes))
     }
 
     /// Applies the cues due now (between episodes): their rates, note and pause.
     fn apply_cues(&mut self) {
         while !self.trainer.mid_episode()
-            && let Some(c) = self.cues.get(self.next_cue).filter(|c| c.episode <= self.trainer.counters().episodes)
+            && let Some(c) =
+                self.lesson.cues.get(self.lesson.next_cue).filter(|c| c.episode <= self.trainer.counters().episodes)
         {
             let c = c.clone();
-            self.next_cue += 1;
+            self.lesson.next_cue += 1;
             if c.alpha.is_some() || c.gamma.is_some() || c.epsilon.is_some() {
                 let p = *self.trainer.params();
                 self.apply(TrainerCmd::Rates {
@@ -368,11 +387,11 @@ impl Worker {
                 });
             }
             if c.note.is_some() {
-                self.note = c.note;
+                self.lesson.note = c.note;
             }
             if c.pause {
                 self.paused = true;
-                self.cue_paused = self.next_cue;
+                self.lesson.cue_paused = self.lesson.next_cue;
             }
         }
     }
@@ -402,13 +421,13 @@ impl Worker {
     /// The run starts here as far as replays go.
     fn new_log(&mut self) {
         self.log = crate::replay::Log::new(self.trainer.clone_bare());
-        self.start = *self.trainer.params();
-        self.changes.clear();
+        self.run_start.params = *self.trainer.params();
+        self.run_start.changes.clear();
         self.replay = None;
         self.stops.new_run();
         // a lesson's timeline starts again with the run
-        self.next_cue = 0;
-        self.note = None;
+        self.lesson.next_cue = 0;
+        self.lesson.note = None;
         self.apply_cues();
     }
 
@@ -447,16 +466,16 @@ impl Worker {
                     self.step();
                 }
             }
-            TrainerCmd::Episode if self.operating.is_some() => self.operating_run(),
+            TrainerCmd::Episode if self.operational.operating.is_some() => self.operating_run(),
             TrainerCmd::Episode => self.episode(),
             TrainerCmd::Maze { maze, keep_q } => self.new_maze(*maze, keep_q),
-            TrainerCmd::Drive(m) if self.operating.is_none() && self.replay.is_none() => {
+            TrainerCmd::Drive(m) if self.operational.operating.is_none() && self.replay.is_none() => {
                 self.log.push(self.trainer.counters().steps, crate::replay::Event::Hand { m });
                 self.step_as(Some(m));
             }
             TrainerCmd::Drive(_) => {}
             TrainerCmd::Slip(slip) => self.set_slip(slip),
-            TrainerCmd::Stage(Stage::Learning) => self.operating = None,
+            TrainerCmd::Stage(Stage::Learning) => self.operational.operating = None,
             TrainerCmd::Stage(Stage::Operational) => self.operate(),
             TrainerCmd::OperateIn(maze) => self.set_operate_in(*maze),
             TrainerCmd::Driver(driver) => self.set_driver(driver),
@@ -493,16 +512,16 @@ impl Worker {
 
     /// The operational stage's run under way, to its end, tick by tick.
     fn operating_run(&mut self) {
-        let runs = self.operating.as_ref().map_or(0, |o| o.runs);
-        while self.operating.as_ref().is_some_and(|o| o.runs == runs) {
+        let runs = self.operational.operating.as_ref().map_or(0, |o| o.runs);
+        while self.operational.operating.as_ref().is_some_and(|o| o.runs == runs) {
             self.step();
         }
     }
 
     /// The world the robot operates in; the operational stage, if on, starts again there.
     fn set_operate_in(&mut self, maze: Maze) {
-        self.operate_in = Some(maze);
-        if self.operating.is_some() {
+        self.operational.operate_in = Some(maze);
+        if self.operational.operating.is_some() {
             self.operate();
         }
     }
@@ -510,9 +529,9 @@ impl Worker {
     /// A lesson's cues: its timeline makes its own pauses.
     fn start_lesson(&mut self, cues: Vec<crate::lesson::Cue>) {
         self.stops.at_convergence = false;
-        self.cues = cues;
-        self.next_cue = 0;
-        self.note = None;
+        self.lesson.cues = cues;
+        self.lesson.next_cue = 0;
+        self.lesson.note = None;
         self.apply_cues();
     }
 
@@ -531,8 +550,8 @@ impl Worker {
     /// Learning on another maze, keeping the Q-table when `keep_q` (the same shape).
     fn new_maze(&mut self, maze: Maze, keep_q: bool) {
         self.maze = maze;
-        self.optimal = None;
-        self.operating = None;
+        self.q_star.solved = None;
+        self.operational.operating = None;
         let q = keep_q.then(|| self.trainer.q().clone());
         self.restart(*self.trainer.params(), self.trainer.seed());
         if let Some(q) = q {
@@ -545,22 +564,22 @@ impl Worker {
     fn set_slip(&mut self, slip: f64) {
         self.maze.slip = slip;
         self.trainer.set_slip(slip);
-        if let Some(m) = self.operate_in.as_mut() {
+        if let Some(m) = self.operational.operate_in.as_mut() {
             m.slip = slip;
         }
-        if let Some(o) = self.operating.as_mut() {
+        if let Some(o) = self.operational.operating.as_mut() {
             o.world.set_slip(slip);
         }
-        self.optimal = None;
+        self.q_star.solved = None;
     }
 
     /// Another driver for the operational stage, which starts again (the other's last run kept).
     fn set_driver(&mut self, driver: crate::operate::Driver) {
-        self.driver = driver;
-        if self.operating.is_some() {
-            let other = self.operating.as_ref().and_then(|o| o.last.clone());
+        self.operational.driver = driver;
+        if self.operational.operating.is_some() {
+            let other = self.operational.operating.as_ref().and_then(|o| o.last.clone());
             self.operate();
-            if let Some(o) = self.operating.as_mut() {
+            if let Some(o) = self.operational.operating.as_mut() {
                 o.other = other;
             }
         }
@@ -576,17 +595,17 @@ impl Worker {
             let said = format!("the run has ended ({spent}): the new rates apply to the next run");
             self.notice.say(said, Some(Then::StartAgain));
         } else {
-            self.changes.push((self.trainer.counters().episodes, p.alpha, p.gamma, p.epsilon.start));
+            self.run_start.changes.push((self.trainer.counters().episodes, p.alpha, p.gamma, p.epsilon.start));
             self.log.push(self.trainer.counters().steps, event);
         }
     }
 
     /// Starts the operational stage afresh: the table learned so far, in the world it runs in.
     fn operate(&mut self) {
-        let maze = self.operate_in.as_ref().unwrap_or(&self.maze);
+        let maze = self.operational.operate_in.as_ref().unwrap_or(&self.maze);
         let Ok(world) = crate::world::World::operational(maze) else { return };
-        let opts = operate::Options { driver: self.driver, ..operate::Options::default() };
-        self.operating = Some(Operating {
+        let opts = operate::Options { driver: self.operational.driver, ..operate::Options::default() };
+        self.operational.operating = Some(Operating {
             op: Operator::new(&world, opts),
             world,
             q: self.trainer.q().clone(),
@@ -626,7 +645,7 @@ impl Worker {
     /// One step; a learning step's move chosen by hand if `hand` says so.
     fn step_as(&mut self, hand: Option<usize>) {
         self.ticks += 1;
-        if let Some(o) = &mut self.operating {
+        if let Some(o) = &mut self.operational.operating {
             o.tick = o.op.step(&o.world, &mut o.q, &mut o.rng);
             if o.tick.is_none() || o.op.finished() {
                 o.runs += 1;
@@ -663,7 +682,9 @@ impl Worker {
             return;
         }
         match SPEEDS[self.speed] {
-            None if self.operating.is_some() || self.episodes_may_outlast_a_period() => self.step_for_a_period(started),
+            None if self.operational.operating.is_some() || self.episodes_may_outlast_a_period() => {
+                self.step_for_a_period(started)
+            }
             None => turbo(started, |batch| self.run_batch(batch)),
             Some(per_sec) => {
                 let mut pace = std::mem::take(&mut self.pace);

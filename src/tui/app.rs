@@ -455,7 +455,7 @@ impl App {
 
     /// Asks which episode to replay (the last one offered), once there is one.
     fn ask_replay(&mut self) {
-        let last = self.snap.as_ref().map_or(0, |s| s.episodes);
+        let last = self.snap.as_ref().map_or(0, |s| s.counts.episodes);
         if last == 0 {
             self.message = Some(String::from("no episode to replay yet"));
         } else {
@@ -511,7 +511,7 @@ impl App {
             self.follow_cues(&snap);
             let before = self.snap.as_ref().and_then(|s| s.step.as_ref()).map(|s| (s.number, s.from, s.update.new));
             let now = snap.step.as_ref().map(|s| (s.number, s.from, s.update.new));
-            if self.snap.as_ref().map(|s| &s.note) != Some(&snap.note) {
+            if self.snap.as_ref().map(|s| &s.lesson.note) != Some(&snap.lesson.note) {
                 self.view.note_scroll = 0; // a new note starts at its top
             }
             if now.is_some() && now != before {

@@ -149,9 +149,9 @@ pub fn mark_labels(marks: &[Mark], room: usize) -> Vec<(String, Rate)> {
 /// Every change of a rate in the run, from its start and its log of changes.
 #[must_use]
 pub fn marks(s: &Snapshot) -> Vec<Mark> {
-    let mut now = (s.start.alpha, s.start.gamma, s.start.epsilon.start);
+    let mut now = (s.curves.start.alpha, s.curves.start.gamma, s.curves.start.epsilon.start);
     let mut out = Vec::new();
-    for &(episode, alpha, gamma, epsilon) in &s.changes {
+    for &(episode, alpha, gamma, epsilon) in &s.curves.changes {
         for (rate, from, to) in
             [(Rate::Alpha, now.0, alpha), (Rate::Gamma, now.1, gamma), (Rate::Epsilon, now.2, epsilon)]
         {
@@ -168,11 +168,11 @@ pub fn marks(s: &Snapshot) -> Vec<Mark> {
 /// ones), the thinned curve before that.
 #[must_use]
 pub fn points(s: &Snapshot, window: Window) -> Vec<EpisodePoint> {
-    let first_recent = s.recent.first().map_or(u64::MAX, |p| p.episode);
+    let first_recent = s.curves.recent.first().map_or(u64::MAX, |p| p.episode);
     let from = window_start(s, window);
     let mut out: Vec<EpisodePoint> =
-        s.history.iter().filter(|p| p.episode >= from && p.episode < first_recent).copied().collect();
-    out.extend(s.recent.iter().filter(|p| p.episode >= from).copied());
+        s.curves.history.iter().filter(|p| p.episode >= from && p.episode < first_recent).copied().collect();
+    out.extend(s.curves.recent.iter().filter(|p| p.episode >= from).copied());
     out
 }
 
@@ -180,7 +180,8 @@ pub fn points(s: &Snapshot, window: Window) -> Vec<EpisodePoint> {
 #[must_use]
 pub fn optimal_points(s: &Snapshot, window: Window) -> Vec<EpisodePoint> {
     let from = window_start(s, window);
-    s.optimal_curve
+    s.curves
+        .optimal_curve
         .iter()
         .filter(|p| p.0 >= from)
         .map(|&(episode, error)| EpisodePoint {
@@ -199,7 +200,7 @@ pub fn optimal_points(s: &Snapshot, window: Window) -> Vec<EpisodePoint> {
 fn window_start(s: &Snapshot, window: Window) -> u64 {
     match window {
         Window::All => 0,
-        Window::Last => s.episodes.saturating_sub(LAST) + 1,
+        Window::Last => s.counts.episodes.saturating_sub(LAST) + 1,
         Window::SinceChange => marks(s).last().map_or(0, |m| m.episode + 1),
     }
 }

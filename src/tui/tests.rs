@@ -31,7 +31,7 @@ fn app_after(maze: &str, episodes: u64, seed: u64) -> App {
         worker.apply(TrainerCmd::Episode);
     }
     let mut snap = worker.snapshot();
-    snap.steps_per_sec = 0.0; // the one number that depends on the machine
+    snap.counts.steps_per_sec = 0.0; // the one number that depends on the machine
     let mut app = App::new(maze, params, seed, COLOR);
     app.receive(Box::new(snap));
     app
@@ -182,10 +182,10 @@ fn a_big_maze_scrolls_with_the_cursor_and_zooms_out_whole() {
     let mut w = Worker::new(maze.clone(), Params::default(), 1).expect("world");
     w.apply(TrainerCmd::Episode);
     let mut snap = w.snapshot();
-    snap.steps_per_sec = 0.0;
+    snap.counts.steps_per_sec = 0.0;
     let mut app = App::new(maze, Params::default(), 1, COLOR);
     app.receive(Box::new(snap));
-    let robot = app.snap.as_ref().expect("snap").robot;
+    let robot = app.snap.as_ref().expect("snap").scene.robot;
     let origin = super::view::maze::origin(&app, app.snap.as_deref(), 39, 34);
     assert!(
         (origin.0..origin.0 + 39).contains(&(robot.x as usize))
@@ -279,7 +279,7 @@ fn the_robot_is_the_one_thing_in_its_colour_in_every_scale() {
     use crate::palette::{ROBOT, WALL};
     let rgb = |(r, g, b): (u8, u8, u8)| Color::Rgb(r, g, b);
     let mut app = app_after("open", 200, 1);
-    let robot = app.snap.as_ref().expect("snapshot").robot;
+    let robot = app.snap.as_ref().expect("snapshot").scene.robot;
     for _ in 0..4 {
         let t = screen(&app, 120, 40);
         let buf = t.backend().buffer();
@@ -328,14 +328,14 @@ fn a_reset_starts_the_curves_afresh_with_every_episode_kept() {
     for _ in 0..4100 {
         w.apply(TrainerCmd::Episode);
     }
-    assert!(w.snapshot().history.len() < 4100, "thinned");
+    assert!(w.snapshot().curves.history.len() < 4100, "thinned");
     w.apply(TrainerCmd::Reset);
     for _ in 0..10 {
         w.apply(TrainerCmd::Episode);
     }
     let s = w.snapshot();
-    assert_eq!(s.history.len(), 10, "after a reset, 10 episodes are 10 points");
-    assert_eq!(s.history.iter().map(|p| p.episode).collect::<Vec<_>>(), (1..=10).collect::<Vec<u64>>());
+    assert_eq!(s.curves.history.len(), 10, "after a reset, 10 episodes are 10 points");
+    assert_eq!(s.curves.history.iter().map(|p| p.episode).collect::<Vec<_>>(), (1..=10).collect::<Vec<u64>>());
 }
 
 #[test]
@@ -344,11 +344,11 @@ fn one_step_through_the_worker_moves_the_robot_once() {
     let mut w = Worker::new(maze, Params::default(), 1).expect("world");
     w.apply(TrainerCmd::Step);
     let s = w.snapshot();
-    assert_eq!((s.steps, s.episode_steps, s.episodes), (1, 1, 0));
-    assert_eq!(s.trail.len(), 1);
+    assert_eq!((s.counts.steps, s.counts.episode_steps, s.counts.episodes), (1, 1, 0));
+    assert_eq!(s.scene.trail.len(), 1);
     assert_eq!(s.visits[0].iter().sum::<u32>(), 1, "the inspector's visits count the one step from the start");
     w.apply(TrainerCmd::Episode);
-    assert_eq!(w.snapshot().episodes, 1);
+    assert_eq!(w.snapshot().counts.episodes, 1);
 }
 
 #[test]
@@ -449,7 +449,7 @@ fn x_exports_every_episode_as_csv_that_parses_back() {
         worker.apply(TrainerCmd::Episode);
     }
     app.receive(Box::new(worker.snapshot()));
-    assert!(app.snap.as_ref().expect("snapshot").history.len() < 5000, "the curves are thinned");
+    assert!(app.snap.as_ref().expect("snapshot").curves.history.len() < 5000, "the curves are thinned");
     for cmd in cmds(handle_event(&mut app, &key('x'), Size::new(120, 40))) {
         worker.apply(cmd);
     }
@@ -758,8 +758,8 @@ fn operational_stage_runs_the_learned_policy_and_repeats() {
     let mut during = w.snapshot();
     let op = during.operation.clone().expect("operating");
     assert_eq!((op.runs, op.current.steps), (0, 12));
-    assert_eq!(during.episodes, learned.episodes, "operating does not learn");
-    during.steps_per_sec = 0.0;
+    assert_eq!(during.counts.episodes, learned.counts.episodes, "operating does not learn");
+    during.counts.steps_per_sec = 0.0;
     app.receive(Box::new(during));
     snap!("operational_moving_obstacles_seed1_ep400_step12_120x40", screen(&app, 120, 40));
     w.apply(TrainerCmd::Episode);
@@ -918,14 +918,14 @@ fn a_change_of_rates_after_the_budget_ends_the_run_is_not_marked_at_an_episode_t
     deliver(&mut w, vec![TrainerCmd::Episode; 3]);
     w.apply(TrainerCmd::Rates { alpha: 0.3, gamma: 0.99, epsilon: 0.1 });
     let snap = w.snapshot();
-    assert!(snap.changes.is_empty(), "no mark: {:?}", snap.changes);
+    assert!(snap.curves.changes.is_empty(), "no mark: {:?}", snap.curves.changes);
     assert!(snap.notice.text.starts_with("the run has ended (the episode budget is spent"), "{:?}", snap.notice);
     assert_eq!(snap.params.alpha, 0.3, "the rates are set for the next run");
     // within the budget a change is marked as ever
     let mut w = Worker::new(presets::builtin("open").expect("built in").expect("valid"), params, 1).expect("world");
     w.apply(TrainerCmd::Episode);
     w.apply(TrainerCmd::Rates { alpha: 0.3, gamma: 0.99, epsilon: 0.1 });
-    assert_eq!(w.snapshot().changes.len(), 1);
+    assert_eq!(w.snapshot().curves.changes.len(), 1);
 }
 
 #[test]
@@ -981,7 +981,7 @@ fn operating_until(maze: &str, is: impl Fn(&crate::operate::Tick) -> bool) -> Ap
         let mut snap = w.snapshot();
         let tick = snap.operation.as_ref().and_then(|o| o.tick);
         if tick.as_ref().is_some_and(&is) {
-            snap.steps_per_sec = 0.0;
+            snap.counts.steps_per_sec = 0.0;
             app.receive(Box::new(snap));
             return app;
         }
@@ -1016,7 +1016,7 @@ fn the_small_things_at_the_sizes_they_showed() {
     let mut worker = Worker::new(maze.clone(), params, 1).expect("world");
     worker.apply(TrainerCmd::Episode);
     let mut snap = worker.snapshot();
-    snap.steps_per_sec = 0.0;
+    snap.counts.steps_per_sec = 0.0;
     let mut app = App::new(maze, params, 1, COLOR);
     app.receive(Box::new(snap));
     let t = screen(&app, 120, 40);
@@ -1030,7 +1030,7 @@ fn the_small_things_at_the_sizes_they_showed() {
     deliver(&mut worker, vec![TrainerCmd::Episode; 3]);
     worker.apply(TrainerCmd::Rates { alpha: 0.3, gamma: 0.99, epsilon: 0.1 });
     let mut snap = worker.snapshot();
-    snap.steps_per_sec = 0.0;
+    snap.counts.steps_per_sec = 0.0;
     let mut app = App::new(maze, params, 1, COLOR);
     app.receive(Box::new(snap));
     let t = screen(&app, 80, 24);

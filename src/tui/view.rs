@@ -179,7 +179,7 @@ fn overlays(app: &App, area: Rect, buf: &mut Buffer) {
         Mode::Picker(p) => picker(p, app.keymap.of(KeyMode::Picker), app.looks.ascii, area, buf),
         Mode::ReplayPrompt(input) => {
             let text = &input.text;
-            let (first, last) = app.snap.as_ref().map_or((1, 0), |s| (s.replay_from, s.episodes));
+            let (first, last) = app.snap.as_ref().map_or((1, 0), |s| (s.replay_from, s.counts.episodes));
             let hint =
                 keys::hint(app.keymap.of(KeyMode::Prompt), &[(Action::Submit, "replays"), (Action::Cancel, "cancels")]);
             let lines = vec![Line::raw(format!("episode: {text}▏")), Line::raw(format!("{first} to {last}; {hint}"))];
@@ -239,7 +239,8 @@ fn wrapped_lines(text: &str, width: u16) -> u16 {
 /// the box scrolls with its key, and the frame says so, with where the notes stand and, after
 /// the last, how to open the next lesson.
 fn lesson_panel(app: &App, title_text: &str, area: Rect, buf: &mut Buffer) {
-    let note = ascii::spell_if(app.looks.ascii, app.snap.as_ref().and_then(|s| s.note.as_deref()).unwrap_or_default());
+    let note =
+        ascii::spell_if(app.looks.ascii, app.snap.as_ref().and_then(|s| s.lesson.note.as_deref()).unwrap_or_default());
     let inner = Block::bordered().inner(area);
     let lines = wrapped_lines(&note, inner.width);
     let room = inner.height.saturating_sub(1);
@@ -259,7 +260,7 @@ fn lesson_panel(app: &App, title_text: &str, area: Rect, buf: &mut Buffer) {
 /// outside a lesson.
 fn notes_line(app: &App) -> String {
     let key = app.keymap.of(KeyMode::Live).main_keys(Action::OpenPicker);
-    match app.snap.as_ref().and_then(|s| s.notes) {
+    match app.snap.as_ref().and_then(|s| s.lesson.notes) {
         Some((shown, total, Some(next))) => {
             format!(" · note {shown} of {total} · next at {}", crate::live::grouped(next))
         }
@@ -275,7 +276,7 @@ fn lesson_rows(app: &App, width: u16, height: u16) -> u16 {
     let Some(snap) = app.snap.as_ref().filter(|_| app.run.lesson.is_some()) else {
         return u16::from(app.run.lesson.is_some()) * 3;
     };
-    let lines = wrapped_lines(snap.note.as_deref().unwrap_or_default(), width.saturating_sub(2));
+    let lines = wrapped_lines(snap.lesson.note.as_deref().unwrap_or_default(), width.saturating_sub(2));
     if height >= 30 {
         (lines + 3).clamp(8, 10)
     } else if charts::panel_height(app, width, height).is_some() {

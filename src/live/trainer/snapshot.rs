@@ -43,14 +43,23 @@ pub struct Operation {
     pub moved: Option<(Pos, Pos)>,
 }
 
-/// What the UI draws: a copy of everything it shows, made by the trainer.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Snapshot {
-    /// The parameters now.
-    pub params: Params,
-    /// The seed.
-    pub seed: u64,
-    /// Episodes finished, steps, backups.
+/// Where things are on the maze at this moment.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Scene {
+    /// The robot's cell.
+    pub robot: Pos,
+    /// The target's cell.
+    pub target: Pos,
+    /// Moving obstacles' cells.
+    pub obstacles: Vec<Pos>,
+    /// The robot's cells in this episode (kept at slow speeds only).
+    pub trail: Vec<Pos>,
+}
+
+/// How far the run has come, and how fast it goes.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Counts {
+    /// Episodes finished.
     pub episodes: u64,
     /// Environment steps so far.
     pub steps: u64,
@@ -60,18 +69,59 @@ pub struct Snapshot {
     pub episode_steps: u64,
     /// An episode is under way (else the last one has just finished).
     pub mid_episode: bool,
+    /// Pauses the run made by itself (convergence, budgets), counted.
+    pub stops_made: u64,
+    /// Measured environment steps per second.
+    pub steps_per_sec: f64,
+}
+
+/// What the curves plot: the episodes' points and the changes marked on them.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Plotted {
+    /// The learning curves, thinned to at most `HISTORY` points.
+    pub history: Vec<EpisodePoint>,
+    /// The last [`super::RECENT`] episodes, every one.
+    pub recent: Vec<EpisodePoint>,
+    /// The last episode finished.
+    pub last_episode: Option<crate::train::EpisodeStats>,
+    /// The parameters the run started with (after a new seed, learner, maze or reset).
+    pub start: Params,
+    /// Each change of α, γ, ε since: (episodes finished, α, γ, ε).
+    pub changes: Vec<(u64, f64, f64, f64)>,
+    /// `max |Q − Q*|` over the run, one point per snapshot that found a new episode finished
+    /// (every episode at a slow pace, a few a second in turbo): (episodes, the error).
+    pub optimal_curve: Vec<(u64, f64)>,
+}
+
+/// Where a lesson being played stands.
+#[derive(Debug, Clone, PartialEq, Eq, Default)]
+pub struct LessonState {
+    /// The lesson's note now, if a lesson is playing.
+    pub note: Option<String>,
+    /// Cues of the lesson applied so far.
+    pub cues_applied: usize,
+    /// Where the lesson's notes stand: the note shown (from 1), of how many, and the episode
+    /// of the next one (none after the last).
+    pub notes: Option<(usize, usize, Option<u64>)>,
+    /// The cue that last paused training (its index + 1; 0 for none).
+    pub cue_paused: usize,
+}
+
+/// What the UI draws: a copy of everything it shows, made by the trainer.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Snapshot {
+    /// The parameters now.
+    pub params: Params,
+    /// The seed.
+    pub seed: u64,
+    /// Episodes, steps, backups, the pauses made and the rate.
+    pub counts: Counts,
     /// Episode at which the run's stopping rule held.
     pub converged_at: Option<u64>,
     /// What that is called: converged (a shortest path), stable, or not yet.
     pub settled: crate::metrics::Settled,
-    /// The robot, the target and the moving obstacles.
-    pub robot: Pos,
-    /// The target's cell.
-    pub target: Pos,
-    /// Moving obstacles' cells.
-    pub obstacles: Vec<Pos>,
-    /// The robot's cells in this episode (kept at slow speeds only).
-    pub trail: Vec<Pos>,
+    /// The robot, the target, the moving obstacles and the trail.
+    pub scene: Scene,
     /// Q-values of each cell, for the target's current cell when the state includes it.
     pub values: Vec<[f64; 4]>,
     /// The greedy path from the start, when it reaches the target.
@@ -82,18 +132,10 @@ pub struct Snapshot {
     pub smoothness: Smoothness,
     /// Q-table rows.
     pub states: usize,
-    /// The learning curves, thinned to at most `HISTORY` points.
-    pub history: Vec<EpisodePoint>,
-    /// The last [`super::RECENT`] episodes, every one.
-    pub recent: Vec<EpisodePoint>,
-    /// The last episode finished.
-    pub last_episode: Option<crate::train::EpisodeStats>,
-    /// Pauses the run made by itself (convergence, budgets), counted.
-    pub stops_made: u64,
+    /// The curves' points and marks.
+    pub curves: Plotted,
     /// It pauses once at convergence.
     pub pause_at_convergence: bool,
-    /// Measured environment steps per second.
-    pub steps_per_sec: f64,
     /// The operational stage, when it is on.
     pub operation: Option<Operation>,
     /// Real visits of each action in each cell of the slice shown.
@@ -104,27 +146,13 @@ pub struct Snapshot {
     pub replay: Option<crate::live::replaying::ReplayInfo>,
     /// The first episode that can be replayed.
     pub replay_from: u64,
-    /// The lesson's note now, if a lesson is playing.
-    pub note: Option<String>,
-    /// Cues of the lesson applied so far.
-    pub cues_applied: usize,
-    /// Where the lesson's notes stand: the note shown (from 1), of how many, and the episode
-    /// of the next one (none after the last).
-    pub notes: Option<(usize, usize, Option<u64>)>,
-    /// The cue that last paused training (its index + 1; 0 for none).
-    pub cue_paused: usize,
-    /// The parameters the run started with (after a new seed, learner, maze or reset).
-    pub start: Params,
-    /// Each change of α, γ, ε since: (episodes finished, α, γ, ε).
-    pub changes: Vec<(u64, f64, f64, f64)>,
+    /// The lesson being played, if one is.
+    pub lesson: LessonState,
     /// The trainer's last notice, numbered.
     pub notice: super::Notice,
     /// Q-learning's or SARSA's table against `Q*` (a world where nothing moves, of at most
     /// [`OPTIMAL_CELLS`] cells).
     pub optimal: Option<crate::solve::Against>,
-    /// `max |Q − Q*|` over the run, one point per snapshot that found a new episode finished
-    /// (every episode at a slow pace, a few a second in turbo): (episodes, the error).
-    pub optimal_curve: Vec<(u64, f64)>,
     /// What `values` are: the learned table's, `Q*`'s (and `greedy` too), or the traces.
     pub shown: super::Shown,
     /// An export for the screen to write (in every snapshot until one reaches the screen).
@@ -141,16 +169,17 @@ impl Worker {
         let p = t.params();
         // improved learns shaped values at γ′: not Q* at γ
         let plain = p.algorithm != crate::learn::Algorithm::Improved;
-        if !plain || t.world().is_dynamic() || t.world().cells() > OPTIMAL_CELLS || self.operating.is_some() {
+        if !plain || t.world().is_dynamic() || t.world().cells() > OPTIMAL_CELLS || self.operational.operating.is_some()
+        {
             return None;
         }
         let key = p.gamma.to_bits();
-        if self.optimal.as_ref().is_none_or(|(k, _)| *k != key) {
+        if self.q_star.solved.as_ref().is_none_or(|(k, _)| *k != key) {
             let solved = crate::solve::value_iteration(t.world(), p.gamma, 1e-9, 100_000).ok()?;
-            self.optimal = Some((key, solved));
+            self.q_star.solved = Some((key, solved));
         }
         let t = self.replay.as_ref().map_or(&self.trainer, |r| r.trainer());
-        self.optimal.as_ref().map(|(_, s)| s.against(t.world(), t.q()))
+        self.q_star.solved.as_ref().map(|(_, s)| s.against(t.world(), t.q()))
     }
 }
 
@@ -160,13 +189,13 @@ impl Worker {
     fn sample_error(&mut self, against: Option<crate::solve::Against>) {
         let episodes = self.trainer.counters().episodes;
         let Some(a) = against.filter(|_| episodes > 0 && self.replay.is_none()) else { return };
-        if self.optimal_curve.last().is_some_and(|&(e, _)| e >= episodes) {
+        if self.q_star.curve.last().is_some_and(|&(e, _)| e >= episodes) {
             return;
         }
-        self.optimal_curve.push((episodes, a.max_error));
-        if self.optimal_curve.len() >= super::HISTORY {
+        self.q_star.curve.push((episodes, a.max_error));
+        if self.q_star.curve.len() >= super::HISTORY {
             let mut k = 0;
-            self.optimal_curve.retain(|_| {
+            self.q_star.curve.retain(|_| {
                 k += 1;
                 k % 2 == 1
             });
@@ -176,9 +205,9 @@ impl Worker {
     /// The lesson's notes: the one shown (from 1), their number, and the next one's episode.
     fn notes(&self) -> Option<(usize, usize, Option<u64>)> {
         let noted = |c: &&crate::lesson::Cue| c.note.is_some();
-        let total = self.cues.iter().filter(noted).count();
-        let shown = self.cues[..self.next_cue.min(self.cues.len())].iter().filter(noted).count();
-        let next = self.cues.iter().skip(self.next_cue).find(noted).map(|c| c.episode);
+        let total = self.lesson.cues.iter().filter(noted).count();
+        let shown = self.lesson.cues[..self.lesson.next_cue.min(self.lesson.cues.len())].iter().filter(noted).count();
+        let next = self.lesson.cues.iter().skip(self.lesson.next_cue).find(noted).map(|c| c.episode);
         (total > 0).then_some((shown, total, next))
     }
 
@@ -188,56 +217,68 @@ impl Worker {
         self.sample_error(optimal);
         let live = &self.trainer;
         let t = self.replay.as_ref().map_or(live, |r| r.trainer());
-        let (world, st) = match (&self.replay, &self.operating) {
+        let (world, st) = match (&self.replay, &self.operational.operating) {
             (None, Some(o)) => (&o.world, o.op.state()),
             _ => (t.world(), t.state()),
         };
         // Q* in place of the learned values when asked and known (a static world: one slice)
-        let star =
-            self.optimal.as_ref().filter(|_| self.shown == super::Shown::Optimal && optimal.is_some()).map(|(_, s)| s);
+        let star = self
+            .q_star
+            .solved
+            .as_ref()
+            .filter(|_| self.shown == super::Shown::Optimal && optimal.is_some())
+            .map(|(_, s)| s);
         let (values, visits, shown) = self.table_shown(t, world.cells(), world.state_of(0, st.target.cell), star);
         let (greedy, smoothness, settled) = path_shown(t, world, star);
         let baseline = t.baseline();
         Snapshot {
             params: *t.params(),
             seed: t.seed(),
-            episodes: t.counters().episodes,
-            steps: t.counters().steps,
-            backups: t.counters().backups,
-            episode_steps: t.episode_steps(),
-            mid_episode: t.mid_episode(),
+            counts: Counts {
+                episodes: t.counters().episodes,
+                steps: t.counters().steps,
+                backups: t.counters().backups,
+                episode_steps: t.episode_steps(),
+                mid_episode: t.mid_episode(),
+                stops_made: self.stops.made,
+                steps_per_sec: self.rate.2,
+            },
             converged_at: t.convergence().at.map(|c| c.episodes),
             settled,
-            robot: world.pos(st.robot),
-            target: world.pos(st.target.cell),
-            obstacles: world.obstacle_positions(st),
-            trail: self.shown_trail(),
+            scene: Scene {
+                robot: world.pos(st.robot),
+                target: world.pos(st.target.cell),
+                obstacles: world.obstacle_positions(st),
+                trail: self.shown_trail(),
+            },
             values,
             greedy,
             baseline,
             smoothness,
             states: world.states(),
-            history: self.curves.history.clone(),
-            last_episode: self.curves.last,
-            stops_made: self.stops.made,
+            curves: Plotted {
+                history: self.curves.history.clone(),
+                recent: self.curves.recent.iter().copied().collect(),
+                last_episode: self.curves.last,
+                start: self.run_start.params,
+                changes: self.run_start.changes.clone(),
+                optimal_curve: self.q_star.curve.clone(),
+            },
             pause_at_convergence: self.stops.at_convergence,
-            recent: self.curves.recent.iter().copied().collect(),
-            steps_per_sec: self.rate.2,
             visits,
             step: self.replay.as_ref().map_or_else(|| self.last_step.clone(), |r| r.step.clone()),
             replay: self.replay.as_ref().map(crate::live::replaying::Replaying::info),
             replay_from: self.log.first_episode(),
-            note: self.note.clone(),
-            cues_applied: self.next_cue,
-            notes: self.notes(),
-            cue_paused: self.cue_paused,
-            start: self.start,
-            changes: self.changes.clone(),
+            lesson: LessonState {
+                note: self.lesson.note.clone(),
+                cues_applied: self.lesson.next_cue,
+                notes: self.notes(),
+                cue_paused: self.lesson.cue_paused,
+            },
             notice: self.notice.clone(),
             optimal,
-            optimal_curve: self.optimal_curve.clone(),
             shown,
-            operation: self.operating.as_ref().map(operation_of),
+            operation: self.operational.operating.as_ref().map(operation_of),
             export: self.export.clone(),
         }
     }
@@ -284,7 +325,7 @@ impl Worker {
 
     /// The robot's cells shown: the replay's, the operational run's, or this episode's.
     fn shown_trail(&self) -> Vec<Pos> {
-        match (&self.replay, &self.operating) {
+        match (&self.replay, &self.operational.operating) {
             (Some(r), _) => r.trail.clone(),
             (None, Some(o)) => o.op.run().path.clone(),
             (None, None) => self.trail.clone(),

@@ -39,7 +39,7 @@ impl Stops {
 impl Worker {
     /// The budget that is spent, if one is: what to say.
     pub(super) fn budget_spent(&self) -> Option<String> {
-        if !self.stops.on || self.operating.is_some() {
+        if !self.stops.on || self.operational.operating.is_some() {
             return None;
         }
         let (p, c) = (self.trainer.params(), self.trainer.counters());

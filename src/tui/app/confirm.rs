@@ -29,9 +29,9 @@ impl App {
     /// Episodes the run has trained (what a reset would lose).
     pub(super) fn trained(&self) -> u64 {
         if self.run.stage == crate::live::trainer::Stage::Operational {
-            return self.snap.as_ref().map_or(0, |s| s.episodes.max(1));
+            return self.snap.as_ref().map_or(0, |s| s.counts.episodes.max(1));
         }
-        self.snap.as_ref().map_or(0, |s| s.episodes)
+        self.snap.as_ref().map_or(0, |s| s.counts.episodes)
     }
 
     /// What `pending` throws away, as a question; `None` when it loses nothing (no episode

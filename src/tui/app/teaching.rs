@@ -125,7 +125,7 @@ impl App {
         let area = ratatui::layout::Rect::new(0, 0, self.screen.width, self.screen.height);
         let mut buf = ratatui::buffer::Buffer::empty(area);
         ratatui::widgets::Widget::render(self, area, &mut buf);
-        let episodes = self.snap.as_ref().map_or(0, |s| s.episodes);
+        let episodes = self.snap.as_ref().map_or(0, |s| s.counts.episodes);
         let path = self.file_name("qmaze-screen", self.run.seed, "svg");
         let path = path.with_file_name(format!(
             "{}-ep{episodes}.svg",
@@ -175,6 +175,7 @@ impl App {
         use crate::lesson::{Cue, Lesson, Start};
         let s = self.snap.as_ref()?;
         let mut timeline: Vec<Cue> = s
+            .curves
             .changes
             .iter()
             .map(|&(episode, alpha, gamma, epsilon)| Cue {
@@ -198,7 +199,7 @@ impl App {
         }
         timeline.sort_by_key(|c| c.episode);
         let maze = self.files.maze.as_ref().map_or_else(|| self.maze.name.clone(), |p| p.display().to_string());
-        let p = &s.start;
+        let p = &s.curves.start;
         Some(Lesson {
             title: self.run.lesson.as_ref().map_or_else(|| format!("a run on {}", self.maze.name), |l| l.0.clone()),
             maze,
@@ -247,20 +248,20 @@ impl App {
             // the trainer's run is the one shown: a change it refused is not in force
             self.run.params = snap.params;
         }
-        if snap.cues_applied != self.followed.cues.0 {
+        if snap.lesson.cues_applied != self.followed.cues.0 {
             self.run.params.alpha = snap.params.alpha;
             self.run.params.gamma = snap.params.gamma;
             self.run.params.epsilon.start = snap.params.epsilon.start;
         }
-        if snap.cue_paused != self.followed.cues.1 && snap.cue_paused > 0 {
+        if snap.lesson.cue_paused != self.followed.cues.1 && snap.lesson.cue_paused > 0 {
             self.run.paused = true;
         }
         // the run paused by itself (convergence, a budget): its notice says why
-        if snap.stops_made != self.followed.stops {
-            self.followed.stops = snap.stops_made;
+        if snap.counts.stops_made != self.followed.stops {
+            self.followed.stops = snap.counts.stops_made;
             self.run.paused = true;
         }
-        self.followed.cues = (snap.cues_applied, snap.cue_paused);
+        self.followed.cues = (snap.lesson.cues_applied, snap.lesson.cue_paused);
     }
 
     /// Writes the learning curves shown to the export file; says what it did.
@@ -284,7 +285,7 @@ impl App {
                 return self.quit_asked();
             }
             Action::Submit => {
-                let (first, last) = self.snap.as_ref().map_or((1, 0), |s| (s.replay_from, s.episodes));
+                let (first, last) = self.snap.as_ref().map_or((1, 0), |s| (s.replay_from, s.counts.episodes));
                 match text.parse::<u64>() {
                     Ok(k) if (first..=last).contains(&k) => {
                         self.mode = Mode::Replay;

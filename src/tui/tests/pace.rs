@@ -16,7 +16,7 @@ fn the_run_pauses_once_at_convergence_and_says_so() {
     while w.run_batch(1 << 16) {}
     let s = w.snapshot();
     let at = s.converged_at.expect("converged");
-    assert_eq!(s.episodes, at, "the batch ended at the episode of convergence");
+    assert_eq!(s.counts.episodes, at, "the batch ended at the episode of convergence");
     assert!(s.notice.text.starts_with(&format!("converged at episode {at}")), "{}", s.notice.text);
     // the screen follows: paused, with the message, naming the key that goes on in the keys in
     // force (a keys file's too)
@@ -35,7 +35,7 @@ fn the_run_pauses_once_at_convergence_and_says_so() {
     // Space goes on: once only
     w.apply(TrainerCmd::SetPaused(false));
     assert!(w.run_batch(50), "no second stop at convergence");
-    assert_eq!(w.snapshot().episodes, at + 50);
+    assert_eq!(w.snapshot().counts.episodes, at + 50);
 }
 
 #[test]
@@ -45,7 +45,7 @@ fn pausing_at_convergence_can_be_switched_off() {
     w.apply(TrainerCmd::SetPaused(false));
     assert!(w.run_batch(400), "it runs on");
     let s = w.snapshot();
-    assert!(s.converged_at.is_some_and(|at| at < 400) && s.episodes == 400);
+    assert!(s.converged_at.is_some_and(|at| at < 400) && s.counts.episodes == 400);
     // and the key says so
     let mut app = app_after("open", 0, 1);
     let effects = app.update(Action::ToggleConvergencePause);
@@ -67,7 +67,7 @@ fn the_episode_budget_stops_the_run_and_ten_episodes_cannot_pass_it() {
         }
     }
     let s = w.snapshot();
-    assert_eq!(s.episodes, 50, "the budget holds");
+    assert_eq!(s.counts.episodes, 50, "the budget holds");
     assert!(s.notice.text.contains("episode budget is spent: 50 episodes (--max-episodes)"), "{}", s.notice.text);
     // the screen names the key that starts again
     app.receive(Box::new(s.clone()));
@@ -80,8 +80,8 @@ fn the_episode_budget_stops_the_run_and_ten_episodes_cannot_pass_it() {
     w.apply(TrainerCmd::SetPaused(false));
     assert!(w.paused(), "it stays paused");
     w.apply(TrainerCmd::Step);
-    assert_eq!(w.snapshot().episodes, 50);
-    assert_eq!(w.snapshot().steps, s.steps, "not even a step");
+    assert_eq!(w.snapshot().counts.episodes, 50);
+    assert_eq!(w.snapshot().counts.steps, s.counts.steps, "not even a step");
 }
 
 #[test]
@@ -92,7 +92,7 @@ fn the_step_budget_stops_a_turbo_run() {
     w.apply(TrainerCmd::SetPaused(false));
     while w.run_batch(1 << 16) {}
     let s = w.snapshot();
-    assert!(s.steps >= 5000 && !s.mid_episode, "stopped at an episode's end past the budget");
+    assert!(s.counts.steps >= 5000 && !s.counts.mid_episode, "stopped at an episode's end past the budget");
     assert!(s.notice.text.contains("step budget is spent: 5 000 steps (--max-steps)"), "{}", s.notice.text);
 }
 
@@ -147,7 +147,7 @@ fn numbers_read_as_a_student_reads_them() {
     let mut w = worker("close", Params::default());
     w.apply(TrainerCmd::Episode);
     let s = w.snapshot();
-    let steps = s.last_episode.expect("one finished").steps;
+    let steps = s.curves.last_episode.expect("one finished").steps;
     app.receive(Box::new(s));
     let shown = text(screen(&app, 120, 40).backend().buffer());
     assert!(shown.contains(&format!("episode 1 finished: {} steps", grouped(steps))), "{shown}");
@@ -177,7 +177,7 @@ fn curves_stay_readable_after_a_long_run_in_each_window() {
         w.apply(TrainerCmd::Episode);
     }
     let mut snap = w.snapshot();
-    snap.steps_per_sec = 0.0;
+    snap.counts.steps_per_sec = 0.0;
     let mut app = App::new(maze, Params::default(), 1, COLOR);
     app.receive(Box::new(snap));
     app.message = None;

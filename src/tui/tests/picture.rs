@@ -139,8 +139,8 @@ fn four_values_per_cell_read_back_from_the_screen() {
             assert_eq!(buf[(c - 1, m)].symbol(), " ", "{p:?}");
             assert_eq!(buf[(c + 1, m)].symbol(), " ", "{p:?}");
             assert_eq!(buf[(r.x, m)].symbol(), " ", "{p:?}: the cell's first column is blank");
-            if p == app.maze.start || p == s.robot {
-                let glyph = if p == s.robot { "●" } else { "S" };
+            if p == app.maze.start || p == s.scene.robot {
+                let glyph = if p == s.scene.robot { "●" } else { "S" };
                 assert_eq!(buf[(c, m)].symbol(), glyph, "{p:?}: the glyph takes the centre");
             }
             decimals.insert(d);
@@ -324,7 +324,7 @@ fn no_line_of_the_live_screen_is_cut_inside_a_word_at_any_size() {
             }
             let mut snap = worker.snapshot();
             // the widest the rate's line gets
-            snap.steps_per_sec = 123_456_789.0;
+            snap.counts.steps_per_sec = 123_456_789.0;
             app.receive(Box::new(snap));
             // and the operational stage, after one run of the learned table
             let mut operating = app.clone();
@@ -435,7 +435,7 @@ fn side_by_side_after_20() -> App {
     let mut snap = pair.snapshot();
     snap.reports = None;
     for s in &mut snap.sides {
-        s.steps_per_sec = 0.0;
+        s.counts.steps_per_sec = 0.0;
     }
     app.receive_pair(Box::new(snap));
     app
@@ -462,7 +462,7 @@ fn a_long_lesson_note_wraps_and_scrolls_at_80x24() {
     let mut app = app_after("open", 3, 1);
     app.run.lesson = Some((String::from("a long note"), Vec::new()));
     let mut snap = app.snap.clone().expect("snapshot");
-    snap.note = Some(String::from(
+    snap.lesson.note = Some(String::from(
         "First words of a note that goes on and on, about alpha and gamma and the way the values spread back from the target, one cell at a time, until the last words.",
     ));
     app.receive(snap);
@@ -722,7 +722,7 @@ fn readme_pictures_are_the_screens_as_they_are() {
         worker.apply(TrainerCmd::Step);
     }
     let mut snap = worker.snapshot();
-    snap.steps_per_sec = 0.0;
+    snap.counts.steps_per_sec = 0.0;
     let mut app = App::new(maze.clone(), params, 1, COLOR);
     app.receive(Box::new(snap));
     pictures.push(("live-step-panel", crate::tui::svg::screen(screen(&app, 120, 40).backend().buffer())));
@@ -730,7 +730,7 @@ fn readme_pictures_are_the_screens_as_they_are() {
     app.view.shown = crate::live::trainer::Shown::Optimal;
     worker.apply(TrainerCmd::Show(app.view.shown));
     let mut snap = worker.snapshot();
-    snap.steps_per_sec = 0.0;
+    snap.counts.steps_per_sec = 0.0;
     app.receive(Box::new(snap));
     app.view.cursor = Pos::new(12, 14);
     pictures.push(("live-q-star", crate::tui::svg::screen(screen(&app, 120, 40).backend().buffer())));
@@ -805,7 +805,7 @@ fn a_lesson_note_has_its_rows_beside_the_legend_and_the_heat_scale() {
     app.run.lesson = Some((String::from("a long note"), Vec::new()));
     let mut snap = app.snap.clone().expect("snapshot");
     let note = "First words of a note that goes on and on, about alpha and gamma and the way the values spread back from the target, one cell at a time, over the whole maze, until the last words.";
-    snap.note = Some(note.to_owned());
+    snap.lesson.note = Some(note.to_owned());
     app.receive(snap);
     let shown = text(screen(&app, 200, 60).backend().buffer());
     assert!(shown.contains("First words") && shown.contains("until the last words."), "the whole note: {shown}");

@@ -14,7 +14,7 @@ fn stepped(maze: &str, params: Params, episodes: u64, steps: u64, seed: u64) -> 
         worker.apply(TrainerCmd::Step);
     }
     let mut snap = worker.snapshot();
-    snap.steps_per_sec = 0.0;
+    snap.counts.steps_per_sec = 0.0;
     let mut app = App::new(maze, params, seed, COLOR);
     app.receive(Box::new(snap));
     (worker, app)
@@ -114,7 +114,7 @@ fn n_runs_ten_episodes_and_running_fast_hides_the_panel() {
         worker.apply(c);
     }
     let snap = worker.snapshot();
-    assert_eq!(snap.episodes, 10);
+    assert_eq!(snap.counts.episodes, 10);
     assert!(snap.step.is_none(), "a whole episode has no single update to show");
     worker.apply(TrainerCmd::Step);
     assert!(worker.snapshot().step.is_some());
@@ -168,7 +168,7 @@ fn a_replayed_episode_reproduces_the_recorded_one_with_its_q_table() {
     // Esc: back to live, where the run had gone on
     press(&mut app, &mut worker, &[KeyCode::Esc]);
     assert!(app.snap.as_ref().expect("snapshot").replay.is_none() && app.mode == Mode::Live);
-    assert_eq!(app.snap.as_ref().expect("snapshot").episodes, 8);
+    assert_eq!(app.snap.as_ref().expect("snapshot").counts.episodes, 8);
 }
 
 #[test]
@@ -194,7 +194,7 @@ fn replay_screen_and_picking_an_episode_on_the_chart() {
         &[KeyCode::Enter, KeyCode::Right, KeyCode::Right, KeyCode::Right, KeyCode::Right, KeyCode::Right],
     );
     let mut snap = worker.snapshot();
-    snap.steps_per_sec = 0.0;
+    snap.counts.steps_per_sec = 0.0;
     app.receive(Box::new(snap));
     let t = screen(&app, 120, 40);
     assert!(text(t.backend().buffer()).contains(&format!("REPLAY  episode {offered} · step 5 of ")));
@@ -229,8 +229,8 @@ fn side_by_side_runs_both_in_lockstep_and_says_who_converged_first() {
         snap.reports.is_some()
     });
     let [a, b] = &snap.sides;
-    assert_eq!((a.episodes, b.episodes), (3, 3), "the same episodes on both sides");
-    assert_eq!((a.episode_steps, b.episode_steps), (2, 2), "and the same steps");
+    assert_eq!((a.counts.episodes, b.counts.episodes), (3, 3), "the same episodes on both sides");
+    assert_eq!((a.counts.episode_steps, b.counts.episode_steps), (2, 2), "and the same steps");
     // each side learns what it learns alone with the same seed
     let mut alone = Worker::new(maze.clone(), c.params[1], 1).expect("world");
     for cmd in [TrainerCmd::Episode, TrainerCmd::Episode, TrainerCmd::Episode, TrainerCmd::Step, TrainerCmd::Step] {
@@ -241,7 +241,7 @@ fn side_by_side_runs_both_in_lockstep_and_says_who_converged_first() {
     let solo = |p: Params| crate::train::Trainer::new(&maze, p, 1).expect("world").train();
     assert_eq!((reports[0].episodes, reports[1].steps), (solo(c.params[0]).episodes, solo(c.params[1]).steps));
     for s in &mut snap.sides {
-        s.steps_per_sec = 0.0;
+        s.counts.steps_per_sec = 0.0;
     }
     for r in snap.reports.as_mut().expect("reports") {
         r.wall_ms = 0.0; // the one number that depends on the machine
@@ -277,9 +277,12 @@ fn play(path: &str, pauses: usize) -> Vec<(u64, String)> {
             Runner::work(&mut worker, std::time::Instant::now());
         }
         let mut snap = worker.snapshot();
-        snap.steps_per_sec = 0.0;
+        snap.counts.steps_per_sec = 0.0;
         app.receive(Box::new(snap));
-        seen.push((app.snap.as_ref().expect("snapshot").episodes, text(screen(&app, 120, 40).backend().buffer())));
+        seen.push((
+            app.snap.as_ref().expect("snapshot").counts.episodes,
+            text(screen(&app, 120, 40).backend().buffer()),
+        ));
     }
     seen
 }
@@ -309,7 +312,7 @@ fn lesson_screen_and_saving_a_run_as_a_lesson() {
     worker.apply(TrainerCmd::Lesson(lesson.timeline.clone()));
     deliver(&mut worker, vec![TrainerCmd::Episode; 10]);
     let mut snap = worker.snapshot();
-    snap.steps_per_sec = 0.0;
+    snap.counts.steps_per_sec = 0.0;
     app.receive(Box::new(snap));
     assert!(app.run.paused);
     snap!("../../../snapshots", "lesson_alpha_gamma_open_ep10_120x40", screen(&app, 120, 40));
@@ -673,7 +676,7 @@ fn y_and_shift_y_set_the_slip_and_the_learned_table_stays() {
     assert!(app.message.as_deref().is_some_and(|m| m.contains("20 times in 100")), "{:?}", app.message);
     let snap = worker.snapshot();
     assert_eq!(snap.values, learned, "the table learned so far stays");
-    assert_eq!(snap.episodes, 5, "and so do the counters");
+    assert_eq!(snap.counts.episodes, 5, "and so do the counters");
     app.receive(Box::new(snap));
     let shown = text(screen(&app, 120, 40).backend().buffer());
     assert!(shown.contains("ε 0.10   slip 0.2"), "{shown}");
@@ -740,14 +743,14 @@ fn every_claim_of_every_lesson_holds_headless_and_on_the_screen() {
                     continue;
                 };
                 assert!(cue.pause, "{name}: a note that makes a claim pauses, so the class can see it");
-                while worker.snapshot().cue_paused < k + 1 {
+                while worker.snapshot().lesson.cue_paused < k + 1 {
                     worker.apply(TrainerCmd::SetPaused(false));
                     while !Runner::paused(&worker) {
                         Runner::work(&mut worker, std::time::Instant::now());
                     }
                 }
                 let snap = worker.snapshot();
-                assert_eq!(snap.episodes, cue.episode, "{name}: paused at its note");
+                assert_eq!(snap.counts.episodes, cue.episode, "{name}: paused at its note");
                 let mut seen = Seen {
                     path: snap.greedy.as_ref().map(|p| p.len() - 1),
                     class: snap.smoothness.name().to_owned(),
@@ -795,8 +798,8 @@ fn driving_by_hand_makes_real_updates_and_replays_as_driven() {
     assert_eq!((st.from, st.to), (Pos::new(0, 0), Pos::new(0, 1)));
     press(&mut app, &mut worker, &[KeyCode::Down, KeyCode::Right]);
     let snap = worker.snapshot();
-    assert_eq!(snap.robot, Pos::new(1, 2));
-    assert_eq!(snap.episode_steps, 3, "three steps into the episode, all by hand");
+    assert_eq!(snap.scene.robot, Pos::new(1, 2));
+    assert_eq!(snap.counts.episode_steps, 3, "three steps into the episode, all by hand");
     app.receive(Box::new(snap));
     let t = screen(&app, 120, 40);
     let shown = text(t.backend().buffer());
@@ -826,10 +829,10 @@ fn with_q_star_shown_the_panel_is_value_iterations_backup_and_the_chart_its_erro
     }
     deliver(&mut worker, cmds(app.update(Action::ToggleOptimal)));
     let mut snap = worker.snapshot();
-    snap.steps_per_sec = 0.0;
-    assert_eq!(snap.optimal_curve.len(), 40, "every episode sampled at this pace");
-    assert!(snap.optimal_curve.windows(2).all(|w| w[0].0 < w[1].0));
-    let last = snap.optimal_curve.last().expect("a point").1;
+    snap.counts.steps_per_sec = 0.0;
+    assert_eq!(snap.curves.optimal_curve.len(), 40, "every episode sampled at this pace");
+    assert!(snap.curves.optimal_curve.windows(2).all(|w| w[0].0 < w[1].0));
+    let last = snap.curves.optimal_curve.last().expect("a point").1;
     assert_eq!(Some(last), snap.optimal.map(|a| a.max_error), "the curve ends at the Progress panel's number");
     app.receive(Box::new(snap));
     app.view.cursor = Pos::new(13, 15);
@@ -861,7 +864,7 @@ fn w_in_the_replay_records_the_episode_as_the_command_line_does() {
     let mut files = Vec::new();
     for _ in 0..200 {
         let mut snap = worker.snapshot();
-        snap.steps_per_sec = 0.0;
+        snap.counts.steps_per_sec = 0.0;
         app.receive(Box::new(snap));
         for e in app.take_effects() {
             match e {

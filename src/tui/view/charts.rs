@@ -154,7 +154,7 @@ pub(super) fn chart_panel(app: &App, area: Rect, buf: &mut Buffer) {
     let against = app
         .snap
         .as_deref()
-        .filter(|s| app.view.shown == crate::live::trainer::Shown::Optimal && !s.optimal_curve.is_empty());
+        .filter(|s| app.view.shown == crate::live::trainer::Shown::Optimal && !s.curves.optimal_curve.is_empty());
     for (k, (&(name, value), &a)) in curves.iter().zip(areas.iter()).enumerate() {
         match against {
             // the last chart there is room for (the only one on a small screen)
@@ -250,7 +250,7 @@ pub fn plot_of(
     let heading = if window == Window::All { name.to_owned() } else { format!("{name} · {}", window.name()) };
     let mut block = title(&heading);
     if shown.is_empty() {
-        let empty = if runs.iter().any(|r| !r.0.history.is_empty()) {
+        let empty = if runs.iter().any(|r| !r.0.curves.history.is_empty()) {
             "no episode in this window yet"
         } else {
             "no episode finished yet"

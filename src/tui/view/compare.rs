@@ -51,7 +51,7 @@ fn step_line(st: &crate::live::step::StepView, width: usize) -> String {
 /// Draws the view.
 pub fn render(app: &App, c: &Compare, area: Rect, buf: &mut Buffer) {
     let bold = Style::default().add_modifier(Modifier::BOLD);
-    let note = c.snap.as_ref().and_then(|s| s.sides[0].note.clone());
+    let note = c.snap.as_ref().and_then(|s| s.sides[0].lesson.note.clone());
     let note_h = if note.is_some() { 3 } else { 0 };
     // a row more for the summary where a side never took a shortest path (where it settled)
     let settled_h =
@@ -119,9 +119,9 @@ fn side(app: &App, c: &Compare, i: usize, snap: Option<&Snapshot>, (half, below)
             vec![
                 Line::raw(format!(
                     " episode {}   steps {}   backups {}",
-                    grouped(s.episodes + 1),
-                    grouped(s.steps),
-                    grouped(s.backups)
+                    grouped(s.counts.episodes + 1),
+                    grouped(s.counts.steps),
+                    grouped(s.counts.backups)
                 )),
                 Line::raw(format!(" {settled}")),
             ]

@@ -127,7 +127,7 @@ impl Geometry {
 #[must_use]
 pub fn origin(app: &App, snap: Option<&Snapshot>, cols: usize, rows: usize) -> (usize, usize) {
     let centre = match snap {
-        Some(s) if app.view.follow => s.robot,
+        Some(s) if app.view.follow => s.scene.robot,
         _ => app.view.cursor,
     };
     window(centre, &app.maze, cols, rows)

@@ -37,8 +37,8 @@ fn measured_rate(app: &App, measured: f64) -> Vec<String> {
 
 /// The episode under way, or the one just finished (until the next step starts another).
 fn episode_forms(s: &Snapshot) -> Vec<String> {
-    match s.last_episode {
-        Some(last) if !s.mid_episode && last.episode == s.episodes => {
+    match s.curves.last_episode {
+        Some(last) if !s.counts.mid_episode && last.episode == s.counts.episodes => {
             let (e, steps) = (grouped(last.episode), count(last.steps, "step"));
             match (last.reached, last.cut_off) {
                 (true, _) => vec![format!("episode {e} finished: {steps}"), format!("episode {e}: {steps}")],
@@ -54,7 +54,7 @@ fn episode_forms(s: &Snapshot) -> Vec<String> {
             }
         }
         _ => {
-            let (e, step) = (grouped(s.episodes + 1), grouped(s.episode_steps));
+            let (e, step) = (grouped(s.counts.episodes + 1), grouped(s.counts.episode_steps));
             vec![format!("episode {e}   step {step} in this episode"), format!("episode {e}, step {step}")]
         }
     }
@@ -67,7 +67,7 @@ fn epsilon_forms(app: &App) -> Vec<String> {
     if app.run.stage == Stage::Operational {
         return vec![String::from("ε 0 (operating: greedy)"), String::from("ε 0")];
     }
-    let episode = app.snap.as_ref().map_or(0, |s| s.episodes);
+    let episode = app.snap.as_ref().map_or(0, |s| s.counts.episodes);
     let now = p.epsilon.at(episode);
     let (start, decay) = (p.epsilon.start, p.epsilon.decay);
     if decay < 1.0 {
@@ -175,7 +175,7 @@ fn run_forms(app: &App) -> Vec<String> {
     let seed = app.run.seed;
     match app.snap.as_ref() {
         Some(s) if s.states > app.maze.cells() => {
-            let (n, t) = (grouped(s.states as u64), s.target);
+            let (n, t) = (grouped(s.states as u64), s.scene.target);
             vec![
                 format!(
                     "seed {seed}  step {step} ({reading})  states {n} (robot × target); shown: target at ({}, {})",
@@ -258,7 +258,7 @@ pub fn operation_lines(app: &App, s: &Snapshot, width: usize) -> Vec<String> {
             format!("run {}   reached in {} of {}", grouped(o.runs + 1), grouped(o.reached), count(o.runs, "run")),
             format!("run {}, reached {} of {}", grouped(o.runs + 1), grouped(o.reached), grouped(o.runs)),
         ],
-        measured_rate(app, s.steps_per_sec),
+        measured_rate(app, s.counts.steps_per_sec),
         vec![
             format!("now: step {}, waits {w}, detours {d}, hits {c}", now.steps),
             format!("now: step {}, waits {w} detours {d} hits {c}", now.steps),
@@ -307,8 +307,8 @@ pub fn progress_lines(app: &App, s: &Snapshot, width: usize) -> Vec<String> {
     });
     let mut forms = vec![
         episode_forms(s),
-        vec![format!("steps {}   backups {}", grouped(s.steps), grouped(s.backups))],
-        measured_rate(app, s.steps_per_sec),
+        vec![format!("steps {}   backups {}", grouped(s.counts.steps), grouped(s.counts.backups))],
+        measured_rate(app, s.counts.steps_per_sec),
         vec![converged],
         vec![format!("greedy path: {greedy}"), format!("greedy: {greedy}")],
         vec![format!("shortest {best} · {}", s.smoothness), format!("shortest {best}")],

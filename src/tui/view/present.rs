@@ -22,7 +22,7 @@ pub fn maze_area(screen: Rect) -> Rect {
 pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
     let bold = Style::default().add_modifier(Modifier::BOLD);
     let p = &app.run.params;
-    let episode = app.snap.as_ref().map_or(1, |s| s.episodes + u64::from(s.mid_episode));
+    let episode = app.snap.as_ref().map_or(1, |s| s.counts.episodes + u64::from(s.counts.mid_episode));
     let state = if app.run.paused { "paused" } else { "running" };
     let stage = if app.run.stage == crate::live::trainer::Stage::Learning { "learning" } else { "operating" };
     let (name, e, speed) = (&app.maze.name, grouped(episode), rate_label(app.speed_per_sec()));

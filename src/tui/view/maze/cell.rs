@@ -104,7 +104,7 @@ fn draw_kind(app: &App, snap: Option<&Snapshot>, p: Pos, kind: CellKind, r: Rect
     let style = if app.looks.color { on(Some(bg)) } else { Style::default() }.add_modifier(Modifier::BOLD);
     fill(buf, r, " ", style);
     let (text, style) = match snap {
-        Some(s) if s.robot == p => (g.robot, robot_style(app.looks.color)),
+        Some(s) if s.scene.robot == p => (g.robot, robot_style(app.looks.color)),
         _ => (glyph, style),
     };
     buf.set_string(r.x + (r.width / 2).saturating_sub(1), r.y + r.height / 2, text, style);
@@ -141,7 +141,7 @@ impl Overlay {
             (true, Some(p)) => p.iter().copied().collect(),
             _ => HashSet::new(),
         };
-        let trail = snap.map(|s| s.trail.iter().copied().collect()).unwrap_or_default();
+        let trail = snap.map(|s| s.scene.trail.iter().copied().collect()).unwrap_or_default();
         let (updated, replayed) = match snap.and_then(|s| s.step.as_ref()) {
             Some(st) => (Some(st.from), st.replayed.iter().map(|r| r.cell).collect()),
             None => (None, HashSet::new()),
@@ -249,9 +249,9 @@ fn what_moves(
 ) -> (&'static str, Style, Option<Style>) {
     let (g, color) = (glyphs(app.looks.ascii), app.looks.color);
     match snap {
-        Some(s) if s.robot == p => (g.robot, robot_style(color), Some(robot_style(color))),
-        Some(s) if s.target == p => (g.target, style.add_modifier(Modifier::BOLD), None),
-        Some(s) if s.obstacles.contains(&p) => {
+        Some(s) if s.scene.robot == p => (g.robot, robot_style(color), Some(robot_style(color))),
+        Some(s) if s.scene.target == p => (g.target, style.add_modifier(Modifier::BOLD), None),
+        Some(s) if s.scene.obstacles.contains(&p) => {
             let style = if color { on(Some(OBSTACLE)) } else { Style::default() }.add_modifier(Modifier::BOLD);
             (g.obstacle, style, Some(style))
         }
@@ -315,7 +315,7 @@ fn changed_marks(app: &App, o: &Overlay, p: Pos, mut style: Style) -> Style {
         }
     }
     // the cursor reverses a cell, but for the robot's, which keeps its colour (underlined)
-    let robot = app.snap.as_ref().is_some_and(|s| s.robot == p);
+    let robot = app.snap.as_ref().is_some_and(|s| s.scene.robot == p);
     if p == app.view.cursor {
         style = style.add_modifier(if robot { Modifier::UNDERLINED } else { Modifier::REVERSED });
     }

@@ -145,13 +145,13 @@ fn block_look(
         mark = Some(g.start);
     }
     if let Some(s) = snap {
-        if s.obstacles.iter().any(|&o| block_of(o) == (bx, by)) {
+        if s.scene.obstacles.iter().any(|&o| block_of(o) == (bx, by)) {
             mark = Some(g.obstacle);
         }
-        if block_of(s.target) == (bx, by) {
+        if block_of(s.scene.target) == (bx, by) {
             mark = Some(g.target);
         }
-        if block_of(s.robot) == (bx, by) {
+        if block_of(s.scene.robot) == (bx, by) {
             mark = Some(g.robot);
             style = super::cell::robot_style(app.looks.color);
         }
