@@ -72,100 +72,117 @@ const fn h(v: f64) -> Time {
 const L: Time = Time::Long;
 const M: Time = Time::Missing;
 
+// The paper's path classes, as its tables write them.
+const W: &str = "without smoothing";
+const SM: &str = "smoothing";
+const LS: &str = "less smoothing";
+const WP: &str = "winding path";
+const CS: &str = "critical smoothing";
+
 /// The paper's Tables 1–4.
 #[must_use]
-#[allow(clippy::approx_constant)] // the paper's 6.283 s is a measurement, not τ
 pub fn tables() -> Vec<Table> {
-    const W: &str = "without smoothing";
-    const SM: &str = "smoothing";
-    const LS: &str = "less smoothing";
-    const WP: &str = "winding path";
-    const CS: &str = "critical smoothing";
-    vec![
-        Table {
-            name: "Table 1",
-            maze: "open",
-            obstacles: 33,
-            alphas: vec![0.1, 0.2, 0.3],
-            gammas: vec![1.0, 0.95, 0.9, 0.8, 0.7, 0.6, 0.5, 0.0],
-            times: vec![
-                vec![s(1.691), s(1.566), s(1.569)],
-                vec![s(1.689), s(1.577), s(1.587)],
-                vec![s(1.775), s(1.524), s(1.470)],
-                vec![s(1.756), s(1.5387), s(1.466)],
-                vec![s(1.882), s(1.551), s(1.505)],
-                vec![s(1.999), s(1.731), s(1.531)],
-                vec![s(2.017), s(1.637), s(1.564)],
-                vec![L, L, L],
-            ],
-            paths: Some(vec![
-                vec![W, W, WP],
-                vec![W, W, WP],
-                vec![SM, W, W],
-                vec![SM, SM, W],
-                vec![LS, LS, SM],
-                vec![WP, WP, W],
-                vec![WP, WP, WP],
-                vec![CS, CS, WP],
-            ]),
-        },
-        Table {
-            name: "Table 2",
-            maze: "open",
-            obstacles: 33,
-            alphas: vec![0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.9, 1.0],
-            gammas: vec![0.9, 0.8, 0.7, 0.6, 0.5, 0.4, 0.3, 1.0],
-            times: vec![
-                vec![s(1.775), s(1.524), s(1.470), s(1.474), s(1.540), s(1.566), s(1.9), h(5.0)],
-                vec![s(1.756), s(1.5387), s(1.466), s(1.512), s(1.686), s(1.754), s(1.877), h(6.0)],
-                vec![s(1.882), s(1.551), s(1.505), s(1.522), s(1.593), s(1.642), s(1.793), h(5.30)],
-                vec![s(1.999), s(1.731), s(1.531), s(1.533), s(1.581), s(1.663), s(1.718), h(12.0)],
-                vec![s(2.017), s(1.637), s(1.564), s(1.593), s(1.521), s(1.520), s(1.713), h(5.35)],
-                vec![s(1.689), s(1.577), s(1.587), s(1.647), s(1.616), s(1.470), s(1.711), h(10.0)],
-                vec![s(1.691), s(1.566), s(1.569), s(1.577), s(1.621), s(1.471), s(1.612), h(12.48)],
-                vec![h(5.36), h(5.21), h(6.0), h(6.0), h(7.0), h(7.0), h(7.0), h(15.0)],
-            ],
-            paths: None,
-        },
-        Table {
-            name: "Table 3",
-            maze: "close",
-            obstacles: 102,
-            alphas: vec![0.2, 0.4, 0.5, 0.6, 0.9, 1.0],
-            gammas: vec![0.95, 0.9, 0.8, 0.7, 0.6, 0.5, 0.4, 0.3, 0.1],
-            times: vec![
-                vec![s(2.280), s(2.325), s(2.346), s(2.237), s(2.232), L],
-                vec![s(2.252), s(2.328), s(2.348), s(2.186), s(2.236), L],
-                vec![s(2.314), s(2.398), s(2.471), s(2.172), s(2.396), L],
-                vec![s(2.257), s(2.461), s(2.496), s(2.218), s(2.367), L],
-                vec![s(2.358), s(2.463), s(2.583), s(2.209), s(2.356), L],
-                vec![s(2.369), s(2.455), s(2.563), s(2.299), s(2.366), L],
-                vec![s(2.401), s(2.462), s(2.568), s(2.298), s(2.419), L],
-                vec![s(2.950), s(2.477), s(2.684), s(2.272), s(2.402), L],
-                vec![M, s(2.523), s(2.672), s(2.311), s(2.410), L],
-            ],
-            paths: None,
-        },
-        Table {
-            name: "Table 4",
-            maze: "random",
-            obstacles: 77,
-            alphas: vec![0.2, 0.4, 0.5, 0.6, 0.9, 1.0],
-            gammas: vec![0.95, 0.9, 0.8, 0.7, 0.6, 0.5, 0.4, 0.3, 0.1],
-            times: vec![
-                vec![s(3.401), s(3.856), s(4.281), s(5.261), s(20.589), M],
-                vec![s(3.412), s(3.568), s(4.639), s(5.386), s(11.583), L],
-                vec![s(3.490), s(3.537), s(4.607), s(5.493), s(10.833), L],
-                vec![s(3.495), s(3.618), s(4.729), s(5.894), s(9.581), L],
-                vec![s(3.510), s(3.628), s(4.852), s(6.283), s(9.586), L],
-                vec![s(3.603), s(3.682), s(4.892), s(6.548), s(10.527), L],
-                vec![s(3.827), s(4.682), s(4.894), s(6.926), s(10.589), L],
-                vec![L, s(10.586), s(8.573), s(10.893), s(7.562), L],
-                vec![L, L, s(7.286), s(11.253), s(7.824), L],
-            ],
-            paths: None,
-        },
-    ]
+    vec![table_1_open(), table_2_open(), table_3_close(), table_4_random()]
+}
+
+/// The paper's Table 1: open, α 0.1–0.3, with the path classes.
+fn table_1_open() -> Table {
+    Table {
+        name: "Table 1",
+        maze: "open",
+        obstacles: 33,
+        alphas: vec![0.1, 0.2, 0.3],
+        gammas: vec![1.0, 0.95, 0.9, 0.8, 0.7, 0.6, 0.5, 0.0],
+        times: vec![
+            vec![s(1.691), s(1.566), s(1.569)],
+            vec![s(1.689), s(1.577), s(1.587)],
+            vec![s(1.775), s(1.524), s(1.470)],
+            vec![s(1.756), s(1.5387), s(1.466)],
+            vec![s(1.882), s(1.551), s(1.505)],
+            vec![s(1.999), s(1.731), s(1.531)],
+            vec![s(2.017), s(1.637), s(1.564)],
+            vec![L, L, L],
+        ],
+        paths: Some(vec![
+            vec![W, W, WP],
+            vec![W, W, WP],
+            vec![SM, W, W],
+            vec![SM, SM, W],
+            vec![LS, LS, SM],
+            vec![WP, WP, W],
+            vec![WP, WP, WP],
+            vec![CS, CS, WP],
+        ]),
+    }
+}
+
+/// The paper's Table 2: open, α 0.1–1.
+fn table_2_open() -> Table {
+    Table {
+        name: "Table 2",
+        maze: "open",
+        obstacles: 33,
+        alphas: vec![0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.9, 1.0],
+        gammas: vec![0.9, 0.8, 0.7, 0.6, 0.5, 0.4, 0.3, 1.0],
+        times: vec![
+            vec![s(1.775), s(1.524), s(1.470), s(1.474), s(1.540), s(1.566), s(1.9), h(5.0)],
+            vec![s(1.756), s(1.5387), s(1.466), s(1.512), s(1.686), s(1.754), s(1.877), h(6.0)],
+            vec![s(1.882), s(1.551), s(1.505), s(1.522), s(1.593), s(1.642), s(1.793), h(5.30)],
+            vec![s(1.999), s(1.731), s(1.531), s(1.533), s(1.581), s(1.663), s(1.718), h(12.0)],
+            vec![s(2.017), s(1.637), s(1.564), s(1.593), s(1.521), s(1.520), s(1.713), h(5.35)],
+            vec![s(1.689), s(1.577), s(1.587), s(1.647), s(1.616), s(1.470), s(1.711), h(10.0)],
+            vec![s(1.691), s(1.566), s(1.569), s(1.577), s(1.621), s(1.471), s(1.612), h(12.48)],
+            vec![h(5.36), h(5.21), h(6.0), h(6.0), h(7.0), h(7.0), h(7.0), h(15.0)],
+        ],
+        paths: None,
+    }
+}
+
+/// The paper's Table 3: close.
+fn table_3_close() -> Table {
+    Table {
+        name: "Table 3",
+        maze: "close",
+        obstacles: 102,
+        alphas: vec![0.2, 0.4, 0.5, 0.6, 0.9, 1.0],
+        gammas: vec![0.95, 0.9, 0.8, 0.7, 0.6, 0.5, 0.4, 0.3, 0.1],
+        times: vec![
+            vec![s(2.280), s(2.325), s(2.346), s(2.237), s(2.232), L],
+            vec![s(2.252), s(2.328), s(2.348), s(2.186), s(2.236), L],
+            vec![s(2.314), s(2.398), s(2.471), s(2.172), s(2.396), L],
+            vec![s(2.257), s(2.461), s(2.496), s(2.218), s(2.367), L],
+            vec![s(2.358), s(2.463), s(2.583), s(2.209), s(2.356), L],
+            vec![s(2.369), s(2.455), s(2.563), s(2.299), s(2.366), L],
+            vec![s(2.401), s(2.462), s(2.568), s(2.298), s(2.419), L],
+            vec![s(2.950), s(2.477), s(2.684), s(2.272), s(2.402), L],
+            vec![M, s(2.523), s(2.672), s(2.311), s(2.410), L],
+        ],
+        paths: None,
+    }
+}
+
+/// The paper's Table 4: random.
+#[allow(clippy::approx_constant)] // the paper's 6.283 s is a measurement, not τ
+fn table_4_random() -> Table {
+    Table {
+        name: "Table 4",
+        maze: "random",
+        obstacles: 77,
+        alphas: vec![0.2, 0.4, 0.5, 0.6, 0.9, 1.0],
+        gammas: vec![0.95, 0.9, 0.8, 0.7, 0.6, 0.5, 0.4, 0.3, 0.1],
+        times: vec![
+            vec![s(3.401), s(3.856), s(4.281), s(5.261), s(20.589), M],
+            vec![s(3.412), s(3.568), s(4.639), s(5.386), s(11.583), L],
+            vec![s(3.490), s(3.537), s(4.607), s(5.493), s(10.833), L],
+            vec![s(3.495), s(3.618), s(4.729), s(5.894), s(9.581), L],
+            vec![s(3.510), s(3.628), s(4.852), s(6.283), s(9.586), L],
+            vec![s(3.603), s(3.682), s(4.892), s(6.548), s(10.527), L],
+            vec![s(3.827), s(4.682), s(4.894), s(6.926), s(10.589), L],
+            vec![L, s(10.586), s(8.573), s(10.893), s(7.562), L],
+            vec![L, L, s(7.286), s(11.253), s(7.824), L],
+        ],
+        paths: None,
+    }
 }
 
 /// A path class the paper's prose (under Tables 2–4) gives an (α, γ) pair of a table.

@@ -178,37 +178,9 @@ impl World {
     fn compile(maze: &Maze, operational: bool) -> Result<Self, WorldError> {
         let (w, h) = (maze.width(), maze.height());
         let cells = w * h;
-        let next = (0..cells)
-            .map(|i| {
-                let p = maze.pos(i);
-                Move::ALL.map(|m| match m.apply(p) {
-                    Some(n) if !maze.is_wall(n) => to_u32(maze.index(n)),
-                    _ => to_u32(i),
-                })
-            })
-            .collect();
+        let next = transitions(maze);
         let whole = Area { min: Pos::new(0, 0), max: Pos::new(to_u32(w - 1), to_u32(h - 1)) };
-        let plan = |m: &crate::maze::Mover| {
-            let cycle: Vec<u32> = match m.motion {
-                Motion::Patrol | Motion::Loop | Motion::Park => {
-                    let mut run: Vec<Pos> = vec![m.path[0]];
-                    for pair in m.path.windows(2) {
-                        run.extend(segment(pair[0], pair[1]).into_iter().skip(1));
-                    }
-                    if m.motion == Motion::Loop {
-                        let back = segment(m.path[m.path.len() - 1], m.path[0]);
-                        run.extend(back.iter().skip(1).take(back.len().saturating_sub(2)));
-                    } else if m.motion == Motion::Patrol {
-                        let back: Vec<Pos> =
-                            run.iter().rev().skip(1).take(run.len().saturating_sub(2)).copied().collect();
-                        run.extend(back);
-                    }
-                    run.iter().map(|&p| to_u32(maze.index(p))).collect()
-                }
-                _ => vec![to_u32(maze.index(m.start()))],
-            };
-            Plan { motion: m.motion, cycle, area: m.area.unwrap_or(whole), period: m.period.max(1) }
-        };
+        let plan = |m: &crate::maze::Mover| plan_of(maze, m, whole);
         let target = plan(&maze.target);
         let obstacles = maze.obstacles.iter().filter(|o| operational || !o.operational_only).map(plan).collect();
         let reach = crate::plan::distances(maze, maze.start);
@@ -216,18 +188,7 @@ impl World {
         if reach[maze.index(goal)] == crate::plan::UNREACHABLE {
             return Err(WorldError::Unreachable { start: maze.start, target: goal });
         }
-        let target_cells: Vec<u32> = match target.motion {
-            Motion::Static => vec![target.cycle[0]],
-            Motion::Patrol | Motion::Loop | Motion::Park => {
-                let mut c = target.cycle.clone();
-                c.sort_unstable();
-                c.dedup();
-                c
-            }
-            Motion::Random | Motion::Evade => {
-                (0..cells).filter(|&i| !maze.walls()[i] && target.area.contains(maze.pos(i))).map(to_u32).collect()
-            }
-        };
+        let target_cells = cells_of_target(maze, &target);
         let states = cells.saturating_mul(target_cells.len());
         if states > MAX_STATES {
             return Err(WorldError::TooManyStates { states, cells, targets: target_cells.len() });
@@ -607,6 +568,60 @@ impl World {
     #[must_use]
     pub fn obstacle_positions(&self, st: &WorldState) -> Vec<Pos> {
         st.obstacles.iter().map(|o| self.pos(o.cell)).collect()
+    }
+}
+
+/// Each cell's neighbour in each move, the cell itself where a wall or the edge is.
+fn transitions(maze: &Maze) -> Vec<[u32; 4]> {
+    (0..maze.width() * maze.height())
+        .map(|i| {
+            let p = maze.pos(i);
+            Move::ALL.map(|m| match m.apply(p) {
+                Some(n) if !maze.is_wall(n) => to_u32(maze.index(n)),
+                _ => to_u32(i),
+            })
+        })
+        .collect()
+}
+
+/// How a mover moves, with its route walked out cell by cell (patrol there and back, loop
+/// round, park once), or its one cell.
+fn plan_of(maze: &Maze, m: &crate::maze::Mover, whole: Area) -> Plan {
+    let cycle: Vec<u32> = match m.motion {
+        Motion::Patrol | Motion::Loop | Motion::Park => {
+            let mut run: Vec<Pos> = vec![m.path[0]];
+            for pair in m.path.windows(2) {
+                run.extend(segment(pair[0], pair[1]).into_iter().skip(1));
+            }
+            if m.motion == Motion::Loop {
+                let back = segment(m.path[m.path.len() - 1], m.path[0]);
+                run.extend(back.iter().skip(1).take(back.len().saturating_sub(2)));
+            } else if m.motion == Motion::Patrol {
+                let back: Vec<Pos> = run.iter().rev().skip(1).take(run.len().saturating_sub(2)).copied().collect();
+                run.extend(back);
+            }
+            run.iter().map(|&p| to_u32(maze.index(p))).collect()
+        }
+        _ => vec![to_u32(maze.index(m.start()))],
+    };
+    Plan { motion: m.motion, cycle, area: m.area.unwrap_or(whole), period: m.period.max(1) }
+}
+
+/// The cells the target can be on, ascending: its one cell, its route's, or every free cell
+/// of its area.
+fn cells_of_target(maze: &Maze, target: &Plan) -> Vec<u32> {
+    match target.motion {
+        Motion::Static => vec![target.cycle[0]],
+        Motion::Patrol | Motion::Loop | Motion::Park => {
+            let mut c = target.cycle.clone();
+            c.sort_unstable();
+            c.dedup();
+            c
+        }
+        Motion::Random | Motion::Evade => (0..maze.width() * maze.height())
+            .filter(|&i| !maze.walls()[i] && target.area.contains(maze.pos(i)))
+            .map(to_u32)
+            .collect(),
     }
 }
 

@@ -126,27 +126,33 @@ pub fn run(args: &OperateArgs) -> anyhow::Result<ExitCode> {
     if args.json {
         out!("{}\n", serde_json::to_string(&run)?);
     } else {
-        let verdict = if run.reached { "reached the target" } else { "did not reach the target" };
-        let place =
-            if run.maze == maze.name { run.maze.clone() } else { format!("{} (learned on {})", run.maze, maze.name) };
-        out!("operational stage on {place}, {} driving: {verdict} in {} steps\n", run.driver.name(), run.steps);
-        let extra = match (run.shortest, run.extra_steps) {
-            (Some(s), Some(e)) => format!(", {e} over the shortest {s}"),
-            (Some(s), None) => format!(", shortest {s}"),
-            _ => String::new(),
-        };
-        out!(
-            "  collisions {}, waits {}, detours {}, bumps {}, stuck {}{extra}\n",
-            run.collisions,
-            run.waits,
-            run.detours,
-            run.bumps,
-            run.stuck
-        );
-        let path: Vec<String> = run.path.iter().map(|p| format!("{},{}", p.x, p.y)).collect();
-        out!("  path: {}\n", path.join(" "));
+        print_run(&run, &maze.name)?;
     }
     Ok(ExitCode::SUCCESS)
+}
+
+/// A run in words: where, who drove, whether it reached, its counts and its path.
+fn print_run(run: &operate::Run, learned_on: &str) -> anyhow::Result<()> {
+    let verdict = if run.reached { "reached the target" } else { "did not reach the target" };
+    let place =
+        if run.maze == learned_on { run.maze.clone() } else { format!("{} (learned on {learned_on})", run.maze) };
+    out!("operational stage on {place}, {} driving: {verdict} in {} steps\n", run.driver.name(), run.steps);
+    let extra = match (run.shortest, run.extra_steps) {
+        (Some(s), Some(e)) => format!(", {e} over the shortest {s}"),
+        (Some(s), None) => format!(", shortest {s}"),
+        _ => String::new(),
+    };
+    out!(
+        "  collisions {}, waits {}, detours {}, bumps {}, stuck {}{extra}\n",
+        run.collisions,
+        run.waits,
+        run.detours,
+        run.bumps,
+        run.stuck
+    );
+    let path: Vec<String> = run.path.iter().map(|p| format!("{},{}", p.x, p.y)).collect();
+    out!("  path: {}\n", path.join(" "));
+    Ok(())
 }
 
 /// The harder world `spec` names (`--operate-in`), checked to fit the world learned in.

@@ -157,28 +157,7 @@ struct Extras<'a> {
 fn report(runs: &[Rerun], extras: &Extras<'_>, args: &PaperArgs, setting: Setting) -> String {
     let (operating, fit) = (extras.operating, extras.fit);
     let figs = args.out.as_deref().map(|o| figures(o, runs)).unwrap_or_default();
-    let mut out = String::new();
-    let _ = writeln!(out, "# The paper's α × γ experiments, rerun by qmaze\n");
-    let (reading, until) = setting;
-    let r = reading.rewards();
-    let _ = writeln!(
-        out,
-        "Settings: rewards `{}` (step {}, bump {}, collision {}, goal {}); stopping rule `{}` ({} episodes running); ε {}; planning {} backups a step for improved.\n",
-        reading.name(),
-        r.step,
-        r.bump,
-        r.collision,
-        r.goal,
-        until.name(),
-        qmaze::metrics::CONVERGED_AFTER,
-        qmaze::learn::params::DEFAULT_EPSILON,
-        qmaze::learn::Improvements::default().planning
-    );
-    let _ = writeln!(
-        out,
-        "Each cell: the paper's time (MATLAB, its machine) / ours: median wall time, median episodes, environment steps and backups to convergence, the share of {} seeds that converged, the class most seeds fall in with its share of the seeds, and the paper's seconds over our median wall time. Budgets per run: {} episodes, {} steps (the paper's \"long time\" cells run to them). Rows γ, columns α, as in the paper.\n",
-        args.seeds, args.max_episodes, args.max_steps
-    );
+    let mut out = settings_header(args, setting);
     if let Some(fit) = fit {
         out.push_str(fit);
     }
@@ -215,6 +194,33 @@ fn report(runs: &[Rerun], extras: &Extras<'_>, args: &PaperArgs, setting: Settin
     out.push_str(extras.drawn);
     operational_stage(&mut out, operating);
     conclusions(&mut out, extras.readings, extras.chosen, operating);
+    out
+}
+
+/// The report's title and its settings paragraphs.
+fn settings_header(args: &PaperArgs, setting: Setting) -> String {
+    let mut out = String::new();
+    let _ = writeln!(out, "# The paper's α × γ experiments, rerun by qmaze\n");
+    let (reading, until) = setting;
+    let r = reading.rewards();
+    let _ = writeln!(
+        out,
+        "Settings: rewards `{}` (step {}, bump {}, collision {}, goal {}); stopping rule `{}` ({} episodes running); ε {}; planning {} backups a step for improved.\n",
+        reading.name(),
+        r.step,
+        r.bump,
+        r.collision,
+        r.goal,
+        until.name(),
+        qmaze::metrics::CONVERGED_AFTER,
+        qmaze::learn::params::DEFAULT_EPSILON,
+        qmaze::learn::Improvements::default().planning
+    );
+    let _ = writeln!(
+        out,
+        "Each cell: the paper's time (MATLAB, its machine) / ours: median wall time, median episodes, environment steps and backups to convergence, the share of {} seeds that converged, the class most seeds fall in with its share of the seeds, and the paper's seconds over our median wall time. Budgets per run: {} episodes, {} steps (the paper's \"long time\" cells run to them). Rows γ, columns α, as in the paper.\n",
+        args.seeds, args.max_episodes, args.max_steps
+    );
     out
 }
 
@@ -344,15 +350,7 @@ pub fn run(args: &PaperArgs) -> anyhow::Result<ExitCode> {
     let fit = args.fit.then(|| fitting::section(&scores));
     let operating = experiment::run(args.seeds, args.jobs, &|| bar.inc(1))?;
     bar.finish_and_clear();
-    let mazes: Vec<qmaze::maze::Maze> = ["open", "close", "random"]
-        .iter()
-        .map(|m| {
-            presets::builtin(m)
-                .context("a paper maze is built in")?
-                .map(|m| super::with_reading(m, Some(readings[k].0)))
-                .map_err(anyhow::Error::from)
-        })
-        .collect::<anyhow::Result<_>>()?;
+    let mazes = ablation_mazes(readings[k].0)?;
     let base = Params {
         max_episodes: args.max_episodes,
         max_steps: args.max_steps,
@@ -360,14 +358,7 @@ pub fn run(args: &PaperArgs) -> anyhow::Result<ExitCode> {
         ..Params::default()
     };
     let rows = ablation::run(&mazes, base, args.seeds, args.jobs, &|| bar.inc(1))?;
-    let mut weights = Vec::new();
-    for m in &mazes {
-        let l = qmaze::learn::Improved::new(qmaze::learn::Improvements::default(), &qmaze::world::World::new(m)?);
-        for g in [0.8, 0.9, 0.99] {
-            weights.push((m.name.clone(), g, l.shaping_weight(g)));
-        }
-    }
-    let ablation = ablation::section(&rows, &weights);
+    let ablation = ablation::section(&rows, &shaping_weights(&mazes)?);
     let runs = &reruns[k];
     let chosen = drawn::chosen(runs, readings[k], base)?;
     let drawn_text = drawn::section(args.out.as_deref(), &chosen);
@@ -393,4 +384,29 @@ pub fn run(args: &PaperArgs) -> anyhow::Result<ExitCode> {
         }
     }
     Ok(ExitCode::SUCCESS)
+}
+
+/// The mazes of the ablation (open, close, random) under the chosen reward reading.
+fn ablation_mazes(reading: qmaze::maze::reading::Reading) -> anyhow::Result<Vec<qmaze::maze::Maze>> {
+    ["open", "close", "random"]
+        .iter()
+        .map(|m| {
+            presets::builtin(m)
+                .context("a paper maze is built in")?
+                .map(|m| super::with_reading(m, Some(reading)))
+                .map_err(anyhow::Error::from)
+        })
+        .collect()
+}
+
+/// The shaping weight improved Q-learning uses on each maze at γ 0.8, 0.9 and 0.99.
+fn shaping_weights(mazes: &[qmaze::maze::Maze]) -> anyhow::Result<Vec<(String, f64, f64)>> {
+    let mut weights = Vec::new();
+    for m in mazes {
+        let l = qmaze::learn::Improved::new(qmaze::learn::Improvements::default(), &qmaze::world::World::new(m)?);
+        for g in [0.8, 0.9, 0.99] {
+            weights.push((m.name.clone(), g, l.shaping_weight(g)));
+        }
+    }
+    Ok(weights)
 }

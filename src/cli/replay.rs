@@ -47,30 +47,7 @@ pub fn run(args: &ReplayArgs) -> anyhow::Result<ExitCode> {
     let maze = args.learn.rewarded(maze);
     let params = args.learn.params();
     params.validate()?;
-    anyhow::ensure!(
-        args.fps.is_finite() && (0.1..=1000.0).contains(&args.fps),
-        "--fps must be in [0.1, 1000], got {}",
-        args.fps
-    );
-    let (w, h) = qmaze::maze::parse_size(&args.size)?;
-    let size = (u16::try_from(w).unwrap_or(u16::MAX), u16::try_from(h).unwrap_or(u16::MAX));
-    anyhow::ensure!(
-        size.0 >= 80 && size.1 >= 24 && size.0 <= 400 && size.1 <= 200,
-        "--size must be from 80x24 to 400x200, got {}",
-        args.size
-    );
-    let kind = args.out.extension().and_then(|e| e.to_str()).unwrap_or_default().to_owned();
-    anyhow::ensure!(
-        kind == "cast" || kind == "svg",
-        "--out must end in .cast (asciicast) or .svg (animated SVG): {}",
-        args.out.display()
-    );
-    anyhow::ensure!(
-        args.episode <= params.max_episodes,
-        "episode {} is past the run's budget of {} episodes",
-        args.episode,
-        params.max_episodes
-    );
+    let (size, kind) = checked_output(args, params.max_episodes)?;
     // the file is checked before the work, and written as the frames are made: memory stays
     // flat in the episode's length
     use anyhow::Context as _;
@@ -112,4 +89,34 @@ pub fn run(args: &ReplayArgs) -> anyhow::Result<ExitCode> {
     let replaced = if existed { " (it replaced the file that was there)" } else { "" };
     out!("{frames} frames of episode {episode} written to {}{replaced}\n", args.out.display());
     Ok(ExitCode::SUCCESS)
+}
+
+/// The recording's screen size and kind (`cast` or `svg`), checked with its frame rate and
+/// episode before any work.
+#[cfg(feature = "tui")]
+fn checked_output(args: &ReplayArgs, max_episodes: u64) -> anyhow::Result<((u16, u16), String)> {
+    anyhow::ensure!(
+        args.fps.is_finite() && (0.1..=1000.0).contains(&args.fps),
+        "--fps must be in [0.1, 1000], got {}",
+        args.fps
+    );
+    let (w, h) = qmaze::maze::parse_size(&args.size)?;
+    let size = (u16::try_from(w).unwrap_or(u16::MAX), u16::try_from(h).unwrap_or(u16::MAX));
+    anyhow::ensure!(
+        size.0 >= 80 && size.1 >= 24 && size.0 <= 400 && size.1 <= 200,
+        "--size must be from 80x24 to 400x200, got {}",
+        args.size
+    );
+    let kind = args.out.extension().and_then(|e| e.to_str()).unwrap_or_default().to_owned();
+    anyhow::ensure!(
+        kind == "cast" || kind == "svg",
+        "--out must end in .cast (asciicast) or .svg (animated SVG): {}",
+        args.out.display()
+    );
+    anyhow::ensure!(
+        args.episode <= max_episodes,
+        "episode {} is past the run's budget of {max_episodes} episodes",
+        args.episode,
+    );
+    Ok((size, kind))
 }

@@ -147,67 +147,75 @@ fn brief(c: &sweep::Cell) -> String {
 /// The sweep as text in `format`; `color` shades the table's cells by episodes (ANSI 24-bit).
 #[must_use]
 pub fn render(s: &Sweep, format: Format, color: bool) -> String {
+    match format {
+        Format::Json => serde_json::to_string(s).unwrap_or_default() + "\n",
+        Format::Csv => csv(s),
+        Format::Table => table(s, false, color),
+        Format::Markdown => table(s, true, false),
+    }
+}
+
+/// The sweep as CSV: a row a cell, each class's share in a column of its own.
+fn csv(s: &Sweep) -> String {
     use std::fmt::Write as _;
     let mut out = String::new();
-    match format {
-        Format::Json => out = serde_json::to_string(s).unwrap_or_default() + "\n",
-        Format::Csv => {
-            out.push_str("alpha,gamma,seeds,converged,episodes,episodes_min,episodes_max,steps,steps_min,steps_max,backups,wall_ms,smoothness");
-            for class in qmaze::metrics::Smoothness::ALL {
-                let _ = write!(out, ",share_{}", class.name().replace('-', "_"));
-            }
-            out.push_str(",extra_turns\n");
-            for c in &s.cells {
-                let _ = write!(
-                    out,
-                    "{},{},{},{},{},{},{},{},{},{},{},{},{}",
-                    c.alpha,
-                    c.gamma,
-                    c.seeds,
-                    c.converged,
-                    c.episodes,
-                    c.episodes_range.0,
-                    c.episodes_range.1,
-                    c.steps,
-                    c.steps_range.0,
-                    c.steps_range.1,
-                    c.backups,
-                    c.wall_ms,
-                    c.smoothness
-                );
-                for class in qmaze::metrics::Smoothness::ALL {
-                    let _ = write!(out, ",{}", c.classes.get(class.name()).copied().unwrap_or(0.0));
-                }
-                let _ = writeln!(out, ",{}", c.extra_turns.map_or_else(String::new, |v| v.to_string()));
-            }
-        }
-        Format::Table | Format::Markdown => {
-            let md = matches!(format, Format::Markdown);
-            let mut rows: Vec<Vec<String>> =
-                vec![std::iter::once("γ \\ α".to_owned()).chain(s.alphas.iter().map(|a| a.to_string())).collect()];
-            for (r, g) in s.gammas.iter().enumerate() {
-                rows.push(
-                    std::iter::once(g.to_string()).chain((0..s.alphas.len()).map(|c| brief(s.cell(r, c)))).collect(),
-                );
-            }
-            let _ = writeln!(
-                out,
-                "{} on {}: median episodes to convergence (share of seeds converged), the class most seeds fall in and its share",
-                s.algorithm, s.maze
-            );
-            let shades = super::svg::shade(s);
-            out.push_str(&layout_with(&rows, md, |i, k, text| {
-                let shade = (color && !md && i > 0 && k > 0).then(|| shades[(i - 1) * s.alphas.len() + k - 1]);
-                match shade {
-                    Some(Some(rgb @ (r, g, b))) => {
-                        let ink = if qmaze::palette::is_light(rgb) { "0;0;0" } else { "255;255;255" };
-                        format!("\x1b[48;2;{r};{g};{b}m\x1b[38;2;{ink}m{text}\x1b[0m")
-                    }
-                    _ => text,
-                }
-            }));
-        }
+    out.push_str("alpha,gamma,seeds,converged,episodes,episodes_min,episodes_max,steps,steps_min,steps_max,backups,wall_ms,smoothness");
+    for class in qmaze::metrics::Smoothness::ALL {
+        let _ = write!(out, ",share_{}", class.name().replace('-', "_"));
     }
+    out.push_str(",extra_turns\n");
+    for c in &s.cells {
+        let _ = write!(
+            out,
+            "{},{},{},{},{},{},{},{},{},{},{},{},{}",
+            c.alpha,
+            c.gamma,
+            c.seeds,
+            c.converged,
+            c.episodes,
+            c.episodes_range.0,
+            c.episodes_range.1,
+            c.steps,
+            c.steps_range.0,
+            c.steps_range.1,
+            c.backups,
+            c.wall_ms,
+            c.smoothness
+        );
+        for class in qmaze::metrics::Smoothness::ALL {
+            let _ = write!(out, ",{}", c.classes.get(class.name()).copied().unwrap_or(0.0));
+        }
+        let _ = writeln!(out, ",{}", c.extra_turns.map_or_else(String::new, |v| v.to_string()));
+    }
+    out
+}
+
+/// The sweep as an aligned text table (coloured by the cell's shade when `color`) or as a
+/// Markdown table (`md`): rows γ, columns α.
+fn table(s: &Sweep, md: bool, color: bool) -> String {
+    use std::fmt::Write as _;
+    let mut out = String::new();
+    let mut rows: Vec<Vec<String>> =
+        vec![std::iter::once("γ \\ α".to_owned()).chain(s.alphas.iter().map(|a| a.to_string())).collect()];
+    for (r, g) in s.gammas.iter().enumerate() {
+        rows.push(std::iter::once(g.to_string()).chain((0..s.alphas.len()).map(|c| brief(s.cell(r, c)))).collect());
+    }
+    let _ = writeln!(
+        out,
+        "{} on {}: median episodes to convergence (share of seeds converged), the class most seeds fall in and its share",
+        s.algorithm, s.maze
+    );
+    let shades = super::svg::shade(s);
+    out.push_str(&layout_with(&rows, md, |i, k, text| {
+        let shade = (color && !md && i > 0 && k > 0).then(|| shades[(i - 1) * s.alphas.len() + k - 1]);
+        match shade {
+            Some(Some(rgb @ (r, g, b))) => {
+                let ink = if qmaze::palette::is_light(rgb) { "0;0;0" } else { "255;255;255" };
+                format!("\x1b[48;2;{r};{g};{b}m\x1b[38;2;{ink}m{text}\x1b[0m")
+            }
+            _ => text,
+        }
+    }));
     out
 }
 

@@ -263,21 +263,7 @@ fn parse_map(ctx: &Ctx<'_>, map: &Spanned<String>) -> Result<Grid, MazeError> {
     let origin = map_origin(ctx.src, &span, text);
     // The source offset of map byte `a`, or the map's start when the text has escapes.
     let at = |a: usize| origin.map_or(span.start, |o| o + a);
-
-    // Rows with their byte offsets, trimmed; blank lines at either end dropped.
-    let mut rows: Vec<(usize, &str)> = Vec::new();
-    let mut offset = 0;
-    for line in text.split('\n') {
-        let lead = line.len() - line.trim_start().len();
-        rows.push((offset + lead, line.trim()));
-        offset += line.len() + 1;
-    }
-    while rows.first().is_some_and(|r| r.1.is_empty()) {
-        rows.remove(0);
-    }
-    while rows.last().is_some_and(|r| r.1.is_empty()) {
-        rows.pop();
-    }
+    let rows = map_rows(text);
     let Some(&(_, first)) = rows.first() else {
         return Err(ctx.err(&span, "the map is empty: draw the grid with # . S G, one row per line"));
     };
@@ -286,10 +272,48 @@ fn parse_map(ctx: &Ctx<'_>, map: &Spanned<String>) -> Result<Grid, MazeError> {
     if let Err(e) = super::check_size(width, height) {
         return Err(ctx.err(&span, format!("the map is {e}")));
     }
-    let mut walls = Vec::with_capacity(width * height);
-    let (mut start, mut target) = (None, None);
-    let mut kinds = Vec::new();
-    let (mut start_at, mut target_at) = (0, 0);
+    let cells = map_cells(ctx, &rows, width, at)?;
+    let (start, start_at) = cells.start.ok_or_else(|| ctx.err(&span, "the map has no start S"))?;
+    let (target, target_at) = cells.target.ok_or_else(|| ctx.err(&span, "the map has no target G"))?;
+    let loc = |offset| Location::of_offset(ctx.src, offset);
+    let spans = Spans { map: loc(span.start), start: loc(start_at), target: loc(target_at) };
+    Ok(Grid { width, height, walls: cells.walls, kinds: cells.kinds, start, target, spans })
+}
+
+/// The map's rows with their byte offsets, trimmed; blank lines at either end dropped.
+fn map_rows(text: &str) -> Vec<(usize, &str)> {
+    let mut rows: Vec<(usize, &str)> = Vec::new();
+    let mut offset = 0;
+    for line in text.split('\n') {
+        let lead = line.len() - line.trim_start().len();
+        rows.push((offset + lead, line.trim()));
+        offset += line.len() + 1;
+    }
+    let first = rows.iter().position(|r| !r.1.is_empty()).unwrap_or(rows.len());
+    let last = rows.iter().rposition(|r| !r.1.is_empty()).map_or(first, |i| i + 1);
+    rows.drain(last..);
+    rows.drain(..first);
+    rows
+}
+
+/// What a map's cells say: walls, special cells, and the start and target with the source
+/// offsets they are at.
+struct MapCells {
+    walls: Vec<bool>,
+    kinds: Vec<(Pos, CellKind)>,
+    start: Option<(Pos, usize)>,
+    target: Option<(Pos, usize)>,
+}
+
+/// Reads the cells of `rows`, each `width` long; `at` gives a map byte's source offset.
+fn map_cells(
+    ctx: &Ctx<'_>,
+    rows: &[(usize, &str)],
+    width: usize,
+    at: impl Fn(usize) -> usize,
+) -> Result<MapCells, MazeError> {
+    let mut cells =
+        MapCells { walls: Vec::with_capacity(width * rows.len()), kinds: Vec::new(), start: None, target: None };
     for (y, &(row_offset, row)) in rows.iter().enumerate() {
         let len = row.chars().count();
         if len != width {
@@ -303,15 +327,19 @@ fn parse_map(ctx: &Ctx<'_>, map: &Spanned<String>) -> Result<Grid, MazeError> {
         for (x, (byte, ch)) in row.char_indices().enumerate() {
             let here = at(row_offset + byte);
             let p = Pos::new(to_u32(x), to_u32(y));
-            walls.push(ch == '#');
+            cells.walls.push(ch == '#');
             match ch {
                 '#' | '.' => {}
-                'X' => kinds.push((p, CellKind::Hazard)),
-                'E' => kinds.push((p, CellKind::Exit)),
-                'S' if start.is_some() => return Err(ctx.err_at(here, "a second start S: a maze has exactly one")),
-                'S' => (start, start_at) = (Some(p), here),
-                'G' if target.is_some() => return Err(ctx.err_at(here, "a second target G: a maze has exactly one")),
-                'G' => (target, target_at) = (Some(p), here),
+                'X' => cells.kinds.push((p, CellKind::Hazard)),
+                'E' => cells.kinds.push((p, CellKind::Exit)),
+                'S' if cells.start.is_some() => {
+                    return Err(ctx.err_at(here, "a second start S: a maze has exactly one"));
+                }
+                'S' => cells.start = Some((p, here)),
+                'G' if cells.target.is_some() => {
+                    return Err(ctx.err_at(here, "a second target G: a maze has exactly one"));
+                }
+                'G' => cells.target = Some((p, here)),
                 other => {
                     return Err(ctx.err_at(
                         here,
@@ -323,11 +351,7 @@ fn parse_map(ctx: &Ctx<'_>, map: &Spanned<String>) -> Result<Grid, MazeError> {
             }
         }
     }
-    let start = start.ok_or_else(|| ctx.err(&span, "the map has no start S"))?;
-    let target = target.ok_or_else(|| ctx.err(&span, "the map has no target G"))?;
-    let loc = |offset| Location::of_offset(ctx.src, offset);
-    let spans = Spans { map: loc(span.start), start: loc(start_at), target: loc(target_at) };
-    Ok(Grid { width, height, walls, kinds, start, target, spans })
+    Ok(cells)
 }
 
 fn check_rewards(ctx: &Ctx<'_>, raw: &RawRewards) -> Result<Rewards, MazeError> {
@@ -358,6 +382,7 @@ fn check_rewards(ctx: &Ctx<'_>, raw: &RawRewards) -> Result<Rewards, MazeError> 
     Ok(r)
 }
 
+#[derive(Clone, Copy)]
 enum Role {
     Target(Pos),
     Obstacle,
@@ -370,33 +395,60 @@ fn mover(ctx: &Ctx<'_>, maze: &Maze, raw: &Spanned<RawMover>, role: Role) -> Res
         Role::Target(_) => "the target",
         Role::Obstacle => "an obstacle",
     };
-    if matches!(role, Role::Obstacle) && matches!(motion, Motion::Static | Motion::Evade) {
-        return Err(ctx.err(
-            &r.motion.span(),
-            format!("an obstacle's motion is patrol, loop, random or park, not {}", motion.name()),
-        ));
-    }
-    if matches!(role, Role::Target(_)) && motion == Motion::Park {
-        return Err(ctx.err(&r.motion.span(), "the target's motion is static, patrol, loop, random or evade, not park"));
-    }
+    check_motion(ctx, &r.motion, role)?;
     let operational_only = match (&r.stage, &role) {
         (Some(t), Role::Target(_)) => return Err(ctx.err(&t.span(), "only a moving obstacle has a stage")),
         (Some(t), Role::Obstacle) => *t.get_ref() == StageTag::Operational,
         (None, _) => false,
     };
-    let period = match &r.period {
-        None => 1,
-        Some(p) => {
-            let v = *p.get_ref();
-            if !(1..=MAX_PERIOD).contains(&v) {
-                return Err(ctx.err(
-                    &p.span(),
-                    format!("period must be a whole number of ticks from 1 to {MAX_PERIOD}, got {v}"),
-                ));
-            }
-            u32::try_from(v).unwrap_or(1)
-        }
+    let period = period(ctx, r.period.as_ref())?;
+    let path = waypoints(ctx, maze, raw, role, what)?;
+    let Some(&(first, _)) = path.first() else {
+        return Err(ctx.err(&raw.span(), format!("{what} needs a path: its first waypoint is where it starts")));
     };
+    if matches!(motion, Motion::Patrol | Motion::Loop | Motion::Park) {
+        route(ctx, maze, raw, &path, what)?;
+    }
+    let area = r.area.as_ref().map(|a| area(ctx, maze, a, first, what)).transpose()?;
+    Ok(Mover { motion, path: path.into_iter().map(|w| w.0).collect(), area, period, operational_only })
+}
+
+/// The motions each role may have: an obstacle neither stands nor evades, the target does not
+/// park.
+fn check_motion(ctx: &Ctx<'_>, motion: &Spanned<Motion>, role: Role) -> Result<(), MazeError> {
+    let m = *motion.get_ref();
+    if matches!(role, Role::Obstacle) && matches!(m, Motion::Static | Motion::Evade) {
+        return Err(
+            ctx.err(&motion.span(), format!("an obstacle's motion is patrol, loop, random or park, not {}", m.name()))
+        );
+    }
+    if matches!(role, Role::Target(_)) && m == Motion::Park {
+        return Err(ctx.err(&motion.span(), "the target's motion is static, patrol, loop, random or evade, not park"));
+    }
+    Ok(())
+}
+
+/// Ticks a move takes (1 when not given).
+fn period(ctx: &Ctx<'_>, period: Option<&Spanned<i64>>) -> Result<u32, MazeError> {
+    let Some(p) = period else { return Ok(1) };
+    let v = *p.get_ref();
+    if !(1..=MAX_PERIOD).contains(&v) {
+        return Err(
+            ctx.err(&p.span(), format!("period must be a whole number of ticks from 1 to {MAX_PERIOD}, got {v}"))
+        );
+    }
+    Ok(u32::try_from(v).unwrap_or(1))
+}
+
+/// The waypoints with their spans, none on a wall; the target's path starts at its cell.
+fn waypoints(
+    ctx: &Ctx<'_>,
+    maze: &Maze,
+    raw: &Spanned<RawMover>,
+    role: Role,
+    what: &str,
+) -> Result<Vec<(Pos, Range<usize>)>, MazeError> {
+    let r = raw.get_ref();
     let mut path = Vec::with_capacity(r.path.len() + 1);
     for w in &r.path {
         let p = cell(ctx, maze, &w.get_ref().0, &w.span(), what)?;
@@ -410,48 +462,54 @@ fn mover(ctx: &Ctx<'_>, maze: &Maze, raw: &Spanned<RawMover>, role: Role) -> Res
     {
         path.insert(0, (g, raw.span()));
     }
-    let Some(&(first, _)) = path.first() else {
-        return Err(ctx.err(&raw.span(), format!("{what} needs a path: its first waypoint is where it starts")));
-    };
-    if matches!(motion, Motion::Patrol | Motion::Loop | Motion::Park) && path.len() < 2 {
+    Ok(path)
+}
+
+/// A route along waypoints (patrol, loop, park): at least two of them, its length within the
+/// limit (measured before it is walked: a small file must not spell out a route of billions),
+/// each leg clear of walls, a loop's way back too.
+fn route(
+    ctx: &Ctx<'_>,
+    maze: &Maze,
+    raw: &Spanned<RawMover>,
+    path: &[(Pos, Range<usize>)],
+    what: &str,
+) -> Result<(), MazeError> {
+    let motion = *raw.get_ref().motion.get_ref();
+    if path.len() < 2 {
         return Err(ctx.err(&raw.span(), format!("a {} needs at least two waypoints in its path", motion.name())));
     }
-    if matches!(motion, Motion::Patrol | Motion::Loop | Motion::Park) {
-        let closing = (motion == Motion::Loop).then(|| (path[0].0, path[path.len() - 1].1.clone()));
-        // measured before it is walked: a small file must not spell out a route of billions
-        let length = route_cells(&path.iter().map(|p| p.0).collect::<Vec<_>>(), motion);
-        if length > MAX_ROUTE_CELLS {
-            return Err(ctx.err(
-                &raw.span(),
-                format!("{what}'s route is {length} cells long, over the limit of {MAX_ROUTE_CELLS} cells"),
-            ));
-        }
-        for pair in path.windows(2) {
-            segment_clear(ctx, maze, pair[0].0, pair[1].0, &pair[1].1, what)?;
-        }
-        if let Some((back_to, span)) = closing {
-            segment_clear(ctx, maze, path[path.len() - 1].0, back_to, &span, what)?;
-        }
+    let length = route_cells(&path.iter().map(|p| p.0).collect::<Vec<_>>(), motion);
+    if length > MAX_ROUTE_CELLS {
+        return Err(ctx.err(
+            &raw.span(),
+            format!("{what}'s route is {length} cells long, over the limit of {MAX_ROUTE_CELLS} cells"),
+        ));
     }
-    let area = match &r.area {
-        None => None,
-        Some(a) => {
-            let [lo, hi] = a.get_ref().0;
-            let (lo, hi) = (cell(ctx, maze, &lo.0, &a.span(), what)?, cell(ctx, maze, &hi.0, &a.span(), what)?);
-            if lo.x > hi.x || lo.y > hi.y {
-                return Err(ctx.err(
-                    &a.span(),
-                    "area is [[left, top], [right, bottom]]: the first corner must be above and left of the second",
-                ));
-            }
-            let area = Area { min: lo, max: hi };
-            if !area.contains(first) {
-                return Err(ctx.err(&a.span(), format!("{what} starts at {first}, outside its area")));
-            }
-            Some(area)
-        }
-    };
-    Ok(Mover { motion, path: path.into_iter().map(|w| w.0).collect(), area, period, operational_only })
+    for pair in path.windows(2) {
+        segment_clear(ctx, maze, pair[0].0, pair[1].0, &pair[1].1, what)?;
+    }
+    if motion == Motion::Loop {
+        segment_clear(ctx, maze, path[path.len() - 1].0, path[0].0, &path[path.len() - 1].1, what)?;
+    }
+    Ok(())
+}
+
+/// A random walker's area: two corners in order, holding where it starts.
+fn area(ctx: &Ctx<'_>, maze: &Maze, a: &Spanned<Corners>, first: Pos, what: &str) -> Result<Area, MazeError> {
+    let [lo, hi] = a.get_ref().0;
+    let (lo, hi) = (cell(ctx, maze, &lo.0, &a.span(), what)?, cell(ctx, maze, &hi.0, &a.span(), what)?);
+    if lo.x > hi.x || lo.y > hi.y {
+        return Err(ctx.err(
+            &a.span(),
+            "area is [[left, top], [right, bottom]]: the first corner must be above and left of the second",
+        ));
+    }
+    let area = Area { min: lo, max: hi };
+    if !area.contains(first) {
+        return Err(ctx.err(&a.span(), format!("{what} starts at {first}, outside its area")));
+    }
+    Ok(area)
 }
 
 fn cell(ctx: &Ctx<'_>, maze: &Maze, xy: &[i64; 2], span: &Range<usize>, what: &str) -> Result<Pos, MazeError> {

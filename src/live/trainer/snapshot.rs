@@ -234,15 +234,7 @@ impl Worker {
         Snapshot {
             params: *t.params(),
             seed: t.seed(),
-            counts: Counts {
-                episodes: t.counters().episodes,
-                steps: t.counters().steps,
-                backups: t.counters().backups,
-                episode_steps: t.episode_steps(),
-                mid_episode: t.mid_episode(),
-                stops_made: self.stops.made,
-                steps_per_sec: self.rate.2,
-            },
+            counts: self.counts(t),
             converged_at: t.convergence().at.map(|c| c.episodes),
             settled,
             scene: Scene {
@@ -256,30 +248,53 @@ impl Worker {
             baseline,
             smoothness,
             states: world.states(),
-            curves: Plotted {
-                history: self.curves.history.clone(),
-                recent: self.curves.recent.iter().copied().collect(),
-                last_episode: self.curves.last,
-                start: self.run_start.params,
-                changes: self.run_start.changes.clone(),
-                optimal_curve: self.q_star.curve.clone(),
-            },
+            curves: self.plotted(),
             pause_at_convergence: self.stops.at_convergence,
             visits,
             step: self.replay.as_ref().map_or_else(|| self.last_step.clone(), |r| r.step.clone()),
             replay: self.replay.as_ref().map(crate::live::replaying::Replaying::info),
             replay_from: self.log.first_episode(),
-            lesson: LessonState {
-                note: self.lesson.note.clone(),
-                cues_applied: self.lesson.next_cue,
-                notes: self.notes(),
-                cue_paused: self.lesson.cue_paused,
-            },
+            lesson: self.lesson_state(),
             notice: self.notice.clone(),
             optimal,
             shown,
             operation: self.operational.operating.as_ref().map(operation_of),
             export: self.export.clone(),
+        }
+    }
+
+    /// How far the run shown (`t`: the live one or the replay's) has come.
+    fn counts(&self, t: &super::Trainer) -> Counts {
+        Counts {
+            episodes: t.counters().episodes,
+            steps: t.counters().steps,
+            backups: t.counters().backups,
+            episode_steps: t.episode_steps(),
+            mid_episode: t.mid_episode(),
+            stops_made: self.stops.made,
+            steps_per_sec: self.rate.2,
+        }
+    }
+
+    /// The curves' points and marks.
+    fn plotted(&self) -> Plotted {
+        Plotted {
+            history: self.curves.history.clone(),
+            recent: self.curves.recent.iter().copied().collect(),
+            last_episode: self.curves.last,
+            start: self.run_start.params,
+            changes: self.run_start.changes.clone(),
+            optimal_curve: self.q_star.curve.clone(),
+        }
+    }
+
+    /// Where the lesson being played stands.
+    fn lesson_state(&self) -> LessonState {
+        LessonState {
+            note: self.lesson.note.clone(),
+            cues_applied: self.lesson.next_cue,
+            notes: self.notes(),
+            cue_paused: self.lesson.cue_paused,
         }
     }
 
