@@ -1,4 +1,6 @@
-//! The headless command line: `check`, `train`, `operate`, `generate`, `mazes`.
+//! The command line: the app (`tui`, `edit`) and the headless commands, `check`, `train`,
+//! `operate`, `paper`, `sweep`, `generate`, `solve`, `render`, `replay` and `mazes`, a module
+//! each.
 
 /// Writes to standard output as `print!` does; a reader that has gone (`qmaze … | head`) ends
 /// the command quietly ([`ClosedOutput`]) instead of panicking.

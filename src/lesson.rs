@@ -67,7 +67,7 @@ pub struct Cue {
 /// The starting parameters.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct Start {
+pub struct StartingParams {
     /// q, improved or sarsa.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub algorithm: Option<String>,
@@ -121,7 +121,7 @@ pub struct Lesson {
     pub compare: Option<[String; 2]>,
     /// The starting parameters.
     #[serde(default)]
-    pub params: Start,
+    pub params: StartingParams,
     /// The world of the operational stage (`m`), a built-in's name; the maze itself without it.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub operate_in: Option<String>,

@@ -3,7 +3,8 @@
 //! The engine, which knows nothing of terminals:
 //! - [`maze`]: the grid, the TOML format, the built-in mazes;
 //! - [`world`]: one deterministic tick of robot, obstacles and target;
-//! - [`learn`]: Q-learning, improved Q-learning and SARSA over one dense Q-table;
+//! - [`learn`]: the seven learners (Q-learning, improved Q-learning, SARSA, expected SARSA,
+//!   double Q-learning, Q(λ), SARSA(λ)) over one dense Q-table;
 //! - [`train`]: the learning stage; [`operate`]: the operational stage;
 //! - [`plan`]: shortest paths and fewest turns; [`metrics`]: convergence and smoothness;
 //! - [`budget`]: the memory budget every input-sized structure is checked against;

@@ -1,7 +1,7 @@
 //! The maze: a grid of walls and free cells, a start, a target, and the moving parts.
 //!
 //! A maze is data only. [`crate::world::World`] compiles it into precomputed transitions.
-//! Files are TOML ([`format`]); the paper's environments and the operational-stage mazes are
+//! Files are TOML ([`format`](mod@format)); the paper's environments and the operational-stage mazes are
 //! built in ([`presets`]).
 
 pub mod edit;

@@ -7,7 +7,7 @@
 //!   learned path the table knows little (those cells were seldom visited), so the robot does
 //!   not just take its next-best move and dither: it plans the fewest moves on the map, round
 //!   what blocks it, to the nearest cell the table values at least as much as the cell it
-//!   could not enter, and follows the learned policy again from there ([`detour`]).
+//!   could not enter, and follows the learned policy again from there (`detour`).
 //!
 //! It may keep learning online (plain Q-learning backups with ε = 0). Beside it runs a baseline
 //! that knows no values: the potential field ([`Driver::Potential`]), which steps to the free

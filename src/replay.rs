@@ -4,7 +4,7 @@
 //! point and the list of changes is stored; [`crate::record`] keeps the moves to check against.
 
 use crate::learn::Params;
-use crate::train::{EpisodeStats, Tick, Trainer};
+use crate::train::{EpisodeStats, StepTaken, Trainer};
 
 /// A change made to a run while it learned.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -49,7 +49,7 @@ fn apply_due(t: &mut Trainer, events: &[(u64, Event)], next: &mut usize) -> Opti
 }
 
 /// One step of `t`, by hand where the log says so.
-fn step(t: &mut Trainer, hand: Option<usize>) -> Tick {
+fn step(t: &mut Trainer, hand: Option<usize>) -> StepTaken {
     match hand {
         Some(m) => t.step_by_hand(m),
         None => t.step(),
@@ -151,7 +151,7 @@ impl Replay {
     }
 
     /// One step on; `None` at the episode's end.
-    pub fn forward(&mut self) -> Option<Tick> {
+    pub fn forward(&mut self) -> Option<StepTaken> {
         if self.ended {
             return None;
         }
@@ -164,7 +164,7 @@ impl Replay {
     }
 
     /// Back to step `pos` (recomputed from the episode's start); the tick of that step.
-    pub fn seek(&mut self, pos: u64) -> Option<Tick> {
+    pub fn seek(&mut self, pos: u64) -> Option<StepTaken> {
         let (t, next) = &self.start;
         (self.cur, self.next, self.pos, self.ended) = (t.clone(), *next, 0, false);
         self.moves.clear();

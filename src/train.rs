@@ -48,7 +48,7 @@ pub struct EpisodeStats {
 
 /// What one step did, with every number of the update.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Tick {
+pub struct StepTaken {
     /// The state before.
     pub s: usize,
     /// `Q(s, ·)` before the step.
@@ -324,18 +324,18 @@ impl Trainer {
     }
 
     /// One step of the learning stage (starting an episode if none is under way).
-    pub fn step(&mut self) -> Tick {
+    pub fn step(&mut self) -> StepTaken {
         self.step_taking(None)
     }
 
     /// One step with the move `m` chosen by hand (driving the robot): a real step of the world
     /// and a real update of the learner, as any other. The behaviour policy still draws its
     /// choice (so the random stream is the same whatever the hand chooses) and is overruled.
-    pub fn step_by_hand(&mut self, m: usize) -> Tick {
+    pub fn step_by_hand(&mut self, m: usize) -> StepTaken {
         self.step_taking(Some(m & 3))
     }
 
-    fn step_taking(&mut self, by_hand: Option<usize>) -> Tick {
+    fn step_taking(&mut self, by_hand: Option<usize>) -> StepTaken {
         let core = &mut self.core;
         let start = Instant::now();
         let tick = with_learner!(&mut self.learner, l => {

@@ -2,7 +2,7 @@
 //! the sweep view and the maze editor. One [`Mode`](mode::Mode) says what the screen is in;
 //! every key and mouse event goes through that mode's keymap to an
 //! [`Action`](keymap::Action), `update` changes the state and returns
-//! [`Effect`](effect::Effect)s, and the [`runner`] carries them out.
+//! [`Effect`]s, and the [`runner`] carries them out.
 
 pub mod app;
 pub mod curves;
@@ -35,7 +35,7 @@ use keymap::KeyMode;
 pub use runner::{AppError, Ended, WorkerDied, run};
 
 /// What the app opens on.
-pub struct Start {
+pub struct AppStart {
     /// The maze to learn.
     pub maze: Maze,
     /// Its file, if it came from one.

@@ -65,7 +65,7 @@ pub fn run(args: &EditArgs) -> anyhow::Result<ExitCode> {
     } else {
         (presets::load_usable(presets::DEFAULT)?.0, None)
     };
-    let start = qmaze::tui::Start {
+    let start = qmaze::tui::AppStart {
         lesson_file: None,
         maze,
         file,

@@ -17,7 +17,7 @@ use super::sweep::Format;
 
 /// The baselines beside the learned policy.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum Baseline {
+pub enum BaselineArg {
     /// Greedy to the target: the free neighbour nearest it; stuck in local minima.
     Potential,
 }
@@ -40,7 +40,7 @@ pub struct OperateArgs {
     pub algorithm: Algorithm,
     /// Drive with a baseline that learns nothing, instead of the learned table.
     #[arg(long, value_enum)]
-    pub baseline: Option<Baseline>,
+    pub baseline: Option<BaselineArg>,
     /// Seed of the moving parts' randomness (and of learning, without --q).
     #[arg(long, default_value_t = 1, value_parser = super::parse_seed, allow_negative_numbers = true)]
     pub seed: u64,
@@ -169,7 +169,7 @@ pub fn operate_in(spec: &str, learned: &World, slip: Option<f64>) -> anyhow::Res
 
 /// The experiment's rows as text in `format`.
 #[must_use]
-pub fn render(rows: &[experiment::Row], format: Format) -> String {
+pub fn render(rows: &[experiment::ExperimentRow], format: Format) -> String {
     use std::fmt::Write as _;
     let opt = |v: Option<f64>| v.map_or_else(|| "-".to_owned(), |v| format!("{v:.1}"));
     let mut out = String::new();

@@ -145,12 +145,12 @@ type Setting = (qmaze::maze::reading::Reading, qmaze::learn::Until);
 
 /// What the report adds to the tables: the operational stage, the fit, the ablation.
 struct Extras<'a> {
-    operating: &'a [experiment::Row],
+    operating: &'a [experiment::ExperimentRow],
     fit: Option<&'a str>,
     ablation: &'a str,
     drawn: &'a str,
     /// Every reading run, with its reruns (the chosen one's are the report's).
-    readings: &'a [verdicts::Reading<'a>],
+    readings: &'a [verdicts::JudgedReading<'a>],
     chosen: usize,
 }
 
@@ -225,7 +225,7 @@ fn settings_header(args: &PaperArgs, setting: Setting) -> String {
 }
 
 /// The paper's second stage: each learner operated in the maze it learned and in a harder one.
-fn operational_stage(out: &mut String, rows: &[experiment::Row]) {
+fn operational_stage(out: &mut String, rows: &[experiment::ExperimentRow]) {
     let _ = writeln!(out, "## The operational stage\n");
     let _ = writeln!(
         out,
@@ -237,7 +237,12 @@ fn operational_stage(out: &mut String, rows: &[experiment::Row]) {
     out.push('\n');
 }
 
-fn conclusions(out: &mut String, readings: &[verdicts::Reading<'_>], chosen: usize, operating: &[experiment::Row]) {
+fn conclusions(
+    out: &mut String,
+    readings: &[verdicts::JudgedReading<'_>],
+    chosen: usize,
+    operating: &[experiment::ExperimentRow],
+) {
     let _ = writeln!(out, "## The paper's conclusions, checked\n");
     verdicts::claims(out, readings, chosen);
     operational_conclusion(out, operating);
@@ -245,14 +250,14 @@ fn conclusions(out: &mut String, readings: &[verdicts::Reading<'_>], chosen: usi
 
 /// The paper's claim for the second stage: the learned robot copes with a harder world, and the
 /// improved learner better than the plain one.
-fn operational_conclusion(out: &mut String, rows: &[experiment::Row]) {
-    let dynamic: Vec<&experiment::Row> = rows.iter().filter(|r| r.world != r.maze).collect();
+fn operational_conclusion(out: &mut String, rows: &[experiment::ExperimentRow]) {
+    let dynamic: Vec<&experiment::ExperimentRow> = rows.iter().filter(|r| r.world != r.maze).collect();
     let reached = |learner: &str| {
         let of: Vec<f64> = dynamic.iter().filter(|r| r.learner == learner).map(|r| r.reached).collect();
         if of.is_empty() { 0.0 } else { of.iter().sum::<f64>() / of.len() as f64 }
     };
     let per_world: Vec<String> = dynamic
-        .chunks(experiment::Learner::ALL.len())
+        .chunks(experiment::Contender::ALL.len())
         .map(|c| {
             let cells: Vec<String> = c.iter().map(|r| format!("{} {:.0} %", r.learner, r.reached)).collect();
             format!("{}: {}", c[0].world, cells.join(", "))
@@ -362,7 +367,7 @@ pub fn run(args: &PaperArgs) -> anyhow::Result<ExitCode> {
     let runs = &reruns[k];
     let chosen = drawn::chosen(runs, readings[k], base)?;
     let drawn_text = drawn::section(args.out.as_deref(), &chosen);
-    let judged: Vec<verdicts::Reading<'_>> = readings
+    let judged: Vec<verdicts::JudgedReading<'_>> = readings
         .iter()
         .zip(&reruns)
         .map(|(&setting, runs)| (setting, verdicts::Ctx { runs, seeds: args.seeds, until: setting.1 }))

@@ -136,7 +136,7 @@ pub fn run(args: &TuiArgs) -> anyhow::Result<ExitCode> {
     };
     let keys = keymap(args.keys.as_deref())?;
     need_terminal()?;
-    let start = qmaze::tui::Start {
+    let start = qmaze::tui::AppStart {
         maze: loaded.maze,
         file: loaded.file,
         comments: loaded.comments,
@@ -156,7 +156,7 @@ fn run_lesson(args: &TuiArgs, path: &std::path::Path) -> anyhow::Result<ExitCode
     let l = qmaze::tui::effect::load_lesson(path)?;
     let keys = keymap(args.keys.as_deref())?;
     need_terminal()?;
-    let start = qmaze::tui::Start {
+    let start = qmaze::tui::AppStart {
         maze: l.maze.maze,
         file: l.maze.file,
         comments: l.maze.comments,

@@ -75,7 +75,7 @@ impl Replaying {
         self.replay.ended
     }
 
-    fn show(&mut self, tick: Option<crate::train::Tick>, rewards: &Rewards) {
+    fn show(&mut self, tick: Option<crate::train::StepTaken>, rewards: &Rewards) {
         self.step = tick.map(|t| StepView::of(&t, self.replay.trainer(), rewards, self.replay.pos));
     }
 

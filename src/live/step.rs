@@ -1,14 +1,14 @@
 //! One update, as the step panel shows it: the state, the choice and why, the reward and its
 //! parts, the backup with its numbers, and for improved Q-learning the planning backups made
-//! from memory in that step. Made by the trainer from a [`Tick`].
+//! from memory in that step. Made by the trainer from a [`StepTaken`].
 
 use crate::learn::{AnyLearner, Update};
 use crate::maze::{Move, Pos, Rewards};
-use crate::train::{Tick, Trainer};
+use crate::train::{StepTaken, Trainer};
 
 /// A planning backup from memory, on the maze.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Replay {
+pub struct PlanningBackup {
     /// The robot's cell of the state replayed.
     pub cell: Pos,
     /// The move replayed.
@@ -108,7 +108,7 @@ pub struct StepView {
     /// Improved Q-learning's α′ and γ′, where they adapt.
     pub adapted: Option<Adapted>,
     /// The planning backups of this step.
-    pub replayed: Vec<Replay>,
+    pub replayed: Vec<PlanningBackup>,
     /// Prioritized planning's queue after it (`None`: uniform planning, or none).
     pub queue: Option<Queued>,
     /// The step ended the episode: `true` where it ends (the target, an exit, a hazard), `false`
@@ -153,14 +153,14 @@ fn reward_parts(
 }
 
 /// Improved's planning after the step: the backups it replayed, and its priority queue.
-fn planning_of(trainer: &Trainer) -> (Vec<Replay>, Option<Queued>) {
+fn planning_of(trainer: &Trainer) -> (Vec<PlanningBackup>, Option<Queued>) {
     let world = trainer.world();
     let cell = |s: usize| world.pos(world.cells_of(s).0);
     match trainer.learner() {
         AnyLearner::Improved(l) => (
             l.replayed()
                 .iter()
-                .map(|r| Replay { cell: cell(r.s), action: r.a, old: r.old, new: r.new, priority: r.priority })
+                .map(|r| PlanningBackup { cell: cell(r.s), action: r.a, old: r.old, new: r.new, priority: r.priority })
                 .collect(),
             l.queue().map(|q| Queued { len: q.len, next: q.next.map(|(s, a, p)| (cell(s), a, p)) }),
         ),
@@ -171,7 +171,7 @@ fn planning_of(trainer: &Trainer) -> (Vec<Replay>, Option<Queued>) {
 impl StepView {
     /// The view of `tick`, just made by `trainer` (its episode's `number`th step).
     #[must_use]
-    pub fn of(tick: &Tick, trainer: &Trainer, rewards: &Rewards, number: u64) -> Self {
+    pub fn of(tick: &StepTaken, trainer: &Trainer, rewards: &Rewards, number: u64) -> Self {
         let world = trainer.world();
         let o = &tick.outcome;
         let parts = reward_parts(o, rewards, world.maze().on_hazard);

@@ -567,7 +567,7 @@ fn segment_clear(ctx: &Ctx<'_>, maze: &Maze, a: Pos, b: Pos, span: &Range<usize>
     }
 }
 
-/// Whether TOML text has comments (a `#` outside strings), which [`write`] does not keep.
+/// Whether TOML text has comments (a `#` outside strings), which [`write`](fn@write) does not keep.
 #[must_use]
 pub fn has_comments(src: &str) -> bool {
     let b = src.as_bytes();

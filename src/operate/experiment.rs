@@ -16,16 +16,16 @@ use crate::world::{World, WorldError};
 pub const WORLDS: &[(&str, &str)] =
     &[("open", "open-dynamic"), ("close", "close-dynamic"), ("random", "random-dynamic")];
 
-/// Who drives in a row: a learner's greedy policy, or the potential field.
+/// Who drives in a row (a contender of the experiment): a learner's greedy policy, or the potential field.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Learner {
+pub enum Contender {
     /// Learned with this algorithm (default parameters otherwise).
     Learned(Algorithm),
     /// The potential field: no learning.
     Potential,
 }
 
-impl Learner {
+impl Contender {
     /// The rows of an experiment, in order.
     pub const ALL: [Self; 3] = [Self::Learned(Algorithm::Q), Self::Learned(Algorithm::Improved), Self::Potential];
 
@@ -41,7 +41,7 @@ impl Learner {
 
 /// One row: a learner operated in one world over seeds `1..=N` (the fields of `--format json`).
 #[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct Row {
+pub struct ExperimentRow {
     /// The maze learned in.
     pub maze: String,
     /// The world operated in.
@@ -117,14 +117,14 @@ fn builtin(name: &str) -> Result<Maze, ExperimentError> {
 }
 
 /// One run: learn with `seed` (unless the potential field drives), then operate once in `op`.
-fn one(learned: &Maze, op: &World, learner: Learner, seed: u64) -> Result<Run, WorldError> {
+fn one(learned: &Maze, op: &World, learner: Contender, seed: u64) -> Result<Run, WorldError> {
     use rand::SeedableRng as _;
     let mut rng = rand::rngs::Xoshiro256PlusPlus::seed_from_u64(seed);
     let (mut q, opts) = match learner {
-        Learner::Potential => {
+        Contender::Potential => {
             (crate::learn::QTable::new(op.states()), Options { driver: Driver::Potential, ..Options::default() })
         }
-        Learner::Learned(algorithm) => {
+        Contender::Learned(algorithm) => {
             let params = Params { algorithm, ..Params::default() };
             let mut t = Trainer::new(learned, params, seed)?;
             t.train();
@@ -135,11 +135,11 @@ fn one(learned: &Maze, op: &World, learner: Learner, seed: u64) -> Result<Run, W
 }
 
 /// The row of `runs`.
-fn summarise(maze: &str, world: &str, learner: Learner, runs: &[Run]) -> Row {
+fn summarise(maze: &str, world: &str, learner: Contender, runs: &[Run]) -> ExperimentRow {
     let n = runs.len().max(1) as f64;
     let mean = |f: fn(&Run) -> u64| runs.iter().map(|r| f(r) as f64).sum::<f64>() / n;
     let extra: Vec<f64> = runs.iter().filter_map(|r| r.extra_steps).map(|e| e as f64).collect();
-    Row {
+    ExperimentRow {
         maze: maze.to_owned(),
         world: world.to_owned(),
         learner: learner.name().to_owned(),
@@ -156,7 +156,7 @@ fn summarise(maze: &str, world: &str, learner: Learner, runs: &[Run]) -> Row {
 /// The runs an experiment over `seeds` seeds makes (the calls of `done`).
 #[must_use]
 pub fn runs(seeds: u64) -> u64 {
-    (WORLDS.len() * 2 * Learner::ALL.len()) as u64 * seeds.max(1)
+    (WORLDS.len() * 2 * Contender::ALL.len()) as u64 * seeds.max(1)
 }
 
 /// Runs the experiment over seeds `1..=seeds` on `jobs` threads (0: all cores); the rows do not
@@ -164,7 +164,7 @@ pub fn runs(seeds: u64) -> u64 {
 ///
 /// # Errors
 /// A broken built-in maze, or the threads cannot start.
-pub fn run(seeds: u64, jobs: usize, done: &(dyn Fn() + Sync)) -> Result<Vec<Row>, ExperimentError> {
+pub fn run(seeds: u64, jobs: usize, done: &(dyn Fn() + Sync)) -> Result<Vec<ExperimentRow>, ExperimentError> {
     let seeds = seeds.max(1);
     let mut cases = Vec::new();
     for &(maze, dynamic) in WORLDS {
@@ -172,7 +172,7 @@ pub fn run(seeds: u64, jobs: usize, done: &(dyn Fn() + Sync)) -> Result<Vec<Row>
         for world_name in [maze, dynamic] {
             let op = World::operational(&builtin(world_name)?)?;
             check_fit(&World::new(&learned)?, &op).map_err(ExperimentError::Mismatch)?;
-            for learner in Learner::ALL {
+            for learner in Contender::ALL {
                 cases.push((learned.clone(), world_name, op.clone(), learner));
             }
         }

@@ -4,14 +4,14 @@
 use rand::SeedableRng;
 use rand::rngs::Xoshiro256PlusPlus;
 
-use super::{Core, EVAL_SALT, EpisodeRun, EpisodeStats, Tick};
+use super::{Core, EVAL_SALT, EpisodeRun, EpisodeStats, StepTaken};
 use crate::learn::{Ctx, Learner, QTable, Transition};
 use crate::world::World;
 
 /// One step: choose, act, learn. `episode_end` is `Some` (with placeholder stats) when the
 /// episode ended here; the caller finishes it.
 #[inline]
-pub(super) fn step_with<L: Learner>(c: &mut Core, l: &mut L, by_hand: Option<usize>) -> Tick {
+pub(super) fn step_with<L: Learner>(c: &mut Core, l: &mut L, by_hand: Option<usize>) -> StepTaken {
     if !c.ep.active {
         c.world.reset(&mut c.st);
         l.begin_episode();
@@ -55,7 +55,7 @@ pub(super) fn step_with<L: Learner>(c: &mut Core, l: &mut L, by_hand: Option<usi
         greedy_length: None,
         converged: false,
     };
-    Tick {
+    StepTaken {
         s,
         row_before,
         choice,

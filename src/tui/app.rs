@@ -16,7 +16,7 @@ use ratatui::layout::Size;
 use crate::learn::{Params, PlanningOrder};
 use crate::maze::{Maze, Pos};
 
-use super::effect::{Effect, Outcome};
+use super::effect::{Effect, EffectOutcome};
 use super::keymap::{Action, KeyMode};
 use super::mode::Mode;
 use crate::live::trainer::{SPEEDS, Shown, Snapshot, Stage, TrainerCmd};
@@ -49,7 +49,7 @@ pub struct App {
     /// The latest snapshot from the trainer.
     pub snap: Option<Box<Snapshot>>,
     /// The live run as the app knows it: pace, rates, seed, stage, lesson.
-    pub run: Run,
+    pub run: LiveRun,
     /// How the maze and the charts are drawn, and where the cursor is.
     pub view: View,
     /// The files of the run: the maze's, the export's.
@@ -80,7 +80,7 @@ pub struct App {
 /// The live run as the app knows it (the parameters shown at once, before the trainer
 /// confirms them).
 #[derive(Debug, Clone)]
-pub struct Run {
+pub struct LiveRun {
     /// Training paused.
     pub paused: bool,
     /// Index into the speed ladder.
@@ -194,7 +194,7 @@ impl App {
             mode: Mode::Live,
             maze,
             snap: None,
-            run: Run {
+            run: LiveRun {
                 paused: true,
                 speed: 5,
                 params,
@@ -299,9 +299,9 @@ impl App {
     }
 
     /// Takes what a file effect gave; returns what must happen next.
-    pub fn outcome(&mut self, outcome: Outcome) -> Vec<Effect> {
+    pub fn outcome(&mut self, outcome: EffectOutcome) -> Vec<Effect> {
         match outcome {
-            Outcome::Mazes(picker) => {
+            EffectOutcome::Mazes(picker) => {
                 // during a lesson, the next one is offered first
                 let picker = match &self.files.lesson {
                     Some(current) => picker.after_lesson(current),
@@ -310,13 +310,13 @@ impl App {
                 self.mode = Mode::Picker(picker);
                 vec![]
             }
-            Outcome::MazeLoaded(result) => self.maze_loaded(result),
-            Outcome::LessonLoaded(result) => self.lesson_loaded(result),
-            Outcome::MazeSaved { path, result } => {
+            EffectOutcome::MazeLoaded(result) => self.maze_loaded(result),
+            EffectOutcome::LessonLoaded(result) => self.lesson_loaded(result),
+            EffectOutcome::MazeSaved { path, result } => {
                 let requests = self.editor.as_mut().map(|ed| ed.saved(path, result)).unwrap_or_default();
                 self.editor_requests(requests)
             }
-            Outcome::LessonSaved { path, taken, result } => {
+            EffectOutcome::LessonSaved { path, taken, result } => {
                 let taken = if taken { "; the first name was taken" } else { "" };
                 self.message = Some(match result {
                     Ok(()) => format!("saved as a lesson: {} (qmaze tui --lesson {0}{taken})", path.display()),
@@ -324,21 +324,21 @@ impl App {
                 });
                 vec![]
             }
-            Outcome::PictureSaved { path, taken, result } => {
+            EffectOutcome::PictureSaved { path, taken, result } => {
                 self.picture_saved(&path, taken, result);
                 vec![]
             }
-            Outcome::Exported(said) => {
+            EffectOutcome::Exported(said) => {
                 self.message = Some(said);
                 vec![]
             }
-            Outcome::Generated(request, maze) => {
+            EffectOutcome::Generated(request, maze) => {
                 if let Some(ed) = self.editor.as_mut() {
                     ed.generated(request, maze.map(|m| *m));
                 }
                 vec![]
             }
-            Outcome::PairFailed(e) => {
+            EffectOutcome::PairFailed(e) => {
                 self.mode = Mode::Live;
                 self.message = Some(e);
                 vec![]

@@ -66,7 +66,7 @@ pub struct Loaded {
 
 /// What a file effect gave, fed back into the app.
 #[derive(Debug, Clone, PartialEq)]
-pub enum Outcome {
+pub enum EffectOutcome {
     /// The picker's list.
     Mazes(Picker),
     /// A maze loaded, or why not.
@@ -200,11 +200,13 @@ pub fn load_lesson(path: &Path) -> Result<LessonStart, LessonError> {
 /// Carries out a file effect and says how it went; `None` for the effects that are not about
 /// files (the runner's own).
 #[must_use]
-pub fn perform_io(effect: &Effect) -> Option<Outcome> {
+pub fn perform_io(effect: &Effect) -> Option<EffectOutcome> {
     Some(match effect {
-        Effect::ListMazes => Outcome::Mazes(Picker::new(Path::new(MAZES_DIR), Path::new(LESSONS_DIR))),
-        Effect::LoadMaze(spec) => Outcome::MazeLoaded(load(spec).map(Box::new).map_err(|e| e.to_string())),
-        Effect::LoadLesson(path) => Outcome::LessonLoaded(load_lesson(path).map(Box::new).map_err(|e| e.to_string())),
+        Effect::ListMazes => EffectOutcome::Mazes(Picker::new(Path::new(MAZES_DIR), Path::new(LESSONS_DIR))),
+        Effect::LoadMaze(spec) => EffectOutcome::MazeLoaded(load(spec).map(Box::new).map_err(|e| e.to_string())),
+        Effect::LoadLesson(path) => {
+            EffectOutcome::LessonLoaded(load_lesson(path).map(Box::new).map_err(|e| e.to_string()))
+        }
         Effect::SaveMaze { path, text, overwrite, stamp } => {
             let result = if !overwrite && std::fs::symlink_metadata(path).is_ok() {
                 Err(SaveError::Exists)
@@ -215,18 +217,18 @@ pub fn perform_io(effect: &Effect) -> Option<Outcome> {
                     .map(|()| Stamp::of(path))
                     .map_err(|e| SaveError::Failed(e.to_string()))
             };
-            Outcome::MazeSaved { path: path.clone(), result }
+            EffectOutcome::MazeSaved { path: path.clone(), result }
         }
         Effect::SaveLesson { path, text } => {
             let (path, taken, result) = write_new(path, text);
-            Outcome::LessonSaved { path, taken, result }
+            EffectOutcome::LessonSaved { path, taken, result }
         }
         Effect::SavePicture { path, text } => {
             let (path, taken, result) = write_new(path, text);
-            Outcome::PictureSaved { path, taken, result }
+            EffectOutcome::PictureSaved { path, taken, result }
         }
-        Effect::Export(job) => Outcome::Exported(job.write()),
-        Effect::GenerateMaze(r) => Outcome::Generated(
+        Effect::Export(job) => EffectOutcome::Exported(job.write()),
+        Effect::GenerateMaze(r) => EffectOutcome::Generated(
             *r,
             crate::maze::generate::random_obstacles(r.width, r.height, r.count, r.seed).map(Box::new),
         ),

@@ -14,7 +14,7 @@ use crate::live::trainer::{self, Handle, TrainerCmd};
 use super::app::{App, Looks};
 use super::effect::{Effect, perform_io};
 use super::terminal::{self, Guard};
-use super::{Start, handle_event};
+use super::{AppStart, handle_event};
 
 /// Frames per second the screen is drawn at, whatever the training speed.
 const FRAME: Duration = Duration::from_millis(33);
@@ -57,7 +57,7 @@ struct Workers {
     pair: Option<Handle<PairSnapshot>>,
     sweep: Option<crate::live::sweep_grid::SweepRun>,
     /// Slow effects under way on threads of their own (listing the mazes, generating one).
-    background: Vec<Receiver<super::effect::Outcome>>,
+    background: Vec<Receiver<super::effect::EffectOutcome>>,
 }
 
 impl Workers {
@@ -122,7 +122,7 @@ impl Workers {
                 self.pair = Some(h);
                 vec![]
             }
-            Err(e) => app.outcome(super::effect::Outcome::PairFailed(e.to_string())),
+            Err(e) => app.outcome(super::effect::EffectOutcome::PairFailed(e.to_string())),
         }
     }
 
@@ -211,7 +211,13 @@ fn latest<T>(rx: &Receiver<Box<T>>) -> Result<Option<Box<T>>, ()> {
 }
 
 /// The app's state at the start.
-fn initial(start: Start, params: Params, seed: u64, looks: Looks, keys: super::keymap::Keymap) -> (App, Vec<Effect>) {
+fn initial(
+    start: AppStart,
+    params: Params,
+    seed: u64,
+    looks: Looks,
+    keys: super::keymap::Keymap,
+) -> (App, Vec<Effect>) {
     let maze = start.maze;
     let mut app = App::new(maze.clone(), params, seed, looks);
     app.keymap = keys;
@@ -257,7 +263,7 @@ fn initial(start: Start, params: Params, seed: u64, looks: Looks, keys: super::k
 /// The maze cannot be trained on, the terminal fails, or a worker thread stopped
 /// ([`WorkerDied`]).
 pub fn run(
-    start: Start,
+    start: AppStart,
     params: Params,
     seed: u64,
     ascii: bool,

@@ -14,7 +14,7 @@ use crate::learn::{Algorithm, Params};
 use crate::maze::{Pos, presets};
 
 use super::app::{App, Looks};
-use super::effect::{Effect, Outcome, perform_io};
+use super::effect::{Effect, EffectOutcome, perform_io};
 use super::handle_event;
 use super::keymap::Action;
 use super::mode::Mode;
@@ -493,7 +493,7 @@ fn written(worker: &mut Worker, cmd: TrainerCmd) -> String {
     worker.published();
     assert!(worker.snapshot().export.is_none(), "and then not again");
     match perform_io(&Effect::Export(job)) {
-        Some(crate::tui::effect::Outcome::Exported(said)) => said,
+        Some(crate::tui::effect::EffectOutcome::Exported(said)) => said,
         other => panic!("{other:?}"),
     }
 }
@@ -859,8 +859,8 @@ fn the_picker_opens_a_lesson_and_then_offers_the_next() {
     let path = std::path::PathBuf::from("lessons/alpha-gamma-open.toml");
     let effects = app.update(Action::Choose);
     assert_eq!(effects, vec![Effect::LoadLesson(path.clone())], "update reads no file itself");
-    let Some(Outcome::LessonLoaded(Ok(loaded))) = perform_io(&effects[0]) else { panic!("the lesson loads") };
-    let effects = app.outcome(Outcome::LessonLoaded(Ok(loaded.clone())));
+    let Some(EffectOutcome::LessonLoaded(Ok(loaded))) = perform_io(&effects[0]) else { panic!("the lesson loads") };
+    let effects = app.outcome(EffectOutcome::LessonLoaded(Ok(loaded.clone())));
     // a trainer of its own with the lesson's maze, parameters and seed, then its timeline
     assert!(
         matches!(&effects[0], Effect::StartLive { maze, params, seed } if maze.name == "open" && params.alpha == 0.3 && params.gamma == 0.8 && *seed == loaded.seed),

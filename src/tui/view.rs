@@ -43,7 +43,7 @@ fn title(text: &str) -> Block<'_> {
 }
 
 /// Where the full layout puts things (the mouse's hit-test reads the same).
-pub struct Areas {
+pub struct ScreenAreas {
     /// The header line.
     pub top: Rect,
     /// The key bar.
@@ -60,7 +60,7 @@ pub struct Areas {
 
 /// The full layout of `area` (at least [`MIN_WIDTH`] × [`MIN_HEIGHT`]).
 #[must_use]
-pub fn areas(app: &App, area: Rect) -> Areas {
+pub fn areas(app: &App, area: Rect) -> ScreenAreas {
     let [top, body, bar] =
         Layout::vertical([Constraint::Length(1), Constraint::Min(0), Constraint::Length(1)]).areas(area);
     // the maze as large as fits beside panels 40 columns wide and above its 4-line legend, in
@@ -77,7 +77,7 @@ pub fn areas(app: &App, area: Rect) -> Areas {
     let maze_h = maze_h.min(left.height.saturating_sub(4));
     let [maze, legend, below] =
         Layout::vertical([Constraint::Length(maze_h), Constraint::Length(4), Constraint::Min(0)]).areas(left);
-    Areas { top, bar, maze, legend, below, right }
+    ScreenAreas { top, bar, maze, legend, below, right }
 }
 
 /// Draws the whole screen.
@@ -142,7 +142,7 @@ pub fn maze_area(app: &App, screen: Rect) -> Rect {
 
 /// The live screen with its panels.
 fn panelled(app: &App, area: Rect, buf: &mut Buffer) {
-    let Areas { top, bar, maze: maze_area, legend: legend_area, right, .. } = areas(app, area);
+    let ScreenAreas { top, bar, maze: maze_area, legend: legend_area, right, .. } = areas(app, area);
     titles::header(app, top, buf);
     let pairs = [
         (Action::AlphaDown, Action::AlphaUp, "α"),

@@ -10,7 +10,7 @@ use qmaze::sweep;
 
 /// One row: a combination of the parts and its medians over the seeds.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Row {
+pub struct AblationRow {
     pub maze: String,
     pub parts: &'static str,
     pub converged: f64,
@@ -41,7 +41,7 @@ pub fn run(
     seeds: u64,
     jobs: usize,
     done: &(dyn Fn() + Sync),
-) -> Result<Vec<Row>, sweep::SweepError> {
+) -> Result<Vec<AblationRow>, sweep::SweepError> {
     let mut rows = Vec::new();
     for maze in mazes {
         for (parts, shaping, memory, adaptive) in COMBOS {
@@ -56,7 +56,7 @@ pub fn run(
             let grid = sweep::Grid { alphas: &[0.3], gammas: &[0.8], seeds, jobs, shard: None };
             let s = sweep::run_grid(maze, p, &grid, done)?;
             let c = &s.cells[0];
-            rows.push(Row {
+            rows.push(AblationRow {
                 maze: maze.name.clone(),
                 parts,
                 converged: c.converged,
@@ -77,7 +77,7 @@ pub fn runs(mazes: usize, seeds: u64) -> u64 {
 
 /// The ablation's section, with what γ′ and the shaping weight come to.
 #[must_use]
-pub fn section(rows: &[Row], weights: &[(String, f64, f64)]) -> String {
+pub fn section(rows: &[AblationRow], weights: &[(String, f64, f64)]) -> String {
     let mut out = String::from("## Improved Q-learning's parts, one at a time\n\n");
     let _ = writeln!(
         out,

@@ -136,7 +136,7 @@ impl Ctx<'_> {
 }
 
 /// A reading of rewards and stopping rule, and its reruns to judge.
-pub type Reading<'a> = (Setting, Ctx<'a>);
+pub type JudgedReading<'a> = (Setting, Ctx<'a>);
 
 /// A claim's verdict and the numbers behind it.
 pub struct Judged {
@@ -222,7 +222,7 @@ const CLAIMS: &[Claim] = &[
 
 /// Every claim with its verdict under `readings[chosen]`, with the numbers; where more than one
 /// reading was run, each verdict says whether it depends on the reading, and how.
-pub fn claims(out: &mut String, readings: &[Reading<'_>], chosen: usize) {
+pub fn claims(out: &mut String, readings: &[JudgedReading<'_>], chosen: usize) {
     let name = |s: &Setting| format!("{} / {}", s.0.name(), s.1.name());
     if readings.len() == 1 {
         let _ = writeln!(

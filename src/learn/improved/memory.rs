@@ -20,7 +20,7 @@ pub struct Entry {
     pub alpha: f64,
     /// The pair, as `4s + a`.
     pub pair: u32,
-    /// The state it led to, with [`DONE`] set if that ended the episode.
+    /// The state it led to, with its top bit (`DONE`) set if that ended the episode.
     pub next: u32,
 }
 

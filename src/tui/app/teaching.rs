@@ -172,7 +172,7 @@ impl App {
     /// at its episode, and the notes of the lesson being played.
     #[must_use]
     pub fn as_lesson(&self) -> Option<crate::lesson::Lesson> {
-        use crate::lesson::{Cue, Lesson, Start};
+        use crate::lesson::{Cue, Lesson, StartingParams};
         let s = self.snap.as_ref()?;
         let mut timeline: Vec<Cue> = s
             .curves
@@ -205,7 +205,7 @@ impl App {
             maze,
             seed: s.seed,
             compare: None,
-            params: Start {
+            params: StartingParams {
                 algorithm: Some(p.algorithm.name().to_owned()),
                 alpha: Some(p.alpha),
                 gamma: Some(p.gamma),

@@ -17,7 +17,7 @@ use crate::tui::view::keys;
 use crate::tui::view::maze::{glyphs, window};
 
 /// Where the editor's screen puts things.
-pub struct Areas {
+pub struct EditorAreas {
     /// The title line.
     pub top: Rect,
     /// The maze's box, borders included.
@@ -32,7 +32,7 @@ pub struct Areas {
 
 /// The layout of `area`: the maze's box takes what the panel leaves, its grid scaled in it.
 #[must_use]
-pub fn areas(ed: &Editor, area: Rect) -> Areas {
+pub fn areas(ed: &Editor, area: Rect) -> EditorAreas {
     let [top, body, status, bar] =
         Layout::vertical([Constraint::Length(1), Constraint::Min(0), Constraint::Length(1), Constraint::Length(1)])
             .areas(area);
@@ -43,7 +43,7 @@ pub fn areas(ed: &Editor, area: Rect) -> Areas {
     let w = (grid.rect.width + 2).max(24).min(left.width);
     let [maze, side] = Layout::horizontal([Constraint::Length(w), Constraint::Min(0)]).areas(body);
     let maze = Rect { height: (grid.rect.height + 2).min(body.height), ..maze };
-    Areas { top, maze, side, status, bar }
+    EditorAreas { top, maze, side, status, bar }
 }
 
 /// Where the editor's grid goes: cells of `2s` × `s` characters as on the live screen (the

@@ -43,7 +43,7 @@ const fn spelled(c: char) -> Option<&'static str> {
     })
 }
 
-/// `s` spelled out in ASCII where a character stands for more (see [`spelled`]); the rest is
+/// `s` spelled out in ASCII where a character stands for more (see `spelled`); the rest is
 /// left to [`asciify`].
 #[must_use]
 pub fn spell(s: &str) -> Cow<'_, str> {
