@@ -18,7 +18,6 @@ pub mod paper;
 pub mod render;
 pub mod replay;
 pub mod solve;
-pub mod svg;
 pub mod sweep;
 pub mod train;
 pub mod tui;

@@ -2,8 +2,6 @@
 //! alpha,gamma`. Numbers are written in Rust's shortest form that reads back to the same
 //! `f64`, so a file parses back to exactly the numbers of the run.
 
-pub mod plot;
-
 use std::io::Write;
 
 use crate::learn::Params;
@@ -68,7 +66,7 @@ pub fn write_row(out: &mut impl Write, r: &Row) -> std::io::Result<()> {
 /// # Errors
 /// Any I/O failure.
 pub fn save(path: &std::path::Path, rows: impl IntoIterator<Item = Row>) -> std::io::Result<()> {
-    crate::qfile::write_atomic_with(path, |f| {
+    crate::files::write_atomic_with(path, |f| {
         write_header(f)?;
         rows.into_iter().try_for_each(|r| write_row(f, &r))
     })

@@ -160,7 +160,7 @@ impl Lesson {
     /// A lesson or maze that cannot be read or used, with the file, line and column.
     pub fn load(path: &std::path::Path) -> Result<(crate::maze::Maze, Option<std::path::PathBuf>, Self), MazeError> {
         let name = path.display().to_string();
-        let src = crate::qfile::read_text(path, crate::qfile::MAX_LESSON)
+        let src = crate::files::read_text(path, crate::files::MAX_LESSON)
             .map_err(|e| MazeError::whole(&name, format!("cannot read: {e}")))?;
         let lesson = Self::parse(&src, &name)?;
         // a built-in's name, or a file in the lesson's folder (or below it), nothing else

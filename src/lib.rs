@@ -1,17 +1,29 @@
 //! qmaze: Q-learning for robot path planning, after the paper digested in `PAPER.md`.
 //!
-//! The engine, which knows nothing of terminals:
-//! - [`maze`]: the grid, the TOML format, the built-in mazes;
-//! - [`world`]: one deterministic tick of robot, obstacles and target;
-//! - [`learn`]: the seven learners (Q-learning, improved Q-learning, SARSA, expected SARSA,
-//!   double Q-learning, Q(λ), SARSA(λ)) over one dense Q-table;
-//! - [`train`]: the learning stage; [`operate`]: the operational stage;
-//! - [`plan`]: shortest paths and fewest turns; [`metrics`]: convergence and smoothness;
-//! - [`budget`]: the memory budget every input-sized structure is checked against;
-//! - [`qfile`]: saved Q-tables; [`sweep`]: α × γ sweeps over seeds;
-//! - [`curve`]: the learning curves as CSV, one row per episode; [`record`]: every episode's
-//!   moves, in bounded memory, for replay; [`replay`]: an episode recomputed with the Q-table
-//!   of each moment; [`lesson`]: lesson files (a timeline of changes and notes).
+//! Four parts, each using only the ones before it:
+//!
+//! 1. **The engine**, which knows nothing of terminals:
+//!    - [`maze`]: the grid, the TOML format, the built-in mazes; [`world`]: one deterministic
+//!      tick of robot, obstacles and target;
+//!    - [`learn`]: the seven learners (Q-learning, improved Q-learning, SARSA, expected SARSA,
+//!      double Q-learning, Q(λ), SARSA(λ)) over one dense Q-table;
+//!    - [`train`]: the learning stage; [`operate`]: the operational stage; [`solve`]: value
+//!      iteration's `Q*`; [`plan`]: shortest paths and fewest turns; [`metrics`]: convergence
+//!      and smoothness; [`sweep`]: α × γ sweeps over seeds;
+//!    - [`record`]: every episode's moves, in bounded memory; [`replay`]: an episode recomputed
+//!      with the Q-table of each moment; [`lesson`]: lesson files (a timeline of changes and
+//!      notes); [`paper`]: the paper's tables, their rerun and its report;
+//!    - what they share: [`budget`] (the memory budget every input-sized structure is checked
+//!      against), [`names`] (enums' names), [`files`] (safe saves and bounded reads), [`qfile`]
+//!      (saved Q-tables), [`curve`] (the learning curves as CSV), [`svg`] (every figure) and
+//!      [`palette`] (the colours of the screen and the figures).
+//! 2. **The live worker** ([`live`]): what the live screen runs but does not draw (the trainer
+//!    thread and its snapshots, the step panel's numbers, replays, the side-by-side pair, the
+//!    sweep view's grid); still no terminal code.
+//! 3. **The app** (`tui`, behind the default `tui` feature): modes, keymaps, views, the editor
+//!    and the runner that owns the terminal.
+//! 4. **The command line**: the binary (`src/main.rs`, `src/cli/`), a module per command, each
+//!    parsing its flags and calling the parts above.
 //!
 //! ```
 //! use qmaze::learn::{Algorithm, Params};
@@ -28,6 +40,7 @@
 
 pub mod budget;
 pub mod curve;
+pub mod files;
 pub mod learn;
 pub mod lesson;
 pub mod live;

@@ -4,7 +4,12 @@
 //! Transcribed from `shared/seeds/000_04b37c55eb9d593c.txt` (lines 259–500). The extraction
 //! lost the layout; where a value is absent it is [`Time::Missing`].
 
+pub mod ablation;
+pub mod drawn;
 pub mod fit;
+pub mod fitting;
+pub mod report;
+pub mod verdicts;
 
 /// One cell of the paper's tables.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -93,7 +93,7 @@ pub fn run(args: &CheckArgs) -> anyhow::Result<ExitCode> {
 fn is_lesson(f: &str) -> bool {
     let path = std::path::Path::new(f);
     path.is_file()
-        && qmaze::qfile::read_text(path, qmaze::qfile::MAX_LESSON).is_ok_and(|t| qmaze::lesson::is_lesson_text(&t))
+        && qmaze::files::read_text(path, qmaze::files::MAX_LESSON).is_ok_and(|t| qmaze::lesson::is_lesson_text(&t))
 }
 
 /// Plays the lesson `f` headless and prints each claim of its notes; `false` if one fails or

@@ -36,7 +36,7 @@ pub struct RenderArgs {
 /// # Errors
 /// The file cannot be written (an old one is then untouched).
 pub fn write_figure(out: &Path, title: &str, world: &World, q: &QTable, four_values: bool) -> anyhow::Result<String> {
-    write_svg(out, "figure", &crate::cli::svg::policy::policy(title, world, q, four_values))
+    write_svg(out, "figure", &qmaze::svg::policy::policy(title, world, q, four_values))
 }
 
 /// Writes `svg` (or any text) to `out` through the atomic writer; `WHAT written to OUT`, and
@@ -46,7 +46,7 @@ pub fn write_figure(out: &Path, title: &str, world: &World, q: &QTable, four_val
 /// The file cannot be written (an old one is then untouched).
 pub fn write_svg(out: &Path, what: &str, svg: &str) -> anyhow::Result<String> {
     let existed = std::fs::symlink_metadata(out).is_ok();
-    qmaze::qfile::write_atomic(out, svg.as_bytes()).with_context(|| format!("cannot write {}", out.display()))?;
+    qmaze::files::write_atomic(out, svg.as_bytes()).with_context(|| format!("cannot write {}", out.display()))?;
     let replaced = if existed { " (it replaced the file that was there)" } else { "" };
     Ok(format!("{what} written to {}{replaced}\n", out.display()))
 }

@@ -53,7 +53,7 @@ pub fn run(args: &ReplayArgs) -> anyhow::Result<ExitCode> {
     use anyhow::Context as _;
     use qmaze::tui::recording as rec;
     use std::io::Write as _;
-    qmaze::qfile::check_writable(&args.out).with_context(|| format!("cannot write {}", args.out.display()))?;
+    qmaze::files::check_writable(&args.out).with_context(|| format!("cannot write {}", args.out.display()))?;
     let (seed, episode) = (args.learn.seed, args.episode);
     let title = format!("{}, episode {episode} ({}, seed {seed})", maze.name, params.algorithm.title());
     // an animated SVG's timing needs the number of frames before the first
@@ -61,7 +61,7 @@ pub fn run(args: &ReplayArgs) -> anyhow::Result<ExitCode> {
     let existed = std::fs::symlink_metadata(&args.out).is_ok();
     let mut made = Ok(0);
     let mut prev: Option<ratatui::buffer::Buffer> = None;
-    qmaze::qfile::write_atomic_with(&args.out, |f| {
+    qmaze::files::write_atomic_with(&args.out, |f| {
         if kind == "cast" {
             f.write_all(rec::cast_header(size, &title).as_bytes())?;
         }

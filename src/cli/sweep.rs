@@ -107,7 +107,7 @@ pub fn merge(args: &MergeArgs) -> anyhow::Result<ExitCode> {
     for path in &args.files {
         let name = path.display().to_string();
         let text =
-            qmaze::qfile::read_text(path, qmaze::qfile::MAX_SHARD).with_context(|| format!("cannot read {name}"))?;
+            qmaze::files::read_text(path, qmaze::files::MAX_SHARD).with_context(|| format!("cannot read {name}"))?;
         let s: Sweep = serde_json::from_str(&text).with_context(|| format!("{name} is not the JSON of a sweep"))?;
         shards.push((name, s));
     }
@@ -205,7 +205,7 @@ fn table(s: &Sweep, md: bool, color: bool) -> String {
         "{} on {}: median episodes to convergence (share of seeds converged), the class most seeds fall in and its share",
         s.algorithm, s.maze
     );
-    let shades = super::svg::shade(s);
+    let shades = qmaze::svg::sweep::shade(s);
     out.push_str(&layout_with(&rows, md, |i, k, text| {
         let shade = (color && !md && i > 0 && k > 0).then(|| shades[(i - 1) * s.alphas.len() + k - 1]);
         match shade {

@@ -8,8 +8,8 @@ use clap::Args;
 
 use qmaze::maze::presets;
 use qmaze::metrics::Report;
-use qmaze::qfile;
 use qmaze::train::Trainer;
+use qmaze::{files, qfile};
 
 use super::LearnArgs;
 
@@ -86,7 +86,7 @@ pub fn run(args: &TrainArgs) -> anyhow::Result<ExitCode> {
         report.episodes
     );
     if let Some(path) = &args.plot {
-        figure.push_str(&super::render::write_svg(path, "curves", &qmaze::curve::plot::svg(&title, &rows))?);
+        figure.push_str(&super::render::write_svg(path, "curves", &qmaze::svg::curves::svg(&title, &rows))?);
     }
     if let Some(path) = &args.render {
         figure.push_str(&super::render::write_figure(path, &title, trainer.world(), trainer.q(), args.four_values)?);
@@ -122,12 +122,12 @@ fn check_outputs(args: &TrainArgs) -> anyhow::Result<()> {
             files.push((flag, p));
         }
     }
-    qfile::check_distinct(&files, inputs).map_err(anyhow::Error::msg)?;
+    files::check_distinct(&files, inputs).map_err(anyhow::Error::msg)?;
     if let Some(path) = &args.save_q {
-        qfile::check_writable(path).with_context(|| format!("cannot save the Q-table to {}", path.display()))?;
+        files::check_writable(path).with_context(|| format!("cannot save the Q-table to {}", path.display()))?;
     }
     for path in [&args.curve_csv, &args.render, &args.plot].into_iter().flatten() {
-        qfile::check_writable(path).with_context(|| format!("cannot write {}", path.display()))?;
+        files::check_writable(path).with_context(|| format!("cannot write {}", path.display()))?;
     }
     Ok(())
 }
@@ -153,7 +153,7 @@ fn streamed(
         signal_hook::flag::register(sig, std::sync::Arc::clone(&interrupted))?;
     }
     let mut report = None;
-    let result = qfile::write_atomic_with(path, |f| {
+    let result = files::write_atomic_with(path, |f| {
         qmaze::curve::write_header(f)?;
         let mut written = Ok(());
         report = Some(trainer.train_each(|s, p| {

@@ -54,7 +54,7 @@ pub fn keymap(given: Option<&std::path::Path>) -> anyhow::Result<qmaze::tui::key
         None => qmaze::tui::keymap::Keymap::default(),
         Some(path) => {
             let name = path.display().to_string();
-            let src = qmaze::qfile::read_text(&path, qmaze::qfile::MAX_KEYS)
+            let src = qmaze::files::read_text(&path, qmaze::files::MAX_KEYS)
                 .map_err(|e| anyhow::anyhow!("{name}: cannot read: {e}"))?;
             qmaze::tui::keymap::Keymap::with_overrides(&src, &name)?
         }

@@ -456,7 +456,7 @@ impl Worker {
             TrainerCmd::Show(shown) => self.shown = shown,
             TrainerCmd::Replay(r) => self.replay(r),
             TrainerCmd::Export { path, free } => {
-                let path = if free { crate::qfile::free_name_beside(&path, figure_path) } else { path };
+                let path = if free { crate::files::free_name_beside(&path, figure_path) } else { path };
                 self.export(path);
             }
             TrainerCmd::Lesson(cues) => self.start_lesson(cues),

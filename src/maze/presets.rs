@@ -78,7 +78,7 @@ fn source(spec: &str) -> Result<(String, String, String), MazeError> {
     let file_like = spec.contains('/') || spec.ends_with(".toml");
     let builtin = BUILTIN.iter().any(|(n, _)| *n == spec);
     if (file_like || !builtin) && std::fs::symlink_metadata(path).is_ok() {
-        let bytes = crate::qfile::read_bounded(path, crate::qfile::MAX_MAZE)
+        let bytes = crate::files::read_bounded(path, crate::files::MAX_MAZE)
             .map_err(|e| MazeError::whole(spec, format!("cannot read: {e}")))?;
         let stem = path.file_stem().map_or_else(|| spec.to_owned(), |s| s.to_string_lossy().into_owned());
         return match String::from_utf8(bytes) {

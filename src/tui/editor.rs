@@ -204,7 +204,7 @@ impl Editor {
         let name = path.display().to_string();
         let stem = path.file_stem().map_or_else(|| String::from("untitled"), |s| s.to_string_lossy().into_owned());
         if std::fs::symlink_metadata(path).is_ok() {
-            let bytes = crate::qfile::read_bounded(path, crate::qfile::MAX_MAZE)
+            let bytes = crate::files::read_bounded(path, crate::files::MAX_MAZE)
                 .map_err(|e| crate::maze::MazeError::whole(&name, format!("cannot read: {e}")))?;
             let maze = format::parse_bytes(&bytes, &name, &stem)?;
             let comments = std::str::from_utf8(&bytes).is_ok_and(format::has_comments);
@@ -244,7 +244,7 @@ impl Editor {
     /// # Errors
     /// The file cannot be written.
     pub fn write_recovery(&self) -> std::io::Result<PathBuf> {
-        crate::qfile::write_new(&self.recovery_path(), format::write(&self.maze).as_bytes())
+        crate::files::write_new(&self.recovery_path(), format::write(&self.maze).as_bytes())
     }
 
     /// Whether there are edits not saved.

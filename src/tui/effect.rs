@@ -127,7 +127,7 @@ pub enum SaveError {
 /// Writes `text` as a new file at `path` or the next free name after it: where, whether the
 /// first name was taken, and how it went.
 fn write_new(path: &Path, text: &str) -> (PathBuf, bool, Result<(), String>) {
-    match crate::qfile::write_new(path, text.as_bytes()) {
+    match crate::files::write_new(path, text.as_bytes()) {
         Ok(written) => (written.clone(), written != *path, Ok(())),
         Err(e) => (path.to_path_buf(), false, Err(e.to_string())),
     }
@@ -213,7 +213,7 @@ pub fn perform_io(effect: &Effect) -> Option<EffectOutcome> {
             } else if stamp.is_some() && Stamp::of(path) != *stamp {
                 Err(SaveError::Changed)
             } else {
-                crate::qfile::write_atomic(path, text.as_bytes())
+                crate::files::write_atomic(path, text.as_bytes())
                     .map(|()| Stamp::of(path))
                     .map_err(|e| SaveError::Failed(e.to_string()))
             };
@@ -246,7 +246,7 @@ pub const fn is_slow(effect: &Effect) -> bool {
 /// Whether the maze file at `path` has comments (which an editor's save would drop).
 #[must_use]
 pub fn has_comments(path: &Path) -> bool {
-    crate::qfile::read_text(path, crate::qfile::MAX_MAZE).is_ok_and(|src| crate::maze::format::has_comments(&src))
+    crate::files::read_text(path, crate::files::MAX_MAZE).is_ok_and(|src| crate::maze::format::has_comments(&src))
 }
 
 /// Loads a maze for the live screen: a file (with whether it has comments) or a built-in.

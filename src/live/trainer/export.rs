@@ -87,11 +87,11 @@ fn save_with_figure(path: &Path, title: &str, rows: Vec<EpisodePoint>) -> Result
     let figure_file = figure_path(path);
     // both checked before either is written: a figure that cannot be written leaves the CSV
     for p in [path, figure_file.as_path()] {
-        crate::qfile::check_writable(p).map_err(|e| (p.to_path_buf(), e))?;
+        crate::files::check_writable(p).map_err(|e| (p.to_path_buf(), e))?;
     }
-    let figure = crate::curve::plot::svg(title, &rows);
+    let figure = crate::svg::curves::svg(title, &rows);
     crate::curve::save(path, rows).map_err(|e| (path.to_path_buf(), e))?;
-    crate::qfile::write_atomic(&figure_file, figure.as_bytes()).map_err(|e| (figure_file.clone(), e))
+    crate::files::write_atomic(&figure_file, figure.as_bytes()).map_err(|e| (figure_file.clone(), e))
 }
 
 /// Where the figure of the curves exported to `path` goes: beside it, `.svg` for its extension.

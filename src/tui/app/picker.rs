@@ -69,7 +69,7 @@ impl Picker {
         }
         // the lessons (not the maze files kept beside them)
         for f in toml_files(lessons) {
-            let Ok(src) = crate::qfile::read_text(&f, crate::qfile::MAX_LESSON) else { continue };
+            let Ok(src) = crate::files::read_text(&f, crate::files::MAX_LESSON) else { continue };
             if !crate::lesson::is_lesson_text(&src) {
                 continue;
             }

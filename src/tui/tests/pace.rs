@@ -192,7 +192,7 @@ fn curves_stay_readable_after_a_long_run_in_each_window() {
     let rows = crate::curve::parse(&std::fs::read_to_string(&csv).expect("csv")).expect("rows");
     let first_new = rows.iter().find(|r| (r.alpha - 0.3).abs() < 1e-12).map(|r| r.episode);
     assert_eq!(first_new, Some(5201), "the CSV's first row at α 0.3");
-    assert_eq!(crate::curve::plot::changes(&rows).first().map(|c| c.0), Some(5201), "the figure's mark");
+    assert_eq!(crate::svg::curves::changes(&rows).first().map(|c| c.0), Some(5201), "the figure's mark");
     let figure = std::fs::read_to_string(crate::live::trainer::figure_path(&csv)).expect("figure");
     assert!(figure.contains("α 0.50 → 0.30 at 5201"), "the figure's label");
     let t = screen(&app, 120, 40);

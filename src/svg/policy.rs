@@ -7,9 +7,9 @@ use std::fmt::Write as _;
 
 use super::rgb;
 
-use qmaze::learn::QTable;
-use qmaze::maze::{CellKind, Pos};
-use qmaze::world::World;
+use crate::learn::QTable;
+use crate::maze::{CellKind, Pos};
+use crate::world::World;
 
 /// Pixels a cell: with arrows, and with four values in it.
 const CELLS: (usize, usize) = (44, 72);
@@ -89,9 +89,9 @@ impl Sheet<'_> {
             "rgb(128,128,128)".to_owned()
         } else {
             match maze.kind(p) {
-                CellKind::Hazard => rgb(qmaze::palette::HAZARD),
-                CellKind::Exit => rgb(qmaze::palette::EXIT),
-                CellKind::Plain => rgb(qmaze::palette::viridis(q.max(c as usize), lo, hi)),
+                CellKind::Hazard => rgb(crate::palette::HAZARD),
+                CellKind::Exit => rgb(crate::palette::EXIT),
+                CellKind::Plain => rgb(crate::palette::viridis(q.max(c as usize), lo, hi)),
             }
         };
         let _ = writeln!(
@@ -123,7 +123,7 @@ impl Sheet<'_> {
         let (q, cell_px) = (self.q, self.cell_px);
         let (lo, hi) = self.range;
         let p = self.world.pos(c);
-        let ink = rgb(qmaze::palette::ink(qmaze::palette::viridis(q.max(c as usize), lo, hi)));
+        let ink = rgb(crate::palette::ink(crate::palette::viridis(q.max(c as usize), lo, hi)));
         let row = q.row(c as usize);
         if self.four_values {
             let best = q.best(c as usize);
@@ -163,7 +163,7 @@ impl Sheet<'_> {
             let (x, y) = self.at(p);
             (x + cell_px / 2, y + cell_px / 2)
         };
-        if let Some(path) = qmaze::solve::greedy_path(world, self.q) {
+        if let Some(path) = crate::solve::greedy_path(world, self.q) {
             let pts: Vec<String> = path.iter().map(|&p| centre(p)).map(|(x, y)| format!("{x},{y}")).collect();
             let _ = writeln!(
                 out,
@@ -189,9 +189,9 @@ impl Sheet<'_> {
 
 /// The heatmap's scale at `x`: the palette from `lo` (bottom) to `hi` (top), labelled.
 fn colour_bar(out: &mut String, x: usize, top: usize, h: usize, (lo, hi): (f64, f64)) {
-    let steps = qmaze::palette::VIRIDIS.len();
+    let steps = crate::palette::VIRIDIS.len();
     let step = h as f64 / steps as f64;
-    for (k, &c) in qmaze::palette::VIRIDIS.iter().rev().enumerate() {
+    for (k, &c) in crate::palette::VIRIDIS.iter().rev().enumerate() {
         let _ = writeln!(
             out,
             r#"<rect class="bar" x="{x}" y="{:.1}" width="16" height="{:.1}" fill="{}"/>"#,

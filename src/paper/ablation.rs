@@ -4,9 +4,9 @@
 
 use std::fmt::Write as _;
 
-use qmaze::learn::{Algorithm, Improvements, Params, Shaping};
-use qmaze::maze::Maze;
-use qmaze::sweep;
+use crate::learn::{Algorithm, Improvements, Params, Shaping};
+use crate::maze::Maze;
+use crate::sweep;
 
 /// One row: a combination of the parts and its medians over the seeds.
 #[derive(Debug, Clone, PartialEq)]

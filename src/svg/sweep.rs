@@ -2,13 +2,10 @@
 
 use std::fmt::Write as _;
 
-use qmaze::sweep::Sweep;
+use crate::palette;
+use crate::sweep::Sweep;
 
-use qmaze::palette;
-
-pub mod chart;
-pub mod maze;
-pub mod policy;
+use super::{escape, rgb};
 
 /// Each cell's colour: fewer episodes are lighter; `None` did not converge.
 #[must_use]
@@ -62,14 +59,3 @@ pub fn heatmap(title: &str, s: &Sweep) -> String {
     out.push_str("</svg>\n");
     out
 }
-
-pub use qmaze::svg::{escape, rgb};
-
-/// The figures' colours of a wall, the greedy path, the start and the target.
-pub const WALL: &str = "rgb(51,51,51)";
-/// The greedy path's stroke.
-pub const PATH: &str = "rgb(217,95,2)";
-/// The start's disc.
-pub const START: &str = "rgb(27,158,119)";
-/// The target's disc.
-pub const TARGET: &str = "rgb(117,112,179)";

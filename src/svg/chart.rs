@@ -3,8 +3,8 @@
 
 use std::fmt::Write as _;
 
-use qmaze::paper::Table;
-use qmaze::sweep::Sweep;
+use crate::paper::Table;
+use crate::sweep::Sweep;
 
 /// A line's colour per α column (distinct, print-safe).
 const COLOURS: [&str; 10] =

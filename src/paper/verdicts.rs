@@ -5,13 +5,13 @@
 
 use std::fmt::Write as _;
 
-use qmaze::metrics::Smoothness;
-use qmaze::paper::fit::{Fit, fit};
-use qmaze::sweep::{Cell, Sweep};
+use crate::metrics::Smoothness;
+use crate::paper::fit::{Fit, fit};
+use crate::sweep::{Cell, Sweep};
 
-use qmaze::learn::Until;
+use crate::learn::Until;
 
-use super::{Rerun, Setting};
+use super::report::{Rerun, Setting};
 
 /// A verdict's word.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -389,10 +389,10 @@ fn fastest(ctx: &Ctx<'_>) -> Judged {
 }
 
 /// The paper's labels `label` that can be judged, each with its rerun cell (Q-learning's).
-fn labelled<'a>(ctx: &Ctx<'a>, label: &str) -> Vec<(&'a Rerun, qmaze::paper::ProseLabel, &'a Cell)> {
-    let (all, tables) = (qmaze::paper::prose_labels(), qmaze::paper::tables());
+fn labelled<'a>(ctx: &Ctx<'a>, label: &str) -> Vec<(&'a Rerun, crate::paper::ProseLabel, &'a Cell)> {
+    let (all, tables) = (crate::paper::prose_labels(), crate::paper::tables());
     all.iter()
-        .filter(|l| l.label == label && qmaze::paper::left_out(l, &tables, &all).is_none())
+        .filter(|l| l.label == label && crate::paper::left_out(l, &tables, &all).is_none())
         .filter_map(|l| {
             let r = ctx.runs.iter().find(|r| r.table.name == l.table)?;
             Some((r, *l, cell_at(r, &r.q, l.alpha, l.gamma)?))
@@ -403,7 +403,7 @@ fn labelled<'a>(ctx: &Ctx<'a>, label: &str) -> Vec<(&'a Rerun, qmaze::paper::Pro
 /// How the pairs the paper gives `label` come out here: how many are its class in most seeds,
 /// and each pair's share.
 fn pairs_verdict(ctx: &Ctx<'_>, label: &str) -> Judged {
-    let Some(class) = qmaze::paper::class_of(label) else {
+    let Some(class) = crate::paper::class_of(label) else {
         return judged(Verdict::NotTestable, format!("\"{label}\" is no class of ours."));
     };
     let pairs = labelled(ctx, label);
@@ -457,11 +457,11 @@ fn without_pairs(ctx: &Ctx<'_>) -> Judged {
 }
 
 fn labels_left_out(_: &Ctx<'_>) -> Judged {
-    let (all, tables) = (qmaze::paper::prose_labels(), qmaze::paper::tables());
+    let (all, tables) = (crate::paper::prose_labels(), crate::paper::tables());
     let out: Vec<String> = all
         .iter()
         .filter_map(|l| {
-            qmaze::paper::left_out(l, &tables, &all)
+            crate::paper::left_out(l, &tables, &all)
                 .map(|why| format!("{} (α {}, γ {}) \"{}\": {why}", l.table, l.alpha, l.gamma, l.label))
         })
         .collect();
@@ -508,7 +508,7 @@ fn keep_apart(ctx: &Ctx<'_>) -> Judged {
     let cells: Vec<&Cell> = ctx.q_cells().collect();
     let gap: Vec<f64> = cells.iter().map(|c| (c.alpha - c.gamma).abs()).collect();
     let share: Vec<f64> = cells.iter().map(|c| on_shortest(c)).collect();
-    let r = qmaze::paper::fit::spearman(&gap, &share);
+    let r = crate::paper::fit::spearman(&gap, &share);
     let verdict = r.map_or(Verdict::NotTestable, |r| Verdict::of(r >= 0.3));
     judged(
         verdict,
@@ -645,7 +645,7 @@ fn tables_one_two(_: &Ctx<'_>) -> Judged {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use qmaze::maze::reading::Reading as Rewards;
+    use crate::maze::reading::Reading as Rewards;
 
     /// A cell at (α, γ) that converged in every seed, with `wall_ms`, `backups` and one class.
     fn cell(alpha: f64, gamma: f64, wall_ms: f64, backups: u64, class: Smoothness) -> Cell {
@@ -669,7 +669,7 @@ mod tests {
 
     /// The paper's tables rerun: every cell `q` for Q-learning and `improved` for improved.
     fn reruns(q: impl Fn(f64, f64) -> Cell, improved: impl Fn(f64, f64) -> Cell) -> Vec<Rerun> {
-        qmaze::paper::tables()
+        crate::paper::tables()
             .into_iter()
             .map(|table| {
                 let sweep = |f: &dyn Fn(f64, f64) -> Cell| Sweep {

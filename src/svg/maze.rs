@@ -2,7 +2,7 @@
 
 use std::fmt::Write as _;
 
-use qmaze::maze::{Maze, Pos};
+use crate::maze::{Maze, Pos};
 
 /// Pixels a cell.
 const CELL: usize = 18;

@@ -8,11 +8,11 @@
 
 use std::fmt::Write as _;
 
-use qmaze::learn::Until;
-use qmaze::maze::reading::Reading;
-use qmaze::paper::fit::{fit, mean};
+use crate::learn::Until;
+use crate::maze::reading::Reading;
+use crate::paper::fit::{fit, mean};
 
-use super::Rerun;
+use super::report::Rerun;
 
 /// The readings tried.
 pub const READINGS: [(Reading, Until); 4] = [
@@ -57,7 +57,7 @@ fn interval(runs: &[Rerun], with: &[bool]) -> Option<(f64, f64)> {
                 .iter()
                 .zip(with)
                 .filter(|(_, w)| **w)
-                .map(|(r, _)| qmaze::paper::fit::rho_episodes_resampled(&r.table, &r.q, &picks))
+                .map(|(r, _)| crate::paper::fit::rho_episodes_resampled(&r.table, &r.q, &picks))
                 .collect();
             mean(&rhos?)
         })
@@ -70,7 +70,7 @@ fn interval(runs: &[Rerun], with: &[bool]) -> Option<(f64, f64)> {
 /// How `runs` fit the paper.
 #[must_use]
 pub fn score(runs: &[Rerun]) -> Score {
-    let (prose, paper_tables) = (qmaze::paper::prose_labels(), qmaze::paper::tables());
+    let (prose, paper_tables) = (crate::paper::prose_labels(), crate::paper::tables());
     let mut tables = Vec::new();
     let (mut matched, mut judged) = (0, 0);
     for r in runs {
@@ -80,7 +80,7 @@ pub fn score(runs: &[Rerun]) -> Score {
         if let Some(paths) = &t.paths {
             for (row, labels) in paths.iter().enumerate() {
                 for (col, label) in labels.iter().enumerate() {
-                    if let Some(want) = qmaze::paper::class_of(label) {
+                    if let Some(want) = crate::paper::class_of(label) {
                         judged += 1;
                         matched += usize::from(r.q.cell(row, col).smoothness == want);
                     }
@@ -88,13 +88,13 @@ pub fn score(runs: &[Rerun]) -> Score {
             }
         } else {
             for label in prose.iter().filter(|l| l.table == t.name) {
-                if qmaze::paper::left_out(label, &paper_tables, &prose).is_some() {
+                if crate::paper::left_out(label, &paper_tables, &prose).is_some() {
                     continue;
                 }
                 let (Some(col), Some(row), Some(want)) = (
                     t.alphas.iter().position(|&x| x == label.alpha),
                     t.gammas.iter().position(|&x| x == label.gamma),
-                    qmaze::paper::class_of(label.label),
+                    crate::paper::class_of(label.label),
                 ) else {
                     continue;
                 };

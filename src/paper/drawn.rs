@@ -5,12 +5,12 @@
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
-use qmaze::learn::Params;
-use qmaze::maze::{Maze, Pos, presets};
-use qmaze::metrics::Report;
-use qmaze::train::Trainer;
+use crate::learn::Params;
+use crate::maze::{Maze, Pos, presets};
+use crate::metrics::Report;
+use crate::train::Trainer;
 
-use super::{Rerun, Setting};
+use super::report::{Rerun, Setting};
 
 /// One chosen cell's run.
 pub struct Chosen {
@@ -26,19 +26,16 @@ pub struct Chosen {
 ///
 /// # Errors
 /// A maze that cannot be trained on.
-pub fn chosen(runs: &[Rerun], setting: Setting, base: Params) -> anyhow::Result<Vec<Chosen>> {
+pub fn chosen(runs: &[Rerun], setting: Setting, base: Params) -> Result<Vec<Chosen>, super::report::PaperError> {
     let mut out = Vec::new();
     for r in runs {
         let t = &r.table;
         let Some(&(alpha, gamma)) =
-            qmaze::paper::smooth_pairs(t.maze).iter().find(|(a, g)| t.alphas.contains(a) && t.gammas.contains(g))
+            crate::paper::smooth_pairs(t.maze).iter().find(|(a, g)| t.alphas.contains(a) && t.gammas.contains(g))
         else {
             continue;
         };
-        let maze = super::super::with_reading(
-            presets::builtin(t.maze).ok_or_else(|| anyhow::anyhow!("no maze"))??,
-            Some(setting.0),
-        );
+        let maze = super::report::paper_maze(t.maze, setting.0)?;
         let mut trainer = Trainer::new(&maze, Params { alpha, gamma, until: setting.1, ..base }, 1)?;
         let report = trainer.train();
         let path = trainer.greedy_path();
@@ -53,14 +50,17 @@ pub fn files(out: &Path, chosen: &[Chosen]) -> Vec<(PathBuf, String)> {
     let mut v = Vec::new();
     for name in presets::PAPER {
         if let Some(Ok(m)) = presets::builtin(name) {
-            let file = out.with_file_name(format!("{}-env-{name}.svg", super::stem(out)));
-            v.push((file, super::super::svg::maze::maze(&format!("{name}: {}", m.description), &m, None)));
+            let file = out.with_file_name(format!("{}-env-{name}.svg", super::report::stem(out)));
+            v.push((file, crate::svg::maze::maze(&format!("{name}: {}", m.description), &m, None)));
         }
     }
     for c in chosen {
-        let file =
-            out.with_file_name(format!("{}-path-{}.svg", super::stem(out), c.table.to_lowercase().replace(' ', "")));
-        v.push((file, super::super::svg::maze::maze(&title(c), &c.maze, c.path.as_deref())));
+        let file = out.with_file_name(format!(
+            "{}-path-{}.svg",
+            super::report::stem(out),
+            c.table.to_lowercase().replace(' ', "")
+        ));
+        v.push((file, crate::svg::maze::maze(&title(c), &c.maze, c.path.as_deref())));
     }
     v
 }
@@ -81,7 +81,7 @@ fn title(c: &Chosen) -> String {
 #[must_use]
 pub fn section(out: Option<&Path>, chosen: &[Chosen]) -> String {
     let mut s = String::from("## The environments, and a path of each table\n\n");
-    let file = |name: String| out.map(|o| format!("{}-{name}.svg", super::stem(o)));
+    let file = |name: String| out.map(|o| format!("{}-{name}.svg", super::report::stem(o)));
     for name in presets::PAPER {
         if let Some(f) = file(format!("env-{name}")) {
             let _ = write!(s, "![{name}]({f}) ");

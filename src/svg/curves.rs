@@ -5,7 +5,7 @@
 
 use std::fmt::Write as _;
 
-use super::Row;
+use crate::curve::Row;
 use crate::svg::escape;
 
 /// The figure's width, a panel's height, the margins (left, top of a panel).

@@ -1,0 +1,289 @@
+//! Files read and written safely, for every kind qmaze reads or writes: saves through a
+//! temporary file beside the target renamed into place (never half a file, never through a
+//! link or onto a device, never over a read-only file), new files under a free name, outputs
+//! checked before the work, and reads that look before they open and stop at a size limit.
+
+use std::io::Write as _;
+use std::path::{Path, PathBuf};
+
+/// Writes `bytes` to `path` safely: to a temporary file beside it, flushed, then renamed.
+///
+/// # Errors
+/// Any I/O failure; the old file is then untouched.
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
+    write_atomic_with(path, |f| f.write_all(bytes))
+}
+
+/// Like [`write_atomic`], with what is written streamed by `write` (through a buffer).
+///
+/// # Errors
+/// Any I/O failure, `write`'s included; the old file is then untouched.
+pub fn write_atomic_with(
+    path: &Path,
+    write: impl FnOnce(&mut std::io::BufWriter<&mut std::fs::File>) -> std::io::Result<()>,
+) -> std::io::Result<()> {
+    let old = replaceable(path)?;
+    let mut tmp = temp_beside(path)?;
+    let mut f = std::io::BufWriter::new(tmp.as_file_mut());
+    write(&mut f)?;
+    f.into_inner().map_err(std::io::IntoInnerError::into_error)?;
+    if let Some(perms) = old {
+        tmp.as_file().set_permissions(perms)?;
+    }
+    tmp.as_file().sync_all()?;
+    tmp.persist(path).map_err(|e| e.error)?;
+    Ok(())
+}
+
+/// The folder `path` is in (`.` for a bare name).
+fn folder_of(path: &Path) -> &Path {
+    match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => Path::new("."),
+    }
+}
+
+/// A temporary file of its own in `path`'s folder (a unique name, so two writes of one file
+/// never collide), to be renamed into place once whole; removed if dropped. A new file gets
+/// what the umask leaves of rw-rw-rw-, as any new file would.
+fn temp_beside(path: &Path) -> std::io::Result<tempfile::NamedTempFile> {
+    let mut builder = tempfile::Builder::new();
+    builder.prefix(".qmaze-");
+    #[cfg(unix)]
+    builder.permissions(std::os::unix::fs::PermissionsExt::from_mode(0o666));
+    builder.tempfile_in(folder_of(path))
+}
+
+/// Writes `bytes` as a new file: at `path` if nothing is there, else at the first of
+/// `NAME-2.EXT`, `NAME-3.EXT`, … that nothing is at. Nothing is ever replaced (the rename into
+/// place refuses a name that was taken meanwhile, and the next is tried). Where it was written.
+///
+/// # Errors
+/// Any I/O failure; nothing is then left behind.
+pub fn write_new(path: &Path, bytes: &[u8]) -> std::io::Result<PathBuf> {
+    let mut tmp = temp_beside(path)?;
+    tmp.as_file_mut().write_all(bytes)?;
+    tmp.as_file().sync_all()?;
+    for name in candidates(path) {
+        if std::fs::symlink_metadata(&name).is_ok() {
+            continue;
+        }
+        match tmp.persist_noclobber(&name) {
+            Ok(_) => return Ok(name),
+            Err(e) if e.error.kind() == std::io::ErrorKind::AlreadyExists => tmp = e.file,
+            Err(e) => return Err(e.error),
+        }
+    }
+    Err(std::io::Error::other(format!("{} and 9 999 names after it are taken", path.display())))
+}
+
+/// `path`, then `NAME-2.EXT`, `NAME-3.EXT`, … up to `NAME-10000.EXT`.
+fn candidates(path: &Path) -> impl Iterator<Item = PathBuf> + '_ {
+    let stem = path.file_stem().map_or_else(String::new, |s| s.to_string_lossy().into_owned());
+    let ext = path.extension().map_or_else(String::new, |e| format!(".{}", e.to_string_lossy()));
+    std::iter::once(path.to_path_buf())
+        .chain((2..=10_000).map(move |k| path.with_file_name(format!("{stem}-{k}{ext}"))))
+}
+
+/// The first of `path`, `NAME-2.EXT`, … at which nothing is, nor at the file that goes beside
+/// it (`beside` of the name): a pair of new files that replaces nothing.
+#[must_use]
+pub fn free_name_beside(path: &Path, beside: impl Fn(&Path) -> PathBuf) -> PathBuf {
+    let taken = |p: &Path| std::fs::symlink_metadata(p).is_ok();
+    candidates(path).find(|p| !taken(p) && !taken(&beside(p))).unwrap_or_else(|| path.to_path_buf())
+}
+
+/// The path as the file system resolves it: a file that exists canonicalized, else its folder
+/// canonicalized with its name kept (so that a file still to be written compares too).
+fn resolved(p: &Path) -> Option<PathBuf> {
+    if let Ok(c) = std::fs::canonicalize(p) {
+        return Some(c);
+    }
+    Some(std::fs::canonicalize(folder_of(p)).ok()?.join(p.file_name()?))
+}
+
+/// Refuses a command's files where two of them are one: an output that is an input, or two
+/// outputs of one name (the second would replace the first). `files` are (the option that
+/// named it, the path), the inputs first; `inputs` of them are read.
+///
+/// # Errors
+/// The two options and their file.
+pub fn check_distinct(files: &[(&str, &Path)], inputs: usize) -> Result<(), String> {
+    let resolved: Vec<Option<PathBuf>> = files.iter().map(|(_, p)| resolved(p)).collect();
+    for (j, (second, path)) in files.iter().enumerate().skip(inputs.min(files.len())) {
+        for (i, (first, _)) in files.iter().enumerate().take(j) {
+            if resolved[j].is_some() && resolved[i] == resolved[j] {
+                let what = if i < inputs { "is read" } else { "is written" };
+                return Err(format!(
+                    "{second} {} is the file that {first} names, which {what}: give each output a name of its own",
+                    path.display()
+                ));
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Checks, before long work, that a save to `path` can happen: its folder is there, and what is
+/// at `path`, if anything, is a regular file (a save replaces nothing else).
+///
+/// # Errors
+/// No such folder, or something there that a save would not replace.
+pub fn check_writable(path: &Path) -> std::io::Result<()> {
+    replaceable(path)?;
+    let dir = folder_of(path);
+    if !std::fs::metadata(dir)?.is_dir() {
+        return Err(std::io::Error::other(format!("{} is not a folder", dir.display())));
+    }
+    Ok(())
+}
+
+/// Whether `path` may be replaced: it does not exist, or is a regular file that may be written
+/// (whose permissions the new file keeps). A symbolic link, a device, a folder, a FIFO and a
+/// read-only file (no write bit, whoever runs qmaze: root too) are refused.
+fn replaceable(path: &Path) -> std::io::Result<Option<std::fs::Permissions>> {
+    match std::fs::symlink_metadata(path) {
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(None),
+        Err(e) => Err(e),
+        Ok(m) if m.file_type().is_symlink() => {
+            Err(std::io::Error::other("it is a symbolic link, which a save does not replace"))
+        }
+        Ok(m) if !m.is_file() => Err(std::io::Error::other("it is not a regular file, which a save does not replace")),
+        Ok(m) if m.permissions().readonly() => Err(std::io::Error::other(
+            "it is read-only (no write bit), which a save does not replace: give it one (chmod u+w) to let it be",
+        )),
+        Ok(m) => Ok(Some(m.permissions())),
+    }
+}
+
+/// The largest maze file read: the largest map (1024 × 1024 cells, 1 MiB) with room for 4 096
+/// obstacles' routes and comments. Parsing TOML takes about 40 bytes of memory a byte read, so
+/// each kind of file has a limit of its own, near what it can need (a Q-table is bounded by the
+/// shape its header claims).
+pub const MAX_MAZE: u64 = 8 << 20;
+/// The largest lesson file read (a note is at most 4 KiB).
+pub const MAX_LESSON: u64 = 1 << 20;
+/// The largest keys file read.
+pub const MAX_KEYS: u64 = 64 << 10;
+/// The largest sweep shard read.
+pub const MAX_SHARD: u64 = 64 << 20;
+
+/// Reads a file that must be a regular one of at most `max` bytes: a FIFO, a device or a folder
+/// is refused at once (never waited on, never read without end), and so is a bigger file.
+///
+/// # Errors
+/// Not a regular file, too big, or unreadable.
+pub fn read_bounded(path: &Path, max: u64) -> std::io::Result<Vec<u8>> {
+    use std::io::Read as _;
+    let regular = |m: &std::fs::Metadata| {
+        if !m.is_file() {
+            return Err(std::io::Error::other("it is not a regular file, which qmaze does not read"));
+        }
+        if m.len() > max {
+            return Err(std::io::Error::other(format!(
+                "it is {} bytes, over the limit of {max} bytes for this kind of file",
+                m.len()
+            )));
+        }
+        Ok(())
+    };
+    // looked at before it is opened: opening a FIFO would wait for a writer
+    regular(&std::fs::metadata(path)?)?;
+    let file = std::fs::File::open(path)?;
+    regular(&file.metadata()?)?;
+    let mut bytes = Vec::new();
+    file.take(max + 1).read_to_end(&mut bytes)?;
+    if bytes.len() as u64 > max {
+        return Err(std::io::Error::other(format!("it grew past the limit of {max} bytes while read")));
+    }
+    Ok(bytes)
+}
+
+/// Reads a text file as [`read_bounded`] does, within `max` bytes (one of the limits above).
+///
+/// # Errors
+/// As [`read_bounded`], and text that is not UTF-8.
+pub fn read_text(path: &Path, max: u64) -> std::io::Result<String> {
+    String::from_utf8(read_bounded(path, max)?)
+        .map_err(|_| std::io::Error::new(std::io::ErrorKind::InvalidData, "not UTF-8 text"))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A fresh folder of the test's own, removed when dropped.
+    fn scratch(name: &str) -> tempfile::TempDir {
+        tempfile::Builder::new().prefix(&format!("qmaze-qfile-{name}-")).tempdir().expect("a temporary folder")
+    }
+
+    #[test]
+    fn overlapping_writes_of_one_file_all_succeed_and_leave_no_temporary_file() {
+        let tmp = scratch("overlap");
+        let dir = tmp.path();
+        let file = dir.join("curves.csv");
+        let writers: Vec<_> = (0..4u8)
+            .map(|k| {
+                let file = file.clone();
+                std::thread::spawn(move || {
+                    for _ in 0..25 {
+                        write_atomic_with(&file, |f| {
+                            for _ in 0..2000 {
+                                f.write_all(&[b'a' + k])?;
+                            }
+                            Ok(())
+                        })
+                        .expect("every write succeeds");
+                    }
+                })
+            })
+            .collect();
+        for w in writers {
+            w.join().expect("writer");
+        }
+        let text = std::fs::read(&file).expect("written");
+        assert_eq!(text.len(), 2000);
+        assert!(text.iter().all(|&b| b == text[0]), "one whole write won, not a mix");
+        let left: Vec<_> = std::fs::read_dir(dir).expect("dir").filter_map(Result::ok).map(|e| e.file_name()).collect();
+        assert_eq!(left, vec![std::ffi::OsString::from("curves.csv")], "no temporary file is left");
+    }
+
+    #[test]
+    #[cfg(unix)]
+    fn a_save_keeps_the_permissions_and_replaces_no_link_or_device() {
+        use std::os::unix::fs::PermissionsExt as _;
+        let tmp = scratch("perms");
+        let dir = tmp.path();
+        let file = dir.join("run.q");
+        std::fs::write(&file, b"old").expect("write");
+        std::fs::set_permissions(&file, std::fs::Permissions::from_mode(0o600)).expect("chmod");
+        write_atomic(&file, b"new").expect("saved");
+        assert_eq!(std::fs::read(&file).expect("read"), b"new");
+        assert_eq!(std::fs::metadata(&file).expect("meta").permissions().mode() & 0o777, 0o600, "still private");
+        let link = dir.join("link.q");
+        std::os::unix::fs::symlink(&file, &link).expect("link");
+        let err = write_atomic(&link, b"through the link").expect_err("refused");
+        assert!(err.to_string().contains("symbolic link"), "{err}");
+        assert!(std::fs::symlink_metadata(&link).expect("meta").file_type().is_symlink(), "the link stays a link");
+        assert_eq!(std::fs::read(&file).expect("read"), b"new", "its target is untouched");
+        let err = write_atomic(Path::new("/dev/null"), b"x").expect_err("refused");
+        assert!(err.to_string().contains("not a regular file"), "{err}");
+        let err = write_atomic(dir, b"x").expect_err("a folder is refused");
+        assert!(err.to_string().contains("not a regular file"), "{err}");
+    }
+
+    #[test]
+    #[cfg(unix)]
+    fn a_new_file_gets_the_umasks_permissions() {
+        use std::os::unix::fs::PermissionsExt as _;
+        let tmp = scratch("umask");
+        let dir = tmp.path();
+        let file = dir.join("new.q");
+        write_atomic(&file, b"x").expect("saved");
+        // as any new file here: a plain file made beside it the ordinary way
+        let plain = dir.join("plain");
+        std::fs::write(&plain, b"x").expect("write");
+        let mode = |p: &Path| std::fs::metadata(p).expect("meta").permissions().mode() & 0o777;
+        assert_eq!(mode(&file), mode(&plain), "not the temporary file's 0600");
+    }
+}
