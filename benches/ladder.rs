@@ -65,12 +65,11 @@ fn main() {
     let mut turbo = 0.0;
     for (speed, label) in SPEEDS.iter().enumerate() {
         let rate = rung(speed, secs);
-        match label {
-            Some(l) => println!("| {l} | {rate:.1} | {:.1} % |", 100.0 * rate / f64::from(*l)),
-            None => {
-                turbo = rate;
-                println!("| turbo | {rate:.0} | |");
-            }
+        if let Some(l) = label {
+            println!("| {l} | {rate:.1} | {:.1} % |", 100.0 * rate / f64::from(*l));
+        } else {
+            turbo = rate;
+            println!("| turbo | {rate:.0} | |");
         }
     }
     let alone = headless(secs);

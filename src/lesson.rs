@@ -407,12 +407,12 @@ mod tests {
         let bad = "title = \"t\"\nmaze = \"open\"\ncompare = [\"q\", \"sarsa\"]\n[params]\nalgorithm = \"fly\"\n";
         let e = Lesson::parse(bad, "l.toml").unwrap_err().to_string();
         assert!(e.starts_with("l.toml:5:1") && e.contains("fly"), "{e}");
-        let many: String = (0..MAX_CUES + 1).map(|k| format!("[[at]]\nepisode = {k}\n")).collect();
+        let many: String = (0..=MAX_CUES).fold(String::new(), |s, k| s + &format!("[[at]]\nepisode = {k}\n"));
         let src = format!("title = \"t\"\nmaze = \"open\"\n{many}");
         let start = std::time::Instant::now();
         let e = Lesson::parse(&src, "l.toml").unwrap_err().to_string();
         assert!(e.contains("over the limit of 10000"), "{e}");
-        let ok: String = (0..MAX_CUES).map(|k| format!("[[at]]\nepisode = {k}\n")).collect();
+        let ok: String = (0..MAX_CUES).fold(String::new(), |s, k| s + &format!("[[at]]\nepisode = {k}\n"));
         assert!(Lesson::parse(&format!("title = \"t\"\nmaze = \"open\"\n{ok}"), "l.toml").is_ok());
         assert!(start.elapsed().as_secs() < 10, "linear, not quadratic: {:?}", start.elapsed());
     }

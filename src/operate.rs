@@ -271,23 +271,20 @@ impl Operator {
             Driver::Learned => self.decide(world, &*q, s),
             Driver::Potential => potential::decide(world, &self.st),
         };
-        let outcome = match action {
-            Some(m) => {
-                self.waited = 0;
-                let o = world.step(&mut self.st, m, rng);
-                if let Some((alpha, gamma)) = self.opts.learn.filter(|_| self.opts.driver == Driver::Learned) {
-                    let next = if o.ended { 0.0 } else { q.max(world.state(&self.st)) };
-                    crate::learn::backup(q, s, m, o.reward, next, alpha, gamma);
-                }
-                o
+        let outcome = if let Some(m) = action {
+            self.waited = 0;
+            let o = world.step(&mut self.st, m, rng);
+            if let Some((alpha, gamma)) = self.opts.learn.filter(|_| self.opts.driver == Driver::Learned) {
+                let next = if o.ended { 0.0 } else { q.max(world.state(&self.st)) };
+                crate::learn::backup(q, s, m, o.reward, next, alpha, gamma);
             }
-            None => {
-                if matches!(decision, Decision::Wait { .. }) {
-                    self.waited += 1;
-                    self.run.waits += 1;
-                }
-                world.wait(&mut self.st, rng)
+            o
+        } else {
+            if matches!(decision, Decision::Wait { .. }) {
+                self.waited += 1;
+                self.run.waits += 1;
             }
+            world.wait(&mut self.st, rng)
         };
         if outcome.collided {
             // knocked off its plan: it looks again next tick

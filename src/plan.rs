@@ -52,6 +52,7 @@ pub fn turns(path: &[Pos]) -> usize {
 /// target can have: a search over cell × heading restricted to the cells on shortest paths.
 #[must_use]
 pub fn baseline(maze: &Maze) -> Option<Baseline> {
+    const NONE: u32 = u32::MAX;
     let goal = maze.target.start();
     let from_start = distances(maze, maze.start);
     let from_goal = distances(maze, goal);
@@ -66,7 +67,6 @@ pub fn baseline(maze: &Maze) -> Option<Baseline> {
         })
         .collect();
     on_path.sort_by_key(|&i| from_start[i]);
-    const NONE: u32 = u32::MAX;
     let mut best = vec![[NONE; 4]; maze.cells()];
     best[maze.index(maze.start)] = [0; 4];
     for &i in &on_path {

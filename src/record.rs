@@ -115,14 +115,14 @@ mod tests {
     fn keeps_the_last_thousand_and_every_hundredth() {
         let mut r = Recorder::new();
         for e in 1..=2500u64 {
-            for k in 0..(e % 7 + 1) {
+            for k in 0..=(e % 7) {
                 r.push(((e + k) % 4) as usize);
             }
             r.end_episode(e);
         }
         let eps = r.episodes();
         assert_eq!(eps.len(), 1000 + 15, "1501..=2500 and 100, 200, ..., 1500");
-        assert_eq!(r.get(2500), Some((0..(2500 % 7 + 1)).map(|k| ((2500 + k) % 4) as u8).collect()));
+        assert_eq!(r.get(2500), Some((0..=1).map(|k| ((2500 + k) % 4) as u8).collect()));
         assert_eq!(r.get(300).map(|m| m.len()), Some(300 % 7 + 1));
         assert_eq!(r.get(301), None);
         r.clear();

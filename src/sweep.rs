@@ -328,6 +328,10 @@ fn check_shard(name: &str, s: &Sweep) -> Result<(), MergeError> {
     Ok(())
 }
 
+///
+/// # Errors
+/// No shards, or shards that cannot be joined (another maze, grid or setting, a cell run twice
+/// or missing).
 pub fn merge(shards: &[(String, Sweep)]) -> Result<Sweep, MergeError> {
     let Some((first_name, first)) = shards.first() else { return Err(MergeError("no shards given".into())) };
     let mut slots: Vec<Option<Cell>> = vec![None; first.alphas.len() * first.gammas.len()];

@@ -69,15 +69,14 @@ pub fn handle_event(app: &mut App, ev: &Event, size: Size) -> Vec<Effect> {
                 return vec![];
             }
             let mode = app.key_mode();
-            match keymap::key_action(&app.keymap, mode, k) {
-                Some(action) => app.update(action),
-                None => {
-                    if mode == KeyMode::Compare && keymap::key_action(&app.keymap, KeyMode::Live, k).is_some() {
-                        let back = app.keymap.of(KeyMode::Compare).main_keys(keymap::Action::Compare);
-                        app.message = Some(format!("side by side: {back} closes it first"));
-                    }
-                    vec![]
+            if let Some(action) = keymap::key_action(&app.keymap, mode, k) {
+                app.update(action)
+            } else {
+                if mode == KeyMode::Compare && keymap::key_action(&app.keymap, KeyMode::Live, k).is_some() {
+                    let back = app.keymap.of(KeyMode::Compare).main_keys(keymap::Action::Compare);
+                    app.message = Some(format!("side by side: {back} closes it first"));
                 }
+                vec![]
             }
         }
         Event::Mouse(m) if !app.help_open() => {

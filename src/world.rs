@@ -138,6 +138,7 @@ pub struct WorldState {
 
 /// What one tick did.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[allow(clippy::struct_excessive_bools, reason = "independent facts, each its own switch")]
 pub struct Outcome {
     /// The robot's cell before.
     pub from: u32,

@@ -233,6 +233,7 @@ fn sweeps_parse_back_the_same_in_csv_and_json_with_any_number_of_jobs() {
 }
 
 #[test]
+#[allow(clippy::too_many_lines, reason = "one report read top to bottom, a check for each part")]
 fn the_paper_report_names_every_table_and_cell_of_the_paper() {
     let tmp = dir("paper");
     let d = tmp.path();
@@ -466,8 +467,10 @@ fn a_failed_save_names_the_file_and_the_reason_and_replaces_no_device() {
     let out = train("/dev/null");
     assert_eq!(out.status.code(), Some(2));
     assert!(text(&out.stderr).contains("not a regular file"), "{}", text(&out.stderr));
-    use std::os::unix::fs::FileTypeExt as _;
-    assert!(std::fs::metadata("/dev/null").expect("there").file_type().is_char_device(), "still the device");
+    assert!(
+        std::os::unix::fs::FileTypeExt::is_char_device(&std::fs::metadata("/dev/null").expect("there").file_type()),
+        "still the device"
+    );
 }
 
 #[test]
@@ -843,7 +846,7 @@ fn spearman(x: &[f64], y: &[f64]) -> f64 {
             .map(|a| {
                 let below = v.iter().filter(|b| *b < a).count() as f64;
                 let equal = v.iter().filter(|b| *b == a).count() as f64;
-                below + (equal + 1.0) / 2.0
+                below + f64::midpoint(equal, 1.0)
             })
             .collect()
     };
@@ -960,7 +963,7 @@ fn check_on_seeds_gives_each_claims_hold_rate_and_fails_one_of_a_single_seed() {
         .expect("lessons")
         .filter_map(Result::ok)
         .map(|e| e.path().display().to_string())
-        .filter(|p| p.ends_with(".toml") && !p.ends_with("hazard.toml"))
+        .filter(|p| std::path::Path::new(p).extension().is_some_and(|e| e == "toml") && !p.ends_with("hazard.toml"))
         .collect();
     for seeds in ["1-10", "11-20"] {
         let mut args = vec!["check", "--seeds", seeds];

@@ -86,8 +86,8 @@ fn every_learner_refuses_a_run_over_the_budget_before_allocating_it() {
 
 #[test]
 fn the_live_screen_refuses_a_learner_over_the_budget_and_keeps_its_run() {
-    qmaze::budget::set_limit(BUDGET);
     use qmaze::live::trainer::{TrainerCmd, Worker};
+    qmaze::budget::set_limit(BUDGET);
     // 552 × 552 states: Q-learning's live run fits in 64 MiB, improved's does not
     let m = maze(&wandering_target(24, 23));
     let mut w = Worker::new(m, Params::default(), 1).expect("Q-learning fits");

@@ -11,7 +11,7 @@ use super::LearnArgs;
 pub struct EditArgs {
     /// The maze file to edit; a new maze when it does not exist yet.
     pub file: Option<std::path::PathBuf>,
-    /// The size of a new maze, as WIDTHxHEIGHT (asked for when not given).
+    /// The size of a new maze, as `WIDTHxHEIGHT` (asked for when not given).
     #[arg(long, value_parser = |s: &str| qmaze::maze::parse_size(s).map_err(|e| e.to_string()))]
     pub size: Option<(usize, usize)>,
     /// Training, once back from the editor (`T`), uses these.
@@ -43,16 +43,15 @@ pub fn run(_: &EditArgs) -> anyhow::Result<ExitCode> {
 pub fn run(args: &EditArgs) -> anyhow::Result<ExitCode> {
     use qmaze::maze::presets;
     use qmaze::tui::editor::Editor;
-    let editor = match &args.file {
-        Some(path) => Editor::open(path, args.size)?,
-        None => {
-            let (w, h) = args.size.unwrap_or((16, 16));
-            let mut ed = Editor::new(qmaze::maze::Maze::empty(w, h), None, false);
-            if args.size.is_none() {
-                ed.prompt = Some(qmaze::tui::editor::Prompt::Size(qmaze::maze::format_size(w, h)));
-            }
-            ed
+    let editor = if let Some(path) = &args.file {
+        Editor::open(path, args.size)?
+    } else {
+        let (w, h) = args.size.unwrap_or((16, 16));
+        let mut ed = Editor::new(qmaze::maze::Maze::empty(w, h), None, false);
+        if args.size.is_none() {
+            ed.prompt = Some(qmaze::tui::editor::Prompt::Size(qmaze::maze::format_size(w, h)));
         }
+        ed
     };
     args.learn.one_side()?;
     let params = args.learn.params();

@@ -21,7 +21,7 @@ pub struct ReplayArgs {
     /// Frames (steps) a second.
     #[arg(long, default_value_t = 8.0)]
     pub fps: f64,
-    /// The screen's size, WIDTHxHEIGHT (at least 80x24).
+    /// The screen's size, `WIDTHxHEIGHT` (at least 80x24).
     #[arg(long, default_value = "100x30")]
     pub size: String,
 }
@@ -42,6 +42,9 @@ pub fn run(_: &ReplayArgs) -> anyhow::Result<ExitCode> {
 /// cannot be written.
 #[cfg(feature = "tui")]
 pub fn run(args: &ReplayArgs) -> anyhow::Result<ExitCode> {
+    use anyhow::Context as _;
+    use qmaze::tui::recording as rec;
+    use std::io::Write as _;
     args.learn.one_side()?;
     let (maze, _) = qmaze::maze::presets::load_usable(&args.learn.maze)?;
     let maze = args.learn.rewarded(maze);
@@ -50,9 +53,6 @@ pub fn run(args: &ReplayArgs) -> anyhow::Result<ExitCode> {
     let (size, kind) = checked_output(args, params.max_episodes)?;
     // the file is checked before the work, and written as the frames are made: memory stays
     // flat in the episode's length
-    use anyhow::Context as _;
-    use qmaze::tui::recording as rec;
-    use std::io::Write as _;
     qmaze::files::check_writable(&args.out).with_context(|| format!("cannot write {}", args.out.display()))?;
     let (seed, episode) = (args.learn.seed, args.episode);
     let title = format!("{}, episode {episode} ({}, seed {seed})", maze.name, params.algorithm.title());

@@ -195,8 +195,9 @@ fn csv(s: &Sweep) -> String {
 fn table(s: &Sweep, md: bool, color: bool) -> String {
     use std::fmt::Write as _;
     let mut out = String::new();
-    let mut rows: Vec<Vec<String>> =
-        vec![std::iter::once("γ \\ α".to_owned()).chain(s.alphas.iter().map(|a| a.to_string())).collect()];
+    let mut rows: Vec<Vec<String>> = vec![
+        std::iter::once("γ \\ α".to_owned()).chain(s.alphas.iter().map(std::string::ToString::to_string)).collect(),
+    ];
     for (r, g) in s.gammas.iter().enumerate() {
         rows.push(std::iter::once(g.to_string()).chain((0..s.alphas.len()).map(|c| brief(s.cell(r, c)))).collect());
     }

@@ -185,6 +185,7 @@ fn opt(v: Option<usize>) -> String {
 /// The summary printed without `--json`.
 #[must_use]
 pub fn readable(r: &Report) -> String {
+    use std::fmt::Write as _;
     let verdict = if r.converged {
         format!("converged after {}", qmaze::live::count(r.episodes, "episode"))
     } else if r.stable {
@@ -216,7 +217,7 @@ pub fn readable(r: &Report) -> String {
         r.q_bytes,
     );
     if let Some(rule) = &r.improved {
-        out.push_str(&format!("  improved: {rule}\n"));
+        let _ = writeln!(out, "  improved: {rule}");
     }
     out
 }

@@ -82,7 +82,7 @@ impl Learner for DoubleQ {
         };
         let next = if t.done { 0.0 } else { other.get(t.s2, best_of(updated.row(t.s2))) };
         let u = backup(updated, t.s, t.a, t.reward, next, ctx.alpha, ctx.gamma);
-        let mean = (self.a.get(t.s, t.a) + self.b.get(t.s, t.a)) / 2.0;
+        let mean = f64::midpoint(self.a.get(t.s, t.a), self.b.get(t.s, t.a));
         q.set(t.s, t.a, mean);
         self.last = Some((half, mean));
         u
@@ -136,7 +136,7 @@ mod tests {
                     seen_b = true;
                 }
             }
-            assert_eq!(mean, (l.a.get(0, 3) + l.b.get(0, 3)) / 2.0);
+            assert_eq!(mean, f64::midpoint(l.a.get(0, 3), l.b.get(0, 3)));
             assert_eq!(q.get(0, 3), mean, "the Q-table shows their mean");
         }
         assert!(seen_a && seen_b, "the coin picks both");

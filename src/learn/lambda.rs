@@ -109,6 +109,7 @@ enum Kind {
 #[derive(Debug, Clone)]
 pub struct Lambda {
     kind: Kind,
+    #[allow(clippy::struct_field_names, reason = "λ is the method's own name for its decay")]
     lambda: f64,
     traces: Traces,
     next: NextMove,

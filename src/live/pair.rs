@@ -52,6 +52,7 @@ impl Pair {
     ///
     /// # Errors
     /// The maze cannot be trained on.
+    #[allow(clippy::large_stack_arrays, reason = "two workers, built once when the view opens")]
     pub fn new(maze: &Maze, params: [Params; 2], seed: u64) -> Result<Self, super::trainer::StartError> {
         let mut sides = [Worker::new(maze.clone(), params[0], seed)?, Worker::new(maze.clone(), params[1], seed)?];
         for side in &mut sides {

@@ -319,6 +319,10 @@ struct RunStart {
 }
 
 impl Worker {
+    /// A paused run on `maze` with `params` and `seed`.
+    ///
+    /// # Errors
+    /// The maze cannot be learned on, or the run would be over the memory budget.
     pub fn new(maze: Maze, params: Params, seed: u64) -> Result<Self, StartError> {
         let trainer = live_trainer(&maze, params, seed)?;
         Ok(Self {
@@ -683,7 +687,7 @@ impl Worker {
         }
         match SPEEDS[self.speed] {
             None if self.operational.operating.is_some() || self.episodes_may_outlast_a_period() => {
-                self.step_for_a_period(started)
+                self.step_for_a_period(started);
             }
             None => turbo(started, |batch| self.run_batch(batch)),
             Some(per_sec) => {

@@ -69,7 +69,7 @@ pub fn perfect<R: Rng + ?Sized>(width: usize, height: usize, rng: &mut R) -> Maz
         let (nx, ny) = next[rng.random_range(0..n)];
         seen[ny * cw + nx] = true;
         walls[room(nx, ny)] = false;
-        walls[(room(cx, cy) + room(nx, ny)) / 2] = false;
+        walls[usize::midpoint(room(cx, cy), room(nx, ny))] = false;
         stack.push((nx, ny));
     }
     let start = Pos::new(1, 1);

@@ -75,7 +75,7 @@ pub fn load_usable(spec: &str) -> Result<(Maze, World), MazeError> {
 /// the argument has a `/` or ends in `.toml` (`./cliff`, `cliff.toml` are files).
 fn source(spec: &str) -> Result<(String, String, String), MazeError> {
     let path = std::path::Path::new(spec);
-    let file_like = spec.contains('/') || spec.ends_with(".toml");
+    let file_like = spec.contains('/') || path.extension().is_some_and(|e| e.eq_ignore_ascii_case("toml"));
     let builtin = BUILTIN.iter().any(|(n, _)| *n == spec);
     if (file_like || !builtin) && std::fs::symlink_metadata(path).is_ok() {
         let bytes = crate::files::read_bounded(path, crate::files::MAX_MAZE)
@@ -88,14 +88,13 @@ fn source(spec: &str) -> Result<(String, String, String), MazeError> {
                 .unwrap_or_else(|| MazeError::whole(spec, "not UTF-8 text"))),
         };
     }
-    match BUILTIN.iter().find(|(n, _)| *n == spec) {
-        Some((name, src)) => Ok(((*src).to_owned(), (*name).to_owned(), format!("<built-in {name}>"))),
-        None => {
-            let known: Vec<&str> = names().collect();
-            Err(MazeError::whole(
-                spec,
-                format!("no such file, and no built-in maze of that name (built-ins: {})", known.join(", ")),
-            ))
-        }
+    if let Some((name, src)) = BUILTIN.iter().find(|(n, _)| *n == spec) {
+        Ok(((*src).to_owned(), (*name).to_owned(), format!("<built-in {name}>")))
+    } else {
+        let known: Vec<&str> = names().collect();
+        Err(MazeError::whole(
+            spec,
+            format!("no such file, and no built-in maze of that name (built-ins: {})", known.join(", ")),
+        ))
     }
 }

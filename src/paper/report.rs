@@ -126,6 +126,7 @@ fn figures(out: &Path, runs: &[Rerun]) -> Vec<(PathBuf, String, usize, bool)> {
 }
 
 /// The stem of the report's file, which the files written beside it start with.
+#[must_use]
 pub fn stem(out: &Path) -> String {
     out.file_stem().map_or_else(|| "report".to_owned(), |s| s.to_string_lossy().into_owned())
 }

@@ -104,6 +104,7 @@ pub struct LiveRun {
 
 /// How the maze and the charts are drawn.
 #[derive(Debug, Clone)]
+#[allow(clippy::struct_excessive_bools, reason = "independent facts, each its own switch")]
 pub struct View {
     /// The cell under the cursor.
     pub cursor: Pos,

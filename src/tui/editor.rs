@@ -113,6 +113,7 @@ pub enum Request {
 
 /// The editor's state.
 #[derive(Debug, Clone)]
+#[allow(clippy::struct_excessive_bools, reason = "independent facts, each its own switch")]
 pub struct Editor {
     /// The maze being edited.
     pub maze: Maze,
@@ -380,13 +381,12 @@ impl Editor {
     /// Ctrl-S: save to the file, or ask where when there is none.
     #[must_use]
     pub fn save_here(&mut self) -> Option<SaveRequest> {
-        match self.path.clone() {
-            Some(p) => self.save(p, false),
-            None => {
-                self.prompt = Some(Prompt::SaveAs(format!("{}.toml", self.maze.name)));
-                self.fresh_input = true;
-                None
-            }
+        if let Some(p) = self.path.clone() {
+            self.save(p, false)
+        } else {
+            self.prompt = Some(Prompt::SaveAs(format!("{}.toml", self.maze.name)));
+            self.fresh_input = true;
+            None
         }
     }
 

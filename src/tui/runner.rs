@@ -99,7 +99,7 @@ impl Workers {
                         }
                     }
                     Effect::StartSweep => {
-                        self.sweep = Some(crate::live::sweep_grid::start(app.maze.clone(), app.run.params))
+                        self.sweep = Some(crate::live::sweep_grid::start(app.maze.clone(), app.run.params));
                     }
                     Effect::StopSweep => self.sweep = None,
                     Effect::StartLive { maze, params, seed } => match trainer::spawn(*maze, params, seed) {

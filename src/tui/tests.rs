@@ -578,6 +578,10 @@ fn every_action_has_a_key_and_keys_are_unique() {
 /// The README lists each keys-file section's actions: exactly those of the mode's keymap.
 #[test]
 fn the_readme_lists_every_sections_actions() {
+    #[derive(serde::Deserialize)]
+    struct One {
+        a: Action,
+    }
     use super::keymap::{KeyMode, Keymap, kebab};
     let readme = include_str!("../../README.md");
     let map = Keymap::default();
@@ -610,10 +614,6 @@ fn the_readme_lists_every_sections_actions() {
         for b in map.of(mode).bindings() {
             let name = kebab(b.action);
             // the name is the keys file's own: it reads back as the action
-            #[derive(serde::Deserialize)]
-            struct One {
-                a: Action,
-            }
             let back: One = toml::from_str(&format!("a = \"{name}\"")).expect("a keys-file name");
             assert_eq!(back.a, b.action, "{name}");
             if !defined.contains(&name) {

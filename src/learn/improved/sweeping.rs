@@ -43,9 +43,9 @@ impl Lists {
     fn remove(&mut self, list: usize, slot: usize) -> bool {
         let (p, n) = (self.prev[slot], self.next[slot]);
         if p == NONE {
-            self.head[list] = n
+            self.head[list] = n;
         } else {
-            self.next[p as usize] = n
+            self.next[p as usize] = n;
         }
         if n != NONE {
             self.prev[n as usize] = p;

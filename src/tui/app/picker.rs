@@ -179,7 +179,7 @@ impl App {
             Effect::Live(TrainerCmd::Speed(self.run.speed)),
             Effect::Live(TrainerCmd::Lesson(l.cues)),
         ];
-        self.run.operate_in = l.operate_in.clone();
+        self.run.operate_in.clone_from(&l.operate_in);
         if let Some(other) = l.operate_in {
             effects.push(Effect::Live(TrainerCmd::OperateIn(Box::new(other))));
         }

@@ -119,7 +119,7 @@ impl Editor {
                 area: None,
                 period: 1,
                 operational_only: false,
-            })
+            });
         });
         self.selected = Some(self.maze.obstacles.len() - 1);
         self.message = Some(String::from(

@@ -131,11 +131,11 @@ fn prompt_action(ed: &mut Editor, action: Action) -> Option<SaveRequest> {
             ed.save(path, true)
         }
         p @ (Prompt::DropComments(_) | Prompt::Overwrite(_) | Prompt::ChangedOnDisk(_)) => {
-            if !matches!(action, Action::No | Action::Cancel) {
-                ed.prompt = Some(p);
-            } else {
+            if matches!(action, Action::No | Action::Cancel) {
                 ed.close_after_save = false;
                 ed.quit_app = false;
+            } else {
+                ed.prompt = Some(p);
             }
             None
         }

@@ -258,27 +258,24 @@ fn side(ed: &Editor, keys: &crate::tui::keymap::ModeKeys, looks: Looks, area: Re
         Line::raw(format!("undo   {} levels (of {})", ed.can_undo(), ed.undo_levels())),
         Line::raw(""),
     ];
-    match (ed.selected, ed.selected_mover()) {
-        (Some(i), Some(s)) => {
-            let what = if i == m.obstacles.len() { String::from("target") } else { format!("obstacle {}", i + 1) };
-            lines.push(Line::styled(mover_line(&what, s), Style::default().add_modifier(Modifier::BOLD)));
-            let path: Vec<String> = s.path.iter().map(ToString::to_string).collect();
-            lines.push(Line::raw(format!("waypoints {}", path.join(" "))));
-            if let Some(a) = s.area {
-                lines.push(Line::raw(format!("area {} to {}", a.min, a.max)));
-            }
-            // two lines, so no hint is wrapped inside itself
-            lines.push(Line::raw("+ waypoint  - drop last  m motion"));
-            lines.push(Line::raw("< > period  b area  x delete"));
+    if let (Some(i), Some(s)) = (ed.selected, ed.selected_mover()) {
+        let what = if i == m.obstacles.len() { String::from("target") } else { format!("obstacle {}", i + 1) };
+        lines.push(Line::styled(mover_line(&what, s), Style::default().add_modifier(Modifier::BOLD)));
+        let path: Vec<String> = s.path.iter().map(ToString::to_string).collect();
+        lines.push(Line::raw(format!("waypoints {}", path.join(" "))));
+        if let Some(a) = s.area {
+            lines.push(Line::raw(format!("area {} to {}", a.min, a.max)));
         }
-        _ => {
-            lines.push(Line::raw("nothing selected: Tab selects a mover"));
-            for (i, o) in m.obstacles.iter().enumerate() {
-                lines.push(Line::raw(mover_line(&format!("obstacle {}", i + 1), o)));
-            }
-            if m.target.motion != Motion::Static {
-                lines.push(Line::raw(mover_line("target", &m.target)));
-            }
+        // two lines, so no hint is wrapped inside itself
+        lines.push(Line::raw("+ waypoint  - drop last  m motion"));
+        lines.push(Line::raw("< > period  b area  x delete"));
+    } else {
+        lines.push(Line::raw("nothing selected: Tab selects a mover"));
+        for (i, o) in m.obstacles.iter().enumerate() {
+            lines.push(Line::raw(mover_line(&format!("obstacle {}", i + 1), o)));
+        }
+        if m.target.motion != Motion::Static {
+            lines.push(Line::raw(mover_line("target", &m.target)));
         }
     }
     lines.push(Line::raw(""));
@@ -301,22 +298,19 @@ fn side(ed: &Editor, keys: &crate::tui::keymap::ModeKeys, looks: Looks, area: Re
 
 fn status(ed: &Editor, looks: Looks, area: Rect, buf: &mut Buffer) {
     let c = &ed.check;
-    let (text, colour) = match &c.problem {
-        Some(p) => (format!(" ✗ {p}"), Color::LightRed),
-        None => {
-            let length =
-                c.shortest.map_or_else(String::new, |n| format!(" in {}", crate::live::count(n as u64, "move")));
-            let target =
-                if c.target == Motion::Static { String::new() } else { format!(" · target {}", c.target.name()) };
-            (
-                format!(
-                    " ✓ start, target · reachable{length} · {} · {} moving{target}",
-                    crate::live::count(c.walls as u64, "obstacle"),
-                    c.moving
-                ),
-                Color::LightGreen,
-            )
-        }
+    let (text, colour) = if let Some(p) = &c.problem {
+        (format!(" ✗ {p}"), Color::LightRed)
+    } else {
+        let length = c.shortest.map_or_else(String::new, |n| format!(" in {}", crate::live::count(n as u64, "move")));
+        let target = if c.target == Motion::Static { String::new() } else { format!(" · target {}", c.target.name()) };
+        (
+            format!(
+                " ✓ start, target · reachable{length} · {} · {} moving{target}",
+                crate::live::count(c.walls as u64, "obstacle"),
+                c.moving
+            ),
+            Color::LightGreen,
+        )
     };
     let text = if looks.ascii { text.replace('✓', "ok").replace('✗', "!!") } else { text };
     let style = if looks.color { Style::default().fg(colour) } else { Style::default() };

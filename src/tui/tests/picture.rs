@@ -655,7 +655,7 @@ fn svg_cells_at(svg: &roxmltree::Document<'_>, k: usize, n: usize, size: (u16, u
         if !shown {
             continue;
         }
-        for e in g.children().filter(|c| c.is_element()) {
+        for e in g.children().filter(roxmltree::Node::is_element) {
             let num = |a: &str| e.attribute(a).map(|v| v.parse::<f64>().expect("a number"));
             if e.has_tag_name("rect") {
                 let (x, y, w) = (num("x").expect("x"), num("y").expect("y"), num("width").expect("w"));

@@ -90,7 +90,7 @@ pub fn text<'a>(ascii: bool, text: impl Into<Text<'a>>) -> Text<'a> {
 
 /// `line` spelled out in ASCII when `ascii`.
 #[must_use]
-pub fn line<'a>(ascii: bool, mut line: Line<'a>) -> Line<'a> {
+pub fn line(ascii: bool, mut line: Line<'_>) -> Line<'_> {
     if ascii {
         spell_line(&mut line);
     }
@@ -107,6 +107,7 @@ fn spell_line(line: &mut Line<'_>) {
 
 /// The ASCII stand-in of a character.
 #[must_use]
+#[allow(clippy::match_same_arms, reason = "an arm for each kind of glyph, as a reader looks them up")]
 pub fn ascii_of(c: char) -> char {
     match c {
         ' '..='~' => c,

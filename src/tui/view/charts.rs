@@ -122,6 +122,7 @@ fn operating_lines(app: &App) -> Option<Vec<String>> {
 }
 
 pub(super) fn chart_panel(app: &App, area: Rect, buf: &mut Buffer) {
+    type Curve = (&'static str, fn(&crate::live::trainer::EpisodePoint) -> f64);
     let shown = panel(app);
     let (at, area) = step_and_charts(shown.as_ref(), area);
     if let (Some(at), Some(Panel { lines, title })) = (at, shown) {
@@ -138,7 +139,6 @@ pub(super) fn chart_panel(app: &App, area: Rect, buf: &mut Buffer) {
         });
         step::render(lines, &title, at, buf);
     }
-    type Curve = (&'static str, fn(&crate::live::trainer::EpisodePoint) -> f64);
     let curves: [Curve; 3] = [
         ("Steps per episode", |p| p.steps as f64),
         ("Return per episode", |p| p.ret),
@@ -287,7 +287,7 @@ pub fn plot_of(
     let x_label = |v: f64| label(x.episode(v), true);
     let [x_lo, x_hi] = x.bounds();
     let x_labels = if x.log {
-        vec![x_label(x_lo), x_label((x_lo + x_hi) / 2.0), x_label(x_hi)]
+        vec![x_label(x_lo), x_label(f64::midpoint(x_lo, x_hi)), x_label(x_hi)]
     } else {
         vec![x_label(x_lo), x_label(x_hi)]
     };

@@ -39,22 +39,21 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
         app.message.as_ref().map_or_else(|| super::panels::fitted(&forms, width, app.looks.ascii), |m| format!(" {m}"));
     super::ascii::line(app.looks.ascii, Line::styled(status, bold)).render(Rect { height: 1, ..area }, buf);
     super::maze::render(app, app.snap.as_deref(), maze_area(area), buf);
-    let foot = match app.snap.as_ref().and_then(|s| s.step.as_ref()) {
-        Some(step) => format!(" {}", step.equation()),
-        None => {
-            let keys = app.keymap.of(KeyMode::Live);
-            format!(
-                " {}",
-                super::keys::hint(
-                    keys,
-                    &[
-                        (Action::TogglePresentation, "leaves presentation"),
-                        (Action::TogglePause, "runs"),
-                        (Action::Step, "steps")
-                    ]
-                )
+    let foot = if let Some(step) = app.snap.as_ref().and_then(|s| s.step.as_ref()) {
+        format!(" {}", step.equation())
+    } else {
+        let keys = app.keymap.of(KeyMode::Live);
+        format!(
+            " {}",
+            super::keys::hint(
+                keys,
+                &[
+                    (Action::TogglePresentation, "leaves presentation"),
+                    (Action::TogglePause, "runs"),
+                    (Action::Step, "steps")
+                ]
             )
-        }
+        )
     };
     let foot = super::ascii::line(app.looks.ascii, Line::styled(foot, bold));
     foot.render(Rect { y: area.bottom() - 1, height: 1, ..area }, buf);
