@@ -63,7 +63,7 @@ fn main() {
     let seeds = if full { 21 } else { 2 };
     println!("maze            learner       median ms      steps    backups  converged");
     for name in presets::PAPER {
-        let maze = presets::builtin(name).expect("built in").expect("valid");
+        let maze = presets::named(name);
         measure(name, &maze, (0.3, 0.8), seeds, 5);
     }
     let big = [(64, 800), (256, 13_000)];

@@ -16,7 +16,7 @@ use qmaze::maze::presets;
 use qmaze::train::Trainer;
 
 fn maze(name: &str) -> qmaze::maze::Maze {
-    presets::builtin(name).expect("built in").expect("valid")
+    presets::named(name)
 }
 
 /// Environment steps per second of Q-learning on `open` at ε = 0.1: 200 episodes from an empty

@@ -16,7 +16,7 @@ use ratatui::backend::TestBackend;
 
 /// Steps per second at rung `speed` over `secs`, with the screen drawing.
 fn rung(speed: usize, secs: f64) -> f64 {
-    let maze = presets::builtin("open").expect("built in").expect("valid");
+    let maze = presets::named("open");
     let params = Params { max_episodes: u64::MAX, max_steps: u64::MAX, ..Params::default() };
     let h = trainer::spawn(maze.clone(), params, 1).expect("trainer");
     for cmd in [TrainerCmd::PauseAtConvergence(false), TrainerCmd::Speed(speed), TrainerCmd::SetPaused(false)] {
@@ -47,7 +47,7 @@ fn rung(speed: usize, secs: f64) -> f64 {
 
 /// Headless `train` on the same maze: steps per second over `secs`.
 fn headless(secs: f64) -> f64 {
-    let maze = presets::builtin("open").expect("built in").expect("valid");
+    let maze = presets::named("open");
     let params = Params { max_episodes: u64::MAX, max_steps: u64::MAX, ..Params::default() };
     let mut tr = Trainer::new(&maze, params, 1).expect("world");
     let start = Instant::now();

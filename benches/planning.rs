@@ -24,7 +24,7 @@ const CALLS: u32 = 2_000;
 
 /// The mazes, with the episodes that fill the memory first and those of a learning iteration.
 fn mazes() -> Vec<(&'static str, qmaze::maze::Maze, u64, u64)> {
-    let open = presets::builtin("open").expect("built in").expect("valid");
+    let open = presets::named("open");
     let big = qmaze::maze::generate::random_obstacles(256, 256, 13_000, 1).expect("a maze");
     vec![("open_16x16", open, 20, 20), ("random_256x256", big, 3, 1)]
 }

@@ -32,7 +32,7 @@ fn app_for(maze: qmaze::maze::Maze, episodes: u64) -> App {
 }
 
 fn frames(c: &mut Criterion) {
-    let open = app_for(presets::builtin("open").expect("built in").expect("valid"), 100);
+    let open = app_for(presets::named("open"), 100);
     let big = app_for(generate::random_obstacles(512, 512, 50_000, 1).expect("maze"), 1);
     let mut zoomed = big.clone();
     zoomed.view.zoom = true;
@@ -57,7 +57,7 @@ fn frames(c: &mut Criterion) {
 /// `open`'s first episode recorded: the frames drawn and written as asciicast, or as SVG.
 fn recordings(c: &mut Criterion) {
     use qmaze::tui::recording::{animated_svg, cast, frames};
-    let maze = presets::builtin("open").expect("built in").expect("valid");
+    let maze = presets::named("open");
     let shots = frames(&maze, Params::default(), 1, 1, (100, 30)).expect("frames");
     let (n, cast_len, svg_len) = (shots.len(), cast(&shots, 8.0, "open").len(), animated_svg(&shots, 8.0).len());
     eprintln!(

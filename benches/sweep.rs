@@ -11,7 +11,7 @@ use qmaze::sweep;
 
 fn main() {
     let quick = !std::env::args().any(|a| a == "--bench");
-    let maze = presets::builtin("open").expect("built in").expect("valid");
+    let maze = presets::named("open");
     let alphas: Vec<f64> = (1..=10).map(|i| f64::from(i) / 10.0).collect();
     let gammas = [0.5, 0.6, 0.7, 0.8, 0.9, 0.95, 1.0];
     let seeds = if quick { 1 } else { 10 };

@@ -30,7 +30,7 @@
 //! use qmaze::maze::presets;
 //! use qmaze::train::Trainer;
 //!
-//! let maze = presets::builtin("open").expect("built in").expect("valid");
+//! let maze = presets::named("open");
 //! let params = Params { algorithm: Algorithm::Improved, alpha: 0.3, gamma: 0.8, ..Params::default() };
 //! let report = Trainer::new(&maze, params, 1).expect("solvable").train();
 //! assert!(report.converged);

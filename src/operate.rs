@@ -418,7 +418,7 @@ mod tests {
 
     #[test]
     fn a_long_run_keeps_a_bounded_path() {
-        let world = World::new(&presets::builtin("trap").expect("built in").expect("valid")).expect("world");
+        let world = World::new(&presets::named("trap")).expect("world");
         // the potential field is stuck in the trap: it runs to its budget
         let mut q = crate::learn::QTable::new(world.states());
         let opts = Options { max_steps: Some(MAX_PATH as u64 + 500), driver: Driver::Potential, ..Options::default() };
@@ -433,7 +433,7 @@ mod tests {
 
     #[test]
     fn learned_policy_reaches_the_target_on_the_shortest_path() {
-        let maze = presets::builtin("open").expect("built in").expect("valid");
+        let maze = presets::named("open");
         let mut t = Trainer::new(&maze, Params::default(), 2).expect("world");
         let report = t.train();
         let mut q = t.q().clone();

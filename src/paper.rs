@@ -298,7 +298,7 @@ mod tests {
             if let Some(p) = &t.paths {
                 assert!(p.len() == t.gammas.len() && p.iter().all(|r| r.len() == t.alphas.len()));
             }
-            let maze = presets::builtin(t.maze).expect("built in").expect("valid");
+            let maze = presets::named(t.maze);
             assert_eq!(maze.wall_count(), t.obstacles, "{}: the paper's obstacle count", t.name);
         }
     }

@@ -187,7 +187,7 @@ mod tests {
     use crate::maze::presets;
 
     fn world(name: &str) -> World {
-        World::new(&presets::builtin(name).expect("built in").expect("valid")).expect("world")
+        World::new(&presets::named(name)).expect("world")
     }
 
     #[test]

@@ -196,7 +196,7 @@ mod tests {
         for (maze, algorithm) in
             [("open", Algorithm::Q), ("moving-obstacles", Algorithm::Improved), ("close", Algorithm::Sarsa)]
         {
-            let m = presets::builtin(maze).expect("built in").expect("valid");
+            let m = presets::named(maze);
             let mut live = Trainer::new(&m, Params { algorithm, ..Params::default() }, 7).expect("world");
             live.record_episodes();
             let mut log = Log::new(live.clone_bare());
@@ -230,7 +230,7 @@ mod tests {
 
     #[test]
     fn the_episode_log_is_recomputed_exactly() {
-        let m = presets::builtin("close").expect("built in").expect("valid");
+        let m = presets::named("close");
         let mut live = Trainer::new(&m, Params::default(), 2).expect("world");
         let mut log = Log::new(live.clone_bare());
         let mut rows = Vec::new();

@@ -198,7 +198,7 @@ mod tests {
     #[test]
     fn the_optimal_policy_follows_a_shortest_path_on_every_paper_maze() {
         for name in crate::maze::presets::PAPER {
-            let maze = crate::maze::presets::builtin(name).expect("built in").expect("valid");
+            let maze = crate::maze::presets::named(name);
             let w = World::new(&maze).expect("world");
             let s = value_iteration(&w, 0.99, 1e-9, 10_000).expect("static");
             assert!(s.converged, "{name}");
@@ -249,7 +249,7 @@ mod tests {
 
     #[test]
     fn the_near_exit_wins_at_a_low_gamma_and_the_far_target_at_a_high_one() {
-        let maze = crate::maze::presets::builtin("exits").expect("built in").expect("valid");
+        let maze = crate::maze::presets::named("exits");
         let w = World::new(&maze).expect("world");
         let near = value_iteration(&w, 0.3, 1e-12, 1000).expect("static");
         assert_eq!(near.greedy_path(&w), None, "γ 0.3: the optimal policy leaves at the +10 exit");
@@ -265,7 +265,7 @@ mod tests {
     #[test]
     fn with_slip_the_optimal_path_keeps_away_from_the_cliff() {
         // the cliff with a hazard that ends the episode (the built-in sends the robot back)
-        let mut maze = crate::maze::presets::builtin("cliff").expect("built in").expect("valid");
+        let mut maze = crate::maze::presets::named("cliff");
         maze.on_hazard = crate::maze::OnHazard::End;
         maze.rewards = crate::maze::Rewards::default();
         let w = World::new(&maze).expect("world");
@@ -283,7 +283,7 @@ mod tests {
     #[test]
     fn q_learning_comes_within_a_millionth_of_q_star_on_open_given_enough_episodes() {
         use crate::learn::{Epsilon, Params, Until};
-        let maze = crate::maze::presets::builtin("open").expect("built in").expect("valid");
+        let maze = crate::maze::presets::named("open");
         let w = World::new(&maze).expect("world");
         let star = value_iteration(&w, 0.9, 1e-12, 10_000).expect("static");
         // every pair tried again and again: a random walk (ε 1), learning at α 0.5
@@ -306,7 +306,7 @@ mod tests {
     #[test]
     fn at_gamma_1_v_star_is_the_goal_less_the_moves_to_it_exactly_on_every_paper_maze() {
         for name in crate::maze::presets::PAPER {
-            let maze = crate::maze::presets::builtin(name).expect("built in").expect("valid");
+            let maze = crate::maze::presets::named(name);
             let w = World::new(&maze).expect("world");
             let to_goal = crate::plan::distances(&maze, maze.target.start());
             let far = to_goal.iter().filter(|&&d| d != crate::plan::UNREACHABLE).max().copied().unwrap_or(0);
@@ -337,7 +337,7 @@ mod tests {
 
     #[test]
     fn a_moving_world_is_refused_by_name() {
-        let maze = crate::maze::presets::builtin("moving-obstacles").expect("built in").expect("valid");
+        let maze = crate::maze::presets::named("moving-obstacles");
         let err = value_iteration(&World::new(&maze).expect("world"), 0.9, 1e-9, 10).expect_err("dynamic");
         assert!(err.to_string().contains("moving-obstacles"), "{err}");
     }

@@ -408,7 +408,7 @@ mod tests {
 
     #[test]
     fn cells_do_not_depend_on_the_number_of_threads() {
-        let maze = presets::builtin("close").expect("built in").expect("valid");
+        let maze = presets::named("close");
         let p = Params { max_episodes: 400, ..Params::default() };
         let strip = |mut s: Sweep| {
             s.cells.iter_mut().for_each(|c| c.wall_ms = 0.0);
@@ -425,7 +425,7 @@ mod tests {
 
     #[test]
     fn a_cell_gives_the_share_of_its_seeds_in_each_class() {
-        let maze = presets::builtin("open").expect("built in").expect("valid");
+        let maze = presets::named("open");
         let p = Params { max_episodes: 2000, ..Params::default() };
         let s = run(&maze, p, &[0.7], &[0.99], 5, 1).expect("sweep");
         let c = s.cell(0, 0);

@@ -321,8 +321,7 @@ fn the_paper_report_names_every_table_and_cell_of_the_paper() {
     // the environments drawn, and a path of each table on its maze
     for name in qmaze::maze::presets::PAPER {
         let svg = std::fs::read_to_string(d.join(format!("report-env-{name}.svg"))).expect("drawn");
-        let walls =
-            qmaze::maze::presets::builtin(name).expect("built in").expect("valid").map_text().matches('#').count();
+        let walls = qmaze::maze::presets::named(name).map_text().matches('#').count();
         assert_eq!(svg.matches(r#"class="wall""#).count(), walls, "{name}: a square per wall");
     }
     for t in qmaze::paper::tables() {
@@ -414,7 +413,7 @@ fn train_writes_the_curve_as_csv_that_parses_back_to_the_run() {
     assert_eq!(rows.iter().map(|r| r.steps).sum::<u64>(), plain["steps"].as_u64().expect("steps"));
     assert!(rows.iter().enumerate().all(|(i, r)| r.episode == i as u64 + 1 && r.alpha == 0.3 && r.gamma == 0.8));
     // the same run in the library gives the same numbers, bit for bit
-    let maze = qmaze::maze::presets::builtin("close").expect("built in").expect("valid");
+    let maze = qmaze::maze::presets::named("close");
     let params = qmaze::learn::Params { alpha: 0.3, gamma: 0.8, ..qmaze::learn::Params::default() };
     let mut again = Vec::new();
     qmaze::train::Trainer::new(&maze, params, 4).expect("world").train_each(|s, p| {
@@ -914,7 +913,7 @@ fn solve_prints_the_optimal_values_policy_and_sweeps() {
     assert_eq!(v["path_length"], v["shortest_length"], "the optimal policy is a shortest path");
     let policy: Vec<&str> = v["policy"].as_array().expect("rows").iter().map(|r| r.as_str().expect("text")).collect();
     assert_eq!(policy.len(), 16);
-    let maze = qmaze::maze::presets::builtin("close").expect("built in").expect("valid");
+    let maze = qmaze::maze::presets::named("close");
     assert_eq!(
         policy.concat().matches('#').count(),
         maze.map_text().matches('#').count(),
@@ -1016,7 +1015,7 @@ fn render_draws_the_greedy_policy_of_the_table_and_the_same_picture_for_the_same
     let (first, second) =
         (std::fs::read_to_string(&fig).expect("fig"), std::fs::read_to_string(&again).expect("again"));
     // the arrows equal the greedy policy of the table, cell by cell
-    let maze = qmaze::maze::presets::builtin("close").expect("built in").expect("valid");
+    let maze = qmaze::maze::presets::named("close");
     let world = qmaze::world::World::new(&maze).expect("world");
     let table = qmaze::qfile::load(&q, &world).expect("the table");
     let arrows = arrows_of(&first);

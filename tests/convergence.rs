@@ -10,15 +10,13 @@ use qmaze::world::World;
 use rand::SeedableRng;
 use rand::rngs::Xoshiro256PlusPlus;
 
-fn builtin(name: &str) -> Maze {
-    presets::builtin(name).expect("built in").expect("valid")
-}
-
 #[test]
 fn every_paper_maze_converges_to_the_shortest_path_with_the_defaults() {
     for name in presets::PAPER {
         for algorithm in Algorithm::ALL {
-            let r = Trainer::new(&builtin(name), Params { algorithm, ..Params::default() }, 1).expect("world").train();
+            let r = Trainer::new(&presets::named(name), Params { algorithm, ..Params::default() }, 1)
+                .expect("world")
+                .train();
             assert!(r.converged, "{name} {algorithm}: {r:?}");
             assert_eq!(r.path_length, r.shortest_length, "{name} {algorithm}");
             assert_ne!(r.smoothness, Smoothness::Winding);
@@ -47,7 +45,7 @@ fn improved_q_learning_converges_in_fewer_steps_on_the_paper_mazes() {
     let mut fewer = 0;
     for name in presets::PAPER {
         let run = |algorithm| {
-            Trainer::new(&builtin(name), Params { algorithm, ..Params::default() }, 4).expect("world").train()
+            Trainer::new(&presets::named(name), Params { algorithm, ..Params::default() }, 4).expect("world").train()
         };
         if run(Algorithm::Improved).steps < run(Algorithm::Q).steps {
             fewer += 1;
@@ -59,7 +57,7 @@ fn improved_q_learning_converges_in_fewer_steps_on_the_paper_mazes() {
 #[test]
 fn moving_targets_are_learned_and_reported() {
     for name in ["moving-target", "evading-target", "wandering-target"] {
-        let r = Trainer::new(&builtin(name), Params::default(), 1).expect("world").train();
+        let r = Trainer::new(&presets::named(name), Params::default(), 1).expect("world").train();
         assert!(r.stable, "{name}: {r:?}");
         assert!(r.states > 256, "{name}: the state includes the target's cell");
         assert!(r.fewest_turns.is_none(), "turns are not classed for a moving target");
@@ -74,7 +72,7 @@ fn moving_targets_are_learned_and_reported() {
 #[test]
 fn a_catch_longer_than_the_shortest_is_stable_not_converged() {
     // seed 1 on moving-target settles on a 39-move catch where 26 moves can do
-    let r = Trainer::new(&builtin("moving-target"), Params::default(), 1).expect("world").train();
+    let r = Trainer::new(&presets::named("moving-target"), Params::default(), 1).expect("world").train();
     assert_eq!((r.path_length, r.shortest_length), (Some(39), Some(26)));
     assert!(r.stable && !r.converged);
     assert_eq!(r.smoothness, Smoothness::Winding);
@@ -83,7 +81,7 @@ fn a_catch_longer_than_the_shortest_is_stable_not_converged() {
 #[test]
 fn a_budget_that_runs_out_is_reported_not_looped_on() {
     let p = Params { max_steps: 10_000, ..Params::default() };
-    let r = Trainer::new(&builtin("zigzag-close"), p, 1).expect("world").train();
+    let r = Trainer::new(&presets::named("zigzag-close"), p, 1).expect("world").train();
     assert!(!r.converged);
     assert!(r.steps <= 10_000 + r.steps / r.episodes.max(1) + 20 * 256, "stops within an episode of the budget");
     assert_eq!(r.smoothness, Smoothness::NoConvergence);
@@ -101,7 +99,7 @@ proptest! {
         gamma in 0.0f64..=1.0,
         algorithm in prop::sample::select(Algorithm::ALL.to_vec()),
     ) {
-        let maze = builtin(name);
+        let maze = presets::named(name);
         let p = Params { algorithm, alpha, gamma, max_episodes: 3, step_cap: Some(400), ..Params::default() };
         let mut t = Trainer::new(&maze, p, seed).expect("world");
         for _ in 0..1200 {
@@ -119,7 +117,7 @@ proptest! {
 
     #[test]
     fn the_same_seed_gives_the_same_episodes(seed in any::<u64>(), name in prop::sample::select(vec!["moving-obstacles", "wandering-target", "open"])) {
-        let maze = builtin(name);
+        let maze = presets::named(name);
         let p = Params { max_episodes: 5, ..Params::default() };
         let run = || {
             let mut t = Trainer::new(&maze, p, seed).expect("world");
@@ -133,13 +131,13 @@ proptest! {
 #[test]
 fn worlds_build_for_every_built_in_maze() {
     for name in presets::names() {
-        assert!(World::new(&builtin(name)).is_ok(), "{name}");
+        assert!(World::new(&presets::named(name)).is_ok(), "{name}");
     }
 }
 
 /// `maze` with the rewards of `reading`.
 fn read_as(name: &str, reading: qmaze::maze::reading::Reading) -> Maze {
-    let mut m = builtin(name);
+    let mut m = presets::named(name);
     m.rewards = reading.rewards();
     m
 }
@@ -199,7 +197,7 @@ fn under_the_sparse_reading_gamma_1_loses_the_path_it_found_while_gamma_099_keep
 #[test]
 fn on_the_cliff_q_learning_walks_the_edge_and_sarsa_keeps_away() {
     use qmaze::learn::Until;
-    let cliff = builtin("cliff");
+    let cliff = presets::named("cliff");
     let q = Trainer::new(&cliff, Params::default(), 1).expect("world").train();
     assert!(q.converged && q.path_length == Some(13), "the 13-move path along the edge: {q:?}");
     let sarsa = Params { algorithm: Algorithm::Sarsa, until: Until::Stable, ..Params::default() };

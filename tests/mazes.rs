@@ -56,7 +56,7 @@ fn every_shipped_maze_loads_and_is_built_in() {
         let spec = path.to_str().expect("utf-8 path");
         let (from_file, world) = presets::load_usable(spec).unwrap_or_else(|e| panic!("{e}"));
         let name = path.file_stem().and_then(|s| s.to_str()).expect("stem");
-        let built_in = presets::builtin(name).expect("built in").expect("valid");
+        let built_in = presets::named(name);
         assert_eq!(from_file, built_in, "{name}");
         assert!(world.states() > 0);
         if presets::PAPER.contains(&name) || name.ends_with("-dynamic") {
@@ -68,10 +68,10 @@ fn every_shipped_maze_loads_and_is_built_in() {
 #[test]
 fn paper_mazes_have_the_papers_obstacle_counts() {
     for (name, walls) in [("close", 102), ("open", 33), ("random", 77)] {
-        let m = presets::builtin(name).expect("built in").expect("valid");
+        let m = presets::named(name);
         assert_eq!(m.wall_count(), walls, "{name}");
     }
-    let random = presets::builtin("random").expect("built in").expect("valid");
+    let random = presets::named("random");
     let generated = generate::random_obstacles(16, 16, 77, 77).expect("placement");
     assert_eq!(random.walls(), generated.walls(), "random.toml is the generator's seed 77");
 }
@@ -79,7 +79,7 @@ fn paper_mazes_have_the_papers_obstacle_counts() {
 #[test]
 fn operational_mazes_cover_the_moving_kinds() {
     let motions = |name: &str| {
-        let m = presets::builtin(name).expect("built in").expect("valid");
+        let m = presets::named(name);
         (m.target.motion, m.obstacles.iter().map(|o| o.motion).collect::<Vec<_>>())
     };
     let (_, obstacles) = motions("moving-obstacles");
@@ -90,7 +90,7 @@ fn operational_mazes_cover_the_moving_kinds() {
         ["moving-target", "evading-target", "wandering-target"].iter().map(|n| motions(n).0).collect();
     assert_eq!(targets, vec![Motion::Patrol, Motion::Evade, Motion::Random]);
     // trap: the straight line from S to G hits the U's bottom wall
-    let trap = presets::builtin("trap").expect("built in").expect("valid");
+    let trap = presets::named("trap");
     let (s, g) = (trap.start, trap.target.start());
     assert_eq!(s.x, g.x);
     assert!((s.y..g.y).any(|y| trap.is_wall(Pos::new(s.x, y))), "a wall between robot and target");

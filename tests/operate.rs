@@ -4,22 +4,18 @@
 use std::process::{Command, Output};
 
 use qmaze::learn::{Params, QTable};
-use qmaze::maze::{Maze, presets};
+use qmaze::maze::presets;
 use qmaze::operate::{self, Driver, Options, Run, experiment};
 use qmaze::train::Trainer;
 use qmaze::world::World;
 use rand::SeedableRng;
 use rand::rngs::Xoshiro256PlusPlus;
 
-fn builtin(name: &str) -> Maze {
-    presets::builtin(name).expect("built in").expect("valid")
-}
-
 /// Learns on `learn` with the defaults (seed 1), then operates once in `world` (seed 1).
 fn learned_run(learn: &str, world: &str) -> Run {
-    let mut t = Trainer::new(&builtin(learn), Params::default(), 1).expect("world");
+    let mut t = Trainer::new(&presets::named(learn), Params::default(), 1).expect("world");
     t.train();
-    let op = World::operational(&builtin(world)).expect("world");
+    let op = World::operational(&presets::named(world)).expect("world");
     let mut q = t.q().clone();
     operate::run(&op, &mut q, &Options::default(), &mut Xoshiro256PlusPlus::seed_from_u64(1))
 }
@@ -29,7 +25,7 @@ fn every_scenario_says_what_it_shows() {
     for name in
         ["guard", "parked", "crossing", "evading-target", "trap", "open-dynamic", "close-dynamic", "random-dynamic"]
     {
-        let d = builtin(name).description;
+        let d = presets::named(name).description;
         assert!(d.starts_with("Operational stage"), "{name}: {d}");
         assert!(d.len() > 60, "{name} says what it shows: {d}");
     }
@@ -58,7 +54,7 @@ fn the_parked_cart_makes_the_robot_detour() {
 
 #[test]
 fn the_parked_cart_is_not_there_while_learning() {
-    let maze = builtin("parked");
+    let maze = presets::named("parked");
     assert!(World::new(&maze).expect("world").is_dynamic() == maze.target.motion.ne(&qmaze::maze::Motion::Static));
     assert!(World::operational(&maze).expect("world").is_dynamic());
     let mut t = Trainer::new(&maze, Params::default(), 1).expect("world");
@@ -76,7 +72,7 @@ fn the_crossing_loops_hold_the_way_and_hit_from_the_side() {
 
 #[test]
 fn the_evading_target_moves_from_the_first_tick() {
-    let world = World::new(&builtin("evading-target")).expect("world");
+    let world = World::new(&presets::named("evading-target")).expect("world");
     let mut st = world.initial();
     let start = st.target.cell;
     assert!(world.manhattan(st.robot, start) <= 4, "it starts near the robot");
@@ -89,7 +85,7 @@ fn the_evading_target_moves_from_the_first_tick() {
 #[test]
 fn each_dynamic_variant_is_harder_and_fits_its_maze() {
     for &(maze, dynamic) in experiment::WORLDS {
-        let (a, b) = (builtin(maze), builtin(dynamic));
+        let (a, b) = (presets::named(maze), presets::named(dynamic));
         assert!(b.wall_count() > a.wall_count(), "{dynamic} has more walls than {maze}");
         assert!(!b.obstacles.is_empty(), "{dynamic} has moving obstacles");
         assert_eq!((a.start, a.target.start()), (b.start, b.target.start()));
@@ -110,13 +106,13 @@ fn each_dynamic_variant_is_harder_and_fits_its_maze() {
 #[test]
 fn improved_q_learnings_wider_table_finds_the_way_round_where_plain_does_not() {
     let mut t = Trainer::new(
-        &builtin("random"),
+        &presets::named("random"),
         Params { algorithm: qmaze::learn::Algorithm::Improved, ..Params::default() },
         1,
     )
     .expect("world");
     t.train();
-    let op = World::operational(&builtin("random-dynamic")).expect("world");
+    let op = World::operational(&presets::named("random-dynamic")).expect("world");
     let mut q = t.q().clone();
     let r = operate::run(&op, &mut q, &Options::default(), &mut Xoshiro256PlusPlus::seed_from_u64(1));
     assert!(r.reached && r.detours > 0, "{r:?}");
@@ -124,14 +120,17 @@ fn improved_q_learnings_wider_table_finds_the_way_round_where_plain_does_not() {
 
 #[test]
 fn a_world_of_another_size_does_not_fit() {
-    let (a, b) = (World::new(&builtin("open")).expect("world"), World::operational(&builtin("guard")).expect("world"));
+    let (a, b) = (
+        World::new(&presets::named("open")).expect("world"),
+        World::operational(&presets::named("guard")).expect("world"),
+    );
     let e = experiment::check_fit(&a, &b).expect_err("16 x 16 against 16 x 9");
     assert!(e.contains("16 x 9") && e.contains("16 x 16"), "{e}");
 }
 
 #[test]
 fn the_potential_field_is_trapped_where_the_learned_policy_is_not() {
-    let world = World::operational(&builtin("trap")).expect("world");
+    let world = World::operational(&presets::named("trap")).expect("world");
     let mut q = QTable::new(world.states());
     let opts = Options { driver: Driver::Potential, ..Options::default() };
     let baseline = operate::run(&world, &mut q, &opts, &mut Xoshiro256PlusPlus::seed_from_u64(1));
@@ -202,9 +201,9 @@ fn the_experiment_reads_back_and_does_not_depend_on_jobs() {
 #[test]
 fn the_step_panel_says_what_the_robot_sensed_and_did() {
     use qmaze::live::operating::{decision_line, outcome_line};
-    let mut t = Trainer::new(&builtin("parked"), Params::default(), 1).expect("world");
+    let mut t = Trainer::new(&presets::named("parked"), Params::default(), 1).expect("world");
     t.train();
-    let world = World::operational(&builtin("parked")).expect("world");
+    let world = World::operational(&presets::named("parked")).expect("world");
     let mut q = t.q().clone();
     let mut op = operate::Operator::new(&world, Options::default());
     let mut rng = Xoshiro256PlusPlus::seed_from_u64(1);

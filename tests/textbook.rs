@@ -7,7 +7,7 @@ use qmaze::train::Trainer;
 /// Mean online return over episodes `from..=to` of `algorithm` on the built-in cliff, over
 /// `seeds` seeds (α 0.5, ε 0.1, γ 1, as the book's Figure 6.4), and its standard error.
 fn cliff_return(algorithm: Algorithm, seeds: u64, from: u64, to: u64) -> (f64, f64) {
-    let maze = presets::builtin("cliff").expect("built in").expect("valid");
+    let maze = presets::named("cliff");
     let params = Params {
         algorithm,
         alpha: 0.5,
@@ -42,7 +42,7 @@ fn cliff_return(algorithm: Algorithm, seeds: u64, from: u64, to: u64) -> (f64, f
 #[test]
 fn the_cliff_is_the_books_and_gives_its_figure_6_4() {
     // the world: a step into the cliff costs 100 and sends the robot back; every other step 1
-    let maze = presets::builtin("cliff").expect("built in").expect("valid");
+    let maze = presets::named("cliff");
     let world = qmaze::world::World::new(&maze).expect("world");
     let mut st = world.initial();
     let mut rng = <rand::rngs::Xoshiro256PlusPlus as rand::SeedableRng>::seed_from_u64(1);
@@ -67,7 +67,7 @@ fn the_cliff_is_the_books_and_gives_its_figure_6_4() {
 
 #[test]
 fn on_the_books_cliff_q_learning_walks_the_edge_and_sarsa_keeps_away() {
-    let maze = presets::builtin("cliff").expect("built in").expect("valid");
+    let maze = presets::named("cliff");
     let params = |algorithm| Params {
         algorithm,
         alpha: 0.5,
@@ -115,7 +115,7 @@ fn on_hazard_reads_writes_and_is_refused_at_its_place_when_unknown() {
 /// book's utilities to three decimals and its optimal policy.
 #[test]
 fn the_aima_4x3_world_gives_the_books_utilities_and_policy() {
-    let maze = presets::builtin("aima-4x3").expect("built in").expect("valid");
+    let maze = presets::named("aima-4x3");
     let world = qmaze::world::World::new(&maze).expect("world");
     let solved = qmaze::solve::value_iteration(&world, 1.0, 1e-12, 100_000).expect("static");
     assert!(solved.converged);

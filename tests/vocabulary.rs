@@ -11,7 +11,7 @@ use qmaze::train::Trainer;
 fn the_live_pause_says_what_the_headless_report_says_on_every_built_in_maze() {
     let mut seen = [0; 3];
     for (name, _) in presets::BUILTIN {
-        let maze = presets::builtin(name).expect("built in").expect("valid");
+        let maze = presets::named(name);
         let params = Params { max_episodes: 3000, ..Params::default() };
         let report = Trainer::new(&maze, params, 1).expect("world").train();
         let mut live = Worker::new(maze, params, 1).expect("world");

@@ -11,7 +11,7 @@ use super::LearnArgs;
 pub struct EditArgs {
     /// The maze file to edit; a new maze when it does not exist yet.
     pub file: Option<std::path::PathBuf>,
-    /// The size of a new maze, as `WIDTHxHEIGHT` (asked for when not given).
+    /// The size of a new maze, as WIDTHxHEIGHT (asked for when not given).
     #[arg(long, value_parser = |s: &str| qmaze::maze::parse_size(s).map_err(|e| e.to_string()))]
     pub size: Option<(usize, usize)>,
     /// Training, once back from the editor (`T`), uses these.

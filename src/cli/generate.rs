@@ -24,7 +24,7 @@ pub struct GenerateArgs {
     /// What to generate.
     #[arg(long, value_enum, default_value = "random")]
     pub kind: Kind,
-    /// `WIDTHxHEIGHT`.
+    /// WIDTHxHEIGHT.
     #[arg(long, default_value = "16x16")]
     pub size: String,
     /// Random: how many walls.

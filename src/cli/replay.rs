@@ -21,7 +21,7 @@ pub struct ReplayArgs {
     /// Frames (steps) a second.
     #[arg(long, default_value_t = 8.0)]
     pub fps: f64,
-    /// The screen's size, `WIDTHxHEIGHT` (at least 80x24).
+    /// The screen's size, WIDTHxHEIGHT (at least 80x24).
     #[arg(long, default_value = "100x30")]
     pub size: String,
 }

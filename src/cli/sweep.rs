@@ -306,7 +306,7 @@ mod tests {
 
     #[test]
     fn the_table_is_coloured_only_when_asked() {
-        let maze = presets::builtin("close").expect("built in").expect("valid");
+        let maze = presets::named("close");
         let p = Params { max_episodes: 300, ..Params::default() };
         let s = sweep::run(&maze, p, &[0.5, 1.0], &[0.9], 2, 1).expect("sweep");
         let plain = render(&s, Format::Table, false);

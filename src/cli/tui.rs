@@ -33,7 +33,7 @@ pub struct TuiArgs {
     /// open-dynamic for open.
     #[arg(long, value_name = "MAZE")]
     pub operate_in: Option<String>,
-    /// Key bindings file [default: $`XDG_CONFIG_HOME/qmaze/keys.toml` or ~/.config/qmaze/keys.toml, if present].
+    /// Key bindings file [default: $XDG_CONFIG_HOME/qmaze/keys.toml or ~/.config/qmaze/keys.toml, if present].
     #[arg(long, value_name = "FILE")]
     pub keys: Option<std::path::PathBuf>,
 }

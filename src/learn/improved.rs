@@ -408,7 +408,7 @@ mod tests {
     }
 
     fn train_with(order: PlanningOrder, maze: &str, seed: u64) -> crate::metrics::Report {
-        let maze = crate::maze::presets::builtin(maze).expect("built in").expect("valid");
+        let maze = crate::maze::presets::named(maze);
         let mut p =
             crate::learn::Params { algorithm: Algorithm::Improved, alpha: 0.3, gamma: 0.8, ..Default::default() };
         p.improved.planning_order = order;

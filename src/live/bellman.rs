@@ -70,7 +70,7 @@ mod tests {
     fn the_panel_recomputes_q_star_from_the_values_it_names() {
         // a cliff whose hazard ends the episode, at the default rewards
         let ending = || {
-            let mut maze = crate::maze::presets::builtin("cliff").expect("built in").expect("valid");
+            let mut maze = crate::maze::presets::named("cliff");
             maze.on_hazard = crate::maze::OnHazard::End;
             maze.rewards = crate::maze::Rewards::default();
             maze
@@ -97,7 +97,7 @@ mod tests {
         let s = crate::solve::value_iteration(&w, 0.9, 1e-12, 10_000).expect("static");
         assert!(lines(&w, Pos::new(2, 3), 0.9, s.q.rows())[0].contains("the episode ends at (2, 3)"));
         // the book's cliff: down into it costs 100 and leads back to the start, whose value follows
-        let book = crate::maze::presets::builtin("cliff").expect("built in").expect("valid");
+        let book = crate::maze::presets::named("cliff");
         let w = World::new(&book).expect("world");
         let s = crate::solve::value_iteration(&w, 0.9, 1e-12, 10_000).expect("static");
         let l = lines(&w, Pos::new(3, 2), 0.9, s.q.rows());

@@ -123,7 +123,7 @@ mod tests {
 
     #[test]
     fn the_views_cells_are_the_sweeps_and_closing_it_stops_its_runs_at_once() {
-        let open = crate::maze::presets::builtin("open").expect("built in").expect("valid");
+        let open = crate::maze::presets::named("open");
         let base = Params::default();
         let run = start(open.clone(), base);
         let (i, mut cell) = run.cells.recv().expect("the first cell");

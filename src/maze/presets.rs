@@ -45,6 +45,21 @@ pub fn builtin(name: &str) -> Option<Result<Maze, MazeError>> {
     Some(format::parse(src, &format!("<built-in {name}>"), name))
 }
 
+/// The built-in maze `name`, for code and tests that name one of them.
+///
+/// # Panics
+/// If `name` is not a built-in or does not read: a fault of this build, which the tests of
+/// every built-in hold.
+#[must_use]
+#[track_caller]
+pub fn named(name: &str) -> Maze {
+    match builtin(name) {
+        Some(Ok(maze)) => maze,
+        Some(Err(e)) => panic!("the built-in maze {name} does not read: {e}"),
+        None => panic!("no built-in maze is called {name}"),
+    }
+}
+
 /// Loads a maze from a file path or a built-in name: a file that exists wins, then a built-in
 /// of that name.
 ///

@@ -17,7 +17,7 @@ fn q_learning_finds_the_shortest_path_on_a_small_maze() {
 
 #[test]
 fn same_seed_same_run() {
-    let maze = presets::builtin("open").expect("built in").expect("valid");
+    let maze = presets::named("open");
     for algorithm in Algorithm::ALL {
         let p = Params { algorithm, ..Params::default() };
         let a = Trainer::new(&maze, p, 9).expect("world").train();
@@ -28,7 +28,7 @@ fn same_seed_same_run() {
 
 #[test]
 fn stepping_and_running_episodes_agree() {
-    let maze = presets::builtin("close").expect("built in").expect("valid");
+    let maze = presets::named("close");
     let mut by_step = Trainer::new(&maze, Params::default(), 3).expect("world");
     let mut by_episode = by_step.clone();
     for _ in 0..5 {
@@ -41,7 +41,7 @@ fn stepping_and_running_episodes_agree() {
 
 #[test]
 fn visits_are_counted_alike_by_step_and_by_episode() {
-    let maze = presets::builtin("open").expect("built in").expect("valid");
+    let maze = presets::named("open");
     let mut a = Trainer::new(&maze, Params::default(), 3).expect("world");
     assert_eq!(a.visits(0), None, "not counted unless asked");
     a.count_visits();
@@ -58,7 +58,7 @@ fn visits_are_counted_alike_by_step_and_by_episode() {
 
 #[test]
 fn extreme_rates_stay_finite() {
-    let maze = presets::builtin("open").expect("built in").expect("valid");
+    let maze = presets::named("open");
     for algorithm in Algorithm::ALL {
         for (alpha, gamma) in [(1.0, 1.0), (1.0, 0.0), (0.01, 1.0)] {
             let p = Params { algorithm, alpha, gamma, max_episodes: 200, ..Params::default() };
@@ -71,7 +71,7 @@ fn extreme_rates_stay_finite() {
 
 #[test]
 fn budget_is_reported_when_it_runs_out() {
-    let maze = presets::builtin("zigzag-close").expect("built in").expect("valid");
+    let maze = presets::named("zigzag-close");
     let p = Params { max_episodes: 2, ..Params::default() };
     let r = Trainer::new(&maze, p, 1).expect("world").train();
     assert!(!r.converged);

@@ -284,7 +284,7 @@ mod tests {
     }
 
     fn run(episodes: u64, change_at: u64) -> Snapshot {
-        let maze = presets::builtin("close").expect("built in").expect("valid");
+        let maze = presets::named("close");
         let mut w = Worker::new(maze, Params::default(), 1).expect("world");
         w.apply(TrainerCmd::PauseAtConvergence(false));
         for e in 0..episodes {

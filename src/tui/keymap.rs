@@ -312,6 +312,32 @@ impl Keymap {
     }
 }
 
+/// `text` with each `{key:ACTION}` (an action's keys-file name, `{key:toggle-pause}`) written as
+/// the main keys of that action in `keys` (`Space`), so a lesson's note names the keys in force
+/// whatever a keys file rebinds; a name that is no action of the mode, or has no key there, is
+/// left as written.
+#[must_use]
+pub fn with_keys(text: &str, keys: &ModeKeys) -> String {
+    let mut out = String::with_capacity(text.len());
+    let mut rest = text;
+    while let Some(start) = rest.find("{key:") {
+        out.push_str(&rest[..start]);
+        let after = &rest[start + 5..];
+        let Some(end) = after.find('}') else {
+            out.push_str(&rest[start..]);
+            return out;
+        };
+        let label = after[..end].parse::<Action>().ok().map(|a| keys.main_keys(a)).filter(|k| !k.is_empty());
+        match label {
+            Some(label) => out.push_str(&label),
+            None => out.push_str(&rest[start..=start + 5 + end]),
+        }
+        rest = &after[end + 1..];
+    }
+    out.push_str(rest);
+    out
+}
+
 /// An action's name in the keys file (`toggle-pause`); an action that has none (a click, a
 /// typed character) by its variant.
 #[must_use]

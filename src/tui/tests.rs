@@ -24,7 +24,7 @@ const COLOR: Looks = Looks { ascii: false, color: true };
 
 /// An app on `maze` whose snapshot is taken after `episodes` episodes with `seed`.
 fn app_after(maze: &str, episodes: u64, seed: u64) -> App {
-    let maze = presets::builtin(maze).expect("built in").expect("valid");
+    let maze = presets::named(maze);
     let params = Params::default();
     let mut worker = Worker::new(maze.clone(), params, seed).expect("world");
     for _ in 0..episodes {
@@ -322,7 +322,7 @@ fn actions_change_state_and_reach_the_trainer() {
 
 #[test]
 fn a_reset_starts_the_curves_afresh_with_every_episode_kept() {
-    let maze = presets::builtin("close").expect("built in").expect("valid");
+    let maze = presets::named("close");
     let mut w = Worker::new(maze, Params::default(), 1).expect("world");
     // past the 4000 points the curves keep: they thin to every other episode
     for _ in 0..4100 {
@@ -340,7 +340,7 @@ fn a_reset_starts_the_curves_afresh_with_every_episode_kept() {
 
 #[test]
 fn one_step_through_the_worker_moves_the_robot_once() {
-    let maze = presets::builtin("open").expect("built in").expect("valid");
+    let maze = presets::named("open");
     let mut w = Worker::new(maze, Params::default(), 1).expect("world");
     w.apply(TrainerCmd::Step);
     let s = w.snapshot();
@@ -381,7 +381,7 @@ fn keys_and_clicks_drive_the_app() {
 fn thousands_of_random_keys_and_resizes_never_panic() {
     use rand::{RngExt, SeedableRng};
     let mut rng = rand::rngs::Xoshiro256PlusPlus::seed_from_u64(99);
-    let maze = presets::builtin("moving-obstacles").expect("built in").expect("valid");
+    let maze = presets::named("moving-obstacles");
     let mut worker = Worker::new(maze.clone(), Params::default(), 3).expect("world");
     let mut app = App::new(maze, Params::default(), 3, Looks { ascii: true, color: false });
     let tmp = tempfile::tempdir().expect("a temporary folder");
@@ -431,7 +431,7 @@ fn thousands_of_random_keys_and_resizes_never_panic() {
 
 #[test]
 fn x_exports_every_episode_as_csv_that_parses_back() {
-    let maze = presets::builtin("close").expect("built in").expect("valid");
+    let maze = presets::named("close");
     let mut worker = Worker::new(maze.clone(), Params::default(), 2).expect("world");
     let mut app = App::new(maze.clone(), Params::default(), 2, COLOR);
     let tmp = tempfile::tempdir().expect("a temporary folder");
@@ -500,7 +500,7 @@ fn written(worker: &mut Worker, cmd: TrainerCmd) -> String {
 
 #[test]
 fn x_never_replaces_a_pair_of_files_and_names_the_one_it_could_not_write() {
-    let maze = presets::builtin("open").expect("built in").expect("valid");
+    let maze = presets::named("open");
     let mut worker = Worker::new(maze, Params::default(), 1).expect("world");
     worker.apply(TrainerCmd::Episode);
     let dir = tempfile::tempdir().expect("dir");
@@ -667,7 +667,7 @@ fn operating_panel(
     episodes: usize,
     ticks: usize,
 ) -> Vec<(crate::live::trainer::snapshot::Operation, Vec<String>)> {
-    let maze = presets::builtin(maze).expect("built in").expect("valid");
+    let maze = presets::named(maze);
     let mut w = Worker::new(maze.clone(), Params::default(), 1).expect("world");
     deliver(
         &mut w,
@@ -715,8 +715,8 @@ fn the_operational_panel_says_what_its_numbers_count() {
 
 #[test]
 fn the_walls_of_the_operational_world_the_robot_did_not_learn_on_are_marked() {
-    let learned = presets::builtin("open").expect("built in").expect("valid");
-    let harder = presets::builtin("open-dynamic").expect("built in").expect("valid");
+    let learned = presets::named("open");
+    let harder = presets::named("open-dynamic");
     let mut app = App::new(learned.clone(), Params::default(), 1, COLOR);
     app.run.operate_in = Some(harder.clone());
     let added: Vec<Pos> =
@@ -739,7 +739,7 @@ fn the_walls_of_the_operational_world_the_robot_did_not_learn_on_are_marked() {
 
 #[test]
 fn operational_stage_runs_the_learned_policy_and_repeats() {
-    let maze = presets::builtin("moving-obstacles").expect("built in").expect("valid");
+    let maze = presets::named("moving-obstacles");
     let mut w = Worker::new(maze.clone(), Params::default(), 1).expect("world");
     for _ in 0..400 {
         w.apply(TrainerCmd::Episode);
@@ -912,7 +912,7 @@ fn the_picker_and_the_sweep_view_take_the_keys_while_open() {
 
 #[test]
 fn a_change_of_rates_after_the_budget_ends_the_run_is_not_marked_at_an_episode_that_never_runs() {
-    let maze = presets::builtin("open").expect("built in").expect("valid");
+    let maze = presets::named("open");
     let params = Params { max_episodes: 3, ..Params::default() };
     let mut w = Worker::new(maze, params, 1).expect("world");
     deliver(&mut w, vec![TrainerCmd::Episode; 3]);
@@ -922,7 +922,7 @@ fn a_change_of_rates_after_the_budget_ends_the_run_is_not_marked_at_an_episode_t
     assert!(snap.notice.text.starts_with("the run has ended (the episode budget is spent"), "{:?}", snap.notice);
     assert_eq!(snap.params.alpha, 0.3, "the rates are set for the next run");
     // within the budget a change is marked as ever
-    let mut w = Worker::new(presets::builtin("open").expect("built in").expect("valid"), params, 1).expect("world");
+    let mut w = Worker::new(presets::named("open"), params, 1).expect("world");
     w.apply(TrainerCmd::Episode);
     w.apply(TrainerCmd::Rates { alpha: 0.3, gamma: 0.99, epsilon: 0.1 });
     assert_eq!(w.snapshot().curves.changes.len(), 1);
@@ -964,7 +964,7 @@ fn sweep_view_fills_in_as_cells_finish() {
 /// The operational stage on `maze` after learning to convergence, stepped until the last tick
 /// is one `is` accepts; the app shows that snapshot.
 fn operating_until(maze: &str, is: impl Fn(&crate::operate::Tick) -> bool) -> App {
-    let maze = presets::builtin(maze).expect("built in").expect("valid");
+    let maze = presets::named(maze);
     let mut w = Worker::new(maze.clone(), Params::default(), 1).expect("world");
     for _ in 0..2000 {
         w.apply(TrainerCmd::Episode);
@@ -1011,7 +1011,7 @@ fn operational_step_panel_at_a_wait_a_detour_a_collision_and_a_catch() {
 fn the_small_things_at_the_sizes_they_showed() {
     // improved on a moving target at 120 x 40: its algorithm line and the states' slice label
     // were cut inside a word
-    let maze = presets::builtin("moving-target").expect("built in").expect("valid");
+    let maze = presets::named("moving-target");
     let params = Params { algorithm: Algorithm::Improved, ..Params::default() };
     let mut worker = Worker::new(maze.clone(), params, 1).expect("world");
     worker.apply(TrainerCmd::Episode);
@@ -1024,7 +1024,7 @@ fn the_small_things_at_the_sizes_they_showed() {
     assert!(!shown.contains('…'), "nothing cut: {shown}");
     snap!("small_improved_moving_target_ep1_120x40", t);
     // a change of rates after the budget: no mark, the screen says the run has ended
-    let maze = presets::builtin("open").expect("built in").expect("valid");
+    let maze = presets::named("open");
     let params = Params { max_episodes: 3, ..Params::default() };
     let mut worker = Worker::new(maze.clone(), params, 1).expect("world");
     deliver(&mut worker, vec![TrainerCmd::Episode; 3]);
@@ -1037,4 +1037,35 @@ fn the_small_things_at_the_sizes_they_showed() {
     let shown = text(t.backend().buffer());
     assert!(shown.contains("the run has ended") && !shown.contains("at 1 000 000"), "{shown}");
     snap!("small_rates_after_the_budget_open_80x24", t);
+}
+
+#[test]
+fn a_lesson_note_names_the_keys_in_force() {
+    use super::keymap::{KeyMode, Keymap, with_keys};
+    let default = Keymap::default();
+    let live = default.of(KeyMode::Live);
+    assert_eq!(with_keys("{key:toggle-pause} runs, {key:faster} goes faster", live), "Space runs, ] goes faster");
+    assert_eq!(with_keys("Press {key:toggle-optimal}: Q*", live), "Press O: Q*");
+    // a name that is no action, or an action the mode has no key for, is left as written
+    assert_eq!(with_keys("{key:fly} and {key:toggle-wall}", live), "{key:fly} and {key:toggle-wall}");
+    assert_eq!(with_keys("an open {key:step", live), "an open {key:step");
+    let rebound = Keymap::with_overrides("[keys]\nx = \"toggle-pause\"\n", "keys.toml").expect("valid");
+    assert_eq!(with_keys("{key:toggle-pause} runs", rebound.of(KeyMode::Live)), "Space/x runs");
+    // every key a shipped lesson's notes name is a key of the screen the lesson plays on
+    let mut named = 0;
+    for entry in std::fs::read_dir("lessons").expect("lessons") {
+        let path = entry.expect("entry").path();
+        let src = std::fs::read_to_string(&path).expect("read");
+        if !src.contains("title") {
+            continue;
+        }
+        let lesson = crate::lesson::Lesson::parse(&src, &path.display().to_string()).expect("a lesson");
+        let mode = if lesson.compare.is_some() { KeyMode::Compare } else { KeyMode::Live };
+        for note in lesson.timeline.iter().filter_map(|c| c.note.as_deref()) {
+            named += note.matches("{key:").count();
+            let shown = with_keys(note, default.of(mode));
+            assert!(!shown.contains("{key:"), "{}: a key the {} screen lacks: {shown}", path.display(), mode.name());
+        }
+    }
+    assert!(named > 20, "the lessons name their keys through the keymap: {named}");
 }

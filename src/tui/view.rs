@@ -239,8 +239,7 @@ fn wrapped_lines(text: &str, width: u16) -> u16 {
 /// the box scrolls with its key, and the frame says so, with where the notes stand and, after
 /// the last, how to open the next lesson.
 fn lesson_panel(app: &App, title_text: &str, area: Rect, buf: &mut Buffer) {
-    let note =
-        ascii::spell_if(app.looks.ascii, app.snap.as_ref().and_then(|s| s.lesson.note.as_deref()).unwrap_or_default());
+    let note = ascii::spell_if(app.looks.ascii, &live_note(app));
     let inner = Block::bordered().inner(area);
     let lines = wrapped_lines(&note, inner.width);
     let room = inner.height.saturating_sub(1);
@@ -254,6 +253,12 @@ fn lesson_panel(app: &App, title_text: &str, area: Rect, buf: &mut Buffer) {
     let body = Paragraph::new(note).wrap(Wrap { trim: true }).scroll((top, 0));
     Paragraph::new(text).block(title(&format!("Lesson{}{more}", notes_line(app)))).render(area, buf);
     body.render(Rect { y: inner.y + 1, height: room, ..inner }, buf);
+}
+
+/// The lesson's note now (empty if none), its keys named as the live screen binds them.
+fn live_note(app: &App) -> String {
+    let note = app.snap.as_ref().and_then(|s| s.lesson.note.as_deref()).unwrap_or_default();
+    super::keymap::with_keys(note, app.keymap.of(KeyMode::Live))
 }
 
 /// ` · note 3 of 6 · next at 400`, after the last how to open the next lesson, or nothing
@@ -273,10 +278,10 @@ fn notes_line(app: &App) -> String {
 /// of the note on a tall screen (up to seven as the note needs); three on a short one, where
 /// it gives its room to a step or tick panel while one is shown (the whole update first).
 fn lesson_rows(app: &App, width: u16, height: u16) -> u16 {
-    let Some(snap) = app.snap.as_ref().filter(|_| app.run.lesson.is_some()) else {
+    if app.snap.is_none() || app.run.lesson.is_none() {
         return u16::from(app.run.lesson.is_some()) * 3;
-    };
-    let lines = wrapped_lines(snap.lesson.note.as_deref().unwrap_or_default(), width.saturating_sub(2));
+    }
+    let lines = wrapped_lines(&live_note(app), width.saturating_sub(2));
     if height >= 30 {
         (lines + 3).clamp(8, 10)
     } else if charts::panel_height(app, width, height).is_some() {

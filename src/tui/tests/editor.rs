@@ -31,7 +31,7 @@ const SIZE: Size = Size::new(120, 40);
 
 /// An app opened by `qmaze edit FILE`: the editor first, leaving it quits.
 fn editing(ed: Editor) -> App {
-    let maze = presets::builtin("open").expect("built in").expect("valid");
+    let maze = presets::named("open");
     let mut app = App::new(maze, Params::default(), 1, COLOR);
     let mut ed = ed;
     ed.alone = true;
@@ -267,7 +267,7 @@ fn generate_random_perfect_and_the_papers_mazes() {
     send(&mut app, &[key('g'), key('p')]);
     assert_eq!(ed(&app).maze.cells() - ed(&app).maze.wall_count(), 7 * 7 + 48, "a spanning tree on 7 x 7 rooms");
     send(&mut app, &[key('g'), key('2')]);
-    assert_eq!(ed(&app).maze.walls(), presets::builtin("open").expect("built in").expect("valid").walls());
+    assert_eq!(ed(&app).maze.walls(), presets::named("open").walls());
     assert_eq!(ed(&app).maze.name, "untitled", "the name stays");
     assert_eq!(ed(&app).can_undo(), 3);
 }
@@ -278,7 +278,7 @@ fn random_keys_and_clicks_in_the_editor_never_panic() {
     let tmp = scratch("fuzz");
     let dir = tmp.path();
     let mut rng = rand::rngs::Xoshiro256PlusPlus::seed_from_u64(5);
-    let maze = presets::builtin("moving-obstacles").expect("built in").expect("valid");
+    let maze = presets::named("moving-obstacles");
     let mut app = App::new(maze, Params::default(), 3, Looks { ascii: true, color: false });
     // saves land in the scratch directory, whatever is typed after its name
     app.files.maze = Some(dir.join("m.toml"));
@@ -317,7 +317,7 @@ fn random_keys_and_clicks_in_the_editor_never_panic() {
 
 #[test]
 fn editor_screens() {
-    let maze = presets::builtin("moving-obstacles").expect("built in").expect("valid");
+    let maze = presets::named("moving-obstacles");
     let mut ed = Editor::new(maze, Some(std::path::PathBuf::from("mazes/moving-obstacles.toml")), true);
     ed.selected = Some(0);
     ed.cursor = Pos::new(3, 3);
@@ -346,7 +346,7 @@ fn editor_screens() {
 #[test]
 fn a_built_in_name_opens_a_copy_to_save_beside() {
     let mut ed = Editor::open(std::path::Path::new("zigzag-open"), None).expect("built in");
-    assert_eq!(ed.maze, presets::builtin("zigzag-open").expect("built in").expect("valid"));
+    assert_eq!(ed.maze, presets::named("zigzag-open"));
     assert_eq!(ed.path, None, "the built-in is not a file to write over");
     assert!(ed.prompt.is_none() && !ed.dirty());
     assert!(ed.save_here().is_none(), "nothing to write yet");

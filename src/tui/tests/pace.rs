@@ -5,7 +5,7 @@ use super::*;
 use crate::live::trainer::Runner as _;
 
 fn worker(maze: &str, params: Params) -> Worker {
-    Worker::new(presets::builtin(maze).expect("built in").expect("valid"), params, 1).expect("world")
+    Worker::new(presets::named(maze), params, 1).expect("world")
 }
 
 #[test]
@@ -20,7 +20,7 @@ fn the_run_pauses_once_at_convergence_and_says_so() {
     assert!(s.notice.text.starts_with(&format!("converged at episode {at}")), "{}", s.notice.text);
     // the screen follows: paused, with the message, naming the key that goes on in the keys in
     // force (a keys file's too)
-    let mut app = App::new(presets::builtin("open").expect("built in").expect("valid"), Params::default(), 1, COLOR);
+    let mut app = App::new(presets::named("open"), Params::default(), 1, COLOR);
     app.run.paused = false;
     let mut rebound = app.clone();
     rebound.keymap =
@@ -56,7 +56,7 @@ fn pausing_at_convergence_can_be_switched_off() {
 #[test]
 fn the_episode_budget_stops_the_run_and_ten_episodes_cannot_pass_it() {
     let params = Params { max_episodes: 50, ..Params::default() };
-    let maze = presets::builtin("close").expect("built in").expect("valid");
+    let maze = presets::named("close");
     let mut w = Worker::new(maze.clone(), params, 1).expect("world");
     w.apply(TrainerCmd::PauseAtConvergence(false));
     let mut app = App::new(maze, params, 1, COLOR);
@@ -156,7 +156,7 @@ fn numbers_read_as_a_student_reads_them() {
     let mut w = worker("close", decaying);
     w.apply(TrainerCmd::Episode);
     w.apply(TrainerCmd::Episode);
-    let mut app = App::new(presets::builtin("close").expect("built in").expect("valid"), decaying, 1, COLOR);
+    let mut app = App::new(presets::named("close"), decaying, 1, COLOR);
     app.receive(Box::new(w.snapshot()));
     let shown = text(screen(&app, 120, 40).backend().buffer());
     assert!(shown.contains("ε 0.12 now (from 0.50, × 0.5)"), "{shown}");
@@ -165,7 +165,7 @@ fn numbers_read_as_a_student_reads_them() {
 /// A long run with two changes of rates: its curves in each window, labelled marks, log x.
 #[test]
 fn curves_stay_readable_after_a_long_run_in_each_window() {
-    let maze = presets::builtin("close").expect("built in").expect("valid");
+    let maze = presets::named("close");
     let mut w = Worker::new(maze.clone(), Params::default(), 1).expect("world");
     w.apply(TrainerCmd::PauseAtConvergence(false));
     for e in 0..6000 {

@@ -311,7 +311,7 @@ fn no_line_of_the_live_screen_is_cut_inside_a_word_at_any_size() {
     let learners = [Algorithm::Q, Algorithm::Improved, Algorithm::Sarsa, Algorithm::QLambda];
     let mut checked = 0;
     for name in presets::names() {
-        let maze = presets::builtin(name).expect("built in").expect("valid");
+        let maze = presets::named(name);
         for (i, algorithm) in learners.into_iter().enumerate() {
             let params = Params { algorithm, ..Params::default() };
             let Ok(mut worker) = Worker::new(maze.clone(), params, 1) else { continue };
@@ -320,7 +320,7 @@ fn no_line_of_the_live_screen_is_cut_inside_a_word_at_any_size() {
             let mut app = App::new(maze.clone(), params, 1, COLOR);
             // one learner in four operates in another world: the header names both
             if i == 1 {
-                app.run.operate_in = Some(presets::builtin("open-dynamic").expect("built in").expect("valid"));
+                app.run.operate_in = Some(presets::named("open-dynamic"));
             }
             let mut snap = worker.snapshot();
             // the widest the rate's line gets
@@ -370,7 +370,7 @@ fn a_label_past_its_forms_is_cut_after_a_whole_word() {
 
 #[test]
 fn the_key_bar_leaves_out_whole_entries_never_part_of_one() {
-    let app = App::new(presets::builtin("open").expect("built in").expect("valid"), Params::default(), 1, COLOR);
+    let app = App::new(presets::named("open"), Params::default(), 1, COLOR);
     let keys = app.keymap.of(crate::tui::keymap::KeyMode::Live);
     let full: String =
         crate::tui::view::keys::bar(keys, &[], false, 500).spans.iter().map(|s| s.content.as_ref()).collect();
@@ -424,7 +424,7 @@ fn screens_at_three_sizes() {
 fn side_by_side_after_20() -> App {
     use crate::live::pair::Pair;
     use crate::live::trainer::Runner as _;
-    let maze = presets::builtin("open").expect("built in").expect("valid");
+    let maze = presets::named("open");
     let mut app = App::new(maze.clone(), Params::default(), 1, COLOR);
     app.update(Action::Compare);
     let Mode::Compare(c) = &app.mode else { panic!("open") };
@@ -577,7 +577,7 @@ fn p_writes_the_screen_to_a_new_file_and_never_replaces_one() {
 #[test]
 fn an_episode_as_a_cast_plays_back_to_the_replays_last_screen_one_frame_a_step() {
     use crate::tui::recording::{animated_svg, cast, frames};
-    let maze = presets::builtin("cliff").expect("built in").expect("valid");
+    let maze = presets::named("cliff");
     let params = Params::default();
     let shots = frames(&maze, params, 1, 60, (100, 30)).expect("frames");
     // the episode's steps, headless: one frame each
@@ -680,7 +680,7 @@ fn svg_cells_at(svg: &roxmltree::Document<'_>, k: usize, n: usize, size: (u16, u
 fn an_animated_svg_shows_each_step_s_screen_drawing_only_what_changed() {
     use crate::tui::recording::{FULL_FRAME_EVERY, animated_svg, frames};
     use crate::tui::svg::{colours, inked};
-    let maze = presets::builtin("open").expect("built in").expect("valid");
+    let maze = presets::named("open");
     let size = (100, 30);
     let shots = frames(&maze, Params::default(), 1, 3, size).expect("frames");
     assert!(shots.len() > 2 * FULL_FRAME_EVERY, "{} frames: the test crosses whole frames", shots.len());
@@ -712,7 +712,7 @@ fn an_animated_svg_shows_each_step_s_screen_drawing_only_what_changed() {
 fn readme_pictures_are_the_screens_as_they_are() {
     let mut pictures: Vec<(&str, String)> = Vec::new();
     // the live screen, paused on a step, with the step panel
-    let maze = presets::builtin("open").expect("built in").expect("valid");
+    let maze = presets::named("open");
     let params = Params { alpha: 0.3, gamma: 0.8, ..Params::default() };
     let mut worker = Worker::new(maze.clone(), params, 1).expect("world");
     for _ in 0..60 {
@@ -738,7 +738,7 @@ fn readme_pictures_are_the_screens_as_they_are() {
     let app = side_by_side_after_20();
     pictures.push(("side-by-side", crate::tui::svg::screen(screen(&app, 120, 40).backend().buffer())));
     // the editor
-    let cliff = presets::builtin("moving-obstacles").expect("built in").expect("valid");
+    let cliff = presets::named("moving-obstacles");
     let mut ed =
         crate::tui::editor::Editor::new(cliff, Some(std::path::PathBuf::from("mazes/moving-obstacles.toml")), true);
     ed.selected = Some(0);

@@ -5,7 +5,7 @@ use crate::live::step::StepView;
 
 /// A worker on `maze` with `params`, after `episodes` episodes and `steps` single steps.
 fn stepped(maze: &str, params: Params, episodes: u64, steps: u64, seed: u64) -> (Worker, App) {
-    let maze = presets::builtin(maze).expect("built in").expect("valid");
+    let maze = presets::named(maze);
     let mut worker = Worker::new(maze.clone(), params, seed).expect("world");
     for _ in 0..episodes {
         worker.apply(TrainerCmd::Episode);
@@ -131,7 +131,7 @@ fn press(app: &mut App, worker: &mut Worker, keys: &[KeyCode]) {
 
 #[test]
 fn a_replayed_episode_reproduces_the_recorded_one_with_its_q_table() {
-    let maze = presets::builtin("moving-obstacles").expect("built in").expect("valid");
+    let maze = presets::named("moving-obstacles");
     let mut worker = Worker::new(maze.clone(), Params::default(), 4).expect("world");
     let mut app = App::new(maze.clone(), Params::default(), 4, COLOR);
     // two episodes whole, a few single steps, α changed mid-episode, then more episodes
@@ -173,7 +173,7 @@ fn a_replayed_episode_reproduces_the_recorded_one_with_its_q_table() {
 
 #[test]
 fn replay_screen_and_picking_an_episode_on_the_chart() {
-    let maze = presets::builtin("open").expect("built in").expect("valid");
+    let maze = presets::named("open");
     let mut worker = Worker::new(maze.clone(), Params::default(), 1).expect("world");
     let mut app = App::new(maze, Params::default(), 1, COLOR);
     deliver(&mut worker, vec![TrainerCmd::Episode; 40]);
@@ -205,7 +205,7 @@ fn replay_screen_and_picking_an_episode_on_the_chart() {
 fn side_by_side_runs_both_in_lockstep_and_says_who_converged_first() {
     use crate::live::pair::Pair;
     use crate::live::trainer::Runner;
-    let maze = presets::builtin("open").expect("built in").expect("valid");
+    let maze = presets::named("open");
     let mut app = App::new(maze.clone(), Params::default(), 1, COLOR);
     let key = |c| Event::Key(KeyEvent::new(KeyCode::Char(c), KeyModifiers::NONE));
     let effects = handle_event(&mut app, &key('c'), Size::new(120, 40));
@@ -369,7 +369,7 @@ fn the_shipped_lessons_load() {
 fn side_by_side_scales_each_maze_and_shows_each_sides_step() {
     use crate::live::pair::Pair;
     use crate::live::trainer::Runner;
-    let maze = presets::builtin("cliff").expect("built in").expect("valid");
+    let maze = presets::named("cliff");
     let mut app = App::new(maze.clone(), Params::default(), 1, COLOR);
     app.update(Action::Compare);
     let Mode::Compare(c) = &app.mode else { panic!("open") };
@@ -402,9 +402,7 @@ fn side_by_side_fits_small_terminals_and_big_mazes() {
     use crate::live::pair::{Pair, PairSnapshot};
     use crate::live::trainer::Runner;
     let mut rng = <rand::rngs::Xoshiro256PlusPlus as rand::SeedableRng>::seed_from_u64(2);
-    for maze in
-        [presets::builtin("close").expect("built in").expect("valid"), crate::maze::generate::perfect(41, 41, &mut rng)]
-    {
+    for maze in [presets::named("close"), crate::maze::generate::perfect(41, 41, &mut rng)] {
         let mut app = App::new(maze.clone(), Params::default(), 1, Looks { ascii: true, color: false });
         app.update(Action::Compare);
         let Mode::Compare(c) = &app.mode else { panic!("open") };
@@ -456,7 +454,7 @@ fn the_cells_an_update_changed_flash_then_stay_underlined() {
 #[test]
 fn the_draw_explains_each_move_with_a_decaying_epsilon() {
     let params = Params { epsilon: crate::learn::Epsilon { start: 0.9, decay: 0.5, min: 0.0 }, ..Params::default() };
-    let maze = presets::builtin("open").expect("built in").expect("valid");
+    let maze = presets::named("open");
     let mut worker = Worker::new(maze, params, 3).expect("world");
     worker.apply(TrainerCmd::Episode);
     worker.apply(TrainerCmd::Episode);
@@ -485,7 +483,7 @@ fn the_parameters_panel_says_when_gamma_prime_overrides_gamma() {
 #[test]
 fn the_live_screen_sets_the_table_against_q_star() {
     use crate::solve::value_iteration;
-    let maze = presets::builtin("open").expect("built in").expect("valid");
+    let maze = presets::named("open");
     let world = crate::world::World::new(&maze).expect("world");
     let (mut worker, app) = stepped("open", Params::default(), 50, 0, 1);
     let snap = worker.snapshot();
@@ -516,7 +514,7 @@ fn the_live_screen_sets_the_table_against_q_star() {
 
 #[test]
 fn o_shows_q_star_on_the_maze_in_place_of_the_learned_table() {
-    let maze = presets::builtin("open").expect("built in").expect("valid");
+    let maze = presets::named("open");
     let world = crate::world::World::new(&maze).expect("world");
     let (mut worker, mut app) = stepped("open", Params::default(), 20, 0, 1);
     let learned = worker.snapshot().values;
@@ -850,7 +848,7 @@ fn with_q_star_shown_the_panel_is_value_iterations_backup_and_the_chart_its_erro
 
 #[test]
 fn w_in_the_replay_records_the_episode_as_the_command_line_does() {
-    let maze = presets::builtin("cliff").expect("built in").expect("valid");
+    let maze = presets::named("cliff");
     let params = Params::default();
     let mut worker = Worker::new(maze.clone(), params, 1).expect("world");
     // the keys come from a 120 x 40 screen: the recording is of that size

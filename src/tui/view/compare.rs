@@ -51,7 +51,11 @@ fn step_line(st: &crate::live::step::StepView, width: usize) -> String {
 /// Draws the view.
 pub fn render(app: &App, c: &Compare, area: Rect, buf: &mut Buffer) {
     let bold = Style::default().add_modifier(Modifier::BOLD);
-    let note = c.snap.as_ref().and_then(|s| s.sides[0].lesson.note.clone());
+    let note = c
+        .snap
+        .as_ref()
+        .and_then(|s| s.sides[0].lesson.note.as_deref())
+        .map(|n| crate::tui::keymap::with_keys(n, app.keymap.of(crate::tui::keymap::KeyMode::Compare)));
     let note_h = if note.is_some() { 3 } else { 0 };
     // a row more for the summary where a side never took a shortest path (where it settled)
     let settled_h =

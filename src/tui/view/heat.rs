@@ -170,7 +170,7 @@ mod tests {
 
     #[test]
     fn unreached_cells_are_grey_and_rank_spreads_the_values() {
-        let maze = presets::builtin("open").expect("built in").expect("valid");
+        let maze = presets::named("open");
         let mut w = Worker::new(maze.clone(), Params { gamma: 0.8, ..Params::default() }, 1).expect("world");
         for _ in 0..3 {
             w.apply(TrainerCmd::Episode);
