@@ -1,10 +1,70 @@
-//! Files read and written safely, for every kind qmaze reads or writes: saves through a
+//! Files read and written safely, for every kind qmaze reads or writes, and the one error type
+//! of a file that cannot be used ([`FileError`], with its [`Location`]): saves through a
 //! temporary file beside the target renamed into place (never half a file, never through a
 //! link or onto a device, never over a read-only file), new files under a free name, outputs
 //! checked before the work, and reads that look before they open and stop at a size limit.
 
 use std::io::Write as _;
 use std::path::{Path, PathBuf};
+
+/// Where in a file a problem is: 1-based line and column (in characters).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Location {
+    /// Line, from 1.
+    pub line: usize,
+    /// Column in characters, from 1.
+    pub col: usize,
+}
+
+impl Location {
+    /// The location of byte `offset` in `src` (clamped to the text, and to a char boundary).
+    #[must_use]
+    pub fn of_offset(src: &str, offset: usize) -> Self {
+        let mut offset = offset.min(src.len());
+        while !src.is_char_boundary(offset) {
+            offset -= 1;
+        }
+        let before = &src[..offset];
+        let line = before.matches('\n').count() + 1;
+        let line_start = before.rfind('\n').map_or(0, |i| i + 1);
+        let col = before[line_start..].chars().count() + 1;
+        Self { line, col }
+    }
+}
+
+/// Why a file cannot be used (a maze, a lesson, a keys file, a Q-table, a sweep shard), with
+/// where in it and why. Shown as `PATH:LINE:COL: message`, or `PATH: message` about the file
+/// as a whole.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub struct FileError {
+    /// The file (or built-in name) it came from.
+    pub path: String,
+    /// Where in the file, when known.
+    pub location: Option<Location>,
+    /// What is wrong.
+    pub message: String,
+}
+
+impl FileError {
+    /// An error at a location.
+    pub fn at(path: &str, location: Location, message: impl Into<String>) -> Self {
+        Self { path: path.to_owned(), location: Some(location), message: message.into() }
+    }
+
+    /// An error about the file as a whole (cannot read it, say).
+    pub fn whole(path: &str, message: impl Into<String>) -> Self {
+        Self { path: path.to_owned(), location: None, message: message.into() }
+    }
+}
+
+impl std::fmt::Display for FileError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self.location {
+            Some(Location { line, col }) => write!(f, "{}:{line}:{col}: {}", self.path, self.message),
+            None => write!(f, "{}: {}", self.path, self.message),
+        }
+    }
+}
 
 /// Writes `bytes` to `path` safely: to a temporary file beside it, flushed, then renamed.
 ///
@@ -211,6 +271,18 @@ pub fn read_text(path: &Path, max: u64) -> std::io::Result<String> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn offsets_map_to_lines_and_columns() {
+        let src = "ab\ncdé\nf";
+        assert_eq!(Location::of_offset(src, 0), Location { line: 1, col: 1 });
+        assert_eq!(Location::of_offset(src, 3), Location { line: 2, col: 1 });
+        assert_eq!(Location::of_offset(src, 7), Location { line: 2, col: 4 });
+        assert_eq!(Location::of_offset(src, 8), Location { line: 3, col: 1 });
+        // inside the two bytes of 'é' rounds down to it
+        assert_eq!(Location::of_offset(src, 6), Location { line: 2, col: 3 });
+        assert_eq!(Location::of_offset(src, 999), Location { line: 3, col: 2 });
+    }
 
     /// A fresh folder of the test's own, removed when dropped.
     fn scratch(name: &str) -> tempfile::TempDir {

@@ -29,10 +29,10 @@ pub mod play;
 
 use serde::{Deserialize, Serialize};
 
+use crate::files::FileError;
+use crate::files::Location;
 use crate::learn::params::{check_alpha, check_unit};
 use crate::learn::{Algorithm, Epsilon, Params};
-use crate::maze::MazeError;
-use crate::maze::error::Location;
 
 /// A change and a note at an episode.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -145,10 +145,10 @@ fn two_names<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Option<[String; 2
     crate::maze::format::exactly_two(d, |n| format!("compare names two learners, not {n}")).map(Some)
 }
 
-fn bad(path: &str, src: &str, span: Option<std::ops::Range<usize>>, msg: impl Into<String>) -> MazeError {
+fn bad(path: &str, src: &str, span: Option<std::ops::Range<usize>>, msg: impl Into<String>) -> FileError {
     match span {
-        Some(s) => MazeError::at(path, Location::of_offset(src, s.start), msg),
-        None => MazeError::whole(path, msg),
+        Some(s) => FileError::at(path, Location::of_offset(src, s.start), msg),
+        None => FileError::whole(path, msg),
     }
 }
 
@@ -158,10 +158,10 @@ impl Lesson {
     ///
     /// # Errors
     /// A lesson or maze that cannot be read or used, with the file, line and column.
-    pub fn load(path: &std::path::Path) -> Result<(crate::maze::Maze, Option<std::path::PathBuf>, Self), MazeError> {
+    pub fn load(path: &std::path::Path) -> Result<(crate::maze::Maze, Option<std::path::PathBuf>, Self), FileError> {
         let name = path.display().to_string();
         let src = crate::files::read_text(path, crate::files::MAX_LESSON)
-            .map_err(|e| MazeError::whole(&name, format!("cannot read: {e}")))?;
+            .map_err(|e| FileError::whole(&name, format!("cannot read: {e}")))?;
         let lesson = Self::parse(&src, &name)?;
         // a built-in's name, or a file in the lesson's folder (or below it), nothing else
         let spec = if crate::maze::presets::builtin(&lesson.maze).is_some() {
@@ -174,7 +174,7 @@ impl Lesson {
                 _ => false,
             };
             if !inside {
-                return Err(MazeError::whole(
+                return Err(FileError::whole(
                     &name,
                     format!(
                         "the maze {:?} is neither a built-in's name nor a file in the lesson's folder",
@@ -204,10 +204,10 @@ impl Lesson {
     ///
     /// # Errors
     /// Not a built-in's name.
-    pub fn operate_in(&self, path: &str) -> Result<Option<crate::maze::Maze>, MazeError> {
+    pub fn operate_in(&self, path: &str) -> Result<Option<crate::maze::Maze>, FileError> {
         let Some(name) = &self.operate_in else { return Ok(None) };
         let Some(Ok(mut maze)) = crate::maze::presets::builtin(name) else {
-            return Err(MazeError::whole(path, format!("operate_in {name:?} is not a built-in maze's name")));
+            return Err(FileError::whole(path, format!("operate_in {name:?} is not a built-in maze's name")));
         };
         self.set_world(&mut maze);
         Ok(Some(maze))
@@ -218,7 +218,7 @@ impl Lesson {
     ///
     /// # Errors
     /// Not TOML, an unknown field, a rate out of range, a timeline out of order.
-    pub fn parse(src: &str, path: &str) -> Result<Self, MazeError> {
+    pub fn parse(src: &str, path: &str) -> Result<Self, FileError> {
         let lesson: Self = toml::from_str(src).map_err(|e| bad(path, src, e.span(), e.message().trim()))?;
         let find = |needle: &str, nth: usize| src.match_indices(needle).nth(nth).map(|(i, _)| i..i + 1);
         // where each cue starts, found once (not once a cue: a long timeline parses in linear time)
@@ -264,7 +264,7 @@ impl Lesson {
 
     /// The timeline in order, each note within its size, each cue within the run's budget, and
     /// each rate it sets in range; an error at the cue's line (`ats`: where each cue starts).
-    fn check_timeline(&self, src: &str, path: &str, ats: &[std::ops::Range<usize>]) -> Result<(), MazeError> {
+    fn check_timeline(&self, src: &str, path: &str, ats: &[std::ops::Range<usize>]) -> Result<(), FileError> {
         let lesson = self;
         let mut last = 0;
         for (i, c) in lesson.timeline.iter().enumerate() {

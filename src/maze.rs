@@ -5,15 +5,12 @@
 //! built in ([`presets`]).
 
 pub mod edit;
-pub mod error;
 pub mod format;
 pub mod generate;
 pub mod presets;
 pub mod reading;
 
 use serde::{Deserialize, Serialize};
-
-pub use error::MazeError;
 
 /// The largest width or height a maze may have.
 pub const MAX_SIDE: usize = 1024;

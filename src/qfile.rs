@@ -7,6 +7,8 @@
 
 use std::path::Path;
 
+use crate::files::FileError;
+
 use crate::learn::QTable;
 use crate::world::World;
 
@@ -14,46 +16,6 @@ const MAGIC: &[u8; 8] = b"QMAZE-Q\0";
 /// The format version written.
 pub const VERSION: u32 = 1;
 const HEADER: usize = 8 + 4 * 4 + 8;
-
-/// Why a Q-table file cannot be used.
-#[derive(Debug, thiserror::Error)]
-pub enum QFileError {
-    /// Reading or writing failed.
-    #[error("{path}: {error}")]
-    Io {
-        /// The file.
-        path: String,
-        /// The error (said in the message, not kept as a source: a chain printed whole would
-        /// say it twice).
-        error: std::io::Error,
-    },
-    /// Not a Q-table file, or a damaged one.
-    #[error("{path}: {why}")]
-    Format {
-        /// The file.
-        path: String,
-        /// What is wrong.
-        why: String,
-    },
-    /// A table for another shape of maze.
-    #[error("{path}: the Q-table is for a {w} x {h} maze with {t} target cell(s), this maze is {mw} x {mh} with {mt}")]
-    Mismatch {
-        /// The file.
-        path: String,
-        /// The table's width, height and target cells.
-        w: u32,
-        /// Height.
-        h: u32,
-        /// Target cells.
-        t: u32,
-        /// The maze's width, height and target cells.
-        mw: usize,
-        /// Height.
-        mh: usize,
-        /// Target cells.
-        mt: usize,
-    },
-}
 
 /// The shape a table was saved for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -89,8 +51,8 @@ fn to_u32(v: usize) -> u32 {
 ///
 /// # Errors
 /// Not a Q-table file, another version, or damaged.
-pub fn decode(bytes: &[u8], path: &str) -> Result<(Shape, QTable), QFileError> {
-    let bad = |why: &str| QFileError::Format { path: path.to_owned(), why: why.to_owned() };
+pub fn decode(bytes: &[u8], path: &str) -> Result<(Shape, QTable), FileError> {
+    let bad = |why: &str| FileError::whole(path, why);
     if bytes.len() < HEADER || &bytes[..8] != MAGIC {
         return Err(bad("not a qmaze Q-table file"));
     }
@@ -138,7 +100,7 @@ pub fn decode(bytes: &[u8], path: &str) -> Result<(Shape, QTable), QFileError> {
 ///
 /// # Errors
 /// The shapes differ.
-pub fn check_fits(shape: Shape, world: &World, path: &str) -> Result<(), QFileError> {
+pub fn check_fits(shape: Shape, world: &World, path: &str) -> Result<(), FileError> {
     let maze = world.maze();
     if shape.width as usize == maze.width()
         && shape.height as usize == maze.height()
@@ -146,36 +108,39 @@ pub fn check_fits(shape: Shape, world: &World, path: &str) -> Result<(), QFileEr
     {
         return Ok(());
     }
-    Err(QFileError::Mismatch {
-        path: path.to_owned(),
-        w: shape.width,
-        h: shape.height,
-        t: shape.target_cells,
-        mw: maze.width(),
-        mh: maze.height(),
-        mt: world.target_cells(),
-    })
+    Err(FileError::whole(
+        path,
+        format!(
+            "the Q-table is for a {} x {} maze with {} target cell(s), this maze is {} x {} with {}",
+            shape.width,
+            shape.height,
+            shape.target_cells,
+            maze.width(),
+            maze.height(),
+            world.target_cells()
+        ),
+    ))
 }
 
 /// Saves a table for `world` to `path`.
 ///
 /// # Errors
 /// Any I/O failure.
-pub fn save(path: &Path, world: &World, q: &QTable) -> Result<(), QFileError> {
+pub fn save(path: &Path, world: &World, q: &QTable) -> Result<(), FileError> {
     crate::files::write_atomic(path, &encode(world, q))
-        .map_err(|error| QFileError::Io { path: path.display().to_string(), error })
+        .map_err(|error| FileError::whole(&path.display().to_string(), error.to_string()))
 }
 
 /// Loads a table from `path` and checks it fits `world`.
 ///
 /// # Errors
 /// Unreadable, not a table, damaged, or for another shape.
-pub fn load(path: &Path, world: &World) -> Result<QTable, QFileError> {
+pub fn load(path: &Path, world: &World) -> Result<QTable, FileError> {
     let name = path.display().to_string();
     // a table's size follows from its shape: the world's, at most
     let limit = (world.states() as u64).saturating_mul(32).saturating_add(HEADER as u64);
     let bytes = crate::files::read_bounded(path, limit.max(HEADER as u64))
-        .map_err(|error| QFileError::Io { path: name.clone(), error })?;
+        .map_err(|error| FileError::whole(&name, error.to_string()))?;
     let (shape, q) = decode(&bytes, &name)?;
     check_fits(shape, world, &name)?;
     Ok(q)

@@ -387,6 +387,10 @@ fn edit_refuses_a_broken_file_with_its_location_and_a_bad_size_with_the_range() 
         assert_eq!(out.status.code(), Some(2), "{cmd:?}");
         assert!(text(&out.stderr).contains("1 x 1 cells: each side is 1 to 1024"), "{cmd:?}: {}", text(&out.stderr));
     }
+    // a replay's size is a screen's, and says so in a screen's words
+    let screen = qmaze(&["replay", "--episode", "1", "--size", "1x1", "--out", "x.cast"]);
+    assert_eq!(screen.status.code(), Some(2));
+    assert!(text(&screen.stderr).contains("--size must be from 80x24 to 400x200, got 1x1"), "{}", text(&screen.stderr));
     // a good file, but no terminal: it says so and writes nothing
     let tmp = dir("edit");
     let d = tmp.path();

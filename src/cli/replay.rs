@@ -100,13 +100,13 @@ fn checked_output(args: &ReplayArgs, max_episodes: u64) -> anyhow::Result<((u16,
         "--fps must be in [0.1, 1000], got {}",
         args.fps
     );
-    let (w, h) = qmaze::maze::parse_size(&args.size)?;
+    // a screen's size, not a maze's: its own range in the message
+    let bad_size = || anyhow::anyhow!("--size must be from 80x24 to 400x200, got {}", args.size);
+    let (w, h) = qmaze::maze::parse_size(&args.size).map_err(|_| bad_size())?;
     let size = (u16::try_from(w).unwrap_or(u16::MAX), u16::try_from(h).unwrap_or(u16::MAX));
-    anyhow::ensure!(
-        size.0 >= 80 && size.1 >= 24 && size.0 <= 400 && size.1 <= 200,
-        "--size must be from 80x24 to 400x200, got {}",
-        args.size
-    );
+    if !(80..=400).contains(&size.0) || !(24..=200).contains(&size.1) {
+        return Err(bad_size());
+    }
     let kind = args.out.extension().and_then(|e| e.to_str()).unwrap_or_default().to_owned();
     anyhow::ensure!(
         kind == "cast" || kind == "svg",

@@ -25,8 +25,9 @@ use std::ops::Range;
 use serde::Deserialize;
 use toml::Spanned;
 
-use super::error::Location;
-use super::{Area, CellKind, Maze, MazeError, Motion, Mover, Pos, Rewards, to_u32};
+use super::{Area, CellKind, Maze, Motion, Mover, Pos, Rewards, to_u32};
+use crate::files::FileError;
+use crate::files::Location;
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -116,13 +117,13 @@ pub const MAX_PERIOD: i64 = 1_000_000;
 ///
 /// # Errors
 /// Anything that makes the maze unusable, as `PATH:LINE:COL: message`.
-pub fn parse_bytes(bytes: &[u8], path: &str, default_name: &str) -> Result<Maze, MazeError> {
+pub fn parse_bytes(bytes: &[u8], path: &str, default_name: &str) -> Result<Maze, FileError> {
     match std::str::from_utf8(bytes) {
         Ok(src) => parse(src, path, default_name),
         Err(e) => {
             let good = std::str::from_utf8(&bytes[..e.valid_up_to()]).unwrap_or_default();
             let at = Location::of_offset(good, good.len());
-            Err(MazeError::at(path, at, "the file is not UTF-8 text"))
+            Err(FileError::at(path, at, "the file is not UTF-8 text"))
         }
     }
 }
@@ -131,7 +132,7 @@ pub fn parse_bytes(bytes: &[u8], path: &str, default_name: &str) -> Result<Maze,
 ///
 /// # Errors
 /// Anything that makes the maze unusable, as `PATH:LINE:COL: message`.
-pub fn parse(src: &str, path: &str, default_name: &str) -> Result<Maze, MazeError> {
+pub fn parse(src: &str, path: &str, default_name: &str) -> Result<Maze, FileError> {
     parse_located(src, path, default_name).map(|(maze, _)| maze)
 }
 
@@ -150,11 +151,11 @@ pub struct Spans {
 ///
 /// # Errors
 /// As [`parse`].
-pub fn parse_located(src: &str, path: &str, default_name: &str) -> Result<(Maze, Spans), MazeError> {
+pub fn parse_located(src: &str, path: &str, default_name: &str) -> Result<(Maze, Spans), FileError> {
     let ctx = Ctx { src, path };
     let raw: RawMaze = toml::from_str(src).map_err(|e| {
         let at = Location::of_offset(src, e.span().map_or(0, |s| s.start));
-        MazeError::at(path, at, e.message().trim().to_owned())
+        FileError::at(path, at, e.message().trim().to_owned())
     })?;
     let grid = parse_map(&ctx, &raw.map)?;
     let mut maze = Maze::empty(grid.width, grid.height);
@@ -215,12 +216,12 @@ struct Ctx<'a> {
 }
 
 impl Ctx<'_> {
-    fn err(&self, span: &Range<usize>, message: impl Into<String>) -> MazeError {
+    fn err(&self, span: &Range<usize>, message: impl Into<String>) -> FileError {
         self.err_at(span.start, message)
     }
 
-    fn err_at(&self, offset: usize, message: impl Into<String>) -> MazeError {
-        MazeError::at(self.path, Location::of_offset(self.src, offset), message)
+    fn err_at(&self, offset: usize, message: impl Into<String>) -> FileError {
+        FileError::at(self.path, Location::of_offset(self.src, offset), message)
     }
 }
 
@@ -257,7 +258,7 @@ fn map_origin(src: &str, span: &Range<usize>, value: &str) -> Option<usize> {
     (inner == value).then_some(start)
 }
 
-fn parse_map(ctx: &Ctx<'_>, map: &Spanned<String>) -> Result<Grid, MazeError> {
+fn parse_map(ctx: &Ctx<'_>, map: &Spanned<String>) -> Result<Grid, FileError> {
     let span = map.span();
     let text = map.get_ref();
     let origin = map_origin(ctx.src, &span, text);
@@ -311,7 +312,7 @@ fn map_cells(
     rows: &[(usize, &str)],
     width: usize,
     at: impl Fn(usize) -> usize,
-) -> Result<MapCells, MazeError> {
+) -> Result<MapCells, FileError> {
     let mut cells =
         MapCells { walls: Vec::with_capacity(width * rows.len()), kinds: Vec::new(), start: None, target: None };
     for (y, &(row_offset, row)) in rows.iter().enumerate() {
@@ -354,7 +355,7 @@ fn map_cells(
     Ok(cells)
 }
 
-fn check_rewards(ctx: &Ctx<'_>, raw: &RawRewards) -> Result<Rewards, MazeError> {
+fn check_rewards(ctx: &Ctx<'_>, raw: &RawRewards) -> Result<Rewards, FileError> {
     let mut r = match &raw.preset {
         None => Rewards::default(),
         Some(p) => p
@@ -388,7 +389,7 @@ enum Role {
     Obstacle,
 }
 
-fn mover(ctx: &Ctx<'_>, maze: &Maze, raw: &Spanned<RawMover>, role: Role) -> Result<Mover, MazeError> {
+fn mover(ctx: &Ctx<'_>, maze: &Maze, raw: &Spanned<RawMover>, role: Role) -> Result<Mover, FileError> {
     let r = raw.get_ref();
     let motion = *r.motion.get_ref();
     let what = match role {
@@ -415,7 +416,7 @@ fn mover(ctx: &Ctx<'_>, maze: &Maze, raw: &Spanned<RawMover>, role: Role) -> Res
 
 /// The motions each role may have: an obstacle neither stands nor evades, the target does not
 /// park.
-fn check_motion(ctx: &Ctx<'_>, motion: &Spanned<Motion>, role: Role) -> Result<(), MazeError> {
+fn check_motion(ctx: &Ctx<'_>, motion: &Spanned<Motion>, role: Role) -> Result<(), FileError> {
     let m = *motion.get_ref();
     if matches!(role, Role::Obstacle) && matches!(m, Motion::Static | Motion::Evade) {
         return Err(
@@ -429,7 +430,7 @@ fn check_motion(ctx: &Ctx<'_>, motion: &Spanned<Motion>, role: Role) -> Result<(
 }
 
 /// Ticks a move takes (1 when not given).
-fn period(ctx: &Ctx<'_>, period: Option<&Spanned<i64>>) -> Result<u32, MazeError> {
+fn period(ctx: &Ctx<'_>, period: Option<&Spanned<i64>>) -> Result<u32, FileError> {
     let Some(p) = period else { return Ok(1) };
     let v = *p.get_ref();
     if !(1..=MAX_PERIOD).contains(&v) {
@@ -447,7 +448,7 @@ fn waypoints(
     raw: &Spanned<RawMover>,
     role: Role,
     what: &str,
-) -> Result<Vec<(Pos, Range<usize>)>, MazeError> {
+) -> Result<Vec<(Pos, Range<usize>)>, FileError> {
     let r = raw.get_ref();
     let mut path = Vec::with_capacity(r.path.len() + 1);
     for w in &r.path {
@@ -474,7 +475,7 @@ fn route(
     raw: &Spanned<RawMover>,
     path: &[(Pos, Range<usize>)],
     what: &str,
-) -> Result<(), MazeError> {
+) -> Result<(), FileError> {
     let motion = *raw.get_ref().motion.get_ref();
     if path.len() < 2 {
         return Err(ctx.err(&raw.span(), format!("a {} needs at least two waypoints in its path", motion.name())));
@@ -496,7 +497,7 @@ fn route(
 }
 
 /// A random walker's area: two corners in order, holding where it starts.
-fn area(ctx: &Ctx<'_>, maze: &Maze, a: &Spanned<Corners>, first: Pos, what: &str) -> Result<Area, MazeError> {
+fn area(ctx: &Ctx<'_>, maze: &Maze, a: &Spanned<Corners>, first: Pos, what: &str) -> Result<Area, FileError> {
     let [lo, hi] = a.get_ref().0;
     let (lo, hi) = (cell(ctx, maze, &lo.0, &a.span(), what)?, cell(ctx, maze, &hi.0, &a.span(), what)?);
     if lo.x > hi.x || lo.y > hi.y {
@@ -512,7 +513,7 @@ fn area(ctx: &Ctx<'_>, maze: &Maze, a: &Spanned<Corners>, first: Pos, what: &str
     Ok(area)
 }
 
-fn cell(ctx: &Ctx<'_>, maze: &Maze, xy: &[i64; 2], span: &Range<usize>, what: &str) -> Result<Pos, MazeError> {
+fn cell(ctx: &Ctx<'_>, maze: &Maze, xy: &[i64; 2], span: &Range<usize>, what: &str) -> Result<Pos, FileError> {
     let [x, y] = *xy;
     let inside = |v: i64, n: usize| usize::try_from(v).is_ok_and(|v| v < n);
     if !inside(x, maze.width()) || !inside(y, maze.height()) {
@@ -560,7 +561,7 @@ pub fn segment(a: Pos, b: Pos) -> Vec<Pos> {
     cells
 }
 
-fn segment_clear(ctx: &Ctx<'_>, maze: &Maze, a: Pos, b: Pos, span: &Range<usize>, what: &str) -> Result<(), MazeError> {
+fn segment_clear(ctx: &Ctx<'_>, maze: &Maze, a: Pos, b: Pos, span: &Range<usize>, what: &str) -> Result<(), FileError> {
     match segment(a, b).into_iter().find(|&p| maze.is_wall(p)) {
         Some(w) => Err(ctx.err(span, format!("{what}'s path from {a} to {b} runs through a wall at {w}"))),
         None => Ok(()),

@@ -1,7 +1,8 @@
 //! The built-in mazes: every file shipped in `mazes/`, compiled in so that the binary works from
 //! any directory.
 
-use super::{Maze, MazeError, format};
+use super::{Maze, format};
+use crate::files::FileError;
 use crate::world::{World, WorldError};
 
 /// The name of the maze used when none is given.
@@ -40,7 +41,7 @@ pub fn names() -> impl Iterator<Item = &'static str> {
 
 /// A built-in maze by name, or `None`.
 #[must_use]
-pub fn builtin(name: &str) -> Option<Result<Maze, MazeError>> {
+pub fn builtin(name: &str) -> Option<Result<Maze, FileError>> {
     let (_, src) = BUILTIN.iter().find(|(n, _)| *n == name)?;
     Some(format::parse(src, &format!("<built-in {name}>"), name))
 }
@@ -65,7 +66,7 @@ pub fn named(name: &str) -> Maze {
 ///
 /// # Errors
 /// A file that cannot be read or used, or a name that is neither a file nor built in.
-pub fn load(spec: &str) -> Result<Maze, MazeError> {
+pub fn load(spec: &str) -> Result<Maze, FileError> {
     let (src, name, path) = source(spec)?;
     format::parse(&src, &path, &name)
 }
@@ -75,39 +76,39 @@ pub fn load(spec: &str) -> Result<Maze, MazeError> {
 ///
 /// # Errors
 /// As [`load`], and a maze the world cannot be built from.
-pub fn load_usable(spec: &str) -> Result<(Maze, World), MazeError> {
+pub fn load_usable(spec: &str) -> Result<(Maze, World), FileError> {
     let (src, name, path) = source(spec)?;
     let (maze, spans) = format::parse_located(&src, &path, &name)?;
     match World::new(&maze) {
         Ok(world) => Ok((maze, world)),
-        Err(e @ WorldError::Unreachable { .. }) => Err(MazeError::at(&path, spans.target, e.to_string())),
-        Err(e) => Err(MazeError::at(&path, spans.map, e.to_string())),
+        Err(e @ WorldError::Unreachable { .. }) => Err(FileError::at(&path, spans.target, e.to_string())),
+        Err(e) => Err(FileError::at(&path, spans.map, e.to_string())),
     }
 }
 
 /// The text of a maze file or a built-in, its default name, and how errors name it. A
 /// built-in's name is the built-in, even where a file or folder of that name is here, unless
 /// the argument has a `/` or ends in `.toml` (`./cliff`, `cliff.toml` are files).
-fn source(spec: &str) -> Result<(String, String, String), MazeError> {
+fn source(spec: &str) -> Result<(String, String, String), FileError> {
     let path = std::path::Path::new(spec);
     let file_like = spec.contains('/') || path.extension().is_some_and(|e| e.eq_ignore_ascii_case("toml"));
     let builtin = BUILTIN.iter().any(|(n, _)| *n == spec);
     if (file_like || !builtin) && std::fs::symlink_metadata(path).is_ok() {
         let bytes = crate::files::read_bounded(path, crate::files::MAX_MAZE)
-            .map_err(|e| MazeError::whole(spec, format!("cannot read: {e}")))?;
+            .map_err(|e| FileError::whole(spec, format!("cannot read: {e}")))?;
         let stem = path.file_stem().map_or_else(|| spec.to_owned(), |s| s.to_string_lossy().into_owned());
         return match String::from_utf8(bytes) {
             Ok(src) => Ok((src, stem, spec.to_owned())),
             Err(e) => Err(format::parse_bytes(e.as_bytes(), spec, &stem)
                 .err()
-                .unwrap_or_else(|| MazeError::whole(spec, "not UTF-8 text"))),
+                .unwrap_or_else(|| FileError::whole(spec, "not UTF-8 text"))),
         };
     }
     if let Some((name, src)) = BUILTIN.iter().find(|(n, _)| *n == spec) {
         Ok(((*src).to_owned(), (*name).to_owned(), format!("<built-in {name}>")))
     } else {
         let known: Vec<&str> = names().collect();
-        Err(MazeError::whole(
+        Err(FileError::whole(
             spec,
             format!("no such file, and no built-in maze of that name (built-ins: {})", known.join(", ")),
         ))

@@ -21,7 +21,7 @@ pub enum PaperError {
     NoMaze(String),
     /// A built-in maze does not read.
     #[error(transparent)]
-    Maze(#[from] crate::maze::MazeError),
+    Maze(#[from] crate::files::FileError),
     /// A maze cannot be learned on.
     #[error(transparent)]
     World(#[from] crate::world::WorldError),

@@ -201,12 +201,12 @@ impl Editor {
     ///
     /// # Errors
     /// A file that exists but cannot be read or parsed, with its line and column.
-    pub fn open(path: &Path, size: Option<(usize, usize)>) -> Result<Self, crate::maze::MazeError> {
+    pub fn open(path: &Path, size: Option<(usize, usize)>) -> Result<Self, crate::files::FileError> {
         let name = path.display().to_string();
         let stem = path.file_stem().map_or_else(|| String::from("untitled"), |s| s.to_string_lossy().into_owned());
         if std::fs::symlink_metadata(path).is_ok() {
             let bytes = crate::files::read_bounded(path, crate::files::MAX_MAZE)
-                .map_err(|e| crate::maze::MazeError::whole(&name, format!("cannot read: {e}")))?;
+                .map_err(|e| crate::files::FileError::whole(&name, format!("cannot read: {e}")))?;
             let maze = format::parse_bytes(&bytes, &name, &stem)?;
             let comments = std::str::from_utf8(&bytes).is_ok_and(format::has_comments);
             let mut ed = Self::new(maze, Some(path.to_path_buf()), comments);

@@ -165,7 +165,7 @@ pub struct LessonStart {
 pub enum LessonError {
     /// The file cannot be read, is not a valid lesson, or names a maze that is not.
     #[error(transparent)]
-    File(#[from] crate::maze::MazeError),
+    File(#[from] crate::files::FileError),
     /// Its parameters are not valid.
     #[error("{path}: {source}")]
     Params { path: String, source: crate::learn::ParamError },
@@ -253,7 +253,7 @@ pub fn has_comments(path: &Path) -> bool {
 ///
 /// # Errors
 /// A maze that cannot be read or trained on, with its file, line and column.
-pub fn load(spec: &str) -> Result<Loaded, crate::maze::MazeError> {
+pub fn load(spec: &str) -> Result<Loaded, crate::files::FileError> {
     let (maze, _) = crate::maze::presets::load_usable(spec)?;
     let file = Path::new(spec);
     let file = file.is_file().then(|| file.to_path_buf());

@@ -9,8 +9,8 @@ use std::collections::BTreeMap;
 
 use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyModifiers, MouseButton, MouseEvent, MouseEventKind};
 
-use crate::maze::MazeError;
-use crate::maze::error::Location;
+use crate::files::FileError;
+use crate::files::Location;
 
 pub use action::Action;
 pub use tables::Def;
@@ -270,21 +270,21 @@ impl Keymap {
     /// # Errors
     /// TOML that is not a keys file, an unknown mode, action or key name, or an action that is
     /// not one of its mode's; with the file's name, line and column.
-    pub fn with_overrides(src: &str, path: &str) -> Result<Self, MazeError> {
+    pub fn with_overrides(src: &str, path: &str) -> Result<Self, FileError> {
         let file: KeysFile = toml::from_str(src).map_err(|e| {
             let at = Location::of_offset(src, e.span().map_or(0, |s| s.start));
-            MazeError::at(path, at, e.message().trim())
+            FileError::at(path, at, e.message().trim())
         })?;
         let mut map = Self::default();
         for (section, keys) in file {
             let header = src.find(&format!("[{section}]")).map_or(0, |i| i + 1);
             let mode = section_mode(&section).map_err(|e| {
-                MazeError::at(path, Location::of_offset(src, header), format!("{e} (or keys, as live)"))
+                FileError::at(path, Location::of_offset(src, header), format!("{e} (or keys, as live)"))
             })?;
             for (name, action) in keys {
                 // the key's own line: its name after its section's header
                 let at = src[header..].find(name.as_str()).map_or(header, |i| header + i);
-                let bad = |what: String| MazeError::at(path, Location::of_offset(src, at), what);
+                let bad = |what: String| FileError::at(path, Location::of_offset(src, at), what);
                 let key = parse_key(&name).ok_or_else(|| bad(format!("unknown key {name:?} ({KEY_NAMES})")))?;
                 if key == CTRL_C && action != Action::Quit {
                     return Err(bad(format!("{name:?} always quits, in every mode; bind another key")));
