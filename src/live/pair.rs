@@ -3,7 +3,7 @@
 //! Who converged first (by episodes, steps, backups and wall time) comes from the same two
 //! runs trained headless, which learn exactly what the screen shows.
 
-use std::sync::mpsc::{self, Receiver};
+use std::sync::mpsc::Receiver;
 use std::time::Instant;
 
 use crate::learn::{Algorithm, Params, Until};
@@ -47,35 +47,55 @@ pub fn counterpart(params: Params) -> Params {
     Params { algorithm, ..params }
 }
 
+/// Each side trained headless to the end, for the summary of who converged first; a side that
+/// never finds the shortest path is trained again to the stable rule, so the summary can say
+/// where it settled (SARSA's safe path beside a hazard). `None` if the maze cannot be learned on.
+#[must_use]
+pub fn summary(maze: &Maze, params: [Params; 2], seed: u64) -> Option<[Report; 2]> {
+    let train = |p: Params| -> Result<Report, crate::world::WorldError> {
+        let r = Trainer::new(maze, p, seed)?.train();
+        if r.converged || p.until == Until::Stable {
+            return Ok(r);
+        }
+        Trainer::new(maze, Params { until: Until::Stable, ..p }, seed).map(|mut t| t.train())
+    };
+    Some([train(params[0]).ok()?, train(params[1]).ok()?])
+}
+
 impl Pair {
-    /// Both sides on `maze` with `seed`; the headless summary is trained on a thread of its own.
+    /// Both sides on `maze` with `seed`; the [`summary`], made elsewhere (the runner trains it
+    /// on a thread of its own), comes in on `summary`.
     ///
     /// # Errors
     /// The maze cannot be trained on.
     #[allow(clippy::large_stack_arrays, reason = "two workers, built once when the view opens")]
-    pub fn new(maze: &Maze, params: [Params; 2], seed: u64) -> Result<Self, super::trainer::StartError> {
+    pub fn new(
+        maze: &Maze,
+        params: [Params; 2],
+        seed: u64,
+        summary: Receiver<[Report; 2]>,
+    ) -> Result<Self, super::trainer::StartError> {
         let mut sides = [Worker::new(maze.clone(), params[0], seed)?, Worker::new(maze.clone(), params[1], seed)?];
         for side in &mut sides {
             // the two run on in lockstep: neither stops alone at its convergence or a budget
             side.stops.on = false;
         }
-        let (tx, incoming) = mpsc::channel();
-        let maze = maze.clone();
-        std::thread::Builder::new().name("compare-summary".into()).spawn(move || {
-            // a side that never finds the shortest path is trained again to the stable rule, so
-            // the summary can say where it settled (SARSA's safe path beside a hazard)
-            let train = |p: Params| -> Result<Report, crate::world::WorldError> {
-                let r = Trainer::new(&maze, p, seed)?.train();
-                if r.converged || p.until == Until::Stable {
-                    return Ok(r);
-                }
-                Trainer::new(&maze, Params { until: Until::Stable, ..p }, seed).map(|mut t| t.train())
-            };
-            if let (Ok(a), Ok(b)) = (train(params[0]), train(params[1])) {
-                let _ = tx.send([a, b]);
-            }
-        })?;
-        Ok(Self { sides, reports: None, incoming, pace: Pace::default() })
+        Ok(Self { sides, reports: None, incoming: summary, pace: Pace::default() })
+    }
+}
+
+#[cfg(test)]
+impl Pair {
+    /// Both sides, with their summary trained here first (for tests).
+    ///
+    /// # Errors
+    /// The maze cannot be trained on.
+    pub fn with_summary(maze: &Maze, params: [Params; 2], seed: u64) -> Result<Self, super::trainer::StartError> {
+        let (tx, rx) = std::sync::mpsc::channel();
+        if let Some(reports) = summary(maze, params, seed) {
+            let _ = tx.send(reports);
+        }
+        Self::new(maze, params, seed, rx)
     }
 }
 

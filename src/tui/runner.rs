@@ -114,7 +114,21 @@ impl Workers {
     }
 
     fn start_pair(&mut self, app: &mut App, params: [Params; 2]) -> Vec<Effect> {
-        match Pair::new(&app.maze, params, app.run.seed).and_then(trainer::spawn_runner) {
+        // the summary (each side trained headless to the end) on a thread of its own
+        let (tx, summary) = std::sync::mpsc::channel();
+        let (maze, seed) = (app.maze.clone(), app.run.seed);
+        let summarise = move || {
+            if let Some(reports) = crate::live::pair::summary(&maze, params, seed) {
+                let _ = tx.send(reports);
+            }
+        };
+        let started = std::thread::Builder::new()
+            .name("compare-summary".into())
+            .spawn(summarise)
+            .map_err(trainer::StartError::from)
+            .and_then(|_| Pair::new(&app.maze, params, app.run.seed, summary))
+            .and_then(trainer::spawn_runner);
+        match started {
             Ok(h) => {
                 if let Some((_, cues)) = &app.run.lesson {
                     let _ = h.commands.send(TrainerCmd::Lesson(cues.clone()));
