@@ -2,13 +2,13 @@
 //! publishes, one update as the step panel reads it, the replay of an episode, the pair of
 //! learners of the side-by-side view, and the α × γ grid of the sweep view. No terminal code.
 
-pub mod bellman;
+pub(crate) mod bellman;
 pub mod operating;
-pub mod pace;
-pub mod pair;
-pub mod replaying;
-pub mod step;
-pub mod sweep_grid;
+pub(crate) mod pace;
+pub(crate) mod pair;
+pub(crate) mod replaying;
+pub(crate) mod step;
+pub(crate) mod sweep_grid;
 pub mod trainer;
 
 /// A count with its noun, singular for one: `1 episode`, `2 episodes`, `392 849 222 steps`.

@@ -1,23 +1,23 @@
 //! The terminal app: the live training screen, the replay, the side-by-side view, the picker,
-//! the sweep view and the maze editor. One [`Mode`](mode::Mode) says what the screen is in;
+//! the sweep view and the maze editor. One `Mode` says what the screen is in;
 //! every key and mouse event goes through that mode's keymap to an
 //! [`Action`](keymap::Action), `update` changes the state and returns
-//! [`Effect`]s, and the [`runner`] carries them out.
+//! [`Effect`]s, and the `runner` carries them out.
 
 pub mod app;
-pub mod curves;
+pub(crate) mod curves;
 pub mod editor;
 pub mod effect;
-pub mod input;
+pub(crate) mod input;
 pub mod keymap;
-pub mod mode;
+pub(crate) mod mode;
 pub mod recording;
-pub mod runner;
-pub mod svg;
-pub mod sweep_view;
-pub mod term_input;
-pub mod terminal;
-pub mod view;
+pub(crate) mod runner;
+pub(crate) mod svg;
+pub(crate) mod sweep_view;
+pub(crate) mod term_input;
+pub(crate) mod terminal;
+pub(crate) mod view;
 
 #[cfg(test)]
 mod tests;

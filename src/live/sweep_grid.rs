@@ -69,11 +69,13 @@ pub struct SweepRun {
     /// Each finished cell, as `(index, cell)`.
     pub cells: Receiver<(usize, Cell)>,
     stop: Arc<AtomicBool>,
+    #[cfg_attr(not(test), expect(dead_code, reason = "the app drops the run and its thread ends alone"))]
     thread: Option<std::thread::JoinHandle<()>>,
 }
 
 impl SweepRun {
-    /// Stops the runs and waits for their thread to end.
+    /// Stops the runs and waits for their thread to end (the tests' way to see it end).
+    #[cfg(test)]
     pub fn close(mut self) {
         self.stop.store(true, Ordering::Relaxed);
         if let Some(t) = self.thread.take() {

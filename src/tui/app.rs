@@ -62,7 +62,7 @@ pub struct App {
     pub recording: Option<super::app::teaching::Recording>,
     /// Effects raised while receiving snapshots ([`App::take_effects`]).
     pub pending: Vec<Effect>,
-    /// The maze editor: on screen in [`Mode::Editor`]; kept when closed for training on
+    /// The maze editor: on screen in `Mode::Editor`; kept when closed for training on
     /// unsaved edits.
     pub editor: Option<super::editor::Editor>,
     /// A message for the user (an error), until the next key.

@@ -114,6 +114,7 @@ pub fn inked(cell: &Cell) -> bool {
 /// The runs of one row that hold text: `(first column, last column + 1)` of each maximal run of
 /// cells of one text style with a glyph at both ends (the spaces inside a run belong to it).
 #[must_use]
+#[cfg(test)]
 pub fn text_runs(buf: &Buffer, y: u16) -> Vec<(u16, u16)> {
     text_runs_in(buf, y, buf.area.left(), buf.area.right())
 }

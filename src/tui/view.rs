@@ -52,8 +52,6 @@ pub struct ScreenAreas {
     pub maze: Rect,
     /// The legend under it.
     pub legend: Rect,
-    /// What is left under the legend (a lesson's notes).
-    pub below: Rect,
     /// The panels.
     pub right: Rect,
 }
@@ -75,9 +73,9 @@ pub fn areas(app: &App, area: Rect) -> ScreenAreas {
     let maze_w = maze_w.clamp(24, body.width.saturating_sub(40).max(24));
     let [left, right] = Layout::horizontal([Constraint::Length(maze_w), Constraint::Min(40)]).areas(body);
     let maze_h = maze_h.min(left.height.saturating_sub(4));
-    let [maze, legend, below] =
+    let [maze, legend, _] =
         Layout::vertical([Constraint::Length(maze_h), Constraint::Length(4), Constraint::Min(0)]).areas(left);
-    ScreenAreas { top, bar, maze, legend, below, right }
+    ScreenAreas { top, bar, maze, legend, right }
 }
 
 /// Draws the whole screen.
