@@ -10,6 +10,15 @@ macro_rules! out {
     };
 }
 
+/// Writes a line to standard error as `eprintln!` does, but a standard error that cannot be
+/// written (a full disk, a closed pipe) loses the line instead of panicking: the command's
+/// results, on standard output or in files, are written all the same.
+macro_rules! say {
+    ($($t:tt)*) => {
+        $crate::cli::write_err(format_args!($($t)*))
+    };
+}
+
 pub mod check;
 pub mod edit;
 pub mod generate;
@@ -317,8 +326,19 @@ pub fn write_out(args: std::fmt::Arguments<'_>) -> anyhow::Result<()> {
     use std::io::Write as _;
     let mut o = std::io::stdout().lock();
     o.write_fmt(args).and_then(|()| o.flush()).map_err(|e| {
-        if e.kind() == std::io::ErrorKind::BrokenPipe { anyhow::Error::new(ClosedOutput) } else { e.into() }
+        if e.kind() == std::io::ErrorKind::BrokenPipe {
+            anyhow::Error::new(ClosedOutput)
+        } else {
+            anyhow::Error::new(e).context("cannot write to standard output")
+        }
     })
+}
+
+/// A line on standard error; see [`say!`]. Never panics.
+pub fn write_err(args: std::fmt::Arguments<'_>) {
+    use std::io::Write as _;
+    let mut e = std::io::stderr().lock();
+    let _ = e.write_fmt(args).and_then(|()| e.write_all(b"\n"));
 }
 
 /// The exit code of a command whose output was closed (as a shell reports SIGPIPE).
@@ -355,7 +375,7 @@ pub fn run(cli: Cli) -> ExitCode {
                     if e.is::<ClosedOutput>() {
                         return ExitCode::from(CLOSED_OUTPUT);
                     }
-                    eprintln!("cannot write the list: {e:#}");
+                    say!("cannot write the list: {e:#}");
                     return ExitCode::FAILURE;
                 }
             }
@@ -367,7 +387,7 @@ pub fn run(cli: Cli) -> ExitCode {
             return ExitCode::from(CLOSED_OUTPUT);
         }
         // with its causes: `cannot save the Q-table: run.q: Permission denied`
-        eprintln!("{e:#}");
+        say!("{e:#}");
         #[cfg(feature = "tui")]
         if matches!(e.downcast_ref::<qmaze::tui::AppError>(), Some(qmaze::tui::AppError::Worker(_))) {
             return ExitCode::FAILURE;

@@ -1225,3 +1225,22 @@ fn a_bad_value_in_a_lesson_or_a_keys_file_is_reported_at_its_own_line_and_a_caus
     let said = format!("{}{}", text(&o.stdout), text(&o.stderr));
     assert_eq!(said.matches("No such file or directory").count(), 1, "{said}");
 }
+
+#[test]
+#[cfg(target_os = "linux")]
+fn a_standard_error_that_cannot_be_written_loses_its_lines_not_the_results() {
+    let full = || std::fs::OpenOptions::new().write(true).open("/dev/full").expect("/dev/full");
+    // --jobs past the cores says so on standard error: that line is lost, the table is not
+    let args = ["sweep", "-m", "open", "--alphas", "0.5", "--gammas", "0.9", "--seeds", "1", "--jobs", "64"];
+    let out = Command::new(env!("CARGO_BIN_EXE_qmaze")).args(args).stderr(full()).output().expect("runs");
+    assert!(out.status.success(), "no panic: {:?}", out.status);
+    assert!(text(&out.stdout).contains("151 (100%)"), "the result is written: {}", text(&out.stdout));
+    // a standard output that cannot be written is an error that says which
+    let out = Command::new(env!("CARGO_BIN_EXE_qmaze"))
+        .args(["train", "-m", "open", "--json"])
+        .stdout(full())
+        .output()
+        .expect("runs");
+    assert_eq!(out.status.code(), Some(2));
+    assert!(text(&out.stderr).contains("cannot write to standard output: No space left"), "{}", text(&out.stderr));
+}

@@ -101,7 +101,7 @@ pub fn run(args: &PaperArgs) -> anyhow::Result<ExitCode> {
         None => out!("{text}"),
         Some(path) => {
             report::write_files(path, runs, &chosen, &text)?;
-            eprintln!("report written to {}, with its heatmaps, charts and CSV beside it", path.display());
+            say!("report written to {}, with its heatmaps, charts and CSV beside it", path.display());
         }
     }
     Ok(ExitCode::SUCCESS)

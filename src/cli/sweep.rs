@@ -287,7 +287,7 @@ pub fn run(args: &SweepArgs) -> anyhow::Result<ExitCode> {
         let runs = cells * args.seeds.max(1);
         let jobs = sweep::jobs_for(args.jobs, runs);
         if args.jobs > jobs {
-            eprintln!("--jobs {}: {jobs} threads do the work here (one a core, one a run at most)", args.jobs);
+            say!("--jobs {}: {jobs} threads do the work here (one a core, one a run at most)", args.jobs);
         }
         let grid =
             sweep::Grid { alphas: &args.alphas.0, gammas: &args.gammas.0, seeds: args.seeds, jobs, shard: args.shard };

@@ -171,7 +171,7 @@ fn streamed(
         written
     });
     if interrupted.load(std::sync::atomic::Ordering::Relaxed) {
-        eprintln!("interrupted: {} was not written", path.display());
+        say!("interrupted: {} was not written", path.display());
         return Ok(None);
     }
     result.with_context(|| format!("cannot write {}", path.display()))?;

@@ -302,8 +302,10 @@ pub fn run(
     if let (Ended::Signal(n), Some(ed)) = (ended, app.editor.as_ref().filter(|e| e.dirty())) {
         // a stop signal ends the app without asking: the unsaved edits are kept aside
         match ed.write_recovery() {
-            Ok(path) => eprintln!("qmaze: stopped by signal {n}: the editor's unsaved edits are in {}", path.display()),
-            Err(e) => eprintln!("qmaze: stopped by signal {n}: the editor's unsaved edits could not be kept: {e}"),
+            Ok(path) => {
+                say(&format!("qmaze: stopped by signal {n}: the editor's unsaved edits are in {}", path.display()));
+            }
+            Err(e) => say(&format!("qmaze: stopped by signal {n}: the editor's unsaved edits could not be kept: {e}")),
         }
     }
     result.map(|()| ended)
@@ -402,4 +404,10 @@ fn event_loop(
         changed |= take_input(app, workers, input, &mut size, FRAME.saturating_sub(frame_start.elapsed()))?;
     }
     Ok(())
+}
+
+/// A line on standard error that is lost, not a panic, where standard error cannot be written.
+fn say(line: &str) {
+    use std::io::Write as _;
+    let _ = writeln!(std::io::stderr(), "{line}");
 }
