@@ -1244,3 +1244,17 @@ fn a_standard_error_that_cannot_be_written_loses_its_lines_not_the_results() {
     assert_eq!(out.status.code(), Some(2));
     assert!(text(&out.stderr).contains("cannot write to standard output: No space left"), "{}", text(&out.stderr));
 }
+
+#[test]
+fn generate_refuses_what_cannot_be_made_at_once_and_says_why() {
+    // 19 tries of a million cells (it made 1 000: 77 s), about a second in release
+    let dense = qmaze(&["generate", "--size", "1024x1024", "--obstacles", "900000"]);
+    assert_eq!(dense.status.code(), Some(2));
+    assert!(text(&dense.stderr).contains("random placements tried"), "{}", text(&dense.stderr));
+    assert!(text(&dense.stderr).contains("(19 random placements tried"), "{}", text(&dense.stderr));
+    let full = qmaze(&["generate", "--size", "4x4", "--obstacles", "10"]);
+    assert!(text(&full.stderr).contains("10 walls do not fit on 4x4 with a path from corner to corner: at most 9"));
+    let small = qmaze(&["generate", "--kind", "perfect", "--size", "2x1"]);
+    assert_eq!(small.status.code(), Some(2), "it printed a 3 x 3 maze");
+    assert!(text(&small.stderr).contains("a perfect maze needs at least 3x3 cells"), "{}", text(&small.stderr));
+}

@@ -45,10 +45,30 @@ pub struct GenerateArgs {
 pub fn run(args: &GenerateArgs) -> anyhow::Result<ExitCode> {
     let (w, h) = qmaze::maze::parse_size(&args.size)?;
     let mut maze = match args.kind {
-        Kind::Random => generate::random_obstacles(w, h, args.obstacles, args.seed).with_context(|| {
-            format!("cannot place {} walls on {w}x{h} and keep the target reachable", args.obstacles)
-        })?,
-        Kind::Perfect => generate::perfect(w, h, &mut Xoshiro256PlusPlus::seed_from_u64(args.seed)),
+        Kind::Random => {
+            let most = generate::most_walls(w, h);
+            anyhow::ensure!(
+                args.obstacles <= most,
+                "{} walls do not fit on {w}x{h} with a path from corner to corner: at most {most}",
+                args.obstacles
+            );
+            generate::random_obstacles(w, h, args.obstacles, args.seed).with_context(|| {
+                format!(
+                    "cannot place {} walls on {w}x{h} and keep the target reachable ({} random placements tried; \
+                     above about 40 % walls a random placement rarely leaves a path on a large grid)",
+                    args.obstacles,
+                    generate::random_tries(w * h)
+                )
+            })?
+        }
+        Kind::Perfect => {
+            // walls round rooms on the odd cells: one room needs 3 x 3
+            anyhow::ensure!(
+                w >= 3 && h >= 3,
+                "a perfect maze needs at least 3x3 cells (walls round a room), got {w}x{h}"
+            );
+            generate::perfect(w, h, &mut Xoshiro256PlusPlus::seed_from_u64(args.seed))
+        }
     };
     maze.name =
         args.name.clone().unwrap_or_else(|| format!("{:?}-{w}x{h}-seed{}", args.kind, args.seed).to_lowercase());

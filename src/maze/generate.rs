@@ -17,10 +17,10 @@ pub fn random_obstacles(width: usize, height: usize, count: usize, seed: u64) ->
     let target = Pos::new(to_u32(w - 1), to_u32(h - 1));
     let candidates: Vec<usize> =
         (0..w * h).filter(|&i| i != template.index(start) && i != template.index(target)).collect();
-    if count > candidates.len() {
+    if count > most_walls(w, h) {
         return None;
     }
-    for _ in 0..1000 {
+    for _ in 0..random_tries(w * h) {
         let mut cells = candidates.clone();
         // partial Fisher-Yates: the first `count` cells become walls
         for i in 0..count {
@@ -37,6 +37,29 @@ pub fn random_obstacles(width: usize, height: usize, count: usize, seed: u64) ->
         }
     }
     None
+}
+
+/// The most walls a `w` × `h` grid can hold with a path left from corner to corner: every cell
+/// but the `w + h − 1` of the shortest such path.
+#[must_use]
+pub const fn most_walls(w: usize, h: usize) -> usize {
+    (w * h).saturating_sub(w + h - 1)
+}
+
+/// Random placements tried before [`random_obstacles`] gives up: 1 000 on a small grid, fewer
+/// on a large one (each try walks the whole grid), so a refusal comes within about a second
+/// at any size. Above about 40 % walls a random placement almost never leaves a path on a
+/// large grid (site percolation), so more tries would not help there.
+#[must_use]
+pub const fn random_tries(cells: usize) -> usize {
+    let by_work = 20_000_000 / if cells == 0 { 1 } else { cells };
+    if by_work < 5 {
+        5
+    } else if by_work > 1000 {
+        1000
+    } else {
+        by_work
+    }
 }
 
 /// A perfect maze (exactly one path between any two free cells) by a randomized depth-first
@@ -90,6 +113,9 @@ mod tests {
         assert!(plan::shortest_length(&m).is_some());
         assert_eq!(random_obstacles(16, 16, 77, 7), Some(m), "same seed, same maze");
         assert!(random_obstacles(4, 4, 15, 1).is_none(), "more walls than cells");
+        assert!(random_obstacles(4, 4, most_walls(4, 4) + 1, 1).is_none(), "no room left for a path");
+        assert_eq!(most_walls(4, 4), 9);
+        assert_eq!((random_tries(256), random_tries(1 << 20), random_tries(1 << 30)), (1000, 19, 5));
     }
 
     #[test]
