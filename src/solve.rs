@@ -71,6 +71,21 @@ pub fn expected_backup(world: &World, cell: u32, m: usize, gamma: f64, v: &[f64]
 /// # Errors
 /// A world where something moves.
 pub fn value_iteration(world: &World, gamma: f64, tolerance: f64, max_sweeps: u32) -> Result<Solution, Dynamic> {
+    value_iteration_each(world, gamma, tolerance, max_sweeps, |_, _| {})
+}
+
+/// [`value_iteration`], telling `each` after every sweep how many sweeps are done and the
+/// largest change of that sweep (for a progress line on a large maze).
+///
+/// # Errors
+/// A world where something moves.
+pub fn value_iteration_each(
+    world: &World,
+    gamma: f64,
+    tolerance: f64,
+    max_sweeps: u32,
+    mut each: impl FnMut(u32, f64),
+) -> Result<Solution, Dynamic> {
     if world.is_dynamic() {
         return Err(Dynamic(world.maze().name.clone()));
     }
@@ -94,6 +109,7 @@ pub fn value_iteration(world: &World, gamma: f64, tolerance: f64, max_sweeps: u3
             next[c as usize] = best;
         }
         v = next;
+        each(sweeps, change);
         if change <= tolerance {
             converged = true;
             break;

@@ -64,7 +64,17 @@ pub fn run(args: &SolveArgs) -> anyhow::Result<ExitCode> {
     let (maze, _) = presets::load_usable(&args.maze)?;
     let maze = super::with_slip(super::with_reading(maze, args.rewards), args.slip);
     let world = World::new(&maze)?;
-    let s = qmaze::solve::value_iteration(&world, args.gamma, args.tolerance, args.max_sweeps)?;
+    // a large maze takes a while: a line on standard error (a terminal's only) says how far
+    let bar = indicatif::ProgressBar::new_spinner().with_style(
+        indicatif::ProgressStyle::with_template("value iteration: {msg} ({elapsed})")
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_spinner()),
+    );
+    let s = qmaze::solve::value_iteration_each(&world, args.gamma, args.tolerance, args.max_sweeps, |k, change| {
+        if k % 16 == 0 {
+            bar.set_message(format!("sweep {k} of at most {}, largest change {change:.3e}", args.max_sweeps));
+        }
+    })?;
+    bar.finish_and_clear();
     let solved = Solved {
         maze: maze.name.clone(),
         gamma: args.gamma,
