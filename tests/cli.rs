@@ -241,6 +241,11 @@ fn the_paper_report_names_every_table_and_cell_of_the_paper() {
     let o = qmaze(&["paper", "--seeds", "1", "--max-steps", "20000", "--out", out.to_str().expect("utf-8")]);
     assert!(o.status.success(), "{}", text(&o.stderr));
     let report = std::fs::read_to_string(&out).expect("written");
+    // the files checked before the work are the files written
+    let written: std::collections::BTreeSet<_> =
+        std::fs::read_dir(d).expect("dir").map(|e| e.expect("entry").path()).collect();
+    let planned: std::collections::BTreeSet<_> = qmaze::paper::report::planned_files(&out).into_iter().collect();
+    assert_eq!(written, planned, "every file written was checked first, and only those");
     for t in qmaze::paper::tables() {
         assert!(report.contains(&format!("## {}: {} ({} obstacles)", t.name, t.maze, t.obstacles)), "{}", t.name);
         let section = report.split(&format!("## {}:", t.name)).nth(1).expect("section");
@@ -1257,4 +1262,24 @@ fn generate_refuses_what_cannot_be_made_at_once_and_says_why() {
     let small = qmaze(&["generate", "--kind", "perfect", "--size", "2x1"]);
     assert_eq!(small.status.code(), Some(2), "it printed a 3 x 3 maze");
     assert!(text(&small.stderr).contains("a perfect maze needs at least 3x3 cells"), "{}", text(&small.stderr));
+}
+
+#[test]
+#[cfg(unix)]
+fn paper_checks_every_file_it_will_write_before_the_work() {
+    use std::os::unix::fs::PermissionsExt as _;
+    let tmp = dir("paper-side");
+    let d = tmp.path();
+    let out = d.join("report.md");
+    // one side file of the last table, read-only: found before any run (it was found after
+    // the whole rerun, with 24 of 25 files written)
+    let side = d.join("report-table4-q.csv");
+    std::fs::write(&side, "kept\n").expect("write");
+    std::fs::set_permissions(&side, std::fs::Permissions::from_mode(0o444)).expect("chmod");
+    let o = qmaze(&["paper", "--seeds", "1", "--out", out.to_str().expect("utf-8")]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(text(&o.stderr).contains("report-table4-q.csv"), "names the file: {}", text(&o.stderr));
+    let left: Vec<_> = std::fs::read_dir(d).expect("dir").map(|e| e.expect("entry").file_name()).collect();
+    assert_eq!(left, vec![std::ffi::OsString::from("report-table4-q.csv")], "nothing written");
+    assert_eq!(std::fs::read_to_string(&side).expect("read"), "kept\n");
 }

@@ -46,8 +46,9 @@ pub struct PaperArgs {
 /// # Errors
 /// A report that cannot be written.
 pub fn run(args: &PaperArgs) -> anyhow::Result<ExitCode> {
-    if let Some(path) = &args.out {
-        qmaze::files::check_writable(path).with_context(|| format!("cannot write {}", path.display()))?;
+    // every file of the report is checked before the work, not found bad after it
+    for path in args.out.as_deref().map(report::planned_files).unwrap_or_default() {
+        qmaze::files::check_writable(&path).with_context(|| format!("cannot write {}", path.display()))?;
     }
     let budgets =
         Budgets { seeds: args.seeds, jobs: args.jobs, max_episodes: args.max_episodes, max_steps: args.max_steps };

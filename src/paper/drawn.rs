@@ -30,9 +30,7 @@ pub fn chosen(runs: &[Rerun], setting: Setting, base: Params) -> Result<Vec<Chos
     let mut out = Vec::new();
     for r in runs {
         let t = &r.table;
-        let Some(&(alpha, gamma)) =
-            crate::paper::smooth_pairs(t.maze).iter().find(|(a, g)| t.alphas.contains(a) && t.gammas.contains(g))
-        else {
+        let Some((alpha, gamma)) = drawn_pair(t) else {
             continue;
         };
         let maze = super::report::paper_maze(t.maze, setting.0)?;
@@ -50,18 +48,35 @@ pub fn files(out: &Path, chosen: &[Chosen]) -> Vec<(PathBuf, String)> {
     let mut v = Vec::new();
     for name in presets::PAPER {
         if let Some(Ok(m)) = presets::builtin(name) {
-            let file = out.with_file_name(format!("{}-env-{name}.svg", super::report::stem(out)));
-            v.push((file, crate::svg::maze::maze(&format!("{name}: {}", m.description), &m, None)));
+            v.push((env_file(out, name), crate::svg::maze::maze(&format!("{name}: {}", m.description), &m, None)));
         }
     }
     for c in chosen {
-        let file = out.with_file_name(format!(
-            "{}-path-{}.svg",
-            super::report::stem(out),
-            c.table.to_lowercase().replace(' ', "")
-        ));
-        v.push((file, crate::svg::maze::maze(&title(c), &c.maze, c.path.as_deref())));
+        v.push((path_file(out, c.table), crate::svg::maze::maze(&title(c), &c.maze, c.path.as_deref())));
     }
+    v
+}
+
+/// A paper maze drawn beside a report at `out`.
+fn env_file(out: &Path, maze: &str) -> PathBuf {
+    out.with_file_name(format!("{}-env-{maze}.svg", super::report::stem(out)))
+}
+
+/// A table's chosen path drawn beside a report at `out`.
+fn path_file(out: &Path, table: &str) -> PathBuf {
+    out.with_file_name(format!("{}-path-{}.svg", super::report::stem(out), table.to_lowercase().replace(' ', "")))
+}
+
+/// The smooth pair of a table that is drawn, if the table has one in its grid.
+fn drawn_pair(t: &crate::paper::Table) -> Option<(f64, f64)> {
+    crate::paper::smooth_pairs(t.maze).iter().copied().find(|(a, g)| t.alphas.contains(a) && t.gammas.contains(g))
+}
+
+/// The files [`files`] will write beside a report at `out`, known before the work.
+#[must_use]
+pub fn planned_files(out: &Path) -> Vec<PathBuf> {
+    let mut v: Vec<PathBuf> = presets::PAPER.iter().map(|name| env_file(out, name)).collect();
+    v.extend(crate::paper::tables().iter().filter(|t| drawn_pair(t).is_some()).map(|t| path_file(out, t.name)));
     v
 }
 

@@ -107,21 +107,40 @@ fn grid(out: &mut String, table: &Table, s: &Sweep) {
 
 /// The SVG heatmap files written beside a report at `out`: (file, title, table, improved).
 fn figures(out: &Path, runs: &[Rerun]) -> Vec<(PathBuf, String, usize, bool)> {
-    let stem = stem(out);
     let mut v = Vec::new();
     for (k, r) in runs.iter().enumerate() {
         for improved in [false, true] {
-            let tag = if improved { "improved" } else { "q" };
-            let name = format!("{stem}-{}-{tag}.svg", r.table.name.to_lowercase().replace(' ', ""));
             let title = format!(
                 "{}, {}: {}",
                 r.table.name,
                 r.table.maze,
                 if improved { Algorithm::Improved.title() } else { Algorithm::Q.title() }
             );
-            v.push((out.with_file_name(name), title, k, improved));
+            v.push((heatmap_file(out, &r.table, improved), title, k, improved));
         }
     }
+    v
+}
+
+/// A table's heatmap beside a report at `out`, of one learner.
+fn heatmap_file(out: &Path, table: &Table, improved: bool) -> PathBuf {
+    let tag = if improved { "improved" } else { "q" };
+    out.with_file_name(format!("{}-{}-{tag}.svg", stem(out), table.name.to_lowercase().replace(' ', "")))
+}
+
+/// Every file a report at `out` writes, itself last: known before the work (from the paper's
+/// tables), so each can be checked before anything is run.
+#[must_use]
+pub fn planned_files(out: &Path) -> Vec<PathBuf> {
+    let mut v = drawn::planned_files(out);
+    for table in super::tables() {
+        v.push(heatmap_file(out, &table, false));
+        v.push(heatmap_file(out, &table, true));
+        let (chart, csv) = side_files(out, &table);
+        v.push(chart);
+        v.push(csv);
+    }
+    v.push(out.to_owned());
     v
 }
 
