@@ -1,7 +1,9 @@
 //! Saved Q-tables: a small binary file that carries the maze's shape and a format version.
 //!
 //! Layout (little-endian): the 8 bytes `QMAZE-Q\0`, `u32` version, `u32` width, `u32` height,
-//! `u32` target cells, `u64` states, then `states × 4` `f64` values, row by row.
+//! `u32` target cells, `u64` states, (version 2) the `u64` fingerprint of the maze it was
+//! learned on ([`maze_fingerprint`]: its map and its rules), then `states × 4` `f64` values,
+//! row by row. Version 1 files (no fingerprint) are still read, checked by their shape only.
 //! Files are written beside their target and renamed into place ([`crate::files`]), so a
 //! failed save never leaves half a file.
 
@@ -14,8 +16,11 @@ use crate::world::World;
 
 const MAGIC: &[u8; 8] = b"QMAZE-Q\0";
 /// The format version written.
-pub const VERSION: u32 = 1;
-const HEADER: usize = 8 + 4 * 4 + 8;
+pub const VERSION: u32 = 2;
+/// The header of version 1, without the fingerprint.
+const HEADER_V1: usize = 8 + 4 * 4 + 8;
+/// The header written.
+const HEADER: usize = HEADER_V1 + 8;
 
 /// The shape a table was saved for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -26,6 +31,39 @@ pub struct Shape {
     pub height: u32,
     /// Cells the target can be in.
     pub target_cells: u32,
+    /// The fingerprint of the maze it was learned on (none in a version 1 file).
+    pub maze: Option<u64>,
+}
+
+/// A fingerprint of what a Q-table's values mean: the maze's size, walls, special cells, start,
+/// the target's cells and motion, the rewards, the slip and what a hazard does (FNV-1a over
+/// them, the same on every machine). Two mazes of the same size with other walls or rules have
+/// different fingerprints (but for a collision one in 2⁶⁴).
+#[must_use]
+pub fn maze_fingerprint(world: &World) -> u64 {
+    let maze = world.maze();
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    let mut eat = |bytes: &[u8]| {
+        for &b in bytes {
+            h ^= u64::from(b);
+            h = h.wrapping_mul(0x0100_0000_01b3);
+        }
+    };
+    for v in [maze.width(), maze.height(), maze.index(maze.start), world.target_cells()] {
+        eat(&(v as u64).to_le_bytes());
+    }
+    eat(&(world.target_start() as u64).to_le_bytes());
+    eat(maze.target.motion.name().as_bytes());
+    for (i, &wall) in maze.walls().iter().enumerate() {
+        let kind = maze.kinds().get(i).map_or(0, |&k| k as u8);
+        eat(&[u8::from(wall) | kind << 1]);
+    }
+    let r = maze.rewards;
+    for v in [r.step, r.bump, r.collision, r.goal, r.hazard, r.exit, maze.slip] {
+        eat(&v.to_bits().to_le_bytes());
+    }
+    eat(maze.on_hazard.name().as_bytes());
+    h
 }
 
 /// Encodes a table for `world`.
@@ -37,6 +75,7 @@ pub fn encode(world: &World, q: &QTable) -> Vec<u8> {
         out.extend_from_slice(&v.to_le_bytes());
     }
     out.extend_from_slice(&(q.states() as u64).to_le_bytes());
+    out.extend_from_slice(&maze_fingerprint(world).to_le_bytes());
     for v in q.rows().iter().flatten() {
         out.extend_from_slice(&v.to_le_bytes());
     }
@@ -53,25 +92,32 @@ fn to_u32(v: usize) -> u32 {
 /// Not a Q-table file, another version, or damaged.
 pub fn decode(bytes: &[u8], path: &str) -> Result<(Shape, QTable), FileError> {
     let bad = |why: &str| FileError::whole(path, why);
-    if bytes.len() < HEADER || &bytes[..8] != MAGIC {
+    if bytes.len() < HEADER_V1 || &bytes[..8] != MAGIC {
         return Err(bad("not a qmaze Q-table file"));
     }
     let u32_at = |i: usize| u32::from_le_bytes([bytes[i], bytes[i + 1], bytes[i + 2], bytes[i + 3]]);
+    let u64_at = |i: usize| {
+        let mut n = [0u8; 8];
+        n.copy_from_slice(&bytes[i..i + 8]);
+        u64::from_le_bytes(n)
+    };
     let version = u32_at(8);
-    if version != VERSION {
-        return Err(bad(&format!("Q-table format version {version}; this qmaze reads version {VERSION}")));
-    }
-    let shape = Shape { width: u32_at(12), height: u32_at(16), target_cells: u32_at(20) };
-    let mut n = [0u8; 8];
-    n.copy_from_slice(&bytes[24..32]);
-    let states = u64::from_le_bytes(n);
+    let header = match version {
+        1 => HEADER_V1,
+        VERSION if bytes.len() >= HEADER => HEADER,
+        VERSION => return Err(bad("not a qmaze Q-table file")),
+        _ => return Err(bad(&format!("Q-table format version {version}; this qmaze reads versions 1 and {VERSION}"))),
+    };
+    let maze = (version == VERSION).then(|| u64_at(HEADER_V1));
+    let shape = Shape { width: u32_at(12), height: u32_at(16), target_cells: u32_at(20), maze };
+    let states = u64_at(24);
     let expect = u64::from(shape.width)
         .checked_mul(u64::from(shape.height))
         .and_then(|c| c.checked_mul(u64::from(shape.target_cells)));
     if Some(states) != expect || states == 0 {
         return Err(bad(&format!("the header says {states} states for a {}x{} maze", shape.width, shape.height)));
     }
-    let body = &bytes[HEADER..];
+    let body = &bytes[header..];
     let wanted = states.checked_mul(32);
     if Some(body.len() as u64) != wanted {
         return Err(bad(&format!(
@@ -106,7 +152,18 @@ pub fn check_fits(shape: Shape, world: &World, path: &str) -> Result<(), FileErr
         && shape.height as usize == maze.height()
         && shape.target_cells as usize == world.target_cells()
     {
-        return Ok(());
+        return match shape.maze {
+            Some(f) if f != maze_fingerprint(world) => Err(FileError::whole(
+                path,
+                format!(
+                    "the Q-table was learned on another {} x {} maze (its walls, cells or rules differ from {}'s)",
+                    maze.width(),
+                    maze.height(),
+                    maze.name
+                ),
+            )),
+            _ => Ok(()),
+        };
     }
     Err(FileError::whole(
         path,
@@ -173,12 +230,44 @@ mod tests {
         let cut = decode(&bytes[..bytes.len() - 3], "t").unwrap_err().to_string();
         assert!(cut.contains("damaged"), "{cut}");
         assert!(decode(b"hello", "t").unwrap_err().to_string().contains("not a qmaze Q-table"));
-        let mut v2 = bytes.clone();
-        v2[8] = 2;
-        assert!(decode(&v2, "t").unwrap_err().to_string().contains("version 2"));
+        let mut v9 = bytes.clone();
+        v9[8] = 9;
+        assert!(decode(&v9, "t").unwrap_err().to_string().contains("version 9; this qmaze reads versions 1 and 2"));
         let moving = world("moving-target");
         let (shape, _) = decode(&bytes, "t").expect("decodes");
         let e = check_fits(shape, &moving, "t").unwrap_err().to_string();
         assert!(e.contains("16 x 16 maze with 1 target cell(s)"), "{e}");
+    }
+
+    #[test]
+    fn a_table_is_refused_by_a_maze_of_the_same_size_with_other_walls_or_rules() {
+        let open = world("open");
+        let mut q = QTable::new(open.states());
+        q.set(3, 1, 2.5);
+        let bytes = encode(&open, &q);
+        let (shape, back) = decode(&bytes, "t").expect("decodes");
+        assert_eq!(shape.maze, Some(maze_fingerprint(&open)));
+        assert_eq!(back, q);
+        check_fits(shape, &open, "t").expect("its own maze");
+        // close is 16 x 16 too: the shape fits, the walls do not
+        let close = world("close");
+        assert_eq!((close.width(), close.target_cells()), (open.width(), open.target_cells()));
+        let e = check_fits(shape, &close, "t").unwrap_err().to_string();
+        assert!(e.contains("the Q-table was learned on another 16 x 16 maze"), "{e}");
+        // the same walls with other rewards or slip are another maze for the values
+        let mut m = presets::named("open");
+        m.rewards.goal = 50.0;
+        let other_rewards = World::new(&m).expect("world");
+        assert!(check_fits(shape, &other_rewards, "t").is_err(), "other rewards");
+        let mut m = presets::named("open");
+        m.slip = 0.1;
+        assert!(check_fits(shape, &World::new(&m).expect("world"), "t").is_err(), "other slip");
+        // a version 1 file (no fingerprint) is read, checked by its shape only
+        let mut v1 = bytes[..HEADER_V1].to_vec();
+        v1[8] = 1;
+        v1.extend_from_slice(&bytes[HEADER..]);
+        let (shape1, back1) = decode(&v1, "t").expect("version 1 reads");
+        assert_eq!((shape1.maze, back1), (None, q));
+        check_fits(shape1, &close, "t").expect("no fingerprint to tell them apart");
     }
 }

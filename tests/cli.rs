@@ -1283,3 +1283,23 @@ fn paper_checks_every_file_it_will_write_before_the_work() {
     assert_eq!(left, vec![std::ffi::OsString::from("report-table4-q.csv")], "nothing written");
     assert_eq!(std::fs::read_to_string(&side).expect("read"), "kept\n");
 }
+
+#[test]
+fn render_and_operate_refuse_a_q_table_learned_on_another_maze_of_the_same_size() {
+    let tmp = dir("q-other");
+    let q = tmp.path().join("open.q");
+    let q = q.to_str().expect("utf-8");
+    assert!(qmaze(&["train", "-m", "open", "--max-episodes", "20", "--save-q", q]).status.success());
+    let svg = tmp.path().join("f.svg");
+    let ok = qmaze(&["render", "-m", "open", "--q", q, "--out", svg.to_str().expect("utf-8")]);
+    assert!(ok.status.success(), "its own maze: {}", text(&ok.stderr));
+    // close is 16 x 16 as open is: it drew open's values on close's walls without a word
+    for cmd in [
+        &["render", "-m", "close", "--q", q, "--out", svg.to_str().expect("utf-8")][..],
+        &["operate", "-m", "close", "--q", q][..],
+    ] {
+        let out = qmaze(cmd);
+        assert_eq!(out.status.code(), Some(2), "{cmd:?}");
+        assert!(text(&out.stderr).contains("the Q-table was learned on another 16 x 16 maze"), "{}", text(&out.stderr));
+    }
+}

@@ -54,7 +54,7 @@ proptest! {
         // random bytes, and well-formed headers claiming any shape
         let _ = qmaze::qfile::decode(&header, "fuzz.q");
         let mut b = b"QMAZE-Q\0".to_vec();
-        b.extend(1u32.to_le_bytes());
+        b.extend(u32::from(shape.3 % 2 == 0).saturating_add(1).to_le_bytes()); // version 1 or 2
         b.extend(shape.0.to_le_bytes());
         b.extend(shape.1.to_le_bytes());
         b.extend(shape.2.to_le_bytes());
