@@ -90,7 +90,7 @@ pub enum Command {
 #[derive(Debug, Clone, Args)]
 pub struct LearnArgs {
     /// A maze file, or a built-in maze's name (see `qmaze mazes`).
-    #[arg(long, short, default_value = presets::DEFAULT)]
+    #[arg(long, short, default_value = presets::DEFAULT, value_parser = utf8_name())]
     pub maze: String,
     /// The learner: q, improved, sarsa, expected-sarsa, double-q, q-lambda or sarsa-lambda.
     #[arg(long, default_value = "q")]
@@ -248,6 +248,22 @@ pub fn with_slip(mut maze: qmaze::maze::Maze, slip: Option<f64>) -> qmaze::maze:
         maze.slip = s;
     }
     maze
+}
+
+/// A file name or a built-in maze's name: any text, refused with one message when it is not
+/// UTF-8 (every command takes and prints names as text, so a name that is not cannot be shown
+/// or reopened the same way).
+pub(crate) fn utf8_name() -> impl clap::builder::TypedValueParser<Value = String> {
+    use clap::builder::TypedValueParser as _;
+    clap::builder::OsStringValueParser::new().try_map(|name| {
+        name.into_string().map_err(|name| format!("{}: file names must be UTF-8 text", name.to_string_lossy()))
+    })
+}
+
+/// A file's path, refused as [`utf8_name`] refuses a name.
+pub(crate) fn utf8_path() -> impl clap::builder::TypedValueParser<Value = std::path::PathBuf> {
+    use clap::builder::TypedValueParser as _;
+    utf8_name().map(std::path::PathBuf::from)
 }
 
 /// A seed: a whole number from 0 to 2⁶⁴ − 1 (a negative one gets this range, not clap's

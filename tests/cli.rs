@@ -1303,3 +1303,17 @@ fn render_and_operate_refuse_a_q_table_learned_on_another_maze_of_the_same_size(
         assert!(text(&out.stderr).contains("the Q-table was learned on another 16 x 16 maze"), "{}", text(&out.stderr));
     }
 }
+
+#[test]
+#[cfg(unix)]
+fn a_file_name_that_is_not_utf8_gets_one_message_from_every_command() {
+    use std::os::unix::ffi::OsStrExt as _;
+    let name = std::ffi::OsStr::from_bytes(b"/tmp/\xff-qmaze.toml");
+    // a maze, a list of files, the editor's file, an output, a lesson: all refused the same way
+    // (train refused the maze, edit took it, --save-q wrote under it)
+    for args in [&["train", "-m"][..], &["check"], &["edit"], &["train", "--save-q"], &["tui", "--lesson"]] {
+        let out = Command::new(env!("CARGO_BIN_EXE_qmaze")).args(args).arg(name).output().expect("runs");
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        assert!(text(&out.stderr).contains("file names must be UTF-8 text"), "{args:?}: {}", text(&out.stderr));
+    }
+}

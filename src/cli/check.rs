@@ -13,7 +13,7 @@ use qmaze::world::World;
 pub struct CheckArgs {
     /// Maze files or built-in names, or lesson files (under `lessons/`, or any file with a
     /// `title` and no `map`): a lesson is played headless and every claim of its notes checked.
-    #[arg(required = true)]
+    #[arg(required = true, value_parser = super::utf8_name())]
     pub files: Vec<String>,
     /// Play each lesson on these seeds too, as `1-10` (or one seed): each claim's hold rate is
     /// printed, and a claim that holds on fewer than 9 in 10 of them fails (those marked

@@ -10,6 +10,7 @@ use super::LearnArgs;
 #[derive(Debug, Args)]
 pub struct EditArgs {
     /// The maze file to edit; a new maze when it does not exist yet.
+    #[arg(value_parser = super::utf8_path())]
     pub file: Option<std::path::PathBuf>,
     /// The size of a new maze, as WIDTHxHEIGHT (asked for when not given).
     #[arg(long, value_parser = |s: &str| qmaze::maze::parse_size(s).map_err(|e| e.to_string()))]
@@ -21,7 +22,7 @@ pub struct EditArgs {
     #[arg(long)]
     pub ascii: bool,
     /// Key bindings file of the live screen (see `qmaze tui --help`).
-    #[arg(long, value_name = "FILE")]
+    #[arg(long, value_name = "FILE", value_parser = super::utf8_path())]
     pub keys: Option<std::path::PathBuf>,
 }
 

@@ -26,14 +26,14 @@ pub enum BaselineArg {
 #[derive(Debug, Args)]
 pub struct OperateArgs {
     /// A maze file or built-in name: the one learned on (and operated in, without --operate-in).
-    #[arg(long, short, default_value = presets::DEFAULT)]
+    #[arg(long, short, default_value = presets::DEFAULT, value_parser = super::utf8_name())]
     pub maze: String,
     /// Operate in this world instead: a harder maze of the same size and target cells.
-    #[arg(long, value_name = "MAZE")]
+    #[arg(long, value_name = "MAZE", value_parser = super::utf8_name())]
     pub operate_in: Option<String>,
     /// The Q-table saved by `qmaze train --save-q`; without it, qmaze learns on --maze first
     /// (with --algorithm, --gamma and --seed).
-    #[arg(long, value_name = "FILE")]
+    #[arg(long, value_name = "FILE", value_parser = super::utf8_path())]
     pub q: Option<PathBuf>,
     /// The learner when there is no --q: q, improved or sarsa.
     #[arg(long, default_value = "q")]

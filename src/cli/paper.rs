@@ -15,7 +15,7 @@ use qmaze::paper::{self, ablation, drawn, fitting, verdicts};
 #[derive(Debug, Args)]
 pub struct PaperArgs {
     /// Write the report here (written aside, then renamed) instead of to stdout.
-    #[arg(long, value_name = "FILE")]
+    #[arg(long, value_name = "FILE", value_parser = super::utf8_path())]
     pub out: Option<PathBuf>,
     /// Seeds per cell.
     #[arg(long, default_value_t = 10, value_parser = clap::value_parser!(u64).range(1..=1000))]

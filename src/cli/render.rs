@@ -14,13 +14,13 @@ use qmaze::world::World;
 #[derive(Debug, Args)]
 pub struct RenderArgs {
     /// The maze the table was learned on: a file or a built-in name.
-    #[arg(long, short, default_value = presets::DEFAULT)]
+    #[arg(long, short, default_value = presets::DEFAULT, value_parser = super::utf8_name())]
     pub maze: String,
     /// The Q-table saved by `qmaze train --save-q`.
-    #[arg(long, value_name = "FILE")]
+    #[arg(long, value_name = "FILE", value_parser = super::utf8_path())]
     pub q: PathBuf,
     /// The figure to write (SVG).
-    #[arg(long, value_name = "FILE")]
+    #[arg(long, value_name = "FILE", value_parser = super::utf8_path())]
     pub out: PathBuf,
     /// CS188's four values a cell instead of the policy's arrows.
     #[arg(long)]

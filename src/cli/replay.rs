@@ -16,7 +16,7 @@ pub struct ReplayArgs {
     #[arg(long, value_parser = clap::value_parser!(u64).range(1..=1_000_000))]
     pub episode: u64,
     /// The recording: FILE.cast (asciicast v2) or FILE.svg (an animated SVG).
-    #[arg(long, value_name = "FILE")]
+    #[arg(long, value_name = "FILE", value_parser = super::utf8_path())]
     pub out: PathBuf,
     /// Frames (steps) a second.
     #[arg(long, default_value_t = 8.0)]

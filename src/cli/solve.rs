@@ -15,7 +15,7 @@ use qmaze::world::World;
 #[derive(Debug, Args)]
 pub struct SolveArgs {
     /// A maze file, or a built-in maze's name (nothing in it may move).
-    #[arg(long, short, default_value = presets::DEFAULT)]
+    #[arg(long, short, default_value = presets::DEFAULT, value_parser = super::utf8_name())]
     pub maze: String,
     /// Discount γ, in [0, 1].
     #[arg(long, default_value_t = params::DEFAULT_GAMMA, value_parser = super::parse_gamma_one, allow_negative_numbers = true)]

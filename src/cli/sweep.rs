@@ -34,7 +34,7 @@ pub struct SweepArgs {
     #[arg(long, value_name = "I/N", value_parser = parse_shard)]
     pub shard: Option<(u64, u64)>,
     /// A maze file, or a built-in maze's name.
-    #[arg(long, short, default_value = presets::DEFAULT)]
+    #[arg(long, short, default_value = presets::DEFAULT, value_parser = super::utf8_name())]
     pub maze: String,
     /// The learner: q, improved or sarsa.
     #[arg(long, default_value = "q")]
@@ -83,7 +83,7 @@ pub enum SweepSub {
 #[derive(Debug, Args)]
 pub struct MergeArgs {
     /// The shards' JSON files, in any order.
-    #[arg(required = true)]
+    #[arg(required = true, value_parser = super::utf8_path())]
     pub files: Vec<std::path::PathBuf>,
     /// Output format.
     #[arg(long, value_enum, default_value = "table")]

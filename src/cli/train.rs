@@ -23,17 +23,17 @@ pub struct TrainArgs {
     pub json: bool,
     /// Write the learning curve to this file as CSV, one row per episode: episode, steps,
     /// return, max |ΔQ|, ε, α, γ.
-    #[arg(long, visible_alias = "export", value_name = "FILE")]
+    #[arg(long, visible_alias = "export", value_name = "FILE", value_parser = super::utf8_path())]
     pub curve_csv: Option<PathBuf>,
     /// Save the learned Q-table to this file (for `qmaze operate`).
-    #[arg(long, value_name = "FILE")]
+    #[arg(long, value_name = "FILE", value_parser = super::utf8_path())]
     pub save_q: Option<PathBuf>,
     /// Draw the learned policy as an SVG figure in this file (as `qmaze render`).
-    #[arg(long, value_name = "FILE")]
+    #[arg(long, value_name = "FILE", value_parser = super::utf8_path())]
     pub render: Option<PathBuf>,
     /// Draw the learning curves (steps, return, max |ΔQ| per episode, the same rows as the CSV)
     /// as an SVG figure in this file.
-    #[arg(long, value_name = "FILE")]
+    #[arg(long, value_name = "FILE", value_parser = super::utf8_path())]
     pub plot: Option<PathBuf>,
     /// With --render: CS188's four values a cell instead of the arrows.
     #[arg(long, requires = "render")]

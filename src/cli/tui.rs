@@ -18,23 +18,23 @@ pub struct TuiArgs {
     pub compare: Option<[qmaze::learn::Algorithm; 2]>,
     /// Play a lesson file (see `lessons/`): its maze, parameters, seed and timeline replace
     /// the options above.
-    #[arg(long, value_name = "FILE")]
+    #[arg(long, value_name = "FILE", value_parser = super::utf8_path())]
     pub lesson: Option<std::path::PathBuf>,
     /// Plain ASCII glyphs, for terminals without Unicode.
     #[arg(long)]
     pub ascii: bool,
     /// Where `x` writes the learning curves as CSV [default: qmaze-curves-MAZE-seedN.csv].
-    #[arg(long, value_name = "FILE")]
+    #[arg(long, value_name = "FILE", value_parser = super::utf8_path())]
     pub export: Option<std::path::PathBuf>,
     /// Run on when the live run converges (by default it pauses there once; `C` switches).
     #[arg(long)]
     pub no_pause_at_convergence: bool,
     /// Operate in this harder world (`m`): a maze of the same size and target cells, such as
     /// open-dynamic for open.
-    #[arg(long, value_name = "MAZE")]
+    #[arg(long, value_name = "MAZE", value_parser = super::utf8_name())]
     pub operate_in: Option<String>,
     /// Key bindings file [default: $XDG_CONFIG_HOME/qmaze/keys.toml or ~/.config/qmaze/keys.toml, if present].
-    #[arg(long, value_name = "FILE")]
+    #[arg(long, value_name = "FILE", value_parser = super::utf8_path())]
     pub keys: Option<std::path::PathBuf>,
 }
 

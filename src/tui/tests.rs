@@ -1069,3 +1069,20 @@ fn a_lesson_note_names_the_keys_in_force() {
     }
     assert!(named > 20, "the lessons name their keys through the keymap: {named}");
 }
+
+#[test]
+#[cfg(unix)]
+fn a_file_name_that_is_not_utf8_is_refused_everywhere_so_the_picker_leaves_it_out() {
+    use std::os::unix::ffi::OsStrExt as _;
+    let tmp = tempfile::tempdir().expect("a folder");
+    let (mazes, lessons) = (tmp.path().join("mazes"), tmp.path().join("lessons"));
+    std::fs::create_dir_all(&mazes).expect("mazes");
+    std::fs::create_dir_all(&lessons).expect("lessons");
+    let src = std::fs::read_to_string("mazes/open.toml").expect("open");
+    std::fs::write(mazes.join("mine.toml"), &src).expect("write");
+    std::fs::write(mazes.join(std::ffi::OsStr::from_bytes(b"\xff.toml")), &src).expect("write");
+    let picker = super::app::Picker::new(&mazes, &lessons);
+    let files: Vec<&str> = picker.items.iter().map(|i| i.label.as_str()).filter(|l| l.contains('/')).collect();
+    assert_eq!(files.len(), 1, "only the UTF-8 file: {files:?}");
+    assert!(files[0].ends_with("mine.toml"), "{files:?}");
+}

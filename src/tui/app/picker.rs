@@ -93,11 +93,15 @@ impl Picker {
     }
 }
 
-/// The `.toml` files of `dir`, by name.
+/// The `.toml` files of `dir`, by name; a file whose name is not UTF-8 is left out, as every
+/// command refuses it (`file names must be UTF-8 text`): listed, it could not be opened.
 fn toml_files(dir: &std::path::Path) -> Vec<std::path::PathBuf> {
     let mut files: Vec<std::path::PathBuf> = std::fs::read_dir(dir)
         .map(|d| {
-            d.filter_map(Result::ok).map(|e| e.path()).filter(|p| p.extension().is_some_and(|e| e == "toml")).collect()
+            d.filter_map(Result::ok)
+                .map(|e| e.path())
+                .filter(|p| p.to_str().is_some() && p.extension().is_some_and(|e| e == "toml"))
+                .collect()
         })
         .unwrap_or_default();
     files.sort();
