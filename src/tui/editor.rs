@@ -228,7 +228,7 @@ impl Editor {
         let mut ed = Self::new(maze, Some(path.to_path_buf()), false);
         ed.message = recovered_note(path);
         if size.is_none() {
-            ed.prompt = Some(Prompt::Size(crate::maze::format_size(w, h)));
+            ed.ask_line(Prompt::Size(crate::maze::format_size(w, h)));
         }
         Ok(ed)
     }
@@ -378,14 +378,20 @@ impl Editor {
         self.take_requests()
     }
 
+    /// Opens a line of input holding a suggestion (a size, a file name, a density): the first
+    /// character typed replaces it.
+    pub(crate) fn ask_line(&mut self, prompt: Prompt) {
+        self.prompt = Some(prompt);
+        self.fresh_input = true;
+    }
+
     /// Ctrl-S: save to the file, or ask where when there is none.
     #[must_use]
     pub fn save_here(&mut self) -> Option<SaveRequest> {
         if let Some(p) = self.path.clone() {
             self.save(p, false)
         } else {
-            self.prompt = Some(Prompt::SaveAs(format!("{}.toml", self.maze.name)));
-            self.fresh_input = true;
+            self.ask_line(Prompt::SaveAs(format!("{}.toml", self.maze.name)));
             None
         }
     }

@@ -220,13 +220,26 @@ impl App {
         })
     }
 
-    /// `L`: this run as a lesson file, written by the runner.
+    /// `L`: this run as a lesson file, written by the runner; its maze named as the lesson
+    /// will find it (a built-in's name, or the file's path from the lesson's folder). A maze
+    /// file outside that folder is refused with the reason: the lesson could not be played.
     pub(super) fn save_lesson(&mut self) -> Vec<Effect> {
-        let Some(lesson) = self.as_lesson() else {
+        let Some(mut lesson) = self.as_lesson() else {
             self.message = Some(String::from("nothing to save yet"));
             return vec![];
         };
         let path = self.file_name("lesson", lesson.seed, "toml");
+        if let Some(file) = &self.files.maze {
+            let Some(reference) = crate::lesson::maze_reference(&path, file) else {
+                self.message = Some(format!(
+                    "not saved: a lesson names its maze by a built-in's name or a file in the lesson's folder, \
+                     and {} is outside this one; start qmaze where the maze is, or copy it here",
+                    file.display()
+                ));
+                return vec![];
+            };
+            lesson.maze = reference;
+        }
         vec![Effect::SaveLesson { path, text: lesson.to_toml() }]
     }
 

@@ -53,15 +53,14 @@ fn apply_action(ed: &mut Editor, action: Action, screen: Size) -> Option<SaveReq
         Action::FillWalls => ed.rectangle(true),
         Action::FillFree => ed.rectangle(false),
         Action::ClearMaze => ed.clear(),
-        Action::Resize => ed.prompt = Some(Prompt::Size(crate::maze::format_size(ed.maze.width(), ed.maze.height()))),
+        Action::Resize => ed.ask_line(Prompt::Size(crate::maze::format_size(ed.maze.width(), ed.maze.height()))),
         Action::Generate => ed.prompt = Some(Prompt::Generate),
         Action::Undo => ed.undo(),
         Action::Redo => ed.redo(),
         Action::Save => return ed.save_here(),
         Action::SaveAs => {
             let name = ed.path.as_ref().map_or_else(|| format!("{}.toml", ed.maze.name), |p| p.display().to_string());
-            ed.prompt = Some(Prompt::SaveAs(name));
-            ed.fresh_input = true;
+            ed.ask_line(Prompt::SaveAs(name));
         }
         Action::Train => ed.train(None),
         Action::Help => ed.help = true,
@@ -113,13 +112,12 @@ fn prompt_action(ed: &mut Editor, action: Action) -> Option<SaveRequest> {
                 (false, None)
             }
         }),
-        Prompt::SaveAs(text) => line(ed, action, text, Prompt::SaveAs, |ed, t| {
-            let t = t.trim();
-            if t.is_empty() {
-                ed.message = Some(String::from("type the file's path"));
-                return (false, None);
+        Prompt::SaveAs(text) => line(ed, action, text, Prompt::SaveAs, |ed, t| match save_path(t) {
+            Ok(path) => (true, ed.save(path, false)),
+            Err(why) => {
+                ed.message = Some(why);
+                (false, None)
             }
-            (true, ed.save(std::path::PathBuf::from(t), false))
         }),
         Prompt::Random(text) => line(ed, action, text, Prompt::Random, |ed, t| (random(ed, t), None)),
         Prompt::Generate => {
@@ -154,7 +152,7 @@ fn prompt_action(ed: &mut Editor, action: Action) -> Option<SaveRequest> {
 /// The choice of maze to generate.
 fn generate_action(ed: &mut Editor, action: Action) {
     match action {
-        Action::GenerateRandom => ed.prompt = Some(Prompt::Random(String::from("20 1"))),
+        Action::GenerateRandom => ed.ask_line(Prompt::Random(String::from("20 1"))),
         Action::GeneratePerfect => {
             let mut rng = <rand::rngs::Xoshiro256PlusPlus as rand::SeedableRng>::seed_from_u64(ed.seed);
             ed.seed += 1;
@@ -211,7 +209,12 @@ fn line(
     submit: impl FnOnce(&mut Editor, &str) -> (bool, Option<SaveRequest>),
 ) -> Option<SaveRequest> {
     let mut input = crate::tui::input::Input { text, fresh: ed.fresh_input };
-    input.type_action(action, 200, |_| true);
+    let full = !input.fresh && input.text.chars().count() >= MAX_LINE;
+    input.type_action(action, MAX_LINE, |_| true);
+    if full && matches!(action, Action::Type(_)) {
+        // a character past the limit is refused with a word, not dropped without one
+        ed.message = Some(format!("at most {MAX_LINE} characters"));
+    }
     ed.fresh_input = input.fresh;
     match action {
         Action::Cancel => None,
@@ -230,13 +233,37 @@ fn line(
     }
 }
 
-/// Random obstacles from `DENSITY SEED` (density in percent of the cells).
+/// The longest line of input (a path, as the system allows one).
+const MAX_LINE: usize = 4096;
+
+/// The file a typed name saves to: trimmed, each part at most 255 bytes (what a file system
+/// allows), `.toml` added where it has no extension (the picker and `--maze` look for it).
+pub(crate) fn save_path(typed: &str) -> Result<std::path::PathBuf, String> {
+    let t = typed.trim();
+    if t.is_empty() {
+        return Err(String::from("type the file's path"));
+    }
+    let mut path = std::path::PathBuf::from(t);
+    if path.extension().is_none() {
+        path.set_extension("toml");
+    }
+    if let Some(long) = path.iter().find(|part| part.len() > 255) {
+        return Err(format!(
+            "a file name is at most 255 bytes; this one is {} (\"{}…\")",
+            long.len(),
+            long.to_string_lossy().chars().take(12).collect::<String>()
+        ));
+    }
+    Ok(path)
+}
+
+/// Random obstacles from `DENSITY SEED` (density in percent of the cells), nothing more.
 fn random(ed: &mut Editor, text: &str) -> bool {
     let mut parts = text.split_whitespace();
     let density =
         parts.next().and_then(|d| d.trim_end_matches('%').parse::<f64>().ok()).filter(|d| (0.0..=90.0).contains(d));
     let seed = parts.next().map_or(Some(1), |s| s.parse::<u64>().ok());
-    let (Some(density), Some(seed)) = (density, seed) else {
+    let (Some(density), Some(seed), None) = (density, seed, parts.next()) else {
         ed.message = Some(String::from("type the density in percent (0 to 90) and a seed, as: 20 7"));
         return false;
     };

@@ -239,18 +239,7 @@ fn from_the_live_screen_edit_then_train_keeping_the_q_table() {
     assert!(!app.quit, "leaving the editor from the live screen goes back to it");
     assert!((app.mode != Mode::Editor));
     // a new size starts fresh, without asking
-    send(
-        &mut app,
-        &[
-            key('i'),
-            key('z'),
-            code(KeyCode::Backspace),
-            code(KeyCode::Backspace),
-            key('1'),
-            key('2'),
-            code(KeyCode::Enter),
-        ],
-    );
+    send(&mut app, &[key('i'), key('z'), key('1'), key('6'), key('x'), key('1'), key('2'), code(KeyCode::Enter)]);
     assert_eq!(ed(&app).maze.height(), 12);
     let cmds = send(&mut app, &[key('T')]);
     assert!(matches!(cmds.as_slice(), [TrainerCmd::Maze { keep_q: false, .. }]), "{cmds:?}");
@@ -486,4 +475,45 @@ fn a_small_maze_in_the_editor_at_120x40() {
     let mut app = editing(Editor::open(std::path::Path::new("small.toml"), Some((8, 6))).expect("a new file"));
     send(&mut app, &[key('l'), key('l'), key(' '), key('j'), key('o'), key('l'), key('l'), key('+')]);
     snap!("../../../snapshots", "editor_small_8x6_120x40", screen(&app, 120, 40));
+}
+
+#[test]
+fn the_editors_lines_of_input_start_with_their_suggestion_and_take_only_what_they_mean() {
+    // z: the size shown is a suggestion; typing replaces it (it read 16x163 after a 3)
+    let mut app = editing(Editor::new(crate::maze::Maze::empty(16, 16), None, false));
+    let type_all = |app: &mut App, s: &str| {
+        send(app, &s.chars().map(key).collect::<Vec<_>>());
+    };
+    send(&mut app, &[key('z')]);
+    type_all(&mut app, "12x10");
+    assert_eq!(ed(&app).prompt, Some(Prompt::Size(String::from("12x10"))));
+    send(&mut app, &[code(KeyCode::Enter)]);
+    assert_eq!((ed(&app).maze.width(), ed(&app).maze.height()), (12, 10));
+    // g r: the density line is a suggestion too, and a third number is refused, not dropped
+    send(&mut app, &[key('g'), key('r')]);
+    type_all(&mut app, "20 90 1");
+    assert_eq!(ed(&app).prompt, Some(Prompt::Random(String::from("20 90 1"))));
+    send(&mut app, &[code(KeyCode::Enter)]);
+    assert!(ed(&app).prompt.is_some(), "refused: the line stays open");
+    assert!(ed(&app).message.as_deref().unwrap_or_default().contains("density in percent"), "{:?}", ed(&app).message);
+    send(&mut app, &[code(KeyCode::Esc)]);
+    // S: a name is kept whole (it was cut to 200 characters, its .toml with it) and checked
+    send(&mut app, &[key('S')]);
+    type_all(&mut app, &"L".repeat(304));
+    let typed = match &ed(&app).prompt {
+        Some(Prompt::SaveAs(t)) => t.clone(),
+        other => panic!("{other:?}"),
+    };
+    assert_eq!(typed.len(), 304, "every character typed");
+    send(&mut app, &[code(KeyCode::Enter)]);
+    let said = ed(&app).message.clone().unwrap_or_default();
+    assert!(said.contains("a file name is at most 255 bytes; this one is 309"), "{said}");
+    assert!(matches!(ed(&app).prompt, Some(Prompt::SaveAs(_))), "still asking");
+}
+
+#[test]
+fn a_name_without_an_extension_is_saved_as_toml() {
+    assert_eq!(crate::tui::editor::keys::save_path(" mine ").expect("a name"), std::path::PathBuf::from("mine.toml"));
+    assert_eq!(crate::tui::editor::keys::save_path("a/b.txt").expect("a name"), std::path::PathBuf::from("a/b.txt"));
+    assert!(crate::tui::editor::keys::save_path("  ").is_err());
 }

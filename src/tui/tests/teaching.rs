@@ -884,3 +884,29 @@ fn w_in_the_replay_records_the_episode_as_the_command_line_does() {
     assert_eq!(svg_text.matches(r#"class="frame""#).count(), frames.len());
     assert!(app.message.as_deref().is_some_and(|m| m.contains(&format!("{} frames recorded", frames.len()))));
 }
+
+#[test]
+fn l_names_the_maze_as_the_lesson_will_find_it_or_says_why_it_cannot() {
+    let (_, mut app) = stepped("open", Params::default(), 3, 0, 1);
+    // a maze file in this folder: named by its path from here, where the lesson is saved
+    app.files.maze = Some(std::path::PathBuf::from("./mazes/../mazes/open.toml"));
+    let effects = app.update(Action::SaveLesson);
+    let [Effect::SaveLesson { path, text }] = effects.as_slice() else { panic!("{effects:?}") };
+    let lesson = crate::lesson::Lesson::parse(text, "l.toml").expect("parses");
+    assert_eq!(lesson.maze, "mazes/open.toml");
+    assert_eq!(
+        crate::lesson::maze_reference(path, std::path::Path::new(&lesson.maze)).as_deref(),
+        Some("mazes/open.toml")
+    );
+    // a maze file outside it: L wrote maze = "../../up.toml", which check then refused
+    let outside = tempfile::tempdir().expect("dir");
+    let up = outside.path().join("up.toml");
+    std::fs::copy("mazes/open.toml", &up).expect("copy");
+    app.files.maze = Some(up);
+    assert!(app.update(Action::SaveLesson).is_empty(), "nothing written");
+    let said = app.message.clone().unwrap_or_default();
+    assert!(
+        said.starts_with("not saved: a lesson names its maze by a built-in's name or a file in the lesson's folder"),
+        "{said}"
+    );
+}
