@@ -119,7 +119,9 @@ pub struct Trainer {
 const EVAL_SALT: u64 = 0x9E37_79B9_7F4A_7C15;
 
 /// Memory a run of `params` on `world` takes: its Q-table and its learner's own, and with
-/// `counted`, the visit counts and the copy a replay starts from that the live screen keeps.
+/// `counted`, what the live screen keeps beside them: the visit counts, the copy a replay starts
+/// from, and the values and visits of the maze's cells copied for the screen (the worker's
+/// snapshot, the one on its way, the screen's own).
 #[must_use]
 pub fn memory_need(world: &World, params: &Params, counted: bool) -> crate::budget::Need {
     let states = world.states();
@@ -129,8 +131,10 @@ pub fn memory_need(world: &World, params: &Params, counted: bool) -> crate::budg
     if !counted {
         return need;
     }
+    let copies = crate::budget::per_state(world.cells(), 3 * (size_of::<[f64; 4]>() + size_of::<[u32; 4]>()));
     need.with("the visit counts", crate::budget::per_state(states, size_of::<[u32; 4]>()))
         .with("the replay's starting copy", q + learner_bytes)
+        .with("the screen's copies", copies)
 }
 
 impl Trainer {

@@ -78,3 +78,14 @@ fn budget_is_reported_when_it_runs_out() {
     assert_eq!(r.episodes, 2);
     assert_eq!(r.smoothness, Smoothness::NoConvergence);
 }
+
+#[test]
+fn the_live_screens_need_counts_its_copies_of_the_cells() {
+    let world = crate::world::World::new(&presets::named("open")).expect("world");
+    let need = memory_need(&world, &Params::default(), true);
+    let copies = need.parts.iter().find(|(what, _)| *what == "the screen's copies").map(|p| p.1);
+    // 256 cells, each four values and four visit counts, three times (worker, in flight, screen)
+    assert_eq!(copies, Some(256 * 3 * (32 + 16)));
+    let headless = memory_need(&world, &Params::default(), false);
+    assert!(headless.parts.iter().all(|(what, _)| *what != "the screen's copies"), "a headless run keeps none");
+}
