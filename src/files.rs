@@ -66,6 +66,73 @@ impl std::fmt::Display for FileError {
     }
 }
 
+/// Values a TOML file may hold before it is parsed: 50 000, and one more for every 128 bytes
+/// past that. Parsing builds every value with its place in the file, some 600 bytes a value
+/// (a waypoint `[3, 4]` included), so a file of millions of tiny values would take forty to a
+/// hundred times its size; refused first, a file takes at most about eight times its size
+/// above a floor of some 30 MB. No real maze, lesson or keys file comes near it (the lesson
+/// limit of 10 000 cues is some 30 000 values).
+#[must_use]
+pub const fn most_toml_values(bytes: usize) -> usize {
+    50_000 + bytes / 128
+}
+
+/// The values in TOML text, counted without parsing it: each key's `=`, each array's or
+/// table's `[` or `{`, each `,` between elements, outside strings and comments.
+#[must_use]
+pub fn toml_values(src: &str) -> usize {
+    let b = src.as_bytes();
+    let (mut i, mut n) = (0, 0);
+    while i < b.len() {
+        match b[i] {
+            b'#' => {
+                while i < b.len() && b[i] != b'\n' {
+                    i += 1;
+                }
+            }
+            q @ (b'"' | b'\'') => {
+                let triple = b[i..].starts_with(if q == b'"' { b"\"\"\"" } else { b"'''" });
+                let close: &[u8] = match (q, triple) {
+                    (b'"', true) => b"\"\"\"",
+                    (_, true) => b"'''",
+                    (b'"', false) => b"\"",
+                    _ => b"'",
+                };
+                i += close.len();
+                while i < b.len() && !b[i..].starts_with(close) {
+                    // an escape in a basic string skips the character after it
+                    i += if q == b'"' && b[i] == b'\\' { 2 } else { 1 };
+                }
+                i += close.len() - 1;
+            }
+            b'=' | b'[' | b'{' | b',' => n += 1,
+            _ => {}
+        }
+        i += 1;
+    }
+    n
+}
+
+/// Refuses TOML text with more values than [`most_toml_values`] allows for its size, before
+/// it is parsed, at the first value past the limit.
+///
+/// # Errors
+/// Too many values for the file's size.
+pub fn check_toml_values(src: &str, path: &str) -> Result<(), FileError> {
+    let (n, most) = (toml_values(src), most_toml_values(src.len()));
+    if n <= most {
+        return Ok(());
+    }
+    Err(FileError::whole(
+        path,
+        format!(
+            "{n} values in {} bytes, over the limit of {most} for a file of this size \
+             (50 000 and one for every 128 bytes): refused before parsing it",
+            src.len()
+        ),
+    ))
+}
+
 /// Writes `bytes` to `path` safely: to a temporary file beside it, flushed, then renamed.
 ///
 /// # Errors
@@ -271,6 +338,15 @@ pub fn read_text(path: &Path, max: u64) -> std::io::Result<String> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn toml_values_are_counted_outside_strings_and_comments() {
+        assert_eq!(toml_values("a = 1\nb = [1, 2, 3] # x = [1, 2]\n"), 5);
+        assert_eq!(toml_values("map = \"\"\"\nS,[=.\n..G\n\"\"\"\nname = 'a=b'\n"), 2);
+        assert_eq!(toml_values("s = \"q\\\"[,\"\n[[at]]\nepisode = 1\n"), 4);
+        assert!(check_toml_values(&"k = 1\n".repeat(60_000), "f.toml").is_err());
+        assert!(check_toml_values(&"k = 1\n".repeat(40_000), "f.toml").is_ok());
+    }
 
     #[test]
     fn offsets_map_to_lines_and_columns() {

@@ -230,6 +230,7 @@ impl Lesson {
     /// # Errors
     /// Not TOML, an unknown field, a rate out of range, a timeline out of order.
     pub fn parse(src: &str, path: &str) -> Result<Self, FileError> {
+        crate::files::check_toml_values(src, path)?;
         let lesson: Self = toml::from_str(src).map_err(|e| bad(path, src, e.span(), e.message().trim()))?;
         let find = |needle: &str, nth: usize| src.match_indices(needle).nth(nth).map(|(i, _)| i..i + 1);
         // where each cue starts, found once (not once a cue: a long timeline parses in linear time)

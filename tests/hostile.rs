@@ -115,3 +115,20 @@ fn a_read_only_file_is_never_replaced_even_by_root() {
     assert!(err.contains("read-only"), "{err}");
     assert_eq!(std::fs::read_to_string(&file).expect("read"), "mine", "byte for byte");
 }
+
+#[test]
+fn a_file_of_millions_of_tiny_values_is_refused_before_it_is_parsed() {
+    // 300 000 waypoints in 1.8 MB: parsed, it took 177 MB (a hundred times its size)
+    let points: Vec<&str> = (0..300_000).map(|i| if i % 2 == 0 { "[1,0]" } else { "[5,0]" }).collect();
+    let text = format!(
+        "map = \"\"\"\nS{}\n{}G\n\"\"\"\n[[obstacle]]\nmotion = \"patrol\"\npath = [{}]\n",
+        ".".repeat(999),
+        ".".repeat(999),
+        points.join(",")
+    );
+    let e = qmaze::maze::format::parse(&text, "way.toml", "way").expect_err("refused");
+    assert!(e.to_string().contains("900005 values in 1802056 bytes, over the limit of 64078"), "{e}");
+    // the same limit for lessons and keys files
+    let many_keys = format!("title = \"t\"\nmaze = \"open\"\n{}", "[params]\n".repeat(60_000));
+    assert!(qmaze::lesson::Lesson::parse(&many_keys, "l.toml").expect_err("refused").to_string().contains("values in"));
+}

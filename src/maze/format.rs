@@ -153,6 +153,7 @@ pub struct Spans {
 /// As [`parse`].
 pub fn parse_located(src: &str, path: &str, default_name: &str) -> Result<(Maze, Spans), FileError> {
     let ctx = Ctx { src, path };
+    crate::files::check_toml_values(src, path)?;
     let raw: RawMaze = toml::from_str(src).map_err(|e| {
         let at = Location::of_offset(src, e.span().map_or(0, |s| s.start));
         FileError::at(path, at, e.message().trim().to_owned())

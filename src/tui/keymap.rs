@@ -271,6 +271,7 @@ impl Keymap {
     /// TOML that is not a keys file, an unknown mode, action or key name, or an action that is
     /// not one of its mode's; with the file's name, line and column.
     pub fn with_overrides(src: &str, path: &str) -> Result<Self, FileError> {
+        crate::files::check_toml_values(src, path)?;
         let file: KeysFile = toml::from_str(src).map_err(|e| {
             let at = Location::of_offset(src, e.span().map_or(0, |s| s.start));
             FileError::at(path, at, e.message().trim())
