@@ -340,6 +340,9 @@ pub struct ClosedOutput;
 /// [`ClosedOutput`] when the reader has gone; any other failure to write.
 pub fn write_out(args: std::fmt::Arguments<'_>) -> anyhow::Result<()> {
     use std::io::Write as _;
+    if stdout_closed_at_start() {
+        anyhow::bail!("cannot write to standard output: it was closed (the results are not shown)");
+    }
     let mut o = std::io::stdout().lock();
     o.write_fmt(args).and_then(|()| o.flush()).map_err(|e| {
         if e.kind() == std::io::ErrorKind::BrokenPipe {
@@ -347,6 +350,26 @@ pub fn write_out(args: std::fmt::Arguments<'_>) -> anyhow::Result<()> {
         } else {
             anyhow::Error::new(e).context("cannot write to standard output")
         }
+    })
+}
+
+/// Whether standard output was closed when qmaze started (`qmaze train --json >&-`): the Rust
+/// runtime then opens `/dev/null` on it, read and write, and every write would be lost without
+/// an error; a shell's `> /dev/null` opens it write-only. Linux only (read from `/proc`).
+fn stdout_closed_at_start() -> bool {
+    static CLOSED: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
+    *CLOSED.get_or_init(|| {
+        if !cfg!(target_os = "linux") {
+            return false;
+        }
+        let null = std::fs::read_link("/proc/self/fd/1").is_ok_and(|p| p == std::path::Path::new("/dev/null"));
+        let read_write = std::fs::read_to_string("/proc/self/fdinfo/1").is_ok_and(|info| {
+            info.lines()
+                .find_map(|l| l.strip_prefix("flags:"))
+                .and_then(|f| u32::from_str_radix(f.trim(), 8).ok())
+                .is_some_and(|flags| flags & 0o3 == 0o2)
+        });
+        null && read_write
     })
 }
 

@@ -1317,3 +1317,27 @@ fn a_file_name_that_is_not_utf8_gets_one_message_from_every_command() {
         assert!(text(&out.stderr).contains("file names must be UTF-8 text"), "{args:?}: {}", text(&out.stderr));
     }
 }
+
+#[test]
+#[cfg(target_os = "linux")]
+fn a_closed_standard_output_is_an_error_and_the_files_are_still_written() {
+    let tmp = dir("closed-out");
+    let q = tmp.path().join("run.q");
+    // `>&-` closes it: the runtime puts /dev/null there and every write vanished (exit 0)
+    let out = Command::new("sh")
+        .args(["-c", "exec \"$0\" train -m open --max-episodes 3 --json --save-q \"$1\" >&-"])
+        .arg(env!("CARGO_BIN_EXE_qmaze"))
+        .arg(&q)
+        .output()
+        .expect("runs");
+    assert_eq!(out.status.code(), Some(2));
+    assert!(text(&out.stderr).contains("cannot write to standard output: it was closed"), "{}", text(&out.stderr));
+    assert!(q.is_file(), "the Q-table, computed before, is written");
+    // `> /dev/null` is the user's choice: quiet, and exit 0
+    let quiet = Command::new(env!("CARGO_BIN_EXE_qmaze"))
+        .args(["train", "-m", "open", "--max-episodes", "3"])
+        .stdout(std::process::Stdio::null())
+        .status()
+        .expect("runs");
+    assert!(quiet.success());
+}
