@@ -102,7 +102,10 @@ pub fn draw(app: &App, area: Rect, buf: &mut Buffer) {
         Mode::Compare(c) => {
             compare::render(app, c, area, buf);
             if app.message.is_some() {
-                titles::header(app, Rect { height: 1, ..area }, buf);
+                // over the view's own top line: cleared first, so nothing of it shows through
+                let top = Rect { height: 1, ..area };
+                ratatui::widgets::Clear.render(top, buf);
+                titles::header(app, top, buf);
             }
         }
         _ => live_screen(app, area, buf),

@@ -254,6 +254,10 @@ fn side_by_side_runs_both_in_lockstep_and_says_who_converged_first() {
     // c closes it; keys that change one run wait until then
     handle_event(&mut app, &key('1'), Size::new(120, 40));
     assert!(app.message.as_deref().is_some_and(|m| m.contains("c closes it")));
+    // the message takes the view's top line whole: nothing of the header shows after it (it
+    // read "side by side: c closes it firstockstep")
+    let top = text(screen(&app, 120, 40).backend().buffer()).lines().next().unwrap_or_default().to_owned();
+    assert_eq!(top.trim_end(), format!(" {}", app.message.as_deref().unwrap_or_default()), "{top:?}");
     let effects = handle_event(&mut app, &key('c'), Size::new(120, 40));
     assert_eq!(app.mode, Mode::Live);
     assert_eq!(effects[0], Effect::StopPair);
