@@ -475,6 +475,13 @@ pub enum Move {
     Right,
 }
 
+impl From<usize> for Move {
+    /// The move of a Q-table column (`i % 4`).
+    fn from(i: usize) -> Self {
+        Self::from_index(i)
+    }
+}
+
 impl Move {
     /// All moves, in the order of the Q-table's columns.
     pub const ALL: [Self; 4] = [Self::Up, Self::Down, Self::Left, Self::Right];

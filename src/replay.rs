@@ -21,7 +21,7 @@ pub enum Event {
     /// The next step's move was chosen by hand ([`Trainer::step_by_hand`]).
     Hand {
         /// The move.
-        m: usize,
+        m: crate::maze::Move,
     },
 }
 
@@ -34,7 +34,7 @@ pub struct Log {
 
 /// Applies the events due at the trainer's step count; the move of the next step if it was
 /// chosen by hand.
-fn apply_due(t: &mut Trainer, events: &[(u64, Event)], next: &mut usize) -> Option<usize> {
+fn apply_due(t: &mut Trainer, events: &[(u64, Event)], next: &mut usize) -> Option<crate::maze::Move> {
     while let Some(&(at, e)) = events.get(*next) {
         if at != t.counters().steps {
             break;
@@ -49,7 +49,7 @@ fn apply_due(t: &mut Trainer, events: &[(u64, Event)], next: &mut usize) -> Opti
 }
 
 /// One step of `t`, by hand where the log says so.
-fn step(t: &mut Trainer, hand: Option<usize>) -> StepTaken {
+fn step(t: &mut Trainer, hand: Option<crate::maze::Move>) -> StepTaken {
     match hand {
         Some(m) => t.step_by_hand(m),
         None => t.step(),

@@ -335,8 +335,8 @@ impl Trainer {
     /// One step with the move `m` chosen by hand (driving the robot): a real step of the world
     /// and a real update of the learner, as any other. The behaviour policy still draws its
     /// choice (so the random stream is the same whatever the hand chooses) and is overruled.
-    pub fn step_by_hand(&mut self, m: usize) -> StepTaken {
-        self.step_taking(Some(m & 3))
+    pub fn step_by_hand(&mut self, m: crate::maze::Move) -> StepTaken {
+        self.step_taking(Some(m.index()))
     }
 
     fn step_taking(&mut self, by_hand: Option<usize>) -> StepTaken {

@@ -12,7 +12,7 @@ pub struct PlanningBackup {
     /// The robot's cell of the state replayed.
     pub cell: Pos,
     /// The move replayed.
-    pub action: usize,
+    pub action: Move,
     /// `Q(s, a)` before.
     pub old: f64,
     /// `Q(s, a)` after.
@@ -88,7 +88,7 @@ pub struct StepView {
     /// The target's cell in the state, when the target moves.
     pub target: Option<Pos>,
     /// The move.
-    pub action: usize,
+    pub action: Move,
     /// Taken at random.
     pub explored: bool,
     /// Chosen by hand (driving the robot).
@@ -118,10 +118,10 @@ pub struct StepView {
     pub entered: crate::maze::CellKind,
 }
 
-/// A Q-table column's move as an arrow.
+/// A move (or a Q-table column's move) as an arrow.
 #[must_use]
-pub const fn arrow(a: usize) -> &'static str {
-    ["↑", "↓", "←", "→"][a % 4]
+pub fn arrow(m: impl Into<Move>) -> &'static str {
+    ["↑", "↓", "←", "→"][m.into().index()]
 }
 
 /// The reward's parts: the step's, and a bump's, a collision's, the goal's, a hazard's or an
@@ -160,7 +160,13 @@ fn planning_of(trainer: &Trainer) -> (Vec<PlanningBackup>, Option<Queued>) {
         AnyLearner::Improved(l) => (
             l.replayed()
                 .iter()
-                .map(|r| PlanningBackup { cell: cell(r.s), action: r.a, old: r.old, new: r.new, priority: r.priority })
+                .map(|r| PlanningBackup {
+                    cell: cell(r.s),
+                    action: Move::from_index(r.a),
+                    old: r.old,
+                    new: r.new,
+                    priority: r.priority,
+                })
                 .collect(),
             l.queue().map(|q| Queued { len: q.len, next: q.next.map(|(s, a, p)| (cell(s), a, p)) }),
         ),
@@ -196,7 +202,7 @@ impl StepView {
             from: world.pos(o.from),
             to: world.pos(o.to),
             target: world.target_moves().then(|| world.pos(target)),
-            action: tick.choice.action,
+            action: Move::from_index(tick.choice.action),
             explored: tick.choice.explored,
             by_hand: tick.by_hand,
             draw: tick.choice.draw_fraction(),
@@ -273,7 +279,7 @@ impl StepView {
         let best = crate::learn::qtable::best_of(&self.row);
         if self.by_hand {
             let (mine, q) = (arrow(self.action), num(self.row[best]));
-            return if self.action == best {
+            return if self.action.index() == best {
                 format!("by hand: you chose {mine}, the greedy move (Q {q})")
             } else {
                 format!("by hand: you chose {mine}; the greedy move is {} (Q {q})", arrow(best))
@@ -293,7 +299,7 @@ impl StepView {
                 self.draw,
                 self.epsilon,
                 arrow(self.action),
-                num(self.row[self.action])
+                num(self.row[self.action.index()])
             )
         }
     }
@@ -348,7 +354,7 @@ impl StepView {
     /// The move's name, for the panel.
     #[must_use]
     pub fn move_name(&self) -> &'static str {
-        match Move::from_index(self.action) {
+        match self.action {
             Move::Up => "up",
             Move::Down => "down",
             Move::Left => "left",

@@ -123,7 +123,7 @@ pub enum TrainerCmd {
     /// What the maze's cells show: the learned Q, `Q*` (value iteration) or the traces.
     Show(Shown),
     /// One learning step with this move chosen by hand (0 up, 1 down, 2 left, 3 right).
-    Drive(usize),
+    Drive(crate::maze::Move),
     /// Moves slip sideways with this chance from now on (the table learned so far stays).
     Slip(f64),
     /// Learn on another maze: from scratch, or keeping the Q-table when `keep_q` and the new
@@ -647,7 +647,7 @@ impl Worker {
     }
 
     /// One step; a learning step's move chosen by hand if `hand` says so.
-    fn step_as(&mut self, hand: Option<usize>) {
+    fn step_as(&mut self, hand: Option<crate::maze::Move>) {
         self.ticks += 1;
         if let Some(o) = &mut self.operational.operating {
             o.tick = o.op.step(&o.world, &mut o.q, &mut o.rng);

@@ -368,10 +368,10 @@ impl App {
     /// Driving by hand: the arrows make real steps; the view's own keys work; Esc leaves.
     fn drive_update(&mut self, action: Action) -> Vec<Effect> {
         let m = match action {
-            Action::DriveUp => 0,
-            Action::DriveDown => 1,
-            Action::DriveLeft => 2,
-            Action::DriveRight => 3,
+            Action::DriveUp => crate::maze::Move::Up,
+            Action::DriveDown => crate::maze::Move::Down,
+            Action::DriveLeft => crate::maze::Move::Left,
+            Action::DriveRight => crate::maze::Move::Right,
             Action::Close => {
                 self.mode = Mode::Live;
                 let run = self.keymap.of(KeyMode::Live).main_keys(Action::TogglePause);

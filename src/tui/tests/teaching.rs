@@ -34,7 +34,7 @@ fn the_step_panel_shows_the_update_with_its_numbers() {
     assert_eq!(u.new, u.old + u.alpha * (reward + u.gamma * u.next_value - u.old), "the numbers are the update's");
     assert_eq!((u.alpha, u.gamma), (0.3, 0.8));
     assert_eq!(st.number, 3);
-    let shown = app.snap.as_ref().expect("snapshot").values[app.maze.index(st.from)][st.action];
+    let shown = app.snap.as_ref().expect("snapshot").values[app.maze.index(st.from)][st.action.index()];
     assert_eq!(shown, u.new, "the heatmap has the new value");
     let eq = st.equation();
     assert!(
@@ -573,7 +573,7 @@ fn each_new_learner_shows_its_own_update_in_the_step_panel() {
             }
             Bootstrap::Double { half, mean, .. } => {
                 assert!(eq.starts_with(&format!("Q_{half}({}, ", st.from)), "{eq}");
-                let shown = app.snap.as_ref().expect("snapshot").values[app.maze.index(st.from)][st.action];
+                let shown = app.snap.as_ref().expect("snapshot").values[app.maze.index(st.from)][st.action.index()];
                 assert_eq!(shown, mean, "the heatmap shows the halves' mean");
                 assert!(next.contains(&format!("(Q_A + Q_B)/2 = {}", num(mean))), "{next}");
             }
@@ -606,7 +606,7 @@ fn t_shows_the_eligibility_traces_as_a_heatmap_and_back() {
     assert_eq!(snap.shown, crate::live::trainer::Shown::Traces);
     let st = snap.step.clone().expect("a step");
     // the pair just taken has trace 1 (before it decays by γλ = 0.4 for the next step)
-    let just = snap.values[app.maze.index(st.from)][st.action];
+    let just = snap.values[app.maze.index(st.from)][st.action.index()];
     assert!((just - 0.4).abs() < 1e-12, "{just}");
     let traced = snap.values.iter().flatten().filter(|&&e| e > 0.0).count();
     assert!((2..=6).contains(&traced), "the pairs of the last steps are traced: {traced}");
@@ -687,7 +687,7 @@ fn y_and_shift_y_set_the_slip_and_the_learned_table_stays() {
     for _ in 0..300 {
         worker.apply(TrainerCmd::Step);
         let st = worker.snapshot().step.expect("a step");
-        let meant = crate::maze::Move::from_index(st.action).apply(st.from);
+        let meant = st.action.apply(st.from);
         slipped |= st.from != st.to && Some(st.to) != meant;
     }
     assert!(slipped, "some move went sideways");
@@ -792,7 +792,7 @@ fn driving_by_hand_makes_real_updates_and_replays_as_driven() {
     // down, down, right: the robot goes where it is told, each step an update
     press(&mut app, &mut worker, &[KeyCode::Down]);
     let st = worker.snapshot().step.expect("a step");
-    assert!(st.by_hand && st.action == 1, "{st:?}");
+    assert!(st.by_hand && st.action == crate::maze::Move::Down, "{st:?}");
     assert!(st.why().starts_with("by hand: you chose ↓"), "{}", st.why());
     let u = st.update;
     let reward: f64 = st.parts.iter().map(|p| p.1).sum();
@@ -817,7 +817,7 @@ fn driving_by_hand_makes_real_updates_and_replays_as_driven() {
     assert_eq!((info.episode, info.matches), (4, Some(true)), "the replay's moves are those recorded");
     press(&mut app, &mut worker, &[KeyCode::Right, KeyCode::Right, KeyCode::Right]);
     let third = app.snap.as_ref().and_then(|s| s.step.clone()).expect("a step");
-    assert!(third.by_hand && third.action == 3 && third.to == Pos::new(1, 2), "{third:?}");
+    assert!(third.by_hand && third.action == crate::maze::Move::Right && third.to == Pos::new(1, 2), "{third:?}");
 }
 
 #[test]
