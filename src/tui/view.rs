@@ -247,12 +247,26 @@ fn lesson_panel(app: &App, title_text: &str, area: Rect, buf: &mut Buffer) {
     let last_top = lines.saturating_sub(room);
     let top = app.view.note_scroll % (last_top + 1);
     let key = app.keymap.of(KeyMode::Live).main_keys(Action::ScrollNote);
-    let more =
-        if last_top > 0 { format!(" · {key}: more {}/{}", top + room.min(lines), lines) } else { String::new() };
+    let more = |counted: bool| match (last_top > 0, counted) {
+        (false, _) => String::new(),
+        (true, true) => format!(" · {key}: more {}/{}", top + room.min(lines), lines),
+        (true, false) => format!(" · {key}: more"),
+    };
+    // the frame's title in the first form that fits (it was cut inside a word at 80 x 24)
+    let (notes, short) = (notes_line(app), notes_short(app));
+    let forms = [
+        format!("Lesson{notes}{}", more(true)),
+        format!("Lesson{notes}{}", more(false)),
+        format!("Lesson{short}{}", more(true)),
+        format!("Lesson{short}{}", more(false)),
+        format!("Lesson{short}"),
+    ];
+    let room_for = usize::from(area.width.saturating_sub(4));
+    let frame = forms.iter().find(|f| f.chars().count() <= room_for).unwrap_or(&forms[4]);
     let text =
         vec![Line::styled(ascii::spell_if(app.looks.ascii, title_text), Style::default().add_modifier(Modifier::BOLD))];
     let body = Paragraph::new(note).wrap(Wrap { trim: true }).scroll((top, 0));
-    Paragraph::new(text).block(title(&format!("Lesson{}{more}", notes_line(app)))).render(area, buf);
+    Paragraph::new(text).block(title(frame)).render(area, buf);
     body.render(Rect { y: inner.y + 1, height: room, ..inner }, buf);
 }
 
@@ -273,6 +287,14 @@ fn notes_line(app: &App) -> String {
         Some((shown, total, None)) => format!(" · note {shown} of {total}, the last · {key}: next lesson"),
         None => String::new(),
     }
+}
+
+/// ` · 3/6`: where the notes stand, in few words (for a narrow box).
+fn notes_short(app: &App) -> String {
+    app.snap
+        .as_ref()
+        .and_then(|s| s.lesson.notes)
+        .map_or_else(String::new, |(shown, total, _)| format!(" · {shown}/{total}"))
 }
 
 /// The rows of the lesson's box in a right column of `height` rows: its title and five lines

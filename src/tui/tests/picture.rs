@@ -473,6 +473,16 @@ fn a_long_lesson_note_wraps_and_scrolls_at_80x24() {
     app.update(Action::ScrollNote);
     let after = text(screen(&app, 80, 24).backend().buffer());
     assert!(!after.contains("First words") && after.contains("Lesson · Tab: more 4/"), "{after}");
+    // with the notes' count too, the frame's title takes the form that fits, never cut in a word
+    // (it read "Lesson · note 1 of 3 · next at 300 · Tab: m" at 80 x 24)
+    let mut snap = app.snap.clone().expect("snapshot");
+    snap.lesson.notes = Some((1, 3, Some(300)));
+    app.receive(snap);
+    let shown = text(screen(&app, 80, 24).backend().buffer());
+    let frame = shown.lines().find(|l| l.contains("┌ Lesson")).expect("the lesson's frame").to_owned();
+    assert!(frame.contains("┌ Lesson · 1/3 · Tab: more 4/") && frame.contains(" ─"), "{frame}");
+    let wide = text(screen(&app, 120, 40).backend().buffer());
+    assert!(wide.contains("Lesson · note 1 of 3 · next at 300"), "the full form where it fits: {wide}");
 }
 
 /// Glyphs of an SVG by (x, y) in tenths of a px, with their ink.
