@@ -147,6 +147,21 @@ impl Solution {
         Against { optimal_moves: optimal as f64 / cells.max(1) as f64, max_error }
     }
 
+    /// The free cells (the target's aside) whose best moves tie exactly: two or more moves of
+    /// the same value to the last bit. Far from the target at a low γ the moves' values differ
+    /// by less than an `f64` can hold (γ^d below 2⁻⁵² of the step cost's sum), so they tie
+    /// where the true values do not, and no path can be read from them there.
+    #[must_use]
+    pub fn tied_cells(&self, world: &World) -> usize {
+        (0..crate::maze::to_u32(world.cells()))
+            .filter(|&c| !settled(world, c))
+            .filter(|&c| {
+                let (row, best) = (self.q.row(c as usize), self.q.max(c as usize));
+                row.iter().filter(|&&v| v == best).count() > 1
+            })
+            .count()
+    }
+
     /// `V*` of the start.
     #[must_use]
     pub fn value_start(&self, world: &World) -> f64 {

@@ -1341,3 +1341,23 @@ fn a_closed_standard_output_is_an_error_and_the_files_are_still_written() {
         .expect("runs");
     assert!(quiet.success());
 }
+
+#[test]
+fn solve_runs_to_the_values_f64_can_hold_and_says_when_they_cannot_part() {
+    // γ 0.4 on close and 0.3 on open: a tolerance of 1e-9 stopped before the far cells'
+    // values parted, and the policy's path never reached the target
+    for (maze, gamma, shortest) in [("close", "0.4", 36), ("open", "0.3", 30)] {
+        let s = json(&qmaze(&["solve", "-m", maze, "--gamma", gamma, "--json"]));
+        assert_eq!(s["path_length"], shortest, "{maze} γ {gamma}: {s}");
+    }
+    // γ 0.1: 0.1^36 is below what an f64 adds to the step cost's sum; solve says so
+    let out = qmaze(&["solve", "-m", "close", "--gamma", "0.1"]);
+    assert!(out.status.success());
+    let said = text(&out.stdout);
+    assert!(
+        said.contains("differ by less than a 64-bit number holds") && said.contains("tie to the last bit"),
+        "{said}"
+    );
+    let s = json(&qmaze(&["solve", "-m", "close", "--gamma", "0.1", "--json"]));
+    assert!(s["tied_cells"].as_u64().is_some_and(|n| n > 0) && s["path_length"].is_null(), "{s}");
+}

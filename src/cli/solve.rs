@@ -27,8 +27,10 @@ pub struct SolveArgs {
     /// [default: the maze file's slip].
     #[arg(long, value_parser = super::parse_slip, allow_negative_numbers = true)]
     pub slip: Option<f64>,
-    /// Stop when no value changes by more than this.
-    #[arg(long, default_value_t = 1e-9)]
+    /// Stop when no value changes by more than this (0: until no value changes at all, the
+    /// values as exact as an f64 holds them; 1e-9 stopped before the far cells' values parted at
+    /// a low γ).
+    #[arg(long, default_value_t = 0.0)]
     pub tolerance: f64,
     /// Sweeps at most, 1 to 1 000 000.
     #[arg(long, default_value_t = 100_000, value_parser = clap::value_parser!(u32).range(1..=1_000_000))]
@@ -50,6 +52,7 @@ struct Solved {
     value_start: f64,
     path_length: Option<usize>,
     shortest_length: Option<usize>,
+    tied_cells: usize,
     policy: Vec<String>,
 }
 
@@ -85,12 +88,23 @@ pub fn run(args: &SolveArgs) -> anyhow::Result<ExitCode> {
         value_start: s.value_start(&world),
         path_length: s.greedy_path(&world).map(|p| p.len() - 1),
         shortest_length: qmaze::plan::shortest_length(&maze),
+        tied_cells: s.tied_cells(&world),
         policy: s.policy(&world),
     };
     if args.json {
         out!("{}\n", serde_json::to_string(&solved)?);
     } else {
-        let path = solved.path_length.map_or_else(|| "does not reach the target".to_owned(), |l| format!("{l} moves"));
+        let path = match (solved.path_length, solved.shortest_length) {
+            (Some(l), _) => format!("{l} moves"),
+            // the values are as exact as they can be: what is missing is below f64's resolution
+            (None, Some(_)) if solved.converged && solved.tied_cells > 0 => format!(
+                "does not reach the target: at γ {} the values far from the target differ by less than a 64-bit \
+                 number holds ({} cells' best moves tie to the last bit), so no path can be read from them there; \
+                 a larger γ keeps them apart",
+                solved.gamma, solved.tied_cells
+            ),
+            _ => "does not reach the target".to_owned(),
+        };
         out!(
             "{}: value iteration at γ {} ({}{}) {} in {} sweeps; V*(start) = {:.3}; the optimal policy's path: {path} (shortest {})\n{}\n",
             solved.maze,
