@@ -33,6 +33,23 @@ const fn ctrl(c: char, action: Action, help: &'static str) -> Def {
 use Action as A;
 use KeyCode as K;
 
+// The view's keys, the same in every mode that has them (the live screen, the replay, side by
+// side, driving, the editor's picture): one definition each.
+/// The heatmap's scale.
+const HEATMAP: Def = ch('H', A::ToggleHeatmap, "heatmap: off/linear/±/rank", None);
+/// The policy arrows.
+const ARROWS: Def = ch('V', A::ToggleArrows, "policy arrows on/off", None);
+/// The greedy path.
+const GREEDY_PATH: Def = ch('t', A::TogglePath, "greedy path on/off", None);
+/// The screen as a picture.
+const PICTURE: Def = ch('P', A::SaveScreen, "the screen as an SVG picture", None);
+/// Zoom.
+const ZOOM: Def = ch('z', A::ToggleZoom, "zoom out / in", None);
+/// The curves' window.
+const CURVE_WINDOW: Def = ch('W', A::CycleCurveWindow, "curves: all/last/since change", None);
+/// The curves' episode axis.
+const LOG_X: Def = ch('X', A::ToggleLogX, "curves: log / linear episodes", None);
+
 const LIVE: &[Def] = &[
     ch(' ', A::TogglePause, "pause / resume", Some("run")),
     ch('.', A::Step, "one step", Some("step")),
@@ -50,8 +67,8 @@ const LIVE: &[Def] = &[
     ch('Y', A::SlipUp, "slip (noisy moves) − / + 0.1", None),
     ch('m', A::ToggleStage, "stage: learn ↔ operate", Some("stage")),
     ch('C', A::ToggleConvergencePause, "pause at convergence on/off", None),
-    ch('W', A::CycleCurveWindow, "curves: all/last/since change", None),
-    ch('X', A::ToggleLogX, "curves: log / linear episodes", None),
+    CURVE_WINDOW,
+    LOG_X,
     ch('1', A::UseQ, "Q-learning / improved / SARSA", None),
     ch('2', A::UseImproved, "Q-learning / improved / SARSA", None),
     ch('3', A::UseSarsa, "Q-learning / improved / SARSA", None),
@@ -62,17 +79,17 @@ const LIVE: &[Def] = &[
     ch('p', A::CycleParts, "improved: next parts", None),
     ch('r', A::ResetQ, "reset the Q-table", None),
     ch('s', A::NewSeed, "new seed", None),
-    ch('H', A::ToggleHeatmap, "heatmap: off/linear/±/rank", None),
-    ch('V', A::ToggleArrows, "policy arrows on/off", None),
+    HEATMAP,
+    ARROWS,
     ch('O', A::ToggleOptimal, "maze: Q* (value iteration) / Q", None),
     ch('D', A::Drive, "drive the robot by hand", None),
     ch('T', A::ToggleTraces, "maze: traces e(s,a) / Q", None),
-    ch('t', A::TogglePath, "greedy path on/off", None),
-    ch('P', A::SaveScreen, "the screen as an SVG picture", None),
+    GREEDY_PATH,
+    PICTURE,
     ch('F', A::TogglePresentation, "presentation: maze only", None),
     ch('Q', A::ToggleFourValues, "four values per cell", None),
     ch('f', A::Follow, "view follows the robot", None),
-    ch('z', A::ToggleZoom, "zoom out / in", None),
+    ZOOM,
     key(K::Up, A::CursorUp, "cursor up", None),
     ch('k', A::CursorUp, "cursor up", None),
     key(K::Down, A::CursorDown, "cursor down", None),
@@ -110,7 +127,7 @@ const REPLAY: &[Def] = &[
     ch('?', A::Help, "help", Some("help")),
     key(K::Esc, A::Close, "back to live training", Some("live")),
     ch('R', A::Close, "back to live training", None),
-    ch('P', A::SaveScreen, "the screen as an SVG picture", None),
+    PICTURE,
     ch('w', A::RecordEpisode, "record the episode (.cast, animated .svg)", None),
     ch('q', A::Close, "back to live training", None),
 ];
@@ -123,14 +140,14 @@ const COMPARE: &[Def] = &[
     ch('[', A::Slower, "slower", Some("slow")),
     ch(']', A::Faster, "faster (up to turbo)", Some("fast")),
     ch('r', A::ResetQ, "reset both Q-tables", Some("reset both")),
-    ch('H', A::ToggleHeatmap, "heatmap: off/linear/±/rank", None),
-    ch('V', A::ToggleArrows, "policy arrows on/off", None),
-    ch('t', A::TogglePath, "greedy path on/off", None),
-    ch('P', A::SaveScreen, "the screen as an SVG picture", None),
-    ch('z', A::ToggleZoom, "zoom out / in", None),
+    HEATMAP,
+    ARROWS,
+    GREEDY_PATH,
+    PICTURE,
+    ZOOM,
     ch('f', A::Follow, "view follows the robots", None),
-    ch('W', A::CycleCurveWindow, "curves: all/last/since change", None),
-    ch('X', A::ToggleLogX, "curves: log / linear episodes", None),
+    CURVE_WINDOW,
+    LOG_X,
     ch('c', A::Compare, "back to one learner", Some("back to one")),
     ch('?', A::Help, "help", Some("help")),
     ch('q', A::Quit, "quit", Some("quit")),
@@ -146,7 +163,7 @@ const PICKER: &[Def] = &[
     ch('o', A::Close, "close", None),
     ch('q', A::Close, "close", None),
     ch('?', A::Help, "help", None),
-    ch('P', A::SaveScreen, "the screen as an SVG picture", None),
+    PICTURE,
 ];
 
 const SWEEP: &[Def] = &[
@@ -162,7 +179,7 @@ const SWEEP: &[Def] = &[
     key(K::Esc, A::Close, "close", Some("closes")),
     ch('w', A::Close, "close", None),
     ch('q', A::Close, "close", None),
-    ch('P', A::SaveScreen, "the screen as an SVG picture", None),
+    PICTURE,
     ch('?', A::Help, "help", None),
 ];
 
@@ -204,7 +221,7 @@ const EDITOR: &[Def] = &[
     ctrl('y', A::Redo, "redo"),
     ch('S', A::SaveAs, "save as", None),
     ch('T', A::Train, "train on this maze", Some("train")),
-    ch('P', A::SaveScreen, "the screen as an SVG picture", None),
+    PICTURE,
     key(K::Enter, A::Train, "train on this maze", None),
     key(K::Esc, A::Cancel, "drop corner and selection", None),
 ];
@@ -244,12 +261,12 @@ const DRIVE: &[Def] = &[
     key(K::Right, A::DriveRight, "move right", None),
     ch('l', A::DriveRight, "move right", None),
     ch('.', A::Step, "one step of the policy instead", Some("policy step")),
-    ch('H', A::ToggleHeatmap, "heatmap: off/linear/±/rank", None),
-    ch('V', A::ToggleArrows, "policy arrows on/off", None),
+    HEATMAP,
+    ARROWS,
     ch('?', A::Help, "help", Some("help")),
     key(K::Esc, A::Close, "back to the live screen", Some("live")),
     ch('D', A::Close, "back to the live screen", None),
-    ch('P', A::SaveScreen, "the screen as an SVG picture", None),
+    PICTURE,
     ch('q', A::Close, "back to the live screen", None),
 ];
 
