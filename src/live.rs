@@ -2,12 +2,15 @@
 //! publishes, one update as the step panel reads it, the replay of an episode, the pair of
 //! learners of the side-by-side view, and the α × γ grid of the sweep view. No terminal code.
 
+#[cfg(feature = "tui")]
 pub(crate) mod bellman;
 pub mod operating;
 pub(crate) mod pace;
+#[cfg(feature = "tui")]
 pub(crate) mod pair;
 pub(crate) mod replaying;
 pub(crate) mod step;
+#[cfg(feature = "tui")]
 pub(crate) mod sweep_grid;
 pub mod trainer;
 

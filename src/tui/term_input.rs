@@ -10,6 +10,10 @@
 //! reports (`ESC [ I`, `ESC [ O`); other sequences are dropped. A property test holds that any
 //! bytes parse without a panic and, flushed, are all taken.
 
+// The byte parser reads the terminal on Unix; elsewhere crossterm's reader does, and the
+// parser is left to its tests.
+#![cfg_attr(not(unix), allow(dead_code))]
+
 #[cfg(unix)]
 use std::io::Read as _;
 use std::sync::mpsc::{self, Receiver};

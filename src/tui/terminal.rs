@@ -117,6 +117,7 @@ pub fn stopped(flag: &AtomicUsize) -> Option<i32> {
 ///
 /// # Errors
 /// The handler cannot be installed.
+#[cfg_attr(not(unix), allow(clippy::unnecessary_wraps, reason = "it can fail only where SIGTSTP is registered"))]
 pub fn suspend_signal() -> std::io::Result<Arc<AtomicBool>> {
     let flag = Arc::new(AtomicBool::new(false));
     #[cfg(unix)]
