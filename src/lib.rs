@@ -18,8 +18,8 @@
 //!      (saved Q-tables), [`curve`] (the learning curves as CSV), [`svg`] (every figure) and
 //!      [`palette`] (the colours of the screen and the figures).
 //! 2. **The live worker** ([`live`]): what the live screen runs but does not draw (the trainer
-//!    thread and its snapshots, the step panel's numbers, replays, the side-by-side pair, the
-//!    sweep view's grid); still no terminal code.
+//!    thread and its snapshots, the step panel's numbers, replays; with the app, the
+//!    side-by-side pair and the sweep view's grid); still no terminal code.
 //! 3. **The app** (`tui`, behind the default `tui` feature): modes, keymaps, views, the editor
 //!    and the runner that owns the terminal.
 //! 4. **The command line**: the binary (`src/main.rs`, `src/cli/`), a module per command, each
