@@ -138,3 +138,16 @@ fn the_aima_4x3_world_gives_the_books_utilities_and_policy() {
     // round the -1 from the bottom-right corner)
     assert_eq!(solved.policy(&world), ["→→→G", "↑#↑X", "↑←←←"]);
 }
+
+#[test]
+fn the_dyna_maze_is_the_books() {
+    // Sutton and Barto's Example 8.1: 9 x 6, seven wall cells, 0 a step and +1 at the goal
+    let maze = presets::named("dyna-maze");
+    assert_eq!((maze.width(), maze.height(), maze.wall_count()), (9, 6, 7));
+    assert_eq!((maze.rewards.step, maze.rewards.bump, maze.rewards.goal), (0.0, 0.0, 1.0));
+    assert_eq!(qmaze::plan::shortest_length(&maze), Some(14), "the book's 14-step path");
+    let world = qmaze::world::World::new(&maze).expect("a world");
+    let s = qmaze::solve::value_iteration(&world, 0.95, 0.0, 1000).expect("static");
+    assert!((s.value_start(&world) - 0.95f64.powi(13)).abs() < 1e-12, "V*(start) = γ^13");
+    assert_eq!(s.greedy_path(&world).map(|p| p.len() - 1), Some(14));
+}

@@ -29,7 +29,8 @@ fn the_live_pause_says_what_the_headless_report_says_on_every_built_in_maze() {
         match word {
             Settled::NotYet => assert!(said.starts_with("the episode budget is spent"), "{name}: {said}"),
             w => {
-                let at = report.episodes;
+                // in the screen's one number format (2 401)
+                let at = qmaze::live::grouped(report.episodes);
                 assert!(said.starts_with(&format!("{} at episode {at}: ", w.word())), "{name}: {said} ({report:?})");
                 assert!(said.contains(w.meaning()), "{name}: {said}");
             }

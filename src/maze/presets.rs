@@ -29,6 +29,7 @@ pub const BUILTIN: &[(&str, &str)] = &[
     ("cliff", include_str!("../../mazes/cliff.toml")),
     ("exits", include_str!("../../mazes/exits.toml")),
     ("aima-4x3", include_str!("../../mazes/aima-4x3.toml")),
+    ("dyna-maze", include_str!("../../mazes/dyna-maze.toml")),
 ];
 
 /// The paper's five environments (its Fig. 3).
