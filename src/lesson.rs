@@ -152,17 +152,12 @@ fn bad(path: &str, src: &str, span: Option<std::ops::Range<usize>>, msg: impl In
     }
 }
 
-/// The folder a lesson file is in (`.` for a bare name).
-fn folder_of(lesson: &std::path::Path) -> &std::path::Path {
-    lesson.parent().filter(|d| !d.as_os_str().is_empty()).unwrap_or(std::path::Path::new("."))
-}
-
 /// How a lesson at `lesson` names the maze file `maze`: its path from the lesson's folder, if
 /// the file is in that folder or below it (a lesson names nothing else, so a lesson from
 /// elsewhere cannot read any file it likes); `None` for a file outside it, or none at all.
 #[must_use]
 pub fn maze_reference(lesson: &std::path::Path, maze: &std::path::Path) -> Option<String> {
-    let folder = folder_of(lesson).canonicalize().ok()?;
+    let folder = crate::files::folder_of(lesson).canonicalize().ok()?;
     let file = maze.canonicalize().ok()?;
     file.strip_prefix(&folder).ok().and_then(|p| p.to_str()).map(str::to_owned)
 }
@@ -182,7 +177,7 @@ impl Lesson {
         let spec = if crate::maze::presets::builtin(&lesson.maze).is_some() {
             lesson.maze.clone()
         } else {
-            let folder = folder_of(path);
+            let folder = crate::files::folder_of(path);
             let file = folder.join(&lesson.maze);
             if maze_reference(path, &file).is_none() {
                 return Err(FileError::whole(

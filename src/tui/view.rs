@@ -104,7 +104,7 @@ pub fn draw(app: &App, area: Rect, buf: &mut Buffer) {
             if app.message.is_some() {
                 // over the view's own top line: cleared first, so nothing of it shows through
                 let top = Rect { height: 1, ..area };
-                ratatui::widgets::Clear.render(top, buf);
+                Clear.render(top, buf);
                 titles::header(app, top, buf);
             }
         }
@@ -261,12 +261,11 @@ fn lesson_panel(app: &App, title_text: &str, area: Rect, buf: &mut Buffer) {
         format!("Lesson{short}{}", more(false)),
         format!("Lesson{short}"),
     ];
-    let room_for = usize::from(area.width.saturating_sub(4));
-    let frame = forms.iter().find(|f| f.chars().count() <= room_for).unwrap_or(&forms[4]);
+    let frame = panels::fitted(&forms, usize::from(area.width.saturating_sub(4)), app.looks.ascii);
     let text =
         vec![Line::styled(ascii::spell_if(app.looks.ascii, title_text), Style::default().add_modifier(Modifier::BOLD))];
     let body = Paragraph::new(note).wrap(Wrap { trim: true }).scroll((top, 0));
-    Paragraph::new(text).block(title(frame)).render(area, buf);
+    Paragraph::new(text).block(title(&frame)).render(area, buf);
     body.render(Rect { y: inner.y + 1, height: room, ..inner }, buf);
 }
 
