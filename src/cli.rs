@@ -92,7 +92,7 @@ pub struct LearnArgs {
     /// A maze file, or a built-in maze's name (see `qmaze mazes`).
     #[arg(long, short, default_value = presets::DEFAULT, value_parser = utf8_name())]
     pub maze: String,
-    /// The learner: q, improved, sarsa, expected-sarsa, double-q, q-lambda or sarsa-lambda.
+    /// The learner: q, improved, sarsa, expected-sarsa, double-q, q-lambda, sarsa-lambda or dyna-q.
     #[arg(long, default_value = "q")]
     pub algorithm: Algorithm,
     /// Learning rate α, in (0, 1] (`tui --compare`: one value per side, as 0.3,0.5).
@@ -119,13 +119,14 @@ pub struct LearnArgs {
     /// The step budget of the learning stage (it stops at whichever budget runs out first).
     #[arg(long, default_value_t = params::DEFAULT_MAX_STEPS, value_parser = clap::value_parser!(u64).range(1..))]
     pub max_steps: u64,
-    /// Steps before an episode is cut off [default: 20 × cells, at least 1000].
+    /// Steps before an episode is cut off [default: 200 × states, at least 10 000].
     #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
     pub step_cap: Option<u64>,
     /// Improved: the dynamic reward, off, potential or radius.
     #[arg(long, default_value = "potential")]
     pub shaping: Shaping,
-    /// Improved: planning updates from memory per real step, 0 to 1000 (0 turns memory off).
+    /// Improved and dyna-q: planning updates from memory per real step, 0 to 1000 (0 turns memory
+    /// off).
     #[arg(long, default_value_t = Improvements::default().planning, value_parser = clap::value_parser!(u32).range(0..=1000))]
     pub planning: u32,
     /// Improved: the order of the planning updates, random (Dyna-Q) or priority (prioritized

@@ -205,6 +205,7 @@ impl AnyLearner {
         match params.algorithm {
             Algorithm::Q | Algorithm::Sarsa | Algorithm::ExpectedSarsa => ("", 0),
             Algorithm::Improved => ("improved's counts, model and queue", Improved::bytes(params.improved, states)),
+            Algorithm::DynaQ => ("Dyna-Q's counts and model", Improved::bytes(params.parts(), states)),
             Algorithm::DoubleQ => {
                 ("double Q's two tables", 2 * crate::budget::per_state(states, QTable::BYTES_PER_STATE))
             }
@@ -218,6 +219,7 @@ impl AnyLearner {
         match params.algorithm {
             Algorithm::Q => Self::Q(QLearning),
             Algorithm::Improved => Self::Improved(Box::new(Improved::new(params.improved, world))),
+            Algorithm::DynaQ => Self::Improved(Box::new(Improved::dyna_q(params.improved, world))),
             Algorithm::Sarsa => Self::Sarsa(Sarsa::default()),
             Algorithm::ExpectedSarsa => Self::ExpectedSarsa(ExpectedSarsa),
             Algorithm::DoubleQ => Self::DoubleQ(Box::default()),

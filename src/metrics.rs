@@ -121,6 +121,9 @@ pub struct Counters {
     pub steps: u64,
     /// Q-value backups (planning included).
     pub backups: u64,
+    /// Episodes cut off at the step cap (not counting one the step budget ended).
+    #[serde(default)]
+    pub cut_off: u64,
 }
 
 impl Convergence {
@@ -215,6 +218,12 @@ pub struct Report {
     /// Episodes running the stopping rule's check must pass.
     #[serde(default)]
     pub stable_episodes: u32,
+    /// Steps after which an episode is cut off.
+    #[serde(default)]
+    pub step_cap: u64,
+    /// Episodes cut off at the step cap (until convergence, or all that ran).
+    #[serde(default)]
+    pub cut_off_episodes: u64,
 }
 
 #[cfg(test)]
@@ -241,7 +250,7 @@ mod tests {
     #[test]
     fn convergence_needs_ten_in_a_row() {
         let mut conv = Convergence::default();
-        let now = |e| Counters { episodes: e, steps: e * 10, backups: e * 10 };
+        let now = |e| Counters { episodes: e, steps: e * 10, backups: e * 10, cut_off: 0 };
         for e in 1..=9 {
             assert!(!conv.record(true, Some(5), now(e), CONVERGED_AFTER));
         }

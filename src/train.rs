@@ -82,6 +82,15 @@ pub(crate) fn explore_in(world: &World, epsilon: f64) -> Explore {
     Explore::new(epsilon).with_random_ties(world.rewards().step == 0.0)
 }
 
+/// The step cap where none is given: 200 steps a state, at least 10 000, so that the first
+/// episode, a random walk before anything is learned, finishes on every built-in maze (the
+/// longest of 100 seeds, the default learner: 29 102 steps on wandering-target, 4 064 on the
+/// Dyna maze; a test holds it); never above [`World::most_steps`].
+#[must_use]
+pub fn default_step_cap(world: &World) -> u64 {
+    (world.states() as u64).saturating_mul(200).max(10_000).min(world.most_steps())
+}
+
 /// Everything of a run but the learner (so the learner can be borrowed beside it).
 #[derive(Debug, Clone)]
 struct Core {
@@ -106,6 +115,14 @@ struct Core {
     visits: Vec<[u32; 4]>,
     /// Every episode's moves, when recorded (the screen's replay).
     recorder: Option<Box<crate::record::Recorder>>,
+}
+
+impl Core {
+    /// The most moves a greedy walk after an episode follows a moving target: past that, the
+    /// path is not a catch (the screen's path and the convergence check use the same).
+    fn greedy_limit(&self) -> u64 {
+        self.step_cap.min(4 * self.world.cells() as u64)
+    }
 }
 
 /// A learning run.
@@ -162,7 +179,7 @@ impl Trainer {
         if let Some(cap) = params.step_cap.filter(|&c| c > world.most_steps()) {
             return Err(WorldError::StepCapTooLong { cap, most: world.most_steps() });
         }
-        let step_cap = params.step_cap.unwrap_or_else(|| (20 * world.cells() as u64).max(1000));
+        let step_cap = params.step_cap.unwrap_or_else(|| default_step_cap(&world));
         let st = world.initial();
         let core = Core {
             eval,
@@ -432,7 +449,7 @@ impl Trainer {
         let c = &self.core;
         let Some(eval) = &c.eval else { return crate::solve::greedy_path(&c.world, &c.q) };
         let mut path = vec![c.world.pos(c.world.start())];
-        greedy_moving(eval, &c.q, c.seed, c.step_cap, |cell| path.push(eval.pos(cell))).map(|_| path)
+        greedy_moving(eval, &c.q, c.seed, c.greedy_limit(), |cell| path.push(eval.pos(cell))).map(|_| path)
     }
 
     /// The class of `greedy` (the greedy path now, from [`Trainer::greedy_path`]), as the
@@ -491,11 +508,13 @@ impl Trainer {
             max_steps: p.max_steps,
             states: c.q.states(),
             q_bytes: c.q.states() * 32,
-            improved: (p.algorithm == crate::learn::Algorithm::Improved).then(|| p.improved_rule()),
+            improved: p.improves().then(|| p.improved_rule()),
             rewards: crate::maze::reading::Reading::describe(&c.world.maze().rewards),
             slip: c.world.slip(),
             until: p.until.name().to_owned(),
             stable_episodes: p.stable_episodes,
+            step_cap: c.step_cap,
+            cut_off_episodes: at.cut_off,
         }
     }
 

@@ -107,7 +107,9 @@ fn out_of_range_parameters_name_the_range() {
     }
     let o = qmaze(&["train", "--algorithm", "dqn"]);
     assert_eq!(o.status.code(), Some(2));
-    assert!(text(&o.stderr).contains("use q, improved, sarsa, expected-sarsa, double-q, q-lambda or sarsa-lambda"));
+    assert!(
+        text(&o.stderr).contains("use q, improved, sarsa, expected-sarsa, double-q, q-lambda, sarsa-lambda or dyna-q")
+    );
     // the four learners a course compares are there by their names
     for name in ["expected-sarsa", "double-q", "q-lambda", "sarsa-lambda"] {
         let o = qmaze(&["train", "--algorithm", name, "--json"]);
@@ -717,7 +719,8 @@ fn a_full_device_is_an_error_with_its_reason_not_a_panic() {
 #[test]
 fn train_takes_a_reward_reading_and_a_stopping_rule_and_says_which() {
     let run = |extra: &[&str]| {
-        let mut args = vec!["train", "--maze", "open", "--gamma", "0.8", "--seed", "3", "--json"];
+        // seed 2: under sparse rewards this run settles on a 32-move path (the shortest is 30)
+        let mut args = vec!["train", "--maze", "open", "--gamma", "0.8", "--seed", "2", "--json"];
         args.extend_from_slice(extra);
         let o = qmaze(&args);
         assert!(o.status.success(), "{}", text(&o.stderr));

@@ -97,6 +97,20 @@ fn operational_mazes_cover_the_moving_kinds() {
 }
 
 #[test]
+fn the_default_step_cap_lets_the_first_episode_finish_on_every_built_in_maze() {
+    // the first episode is a walk before anything is learned: cut short, it is a different
+    // curve from the books' (the Dyna maze's first episode was cut in about 28 % of runs)
+    for name in presets::names() {
+        let maze = presets::named(name);
+        for seed in 1..=100 {
+            let mut t = qmaze::train::Trainer::new(&maze, qmaze::learn::Params::default(), seed).expect("world");
+            let first = t.run_episode();
+            assert!(!first.cut_off, "{name}, seed {seed}: the first episode was cut off at {} steps", t.step_cap());
+        }
+    }
+}
+
+#[test]
 fn unknown_names_list_the_built_ins() {
     let e = presets::load("no-such-maze").unwrap_err().to_string();
     assert!(e.contains("no such file") && e.contains("zigzag-open"), "{e}");

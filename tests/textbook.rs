@@ -151,3 +151,33 @@ fn the_dyna_maze_is_the_books() {
     assert!((s.value_start(&world) - 0.95f64.powi(13)).abs() < 1e-12, "V*(start) = γ^13");
     assert_eq!(s.greedy_path(&world).map(|p| p.len() - 1), Some(14));
 }
+
+#[test]
+fn dyna_q_is_improved_q_learning_with_its_memory_alone() {
+    use qmaze::learn::{Improvements, PlanningOrder, Shaping};
+    let maze = presets::named("dyna-maze");
+    let book = |algorithm, improved| Params {
+        algorithm,
+        alpha: 0.1,
+        gamma: 0.95,
+        epsilon: Epsilon::fixed(0.1),
+        max_episodes: 30,
+        improved,
+        ..Params::default()
+    };
+    // whatever improved's other parts are set to, dyna-q runs without them
+    let set = Improvements { planning: 5, planning_order: PlanningOrder::Priority, ..Improvements::default() };
+    let memory_alone =
+        Improvements { shaping: Shaping::Off, adaptive: false, planning_order: PlanningOrder::Random, ..set };
+    for seed in 1..=3 {
+        let mut dyna = Trainer::new(&maze, book(Algorithm::DynaQ, set), seed).expect("world");
+        let mut improved = Trainer::new(&maze, book(Algorithm::Improved, memory_alone), seed).expect("world");
+        let (a, b) = (dyna.train(), improved.train());
+        assert_eq!(dyna.q(), improved.q(), "seed {seed}: the same table");
+        assert_eq!((a.steps, a.backups), (b.steps, b.backups));
+        assert!(a.backups > 5 * a.steps, "five planning updates a step beside the real one");
+        assert_eq!(a.algorithm, "dyna-q");
+        assert!(a.improved.as_deref().is_some_and(|r| r.contains("5 planning updates per step, drawn at random")));
+    }
+    assert_eq!(Algorithm::DynaQ.title(), "Dyna-Q");
+}

@@ -219,5 +219,13 @@ pub fn readable(r: &Report) -> String {
     if let Some(rule) = &r.improved {
         let _ = writeln!(out, "  improved: {rule}");
     }
+    if r.cut_off_episodes > 0 {
+        let _ = writeln!(
+            out,
+            "  cut off at the step cap ({} steps): {}",
+            qmaze::live::grouped(r.step_cap),
+            qmaze::live::count(r.cut_off_episodes, "episode")
+        );
+    }
     out
 }

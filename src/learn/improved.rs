@@ -58,6 +58,8 @@ pub struct Queue {
 /// Improved Q-learning. Its tables have one entry per `(s, a)`, like the Q-table.
 #[derive(Debug, Clone)]
 pub struct Improved {
+    /// The learner it is: improved, or Dyna-Q (its memory part alone).
+    named: Algorithm,
     parts: Improvements,
     visits: Vec<[u32; 4]>,
     /// The model of what each pair tried led to (empty without memory).
@@ -91,7 +93,14 @@ impl Improved {
         bytes
     }
 
-    /// A learner for `world`'s Q-table.
+    /// Dyna-Q (Sutton and Barto §8.2) with `parts`' planning updates: this learner with its
+    /// memory alone ([`Improvements::dyna_q`]).
+    #[must_use]
+    pub fn dyna_q(parts: Improvements, world: &World) -> Self {
+        Self { named: Algorithm::DynaQ, ..Self::new(parts.dyna_q(), world) }
+    }
+
+    /// Improved Q-learning with `parts`, for `world`'s Q-table.
     #[must_use]
     pub fn new(parts: Improvements, world: &World) -> Self {
         let states = world.states();
@@ -109,6 +118,7 @@ impl Improved {
         let d_max = (world.width() + world.maze().height()) as f64;
         let prioritized = memory && parts.planning_order == PlanningOrder::Priority;
         Self {
+            named: Algorithm::Improved,
             weight_cap: world.rewards().step.abs() / (2.0 * d_max),
             distance,
             parts,
@@ -279,7 +289,7 @@ fn queue_into(sw: &mut Sweeping, memory: &Memory, q: &QTable, state: usize, gamm
 
 impl Learner for Improved {
     fn algorithm(&self) -> Algorithm {
-        Algorithm::Improved
+        self.named
     }
 
     fn learn<R: Rng + ?Sized>(&mut self, q: &mut QTable, t: &Transition, ctx: &Ctx<'_>, rng: &mut R) -> Update {

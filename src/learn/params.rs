@@ -21,6 +21,10 @@ crate::named_enum! {
         QLambda = "q-lambda",
         /// SARSA(λ): SARSA with eligibility traces.
         SarsaLambda = "sarsa-lambda",
+        /// Dyna-Q as Sutton and Barto define it (§8.2): Q-learning and, after each real step,
+        /// `planning` updates replayed from a model of what it has seen, in random order; α and γ
+        /// fixed, no shaping (improved Q-learning's memory part alone).
+        DynaQ = "dyna-q",
     }
 }
 
@@ -36,6 +40,7 @@ impl Algorithm {
             Self::DoubleQ => "double Q-learning",
             Self::QLambda => "Q(λ)",
             Self::SarsaLambda => "SARSA(λ)",
+            Self::DynaQ => "Dyna-Q",
         }
     }
 
@@ -50,6 +55,7 @@ impl Algorithm {
             Self::DoubleQ => "double Q",
             Self::QLambda => "Q(λ)",
             Self::SarsaLambda => "SARSA(λ)",
+            Self::DynaQ => "Dyna-Q",
         }
     }
 
@@ -117,6 +123,15 @@ pub const DEFAULT_PLANNING_THRESHOLD: f64 = 1e-3;
 
 const fn default_planning_threshold() -> f64 {
     DEFAULT_PLANNING_THRESHOLD
+}
+
+impl Improvements {
+    /// Dyna-Q's parts: this memory's planning updates, drawn in random order, and nothing else
+    /// (no shaping, α and γ fixed).
+    #[must_use]
+    pub const fn dyna_q(self) -> Self {
+        Self { shaping: Shaping::Off, adaptive: false, planning_order: PlanningOrder::Random, ..self }
+    }
 }
 
 impl Default for Improvements {
@@ -191,8 +206,8 @@ pub struct Params {
     pub max_episodes: u64,
     /// The step budget of the learning stage: it stops at whichever budget runs out first.
     pub max_steps: u64,
-    /// Steps per episode before it is cut off; `None`: 20 × the cells of the grid (at least
-    /// 1000).
+    /// Steps per episode before it is cut off; `None`: 200 × the states, at least 10 000
+    /// ([`crate::train::default_step_cap`]).
     pub step_cap: Option<u64>,
     /// The parts of improved Q-learning.
     pub improved: Improvements,
@@ -318,10 +333,25 @@ impl Params {
         Ok(())
     }
 
-    /// The rule improved Q-learning uses for α′ and γ′, in words.
+    /// The parts the learner runs with: improved's as set, Dyna-Q's ([`Improvements::dyna_q`]).
+    #[must_use]
+    pub const fn parts(&self) -> Improvements {
+        match self.algorithm {
+            Algorithm::DynaQ => self.improved.dyna_q(),
+            _ => self.improved,
+        }
+    }
+
+    /// Whether the learner keeps improved Q-learning's machinery (improved, Dyna-Q).
+    #[must_use]
+    pub const fn improves(&self) -> bool {
+        matches!(self.algorithm, Algorithm::Improved | Algorithm::DynaQ)
+    }
+
+    /// The rule improved Q-learning (or Dyna-Q) uses for each part, in words.
     #[must_use]
     pub fn improved_rule(&self) -> String {
-        let i = &self.improved;
+        let i = &self.parts();
         let shaping = match i.shaping {
             Shaping::Off => "off".to_owned(),
             Shaping::Potential => format!(

@@ -167,13 +167,15 @@ pub(super) fn finish_episode(c: &mut Core) -> EpisodeStats {
             (len.is_some() && len == c.conv.last_length(), len)
         }
         (Some(eval), _) => {
-            let len = greedy_moving(eval, &c.q, c.seed, c.step_cap.min(4 * c.world.cells() as u64), |_| {});
+            let len = greedy_moving(eval, &c.q, c.seed, c.greedy_limit(), |_| {});
             (len.is_some() && len == c.conv.last_length(), len)
         }
         (None, None) => (false, None),
     };
+    let at_cap = c.ep.steps >= c.step_cap;
+    c.counters.cut_off += u64::from(at_cap);
     let converged = c.conv.record(good, length, c.counters, c.params.stable_episodes);
-    let cut_off = c.ep.steps >= c.step_cap || c.counters.steps >= c.params.max_steps;
+    let cut_off = at_cap || c.counters.steps >= c.params.max_steps;
     EpisodeStats {
         episode: c.counters.episodes,
         steps: c.ep.steps,

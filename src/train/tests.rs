@@ -89,3 +89,20 @@ fn the_live_screens_need_counts_its_copies_of_the_cells() {
     let headless = memory_need(&world, &Params::default(), false);
     assert!(headless.parts.iter().all(|(what, _)| *what != "the screen's copies"), "a headless run keeps none");
 }
+
+#[test]
+fn the_report_counts_the_episodes_cut_off_at_the_step_cap() {
+    let maze = presets::named("dyna-maze");
+    let p = Params { step_cap: Some(60), max_episodes: 40, ..Params::default() };
+    let mut t = Trainer::new(&maze, p, 2).expect("world");
+    let mut cut = 0;
+    t.run_episodes_each(40, |s| {
+        cut += u64::from(s.cut_off);
+        true
+    });
+    let r = t.report();
+    assert!(cut > 0, "a 60-step cap cuts some of the Dyna maze's episodes");
+    assert_eq!((r.cut_off_episodes, r.step_cap), (cut, 60));
+    let none = Trainer::new(&maze, Params { max_episodes: 40, ..Params::default() }, 2).expect("world").train();
+    assert_eq!(none.cut_off_episodes, 0, "the default cap cuts none of these");
+}

@@ -213,7 +213,7 @@ impl App {
                 lambda: p.algorithm.traces().then_some(p.lambda),
                 rewards: crate::maze::reading::Reading::of(&self.maze.rewards).map(|r| r.name().to_owned()),
                 slip: (self.maze.slip > 0.0).then_some(self.maze.slip),
-                planning: (p.algorithm == crate::learn::Algorithm::Improved).then_some(p.improved.planning),
+                planning: p.improves().then_some(p.improved.planning),
             },
             operate_in: None,
             timeline,

@@ -48,6 +48,8 @@ crate::named_enum! {
         UseQLambda = "use-q-lambda",
         /// SARSA(λ).
         UseSarsaLambda = "use-sarsa-lambda",
+        /// Dyna-Q.
+        UseDynaQ = "use-dyna-q",
         /// The next combination of improved Q-learning's parts.
         CycleParts = "cycle-parts",
         /// Zero the Q-table.
@@ -237,6 +239,7 @@ impl Action {
             Self::UseDoubleQ => Some(Algorithm::DoubleQ),
             Self::UseQLambda => Some(Algorithm::QLambda),
             Self::UseSarsaLambda => Some(Algorithm::SarsaLambda),
+            Self::UseDynaQ => Some(Algorithm::DynaQ),
             _ => None,
         }
     }

@@ -76,6 +76,7 @@ const LIVE: &[Def] = &[
     ch('5', A::UseDoubleQ, "expected SARSA / double Q", None),
     ch('6', A::UseQLambda, "Q(λ) / SARSA(λ), with traces", None),
     ch('7', A::UseSarsaLambda, "Q(λ) / SARSA(λ), with traces", None),
+    ch('8', A::UseDynaQ, "Dyna-Q (planning from memory)", None),
     ch('p', A::CycleParts, "improved: next parts", None),
     ch('r', A::ResetQ, "reset the Q-table", None),
     ch('s', A::NewSeed, "new seed", None),

@@ -141,6 +141,11 @@ fn algorithm_forms(p: &crate::learn::Params) -> Vec<String> {
                 format!("improved: {shaping}, mem. {}, {rates}", i.planning),
             ]
         }
+        Algorithm::DynaQ => vec![
+            format!("algorithm dyna-q (planning {} a step, random order)", p.improved.planning),
+            format!("dyna-q (planning {} a step)", p.improved.planning),
+            format!("dyna-q, planning {}", p.improved.planning),
+        ],
         a if a.traces() => vec![
             format!("algorithm {a} (λ {:.2}, γλ {:.2})", p.lambda, p.gamma * p.lambda),
             format!("{a} (λ {:.2}, γλ {:.2})", p.lambda, p.gamma * p.lambda),
