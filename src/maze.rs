@@ -269,6 +269,11 @@ pub struct Maze {
     /// Noisy moves: the chance, in [0, 1], that a move goes to one of the two perpendicular
     /// cells instead (half each), as in CS188's grid world (`slip = 0.2` in the file).
     pub slip: f64,
+    /// Wind: each column's push upward, in cells, after the move (Sutton and Barto's windy grid
+    /// world, Example 6.5); empty, or one entry per column (`wind = [0, 0, 1, …]` in the file).
+    pub wind: Vec<u32>,
+    /// The push of a windy column varies by −1, 0 or +1 with equal chance (Exercise 6.10).
+    pub wind_noise: bool,
 }
 
 impl Maze {
@@ -291,7 +296,44 @@ impl Maze {
             kinds: vec![CellKind::Plain; width * height],
             on_hazard: OnHazard::End,
             slip: 0.0,
+            wind: Vec::new(),
+            wind_noise: false,
         }
+    }
+
+    /// The wind's push upward in column `x` (0 where there is none).
+    #[must_use]
+    pub fn wind_at(&self, x: u32) -> u32 {
+        self.wind.get(x as usize).copied().unwrap_or(0)
+    }
+
+    /// Where move `m` from `p` leads: the neighbour, or `p` where a wall or the edge is; then the
+    /// wind of `p`'s column pushes it up (Sutton and Barto's windy grid world: the push of the
+    /// column the move starts from).
+    #[must_use]
+    pub fn moved(&self, p: Pos, m: Move) -> Pos {
+        self.moved_by(p, m, self.wind_at(p.x))
+    }
+
+    /// [`Maze::moved`] with a push of `push` cells upward, cell by cell, stopping at a wall or
+    /// the edge.
+    #[must_use]
+    pub fn moved_by(&self, p: Pos, m: Move, push: u32) -> Pos {
+        let step = |from: Pos, m: Move| m.apply(from).filter(|&n| !self.is_wall(n));
+        let mut to = step(p, m).unwrap_or(p);
+        for _ in 0..push {
+            match step(to, Move::Up) {
+                Some(n) => to = n,
+                None => break,
+            }
+        }
+        to
+    }
+
+    /// Whether some column has wind.
+    #[must_use]
+    pub fn windy(&self) -> bool {
+        self.wind.iter().any(|&w| w > 0)
     }
 
     /// Columns.

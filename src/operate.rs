@@ -193,7 +193,7 @@ impl Operator {
         let to_goal = if world.target_moves() {
             Vec::new()
         } else {
-            crate::plan::distances(world.maze(), world.pos(world.target_start()))
+            crate::plan::distances_to(world.maze(), world.pos(world.target_start()))
         };
         let max_steps = opts.max_steps.unwrap_or_else(|| (4 * world.cells() as u64).max(100));
         let mut op = Self {

@@ -74,6 +74,9 @@ pub const REPLAYED: (u8, u8, u8) = (0, 140, 190);
 /// A hazard cell's colour: a red no heat takes.
 pub const HAZARD: (u8, u8, u8) = (190, 20, 40);
 
+/// The wind's marks under its columns: a mid blue that reads on a dark or a light terminal.
+pub const WIND: (u8, u8, u8) = (70, 150, 230);
+
 /// An exit cell's colour: gold.
 pub const EXIT: (u8, u8, u8) = (240, 200, 40);
 

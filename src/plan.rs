@@ -10,6 +10,8 @@ pub const UNREACHABLE: u32 = u32::MAX;
 
 /// Moves from `from` to every cell, on the static map; [`UNREACHABLE`] where there is no way.
 /// No way goes through a wall or a cell that ends the episode (an exit, a hazard that ends it).
+/// Where there is wind, a move is followed by its push ([`Maze::moved`], the mean push where
+/// it varies), and the moves from a cell are not the moves to it: [`distances_to`].
 #[must_use]
 pub fn distances(maze: &Maze, from: Pos) -> Vec<u32> {
     let mut dist = vec![UNREACHABLE; maze.cells()];
@@ -22,11 +24,51 @@ pub fn distances(maze: &Maze, from: Pos) -> Vec<u32> {
     while let Some(p) = queue.pop_front() {
         let d = dist[maze.index(p)];
         for m in Move::ALL {
-            if let Some(n) = m.apply(p).filter(|&n| !maze.blocks_paths(n))
+            let n = if maze.windy() { Some(maze.moved(p, m)) } else { m.apply(p) };
+            if let Some(n) = n.filter(|&n| !maze.blocks_paths(n))
                 && dist[maze.index(n)] == UNREACHABLE
             {
                 dist[maze.index(n)] = d + 1;
                 queue.push_back(n);
+            }
+        }
+    }
+    dist
+}
+
+/// Moves from every cell to `to`, on the static map; [`UNREACHABLE`] where there is no way.
+/// Without wind the same as [`distances`] from `to`; with wind a search back along the moves
+/// (and their pushes) that lead into each cell.
+#[must_use]
+pub fn distances_to(maze: &Maze, to: Pos) -> Vec<u32> {
+    if !maze.windy() {
+        return distances(maze, to);
+    }
+    // the moves into each cell, from the cells a path can go on from
+    let mut into: Vec<Vec<u32>> = vec![Vec::new(); maze.cells()];
+    for i in 0..maze.cells() {
+        let p = maze.pos(i);
+        if maze.blocks_paths(p) {
+            continue;
+        }
+        for m in Move::ALL {
+            let n = maze.moved(p, m);
+            if n != p {
+                into[maze.index(n)].push(crate::maze::to_u32(i));
+            }
+        }
+    }
+    let mut dist = vec![UNREACHABLE; maze.cells()];
+    if !maze.contains(to) || maze.is_wall(to) {
+        return dist;
+    }
+    let mut queue = VecDeque::from([maze.index(to)]);
+    dist[maze.index(to)] = 0;
+    while let Some(i) = queue.pop_front() {
+        for &j in &into[i] {
+            if dist[j as usize] == UNREACHABLE {
+                dist[j as usize] = dist[i] + 1;
+                queue.push_back(j as usize);
             }
         }
     }
@@ -55,11 +97,15 @@ pub fn baseline(maze: &Maze) -> Option<Baseline> {
     const NONE: u32 = u32::MAX;
     let goal = maze.target.start();
     let from_start = distances(maze, maze.start);
-    let from_goal = distances(maze, goal);
     let length = from_start[maze.index(goal)];
     if length == UNREACHABLE {
         return None;
     }
+    if maze.windy() {
+        // a move and its push can be a jump: its turns are not a path's turns, so not classed
+        return Some(Baseline { shortest: length as usize, fewest_turns: usize::MAX });
+    }
+    let from_goal = distances(maze, goal);
     // cells on some shortest path, in order of distance from the start
     let mut on_path: Vec<usize> = (0..maze.cells())
         .filter(|&i| {

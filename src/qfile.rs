@@ -63,6 +63,13 @@ pub fn maze_fingerprint(world: &World) -> u64 {
         eat(&v.to_bits().to_le_bytes());
     }
     eat(maze.on_hazard.name().as_bytes());
+    // the mazes without wind keep the fingerprint they had before it
+    if maze.windy() {
+        for &w in &maze.wind {
+            eat(&w.to_le_bytes());
+        }
+        eat(&[u8::from(maze.wind_noise)]);
+    }
     h
 }
 

@@ -29,7 +29,13 @@ pub struct Dynamic(pub String);
 /// it leads to, and whether the episode ends there.
 #[must_use]
 pub fn outcome(world: &World, cell: u32, m: usize) -> (f64, u32, bool) {
-    let to = world.next(cell, m);
+    outcome_to(world, cell, world.next(cell, m))
+}
+
+/// What a move from `cell` that entered `to` does: its reward, where the robot is after it, and
+/// whether the episode ends there.
+#[must_use]
+pub fn outcome_to(world: &World, cell: u32, to: u32) -> (f64, u32, bool) {
     let reached = to == world.target_start();
     let (kind, ends) = world.entered(cell, to);
     let reward = world.rewards().of(to == cell, false, reached) + world.rewards().entering(kind);
@@ -51,12 +57,19 @@ fn settled(world: &World, cell: u32) -> bool {
 
 /// The Bellman backup of move `m` from `cell` against values `v`: the reward and the discounted
 /// value of where it leads, averaged over where it can lead (the move itself, or with the slip's
-/// chance either perpendicular, half each).
+/// chance either perpendicular, half each; and each over the wind's pushes where they vary).
 #[must_use]
 pub fn expected_backup(world: &World, cell: u32, m: usize, gamma: f64, v: &[f64]) -> f64 {
     let of = |m: usize| {
-        let (reward, to, done) = outcome(world, cell, m);
-        reward + if done { 0.0 } else { gamma * v[to as usize] }
+        let (cells, n) = world.landings(cell, m);
+        let sum: f64 = cells[..n]
+            .iter()
+            .map(|&to| {
+                let (reward, to, done) = outcome_to(world, cell, to);
+                reward + if done { 0.0 } else { gamma * v[to as usize] }
+            })
+            .sum();
+        if n == 1 { sum } else { sum / n as f64 }
     };
     let slip = world.slip();
     if slip == 0.0 {

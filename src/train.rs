@@ -197,7 +197,7 @@ impl Trainer {
             wall: Duration::ZERO,
             visits: Vec::new(),
             recorder: None,
-            to_goal: if world.target_moves() { Vec::new() } else { plan::distances(maze, maze.target.start()) },
+            to_goal: if world.target_moves() { Vec::new() } else { plan::distances_to(maze, maze.target.start()) },
             world,
         };
         Ok(Self { learner: AnyLearner::new(&params, &core.world), core })

@@ -103,6 +103,8 @@ pub struct World {
     slip_below: u64,
     /// Per cell: its kind and whether entering it ends the episode (empty: every cell plain).
     kinds: Vec<(CellKind, bool)>,
+    /// The wind's push varies (`wind_noise`): `next` holds the mean push, a step draws its own.
+    gusty: bool,
 }
 
 /// The move `m` slips to: one of its two perpendiculars, by `bit`.
@@ -215,6 +217,7 @@ impl World {
             } else {
                 Vec::new()
             },
+            gusty: maze.windy() && maze.wind_noise,
         })
     }
 
@@ -258,7 +261,42 @@ impl World {
     /// hazard or exit cells.
     #[must_use]
     pub fn plain(&self) -> bool {
-        !self.slips() && self.kinds.is_empty() && !self.is_dynamic()
+        !self.slips() && self.kinds.is_empty() && !self.is_dynamic() && !self.gusty
+    }
+
+    /// Whether the wind's push varies from step to step (`wind_noise`).
+    #[must_use]
+    pub const fn gusty(&self) -> bool {
+        self.gusty
+    }
+
+    /// Where move `m` (the move made) from `cell` can lead, each with the same chance: one cell,
+    /// or where the wind's push varies and the column has wind, the cells of a push one less, the
+    /// same and one more (`n` of the three are used).
+    #[must_use]
+    pub fn landings(&self, cell: u32, m: usize) -> ([u32; 3], usize) {
+        let p = self.pos(cell);
+        let w = self.maze.wind_at(p.x);
+        if !self.gusty || w == 0 {
+            return ([self.next(cell, m); 3], 1);
+        }
+        let to = |push: u32| to_u32(self.maze.index(self.maze.moved_by(p, Move::ALL[m & 3], push)));
+        ([to(w - 1), to(w), to(w + 1)], 3)
+    }
+
+    /// Where move `m` (the move made) from `cell` leads this step: the table's cell, or where the
+    /// wind's push varies, one of [`World::landings`] drawn at random.
+    #[inline]
+    fn moved<R: Rng + ?Sized>(&self, cell: u32, m: usize, rng: &mut R) -> u32 {
+        if self.gusty { self.gust(cell, m, rng) } else { self.next(cell, m) }
+    }
+
+    /// One of [`World::landings`] drawn at random (out of the step's line: few worlds gust).
+    #[cold]
+    #[inline(never)]
+    fn gust<R: Rng + ?Sized>(&self, cell: u32, m: usize, rng: &mut R) -> u32 {
+        let (cells, n) = self.landings(cell, m);
+        if n == 1 { cells[0] } else { cells[rng.random_range(0..3)] }
     }
 
     /// The kind of cell `cell` and whether entering it ends the episode (the target aside).
@@ -452,11 +490,12 @@ impl World {
         st.obstacles.iter().any(|o| o.cell == cell)
     }
 
-    /// One tick with the robot taking move `m` (0 up, 1 down, 2 left, 3 right).
-    #[inline]
+    /// One tick with the robot taking move `m` (0 up, 1 down, 2 left, 3 right). Inlined into the
+    /// step loop: called, it cost a world that slips 28 % of its steps a second.
+    #[inline(always)]
     pub fn step<R: Rng + ?Sized>(&self, st: &mut WorldState, m: usize, rng: &mut R) -> Outcome {
         let from = st.robot;
-        let to = self.next(from, self.made(m, rng));
+        let to = self.moved(from, self.made(m, rng), rng);
         self.finish_tick(st, to, to == from, rng)
     }
 
@@ -465,7 +504,7 @@ impl World {
         self.finish_tick(st, st.robot, false, rng)
     }
 
-    #[inline]
+    #[inline(always)]
     fn finish_tick<R: Rng + ?Sized>(&self, st: &mut WorldState, mut to: u32, bumped: bool, rng: &mut R) -> Outcome {
         let from = st.robot;
         let mut collided = false;
@@ -572,15 +611,13 @@ impl World {
     }
 }
 
-/// Each cell's neighbour in each move, the cell itself where a wall or the edge is.
+/// Each cell's neighbour in each move, the cell itself where a wall or the edge is, and then
+/// the wind's push ([`Maze::moved`]; its mean where it varies).
 fn transitions(maze: &Maze) -> Vec<[u32; 4]> {
     (0..maze.width() * maze.height())
         .map(|i| {
             let p = maze.pos(i);
-            Move::ALL.map(|m| match m.apply(p) {
-                Some(n) if !maze.is_wall(n) => to_u32(maze.index(n)),
-                _ => to_u32(i),
-            })
+            Move::ALL.map(|m| to_u32(maze.index(maze.moved(p, m))))
         })
         .collect()
 }

@@ -205,3 +205,16 @@ fn comments_are_told_from_walls_in_strings() {
     assert!(!format::has_comments("name = \"a\\\"#b\"\nmap = \"\"\"\n#\"#\n\"\"\"\n"));
     assert!(format::has_comments("name = 'x'\n#\n"));
 }
+
+#[test]
+fn the_readmes_example_maze_file_loads_with_every_optional_part() {
+    let readme = fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("README.md")).expect("README");
+    let from = readme.find("## Maze files").expect("the section");
+    let block = &readme[from..];
+    let start = block.find("```toml\n").expect("an example") + "```toml\n".len();
+    let src = &block[start..start + block[start..].find("```").expect("its end")];
+    let maze = parse(src, "README.md", "corridor").expect("the README's example is a valid maze file");
+    assert_eq!((maze.width(), maze.height()), (6, 3));
+    assert_eq!((maze.slip, maze.wind.clone(), maze.wind_noise), (0.1, vec![0, 1, 1, 2, 1, 0], false));
+    assert_eq!((maze.obstacles.len(), maze.target.motion), (2, Motion::Patrol));
+}

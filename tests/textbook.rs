@@ -181,3 +181,119 @@ fn dyna_q_is_improved_q_learning_with_its_memory_alone() {
     }
     assert_eq!(Algorithm::DynaQ.title(), "Dyna-Q");
 }
+
+/// A cell as `(x, y)`.
+type Cell = (u32, u32);
+
+/// A 3 x 3 world with wind 0, 1, 2 by column, the goal at the top right.
+const WINDY_3X3: &str =
+    "wind = [0, 1, 2]\nmap = '''\n..G\n...\nS..\n'''\n[rewards]\nstep = -1.0\nbump = -5.0\ngoal = 10.0\n";
+
+#[test]
+fn wind_pushes_up_by_the_column_the_move_starts_from_on_a_hand_computed_world() {
+    use qmaze::maze::Pos;
+    let maze = qmaze::maze::format::parse(WINDY_3X3, "w.toml", "w").expect("valid");
+    let world = qmaze::world::World::new(&maze).expect("world");
+    // by hand: the move (stopped by the edge), then the push of the column it started from,
+    // stopped by the edge; each cell's moves up, down, left, right
+    let hand: [(Cell, [Cell; 4]); 9] = [
+        ((0, 0), [(0, 0), (0, 1), (0, 0), (1, 0)]),
+        ((0, 1), [(0, 0), (0, 2), (0, 1), (1, 1)]),
+        ((0, 2), [(0, 1), (0, 2), (0, 2), (1, 2)]),
+        ((1, 0), [(1, 0), (1, 0), (0, 0), (2, 0)]),
+        ((1, 1), [(1, 0), (1, 1), (0, 0), (2, 0)]),
+        ((1, 2), [(1, 0), (1, 1), (0, 1), (2, 1)]),
+        ((2, 0), [(2, 0), (2, 0), (1, 0), (2, 0)]),
+        ((2, 1), [(2, 0), (2, 0), (1, 0), (2, 0)]),
+        ((2, 2), [(2, 0), (2, 0), (1, 0), (2, 0)]),
+    ];
+    let goal = Pos::new(2, 0);
+    for ((x, y), moves) in hand {
+        let from = maze.index(Pos::new(x, y)) as u32;
+        for (m, (tx, ty)) in moves.into_iter().enumerate() {
+            let to = Pos::new(tx, ty);
+            assert_eq!(world.pos(world.next(from, m)), to, "({x}, {y}) move {m}");
+            // the reward: the step, a bump where the robot stayed, the goal where it got there
+            let (reward, _, done) = qmaze::solve::outcome(&world, from, m);
+            let want = -1.0 + if to == Pos::new(x, y) { -5.0 } else { 0.0 } + if to == goal { 10.0 } else { 0.0 };
+            assert_eq!((reward, done), (want, to == goal), "({x}, {y}) move {m}");
+        }
+    }
+    // the shortest way is with the wind: S (0, 2) right to (1, 2), right (pushed) to (2, 1),
+    // then up (pushed) to the goal: 3 moves, where the calm map needs 4
+    assert_eq!(qmaze::plan::shortest_length(&maze), Some(3));
+    let to_goal = qmaze::plan::distances_to(&maze, goal);
+    assert_eq!(to_goal[maze.index(Pos::new(1, 2))], 2, "(1, 2) right is pushed to (2, 1), one move from G");
+    assert_eq!(to_goal[maze.index(Pos::new(1, 1))], 1, "(1, 1) right is pushed straight into G");
+    let solved = qmaze::solve::value_iteration(&world, 1.0, 0.0, 100).expect("static");
+    assert_eq!(solved.value_start(&world), -1.0 - 1.0 + 9.0, "V*(S) = two steps, then the goal's");
+}
+
+#[test]
+fn noisy_wind_varies_the_push_by_one_with_equal_chance() {
+    use qmaze::maze::Pos;
+    let src = WINDY_3X3.replace("wind = [0, 1, 2]", "wind = [0, 1, 2]\nwind_noise = true");
+    let maze = qmaze::maze::format::parse(&src, "w.toml", "w").expect("valid");
+    let world = qmaze::world::World::new(&maze).expect("world");
+    assert!(world.gusty() && !world.plain());
+    let cell = |x, y| maze.index(Pos::new(x, y)) as u32;
+    // from (1, 2) moving right to (2, 2): a push of 0, 1 or 2 up
+    let (to, n) = world.landings(cell(1, 2), 3);
+    assert_eq!((to, n), ([cell(2, 2), cell(2, 1), cell(2, 0)], 3));
+    // no wind in column 0: no noise
+    assert_eq!(world.landings(cell(0, 2), 3).1, 1);
+    // a step draws one of the three, each about a third of the time
+    let mut rng = <rand::rngs::Xoshiro256PlusPlus as rand::SeedableRng>::seed_from_u64(1);
+    let mut seen = [0u32; 3];
+    for _ in 0..30_000 {
+        let mut st = world.initial();
+        st.robot = cell(1, 2);
+        let o = world.step(&mut st, 3, &mut rng);
+        seen[to.iter().position(|&c| c == o.to).expect("one of the three")] += 1;
+    }
+    assert!(seen.iter().all(|&k| (9_000..11_000).contains(&k)), "{seen:?}");
+    // value iteration averages the three
+    let solved = qmaze::solve::value_iteration(&world, 0.9, 0.0, 10_000).expect("static");
+    let v = |c: u32| solved.q.row(c as usize).iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let right = qmaze::solve::expected_backup(&world, cell(1, 2), 3, 0.9, &(0..9).map(&v).collect::<Vec<_>>());
+    let by_hand = ((-1.0 + 0.9 * v(cell(2, 2))) + (-1.0 + 0.9 * v(cell(2, 1))) + (-1.0 + 10.0)) / 3.0;
+    assert!((right - by_hand).abs() < 1e-12, "{right} against {by_hand}");
+}
+
+#[test]
+fn bad_wind_is_refused_at_its_line_and_column() {
+    let bad = [
+        ("wind = [0, 1]\nmap = '''\nS.G\n'''\n", "1:8", "wind has 2 columns, the map 3"),
+        ("wind = [0, 7, 0]\nmap = '''\nS.G\n'''\n", "1:12", "a column's wind is from 0 to 1 (the map's height), not 7"),
+        ("wind = [0, -1, 0]\nmap = '''\nS.G\n'''\n", "1:12", "not -1"),
+        ("wind_noise = true\nmap = '''\nS.G\n'''\n", "1:14", "wind_noise needs a wind"),
+    ];
+    for (src, at, says) in bad {
+        let e = qmaze::maze::format::parse(src, "w.toml", "w").expect_err(src).to_string();
+        assert!(e.contains(&format!("w.toml:{at}")) && e.contains(says), "{src}: {e}");
+    }
+}
+
+#[test]
+fn wind_is_written_back_and_read_the_same() {
+    let src = WINDY_3X3.replace("wind = [0, 1, 2]", "wind = [0, 1, 2]\nwind_noise = true");
+    let maze = qmaze::maze::format::parse(&src, "w.toml", "w").expect("valid");
+    let again = qmaze::maze::format::parse(&qmaze::maze::format::write(&maze), "w.toml", "w").expect("valid");
+    assert_eq!((again.wind.clone(), again.wind_noise), (vec![0, 1, 2], true));
+    assert_eq!(again, maze);
+}
+
+#[test]
+fn the_windy_grid_world_is_the_books() {
+    // Sutton and Barto's Example 6.5: 7 x 10, S and G on the fourth row, seven columns apart
+    let maze = presets::named("windy");
+    assert_eq!((maze.width(), maze.height(), maze.wall_count()), (10, 7, 0));
+    assert_eq!(maze.wind, [0, 0, 0, 1, 1, 1, 2, 2, 1, 0]);
+    assert_eq!((maze.start, maze.target.start()), (qmaze::maze::Pos::new(0, 3), qmaze::maze::Pos::new(7, 3)));
+    assert_eq!((maze.rewards.step, maze.rewards.bump, maze.rewards.goal), (-1.0, 0.0, 0.0));
+    assert_eq!(qmaze::plan::shortest_length(&maze), Some(15), "the book's 15-move path");
+    let world = qmaze::world::World::new(&maze).expect("a world");
+    let s = qmaze::solve::value_iteration(&world, 1.0, 0.0, 1000).expect("static");
+    assert_eq!(s.value_start(&world), -15.0, "-1 for each of the 15 steps");
+    assert_eq!(s.greedy_path(&world).map(|p| p.len() - 1), Some(15));
+}

@@ -116,6 +116,9 @@ pub struct StepView {
     pub ended: Option<bool>,
     /// The kind of cell the robot entered (a hazard, an exit).
     pub entered: crate::maze::CellKind,
+    /// The cells the wind pushed the robot up after its move (0 without wind; not worked out
+    /// where moves slip).
+    pub pushed: u32,
 }
 
 /// A move (or a Q-table column's move) as an arrow.
@@ -174,6 +177,18 @@ fn planning_of(trainer: &Trainer) -> (Vec<PlanningBackup>, Option<Queued>) {
     }
 }
 
+/// How many cells the wind pushed the robot up after move `m`: from where the move alone would
+/// have left it to where it is (0 without wind, where moves slip, or where a hazard sent it back).
+fn pushed_by_wind(world: &crate::world::World, o: &crate::world::Outcome, m: Move) -> u32 {
+    let maze = world.maze();
+    if !maze.windy() || world.slips() || o.entered != crate::maze::CellKind::Plain {
+        return 0;
+    }
+    let (from, to) = (world.pos(o.from), world.pos(o.to));
+    let calm = maze.moved_by(from, m, 0);
+    if to.x == calm.x && to.y <= calm.y { calm.y - to.y } else { 0 }
+}
+
 impl StepView {
     /// The view of `tick`, just made by `trainer` (its episode's `number`th step).
     #[must_use]
@@ -216,6 +231,7 @@ impl StepView {
             queue,
             ended: tick.episode_end.map(|_| o.ended),
             entered: o.entered,
+            pushed: pushed_by_wind(world, o, Move::from_index(tick.choice.action)),
         }
     }
 

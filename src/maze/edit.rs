@@ -75,6 +75,10 @@ pub fn resized(maze: &Maze, width: usize, height: usize) -> Maze {
     out.rewards = maze.rewards;
     out.slip = maze.slip;
     out.on_hazard = maze.on_hazard;
+    if maze.windy() {
+        out.wind = (0..w).map(|x| maze.wind_at(to_u32(x))).collect();
+        out.wind_noise = maze.wind_noise;
+    }
     for y in 0..h.min(maze.height()) {
         for x in 0..w.min(maze.width()) {
             let p = Pos::new(to_u32(x), to_u32(y));

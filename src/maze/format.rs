@@ -3,6 +3,8 @@
 //! ```toml
 //! name = "corridor"
 //! description = "optional"
+//! wind = [0, 1, 2, 0]   # optional: each column's push upward after a move (0 to the height)
+//! wind_noise = true     # optional: a windy column's push varies by -1, 0 or +1
 //! map = """
 //! S..#
 //! ..#G
@@ -42,6 +44,8 @@ struct RawMaze {
     slip: Option<Spanned<f64>>,
     hazard_ends: Option<bool>,
     on_hazard: Option<Spanned<String>>,
+    wind: Option<Spanned<Vec<Spanned<i64>>>>,
+    wind_noise: Option<Spanned<bool>>,
 }
 
 #[derive(Deserialize)]
@@ -186,6 +190,7 @@ pub fn parse_located(src: &str, path: &str, default_name: &str) -> Result<(Maze,
         maze.slip =
             crate::learn::params::check_unit("slip", *slip.get_ref()).map_err(|e| ctx.err(&slip.span(), e.0))?;
     }
+    (maze.wind, maze.wind_noise) = wind(&ctx, &maze, raw.wind.as_ref(), raw.wind_noise.as_ref())?;
     maze.target = match raw.target {
         Some(t) => mover(&ctx, &maze, &t, Role::Target(grid.target))?,
         None => Mover::fixed(grid.target),
@@ -596,6 +601,38 @@ pub fn has_comments(src: &str) -> bool {
     false
 }
 
+/// The wind's pushes, one per column, each from 0 to the maze's height, and its noise (only
+/// with wind).
+fn wind(
+    ctx: &Ctx<'_>,
+    maze: &Maze,
+    wind: Option<&Spanned<Vec<Spanned<i64>>>>,
+    noise: Option<&Spanned<bool>>,
+) -> Result<(Vec<u32>, bool), FileError> {
+    let Some(wind) = wind else {
+        return match noise {
+            Some(n) if *n.get_ref() => Err(ctx.err(&n.span(), "wind_noise needs a wind = [...] to vary")),
+            _ => Ok((Vec::new(), false)),
+        };
+    };
+    let (w, h) = (maze.width(), maze.height());
+    if wind.get_ref().len() != w {
+        let n = wind.get_ref().len();
+        return Err(ctx.err(&wind.span(), format!("wind has {n} columns, the map {w}: one push for each column")));
+    }
+    let pushes = wind
+        .get_ref()
+        .iter()
+        .map(|v| match u32::try_from(*v.get_ref()) {
+            Ok(p) if p as usize <= h => Ok(p),
+            _ => Err(
+                ctx.err(&v.span(), format!("a column's wind is from 0 to {h} (the map's height), not {}", v.get_ref()))
+            ),
+        })
+        .collect::<Result<Vec<u32>, FileError>>()?;
+    Ok((pushes, noise.is_some_and(|n| *n.get_ref())))
+}
+
 /// Writes a maze as TOML; [`parse`] gives the same maze back.
 #[must_use]
 pub fn write(maze: &Maze) -> String {
@@ -611,6 +648,13 @@ pub fn write(maze: &Maze) -> String {
     }
     if maze.on_hazard != super::OnHazard::End {
         let _ = writeln!(out, "on_hazard = {}", quote(maze.on_hazard.name()));
+    }
+    if maze.windy() {
+        let pushes: Vec<String> = maze.wind.iter().map(u32::to_string).collect();
+        let _ = writeln!(out, "wind = [{}]", pushes.join(", "));
+        if maze.wind_noise {
+            let _ = writeln!(out, "wind_noise = true");
+        }
     }
     let _ = write!(out, "map = '''\n{}'''\n", maze.map_text());
     if let Some(reading) = super::reading::Reading::of(&maze.rewards).filter(|_| maze.rewards != Rewards::default()) {

@@ -30,6 +30,7 @@ pub const BUILTIN: &[(&str, &str)] = &[
     ("exits", include_str!("../../mazes/exits.toml")),
     ("aima-4x3", include_str!("../../mazes/aima-4x3.toml")),
     ("dyna-maze", include_str!("../../mazes/dyna-maze.toml")),
+    ("windy", include_str!("../../mazes/windy.toml")),
 ];
 
 /// The paper's five environments (its Fig. 3).

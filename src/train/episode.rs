@@ -9,8 +9,9 @@ use crate::learn::{Ctx, Learner, QTable, Transition};
 use crate::world::World;
 
 /// One step: choose, act, learn. `episode_end` is `Some` (with placeholder stats) when the
-/// episode ended here; the caller finishes it.
-#[inline]
+/// episode ended here; the caller finishes it. Inlined into the episode's loop, where the
+/// fields of [`StepTaken`] it does not read are never made.
+#[inline(always)]
 pub(super) fn step_with<L: Learner>(c: &mut Core, l: &mut L, by_hand: Option<usize>) -> StepTaken {
     if !c.ep.active {
         c.world.reset(&mut c.st);

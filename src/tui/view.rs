@@ -345,7 +345,7 @@ fn picker(p: &super::app::Picker, keys: &super::keymap::ModeKeys, ascii: bool, a
 }
 
 fn legend(app: &App, heat: Option<&heat::Heat>, area: Rect, buf: &mut Buffer) {
-    let entries = maze::legend(app.looks.ascii, app.maze.has_kinds());
+    let entries = maze::legend(app.looks.ascii, app.maze.has_kinds(), app.maze.windy());
     let mut lines: Vec<Line> = entries
         .chunks(3)
         .map(|chunk| {

@@ -71,6 +71,15 @@ impl Grid {
         Self { rect, cell, origin }
     }
 
+    /// The shown columns and the row under them, for the wind's marks.
+    fn columns(&self, maze: &crate::maze::Maze) -> crate::tui::view::maze::Columns {
+        let shown = usize::from(self.rect.width / self.cell.0).min(maze.width() - self.origin.0);
+        let each = (0..shown)
+            .map(|vx| ((self.origin.0 + vx) as u32, self.rect.x + vx as u16 * self.cell.0, self.cell.0))
+            .collect();
+        crate::tui::view::maze::Columns { each, under: self.rect.bottom() }
+    }
+
     /// The maze cell at screen position (`col`, `row`), if one is drawn there.
     fn cell_at(&self, maze: &crate::maze::Maze, col: u16, row: u16) -> Option<Pos> {
         if !self.rect.contains(ratatui::layout::Position::new(col, row)) {
@@ -125,6 +134,7 @@ pub fn render(ed: &Editor, keymap: &Keymap, looks: Looks, area: Rect, buf: &mut 
     let grid = Grid::of(ed, block.inner(a.maze));
     block.render(a.maze, buf);
     draw_grid(ed, looks, grid, buf);
+    crate::tui::view::maze::draw_wind(&ed.maze, looks, grid.columns(&ed.maze), buf);
     side(ed, editor_keys, looks, a.side, buf);
     status(ed, looks, a.status, buf);
     match &ed.message {
@@ -256,8 +266,13 @@ fn side(ed: &Editor, keys: &crate::tui::keymap::ModeKeys, looks: Looks, area: Re
         Line::raw(format!("start  {}   target {}", m.start, m.target.start())),
         Line::raw(format!("walls  {}   moving obstacles {}", m.wall_count(), m.obstacles.len())),
         Line::raw(format!("undo   {} levels (of {})", ed.can_undo(), ed.undo_levels())),
-        Line::raw(""),
     ];
+    if m.windy() {
+        let pushes: Vec<String> = m.wind.iter().map(u32::to_string).collect();
+        let noise = if m.wind_noise { ", ± 1 at random" } else { "" };
+        lines.push(Line::raw(format!("wind   {} up{noise}", pushes.join(" "))));
+    }
+    lines.push(Line::raw(""));
     if let (Some(i), Some(s)) = (ed.selected, ed.selected_mover()) {
         let what = if i == m.obstacles.len() { String::from("target") } else { format!("obstacle {}", i + 1) };
         lines.push(Line::styled(mover_line(&what, s), Style::default().add_modifier(Modifier::BOLD)));

@@ -914,3 +914,34 @@ fn l_names_the_maze_as_the_lesson_will_find_it_or_says_why_it_cannot() {
         "{said}"
     );
 }
+
+#[test]
+fn the_wind_is_marked_under_its_columns_and_the_step_panel_names_its_push() {
+    let (mut worker, mut app) = stepped("windy", Params::default(), 0, 0, 1);
+    // drive right four times from S (0, 3): the fourth move starts in column 3, whose wind is 1
+    press(&mut app, &mut worker, &[KeyCode::Char('D'), KeyCode::Right, KeyCode::Right, KeyCode::Right, KeyCode::Right]);
+    let st = worker.snapshot().step.expect("a step");
+    assert_eq!((st.from, st.to, st.pushed), (Pos::new(3, 3), Pos::new(4, 2), 1), "{st:?}");
+    let first = crate::tui::view::step::lines(&st)[0].to_string();
+    assert_eq!(first, "step 4: robot (3, 3) → (4, 2), move right →, pushed up 1 by the wind");
+    app.receive(Box::new(worker.snapshot()));
+    for (w, h) in [(80, 24), (120, 40), (200, 60)] {
+        let t = screen(&app, w, h);
+        let buf = t.backend().buffer();
+        let shown = text(buf);
+        // the panel's first line (wrapped at 80 columns) says it
+        assert!(shown.contains("pushed up"), "{w}x{h}: {shown}");
+        assert!(shown.contains("↑ ⇈ wind"), "{w}x{h}: the legend names the marks");
+        // each column's mark sits under the column's cells, on the row under the maze
+        let inner =
+            ratatui::widgets::Block::bordered().inner(crate::tui::view::areas(&app, Rect::new(0, 0, w, h)).maze);
+        let g = crate::tui::view::maze::geometry(&app, app.snap.as_deref(), inner);
+        let under = g.rect(0, 6).bottom();
+        for x in 0..10u32 {
+            let r = g.rect(x as usize, 0);
+            let marks: String = (r.x..r.right()).map(|c| buf[(c, under)].symbol().to_owned()).collect();
+            let want = ["", "", "", "↑", "↑", "↑", "⇈", "⇈", "↑", ""][x as usize];
+            assert_eq!(marks.trim_matches(|c| c == ' ' || c == '─'), want, "{w}x{h}, column {x}: {marks:?}");
+        }
+    }
+}

@@ -85,7 +85,62 @@ pub fn geometry_zoomed(app: &App, snap: Option<&Snapshot>, area: Rect, zoom: boo
     Geometry { cell: (cw, ch), pitch, k, origin, shown, at }
 }
 
+/// How the wind's strength `push` is marked under its column: `↑` for one cell, `⇈` for two,
+/// `↑3` and on (`^`, `^^`, `^3` in ASCII).
+#[must_use]
+pub fn wind_mark(push: u32, ascii: bool) -> String {
+    let up = if ascii { "^" } else { "↑" };
+    match push {
+        0 => String::new(),
+        1 => up.to_owned(),
+        2 => (if ascii { "^^" } else { "⇈" }).to_owned(),
+        n => format!("{up}{n}"),
+    }
+}
+
+/// Where the columns of a drawn maze are: each shown column's maze `x`, its screen `x` and
+/// width, and the screen row just under the maze (the box's border when it fills its box).
+pub struct Columns {
+    /// `(maze x, screen x, width)` of each shown column.
+    pub each: Vec<(u32, u16, u16)>,
+    /// The row under the maze.
+    pub under: u16,
+}
+
+/// Marks each windy column's strength ([`wind_mark`]) under it, centred, bold and in the wind's
+/// colour; nothing where the maze has no wind or the row is off the screen.
+pub fn draw_wind(maze: &Maze, looks: crate::tui::app::Looks, columns: Columns, buf: &mut Buffer) {
+    if !maze.windy() || columns.under >= buf.area.bottom() {
+        return;
+    }
+    let mut style = ratatui::style::Style::default().add_modifier(ratatui::style::Modifier::BOLD);
+    if looks.color {
+        let (r, g, b) = crate::palette::WIND;
+        style = style.fg(ratatui::style::Color::Rgb(r, g, b));
+    }
+    for (x, at, width) in columns.each {
+        let mark = crate::tui::view::ascii::spell_if(looks.ascii, &wind_mark(maze.wind_at(x), looks.ascii));
+        let w = mark.chars().count() as u16;
+        if w > 0 && w <= width {
+            buf.set_string(at + (width - w) / 2, columns.under, mark, style);
+        }
+    }
+}
+
 impl Geometry {
+    /// The shown columns and the row under them, for the wind's marks (a zoomed-out column shows
+    /// the wind of the first maze column in it).
+    #[must_use]
+    pub fn columns(&self) -> Columns {
+        let each = (0..self.shown.0)
+            .map(|vx| {
+                let r = self.rect(vx, 0);
+                (((self.origin.0 + vx) * self.k) as u32, r.x, r.width)
+            })
+            .collect();
+        Columns { each, under: self.rect(0, self.shown.1.saturating_sub(1)).bottom() }
+    }
+
     /// Where the four values go in each cell, when `Q` is on and the smallest cell holds them.
     #[must_use]
     pub fn four_slots(&self, app: &App) -> Option<four::Slots> {
@@ -162,6 +217,7 @@ pub fn render(app: &App, snap: Option<&Snapshot>, area: Rect, buf: &mut Buffer) 
 /// over its blocks when zoomed out), for the legend to show the same scale without looking at
 /// every cell again.
 pub fn render_in(app: &App, snap: Option<&Snapshot>, g: Geometry, buf: &mut Buffer) -> Option<super::heat::Heat> {
+    draw_wind(&app.maze, app.looks, g.columns(), buf);
     if g.k > 1 {
         return zoomed::render(app, snap, &g, buf);
     }

@@ -42,7 +42,10 @@ pub fn render(lines: Vec<Line<'static>>, title: &str, area: Rect, buf: &mut Buff
 #[must_use]
 pub fn lines(step: &StepView) -> Vec<Line<'static>> {
     let bold = Style::default().add_modifier(Modifier::BOLD);
-    let target = step.target.map_or_else(String::new, |t| format!(", the target at {t}"));
+    let mut target = step.target.map_or_else(String::new, |t| format!(", the target at {t}"));
+    if step.pushed > 0 {
+        target = format!(", pushed up {} by the wind{target}", step.pushed);
+    }
     let mut lines = vec![
         Line::raw(format!(
             "step {}: robot {} → {}, move {} {}{target}",

@@ -81,7 +81,7 @@ pub use crate::palette::{EXIT, HAZARD};
 
 /// The legend's entries: glyph and meaning (hazards and exits where the maze has some).
 #[must_use]
-pub fn legend(ascii: bool, kinds: bool) -> Vec<(&'static str, &'static str)> {
+pub fn legend(ascii: bool, kinds: bool, windy: bool) -> Vec<(&'static str, &'static str)> {
     let g = glyphs(ascii);
     let mut entries = vec![
         (g.robot, "robot"),
@@ -93,6 +93,9 @@ pub fn legend(ascii: bool, kinds: bool) -> Vec<(&'static str, &'static str)> {
     ];
     if kinds {
         entries.extend([(g.hazard, "hazard"), (g.exit, "exit")]);
+    }
+    if windy {
+        entries.push((if ascii { "^ ^^" } else { "↑ ⇈" }, "wind"));
     }
     entries
 }
