@@ -1,6 +1,6 @@
 //! The command line: the app (`tui`, `edit`) and the headless commands, `check`, `train`,
-//! `operate`, `paper`, `sweep`, `generate`, `solve`, `render`, `replay` and `mazes`, a module
-//! each.
+//! `operate`, `paper`, `textbook`, `sweep`, `generate`, `solve`, `render`, `replay` and `mazes`,
+//! a module each.
 
 /// Writes to standard output as `print!` does; a reader that has gone (`qmaze … | head`) ends
 /// the command quietly ([`ClosedOutput`]) instead of panicking.
@@ -28,6 +28,7 @@ pub mod render;
 pub mod replay;
 pub mod solve;
 pub mod sweep;
+pub mod textbook;
 pub mod train;
 pub mod tui;
 
@@ -72,6 +73,9 @@ pub enum Command {
     Operate(operate::OperateArgs),
     /// Rerun the paper's Tables 1–4 (plain and improved) and write a Markdown report.
     Paper(paper::PaperArgs),
+    /// Rerun the textbooks' figures (Sutton and Barto 6.3, 6.4, 8.2; Russell and Norvig 17.3),
+    /// each number beside the book's, as a Markdown report.
+    Textbook(textbook::TextbookArgs),
     /// Run an α × γ sweep over seeds, in parallel, and print the table.
     Sweep(sweep::SweepArgs),
     /// Make a maze (random obstacles or a perfect maze) and print it as TOML.
@@ -406,6 +410,7 @@ pub fn run(cli: Cli) -> ExitCode {
         Some(Command::Replay(a)) => replay::run(&a),
         Some(Command::Sweep(a)) => sweep::run(&a),
         Some(Command::Paper(a)) => paper::run(&a),
+        Some(Command::Textbook(a)) => textbook::run(&a),
         Some(Command::Mazes) => {
             for (name, _) in presets::BUILTIN {
                 let maze = presets::builtin(name).and_then(Result::ok);

@@ -57,6 +57,7 @@ pub mod replay;
 pub mod solve;
 pub mod svg;
 pub mod sweep;
+pub mod textbook;
 pub mod train;
 #[cfg(feature = "tui")]
 pub mod tui;

@@ -6,6 +6,7 @@
 
 pub mod chart;
 pub mod curves;
+pub mod lines;
 pub mod maze;
 pub mod policy;
 pub mod sweep;

@@ -1364,3 +1364,36 @@ fn solve_runs_to_the_values_f64_can_hold_and_says_when_they_cannot_part() {
     let s = json(&qmaze(&["solve", "-m", "close", "--gamma", "0.1", "--json"]));
     assert!(s["tied_cells"].as_u64().is_some_and(|n| n > 0) && s["path_length"].is_null(), "{s}");
 }
+
+#[test]
+fn textbook_reruns_the_books_figures_beside_their_numbers_and_writes_the_charts() {
+    let dir = dir("textbook");
+    let out = dir.path().join("books.md");
+    let o = qmaze(&["textbook", "--seeds", "40", "--out", out.to_str().expect("utf-8")]);
+    assert_eq!(o.status.code(), Some(0), "every quantity holds: {}", text(&o.stderr));
+    let report = std::fs::read_to_string(&out).expect("the report");
+    assert!(report.contains("19 of 19 quantities within their tolerance"), "{report}");
+    for (figure, row) in [
+        ("Figure 6.4", "| Q-learning's online return, episodes 100–500 | about −50"),
+        ("Figure 6.3", "| SARSA's episodes completed in 8 000 time steps | about 170"),
+        ("Figure 8.2", "| n = 5: the first episode of 20 steps or fewer (mean) | about 5 |"),
+        ("Figure 17.3", "| U(0, 0) | 0.812 | 0.8116 | ± 0.0005 | ✓ |"),
+    ] {
+        assert!(report.contains(&format!("## {figure}")) && report.contains(row), "{figure}: {report}");
+    }
+    for tag in ["figure-6-4", "figure-6-3", "figure-8-2"] {
+        let file = format!("books-{tag}.svg");
+        assert!(report.contains(&format!("]({file})")), "the report shows {file}");
+        let svg = std::fs::read_to_string(dir.path().join(&file)).expect("the chart beside it");
+        let doc = roxmltree::Document::parse(&svg).expect("the chart parses as XML");
+        assert!(doc.descendants().filter(|n| n.has_tag_name("polyline")).count() >= 1, "{file} has its lines");
+    }
+    // to stdout without --out; a folder is refused before any work
+    let o = qmaze(&["textbook", "--seeds", "2"]);
+    assert!(text(&o.stdout).starts_with("# The textbooks' figures, rerun by qmaze"), "{}", text(&o.stdout));
+    let o = qmaze(&["textbook", "--out", dir.path().to_str().expect("utf-8")]);
+    assert_eq!(o.status.code(), Some(2), "{}", text(&o.stderr));
+    assert!(text(&o.stderr).contains("cannot write"), "{}", text(&o.stderr));
+    let o = qmaze(&["textbook", "--seeds", "1"]);
+    assert_eq!(o.status.code(), Some(2), "one seed has no standard error: {}", text(&o.stderr));
+}

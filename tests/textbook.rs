@@ -2,42 +2,8 @@
 
 use qmaze::learn::{Algorithm, Epsilon, Params};
 use qmaze::maze::presets;
+use qmaze::textbook;
 use qmaze::train::Trainer;
-
-/// Mean online return over episodes `from..=to` of `algorithm` on the built-in cliff, over
-/// `seeds` seeds (α 0.5, ε 0.1, γ 1, as the book's Figure 6.4), and its standard error.
-fn cliff_return(algorithm: Algorithm, seeds: u64, from: u64, to: u64) -> (f64, f64) {
-    let maze = presets::named("cliff");
-    let params = Params {
-        algorithm,
-        alpha: 0.5,
-        gamma: 1.0,
-        epsilon: Epsilon::fixed(0.1),
-        max_episodes: u64::MAX,
-        // the book's episodes run to the goal, however long
-        step_cap: Some(1_000_000),
-        ..Params::default()
-    };
-    let means: Vec<f64> = (1..=seeds)
-        .map(|seed| {
-            let mut t = Trainer::new(&maze, params, seed).expect("world");
-            let mut sum = 0.0;
-            let mut n = 0.0;
-            for k in 1..=to {
-                let s = t.run_episode();
-                assert!(!s.cut_off || k < from, "episode {k} of seed {seed} was cut off");
-                if k >= from {
-                    sum += s.ret;
-                    n += 1.0;
-                }
-            }
-            sum / n
-        })
-        .collect();
-    let mean = means.iter().sum::<f64>() / means.len() as f64;
-    let var = means.iter().map(|m| (m - mean).powi(2)).sum::<f64>() / (means.len() as f64 - 1.0);
-    (mean, (var / means.len() as f64).sqrt())
-}
 
 #[test]
 fn the_cliff_is_the_books_and_gives_its_figure_6_4() {
@@ -57,12 +23,47 @@ fn the_cliff_is_the_books_and_gives_its_figure_6_4() {
     // Figure 6.4: online return over episodes 100-500, 100 seeds; an independent implementation
     // of the book's world gives -50.0 (Q-learning) and -27.8 (SARSA); the book's plot reads
     // about -50 and -25
-    let (q, q_err) = cliff_return(Algorithm::Q, 100, 100, 500);
-    let (sarsa, s_err) = cliff_return(Algorithm::Sarsa, 100, 100, 500);
-    eprintln!("Figure 6.4, 100 seeds: Q-learning {q:.2} ± {q_err:.2}, SARSA {sarsa:.2} ± {s_err:.2}");
-    assert!((q - -50.0).abs() <= 2.0 + 2.0 * q_err, "Q-learning {q:.1} ± {q_err:.1}");
-    assert!((sarsa - -28.0).abs() <= 2.0 + 2.0 * s_err, "SARSA {sarsa:.1} ± {s_err:.1}");
-    assert!(sarsa > q + 10.0, "SARSA's safe path pays more while exploring");
+    let fig = textbook::cliff(100).expect("the built-in world");
+    let (q, sarsa) = (fig.q, fig.sarsa);
+    eprintln!("Figure 6.4, 100 seeds: Q-learning {q}, SARSA {sarsa}");
+    assert!((q.mean - -50.0).abs() <= 2.0 + 2.0 * q.se, "Q-learning {q}");
+    assert!((sarsa.mean - -28.0).abs() <= 2.0 + 2.0 * sarsa.se, "SARSA {sarsa}");
+    assert!(sarsa.mean > q.mean + 10.0, "SARSA's safe path pays more while exploring");
+    assert!(fig.paths[0].iter().all(|&p| p == Some(13)), "Q-learning's greedy path is the edge on every seed");
+    let report = fig.figure();
+    assert!(report.rows.iter().all(|r| r.holds), "{:?}", report.rows);
+}
+
+#[test]
+fn the_windy_grid_world_gives_its_figure_6_3() {
+    // SARSA, α 0.5, ε 0.1, γ 1, Q₀ = 0: episodes completed in 8 000 time steps; an independent
+    // implementation of the book's world gives 161 (143 to 175) over 50 seeds, the book's one
+    // run about 170
+    let fig = textbook::windy(60).expect("the built-in world");
+    let done: Vec<f64> = fig.completed.iter().map(|&c| c as f64).collect();
+    let e = textbook::Estimate::of(&done);
+    eprintln!("Figure 6.3, 60 seeds: {e} episodes");
+    assert!((150.0 - 2.0 * e.se..=175.0 + 2.0 * e.se).contains(&e.mean), "{e}");
+    assert_eq!(fig.shortest, Some(15));
+    let last = fig.curve.last().copied().unwrap_or(0.0);
+    assert!((last - e.mean).abs() < 1e-9, "the curve ends at the episodes completed");
+    assert!(fig.curve.windows(2).all(|w| w[0] <= w[1]), "episodes completed only grow");
+    // the slope grows: more episodes in the last 2 000 steps than in the first 2 000
+    let k = fig.curve.len() / 4;
+    assert!(fig.curve[fig.curve.len() - 1] - fig.curve[fig.curve.len() - 1 - k] > 3.0 * fig.curve[k]);
+}
+
+#[test]
+fn dyna_q_on_the_dyna_maze_gives_its_figure_8_2() {
+    // the first episode whose mean over seeds is 20 steps or fewer: the book's figure reads
+    // about 25, 5 and 3 for n = 0, 5 and 50
+    for (n, book) in [(0, 25.0), (5, 5.0), (50, 3.0)] {
+        let fig = textbook::dyna(n, 30).expect("the built-in world");
+        assert_eq!(fig.cut, 0, "n = {n}: the book's episodes run to the goal");
+        let at = fig.short_at.expect("learned within 50 episodes") as f64;
+        eprintln!("Figure 8.2, 30 seeds: n = {n}, episode {at}");
+        assert!((at - book).abs() <= 0.3 * book, "n = {n}: episode {at}, the book about {book}");
+    }
 }
 
 #[test]
@@ -115,28 +116,16 @@ fn on_hazard_reads_writes_and_is_refused_at_its_place_when_unknown() {
 /// book's utilities to three decimals and its optimal policy.
 #[test]
 fn the_aima_4x3_world_gives_the_books_utilities_and_policy() {
-    let maze = presets::named("aima-4x3");
-    let world = qmaze::world::World::new(&maze).expect("world");
-    let solved = qmaze::solve::value_iteration(&world, 1.0, 1e-12, 100_000).expect("static");
-    assert!(solved.converged);
-    // the book's Figure 17.3, row by row from the top (None: the wall; the terminals' own
-    // utilities, +1 and -1, are the rewards of entering them here)
-    let book: [[Option<f64>; 4]; 3] = [
-        [Some(0.812), Some(0.868), Some(0.918), None],
-        [Some(0.762), None, Some(0.660), None],
-        [Some(0.705), Some(0.655), Some(0.611), Some(0.388)],
-    ];
-    for (y, row) in book.iter().enumerate() {
-        for (x, want) in row.iter().enumerate() {
-            let Some(want) = want else { continue };
-            let p = qmaze::maze::Pos::new(x as u32, y as u32);
-            let v = solved.q.row(maze.index(p)).iter().copied().fold(f64::NEG_INFINITY, f64::max);
-            assert!((v - want).abs() < 0.0005, "({x}, {y}): {v:.4}, the book {want}");
-        }
+    // the book's Figure 17.3 (textbook::AIMA_UTILITIES), every free cell, to three decimals
+    let fig = textbook::aima().expect("the built-in world");
+    assert_eq!(fig.utilities.len(), 9);
+    for &((x, y), book, v) in &fig.utilities {
+        assert!((v - book).abs() < 0.0005, "({x}, {y}): {v:.4}, the book {book}");
     }
     // Figure 17.2: right along the top, up the left side, left along the bottom (the long way
     // round the -1 from the bottom-right corner)
-    assert_eq!(solved.policy(&world), ["→→→G", "↑#↑X", "↑←←←"]);
+    assert_eq!(fig.policy, ["→→→G", "↑#↑X", "↑←←←"]);
+    assert!(fig.figure().rows.iter().all(|r| r.holds));
 }
 
 #[test]

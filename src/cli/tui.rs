@@ -97,7 +97,7 @@ pub fn run(_: &TuiArgs) -> anyhow::Result<ExitCode> {
 
 /// What a build without the terminal app says when asked for it.
 #[cfg(not(feature = "tui"))]
-pub const NO_TUI: &str = "this qmaze was built without the terminal app (cargo feature `tui`); the headless commands are train, check, operate, sweep, paper, generate";
+pub const NO_TUI: &str = "this qmaze was built without the terminal app (cargo feature `tui`); the headless commands are train, check, operate, sweep, paper, textbook, generate";
 
 #[cfg(feature = "tui")]
 /// Opens the live screen.
