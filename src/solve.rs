@@ -18,6 +18,8 @@ pub struct Solution {
     pub sweeps: u32,
     /// The values settled within the sweep budget.
     pub converged: bool,
+    /// The discount it was solved at.
+    pub gamma: f64,
 }
 
 /// Why a world cannot be solved here.
@@ -128,7 +130,7 @@ pub fn value_iteration_each(
             break;
         }
     }
-    Ok(Solution { q: QTable::from_rows(rows), sweeps, converged })
+    Ok(Solution { q: QTable::from_rows(rows), sweeps, converged, gamma })
 }
 
 /// How a learner's table stands against `Q*`.
@@ -175,6 +177,27 @@ impl Solution {
             .count()
     }
 
+    /// Whether no move of `cell` can be read from the values: its best moves tie and its value
+    /// is, to the last bits, the value of never getting anywhere (`step / (1 − γ)`, γ < 1):
+    /// what the goal adds there is below what an `f64` holds beside the step cost's sum, so
+    /// the tie is the number's, not the world's (a true tie, two ways as short, keeps its
+    /// arrow).
+    #[must_use]
+    pub fn unresolved(&self, world: &World, cell: u32) -> bool {
+        if self.gamma >= 1.0 || settled(world, cell) {
+            return false;
+        }
+        let (row, best) = (self.q.row(cell as usize), self.q.max(cell as usize));
+        let nowhere = world.rewards().step / (1.0 - self.gamma);
+        row.iter().filter(|&&v| v == best).count() > 1 && (best - nowhere).abs() <= 16.0 * f64::EPSILON * nowhere.abs()
+    }
+
+    /// The cells no move can be read from ([`Solution::unresolved`]): `ties` in `solve --json`.
+    #[must_use]
+    pub fn ties(&self, world: &World) -> usize {
+        (0..crate::maze::to_u32(world.cells())).filter(|&c| self.unresolved(world, c)).count()
+    }
+
     /// `V*` of the start.
     #[must_use]
     pub fn value_start(&self, world: &World) -> f64 {
@@ -188,7 +211,8 @@ impl Solution {
         greedy_path(world, &self.q)
     }
 
-    /// The policy as rows of text: an arrow per free cell, `#` for a wall, `G` for the target.
+    /// The policy as rows of text: an arrow per free cell, `·` where no move can be read from
+    /// the values ([`Solution::unresolved`]), `#` for a wall, `G` for the target.
     #[must_use]
     pub fn policy(&self, world: &World) -> Vec<String> {
         let m = world.maze();
@@ -204,6 +228,8 @@ impl Solution {
                             'G'
                         } else if world.kind_of(cell).1 {
                             if m.kind(p) == crate::maze::CellKind::Exit { 'E' } else { 'X' }
+                        } else if self.unresolved(world, cell) {
+                            '·'
                         } else {
                             ['↑', '↓', '←', '→'][self.q.best(cell as usize)]
                         }

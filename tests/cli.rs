@@ -1361,8 +1361,19 @@ fn solve_runs_to_the_values_f64_can_hold_and_says_when_they_cannot_part() {
         said.contains("differ by less than a 64-bit number holds") && said.contains("tie to the last bit"),
         "{said}"
     );
+    assert!(said.contains("ties: 81 cells (·) have no best move"), "{said}");
     let s = json(&qmaze(&["solve", "-m", "close", "--gamma", "0.1", "--json"]));
     assert!(s["tied_cells"].as_u64().is_some_and(|n| n > 0) && s["path_length"].is_null(), "{s}");
+    // the cells drawn · are those counted; near the target the arrows are still there
+    let policy: String = s["policy"].as_array().expect("rows").iter().filter_map(|r| r.as_str()).collect();
+    assert_eq!(s["ties"], policy.chars().filter(|&c| c == '·').count(), "{s}");
+    assert!(policy.contains('→') && policy.contains('↓'), "{s}");
+    // a true tie (two ways as short) keeps its arrow: none on open at γ 0.99, or on the cliff
+    for (maze, gamma) in [("open", "0.99"), ("cliff", "1")] {
+        let s = json(&qmaze(&["solve", "-m", maze, "--gamma", gamma, "--json"]));
+        assert_eq!(s["ties"], 0, "{maze}: {s}");
+        assert!(s["tied_cells"].as_u64().is_some_and(|n| n > 0), "{maze} has true ties: {s}");
+    }
 }
 
 #[test]

@@ -286,3 +286,64 @@ fn the_windy_grid_world_is_the_books() {
     assert_eq!(s.value_start(&world), -15.0, "-1 for each of the 15 steps");
     assert_eq!(s.greedy_path(&world).map(|p| p.len() - 1), Some(15));
 }
+
+#[test]
+fn on_hazard_on_a_hand_computed_3x3_world_every_move_of_every_cell() {
+    use qmaze::maze::{OnHazard, Pos};
+    // S . .
+    // . X .   the hazard in the middle, the default rewards: step -1, bump -1 more,
+    // . . G   hazard -100 more, goal +100 more
+    let src = "map = '''\nS..\n.X.\n..G\n'''\n";
+    // by hand: where each cell's moves up, down, left, right lead (the edge keeps the robot)
+    let hand: [(Cell, [Cell; 4]); 9] = [
+        ((0, 0), [(0, 0), (0, 1), (0, 0), (1, 0)]),
+        ((1, 0), [(1, 0), (1, 1), (0, 0), (2, 0)]),
+        ((2, 0), [(2, 0), (2, 1), (1, 0), (2, 0)]),
+        ((0, 1), [(0, 0), (0, 2), (0, 1), (1, 1)]),
+        ((1, 1), [(1, 0), (1, 2), (0, 1), (2, 1)]),
+        ((2, 1), [(2, 0), (2, 2), (1, 1), (2, 1)]),
+        ((0, 2), [(0, 1), (0, 2), (0, 2), (1, 2)]),
+        ((1, 2), [(1, 1), (1, 2), (0, 2), (2, 2)]),
+        ((2, 2), [(2, 1), (2, 2), (1, 2), (2, 2)]),
+    ];
+    let (hazard, goal, start) = (Pos::new(1, 1), Pos::new(2, 2), Pos::new(0, 0));
+    for (mode, name) in [(OnHazard::End, "end"), (OnHazard::Restart, "restart"), (OnHazard::Stay, "stay")] {
+        let src = format!("on_hazard = \"{name}\"\n{src}");
+        let maze = qmaze::maze::format::parse(&src, "h.toml", "h").expect("valid");
+        assert_eq!(maze.on_hazard, mode);
+        let world = qmaze::world::World::new(&maze).expect("world");
+        let mut rng = <rand::rngs::Xoshiro256PlusPlus as rand::SeedableRng>::seed_from_u64(1);
+        for ((x, y), moves) in hand {
+            let from = Pos::new(x, y);
+            // the robot never acts from the goal, nor from a hazard that ends or sends it back
+            if from == goal || from == hazard && mode != OnHazard::Stay {
+                continue;
+            }
+            for (m, (tx, ty)) in moves.into_iter().enumerate() {
+                let to = Pos::new(tx, ty);
+                let (reward, landing, done) = if to == from {
+                    (-2.0, to, false)
+                } else if to == goal {
+                    (99.0, to, true)
+                } else if to == hazard {
+                    match mode {
+                        OnHazard::End => (-101.0, to, true),
+                        OnHazard::Restart => (-101.0, start, false),
+                        OnHazard::Stay => (-101.0, to, false),
+                    }
+                } else {
+                    (-1.0, to, false)
+                };
+                let cell = maze.index(from) as u32;
+                // the model value iteration reads
+                let (r, l, d) = qmaze::solve::outcome(&world, cell, m);
+                assert_eq!((r, world.pos(l), d), (reward, landing, done), "{name}: {from} move {m}");
+                // and the world's own tick, from a robot put on that cell
+                let mut st = world.initial();
+                st.robot = cell;
+                let o = world.step(&mut st, m, &mut rng);
+                assert_eq!((o.reward, world.pos(o.to), o.ended), (reward, landing, done), "{name}: {from} move {m}");
+            }
+        }
+    }
+}

@@ -53,6 +53,8 @@ struct Solved {
     path_length: Option<usize>,
     shortest_length: Option<usize>,
     tied_cells: usize,
+    /// The cells no move can be read from (drawn `·`): their moves tie below f64's resolution.
+    ties: usize,
     policy: Vec<String>,
 }
 
@@ -89,6 +91,7 @@ pub fn run(args: &SolveArgs) -> anyhow::Result<ExitCode> {
         path_length: s.greedy_path(&world).map(|p| p.len() - 1),
         shortest_length: qmaze::plan::shortest_length(&maze),
         tied_cells: s.tied_cells(&world),
+        ties: s.ties(&world),
         policy: s.policy(&world),
     };
     if args.json {
@@ -97,11 +100,11 @@ pub fn run(args: &SolveArgs) -> anyhow::Result<ExitCode> {
         let path = match (solved.path_length, solved.shortest_length) {
             (Some(l), _) => format!("{l} moves"),
             // the values are as exact as they can be: what is missing is below f64's resolution
-            (None, Some(_)) if solved.converged && solved.tied_cells > 0 => format!(
+            (None, Some(_)) if solved.converged && solved.ties > 0 => format!(
                 "does not reach the target: at γ {} the values far from the target differ by less than a 64-bit \
                  number holds ({} cells' best moves tie to the last bit), so no path can be read from them there; \
                  a larger γ keeps them apart",
-                solved.gamma, solved.tied_cells
+                solved.gamma, solved.ties
             ),
             _ => "does not reach the target".to_owned(),
         };
@@ -117,6 +120,13 @@ pub fn run(args: &SolveArgs) -> anyhow::Result<ExitCode> {
             solved.shortest_length.map_or_else(|| "–".to_owned(), |l| l.to_string()),
             solved.policy.join("\n")
         );
+        if solved.ties > 0 {
+            out!(
+                "ties: {} cells (·) have no best move: their moves' values tie to the last bit, what the target adds \
+                 there being below an f64's resolution beside the step cost's sum\n",
+                solved.ties
+            );
+        }
     }
     Ok(ExitCode::SUCCESS)
 }
