@@ -16,9 +16,10 @@
 mod detour;
 pub use detour::MAX_DETOUR;
 pub mod experiment;
+mod planning;
 mod potential;
 
-use rand::Rng;
+use rand::{Rng, RngExt};
 use serde::Serialize;
 
 use crate::learn::QTable;
@@ -32,8 +33,56 @@ crate::named_enum! {
         /// The learned Q-table's greedy policy.
         #[default]
         Learned = "learned",
-        /// Greedy to the target: the free neighbour nearest it (Manhattan), never a step away.
+        /// A potential field: attraction to the target, repulsion from what blocks, and a
+        /// random-walk escape from a local minimum ([`Options::escape`]).
         Potential = "potential",
+        /// A* on the map it was given and what it has sensed, from scratch each tick.
+        Astar = "astar",
+        /// D* Lite on the same, its plan repaired where a sensed cell changed.
+        DstarLite = "dstar-lite",
+    }
+}
+
+impl Driver {
+    /// Whether it plans on the map (A*, D* Lite).
+    #[must_use]
+    pub const fn plans(self) -> bool {
+        matches!(self, Self::Astar | Self::DstarLite)
+    }
+
+    /// The next driver `b` gives on the live screen.
+    #[must_use]
+    pub const fn next(self) -> Self {
+        match self {
+            Self::Learned => Self::Astar,
+            Self::Astar => Self::DstarLite,
+            Self::DstarLite => Self::Potential,
+            Self::Potential => Self::Learned,
+        }
+    }
+}
+
+/// A planner's work in one tick.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Work {
+    /// A*: nodes expanded.
+    Expanded(u32),
+    /// D* Lite: cells whose one-step lookahead was worked out again, and keys popped.
+    Repaired {
+        /// Cells updated.
+        updated: u32,
+        /// Keys popped.
+        popped: u32,
+    },
+}
+
+impl Work {
+    /// The number the experiment counts: nodes expanded, or cells updated.
+    #[must_use]
+    pub const fn count(self) -> u32 {
+        match self {
+            Self::Expanded(n) | Self::Repaired { updated: n, .. } => n,
+        }
     }
 }
 
@@ -48,11 +97,13 @@ pub struct Options {
     pub learn: Option<(f64, f64)>,
     /// Who picks the moves.
     pub driver: Driver,
+    /// The potential field escapes a local minimum by a random walk (off: it stays there).
+    pub escape: bool,
 }
 
 impl Default for Options {
     fn default() -> Self {
-        Self { max_steps: None, patience: 2, learn: None, driver: Driver::Learned }
+        Self { max_steps: None, patience: 2, learn: None, driver: Driver::Learned, escape: true }
     }
 }
 
@@ -84,6 +135,11 @@ pub struct Run {
     pub shortest: Option<u64>,
     /// Ticks over that shortest, once reached.
     pub extra_steps: Option<u64>,
+    /// A planner's work over the run: nodes expanded (A*) or cells updated (D* Lite); 0 for
+    /// the learned policy and the potential field, which plan nothing.
+    pub planning_work: u64,
+    /// Time the driver spent choosing moves over the run, in microseconds.
+    pub planning_us: f64,
     /// The cells it was in, tick by tick, from the start: the first [`MAX_PATH`] of them.
     pub path: Vec<Pos>,
     /// The path holds every tick (a run longer than [`MAX_PATH`] keeps its first ones only).
@@ -158,6 +214,29 @@ pub enum Decision {
         /// Moves to the target (Manhattan) from here.
         distance: u32,
     },
+    /// The potential field escapes a local minimum: a random free move, `k` of `of`.
+    Escape {
+        /// The move.
+        m: usize,
+        /// Which move of the escape (from 1).
+        k: u32,
+        /// Moves of the escape.
+        of: u32,
+    },
+    /// A planner's move: the first of its path to the target.
+    Planned {
+        /// The move.
+        m: usize,
+        /// Moves on the path.
+        length: u32,
+        /// The tick's planning.
+        work: Work,
+    },
+    /// A planner knows no way to the target: it waits.
+    NoWay {
+        /// The tick's planning.
+        work: Work,
+    },
 }
 
 /// One tick of the operational stage.
@@ -183,6 +262,16 @@ pub struct Operator {
     detour: Option<detour::Detour>,
     /// It entered an exit or a hazard that ends the run short of the target.
     ended: bool,
+    /// The map a planner was given (`None`: the world's own walls).
+    given: Option<crate::plan::grid::Belief>,
+    /// A planner's state, from its first tick.
+    planner: Option<planning::Planner>,
+    /// The potential field's escape under way.
+    escaping: Option<potential::Escape>,
+    /// Escapes made this run: each walks twice as far as the one before.
+    escapes: u32,
+    /// Ticks ended in each cell this run (the potential field's escape only).
+    visits: Vec<u32>,
 }
 
 impl Operator {
@@ -205,9 +294,23 @@ impl Operator {
             to_goal,
             detour: None,
             ended: false,
+            given: None,
+            planner: None,
+            escaping: None,
+            escapes: 0,
+            visits: Vec::new(),
         };
         op.restart(world);
         op
+    }
+
+    /// A planner is given the map `maze` (the one learned on) instead of the world's own: it
+    /// finds what differs by sensing it.
+    #[must_use]
+    pub fn given(mut self, maze: &crate::maze::Maze) -> Self {
+        self.given = Some(crate::plan::grid::Belief::of(maze));
+        self.planner = None;
+        self
     }
 
     /// The next run from the start, with what this one worked out about the world (its
@@ -219,6 +322,13 @@ impl Operator {
         self.waited = 0;
         self.detour = None;
         self.ended = false;
+        self.planner = None;
+        self.escaping = None;
+        self.escapes = 0;
+        self.visits.clear();
+        if self.opts.driver == Driver::Potential {
+            self.visits.resize(world.cells(), 0);
+        }
     }
 
     /// The world's state now.
@@ -267,10 +377,21 @@ impl Operator {
             return None;
         }
         let s = world.state(&self.st);
+        let clock = std::time::Instant::now();
         let (decision, action) = match self.opts.driver {
             Driver::Learned => self.decide(world, &*q, s),
-            Driver::Potential => potential::decide(world, &self.st),
+            Driver::Potential => self.descend(world, rng),
+            Driver::Astar | Driver::DstarLite => {
+                let given = self.given.clone().unwrap_or_else(|| crate::plan::grid::Belief::of(world.maze()));
+                let planner =
+                    self.planner.get_or_insert_with(|| planning::Planner::new(self.opts.driver, given, &self.st));
+                planner.decide(world, &self.st)
+            }
         };
+        self.run.planning_us += clock.elapsed().as_secs_f64() * 1e6;
+        if let Decision::Planned { work, .. } | Decision::NoWay { work } = decision {
+            self.run.planning_work += u64::from(work.count());
+        }
         let outcome = if let Some(m) = action {
             self.waited = 0;
             let o = world.step(&mut self.st, m, rng);
@@ -292,6 +413,43 @@ impl Operator {
         }
         self.count(world, decision, &outcome);
         Some(Tick { decision, outcome })
+    }
+
+    /// The potential field's choice: down the field, or out of a local minimum by a random walk
+    /// (where escape is on).
+    fn descend<R: Rng + ?Sized>(&mut self, world: &World, rng: &mut R) -> (Decision, Option<usize>) {
+        let here = world.manhattan(self.st.robot, self.st.target.cell);
+        // an escape ends below the minimum it left (the field takes over there), or at its length
+        if let Some(e) = self.escaping.filter(|e| e.k < e.of && here >= e.below) {
+            let moves = potential::free_moves(world, &self.st);
+            // a walk that prefers the cells it has been in least: it spreads instead of dithering
+            let least = moves.iter().map(|&m| self.visited(world.next(self.st.robot, m))).min();
+            let moves: Vec<usize> =
+                moves.into_iter().filter(|&m| Some(self.visited(world.next(self.st.robot, m))) == least).collect();
+            if !moves.is_empty() {
+                let m = moves[rng.random_range(0..moves.len())];
+                self.escaping = Some(potential::Escape { k: e.k + 1, ..e });
+                return (Decision::Escape { m, k: e.k + 1, of: e.of }, Some(m));
+            }
+        }
+        self.escaping = None;
+        let (decision, action) = potential::decide(world, &self.st);
+        match decision {
+            Decision::Stuck { distance } if self.opts.escape && !potential::free_moves(world, &self.st).is_empty() => {
+                // the classic remedy: a random walk, until below the minimum or as long as
+                // the grid is wide and high, twice as long each time it falls back into one
+                let of = ((world.width() + world.maze().height()) as u32) << self.escapes.min(4);
+                self.escapes += 1;
+                self.escaping = Some(potential::Escape { k: 0, of, below: distance });
+                self.descend(world, rng)
+            }
+            _ => (decision, action),
+        }
+    }
+
+    /// Ticks this run has ended in `cell`.
+    fn visited(&self, cell: u32) -> u32 {
+        self.visits.get(cell as usize).copied().unwrap_or(0)
     }
 
     /// The learned policy's choice in state `s`, with what it sensed.
@@ -356,11 +514,14 @@ impl Operator {
         r.collisions += u64::from(outcome.collided);
         r.bumps += u64::from(outcome.bumped);
         r.detours += u64::from(matches!(decision, Decision::Detour { .. }));
-        r.stuck += u64::from(matches!(decision, Decision::Stuck { .. } | Decision::Boxed));
+        r.stuck += u64::from(matches!(decision, Decision::Stuck { .. } | Decision::Boxed | Decision::NoWay { .. }));
         r.reached = outcome.reached;
         self.ended = outcome.ended;
         if r.reached {
             r.extra_steps = r.shortest.map(|best| r.steps.saturating_sub(best));
+        }
+        if let Some(v) = self.visits.get_mut(outcome.to as usize) {
+            *v += 1;
         }
         if r.path.len() < MAX_PATH {
             r.path.push(world.pos(outcome.to));
@@ -383,6 +544,8 @@ fn blank_run(world: &World, driver: Driver, shortest: Option<u64>) -> Run {
         stuck: 0,
         shortest,
         extra_steps: None,
+        planning_work: 0,
+        planning_us: 0.0,
         path: Vec::new(),
         path_complete: true,
     }
@@ -399,9 +562,22 @@ pub fn shortest_catch(world: &World) -> Option<u64> {
     crate::plan::shortest_length(maze).map(|n| n as u64)
 }
 
-/// Runs `opts.driver` in `world` once, from the start.
+/// Runs `opts.driver` in `world` once, from the start (a planner given the world's own map).
 pub fn run<R: Rng + ?Sized>(world: &World, q: &mut QTable, opts: &Options, rng: &mut R) -> Run {
     let mut op = Operator::new(world, *opts);
+    while op.step(world, q, rng).is_some() {}
+    op.run
+}
+
+/// [`run`], a planner given the map of `given` (the maze learned on) instead of the world's.
+pub fn run_given<R: Rng + ?Sized>(
+    world: &World,
+    given: &crate::maze::Maze,
+    q: &mut QTable,
+    opts: &Options,
+    rng: &mut R,
+) -> Run {
+    let mut op = Operator::new(world, *opts).given(given);
     while op.step(world, q, rng).is_some() {}
     op.run
 }
@@ -421,7 +597,12 @@ mod tests {
         let world = World::new(&presets::named("trap")).expect("world");
         // the potential field is stuck in the trap: it runs to its budget
         let mut q = crate::learn::QTable::new(world.states());
-        let opts = Options { max_steps: Some(MAX_PATH as u64 + 500), driver: Driver::Potential, ..Options::default() };
+        let opts = Options {
+            max_steps: Some(MAX_PATH as u64 + 500),
+            driver: Driver::Potential,
+            escape: false,
+            ..Options::default()
+        };
         let mut rng = <rand::rngs::Xoshiro256PlusPlus as rand::SeedableRng>::seed_from_u64(1);
         let r = run(&world, &mut q, &opts, &mut rng);
         assert!(!r.reached, "stuck inside the U for ever");

@@ -1,6 +1,10 @@
 //! Planning on the static map: breadth-first distances, the shortest path, and the fewest turns
 //! any shortest path can have. The baseline that learned paths are measured against.
 
+pub mod astar;
+pub mod dstar_lite;
+pub mod grid;
+
 use std::collections::VecDeque;
 
 use crate::maze::{Maze, Move, Pos};

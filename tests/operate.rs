@@ -132,10 +132,18 @@ fn a_world_of_another_size_does_not_fit() {
 fn the_potential_field_is_trapped_where_the_learned_policy_is_not() {
     let world = World::operational(&presets::named("trap")).expect("world");
     let mut q = QTable::new(world.states());
-    let opts = Options { driver: Driver::Potential, ..Options::default() };
+    // without its escape the field stays in the U's local minimum for ever
+    let opts = Options { driver: Driver::Potential, escape: false, ..Options::default() };
     let baseline = operate::run(&world, &mut q, &opts, &mut Xoshiro256PlusPlus::seed_from_u64(1));
     assert!(!baseline.reached, "{baseline:?}");
     assert!(baseline.stuck > 0);
+    // with it, a random walk that prefers the cells least visited gets out, on every seed
+    for seed in 1..=20 {
+        let opts = Options { driver: Driver::Potential, ..Options::default() };
+        let escaped = operate::run(&world, &mut q, &opts, &mut Xoshiro256PlusPlus::seed_from_u64(seed));
+        assert!(escaped.reached && escaped.stuck == 0, "seed {seed}: {escaped:?}");
+        assert!(escaped.extra_steps.is_some_and(|e| e > 0), "the escape costs moves");
+    }
     let learned = learned_run("trap", "trap");
     assert!(learned.reached);
     assert_eq!(learned.extra_steps, Some(0));
@@ -152,10 +160,16 @@ fn stdout(o: &Output) -> String {
 
 #[test]
 fn operate_baseline_potential_gets_stuck_on_trap() {
-    let out = stdout(&qmaze(&["operate", "--maze", "trap", "--baseline", "potential", "--json"]));
+    let out = stdout(&qmaze(&["operate", "--maze", "trap", "--baseline", "potential", "--no-escape", "--json"]));
     let v: serde_json::Value = serde_json::from_str(&out).expect("json");
     assert_eq!(v["driver"], "potential");
     assert_eq!(v["reached"], false);
+    // --driver potential is the same driver, and with its escape it gets out
+    let out = stdout(&qmaze(&["operate", "--maze", "trap", "--driver", "potential", "--json"]));
+    let v: serde_json::Value = serde_json::from_str(&out).expect("json");
+    assert_eq!((v["driver"].as_str(), v["reached"].as_bool()), (Some("potential"), Some(true)), "{v}");
+    let both = qmaze(&["operate", "--maze", "trap", "--driver", "astar", "--baseline", "potential"]);
+    assert_eq!(both.status.code(), Some(2), "one driver at a time");
     let learned: serde_json::Value =
         serde_json::from_str(&stdout(&qmaze(&["operate", "--maze", "trap", "--json"]))).expect("json");
     assert_eq!(learned["reached"], true);
@@ -174,24 +188,60 @@ fn operate_in_a_harder_world_names_both() {
 fn the_experiment_reads_back_and_does_not_depend_on_jobs() {
     let json =
         |jobs: &str| stdout(&qmaze(&["operate", "--experiment", "--seeds", "2", "--jobs", jobs, "--format", "json"]));
-    let one = json("1");
-    assert_eq!(one, json("2"), "the same rows on 1 and 2 threads");
-    let rows: Vec<serde_json::Value> = serde_json::from_str(&one).expect("json rows");
-    assert_eq!(rows.len(), 18, "3 mazes x 2 worlds x 3 learners");
+    // the rows but the microseconds, which are the machine's
+    let rows_of = |json: &str| {
+        let mut rows: Vec<serde_json::Value> = serde_json::from_str(json).expect("json rows");
+        for r in &mut rows {
+            r.as_object_mut().expect("a row").remove("us_per_tick");
+        }
+        rows
+    };
+    let rows = rows_of(&json("1"));
+    assert_eq!(rows, rows_of(&json("2")), "the same rows on 1 and 2 threads");
+    assert_eq!(rows.len(), 30, "3 mazes x 2 worlds x 5 drivers");
     for r in &rows {
-        for field in ["maze", "world", "learner", "reached", "collisions", "waits", "detours", "steps", "extra_steps"] {
+        for field in [
+            "maze",
+            "world",
+            "learner",
+            "reached",
+            "collisions",
+            "waits",
+            "detours",
+            "steps",
+            "extra_steps",
+            "planning_per_tick",
+        ] {
             assert!(r.get(field).is_some(), "{field} in {r}");
         }
     }
-    let potential: Vec<_> = rows.iter().filter(|r| r["learner"] == "potential").collect();
-    assert!(potential.iter().all(|r| r["reached"] == 0.0), "the potential field never gets there on these mazes");
+    // the planners get there in every world, each tick planned; the learners plan nothing
+    for r in &rows {
+        let planner = ["astar", "dstar-lite"].contains(&r["learner"].as_str().expect("a name"));
+        if planner {
+            assert_eq!(r["reached"], 100.0, "{r}");
+        }
+        assert_eq!(r["planning_per_tick"].as_f64().expect("a number") > 0.0, planner, "{r}");
+    }
+    // where the world is the map, A* and the learned policy take the same, shortest, path
+    for maze in ["open", "close", "random"] {
+        let steps = |who: &str| {
+            rows.iter().find(|r| r["maze"] == maze && r["world"] == maze && r["learner"] == who).expect("a row")["steps"]
+                .clone()
+        };
+        assert_eq!(steps("astar"), steps("q"), "{maze}");
+        assert_eq!(steps("dstar-lite"), steps("astar"), "{maze}");
+    }
     let csv = stdout(&qmaze(&["operate", "--experiment", "--seeds", "2", "--format", "csv"]));
     let lines: Vec<&str> = csv.lines().collect();
-    assert_eq!(lines[0], "maze,world,learner,runs,reached,collisions,waits,detours,steps,extra_steps");
-    assert_eq!(lines.len(), 19);
+    assert_eq!(
+        lines[0],
+        "maze,world,learner,runs,reached,collisions,waits,detours,steps,extra_steps,planning_per_tick,us_per_tick"
+    );
+    assert_eq!(lines.len(), 31);
     for (line, row) in lines[1..].iter().zip(&rows) {
         let cells: Vec<&str> = line.split(',').collect();
-        assert_eq!(cells.len(), 10, "{line}");
+        assert_eq!(cells.len(), 12, "{line}");
         assert_eq!(cells[0], row["maze"]);
         assert_eq!(cells[2], row["learner"]);
         assert_eq!(cells[4].parse::<f64>().expect("number"), row["reached"].as_f64().expect("number"));
@@ -218,4 +268,48 @@ fn the_step_panel_says_what_the_robot_sensed_and_did() {
     assert!(has("obstacle still at (7, 8) on the greedy move ↓: detour: next-best"), "{said:#?}");
     assert!(has("(Q 69.82 vs 92.63), 1 move round it to (6, 7)"), "{said:#?}");
     assert!(has("reached the target"), "a static target is reached, not caught: {said:#?}");
+}
+
+/// Each tick's planning work of `driver` operating in `world_name`, given the map of `map`.
+fn planning_per_tick(map: &str, world_name: &str, driver: Driver, seed: u64) -> (operate::Run, Vec<u32>, Vec<String>) {
+    let given = presets::named(map);
+    let world = World::operational(&presets::named(world_name)).expect("world");
+    let mut q = QTable::new(world.states());
+    let mut op = operate::Operator::new(&world, Options { driver, ..Options::default() }).given(&given);
+    let mut rng = Xoshiro256PlusPlus::seed_from_u64(seed);
+    let (mut work, mut lines) = (Vec::new(), Vec::new());
+    while let Some(tick) = op.step(&world, &mut q, &mut rng) {
+        if let operate::Decision::Planned { work: w, .. } | operate::Decision::NoWay { work: w } = tick.decision {
+            work.push(w.count());
+        }
+        lines.push(qmaze::live::operating::decision_line(&tick.decision));
+    }
+    (op.run().clone(), work, lines)
+}
+
+fn median(mut v: Vec<u32>) -> u32 {
+    v.sort_unstable();
+    v[v.len() / 2]
+}
+
+#[test]
+fn d_star_lite_repairs_for_less_work_a_tick_than_a_star_searches_from_scratch() {
+    for seed in 1..=5 {
+        let (a, a_work, a_lines) = planning_per_tick("close", "close-dynamic", Driver::Astar, seed);
+        let (d, d_work, d_lines) = planning_per_tick("close", "close-dynamic", Driver::DstarLite, seed);
+        assert!(a.reached && d.reached, "seed {seed}: {a:?} {d:?}");
+        assert!(a_lines[0].starts_with("A*: ") && a_lines[0].contains("expanded from scratch"), "{}", a_lines[0]);
+        assert!(d_lines[0].starts_with("D* Lite: ") && d_lines[0].contains("keys popped"), "{}", d_lines[0]);
+        let (ma, md) = (median(a_work), median(d_work));
+        eprintln!("close-dynamic seed {seed}: median per tick A* {ma} nodes expanded, D* Lite {md} cells updated");
+        assert!(md < ma, "seed {seed}: D* Lite {md} against A* {ma}");
+    }
+}
+
+#[test]
+fn the_potential_fields_escape_is_named_in_the_step_panel() {
+    let (run, _, lines) = planning_per_tick("trap", "trap", Driver::Potential, 1);
+    assert!(run.reached);
+    let escape = lines.iter().find(|l| l.contains("escaping")).expect("an escape");
+    assert!(escape.starts_with("potential field escaping a local minimum: random move"), "{escape}");
 }

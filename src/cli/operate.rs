@@ -38,9 +38,17 @@ pub struct OperateArgs {
     /// The learner when there is no --q: q, improved or sarsa.
     #[arg(long, default_value = "q")]
     pub algorithm: Algorithm,
-    /// Drive with a baseline that learns nothing, instead of the learned table.
+    /// Who drives: learned (the table's greedy policy), astar (A* on the map learned on,
+    /// searched again every tick), dstar-lite (D* Lite, its plan repaired where a sensed cell
+    /// changed) or potential (a potential field, escaping local minima by a random walk).
+    #[arg(long, default_value = "learned", conflicts_with = "baseline")]
+    pub driver: Driver,
+    /// The older spelling of --driver potential.
     #[arg(long, value_enum)]
     pub baseline: Option<BaselineArg>,
+    /// The potential field stays in a local minimum instead of escaping it.
+    #[arg(long)]
+    pub no_escape: bool,
     /// Seed of the moving parts' randomness (and of learning, without --q).
     #[arg(long, default_value_t = 1, value_parser = super::parse_seed, allow_negative_numbers = true)]
     pub seed: u64,
@@ -104,9 +112,9 @@ pub fn run(args: &OperateArgs) -> anyhow::Result<ExitCode> {
             world.most_steps()
         );
     }
-    let driver = if args.baseline.is_some() { Driver::Potential } else { Driver::Learned };
+    let driver = if args.baseline.is_some() { Driver::Potential } else { args.driver };
     let mut q = match (&args.q, driver) {
-        (_, Driver::Potential) => QTable::new(world.states()),
+        (_, d) if d != Driver::Learned => QTable::new(world.states()),
         (Some(path), _) => qmaze::qfile::load(path, &learned)?,
         (None, _) => {
             let params = Params { algorithm: args.algorithm, gamma: args.gamma, ..Params::default() };
@@ -120,9 +128,11 @@ pub fn run(args: &OperateArgs) -> anyhow::Result<ExitCode> {
         patience: args.patience,
         learn: args.learn_alpha.map(|a| (a, args.gamma)),
         driver,
+        escape: !args.no_escape,
     };
     let mut rng = Xoshiro256PlusPlus::seed_from_u64(args.seed);
-    let run = operate::run(&world, &mut q, &opts, &mut rng);
+    // a planner is given the map learned on, and senses what differs
+    let run = operate::run_given(&world, &maze, &mut q, &opts, &mut rng);
     if args.json {
         out!("{}\n", serde_json::to_string(&run)?);
     } else {
@@ -176,13 +186,25 @@ pub fn render(rows: &[experiment::ExperimentRow], format: Format) -> String {
     match format {
         Format::Json => out = serde_json::to_string(rows).unwrap_or_default() + "\n",
         Format::Csv => {
-            out.push_str("maze,world,learner,runs,reached,collisions,waits,detours,steps,extra_steps\n");
+            out.push_str(
+                "maze,world,learner,runs,reached,collisions,waits,detours,steps,extra_steps,planning_per_tick,us_per_tick\n",
+            );
             for r in rows {
                 let extra = r.extra_steps.map_or_else(String::new, |v| v.to_string());
                 let _ = writeln!(
                     out,
-                    "{},{},{},{},{},{},{},{},{},{extra}",
-                    r.maze, r.world, r.learner, r.runs, r.reached, r.collisions, r.waits, r.detours, r.steps
+                    "{},{},{},{},{},{},{},{},{},{extra},{},{}",
+                    r.maze,
+                    r.world,
+                    r.learner,
+                    r.runs,
+                    r.reached,
+                    r.collisions,
+                    r.waits,
+                    r.detours,
+                    r.steps,
+                    r.planning_per_tick,
+                    r.us_per_tick
                 );
             }
         }
@@ -198,6 +220,8 @@ pub fn render(rows: &[experiment::ExperimentRow], format: Format) -> String {
                 "detours",
                 "steps",
                 "extra steps",
+                "planning / tick",
+                "µs / tick",
             ];
             let mut table: Vec<Vec<String>> = vec![head.iter().map(|h| (*h).to_owned()).collect()];
             for r in rows {
@@ -212,6 +236,8 @@ pub fn render(rows: &[experiment::ExperimentRow], format: Format) -> String {
                     format!("{:.1}", r.detours),
                     format!("{:.1}", r.steps),
                     opt(r.extra_steps),
+                    format!("{:.1}", r.planning_per_tick),
+                    format!("{:.2}", r.us_per_tick),
                 ]);
             }
             out = super::sweep::layout(&table, matches!(format, Format::Markdown));

@@ -43,6 +43,25 @@ pub fn decision_line(d: &Decision) -> String {
         Decision::Stuck { distance } => {
             format!("potential field stuck in a local minimum: no free neighbour nearer the target than {distance}")
         }
+        Decision::Escape { m, k, of } => {
+            format!("potential field escaping a local minimum: random move {} ({k} of {of})", arrow(m))
+        }
+        Decision::Planned { m, length, work: crate::operate::Work::Expanded(n) } => {
+            format!(
+                "A*: {} expanded from scratch, path {length} moves: {}",
+                crate::live::count(u64::from(n), "node"),
+                arrow(m)
+            )
+        }
+        Decision::Planned { m, length, work: crate::operate::Work::Repaired { updated, popped } } => format!(
+            "D* Lite: {} updated, {} popped, path {length} moves: {}",
+            crate::live::count(u64::from(updated), "cell"),
+            crate::live::count(u64::from(popped), "key"),
+            arrow(m)
+        ),
+        Decision::NoWay { work } => {
+            format!("no way to the target on what it knows ({} of planning): waiting", work.count())
+        }
     }
 }
 

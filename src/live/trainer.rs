@@ -610,7 +610,8 @@ impl Worker {
         let Ok(world) = crate::world::World::operational(maze) else { return };
         let opts = operate::Options { driver: self.operational.driver, ..operate::Options::default() };
         self.operational.operating = Some(Operating {
-            op: Operator::new(&world, opts),
+            // a planner is given the map learned on, and senses what differs
+            op: Operator::new(&world, opts).given(&self.maze),
             world,
             q: self.trainer.q().clone(),
             rng: Xoshiro256PlusPlus::seed_from_u64(self.trainer.seed()),

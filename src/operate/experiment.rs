@@ -1,7 +1,8 @@
 //! The paper's claim put to the test: learn in a maze with plain and with improved Q-learning,
 //! then operate in that maze and in a harder one of the same size, and count what happens
-//! (`qmaze operate --experiment`, and a section of `qmaze paper`). The potential field, which
-//! learns nothing, is the row to beat.
+//! (`qmaze operate --experiment`, and a section of `qmaze paper`). Beside the learners run the
+//! planners a robot would otherwise run, which learn nothing and plan every tick on the map
+//! learned on: A*, D* Lite and the potential field.
 
 use serde::Serialize;
 
@@ -16,25 +17,32 @@ use crate::world::{World, WorldError};
 pub const WORLDS: &[(&str, &str)] =
     &[("open", "open-dynamic"), ("close", "close-dynamic"), ("random", "random-dynamic")];
 
-/// Who drives in a row (a contender of the experiment): a learner's greedy policy, or the potential field.
+/// Who drives in a row (a contender of the experiment): a learner's greedy policy, or a driver
+/// that learns nothing.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Contender {
     /// Learned with this algorithm (default parameters otherwise).
     Learned(Algorithm),
-    /// The potential field: no learning.
-    Potential,
+    /// A planner (A*, D* Lite) or the potential field: no learning.
+    Planner(Driver),
 }
 
 impl Contender {
     /// The rows of an experiment, in order.
-    pub const ALL: [Self; 3] = [Self::Learned(Algorithm::Q), Self::Learned(Algorithm::Improved), Self::Potential];
+    pub const ALL: [Self; 5] = [
+        Self::Learned(Algorithm::Q),
+        Self::Learned(Algorithm::Improved),
+        Self::Planner(Driver::Astar),
+        Self::Planner(Driver::DstarLite),
+        Self::Planner(Driver::Potential),
+    ];
 
     /// Its name in the table.
     #[must_use]
     pub fn name(self) -> &'static str {
         match self {
             Self::Learned(a) => a.name(),
-            Self::Potential => "potential",
+            Self::Planner(d) => d.name(),
         }
     }
 }
@@ -62,6 +70,11 @@ pub struct ExperimentRow {
     pub steps: f64,
     /// Ticks over the shortest catch, mean over the runs that reached (`null` if none did).
     pub extra_steps: Option<f64>,
+    /// Planning work a tick: nodes expanded (A*) or cells updated (D* Lite), mean over every
+    /// tick of the runs; 0 for the learned policies and the potential field.
+    pub planning_per_tick: f64,
+    /// Microseconds the driver took to choose a move, mean a tick (this machine's).
+    pub us_per_tick: f64,
 }
 
 /// Why an experiment could not run.
@@ -121,8 +134,8 @@ fn one(learned: &Maze, op: &World, learner: Contender, seed: u64) -> Result<Run,
     use rand::SeedableRng as _;
     let mut rng = rand::rngs::Xoshiro256PlusPlus::seed_from_u64(seed);
     let (mut q, opts) = match learner {
-        Contender::Potential => {
-            (crate::learn::QTable::new(op.states()), Options { driver: Driver::Potential, ..Options::default() })
+        Contender::Planner(driver) => {
+            (crate::learn::QTable::new(op.states()), Options { driver, ..Options::default() })
         }
         Contender::Learned(algorithm) => {
             let params = Params { algorithm, ..Params::default() };
@@ -131,7 +144,7 @@ fn one(learned: &Maze, op: &World, learner: Contender, seed: u64) -> Result<Run,
             (t.q().clone(), Options::default())
         }
     };
-    Ok(super::run(op, &mut q, &opts, &mut rng))
+    Ok(super::run_given(op, learned, &mut q, &opts, &mut rng))
 }
 
 /// The row of `runs`.
@@ -150,7 +163,15 @@ fn summarise(maze: &str, world: &str, learner: Contender, runs: &[Run]) -> Exper
         detours: mean(|r| r.detours),
         steps: mean(|r| r.steps),
         extra_steps: (!extra.is_empty()).then(|| extra.iter().sum::<f64>() / extra.len() as f64),
+        planning_per_tick: per_tick(runs, |r| r.planning_work as f64),
+        us_per_tick: per_tick(runs, |r| r.planning_us),
     }
+}
+
+/// `f` summed over `runs`, over their ticks.
+fn per_tick(runs: &[Run], f: fn(&Run) -> f64) -> f64 {
+    let ticks: u64 = runs.iter().map(|r| r.steps).sum();
+    runs.iter().map(f).sum::<f64>() / ticks.max(1) as f64
 }
 
 /// The runs an experiment over `seeds` seeds makes (the calls of `done`).

@@ -399,7 +399,14 @@ impl App {
                 self.open_editor();
                 vec![]
             }
-            Action::Compare if self.run.stage == Stage::Operational => self.switch_driver(),
+            Action::Compare | Action::CycleDriver if self.run.stage == Stage::Operational => self.switch_driver(),
+            Action::CycleDriver => {
+                let m = self.keymap.of(KeyMode::Live).main_keys(Action::ToggleStage);
+                self.message = Some(format!(
+                    "the drivers (learned, A*, D* Lite, potential) run in the operational stage: {m} goes there"
+                ));
+                vec![]
+            }
             Action::Compare => {
                 let other = crate::live::pair::counterpart(self.run.params);
                 self.open_compare([self.run.params, other])
@@ -441,16 +448,17 @@ impl App {
         vec![Effect::Live(TrainerCmd::SetPaused(true))]
     }
 
-    /// In the operational stage, the other driver: the learned policy or the potential field.
+    /// In the operational stage, the next driver: the learned policy, A*, D* Lite, the
+    /// potential field, and round again.
     fn switch_driver(&mut self) -> Vec<Effect> {
         use crate::operate::Driver;
-        self.run.driver = if self.run.driver == Driver::Learned { Driver::Potential } else { Driver::Learned };
-        self.message = Some(match self.run.driver {
-            Driver::Potential => {
-                String::from("the potential field drives: the nearest free cell to the target, never a step away")
-            }
-            Driver::Learned => String::from("the learned policy drives again"),
-        });
+        self.run.driver = self.run.driver.next();
+        self.message = Some(String::from(match self.run.driver {
+            Driver::Potential => "the potential field drives: down to the target, a random walk out of a local minimum",
+            Driver::Astar => "A* drives: the shortest way on the map it was given, searched again every tick",
+            Driver::DstarLite => "D* Lite drives: its plan kept, repaired where it senses a change",
+            Driver::Learned => "the learned policy drives again",
+        }));
         vec![Effect::Live(TrainerCmd::Driver(self.run.driver))]
     }
 

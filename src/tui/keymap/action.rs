@@ -50,6 +50,8 @@ crate::named_enum! {
         UseSarsaLambda = "use-sarsa-lambda",
         /// Dyna-Q.
         UseDynaQ = "use-dyna-q",
+        /// The operational stage's next driver: learned, A*, D* Lite, potential.
+        CycleDriver = "cycle-driver",
         /// The next combination of improved Q-learning's parts.
         CycleParts = "cycle-parts",
         /// Zero the Q-table.

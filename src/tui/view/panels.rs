@@ -229,13 +229,6 @@ fn visits_line(app: &App) -> String {
     }
 }
 
-fn other_driver(d: crate::operate::Driver) -> crate::operate::Driver {
-    match d {
-        crate::operate::Driver::Learned => crate::operate::Driver::Potential,
-        crate::operate::Driver::Potential => crate::operate::Driver::Learned,
-    }
-}
-
 /// A finished run of the operational stage, in a line: its forms, longest first.
 fn last_run_forms(who: crate::operate::Driver, l: &crate::operate::Run) -> Vec<String> {
     let (reached, steps) = (if l.reached { "reached in" } else { "did not reach in" }, l.steps);
@@ -270,16 +263,17 @@ pub fn operation_lines(app: &App, s: &Snapshot, width: usize) -> Vec<String> {
             format!("now: step {}", now.steps),
         ],
     ];
-    for (who, run) in [(o.driver, &o.last), (other_driver(o.driver), &o.other)] {
-        if let Some(l) = run {
-            forms.push(last_run_forms(who, l));
-        }
+    for l in [&o.last, &o.other].into_iter().flatten() {
+        forms.push(last_run_forms(l.driver, l));
     }
-    let key = app.keymap.of(KeyMode::Live).main_keys(Action::Compare);
-    let (drives, other) = match o.driver {
-        crate::operate::Driver::Learned => ("the learned table", "potential field"),
-        crate::operate::Driver::Potential => ("the potential field", "learned table"),
+    let key = app.keymap.of(KeyMode::Live).main_keys(Action::CycleDriver);
+    let name = |d: crate::operate::Driver| match d {
+        crate::operate::Driver::Learned => "the learned table",
+        crate::operate::Driver::Potential => "the potential field",
+        crate::operate::Driver::Astar => "the A* planner",
+        crate::operate::Driver::DstarLite => "the D* Lite planner",
     };
+    let (drives, other) = (name(o.driver), name(o.driver.next()).trim_start_matches("the "));
     let short = drives.trim_start_matches("the ");
     forms.push(vec![
         format!("{drives} drives · {key}: {other}"),

@@ -1,0 +1,103 @@
+//! The planners a robot would otherwise run, as drivers of the operational stage: A* from
+//! scratch each tick and D* Lite repairing its plan, both on what the robot believes of the
+//! grid (the map it was given, and what it has sensed since). Each tick the robot senses its
+//! four neighbours: a wall it did not know stays known; a moving obstacle blocks its cell while
+//! the robot senses it there, and the cell is free again once out of its sensing (a cell held
+//! then would block a corridor for ever). A planner's move is the first of its path to the
+//! target, and where no way is known it waits.
+
+use super::{Decision, Work};
+use crate::plan::astar;
+use crate::plan::dstar_lite::DStarLite;
+use crate::plan::grid::Belief;
+use crate::world::{World, WorldState};
+
+/// A planner's state between ticks.
+#[derive(Debug, Clone)]
+pub(super) struct Planner {
+    how: How,
+    /// The cells a moving obstacle held when last sensed.
+    held: Vec<u32>,
+}
+
+#[derive(Debug, Clone)]
+enum How {
+    /// A*: the belief it searches from scratch.
+    AStar(Belief),
+    /// D* Lite: its values kept.
+    DStar(Box<DStarLite>),
+}
+
+impl Planner {
+    /// A planner of `driver`'s kind, on the map `given`.
+    pub(super) fn new(driver: super::Driver, given: Belief, st: &WorldState) -> Self {
+        let how = if driver == super::Driver::DstarLite {
+            How::DStar(Box::new(DStarLite::new(given, st.robot, st.target.cell)))
+        } else {
+            How::AStar(given)
+        };
+        Self { how, held: Vec::new() }
+    }
+
+    /// The tick's decision: what the robot senses round it updates the belief, then the plan's
+    /// first move (`None`: no way known, it waits).
+    pub(super) fn decide(&mut self, world: &World, st: &WorldState) -> (Decision, Option<usize>) {
+        let sensed = self.sense(world, st);
+        match &mut self.how {
+            How::AStar(belief) => {
+                for &(c, blocked) in &sensed {
+                    belief.set(c, blocked);
+                }
+                let found = astar::search(belief, st.robot, st.target.cell);
+                match (found.first, found.length) {
+                    (Some(m), Some(length)) => {
+                        (Decision::Planned { m, length, work: Work::Expanded(found.expanded) }, Some(m))
+                    }
+                    _ => (Decision::NoWay { work: Work::Expanded(found.expanded) }, None),
+                }
+            }
+            How::DStar(d) => {
+                if d.goal() != st.target.cell {
+                    // the target moved: D* Lite searches back from it, so it starts again there
+                    **d = DStarLite::new(d.belief().clone(), st.robot, st.target.cell);
+                }
+                d.moved_to(st.robot);
+                d.sensed(&sensed);
+                let work = Work::Repaired {
+                    updated: std::mem::take(&mut d.updated) as u32,
+                    popped: std::mem::take(&mut d.popped) as u32,
+                };
+                match (d.next_move(), d.length()) {
+                    (Some(m), Some(length)) => (Decision::Planned { m, length, work }, Some(m)),
+                    _ => (Decision::NoWay { work }, None),
+                }
+            }
+        }
+    }
+}
+
+impl Planner {
+    /// What the robot senses this tick: each neighbour on the grid, blocked (a wall, a cell
+    /// that ends the run or sends it back, a moving obstacle there now) or free; and the cells
+    /// an obstacle held when last sensed, now out of sensing, free again.
+    fn sense(&mut self, world: &World, st: &WorldState) -> Vec<(u32, bool)> {
+        let maze = world.maze();
+        let p = world.pos(st.robot);
+        let mut sensed: Vec<(u32, bool)> = crate::maze::Move::ALL
+            .iter()
+            .filter_map(|m| m.apply(p).filter(|&n| maze.contains(n)))
+            .map(|n| {
+                let c = maze.index(n) as u32;
+                (c, maze.blocks_paths(n) || world.blocked(st, c))
+            })
+            .collect();
+        let held: Vec<u32> = sensed.iter().filter(|&&(c, _)| world.blocked(st, c)).map(|&(c, _)| c).collect();
+        for &c in &self.held {
+            if !sensed.iter().any(|&(n, _)| n == c) {
+                sensed.push((c, false));
+            }
+        }
+        self.held = held;
+        sensed
+    }
+}
