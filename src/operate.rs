@@ -365,6 +365,14 @@ impl Operator {
         self.to_goal.get(cell).copied().filter(|&d| d != crate::plan::UNREACHABLE)
     }
 
+    /// A planner's path from the robot to the target as it knows the grid now (`None`: no
+    /// planner drives, it has not planned yet, or it knows no way).
+    #[must_use]
+    pub fn planned_path(&self, world: &World) -> Option<Vec<Pos>> {
+        let cells = self.planner.as_ref()?.path(self.st.robot, self.st.target.cell)?;
+        Some(cells.into_iter().map(|c| world.pos(c)).collect())
+    }
+
     /// The run is over: the target reached, an exit or a hazard entered, or the tick limit.
     #[must_use]
     pub const fn finished(&self) -> bool {

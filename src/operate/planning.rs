@@ -77,6 +77,14 @@ impl Planner {
 }
 
 impl Planner {
+    /// The plan's cells from `robot` to `target`, as the planner knows the grid now.
+    pub(super) fn path(&self, robot: u32, target: u32) -> Option<Vec<u32>> {
+        match &self.how {
+            How::AStar(belief) => astar::path(belief, robot, target),
+            How::DStar(d) => d.path(),
+        }
+    }
+
     /// What the robot senses this tick: each neighbour on the grid, blocked (a wall, a cell
     /// that ends the run or sends it back, a moving obstacle there now) or free; and the cells
     /// an obstacle held when last sensed, now out of sensing, free again.

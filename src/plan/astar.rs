@@ -23,9 +23,27 @@ pub struct Found {
 /// Searches from `from` to `to`.
 #[must_use]
 pub fn search(b: &Belief, from: u32, to: u32) -> Found {
+    searched(b, from, to).0
+}
+
+/// The path [`search`] finds, its cells from `from` to `to` (`None`: no way).
+#[must_use]
+pub fn path(b: &Belief, from: u32, to: u32) -> Option<Vec<u32>> {
+    let (found, came) = searched(b, from, to);
+    found.length?;
+    let mut cells = vec![to];
+    while *cells.last()? != from {
+        cells.push(came[*cells.last()? as usize]);
+    }
+    cells.reverse();
+    Some(cells)
+}
+
+/// The search, with each reached cell's predecessor.
+fn searched(b: &Belief, from: u32, to: u32) -> (Found, Vec<u32>) {
     const NONE: u32 = u32::MAX;
     if from == to {
-        return Found { first: None, length: Some(0), expanded: 0 };
+        return (Found { first: None, length: Some(0), expanded: 0 }, Vec::new());
     }
     let mut g = vec![NONE; b.cells()];
     let mut came = vec![NONE; b.cells()];
@@ -39,7 +57,7 @@ pub fn search(b: &Belief, from: u32, to: u32) -> Found {
         }
         expanded += 1;
         if cell == to {
-            return Found { first: first_move(b, &came, from, to), length: Some(cost), expanded };
+            return (Found { first: first_move(b, &came, from, to), length: Some(cost), expanded }, came);
         }
         for (_, n) in b.free_neighbours(cell) {
             let c = cost + 1;
@@ -50,7 +68,7 @@ pub fn search(b: &Belief, from: u32, to: u32) -> Found {
             }
         }
     }
-    Found { first: None, length: None, expanded }
+    (Found { first: None, length: None, expanded }, came)
 }
 
 /// The first move of the path to `to` that `came` (each cell's predecessor) holds.

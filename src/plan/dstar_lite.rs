@@ -120,6 +120,25 @@ impl DStarLite {
             .map(|(m, _)| m)
     }
 
+    /// The plan's cells from the robot to the target: each step to the neighbour of least
+    /// `1 + g`, as [`DStarLite::next_move`] chooses (`None`: no way known).
+    #[must_use]
+    pub fn path(&self) -> Option<Vec<u32>> {
+        self.length()?;
+        let mut cells = vec![self.start];
+        let mut at = self.start;
+        while at != self.goal && cells.len() <= self.belief.cells() {
+            let (_, n) = self
+                .belief
+                .free_neighbours(at)
+                .filter(|&(_, n)| self.g[n as usize] < self.g[at as usize])
+                .min_by_key(|&(m, n)| (self.g[n as usize], m))?;
+            cells.push(n);
+            at = n;
+        }
+        (at == self.goal).then_some(cells)
+    }
+
     fn key(&self, s: u32) -> Key {
         let best = self.g[s as usize].min(self.rhs[s as usize]);
         if best == INF {

@@ -345,7 +345,9 @@ fn picker(p: &super::app::Picker, keys: &super::keymap::ModeKeys, ascii: bool, a
 }
 
 fn legend(app: &App, heat: Option<&heat::Heat>, area: Rect, buf: &mut Buffer) {
-    let entries = maze::legend(app.looks.ascii, app.maze.has_kinds(), app.maze.windy());
+    // a planner drives: the path drawn is its plan
+    let planned = app.snap.as_ref().and_then(|s| s.operation.as_ref()).is_some_and(|o| o.driver.plans());
+    let entries = maze::legend(app.looks.ascii, &app.maze, planned);
     let mut lines: Vec<Line> = entries
         .chunks(3)
         .map(|chunk| {

@@ -229,7 +229,11 @@ impl Worker {
             .filter(|_| self.shown == super::Shown::Optimal && optimal.is_some())
             .map(|(_, s)| s);
         let (values, visits, shown) = self.table_shown(t, world.cells(), world.state_of(0, st.target.cell), star);
-        let (greedy, smoothness, settled) = path_shown(t, world, star);
+        let (mut greedy, smoothness, settled) = path_shown(t, world, star);
+        // a planner drives: its plan is the path shown, not the table's
+        if let Some(o) = self.operational.operating.as_ref().filter(|o| o.op.options().driver.plans()) {
+            greedy = o.op.planned_path(&o.world);
+        }
         let baseline = t.baseline();
         Snapshot {
             params: *t.params(),

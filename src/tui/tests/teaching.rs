@@ -945,3 +945,28 @@ fn the_wind_is_marked_under_its_columns_and_the_step_panel_names_its_push() {
         }
     }
 }
+
+#[test]
+fn a_planner_drives_with_b_and_its_plan_is_the_path_drawn() {
+    use crate::live::trainer::Stage;
+    let (mut worker, mut app) = stepped("close", Params::default(), 0, 0, 1);
+    worker.apply(TrainerCmd::Stage(Stage::Operational));
+    app.receive(Box::new(worker.snapshot()));
+    press(&mut app, &mut worker, &[KeyCode::Char('m')]);
+    // b: the next driver, from the learned table to A*
+    press(&mut app, &mut worker, &[KeyCode::Char('b')]);
+    assert_eq!(app.run.driver, crate::operate::Driver::Astar);
+    for _ in 0..3 {
+        worker.apply(TrainerCmd::Step);
+    }
+    let snap = worker.snapshot();
+    let path = snap.greedy.clone().expect("A* has a plan");
+    assert_eq!(path.first(), Some(&snap.scene.robot), "the plan starts at the robot");
+    assert_eq!(path.last(), Some(&snap.scene.target), "and ends at the target");
+    assert_eq!(path.len() - 1, 36 - 3, "three ticks along close's 36-move shortest path");
+    let tick = snap.operation.as_ref().and_then(|o| o.tick.as_ref()).expect("a tick");
+    assert!(crate::live::operating::decision_line(&tick.decision).starts_with("A*: "), "{tick:?}");
+    app.receive(Box::new(snap));
+    let shown = text(screen(&app, 80, 24).backend().buffer());
+    assert!(shown.contains("◆ planned path") && shown.contains("A* planner drives"), "{shown}");
+}

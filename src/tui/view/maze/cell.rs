@@ -79,22 +79,23 @@ pub use crate::palette::OBSTACLE;
 
 pub use crate::palette::{EXIT, HAZARD};
 
-/// The legend's entries: glyph and meaning (hazards and exits where the maze has some).
+/// The legend's entries: glyph and meaning (hazards and exits, and the wind, where the maze has them; the
+/// path as a planner's plan when `planned`).
 #[must_use]
-pub fn legend(ascii: bool, kinds: bool, windy: bool) -> Vec<(&'static str, &'static str)> {
+pub fn legend(ascii: bool, maze: &crate::maze::Maze, planned: bool) -> Vec<(&'static str, &'static str)> {
     let g = glyphs(ascii);
     let mut entries = vec![
         (g.robot, "robot"),
         (g.target, "target"),
         (g.obstacle, "obstacle"),
         (g.start, "start"),
-        (g.path, "greedy path"),
+        (g.path, if planned { "planned path" } else { "greedy path" }),
         (g.trail, "trail"),
     ];
-    if kinds {
+    if maze.has_kinds() {
         entries.extend([(g.hazard, "hazard"), (g.exit, "exit")]);
     }
-    if windy {
+    if maze.windy() {
         entries.push((if ascii { "^ ^^" } else { "↑ ⇈" }, "wind"));
     }
     entries
