@@ -49,11 +49,32 @@ pub struct Expect {
     /// `m` now: the first operational run waits at least this often for a moving obstacle.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub operation_waits_at_least: Option<u64>,
+    /// `m` now: the first operational run detours at least this often.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub operation_detours_at_least: Option<u64>,
+    /// `m` now: the first operational run takes this many ticks.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub operation_steps: Option<u64>,
+    /// Who drives the operational run the claims are of (`b` on the screen; default: the
+    /// learned table).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub operation_driver: Option<crate::operate::Driver>,
     /// These claims name this seed's own numbers (an episode, a length that another seed's run
     /// differs in): `check --seeds` checks them on the lesson's seed only, and the note says
     /// "in this run".
     #[serde(default, skip_serializing_if = "std::ops::Not::not")]
     pub seed_only: bool,
+}
+
+impl Expect {
+    /// Whether a claim is of the operational stage (`m`).
+    #[must_use]
+    pub const fn operates(&self) -> bool {
+        self.operation_reached.is_some()
+            || self.operation_waits_at_least.is_some()
+            || self.operation_detours_at_least.is_some()
+            || self.operation_steps.is_some()
+    }
 }
 
 /// One claim and what the run showed.
@@ -94,9 +115,8 @@ fn seen(t: &Trainer, operate_in: Option<&Maze>, wanted: &Expect) -> Seen {
         .then(|| crate::solve::value_iteration(t.world(), t.params().gamma, 1e-9, 100_000).ok())
         .flatten()
         .map(|s| s.against(t.world(), t.q()));
-    let operation = (wanted.operation_reached.is_some() || wanted.operation_waits_at_least.is_some())
-        .then(|| operation(t, operate_in))
-        .flatten();
+    let driver = wanted.operation_driver.unwrap_or_default();
+    let operation = wanted.operates().then(|| operation(t, operate_in, driver)).flatten();
     Seen {
         path: greedy.as_ref().map(|p| p.len() - 1),
         class: t.smoothness_of(greedy.as_deref()).name().to_owned(),
@@ -106,13 +126,15 @@ fn seen(t: &Trainer, operate_in: Option<&Maze>, wanted: &Expect) -> Seen {
     }
 }
 
-/// The first run of the operational stage from `t`'s table, as `m` starts it on the screen.
-fn operation(t: &Trainer, operate_in: Option<&Maze>) -> Option<crate::operate::Run> {
+/// The first run of the operational stage from `t`'s table, as `m` starts it on the screen,
+/// `driver` driving (a planner given the map learned on).
+fn operation(t: &Trainer, operate_in: Option<&Maze>, driver: crate::operate::Driver) -> Option<crate::operate::Run> {
     use rand::SeedableRng;
     let world = crate::world::World::operational(operate_in.unwrap_or(t.world().maze())).ok()?;
     let mut rng = rand::rngs::Xoshiro256PlusPlus::seed_from_u64(t.seed());
     let mut q = t.q().clone();
-    Some(crate::operate::run(&world, &mut q, &crate::operate::Options::default(), &mut rng))
+    let opts = crate::operate::Options { driver, ..crate::operate::Options::default() };
+    Some(crate::operate::run_given(&world, t.world().maze(), &mut q, &opts, &mut rng))
 }
 
 /// Each claim of `e` against `s`: the claim, what was seen, and whether they agree.
@@ -205,6 +227,18 @@ fn judge_operation(e: &Expect, s: &Seen, out: &mut Judged) {
     if let Some(w) = e.operation_waits_at_least {
         let got = s.operation.as_ref().map(|o| o.waits);
         out.push((format!("operation_waits_at_least = {w}"), format!("waits {got:?}"), got.is_some_and(|g| g >= w)));
+    }
+    if let Some(d) = e.operation_detours_at_least {
+        let got = s.operation.as_ref().map(|o| o.detours);
+        out.push((
+            format!("operation_detours_at_least = {d}"),
+            format!("detours {got:?}"),
+            got.is_some_and(|g| g >= d),
+        ));
+    }
+    if let Some(n) = e.operation_steps {
+        let got = s.operation.as_ref().map(|o| o.steps);
+        out.push((format!("operation_steps = {n}"), format!("steps {got:?}"), got == Some(n)));
     }
 }
 

@@ -849,7 +849,7 @@ fn the_picker_opens_a_lesson_and_then_offers_the_next() {
     let Mode::Picker(picker) = app.mode.clone() else { panic!("the picker is open") };
     // the lessons by file name, each with its title; the maze files beside them are not lessons
     let lessons: Vec<&super::app::Item> = picker.items.iter().filter(|i| matches!(i.open, Open::Lesson(_))).collect();
-    assert_eq!(lessons.len(), 10, "{lessons:#?}");
+    assert_eq!(lessons.len(), 11, "{lessons:#?}");
     assert!(lessons.iter().all(|i| i.about.starts_with("lesson · ")), "{lessons:#?}");
     assert!(lessons.iter().any(|i| i.about == "lesson · α and γ on the open maze"));
     let first = picker.items.iter().position(|i| matches!(i.open, Open::Lesson(_))).expect("a lesson");

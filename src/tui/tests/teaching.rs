@@ -760,9 +760,10 @@ fn every_claim_of_every_lesson_holds_headless_and_on_the_screen() {
                     against: snap.optimal,
                     operation: None,
                 };
-                if e.operation_reached.is_some() || e.operation_waits_at_least.is_some() {
-                    // m: the operational stage, run to its end tick by tick
+                if e.operates() {
+                    // b to the note's driver, m: the operational stage, run to its end tick by tick
                     use crate::live::trainer::Stage;
+                    worker.apply(TrainerCmd::Driver(e.operation_driver.unwrap_or_default()));
                     worker.apply(TrainerCmd::Stage(Stage::Operational));
                     while worker.snapshot().operation.as_ref().is_some_and(|o| o.runs == 0) {
                         worker.apply(TrainerCmd::Step);
