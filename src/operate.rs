@@ -206,8 +206,10 @@ pub enum Decision {
     Descend {
         /// The move.
         m: usize,
-        /// Moves to the target (Manhattan) from the new cell.
+        /// Moves to the target (Manhattan) from the new cell: the attraction's part.
         distance: u32,
+        /// Walls and obstacles round the new cell: the repulsion's part, 0.2 each.
+        repelled_by: u32,
     },
     /// The potential field is in a local minimum: no free neighbour is nearer the target.
     Stuck {

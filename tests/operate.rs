@@ -312,4 +312,7 @@ fn the_potential_fields_escape_is_named_in_the_step_panel() {
     assert!(run.reached);
     let escape = lines.iter().find(|l| l.contains("escaping")).expect("an escape");
     assert!(escape.starts_with("potential field escaping a local minimum: random move"), "{escape}");
+    // down the field: its two forces named
+    let down = lines.iter().find(|l| l.contains("down the field")).expect("a move down the field");
+    assert!(down.contains("attraction") && down.contains("to go, repulsion"), "{down}");
 }

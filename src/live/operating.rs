@@ -37,9 +37,12 @@ pub fn decision_line(d: &Decision) -> String {
             format!("detour move {k} of {moves}: {}, rejoining the learned path at {rejoin}", arrow(m))
         }
         Decision::Boxed => format!("no way round what blocks it within {} moves: waiting", crate::operate::MAX_DETOUR),
-        Decision::Descend { m, distance } => {
-            format!("potential field: {} to the free neighbour nearest the target ({distance} to go)", arrow(m))
-        }
+        Decision::Descend { m, distance, repelled_by } => format!(
+            "potential field: {} down the field: attraction {distance} to go, repulsion {:.1} ({} round it)",
+            arrow(m),
+            0.2 * f64::from(repelled_by),
+            crate::live::count(u64::from(repelled_by), "blocked cell")
+        ),
         Decision::Stuck { distance } => {
             format!("potential field stuck in a local minimum: no free neighbour nearer the target than {distance}")
         }

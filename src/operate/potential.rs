@@ -30,8 +30,9 @@ pub(super) fn decide(world: &World, st: &WorldState) -> (Decision, Option<usize>
             (Decision::Wait { m, cell: world.pos(world.next(st.robot, m)), waited: 1, patience: 0 }, None)
         }
         Some((false, _, m)) => {
-            let distance = world.manhattan(world.next(st.robot, m), st.target.cell);
-            (Decision::Descend { m, distance }, Some(m))
+            let n = world.next(st.robot, m);
+            let distance = world.manhattan(n, st.target.cell);
+            (Decision::Descend { m, distance, repelled_by: repulsion(world, st, n) }, Some(m))
         }
     }
 }
