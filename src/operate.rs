@@ -392,9 +392,14 @@ impl Operator {
             Driver::Learned => self.decide(world, &*q, s),
             Driver::Potential => self.descend(world, rng),
             Driver::Astar | Driver::DstarLite => {
-                let given = self.given.clone().unwrap_or_else(|| crate::plan::grid::Belief::of(world.maze()));
-                let planner =
-                    self.planner.get_or_insert_with(|| planning::Planner::new(self.opts.driver, given, &self.st));
+                // the map is copied once, on the run's first tick
+                let planner = match &mut self.planner {
+                    Some(p) => p,
+                    slot @ None => {
+                        let given = self.given.clone().unwrap_or_else(|| crate::plan::grid::Belief::of(world.maze()));
+                        slot.insert(planning::Planner::new(self.opts.driver, given, &self.st))
+                    }
+                };
                 planner.decide(world, &self.st)
             }
         };
