@@ -50,6 +50,27 @@ impl Driver {
         matches!(self, Self::Astar | Self::DstarLite)
     }
 
+    /// The driver beside the learned policy that `b` gives next, side by side (every driver
+    /// but the learned one).
+    #[must_use]
+    pub const fn next_rival(self) -> Self {
+        match self.next() {
+            Self::Learned => Self::Astar,
+            d => d,
+        }
+    }
+
+    /// Its name on screen: `learned policy`, `A*`, `D* Lite`, `potential field`.
+    #[must_use]
+    pub const fn title(self) -> &'static str {
+        match self {
+            Self::Learned => "learned policy",
+            Self::Astar => "A*",
+            Self::DstarLite => "D* Lite",
+            Self::Potential => "potential field",
+        }
+    }
+
     /// The next driver `b` gives on the live screen.
     #[must_use]
     pub const fn next(self) -> Self {

@@ -51,15 +51,17 @@ pub fn decision_line(d: &Decision) -> String {
         }
         Decision::Planned { m, length, work: crate::operate::Work::Expanded(n) } => {
             format!(
-                "A*: {} expanded from scratch, path {length} moves: {}",
+                "A*: {} expanded from scratch, path {}: {}",
                 crate::live::count(u64::from(n), "node"),
+                crate::live::count(u64::from(length), "move"),
                 arrow(m)
             )
         }
         Decision::Planned { m, length, work: crate::operate::Work::Repaired { updated, popped } } => format!(
-            "D* Lite: {} updated, {} popped, path {length} moves: {}",
+            "D* Lite: {} updated, {} popped, path {}: {}",
             crate::live::count(u64::from(updated), "cell"),
             crate::live::count(u64::from(popped), "key"),
+            crate::live::count(u64::from(length), "move"),
             arrow(m)
         ),
         Decision::NoWay { work } => {
@@ -135,4 +137,42 @@ pub fn lines(o: &Operation, rewards: &Rewards) -> Vec<String> {
     }
     out.push(counters_line(o));
     out
+}
+
+/// Side by side, one driver's runs so far in the forms of a line, longest first: how often it
+/// reached the target, its last run's ticks against the shortest, and its planning a tick
+/// (`A*: reached 3 of 3 · last run 30 ticks, 0 over the shortest · 29 nodes a tick, 1.5 µs`).
+#[must_use]
+pub fn runs_forms(o: &Operation) -> Vec<String> {
+    let who = o.driver.title();
+    let run = o.last.as_ref().unwrap_or(&o.current);
+    let (reached, runs) = (crate::live::grouped(o.reached), crate::live::grouped(o.runs));
+    let (last, extra) = match (&o.last, run.extra_steps, run.shortest) {
+        (None, ..) => (format!("run 1 at tick {}", run.steps), String::new()),
+        (Some(_), Some(e), Some(s)) => {
+            (format!("last run {} ticks", run.steps), format!(", {e} over the shortest {s}"))
+        }
+        (Some(_), ..) if !run.reached => (format!("last run {} ticks, not reached", run.steps), String::new()),
+        (Some(_), ..) => (format!("last run {} ticks", run.steps), String::new()),
+    };
+    let ticks = run.steps.max(1) as f64;
+    let (work, short_work) = match o.driver {
+        crate::operate::Driver::Learned => {
+            (String::from("no planning: the table decides"), String::from("no planning"))
+        }
+        crate::operate::Driver::Potential => {
+            (String::from("no planning: the field decides"), String::from("no planning"))
+        }
+        d => {
+            let unit = if d == crate::operate::Driver::Astar { "nodes" } else { "cells" };
+            let (w, us) = (run.planning_work as f64 / ticks, run.planning_us / ticks);
+            (format!("{w:.0} {unit} a tick, {us:.1} µs"), format!("{w:.0} {unit}/tick"))
+        }
+    };
+    vec![
+        format!("{who}: reached {reached} of {runs} · {last}{extra} · {work}"),
+        format!("{who}: reached {reached} of {runs} · {last}{extra} · {short_work}"),
+        format!("{who}: reached {reached} of {runs} · {last} · {short_work}"),
+        format!("{who}: {reached}/{runs} · {last}"),
+    ]
 }

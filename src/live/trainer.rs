@@ -3,6 +3,8 @@
 //! UI has not taken yet is simply dropped, so training never waits for drawing.
 
 mod export;
+mod operational;
+use operational::Operational;
 pub mod snapshot;
 mod stops;
 mod thread;
@@ -15,12 +17,9 @@ pub use thread::{Runner, spawn_runner};
 
 use std::time::Instant;
 
-use rand::SeedableRng;
-use rand::rngs::Xoshiro256PlusPlus;
-
-use crate::learn::{Algorithm, Params, QTable};
+use crate::learn::{Algorithm, Params};
 use crate::maze::{Maze, Pos};
-use crate::operate::{self, Operator};
+use crate::operate;
 use crate::train::Trainer;
 
 pub use super::pace::{PUBLISH_EVERY, SPEEDS};
@@ -132,8 +131,11 @@ pub enum TrainerCmd {
     /// The operational stage runs in this world (a harder maze of the same size and target
     /// cells), not in the maze learned on.
     OperateIn(Box<Maze>),
-    /// Who drives in the operational stage: the learned policy or the potential field.
+    /// Who drives in the operational stage: the learned policy, a planner or the potential field.
     Driver(operate::Driver),
+    /// Side by side in the operational stage: the learned policy and this planner on the same
+    /// world and seed, run for run (`None`: the learned policy alone again).
+    Rival(Option<operate::Driver>),
 }
 
 /// What the trainer last said, numbered so that the screen shows each once.
@@ -190,21 +192,6 @@ pub enum Stage {
     Learning,
     /// The learned greedy policy drives the robot (ε = 0), run after run.
     Operational,
-}
-
-/// The operational stage, owned by the worker.
-struct Operating {
-    op: Operator,
-    /// The world it runs in: the maze's own operational world, or the `OperateIn` one.
-    world: crate::world::World,
-    q: QTable,
-    rng: Xoshiro256PlusPlus,
-    runs: u64,
-    reached: u64,
-    last: Option<operate::Run>,
-    /// The last finished run of the other driver, to set beside this one's.
-    other: Option<operate::Run>,
-    tick: Option<operate::Tick>,
 }
 
 /// One point of the learning curves: an episode's row of the CSV export.
@@ -289,17 +276,6 @@ struct QStar {
     solved: Option<(u64, crate::solve::Solution)>,
     /// `max |Q − Q*|` as the snapshots found it: (episodes finished, the error), thinned.
     curve: Vec<(u64, f64)>,
-}
-
-/// The operational stage.
-#[derive(Default)]
-struct Operational {
-    /// The stage under way, when it is on.
-    operating: Option<Operating>,
-    /// The world the operational stage runs in, when it is not the maze learned on.
-    operate_in: Option<Maze>,
-    /// Who drives in the operational stage.
-    driver: operate::Driver,
 }
 
 /// A lesson's timeline, and how much of it has been applied.
@@ -479,10 +455,11 @@ impl Worker {
             }
             TrainerCmd::Drive(_) => {}
             TrainerCmd::Slip(slip) => self.set_slip(slip),
-            TrainerCmd::Stage(Stage::Learning) => self.operational.operating = None,
+            TrainerCmd::Stage(Stage::Learning) => self.operational.stop(),
             TrainerCmd::Stage(Stage::Operational) => self.operate(),
             TrainerCmd::OperateIn(maze) => self.set_operate_in(*maze),
             TrainerCmd::Driver(driver) => self.set_driver(driver),
+            TrainerCmd::Rival(rival) => self.set_rival(rival),
             TrainerCmd::Speed(i) => {
                 self.speed = i.min(SPEEDS.len() - 1);
                 self.pace.restart();
@@ -514,22 +491,6 @@ impl Worker {
         }
     }
 
-    /// The operational stage's run under way, to its end, tick by tick.
-    fn operating_run(&mut self) {
-        let runs = self.operational.operating.as_ref().map_or(0, |o| o.runs);
-        while self.operational.operating.as_ref().is_some_and(|o| o.runs == runs) {
-            self.step();
-        }
-    }
-
-    /// The world the robot operates in; the operational stage, if on, starts again there.
-    fn set_operate_in(&mut self, maze: Maze) {
-        self.operational.operate_in = Some(maze);
-        if self.operational.operating.is_some() {
-            self.operate();
-        }
-    }
-
     /// A lesson's cues: its timeline makes its own pauses.
     fn start_lesson(&mut self, cues: Vec<crate::lesson::Cue>) {
         self.stops.at_convergence = false;
@@ -555,7 +516,7 @@ impl Worker {
     fn new_maze(&mut self, maze: Maze, keep_q: bool) {
         self.maze = maze;
         self.q_star.solved = None;
-        self.operational.operating = None;
+        self.operational.stop();
         let q = keep_q.then(|| self.trainer.q().clone());
         self.restart(*self.trainer.params(), self.trainer.seed());
         if let Some(q) = q {
@@ -568,25 +529,8 @@ impl Worker {
     fn set_slip(&mut self, slip: f64) {
         self.maze.slip = slip;
         self.trainer.set_slip(slip);
-        if let Some(m) = self.operational.operate_in.as_mut() {
-            m.slip = slip;
-        }
-        if let Some(o) = self.operational.operating.as_mut() {
-            o.world.set_slip(slip);
-        }
+        self.operational.set_slip(slip);
         self.q_star.solved = None;
-    }
-
-    /// Another driver for the operational stage, which starts again (the other's last run kept).
-    fn set_driver(&mut self, driver: crate::operate::Driver) {
-        self.operational.driver = driver;
-        if self.operational.operating.is_some() {
-            let other = self.operational.operating.as_ref().and_then(|o| o.last.clone());
-            self.operate();
-            if let Some(o) = self.operational.operating.as_mut() {
-                o.other = other;
-            }
-        }
     }
 
     /// New rates from the next update: marked on the curves and logged, or, after a budget
@@ -602,25 +546,6 @@ impl Worker {
             self.run_start.changes.push((self.trainer.counters().episodes, p.alpha, p.gamma, p.epsilon.start));
             self.log.push(self.trainer.counters().steps, event);
         }
-    }
-
-    /// Starts the operational stage afresh: the table learned so far, in the world it runs in.
-    fn operate(&mut self) {
-        let maze = self.operational.operate_in.as_ref().unwrap_or(&self.maze);
-        let Ok(world) = crate::world::World::operational(maze) else { return };
-        let opts = operate::Options { driver: self.operational.driver, ..operate::Options::default() };
-        self.operational.operating = Some(Operating {
-            // a planner is given the map learned on, and senses what differs
-            op: Operator::new(&world, opts).given(&self.maze),
-            world,
-            q: self.trainer.q().clone(),
-            rng: Xoshiro256PlusPlus::seed_from_u64(self.trainer.seed()),
-            runs: 0,
-            reached: 0,
-            last: None,
-            other: None,
-            tick: None,
-        });
     }
 
     /// Up to `n` whole episodes of learning, timed as one batch, into the curves; a batch stops
@@ -650,14 +575,8 @@ impl Worker {
     /// One step; a learning step's move chosen by hand if `hand` says so.
     fn step_as(&mut self, hand: Option<crate::maze::Move>) {
         self.ticks += 1;
-        if let Some(o) = &mut self.operational.operating {
-            o.tick = o.op.step(&o.world, &mut o.q, &mut o.rng);
-            if o.tick.is_none() || o.op.finished() {
-                o.runs += 1;
-                o.reached += u64::from(o.op.run().reached);
-                o.last = Some(o.op.run().clone());
-                o.op.restart(&o.world);
-            }
+        if self.operational.operating.is_some() {
+            self.operational.tick();
             return;
         }
         let tick = match hand {

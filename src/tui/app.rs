@@ -3,6 +3,7 @@
 
 mod confirm;
 mod editing;
+mod operating;
 mod picker;
 mod run;
 mod sweep;
@@ -96,8 +97,10 @@ pub struct LiveRun {
     /// The world of the operational stage, when it is not the maze learned on: while
     /// operating it is swapped into `maze` (so the screen draws it) and the learned maze here.
     pub operate_in: Option<Maze>,
-    /// Who drives in the operational stage (`c` switches).
+    /// Who drives in the operational stage (`b` switches).
     pub driver: crate::operate::Driver,
+    /// Side by side in the operational stage: the driver beside the learned policy (`c`).
+    pub rival: Option<crate::operate::Driver>,
     /// The lesson being played: its title and timeline.
     pub lesson: Option<(String, Vec<crate::lesson::Cue>)>,
 }
@@ -204,6 +207,7 @@ impl App {
                 stage: Stage::Learning,
                 operate_in: None,
                 driver: crate::operate::Driver::Learned,
+                rival: None,
                 lesson: None,
             },
             view: View {
@@ -399,7 +403,8 @@ impl App {
                 self.open_editor();
                 vec![]
             }
-            Action::Compare | Action::CycleDriver if self.run.stage == Stage::Operational => self.switch_driver(),
+            Action::CycleDriver if self.run.stage == Stage::Operational => self.switch_driver(),
+            Action::Compare if self.run.stage == Stage::Operational => self.toggle_rival(),
             Action::CycleDriver => {
                 let m = self.keymap.of(KeyMode::Live).main_keys(Action::ToggleStage);
                 self.message = Some(format!(
@@ -446,20 +451,6 @@ impl App {
             "driving: the arrow keys move the robot, each move a real update (the step panel); {leave} leaves"
         ));
         vec![Effect::Live(TrainerCmd::SetPaused(true))]
-    }
-
-    /// In the operational stage, the next driver: the learned policy, A*, D* Lite, the
-    /// potential field, and round again.
-    fn switch_driver(&mut self) -> Vec<Effect> {
-        use crate::operate::Driver;
-        self.run.driver = self.run.driver.next();
-        self.message = Some(String::from(match self.run.driver {
-            Driver::Potential => "the potential field drives: down to the target, a random walk out of a local minimum",
-            Driver::Astar => "A* drives: the shortest way on the map it was given, searched again every tick",
-            Driver::DstarLite => "D* Lite drives: its plan kept, repaired where it senses a change",
-            Driver::Learned => "the learned policy drives again",
-        }));
-        vec![Effect::Live(TrainerCmd::Driver(self.run.driver))]
     }
 
     /// Asks which episode to replay (the last one offered), once there is one.

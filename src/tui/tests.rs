@@ -132,6 +132,7 @@ macro_rules! snap {
 }
 
 mod editor;
+mod operating;
 mod pace;
 mod picture;
 mod teaching;

@@ -8,6 +8,7 @@ pub mod keys;
 pub mod maze;
 pub mod panels;
 pub mod present;
+pub mod rivals;
 pub mod step;
 pub mod titles;
 
@@ -126,7 +127,16 @@ pub fn popup(area: Rect, w: u16, h: u16) -> Rect {
 /// The live screen (and the replay), with the picker, the replay's question or the sweep view
 /// over it.
 fn live_screen(app: &App, area: Rect, buf: &mut Buffer) {
-    if app.view.present {
+    let rival = app.snap.as_deref().and_then(|s| Some((s, s.rival.as_deref()?)));
+    if let Some((left, right)) = rival.filter(|_| app.run.stage == crate::live::trainer::Stage::Operational) {
+        rivals::render(app, left, right, area, buf);
+        if app.message.is_some() {
+            // over the view's own top line, as the side-by-side view of learners does
+            let top = Rect { height: 1, ..area };
+            Clear.render(top, buf);
+            titles::header(app, top, buf);
+        }
+    } else if app.view.present {
         present::render(app, area, buf);
     } else {
         panelled(app, area, buf);

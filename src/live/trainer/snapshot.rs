@@ -22,7 +22,7 @@ pub struct Operation {
     pub current: operate::Run,
     /// The last finished run.
     pub last: Option<operate::Run>,
-    /// The other driver's last finished run, when it has had one (`c` switches them).
+    /// The other driver's last finished run, when it has had one (`b` switches them).
     pub other: Option<operate::Run>,
     /// The last tick: what the robot sensed and did.
     pub tick: Option<operate::Tick>,
@@ -157,6 +157,38 @@ pub struct Snapshot {
     pub shown: super::Shown,
     /// An export for the screen to write (in every snapshot until one reaches the screen).
     pub export: Option<std::sync::Arc<super::ExportJob>>,
+    /// Side by side in the operational stage: the planner's side, drawn beside this one (its
+    /// robot, obstacles, plan and runs; no values, a planner keeps none).
+    pub rival: Option<Box<Snapshot>>,
+}
+
+impl Snapshot {
+    /// This snapshot with `rival`'s side beside it: the same run, the rival's scene, plan and
+    /// runs, and no values or visits (grey floor, no arrows).
+    fn with_rival(mut self, rival: Option<&super::operational::Operating>) -> Self {
+        let Some(r) = rival else { return self };
+        let st = r.op.state();
+        let (values, visits) = (std::mem::take(&mut self.values), std::mem::take(&mut self.visits));
+        let side = Self {
+            scene: Scene {
+                robot: r.world.pos(st.robot),
+                target: r.world.pos(st.target.cell),
+                obstacles: r.world.obstacle_positions(st),
+                trail: r.op.run().path.clone(),
+            },
+            values: vec![[0.0; 4]; values.len()],
+            visits: vec![[0; 4]; visits.len()],
+            greedy: r.op.planned_path(&r.world),
+            operation: Some(operation_of(r)),
+            step: None,
+            export: None,
+            ..self.clone()
+        };
+        self.values = values;
+        self.visits = visits;
+        self.rival = Some(Box::new(side));
+        self
+    }
 }
 
 /// The largest grid whose `Q*` the live screen works out (value iteration on the worker).
@@ -264,7 +296,9 @@ impl Worker {
             shown,
             operation: self.operational.operating.as_ref().map(operation_of),
             export: self.export.clone(),
+            rival: None,
         }
+        .with_rival(self.operational.rival.as_ref())
     }
 
     /// How far the run shown (`t`: the live one or the replay's) has come.
@@ -372,7 +406,7 @@ fn path_shown(
 }
 
 /// What the screen shows of the operational stage.
-fn operation_of(o: &super::Operating) -> Operation {
+fn operation_of(o: &super::operational::Operating) -> Operation {
     Operation {
         runs: o.runs,
         reached: o.reached,

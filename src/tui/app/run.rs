@@ -78,6 +78,7 @@ impl App {
             }
             Action::ToggleStage => {
                 self.run.stage = if self.run.stage == Stage::Learning { Stage::Operational } else { Stage::Learning };
+                self.run.rival = None;
                 if let Some(other) = self.run.operate_in.as_mut() {
                     // the screen draws the world the robot is in
                     std::mem::swap(&mut self.maze, other);
