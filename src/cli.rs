@@ -22,6 +22,7 @@ macro_rules! say {
 pub mod check;
 pub mod edit;
 pub mod generate;
+pub mod grade;
 pub mod operate;
 pub mod paper;
 pub mod render;
@@ -76,6 +77,9 @@ pub enum Command {
     /// Rerun the textbooks' figures (Sutton and Barto 6.3, 6.4, 8.2; Russell and Norvig 17.3),
     /// each number beside the book's, as a Markdown report.
     Textbook(textbook::TextbookArgs),
+    /// Grade an agent of your own (--agent CMD) as CS188's autograder does: its update on a
+    /// script of transitions, its ε-greedy choice, its learning.
+    Grade(grade::GradeArgs),
     /// Run an α × γ sweep over seeds, in parallel, and print the table.
     Sweep(sweep::SweepArgs),
     /// Make a maze (random obstacles or a perfect maze) and print it as TOML.
@@ -161,6 +165,34 @@ pub struct LearnArgs {
     /// q-lambda and sarsa-lambda: the traces' decay λ, in [0, 1].
     #[arg(long, default_value_t = params::DEFAULT_LAMBDA, value_parser = parse_lambda)]
     pub lambda: f64,
+    /// A learner of your own: a command qmaze starts and talks to in JSON Lines (as
+    /// `python3 examples/agents/q_learning.py`; see lessons/homework-q-learning.md); the
+    /// learner is then `agent`.
+    #[arg(long, value_name = "CMD", value_parser = utf8_name())]
+    pub agent: Option<String>,
+    /// The longest wait for one of the agent's answers, in seconds (0.01 to 3600).
+    #[arg(long, default_value_t = 5.0, value_parser = parse_timeout, value_name = "SECONDS")]
+    pub agent_timeout: f64,
+    /// What the agent's updates are set beside on screen: qmaze's own q, sarsa or
+    /// expected-sarsa (for sarsa, the next move is asked before each update and sent with it).
+    #[arg(long, default_value = "q", value_parser = parse_check)]
+    pub check_against: Algorithm,
+}
+
+/// A timeout in seconds, 0.01 to 3600.
+pub(crate) fn parse_timeout(s: &str) -> Result<f64, String> {
+    let v = number(s)?;
+    if (0.01..=3600.0).contains(&v) { Ok(v) } else { Err(format!("{v} is outside 0.01 to 3600 seconds")) }
+}
+
+/// A learner an agent can be checked against: q, sarsa or expected-sarsa.
+pub(crate) fn parse_check(s: &str) -> Result<Algorithm, String> {
+    let a: Algorithm = s.parse().map_err(|e| format!("{e}"))?;
+    if qmaze::agent::CHECKS.contains(&a) {
+        Ok(a)
+    } else {
+        Err(format!("{s}: an agent is checked against q, sarsa or expected-sarsa"))
+    }
 }
 
 impl LearnArgs {
@@ -217,8 +249,16 @@ impl LearnArgs {
     /// The parameters of side 0 or 1 of a comparison.
     #[must_use]
     pub fn params_of(&self, side: usize) -> Params {
+        let agent = self.agent.as_ref().map(|command| {
+            qmaze::agent::register(qmaze::agent::AgentSpec {
+                command: command.clone(),
+                timeout: std::time::Duration::from_secs_f64(self.agent_timeout),
+                check: self.check_against,
+            })
+        });
         Params {
-            algorithm: self.algorithm,
+            algorithm: if agent.is_some() { Algorithm::Agent } else { self.algorithm },
+            agent,
             alpha: self.alpha.side(side),
             gamma: self.gamma.side(side),
             epsilon: Epsilon { start: self.epsilon.side(side), decay: self.epsilon_decay, min: self.epsilon_min },
@@ -411,6 +451,7 @@ pub fn run(cli: Cli) -> ExitCode {
         Some(Command::Sweep(a)) => sweep::run(&a),
         Some(Command::Paper(a)) => paper::run(&a),
         Some(Command::Textbook(a)) => textbook::run(&a),
+        Some(Command::Grade(a)) => grade::run(&a),
         Some(Command::Mazes) => {
             for (name, _) in presets::BUILTIN {
                 let maze = presets::builtin(name).and_then(Result::ok);

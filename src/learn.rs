@@ -178,6 +178,11 @@ pub trait Learner {
 
     /// Forgets everything learned besides the Q-table (visit counts, memory).
     fn forget(&mut self) {}
+
+    /// It can learn no more (an agent that broke the protocol): the run ends.
+    fn failed(&self) -> bool {
+        false
+    }
 }
 
 /// Any of the learners, chosen at run time.
@@ -195,6 +200,8 @@ pub enum AnyLearner {
     DoubleQ(Box<DoubleQ>),
     /// Q(λ) or SARSA(λ).
     Lambda(Box<Lambda>),
+    /// A program of the student's own.
+    Agent(Box<crate::agent::AgentLearner>),
 }
 
 impl AnyLearner {
@@ -203,7 +210,7 @@ impl AnyLearner {
     #[must_use]
     pub fn bytes(params: &Params, states: usize) -> (&'static str, u64) {
         match params.algorithm {
-            Algorithm::Q | Algorithm::Sarsa | Algorithm::ExpectedSarsa => ("", 0),
+            Algorithm::Q | Algorithm::Sarsa | Algorithm::ExpectedSarsa | Algorithm::Agent => ("", 0),
             Algorithm::Improved => ("improved's counts, model and queue", Improved::bytes(params.improved, states)),
             Algorithm::DynaQ => ("Dyna-Q's counts and model", Improved::bytes(params.parts(), states)),
             Algorithm::DoubleQ => {
@@ -213,10 +220,14 @@ impl AnyLearner {
         }
     }
 
-    /// The learner `params` names, for `world`'s Q-table.
+    /// The learner `params` names, for `world`'s Q-table (an agent is told `seed`).
     #[must_use]
-    pub fn new(params: &Params, world: &World) -> Self {
+    pub fn new(params: &Params, world: &World, seed: u64) -> Self {
         match params.algorithm {
+            Algorithm::Agent => {
+                let spec = params.agent.and_then(crate::agent::spec);
+                Self::Agent(Box::new(crate::agent::AgentLearner::new(spec, params, world, seed)))
+            }
             Algorithm::Q => Self::Q(QLearning),
             Algorithm::Improved => Self::Improved(Box::new(Improved::new(params.improved, world))),
             Algorithm::DynaQ => Self::Improved(Box::new(Improved::dyna_q(params.improved, world))),
@@ -248,6 +259,10 @@ macro_rules! with_learner {
                 $body
             }
             $crate::learn::AnyLearner::Lambda($l) => {
+                let $l = &mut **$l;
+                $body
+            }
+            $crate::learn::AnyLearner::Agent($l) => {
                 let $l = &mut **$l;
                 $body
             }

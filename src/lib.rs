@@ -38,6 +38,7 @@
 //! println!("{} episodes, {} steps, {}", report.episodes, report.steps, report.smoothness);
 //! ```
 
+pub mod agent;
 pub mod budget;
 pub mod curve;
 pub mod files;

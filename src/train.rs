@@ -200,7 +200,7 @@ impl Trainer {
             to_goal: if world.target_moves() { Vec::new() } else { plan::distances_to(maze, maze.target.start()) },
             world,
         };
-        Ok(Self { learner: AnyLearner::new(&params, &core.world), core })
+        Ok(Self { learner: AnyLearner::new(&params, &core.world, seed), core })
     }
 
     /// The world.
@@ -236,6 +236,27 @@ impl Trainer {
     #[must_use]
     pub const fn learner(&self) -> &AnyLearner {
         &self.learner
+    }
+
+    /// The agent, when the learner is a program of the student's own.
+    #[must_use]
+    pub fn agent(&self) -> Option<&crate::agent::AgentLearner> {
+        match &self.learner {
+            AnyLearner::Agent(a) => Some(a),
+            _ => None,
+        }
+    }
+
+    /// Asks the agent for its whole table and copies it into the run's (nothing for qmaze's
+    /// own learners).
+    ///
+    /// # Errors
+    /// The agent broke the protocol (now or before).
+    pub fn refresh_agent(&mut self) -> Result<(), crate::agent::AgentError> {
+        match &mut self.learner {
+            AnyLearner::Agent(a) => a.refresh(&mut self.core.q),
+            _ => Ok(()),
+        }
     }
 
     /// The seed.
@@ -387,7 +408,7 @@ impl Trainer {
         let mut last = None;
         with_learner!(&mut self.learner, l => {
             for _ in 0..n {
-                if until_converged && (core.conv.at.is_some() || core.counters.steps >= core.params.max_steps) {
+                if l.failed() || until_converged && (core.conv.at.is_some() || core.counters.steps >= core.params.max_steps) {
                     break;
                 }
                 last = Some(run_episode_with(core, l));
@@ -405,7 +426,7 @@ impl Trainer {
         let start = Instant::now();
         with_learner!(&mut self.learner, l => {
             for _ in 0..n {
-                if core.counters.episodes >= core.params.max_episodes || core.counters.steps >= core.params.max_steps {
+                if core.counters.episodes >= core.params.max_episodes || core.counters.steps >= core.params.max_steps || l.failed() {
                     break;
                 }
                 if !each(&run_episode_with(core, l)) {
@@ -431,6 +452,7 @@ impl Trainer {
             while core.counters.episodes < core.params.max_episodes
                 && core.conv.at.is_none()
                 && core.counters.steps < core.params.max_steps
+                && !l.failed()
             {
                 let stats = run_episode_with(core, l);
                 if !each(&stats, &core.params) {

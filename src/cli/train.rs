@@ -69,6 +69,15 @@ pub fn run(args: &TrainArgs) -> anyhow::Result<ExitCode> {
             None => return Ok(ExitCode::from(INTERRUPTED)),
         },
     };
+    // an agent's whole table, asked at the end (one that keeps no table has sent none yet)
+    let report = match trainer.refresh_agent() {
+        Ok(()) if trainer.agent().is_some() => trainer.report(),
+        Ok(()) => report,
+        Err(e) => {
+            eprintln!("qmaze: {e}");
+            return Ok(ExitCode::from(qmaze::agent::AgentError::EXIT_CODE));
+        }
+    };
     if let Some(path) = &args.save_q {
         qfile::save(path, trainer.world(), trainer.q()).context("cannot save the Q-table")?;
     }

@@ -25,6 +25,9 @@ crate::named_enum! {
         /// `planning` updates replayed from a model of what it has seen, in random order; α and γ
         /// fixed, no shaping (improved Q-learning's memory part alone).
         DynaQ = "dyna-q",
+        /// A learner of the student's own: a program qmaze talks to in JSON Lines
+        /// (`--agent CMD`, [`crate::agent`]).
+        Agent = "agent",
     }
 }
 
@@ -41,6 +44,7 @@ impl Algorithm {
             Self::QLambda => "Q(λ)",
             Self::SarsaLambda => "SARSA(λ)",
             Self::DynaQ => "Dyna-Q",
+            Self::Agent => "your agent",
         }
     }
 
@@ -56,6 +60,7 @@ impl Algorithm {
             Self::QLambda => "Q(λ)",
             Self::SarsaLambda => "SARSA(λ)",
             Self::DynaQ => "Dyna-Q",
+            Self::Agent => "agent",
         }
     }
 
@@ -220,6 +225,10 @@ pub struct Params {
     /// The traces' decay λ, in [0, 1] (Q(λ) and SARSA(λ)).
     #[serde(default = "default_lambda")]
     pub lambda: f64,
+    /// The agent that learns, for [`Algorithm::Agent`] (a command registered with
+    /// [`crate::agent::register`]); not written to files.
+    #[serde(skip)]
+    pub agent: Option<crate::agent::AgentId>,
 }
 
 const fn default_lambda() -> f64 {
@@ -258,6 +267,7 @@ impl Default for Params {
             until: Until::Shortest,
             stable_episodes: crate::metrics::CONVERGED_AFTER,
             lambda: DEFAULT_LAMBDA,
+            agent: None,
         }
     }
 }
@@ -329,6 +339,11 @@ impl Params {
         check_threshold(self.improved.planning_threshold)?;
         if !(1..=10_000).contains(&self.stable_episodes) {
             return Err(ParamError(format!("stable episodes must be in [1, 10000], got {}", self.stable_episodes)));
+        }
+        if self.algorithm == Algorithm::Agent && self.agent.is_none() {
+            return Err(ParamError(
+                "the learner agent is a program of your own: give its command with --agent CMD".into(),
+            ));
         }
         Ok(())
     }

@@ -51,7 +51,7 @@ pub fn counterpart(params: Params) -> Params {
 /// never finds the shortest path is trained again to the stable rule, so the summary can say
 /// where it settled (SARSA's safe path beside a hazard). `None` if the maze cannot be learned on.
 #[must_use]
-pub fn summary(maze: &Maze, params: [Params; 2], seed: u64) -> Option<[Report; 2]> {
+pub fn summary(maze: &Maze, params: &[Params; 2], seed: u64) -> Option<[Report; 2]> {
     let train = |p: Params| -> Result<Report, crate::world::WorldError> {
         let r = Trainer::new(maze, p, seed)?.train();
         if r.converged || p.until == Until::Stable {
@@ -71,7 +71,7 @@ impl Pair {
     #[allow(clippy::large_stack_arrays, reason = "two workers, built once when the view opens")]
     pub fn new(
         maze: &Maze,
-        params: [Params; 2],
+        params: &[Params; 2],
         seed: u64,
         summary: Receiver<[Report; 2]>,
     ) -> Result<Self, super::trainer::StartError> {
@@ -90,7 +90,7 @@ impl Pair {
     ///
     /// # Errors
     /// The maze cannot be trained on.
-    pub fn with_summary(maze: &Maze, params: [Params; 2], seed: u64) -> Result<Self, super::trainer::StartError> {
+    pub fn with_summary(maze: &Maze, params: &[Params; 2], seed: u64) -> Result<Self, super::trainer::StartError> {
         let (tx, rx) = std::sync::mpsc::channel();
         if let Some(reports) = summary(maze, params, seed) {
             let _ = tx.send(reports);

@@ -395,6 +395,11 @@ fn bootstrap_of(trainer: &Trainer, epsilon: f64) -> Bootstrap {
             let greedy = l.algorithm() == crate::learn::Algorithm::QLambda;
             Bootstrap::Traces { greedy, delta, decay: trainer.params().gamma * l.lambda(), cut }
         }
+        AnyLearner::Agent(l) => match l.check() {
+            crate::learn::Algorithm::Sarsa => Bootstrap::NextMove,
+            crate::learn::Algorithm::ExpectedSarsa => Bootstrap::Expected { epsilon },
+            _ => Bootstrap::Max,
+        },
     }
 }
 

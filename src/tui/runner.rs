@@ -92,7 +92,7 @@ impl Workers {
                             let _ = p.commands.send(cmd);
                         }
                     }
-                    Effect::StartPair(params) => next.extend(self.start_pair(app, params)),
+                    Effect::StartPair(params) => next.extend(self.start_pair(app, &params)),
                     Effect::StopPair => {
                         if let Some(p) = self.pair.take() {
                             p.stop();
@@ -113,12 +113,12 @@ impl Workers {
         }
     }
 
-    fn start_pair(&mut self, app: &mut App, params: [Params; 2]) -> Vec<Effect> {
+    fn start_pair(&mut self, app: &mut App, params: &[Params; 2]) -> Vec<Effect> {
         // the summary (each side trained headless to the end) on a thread of its own
         let (tx, summary) = std::sync::mpsc::channel();
-        let (maze, seed) = (app.maze.clone(), app.run.seed);
+        let (maze, seed, sides) = (app.maze.clone(), app.run.seed, *params);
         let summarise = move || {
-            if let Some(reports) = crate::live::pair::summary(&maze, params, seed) {
+            if let Some(reports) = crate::live::pair::summary(&maze, &sides, seed) {
                 let _ = tx.send(reports);
             }
         };

@@ -428,7 +428,7 @@ fn side_by_side_after_20() -> App {
     let mut app = App::new(maze.clone(), Params::default(), 1, COLOR);
     app.update(Action::Compare);
     let Mode::Compare(c) = &app.mode else { panic!("open") };
-    let mut pair = Pair::with_summary(&maze, c.params, 1).expect("pair");
+    let mut pair = Pair::with_summary(&maze, &c.params, 1).expect("pair");
     for _ in 0..20 {
         pair.apply(TrainerCmd::Episode);
     }

@@ -215,7 +215,7 @@ fn side_by_side_runs_both_in_lockstep_and_says_who_converged_first() {
         [c.params[0].algorithm, c.params[1].algorithm],
         [crate::learn::Algorithm::Q, crate::learn::Algorithm::Improved]
     );
-    let mut pair = Pair::with_summary(&maze, c.params, 1).expect("pair");
+    let mut pair = Pair::with_summary(&maze, &c.params, 1).expect("pair");
     for e in [key('n'), key('n'), key('n'), key('.'), key('.')] {
         for effect in handle_event(&mut app, &e, Size::new(120, 40)) {
             let Effect::Pair(cmd) = effect else { panic!("the pair's own commands: {effect:?}") };
@@ -377,7 +377,7 @@ fn side_by_side_scales_each_maze_and_shows_each_sides_step() {
     let mut app = App::new(maze.clone(), Params::default(), 1, COLOR);
     app.update(Action::Compare);
     let Mode::Compare(c) = &app.mode else { panic!("open") };
-    let mut pair = Pair::with_summary(&maze, c.params, 1).expect("pair");
+    let mut pair = Pair::with_summary(&maze, &c.params, 1).expect("pair");
     pair.apply(TrainerCmd::Step);
     pair.apply(TrainerCmd::Step);
     let snap = pair.snapshot();
@@ -411,7 +411,7 @@ fn side_by_side_fits_small_terminals_and_big_mazes() {
         app.update(Action::Compare);
         let Mode::Compare(c) = &app.mode else { panic!("open") };
         let params = c.params;
-        let mut pair = Pair::with_summary(&maze, params, 1).expect("pair");
+        let mut pair = Pair::with_summary(&maze, &params, 1).expect("pair");
         pair.apply(TrainerCmd::Episode);
         let snap: PairSnapshot = pair.snapshot();
         app.receive_pair(Box::new(snap));
@@ -650,7 +650,7 @@ fn the_summary_names_where_a_side_that_never_took_the_shortest_path_settled() {
     let path = std::path::Path::new("lessons/q-vs-sarsa-hazard.toml");
     let (maze, _, lesson) = crate::lesson::Lesson::load(path).expect("the lesson");
     let params = [lesson.start_params(0).expect("left"), lesson.start_params(1).expect("right")];
-    let mut pair = Pair::with_summary(&maze, params, lesson.seed).expect("pair");
+    let mut pair = Pair::with_summary(&maze, &params, lesson.seed).expect("pair");
     let mut snap = pair.snapshot();
     poll_until("the headless summary", || {
         snap = pair.snapshot();

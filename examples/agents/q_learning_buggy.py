@@ -1,0 +1,58 @@
+#!/usr/bin/env python3
+"""A Q-learning agent for qmaze with one deliberate bug, for the grader to find (see
+q_learning.py for the right one: spot the difference after running qmaze grade on both).
+
+qmaze starts this program and talks to it in JSON Lines: one JSON object a line on our
+standard input, and we answer each (but "end") with one JSON object a line on our standard
+output. Run it with
+
+        qmaze grade --agent "python3 examples/agents/q_learning_buggy.py" --learner q
+
+Anything printed to standard error is shown by qmaze if the agent fails.
+"""
+import json
+import random
+import sys
+
+def main():
+    q = []            # q[state] = [Q(up), Q(down), Q(left), Q(right)]
+    alpha = gamma = epsilon = 0.0
+    rng = random.Random()
+    for line in sys.stdin:
+        msg = json.loads(line)
+        kind = msg["type"]
+        if kind == "start":
+            # once, first: the maze's size, the number of states, the rates and a seed
+            q = [[0.0, 0.0, 0.0, 0.0] for _ in range(msg["states"])]
+            alpha, gamma, epsilon = msg["alpha"], msg["gamma"], msg["epsilon"]
+            rng.seed(msg["seed"])
+            answer = {}
+        elif kind == "act":
+            # epsilon-greedy: a random move with chance epsilon, else the best one
+            epsilon = msg.get("epsilon", epsilon)
+            row = q[msg["state"]]
+            if rng.random() < epsilon:
+                action = rng.randrange(4)
+            else:
+                best = max(row)
+                action = rng.choice([a for a in range(4) if row[a] == best])
+            answer = {"action": action}
+        elif kind == "learn":
+            # the Q-learning update: Q(s,a) += alpha * (r + gamma * max Q(s') - Q(s,a))
+            s, a, r, s2 = msg["state"], msg["action"], msg["reward"], msg["next_state"]
+            alpha, gamma = msg.get("alpha", alpha), msg.get("gamma", gamma)
+            future = max(q[s2])    # the bug: it bootstraps even where the run ended
+            q[s][a] += alpha * (r + gamma * future - q[s][a])
+            answer = {"q": q[s]}
+        elif kind == "values":
+            answer = {"q": q}    # the whole table, for qmaze's heatmap
+        elif kind == "end":
+            return
+        else:
+            answer = {}          # a message this agent does not know: answer, and go on
+        # one line per answer, flushed at once: qmaze waits for it
+        sys.stdout.write(json.dumps(answer) + "\n")
+        sys.stdout.flush()
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,352 @@
+//! The autograder, in the manner of CS188's: (a) the agent's update on a fixed script of
+//! transitions against qmaze's own, to 1e-6, the first mismatch explained; (b) its ε-greedy
+//! choice on its own table, 10 000 times; (c) its learning on a maze, against qmaze's learner's
+//! median over five seeds.
+
+use serde::Serialize;
+
+use super::protocol::{self, Learn, Start};
+use super::{AgentError, AgentProcess, AgentSpec};
+use crate::learn::{Algorithm, Params, QTable};
+use crate::maze::Maze;
+use crate::train::Trainer;
+
+/// Agreement asked of each value.
+pub const TOLERANCE: f64 = 1e-6;
+/// α, γ, ε of the script.
+const ALPHA: f64 = 0.5;
+const GAMMA: f64 = 0.9;
+const EPSILON: f64 = 0.2;
+/// `act` questions of part (b).
+pub const ACTS: u32 = 10_000;
+/// Seeds of the reference learner in part (c).
+pub const SEEDS: u64 = 5;
+
+/// The script's maze: 3 × 3, a wall, a hazard (X) and the target.
+const SCRIPT_MAZE: &str = "map = '''\nS..\n.#X\n..G\n'''";
+
+/// The script: (state, action, reward, next state, done, the next move for SARSA). Bumps
+/// (1 ↑, 1 ↓ into the wall), the hazard ending a run (2 ↓), the target (7 →), pairs repeated
+/// once their next state has values, and the hazard ending a run again once the hazard's own
+/// cell has a value (from 5 ↓ to the target): an update that bootstraps at the end shows there.
+const SCRIPT: [(usize, usize, f64, usize, bool, usize); 19] = [
+    (0, 3, -1.0, 1, false, 3),
+    (1, 0, -1.0, 1, false, 3),
+    (1, 3, -1.0, 2, false, 1),
+    (2, 1, -100.0, 5, true, 0),
+    (0, 3, -1.0, 1, false, 3),
+    (1, 3, -1.0, 2, false, 2),
+    (2, 2, -1.0, 1, false, 1),
+    (1, 1, -1.0, 1, false, 2),
+    (1, 2, -1.0, 0, false, 1),
+    (0, 1, -1.0, 3, false, 1),
+    (3, 1, -1.0, 6, false, 3),
+    (6, 3, -1.0, 7, false, 3),
+    (7, 3, 100.0, 8, true, 0),
+    (6, 3, -1.0, 7, false, 3),
+    (7, 3, 100.0, 8, true, 0),
+    (3, 1, -1.0, 6, false, 3),
+    (5, 1, 100.0, 8, true, 0),
+    (2, 1, -100.0, 5, true, 0),
+    (0, 1, -1.0, 3, false, 1),
+];
+
+/// One part's result.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Part {
+    /// `update`, `epsilon-greedy` or `learning`.
+    pub name: &'static str,
+    /// It passed.
+    pub passed: bool,
+    /// Its score: `17/17`, `1/1`.
+    pub score: String,
+    /// What was measured, and on a failure what went wrong and a hint.
+    pub details: Vec<String>,
+}
+
+/// The grade: each part, and whether all passed (the fields of `qmaze grade --json`).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Grade {
+    /// What the agent was graded as: `q`, `sarsa` or `expected-sarsa`.
+    pub learner: Algorithm,
+    /// The maze of part (c).
+    pub maze: String,
+    /// (a), (b), (c).
+    pub parts: Vec<Part>,
+    /// Every part passed.
+    pub passed: bool,
+}
+
+/// Grades the agent `spec` as `spec.check`, its learning on `maze`.
+///
+/// # Errors
+/// The agent broke the protocol (exit code 2).
+pub fn grade(spec: &AgentSpec, maze: &Maze) -> Result<Grade, AgentError> {
+    let (update, mut p, table) = script(spec)?;
+    let greedy = epsilon_greedy(&mut p, &table)?;
+    drop(p);
+    // an agent whose update is wrong may send values past what JSON holds while it learns:
+    // part (c) fails then, saying so; any other protocol error ends the grade
+    let learning = match learning(spec, maze) {
+        Err(AgentError::BadAnswer { expected, line, .. }) if expected.starts_with("finite") => Part {
+            name: "learning",
+            passed: false,
+            score: String::from("0/1"),
+            details: std::iter::once(format!(
+                "the run ended: the agent's values are no longer finite numbers: `{line}`"
+            ))
+            .chain(
+                (!update.passed)
+                    .then(|| String::from("hint: part (a)'s mistake first: it makes the values grow without bound")),
+            )
+            .collect(),
+        },
+        other => other?,
+    };
+    let parts = vec![update, greedy, learning];
+    let passed = parts.iter().all(|p| p.passed);
+    Ok(Grade { learner: spec.check, maze: maze.name.clone(), parts, passed })
+}
+
+/// The value bootstrapped from `s2` by `learner` in `q`.
+fn next_value(learner: Algorithm, q: &QTable, s2: usize, a2: usize) -> f64 {
+    match learner {
+        Algorithm::Sarsa => q.get(s2, a2),
+        Algorithm::ExpectedSarsa => crate::learn::expected_sarsa::expected_value(q.row(s2), q.max(s2), EPSILON),
+        _ => q.max(s2),
+    }
+}
+
+/// The usual mistakes, each as the value it would have given: the first that matches the
+/// agent's value is the hint.
+fn hint(learner: Algorithm, q: &QTable, t: &(usize, usize, f64, usize, bool, usize), agent: f64) -> String {
+    let &(s, a, r, s2, done, a2) = t;
+    let old = q.get(s, a);
+    let right = if done { 0.0 } else { next_value(learner, q, s2, a2) };
+    let step = |next: f64, alpha: f64, gamma: f64| old + alpha * (r + gamma * next - old);
+    let once = step(right, ALPHA, GAMMA);
+    let twice = once + ALPHA * (r + GAMMA * right - once);
+    let mut mistakes = vec![
+        (
+            step(next_value(learner, q, s2, a2), ALPHA, GAMMA),
+            "it bootstrapped from the next state at the end of the run: where done is true there is no next value (use 0)",
+        ),
+        (step(right, ALPHA * ALPHA, GAMMA), "α is applied twice (α² in the update)"),
+        (twice, "the update is applied twice"),
+        (old + ALPHA * (r + GAMMA * right), "the update forgets to subtract the old value: Q + α (r + γ V(s′) − Q)"),
+        (step(right, ALPHA, 1.0), "γ is missing: the next state's value is not discounted"),
+        (step(right, 1.0, GAMMA), "α is missing: the old value is replaced instead of moved toward the target"),
+    ];
+    if !done {
+        mistakes.push(match learner {
+            Algorithm::Sarsa => (
+                step(q.max(s2), ALPHA, GAMMA),
+                "it bootstraps from max Q(s′, ·): SARSA uses Q(s′, a′) of the next action taken (next_action)",
+            ),
+            Algorithm::ExpectedSarsa => (
+                step(q.max(s2), ALPHA, GAMMA),
+                "it bootstraps from max Q(s′, ·): expected SARSA uses the ε-greedy mean, (1 − ε) max + ε · mean",
+            ),
+            _ => (
+                step(q.get(s2, a2), ALPHA, GAMMA),
+                "it bootstraps from the next action's value: Q-learning uses max Q(s′, ·)",
+            ),
+        });
+    }
+    // a mistake that gives the right value here cannot be told apart from it
+    let right_value = step(right, ALPHA, GAMMA);
+    mistakes
+        .into_iter()
+        .find(|(v, _)| (v - agent).abs() <= TOLERANCE && (v - right_value).abs() > TOLERANCE)
+        .map_or_else(|| String::from("compare each term of the update with the equation above"), |(_, h)| h.to_owned())
+}
+
+/// Starts the agent on the script's maze.
+fn start(spec: &AgentSpec) -> Result<(AgentProcess, usize), AgentError> {
+    let maze = crate::maze::format::parse(SCRIPT_MAZE, "grade", "grade")
+        .map_err(|e| AgentError::Spawn { command: spec.command.clone(), reason: format!("the script's maze: {e}") })?;
+    let s = Start {
+        maze: String::from("grade"),
+        width: 3,
+        height: 3,
+        states: maze.cells(),
+        alpha: ALPHA,
+        gamma: GAMMA,
+        epsilon: EPSILON,
+        seed: 1,
+    };
+    let mut p = AgentProcess::spawn(&spec.command, spec.timeout)?;
+    p.ask(&s.line(), protocol::LINE_LIMIT_SMALL)?;
+    Ok((p, maze.cells()))
+}
+
+/// Part (a): the script, each answer against qmaze's own update; the agent's table after it.
+fn script(spec: &AgentSpec) -> Result<(Part, AgentProcess, Vec<[f64; 4]>), AgentError> {
+    let (mut p, states) = start(spec)?;
+    let learner = spec.check;
+    let mut q = QTable::new(states);
+    let (mut matched, mut details) = (0, Vec::new());
+    let mut line = String::new();
+    for (k, t) in SCRIPT.iter().enumerate() {
+        let &(s, a, r, s2, done, a2) = t;
+        let next_action = (learner == Algorithm::Sarsa && !done).then_some(a2);
+        let l = Learn { state: s, action: a, reward: r, next_state: s2, done, next_action, alpha: ALPHA, gamma: GAMMA };
+        protocol::learn(&mut line, &l);
+        let row = protocol::row(p.ask(&line, protocol::LINE_LIMIT_SMALL)?).map_err(|e| p.refused(e.0))?;
+        let old = q.get(s, a);
+        let next = if done { 0.0 } else { next_value(learner, &q, s2, a2) };
+        let want = old + ALPHA * (r + GAMMA * next - old);
+        let Some(row) = row else {
+            return Err(p.refused(String::from(r#"{"q": [four numbers]}: the grader checks the agent's values"#)));
+        };
+        let mut expected = *q.row(s);
+        expected[a] = want;
+        let wrong = (0..4).find(|&i| (row[i] - expected[i]).abs() > TOLERANCE);
+        match wrong {
+            None => matched += 1,
+            Some(i) if details.is_empty() => {
+                let moves = protocol::ACTIONS;
+                let what = if i == a { "the value updated" } else { "a value the update must leave alone" };
+                let v = if done { String::from("0 (the run ended)") } else { format!("{next:.6}") };
+                details.push(format!(
+                    "transition {} of {}: state {s}, action {} ({}), reward {r}, next state {s2}{}{}",
+                    k + 1,
+                    SCRIPT.len(),
+                    a,
+                    moves[a],
+                    if done { ", done" } else { "" },
+                    next_action.map_or_else(String::new, |a2| format!(", next action {a2}")),
+                ));
+                details.push(format!("Q(s, {}) is {:.6}; expected {:.6} ({what})", moves[i], row[i], expected[i]));
+                // a negative term in brackets, so that no sign follows another
+                let o = if old < 0.0 { format!("({old:.6})") } else { format!("{old:.6}") };
+                details.push(format!(
+                    "{}: Q(s, a) ← {o} + {ALPHA} × ({r} + {GAMMA} × {v} − {o}) = {want:.6}",
+                    learner.title()
+                ));
+                details.push(format!("hint: {}", hint(learner, &q, t, row[a])));
+            }
+            Some(_) => {}
+        }
+        q.set(s, a, want);
+    }
+    let n = SCRIPT.len();
+    if details.is_empty() {
+        details
+            .push(format!("every value within {TOLERANCE:e} of {}'s after each of {n} transitions", learner.title()));
+    }
+    let part = Part { name: "update", passed: matched == n, score: format!("{matched}/{n}"), details };
+    let table = {
+        let answer = p.ask(protocol::VALUES, protocol::LINE_LIMIT_SMALL)?;
+        protocol::table(answer, states).map_err(|e| p.refused(e.0))?.unwrap_or_else(|| q.rows().to_vec())
+    };
+    Ok((part, p, table))
+}
+
+/// Part (b): `act` on the agent's own table, in the states where one move is best: the
+/// greedy share within 3 σ of 1 − ε + ε/4, every move taken.
+fn epsilon_greedy(p: &mut AgentProcess, table: &[[f64; 4]]) -> Result<Part, AgentError> {
+    let unique = |row: &[f64; 4]| {
+        let best = row.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        let at: Vec<usize> = (0..4).filter(|&a| row[a] >= best - 1e-9).collect();
+        (at.len() == 1).then(|| at[0])
+    };
+    let states: Vec<(usize, usize)> = table.iter().enumerate().filter_map(|(s, r)| unique(r).map(|a| (s, a))).collect();
+    if states.is_empty() {
+        let details = vec![String::from("after the script no state has one best move: nothing to check ε-greedy on")];
+        return Ok(Part { name: "epsilon-greedy", passed: false, score: String::from("0/1"), details });
+    }
+    let (mut greedy, mut used, mut line) = (0u32, [0u32; 4], String::new());
+    for k in 0..ACTS {
+        let (s, best) = states[k as usize % states.len()];
+        protocol::act(
+            &mut line,
+            s,
+            (u32::try_from(s % 3).unwrap_or(0), u32::try_from(s / 3).unwrap_or(0)),
+            1,
+            u64::from(k) + 1,
+            EPSILON,
+        );
+        let a = protocol::action(p.ask(&line, protocol::LINE_LIMIT_SMALL)?).map_err(|e| p.refused(e.0))?;
+        greedy += u32::from(a == best);
+        used[a] += 1;
+    }
+    let n = f64::from(ACTS);
+    let want = 1.0 - EPSILON + EPSILON / 4.0;
+    let sigma = (want * (1.0 - want) / n).sqrt();
+    let share = f64::from(greedy) / n;
+    let near = (share - want).abs() <= 3.0 * sigma;
+    let all = used.iter().all(|&u| u > 0);
+    let mut details = vec![
+        format!(
+            "greedy {greedy} of {ACTS} ({share:.4}) in the {} states with one best move; expected {want:.4} ± {:.4} (3 σ) at ε {EPSILON}",
+            states.len(),
+            3.0 * sigma
+        ),
+        format!("moves taken: up {}, down {}, left {}, right {}", used[0], used[1], used[2], used[3]),
+    ];
+    if !near {
+        details.push(String::from(if share > want {
+            "hint: too greedy: with chance ε the move is random, any of the four (the greedy one included)"
+        } else {
+            "hint: not greedy enough: with chance 1 − ε take the move of the largest Q (is ε read from the message? is the best move the max?)"
+        }));
+    }
+    if !all {
+        details.push(String::from("hint: some move was never taken: an exploring move is any of the four"));
+    }
+    let passed = near && all;
+    Ok(Part { name: "epsilon-greedy", passed, score: format!("{}/1", u8::from(passed)), details })
+}
+
+/// Part (c): the agent learns `maze` (seed 1) within twice the episodes qmaze's learner of the
+/// same kind needs (the median over seeds 1–5).
+fn learning(spec: &AgentSpec, maze: &Maze) -> Result<Part, AgentError> {
+    let own = Params { algorithm: spec.check, ..Params::default() };
+    let mut episodes: Vec<u64> = (1..=SEEDS)
+        .filter_map(|seed| Trainer::new(maze, own, seed).ok().map(|mut t| t.train()))
+        .filter(|r| r.converged)
+        .map(|r| r.episodes)
+        .collect();
+    episodes.sort_unstable();
+    let Some(&median) = episodes.get(episodes.len() / 2).filter(|_| episodes.len() == SEEDS as usize) else {
+        let details = vec![format!(
+            "{} does not converge on {} on every seed 1–{SEEDS}: nothing to compare with",
+            spec.check.title(),
+            maze.name
+        )];
+        return Ok(Part { name: "learning", passed: false, score: String::from("0/1"), details });
+    };
+    let limit = 2 * median;
+    let id = super::register(spec.clone());
+    let params = Params { algorithm: Algorithm::Agent, agent: Some(id), max_episodes: limit, ..own };
+    let mut t = Trainer::new(maze, params, 1)
+        .map_err(|e| AgentError::Spawn { command: spec.command.clone(), reason: e.to_string() })?;
+    let r = t.train();
+    t.refresh_agent()?;
+    let r = if r.converged { r } else { t.report() };
+    let mut details = vec![format!(
+        "{} over seeds 1–{SEEDS} converges in {} episodes (median {median}); the agent's limit is {limit}",
+        spec.check.title(),
+        episodes.iter().map(u64::to_string).collect::<Vec<_>>().join(", ")
+    )];
+    details.push(if r.converged {
+        format!(
+            "the agent converged on {} in {} episodes ({} steps), its greedy path {} moves",
+            maze.name,
+            r.episodes,
+            r.steps,
+            r.path_length.unwrap_or(0)
+        )
+    } else {
+        format!(
+            "the agent did not converge on {} in {limit} episodes (greedy path: {})",
+            maze.name,
+            r.path_length.map_or_else(|| String::from("does not reach the target"), |l| format!("{l} moves"))
+        )
+    });
+    if !r.converged {
+        details.push(String::from("hint: with parts (a) and (b) right this is rare: is the table indexed by the state sent, and are the rates those of the messages?"));
+    }
+    Ok(Part { name: "learning", passed: r.converged, score: format!("{}/1", u8::from(r.converged)), details })
+}

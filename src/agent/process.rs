@@ -1,0 +1,264 @@
+//! The agent's process: started by `sh -c`, asked one line at a time, each answer awaited at
+//! most the timeout (a watchdog thread stops an agent that takes longer, so no read hangs); its
+//! standard error kept, the last lines of it, for the message when it fails.
+
+use std::collections::VecDeque;
+use std::io::{BufRead, BufReader, BufWriter, Read, Write};
+use std::process::{Child, ChildStdin, ChildStdout, Command, Stdio};
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
+use std::sync::{Arc, Mutex, PoisonError};
+use std::time::{Duration, Instant};
+
+use super::AgentError;
+
+/// Lines of the agent's standard error kept.
+const STDERR_LINES: usize = 12;
+
+/// The watchdog's view of the question under way.
+struct Watch {
+    /// Nanoseconds after `base` by which the answer is due; 0 when nothing is asked.
+    deadline: AtomicU64,
+    /// The watchdog stopped the agent.
+    fired: AtomicBool,
+    /// The process is being closed: the watchdog ends.
+    closed: AtomicBool,
+    base: Instant,
+}
+
+/// A running agent.
+pub struct AgentProcess {
+    child: Arc<Mutex<Child>>,
+    stdin: Option<BufWriter<ChildStdin>>,
+    stdout: BufReader<ChildStdout>,
+    stderr: Arc<Mutex<VecDeque<String>>>,
+    watch: Arc<Watch>,
+    timeout: Duration,
+    line: String,
+    /// The questions sent and not yet answered, oldest first (their types, for messages).
+    pending: VecDeque<&'static str>,
+    /// The question the last answer read was to.
+    answered: &'static str,
+}
+
+impl std::fmt::Debug for AgentProcess {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("AgentProcess").field("timeout", &self.timeout).finish_non_exhaustive()
+    }
+}
+
+/// The first words of a question, for messages: `act`, `learn` (its type).
+/// (Every line qmaze sends starts `{"type":"…"`: read there, not parsed.)
+fn question(msg: &str) -> &str {
+    msg.strip_prefix(r#"{"type":""#).and_then(|rest| rest.split_once('"')).map_or("message", |(t, _)| t)
+}
+
+/// Stops the agent: its whole process group (the shell and what it started), then the shell.
+fn stop(child: &mut Child) {
+    #[cfg(unix)]
+    {
+        let _ = Command::new("kill")
+            .args(["-KILL", "--"])
+            .arg(format!("-{}", child.id()))
+            .stdout(Stdio::null())
+            .stderr(Stdio::null())
+            .status();
+    }
+    let _ = child.kill();
+}
+
+/// `line` cut at 200 characters.
+fn cut(line: &str) -> String {
+    let mut s: String = line.chars().take(200).collect();
+    if s.len() < line.len() {
+        s.push('…');
+    }
+    s
+}
+
+impl AgentProcess {
+    /// Starts `command` with `sh -c`; each answer is awaited at most `timeout`.
+    ///
+    /// # Errors
+    /// The shell cannot be started.
+    pub fn spawn(command: &str, timeout: Duration) -> Result<Self, AgentError> {
+        let spawn_error = |e: std::io::Error| AgentError::Spawn { command: command.to_owned(), reason: e.to_string() };
+        let mut shell = Command::new("sh");
+        shell.arg("-c").arg(command).stdin(Stdio::piped()).stdout(Stdio::piped()).stderr(Stdio::piped());
+        // a group of its own: stopping it stops what the shell started too
+        #[cfg(unix)]
+        std::os::unix::process::CommandExt::process_group(&mut shell, 0);
+        let mut child = shell.spawn().map_err(spawn_error)?;
+        let pipes = (child.stdin.take(), child.stdout.take(), child.stderr.take());
+        let (Some(stdin), Some(stdout), Some(err)) = pipes else {
+            let _ = child.kill();
+            return Err(spawn_error(std::io::Error::other("no pipes")));
+        };
+        let stderr = Arc::new(Mutex::new(VecDeque::new()));
+        let kept = Arc::clone(&stderr);
+        std::thread::spawn(move || {
+            // lines read 4 KiB at most at a time: a long one is kept in pieces, never whole
+            let mut r = BufReader::new(err);
+            let mut piece = Vec::new();
+            while let Ok(n) = (&mut r).take(4096).read_until(b'\n', &mut piece) {
+                if n == 0 {
+                    break;
+                }
+                let line = String::from_utf8_lossy(&piece).trim_end().to_owned();
+                piece.clear();
+                let mut k = kept.lock().unwrap_or_else(PoisonError::into_inner);
+                if k.len() == STDERR_LINES {
+                    k.pop_front();
+                }
+                k.push_back(cut(&line));
+            }
+        });
+        let child = Arc::new(Mutex::new(child));
+        let watch = Arc::new(Watch {
+            deadline: AtomicU64::new(0),
+            fired: AtomicBool::new(false),
+            closed: AtomicBool::new(false),
+            base: Instant::now(),
+        });
+        let (w, c) = (Arc::clone(&watch), Arc::clone(&child));
+        let tick = (timeout / 20).clamp(Duration::from_millis(1), Duration::from_millis(20));
+        std::thread::spawn(move || {
+            while !w.closed.load(Ordering::Relaxed) {
+                std::thread::sleep(tick);
+                let due = w.deadline.load(Ordering::Relaxed);
+                if due != 0 && w.base.elapsed().as_nanos() > u128::from(due) {
+                    w.fired.store(true, Ordering::Relaxed);
+                    stop(&mut c.lock().unwrap_or_else(PoisonError::into_inner));
+                    return;
+                }
+            }
+        });
+        Ok(Self {
+            child,
+            stdin: Some(BufWriter::new(stdin)),
+            stdout: BufReader::new(stdout),
+            stderr,
+            watch,
+            timeout,
+            line: String::new(),
+            pending: VecDeque::new(),
+            answered: "message",
+        })
+    }
+
+    /// The last lines of the agent's standard error, as the end of a message (`""` if none).
+    #[must_use]
+    pub fn stderr_tail(&self) -> String {
+        // what it wrote just before it exited may still be on its way
+        std::thread::sleep(Duration::from_millis(20));
+        let k = self.stderr.lock().unwrap_or_else(PoisonError::into_inner);
+        if k.is_empty() {
+            return String::new();
+        }
+        let lines: Vec<&str> = k.iter().map(String::as_str).collect();
+        format!("; its standard error ended:\n  {}", lines.join("\n  "))
+    }
+
+    /// Queues `msg` (one line) to be sent with the next [`AgentProcess::answer`]: questions
+    /// sent together cost one wake-up of the agent instead of one each.
+    pub fn send(&mut self, msg: &str) {
+        // the types qmaze sends, named once
+        let name =
+            ["start", "act", "learn", "values", "end"].into_iter().find(|&t| t == question(msg)).unwrap_or("message");
+        self.pending.push_back(name);
+        if let Some(w) = self.stdin.as_mut()
+            && w.write_all(msg.as_bytes()).and_then(|()| w.write_all(b"\n")).is_err()
+        {
+            self.stdin = None;
+        }
+    }
+
+    /// Sends what is queued and reads the answer to the oldest question, without its line end;
+    /// at most `limit` bytes are read.
+    ///
+    /// # Errors
+    /// The agent exited, closed its output or did not answer within the timeout.
+    pub fn answer(&mut self, limit: u64) -> Result<&str, AgentError> {
+        self.answered = self.pending.pop_front().unwrap_or("message");
+        let due = self.watch.base.elapsed() + self.timeout;
+        self.watch.deadline.store(u64::try_from(due.as_nanos()).unwrap_or(u64::MAX).max(1), Ordering::Relaxed);
+        let sent = self.stdin.as_mut().is_some_and(|w| w.flush().is_ok());
+        self.line.clear();
+        let read = if sent { (&mut self.stdout).take(limit).read_line(&mut self.line) } else { Ok(0) };
+        self.watch.deadline.store(0, Ordering::Relaxed);
+        match read {
+            Ok(0) | Err(_) => Err(self.gone()),
+            Ok(_) if !self.line.ends_with('\n') && self.line.len() as u64 >= limit => Err(AgentError::BadAnswer {
+                asked: format!("`{}`", self.answered),
+                expected: format!("a line of at most {limit} bytes"),
+                line: cut(&self.line),
+                stderr: String::new(),
+            }),
+            Ok(_) => Ok(self.line.trim_end_matches(['\n', '\r'])),
+        }
+    }
+
+    /// Sends `msg` and reads its answer ([`AgentProcess::answer`]).
+    ///
+    /// # Errors
+    /// As [`AgentProcess::answer`].
+    pub fn ask(&mut self, msg: &str, limit: u64) -> Result<&str, AgentError> {
+        self.send(msg);
+        self.answer(limit)
+    }
+
+    /// Why no answer came: the watchdog stopped it, or it exited.
+    fn gone(&self) -> AgentError {
+        let asked = format!("`{}`", self.answered);
+        if self.watch.fired.load(Ordering::Relaxed) {
+            let seconds = format!("{}", self.timeout.as_secs_f64());
+            return AgentError::Timeout { asked, seconds, stderr: self.stderr_tail() };
+        }
+        let start = Instant::now();
+        let status = loop {
+            let status = self.child.lock().unwrap_or_else(PoisonError::into_inner).try_wait();
+            match status {
+                Ok(Some(s)) => break format!(" ({s})"),
+                _ if start.elapsed() > Duration::from_millis(500) => break String::new(),
+                _ => std::thread::sleep(Duration::from_millis(5)),
+            }
+        };
+        AgentError::Exited { asked, status, stderr: self.stderr_tail() }
+    }
+
+    /// The last answer refused, as an error: what was asked, expected and received.
+    #[must_use]
+    pub fn refused(&self, expected: String) -> AgentError {
+        AgentError::BadAnswer {
+            asked: format!("`{}`", self.answered),
+            expected,
+            line: cut(self.line.trim_end_matches(['\n', '\r'])),
+            stderr: self.stderr_tail(),
+        }
+    }
+}
+
+impl Drop for AgentProcess {
+    /// `end`, then the agent has a second to exit before it is stopped.
+    fn drop(&mut self) {
+        if let Some(mut w) = self.stdin.take() {
+            let _ =
+                w.write_all(super::protocol::END.as_bytes()).and_then(|()| w.write_all(b"\n")).and_then(|()| w.flush());
+        }
+        let start = Instant::now();
+        loop {
+            let mut child = self.child.lock().unwrap_or_else(PoisonError::into_inner);
+            match child.try_wait() {
+                Ok(Some(_)) | Err(_) => break,
+                Ok(None) if start.elapsed() > Duration::from_secs(1) => {
+                    stop(&mut child);
+                    let _ = child.wait();
+                    break;
+                }
+                Ok(None) => {}
+            }
+            drop(child);
+            std::thread::sleep(Duration::from_millis(2));
+        }
+        self.watch.closed.store(true, Ordering::Relaxed);
+    }
+}

@@ -1,0 +1,198 @@
+//! Agents of the student's own: the protocol message by message with a scripted agent, the
+//! grader on the example agent and on its buggy copy, and every protocol failure ending the run
+//! with exit code 2, a message naming what was received, and no panic or hang.
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+use std::time::{Duration, Instant};
+
+/// The scripted agent in `mode`, logging what it receives to a file of its own.
+fn fake(mode: &str) -> (String, PathBuf, tempfile::TempDir) {
+    let dir = tempfile::tempdir().expect("a temporary folder");
+    let log = dir.path().join("received.jsonl");
+    (format!("python3 tests/agents/fake.py {mode} {}", log.display()), log, dir)
+}
+
+fn qmaze(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_qmaze")).args(args).output().expect("qmaze runs")
+}
+
+/// A 1 × 3 corridor: start, a free cell, the target.
+fn corridor() -> (PathBuf, tempfile::TempDir) {
+    let dir = tempfile::tempdir().expect("a temporary folder");
+    let path = dir.path().join("corridor.toml");
+    std::fs::write(&path, "name = \"corridor\"\nmap = '''\nS.G\n'''\n").expect("write");
+    (path, dir)
+}
+
+fn text(b: &[u8]) -> String {
+    String::from_utf8_lossy(b).into_owned()
+}
+
+#[test]
+fn each_message_and_answer_of_a_run() {
+    let (cmd, log, _d) = fake("right");
+    let (maze, _m) = corridor();
+    let out =
+        qmaze(&["train", "--maze", maze.to_str().expect("utf8"), "--agent", &cmd, "--max-episodes", "2", "--json"]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let lines: Vec<serde_json::Value> = std::fs::read_to_string(&log)
+        .expect("the log")
+        .lines()
+        .map(|l| serde_json::from_str(l).expect("every line qmaze sends is JSON"))
+        .collect();
+    let kinds: Vec<&str> = lines.iter().map(|v| v["type"].as_str().expect("a type")).collect();
+    // two episodes of two moves right: act, learn (and the next act with it), ...; the whole
+    // table at the end; then end
+    assert_eq!(kinds, ["start", "act", "learn", "act", "learn", "act", "learn", "act", "learn", "values", "end"]);
+    let start = &lines[0];
+    assert_eq!(start["maze"], "corridor");
+    assert_eq!(
+        (start["width"].as_u64(), start["height"].as_u64(), start["states"].as_u64()),
+        (Some(3), Some(1), Some(3))
+    );
+    assert_eq!(start["actions"], serde_json::json!(["up", "down", "left", "right"]));
+    assert_eq!(
+        (start["alpha"].as_f64(), start["gamma"].as_f64(), start["epsilon"].as_f64()),
+        (Some(0.5), Some(0.99), Some(0.1))
+    );
+    assert_eq!(start["seed"].as_u64(), Some(1));
+    let act = &lines[1];
+    assert_eq!((act["state"].as_u64(), act["episode"].as_u64(), act["step"].as_u64()), (Some(0), Some(1), Some(1)));
+    assert_eq!(act["cell"], serde_json::json!([0, 0]));
+    let learn = &lines[2];
+    assert_eq!(
+        (learn["state"].as_u64(), learn["action"].as_u64(), learn["next_state"].as_u64()),
+        (Some(0), Some(3), Some(1))
+    );
+    assert_eq!((learn["reward"].as_f64(), learn["done"].as_bool()), (Some(-1.0), Some(false)));
+    assert_eq!(
+        (lines[3]["state"].as_u64(), lines[3]["step"].as_u64()),
+        (Some(1), Some(2)),
+        "the next move, asked after the update"
+    );
+    assert_eq!(
+        (lines[4]["next_state"].as_u64(), lines[4]["done"].as_bool()),
+        (Some(2), Some(true)),
+        "the target ends it"
+    );
+    assert_eq!((lines[5]["episode"].as_u64(), lines[5]["step"].as_u64()), (Some(2), Some(1)));
+    // the report is made from the agent's values: its table, answered to values
+    let report: serde_json::Value = serde_json::from_slice(&out.stdout).expect("json");
+    assert_eq!(report["algorithm"], "agent");
+    assert_eq!(report["episodes"].as_u64(), Some(2));
+}
+
+#[test]
+fn sarsa_asks_the_next_move_before_the_update_and_sends_it() {
+    let (cmd, log, _d) = fake("right");
+    let (maze, _m) = corridor();
+    let m = maze.to_str().expect("utf8");
+    let out = qmaze(&["train", "--maze", m, "--agent", &cmd, "--check-against", "sarsa", "--max-episodes", "1"]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let lines: Vec<serde_json::Value> =
+        std::fs::read_to_string(&log).expect("log").lines().map(|l| serde_json::from_str(l).expect("json")).collect();
+    let kinds: Vec<&str> = lines.iter().map(|v| v["type"].as_str().expect("a type")).collect();
+    assert_eq!(kinds, ["start", "act", "act", "learn", "learn", "values", "end"]);
+    assert_eq!(lines[3]["next_action"].as_u64(), Some(3), "the move asked before it");
+    assert!(lines[4].get("next_action").is_none(), "none at the end of the run");
+}
+
+/// The run `mode`'s agent makes ends with exit code 2 and a message holding `says`, quickly.
+fn fails(mode: &str, says: &[&str]) {
+    let (cmd, _log, _d) = fake(mode);
+    let start = Instant::now();
+    let out = qmaze(&["train", "--agent", &cmd, "--agent-timeout", "0.5", "--max-episodes", "3"]);
+    assert!(start.elapsed() < Duration::from_secs(20), "{mode}: it took {:?}", start.elapsed());
+    let err = text(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{mode}: {err}");
+    assert!(!err.contains("panicked"), "{mode}: {err}");
+    for s in says {
+        assert!(err.contains(s), "{mode}: {s:?} in {err}");
+    }
+}
+
+#[test]
+fn every_protocol_failure_ends_the_run_with_exit_2_and_says_what_came() {
+    fails("garbage", &["`act`", "received `hello there`"]);
+    fails("nan", &["`learn`", "finite", "NaN"]);
+    fails("seven", &["`act`", "action 7 is out of range", r#"received `{"action": 7}`"#]);
+    fails("exits", &["exited", "exit status: 3", "oops: this agent gives up"]);
+    fails("hangs", &["did not answer `act` within 0.5 s"]);
+    // grade reports them alike
+    let (cmd, _log, _d) = fake("seven");
+    let out = qmaze(&["grade", "--agent", &cmd]);
+    assert_eq!(out.status.code(), Some(2), "{}", text(&out.stderr));
+    let out = qmaze(&["train", "--agent", "/no/such/agent"]);
+    assert_eq!(out.status.code(), Some(2), "{}", text(&out.stderr));
+}
+
+#[test]
+fn an_agent_that_keeps_no_table_is_asked_for_its_values() {
+    let (cmd, log, _d) = fake("keeps-no-table");
+    let (maze, _m) = corridor();
+    let out =
+        qmaze(&["train", "--maze", maze.to_str().expect("utf8"), "--agent", &cmd, "--max-episodes", "1", "--json"]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    assert!(std::fs::read_to_string(&log).expect("log").contains(r#"{"type":"values"}"#));
+}
+
+#[test]
+fn the_grader_passes_the_example_agent_and_finds_the_bug_in_its_copy() {
+    let out = qmaze(&["grade", "--agent", "python3 examples/agents/q_learning.py", "--json"]);
+    assert_eq!(out.status.code(), Some(0), "{}{}", text(&out.stdout), text(&out.stderr));
+    let g: serde_json::Value = serde_json::from_slice(&out.stdout).expect("json");
+    assert_eq!(g["passed"], true);
+    let scores: Vec<&str> =
+        g["parts"].as_array().expect("parts").iter().map(|p| p["score"].as_str().expect("s")).collect();
+    assert_eq!(scores, ["19/19", "1/1", "1/1"]);
+    let out = qmaze(&["grade", "--agent", "python3 examples/agents/q_learning_buggy.py"]);
+    assert_eq!(out.status.code(), Some(1), "{}", text(&out.stderr));
+    let report = text(&out.stdout);
+    assert!(report.contains("(a) update           18/19  FAIL"), "{report}");
+    assert!(
+        report.contains("transition 18 of 19: state 2, action 1 (down), reward -100, next state 5, done"),
+        "{report}"
+    );
+    assert!(report.contains("Q(s, down) is -52.500000; expected -75.000000"), "{report}");
+    assert!(report.contains("hint: it bootstrapped from the next state at the end of the run"), "{report}");
+}
+
+#[test]
+fn the_grader_names_each_usual_mistake() {
+    // the example agent with one change each: the grader's hint names it
+    let good = std::fs::read_to_string("examples/agents/q_learning.py").expect("the example");
+    let dir = tempfile::tempdir().expect("dir");
+    let cases = [
+        (
+            "q[s][a] += alpha * (r + gamma * future - q[s][a])",
+            "q[s][a] += alpha * alpha * (r + gamma * future - q[s][a])",
+            "q",
+            "α is applied twice",
+        ),
+        (
+            "q[s][a] += alpha * (r + gamma * future - q[s][a])",
+            "q[s][a] += alpha * (r + future - q[s][a])",
+            "q",
+            "γ is missing",
+        ),
+        (
+            "q[s][a] += alpha * (r + gamma * future - q[s][a])",
+            "q[s][a] += alpha * (r + gamma * future)",
+            "q",
+            "forgets to subtract the old value",
+        ),
+        // graded as SARSA, the Q-learning update bootstraps from the max
+        ("q[s][a] += alpha", "q[s][a] += alpha", "sarsa", "SARSA uses Q(s′, a′) of the next action taken"),
+    ];
+    for (k, (from, to, learner, hint)) in cases.iter().enumerate() {
+        assert!(good.contains(from));
+        let path = dir.path().join(format!("agent{k}.py"));
+        std::fs::write(&path, good.replace(from, to)).expect("write");
+        let cmd = format!("python3 {}", path.display());
+        let out = qmaze(&["grade", "--agent", &cmd, "--learner", learner, "--maze", "open"]);
+        let report = text(&out.stdout);
+        assert_eq!(out.status.code(), Some(1), "{report}{}", text(&out.stderr));
+        assert!(report.contains(hint), "{hint}:\n{report}");
+    }
+}

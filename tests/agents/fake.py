@@ -1,0 +1,48 @@
+#!/usr/bin/env python3
+"""A scripted agent for qmaze's protocol tests: it logs every line it receives to LOG and
+answers as MODE says.
+
+    python3 tests/agents/fake.py MODE LOG
+
+MODE: right (always moves right, its row the number of updates so far), garbage (a line that is
+not JSON to act), nan (NaN in its row), seven (action 7), exits (exits after start, a word on
+standard error first), hangs (never answers act), keeps-no-table (answers {} to learn).
+"""
+import json
+import sys
+import time
+
+mode, log = sys.argv[1], open(sys.argv[2], "w")
+updates, states = 0, 0
+for line in sys.stdin:
+    log.write(line)
+    log.flush()
+    msg = json.loads(line)
+    kind = msg["type"]
+    if kind == "start":
+        states = msg["states"]
+        if mode == "exits":
+            sys.stderr.write("oops: this agent gives up\n")
+            sys.stderr.flush()
+            sys.exit(3)
+        answer = "{}"
+    elif kind == "act":
+        if mode == "hangs":
+            time.sleep(60)
+        answer = {"garbage": "hello there", "seven": '{"action": 7}'}.get(mode, '{"action": "right"}')
+    elif kind == "learn":
+        updates += 1
+        if mode == "nan":
+            answer = '{"q": [NaN, 0, 0, 0]}'
+        elif mode == "keeps-no-table":
+            answer = "{}"
+        else:
+            answer = json.dumps({"q": [0, 0, 0, -updates]})
+    elif kind == "values":
+        answer = json.dumps({"q": [[0, 0, 0, -s] for s in range(states)]})
+    elif kind == "end":
+        break
+    else:
+        answer = "{}"
+    sys.stdout.write(answer + "\n")
+    sys.stdout.flush()
