@@ -1,6 +1,6 @@
 //! The command line: the app (`tui`, `edit`) and the headless commands, `check`, `train`,
-//! `operate`, `paper`, `textbook`, `sweep`, `generate`, `solve`, `render`, `replay` and `mazes`,
-//! a module each.
+//! `operate`, `paper`, `textbook`, `grade`, `sweep`, `generate`, `solve`, `render`, `replay` and
+//! `mazes`, a module each.
 
 /// Writes to standard output as `print!` does; a reader that has gone (`qmaze … | head`) ends
 /// the command quietly ([`ClosedOutput`]) instead of panicking.
@@ -100,7 +100,8 @@ pub struct LearnArgs {
     /// A maze file, or a built-in maze's name (see `qmaze mazes`).
     #[arg(long, short, default_value = presets::DEFAULT, value_parser = utf8_name())]
     pub maze: String,
-    /// The learner: q, improved, sarsa, expected-sarsa, double-q, q-lambda, sarsa-lambda or dyna-q.
+    /// The learner: q, improved, sarsa, expected-sarsa, double-q, q-lambda, sarsa-lambda or dyna-q
+    /// (agent: a program of your own, given by --agent CMD).
     #[arg(long, default_value = "q")]
     pub algorithm: Algorithm,
     /// Learning rate α, in (0, 1] (`tui --compare`: one value per side, as 0.3,0.5).

@@ -5,11 +5,13 @@
 //! 1. **The engine**, which knows nothing of terminals:
 //!    - [`maze`]: the grid, the TOML format, the built-in mazes; [`world`]: one deterministic
 //!      tick of robot, obstacles and target;
-//!    - [`learn`]: the seven learners (Q-learning, improved Q-learning, SARSA, expected SARSA,
-//!      double Q-learning, Q(λ), SARSA(λ)) over one dense Q-table;
+//!    - [`learn`]: the eight learners (Q-learning, improved Q-learning, SARSA, expected SARSA,
+//!      double Q-learning, Q(λ), SARSA(λ), Dyna-Q) over one dense Q-table, and an agent's;
 //!    - [`train`]: the learning stage; [`operate`]: the operational stage; [`solve`]: value
 //!      iteration's `Q*`; [`plan`]: shortest paths and fewest turns; [`metrics`]: convergence
 //!      and smoothness; [`sweep`]: α × γ sweeps over seeds;
+//!    - [`agent`]: a learner of the student's own, a program spoken to in JSON Lines, and the
+//!      autograder for it;
 //!    - [`record`]: every episode's moves, in bounded memory; [`replay`]: an episode recomputed
 //!      with the Q-table of each moment; [`lesson`]: lesson files (a timeline of changes and
 //!      notes); [`paper`]: the paper's tables, their rerun and its report;

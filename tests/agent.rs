@@ -182,8 +182,16 @@ fn the_grader_names_each_usual_mistake() {
             "q",
             "forgets to subtract the old value",
         ),
-        // graded as SARSA, the Q-learning update bootstraps from the max
+        ("q[s][a] += alpha * (r + gamma * future - q[s][a])", "q[s][a] = r + gamma * future", "q", "α is missing"),
+        (
+            "q[s][a] += alpha * (r + gamma * future - q[s][a])",
+            "q[s][a] += alpha * (r + gamma * future - q[s][a]); q[s][a] += alpha * (r + gamma * future - q[s][a])",
+            "q",
+            "the update is applied twice",
+        ),
+        // graded as SARSA or expected SARSA, the Q-learning update bootstraps from the max
         ("q[s][a] += alpha", "q[s][a] += alpha", "sarsa", "SARSA uses Q(s′, a′) of the next action taken"),
+        ("q[s][a] += alpha", "q[s][a] += alpha", "expected-sarsa", "expected SARSA uses the ε-greedy mean"),
     ];
     for (k, (from, to, learner, hint)) in cases.iter().enumerate() {
         assert!(good.contains(from));

@@ -566,3 +566,42 @@ fn a_stop_signal_keeps_the_editors_unsaved_edits_in_a_recovery_file_and_says_so_
     let t = Term::spawn(&format!("edit {} --size 8x6", file.display()), &[], 120, 40);
     t.wait_for("the note", |s| s.contains("mine.toml.save holds unsaved edits"));
 }
+
+#[test]
+fn an_agent_learns_on_the_live_screen_its_update_beside_qmazes() {
+    let mut t = Term::spawn(r#"--agent "python3 examples/agents/q_learning.py""#, &[], 80, 24);
+    t.wait_for("the live screen", started);
+    // a whole episode by the agent, then one update in the step panel
+    t.send("n");
+    t.wait_for("the first episode", |s| s.contains("episode 1 finished") || episode(s) >= 2);
+    t.send(".");
+    let s = t.wait_for("the agent's update beside qmaze's", |s| s.contains("agent: Q((") && s.contains("Q-learning:"));
+    assert!(s.contains('✓'), "the example agent's update is Q-learning's:\n{s}");
+    assert!(s.contains("agent python3 examples/agents/q_learning.py"), "the agent named:\n{s}");
+    // its values on the maze: the best move's arrow in the cells it has been in
+    let arrows = s.matches(['↑', '↓', '←', '→']).count();
+    assert!(arrows > 50, "{arrows} arrows:\n{s}");
+    t.send("q");
+    let (code, stty) = t.wait_exit();
+    assert_eq!(code, 0);
+    t.assert_restored(&stty);
+}
+
+#[test]
+fn an_agent_that_exits_ends_its_run_with_a_message_and_q_still_quits() {
+    let dir = scratch("agent-exits");
+    let log = dir.path().join("received.jsonl");
+    let args = format!(r#"--agent "python3 tests/agents/fake.py exits {}""#, log.display());
+    let mut t = Term::spawn(&args, &[], 120, 40);
+    t.wait_for("the live screen", started);
+    t.send(" ");
+    let s = t.wait_for("the run's end", |s| s.contains("the run has ended: the agent exited"));
+    assert!(s.contains("oops: this"), "its standard error shown:\n{s}");
+    // paused: no step after the one it failed on
+    std::thread::sleep(Duration::from_millis(300));
+    assert!(t.screen().contains("steps 1 "), "{}", t.screen());
+    t.send("q");
+    let (code, stty) = t.wait_exit();
+    assert_eq!(code, 0);
+    t.assert_restored(&stty);
+}

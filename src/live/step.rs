@@ -119,6 +119,9 @@ pub struct StepView {
     /// The cells the wind pushed the robot up after its move (0 without wind; not worked out
     /// where moves slip).
     pub pushed: u32,
+    /// An agent's update (`--agent`), beside qmaze's own from the same values: the equation
+    /// is then qmaze's.
+    pub agent: Option<crate::agent::Checked>,
 }
 
 /// A move (or a Q-table column's move) as an arrow.
@@ -212,7 +215,14 @@ impl StepView {
             }
             _ => None,
         };
+        // an agent: its value beside qmaze's learner's, whose update the equation shows
+        let agent = trainer.agent().filter(|a| a.failure().is_none()).and_then(|a| a.last_check().copied());
+        let mut update = tick.update;
+        if let Some(c) = agent {
+            update.new = c.reference;
+        }
         Self {
+            agent,
             number,
             from: world.pos(o.from),
             to: world.pos(o.to),
@@ -224,7 +234,7 @@ impl StepView {
             epsilon,
             row: tick.row_before,
             parts,
-            update: tick.update,
+            update,
             bootstrap,
             adapted,
             replayed,
@@ -273,6 +283,23 @@ impl StepView {
         )
     }
 
+    /// An agent's update beside qmaze's: `agent: Q((3, 4), →) = −1.37 · Q-learning: −1.37 ✓`.
+    #[must_use]
+    pub fn agent_line(&self) -> Option<String> {
+        let c = self.agent?;
+        let (cell, a, own) = (self.from, arrow(self.action), c.learner.title());
+        Some(match c.agent {
+            None => format!("agent: keeps no table (it answered {{}}) · {own}: {}", num(c.reference)),
+            Some(v) if c.agrees() => format!("agent: Q({cell}, {a}) = {} · {own}: {} ✓", num(v), num(c.reference)),
+            Some(v) => format!(
+                "agent: Q({cell}, {a}) = {} · {own}: {} ✗ (off by {})",
+                num(v),
+                num(c.reference),
+                num(v - c.reference)
+            ),
+        })
+    }
+
     /// Improved Q-learning's rates named: `α′ 1.00 = α + (1 − α)/(1 + 0 visits before), γ′ 0.70
     /// = max(γ, 1 − α), α 0.30 γ 0.50`, where they adapt.
     #[must_use]
@@ -299,6 +326,18 @@ impl StepView {
                 format!("by hand: you chose {mine}, the greedy move (Q {q})")
             } else {
                 format!("by hand: you chose {mine}; the greedy move is {} (Q {q})", arrow(best))
+            };
+        }
+        if self.agent.is_some() {
+            let q = num(self.row[best]);
+            return if self.action.index() == best {
+                format!("the agent chose {}, its greedy move by its values (Q {q})", arrow(self.action))
+            } else {
+                format!(
+                    "the agent chose {}, not its greedy move {} (Q {q}): it explored",
+                    arrow(self.action),
+                    arrow(best)
+                )
             };
         }
         if self.explored {

@@ -25,6 +25,9 @@ use crate::train::Trainer;
 pub use super::pace::{PUBLISH_EVERY, SPEEDS};
 use super::pace::{Pace, turbo};
 
+/// How often an agent is asked for its whole table while it learns.
+const AGENT_VALUES_EVERY: std::time::Duration = std::time::Duration::from_millis(250);
+
 /// Speeds (steps per second) up to which the step panel follows each update.
 const SLOW: u32 = 30;
 
@@ -267,6 +270,9 @@ pub struct Worker {
     export: Option<std::sync::Arc<ExportJob>>,
     /// When the run pauses by itself (convergence, budgets).
     pub stops: Stops,
+    /// An agent's whole table was last asked for then (the heatmap shows it a few times a
+    /// second); its failure has been said.
+    agent: (Instant, bool),
 }
 
 /// `Q*` of the maze learned in, and the table's error against it over the run.
@@ -311,6 +317,7 @@ impl Worker {
             notice: Notice::default(),
             export: None,
             stops: Stops::default(),
+            agent: (Instant::now(), false),
             maze,
             trainer,
             paused: true,
@@ -331,6 +338,7 @@ impl Worker {
         match live_trainer(&self.maze, params, seed) {
             Ok(t) => {
                 self.trainer = t;
+                self.agent.1 = false;
                 self.new_log();
                 self.clear_curves();
             }
@@ -564,7 +572,30 @@ impl Worker {
         self.ticks += self.trainer.counters().steps.saturating_sub(before);
         self.apply_cues();
         self.stop_if_due();
+        self.stop_if_agent_failed();
         !self.paused
+    }
+
+    /// An agent that broke the protocol ends the run: paused, its error said once.
+    fn stop_if_agent_failed(&mut self) {
+        if self.agent.1 {
+            return;
+        }
+        if let Some(e) = self.trainer.agent().and_then(|a| a.failure()) {
+            self.agent.1 = true;
+            self.paused = true;
+            self.notice.say(format!("the run has ended: {e}"), None);
+        }
+    }
+
+    /// An agent's whole table, asked for a few times a second (for the heatmap, where it keeps
+    /// values its answers did not send).
+    fn refresh_agent(&mut self) {
+        if self.trainer.agent().is_some_and(|a| a.failure().is_none()) && self.agent.0.elapsed() >= AGENT_VALUES_EVERY {
+            self.agent.0 = Instant::now();
+            let _ = self.trainer.refresh_agent();
+            self.stop_if_agent_failed();
+        }
     }
 
     /// One step (of learning, or of the operational stage).
@@ -583,6 +614,7 @@ impl Worker {
             Some(m) => self.trainer.step_by_hand(m),
             None => self.trainer.step(),
         };
+        self.stop_if_agent_failed();
         // the step panel's numbers, when someone can read them
         self.last_step = (self.paused || SPEEDS[self.speed].is_some_and(|s| s <= SLOW))
             .then(|| super::step::StepView::of(&tick, &self.trainer, &self.maze.rewards, self.trainer.episode_steps()));
@@ -631,7 +663,10 @@ impl Worker {
     /// the clock in view instead of running whole episodes: where things move (each step ticks
     /// every mover) or an episode may be very long (the fast loop makes ~40 M steps/s).
     fn episodes_may_outlast_a_period(&self) -> bool {
-        !self.trainer.world().plain() || self.trainer.step_cap() > LONGEST_WHOLE_EPISODE
+        // an agent answers at tens of thousands of steps a second, not millions
+        !self.trainer.world().plain()
+            || self.trainer.step_cap() > LONGEST_WHOLE_EPISODE
+            || self.trainer.agent().is_some()
     }
 
     /// Turbo one step at a time until the period is over or the run pauses, the clock read

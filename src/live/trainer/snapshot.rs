@@ -244,6 +244,7 @@ impl Worker {
     }
 
     pub fn snapshot(&mut self) -> Snapshot {
+        self.refresh_agent();
         self.measure_rate();
         let optimal = self.against_optimal();
         self.sample_error(optimal);

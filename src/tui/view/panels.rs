@@ -151,6 +151,12 @@ fn algorithm_forms(p: &crate::learn::Params) -> Vec<String> {
             format!("{a} (λ {:.2}, γλ {:.2})", p.lambda, p.gamma * p.lambda),
             format!("{a} (λ {:.2})", p.lambda),
         ],
+        Algorithm::Agent => {
+            let spec = p.agent.and_then(crate::agent::spec);
+            let cmd = spec.as_ref().map_or("(none)", |s| s.command.as_str());
+            let own = spec.as_ref().map_or(Algorithm::Q, |s| s.check).short();
+            vec![format!("agent `{cmd}`, checked against {own}"), format!("agent `{cmd}`"), format!("agent {cmd}")]
+        }
         a => vec![format!("algorithm {a}"), a.to_string()],
     }
 }

@@ -57,9 +57,10 @@ pub fn lines(step: &StepView) -> Vec<Line<'static>> {
         )),
         // the equation second: a small screen shows at least the move and the backup
         Line::styled(step.equation(), bold),
-        Line::raw(step.why()),
-        Line::raw(reward_line(step)),
     ];
+    // an agent's value beside it, third: what the class checks
+    lines.extend(step.agent_line().map(Line::raw));
+    lines.extend([Line::raw(step.why()), Line::raw(reward_line(step))]);
     // improved's own rates named, after what every small screen shows
     lines.extend(step.rates_line().map(Line::raw));
     lines.push(Line::raw(step.next_line()));
