@@ -23,7 +23,7 @@ fn maze(name: &str) -> qmaze::maze::Maze {
 /// table (convergence checks included, as in a real run).
 fn steps_per_second(c: &mut Criterion) {
     let mut g = c.benchmark_group("steps");
-    for algorithm in Algorithm::ALL {
+    for algorithm in Algorithm::OWN {
         let params = Params {
             algorithm,
             alpha: 0.3,
@@ -195,7 +195,7 @@ fn big_mazes(c: &mut Criterion) {
                 o / t
             );
         }
-        for algorithm in Algorithm::ALL {
+        for algorithm in Algorithm::OWN {
             let fresh = Trainer::new(&m, params(algorithm), 1).expect("world");
             let mut probe = fresh.clone();
             probe.run_episodes(episodes, false);

@@ -204,3 +204,14 @@ fn the_grader_names_each_usual_mistake() {
         assert!(report.contains(hint), "{hint}:\n{report}");
     }
 }
+
+#[test]
+fn the_rust_example_agent_passes_the_grade_too() {
+    // `cargo test` builds the examples beside the tests: target/<profile>/examples/agent
+    let exe = std::env::current_exe().expect("the test's path");
+    let dir = exe.parent().and_then(std::path::Path::parent).expect("target/<profile>");
+    let agent = dir.join("examples").join(if cfg!(windows) { "agent.exe" } else { "agent" });
+    assert!(agent.exists(), "{} is built with the tests", agent.display());
+    let out = qmaze(&["grade", "--agent", agent.to_str().expect("utf8"), "--json"]);
+    assert_eq!(out.status.code(), Some(0), "{}{}", text(&out.stdout), text(&out.stderr));
+}

@@ -108,7 +108,8 @@ fn out_of_range_parameters_name_the_range() {
     let o = qmaze(&["train", "--algorithm", "dqn"]);
     assert_eq!(o.status.code(), Some(2));
     assert!(
-        text(&o.stderr).contains("use q, improved, sarsa, expected-sarsa, double-q, q-lambda, sarsa-lambda or dyna-q")
+        text(&o.stderr)
+            .contains("use q, improved, sarsa, expected-sarsa, double-q, q-lambda, sarsa-lambda, dyna-q or agent")
     );
     // the four learners a course compares are there by their names
     for name in ["expected-sarsa", "double-q", "q-lambda", "sarsa-lambda"] {

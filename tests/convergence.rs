@@ -13,7 +13,7 @@ use rand::rngs::Xoshiro256PlusPlus;
 #[test]
 fn every_paper_maze_converges_to_the_shortest_path_with_the_defaults() {
     for name in presets::PAPER {
-        for algorithm in Algorithm::ALL {
+        for algorithm in Algorithm::OWN {
             let r = Trainer::new(&presets::named(name), Params { algorithm, ..Params::default() }, 1)
                 .expect("world")
                 .train();
@@ -97,7 +97,7 @@ proptest! {
         name in prop::sample::select(presets::names().collect::<Vec<_>>()),
         alpha in 0.01f64..=1.0,
         gamma in 0.0f64..=1.0,
-        algorithm in prop::sample::select(Algorithm::ALL.to_vec()),
+        algorithm in prop::sample::select(Algorithm::OWN.to_vec()),
     ) {
         let maze = presets::named(name);
         let p = Params { algorithm, alpha, gamma, max_episodes: 3, step_cap: Some(400), ..Params::default() };

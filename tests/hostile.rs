@@ -75,7 +75,7 @@ fn every_learner_refuses_a_run_over_the_budget_before_allocating_it() {
     qmaze::budget::set_limit(BUDGET);
     // 1 521 × 1 521 states: 72.8 MiB for a Q-table alone
     let m = maze(&wandering_target(39, 39));
-    for algorithm in Algorithm::ALL {
+    for algorithm in Algorithm::OWN {
         let params = Params { algorithm, ..Params::default() };
         let Err(e) = qmaze::train::Trainer::new(&m, params, 1) else { panic!("{algorithm} was let through") };
         let text = e.to_string();

@@ -55,7 +55,7 @@ pub fn summary(maze: &Maze, world: &World) -> String {
 /// What each learner would need on the live screen (the most any command needs), against the
 /// budget: `memory, live: q 21.0 KiB, improved 79.5 KiB, …; the budget 8.0 GiB`.
 fn memory(world: &World) -> String {
-    let needs: Vec<String> = qmaze::learn::Algorithm::ALL
+    let needs: Vec<String> = qmaze::learn::Algorithm::OWN
         .iter()
         .map(|&algorithm| {
             let params = qmaze::learn::Params { algorithm, ..qmaze::learn::Params::default() };

@@ -32,6 +32,19 @@ crate::named_enum! {
 }
 
 impl Algorithm {
+    /// qmaze's own learners: every one but [`Algorithm::Agent`] (a program of the student's,
+    /// which needs its command).
+    pub const OWN: [Self; 8] = [
+        Self::Q,
+        Self::Improved,
+        Self::Sarsa,
+        Self::ExpectedSarsa,
+        Self::DoubleQ,
+        Self::QLambda,
+        Self::SarsaLambda,
+        Self::DynaQ,
+    ];
+
     /// The learner's name in prose and titles: `Q-learning`, `improved Q-learning`, `SARSA`.
     #[must_use]
     pub const fn title(self) -> &'static str {
@@ -422,6 +435,8 @@ mod tests {
         for a in Algorithm::ALL {
             assert_eq!(a.name().parse::<Algorithm>(), Ok(a));
         }
+        let own: Vec<Algorithm> = Algorithm::ALL.into_iter().filter(|&a| a != Algorithm::Agent).collect();
+        assert_eq!(own, Algorithm::OWN, "OWN is every learner but the agent");
         assert!("dqn".parse::<Algorithm>().is_err());
     }
 }

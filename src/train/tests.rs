@@ -18,7 +18,7 @@ fn q_learning_finds_the_shortest_path_on_a_small_maze() {
 #[test]
 fn same_seed_same_run() {
     let maze = presets::named("open");
-    for algorithm in Algorithm::ALL {
+    for algorithm in Algorithm::OWN {
         let p = Params { algorithm, ..Params::default() };
         let a = Trainer::new(&maze, p, 9).expect("world").train();
         let b = Trainer::new(&maze, p, 9).expect("world").train();
@@ -59,7 +59,7 @@ fn visits_are_counted_alike_by_step_and_by_episode() {
 #[test]
 fn extreme_rates_stay_finite() {
     let maze = presets::named("open");
-    for algorithm in Algorithm::ALL {
+    for algorithm in Algorithm::OWN {
         for (alpha, gamma) in [(1.0, 1.0), (1.0, 0.0), (0.01, 1.0)] {
             let p = Params { algorithm, alpha, gamma, max_episodes: 200, ..Params::default() };
             let mut t = Trainer::new(&maze, p, 5).expect("world");
