@@ -7,9 +7,10 @@
 //!   once, answered by `{}` (or any object);
 //! - `{"type":"act","state":S,"cell":[x,y],"episode":K,"step":T,"epsilon":E}` → `{"action":I}`
 //!   (0–3 in the order of `actions`, or the name);
-//! - `{"type":"learn","state":S,"action":I,"reward":R,"next_state":S2,"done":D,"alpha":A,"gamma":G}`
+//! - `{"type":"learn","state":S,"action":I,"reward":R,"next_state":S2,"done":D,"alpha":A,"gamma":G,"epsilon":E}`
 //!   (and `"next_action":I2` where it is known, for SARSA) → `{"q":[four numbers]}`, the agent's
-//!   values for `state` after its update, or `{}` if it keeps no table;
+//!   values for `state` after its update, or `{}` if it keeps no table; the answer may offer the
+//!   move for `next_state` too (`"action":I`), and qmaze then asks no `act` after an update;
 //! - `{"type":"values"}` → `{"q":[[four numbers] × N]}`;
 //! - `{"type":"end"}`: the agent exits.
 //!

@@ -84,6 +84,22 @@ fn each_message_and_answer_of_a_run() {
 }
 
 #[test]
+fn an_agent_that_offers_its_next_move_with_the_update_is_not_asked_for_it() {
+    let (cmd, log, _d) = fake("offers");
+    let (maze, _m) = corridor();
+    let out = qmaze(&["train", "--maze", maze.to_str().expect("utf8"), "--agent", &cmd, "--max-episodes", "2"]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let kinds: Vec<String> = std::fs::read_to_string(&log)
+        .expect("log")
+        .lines()
+        .map(|l| serde_json::from_str::<serde_json::Value>(l).expect("json")["type"].as_str().expect("t").to_owned())
+        .collect();
+    // the first update is sent with the next act (nothing offered yet); then none is asked
+    // after an update, only at each episode's first step
+    assert_eq!(kinds, ["start", "act", "learn", "act", "learn", "act", "learn", "learn", "values", "end"]);
+}
+
+#[test]
 fn sarsa_asks_the_next_move_before_the_update_and_sends_it() {
     let (cmd, log, _d) = fake("right");
     let (maze, _m) = corridor();

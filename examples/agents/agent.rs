@@ -45,6 +45,16 @@ struct Msg {
     seed: Option<u64>,
 }
 
+/// ε-greedy: a random move with chance ε, else the best one (ties broken at random).
+fn choose(row: &[f64; 4], epsilon: f64, rng: &mut Rng) -> usize {
+    if rng.unit() < epsilon {
+        return (rng.next() % 4) as usize;
+    }
+    let best = row.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let ties: Vec<usize> = (0..4).filter(|&a| row[a] == best).collect();
+    ties[(rng.next() % ties.len() as u64) as usize]
+}
+
 fn main() -> std::io::Result<()> {
     let (mut q, mut alpha, mut gamma, mut epsilon) = (Vec::<[f64; 4]>::new(), 0.5, 0.99, 0.1);
     let mut rng = Rng(1);
@@ -71,16 +81,7 @@ fn main() -> std::io::Result<()> {
             }
             "act" => {
                 epsilon = msg.epsilon.unwrap_or(epsilon);
-                let row = q[msg.state.unwrap_or(0)];
-                let action = if rng.unit() < epsilon {
-                    (rng.next() % 4) as usize
-                } else {
-                    // the best move, ties broken at random
-                    let best = row.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-                    let ties: Vec<usize> = (0..4).filter(|&a| row[a] == best).collect();
-                    ties[(rng.next() % ties.len() as u64) as usize]
-                };
-                format!(r#"{{"action":{action}}}"#)
+                format!(r#"{{"action":{}}}"#, choose(&q[msg.state.unwrap_or(0)], epsilon, &mut rng))
             }
             "learn" => {
                 let (s, a, s2) = (msg.state.unwrap_or(0), msg.action.unwrap_or(0), msg.next_state.unwrap_or(0));
@@ -90,7 +91,13 @@ fn main() -> std::io::Result<()> {
                     if msg.done == Some(true) { 0.0 } else { q[s2].iter().copied().fold(f64::NEG_INFINITY, f64::max) };
                 q[s][a] += alpha * (msg.reward.unwrap_or(0.0) + gamma * future - q[s][a]);
                 let r = q[s];
-                format!(r#"{{"q":[{:?},{:?},{:?},{:?}]}}"#, r[0], r[1], r[2], r[3])
+                // the next move too, from the updated table: qmaze then asks no act for it
+                let next = if msg.done == Some(true) {
+                    String::new()
+                } else {
+                    format!(r#","action":{}"#, choose(&q[s2], msg.epsilon.unwrap_or(epsilon), &mut rng))
+                };
+                format!(r#"{{"q":[{:?},{:?},{:?},{:?}]{next}}}"#, r[0], r[1], r[2], r[3])
             }
             "values" => serde_json::to_string(&serde_json::json!({ "q": q })).unwrap_or_default(),
             "end" => return Ok(()),

@@ -190,9 +190,19 @@ fn script(spec: &AgentSpec) -> Result<(Part, AgentProcess, Vec<[f64; 4]>), Agent
     for (k, t) in SCRIPT.iter().enumerate() {
         let &(s, a, r, s2, done, a2) = t;
         let next_action = (learner == Algorithm::Sarsa && !done).then_some(a2);
-        let l = Learn { state: s, action: a, reward: r, next_state: s2, done, next_action, alpha: ALPHA, gamma: GAMMA };
+        let l = Learn {
+            state: s,
+            action: a,
+            reward: r,
+            next_state: s2,
+            done,
+            next_action,
+            alpha: ALPHA,
+            gamma: GAMMA,
+            epsilon: EPSILON,
+        };
         protocol::learn(&mut line, &l);
-        let row = protocol::row(p.ask(&line, protocol::LINE_LIMIT_SMALL)?).map_err(|e| p.refused(e.0))?;
+        let (row, _) = protocol::row(p.ask(&line, protocol::LINE_LIMIT_SMALL)?).map_err(|e| p.refused(e.0))?;
         let old = q.get(s, a);
         let next = if done { 0.0 } else { next_value(learner, &q, s2, a2) };
         let want = old + ALPHA * (r + GAMMA * next - old);

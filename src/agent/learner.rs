@@ -48,6 +48,8 @@ pub struct AgentLearner {
     last: Option<Checked>,
     line: String,
     next_line: String,
+    /// Its `learn` answers carry the next move: no `act` is asked after an update.
+    offers: bool,
 }
 
 impl std::fmt::Debug for AgentLearner {
@@ -75,6 +77,7 @@ impl AgentLearner {
             last: None,
             line: String::with_capacity(160),
             next_line: String::with_capacity(160),
+            offers: false,
         }
     }
 
@@ -155,7 +158,7 @@ impl AgentLearner {
     }
 
     /// Sends `l` and, with `then_act`, the `act` of the next step; the agent's row, and its
-    /// next move.
+    /// next move (asked, or offered with the answer: then no `act` is asked from now on).
     fn learn_and_act(
         &mut self,
         l: &Learn,
@@ -180,15 +183,18 @@ impl AgentLearner {
             if then_act {
                 p.send(&act);
             }
-            let row = protocol::row(p.answer(protocol::LINE_LIMIT_SMALL)?).map_err(|r| p.refused(r.0))?;
+            let (row, offered) = protocol::row(p.answer(protocol::LINE_LIMIT_SMALL)?).map_err(|r| p.refused(r.0))?;
             if !then_act {
-                return Ok((row, None));
+                return Ok((row, offered.filter(|_| !l.done && l.next_action.is_none()), offered.is_some()));
             }
+            // asked anyway (the agent had not offered a move yet): its answer to act counts
             let a2 = protocol::action(p.answer(protocol::LINE_LIMIT_SMALL)?).map_err(|r| p.refused(r.0))?;
-            Ok((row, Some(a2)))
+            Ok((row, Some(a2), offered.is_some()))
         });
         (self.line, self.next_line) = (learn, act);
-        result
+        let (row, a2, offered) = result?;
+        self.offers |= offered;
+        Ok((row, a2))
     }
 
     /// The agent's whole table, copied into `q` (kept as it is where the agent keeps none).
@@ -299,10 +305,11 @@ impl Learner for AgentLearner {
             next_action,
             alpha: ctx.alpha,
             gamma: ctx.gamma,
+            epsilon: ctx.explore.epsilon(),
         };
         // the next move asked in the same write, after the update (CS188's order): one wake-up
         // of the agent a step (a move asked where the episode is then cut goes unused)
-        let then_act = next_action.is_none() && !t.done;
+        let then_act = next_action.is_none() && !t.done && !self.offers;
         let row = match self.learn_and_act(&l, then_act, ctx) {
             Ok((row, a2)) => {
                 if let Some(a2) = a2 {

@@ -88,6 +88,8 @@ pub struct Learn {
     pub alpha: f64,
     /// Discount.
     pub gamma: f64,
+    /// ε in force (for a next move offered with the answer).
+    pub epsilon: f64,
 }
 
 /// The `learn` line into `out` (cleared first).
@@ -103,6 +105,8 @@ pub fn learn(out: &mut String, l: &Learn) {
     num(out, l.alpha);
     out.push_str(r#","gamma":"#);
     num(out, l.gamma);
+    out.push_str(r#","epsilon":"#);
+    num(out, l.epsilon);
     out.push('}');
 }
 
@@ -126,6 +130,7 @@ struct ActAnswer {
 #[derive(Deserialize)]
 struct RowAnswer {
     q: Option<Vec<f64>>,
+    action: Option<serde_json::Value>,
 }
 
 #[derive(Deserialize)]
@@ -133,22 +138,20 @@ struct TableAnswer {
     q: Option<Vec<[f64; 4]>>,
 }
 
-/// Python's `json.dumps` writes these for values JSON cannot hold.
+/// A line that is not JSON because it holds a value JSON cannot: Python's `json.dumps` writes
+/// `NaN` and `Infinity`, its `repr` `nan` and `inf`.
 fn not_finite(line: &str) -> Option<Refused> {
-    ["NaN", "Infinity"]
+    ["NaN", "Infinity", "nan", "inf"]
         .iter()
         .any(|w| line.contains(w))
-        .then(|| Refused(String::from("finite numbers (NaN and Infinity are not numbers JSON holds)")))
+        .then(|| Refused(String::from("finite numbers (NaN and infinities are not numbers JSON holds)")))
 }
 
 fn object(line: &str, expected: &str) -> Result<(), Refused> {
-    if let Some(r) = not_finite(line) {
-        return Err(r);
-    }
     match serde_json::from_str::<serde_json::Value>(line) {
         Ok(serde_json::Value::Object(_)) => Ok(()),
         Ok(_) => Err(Refused(format!("one JSON object {expected}"))),
-        Err(e) => Err(Refused(format!("one JSON object {expected} ({e})"))),
+        Err(e) => Err(not_finite(line).unwrap_or_else(|| Refused(format!("one JSON object {expected} ({e})")))),
     }
 }
 
@@ -175,36 +178,44 @@ pub fn action(line: &str) -> Result<usize, Refused> {
     }
     let a: ActAnswer = json_object(line, WANT)?
         .map_err(|_| object(line, WANT).err().unwrap_or_else(|| Refused(format!("{WANT}: no \"action\" field"))))?;
-    match &a.action {
+    action_of(&a.action, WANT)
+}
+
+/// An action field's value: 0–3, or an action's name.
+fn action_of(v: &serde_json::Value, want: &str) -> Result<usize, Refused> {
+    match v {
         serde_json::Value::Number(n) => match n.as_u64() {
             Some(i) if i < 4 => Ok(i as usize),
-            _ => Err(Refused(format!("{WANT}: action {n} is out of range"))),
+            _ => Err(Refused(format!("{want}: action {n} is out of range"))),
         },
         serde_json::Value::String(s) => {
-            ACTIONS.iter().position(|n| n == s).ok_or_else(|| Refused(format!("{WANT}: no action is named {s:?}")))
+            ACTIONS.iter().position(|n| n == s).ok_or_else(|| Refused(format!("{want}: no action is named {s:?}")))
         }
-        other => Err(Refused(format!("{WANT}: the action is {other}"))),
+        other => Err(Refused(format!("{want}: the action is {other}"))),
     }
 }
 
 /// The row of a `learn` answer: `Some` for `{"q":[four finite numbers]}`, `None` for `{}` (an
-/// agent that keeps no table).
+/// agent that keeps no table); and the move for the next state where the answer offers one
+/// (`"action"`, as in an `act` answer).
 ///
 /// # Errors
 /// Anything else.
-pub fn row(line: &str) -> Result<Option<[f64; 4]>, Refused> {
+pub fn row(line: &str) -> Result<(Option<[f64; 4]>, Option<usize>), Refused> {
     const WANT: &str = r#"{"q": [four numbers]} or {}"#;
     let r: RowAnswer = json_object(line, WANT)?.map_err(|_| {
         object(line, WANT).err().unwrap_or_else(|| Refused(format!("{WANT}: \"q\" is not a list of numbers")))
     })?;
-    match r.q {
+    let next = r.action.as_ref().map(|a| action_of(a, r#"{"q": [four numbers], "action": 0–3}"#)).transpose()?;
+    let row = match r.q {
         None => object(line, WANT).map(|()| None),
         Some(v) => match <[f64; 4]>::try_from(v) {
             Ok(row) if row.iter().all(|x| x.is_finite()) => Ok(Some(row)),
             Ok(_) => Err(Refused(String::from("finite numbers"))),
             Err(v) => Err(Refused(format!("{WANT}: \"q\" has {} numbers", v.len()))),
         },
-    }
+    }?;
+    Ok((row, next))
 }
 
 /// The table of a `values` answer: `{"q":[[four numbers] × states]}`; `None` for `{}`.
@@ -247,6 +258,7 @@ mod tests {
             next_action: Some(0),
             alpha: 0.5,
             gamma: 0.99,
+            epsilon: 0.1,
         };
         learn(&mut out, &l);
         let v: serde_json::Value = serde_json::from_str(&out).expect("json");
@@ -294,10 +306,22 @@ mod tests {
             assert!(action(bad).is_err(), "{bad}");
         }
         assert!(action(r#"{"action":7}"#).is_err_and(|r| r.0.contains("out of range")));
-        assert_eq!(row(r#"{"q":[1,2,3.5,-4]}"#), Ok(Some([1.0, 2.0, 3.5, -4.0])));
-        assert_eq!(row("{}"), Ok(None));
+        assert_eq!(row(r#"{"q":[1,2,3.5,-4]}"#), Ok((Some([1.0, 2.0, 3.5, -4.0]), None)));
+        assert_eq!(row("{}"), Ok((None, None)));
+        assert_eq!(
+            row(r#"{"q":[1,2,3,4],"action":"left"}"#),
+            Ok((Some([1.0, 2.0, 3.0, 4.0]), Some(2))),
+            "the next move offered"
+        );
+        assert!(row(r#"{"q":[1,2,3,4],"action":9}"#).is_err_and(|r| r.0.contains("out of range")));
         assert!(row(r#"{"q":[1,2,3]}"#).is_err_and(|r| r.0.contains("has 3 numbers")));
         assert!(row(r#"{"q":[NaN,0,0,0]}"#).is_err_and(|r| r.0.contains("finite")));
+        assert!(row(r#"{"q":[inf,0,0,0]}"#).is_err_and(|r| r.0.contains("finite")), "Python's repr");
+        assert_eq!(
+            row(r#"{"q":[1,2,3,4],"info":"NaN"}"#),
+            Ok((Some([1.0, 2.0, 3.0, 4.0]), None)),
+            "valid JSON is read"
+        );
         assert!(row(r#"{"q":[1e999,0,0,0]}"#).is_err(), "an overflow is not a number either");
         assert!(row("[]").is_err() && row("").is_err());
         assert_eq!(

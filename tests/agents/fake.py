@@ -4,7 +4,8 @@ answers as MODE says.
 
     python3 tests/agents/fake.py MODE LOG
 
-MODE: right (always moves right, its row the number of updates so far), garbage (a line that is
+MODE: right (always moves right, its row the number of updates so far), offers (the same, its
+next move offered with each learn answer), garbage (a line that is
 not JSON to act), nan (NaN in its row), seven (action 7), exits (exits after start, a word on
 standard error first), hangs (never answers act), keeps-no-table (answers {} to learn).
 """
@@ -32,7 +33,10 @@ for line in sys.stdin:
         answer = {"garbage": "hello there", "seven": '{"action": 7}'}.get(mode, '{"action": "right"}')
     elif kind == "learn":
         updates += 1
-        if mode == "nan":
+        if mode == "offers":
+            # the next move offered with the answer, where the run goes on
+            answer = json.dumps({"q": [0, 0, 0, -updates], **({} if msg["done"] else {"action": "right"})})
+        elif mode == "nan":
             answer = '{"q": [NaN, 0, 0, 0]}'
         elif mode == "keeps-no-table":
             answer = "{}"
