@@ -77,24 +77,8 @@ impl Log {
     /// The run recomputed from the log's start until `episodes` episodes have finished, handing
     /// each episode's stats (and the parameters it ran with) to `each`; the trainer and the
     /// index of the next event.
-    fn run_to(&self, episodes: u64, mut each: impl FnMut(&EpisodeStats, &Params)) -> (Trainer, usize) {
-        let mut t = self.base.clone();
-        let mut next = 0;
-        // whole episodes while no change can fall inside one (an episode is at most the step cap)
-        loop {
-            let hand = apply_due(&mut t, &self.events, &mut next);
-            if t.counters().episodes >= episodes && !t.mid_episode() {
-                // a move by hand belongs to the step not taken yet: it stays due
-                return (t, next - usize::from(hand.is_some()));
-            }
-            let clear = self.events.get(next).is_none_or(|e| e.0 > t.counters().steps + t.step_cap());
-            let params = *t.params();
-            if clear && hand.is_none() && !t.mid_episode() {
-                each(&t.run_episode(), &params);
-            } else if let Some(stats) = step(&mut t, hand).episode_end {
-                each(&stats, &params);
-            }
-        }
+    fn run_to(&self, episodes: u64, each: impl FnMut(&EpisodeStats, &Params)) -> (Trainer, usize) {
+        run_to(&self.base, &self.events, episodes, each)
     }
 
     /// Every episode from the log's start to episode `last`, recomputed: the whole episode log
@@ -113,9 +97,13 @@ impl Log {
             return Err(format!("episodes {first} to {finished} can be replayed"));
         }
         let (t, next) = self.run_to(episode - 1, |_, _| {});
+        // an agent is a process: a copy of the run is a fresh one that has seen nothing, so its
+        // replay goes back by running the agent again from the log's start
+        let agent = t.agent().is_some();
         Ok(Replay {
             episode,
-            start: (t.clone(), next),
+            start: (!agent).then(|| (t.clone(), next)),
+            base: agent.then(|| self.base.clone()),
             cur: t,
             next,
             pos: 0,
@@ -126,12 +114,43 @@ impl Log {
     }
 }
 
+/// `base` run to the end of episode `episodes` with `events` applied where they fall, handing
+/// each episode's stats (and the parameters it ran with) to `each`; the trainer and the index
+/// of the next event.
+fn run_to(
+    base: &Trainer,
+    events: &[(u64, Event)],
+    episodes: u64,
+    mut each: impl FnMut(&EpisodeStats, &Params),
+) -> (Trainer, usize) {
+    let mut t = base.clone();
+    let mut next = 0;
+    // whole episodes while no change can fall inside one (an episode is at most the step cap)
+    loop {
+        let hand = apply_due(&mut t, events, &mut next);
+        if t.counters().episodes >= episodes && !t.mid_episode() {
+            // a move by hand belongs to the step not taken yet: it stays due
+            return (t, next - usize::from(hand.is_some()));
+        }
+        let clear = events.get(next).is_none_or(|e| e.0 > t.counters().steps + t.step_cap());
+        let params = *t.params();
+        if clear && hand.is_none() && !t.mid_episode() {
+            each(&t.run_episode(), &params);
+        } else if let Some(stats) = step(&mut t, hand).episode_end {
+            each(&stats, &params);
+        }
+    }
+}
+
 /// An episode being replayed, one step at a time either way.
 #[derive(Debug, Clone)]
 pub struct Replay {
     /// The episode.
     pub episode: u64,
-    start: (Trainer, usize),
+    /// The run before the episode's first step, to go back to (none for an agent).
+    start: Option<(Trainer, usize)>,
+    /// An agent's: the log's start, to run again to the episode when going back.
+    base: Option<Trainer>,
     cur: Trainer,
     next: usize,
     /// Steps replayed so far.
@@ -165,8 +184,12 @@ impl Replay {
 
     /// Back to step `pos` (recomputed from the episode's start); the tick of that step.
     pub fn seek(&mut self, pos: u64) -> Option<StepTaken> {
-        let (t, next) = &self.start;
-        (self.cur, self.next, self.pos, self.ended) = (t.clone(), *next, 0, false);
+        let (t, next) = match (&self.start, &self.base) {
+            (Some((t, next)), _) => (t.clone(), *next),
+            (None, Some(base)) => run_to(base, &self.events, self.episode - 1, |_, _| {}),
+            (None, None) => return None,
+        };
+        (self.cur, self.next, self.pos, self.ended) = (t, next, 0, false);
         self.moves.clear();
         let mut last = None;
         while self.pos < pos {

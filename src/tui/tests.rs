@@ -131,6 +131,7 @@ macro_rules! snap {
     };
 }
 
+mod agent;
 mod editor;
 mod operating;
 mod pace;

@@ -121,7 +121,7 @@ fn n_runs_ten_episodes_and_running_fast_hides_the_panel() {
 }
 
 /// Sends `cmds` to the worker as the run loop would (pausing is the thread's business).
-fn press(app: &mut App, worker: &mut Worker, keys: &[KeyCode]) {
+pub(super) fn press(app: &mut App, worker: &mut Worker, keys: &[KeyCode]) {
     for &k in keys {
         let effects = handle_event(app, &Event::Key(KeyEvent::new(k, KeyModifiers::NONE)), Size::new(120, 40));
         deliver(worker, cmds(effects));

@@ -1,0 +1,37 @@
+//! An agent of the student's own on the live screen: its episodes replay as they were run.
+
+use super::teaching::press;
+use super::*;
+
+/// The Python example agent, checked against Q-learning.
+fn example_agent() -> Params {
+    let spec = crate::agent::AgentSpec {
+        command: String::from("python3 examples/agents/q_learning.py"),
+        timeout: crate::agent::DEFAULT_TIMEOUT,
+        check: Algorithm::Q,
+    };
+    Params { algorithm: Algorithm::Agent, agent: Some(crate::agent::register(spec)), ..Params::default() }
+}
+
+#[test]
+fn an_agents_episode_replays_as_recorded_with_its_values_of_that_moment() {
+    let maze = presets::named("open");
+    let params = example_agent();
+    let mut worker = Worker::new(maze.clone(), params, 1).expect("world");
+    let mut app = App::new(maze.clone(), params, 1, COLOR);
+    deliver(&mut worker, vec![TrainerCmd::Episode; 3]);
+    app.receive(Box::new(worker.snapshot()));
+    // the same agent and seed again, to the end of episode 2
+    let mut again = Worker::new(maze, params, 1).expect("world");
+    deliver(&mut again, vec![TrainerCmd::Episode; 2]);
+    let q_after_2 = again.snapshot().values;
+    // R, 2, Enter: a fresh agent process is told the run again, to that episode
+    press(&mut app, &mut worker, &[KeyCode::Char('R'), KeyCode::Char('2'), KeyCode::Enter]);
+    let info = app.snap.as_ref().and_then(|s| s.replay.clone()).expect("replaying");
+    assert_eq!((info.episode, info.pos, info.matches), (2, 0, Some(true)));
+    press(&mut app, &mut worker, &[KeyCode::End]);
+    let s = app.snap.as_ref().expect("snapshot");
+    let info = s.replay.clone().expect("replaying");
+    assert_eq!((info.ended, info.matches), (true, Some(true)), "the same moves as recorded");
+    assert_eq!(s.values, q_after_2, "the agent's values of that moment");
+}
