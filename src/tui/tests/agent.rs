@@ -35,3 +35,21 @@ fn an_agents_episode_replays_as_recorded_with_its_values_of_that_moment() {
     assert_eq!((info.ended, info.matches), (true, Some(true)), "the same moves as recorded");
     assert_eq!(s.values, q_after_2, "the agent's values of that moment");
 }
+
+#[test]
+fn side_by_side_qmazes_q_learning_and_the_agent_learn_the_same_maze_in_lockstep() {
+    use crate::live::pair::Pair;
+    use crate::live::trainer::Runner;
+    let maze = presets::named("open");
+    let sides = [Params::default(), example_agent()];
+    let mut pair = Pair::with_summary(&maze, &sides, 1).expect("pair");
+    for _ in 0..5 {
+        pair.apply(TrainerCmd::Episode);
+    }
+    let snap = pair.snapshot();
+    assert_eq!([&snap.sides[0], &snap.sides[1]].map(|s| s.counts.episodes), [5, 5], "lockstep");
+    assert!(snap.sides[1].values.iter().any(|v| v.iter().any(|&x| x != 0.0)), "the agent's values");
+    let reports = snap.reports.expect("each side trained headless to the end");
+    assert!(reports.iter().all(|r| r.converged), "{reports:?}");
+    assert_eq!(reports[1].algorithm, "agent");
+}
