@@ -189,7 +189,8 @@ pub fn summary_lines(r: &[Report; 2], params: &[Params; 2]) -> Vec<Line<'static>
             _ => format!("{}: no stable path in {}", names[i], crate::live::count(r[i].episodes, "episode")),
         })
         .collect();
-    let n = |v: f64| format!("{v:.0}");
+    // counts with their thousands apart, as everywhere on screen
+    let n = |v: f64| grouped(v.round() as u64);
     let ms = |v: f64| format!("{v:.2} ms");
     vec![
         Line::raw(format!(
