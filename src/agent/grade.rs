@@ -108,13 +108,9 @@ pub fn grade(spec: &AgentSpec, maze: &Maze) -> Result<Grade, AgentError> {
     Ok(Grade { learner: spec.check, maze: maze.name.clone(), parts, passed })
 }
 
-/// The value bootstrapped from `s2` by `learner` in `q`.
+/// The value bootstrapped from `s2` by `learner` in `q` (SARSA's from the script's next move).
 fn next_value(learner: Algorithm, q: &QTable, s2: usize, a2: usize) -> f64 {
-    match learner {
-        Algorithm::Sarsa => q.get(s2, a2),
-        Algorithm::ExpectedSarsa => crate::learn::expected_sarsa::expected_value(q.row(s2), q.max(s2), EPSILON),
-        _ => q.max(s2),
-    }
+    super::learner::bootstrap(learner, q, s2, Some(a2), EPSILON)
 }
 
 /// The usual mistakes, each as the value it would have given: the first that matches the

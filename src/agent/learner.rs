@@ -151,9 +151,7 @@ impl AgentLearner {
 
     /// The agent's move in state `s` (`step` of the episode).
     fn ask_action(&mut self, s: usize, world: &World, step: u64, epsilon: f64) -> Result<usize, AgentError> {
-        let (robot, _) = world.cells_of(s);
-        let p = world.pos(robot);
-        protocol::act(&mut self.line, s, (p.x, p.y), self.episode, step, epsilon);
+        act_line(&mut self.line, world, s, self.episode, step, epsilon);
         self.ask(protocol::LINE_LIMIT_SMALL, protocol::action)
     }
 
@@ -167,15 +165,7 @@ impl AgentLearner {
     ) -> Result<(Option<[f64; 4]>, Option<usize>), AgentError> {
         protocol::learn(&mut self.line, l);
         if then_act {
-            let p = ctx.world.pos(ctx.world.cells_of(l.next_state).0);
-            protocol::act(
-                &mut self.next_line,
-                l.next_state,
-                (p.x, p.y),
-                self.episode,
-                self.step + 1,
-                ctx.explore.epsilon(),
-            );
+            act_line(&mut self.next_line, ctx.world, l.next_state, self.episode, self.step + 1, ctx.explore.epsilon());
         }
         let (learn, act) = (std::mem::take(&mut self.line), std::mem::take(&mut self.next_line));
         let result = self.process().and_then(|p| {
@@ -227,17 +217,20 @@ impl AgentLearner {
     }
 }
 
-/// The value qmaze's `learner` bootstraps from in `s2`, from the table `q`.
-fn next_value(learner: Algorithm, q: &QTable, t: &Transition, next_action: Option<usize>, epsilon: f64) -> f64 {
-    if t.done {
-        return 0.0;
-    }
-    match (learner, next_action) {
-        (Algorithm::Sarsa, Some(a2)) => q.get(t.s2, a2),
-        (Algorithm::ExpectedSarsa, _) => {
-            crate::learn::expected_sarsa::expected_value(q.row(t.s2), q.max(t.s2), epsilon)
-        }
-        _ => q.max(t.s2),
+/// The `act` line for state `s` into `out`: its robot's cell from `world`.
+fn act_line(out: &mut String, world: &World, s: usize, episode: u64, step: u64, epsilon: f64) {
+    let p = world.pos(world.cells_of(s).0);
+    protocol::act(out, s, (p.x, p.y), episode, step, epsilon);
+}
+
+/// The value qmaze's `learner` bootstraps from in `s2`, from the table `q`: SARSA's next move's
+/// (`a2`, where it is known), expected SARSA's ε-greedy mean, Q-learning's max. The end of a run
+/// bootstraps nothing: the caller's test.
+pub(super) fn bootstrap(learner: Algorithm, q: &QTable, s2: usize, a2: Option<usize>, epsilon: f64) -> f64 {
+    match (learner, a2) {
+        (Algorithm::Sarsa, Some(a2)) => q.get(s2, a2),
+        (Algorithm::ExpectedSarsa, _) => crate::learn::expected_sarsa::expected_value(q.row(s2), q.max(s2), epsilon),
+        _ => q.max(s2),
     }
 }
 
@@ -294,7 +287,7 @@ impl Learner for AgentLearner {
         } else {
             None
         };
-        let next = next_value(learner, q, t, next_action, ctx.explore.epsilon());
+        let next = if t.done { 0.0 } else { bootstrap(learner, q, t.s2, next_action, ctx.explore.epsilon()) };
         let reference = old + ctx.alpha * (t.reward + ctx.gamma * next - old);
         let l = Learn {
             state: t.s,
