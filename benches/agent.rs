@@ -3,7 +3,9 @@
 //! (`examples/agents/q_learning.py`), each for 200 000 steps, three runs, the median.
 //!
 //! Each step is one round trip (the update and the next move go in one write), so beside them
-//! the bench measures the floor of one round trip on this machine: a line to `cat` and back.
+//! the bench measures a line to `cat` and back: one round trip between two processes that
+//! each sleep in their read. qmaze (and the Rust example) ask their pipe for a few microseconds
+//! before they sleep (`qmaze::agent::spin`), so a step can take less than that.
 //!
 //! `cargo bench --bench agent` measures; `cargo test --benches` runs a short check that the
 //! protocol runs (2 000 steps by the Python agent), without building anything.
@@ -36,8 +38,8 @@ fn rate(command: &str, steps: u64) -> f64 {
     steps as f64 / wall.max(Duration::from_nanos(1)).as_secs_f64()
 }
 
-/// The floor under any protocol of one round trip a step on this machine: lines sent to `cat`
-/// and read back, one at a time (a round trip a second).
+/// Lines sent to `cat` and read back, one at a time, both ends sleeping in their reads (round
+/// trips a second).
 fn pipe_round_trips(n: u32) -> f64 {
     use std::io::{BufRead, BufReader, Write};
     let mut cat = std::process::Command::new("cat")
@@ -80,19 +82,19 @@ fn main() {
     assert!(built.success(), "the Rust example agent builds");
     let target = std::env::var("CARGO_TARGET_DIR").unwrap_or_else(|_| String::from("target"));
     let rust = format!("{target}/release/examples/agent");
-    let bound = median((0..3).map(|_| pipe_round_trips(100_000)).collect());
+    let to_cat = median((0..3).map(|_| pipe_round_trips(100_000)).collect());
     println!(
-        "{:<15} {bound:>9.0} round trips/s (a line to cat and back: the floor of one round trip a step)",
-        "pipe bound"
+        "{:<15} {to_cat:>9.0} round trips/s (a line to cat and back, both sleeping in their reads)",
+        "pipe to cat"
     );
     for (name, cmd, goal) in [("Rust example", rust.as_str(), 100_000.0), ("Python example", python, 20_000.0)] {
         let runs: Vec<f64> = (0..3).map(|_| rate(cmd, 200_000)).collect();
         let m = median(runs.clone());
         let all: Vec<String> = runs.iter().map(|r| format!("{r:.0}")).collect();
         println!(
-            "{name:<15} {m:>9.0} steps/s (median of {}; {:.2} of the pipe bound; goal {goal:.0})",
+            "{name:<15} {m:>9.0} steps/s (median of {}; {:.2}× the pipe to cat; goal {goal:.0})",
             all.join(", "),
-            m / bound
+            m / to_cat
         );
     }
 }

@@ -22,6 +22,7 @@ pub mod grade;
 pub mod learner;
 mod process;
 pub mod protocol;
+pub mod spin;
 
 pub use learner::{AgentLearner, Checked};
 pub use process::AgentProcess;

@@ -59,7 +59,10 @@ fn main() -> std::io::Result<()> {
     let (mut q, mut alpha, mut gamma, mut epsilon) = (Vec::<[f64; 4]>::new(), 0.5, 0.99, 0.1);
     let mut rng = Rng(1);
     let mut out = BufWriter::new(std::io::stdout().lock());
-    let mut input = std::io::BufReader::new(std::io::stdin().lock());
+    // for speed only (a student's agent needs none of it): when stdin is a pipe, the read asks
+    // for the next line a few microseconds before it sleeps, as qmaze does for the answers
+    // (`qmaze::agent::spin`): waking a sleeping process is most of a round trip's time
+    let mut input = std::io::BufReader::new(qmaze::agent::spin::SpinReader::new(std::io::stdin().lock()));
     let mut line = String::new();
     loop {
         line.clear();

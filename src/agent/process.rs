@@ -10,6 +10,7 @@ use std::sync::{Arc, Mutex, PoisonError};
 use std::time::{Duration, Instant};
 
 use super::AgentError;
+use super::spin::SpinReader;
 
 /// Lines of the agent's standard error kept.
 const STDERR_LINES: usize = 12;
@@ -29,7 +30,7 @@ struct Watch {
 pub struct AgentProcess {
     child: Arc<Mutex<Child>>,
     stdin: Option<BufWriter<ChildStdin>>,
-    stdout: BufReader<ChildStdout>,
+    stdout: BufReader<SpinReader<ChildStdout>>,
     stderr: Arc<Mutex<VecDeque<String>>>,
     watch: Arc<Watch>,
     timeout: Duration,
@@ -135,7 +136,7 @@ impl AgentProcess {
         Ok(Self {
             child,
             stdin: Some(BufWriter::new(stdin)),
-            stdout: BufReader::new(stdout),
+            stdout: BufReader::new(SpinReader::new(stdout)),
             stderr,
             watch,
             timeout,
