@@ -429,6 +429,10 @@ impl App {
             }
             Action::OpenPicker => vec![Effect::ListMazes],
             Action::Click(col, row) => self.click(col, row),
+            Action::UseAgent if self.run.params.agent.is_none() => {
+                self.message = Some(String::from("no agent in this run: start qmaze with --agent CMD to use your own"));
+                vec![]
+            }
             // each of these starts learning afresh: asked first
             a if matches!(a, Action::ResetQ | Action::NewSeed | Action::CycleParts) || a.algorithm().is_some() => {
                 self.ask_first(confirm::Pending::Action(action)).unwrap_or_else(|| live(self.run_action(action)))

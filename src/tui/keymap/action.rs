@@ -50,6 +50,8 @@ crate::named_enum! {
         UseSarsaLambda = "use-sarsa-lambda",
         /// Dyna-Q.
         UseDynaQ = "use-dyna-q",
+        /// The student's own agent (`--agent CMD`).
+        UseAgent = "use-agent",
         /// The operational stage's next driver: learned, A*, D* Lite, potential.
         CycleDriver = "cycle-driver",
         /// The next combination of improved Q-learning's parts.
@@ -242,6 +244,7 @@ impl Action {
             Self::UseQLambda => Some(Algorithm::QLambda),
             Self::UseSarsaLambda => Some(Algorithm::SarsaLambda),
             Self::UseDynaQ => Some(Algorithm::DynaQ),
+            Self::UseAgent => Some(Algorithm::Agent),
             _ => None,
         }
     }

@@ -53,3 +53,34 @@ fn side_by_side_qmazes_q_learning_and_the_agent_learn_the_same_maze_in_lockstep(
     assert!(reports.iter().all(|r| r.converged), "{reports:?}");
     assert_eq!(reports[1].algorithm, "agent");
 }
+
+#[test]
+fn key_9_brings_the_agent_back_after_another_learner_and_says_so_without_one() {
+    let maze = presets::named("open");
+    let params = example_agent();
+    let mut worker = Worker::new(maze.clone(), params, 1).expect("world");
+    let mut app = App::new(maze.clone(), params, 1, COLOR);
+    deliver(&mut worker, vec![TrainerCmd::Episode]);
+    app.receive(Box::new(worker.snapshot()));
+    let first = worker.snapshot().values;
+    // 1 and yes: Q-learning afresh; an episode of it; 9 and yes: the agent afresh
+    press(&mut app, &mut worker, &[KeyCode::Char('1'), KeyCode::Char('y'), KeyCode::Char('n')]);
+    assert_eq!(app.run.params.algorithm, Algorithm::Q);
+    assert!(text(screen(&app, 120, 40).backend().buffer()).contains("algorithm q"));
+    press(&mut app, &mut worker, &[KeyCode::Char('9')]);
+    assert!(matches!(app.mode, Mode::Confirm(_)), "a switch that starts afresh asks first");
+    press(&mut app, &mut worker, &[KeyCode::Char('y'), KeyCode::Char('n')]);
+    assert_eq!(app.run.params.algorithm, Algorithm::Agent);
+    let shown = text(screen(&app, 120, 40).backend().buffer());
+    assert!(shown.contains("agent `python3 examples/agents/q_learning.py`"), "{shown}");
+    assert_eq!(worker.snapshot().values, first, "a fresh agent, the same seed: the same first episode");
+
+    // without --agent, 9 says how to bring one and changes nothing
+    let mut worker = Worker::new(maze.clone(), Params::default(), 1).expect("world");
+    let mut app = App::new(maze, Params::default(), 1, COLOR);
+    press(&mut app, &mut worker, &[KeyCode::Char('9')]);
+    assert_eq!(app.run.params.algorithm, Algorithm::Q);
+    assert!(matches!(app.mode, Mode::Live), "nothing asked");
+    let shown = text(screen(&app, 80, 24).backend().buffer());
+    assert!(shown.contains("no agent in this run: start qmaze with --agent CMD"), "{shown}");
+}
