@@ -89,6 +89,16 @@ pub fn value_iteration(world: &World, gamma: f64, tolerance: f64, max_sweeps: u3
     value_iteration_each(world, gamma, tolerance, max_sweeps, |_, _| {})
 }
 
+/// `Q*` to the last bit: value iteration until no value changes at all (as `qmaze solve` does
+/// by default), what the live screen's `Q*` view, its "against Q*" line and the lessons read. A
+/// tolerance stops before the far cells' values part at a low γ, and their arrows are then noise.
+///
+/// # Errors
+/// A world where something moves.
+pub fn exact(world: &World, gamma: f64) -> Result<Solution, Dynamic> {
+    value_iteration(world, gamma, 0.0, 100_000)
+}
+
 /// [`value_iteration`], telling `each` after every sweep how many sweeps are done and the
 /// largest change of that sweep (for a progress line on a large maze).
 ///

@@ -112,7 +112,7 @@ pub struct Seen {
 fn seen(t: &Trainer, operate_in: Option<&Maze>, wanted: &Expect) -> Seen {
     let greedy = t.greedy_path();
     let against = (wanted.optimal_moves_at_least.is_some() || wanted.max_error_at_most.is_some())
-        .then(|| crate::solve::value_iteration(t.world(), t.params().gamma, 1e-9, 100_000).ok())
+        .then(|| crate::solve::exact(t.world(), t.params().gamma).ok())
         .flatten()
         .map(|s| s.against(t.world(), t.q()));
     let driver = wanted.operation_driver.unwrap_or_default();

@@ -140,6 +140,9 @@ pub struct Snapshot {
     pub operation: Option<Operation>,
     /// Real visits of each action in each cell of the slice shown.
     pub visits: Vec<[u32; 4]>,
+    /// While `Q*` is shown: each cell whose best move cannot be read from it (its moves' values
+    /// tie to the last bit; `qmaze solve` draws `·` there). Empty otherwise.
+    pub no_move: Vec<bool>,
     /// The last update, while stepping or running slowly.
     pub step: Option<crate::live::step::StepView>,
     /// The replay on screen, if any: then the maze, values and step are the replay's.
@@ -163,6 +166,15 @@ pub struct Snapshot {
 }
 
 impl Snapshot {
+    /// The move the maze's arrow shows in cell `i` of the slice: its best move, none before it
+    /// has values (all zero) or where `Q*` cannot tell one ([`Snapshot::no_move`]).
+    #[must_use]
+    pub fn arrow(&self, i: usize) -> Option<usize> {
+        let row = self.values.get(i)?;
+        let blank = !row.iter().any(|&v| v != 0.0) || self.no_move.get(i).copied().unwrap_or(false);
+        (!blank).then(|| crate::learn::qtable::best_of(row))
+    }
+
     /// This snapshot with `rival`'s side beside it: the same run, the rival's scene, plan and
     /// runs, and no values or visits (grey floor, no arrows).
     fn with_rival(mut self, rival: Option<&super::operational::Operating>) -> Self {
@@ -207,7 +219,7 @@ impl Worker {
         }
         let key = p.gamma.to_bits();
         if self.q_star.solved.as_ref().is_none_or(|(k, _)| *k != key) {
-            let solved = crate::solve::value_iteration(t.world(), p.gamma, 1e-9, 100_000).ok()?;
+            let solved = crate::solve::exact(t.world(), p.gamma).ok()?;
             self.q_star.solved = Some((key, solved));
         }
         let t = self.replay.as_ref().map_or(&self.trainer, |r| r.trainer());
@@ -262,6 +274,8 @@ impl Worker {
             .filter(|_| self.shown == super::Shown::Optimal && optimal.is_some())
             .map(|(_, s)| s);
         let (values, visits, shown) = self.table_shown(t, world.cells(), world.state_of(0, st.target.cell), star);
+        let no_move =
+            star.map_or_else(Vec::new, |s| (0..world.cells()).map(|c| s.unresolved(world, c as u32)).collect());
         let (mut greedy, smoothness, settled) = path_shown(t, world, star);
         // a planner drives: its plan is the path shown, not the table's
         if let Some(o) = self.operational.operating.as_ref().filter(|o| o.op.options().driver.plans()) {
@@ -288,6 +302,7 @@ impl Worker {
             curves: self.plotted(),
             pause_at_convergence: self.stops.at_convergence,
             visits,
+            no_move,
             step: self.replay.as_ref().map_or_else(|| self.last_step.clone(), |r| r.step.clone()),
             replay: self.replay.as_ref().map(crate::live::replaying::Replaying::info),
             replay_from: self.log.first_episode(),

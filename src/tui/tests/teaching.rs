@@ -486,14 +486,13 @@ fn the_parameters_panel_says_when_gamma_prime_overrides_gamma() {
 
 #[test]
 fn the_live_screen_sets_the_table_against_q_star() {
-    use crate::solve::value_iteration;
     let maze = presets::named("open");
     let world = crate::world::World::new(&maze).expect("world");
     let (mut worker, app) = stepped("open", Params::default(), 50, 0, 1);
     let snap = worker.snapshot();
     let against = |gamma: f64, values: &[[f64; 4]]| {
         let q = crate::learn::QTable::from_rows(values.to_vec());
-        value_iteration(&world, gamma, 1e-9, 100_000).expect("static").against(&world, &q)
+        crate::solve::exact(&world, gamma).expect("static").against(&world, &q)
     };
     assert_eq!(snap.optimal, Some(against(0.99, &snap.values)), "the table against Q* at the run's γ");
     let o = snap.optimal.expect("Q-learning on a static maze");
@@ -525,7 +524,7 @@ fn o_shows_q_star_on_the_maze_in_place_of_the_learned_table() {
     deliver(&mut worker, cmds(app.update(Action::ToggleOptimal)));
     let snap = worker.snapshot();
     assert_eq!(snap.shown, crate::live::trainer::Shown::Optimal);
-    let star = crate::solve::value_iteration(&world, 0.99, 1e-9, 100_000).expect("static");
+    let star = crate::solve::exact(&world, 0.99).expect("static");
     assert_eq!(snap.values, star.q.rows().to_vec(), "the maze's values are Q*'s");
     assert_ne!(snap.values, learned);
     assert_eq!(snap.greedy.as_ref().map(|p| p.len() - 1), Some(30), "Q*'s path is a shortest one");
@@ -543,6 +542,44 @@ fn o_shows_q_star_on_the_maze_in_place_of_the_learned_table() {
     app.receive(Box::new(worker.snapshot()));
     let shown = text(screen(&app, 200, 60).backend().buffer());
     assert!(shown.contains("Q* needs a learner other than improved"), "{shown}");
+}
+
+#[test]
+fn the_q_star_view_draws_the_arrows_qmaze_solve_prints_and_none_where_it_prints_a_tie() {
+    // at γ 0.5 the far cells' values all come to −2 to the last bit: `solve` prints `·` there
+    let maze = presets::named("zigzag-close");
+    let world = crate::world::World::new(&maze).expect("world");
+    let params = Params { gamma: 0.5, ..Params::default() };
+    let (mut worker, mut app) = stepped("zigzag-close", params, 0, 0, 1);
+    deliver(&mut worker, cmds(app.update(Action::ToggleOptimal)));
+    app.receive(Box::new(worker.snapshot()));
+    let policy = crate::solve::exact(&world, 0.5).expect("static").policy(&world);
+    let (w, h) = (120, 40);
+    let t = screen(&app, w, h);
+    let buf = t.backend().buffer();
+    let inner = ratatui::widgets::Block::bordered().inner(crate::tui::view::areas(&app, Rect::new(0, 0, w, h)).maze);
+    let g = crate::tui::view::maze::geometry(&app, app.snap.as_deref(), inner);
+    let (mut ties, mut arrows) = (0, 0);
+    for (y, row) in policy.iter().enumerate() {
+        for (x, printed) in row.chars().enumerate() {
+            let p = crate::maze::Pos::new(x as u32, y as u32);
+            if !"↑↓←→·".contains(printed) || p == maze.start {
+                continue;
+            }
+            let r = g.rect(x, y);
+            let drawn = buf[(r.x + (r.width / 2).saturating_sub(1), r.y + r.height / 2)].symbol().to_owned();
+            // the greedy path (◆) is drawn over the arrow
+            if drawn == "◆" {
+                continue;
+            }
+            let expected = if printed == '·' { String::from(" ") } else { printed.to_string() };
+            assert_eq!(drawn, expected, "cell ({x}, {y}): solve prints {printed}");
+            if printed == '·' { ties += 1 } else { arrows += 1 }
+        }
+    }
+    assert!(ties > 10 && arrows > 50, "{ties} ties and {arrows} arrows compared");
+    let shown = text(buf);
+    assert!(shown.contains("zigzag-close · Q*, 33 ties"), "{shown}");
 }
 
 #[test]

@@ -126,7 +126,14 @@ pub fn maze_title(app: &App, snap: Option<&Snapshot>, k: usize, width: usize) ->
     let zoom = [format!(" ({k} x {k} cells a square, {zoom_key}: zoom in)"), format!(" ({k} x {k} a square)")];
     let shown = match (app.view.shown, snap.map(|s| s.shown)) {
         (Shown::Learned, _) => [String::new(), String::new()],
-        (Shown::Optimal, Some(Shown::Optimal)) => [" · Q* (value iteration)".into(), " · Q*".into()],
+        (Shown::Optimal, Some(Shown::Optimal)) => match snap.map_or(0, |s| s.no_move.iter().filter(|&&t| t).count()) {
+            0 => [" · Q* (value iteration)".into(), " · Q*".into()],
+            // as `qmaze solve` says under its `·`
+            n => [
+                format!(" · Q* (value iteration; {} no arrow: their moves tie)", crate::live::count(n as u64, "cell")),
+                format!(" · Q*, {n} ties"),
+            ],
+        },
         (Shown::Optimal, _) => {
             [" · Q* needs a learner other than improved, in a maze where nothing moves".into(), " · no Q* here".into()]
         }

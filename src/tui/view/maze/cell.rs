@@ -182,10 +182,9 @@ pub fn draw(app: &App, snap: Option<&Snapshot>, o: &Overlay, p: Pos, r: Rect, bu
     let mut text: &'static str = " ";
     let values = o.four.zip(snap).and_then(|(slots, s)| four::texts(&s.values[i], &slots).map(|(t, _)| (slots, t)));
     if app.view.layers.arrows
-        && let Some(s) = snap
-        && s.values[i].iter().any(|&v| v != 0.0)
+        && let Some(a) = snap.and_then(|s| s.arrow(i))
     {
-        text = g.arrows[best_of(&s.values[i])];
+        text = g.arrows[a];
     }
     // with the four values around it, the trail gives way to the numbers and the path is the
     // arrow in bold

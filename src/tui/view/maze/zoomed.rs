@@ -39,11 +39,12 @@ impl Block {
                     continue;
                 }
                 if let Some(s) = snap {
-                    let row = &s.values[app.maze.index(p)];
+                    let i = app.maze.index(p);
+                    let row = &s.values[i];
                     let a = best_of(row);
                     if row[a] > block.best {
                         block.best = row[a];
-                        block.best_move = (row.iter().any(|&v| v != 0.0)).then_some(a);
+                        block.best_move = s.arrow(i);
                     }
                 }
             }
