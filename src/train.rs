@@ -484,14 +484,17 @@ impl Trainer {
         Smoothness::classify(self.core.conv.at.is_some(), shape, b.map(|b| b.shortest), fewest)
     }
 
-    /// What the run's learning has come to, its greedy path now `length` moves long (from
-    /// [`Trainer::greedy_path`]): the word the screen, the reports and the lessons use.
+    /// What the run's learning had come to when its stopping rule held: the word the screen,
+    /// the reports and the lessons use. It is the greedy path of that episode that is measured
+    /// against the shortest, not the one now: a run that learns on after it (on screen, or a
+    /// moving target whose catch changes as the table does) keeps its word and its episode.
     #[must_use]
-    pub fn settled(&self, length: Option<usize>) -> crate::metrics::Settled {
+    pub fn settled(&self) -> crate::metrics::Settled {
         let c = &self.core;
         // the shortest rule stops a static target's run on a shortest path; a stable path, or a
         // moving target's catch, is converged only when it is the shortest
         let shortest_rule = c.eval.is_none() && c.params.until == crate::learn::Until::Shortest;
+        let length = c.conv.last_length();
         crate::metrics::Settled::of(c.conv.at.is_some(), shortest_rule, length, c.baseline.map(|b| b.shortest))
     }
 
@@ -504,7 +507,7 @@ impl Trainer {
         let path = self.greedy_path();
         let shape = path.as_ref().map(|p| (p.len() - 1, plan::turns(p)));
         let shortest = c.baseline.map(|b| b.shortest);
-        let converged = self.settled(shape.map(|s| s.0)) == crate::metrics::Settled::Converged;
+        let converged = self.settled() == crate::metrics::Settled::Converged;
         let fewest = c.baseline.map(|b| b.fewest_turns).filter(|&f| f != usize::MAX);
         let p = &c.params;
         Report {

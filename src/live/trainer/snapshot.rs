@@ -403,7 +403,7 @@ impl Worker {
 }
 
 /// The greedy path shown (`Q*`'s when `star`, else the table's), its class, and the stopping
-/// word, which is the learned table's whatever the maze shows.
+/// word, the learned run's at the episode its rule held, whatever the maze shows.
 fn path_shown(
     t: &super::Trainer,
     world: &crate::world::World,
@@ -414,11 +414,7 @@ fn path_shown(
         None => t.greedy_path(),
     };
     let smoothness = t.smoothness_of(greedy.as_deref());
-    let learned_length = match star {
-        None => greedy.as_ref().map(|p| p.len() - 1),
-        Some(_) => t.greedy_path().map(|p| p.len() - 1),
-    };
-    (greedy, smoothness, t.settled(learned_length))
+    (greedy, smoothness, t.settled())
 }
 
 /// What the screen shows of the operational stage.

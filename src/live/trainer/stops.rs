@@ -58,8 +58,7 @@ impl Worker {
         let why = match converged {
             Some(at) if self.stops.stops_for(true) => {
                 self.stops.converged_seen = true;
-                let path = self.trainer.greedy_path();
-                let settled = self.trainer.settled(path.as_ref().map(|p| p.len() - 1));
+                let settled = self.trainer.settled();
                 Some((
                     format!("{} at episode {}: {}", settled.word(), crate::live::grouped(at), settled.meaning()),
                     super::Then::GoOn,
