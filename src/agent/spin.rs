@@ -80,14 +80,15 @@ impl<R: Read + std::os::fd::AsFd> SpinReader<R> {
         let restore = restore.filter(|(_, f)| fcntl_setfl(fd, *f | OFlags::NONBLOCK).is_ok());
         Self { inner, spin: restore.is_some().then(SpinWait::default), restore }
     }
+}
 
-    /// Sleeps until the pipe has something to read or has been closed.
-    fn sleep(&self) {
-        use rustix::event::{PollFd, PollFlags, poll};
-        let mut ready = [PollFd::new(&self.inner, PollFlags::IN)];
-        // an error or a signal: the read after it tells
-        let _ = poll(&mut ready, None);
-    }
+/// Sleeps until `pipe` has something to read or has been closed.
+#[cfg(unix)]
+fn sleep_until_readable(pipe: &impl std::os::fd::AsFd) {
+    use rustix::event::{PollFd, PollFlags, poll};
+    let mut ready = [PollFd::new(pipe, PollFlags::IN)];
+    // an error or a signal: the read after it tells
+    let _ = poll(&mut ready, None);
 }
 
 #[cfg(not(unix))]
@@ -101,13 +102,18 @@ impl<R: Read> SpinReader<R> {
 #[cfg(unix)]
 impl<R: Read + std::os::fd::AsFd> Read for SpinReader<R> {
     fn read(&mut self, buf: &mut [u8]) -> std::io::Result<usize> {
-        let Some(mut spin) = self.spin.take() else { return self.inner.read(buf) };
+        let Some(spin) = self.spin.as_mut() else { return self.inner.read(buf) };
         let mut asking = spin.begin();
         let mut since = None;
-        let read = loop {
+        loop {
             match self.inner.read(buf) {
                 Err(e) if matches!(e.kind(), ErrorKind::WouldBlock | ErrorKind::Interrupted) => {}
-                r => break r,
+                read => {
+                    if asking {
+                        spin.in_time();
+                    }
+                    return read;
+                }
             }
             if asking && since.get_or_insert_with(Instant::now).elapsed() <= SpinWait::BUDGET {
                 std::hint::spin_loop();
@@ -117,13 +123,8 @@ impl<R: Read + std::os::fd::AsFd> Read for SpinReader<R> {
                 spin.ran_out();
                 asking = false;
             }
-            self.sleep();
-        };
-        if asking {
-            spin.in_time();
+            sleep_until_readable(&self.inner);
         }
-        self.spin = Some(spin);
-        read
     }
 }
 
