@@ -13,14 +13,19 @@ fn example_agent() -> Params {
     Params { algorithm: Algorithm::Agent, agent: Some(crate::agent::register(spec)), ..Params::default() }
 }
 
-#[test]
-fn an_agents_episode_replays_as_recorded_with_its_values_of_that_moment() {
-    let maze = presets::named("open");
-    let params = example_agent();
+/// A worker and its screen on `maze`, seed 1, after `episodes` episodes.
+fn trained(maze: &crate::maze::Maze, params: Params, episodes: usize) -> (Worker, App) {
     let mut worker = Worker::new(maze.clone(), params, 1).expect("world");
     let mut app = App::new(maze.clone(), params, 1, COLOR);
-    deliver(&mut worker, vec![TrainerCmd::Episode; 3]);
+    deliver(&mut worker, vec![TrainerCmd::Episode; episodes]);
     app.receive(Box::new(worker.snapshot()));
+    (worker, app)
+}
+
+#[test]
+fn an_agents_episode_replays_as_recorded_with_its_values_of_that_moment() {
+    let (maze, params) = (presets::named("open"), example_agent());
+    let (mut worker, mut app) = trained(&maze, params, 3);
     // the same agent and seed again, to the end of episode 2
     let mut again = Worker::new(maze, params, 1).expect("world");
     deliver(&mut again, vec![TrainerCmd::Episode; 2]);
@@ -57,11 +62,7 @@ fn side_by_side_qmazes_q_learning_and_the_agent_learn_the_same_maze_in_lockstep(
 #[test]
 fn key_9_brings_the_agent_back_after_another_learner_and_says_so_without_one() {
     let maze = presets::named("open");
-    let params = example_agent();
-    let mut worker = Worker::new(maze.clone(), params, 1).expect("world");
-    let mut app = App::new(maze.clone(), params, 1, COLOR);
-    deliver(&mut worker, vec![TrainerCmd::Episode]);
-    app.receive(Box::new(worker.snapshot()));
+    let (mut worker, mut app) = trained(&maze, example_agent(), 1);
     let first = worker.snapshot().values;
     // 1 and yes: Q-learning afresh; an episode of it; 9 and yes: the agent afresh
     press(&mut app, &mut worker, &[KeyCode::Char('1'), KeyCode::Char('y'), KeyCode::Char('n')]);
@@ -76,8 +77,7 @@ fn key_9_brings_the_agent_back_after_another_learner_and_says_so_without_one() {
     assert_eq!(worker.snapshot().values, first, "a fresh agent, the same seed: the same first episode");
 
     // without --agent, 9 says how to bring one and changes nothing
-    let mut worker = Worker::new(maze.clone(), Params::default(), 1).expect("world");
-    let mut app = App::new(maze, Params::default(), 1, COLOR);
+    let (mut worker, mut app) = trained(&maze, Params::default(), 0);
     press(&mut app, &mut worker, &[KeyCode::Char('9')]);
     assert_eq!(app.run.params.algorithm, Algorithm::Q);
     assert!(matches!(app.mode, Mode::Live), "nothing asked");
