@@ -4,7 +4,6 @@
 use crate::live::trainer::TrainerCmd;
 use crate::operate::Driver;
 use crate::tui::effect::Effect;
-use crate::tui::keymap::{Action, KeyMode};
 
 use super::App;
 
@@ -38,12 +37,9 @@ impl App {
         let rival = if self.run.driver == Driver::Learned { Driver::Astar } else { self.run.driver };
         self.run.driver = Driver::Learned;
         self.run.rival = Some(rival);
-        let keys = self.keymap.of(KeyMode::Live);
-        let (next, alone) = (keys.main_keys(Action::CycleDriver), keys.main_keys(Action::Compare));
-        self.message = Some(format!(
-            "side by side: the learned policy and {} on the same world and seed, run for run · {next}: another · {alone}: alone",
-            rival.title()
-        ));
+        // short enough for one line at 80 columns: a longer one would cover the mazes' titles
+        // (the legend under the mazes says the keys: another planner, alone)
+        self.message = Some(format!("side by side with {}: the same world and seed, run for run", rival.title()));
         vec![Effect::Live(TrainerCmd::Rival(Some(rival)))]
     }
 }
