@@ -278,8 +278,9 @@ pub struct Worker {
 /// `Q*` of the maze learned in, and the table's error against it over the run.
 #[derive(Default)]
 struct QStar {
-    /// The solution, with the bits of the γ it was solved for (dropped with the maze).
-    solved: Option<(u64, crate::solve::Solution)>,
+    /// The solution, with the bits of the γ it was solved for and the cells it gives no move
+    /// ([`Snapshot::no_move`]), found once a solution (dropped with the maze).
+    solved: Option<(u64, crate::solve::Solution, Vec<bool>)>,
     /// `max |Q − Q*|` as the snapshots found it: (episodes finished, the error), thinned.
     curve: Vec<(u64, f64)>,
 }

@@ -218,12 +218,14 @@ impl Worker {
             return None;
         }
         let key = p.gamma.to_bits();
-        if self.q_star.solved.as_ref().is_none_or(|(k, _)| *k != key) {
-            let solved = crate::solve::exact(t.world(), p.gamma).ok()?;
-            self.q_star.solved = Some((key, solved));
+        if self.q_star.solved.as_ref().is_none_or(|(k, ..)| *k != key) {
+            let w = t.world();
+            let solved = crate::solve::exact(w, p.gamma).ok()?;
+            let no_move = (0..w.cells()).map(|c| solved.unresolved(w, c as u32)).collect();
+            self.q_star.solved = Some((key, solved, no_move));
         }
         let t = self.replay.as_ref().map_or(&self.trainer, |r| r.trainer());
-        self.q_star.solved.as_ref().map(|(_, s)| s.against(t.world(), t.q()))
+        self.q_star.solved.as_ref().map(|(_, s, _)| s.against(t.world(), t.q()))
     }
 }
 
@@ -267,15 +269,10 @@ impl Worker {
             _ => (t.world(), t.state()),
         };
         // Q* in place of the learned values when asked and known (a static world: one slice)
-        let star = self
-            .q_star
-            .solved
-            .as_ref()
-            .filter(|_| self.shown == super::Shown::Optimal && optimal.is_some())
-            .map(|(_, s)| s);
+        let star = self.q_star.solved.as_ref().filter(|_| self.shown == super::Shown::Optimal && optimal.is_some());
+        let no_move = star.map_or_else(Vec::new, |(.., no_move)| no_move.clone());
+        let star = star.map(|(_, s, _)| s);
         let (values, visits, shown) = self.table_shown(t, world.cells(), world.state_of(0, st.target.cell), star);
-        let no_move =
-            star.map_or_else(Vec::new, |s| (0..world.cells()).map(|c| s.unresolved(world, c as u32)).collect());
         let (mut greedy, smoothness, settled) = path_shown(t, world, star);
         // a planner drives: its plan is the path shown, not the table's
         if let Some(o) = self.operational.operating.as_ref().filter(|o| o.op.options().driver.plans()) {
