@@ -22,7 +22,9 @@ pub mod grade;
 pub mod learner;
 mod process;
 pub mod protocol;
+pub mod reap;
 pub mod spin;
+pub mod values;
 
 pub use learner::{AgentLearner, Checked};
 pub use process::AgentProcess;

@@ -154,6 +154,20 @@ pub fn filled<T: Clone>(n: usize, value: T) -> Result<Vec<T>, std::collections::
     Ok(v)
 }
 
+/// An empty vector with room for `n` elements reserved first, so that filling it never
+/// allocates: a machine that cannot give it is an error, never an abort.
+///
+/// # Errors
+/// The memory cannot be had.
+pub fn reserved<T>(n: usize) -> Result<Vec<T>, std::collections::TryReserveError> {
+    let mut v = Vec::new();
+    v.try_reserve_exact(n)?;
+    Ok(v)
+}
+
+/// The memory a learner's or a table's parts could not be given.
+pub type NoMemory = std::collections::TryReserveError;
+
 #[cfg(test)]
 mod tests {
     use super::*;

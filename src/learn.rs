@@ -220,24 +220,27 @@ impl AnyLearner {
         }
     }
 
-    /// The learner `params` names, for `world`'s Q-table (an agent is told `seed`).
-    #[must_use]
-    pub fn new(params: &Params, world: &World, seed: u64) -> Self {
-        match params.algorithm {
+    /// The learner `params` names, for `world`'s Q-table (an agent is told `seed`), all its
+    /// memory reserved first.
+    ///
+    /// # Errors
+    /// The machine cannot give the memory its tables, traces or model take.
+    pub fn new(params: &Params, world: &World, seed: u64) -> Result<Self, crate::budget::NoMemory> {
+        Ok(match params.algorithm {
             Algorithm::Agent => {
                 let spec = params.agent.and_then(crate::agent::spec);
                 Self::Agent(Box::new(crate::agent::AgentLearner::new(spec, params, world, seed)))
             }
             Algorithm::Q => Self::Q(QLearning),
-            Algorithm::Improved => Self::Improved(Box::new(Improved::new(params.improved, world))),
-            Algorithm::DynaQ => Self::Improved(Box::new(Improved::dyna_q(params.improved, world))),
+            Algorithm::Improved => Self::Improved(Box::new(Improved::new(params.improved, world)?)),
+            Algorithm::DynaQ => Self::Improved(Box::new(Improved::dyna_q(params.improved, world)?)),
             Algorithm::Sarsa => Self::Sarsa(Sarsa::default()),
             Algorithm::ExpectedSarsa => Self::ExpectedSarsa(ExpectedSarsa),
-            Algorithm::DoubleQ => Self::DoubleQ(Box::default()),
+            Algorithm::DoubleQ => Self::DoubleQ(Box::new(DoubleQ::new(world.states())?)),
             Algorithm::QLambda | Algorithm::SarsaLambda => {
-                Self::Lambda(Box::new(Lambda::new(params.algorithm, params.lambda, world.states())))
+                Self::Lambda(Box::new(Lambda::new(params.algorithm, params.lambda, world.states())?))
             }
-        }
+        })
     }
 }
 

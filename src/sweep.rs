@@ -276,10 +276,6 @@ pub fn shard_size(alphas: usize, gammas: usize, (i, n): (u64, u64)) -> u64 {
 #[error("{0}")]
 pub struct MergeError(pub String);
 
-/// Joins the shards of one sweep (in any order) into the sweep one machine would have made.
-///
-/// # Errors
-/// Shards of different sweeps, a shard given twice, or a cell missing.
 /// The first setting two shards differ in: its name and the two values.
 fn differing(
     first: &std::collections::BTreeMap<String, String>,
@@ -328,13 +324,24 @@ fn check_shard(name: &str, s: &Sweep) -> Result<(), MergeError> {
     Ok(())
 }
 
+/// Joins the shards of one sweep (in any order) into the sweep one machine would have made.
+///
+/// Each shard's cells are placed by their order (the `j`-th cell of shard `I/N` is the table's
+/// cell `I − 1 + j·N`, as [`run_grid`] writes them), so an α or γ given twice is no trouble;
+/// each cell's rates are checked against its place. What a shard claims is checked against the
+/// cells it holds before anything is allocated for the table: a small file cannot ask for a
+/// table larger than what it holds.
 ///
 /// # Errors
 /// No shards, or shards that cannot be joined (another maze, grid or setting, a cell run twice
 /// or missing).
 pub fn merge(shards: &[(String, Sweep)]) -> Result<Sweep, MergeError> {
     let Some((first_name, first)) = shards.first() else { return Err(MergeError("no shards given".into())) };
-    let mut slots: Vec<Option<Cell>> = vec![None; first.alphas.len() * first.gammas.len()];
+    let width = first.alphas.len() as u64;
+    let grid = width.saturating_mul(first.gammas.len() as u64);
+    let held: u64 = shards.iter().map(|(_, s)| s.cells.len() as u64).sum();
+    // every cell placed is one a shard holds: the table is never larger than what was read
+    let mut placed = std::collections::BTreeMap::new();
     let mut seen = std::collections::BTreeSet::new();
     for (name, s) in shards {
         check_shard(name, s)?;
@@ -353,41 +360,48 @@ pub fn merge(shards: &[(String, Sweep)]) -> Result<Sweep, MergeError> {
                 "{name} is a shard of another sweep than {first_name} (maze, learner, rates or seeds differ)"
             )));
         }
-        if let Some(place) = s.shard
-            && !seen.insert(place)
-        {
-            return Err(MergeError(format!("{name}: shard {}/{} is given twice", place.0, place.1)));
+        let (i, n) = s.shard.unwrap_or((1, 1));
+        if !seen.insert((i, n)) {
+            return Err(MergeError(format!("{name}: shard {i}/{n} is given twice")));
         }
-        for c in &s.cells {
-            let (Some(col), Some(row)) =
-                (s.alphas.iter().position(|&a| a == c.alpha), s.gammas.iter().position(|&g| g == c.gamma))
-            else {
-                return Err(MergeError(format!("{name}: a cell at α {}, γ {} is not in its table", c.alpha, c.gamma)));
-            };
-            let slot = &mut slots[row * s.alphas.len() + col];
-            if slot.is_some() {
-                return Err(MergeError(format!("{name}: the cell α {}, γ {} is in two shards", c.alpha, c.gamma)));
+        let holds = if grid >= i { (grid - i) / n + 1 } else { 0 };
+        if s.cells.len() as u64 != holds {
+            return Err(MergeError(format!(
+                "{name}: shard {i}/{n} of a {} × {} table holds {holds} cells, not {}: not a shard qmaze wrote",
+                first.gammas.len(),
+                width,
+                s.cells.len()
+            )));
+        }
+        for (j, c) in s.cells.iter().enumerate() {
+            let k = (i - 1) + j as u64 * n;
+            let (alpha, gamma) = (first.alphas[(k % width) as usize], first.gammas[(k / width) as usize]);
+            if (c.alpha, c.gamma) != (alpha, gamma) {
+                return Err(MergeError(format!(
+                    "{name}: its cell {} is at α {}, γ {} where its place in the table is α {alpha}, γ {gamma}: not a shard qmaze wrote",
+                    j + 1,
+                    c.alpha,
+                    c.gamma
+                )));
             }
-            *slot = Some(c.clone());
+            if placed.insert(k, c).is_some() {
+                return Err(MergeError(format!("{name}: the cell α {alpha}, γ {gamma} is in two shards")));
+            }
         }
     }
-    let missing: Vec<String> = slots
-        .iter()
-        .enumerate()
-        .filter(|(_, c)| c.is_none())
-        .map(|(k, _)| {
-            format!("(α {}, γ {})", first.alphas[k % first.alphas.len()], first.gammas[k / first.alphas.len()])
-        })
-        .collect();
-    if !missing.is_empty() {
+    if held < grid || placed.len() as u64 != grid {
+        let missing: Vec<String> = (0..grid)
+            .filter(|k| !placed.contains_key(k))
+            .take(6)
+            .map(|k| format!("(α {}, γ {})", first.alphas[(k % width) as usize], first.gammas[(k / width) as usize]))
+            .collect();
         return Err(MergeError(format!(
-            "{} of {} cells missing, a shard not given: {}",
-            missing.len(),
-            slots.len(),
-            missing.iter().take(6).cloned().collect::<Vec<_>>().join(", ")
+            "{} of {grid} cells missing, a shard not given: {}",
+            grid - placed.len() as u64,
+            missing.join(", ")
         )));
     }
-    Ok(Sweep { cells: slots.into_iter().flatten().collect(), shard: None, ..first.clone() })
+    Ok(Sweep { cells: placed.into_values().cloned().collect(), shard: None, ..first.clone() })
 }
 
 /// Why a sweep could not run.
@@ -448,5 +462,54 @@ mod tests {
             .map(|r| (r.turns.expect("turns") - r.fewest_turns.expect("fewest")) as f64)
             .collect();
         assert_eq!(c.extra_turns, Some(extra.iter().sum::<f64>() / extra.len() as f64));
+    }
+
+    /// Shards `1/n … n/n` of a sweep of `alphas × gammas` on `close`, named `shardI`.
+    fn shards(alphas: &[f64], gammas: &[f64], n: u64) -> Vec<(String, Sweep)> {
+        let maze = presets::named("close");
+        let p = Params { max_episodes: 300, ..Params::default() };
+        (1..=n)
+            .map(|i| {
+                let grid = Grid { alphas, gammas, seeds: 1, jobs: 1, shard: Some((i, n)) };
+                (format!("shard{i}"), run_grid(&maze, p, &grid, &|| {}).expect("sweep"))
+            })
+            .collect()
+    }
+
+    #[test]
+    fn shards_of_a_sweep_with_a_rate_given_twice_merge() {
+        let parts = shards(&[0.5, 0.5, 1.0], &[0.9, 0.9], 2);
+        let merged = merge(&parts).expect("shards sweep wrote merge");
+        let whole = run(
+            &presets::named("close"),
+            Params { max_episodes: 300, ..Params::default() },
+            &[0.5, 0.5, 1.0],
+            &[0.9, 0.9],
+            1,
+            1,
+        )
+        .expect("sweep");
+        let rates = |s: &Sweep| s.cells.iter().map(|c| (c.alpha, c.gamma, c.episodes)).collect::<Vec<_>>();
+        assert_eq!(rates(&merged), rates(&whole));
+    }
+
+    #[test]
+    fn a_shard_that_claims_a_vast_table_is_refused_before_anything_is_allocated() {
+        let mut parts = shards(&[0.5, 1.0], &[0.9], 2);
+        // a 100 000 × 100 000 table (10¹⁰ cells, terabytes as slots) claimed by two cells
+        let alphas: Vec<f64> = (1..=100_000).map(|k| f64::from(k) / 100_000.0).collect();
+        for (_, s) in &mut parts {
+            s.alphas.clone_from(&alphas);
+            s.gammas.clone_from(&alphas);
+        }
+        let start = std::time::Instant::now();
+        let e = merge(&parts).expect_err("refused");
+        assert!(e.0.contains("shard 1/2 of a 100000 × 100000 table holds 5000000000 cells, not 1"), "{e}");
+        assert!(start.elapsed() < std::time::Duration::from_secs(5), "at once: {:?}", start.elapsed());
+        // a cell out of its place is named too
+        let mut parts = shards(&[0.5, 1.0], &[0.9], 2);
+        parts[0].1.cells[0].alpha = 1.0;
+        let e = merge(&parts).expect_err("refused");
+        assert!(e.0.contains("its cell 1 is at α 1, γ 0.9 where its place in the table is α 0.5, γ 0.9"), "{e}");
     }
 }

@@ -200,7 +200,9 @@ impl Trainer {
             to_goal: if world.target_moves() { Vec::new() } else { plan::distances_to(maze, maze.target.start()) },
             world,
         };
-        Ok(Self { learner: AnyLearner::new(&params, &core.world, seed), core })
+        let learner =
+            AnyLearner::new(&params, &core.world, seed).map_err(|_| WorldError::OutOfMemory { bytes: need.bytes() })?;
+        Ok(Self { core, learner })
     }
 
     /// The world.

@@ -143,6 +143,68 @@ fn every_protocol_failure_ends_the_run_with_exit_2_and_says_what_came() {
     assert_eq!(out.status.code(), Some(2), "{}", text(&out.stderr));
 }
 
+#[cfg(target_os = "linux")]
+/// Whether process `pid` is gone (or a zombie, stopped and waiting for its parent to read it).
+fn gone(pid: &str) -> bool {
+    match std::fs::read_to_string(format!("/proc/{pid}/stat")) {
+        Err(_) => true,
+        Ok(stat) => stat.rsplit_once(')').is_some_and(|(_, rest)| rest.trim_start().starts_with('Z')),
+    }
+}
+
+#[cfg(target_os = "linux")]
+/// The helper's pid the scripted agent wrote beside its log, found gone within two seconds.
+fn helper_gone(log: &std::path::Path) -> bool {
+    let pid = std::fs::read_to_string(log.with_extension("jsonl.helper")).expect("the helper's pid");
+    let start = Instant::now();
+    while start.elapsed() < Duration::from_secs(2) {
+        if gone(pid.trim()) {
+            return true;
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    false
+}
+
+#[cfg(target_os = "linux")]
+#[test]
+fn a_detached_grandchild_holding_the_output_cannot_hold_qmaze_and_is_stopped() {
+    // the agent starts a helper in a session of its own (outside its process group) that holds
+    // its standard output, then never answers
+    let (cmd, log, _d) = fake("detaches");
+    let start = Instant::now();
+    let out = qmaze(&["train", "--agent", &cmd, "--agent-timeout", "0.5", "--max-episodes", "3"]);
+    assert!(start.elapsed() < Duration::from_secs(20), "it took {:?}", start.elapsed());
+    let err = text(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.contains("did not answer `act` within 0.5 s"), "{err}");
+    assert!(helper_gone(&log), "the detached helper is stopped with the agent");
+}
+
+#[cfg(target_os = "linux")]
+#[test]
+fn an_agent_that_exits_while_a_helper_holds_its_output_is_told_as_exited() {
+    let (cmd, log, _d) = fake("helper-exits");
+    let start = Instant::now();
+    let out = qmaze(&["train", "--agent", &cmd, "--max-episodes", "3"]);
+    // the default timeout is 5 s: told before it, by the exit
+    assert!(start.elapsed() < Duration::from_secs(4), "it took {:?}", start.elapsed());
+    let err = text(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.contains("exited") && err.contains("exit status: 3"), "{err}");
+    assert!(helper_gone(&log), "the helper is stopped");
+}
+
+#[cfg(target_os = "linux")]
+#[test]
+fn a_helper_the_agent_started_is_stopped_at_a_normal_end() {
+    let (cmd, log, _d) = fake("helper");
+    let (maze, _m) = corridor();
+    let out = qmaze(&["train", "--maze", maze.to_str().expect("utf8"), "--agent", &cmd, "--max-episodes", "2"]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    assert!(helper_gone(&log), "nothing the agent started outlives its run");
+}
+
 #[test]
 fn an_agent_that_keeps_no_table_is_asked_for_its_values() {
     let (cmd, log, _d) = fake("keeps-no-table");

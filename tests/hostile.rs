@@ -132,3 +132,23 @@ fn a_file_of_millions_of_tiny_values_is_refused_before_it_is_parsed() {
     let many_keys = format!("title = \"t\"\nmaze = \"open\"\n{}", "[params]\n".repeat(60_000));
     assert!(qmaze::lesson::Lesson::parse(&many_keys, "l.toml").expect_err("refused").to_string().contains("values in"));
 }
+
+#[cfg(target_os = "linux")]
+#[test]
+fn every_learners_own_tables_are_an_error_not_an_abort_when_the_machine_runs_short() {
+    // 12 960 000 states: the Q-table (415 MB) fits under a 1 GB address-space cap; each learner's
+    // second table, traces or model does not, though the budget (8 GiB) lets them through
+    let tmp = dir("short");
+    let file = tmp.path().join("wander.toml");
+    std::fs::write(&file, wandering_target(60, 60)).expect("write");
+    for algorithm in ["double-q", "q-lambda", "sarsa-lambda", "improved", "dyna-q"] {
+        let script = format!(
+            "ulimit -v 1000000 && exec \"$0\" train --maze \"$1\" --algorithm {algorithm} --max-episodes 1 --memory-limit 8G"
+        );
+        let out =
+            Command::new("sh").args(["-c", &script, env!("CARGO_BIN_EXE_qmaze")]).arg(&file).output().expect("sh runs");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{algorithm}: an error, not an abort: {err}");
+        assert!(err.contains("the machine could not give the"), "{algorithm}: {err}");
+    }
+}

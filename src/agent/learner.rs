@@ -196,19 +196,18 @@ impl AgentLearner {
             return Err(e.clone());
         }
         let states = q.states();
-        self.line.clear();
-        self.line.push_str(protocol::VALUES);
         let limit = protocol::LINE_LIMIT_SMALL.max(states as u64 * 128);
-        match self.ask(limit, |l| protocol::table(l, states)) {
-            Ok(Some(rows)) => {
-                for (s, row) in rows.iter().enumerate() {
-                    for (a, &v) in row.iter().enumerate() {
-                        q.set(s, a, v);
-                    }
+        // read as it comes, each row into `q`: no line of it is kept (a row refused ends the run)
+        let read = self.process().and_then(|p| {
+            p.send(protocol::VALUES);
+            p.answer_table(limit, states, |s, row| {
+                for (a, &v) in row.iter().enumerate() {
+                    q.set(s, a, v);
                 }
-                Ok(())
-            }
-            Ok(None) => Ok(()),
+            })
+        });
+        match read {
+            Ok(_) => Ok(()),
             Err(e) => {
                 self.fail(e.clone());
                 Err(e)

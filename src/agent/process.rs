@@ -1,6 +1,8 @@
 //! The agent's process: started by `sh -c`, asked one line at a time, each answer awaited at
 //! most the timeout (a watchdog thread stops an agent that takes longer, so no read hangs); its
-//! standard error kept, the last lines of it, for the message when it fails.
+//! standard error kept, the last lines of it, for the message when it fails. When the agent
+//! exits or is stopped, the read of its output ends too (whatever still holds the pipe), and at
+//! every end everything it started is stopped ([`super::reap`]).
 
 use std::collections::VecDeque;
 use std::io::{BufRead, BufReader, BufWriter, Read, Write};
@@ -10,6 +12,7 @@ use std::sync::{Arc, Mutex, PoisonError};
 use std::time::{Duration, Instant};
 
 use super::AgentError;
+use super::reap::Started;
 use super::spin::SpinReader;
 
 /// Lines of the agent's standard error kept.
@@ -23,6 +26,8 @@ struct Watch {
     fired: AtomicBool,
     /// The process is being closed: the watchdog ends.
     closed: AtomicBool,
+    /// The agent is gone (stopped or exited): a read that finds nothing left ends.
+    gone: Arc<AtomicBool>,
     base: Instant,
 }
 
@@ -39,6 +44,8 @@ pub struct AgentProcess {
     pending: VecDeque<&'static str>,
     /// The question the last answer read was to.
     answered: &'static str,
+    /// What to stop at the end.
+    started: Started,
 }
 
 impl std::fmt::Debug for AgentProcess {
@@ -53,18 +60,31 @@ fn question(msg: &str) -> &str {
     msg.strip_prefix(r#"{"type":""#).and_then(|rest| rest.split_once('"')).map_or("message", |(t, _)| t)
 }
 
-/// Stops the agent: its whole process group (the shell and what it started), then the shell.
-fn stop(child: &mut Child) {
-    #[cfg(unix)]
-    {
-        let _ = Command::new("kill")
-            .args(["-KILL", "--"])
-            .arg(format!("-{}", child.id()))
-            .stdout(Stdio::null())
-            .stderr(Stdio::null())
-            .status();
-    }
+/// Stops the agent and everything it started, then the shell itself.
+fn stop(child: &mut Child, started: Started) {
+    started.stop_all();
     let _ = child.kill();
+}
+
+/// The watchdog, every `tick` until the process is closed: an answer overdue stops the agent;
+/// an agent that exited has what it left running stopped; either way the read ends.
+fn keep_watch(w: &Watch, child: &Mutex<Child>, started: Started, tick: Duration) {
+    while !w.closed.load(Ordering::Relaxed) {
+        std::thread::sleep(tick);
+        let due = w.deadline.load(Ordering::Relaxed);
+        let mut c = child.lock().unwrap_or_else(PoisonError::into_inner);
+        if due != 0 && w.base.elapsed().as_nanos() > u128::from(due) {
+            w.fired.store(true, Ordering::Relaxed);
+            stop(&mut c, started);
+            w.gone.store(true, Ordering::Release);
+            return;
+        }
+        if matches!(c.try_wait(), Ok(Some(_)) | Err(_)) {
+            started.stop_all();
+            w.gone.store(true, Ordering::Release);
+            return;
+        }
+    }
 }
 
 /// `line` cut at 200 characters.
@@ -91,9 +111,11 @@ impl AgentProcess {
         let mut child = shell.spawn().map_err(spawn_error)?;
         let pipes = (child.stdin.take(), child.stdout.take(), child.stderr.take());
         let (Some(stdin), Some(stdout), Some(err)) = pipes else {
-            let _ = child.kill();
+            let started = Started { shell: child.id(), pipe: None };
+            stop(&mut child, started);
             return Err(spawn_error(std::io::Error::other("no pipes")));
         };
+        let started = Started::new(child.id(), &stdout);
         let stderr = Arc::new(Mutex::new(VecDeque::new()));
         let kept = Arc::clone(&stderr);
         std::thread::spawn(move || {
@@ -114,35 +136,28 @@ impl AgentProcess {
             }
         });
         let child = Arc::new(Mutex::new(child));
+        let gone = Arc::new(AtomicBool::new(false));
         let watch = Arc::new(Watch {
             deadline: AtomicU64::new(0),
             fired: AtomicBool::new(false),
             closed: AtomicBool::new(false),
+            gone: Arc::clone(&gone),
             base: Instant::now(),
         });
         let (w, c) = (Arc::clone(&watch), Arc::clone(&child));
         let tick = (timeout / 20).clamp(Duration::from_millis(1), Duration::from_millis(20));
-        std::thread::spawn(move || {
-            while !w.closed.load(Ordering::Relaxed) {
-                std::thread::sleep(tick);
-                let due = w.deadline.load(Ordering::Relaxed);
-                if due != 0 && w.base.elapsed().as_nanos() > u128::from(due) {
-                    w.fired.store(true, Ordering::Relaxed);
-                    stop(&mut c.lock().unwrap_or_else(PoisonError::into_inner));
-                    return;
-                }
-            }
-        });
+        std::thread::spawn(move || keep_watch(&w, &c, started, tick));
         Ok(Self {
             child,
             stdin: Some(BufWriter::new(stdin)),
-            stdout: BufReader::new(SpinReader::new(stdout)),
+            stdout: BufReader::new(SpinReader::new(stdout).giving_up_on(gone)),
             stderr,
             watch,
             timeout,
             line: String::new(),
             pending: VecDeque::new(),
             answered: "message",
+            started,
         })
     }
 
@@ -198,6 +213,40 @@ impl AgentProcess {
         }
     }
 
+    /// Sends what is queued and reads the answer to the oldest question, a table, as it comes
+    /// ([`super::values::read_table`]): at most `limit` bytes, each row handed to `row`.
+    ///
+    /// # Errors
+    /// As [`AgentProcess::answer`], and a table refused.
+    pub fn answer_table(
+        &mut self,
+        limit: u64,
+        states: usize,
+        row: impl FnMut(usize, [f64; 4]),
+    ) -> Result<bool, AgentError> {
+        use super::values::{Streamed, read_table};
+        self.answered = self.pending.pop_front().unwrap_or("message");
+        let due = self.watch.base.elapsed() + self.timeout;
+        self.watch.deadline.store(u64::try_from(due.as_nanos()).unwrap_or(u64::MAX).max(1), Ordering::Relaxed);
+        let sent = self.stdin.as_mut().is_some_and(|w| w.flush().is_ok());
+        let read = if sent { read_table(&mut self.stdout, limit, states, row) } else { Err(Streamed::Gone) };
+        self.watch.deadline.store(0, Ordering::Relaxed);
+        let asked = format!("`{}`", self.answered);
+        match read {
+            Ok(table) => Ok(table),
+            Err(Streamed::Gone) => Err(self.gone()),
+            Err(Streamed::TooLong) => Err(AgentError::BadAnswer {
+                asked,
+                expected: format!("a line of at most {limit} bytes"),
+                line: String::from("(longer)"),
+                stderr: String::new(),
+            }),
+            Err(Streamed::Refused(r, tail)) => {
+                Err(AgentError::BadAnswer { asked, expected: r.0, line: cut(&tail), stderr: self.stderr_tail() })
+            }
+        }
+    }
+
     /// Sends `msg` and reads its answer ([`AgentProcess::answer`]).
     ///
     /// # Errors
@@ -239,7 +288,8 @@ impl AgentProcess {
 }
 
 impl Drop for AgentProcess {
-    /// `end`, then the agent has a second to exit before it is stopped.
+    /// `end`, then the agent has a second to exit before it is stopped; what it started is
+    /// stopped either way.
     fn drop(&mut self) {
         if let Some(mut w) = self.stdin.take() {
             let _ =
@@ -249,9 +299,12 @@ impl Drop for AgentProcess {
         loop {
             let mut child = self.child.lock().unwrap_or_else(PoisonError::into_inner);
             match child.try_wait() {
-                Ok(Some(_)) | Err(_) => break,
+                Ok(Some(_)) | Err(_) => {
+                    self.started.stop_all();
+                    break;
+                }
                 Ok(None) if start.elapsed() > Duration::from_secs(1) => {
-                    stop(&mut child);
+                    stop(&mut child, self.started);
                     let _ = child.wait();
                     break;
                 }

@@ -133,11 +133,6 @@ struct RowAnswer {
     action: Option<serde_json::Value>,
 }
 
-#[derive(Deserialize)]
-struct TableAnswer {
-    q: Option<Vec<[f64; 4]>>,
-}
-
 /// A line that is not JSON because it holds a value JSON cannot: Python's `json.dumps` writes
 /// `NaN` and `Infinity`, its `repr` `nan` and `inf`.
 fn not_finite(line: &str) -> Option<Refused> {
@@ -218,22 +213,21 @@ pub fn row(line: &str) -> Result<(Option<[f64; 4]>, Option<usize>), Refused> {
     Ok((row, next))
 }
 
-/// The table of a `values` answer: `{"q":[[four numbers] × states]}`; `None` for `{}`.
+/// The table of a `values` answer: `{"q":[[four numbers] × states]}`; `None` for `{}` (read
+/// as [`super::values::read_table`] reads it from the pipe).
 ///
 /// # Errors
 /// Anything else, a table of another length included.
 pub fn table(line: &str, states: usize) -> Result<Option<Vec<[f64; 4]>>, Refused> {
-    let want = format!(r#"{{"q": [[four numbers] × {states}]}}"#);
-    let t: TableAnswer = json_object(line, &want)?.map_err(|_| {
-        object(line, &want)
-            .err()
-            .unwrap_or_else(|| Refused(format!("{want}: \"q\" is not a list of four numbers each")))
-    })?;
-    match t.q {
-        None => object(line, &want).map(|()| None),
-        Some(rows) if rows.len() != states => Err(Refused(format!("{want}: it has {} rows", rows.len()))),
-        Some(rows) if rows.iter().flatten().all(|x| x.is_finite()) => Ok(Some(rows)),
-        Some(_) => Err(Refused(String::from("finite numbers"))),
+    use super::values::{Streamed, read_table};
+    let mut rows = Vec::new();
+    match read_table(line.as_bytes(), u64::MAX, states, |_, row| rows.push(row)) {
+        Ok(true) => Ok(Some(rows)),
+        Ok(false) => Ok(None),
+        Err(Streamed::Refused(r, _)) => Err(r),
+        Err(Streamed::Gone | Streamed::TooLong) => {
+            Err(Refused(format!(r#"one JSON object {{"q": [[four numbers] × {states}]}}, whole"#)))
+        }
     }
 }
 

@@ -9,10 +9,19 @@
 //! The asking is bounded ([`SpinWait::BUDGET`]) and backs off: after a read that ran out of time
 //! (a slow agent, or a machine too busy to run both ends at once) the next reads sleep at once,
 //! 2 of them after one such read, 4 after two in a row, up to [`SpinWait::BACK_OFF`].
+//!
+//! A reader given a flag to give up on ([`SpinReader::giving_up_on`]) sleeps in slices of at
+//! most [`GIVE_UP_SLICE`] and, once the flag is set and nothing is left to read, ends the read
+//! with an error: a process still holding the pipe's other end (a detached grandchild of an
+//! agent that was stopped) cannot hold the reader.
 
 #[cfg(unix)]
 use std::io::ErrorKind;
 use std::io::Read;
+use std::sync::Arc;
+use std::sync::atomic::AtomicBool;
+#[cfg(unix)]
+use std::sync::atomic::Ordering;
 use std::time::Duration;
 #[cfg(unix)]
 use std::time::Instant;
@@ -66,7 +75,13 @@ pub struct SpinReader<R> {
     /// The pipe (a second descriptor of it) and its flags before it was set not to block.
     #[cfg(unix)]
     restore: Option<(std::os::fd::OwnedFd, rustix::fs::OFlags)>,
+    /// Set when the writer is known gone (stopped or exited): a read that finds nothing ends.
+    #[cfg_attr(not(unix), allow(dead_code))]
+    give_up: Option<Arc<AtomicBool>>,
 }
+
+/// The longest a reader that may give up sleeps before it looks at its flag again.
+pub const GIVE_UP_SLICE: Duration = Duration::from_millis(20);
 
 #[cfg(unix)]
 impl<R: Read + std::os::fd::AsFd> SpinReader<R> {
@@ -78,24 +93,25 @@ impl<R: Read + std::os::fd::AsFd> SpinReader<R> {
         // a second descriptor to set the flags back with when dropped (`R` may be gone by then)
         let restore = pipe.then(|| Some((fd.try_clone_to_owned().ok()?, fcntl_getfl(fd).ok()?))).flatten();
         let restore = restore.filter(|(_, f)| fcntl_setfl(fd, *f | OFlags::NONBLOCK).is_ok());
-        Self { inner, spin: restore.is_some().then(SpinWait::default), restore }
+        Self { inner, spin: restore.is_some().then(SpinWait::default), restore, give_up: None }
     }
 }
 
-/// Sleeps until `pipe` has something to read or has been closed.
+/// Sleeps until `pipe` has something to read or has been closed, or at most `slice`.
 #[cfg(unix)]
-fn sleep_until_readable(pipe: &impl std::os::fd::AsFd) {
-    use rustix::event::{PollFd, PollFlags, poll};
+fn sleep_until_readable(pipe: &impl std::os::fd::AsFd, slice: Option<Duration>) {
+    use rustix::event::{PollFd, PollFlags, Timespec, poll};
     let mut ready = [PollFd::new(pipe, PollFlags::IN)];
+    let timeout = slice.map(|d| Timespec { tv_sec: d.as_secs() as _, tv_nsec: d.subsec_nanos() as _ });
     // an error or a signal: the read after it tells
-    let _ = poll(&mut ready, None);
+    let _ = poll(&mut ready, timeout.as_ref());
 }
 
 #[cfg(not(unix))]
 impl<R: Read> SpinReader<R> {
     /// Reads `inner` as it is.
     pub fn new(inner: R) -> Self {
-        Self { inner, spin: None }
+        Self { inner, spin: None, give_up: None }
     }
 }
 
@@ -106,6 +122,8 @@ impl<R: Read + std::os::fd::AsFd> Read for SpinReader<R> {
         let mut asking = spin.begin();
         let mut since = None;
         loop {
+            // looked at before the read: what was written before the writer went is still read
+            let gone = self.give_up.as_ref().is_some_and(|g| g.load(Ordering::Acquire));
             match self.inner.read(buf) {
                 Err(e) if matches!(e.kind(), ErrorKind::WouldBlock | ErrorKind::Interrupted) => {}
                 read => {
@@ -115,6 +133,9 @@ impl<R: Read + std::os::fd::AsFd> Read for SpinReader<R> {
                     return read;
                 }
             }
+            if gone {
+                return Err(std::io::Error::new(ErrorKind::BrokenPipe, "the writer is gone"));
+            }
             if asking && since.get_or_insert_with(Instant::now).elapsed() <= SpinWait::BUDGET {
                 std::hint::spin_loop();
                 continue;
@@ -123,7 +144,7 @@ impl<R: Read + std::os::fd::AsFd> Read for SpinReader<R> {
                 spin.ran_out();
                 asking = false;
             }
-            sleep_until_readable(&self.inner);
+            sleep_until_readable(&self.inner, self.give_up.as_ref().map(|_| GIVE_UP_SLICE));
         }
     }
 }
@@ -136,6 +157,13 @@ impl<R: Read> Read for SpinReader<R> {
 }
 
 impl<R> SpinReader<R> {
+    /// The reader gives up once `flag` is set and nothing is left to read (on Unix, for a pipe).
+    #[must_use]
+    pub fn giving_up_on(mut self, flag: Arc<AtomicBool>) -> Self {
+        self.give_up = Some(flag);
+        self
+    }
+
     /// What is read.
     pub fn get_ref(&self) -> &R {
         &self.inner

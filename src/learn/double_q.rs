@@ -49,6 +49,15 @@ pub struct DoubleQ {
 }
 
 impl DoubleQ {
+    /// The two tables for `states` states, their memory reserved first (the first step copies
+    /// the Q-table into them without allocating).
+    ///
+    /// # Errors
+    /// The machine cannot give the memory.
+    pub fn new(states: usize) -> Result<Self, crate::budget::NoMemory> {
+        Ok(Self { a: QTable::try_new(states)?, b: QTable::try_new(states)?, synced: false, last: None })
+    }
+
     /// The table `half`.
     #[must_use]
     pub const fn table(&self, half: Half) -> &QTable {
@@ -73,7 +82,9 @@ impl Learner for DoubleQ {
     #[inline]
     fn learn<R: Rng + ?Sized>(&mut self, q: &mut QTable, t: &Transition, ctx: &Ctx<'_>, rng: &mut R) -> Update {
         if !self.synced {
-            (self.a, self.b, self.synced) = (q.clone(), q.clone(), true);
+            self.a.copy_from(q);
+            self.b.copy_from(q);
+            self.synced = true;
         }
         let half = if rng.next_u64() & 1 == 0 { Half::A } else { Half::B };
         let (updated, other) = match half {
@@ -105,7 +116,7 @@ mod tests {
         let maze = crate::maze::format::parse("map = '''\nS.G\n'''", "t", "t").expect("valid");
         let w = crate::world::World::new(&maze).expect("world");
         let mut q = QTable::new(w.states());
-        let mut l = DoubleQ::default();
+        let mut l = DoubleQ::new(w.states()).expect("memory");
         let ctx = Ctx { world: &w, alpha: 0.5, gamma: 0.9, explore: Explore::new(0.0) };
         let mut rng = rand::rngs::Xoshiro256PlusPlus::seed_from_u64(7);
         // the first step copies the Q-table into both halves

@@ -95,39 +95,41 @@ impl Improved {
 
     /// Dyna-Q (Sutton and Barto §8.2) with `parts`' planning updates: this learner with its
     /// memory alone ([`Improvements::dyna_q`]).
-    #[must_use]
-    pub fn dyna_q(parts: Improvements, world: &World) -> Self {
-        Self { named: Algorithm::DynaQ, ..Self::new(parts.dyna_q(), world) }
+    ///
+    /// # Errors
+    /// The machine cannot give the memory.
+    pub fn dyna_q(parts: Improvements, world: &World) -> Result<Self, crate::budget::NoMemory> {
+        Ok(Self { named: Algorithm::DynaQ, ..Self::new(parts.dyna_q(), world)? })
     }
 
-    /// Improved Q-learning with `parts`, for `world`'s Q-table.
-    #[must_use]
-    pub fn new(parts: Improvements, world: &World) -> Self {
+    /// Improved Q-learning with `parts`, for `world`'s Q-table, its memory reserved first.
+    ///
+    /// # Errors
+    /// The machine cannot give the memory.
+    pub fn new(parts: Improvements, world: &World) -> Result<Self, crate::budget::NoMemory> {
         let states = world.states();
         let memory = parts.planning > 0;
-        let distance = if parts.shaping == Shaping::Off {
-            Vec::new()
-        } else {
-            (0..states)
-                .map(|s| {
-                    let (robot, target) = world.cells_of(s);
-                    world.manhattan(robot, target)
-                })
-                .collect()
-        };
+        let mut distance = Vec::new();
+        if parts.shaping != Shaping::Off {
+            distance = crate::budget::reserved(states)?;
+            distance.extend((0..states).map(|s| {
+                let (robot, target) = world.cells_of(s);
+                world.manhattan(robot, target)
+            }));
+        }
         let d_max = (world.width() + world.maze().height()) as f64;
         let prioritized = memory && parts.planning_order == PlanningOrder::Priority;
-        Self {
+        Ok(Self {
             named: Algorithm::Improved,
             weight_cap: world.rewards().step.abs() / (2.0 * d_max),
             distance,
             parts,
-            visits: vec![[0; 4]; states],
-            memory: if memory { Memory::new(states) } else { Memory::default() },
-            sweeping: prioritized.then(|| Sweeping::new(states, parts.planning_threshold)),
-            replayed: Vec::with_capacity(parts.planning as usize),
+            visits: crate::budget::filled(states, [0; 4])?,
+            memory: if memory { Memory::new(states)? } else { Memory::default() },
+            sweeping: if prioritized { Some(Sweeping::new(states, parts.planning_threshold)?) } else { None },
+            replayed: crate::budget::reserved(parts.planning as usize)?,
             weight: (u64::MAX, 0.0),
-        }
+        })
     }
 
     /// Whether the rates adapt (α′ and γ′, part c).
@@ -343,20 +345,20 @@ mod tests {
 
     #[test]
     fn first_visit_learns_fully_then_tends_to_alpha() {
-        let l = Improved::new(Improvements::default(), &world());
+        let l = Improved::new(Improvements::default(), &world()).expect("memory");
         assert_eq!(l.rates(0, 0.3, 0.5), (1.0, 0.7), "γ′ = 1 − α when γ is below it");
         let (a, g) = l.rates(1, 0.3, 0.5);
         assert!((a - 0.65).abs() < 1e-12 && (g - 0.7).abs() < 1e-12);
         let (a, g) = l.rates(1_000_000, 0.3, 0.9);
         assert!((a - 0.3).abs() < 1e-5 && (g - 0.9).abs() < 1e-12, "γ′ = γ when γ is above 1 − α");
-        let off = Improved::new(Improvements { adaptive: false, ..Improvements::default() }, &world());
+        let off = Improved::new(Improvements { adaptive: false, ..Improvements::default() }, &world()).expect("memory");
         assert_eq!(off.rates(7, 0.3, 0.5), (0.3, 0.5));
     }
 
     #[test]
     fn potential_shaping_pays_for_getting_closer() {
         let w = world();
-        let l = Improved::new(Improvements::default(), &w);
+        let l = Improved::new(Improvements::default(), &w).expect("memory");
         // (0,0) is 3 from the target at (2,1); (1,0) is 2
         let toward = l.shaping(0, 1, false, 1.0);
         let away = l.shaping(1, 0, false, 1.0);
@@ -368,7 +370,8 @@ mod tests {
         // far from the target, standing still never pays more than half a step's cost
         let still = l.shaping(0, 0, false, 0.5);
         assert!(still <= 0.5 * w.rewards().step.abs(), "{still}");
-        let radius = Improved::new(Improvements { shaping: Shaping::Radius, ..Improvements::default() }, &w);
+        let radius =
+            Improved::new(Improvements { shaping: Shaping::Radius, ..Improvements::default() }, &w).expect("memory");
         assert_eq!(radius.shaping(0, 1, false, 1.0), 0.5, "within 2 cells of the target");
         assert_eq!(radius.shaping(1, 0, false, 1.0), 0.0);
     }
@@ -390,7 +393,7 @@ mod tests {
             planning_threshold: 0.01,
             ..Improvements::default()
         };
-        let mut l = Improved::new(parts, &w);
+        let mut l = Improved::new(parts, &w).expect("memory");
         let mut q = QTable::new(w.states());
         let ctx = Ctx { world: &w, alpha: 1.0, gamma: 0.5, explore: crate::learn::Explore::new(0.0) };
         let mut rng = rand::rngs::Xoshiro256PlusPlus::seed_from_u64(1);
@@ -448,7 +451,8 @@ mod tests {
     fn a_change_of_rates_reworks_what_memory_replays() {
         use rand::SeedableRng;
         let w = corridor();
-        let mut l = Improved::new(Improvements { shaping: Shaping::Off, ..Improvements::default() }, &w);
+        let mut l =
+            Improved::new(Improvements { shaping: Shaping::Off, ..Improvements::default() }, &w).expect("memory");
         let mut q = QTable::new(w.states());
         let mut rng = rand::rngs::Xoshiro256PlusPlus::seed_from_u64(1);
         let at = |alpha| Ctx { world: &w, alpha, gamma: 0.9, explore: crate::learn::Explore::new(0.0) };

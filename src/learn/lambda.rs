@@ -31,8 +31,8 @@ impl Traces {
         crate::budget::per_state(states, size_of::<[f64; 4]>() + 4 * size_of::<u32>())
     }
 
-    fn new(states: usize) -> Self {
-        Self { e: vec![[0.0; 4]; states], live: Vec::with_capacity(states * 4) }
+    fn new(states: usize) -> Result<Self, crate::budget::NoMemory> {
+        Ok(Self { e: crate::budget::filled(states, [0.0; 4])?, live: crate::budget::reserved(states * 4)? })
     }
 
     /// `e(s, a)`.
@@ -118,11 +118,14 @@ pub struct Lambda {
 }
 
 impl Lambda {
-    /// Q(λ) (`algorithm` is [`Algorithm::QLambda`]) or SARSA(λ) for `states` states.
-    #[must_use]
-    pub fn new(algorithm: Algorithm, lambda: f64, states: usize) -> Self {
+    /// Q(λ) (`algorithm` is [`Algorithm::QLambda`]) or SARSA(λ) for `states` states, the
+    /// traces' memory reserved first.
+    ///
+    /// # Errors
+    /// The machine cannot give the memory.
+    pub fn new(algorithm: Algorithm, lambda: f64, states: usize) -> Result<Self, crate::budget::NoMemory> {
         let kind = if algorithm == Algorithm::QLambda { Kind::Q } else { Kind::Sarsa };
-        Self { kind, lambda, traces: Traces::new(states), next: NextMove::default(), last: None }
+        Ok(Self { kind, lambda, traces: Traces::new(states)?, next: NextMove::default(), last: None })
     }
 
     /// λ.
@@ -209,7 +212,7 @@ mod tests {
         let w = corridor();
         let mut q = QTable::new(w.states());
         q.set(1, 3, 10.0); // → is greedy at the middle cell
-        let mut l = Lambda::new(Algorithm::SarsaLambda, 0.8, w.states());
+        let mut l = Lambda::new(Algorithm::SarsaLambda, 0.8, w.states()).expect("memory");
         let ctx = Ctx { world: &w, alpha: 0.5, gamma: 0.9, explore: Explore::new(0.0) };
         let mut rng = rand::rngs::Xoshiro256PlusPlus::seed_from_u64(1);
         l.begin_episode();
@@ -235,7 +238,7 @@ mod tests {
         for seed in 0..32 {
             let mut q = QTable::new(w.states());
             q.set(1, 3, 10.0);
-            let mut l = Lambda::new(Algorithm::QLambda, 0.8, w.states());
+            let mut l = Lambda::new(Algorithm::QLambda, 0.8, w.states()).expect("memory");
             let mut rng = rand::rngs::Xoshiro256PlusPlus::seed_from_u64(seed);
             l.learn(&mut q, &t, &ctx, &mut rng);
             // Q(λ) bootstraps from max Q(1, ·) whatever it does next: δ = −1 + 9 = 8

@@ -38,6 +38,13 @@ impl QTable {
         Self { rows: vec![[0.0; 4]; states], greedy: vec![0; states] }
     }
 
+    /// Makes this table equal to `other`, reusing its memory when it has the room (so a copy
+    /// into a table of the same size allocates nothing).
+    pub fn copy_from(&mut self, other: &Self) {
+        self.rows.clone_from(&other.rows);
+        self.greedy.clone_from(&other.greedy);
+    }
+
     /// A table from its rows.
     #[must_use]
     pub fn from_rows(rows: Vec<[f64; 4]>) -> Self {

@@ -396,7 +396,12 @@ pub fn ablation_mazes(reading: crate::maze::reading::Reading) -> Result<Vec<crat
 pub fn shaping_weights(mazes: &[crate::maze::Maze]) -> Result<Vec<(String, f64, f64)>, PaperError> {
     let mut weights = Vec::new();
     for m in mazes {
-        let l = crate::learn::Improved::new(crate::learn::Improvements::default(), &crate::world::World::new(m)?);
+        let world = crate::world::World::new(m)?;
+        let l = crate::learn::Improved::new(crate::learn::Improvements::default(), &world).map_err(|_| {
+            crate::world::WorldError::OutOfMemory {
+                bytes: crate::learn::Improved::bytes(crate::learn::Improvements::default(), world.states()),
+            }
+        })?;
         for g in [0.8, 0.9, 0.99] {
             weights.push((m.name.clone(), g, l.shaping_weight(g)));
         }

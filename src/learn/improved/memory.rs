@@ -78,14 +78,16 @@ impl Memory {
     }
 
     /// A memory for `states` states, reserved in full: recording never allocates.
-    #[must_use]
-    pub fn new(states: usize) -> Self {
-        Self {
-            entries: Vec::with_capacity(states * 4),
-            seen: Vec::with_capacity(states * 4),
-            slot: vec![NONE; states * 4],
+    ///
+    /// # Errors
+    /// The machine cannot give the memory.
+    pub fn new(states: usize) -> Result<Self, crate::budget::NoMemory> {
+        Ok(Self {
+            entries: crate::budget::reserved(states * 4)?,
+            seen: crate::budget::reserved(states * 4)?,
+            slot: crate::budget::filled(states * 4, NONE)?,
             rates: None,
-        }
+        })
     }
 
     /// Pairs remembered.
@@ -167,7 +169,7 @@ mod tests {
 
     #[test]
     fn a_pair_keeps_its_slot_and_its_latest_outcome() {
-        let mut m = Memory::new(4);
+        let mut m = Memory::new(4).expect("memory");
         let seen = Seen { reward: -1.0, visits: 0 };
         assert_eq!(m.record(2, 3, 1, false, seen, (-1.0, 1.0)), 0);
         assert_eq!(m.record(0, 1, 3, true, seen, (100.0, 1.0)), 1);
@@ -181,7 +183,7 @@ mod tests {
 
     #[test]
     fn the_numbers_are_worked_out_again_only_when_the_rates_change() {
-        let mut m = Memory::new(2);
+        let mut m = Memory::new(2).expect("memory");
         m.record(0, 0, 1, false, Seen { reward: -1.0, visits: 3 }, (0.0, 0.0));
         let calls = std::cell::Cell::new(0);
         let numbers = |_: &Entry, s: &Seen| {

@@ -25,8 +25,9 @@ struct Lists {
 }
 
 impl Lists {
-    fn new(lists: usize, slots: usize) -> Self {
-        Self { head: vec![NONE; lists], next: vec![NONE; slots], prev: vec![NONE; slots] }
+    fn new(lists: usize, slots: usize) -> Result<Self, crate::budget::NoMemory> {
+        use crate::budget::filled;
+        Ok(Self { head: filled(lists, NONE)?, next: filled(slots, NONE)?, prev: filled(slots, NONE)? })
     }
 
     fn push_front(&mut self, list: usize, slot: usize) {
@@ -98,20 +99,23 @@ impl Sweeping {
     }
 
     /// For `states` states (and so `4 · states` slots at most), queueing above `theta`.
-    #[must_use]
-    pub fn new(states: usize, theta: f64) -> Self {
+    ///
+    /// # Errors
+    /// The machine cannot give the memory.
+    pub fn new(states: usize, theta: f64) -> Result<Self, crate::budget::NoMemory> {
+        use crate::budget::filled;
         let slots = states * 4;
-        Self {
+        Ok(Self {
             theta,
             low: if theta > 0.0 { exponent(theta) } else { -(BUCKETS as i32) / 2 },
-            into_lists: Lists::new(states, slots),
-            into: vec![NONE; slots],
-            buckets: Lists::new(BUCKETS, slots),
+            into_lists: Lists::new(states, slots)?,
+            into: filled(slots, NONE)?,
+            buckets: Lists::new(BUCKETS, slots)?,
             full: 0,
-            bucket: vec![OUT; slots],
-            priority: vec![0.0; slots],
+            bucket: filled(slots, OUT)?,
+            priority: filled(slots, 0.0)?,
             queued: 0,
-        }
+        })
     }
 
     /// The threshold θ.
@@ -240,7 +244,7 @@ mod tests {
 
     #[test]
     fn the_queue_gives_the_largest_power_of_two_first_the_newest_first_within_it() {
-        let mut q = Sweeping::new(4, 0.1);
+        let mut q = Sweeping::new(4, 0.1).expect("memory");
         for (slot, p) in [(0, 1.0), (1, 5.0), (2, 3.0), (3, 0.05), (4, 2.0), (5, 1.5)] {
             q.set(slot, p);
         }
@@ -263,7 +267,7 @@ mod tests {
 
     #[test]
     fn a_slot_moves_between_the_lists_of_the_states_it_leads_into() {
-        let mut q = Sweeping::new(3, 0.0);
+        let mut q = Sweeping::new(3, 0.0).expect("memory");
         q.link(0, Some(2));
         q.link(1, Some(2));
         q.link(2, Some(1));
