@@ -253,6 +253,35 @@ pub fn check_distinct(files: &[(&str, &Path)], inputs: usize) -> Result<(), Stri
     Ok(())
 }
 
+/// Refuses, before long work, to replace files the user did not name: `side` are the files a
+/// command writes beside its output `out` (the report's charts and tables); where some are there
+/// already and `replace` is not given, the error lists them. Each is checked writable too.
+///
+/// # Errors
+/// The files that are there, or one that cannot be written.
+pub fn check_side_files(out: &Path, side: &[PathBuf], replace: bool) -> Result<(), String> {
+    let there: Vec<&PathBuf> =
+        side.iter().filter(|p| p.as_path() != out && std::fs::symlink_metadata(p).is_ok()).collect();
+    if !there.is_empty() && !replace {
+        let mut names: Vec<String> = there.iter().take(6).map(|p| p.display().to_string()).collect();
+        if there.len() > names.len() {
+            names.push(format!("and {} more", there.len() - names.len()));
+        }
+        return Err(format!(
+            "{} is written with {} files beside it, and {} of them {} there already: {} (--replace replaces them; another --out keeps them)",
+            out.display(),
+            side.iter().filter(|p| p.as_path() != out).count(),
+            there.len(),
+            if there.len() == 1 { "is" } else { "are" },
+            names.join(", ")
+        ));
+    }
+    for path in side.iter().chain(std::iter::once(&out.to_path_buf())) {
+        check_writable(path).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+    }
+    Ok(())
+}
+
 /// Checks, before long work, that a save to `path` can happen: its folder is there, and what is
 /// at `path`, if anything, is a regular file (a save replaces nothing else).
 ///

@@ -192,8 +192,28 @@ impl Lesson {
         };
         let (mut maze, _) = crate::maze::presets::load_usable(&spec)?;
         lesson.set_world(&mut maze);
+        lesson.check_operate_in(&maze, &src, &name)?;
         let file = std::path::Path::new(&spec);
         Ok((maze, file.is_file().then(|| file.to_path_buf()), lesson))
+    }
+
+    /// Refuses an `operate_in` world that a table learned on `maze` cannot run in (another size,
+    /// a target over other cells), as `--operate-in` refuses it, at the key's line and column.
+    fn check_operate_in(&self, maze: &crate::maze::Maze, src: &str, path: &str) -> Result<(), FileError> {
+        let Some(op) = self.operate_in(path)? else { return Ok(()) };
+        let fits = crate::world::World::new(maze)
+            .and_then(|learned| Ok((learned, crate::world::World::operational(&op)?)))
+            .map_err(|e| e.to_string())
+            .and_then(|(learned, world)| crate::operate::experiment::check_fit(&learned, &world));
+        fits.map_err(|e| {
+            let top = src.find("\n[").map_or(src.len(), |i| i + 1);
+            bad(
+                path,
+                src,
+                key_at(src, 0, top, "operate_in"),
+                format!("operate_in {:?} cannot follow {:?}: {e}", op.name, maze.name),
+            )
+        })
     }
 
     /// `maze` with the lesson's rewards and slip, if it names them.

@@ -259,6 +259,9 @@ pub fn aima() -> Result<Aima, TextbookError> {
     Ok(Aima { utilities, policy: solved.policy(&w), sweeps: solved.sweeps })
 }
 
+/// The tags of the figures drawn as charts (`figure-6-4`), each a file beside a report.
+pub const CHARTS: [&str; 3] = ["figure-6-4", "figure-6-3", "figure-8-2"];
+
 /// Every figure over seeds `1..=seeds` (the 4 × 3 world's needs none), the figures run side by
 /// side on the machine's cores.
 ///

@@ -1393,6 +1393,20 @@ fn textbook_reruns_the_books_figures_beside_their_numbers_and_writes_the_charts(
     ] {
         assert!(report.contains(&format!("## {figure}")) && report.contains(row), "{figure}: {report}");
     }
+    let charts: Vec<String> = std::fs::read_dir(dir.path())
+        .expect("the folder")
+        .filter_map(|e| e.ok()?.file_name().into_string().ok())
+        .filter(|n| n.starts_with("books-") && n.ends_with(".svg"))
+        .collect();
+    assert_eq!(charts.len(), qmaze::textbook::CHARTS.len(), "the charts it checks before writing: {charts:?}");
+    // a second run to the same report would replace them: refused at once with the list,
+    // unless --replace
+    let again = qmaze_within(&["textbook", "--seeds", "2", "--out", out.to_str().expect("utf-8")], 10);
+    assert_eq!(again.status.code(), Some(2), "{}", text(&again.stderr));
+    assert!(text(&again.stderr).contains("3 of them are there already"), "{}", text(&again.stderr));
+    assert!(text(&again.stderr).contains("books-figure-6-4.svg"), "{}", text(&again.stderr));
+    let replaced = qmaze(&["textbook", "--seeds", "2", "--replace", "--out", out.to_str().expect("utf-8")]);
+    assert!(replaced.status.code().is_some_and(|c| c < 2), "{}", text(&replaced.stderr));
     for tag in ["figure-6-4", "figure-6-3", "figure-8-2"] {
         let file = format!("books-{tag}.svg");
         assert!(report.contains(&format!("]({file})")), "the report shows {file}");

@@ -152,3 +152,62 @@ fn every_learners_own_tables_are_an_error_not_an_abort_when_the_machine_runs_sho
         assert!(err.contains("the machine could not give the"), "{algorithm}: {err}");
     }
 }
+
+#[test]
+fn a_lesson_whose_operational_world_cannot_follow_its_maze_is_refused_at_its_key() {
+    let tmp = dir("operate-in");
+    for (world, says) in [
+        ("moving-target", "the target of moving-target moves over other cells than in open"),
+        ("cliff", "cliff is 12 x 4 and open is 16 x 16"),
+    ] {
+        let file = tmp.path().join(format!("{world}.toml"));
+        std::fs::write(&file, format!("title = \"x\"\nmaze = \"open\"\noperate_in = \"{world}\"\n")).expect("write");
+        let out = Command::new(env!("CARGO_BIN_EXE_qmaze")).arg("check").arg(&file).output().expect("qmaze runs");
+        // check tells a bad file on standard output, with the others it checked
+        let err = String::from_utf8_lossy(&out.stdout);
+        assert_eq!(out.status.code(), Some(2), "{world}: {err}");
+        assert!(err.contains(&format!("{}:3:", file.display())) && err.contains(says), "{world}: {err}");
+    }
+}
+
+#[test]
+fn no_output_replaces_an_input_or_a_file_the_user_did_not_name() {
+    let tmp = dir("outputs");
+    let d = tmp.path();
+    let q = d.join("q.bin");
+    let o = Command::new(env!("CARGO_BIN_EXE_qmaze"))
+        .args(["train", "--maze", "open", "--max-episodes", "20", "--save-q"])
+        .arg(&q)
+        .output()
+        .expect("qmaze runs");
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let table = std::fs::read(&q).expect("the table");
+    // render's figure over its own table
+    let o = Command::new(env!("CARGO_BIN_EXE_qmaze")).arg("render").arg("--q").arg(&q).arg("--out").arg(&q).output();
+    let o = o.expect("qmaze runs");
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("is the file that --q names"), "{o:?}");
+    assert_eq!(std::fs::read(&q).expect("still there"), table, "the table is untouched");
+    // replay's recording over the maze it reads
+    let maze = d.join("maze.toml");
+    std::fs::write(&maze, "name = \"m\"\nmap = '''\nS.G\n'''\n").expect("write");
+    let o = Command::new(env!("CARGO_BIN_EXE_qmaze"))
+        .args(["replay", "--episode", "1", "--maze"])
+        .arg(&maze)
+        .arg("--out")
+        .arg(&maze)
+        .output()
+        .expect("qmaze runs");
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("is the file that --maze names"), "{o:?}");
+    assert!(std::fs::read_to_string(&maze).expect("kept").starts_with("name = \"m\""));
+    // the paper's report beside files of the names it would write: refused before the work
+    let kept = d.join("report-table1-time.svg");
+    std::fs::write(&kept, "mine").expect("write");
+    let (code, err) = refusal(&["paper", "--out"], &d.join("report.md"));
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("1 of them is there already") && err.contains("report-table1-time.svg"), "{err}");
+    assert!(err.contains("--replace"), "{err}");
+    assert_eq!(std::fs::read_to_string(&kept).expect("kept"), "mine");
+    assert!(!d.join("report.md").exists(), "nothing written");
+}

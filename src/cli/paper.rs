@@ -3,7 +3,6 @@
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use anyhow::Context as _;
 use clap::Args;
 
 use qmaze::learn::Params;
@@ -39,6 +38,10 @@ pub struct PaperArgs {
     /// report with that one (`--rewards` and `--until` are then chosen, not taken).
     #[arg(long, conflicts_with_all = ["rewards", "until"])]
     pub fit: bool,
+    /// Replace the charts and tables written beside --out where files of their names are there
+    /// (without it, the run is refused and they are listed).
+    #[arg(long, requires = "out")]
+    pub replace: bool,
 }
 
 /// Runs every table for both learners and writes the report.
@@ -47,8 +50,8 @@ pub struct PaperArgs {
 /// A report that cannot be written.
 pub fn run(args: &PaperArgs) -> anyhow::Result<ExitCode> {
     // every file of the report is checked before the work, not found bad after it
-    for path in args.out.as_deref().map(report::planned_files).unwrap_or_default() {
-        qmaze::files::check_writable(&path).with_context(|| format!("cannot write {}", path.display()))?;
+    if let Some(out) = args.out.as_deref() {
+        qmaze::files::check_side_files(out, &report::planned_files(out), args.replace).map_err(anyhow::Error::msg)?;
     }
     let budgets =
         Budgets { seeds: args.seeds, jobs: args.jobs, max_episodes: args.max_episodes, max_steps: args.max_steps };

@@ -56,6 +56,12 @@ pub fn write_svg(out: &Path, what: &str, svg: &str) -> anyhow::Result<String> {
 /// # Errors
 /// A bad maze, a table of another maze, a file that cannot be written.
 pub fn run(args: &RenderArgs) -> anyhow::Result<ExitCode> {
+    let maze_file = Path::new(&args.maze);
+    let mut files: Vec<(&str, &Path)> = if maze_file.is_file() { vec![("--maze", maze_file)] } else { vec![] };
+    files.push(("--q", &args.q));
+    let inputs = files.len();
+    files.push(("--out", &args.out));
+    qmaze::files::check_distinct(&files, inputs).map_err(anyhow::Error::msg)?;
     let (maze, world) = presets::load_usable(&args.maze)?;
     let q = qmaze::qfile::load(&args.q, &world)?;
     let title = args.title.clone().unwrap_or_else(|| format!("{} · the Q-table of {}", maze.name, args.q.display()));

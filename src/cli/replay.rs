@@ -46,6 +46,10 @@ pub fn run(args: &ReplayArgs) -> anyhow::Result<ExitCode> {
     use qmaze::tui::recording as rec;
     use std::io::Write as _;
     args.learn.one_side()?;
+    let maze_file = std::path::Path::new(&args.learn.maze);
+    if maze_file.is_file() {
+        qmaze::files::check_distinct(&[("--maze", maze_file), ("--out", &args.out)], 1).map_err(anyhow::Error::msg)?;
+    }
     let (maze, _) = qmaze::maze::presets::load_usable(&args.learn.maze)?;
     let maze = args.learn.rewarded(maze);
     let params = args.learn.params();

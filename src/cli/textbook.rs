@@ -17,12 +17,21 @@ pub struct TextbookArgs {
     /// Seeds of each learning figure (Figure 6.4 over 100 by default, as measured).
     #[arg(long, default_value_t = 100, value_parser = clap::value_parser!(u64).range(2..=10_000))]
     pub seeds: u64,
+    /// Replace the charts written beside --out where files of their names are there (without
+    /// it, the run is refused and they are listed).
+    #[arg(long, requires = "out")]
+    pub replace: bool,
 }
 
-/// A figure's chart beside a report at `out`: `REPORT-figure-6-4.svg`.
-fn chart_file(out: &Path, f: &Figure) -> Option<PathBuf> {
+/// The chart tagged `tag` beside a report at `out`: `REPORT-figure-6-4.svg`.
+fn chart_path(out: &Path, tag: &str) -> PathBuf {
     let stem = out.file_stem().map_or_else(|| "textbook".into(), |s| s.to_string_lossy().into_owned());
-    f.svg.as_ref().map(|_| out.with_file_name(format!("{stem}-{}.svg", f.tag)))
+    out.with_file_name(format!("{stem}-{tag}.svg"))
+}
+
+/// A figure's chart beside a report at `out`, if it has one.
+fn chart_file(out: &Path, f: &Figure) -> Option<PathBuf> {
+    f.svg.as_ref().map(|_| chart_path(out, f.tag))
 }
 
 /// Reruns every figure and writes the report: exit 0 when every quantity holds within its
@@ -33,7 +42,8 @@ fn chart_file(out: &Path, f: &Figure) -> Option<PathBuf> {
 pub fn run(args: &TextbookArgs) -> anyhow::Result<ExitCode> {
     // every file is checked before the work, not found bad after it
     if let Some(out) = &args.out {
-        qmaze::files::check_writable(out).with_context(|| format!("cannot write {}", out.display()))?;
+        let charts: Vec<PathBuf> = textbook::CHARTS.iter().map(|tag| chart_path(out, tag)).collect();
+        qmaze::files::check_side_files(out, &charts, args.replace).map_err(anyhow::Error::msg)?;
     }
     let figures = textbook::figures(args.seeds)?;
     let name = |f: &Figure| {
