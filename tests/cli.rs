@@ -1396,7 +1396,7 @@ fn textbook_reruns_the_books_figures_beside_their_numbers_and_writes_the_charts(
     let charts: Vec<String> = std::fs::read_dir(dir.path())
         .expect("the folder")
         .filter_map(|e| e.ok()?.file_name().into_string().ok())
-        .filter(|n| n.starts_with("books-") && n.ends_with(".svg"))
+        .filter(|n| n.starts_with("books-") && std::path::Path::new(n).extension().is_some_and(|e| e == "svg"))
         .collect();
     assert_eq!(charts.len(), qmaze::textbook::CHARTS.len(), "the charts it checks before writing: {charts:?}");
     // a second run to the same report would replace them: refused at once with the list,

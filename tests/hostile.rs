@@ -95,9 +95,11 @@ fn the_live_screen_refuses_a_learner_over_the_budget_and_keeps_its_run() {
     let before = w.snapshot();
     w.apply(TrainerCmd::Algorithm(Algorithm::Improved));
     let after = w.snapshot();
-    assert!(after.notice.text.contains("improved on wander would need"), "{}", after.notice.text);
-    assert!(after.notice.text.contains("304 704 states = 552 robot cells × 552 target cells"), "{}", after.notice.text);
-    assert!(after.notice.text.ends_with("the run goes on as it was"), "{}", after.notice.text);
+    let said: Vec<String> = w.take_events().iter().filter_map(|e| Some(e.notice()?.text.clone())).collect();
+    let [said] = &said[..] else { panic!("one notice: {said:?}") };
+    assert!(said.contains("improved on wander would need"), "{said}");
+    assert!(said.contains("304 704 states = 552 robot cells × 552 target cells"), "{said}");
+    assert!(said.ends_with("the run goes on as it was"), "{said}");
     assert_eq!(after.params.algorithm, Algorithm::Q, "the run is still Q-learning's");
     assert_eq!(after.counts.episodes, before.counts.episodes, "and it goes on where it was");
 }

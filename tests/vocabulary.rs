@@ -18,7 +18,8 @@ fn the_live_pause_says_what_the_headless_report_says_on_every_built_in_maze() {
         live.apply(TrainerCmd::SetPaused(false));
         while live.run_batch(64) {}
         let snap = live.snapshot();
-        let said = &snap.notice.text;
+        let notices: Vec<String> = live.take_events().iter().filter_map(|e| Some(e.notice()?.text.clone())).collect();
+        let said = notices.last().expect("the pause says why");
         let word = match (report.converged, report.stable) {
             (true, _) => Settled::Converged,
             (false, true) => Settled::Stable,

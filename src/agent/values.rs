@@ -220,7 +220,7 @@ mod tests {
         let (table, rows) = read("{\"q\":[[0,0,0,1],[1,0,0,0.5]]}\n{\"next\":1}\n", 2).expect("a table");
         assert!(table);
         assert_eq!(rows, [[0.0, 0.0, 0.0, 1.0], [1.0, 0.0, 0.0, 0.5]]);
-        assert_eq!(read("{}\n", 2).expect("no table").0, false, "{{}}: the agent keeps none");
+        assert!(!read("{}\n", 2).expect("no table").0, "{{}}: the agent keeps none");
         assert_eq!(read("{\"other\": [1, 2], \"q\": [[0,0,0,0]]} \r\n", 1).expect("a table").1.len(), 1);
     }
 

@@ -130,6 +130,25 @@ impl Runner for Pair {
         }
     }
 
+    /// The left side's events, and the right side's notices it did not make itself (the two
+    /// share their commands, so most of what happens happens to both).
+    fn take_events(&mut self) -> Vec<super::trainer::Event> {
+        use super::trainer::Event;
+        let [a, b] = &mut self.sides;
+        let mut events = a.take_events();
+        for e in b.take_events() {
+            let told = |e: &Event| matches!(e, Event::Notice(..) | Event::Paused(_));
+            if told(&e)
+                && !events
+                    .iter()
+                    .any(|mine| matches!((mine, &e), (Event::Notice(m, _), Event::Notice(n, _)) if m.text == n.text))
+            {
+                events.push(e);
+            }
+        }
+        events
+    }
+
     fn snapshot(&mut self) -> PairSnapshot {
         if self.reports.is_none() {
             self.reports = self.incoming.try_recv().ok();

@@ -1,7 +1,10 @@
 //! The trainer thread: it alone owns the [`Trainer`] (Q-table, world, RNG). Commands come in on
 //! a channel; snapshots go out at a steady rate through a one-slot channel, and a snapshot the
-//! UI has not taken yet is simply dropped, so training never waits for drawing.
+//! UI has not taken yet is simply dropped, so training never waits for drawing. What happens
+//! once (a notice, a pause, an export) goes out beside them as an [`Event`], in order and never
+//! dropped.
 
+pub mod event;
 mod export;
 mod operational;
 use operational::Operational;
@@ -9,6 +12,7 @@ pub mod snapshot;
 mod stops;
 mod thread;
 
+pub use event::{Event, Notice, Pause, Then};
 pub use export::{EXPORT_EVERY_EPISODE, ExportJob, figure_path};
 pub use snapshot::{Counts, LessonState, Plotted, Scene, Snapshot};
 pub use stops::Stops;
@@ -141,35 +145,6 @@ pub enum TrainerCmd {
     Rival(Option<operate::Driver>),
 }
 
-/// What the trainer last said, numbered so that the screen shows each once.
-#[derive(Debug, Clone, PartialEq, Eq, Default)]
-pub struct Notice {
-    /// Notices so far.
-    pub count: u64,
-    /// The last one.
-    pub text: String,
-    /// What the user may do next: the screen names the key for it in the keys in force.
-    pub then: Option<Then>,
-}
-
-impl Notice {
-    /// Says `text`, with what may follow.
-    pub fn say(&mut self, text: String, then: Option<Then>) {
-        self.count += 1;
-        self.text = text;
-        self.then = then;
-    }
-}
-
-/// What may follow a notice that paused the run.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Then {
-    /// Running on (after convergence).
-    GoOn,
-    /// Starting again (after a budget is spent).
-    StartAgain,
-}
-
 impl TrainerCmd {
     /// What only changes the view, the pace or the rates (or takes the next step) keeps the
     /// step panel's last update.
@@ -264,10 +239,8 @@ pub struct Worker {
     lesson: Timeline,
     /// The parameters the run started with, and each change of rates since.
     run_start: RunStart,
-    /// What the trainer has to say (a file written), numbered so the screen sees each once.
-    notice: Notice,
-    /// The export asked for, handed to the screen in every snapshot until one is delivered.
-    export: Option<std::sync::Arc<ExportJob>>,
+    /// What happened once and is still to be sent to the screen.
+    events: event::Outbox,
     /// When the run pauses by itself (convergence, budgets).
     pub stops: Stops,
     /// An agent's whole table was last asked for then (the heatmap shows it a few times a
@@ -315,8 +288,7 @@ impl Worker {
             ticks: 0,
             lesson: Timeline::default(),
             run_start: RunStart { params, changes: Vec::new() },
-            notice: Notice::default(),
-            export: None,
+            events: event::Outbox::default(),
             stops: Stops::default(),
             agent: (Instant::now(), false),
             maze,
@@ -343,7 +315,7 @@ impl Worker {
                 self.new_log();
                 self.clear_curves();
             }
-            Err(e) => self.notice.say(format!("{e}; the run goes on as it was"), None),
+            Err(e) => self.say(format!("{e}; the run goes on as it was"), None),
         }
     }
 
@@ -374,6 +346,8 @@ impl Worker {
                     gamma: c.gamma.unwrap_or(p.gamma),
                     epsilon: c.epsilon.unwrap_or(p.epsilon.start),
                 });
+                let p = self.trainer.params();
+                self.events.push(Event::Rates { alpha: p.alpha, gamma: p.gamma, epsilon: p.epsilon.start });
             }
             if c.note.is_some() {
                 self.lesson.note = c.note;
@@ -381,6 +355,7 @@ impl Worker {
             if c.pause {
                 self.paused = true;
                 self.lesson.cue_paused = self.lesson.next_cue;
+                self.events.push(Event::Paused(Pause::Cue));
             }
         }
     }
@@ -393,12 +368,17 @@ impl Worker {
         let title =
             format!("{} · {} · seed {}", self.maze.name, self.trainer.params().algorithm.title(), self.trainer.seed());
         let job = ExportJob::new(path, title, &self.log, episodes, &self.curves.history);
-        self.export = Some(std::sync::Arc::new(job));
+        self.events.push(Event::Export(std::sync::Arc::new(job)));
     }
 
-    /// A snapshot has reached the screen: the export it carried is the screen's now.
-    pub fn published(&mut self) {
-        self.export = None;
+    /// Says `text` (what may follow: `then`) to the screen, once.
+    fn say(&mut self, text: String, then: Option<Then>) {
+        self.events.push(Event::Notice(Notice { text, then }, *self.trainer.params()));
+    }
+
+    /// What happened since this was last asked, oldest first, for the screen.
+    pub fn take_events(&mut self) -> Vec<Event> {
+        self.events.take()
     }
 
     /// Where the replay under way is, if one is.
@@ -550,7 +530,7 @@ impl Worker {
         let event = crate::replay::Event::Rates { alpha: p.alpha, gamma: p.gamma, epsilon: p.epsilon.start };
         if let Some(spent) = self.budget_spent() {
             let said = format!("the run has ended ({spent}): the new rates apply to the next run");
-            self.notice.say(said, Some(Then::StartAgain));
+            self.say(said, Some(Then::StartAgain));
         } else {
             self.run_start.changes.push((self.trainer.counters().episodes, p.alpha, p.gamma, p.epsilon.start));
             self.log.push(self.trainer.counters().steps, event);
@@ -585,7 +565,8 @@ impl Worker {
         if let Some(e) = self.trainer.agent().and_then(|a| a.failure()) {
             self.agent.1 = true;
             self.paused = true;
-            self.notice.say(format!("the run has ended: {e}"), None);
+            self.say(format!("the run has ended: {e}"), None);
+            self.events.push(Event::Paused(Pause::AgentFailed));
         }
     }
 

@@ -55,8 +55,6 @@ pub struct App {
     pub view: View,
     /// The files of the run: the maze's, the export's.
     pub files: Files,
-    /// What of the trainer's snapshots has been followed.
-    followed: Followed,
     /// The help overlay of the mode's keys is open (any key closes it).
     pub help: bool,
     /// The episode being recorded from the replay (`w`), frame by frame.
@@ -153,17 +151,6 @@ pub struct Files {
     pub lesson: Option<std::path::PathBuf>,
 }
 
-/// What of the trainer's snapshots the app has followed (their counters last seen).
-#[derive(Debug, Clone, Copy, Default)]
-struct Followed {
-    /// The trainer's last notice (its count).
-    notice: u64,
-    /// The cue count and cue pause (to follow a lesson's changes).
-    cues: (usize, usize),
-    /// The trainer's own pauses (convergence, budgets).
-    stops: u64,
-}
-
 /// The combinations `p` steps through: (shaping, memory, adaptive rates), all on first, then
 /// each part off alone, then each part on alone, then none.
 pub const PARTS: [(bool, Option<PlanningOrder>, bool); 9] = [
@@ -226,7 +213,6 @@ impl App {
                 recorded: false,
             },
             files: Files::default(),
-            followed: Followed::default(),
             help: false,
             recording: None,
             pending: Vec::new(),
@@ -505,14 +491,9 @@ impl App {
     }
 
     /// Takes a snapshot from the trainer.
-    pub fn receive(&mut self, mut snap: Box<Snapshot>) {
-        // an export asked for is written by the runner, off the screen's thread
-        if let Some(job) = snap.export.take() {
-            self.pending.push(Effect::Export(job));
-        }
+    pub fn receive(&mut self, snap: Box<Snapshot>) {
         // one published before a switch of maze is for the old grid: drop it
         if snap.values.len() == self.maze.cells() {
-            self.follow_cues(&snap);
             let before = self.snap.as_ref().and_then(|s| s.step.as_ref()).map(|s| (s.number, s.from, s.update.new));
             let now = snap.step.as_ref().map(|s| (s.number, s.from, s.update.new));
             if self.snap.as_ref().map(|s| &s.lesson.note) != Some(&snap.lesson.note) {

@@ -144,7 +144,8 @@ impl Workers {
     /// that has stopped ends the app, with its panic's message.
     fn collect(&mut self, app: &mut App) -> Result<bool, WorkerDied> {
         let died = |what: &str, because: String| WorkerDied(format!("{what} thread stopped ({because})"));
-        let mut came = false;
+        // what happened, in order, before the state it led to
+        let mut came = self.follow_events(app);
         if let Some(snap) =
             latest(&self.live.snapshots).map_err(|()| died("the trainer", self.live.stopped_because()))?
         {
@@ -187,8 +188,23 @@ impl Workers {
     }
 }
 
-/// The latest of what a worker published, if anything; `Err` when it has stopped.
 impl Workers {
+    /// Hands the app every event the trainers (the live one, and the pair's) sent, in order,
+    /// and carries out what they ask for: whether any came.
+    fn follow_events(&mut self, app: &mut App) -> bool {
+        let mut events: Vec<trainer::Event> = self.live.events.try_iter().collect();
+        if let Some(p) = &self.pair {
+            events.extend(p.events.try_iter());
+        }
+        let came = !events.is_empty();
+        for e in events {
+            app.event(e);
+        }
+        let effects = app.take_effects();
+        self.perform(app, effects);
+        came
+    }
+
     /// While the app records an episode: the trainer's snapshots as they come (each makes the
     /// next step's frame and asks for the step after), for up to `budget`.
     fn record_for(&mut self, app: &mut App, budget: Duration) -> Result<bool, WorkerDied> {
@@ -199,6 +215,7 @@ impl Workers {
             match self.live.snapshots.recv_timeout(left) {
                 Ok(snap) => {
                     came = true;
+                    self.follow_events(app);
                     app.receive(snap);
                     let effects = app.take_effects();
                     self.perform(app, effects);
@@ -213,6 +230,7 @@ impl Workers {
     }
 }
 
+/// The latest of what a worker published, if anything; `Err` when it has stopped.
 fn latest<T>(rx: &Receiver<Box<T>>) -> Result<Option<Box<T>>, ()> {
     let mut last = None;
     loop {

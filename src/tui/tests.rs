@@ -33,6 +33,7 @@ fn app_after(maze: &str, episodes: u64, seed: u64) -> App {
     let mut snap = worker.snapshot();
     snap.counts.steps_per_sec = 0.0; // the one number that depends on the machine
     let mut app = App::new(maze, params, seed, COLOR);
+    tell(&mut app, &mut worker);
     app.receive(Box::new(snap));
     app
 }
@@ -42,6 +43,31 @@ fn deliver(worker: &mut Worker, cmds: impl IntoIterator<Item = TrainerCmd>) {
     for c in cmds {
         worker.apply(c);
     }
+}
+
+/// What `worker` made reaches `app` as the runner hands it over: its events in order, then
+/// its snapshot (and what making it said).
+pub(super) fn sync(app: &mut App, worker: &mut Worker) {
+    tell(app, worker);
+    app.receive(Box::new(worker.snapshot()));
+    tell(app, worker);
+}
+
+/// `worker`'s events reach `app`, in order (as the runner hands them over).
+pub(super) fn tell(app: &mut App, worker: &mut Worker) {
+    for e in worker.take_events() {
+        app.event(e);
+    }
+}
+
+/// The texts of the notices among `events`, in order.
+pub(super) fn notices(events: &[crate::live::trainer::Event]) -> Vec<String> {
+    events.iter().filter_map(|e| Some(e.notice()?.text.clone())).collect()
+}
+
+/// The last notice `worker` made since its events were last taken (`""` if none).
+pub(super) fn last_notice(worker: &mut Worker) -> String {
+    notices(&worker.take_events()).pop().unwrap_or_default()
 }
 
 fn screen(app: &App, w: u16, h: u16) -> Terminal<TestBackend> {
@@ -186,6 +212,7 @@ fn a_big_maze_scrolls_with_the_cursor_and_zooms_out_whole() {
     let mut snap = w.snapshot();
     snap.counts.steps_per_sec = 0.0;
     let mut app = App::new(maze, Params::default(), 1, COLOR);
+    tell(&mut app, &mut w);
     app.receive(Box::new(snap));
     let robot = app.snap.as_ref().expect("snap").scene.robot;
     let origin = super::view::maze::origin(&app, app.snap.as_deref(), 39, 34);
@@ -219,7 +246,7 @@ fn a_128x128_perfect_maze_zoomed_out_shows_its_walls_its_path_and_the_robot() {
     let mut w = Worker::new(maze.clone(), Params::default(), 1).expect("world");
     w.apply(TrainerCmd::Episode);
     let mut app = App::new(maze.clone(), Params::default(), 1, COLOR);
-    app.receive(Box::new(w.snapshot()));
+    sync(&mut app, &mut w);
     app.update(Action::ToggleZoom);
     let t = screen(&app, 120, 40);
     let buf = t.backend().buffer();
@@ -421,7 +448,7 @@ fn thousands_of_random_keys_and_resizes_never_panic() {
             }
         }
         if i % 7 == 0 {
-            app.receive(Box::new(worker.snapshot()));
+            sync(&mut app, &mut worker);
         }
         if app.quit {
             app.quit = false;
@@ -450,14 +477,14 @@ fn x_exports_every_episode_as_csv_that_parses_back() {
     for _ in 0..2000 {
         worker.apply(TrainerCmd::Episode);
     }
-    app.receive(Box::new(worker.snapshot()));
+    sync(&mut app, &mut worker);
     assert!(app.snap.as_ref().expect("snapshot").curves.history.len() < 5000, "the curves are thinned");
     for cmd in cmds(handle_event(&mut app, &key('x'), Size::new(120, 40))) {
         worker.apply(cmd);
     }
     // the trainer hands the export over in its snapshot; the runner writes it (off the screen's
     // thread) and the app says how it went
-    app.receive(Box::new(worker.snapshot()));
+    sync(&mut app, &mut worker);
     let effects = app.take_effects();
     assert!(matches!(effects.as_slice(), [Effect::Export(_)]), "{effects:?}");
     settle(&mut app, effects);
@@ -487,13 +514,16 @@ fn x_exports_every_episode_as_csv_that_parses_back() {
 }
 
 /// An export asked of `worker` (`cmd`), written as the runner writes it: what it says. The job
-/// rides in every snapshot until one is delivered, then in none.
+/// is one event, handed over once.
 fn written(worker: &mut Worker, cmd: TrainerCmd) -> String {
+    use crate::live::trainer::Event;
     worker.apply(cmd);
-    let job = worker.snapshot().export.expect("the export handed over");
-    assert_eq!(worker.snapshot().export.as_deref(), Some(&*job), "until a snapshot is delivered");
-    worker.published();
-    assert!(worker.snapshot().export.is_none(), "and then not again");
+    let mut events = worker.take_events();
+    assert!(worker.take_events().is_empty(), "handed over once");
+    let Some(Event::Export(job)) = events.pop() else { panic!("the export handed over: {events:?}") };
+    let mut app = App::new(presets::named("open"), Params::default(), 1, COLOR);
+    app.event(Event::Export(job.clone()));
+    assert_eq!(app.take_effects(), vec![Effect::Export(job.clone())], "the app hands it to the runner");
     match perform_io(&Effect::Export(job)) {
         Some(crate::tui::effect::EffectOutcome::Exported(said)) => said,
         other => panic!("{other:?}"),
@@ -749,6 +779,7 @@ fn operational_stage_runs_the_learned_policy_and_repeats() {
     let learned = w.snapshot();
     assert!(learned.converged_at.is_some());
     let mut app = App::new(maze, Params::default(), 1, COLOR);
+    tell(&mut app, &mut w);
     let cmds = cmds(app.update(Action::ToggleStage));
     assert_eq!(cmds, vec![TrainerCmd::Stage(crate::live::trainer::Stage::Operational)]);
     for c in cmds {
@@ -762,6 +793,7 @@ fn operational_stage_runs_the_learned_policy_and_repeats() {
     assert_eq!((op.runs, op.current.steps), (0, 12));
     assert_eq!(during.counts.episodes, learned.counts.episodes, "operating does not learn");
     during.counts.steps_per_sec = 0.0;
+    tell(&mut app, &mut w);
     app.receive(Box::new(during));
     snap!("operational_moving_obstacles_seed1_ep400_step12_120x40", screen(&app, 120, 40));
     w.apply(TrainerCmd::Episode);
@@ -921,7 +953,8 @@ fn a_change_of_rates_after_the_budget_ends_the_run_is_not_marked_at_an_episode_t
     w.apply(TrainerCmd::Rates { alpha: 0.3, gamma: 0.99, epsilon: 0.1 });
     let snap = w.snapshot();
     assert!(snap.curves.changes.is_empty(), "no mark: {:?}", snap.curves.changes);
-    assert!(snap.notice.text.starts_with("the run has ended (the episode budget is spent"), "{:?}", snap.notice);
+    let said = last_notice(&mut w);
+    assert!(said.starts_with("the run has ended (the episode budget is spent"), "{said:?}");
     assert_eq!(snap.params.alpha, 0.3, "the rates are set for the next run");
     // within the budget a change is marked as ever
     let mut w = Worker::new(presets::named("open"), params, 1).expect("world");
@@ -975,7 +1008,7 @@ fn operating_until(maze: &str, is: impl Fn(&crate::operate::Tick) -> bool) -> Ap
         }
     }
     let mut app = App::new(maze, Params::default(), 1, COLOR);
-    app.receive(Box::new(w.snapshot()));
+    sync(&mut app, &mut w);
     app.update(Action::ToggleStage);
     w.apply(TrainerCmd::Stage(crate::live::trainer::Stage::Operational));
     for _ in 0..200 {
@@ -1020,6 +1053,7 @@ fn the_small_things_at_the_sizes_they_showed() {
     let mut snap = worker.snapshot();
     snap.counts.steps_per_sec = 0.0;
     let mut app = App::new(maze, params, 1, COLOR);
+    tell(&mut app, &mut worker);
     app.receive(Box::new(snap));
     let t = screen(&app, 120, 40);
     let shown = text(t.backend().buffer());
@@ -1034,6 +1068,7 @@ fn the_small_things_at_the_sizes_they_showed() {
     let mut snap = worker.snapshot();
     snap.counts.steps_per_sec = 0.0;
     let mut app = App::new(maze, params, 1, COLOR);
+    tell(&mut app, &mut worker);
     app.receive(Box::new(snap));
     let t = screen(&app, 80, 24);
     let shown = text(t.backend().buffer());

@@ -69,8 +69,6 @@ pub struct Counts {
     pub episode_steps: u64,
     /// An episode is under way (else the last one has just finished).
     pub mid_episode: bool,
-    /// Pauses the run made by itself (convergence, budgets), counted.
-    pub stops_made: u64,
     /// Measured environment steps per second.
     pub steps_per_sec: f64,
 }
@@ -151,15 +149,11 @@ pub struct Snapshot {
     pub replay_from: u64,
     /// The lesson being played, if one is.
     pub lesson: LessonState,
-    /// The trainer's last notice, numbered.
-    pub notice: super::Notice,
     /// Q-learning's or SARSA's table against `Q*` (a world where nothing moves, of at most
     /// [`OPTIMAL_CELLS`] cells).
     pub optimal: Option<crate::solve::Against>,
     /// What `values` are: the learned table's, `Q*`'s (and `greedy` too), or the traces.
     pub shown: super::Shown,
-    /// An export for the screen to write (in every snapshot until one reaches the screen).
-    pub export: Option<std::sync::Arc<super::ExportJob>>,
     /// Side by side in the operational stage: the planner's side, drawn beside this one (its
     /// robot, obstacles, plan and runs; no values, a planner keeps none).
     pub rival: Option<Box<Snapshot>>,
@@ -193,7 +187,6 @@ impl Snapshot {
             greedy: r.op.planned_path(&r.world),
             operation: Some(operation_of(r)),
             step: None,
-            export: None,
             ..self.clone()
         };
         self.values = values;
@@ -304,11 +297,9 @@ impl Worker {
             replay: self.replay.as_ref().map(crate::live::replaying::Replaying::info),
             replay_from: self.log.first_episode(),
             lesson: self.lesson_state(),
-            notice: self.notice.clone(),
             optimal,
             shown,
             operation: self.operational.operating.as_ref().map(operation_of),
-            export: self.export.clone(),
             rival: None,
         }
         .with_rival(self.operational.rival.as_ref())
@@ -322,7 +313,6 @@ impl Worker {
             backups: t.counters().backups,
             episode_steps: t.episode_steps(),
             mid_episode: t.mid_episode(),
-            stops_made: self.stops.made,
             steps_per_sec: self.rate.2,
         }
     }

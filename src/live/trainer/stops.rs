@@ -13,13 +13,11 @@ pub struct Stops {
     pub on: bool,
     /// The convergence pause of this run has been made.
     converged_seen: bool,
-    /// Pauses made so far (the screen follows each once).
-    pub made: u64,
 }
 
 impl Default for Stops {
     fn default() -> Self {
-        Self { at_convergence: true, on: true, converged_seen: false, made: 0 }
+        Self { at_convergence: true, on: true, converged_seen: false }
     }
 }
 
@@ -79,8 +77,8 @@ impl Worker {
     fn pause_saying(&mut self, why: Option<(String, super::Then)>) -> bool {
         let Some((why, then)) = why else { return false };
         self.paused = true;
-        self.stops.made += 1;
-        self.notice.say(why, Some(then));
+        self.say(why, Some(then));
+        self.events.push(super::Event::Paused(super::Pause::Stop));
         true
     }
 }

@@ -1,5 +1,7 @@
 //! The trainer's thread: commands in, snapshots out through a one-slot channel (a snapshot
-//! the UI has not taken is dropped), for one worker or two side by side.
+//! the UI has not taken is dropped), and events out beside them through a channel that keeps
+//! every one in order (sent before the snapshot made after them), for one worker or two side by
+//! side.
 
 use std::sync::mpsc::{self, Receiver, RecvTimeoutError, Sender, SyncSender, TryRecvError};
 use std::thread::JoinHandle;
@@ -8,7 +10,7 @@ use std::time::{Duration, Instant};
 use crate::learn::Params;
 use crate::maze::Maze;
 
-use super::{PUBLISH_EVERY, Snapshot, TrainerCmd, Worker};
+use super::{Event, PUBLISH_EVERY, Snapshot, TrainerCmd, Worker};
 
 /// How long [`Handle::stop`] waits for the trainer to end.
 const STOP_WAIT: Duration = Duration::from_millis(50);
@@ -25,8 +27,8 @@ pub trait Runner {
     fn work(&mut self, started: Instant);
     /// A copy of what the screen shows.
     fn snapshot(&mut self) -> Self::Snap;
-    /// A snapshot has reached the screen (what it carried once, it need not carry again).
-    fn published(&mut self) {}
+    /// What happened since this was last asked, oldest first.
+    fn take_events(&mut self) -> Vec<Event>;
 }
 
 impl Runner for Worker {
@@ -43,8 +45,8 @@ impl Runner for Worker {
     fn snapshot(&mut self) -> Snapshot {
         Self::snapshot(self)
     }
-    fn published(&mut self) {
-        Self::published(self);
+    fn take_events(&mut self) -> Vec<Event> {
+        Self::take_events(self)
     }
 }
 
@@ -54,6 +56,8 @@ pub struct Handle<S = Snapshot> {
     pub commands: Sender<TrainerCmd>,
     /// Snapshots from it.
     pub snapshots: Receiver<Box<S>>,
+    /// What happened on it, every event in order.
+    pub events: Receiver<Event>,
     thread: Option<JoinHandle<()>>,
 }
 
@@ -109,15 +113,33 @@ where
 {
     let (commands, inbox) = mpsc::channel();
     let (outbox, snapshots) = mpsc::sync_channel(1);
-    let thread = std::thread::Builder::new().name("trainer".into()).spawn(move || run(&mut runner, &inbox, &outbox))?;
-    Ok(Handle { commands, snapshots, thread: Some(thread) })
+    let (told, events) = mpsc::channel();
+    let thread = std::thread::Builder::new()
+        .name("trainer".into())
+        .spawn(move || run(&mut runner, &inbox, &Outboxes { snapshots: outbox, events: told }))?;
+    Ok(Handle { commands, snapshots, events, thread: Some(thread) })
 }
 
 /// Set, the trainer thread panics when it is first told to run: how the tests check that a
 /// worker's death ends the app cleanly.
 const TEST_PANIC: &str = "QMAZE_TEST_PANIC";
 
-fn run<R: Runner>(w: &mut R, inbox: &Receiver<TrainerCmd>, outbox: &SyncSender<Box<R::Snap>>) {
+/// Where the trainer's thread sends what it makes.
+struct Outboxes<S> {
+    /// The latest state (one slot: one the screen has not taken is not sent).
+    snapshots: SyncSender<Box<S>>,
+    /// Every event, in order.
+    events: Sender<Event>,
+}
+
+impl<S> Outboxes<S> {
+    /// Sends the events made so far; `false` once the screen has gone.
+    fn tell(&self, w: &mut impl Runner) -> bool {
+        w.take_events().into_iter().all(|e| self.events.send(e).is_ok())
+    }
+}
+
+fn run<R: Runner>(w: &mut R, inbox: &Receiver<TrainerCmd>, out: &Outboxes<R::Snap>) {
     let test_panic = std::env::var_os(TEST_PANIC).is_some();
     let mut unsent = true;
     loop {
@@ -148,11 +170,48 @@ fn run<R: Runner>(w: &mut R, inbox: &Receiver<TrainerCmd>, outbox: &SyncSender<B
             w.work(started);
             unsent = true;
         }
+        // the events first: a snapshot made after them never reaches the screen before them
+        if !out.tell(w) {
+            return;
+        }
         if unsent {
-            unsent = outbox.try_send(Box::new(w.snapshot())).is_err();
-            if !unsent {
-                w.published();
+            unsent = out.snapshots.try_send(Box::new(w.snapshot())).is_err();
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::live::trainer::Event;
+
+    #[test]
+    fn events_arrive_in_the_order_made_and_none_is_lost_under_a_slow_screen() {
+        let h = spawn(crate::maze::presets::named("close"), Params::default(), 1).expect("trainer");
+        // 300 exports asked for in three bursts while the screen reads nothing; it then reads
+        // slowly, one event every few milliseconds, and takes few of the snapshots sent meanwhile
+        for burst in 0..3 {
+            for i in 0..100 {
+                let path = std::path::PathBuf::from(format!("{}.csv", burst * 100 + i));
+                h.commands.send(TrainerCmd::Export { path, free: false }).expect("sent");
+            }
+            h.commands.send(TrainerCmd::Step).expect("sent");
+            std::thread::sleep(Duration::from_millis(100));
+        }
+        let mut paths = Vec::new();
+        while paths.len() < 300 {
+            match h.events.recv_timeout(Duration::from_secs(20)) {
+                Ok(Event::Export(job)) => paths.push(job.path.display().to_string()),
+                Ok(_) => {}
+                Err(e) => panic!("{} events, then {e:?}", paths.len()),
+            }
+            if paths.len() % 50 == 0 {
+                std::thread::sleep(Duration::from_millis(5));
+                let _ = h.snapshots.try_recv();
             }
         }
+        let made: Vec<String> = (0..300).map(|k| format!("{k}.csv")).collect();
+        assert_eq!(paths, made, "every one, in order");
+        h.stop();
     }
 }

@@ -6,7 +6,7 @@ use crate::learn::Params;
 use super::{App, TrainerCmd, live};
 use crate::live::pair::{Compare, PairSnapshot};
 use crate::live::replaying::ReplayCmd;
-use crate::live::trainer::{Snapshot, Then};
+use crate::live::trainer::{Event, Then};
 use crate::tui::effect::Effect;
 use crate::tui::keymap::{Action, KeyMode};
 use crate::tui::mode::Mode;
@@ -143,7 +143,6 @@ impl App {
 
     /// The side-by-side view's latest.
     pub fn receive_pair(&mut self, snap: Box<PairSnapshot>) {
-        self.follow_cues(&snap.sides[0]);
         if let Mode::Compare(c) = &mut self.mode {
             c.snap = Some(snap);
         }
@@ -253,28 +252,24 @@ impl App {
         }
     }
 
-    /// Follows a lesson's cues in a snapshot: the rates they set, and a pause they asked for.
-    pub fn follow_cues(&mut self, snap: &Snapshot) {
-        if snap.notice.count != self.followed.notice {
-            self.followed.notice = snap.notice.count;
-            self.message = Some(self.notice_message(&snap.notice));
-            // the trainer's run is the one shown: a change it refused is not in force
-            self.run.params = snap.params;
+    /// What happened on the trainer, once each, in order: a notice is said, a pause the run
+    /// made by itself is the screen's too, the rates a cue set are the ones in force, and an
+    /// export is handed to the runner to write (off the screen's thread).
+    pub fn event(&mut self, event: Event) {
+        match event {
+            Event::Notice(notice, params) => {
+                self.message = Some(self.notice_message(&notice));
+                // the trainer's run is the one shown: a change it refused is not in force
+                self.run.params = params;
+            }
+            Event::Paused(_) => self.run.paused = true,
+            Event::Rates { alpha, gamma, epsilon } => {
+                self.run.params.alpha = alpha;
+                self.run.params.gamma = gamma;
+                self.run.params.epsilon.start = epsilon;
+            }
+            Event::Export(job) => self.pending.push(Effect::Export(job)),
         }
-        if snap.lesson.cues_applied != self.followed.cues.0 {
-            self.run.params.alpha = snap.params.alpha;
-            self.run.params.gamma = snap.params.gamma;
-            self.run.params.epsilon.start = snap.params.epsilon.start;
-        }
-        if snap.lesson.cue_paused != self.followed.cues.1 && snap.lesson.cue_paused > 0 {
-            self.run.paused = true;
-        }
-        // the run paused by itself (convergence, a budget): its notice says why
-        if snap.counts.stops_made != self.followed.stops {
-            self.followed.stops = snap.counts.stops_made;
-            self.run.paused = true;
-        }
-        self.followed.cues = (snap.lesson.cues_applied, snap.lesson.cue_paused);
     }
 
     /// Writes the learning curves shown to the export file; says what it did.

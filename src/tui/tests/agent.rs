@@ -18,7 +18,7 @@ fn trained(maze: &crate::maze::Maze, params: Params, episodes: usize) -> (Worker
     let mut worker = Worker::new(maze.clone(), params, 1).expect("world");
     let mut app = App::new(maze.clone(), params, 1, COLOR);
     deliver(&mut worker, vec![TrainerCmd::Episode; episodes]);
-    app.receive(Box::new(worker.snapshot()));
+    sync(&mut app, &mut worker);
     (worker, app)
 }
 

@@ -11,7 +11,7 @@ fn learned(maze: &str, episodes: u64) -> (Worker, App) {
     let mut worker = Worker::new(maze.clone(), Params::default(), 1).expect("world");
     deliver(&mut worker, vec![TrainerCmd::Episode; episodes as usize]);
     let mut app = App::new(maze, Params::default(), 1, COLOR);
-    app.receive(Box::new(worker.snapshot()));
+    sync(&mut app, &mut worker);
     (worker, app)
 }
 
@@ -21,7 +21,7 @@ fn keys(app: &mut App, worker: &mut Worker, keys: &str) {
         let effects =
             handle_event(app, &Event::Key(KeyEvent::new(KeyCode::Char(k), KeyModifiers::NONE)), Size::new(120, 40));
         deliver(worker, cmds(effects));
-        app.receive(Box::new(worker.snapshot()));
+        sync(app, worker);
     }
 }
 
@@ -75,7 +75,7 @@ fn side_by_side_the_learned_policy_and_a_planner_run_for_run_on_the_same_world()
     let cmds_c = cmds(app.update(Action::Compare));
     assert_eq!(cmds_c, vec![TrainerCmd::Rival(Some(Driver::Astar))], "c: side by side, A* beside the table");
     deliver(&mut worker, cmds_c);
-    app.receive(Box::new(worker.snapshot()));
+    sync(&mut app, &mut worker);
     assert_eq!((app.run.driver, app.run.rival), (Driver::Learned, Some(Driver::Astar)));
     // b: the next planner beside it (both start again)
     keys(&mut app, &mut worker, "b");

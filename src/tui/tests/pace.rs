@@ -17,7 +17,11 @@ fn the_run_pauses_once_at_convergence_and_says_so() {
     let s = w.snapshot();
     let at = s.converged_at.expect("converged");
     assert_eq!(s.counts.episodes, at, "the batch ended at the episode of convergence");
-    assert!(s.notice.text.starts_with(&format!("converged at episode {at}")), "{}", s.notice.text);
+    let events = w.take_events();
+    let said = super::notices(&events);
+    assert_eq!(said.len(), 1, "said once: {said:?}");
+    assert!(said[0].starts_with(&format!("converged at episode {at}")), "{said:?}");
+    assert!(events.contains(&crate::live::trainer::Event::Paused(crate::live::trainer::Pause::Stop)));
     // the screen follows: paused, with the message, naming the key that goes on in the keys in
     // force (a keys file's too)
     let mut app = App::new(presets::named("open"), Params::default(), 1, COLOR);
@@ -25,11 +29,17 @@ fn the_run_pauses_once_at_convergence_and_says_so() {
     let mut rebound = app.clone();
     rebound.keymap =
         crate::tui::keymap::Keymap::with_overrides("[keys]\nx = \"toggle-pause\"\n", "keys.toml").expect("valid");
+    for e in events.clone() {
+        app.event(e);
+    }
     app.receive(Box::new(s.clone()));
     assert!(app.run.paused, "the screen shows the pause");
     assert!(
         app.message.as_deref().is_some_and(|m| m.contains("converged at episode") && m.ends_with(". Space goes on"))
     );
+    for e in events {
+        rebound.event(e);
+    }
     rebound.receive(Box::new(s));
     assert!(rebound.message.as_deref().is_some_and(|m| m.ends_with(". Space/x goes on")), "{:?}", rebound.message);
     // Space goes on: once only
@@ -68,8 +78,13 @@ fn the_episode_budget_stops_the_run_and_ten_episodes_cannot_pass_it() {
     }
     let s = w.snapshot();
     assert_eq!(s.counts.episodes, 50, "the budget holds");
-    assert!(s.notice.text.contains("episode budget is spent: 50 episodes (--max-episodes)"), "{}", s.notice.text);
+    let events = w.take_events();
+    let said = super::notices(&events);
+    assert!(said.iter().any(|t| t.contains("episode budget is spent: 50 episodes (--max-episodes)")), "{said:?}");
     // the screen names the key that starts again
+    for e in events {
+        app.event(e);
+    }
     app.receive(Box::new(s.clone()));
     assert!(
         app.message.as_deref().is_some_and(|m| m.ends_with("(--max-episodes); r starts again")),
@@ -93,7 +108,8 @@ fn the_step_budget_stops_a_turbo_run() {
     while w.run_batch(1 << 16) {}
     let s = w.snapshot();
     assert!(s.counts.steps >= 5000 && !s.counts.mid_episode, "stopped at an episode's end past the budget");
-    assert!(s.notice.text.contains("step budget is spent: 5 000 steps (--max-steps)"), "{}", s.notice.text);
+    let said = super::last_notice(&mut w);
+    assert!(said.contains("step budget is spent: 5 000 steps (--max-steps)"), "{said}");
 }
 
 /// Every key that would throw the run away asks first: n keeps it, y resets and says what.
@@ -157,7 +173,7 @@ fn numbers_read_as_a_student_reads_them() {
     w.apply(TrainerCmd::Episode);
     w.apply(TrainerCmd::Episode);
     let mut app = App::new(presets::named("close"), decaying, 1, COLOR);
-    app.receive(Box::new(w.snapshot()));
+    sync(&mut app, &mut w);
     let shown = text(screen(&app, 120, 40).backend().buffer());
     assert!(shown.contains("ε 0.12 now (from 0.50, × 0.5)"), "{shown}");
 }
@@ -179,6 +195,7 @@ fn curves_stay_readable_after_a_long_run_in_each_window() {
     let mut snap = w.snapshot();
     snap.counts.steps_per_sec = 0.0;
     let mut app = App::new(maze, Params::default(), 1, COLOR);
+    tell(&mut app, &mut w);
     app.receive(Box::new(snap));
     app.message = None;
     let bottom = |t: &Terminal<TestBackend>| text(t.backend().buffer());

@@ -175,7 +175,7 @@ fn ascii_screens_hold_nothing_but_ascii() {
     w.apply(TrainerCmd::Step);
     let with_step = {
         let mut a = base.clone();
-        a.receive(Box::new(w.snapshot()));
+        sync(&mut a, &mut w);
         a
     };
     let mut modes: Vec<(&str, App)> = vec![("live", base.clone()), ("step", with_step.clone())];
@@ -185,7 +185,7 @@ fn ascii_screens_hold_nothing_but_ascii() {
         let mut w = Worker::new(base.maze.clone(), params, 1).expect("world");
         deliver(&mut w, [vec![TrainerCmd::Episode; 30], vec![TrainerCmd::Step]].concat());
         let mut a = App::new(base.maze.clone(), params, 1, base.looks);
-        a.receive(Box::new(w.snapshot()));
+        sync(&mut a, &mut w);
         modes.push((name, a));
     }
     let mut operating = base.clone();
@@ -194,7 +194,7 @@ fn ascii_screens_hold_nothing_but_ascii() {
         [vec![TrainerCmd::Stage(crate::live::trainer::Stage::Operational)], vec![TrainerCmd::Step; 5]].concat(),
     );
     operating.run.stage = crate::live::trainer::Stage::Operational;
-    operating.receive(Box::new(w.snapshot()));
+    sync(&mut operating, &mut w);
     modes.push(("operating", operating));
     let mut help = base.clone();
     help.update(Action::Help);
@@ -325,6 +325,7 @@ fn no_line_of_the_live_screen_is_cut_inside_a_word_at_any_size() {
             let mut snap = worker.snapshot();
             // the widest the rate's line gets
             snap.counts.steps_per_sec = 123_456_789.0;
+            tell(&mut app, &mut worker);
             app.receive(Box::new(snap));
             // and the operational stage, after one run of the learned table
             let mut operating = app.clone();
@@ -336,7 +337,7 @@ fn no_line_of_the_live_screen_is_cut_inside_a_word_at_any_size() {
                 worker.apply(TrainerCmd::Step);
             }
             operating.run.stage = Stage::Operational;
-            operating.receive(Box::new(worker.snapshot()));
+            sync(&mut operating, &mut worker);
             let mut spelled = [app.clone(), operating.clone()];
             for a in &mut spelled {
                 a.looks.ascii = true;
@@ -734,6 +735,7 @@ fn readme_pictures_are_the_screens_as_they_are() {
     let mut snap = worker.snapshot();
     snap.counts.steps_per_sec = 0.0;
     let mut app = App::new(maze.clone(), params, 1, COLOR);
+    tell(&mut app, &mut worker);
     app.receive(Box::new(snap));
     pictures.push(("live-step-panel", crate::tui::svg::screen(screen(&app, 120, 40).backend().buffer())));
     // Q* beside it: value iteration's panel and the error's curve
@@ -741,6 +743,7 @@ fn readme_pictures_are_the_screens_as_they_are() {
     worker.apply(TrainerCmd::Show(app.view.shown));
     let mut snap = worker.snapshot();
     snap.counts.steps_per_sec = 0.0;
+    tell(&mut app, &mut worker);
     app.receive(Box::new(snap));
     app.view.cursor = Pos::new(12, 14);
     pictures.push(("live-q-star", crate::tui::svg::screen(screen(&app, 120, 40).backend().buffer())));

@@ -16,6 +16,7 @@ fn stepped(maze: &str, params: Params, episodes: u64, steps: u64, seed: u64) -> 
     let mut snap = worker.snapshot();
     snap.counts.steps_per_sec = 0.0;
     let mut app = App::new(maze, params, seed, COLOR);
+    tell(&mut app, &mut worker);
     app.receive(Box::new(snap));
     (worker, app)
 }
@@ -125,7 +126,7 @@ pub(super) fn press(app: &mut App, worker: &mut Worker, keys: &[KeyCode]) {
     for &k in keys {
         let effects = handle_event(app, &Event::Key(KeyEvent::new(k, KeyModifiers::NONE)), Size::new(120, 40));
         deliver(worker, cmds(effects));
-        app.receive(Box::new(worker.snapshot()));
+        sync(app, worker);
     }
 }
 
@@ -136,7 +137,7 @@ fn a_replayed_episode_reproduces_the_recorded_one_with_its_q_table() {
     let mut app = App::new(maze.clone(), Params::default(), 4, COLOR);
     // two episodes whole, a few single steps, α changed mid-episode, then more episodes
     deliver(&mut worker, vec![TrainerCmd::Episode, TrainerCmd::Episode, TrainerCmd::Step, TrainerCmd::Step]);
-    app.receive(Box::new(worker.snapshot()));
+    sync(&mut app, &mut worker);
     press(&mut app, &mut worker, &[KeyCode::Char('A')]);
     deliver(&mut worker, vec![TrainerCmd::Episode; 6]);
     // the run to the end of episode 3, step by step, for comparison
@@ -145,7 +146,7 @@ fn a_replayed_episode_reproduces_the_recorded_one_with_its_q_table() {
     again.apply(TrainerCmd::Rates { alpha: 0.55, gamma: 0.99, epsilon: 0.1 });
     again.apply(TrainerCmd::Episode);
     let q_after_3 = again.snapshot().values;
-    app.receive(Box::new(worker.snapshot()));
+    sync(&mut app, &mut worker);
     // R offers the last episode; typing 3 replaces it (it is not appended); Enter: the replay
     // opens before the episode's first step
     press(&mut app, &mut worker, &[KeyCode::Char('R')]);
@@ -177,7 +178,7 @@ fn replay_screen_and_picking_an_episode_on_the_chart() {
     let mut worker = Worker::new(maze.clone(), Params::default(), 1).expect("world");
     let mut app = App::new(maze, Params::default(), 1, COLOR);
     deliver(&mut worker, vec![TrainerCmd::Episode; 40]);
-    app.receive(Box::new(worker.snapshot()));
+    sync(&mut app, &mut worker);
     // a click on the steps curve, halfway along, offers about episode 20
     let area = Rect::new(0, 0, 120, 40);
     let right = crate::tui::view::areas(&app, area).right;
@@ -195,6 +196,7 @@ fn replay_screen_and_picking_an_episode_on_the_chart() {
     );
     let mut snap = worker.snapshot();
     snap.counts.steps_per_sec = 0.0;
+    tell(&mut app, &mut worker);
     app.receive(Box::new(snap));
     let t = screen(&app, 120, 40);
     assert!(text(t.backend().buffer()).contains(&format!("REPLAY  episode {offered} · step 5 of ")));
@@ -282,6 +284,7 @@ fn play(path: &str, pauses: usize) -> Vec<(u64, String)> {
         }
         let mut snap = worker.snapshot();
         snap.counts.steps_per_sec = 0.0;
+        tell(&mut app, &mut worker);
         app.receive(Box::new(snap));
         seen.push((
             app.snap.as_ref().expect("snapshot").counts.episodes,
@@ -317,6 +320,7 @@ fn lesson_screen_and_saving_a_run_as_a_lesson() {
     deliver(&mut worker, vec![TrainerCmd::Episode; 10]);
     let mut snap = worker.snapshot();
     snap.counts.steps_per_sec = 0.0;
+    tell(&mut app, &mut worker);
     app.receive(Box::new(snap));
     assert!(app.run.paused);
     snap!("../../../snapshots", "lesson_alpha_gamma_open_ep10_120x40", screen(&app, 120, 40));
@@ -325,7 +329,7 @@ fn lesson_screen_and_saving_a_run_as_a_lesson() {
     let effects = app.update(Action::AlphaUp);
     deliver(&mut worker, cmds(effects));
     deliver(&mut worker, vec![TrainerCmd::Episode; 3]);
-    app.receive(Box::new(worker.snapshot()));
+    sync(&mut app, &mut worker);
     let saved = app.as_lesson().expect("a lesson");
     let back = crate::lesson::Lesson::parse(&saved.to_toml(), "saved.toml").expect("parses");
     assert_eq!(back, saved);
@@ -539,7 +543,7 @@ fn o_shows_q_star_on_the_maze_in_place_of_the_learned_table() {
     let params = Params { algorithm: crate::learn::Algorithm::Improved, ..Params::default() };
     let (mut worker, mut app) = stepped("open", params, 1, 0, 1);
     deliver(&mut worker, cmds(app.update(Action::ToggleOptimal)));
-    app.receive(Box::new(worker.snapshot()));
+    sync(&mut app, &mut worker);
     let shown = text(screen(&app, 200, 60).backend().buffer());
     assert!(shown.contains("Q* needs a learner other than improved"), "{shown}");
 }
@@ -552,7 +556,7 @@ fn the_q_star_view_draws_the_arrows_qmaze_solve_prints_and_none_where_it_prints_
     let params = Params { gamma: 0.5, ..Params::default() };
     let (mut worker, mut app) = stepped("zigzag-close", params, 0, 0, 1);
     deliver(&mut worker, cmds(app.update(Action::ToggleOptimal)));
-    app.receive(Box::new(worker.snapshot()));
+    sync(&mut app, &mut worker);
     let policy = crate::solve::exact(&world, 0.5).expect("static").policy(&world);
     let (w, h) = (120, 40);
     let t = screen(&app, w, h);
@@ -659,7 +663,7 @@ fn t_shows_the_eligibility_traces_as_a_heatmap_and_back() {
     // a learner without traces says so
     let (mut worker, mut app) = stepped("open", Params::default(), 1, 0, 1);
     deliver(&mut worker, cmds(app.update(Action::ToggleTraces)));
-    app.receive(Box::new(worker.snapshot()));
+    sync(&mut app, &mut worker);
     assert!(text(screen(&app, 120, 40).backend().buffer()).contains("traces need Q(λ) or SARSA(λ)"));
 }
 
@@ -849,7 +853,7 @@ fn driving_by_hand_makes_real_updates_and_replays_as_driven() {
     press(&mut app, &mut worker, &[KeyCode::Esc]);
     assert_eq!(app.mode, Mode::Live);
     worker.apply(TrainerCmd::Episode);
-    app.receive(Box::new(worker.snapshot()));
+    sync(&mut app, &mut worker);
     press(&mut app, &mut worker, &[KeyCode::Char('R'), KeyCode::Enter]);
     let info = app.snap.as_ref().and_then(|s| s.replay.clone()).expect("replaying");
     assert_eq!((info.episode, info.matches), (4, Some(true)), "the replay's moves are those recorded");
@@ -896,7 +900,7 @@ fn w_in_the_replay_records_the_episode_as_the_command_line_does() {
     // the keys come from a 120 x 40 screen: the recording is of that size
     let mut app = App::new(maze.clone(), params, 1, COLOR);
     deliver(&mut worker, vec![TrainerCmd::Episode; 60]);
-    app.receive(Box::new(worker.snapshot()));
+    sync(&mut app, &mut worker);
     press(&mut app, &mut worker, &[KeyCode::Char('R'), KeyCode::Enter]);
     assert_eq!(app.mode, Mode::Replay);
     press(&mut app, &mut worker, &[KeyCode::Char('w')]);
@@ -905,6 +909,7 @@ fn w_in_the_replay_records_the_episode_as_the_command_line_does() {
     for _ in 0..200 {
         let mut snap = worker.snapshot();
         snap.counts.steps_per_sec = 0.0;
+        tell(&mut app, &mut worker);
         app.receive(Box::new(snap));
         for e in app.take_effects() {
             match e {
@@ -962,7 +967,7 @@ fn the_wind_is_marked_under_its_columns_and_the_step_panel_names_its_push() {
     assert_eq!((st.from, st.to, st.pushed), (Pos::new(3, 3), Pos::new(4, 2), 1), "{st:?}");
     let first = crate::tui::view::step::lines(&st)[0].to_string();
     assert_eq!(first, "step 4: robot (3, 3) → (4, 2), move right →, pushed up 1 by the wind");
-    app.receive(Box::new(worker.snapshot()));
+    sync(&mut app, &mut worker);
     for (w, h) in [(80, 24), (120, 40), (200, 60)] {
         let t = screen(&app, w, h);
         let buf = t.backend().buffer();
@@ -989,7 +994,7 @@ fn a_planner_drives_with_b_and_its_plan_is_the_path_drawn() {
     use crate::live::trainer::Stage;
     let (mut worker, mut app) = stepped("close", Params::default(), 0, 0, 1);
     worker.apply(TrainerCmd::Stage(Stage::Operational));
-    app.receive(Box::new(worker.snapshot()));
+    sync(&mut app, &mut worker);
     press(&mut app, &mut worker, &[KeyCode::Char('m')]);
     // b: the next driver, from the learned table to A*
     press(&mut app, &mut worker, &[KeyCode::Char('b')]);
