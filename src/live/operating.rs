@@ -122,18 +122,22 @@ pub fn counters_line(o: &Operation) -> String {
 #[must_use]
 pub fn lines(o: &Operation, rewards: &Rewards) -> Vec<String> {
     let mut out = Vec::new();
-    if let (Some(t), Some((from, to))) = (&o.tick, o.moved) {
-        out.push(decision_line(&t.decision));
-        // a finished run starts again at once: its last tick is the last run's
-        let number = match (&o.last, o.current.steps) {
-            (Some(l), 0) => l.steps,
-            _ => o.current.steps,
-        };
-        let target = o.target.map_or_else(String::new, |c| format!(", the target at {c}"));
-        out.push(format!(
-            "tick {number}: robot {from} → {to}{target} · {}",
-            outcome_line(t, rewards, o.target.is_some())
-        ));
+    match (&o.tick, o.moved) {
+        (Some(t), Some((from, to))) => {
+            out.push(decision_line(&t.decision));
+            // a finished run stays, its totals with it, until the next tick starts the next run
+            let target = o.target.map_or_else(String::new, |c| format!(", the target at {c}"));
+            out.push(format!(
+                "tick {}: robot {from} → {to}{target} · {}",
+                o.current.steps,
+                outcome_line(t, rewards, o.target.is_some())
+            ));
+        }
+        _ if o.runs > 0 => {
+            let target = o.target.map_or_else(String::new, |c| format!(", the target at {c}"));
+            out.push(format!("run {} begins: the robot at the start{target}", crate::live::grouped(o.runs + 1)));
+        }
+        _ => {}
     }
     out.push(counters_line(o));
     out

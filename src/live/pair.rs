@@ -1,5 +1,8 @@
 //! Two learners side by side on the same maze and seed, in lockstep: one trainer thread runs
 //! both, the same number of steps at a slow speed and the same number of episodes at turbo.
+//! Each side stops as the single view does (at its convergence, once, and at a budget, which
+//! it never passes), and a stop of either pauses both; on again, a side whose budget is spent
+//! stays where it is while the other runs on to its own.
 //! Who converged first (by episodes, steps, backups and wall time) comes from the same two
 //! runs trained headless, which learn exactly what the screen shows.
 
@@ -75,11 +78,7 @@ impl Pair {
         seed: u64,
         summary: Receiver<[Report; 2]>,
     ) -> Result<Self, super::trainer::StartError> {
-        let mut sides = [Worker::new(maze.clone(), params[0], seed)?, Worker::new(maze.clone(), params[1], seed)?];
-        for side in &mut sides {
-            // the two run on in lockstep: neither stops alone at its convergence or a budget
-            side.stops.on = false;
-        }
+        let sides = [Worker::new(maze.clone(), params[0], seed)?, Worker::new(maze.clone(), params[1], seed)?];
         Ok(Self { sides, reports: None, incoming: summary, pace: Pace::default() })
     }
 }
@@ -112,38 +111,68 @@ impl Runner for Pair {
     }
 
     fn paused(&self) -> bool {
-        self.sides[0].paused
+        self.sides.iter().all(|s| s.paused)
     }
 
+    /// The sides still running, in lockstep; when one stops by itself (its convergence, its
+    /// budget, a lesson's cue), the other pauses with it.
     fn work(&mut self, started: Instant) {
+        let running = self.sides.each_ref().map(|s| !s.paused);
         let [a, b] = &mut self.sides;
+        // a side that has stopped by itself since the work began
+        let stopped = |a: &Worker, b: &Worker| (running[0] && a.paused) || (running[1] && b.paused);
         match SPEEDS[a.speed] {
-            None => turbo(started, |n| a.run_batch(n) & b.run_batch(n)),
-            Some(per_sec) => self.pace.period(per_sec, started, || {
-                if a.paused {
-                    return false;
+            // episode by episode: a stop of one side mid-batch leaves both at the same episode
+            None => turbo(started, |n| {
+                for _ in 0..n {
+                    for (side, on) in [&mut *a, &mut *b].into_iter().zip(running) {
+                        if on {
+                            side.run_batch(1);
+                        }
+                    }
+                    if stopped(a, b) {
+                        return false;
+                    }
                 }
-                a.step();
-                b.step();
-                !a.paused
+                true
             }),
+            Some(per_sec) => self.pace.period(per_sec, started, || {
+                for (side, on) in [&mut *a, &mut *b].into_iter().zip(running) {
+                    if on {
+                        side.step();
+                    }
+                }
+                !stopped(a, b)
+            }),
+        }
+        if stopped(a, b) {
+            a.paused = true;
+            b.paused = true;
         }
     }
 
-    /// The left side's events, and the right side's notices it did not make itself (the two
-    /// share their commands, so most of what happens happens to both).
+    /// The left side's events, and the right side's notices and pauses (the two share their
+    /// commands: what both say is said once; what one side alone says, with its learner's name).
     fn take_events(&mut self) -> Vec<super::trainer::Event> {
         use super::trainer::Event;
         let [a, b] = &mut self.sides;
-        let mut events = a.take_events();
-        for e in b.take_events() {
-            let told = |e: &Event| matches!(e, Event::Notice(..) | Event::Paused(_));
-            if told(&e)
-                && !events
-                    .iter()
-                    .any(|mine| matches!((mine, &e), (Event::Notice(m, _), Event::Notice(n, _)) if m.text == n.text))
-            {
-                events.push(e);
+        let titles = [a.params().algorithm.title(), b.params().algorithm.title()];
+        let sides = [a.take_events(), b.take_events()];
+        let said = |side: usize, text: &str| sides[side].iter().any(|e| e.notice().is_some_and(|n| n.text == text));
+        let mut events = Vec::new();
+        for (side, mine) in sides.iter().enumerate() {
+            for e in mine {
+                let both = e.notice().is_some_and(|n| said(1 - side, &n.text));
+                match e {
+                    Event::Notice(n, p) if !both => {
+                        let text = format!("{}: {}", titles[side], n.text);
+                        events.push(Event::Notice(super::trainer::Notice { text, then: n.then }, *p));
+                    }
+                    Event::Notice(..) | Event::Paused(_) if side == 1 && both => {}
+                    Event::Notice(..) | Event::Paused(_) => events.push(e.clone()),
+                    other if side == 0 => events.push(other.clone()),
+                    _ => {}
+                }
             }
         }
         events

@@ -376,6 +376,12 @@ impl Worker {
         self.events.push(Event::Notice(Notice { text, then }, *self.trainer.params()));
     }
 
+    /// The run's parameters now.
+    #[must_use]
+    pub fn params(&self) -> &Params {
+        self.trainer.params()
+    }
+
     /// What happened since this was last asked, oldest first, for the screen.
     pub fn take_events(&mut self) -> Vec<Event> {
         self.events.take()

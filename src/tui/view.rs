@@ -100,6 +100,12 @@ pub fn draw(app: &App, area: Rect, buf: &mut Buffer) {
             }
             return;
         }
+        Mode::Confirm(q) if q.over.is_some() => {
+            if let Some(c) = &q.over {
+                compare::render(app, c, area, buf);
+            }
+            confirm_popup(app, q, area, buf);
+        }
         Mode::Compare(c) => {
             compare::render(app, c, area, buf);
             if app.message.is_some() {
@@ -116,6 +122,18 @@ pub fn draw(app: &App, area: Rect, buf: &mut Buffer) {
         let mode = app.key_mode();
         keys::help(app.keymap.of(mode), &format!("{} keys", mode.name()), &[], app.looks.ascii, area, buf);
     }
+}
+
+/// The question before a run is thrown away, over the screen it was asked on.
+fn confirm_popup(app: &App, c: &crate::tui::app::Confirm, area: Rect, buf: &mut Buffer) {
+    let hint =
+        keys::hint(app.keymap.of(KeyMode::Confirm), &[(Action::Yes, "goes ahead"), (Action::No, "keeps the run")]);
+    let question = ascii::spell_if(app.looks.ascii, &c.question);
+    let w = (question.chars().count().max(hint.chars().count()) as u16 + 4).min(area.width.saturating_sub(4));
+    let text = vec![Line::raw(question), Line::raw(""), Line::raw(hint)];
+    let r = popup(area, w.max(30), 6);
+    Clear.render(r, buf);
+    Paragraph::new(text).wrap(Wrap { trim: true }).block(title("Start afresh?")).render(r, buf);
 }
 
 /// A popup of `w` × `h` (at most the area) centred in `area`.
@@ -199,18 +217,7 @@ fn overlays(app: &App, area: Rect, buf: &mut Buffer) {
             Paragraph::new(ascii::text(app.looks.ascii, lines)).block(title("Replay")).render(r, buf);
         }
         Mode::Sweep(v) => super::sweep_view::render(v, app.keymap.of(KeyMode::Sweep), app.looks, area, buf),
-        Mode::Confirm(c) => {
-            let hint = keys::hint(
-                app.keymap.of(KeyMode::Confirm),
-                &[(Action::Yes, "goes ahead"), (Action::No, "keeps the run")],
-            );
-            let question = ascii::spell_if(app.looks.ascii, &c.question);
-            let w = (question.chars().count().max(hint.chars().count()) as u16 + 4).min(area.width.saturating_sub(4));
-            let text = vec![Line::raw(question), Line::raw(""), Line::raw(hint)];
-            let r = popup(area, w.max(30), 6);
-            Clear.render(r, buf);
-            Paragraph::new(text).wrap(Wrap { trim: true }).block(title("Start afresh?")).render(r, buf);
-        }
+        Mode::Confirm(c) => confirm_popup(app, c, area, buf),
         _ => {}
     }
 }

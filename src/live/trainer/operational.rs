@@ -20,8 +20,8 @@ pub(super) struct Operating {
     pub(super) runs: u64,
     pub(super) reached: u64,
     pub(super) last: Option<operate::Run>,
-    /// The last finished run of the other driver, to set beside this one's.
-    pub(super) other: Option<operate::Run>,
+    /// The last finished run of each other driver, the latest first, to set beside this one's.
+    pub(super) others: Vec<operate::Run>,
     pub(super) tick: Option<operate::Tick>,
 }
 
@@ -52,43 +52,49 @@ impl Operating {
             runs: 0,
             reached: 0,
             last: None,
-            other: None,
+            others: Vec::new(),
             tick: None,
         }
     }
 
-    /// One tick of the run under way; `true` once it has finished (then it waits for
-    /// [`Operating::next_run`]).
-    fn advance(&mut self) -> bool {
-        if !self.op.finished() {
-            self.tick = self.op.step(&self.world, &mut self.q, &mut self.rng);
+    /// One tick of the run under way, counted at the tick it finishes in (its totals stay on
+    /// screen until [`Operating::next_run`]); a finished run waits.
+    fn advance(&mut self) {
+        if self.op.finished() {
+            return;
         }
-        self.op.finished()
+        self.tick = self.op.step(&self.world, &mut self.q, &mut self.rng);
+        if self.op.finished() {
+            self.runs += 1;
+            self.reached += u64::from(self.op.run().reached);
+            self.last = Some(self.op.run().clone());
+        }
     }
 
-    /// The run just finished counted, and the next one started.
+    /// The next run starts, the robot at the start (no tick of it made yet).
     fn next_run(&mut self) {
-        self.runs += 1;
-        self.reached += u64::from(self.op.run().reached);
-        self.last = Some(self.op.run().clone());
         self.op.restart(&self.world);
+        self.tick = None;
     }
 }
 
 impl Operational {
     /// One tick: of the driver's run, and side by side of both runs (the one that has finished
-    /// waits at its end for the other).
+    /// waits at its end for the other). The tick after both have finished starts the next runs.
     pub(super) fn tick(&mut self) {
-        let Some(o) = self.operating.as_mut() else { return };
-        let done = o.advance();
-        // the rival ticks whether or not this run has ended
-        let both_done = self.rival.as_mut().map_or(done, |r| r.advance() && done);
-        if both_done {
-            o.next_run();
-            if let Some(r) = self.rival.as_mut() {
-                r.next_run();
+        let finished = self.finished();
+        for o in self.operating.iter_mut().chain(self.rival.iter_mut()) {
+            if finished {
+                o.next_run();
+            } else {
+                o.advance();
             }
         }
+    }
+
+    /// Whether the run under way (side by side: both) has finished and waits for the next.
+    pub(super) fn finished(&self) -> bool {
+        self.operating.iter().chain(self.rival.iter()).all(|o| o.op.finished()) && self.operating.is_some()
     }
 
     /// Back to learning: no run under way.
@@ -112,8 +118,9 @@ impl Worker {
     /// The operational stage's run under way, to its end, tick by tick (side by side: to the
     /// end of both).
     pub(super) fn operating_run(&mut self) {
-        let runs = self.operational.operating.as_ref().map_or(0, |o| o.runs);
-        while self.operational.operating.as_ref().is_some_and(|o| o.runs == runs) {
+        // a finished run's first tick starts the next one
+        self.step();
+        while self.operational.operating.is_some() && !self.operational.finished() {
             self.step();
         }
     }
@@ -126,14 +133,22 @@ impl Worker {
         }
     }
 
-    /// Another driver for the operational stage, which starts again (the other's last run kept).
+    /// Another driver for the operational stage, which starts again (every other driver's last
+    /// run kept, the latest first).
     pub(super) fn set_driver(&mut self, driver: operate::Driver) {
         self.operational.driver = driver;
-        if self.operational.operating.is_some() {
-            let other = self.operational.operating.as_ref().and_then(|o| o.last.clone());
+        if let Some(before) = self.operational.operating.as_ref() {
+            let mut others: Vec<operate::Run> = before.last.iter().chain(&before.others).cloned().collect();
+            let mut seen = Vec::new();
+            others.retain(|r| {
+                r.driver != driver && !seen.contains(&r.driver) && {
+                    seen.push(r.driver);
+                    true
+                }
+            });
             self.operate();
             if let Some(o) = self.operational.operating.as_mut() {
-                o.other = other;
+                o.others = others;
             }
         }
     }

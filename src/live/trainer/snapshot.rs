@@ -22,8 +22,10 @@ pub struct Operation {
     pub current: operate::Run,
     /// The last finished run.
     pub last: Option<operate::Run>,
-    /// The other driver's last finished run, when it has had one (`b` switches them).
-    pub other: Option<operate::Run>,
+    /// The run under way has finished (its totals shown) and the next starts at the next tick.
+    pub finished: bool,
+    /// The other drivers' last finished runs, one each, the latest first (`b` switches them).
+    pub others: Vec<operate::Run>,
     /// The last tick: what the robot sensed and did.
     pub tick: Option<operate::Tick>,
     /// Ticks over a perfect run to where the robot is (static target only).
@@ -411,7 +413,8 @@ fn operation_of(o: &super::operational::Operating) -> Operation {
         reached: o.reached,
         current: o.op.run().clone(),
         last: o.last.clone(),
-        other: o.other.clone(),
+        finished: o.op.finished(),
+        others: o.others.clone(),
         tick: o.tick,
         extra: o.op.extra_so_far(),
         extra_added: o.tick.and_then(|t| {

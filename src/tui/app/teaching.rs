@@ -143,8 +143,14 @@ impl App {
 
     /// The side-by-side view's latest.
     pub fn receive_pair(&mut self, snap: Box<PairSnapshot>) {
-        if let Mode::Compare(c) = &mut self.mode {
-            c.snap = Some(snap);
+        match &mut self.mode {
+            Mode::Compare(c) => c.snap = Some(snap),
+            Mode::Confirm(q) => {
+                if let Some(c) = q.over.as_mut() {
+                    c.snap = Some(snap);
+                }
+            }
+            _ => {}
         }
     }
 
@@ -163,6 +169,15 @@ impl App {
                 ]
             }
             Action::Quit => self.quit_asked(),
+            Action::ResetQ | Action::NewSeed => self.ask_first_over(action).unwrap_or_else(|| {
+                // nothing trained yet: afresh at once
+                if action == Action::NewSeed {
+                    self.run.seed = self.run.seed.wrapping_add(1);
+                }
+                let Mode::Compare(c) = &mut self.mode else { return vec![] };
+                c.snap = None;
+                vec![Effect::StopPair, Effect::StartPair(c.params)]
+            }),
             other => self.run_action(other).into_iter().map(Effect::Pair).collect(),
         }
     }

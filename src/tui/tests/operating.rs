@@ -97,7 +97,7 @@ fn side_by_side_the_learned_policy_and_a_planner_run_for_run_on_the_same_world()
             break;
         }
         if theirs.current.reached && !mine.current.reached {
-            assert_eq!(theirs.runs, 0, "its run is not counted before the other's ends");
+            assert_eq!(theirs.runs, 1, "its run is counted when it ends, and it waits there for the other");
             held = Some((theirs.current.steps, mine.current.steps));
         }
     }

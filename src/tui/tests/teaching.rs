@@ -1013,3 +1013,75 @@ fn a_planner_drives_with_b_and_its_plan_is_the_path_drawn() {
     let shown = text(screen(&app, 80, 24).backend().buffer());
     assert!(shown.contains("◆ planned path") && shown.contains("A* planner drives"), "{shown}");
 }
+
+#[test]
+fn side_by_side_stops_at_either_sides_convergence_and_never_passes_the_budget() {
+    use crate::live::pair::Pair;
+    use crate::live::trainer::{Event, Pause, Runner};
+    let maze = presets::named("open");
+    let p = Params { max_episodes: 300, ..Params::default() };
+    let params = [p, crate::live::pair::counterpart(p)];
+    let mut pair = Pair::with_summary(&maze, &params, 1).expect("pair");
+    pair.apply(TrainerCmd::Speed(crate::live::trainer::SPEEDS.len() - 1));
+    let mut stops = Vec::new();
+    for _ in 0..20 {
+        pair.apply(TrainerCmd::SetPaused(false));
+        while !pair.paused() {
+            pair.work(std::time::Instant::now());
+        }
+        let events = pair.take_events();
+        let s = pair.snapshot();
+        let episodes = [s.sides[0].counts.episodes, s.sides[1].counts.episodes];
+        assert!(episodes.iter().all(|&e| e <= 300), "no run passes its budget: {episodes:?}");
+        assert!(events.contains(&Event::Paused(Pause::Stop)), "a stop pauses both: {events:?}");
+        stops.push((episodes, super::notices(&events)));
+        if episodes == [300, 300] {
+            break;
+        }
+    }
+    // each side's convergence stops both once, in lockstep, said with its learner's name
+    let converged: Vec<_> = stops.iter().filter(|(_, said)| said.iter().any(|t| t.contains("converged at"))).collect();
+    assert_eq!(converged.len(), 2, "{stops:?}");
+    for (episodes, said) in &converged {
+        assert_eq!(episodes[0], episodes[1], "both at the same episode: {said:?}");
+        assert!(
+            said.iter().any(|t| t.starts_with("Q-learning: ") || t.starts_with("improved Q-learning: ")),
+            "{said:?}"
+        );
+    }
+    // and the budget, reached by both, said once
+    let (last, said) = stops.last().expect("stops");
+    assert_eq!(*last, [300, 300]);
+    assert!(said.iter().filter(|t| t.contains("episode budget is spent")).count() == 1, "{said:?}");
+}
+
+#[test]
+fn side_by_side_r_asks_first_and_starts_both_afresh_with_a_new_summary() {
+    let maze = presets::named("open");
+    let mut app = App::new(maze.clone(), Params::default(), 1, COLOR);
+    let key = |c| Event::Key(KeyEvent::new(KeyCode::Char(c), KeyModifiers::NONE));
+    handle_event(&mut app, &key('c'), Size::new(120, 40));
+    let Mode::Compare(c) = app.mode.clone() else { panic!("open") };
+    // nothing trained yet: r starts afresh at once
+    let effects = handle_event(&mut app, &key('r'), Size::new(120, 40));
+    assert_eq!(effects, vec![Effect::StopPair, Effect::StartPair(c.params)]);
+    // after some episodes, it asks, over the view
+    let mut pair = crate::live::pair::Pair::with_summary(&maze, &c.params, 1).expect("pair");
+    crate::live::trainer::Runner::apply(&mut pair, TrainerCmd::Episode);
+    app.receive_pair(Box::new(crate::live::trainer::Runner::snapshot(&mut pair)));
+    let effects = handle_event(&mut app, &key('r'), Size::new(120, 40));
+    assert!(effects.is_empty(), "nothing thrown away yet: {effects:?}");
+    let Mode::Confirm(q) = &app.mode else { panic!("asked: {:?}", app.mode) };
+    assert!(q.question.contains("Both Q-tables of 1 episode start afresh"), "{}", q.question);
+    let shown = text(screen(&app, 120, 40).backend().buffer());
+    assert!(shown.contains("Start afresh?") && shown.contains("Q-learning") && shown.contains("improved"), "{shown}");
+    // n keeps both runs and goes back to them
+    assert!(handle_event(&mut app, &key('n'), Size::new(120, 40)).is_empty());
+    assert!(matches!(app.mode, Mode::Compare(_)) && app.message.as_deref() == Some("kept both runs"));
+    // y starts a new pair: its summary is worked out again, none is shown meanwhile
+    handle_event(&mut app, &key('r'), Size::new(120, 40));
+    let effects = handle_event(&mut app, &key('y'), Size::new(120, 40));
+    assert_eq!(effects, vec![Effect::StopPair, Effect::StartPair(c.params)]);
+    let Mode::Compare(after) = &app.mode else { panic!("back to the view") };
+    assert!(after.snap.is_none(), "the old runs' summary is gone");
+}

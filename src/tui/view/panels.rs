@@ -235,19 +235,28 @@ fn visits_line(app: &App) -> String {
     }
 }
 
-/// A finished run of the operational stage, in a line: its forms, longest first.
-fn last_run_forms(who: crate::operate::Driver, l: &crate::operate::Run) -> Vec<String> {
+/// A finished run of the operational stage, in a line: its forms, longest first, named as
+/// everywhere else (`learned policy`, `A*`, `D* Lite`, `potential field`).
+fn last_run_forms(l: &crate::operate::Run) -> Vec<String> {
     let (reached, steps) = (if l.reached { "reached in" } else { "did not reach in" }, l.steps);
     let extra = l.extra_steps.map_or_else(String::new, |e| format!(", +{e}"));
     let extra_short = l.extra_steps.map_or_else(String::new, |e| format!(" (+{e})"));
     let (w, d, c) = (l.waits, l.detours, l.collisions);
-    let who = who.name();
+    let who = l.driver.title();
     vec![
         format!("last {who}: {reached} {}{extra}, waits {w} detours {d} hits {c}", count(steps, "step")),
         format!("last {who}: {reached} {steps}{extra}, waits {w} detours {d} hits {c}"),
         format!("{who}: {reached} {steps}{extra_short}, waits {w} detours {d} hits {c}"),
         format!("{who}: {reached} {steps}{extra_short}"),
     ]
+}
+
+/// Every driver's last run in one form: the longest that fits `width` for all of them.
+fn last_runs_lines(runs: &[&crate::operate::Run], width: usize, ascii: bool) -> Vec<String> {
+    let forms: Vec<Vec<String>> = runs.iter().map(|l| last_run_forms(l)).collect();
+    let fits = |k: usize| forms.iter().all(|f| super::ascii::spell_if(ascii, &f[k]).chars().count() <= width);
+    let k = (0..4).find(|&k| fits(k)).unwrap_or(3);
+    forms.iter().map(|f| fitted(&f[k..], width, ascii)).collect()
 }
 
 /// Progress's lines in the operational stage, each fitted to `width` ([`fitted`]): the runs,
@@ -257,10 +266,11 @@ pub fn operation_lines(app: &App, s: &Snapshot, width: usize) -> Vec<String> {
     let Some(o) = s.operation.as_ref() else { return Vec::new() };
     let now = &o.current;
     let (w, d, c) = (now.waits, now.detours, now.collisions);
+    let (run, state) = if o.finished { (o.runs, " ended") } else { (o.runs + 1, "") };
     let mut forms = vec![
         vec![
-            format!("run {}   reached in {} of {}", grouped(o.runs + 1), grouped(o.reached), count(o.runs, "run")),
-            format!("run {}, reached {} of {}", grouped(o.runs + 1), grouped(o.reached), grouped(o.runs)),
+            format!("run {}{state}   reached in {} of {}", grouped(run), grouped(o.reached), count(o.runs, "run")),
+            format!("run {}{state}, reached {} of {}", grouped(run), grouped(o.reached), grouped(o.runs)),
         ],
         measured_rate(app, s.counts.steps_per_sec),
         vec![
@@ -269,9 +279,8 @@ pub fn operation_lines(app: &App, s: &Snapshot, width: usize) -> Vec<String> {
             format!("now: step {}", now.steps),
         ],
     ];
-    for l in [&o.last, &o.other].into_iter().flatten() {
-        forms.push(last_run_forms(l.driver, l));
-    }
+    let runs: Vec<&crate::operate::Run> = o.last.iter().chain(&o.others).collect();
+    let last_runs = last_runs_lines(&runs, width, app.looks.ascii);
     let key = app.keymap.of(KeyMode::Live).main_keys(Action::CycleDriver);
     let name = |d: crate::operate::Driver| match d {
         crate::operate::Driver::Learned => "the learned table",
@@ -286,7 +295,11 @@ pub fn operation_lines(app: &App, s: &Snapshot, width: usize) -> Vec<String> {
         format!("{short} drives · {key}: {other}"),
         format!("{short} drives"),
     ]);
-    forms.iter().map(|f| fitted(f, width, app.looks.ascii)).collect()
+    let mut lines: Vec<String> = forms.iter().map(|f| fitted(f, width, app.looks.ascii)).collect();
+    // the last runs before who drives
+    let at = lines.len() - 1;
+    lines.splice(at..at, last_runs);
+    lines
 }
 
 /// Progress's lines in the learning stage, each fitted to `width` ([`fitted`]): the episode,

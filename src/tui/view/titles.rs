@@ -23,7 +23,7 @@ pub fn header_forms(app: &App) -> (&'static str, Vec<String>) {
     let speed = super::panels::rate_label(app.speed_per_sec());
     if app.mode == Mode::Drive {
         let back = app.keymap.of(KeyMode::Drive).main_keys(Action::Close);
-        let forms = [stage_name(app.run.stage), stage_short(app.run.stage)]
+        let forms = [stage_name(app), stage_short(app.run.stage).to_owned()]
             .map(|stage| format!("  {stage} · each move a real update · {back}: back"));
         return (" DRIVING BY HAND ", forms.into_iter().chain([format!(" {back}: back")]).collect());
     }
@@ -46,10 +46,10 @@ pub fn header_forms(app: &App) -> (&'static str, Vec<String>) {
         (Some(other), Stage::Operational) => (other.name.clone(), app.maze.name.clone()),
     };
     // both worlds matter more than the stage's gloss
-    let stages = [stage_name(app.run.stage), stage_short(app.run.stage)];
+    let stages = [stage_name(app), stage_short(app.run.stage).to_owned()];
     let mut forms = Vec::new();
     if !learned.is_empty() {
-        for stage in stages {
+        for stage in &stages {
             forms.push(format!("  {stage} · learns in {learned}, operates in {operated} · {state} · {speed}"));
             forms.push(format!("  {stage} · {learned} → {operated} · {state} · {speed}"));
         }
@@ -164,12 +164,17 @@ pub fn maze_title(app: &App, snap: Option<&Snapshot>, k: usize, width: usize) ->
     fitted(&forms, width, app.looks.ascii)
 }
 
-/// The stage's name in the header.
+/// The stage's name in the header, with who drives in the operational stage.
 #[must_use]
-fn stage_name(stage: Stage) -> &'static str {
-    match stage {
-        Stage::Learning => "learning stage",
-        Stage::Operational => "operational stage (ε = 0, greedy policy)",
+fn stage_name(app: &App) -> String {
+    use crate::operate::Driver;
+    match (app.run.stage, app.run.driver, app.run.rival) {
+        (Stage::Learning, ..) => String::from("learning stage"),
+        (Stage::Operational, Driver::Learned, None) => String::from("operational stage (ε = 0, greedy policy)"),
+        (Stage::Operational, Driver::Learned, Some(r)) => {
+            format!("operational stage (ε = 0, greedy policy beside {})", r.title())
+        }
+        (Stage::Operational, d, _) => format!("operational stage ({} drives)", d.title()),
     }
 }
 
