@@ -223,5 +223,69 @@ fn big_mazes(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group! { name = benches; config = common::config(); targets = steps_per_second, to_convergence, replay_open, editor_check, big_mazes }
+/// The cost of each stopping rule's check after every episode, on the same run: 64², 256² and
+/// 1024² from an empty table, the rule never met (`stable_episodes` out of reach), so both rows
+/// make the same steps and differ only by the check (issue 49: `stable` at most 1.15× `shortest`).
+const UNTIL: [(usize, u64, u64); 3] = [(64, 3_000, 81_920), (256, 300, 1_000_000), (1024, 2, 1_000_000)];
+
+fn stopping_rules(c: &mut Criterion) {
+    let mut g = c.benchmark_group("until");
+    g.sample_size(10);
+    for (n, episodes, cap) in UNTIL {
+        let episodes = if measuring() { episodes } else { 1 };
+        let m = big_maze(n);
+        let mut steps = None;
+        let mut times = Vec::new();
+        for until in [qmaze::learn::Until::Shortest, qmaze::learn::Until::Stable] {
+            let params = Params {
+                alpha: 0.3,
+                gamma: 0.99,
+                epsilon: Epsilon::fixed(0.1),
+                max_episodes: u64::MAX,
+                step_cap: Some(cap),
+                until,
+                stable_episodes: u32::MAX,
+                ..Params::default()
+            };
+            let fresh = Trainer::new(&m, params, 1).expect("world");
+            let mut probe = fresh.clone();
+            probe.run_episodes(episodes, false);
+            let made = probe.counters().steps;
+            assert_eq!(*steps.get_or_insert(made), made, "both rules make the same steps");
+            times.push(fresh.clone());
+            g.throughput(Throughput::Elements(made));
+            g.bench_function(format!("{}_{n}x{n}_{episodes}_episodes", until.name()), |bench| {
+                bench.iter_batched(
+                    || fresh.clone(),
+                    |mut t| {
+                        black_box(t.run_episodes(episodes, false));
+                        t
+                    },
+                    BatchSize::LargeInput,
+                );
+            });
+        }
+        if measuring() {
+            // the two alternated, the median of 5 runs each, three times: stable's time over shortest's
+            let (mut short, mut stable) = (0.0, 0.0);
+            for _ in 0..3 {
+                let mut each = times.iter().map(|t| {
+                    rate(
+                        || t.clone(),
+                        |t| {
+                            t.run_episodes(episodes, false);
+                            t.counters().steps
+                        },
+                    )
+                });
+                short += each.next().unwrap_or(f64::NAN);
+                stable += each.next().unwrap_or(f64::NAN);
+            }
+            println!("until/{n}x{n}: stable takes {:.3} of shortest's time", short / stable);
+        }
+    }
+    g.finish();
+}
+
+criterion_group! { name = benches; config = common::config(); targets = steps_per_second, to_convergence, replay_open, editor_check, big_mazes, stopping_rules }
 criterion_main!(benches);

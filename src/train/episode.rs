@@ -208,19 +208,30 @@ pub(super) fn on_shortest_path(world: &World, q: &QTable, to_goal: &[u32]) -> bo
 
 /// Follows the greedy policy on the static map from the start for at most `limit` moves;
 /// `visit` sees each cell entered. The number of moves if it reaches the target.
+///
+/// On a static world the walk is a function of the cell alone, so once it comes back to a cell
+/// it goes round for ever: Brent's cycle finding (a marker cell moved to the walk's head at
+/// every power of two) sees that within a few lengths of the path and its loop, so a looping
+/// policy costs O(path + loop) moves, never the whole `limit`. The answer is the same as
+/// walking out the limit.
 pub(crate) fn greedy_static(world: &World, q: &QTable, limit: usize, mut visit: impl FnMut(u32)) -> Option<usize> {
     let goal = world.target_start();
     let mut cell = world.start();
+    let (mut marker, mut since_marker, mut power) = (cell, 0_usize, 1_usize);
     for n in 1..=limit {
         cell = world.next(cell, q.best(cell as usize));
         visit(cell);
         if cell == goal {
             return Some(n);
         }
-        if world.kind_of(cell).1 || world.maze().restarts_at(world.pos(cell)) {
+        if world.kind_of(cell).1 || world.maze().restarts_at(world.pos(cell)) || cell == marker {
             // an exit or a hazard ends it short of the target, or sends it back to the start
-            // (where a greedy walk would go round again)
+            // (where a greedy walk would go round again); back at the marker, it loops
             return None;
+        }
+        since_marker += 1;
+        if since_marker == power {
+            (marker, since_marker, power) = (cell, 0, power * 2);
         }
     }
     None

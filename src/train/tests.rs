@@ -106,3 +106,62 @@ fn the_report_counts_the_episodes_cut_off_at_the_step_cap() {
     let none = Trainer::new(&maze, Params { max_episodes: 40, ..Params::default() }, 2).expect("world").train();
     assert_eq!(none.cut_off_episodes, 0, "the default cap cuts none of these");
 }
+
+/// The greedy walk that stops where it finds a loop answers as the walk out to the limit did,
+/// on every static built-in and tables from learned to random (most of them loop): the same length or none,
+/// and the same cells when it reaches.
+#[test]
+fn the_greedy_walk_that_stops_at_a_loop_answers_as_the_whole_walk() {
+    use rand::{RngExt, SeedableRng};
+    let whole = |world: &crate::world::World, q: &crate::learn::QTable| {
+        let (goal, mut cell, mut cells) = (world.target_start(), world.start(), Vec::new());
+        for n in 1..=world.cells() {
+            cell = world.next(cell, q.best(cell as usize));
+            cells.push(cell);
+            if cell == goal {
+                return Some((n, cells));
+            }
+            if world.kind_of(cell).1 || world.maze().restarts_at(world.pos(cell)) {
+                return None;
+            }
+        }
+        None
+    };
+    let mut rng = rand::rngs::Xoshiro256PlusPlus::seed_from_u64(7);
+    let (mut loops, mut reaches) = (0, 0);
+    for name in presets::names() {
+        let Ok(world) = crate::world::World::new(&presets::named(name)) else { continue };
+        if !world.plain() {
+            continue;
+        }
+        // a learned table with a share of its rows (none to all) replaced by random ones
+        let mut learned = Trainer::new(&presets::named(name), Params::default(), 1).expect("world");
+        learned.run_episodes(400, false);
+        for k in 0..200 {
+            let mut q = learned.q().clone();
+            for s in 0..world.states() {
+                if rng.random_range(0..200) < k {
+                    for a in 0..4 {
+                        q.set(s, a, rng.random_range(-1.0..1.0));
+                    }
+                }
+            }
+            let mut cells = Vec::new();
+            let ours = greedy_static(&world, &q, world.cells(), |c| cells.push(c));
+            let theirs = whole(&world, &q);
+            assert_eq!(ours, theirs.as_ref().map(|t| t.0), "{name}");
+            if let Some((_, path)) = theirs {
+                assert_eq!(cells, path, "{name}");
+                reaches += 1;
+            } else {
+                // a loop is seen within a few lengths of the path and the loop, not at the limit
+                let mut seen = cells.clone();
+                seen.sort_unstable();
+                seen.dedup();
+                assert!(cells.len() <= 4 * seen.len() + 2, "{name}: {} moves over {} cells", cells.len(), seen.len());
+                loops += 1;
+            }
+        }
+    }
+    assert!(loops > 100 && reaches > 0, "the tables tried both: {loops} loops, {reaches} reaching");
+}
