@@ -9,6 +9,7 @@ pub(crate) mod pace;
 #[cfg(feature = "tui")]
 pub(crate) mod pair;
 pub(crate) mod replaying;
+pub mod standing;
 pub(crate) mod step;
 #[cfg(feature = "tui")]
 pub(crate) mod sweep_grid;

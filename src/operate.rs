@@ -151,6 +151,9 @@ pub struct Run {
     /// nearer the target), or the learned policy with no way round a block within
     /// [`MAX_DETOUR`] moves.
     pub stuck: u64,
+    /// Ticks the learned policy waited with a table that holds no values (every move ties):
+    /// not a blockage, nothing learned.
+    pub no_values: u64,
     /// The fewest ticks any robot needs to reach the target in this world, moving obstacles
     /// ignored (for a moving target: the shortest catch; unknown for a random one).
     pub shortest: Option<u64>,
@@ -223,6 +226,9 @@ pub enum Decision {
     },
     /// Nothing can be done now (no way round, every move blocked): it waits.
     Boxed,
+    /// The learned table holds no values (nothing was learned: every move ties): there is
+    /// nothing to follow, so it waits.
+    NoValues,
     /// The potential field's move, to a cell nearer the target.
     Descend {
         /// The move.
@@ -295,6 +301,9 @@ pub struct Operator {
     escapes: u32,
     /// Ticks ended in each cell this run (the potential field's escape only).
     visits: Vec<u32>,
+    /// The learned table holds no value at all (found at the first tie; a table that learns
+    /// online is never taken for one).
+    blank: Option<bool>,
 }
 
 impl Operator {
@@ -322,6 +331,7 @@ impl Operator {
             escaping: None,
             escapes: 0,
             visits: Vec::new(),
+            blank: None,
         };
         op.restart(world);
         op
@@ -488,12 +498,20 @@ impl Operator {
         self.visits.get(cell as usize).copied().unwrap_or(0)
     }
 
+    /// Whether `q` holds no value at all (a table nothing was learned in), found once.
+    fn is_blank(&mut self, q: &QTable) -> bool {
+        let learns = self.opts.learn.is_some();
+        *self.blank.get_or_insert_with(|| !learns && q.is_blank())
+    }
+
     /// The learned policy's choice in state `s`, with what it sensed.
     fn decide(&mut self, world: &World, q: &QTable, s: usize) -> (Decision, Option<usize>) {
         let robot = self.st.robot;
         let row = *q.row(s);
         let (want, detouring) = match self.detour.as_ref().and_then(detour::Detour::next) {
             Some(step) => (step.m, Some(step)),
+            // nothing learned here: no move is better than another, and none is pretended
+            None if row.iter().all(|&v| v == row[0]) && self.is_blank(q) => return (Decision::NoValues, None),
             None => (q.best(s), None),
         };
         let to = world.next(robot, want);
@@ -551,6 +569,7 @@ impl Operator {
         r.bumps += u64::from(outcome.bumped);
         r.detours += u64::from(matches!(decision, Decision::Detour { .. }));
         r.stuck += u64::from(matches!(decision, Decision::Stuck { .. } | Decision::Boxed | Decision::NoWay { .. }));
+        r.no_values += u64::from(decision == Decision::NoValues);
         r.reached = outcome.reached;
         self.ended = outcome.ended;
         if r.reached {
@@ -578,6 +597,7 @@ fn blank_run(world: &World, driver: Driver, shortest: Option<u64>) -> Run {
         detours: 0,
         bumps: 0,
         stuck: 0,
+        no_values: 0,
         shortest,
         extra_steps: None,
         planning_work: 0,

@@ -476,6 +476,18 @@ impl Trainer {
         greedy_moving(eval, &c.q, c.seed, c.greedy_limit(), |cell| path.push(eval.pos(cell))).map(|_| path)
     }
 
+    /// The greedy path's length now, as the stopping rule measures it (the moves of
+    /// [`Trainer::greedy_path`]), without keeping its cells. `None` when it does not reach the
+    /// target.
+    #[must_use]
+    pub fn greedy_length(&self) -> Option<usize> {
+        let c = &self.core;
+        match &c.eval {
+            None => greedy_static(&c.world, &c.q, c.world.cells(), |_| {}),
+            Some(eval) => greedy_moving(eval, &c.q, c.seed, c.greedy_limit(), |_| {}),
+        }
+    }
+
     /// The class of `greedy` (the greedy path now, from [`Trainer::greedy_path`]), as the
     /// screen shows it.
     #[must_use]

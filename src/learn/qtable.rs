@@ -64,6 +64,12 @@ impl QTable {
         &self.rows
     }
 
+    /// Nothing learned: every value is 0 (every move ties in every state).
+    #[must_use]
+    pub fn is_blank(&self) -> bool {
+        self.rows.iter().all(|r| r.iter().all(|&v| v == 0.0))
+    }
+
     /// The row of state `s`.
     #[inline(always)]
     #[must_use]

@@ -37,6 +37,7 @@ pub fn decision_line(d: &Decision) -> String {
             format!("detour move {k} of {moves}: {}, rejoining the learned path at {rejoin}", arrow(m))
         }
         Decision::Boxed => format!("no way round what blocks it within {} moves: waiting", crate::operate::MAX_DETOUR),
+        Decision::NoValues => String::from("no values learned: every move ties, so it waits (learn first)"),
         Decision::Descend { m, distance, repelled_by } => format!(
             "potential field: {} down the field: attraction {distance} to go, repulsion {:.1} ({} round it)",
             arrow(m),

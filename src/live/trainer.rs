@@ -4,6 +4,7 @@
 //! once (a notice, a pause, an export) goes out beside them as an [`Event`], in order and never
 //! dropped.
 
+mod drift;
 pub mod event;
 mod export;
 mod operational;
@@ -12,6 +13,7 @@ pub mod snapshot;
 mod stops;
 mod thread;
 
+pub use drift::Drift;
 pub use event::{Event, Notice, Pause, Then};
 pub use export::{EXPORT_EVERY_EPISODE, ExportJob, figure_path};
 pub use snapshot::{Counts, LessonState, Plotted, Scene, Snapshot};
@@ -241,6 +243,8 @@ pub struct Worker {
     run_start: RunStart,
     /// What happened once and is still to be sent to the screen.
     events: event::Outbox,
+    /// The greedy path differs from the one the stopping rule held on, since then.
+    drift: Option<Drift>,
     /// When the run pauses by itself (convergence, budgets).
     pub stops: Stops,
     /// An agent's whole table was last asked for then (the heatmap shows it a few times a
@@ -289,6 +293,7 @@ impl Worker {
             lesson: Timeline::default(),
             run_start: RunStart { params, changes: Vec::new() },
             events: event::Outbox::default(),
+            drift: None,
             stops: Stops::default(),
             agent: (Instant::now(), false),
             maze,
@@ -398,6 +403,7 @@ impl Worker {
         self.log = crate::replay::Log::new(self.trainer.clone_bare());
         self.run_start.params = *self.trainer.params();
         self.run_start.changes.clear();
+        self.drift = None;
         self.replay = None;
         self.stops.new_run();
         // a lesson's timeline starts again with the run
@@ -502,6 +508,7 @@ impl Worker {
         }
         let stats = self.trainer.run_episode();
         self.record(stats);
+        self.watch_drift();
         self.trail.clear();
         self.apply_cues();
         self.stop_if_due();
@@ -549,18 +556,39 @@ impl Worker {
         self.trail.clear();
         self.last_step = None;
         let n = self.until_cue().map_or(n, |k| n.min(k.max(1)));
-        let (curves, params, stops) = (&mut self.curves, *self.trainer.params(), self.stops);
         let before = self.trainer.counters().steps;
-        // a batch ends at the episode the run converges in, when that is a stop
-        self.trainer.run_episodes_each(n, |s| {
-            curves.add(s, &params);
-            !stops.stops_for(s.converged)
-        });
+        let mut done = 0;
+        while done < n {
+            // once the rule has held, the path is checked after every episode until it differs
+            let watching = self.trainer.convergence().at.is_some() && self.drift.is_none();
+            let (ran, stopped) = self.learn_episodes(if watching { 1 } else { n - done });
+            done += ran;
+            if ran == 0 || stopped {
+                break;
+            }
+        }
         self.ticks += self.trainer.counters().steps.saturating_sub(before);
         self.apply_cues();
         self.stop_if_due();
         self.stop_if_agent_failed();
         !self.paused
+    }
+
+    /// Up to `n` episodes into the curves, ending at the episode the run converges in (a stop,
+    /// or where watching its path begins); the path watched after them. The episodes run, and
+    /// whether convergence stops the run.
+    fn learn_episodes(&mut self, n: u64) -> (u64, bool) {
+        let (curves, params, stops) = (&mut self.curves, *self.trainer.params(), self.stops);
+        let was = self.trainer.convergence().at.is_some();
+        let (mut ran, mut stopped) = (0, false);
+        self.trainer.run_episodes_each(n, |s| {
+            curves.add(s, &params);
+            ran += 1;
+            stopped = stops.stops_for(s.converged);
+            !stopped && (was || !s.converged)
+        });
+        self.watch_drift();
+        (ran, stopped)
     }
 
     /// An agent that broke the protocol ends the run: paused, its error said once.
@@ -609,6 +637,7 @@ impl Worker {
         self.trail.push(self.trainer.world().pos(tick.outcome.to));
         if let Some(stats) = tick.episode_end {
             self.record(stats);
+            self.watch_drift();
             self.trail.clear();
             self.apply_cues();
             self.stop_if_due();

@@ -162,6 +162,7 @@ mod editor;
 mod operating;
 mod pace;
 mod picture;
+mod standing;
 mod teaching;
 
 #[test]

@@ -25,6 +25,8 @@ pub enum Then {
     GoOn,
     /// Starting again (after a budget is spent).
     StartAgain,
+    /// Learning first (the operational stage was asked for with nothing learned).
+    LearnFirst,
 }
 
 /// Why the run paused by itself.

@@ -171,6 +171,10 @@ impl Worker {
     /// (side by side, the rival too).
     pub(super) fn operate(&mut self) {
         self.operational.operating = self.operating_for(self.operational.driver);
+        if self.operational.driver == operate::Driver::Learned && self.trainer.q().is_blank() {
+            let said = "nothing learned yet: every value of the table is 0, so every move ties and the robot waits";
+            self.say(said.to_owned(), Some(super::Then::LearnFirst));
+        }
         let rival = self.operational.rival.as_ref().map(|r| r.op.options().driver);
         self.operational.rival = rival.and_then(|d| self.operating_for(d));
     }

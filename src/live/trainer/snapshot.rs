@@ -120,6 +120,9 @@ pub struct Snapshot {
     pub converged_at: Option<u64>,
     /// What that is called: converged (a shortest path), stable, or not yet.
     pub settled: crate::metrics::Settled,
+    /// Since the rule held, the greedy path differs from the one it held on (the live run
+    /// learns on): from which episode, and the rates changed since.
+    pub drift: Option<super::Drift>,
     /// The robot, the target, the moving obstacles and the trail.
     pub scene: Scene,
     /// Q-values of each cell, for the target's current cell when the state includes it.
@@ -254,6 +257,7 @@ impl Worker {
 
     pub fn snapshot(&mut self) -> Snapshot {
         self.refresh_agent();
+        self.watch_drift();
         self.measure_rate();
         let optimal = self.against_optimal();
         self.sample_error(optimal);
@@ -280,6 +284,7 @@ impl Worker {
             counts: self.counts(t),
             converged_at: t.convergence().at.map(|c| c.episodes),
             settled,
+            drift: if self.replay.is_some() { None } else { self.drift.clone() },
             scene: Scene {
                 robot: world.pos(st.robot),
                 target: world.pos(st.target.cell),

@@ -264,6 +264,13 @@ impl App {
             None => n.text.clone(),
             Some(Then::GoOn) => format!("{}. {} goes on", n.text, key(Action::TogglePause)),
             Some(Then::StartAgain) => format!("{}; {} starts again", n.text, key(Action::ResetQ)),
+            Some(Then::LearnFirst) => format!(
+                "{}: {} goes back to learning and {} trains it; {} lets a planner drive",
+                n.text,
+                key(Action::ToggleStage),
+                key(Action::TogglePause),
+                key(Action::CycleDriver)
+            ),
         }
     }
 

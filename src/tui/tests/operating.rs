@@ -131,3 +131,26 @@ fn side_by_side_the_learned_policy_and_a_planner_run_for_run_on_the_same_world()
     assert_eq!(app.run.stage, Stage::Learning);
     assert!(app.run.rival.is_none() && worker.snapshot().rival.is_none() && worker.snapshot().operation.is_none());
 }
+
+#[test]
+fn operating_a_table_with_nothing_learned_says_so_and_pretends_no_blockage() {
+    let (mut w, mut app) = learned("open", 0);
+    keys(&mut app, &mut w, "m");
+    let said = app.message.clone().unwrap_or_default();
+    assert!(said.starts_with("nothing learned yet: every value of the table is 0"), "{said}");
+    assert!(said.contains("m goes back to learning and Space trains it"), "{said}");
+    keys(&mut app, &mut w, &".".repeat(20));
+    let s = app.snap.as_deref().expect("snapshot");
+    let o = s.operation.as_ref().expect("operating");
+    assert_eq!((o.current.no_values, o.current.stuck, o.current.steps), (20, 0, 20), "{:?}", o.current);
+    assert_eq!(o.tick.map(|t| t.decision), Some(crate::operate::Decision::NoValues));
+    let shown = text(screen(&app, 120, 40).backend().buffer());
+    assert!(shown.contains("no values learned: every move ties"), "{shown}");
+    assert!(!shown.contains("no way round"), "{shown}");
+    // with something learned, the table drives as before
+    let (mut w, mut app) = learned("open", 5);
+    keys(&mut app, &mut w, "m.");
+    assert!(!app.message.clone().unwrap_or_default().contains("nothing learned"));
+    let o = app.snap.as_deref().and_then(|s| s.operation.clone()).expect("operating");
+    assert_eq!(o.current.no_values, 0);
+}

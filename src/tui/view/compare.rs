@@ -116,10 +116,9 @@ fn side(app: &App, c: &Compare, i: usize, snap: Option<&Snapshot>, (half, below)
         None => vec![Line::raw(" starting…")],
         Some(s) => {
             // the stopping rule's word, as on the live screen: converged, or only stable
-            let settled = s.converged_at.map_or_else(
-                || String::from("converged: not yet"),
-                |e| format!("{}: at episode {}", s.settled.word(), grouped(e)),
-            );
+            let room = usize::from(below.width).saturating_sub(2);
+            let standing = crate::live::standing::Standing::of(s);
+            let settled = crate::tui::view::panels::fitted(&standing.convergence, room, app.looks.ascii);
             vec![
                 Line::raw(format!(
                     " episode {}   steps {}   backups {}",

@@ -307,15 +307,9 @@ pub fn operation_lines(app: &App, s: &Snapshot, width: usize) -> Vec<String> {
 /// known, the table against it.
 #[must_use]
 pub fn progress_lines(app: &App, s: &Snapshot, width: usize) -> Vec<String> {
-    // a moving target's catch can settle longer than the shortest: stable, not converged
-    let converged = s.converged_at.map_or_else(
-        || "converged: not yet".to_owned(),
-        |e| format!("{}: at episode {}", s.settled.word(), grouped(e)),
-    );
-    let greedy = s.greedy.as_ref().map_or_else(
-        || "does not reach the target".to_owned(),
-        |p| format!("{}, {}", count((p.len() - 1) as u64, "move"), count(crate::plan::turns(p) as u64, "turn")),
-    );
+    // the three lines of where the run stands, derived together (a moving target's catch can
+    // settle longer than the shortest: stable, not converged)
+    let standing = crate::live::standing::Standing::of(s);
     let best = s.baseline.map_or_else(String::new, |b| {
         if b.fewest_turns == usize::MAX {
             count(b.shortest as u64, "move")
@@ -327,9 +321,9 @@ pub fn progress_lines(app: &App, s: &Snapshot, width: usize) -> Vec<String> {
         episode_forms(s),
         vec![format!("steps {}   backups {}", grouped(s.counts.steps), grouped(s.counts.backups))],
         measured_rate(app, s.counts.steps_per_sec),
-        vec![converged],
-        vec![format!("greedy path: {greedy}"), format!("greedy: {greedy}")],
-        vec![format!("shortest {best} · {}", s.smoothness), format!("shortest {best}")],
+        standing.convergence,
+        standing.greedy,
+        vec![format!("shortest {best} · {}", standing.class), format!("shortest {best}")],
     ];
     if let Some(o) = s.optimal {
         let (share, error) = (100.0 * o.optimal_moves, crate::live::step::num(o.max_error));
