@@ -222,6 +222,18 @@ impl Trainer {
         &self.core.st
     }
 
+    /// The state the next step starts from: the state now, or between episodes the next
+    /// episode's start (the robot at the start, the movers where they begin), what a replay at
+    /// its step 0 draws.
+    #[must_use]
+    pub fn state_before_step(&self) -> WorldState {
+        let mut st = self.core.st.clone();
+        if !self.core.ep.active {
+            self.core.world.reset(&mut st);
+        }
+        st
+    }
+
     /// The Q-table.
     #[must_use]
     pub const fn q(&self) -> &QTable {

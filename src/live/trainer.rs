@@ -226,7 +226,8 @@ pub struct Worker {
     pub speed: usize,
     curves: Curves,
     trail: Vec<Pos>,
-    rate: (Instant, u64, f64),
+    /// The measured rate: since when, the ticks then, and the steps a second (none yet).
+    rate: (Instant, u64, Option<f64>),
     /// The operational stage: running, where, and who drives.
     operational: Operational,
     last_step: Option<super::step::StepView>,
@@ -302,7 +303,7 @@ impl Worker {
             speed: 5,
             curves: Curves::default(),
             trail: Vec::new(),
-            rate: (Instant::now(), 0, 0.0),
+            rate: (Instant::now(), 0, None),
             q_star: QStar::default(),
             shown: Shown::Learned,
             operational: Operational::default(),
@@ -404,6 +405,7 @@ impl Worker {
         self.run_start.params = *self.trainer.params();
         self.run_start.changes.clear();
         self.drift = None;
+        self.restart_rate();
         self.replay = None;
         self.stops.new_run();
         // a lesson's timeline starts again with the run
@@ -487,6 +489,7 @@ impl Worker {
     fn set_paused(&mut self, paused: bool) {
         self.paused = paused;
         self.pace.restart();
+        self.restart_rate();
         if !paused && self.replay.is_none() {
             self.refuse_past_budget();
         }

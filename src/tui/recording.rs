@@ -127,7 +127,7 @@ pub fn each_frame(
         worker.apply(TrainerCmd::Replay(ReplayCmd::Forward));
         let mut snap = worker.snapshot();
         // the one number that depends on the machine
-        snap.counts.steps_per_sec = 0.0;
+        snap.counts.steps_per_sec = None;
         let info = snap.replay.clone();
         let Some(info) = info else { return Err(RecordingError::NotReplayable(episode)) };
         if made as u64 == info.pos {

@@ -31,7 +31,7 @@ fn app_after(maze: &str, episodes: u64, seed: u64) -> App {
         worker.apply(TrainerCmd::Episode);
     }
     let mut snap = worker.snapshot();
-    snap.counts.steps_per_sec = 0.0; // the one number that depends on the machine
+    snap.counts.steps_per_sec = None; // the one number that depends on the machine
     let mut app = App::new(maze, params, seed, COLOR);
     tell(&mut app, &mut worker);
     app.receive(Box::new(snap));
@@ -211,7 +211,7 @@ fn a_big_maze_scrolls_with_the_cursor_and_zooms_out_whole() {
     let mut w = Worker::new(maze.clone(), Params::default(), 1).expect("world");
     w.apply(TrainerCmd::Episode);
     let mut snap = w.snapshot();
-    snap.counts.steps_per_sec = 0.0;
+    snap.counts.steps_per_sec = None;
     let mut app = App::new(maze, Params::default(), 1, COLOR);
     tell(&mut app, &mut w);
     app.receive(Box::new(snap));
@@ -793,7 +793,7 @@ fn operational_stage_runs_the_learned_policy_and_repeats() {
     let op = during.operation.clone().expect("operating");
     assert_eq!((op.runs, op.current.steps), (0, 12));
     assert_eq!(during.counts.episodes, learned.counts.episodes, "operating does not learn");
-    during.counts.steps_per_sec = 0.0;
+    during.counts.steps_per_sec = None;
     tell(&mut app, &mut w);
     app.receive(Box::new(during));
     snap!("operational_moving_obstacles_seed1_ep400_step12_120x40", screen(&app, 120, 40));
@@ -1017,7 +1017,7 @@ fn operating_until(maze: &str, is: impl Fn(&crate::operate::Tick) -> bool) -> Ap
         let mut snap = w.snapshot();
         let tick = snap.operation.as_ref().and_then(|o| o.tick);
         if tick.as_ref().is_some_and(&is) {
-            snap.counts.steps_per_sec = 0.0;
+            snap.counts.steps_per_sec = None;
             app.receive(Box::new(snap));
             return app;
         }
@@ -1052,7 +1052,7 @@ fn the_small_things_at_the_sizes_they_showed() {
     let mut worker = Worker::new(maze.clone(), params, 1).expect("world");
     worker.apply(TrainerCmd::Episode);
     let mut snap = worker.snapshot();
-    snap.counts.steps_per_sec = 0.0;
+    snap.counts.steps_per_sec = None;
     let mut app = App::new(maze, params, 1, COLOR);
     tell(&mut app, &mut worker);
     app.receive(Box::new(snap));
@@ -1067,7 +1067,7 @@ fn the_small_things_at_the_sizes_they_showed() {
     deliver(&mut worker, vec![TrainerCmd::Episode; 3]);
     worker.apply(TrainerCmd::Rates { alpha: 0.3, gamma: 0.99, epsilon: 0.1 });
     let mut snap = worker.snapshot();
-    snap.counts.steps_per_sec = 0.0;
+    snap.counts.steps_per_sec = None;
     let mut app = App::new(maze, params, 1, COLOR);
     tell(&mut app, &mut worker);
     app.receive(Box::new(snap));

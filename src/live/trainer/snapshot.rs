@@ -71,8 +71,9 @@ pub struct Counts {
     pub episode_steps: u64,
     /// An episode is under way (else the last one has just finished).
     pub mid_episode: bool,
-    /// Measured environment steps per second.
-    pub steps_per_sec: f64,
+    /// Environment steps per second, measured over the last second or two of running; `None`
+    /// while paused, and after a reset or a start until a quarter second has been measured.
+    pub steps_per_sec: Option<f64>,
 }
 
 /// What the curves plot: the episodes' points and the changes marked on them.
@@ -263,9 +264,11 @@ impl Worker {
         self.sample_error(optimal);
         let live = &self.trainer;
         let t = self.replay.as_ref().map_or(live, |r| r.trainer());
+        // a replay at its step 0 draws the episode's start, not where the episode before ended
+        let at_start = self.replay.as_ref().filter(|r| r.info().pos == 0).map(|r| r.trainer().state_before_step());
         let (world, st) = match (&self.replay, &self.operational.operating) {
             (None, Some(o)) => (&o.world, o.op.state()),
-            _ => (t.world(), t.state()),
+            _ => (t.world(), at_start.as_ref().unwrap_or_else(|| t.state())),
         };
         // Q* in place of the learned values when asked and known (a static world: one slice)
         let star = self.q_star.solved.as_ref().filter(|_| self.shown == super::Shown::Optimal && optimal.is_some());
@@ -381,9 +384,16 @@ impl Worker {
         let (at, steps, _) = self.rate;
         let dt = at.elapsed().as_secs_f64();
         let now = self.ticks;
-        if dt > 2.0 || (dt > 0.25 && now.saturating_sub(steps) >= 4) {
-            self.rate = (Instant::now(), now, now.saturating_sub(steps) as f64 / dt);
+        if self.paused {
+            self.restart_rate();
+        } else if dt > 2.0 || (dt > 0.25 && now.saturating_sub(steps) >= 4) {
+            self.rate = (Instant::now(), now, Some(now.saturating_sub(steps) as f64 / dt));
         }
+    }
+
+    /// No rate until one has been measured from now (paused, reset, running again).
+    pub(super) fn restart_rate(&mut self) {
+        self.rate = (Instant::now(), self.ticks, None);
     }
 
     /// The robot's cells shown: the replay's, the operational run's, or this episode's.

@@ -27,7 +27,7 @@ fn keys(app: &mut App, worker: &mut Worker, keys: &str) {
 
 /// The snapshot with the machine's figures (the rate, the planners' microseconds) zeroed.
 fn steady(mut s: Snapshot) -> Snapshot {
-    s.counts.steps_per_sec = 0.0;
+    s.counts.steps_per_sec = None;
     for o in s.operation.iter_mut().chain(s.rival.iter_mut().filter_map(|r| r.operation.as_mut())) {
         for run in std::iter::once(&mut o.current).chain(o.last.as_mut()) {
             run.planning_us = 0.0;

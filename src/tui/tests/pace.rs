@@ -193,7 +193,7 @@ fn curves_stay_readable_after_a_long_run_in_each_window() {
         w.apply(TrainerCmd::Episode);
     }
     let mut snap = w.snapshot();
-    snap.counts.steps_per_sec = 0.0;
+    snap.counts.steps_per_sec = None;
     let mut app = App::new(maze, Params::default(), 1, COLOR);
     tell(&mut app, &mut w);
     app.receive(Box::new(snap));
@@ -242,4 +242,31 @@ fn curves_stay_readable_after_a_long_run_in_each_window() {
     assert_eq!(app.view.curve_window, crate::tui::curves::Window::All);
     app.update(Action::ToggleLogX);
     snap!("../../../snapshots", "curves_all_logx_close_ep6000_120x40", screen(&app, 120, 40));
+}
+
+#[test]
+fn a_rate_is_of_running_time_and_none_while_paused_or_just_reset() {
+    let mut w = worker("open", Params { max_episodes: u64::MAX, ..Params::default() });
+    w.apply(TrainerCmd::PauseAtConvergence(false));
+    w.apply(TrainerCmd::SetPaused(false));
+    assert_eq!(w.snapshot().counts.steps_per_sec, None, "nothing measured yet");
+    let start = std::time::Instant::now();
+    let mut measured = None;
+    while measured.is_none() && start.elapsed() < std::time::Duration::from_secs(20) {
+        w.run_batch(20);
+        measured = w.snapshot().counts.steps_per_sec;
+    }
+    assert!(measured.is_some_and(|r| r > 0.0), "measured while running: {measured:?}");
+    // paused: no figure, on the worker and on the screen
+    w.apply(TrainerCmd::SetPaused(true));
+    let s = w.snapshot();
+    assert_eq!(s.counts.steps_per_sec, None);
+    let mut app = App::new(presets::named("open"), Params::default(), 1, COLOR);
+    app.receive(Box::new(s));
+    let shown = text(screen(&app, 120, 40).backend().buffer());
+    assert!(shown.contains("— steps/s (chosen: 100 steps/s)"), "{shown}");
+    // running again after a reset: none until a new quarter second is measured
+    w.apply(TrainerCmd::SetPaused(false));
+    w.apply(TrainerCmd::Reset);
+    assert_eq!(w.snapshot().counts.steps_per_sec, None);
 }

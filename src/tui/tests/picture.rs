@@ -324,7 +324,7 @@ fn no_line_of_the_live_screen_is_cut_inside_a_word_at_any_size() {
             }
             let mut snap = worker.snapshot();
             // the widest the rate's line gets
-            snap.counts.steps_per_sec = 123_456_789.0;
+            snap.counts.steps_per_sec = Some(123_456_789.0);
             tell(&mut app, &mut worker);
             app.receive(Box::new(snap));
             // and the operational stage, after one run of the learned table
@@ -436,7 +436,7 @@ fn side_by_side_after_20() -> App {
     let mut snap = pair.snapshot();
     snap.reports = None;
     for s in &mut snap.sides {
-        s.counts.steps_per_sec = 0.0;
+        s.counts.steps_per_sec = None;
     }
     app.receive_pair(Box::new(snap));
     app
@@ -733,7 +733,7 @@ fn readme_pictures_are_the_screens_as_they_are() {
         worker.apply(TrainerCmd::Step);
     }
     let mut snap = worker.snapshot();
-    snap.counts.steps_per_sec = 0.0;
+    snap.counts.steps_per_sec = None;
     let mut app = App::new(maze.clone(), params, 1, COLOR);
     tell(&mut app, &mut worker);
     app.receive(Box::new(snap));
@@ -742,7 +742,7 @@ fn readme_pictures_are_the_screens_as_they_are() {
     app.view.shown = crate::live::trainer::Shown::Optimal;
     worker.apply(TrainerCmd::Show(app.view.shown));
     let mut snap = worker.snapshot();
-    snap.counts.steps_per_sec = 0.0;
+    snap.counts.steps_per_sec = None;
     tell(&mut app, &mut worker);
     app.receive(Box::new(snap));
     app.view.cursor = Pos::new(12, 14);

@@ -14,7 +14,7 @@ fn stepped(maze: &str, params: Params, episodes: u64, steps: u64, seed: u64) -> 
         worker.apply(TrainerCmd::Step);
     }
     let mut snap = worker.snapshot();
-    snap.counts.steps_per_sec = 0.0;
+    snap.counts.steps_per_sec = None;
     let mut app = App::new(maze, params, seed, COLOR);
     tell(&mut app, &mut worker);
     app.receive(Box::new(snap));
@@ -156,6 +156,9 @@ fn a_replayed_episode_reproduces_the_recorded_one_with_its_q_table() {
     press(&mut app, &mut worker, &[KeyCode::Enter]);
     let info = app.snap.as_ref().and_then(|s| s.replay.clone()).expect("replaying");
     assert_eq!((info.episode, info.pos, info.matches), (3, 0, Some(true)));
+    // step 0 draws the robot at the start, not where the episode before ended
+    let s = app.snap.as_deref().expect("snapshot");
+    assert_eq!((s.scene.robot, s.scene.trail.as_slice()), (app.maze.start, [app.maze.start].as_slice()));
     let len = info.len.expect("recorded");
     press(&mut app, &mut worker, &[KeyCode::Right, KeyCode::Right, KeyCode::Right]);
     let third = app.snap.as_ref().and_then(|s| s.step.clone()).expect("a step");
@@ -195,7 +198,7 @@ fn replay_screen_and_picking_an_episode_on_the_chart() {
         &[KeyCode::Enter, KeyCode::Right, KeyCode::Right, KeyCode::Right, KeyCode::Right, KeyCode::Right],
     );
     let mut snap = worker.snapshot();
-    snap.counts.steps_per_sec = 0.0;
+    snap.counts.steps_per_sec = None;
     tell(&mut app, &mut worker);
     app.receive(Box::new(snap));
     let t = screen(&app, 120, 40);
@@ -243,7 +246,7 @@ fn side_by_side_runs_both_in_lockstep_and_says_who_converged_first() {
     let solo = |p: Params| crate::train::Trainer::new(&maze, p, 1).expect("world").train();
     assert_eq!((reports[0].episodes, reports[1].steps), (solo(c.params[0]).episodes, solo(c.params[1]).steps));
     for s in &mut snap.sides {
-        s.counts.steps_per_sec = 0.0;
+        s.counts.steps_per_sec = None;
     }
     for r in snap.reports.as_mut().expect("reports") {
         r.wall_ms = 0.0; // the one number that depends on the machine
@@ -283,7 +286,7 @@ fn play(path: &str, pauses: usize) -> Vec<(u64, String)> {
             Runner::work(&mut worker, std::time::Instant::now());
         }
         let mut snap = worker.snapshot();
-        snap.counts.steps_per_sec = 0.0;
+        snap.counts.steps_per_sec = None;
         tell(&mut app, &mut worker);
         app.receive(Box::new(snap));
         seen.push((
@@ -319,7 +322,7 @@ fn lesson_screen_and_saving_a_run_as_a_lesson() {
     worker.apply(TrainerCmd::Lesson(lesson.timeline.clone()));
     deliver(&mut worker, vec![TrainerCmd::Episode; 10]);
     let mut snap = worker.snapshot();
-    snap.counts.steps_per_sec = 0.0;
+    snap.counts.steps_per_sec = None;
     tell(&mut app, &mut worker);
     app.receive(Box::new(snap));
     assert!(app.run.paused);
@@ -873,7 +876,7 @@ fn with_q_star_shown_the_panel_is_value_iterations_backup_and_the_chart_its_erro
     }
     deliver(&mut worker, cmds(app.update(Action::ToggleOptimal)));
     let mut snap = worker.snapshot();
-    snap.counts.steps_per_sec = 0.0;
+    snap.counts.steps_per_sec = None;
     assert_eq!(snap.curves.optimal_curve.len(), 40, "every episode sampled at this pace");
     assert!(snap.curves.optimal_curve.windows(2).all(|w| w[0].0 < w[1].0));
     let last = snap.curves.optimal_curve.last().expect("a point").1;
@@ -908,7 +911,7 @@ fn w_in_the_replay_records_the_episode_as_the_command_line_does() {
     let mut files = Vec::new();
     for _ in 0..200 {
         let mut snap = worker.snapshot();
-        snap.counts.steps_per_sec = 0.0;
+        snap.counts.steps_per_sec = None;
         tell(&mut app, &mut worker);
         app.receive(Box::new(snap));
         for e in app.take_effects() {

@@ -28,10 +28,11 @@ pub fn rate_label(per_sec: Option<u32>) -> String {
 }
 
 /// The rate measured, beside the one chosen: its forms, longest first.
-fn measured_rate(app: &App, measured: f64) -> Vec<String> {
-    let m = measured.round() as u64;
-    let unit = if m == 1 { "step/s" } else { "steps/s" };
-    let (m, chosen) = (grouped(m), rate_label(app.speed_per_sec()));
+fn measured_rate(app: &App, measured: Option<f64>) -> Vec<String> {
+    // none while paused or just reset: a figure is of the last second of running
+    let m = measured.map(|m| m.round() as u64);
+    let unit = if m == Some(1) { "step/s" } else { "steps/s" };
+    let (m, chosen) = (m.map_or_else(|| "—".to_owned(), grouped), rate_label(app.speed_per_sec()));
     vec![format!("{m} {unit} (chosen: {chosen})"), format!("{m} {unit} (of {chosen})"), format!("{m} {unit}")]
 }
 
@@ -54,7 +55,9 @@ fn episode_forms(s: &Snapshot) -> Vec<String> {
             }
         }
         _ => {
-            let (e, step) = (grouped(s.counts.episodes + 1), grouped(s.counts.episode_steps));
+            // between episodes (a replay at its step 0, a reset) the next one has made no step
+            let steps = if s.counts.mid_episode { s.counts.episode_steps } else { 0 };
+            let (e, step) = (grouped(s.counts.episodes + 1), grouped(steps));
             vec![format!("episode {e}   step {step} in this episode"), format!("episode {e}, step {step}")]
         }
     }
