@@ -27,6 +27,9 @@ fn check_summarises_good_files_and_locates_bad_ones() {
     assert_eq!(good.status.code(), Some(0));
     let out = text(&good.stdout);
     assert!(out.contains("mazes/open.toml: ok: 16 x 16, 33 walls") && out.contains("shortest 30 moves"), "{out}");
+    // a windy world's turns are not counted: none said (never a sentinel)
+    let windy = text(&qmaze(&["check", "windy"]).stdout);
+    assert!(windy.contains("shortest 15 moves, 70 states") && !windy.contains("fewest turns"), "{windy}");
     let bad = qmaze(&["check", "mazes/open.toml", "tests/invalid_mazes/unknown-char.toml"]);
     assert_eq!(bad.status.code(), Some(2), "one bad file fails the check");
     assert!(text(&bad.stdout).contains("tests/invalid_mazes/unknown-char.toml:4:3: unknown character 'x'"));

@@ -40,8 +40,11 @@ pub fn summary(maze: &Maze, world: &World) -> String {
         Motion::Static => "static target".to_owned(),
         m => format!("{} target", m.name()),
     };
-    let best = plan::baseline(maze)
-        .map_or_else(String::new, |b| format!(", shortest {} moves (fewest turns {})", b.shortest, b.fewest_turns));
+    // no fewest turns where the world's own moves make them meaningless (wind): none said
+    let best = plan::baseline(maze).map_or_else(String::new, |b| match b.fewest_turns {
+        usize::MAX => format!(", shortest {} moves", b.shortest),
+        turns => format!(", shortest {} moves (fewest turns {turns})", b.shortest),
+    });
     format!(
         "ok: {} x {}, {} walls, {} moving obstacle(s), {target}, target reachable{best}, {} states",
         maze.width(),

@@ -128,23 +128,47 @@ pub fn best(scores: &[Score]) -> usize {
 pub fn judgement(scores: &[Score]) -> String {
     let k = best(scores);
     let name = |i: usize| format!("`{} / {}`", READINGS[i].0.name(), READINGS[i].1.name());
-    let overlaps = |a: Option<(f64, f64)>, b: Option<(f64, f64)>| match (a, b) {
-        (Some((lo, hi)), Some((lo2, hi2))) => lo <= hi2 && lo2 <= hi,
-        _ => true,
-    };
-    let tied: Vec<String> =
-        (0..scores.len()).filter(|&i| i != k && overlaps(scores[k].interval, scores[i].interval)).map(name).collect();
-    let apart = if tied.is_empty() {
-        format!(
+    let others = || (0..scores.len()).filter(move |&i| i != k);
+    // a reading with no interval (n/a) is not told apart, but it overlaps nothing
+    let overlap: Vec<String> = others()
+        .filter(|&i| match (scores[k].interval, scores[i].interval) {
+            (Some((lo, hi)), Some((lo2, hi2))) => lo <= hi2 && lo2 <= hi,
+            _ => false,
+        })
+        .map(name)
+        .collect();
+    let unknown: Vec<String> = others().filter(|&i| scores[i].interval.is_none()).map(name).collect();
+    let apart = match (scores[k].interval, overlap.is_empty(), unknown.is_empty()) {
+        (None, ..) => format!(
+            "The readings cannot be told apart: {} has no 95 % interval over the seeds (n/a), so the choice among them is not the data's.",
+            name(k)
+        ),
+        (Some(_), true, true) => format!(
             "{} is told apart from every other reading: its 95 % interval over the seeds overlaps none of theirs.",
             name(k)
-        )
-    } else {
-        format!(
-            "The readings cannot be told apart: the 95 % interval over the seeds of {} overlaps that of {}, so the choice among them is not the data's.",
+        ),
+        (Some(_), true, false) => format!(
+            "{} is told apart from the readings with an interval (its 95 % interval over the seeds overlaps none of theirs); {} {} none (n/a).",
             name(k),
-            tied.join(", ")
-        )
+            unknown.join(", "),
+            if unknown.len() == 1 { "has" } else { "have" }
+        ),
+        (Some(_), false, _) => {
+            let na = if unknown.is_empty() {
+                String::new()
+            } else {
+                format!(
+                    " ({} {} no interval, n/a)",
+                    unknown.join(", "),
+                    if unknown.len() == 1 { "has" } else { "have" }
+                )
+            };
+            format!(
+                "The readings cannot be told apart: the 95 % interval over the seeds of {} overlaps that of {}{na}, so the choice among them is not the data's.",
+                name(k),
+                overlap.join(", ")
+            )
+        }
     };
     let best = &scores[k];
     let fits = match (best.mean_rho, best.interval) {
@@ -239,5 +263,17 @@ mod tests {
         assert!(said.contains("is told apart from every other") && said.contains("fits the paper's times"), "{said}");
         // a reading with no correlation at all is never the best
         assert_eq!(best(&[score(None, None), score(Some(-0.5), Some((-0.6, -0.4)))]), 1);
+        // an n/a interval is never said to overlap: it is named as having none
+        let said = judgement(&close);
+        let na = READINGS[3];
+        let na = format!("`{} / {}`", na.0.name(), na.1.name());
+        assert!(!said.contains(&format!("overlaps that of `step-cost / stable`, {na}")), "{said}");
+        assert!(said.contains(&format!("{na} has no interval, n/a")), "{said}");
+        let apart = [score(Some(0.8), Some((0.7, 0.9))), score(Some(0.1), Some((0.0, 0.2))), score(None, None)];
+        let said = judgement(&apart[..]);
+        assert!(
+            said.contains("is told apart from the readings with an interval") && said.contains("none (n/a)"),
+            "{said}"
+        );
     }
 }

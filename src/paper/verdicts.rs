@@ -157,7 +157,11 @@ struct Claim {
 
 const CLAIMS: &[Claim] = &[
     Claim { name: "α = 1", paper: "5–15 hours, or \"long time\"", judge: alpha_one },
-    Claim { name: "γ = 1", paper: "5–12.5 hours at every α < 1 (Table 2's γ 1 row)", judge: gamma_one },
+    Claim {
+        name: "γ = 1",
+        paper: "5.21–7 hours at every α < 1, 15 hours at α 1 (Table 2's γ 1 row)",
+        judge: gamma_one,
+    },
     Claim { name: "γ = 0", paper: "\"long time\" at every α (Table 1's γ 0 row)", judge: gamma_zero },
     Claim { name: "γ near 1 learns faster", paper: "γ near 1 learns to seek the reward", judge: near_one },
     Claim {
@@ -203,7 +207,7 @@ const CLAIMS: &[Claim] = &[
     },
     Claim {
         name: "Q faster in time",
-        paper: "plain Q-learning takes less time than improved, though improved needs fewer steps",
+        paper: "plain Q-learning takes less time than improved (its results; the steps each needs are ours to count)",
         judge: q_faster,
     },
     Claim {

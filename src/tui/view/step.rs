@@ -73,17 +73,27 @@ pub fn lines(step: &StepView) -> Vec<Line<'static>> {
         )));
     }
     let listed = 6;
+    // one format for the list: three decimals when a change is below 0.1, so it shows
+    let small = step.replayed.iter().take(listed).any(|r| r.new != r.old && (r.new - r.old).abs() < 0.1);
+    let (decimals, scale) = if small { (3, 1000.0) } else { (2, 100.0) };
     for r in step.replayed.iter().take(listed) {
         let d = r.new - r.old;
-        let change =
-            if d == 0.0 { String::from("unchanged") } else { format!("{}{}", if d < 0.0 { "" } else { "+" }, num(d)) };
+        let v = |x: f64| crate::live::step::fixed(x, decimals);
+        // the change between the two values as shown (rounded first), so they add up
+        let shown = ((r.new * scale).round() - (r.old * scale).round()) / scale;
+        let sign = if d < 0.0 { "−" } else { "+" };
+        let change = match d {
+            0.0 => String::from("unchanged"),
+            _ if shown == 0.0 => format!("{sign}< {}", v(1.0 / scale)),
+            _ => format!("{sign}{}", v(shown.abs())),
+        };
         let why = r.priority.map_or_else(String::new, |p| format!(", |δ| {}", num(p)));
         lines.push(Line::raw(format!(
             "  Q({}, {}) {} → {} ({change}{why})",
             r.cell,
             arrow(r.action),
-            num(r.old),
-            num(r.new)
+            v(r.old),
+            v(r.new)
         )));
     }
     if step.replayed.len() > listed {
