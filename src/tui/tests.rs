@@ -160,6 +160,7 @@ macro_rules! snap {
 mod agent;
 mod editor;
 mod operating;
+mod oracle;
 mod pace;
 mod picture;
 mod standing;

@@ -11,11 +11,15 @@ fn progress(app: &App, w: u16, h: u16) -> String {
 
 /// The invariant read off the screen: a convergence line with nothing after its episode stands
 /// beside a greedy path that reaches the target and a smoothness class.
-fn agrees(screen: &str) -> Result<(), String> {
+pub(super) fn agrees(screen: &str) -> Result<(), String> {
     let plain = ["converged: at episode", "stable: at episode"].iter().any(|w| screen.contains(w));
     let lost = screen.contains("does not reach the target") || screen.contains("no longer reaches");
     if plain && (lost || screen.contains("no-convergence")) {
         return Err(format!("converged beside a lost path:\n{screen}"));
+    }
+    // converged means a shortest path: never beside the class of a longer one
+    if screen.contains("converged: at episode") && screen.contains("· winding") {
+        return Err(format!("converged beside a winding path:\n{screen}"));
     }
     if screen.contains("lost at") && !screen.contains("no longer reaches the target") {
         return Err(format!("lost, but the greedy line says otherwise:\n{screen}"));

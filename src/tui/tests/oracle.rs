@@ -1,0 +1,220 @@
+//! The consistency oracle: the app and its trainer driven through random key sequences on
+//! built-in mazes, the screen drawn after every key at 80×24, 120×40 or 200×60 in turn, and
+//! read back as a student reads it. Where two panels show one fact they must agree, at every
+//! frame. The invariants (each a function below, each naming what it read):
+//!
+//! 1. **Standing**: a convergence line with nothing after its episode (`converged: at episode
+//!    N`) never stands beside a greedy path that does not reach the target or the class
+//!    `no-convergence`; a lost path is said on the greedy line too.
+//! 2. **No rate while paused**: a paused header never stands beside a measured steps/s.
+//! 3. **Budgets**: no episode past the run's episode budget is shown, on the screen or in the
+//!    snapshot.
+//! 4. **Replay**: at a replay's step 0 the robot is drawn at the start.
+//! 5. **Operational totals**: the step panel's waits, detours and collisions are Progress's
+//!    run-under-way waits, detours and hits.
+//!
+//! Sessions: `QMAZE_ORACLE_SESSIONS` (1 000 by default); `QMAZE_ORACLE_STATS=1` prints, per
+//! frame, which of these the screen showed (to see that sessions reach what they check).
+
+use proptest::prelude::*;
+
+use super::*;
+
+/// The keys a session presses: the live screen's run, rate, stage, driver, learner, reset,
+/// replay and answer keys (no key that opens a file, a picker, the editor or the pair).
+const KEYS: &[KeyCode] = &[
+    KeyCode::Char(' '),
+    KeyCode::Char('.'),
+    KeyCode::Char('n'),
+    KeyCode::Char('N'),
+    KeyCode::Char('['),
+    KeyCode::Char(']'),
+    KeyCode::Char('a'),
+    KeyCode::Char('A'),
+    KeyCode::Char('g'),
+    KeyCode::Char('G'),
+    KeyCode::Char('e'),
+    KeyCode::Char('E'),
+    KeyCode::Char('m'),
+    KeyCode::Char('b'),
+    KeyCode::Char('C'),
+    KeyCode::Char('1'),
+    KeyCode::Char('2'),
+    KeyCode::Char('3'),
+    KeyCode::Char('6'),
+    KeyCode::Char('8'),
+    KeyCode::Char('r'),
+    KeyCode::Char('s'),
+    KeyCode::Char('y'),
+    KeyCode::Char('O'),
+    KeyCode::Char('R'),
+    KeyCode::Enter,
+    KeyCode::Esc,
+    KeyCode::Left,
+    KeyCode::Right,
+    KeyCode::Home,
+    KeyCode::End,
+];
+
+/// The built-ins a session runs on: static and moving, wind, slip, hazards and exits.
+const MAZES: &[&str] = &["open", "close", "moving-obstacles", "moving-target", "parked", "cliff", "windy", "aima-4x3"];
+
+const SIZES: [(u16, u16); 3] = [(80, 24), (120, 40), (200, 60)];
+
+/// The episode budget of every session: small, so sessions reach it.
+const BUDGET: u64 = 300;
+
+fn sessions() -> u32 {
+    std::env::var("QMAZE_ORACLE_SESSIONS").ok().and_then(|v| v.parse().ok()).unwrap_or(1000)
+}
+
+/// The first number after `key` in `line`.
+fn number_after(line: &str, key: &str) -> Option<u64> {
+    let rest = &line[line.find(key)? + key.len()..];
+    let digits: String = rest.chars().take_while(char::is_ascii_digit).collect();
+    digits.parse().ok()
+}
+
+fn standing(screen: &str) -> Result<(), String> {
+    super::standing::agrees(screen)
+}
+
+fn no_rate_while_paused(screen: &str) -> Result<(), String> {
+    let header = screen.lines().next().unwrap_or_default();
+    if !header.contains("paused") {
+        return Ok(());
+    }
+    for line in screen.lines() {
+        if let Some(at) = line.find(" steps/s (").or_else(|| line.find(" step/s (")) {
+            let before = line[..at].trim_end().chars().last();
+            if before != Some('—') {
+                return Err(format!("a rate while paused: {line}"));
+            }
+        }
+    }
+    Ok(())
+}
+
+fn within_budget(screen: &str, app: &App) -> Result<(), String> {
+    let shown = screen.lines().find(|l| {
+        l.match_indices("episode ").any(|(at, _)| number_after(&l[at..], "episode ").is_some_and(|n| n > BUDGET))
+    });
+    if let Some(line) = shown {
+        return Err(format!("past the budget of {BUDGET}: {line}"));
+    }
+    match app.snap.as_deref() {
+        Some(s) if s.counts.episodes > BUDGET => Err(format!("{} episodes in the snapshot", s.counts.episodes)),
+        _ => Ok(()),
+    }
+}
+
+/// The characters of maze cell `p` on a `w` × `h` live screen.
+fn cell_text(app: &App, buf: &Buffer, (w, h): (u16, u16), p: Pos) -> String {
+    let inner = ratatui::widgets::Block::bordered().inner(super::super::view::areas(app, Rect::new(0, 0, w, h)).maze);
+    let g = super::super::view::maze::geometry(app, app.snap.as_deref(), inner);
+    if (p.x as usize) < g.origin.0 || (p.y as usize) < g.origin.1 {
+        return String::new();
+    }
+    let r = g.rect(p.x as usize - g.origin.0, p.y as usize - g.origin.1).intersection(buf.area);
+    (r.y..r.bottom())
+        .flat_map(|y| (r.x..r.right()).map(move |x| (x, y)))
+        .map(|xy| buf[xy].symbol().to_owned())
+        .collect()
+}
+
+fn replay_starts_at_the_start(screen: &str, app: &App, buf: &Buffer, size: (u16, u16)) -> Result<(), String> {
+    let header = screen.lines().next().unwrap_or_default();
+    if !(header.contains("REPLAY") && header.contains("· step 0 of")) {
+        return Ok(());
+    }
+    let at_start = cell_text(app, buf, size, app.maze.start);
+    if at_start.contains('●') || at_start.is_empty() {
+        Ok(())
+    } else {
+        Err(format!("replay at step 0, the robot not at the start ({:?}): {at_start:?}", app.maze.start))
+    }
+}
+
+fn operational_totals(screen: &str) -> Result<(), String> {
+    let now = screen.lines().find(|l| l.contains("now: step ") && l.contains(", hits "));
+    let panel = screen.lines().find(|l| l.contains("waits ") && l.contains(" · collisions "));
+    let (Some(now), Some(panel)) = (now, panel) else { return Ok(()) };
+    let now = &now[now.find("now: step ").unwrap_or(0)..];
+    let panel = &panel[panel.find("waits ").unwrap_or(0)..];
+    let progress = (number_after(now, "waits "), number_after(now, "detours "), number_after(now, "hits "));
+    let step = (number_after(panel, "waits "), number_after(panel, "detours "), number_after(panel, "collisions "));
+    if progress == step {
+        Ok(())
+    } else {
+        Err(format!("Progress {progress:?} against the step panel {step:?}:\n{now}\n{panel}"))
+    }
+}
+
+/// One session: `maze`, `seed`, the keys; after each, time passes (a few steps or a small batch
+/// while running) and the screen is drawn and read.
+fn session(maze: &str, seed: u64, keys: &[usize]) -> Result<(), String> {
+    let maze = presets::named(maze);
+    let params = Params { max_episodes: BUDGET, ..Params::default() };
+    let mut w = Worker::new(maze.clone(), params, seed).map_err(|e| e.to_string())?;
+    let mut app = App::new(maze, params, seed, COLOR);
+    sync(&mut app, &mut w);
+    for (i, &k) in keys.iter().enumerate() {
+        let size = SIZES[i % SIZES.len()];
+        let event = Event::Key(KeyEvent::new(KEYS[k], KeyModifiers::NONE));
+        let effects = handle_event(&mut app, &event, Size::new(size.0, size.1));
+        let live: Vec<TrainerCmd> =
+            effects.into_iter().filter_map(|e| if let Effect::Live(c) = e { Some(c) } else { None }).collect();
+        deliver(&mut w, live);
+        // time passes: while running, what the trainer's thread would do in a moment
+        if !w.paused {
+            let stepping = app.snap.as_deref().is_some_and(|s| s.operation.is_some() || s.replay.is_some());
+            if stepping || crate::live::trainer::SPEEDS[w.speed].is_some() {
+                deliver(&mut w, vec![TrainerCmd::Step; 3]);
+            } else {
+                w.run_batch(60);
+            }
+        }
+        sync(&mut app, &mut w);
+        let t = screen(&app, size.0, size.1);
+        let buf = t.backend().buffer();
+        let shown = text(buf);
+        let keys: Vec<KeyCode> = keys[..=i].iter().map(|&k| KEYS[k]).collect();
+        let context = |e: String| format!("{e}\n(after {keys:?} at {}×{})", size.0, size.1);
+        standing(&shown).map_err(context)?;
+        no_rate_while_paused(&shown).map_err(context)?;
+        within_budget(&shown, &app).map_err(context)?;
+        replay_starts_at_the_start(&shown, &app, buf, size).map_err(context)?;
+        operational_totals(&shown).map_err(context)?;
+        if std::env::var("QMAZE_ORACLE_STATS").is_ok() {
+            let has = |w: &str| u8::from(shown.contains(w));
+            eprintln!(
+                "STATS conv={} lost={} replay0={} ops={} paused={} budget={}",
+                has("converged: at episode") + has("stable: at episode"),
+                has("lost at") + has("longer since") + has("shorter since"),
+                u8::from(shown.contains("REPLAY") && shown.contains("· step 0 of")),
+                u8::from(shown.contains("now: step ") && shown.contains(" · collisions ")),
+                u8::from(shown.lines().next().unwrap_or_default().contains("paused")),
+                has("episode budget is spent"),
+            );
+        }
+    }
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: sessions(), failure_persistence: None, ..ProptestConfig::default() })]
+
+    #[test]
+    fn every_frame_of_a_random_session_says_one_truth(
+        maze in 0..MAZES.len(),
+        seed in 1..50u64,
+        turbo in any::<bool>(),
+        presses in prop::collection::vec((0..KEYS.len(), prop_oneof![4 => Just(1_usize), 1 => 2..20_usize]), 3..16),
+    ) {
+        // half the sessions start running in turbo, so they reach convergence and the budget;
+        // a key is sometimes pressed many times running (γ down to where the path is lost)
+        let mut keys: Vec<usize> = if turbo { [vec![5; 7], vec![0]].concat() } else { Vec::new() };
+        keys.extend(presses.into_iter().flat_map(|(k, n)| std::iter::repeat_n(k, n)));
+        session(MAZES[maze], seed, &keys).map_err(TestCaseError::fail)?;
+    }
+}
