@@ -38,11 +38,13 @@ pub fn viridis(v: f64, lo: f64, hi: f64) -> (u8, u8, u8) {
     VIRIDIS[((t * 9.0).round() as usize).min(9)]
 }
 
-/// The screen's heat scale: viridis without its darkest fifth, so that every heat colour stands
-/// at least 1.5:1 from the walls, which are near black (no solid wall colour stands that far
-/// from every colour of the full viridis, whose luminance runs through them all).
+/// The screen's heat scale: viridis from its middle teal up, eight stops (two of them halfway
+/// between viridis's own), so that every heat colour stands at least 3:1 from the walls, which
+/// are near black: a wall reads as a wall from the back of the room whatever the values round it
+/// (no wall colour stands 3:1 from every colour of the full viridis, whose luminance runs
+/// through them all). Still viridis: readable by colour-blind viewers and in greyscale.
 pub const SCREEN_VIRIDIS: [(u8, u8, u8); 8] =
-    [VIRIDIS[2], VIRIDIS[3], VIRIDIS[4], VIRIDIS[5], VIRIDIS[6], VIRIDIS[7], VIRIDIS[8], VIRIDIS[9]];
+    [VIRIDIS[4], (34, 144, 140), VIRIDIS[5], VIRIDIS[6], (81, 194, 105), VIRIDIS[7], VIRIDIS[8], VIRIDIS[9]];
 
 /// The colour of `t` (0 to 1) on the screen's heat scale.
 #[must_use]
@@ -55,8 +57,16 @@ pub fn screen_viridis(t: f64) -> (u8, u8, u8) {
 pub const WALL: (u8, u8, u8) = (28, 28, 34);
 
 /// The robot: a hot pink that no heat colour, wall, obstacle, hazard, exit, flash or path
-/// takes, its cell filled with it, more than 3:1 from the walls.
+/// takes, its cell filled with it, more than 3:1 from the walls; with a dark core
+/// ([`ROBOT_CORE`]) round its `●`, so that one of its two tones stands at least 3:1 from
+/// whatever is next to it (the pink from the dark walls, the core from every heat colour).
 pub const ROBOT: (u8, u8, u8) = (230, 0, 140);
+
+/// The robot's dark core: black, the `●` on it in the robot's pink.
+pub const ROBOT_CORE: (u8, u8, u8) = (0, 0, 0);
+
+/// The target's cell: filled white, its `◎` black, the brightest mark on the maze.
+pub const TARGET: (u8, u8, u8) = (255, 255, 255);
 
 /// A wall of the operational world that the robot did not learn on: a brown of its own, drawn
 /// hatched (`▒`) over the near-black.
@@ -82,8 +92,9 @@ pub const EXIT: (u8, u8, u8) = (240, 200, 40);
 
 /// A diverging scale for values around 0 (cool for below, warm for above, light grey at 0):
 /// the sign of a value reads at a glance.
+/// Its ends are lighter than the classic coolwarm's, so that they too stand 3:1 from the walls.
 pub const COOLWARM: [(u8, u8, u8); 9] = [
-    (59, 76, 192),
+    (72, 100, 220),
     (98, 130, 234),
     (141, 176, 254),
     (184, 208, 249),
@@ -91,7 +102,7 @@ pub const COOLWARM: [(u8, u8, u8); 9] = [
     (245, 196, 173),
     (244, 154, 123),
     (222, 96, 77),
-    (180, 4, 38),
+    (205, 40, 50),
 ];
 
 /// The colour of cells that no update has reached yet, in every scale.
@@ -164,8 +175,19 @@ mod tests {
     #[test]
     fn walls_stand_out_from_every_heat_colour_and_the_robot_from_everything() {
         for c in heat_colours() {
-            assert!(contrast(c, WALL) >= 1.5, "heat {c:?} against the wall: {:.2}", contrast(c, WALL));
+            assert!(contrast(c, WALL) >= 3.0, "heat {c:?} against the wall: {:.2}", contrast(c, WALL));
         }
+        // one of the robot's two tones stands 3:1 from anything that can be next to it
+        let neighbours = [WALL, HAZARD, EXIT, UPDATED, REPLAYED, OBSTACLE, NEW_WALL, TARGET];
+        for c in heat_colours().into_iter().chain(neighbours) {
+            let best = contrast(ROBOT, c).max(contrast(ROBOT_CORE, c));
+            assert!(best >= 3.0, "the robot's best tone against {c:?}: {best:.2}");
+        }
+        // and the robot's `●` on its core
+        assert!(contrast(ROBOT, ROBOT_CORE) >= 3.0);
+        // the target's fill against the floor no update has reached, its glyph on it
+        assert!(contrast(TARGET, UNVISITED) >= 1.5, "target on the floor: {:.2}", contrast(TARGET, UNVISITED));
+        assert!(contrast(ink(TARGET), TARGET) >= 4.5);
         assert!(contrast(ROBOT, WALL) >= 3.0, "robot against wall: {:.2}", contrast(ROBOT, WALL));
         // the robot's colour is no other thing's: far in colour from every heat colour and
         // every other part's

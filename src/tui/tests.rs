@@ -162,6 +162,7 @@ mod editor;
 mod operating;
 mod oracle;
 mod pace;
+mod palette;
 mod picture;
 mod standing;
 mod teaching;

@@ -187,42 +187,54 @@ fn draw_grid(ed: &Editor, looks: Looks, grid: Grid, buf: &mut Buffer) {
 /// selected mover's area, the rectangle being marked, the cursor).
 fn cell_look(ed: &Editor, looks: Looks, routes: &Routes, p: Pos) -> (String, Style) {
     let g = glyphs(looks.ascii);
+    // the live screen's palette: near-black walls on the floor's grey, obstacles, hazards and
+    // exits filled with their colours, the target white, each glyph in its best ink
+    let rgb = |(r, gr, b): (u8, u8, u8)| Color::Rgb(r, gr, b);
     let color = |c: Color| if looks.color { Style::default().fg(c) } else { Style::default() };
-    let bold = |c: Color| color(c).add_modifier(Modifier::BOLD);
+    let filled = |bg: (u8, u8, u8)| {
+        let style =
+            if looks.color { Style::default().bg(rgb(bg)).fg(rgb(crate::palette::ink(bg))) } else { Style::default() };
+        style.add_modifier(Modifier::BOLD)
+    };
+    let floor = |fg: Option<Color>| match (looks.color, fg) {
+        (true, Some(fg)) => Style::default().bg(rgb(crate::palette::UNVISITED)).fg(fg),
+        (true, None) => filled(crate::palette::UNVISITED).remove_modifier(Modifier::BOLD),
+        (false, _) => Style::default(),
+    };
     let m = &ed.maze;
     let selected = ed.selected_mover();
     let kind = m.kind(p);
     let (mut text, mut style) = if m.is_wall(p) {
-        (g.wall.repeat(2), color(Color::Gray))
+        (g.wall.repeat(2), color(rgb(crate::palette::WALL)))
     } else if kind != crate::maze::CellKind::Plain {
-        let (glyph, (r, gr, b)) = if kind == crate::maze::CellKind::Exit {
-            (g.exit, crate::tui::view::maze::EXIT)
+        let (glyph, bg) = if kind == crate::maze::CellKind::Exit {
+            (g.exit, crate::palette::EXIT)
         } else {
-            (g.hazard, crate::tui::view::maze::HAZARD)
+            (g.hazard, crate::palette::HAZARD)
         };
-        (format!("{glyph:<2}"), bold(Color::Rgb(r, gr, b)))
+        (format!("{glyph:<2}"), filled(bg))
     } else if routes.picked.contains(&p) {
-        (format!("{:<2}", g.trail), bold(Color::LightYellow))
+        (format!("{:<2}", g.trail), floor(Some(Color::LightYellow)).add_modifier(Modifier::BOLD))
     } else if routes.all.contains(&p) {
-        (format!("{:<2}", g.trail), color(Color::DarkGray))
+        (format!("{:<2}", g.trail), floor(None))
     } else {
-        (String::from("  "), Style::default())
+        (String::from("  "), floor(None))
     };
     // waypoints counted from 1, the start (the obstacle's own cell) being the first
     if let Some(i) = selected.and_then(|s| s.path.iter().skip(1).rposition(|&w| w == p)) {
-        (text, style) = (format!("{:<2}", (i + 2) % 100), bold(Color::LightYellow));
+        (text, style) = (format!("{:<2}", (i + 2) % 100), floor(Some(Color::LightYellow)).add_modifier(Modifier::BOLD));
     }
     if let Some(i) = m.obstacles.iter().rposition(|o| o.start() == p) {
-        (text, style) = (format!("{:<2}", g.obstacle), bold(Color::LightRed));
+        (text, style) = (format!("{:<2}", g.obstacle), filled(crate::palette::OBSTACLE));
         if ed.selected == Some(i) {
             style = style.add_modifier(Modifier::UNDERLINED);
         }
     }
     if p == m.start {
-        (text, style) = (format!("{:<2}", g.start), Style::default().add_modifier(Modifier::BOLD));
+        (text, style) = (format!("{:<2}", g.start), floor(None).add_modifier(Modifier::BOLD));
     }
     if p == m.target.start() {
-        (text, style) = (format!("{:<2}", g.target), bold(Color::LightGreen));
+        (text, style) = (format!("{:<2}", g.target), filled(crate::palette::TARGET));
         if ed.selected == Some(m.obstacles.len()) {
             style = style.add_modifier(Modifier::UNDERLINED);
         }

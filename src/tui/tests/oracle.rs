@@ -13,7 +13,8 @@
 //! 5. **Operational totals**: the step panel's waits, detours and collisions are Progress's
 //!    run-under-way waits, detours and hits.
 //!
-//! Sessions: `QMAZE_ORACLE_SESSIONS` (1 000 by default); `QMAZE_ORACLE_STATS=1` prints, per
+//! Sessions: `QMAZE_ORACLE_SESSIONS` (1 000 by default), from `QMAZE_ORACLE_SEED` (1 by default,
+//! so a run is repeatable; `random` hunts afresh); `QMAZE_ORACLE_STATS=1` prints, per
 //! frame, which of these the screen showed (to see that sessions reach what they check).
 
 use proptest::prelude::*;
@@ -66,6 +67,19 @@ const BUDGET: u64 = 300;
 
 fn sessions() -> u32 {
     std::env::var("QMAZE_ORACLE_SESSIONS").ok().and_then(|v| v.parse().ok()).unwrap_or(1000)
+}
+
+/// The sessions' seed: fixed (1) unless `QMAZE_ORACLE_SEED` names another, or `random` for a
+/// fresh hunt; a failure's report names it beside the minimal session.
+fn seed() -> proptest::test_runner::RngSeed {
+    use std::hash::BuildHasher;
+    let seed = match std::env::var("QMAZE_ORACLE_SEED").as_deref() {
+        Ok("random") => std::collections::hash_map::RandomState::new().hash_one(std::process::id()),
+        Ok(n) => n.parse().unwrap_or(1),
+        Err(_) => 1,
+    };
+    eprintln!("QMAZE_ORACLE_SEED={seed}");
+    proptest::test_runner::RngSeed::Fixed(seed)
 }
 
 /// The first number after `key` in `line`.
@@ -202,7 +216,7 @@ fn session(maze: &str, seed: u64, keys: &[usize]) -> Result<(), String> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: sessions(), failure_persistence: None, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: sessions(), rng_seed: seed(), failure_persistence: None, ..ProptestConfig::default() })]
 
     #[test]
     fn every_frame_of_a_random_session_says_one_truth(

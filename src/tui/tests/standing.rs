@@ -21,7 +21,10 @@ pub(super) fn agrees(screen: &str) -> Result<(), String> {
     if screen.contains("converged: at episode") && screen.contains("· winding") {
         return Err(format!("converged beside a winding path:\n{screen}"));
     }
-    if screen.contains("lost at") && !screen.contains("no longer reaches the target") {
+    // (a small Progress panel may have no room for the greedy line: then it says nothing)
+    let says_lost = screen.contains("no longer reaches the target") || screen.contains("greedy: lost");
+    let greedy_shown = screen.contains("greedy path:") || screen.contains("greedy: ");
+    if screen.contains("lost at") && greedy_shown && !says_lost {
         return Err(format!("lost, but the greedy line says otherwise:\n{screen}"));
     }
     Ok(())

@@ -15,7 +15,7 @@ use crate::live::trainer::Snapshot;
 use crate::maze::{Maze, Pos};
 use crate::tui::app::App;
 
-pub use cell::{EXIT, HAZARD, glyphs, legend, new_wall};
+pub use cell::{glyphs, legend, new_wall};
 
 /// Where a maze's cells go in an area.
 #[derive(Debug, Clone, Copy, PartialEq)]

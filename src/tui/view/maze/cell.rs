@@ -107,11 +107,30 @@ fn draw_kind(app: &App, snap: Option<&Snapshot>, p: Pos, kind: CellKind, r: Rect
     let (glyph, bg) = if kind == CellKind::Exit { (g.exit, EXIT) } else { (g.hazard, HAZARD) };
     let style = if app.looks.color { on(Some(bg)) } else { Style::default() }.add_modifier(Modifier::BOLD);
     fill(buf, r, " ", style);
-    let (text, style) = match snap {
-        Some(s) if s.scene.robot == p => (g.robot, robot_style(app.looks.color)),
-        _ => (glyph, style),
-    };
-    buf.set_string(r.x + (r.width / 2).saturating_sub(1), r.y + r.height / 2, text, style);
+    let at = (r.x + (r.width / 2).saturating_sub(1), r.y + r.height / 2);
+    match snap {
+        Some(s) if s.scene.robot == p => draw_robot(app, r, at, buf),
+        _ => {
+            buf.set_string(at.0, at.1, glyph, style);
+        }
+    }
+}
+
+/// The robot in cell `r`, its `●` at `at`: the cell filled pink, and (in colour) a dark core of
+/// two characters round the `●`, so that one of its tones stands out from any neighbour.
+fn draw_robot(app: &App, r: Rect, at: (u16, u16), buf: &mut Buffer) {
+    let g = glyphs(app.looks.ascii);
+    fill(buf, r, " ", robot_style(app.looks.color));
+    if !app.looks.color {
+        buf.set_string(at.0, at.1, g.robot, robot_style(false));
+        return;
+    }
+    let core = Style::default()
+        .bg(rgb(crate::palette::ROBOT_CORE))
+        .fg(rgb(crate::palette::ROBOT))
+        .add_modifier(Modifier::BOLD);
+    let text = if r.right() > at.0 + 1 { format!("{} ", g.robot) } else { g.robot.to_owned() };
+    buf.set_string(at.0, at.1, text, core);
 }
 
 /// The robot's cell: filled with its own colour and its best ink, or reversed without colour.
@@ -200,6 +219,19 @@ pub fn draw(app: &App, snap: Option<&Snapshot>, o: &Overlay, p: Pos, r: Rect, bu
     if p == app.maze.start {
         text = g.start;
     }
+    if let Some(s) = snap.filter(|s| s.scene.robot == p) {
+        // its four values round its core, when they are shown
+        let at = match &values {
+            Some((slots, _)) => (r.x + slots.centre.0, r.y + slots.centre.1),
+            None => (r.x + (r.width / 2).saturating_sub(1), r.y + r.height / 2),
+        };
+        draw_robot(app, r, at, buf);
+        if let Some((slots, texts)) = &values {
+            write_four(buf, r, slots, texts, best_of(&s.values[i]), robot_style(app.looks.color));
+        }
+        mark_robot(app, o, p, r, buf);
+        return;
+    }
     let (text, style, whole) = what_moves(app, snap, p, (text, style));
     let style = changed_marks(app, o, p, style);
     let under = whole.map_or(changed_marks(app, o, p, on(bg)), |w| changed_marks(app, o, p, w));
@@ -251,14 +283,15 @@ fn what_moves(
     (text, style): (&'static str, Style),
 ) -> (&'static str, Style, Option<Style>) {
     let (g, color) = (glyphs(app.looks.ascii), app.looks.color);
+    let target = if color { on(Some(crate::palette::TARGET)) } else { Style::default() }.add_modifier(Modifier::BOLD);
     match snap {
         Some(s) if s.scene.robot == p => (g.robot, robot_style(color), Some(robot_style(color))),
-        Some(s) if s.scene.target == p => (g.target, style.add_modifier(Modifier::BOLD), None),
+        Some(s) if s.scene.target == p => (g.target, target, Some(target)),
         Some(s) if s.scene.obstacles.contains(&p) => {
             let style = if color { on(Some(OBSTACLE)) } else { Style::default() }.add_modifier(Modifier::BOLD);
             (g.obstacle, style, Some(style))
         }
-        None if p == app.maze.target.start() => (g.target, style, None),
+        None if p == app.maze.target.start() => (g.target, target, Some(target)),
         _ => (text, style, None),
     }
 }
@@ -288,6 +321,17 @@ pub fn new_wall(app: &App, p: Pos) -> bool {
     app.run.stage == crate::live::trainer::Stage::Operational
         && app.run.operate_in.as_ref().is_some_and(|learned| learned.contains(p) && !learned.is_wall(p))
         && app.maze.is_wall(p)
+}
+
+/// The marks of the update and the cursor on the robot's cell, kept in its tones: underlined.
+fn mark_robot(app: &App, o: &Overlay, p: Pos, r: Rect, buf: &mut Buffer) {
+    if o.updated == Some(p) || o.replayed.contains(&p) || p == app.view.cursor {
+        for x in r.left()..r.right() {
+            let cell = &mut buf[(x, r.bottom() - 1)];
+            let style = cell.style().add_modifier(Modifier::UNDERLINED);
+            cell.set_style(style);
+        }
+    }
 }
 
 /// Fills `r` with `symbol` in `style`.

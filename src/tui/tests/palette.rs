@@ -1,0 +1,143 @@
+//! Seen from the back of the room, measured from the screen's own colours: on every built-in
+//! maze, at 80×24, 120×40 and 200×60 (cells from 2×1 to 6×3), over the steps of a run, one of the
+//! robot's tones stands at least 3:1 from every cell next to it; every heat colour drawn stands
+//! at least 3:1 from the walls; the target's fill stands at least 1.5:1 from the floor.
+
+use super::*;
+use crate::palette::contrast;
+
+type Rgb = (u8, u8, u8);
+
+fn rgb_of(c: Color) -> Option<Rgb> {
+    match c {
+        Color::Rgb(r, g, b) => Some((r, g, b)),
+        _ => None,
+    }
+}
+
+/// The colour a character shows most of: its glyph's for a full block, else its ground's.
+fn seen(cell: &ratatui::buffer::Cell) -> Option<Rgb> {
+    if cell.symbol() == "█" { rgb_of(cell.fg) } else { rgb_of(cell.bg) }
+}
+
+/// The maze cells' screen rectangles on a `w` × `h` screen of `app`.
+fn cell_rects(app: &App, (w, h): (u16, u16)) -> Vec<(Pos, Rect)> {
+    let inner = ratatui::widgets::Block::bordered().inner(super::super::view::areas(app, Rect::new(0, 0, w, h)).maze);
+    let g = super::super::view::maze::geometry(app, app.snap.as_deref(), inner);
+    let mut out = Vec::new();
+    for y in 0..g.shown.1 {
+        for x in 0..g.shown.0 {
+            let p = Pos::new((g.origin.0 + x) as u32, (g.origin.1 + y) as u32);
+            if app.maze.contains(p) {
+                out.push((p, g.rect(x, y)));
+            }
+        }
+    }
+    out
+}
+
+/// The colour most of a cell's characters show.
+fn dominant(buf: &Buffer, r: Rect) -> Option<Rgb> {
+    let mut counts: Vec<(Rgb, usize)> = Vec::new();
+    for y in r.top()..r.bottom() {
+        for x in r.left()..r.right() {
+            if let Some(c) = seen(&buf[(x, y)]) {
+                match counts.iter_mut().find(|(k, _)| *k == c) {
+                    Some((_, n)) => *n += 1,
+                    None => counts.push((c, 1)),
+                }
+            }
+        }
+    }
+    counts.into_iter().max_by_key(|&(_, n)| n).map(|(c, _)| c)
+}
+
+/// Every colour in a cell: its characters' grounds and glyphs.
+fn tones(buf: &Buffer, r: Rect) -> Vec<Rgb> {
+    let mut out = Vec::new();
+    for y in r.top()..r.bottom() {
+        for x in r.left()..r.right() {
+            let cell = &buf[(x, y)];
+            out.extend(rgb_of(cell.bg));
+            if cell.symbol() != " " {
+                out.extend(rgb_of(cell.fg));
+            }
+        }
+    }
+    out
+}
+
+/// The three measures on one frame; the worst robot ratio found.
+fn measure(app: &App, size: (u16, u16)) -> Result<f64, String> {
+    let t = screen(app, size.0, size.1);
+    let buf = t.backend().buffer();
+    let s = app.snap.as_deref().ok_or("no snapshot")?;
+    let rects = cell_rects(app, size);
+    let rect_of = |p: Pos| rects.iter().find(|(q, _)| *q == p).map(|&(_, r)| r);
+    let wall = crate::palette::WALL;
+    // walls against every heat colour drawn on a free cell
+    for &(p, r) in &rects {
+        let plain = !app.maze.is_wall(p) && app.maze.kind(p) == crate::maze::CellKind::Plain;
+        let special = [s.scene.robot, s.scene.target].contains(&p) || s.scene.obstacles.contains(&p);
+        if plain
+            && !special
+            && let Some(c) = dominant(buf, r)
+        {
+            let ratio = contrast(c, wall);
+            if ratio < 3.0 {
+                return Err(format!("heat {c:?} at {p:?} stands {ratio:.2}:1 from the walls"));
+            }
+        }
+    }
+    // the target's fill against the floor
+    if let Some(r) = rect_of(s.scene.target).filter(|_| s.scene.target != s.scene.robot) {
+        let fill = dominant(buf, r).ok_or("the target has no fill")?;
+        let ratio = contrast(fill, crate::palette::UNVISITED);
+        if ratio < 1.5 {
+            return Err(format!("the target's fill {fill:?} stands {ratio:.2}:1 from the floor"));
+        }
+    }
+    // one of the robot's tones against each cell next to it
+    let Some(robot) = rect_of(s.scene.robot) else { return Ok(f64::INFINITY) };
+    let mine = tones(buf, robot);
+    let mut worst = f64::INFINITY;
+    let (rx, ry) = (i64::from(s.scene.robot.x), i64::from(s.scene.robot.y));
+    for (dx, dy) in [(-1, -1), (0, -1), (1, -1), (-1, 0), (1, 0), (-1, 1), (0, 1), (1, 1)] {
+        let (Ok(x), Ok(y)) = (u32::try_from(rx + dx), u32::try_from(ry + dy)) else { continue };
+        let Some(r) = rect_of(Pos::new(x, y)) else { continue };
+        let Some(next) = dominant(buf, r) else { continue };
+        let best = mine.iter().map(|&c| contrast(c, next)).fold(0.0, f64::max);
+        if best < 3.0 {
+            return Err(format!(
+                "the robot at {:?} stands {best:.2}:1 at best from {next:?} at ({x}, {y})",
+                s.scene.robot
+            ));
+        }
+        worst = worst.min(best);
+    }
+    Ok(worst)
+}
+
+#[test]
+fn the_robot_walls_and_target_read_from_the_back_of_the_room_on_every_built_in() {
+    let mut worst = f64::INFINITY;
+    for name in presets::names() {
+        let maze = presets::named(name);
+        let mut w = Worker::new(maze.clone(), Params::default(), 1).expect("world");
+        let mut app = App::new(maze, Params::default(), 1, COLOR);
+        deliver(&mut w, vec![TrainerCmd::Episode; 60]);
+        // over the steps of an episode, and in every heat scale
+        for k in 0..24 {
+            deliver(&mut w, [TrainerCmd::Step]);
+            sync(&mut app, &mut w);
+            if k % 8 == 7 {
+                app.update(Action::ToggleHeatmap);
+            }
+            for size in [(80, 24), (120, 40), (200, 60)] {
+                let r = measure(&app, size).unwrap_or_else(|e| panic!("{name} at {}×{}: {e}", size.0, size.1));
+                worst = worst.min(r);
+            }
+        }
+    }
+    assert!(worst >= 3.0, "the robot's worst best tone: {worst:.2}");
+}
