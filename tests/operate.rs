@@ -316,3 +316,33 @@ fn the_potential_fields_escape_is_named_in_the_step_panel() {
     let down = lines.iter().find(|l| l.contains("down the field")).expect("a move down the field");
     assert!(down.contains("attraction") && down.contains("to go, repulsion"), "{down}");
 }
+
+/// A planner's run on `maze` with `seed`, given the maze's own map.
+fn planned_run(maze: &str, driver: Driver, seed: u64) -> Run {
+    let world = World::operational(&presets::named(maze)).expect("world");
+    let opts = Options { driver, ..Options::default() };
+    operate::run(&world, &mut QTable::new(0), &opts, &mut Xoshiro256PlusPlus::seed_from_u64(seed))
+}
+
+#[test]
+fn the_planners_reach_the_target_on_every_built_in_without_live_lock() {
+    // not yet: windy (the planners plan on the map without its wind) and evading-target (a
+    // target that flees as fast as the robot is never caught by planning to its cell)
+    let not_yet = ["windy", "evading-target"];
+    for maze in presets::names().filter(|m| !not_yet.contains(m)) {
+        for driver in [Driver::Astar, Driver::DstarLite] {
+            for seed in 1..=5 {
+                let r = planned_run(maze, driver, seed);
+                assert!(
+                    r.reached,
+                    "{maze}, {driver:?}, seed {seed}: {} ticks, {} waits, {} stuck",
+                    r.steps, r.waits, r.stuck
+                );
+            }
+        }
+    }
+    // the parked cart: A* went back and forth between (7, 7) and (6, 7) for 768 ticks; it now
+    // remembers the cart it sensed there twice and goes round it (15 ticks; the shortest is 11)
+    let r = planned_run("parked", Driver::Astar, 1);
+    assert!(r.reached && r.steps <= 15, "{r:?}");
+}

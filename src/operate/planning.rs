@@ -3,8 +3,11 @@
 //! grid (the map it was given, and what it has sensed since). Each tick the robot senses its
 //! four neighbours: a wall it did not know stays known; a moving obstacle blocks its cell while
 //! the robot senses it there, and the cell is free again once out of its sensing (a cell held
-//! then would block a corridor for ever). A planner's move is the first of its path to the
-//! target, and where no way is known it waits.
+//! for ever would block a corridor for ever); but an obstacle sensed again in a cell it was
+//! sensed in before has not moved on (a parked cart), and its cell stays blocked for
+//! [`REMEMBERED`] ticks after: a planner that forgot it as soon as it stepped away would go
+//! straight back to it, a live-lock between two cells. A planner's move is the first of its
+//! path to the target, and where no way is known it waits.
 
 use super::{Decision, Work};
 use crate::plan::astar;
@@ -16,9 +19,17 @@ use crate::world::{World, WorldState};
 #[derive(Debug, Clone)]
 pub(super) struct Planner {
     how: How,
-    /// The cells a moving obstacle held when last sensed.
-    held: Vec<u32>,
+    /// The cells a moving obstacle holds in the belief, each with the last tick it is kept
+    /// blocked (the tick it was sensed, or later when remembered).
+    held: Vec<(u32, u64)>,
+    /// The cells freed again once out of sensing, with the tick they were freed.
+    freed: Vec<(u32, u64)>,
 }
+
+/// Ticks a cell stays blocked after an obstacle was sensed in it a second time: long enough to
+/// plan round an obstacle that stays (a parked cart), short enough that one that moves on never
+/// blocks a corridor for long.
+pub const REMEMBERED: u64 = 12;
 
 #[derive(Debug, Clone)]
 enum How {
@@ -36,7 +47,7 @@ impl Planner {
         } else {
             How::AStar(given)
         };
-        Self { how, held: Vec::new() }
+        Self { how, held: Vec::new(), freed: Vec::new() }
     }
 
     /// The tick's decision: what the robot senses round it updates the belief, then the plan's
@@ -99,10 +110,28 @@ impl Planner {
                 (c, maze.blocks_paths(n) || world.blocked(st, c))
             })
             .collect();
-        let held: Vec<u32> = sensed.iter().filter(|&&(c, _)| world.blocked(st, c)).map(|&(c, _)| c).collect();
-        for &c in &self.held {
-            if !sensed.iter().any(|&(n, _)| n == c) {
+        let now = st.tick;
+        // an obstacle sensed again where it was sensed before, and freed since, stays
+        self.freed.retain(|&(_, at)| now.saturating_sub(at) <= 2 * REMEMBERED);
+        let mut held: Vec<(u32, u64)> = sensed
+            .iter()
+            .filter(|&&(c, _)| world.blocked(st, c))
+            .map(|&(c, _)| {
+                let again = self.freed.iter().any(|&(f, _)| f == c);
+                let kept = self.held.iter().find(|&&(h, _)| h == c).map_or(now, |&(_, until)| until);
+                (c, kept.max(if again { now + REMEMBERED } else { now }))
+            })
+            .collect();
+        for &(c, until) in &self.held {
+            if sensed.iter().any(|&(n, _)| n == c) {
+                continue;
+            }
+            // out of sensing: free again, unless remembered
+            if until > now {
+                held.push((c, until));
+            } else {
                 sensed.push((c, false));
+                self.freed.push((c, now));
             }
         }
         self.held = held;
