@@ -267,6 +267,13 @@ fn the_grader_names_each_usual_mistake() {
             "q",
             "the update is applied twice",
         ),
+        // ε kept from start, not read from each act: caught at ε 0 (issue 45)
+        (
+            "            epsilon = msg.get(\"epsilon\", epsilon)\n",
+            "",
+            "q",
+            "at ε 0 a move was not the greedy one: is ε read from each act message, not kept from start?",
+        ),
         // graded as SARSA or expected SARSA, the Q-learning update bootstraps from the max
         ("q[s][a] += alpha", "q[s][a] += alpha", "sarsa", "SARSA uses Q(s′, a′) of the next action taken"),
         ("q[s][a] += alpha", "q[s][a] += alpha", "expected-sarsa", "expected SARSA uses the ε-greedy mean"),
@@ -281,6 +288,31 @@ fn the_grader_names_each_usual_mistake() {
         assert_eq!(out.status.code(), Some(1), "{report}{}", text(&out.stderr));
         assert!(report.contains(hint), "{hint}:\n{report}");
     }
+}
+
+#[test]
+fn the_grader_says_not_testable_where_its_reference_does_not_converge() {
+    // exits: Q-learning itself does not converge on every seed; a correct agent is not failed
+    let out = qmaze(&["grade", "--agent", "python3 examples/agents/q_learning.py", "--maze", "exits", "--json"]);
+    assert_eq!(out.status.code(), Some(0), "{}{}", text(&out.stdout), text(&out.stderr));
+    let g: serde_json::Value = serde_json::from_slice(&out.stdout).expect("json");
+    assert_eq!(g["passed"], true);
+    let c = &g["parts"][2];
+    assert_eq!((c["testable"].as_bool(), c["score"].as_str()), (Some(false), Some("n/a")), "{c}");
+    assert!(c["details"][0].as_str().is_some_and(|d| d.starts_with("not testable on exits")), "{c}");
+}
+
+#[test]
+fn part_b_fails_a_correct_agent_at_most_one_time_in_a_million() {
+    // the band of each measured round holds at least 1 − 1e-6 / 4 of a binomial on each side
+    use qmaze::agent::grade::binomial_band;
+    let (lo, hi) = binomial_band(10_000, 0.85, 0.5e-6);
+    assert!(lo < 8500 && hi > 8500 && hi - lo < 400, "{lo}–{hi}");
+    // the old 3 σ band (±107) failed a correct agent about one time in 385
+    assert!(8500 - lo > 150 && hi - 8500 > 150, "{lo}–{hi}");
+    // a small case summed by hand: binomial(10, 0.5), tails of at most 0.05 each
+    // (P(X ≤ 1) = 11/1024 ≈ 0.0107, P(X ≤ 2) = 56/1024 ≈ 0.0547)
+    assert_eq!(binomial_band(10, 0.5, 0.1), (2, 8));
 }
 
 #[test]

@@ -56,12 +56,22 @@ const SCRIPT: [(usize, usize, f64, usize, bool, usize); 19] = [
 pub struct Part {
     /// `update`, `epsilon-greedy` or `learning`.
     pub name: &'static str,
-    /// It passed.
+    /// It passed (false, too, when it could not be tested).
     pub passed: bool,
+    /// It could be tested: part (c) on a maze where qmaze's own learner does not converge on
+    /// every seed cannot, and is left out of the grade, saying so.
+    pub testable: bool,
     /// Its score: `17/17`, `1/1`.
     pub score: String,
     /// What was measured, and on a failure what went wrong and a hint.
     pub details: Vec<String>,
+}
+
+impl Part {
+    /// A part that was tested.
+    fn of(name: &'static str, passed: bool, score: String, details: Vec<String>) -> Self {
+        Self { name, passed, testable: true, score, details }
+    }
 }
 
 /// The grade: each part, and whether all passed (the fields of `qmaze grade --json`).
@@ -73,7 +83,7 @@ pub struct Grade {
     pub maze: String,
     /// (a), (b), (c).
     pub parts: Vec<Part>,
-    /// Every part passed.
+    /// Every part that could be tested passed.
     pub passed: bool,
 }
 
@@ -87,24 +97,22 @@ pub fn grade(spec: &AgentSpec, maze: &Maze) -> Result<Grade, AgentError> {
     drop(p);
     // an agent whose update is wrong may send values past what JSON holds while it learns:
     // part (c) fails then, saying so; any other protocol error ends the grade
-    let learning = match learning(spec, maze) {
-        Err(AgentError::BadAnswer { expected, line, .. }) if expected.starts_with("finite") => Part {
-            name: "learning",
-            passed: false,
-            score: String::from("0/1"),
-            details: std::iter::once(format!(
-                "the run ended: the agent's values are no longer finite numbers: `{line}`"
-            ))
-            .chain(
-                (!update.passed)
-                    .then(|| String::from("hint: part (a)'s mistake first: it makes the values grow without bound")),
-            )
-            .collect(),
-        },
-        other => other?,
-    };
+    let learning =
+        match learning(spec, maze) {
+            Err(AgentError::BadAnswer { expected, line, .. }) if expected.starts_with("finite") => Part::of(
+                "learning",
+                false,
+                String::from("0/1"),
+                std::iter::once(format!("the run ended: the agent's values are no longer finite numbers: `{line}`"))
+                    .chain((!update.passed).then(|| {
+                        String::from("hint: part (a)'s mistake first: it makes the values grow without bound")
+                    }))
+                    .collect(),
+            ),
+            other => other?,
+        };
     let parts = vec![update, greedy, learning];
-    let passed = parts.iter().all(|p| p.passed);
+    let passed = parts.iter().filter(|p| p.testable).all(|p| p.passed);
     Ok(Grade { learner: spec.check, maze: maze.name.clone(), parts, passed })
 }
 
@@ -241,7 +249,7 @@ fn script(spec: &AgentSpec) -> Result<(Part, AgentProcess, Vec<[f64; 4]>), Agent
         details
             .push(format!("every value within {TOLERANCE:e} of {}'s after each of {n} transitions", learner.title()));
     }
-    let part = Part { name: "update", passed: matched == n, score: format!("{matched}/{n}"), details };
+    let part = Part::of("update", matched == n, format!("{matched}/{n}"), details);
     let table = {
         let answer = p.ask(protocol::VALUES, protocol::LINE_LIMIT_SMALL)?;
         protocol::table(answer, states).map_err(|e| p.refused(e.0))?.unwrap_or_else(|| q.rows().to_vec())
@@ -249,8 +257,67 @@ fn script(spec: &AgentSpec) -> Result<(Part, AgentProcess, Vec<[f64; 4]>), Agent
     Ok((part, p, table))
 }
 
-/// Part (b): `act` on the agent's own table, in the states where one move is best: the
-/// greedy share within 3 σ of 1 − ε + ε/4, every move taken.
+/// The chance a correct agent fails part (b), at most: its two measured rounds share it.
+pub const FALSE_FAIL: f64 = 1e-6;
+
+/// `act` questions of part (b)'s rounds at ε 0 and ε 1.
+const ACTS_GREEDY: u32 = 1_000;
+const ACTS_RANDOM: u32 = 2_000;
+
+/// The counts of a binomial(`n`, `p`) that a test at false-failure `alpha` accepts: the
+/// smallest and largest `k` with each tail beyond them at most `alpha / 2` (exact sums, the
+/// factorials in logarithms).
+#[must_use]
+pub fn binomial_band(n: u32, p: f64, alpha: f64) -> (u32, u32) {
+    let ln_fact: Vec<f64> = std::iter::once(0.0)
+        .chain((1..=n).scan(0.0, |acc, k| {
+            *acc += f64::from(k).ln();
+            Some(*acc)
+        }))
+        .collect();
+    let pmf = |k: u32| {
+        let (k_, n_) = (k as usize, n as usize);
+        (ln_fact[n_] - ln_fact[k_] - ln_fact[n_ - k_] + f64::from(k) * p.ln() + f64::from(n - k) * (1.0 - p).ln()).exp()
+    };
+    let tail = alpha / 2.0;
+    let (mut lo, mut below) = (0, 0.0);
+    while lo < n && below + pmf(lo) <= tail {
+        below += pmf(lo);
+        lo += 1;
+    }
+    let (mut hi, mut above) = (n, 0.0);
+    while hi > 0 && above + pmf(hi) <= tail {
+        above += pmf(hi);
+        hi -= 1;
+    }
+    (lo, hi)
+}
+
+/// `n` `act` questions at `epsilon` in `states` (each with its one best move): the greedy
+/// answers and each move's count.
+fn ask_acts(
+    p: &mut AgentProcess,
+    states: &[(usize, usize)],
+    n: u32,
+    epsilon: f64,
+    first: u64,
+) -> Result<(u32, [u32; 4]), AgentError> {
+    let (mut greedy, mut used, mut line) = (0u32, [0u32; 4], String::new());
+    for k in 0..n {
+        let (s, best) = states[k as usize % states.len()];
+        let cell = (u32::try_from(s % 3).unwrap_or(0), u32::try_from(s / 3).unwrap_or(0));
+        protocol::act(&mut line, s, cell, 1, first + u64::from(k), epsilon);
+        let a = protocol::action(p.ask(&line, protocol::LINE_LIMIT_SMALL)?).map_err(|e| p.refused(e.0))?;
+        greedy += u32::from(a == best);
+        used[a] += 1;
+    }
+    Ok((greedy, used))
+}
+
+/// Part (b): `act` on the agent's own table, in the states where one move is best, at three ε:
+/// the script's (the greedy share within an exact binomial band, every move taken), 0 (every
+/// move greedy) and 1 (a quarter greedy, within its band). A correct agent fails at most
+/// [`FALSE_FAIL`] of the time; one that keeps `start`'s ε, not each message's, fails at ε 0.
 fn epsilon_greedy(p: &mut AgentProcess, table: &[[f64; 4]]) -> Result<Part, AgentError> {
     let unique = |row: &[f64; 4]| {
         let best = row.iter().copied().fold(f64::NEG_INFINITY, f64::max);
@@ -260,39 +327,40 @@ fn epsilon_greedy(p: &mut AgentProcess, table: &[[f64; 4]]) -> Result<Part, Agen
     let states: Vec<(usize, usize)> = table.iter().enumerate().filter_map(|(s, r)| unique(r).map(|a| (s, a))).collect();
     if states.is_empty() {
         let details = vec![String::from("after the script no state has one best move: nothing to check ε-greedy on")];
-        return Ok(Part { name: "epsilon-greedy", passed: false, score: String::from("0/1"), details });
+        return Ok(Part::of("epsilon-greedy", false, String::from("0/1"), details));
     }
-    let (mut greedy, mut used, mut line) = (0u32, [0u32; 4], String::new());
-    for k in 0..ACTS {
-        let (s, best) = states[k as usize % states.len()];
-        protocol::act(
-            &mut line,
-            s,
-            (u32::try_from(s % 3).unwrap_or(0), u32::try_from(s / 3).unwrap_or(0)),
-            1,
-            u64::from(k) + 1,
-            EPSILON,
-        );
-        let a = protocol::action(p.ask(&line, protocol::LINE_LIMIT_SMALL)?).map_err(|e| p.refused(e.0))?;
-        greedy += u32::from(a == best);
-        used[a] += 1;
-    }
-    let n = f64::from(ACTS);
+    let (greedy, used) = ask_acts(p, &states, ACTS, EPSILON, 1)?;
+    let (zero, _) = ask_acts(p, &states, ACTS_GREEDY, 0.0, u64::from(ACTS) + 1)?;
+    let (one, _) = ask_acts(p, &states, ACTS_RANDOM, 1.0, u64::from(ACTS + ACTS_GREEDY) + 1)?;
     let want = 1.0 - EPSILON + EPSILON / 4.0;
-    let sigma = (want * (1.0 - want) / n).sqrt();
-    let share = f64::from(greedy) / n;
-    let near = (share - want).abs() <= 3.0 * sigma;
+    // the false-failure rate shared by the two measured rounds (ε 0 cannot fail a correct agent)
+    let (lo, hi) = binomial_band(ACTS, want, FALSE_FAIL / 2.0);
+    let (lo1, hi1) = binomial_band(ACTS_RANDOM, 0.25, FALSE_FAIL / 2.0);
+    let near = (lo..=hi).contains(&greedy);
     let all = used.iter().all(|&u| u > 0);
+    let greedy_at_zero = zero == ACTS_GREEDY;
+    let random_at_one = (lo1..=hi1).contains(&one);
     let mut details = vec![
         format!(
-            "greedy {greedy} of {ACTS} ({share:.4}) in the {} states with one best move; expected {want:.4} ± {:.4} (3 σ) at ε {EPSILON}",
+            "ε {EPSILON}: greedy {greedy} of {ACTS} ({:.4}) in the {} states with one best move; a correct agent gives {lo}–{hi} (expected {want:.4}; exact binomial, failing a correct agent at most {FALSE_FAIL:e} of the time over this part)",
+            f64::from(greedy) / f64::from(ACTS),
             states.len(),
-            3.0 * sigma
         ),
         format!("moves taken: up {}, down {}, left {}, right {}", used[0], used[1], used[2], used[3]),
+        format!(
+            "ε 0: greedy {zero} of {ACTS_GREEDY} (every one must be); ε 1: greedy {one} of {ACTS_RANDOM} (a correct agent gives {lo1}–{hi1}: a quarter)"
+        ),
     ];
-    if !near {
-        details.push(String::from(if share > want {
+    if !greedy_at_zero {
+        details.push(String::from(
+            "hint: at ε 0 a move was not the greedy one: is ε read from each act message, not kept from start?",
+        ));
+    } else if !random_at_one {
+        details.push(String::from(
+            "hint: at ε 1 every move must be random, any of the four: is ε read from each act message, not kept from start?",
+        ));
+    } else if !near {
+        details.push(String::from(if f64::from(greedy) > f64::from(ACTS) * want {
             "hint: too greedy: with chance ε the move is random, any of the four (the greedy one included)"
         } else {
             "hint: not greedy enough: with chance 1 − ε take the move of the largest Q (is ε read from the message? is the best move the max?)"
@@ -301,8 +369,8 @@ fn epsilon_greedy(p: &mut AgentProcess, table: &[[f64; 4]]) -> Result<Part, Agen
     if !all {
         details.push(String::from("hint: some move was never taken: an exploring move is any of the four"));
     }
-    let passed = near && all;
-    Ok(Part { name: "epsilon-greedy", passed, score: format!("{}/1", u8::from(passed)), details })
+    let passed = near && all && greedy_at_zero && random_at_one;
+    Ok(Part::of("epsilon-greedy", passed, format!("{}/1", u8::from(passed)), details))
 }
 
 /// Part (c): the agent learns `maze` (seed 1) within twice the episodes qmaze's learner of the
@@ -317,11 +385,11 @@ fn learning(spec: &AgentSpec, maze: &Maze) -> Result<Part, AgentError> {
     episodes.sort_unstable();
     let Some(&median) = episodes.get(episodes.len() / 2).filter(|_| episodes.len() == SEEDS as usize) else {
         let details = vec![format!(
-            "{} does not converge on {} on every seed 1–{SEEDS}: nothing to compare with",
+            "not testable on {}: {} does not converge there on every seed 1–{SEEDS}, so there is nothing to compare with; choose another maze (--maze open)",
+            maze.name,
             spec.check.title(),
-            maze.name
         )];
-        return Ok(Part { name: "learning", passed: false, score: String::from("0/1"), details });
+        return Ok(Part { name: "learning", passed: false, testable: false, score: String::from("n/a"), details });
     };
     let limit = 2 * median;
     let id = super::register(spec.clone());
@@ -354,5 +422,5 @@ fn learning(spec: &AgentSpec, maze: &Maze) -> Result<Part, AgentError> {
     if !r.converged {
         details.push(String::from("hint: with parts (a) and (b) right this is rare: is the table indexed by the state sent, and are the rates those of the messages?"));
     }
-    Ok(Part { name: "learning", passed: r.converged, score: format!("{}/1", u8::from(r.converged)), details })
+    Ok(Part::of("learning", r.converged, format!("{}/1", u8::from(r.converged)), details))
 }

@@ -32,13 +32,22 @@ pub struct GradeArgs {
 fn report(g: &Grade) -> String {
     let mut out = format!("qmaze grade: {} ({}), learning on {}\n", g.learner.title(), g.learner, g.maze);
     for (k, p) in g.parts.iter().enumerate() {
-        let mark = if p.passed { "pass" } else { "FAIL" };
+        let mark = match (p.testable, p.passed) {
+            (false, _) => "not testable",
+            (true, true) => "pass",
+            (true, false) => "FAIL",
+        };
         let _ = writeln!(out, "({}) {:<15} {:>6}  {mark}", ['a', 'b', 'c'][k.min(2)], p.name, p.score);
         for d in &p.details {
             let _ = writeln!(out, "      {d}");
         }
     }
-    out.push_str(if g.passed { "all parts pass\n" } else { "not all parts pass\n" });
+    let untested = g.parts.iter().filter(|p| !p.testable).count();
+    out.push_str(match (g.passed, untested) {
+        (true, 0) => "all parts pass\n",
+        (true, _) => "every part tested passes (one could not be tested: see above)\n",
+        (false, _) => "not all parts pass\n",
+    });
     out
 }
 
