@@ -274,6 +274,13 @@ fn the_grader_names_each_usual_mistake() {
             "q",
             "at ε 0 a move was not the greedy one: is ε read from each act message, not kept from start?",
         ),
+        // the first of equal moves, always: caught where the agent's table ties
+        (
+            "    return rng.choice([a for a in range(4) if row[a] == best])",
+            "    return [a for a in range(4) if row[a] == best][0]",
+            "q",
+            "among equal best moves the choice must be at random",
+        ),
         // graded as SARSA or expected SARSA, the Q-learning update bootstraps from the max
         ("q[s][a] += alpha", "q[s][a] += alpha", "sarsa", "SARSA uses Q(s′, a′) of the next action taken"),
         ("q[s][a] += alpha", "q[s][a] += alpha", "expected-sarsa", "expected SARSA uses the ε-greedy mean"),
@@ -300,6 +307,27 @@ fn the_grader_says_not_testable_where_its_reference_does_not_converge() {
     let c = &g["parts"][2];
     assert_eq!((c["testable"].as_bool(), c["score"].as_str()), (Some(false), Some("n/a")), "{c}");
     assert!(c["details"][0].as_str().is_some_and(|d| d.starts_with("not testable on exits")), "{c}");
+}
+
+#[test]
+fn a_correct_agent_with_its_own_random_seed_passes_every_grading() {
+    // the example agent drawing from an unseeded generator: each grading sees other draws
+    // (QMAZE_GRADE_RUNS sets how many; 200 for the check, 10 in `cargo test`)
+    let runs: usize = std::env::var("QMAZE_GRADE_RUNS").ok().and_then(|v| v.parse().ok()).unwrap_or(10);
+    let good = std::fs::read_to_string("examples/agents/q_learning.py").expect("the example");
+    assert!(good.contains("rng.seed(msg[\"seed\"])"));
+    let dir = tempfile::tempdir().expect("dir");
+    let path = dir.path().join("unseeded.py");
+    std::fs::write(&path, good.replace("rng.seed(msg[\"seed\"])", "pass")).expect("write");
+    let cmd = format!("python3 {}", path.display());
+    let mut greedy = std::collections::HashSet::new();
+    for _ in 0..runs {
+        let out = qmaze(&["grade", "--agent", &cmd]);
+        let report = text(&out.stdout);
+        assert_eq!(out.status.code(), Some(0), "{report}");
+        greedy.insert(report.lines().find(|l| l.contains("ε 0.2: greedy")).unwrap_or_default().to_owned());
+    }
+    assert!(runs < 3 || greedy.len() > 1, "the gradings saw other draws: {greedy:?}");
 }
 
 #[test]

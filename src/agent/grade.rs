@@ -260,9 +260,10 @@ fn script(spec: &AgentSpec) -> Result<(Part, AgentProcess, Vec<[f64; 4]>), Agent
 /// The chance a correct agent fails part (b), at most: its two measured rounds share it.
 pub const FALSE_FAIL: f64 = 1e-6;
 
-/// `act` questions of part (b)'s rounds at ε 0 and ε 1.
+/// `act` questions of part (b)'s rounds at ε 0, at ε 1, and at ε 0 where moves tie.
 const ACTS_GREEDY: u32 = 1_000;
 const ACTS_RANDOM: u32 = 2_000;
+const ACTS_TIES: u32 = 2_000;
 
 /// The counts of a binomial(`n`, `p`) that a test at false-failure `alpha` accepts: the
 /// smallest and largest `k` with each tail beyond them at most `alpha / 2` (exact sums, the
@@ -293,6 +294,26 @@ pub fn binomial_band(n: u32, p: f64, alpha: f64) -> (u32, u32) {
     (lo, hi)
 }
 
+/// `n` `act` questions at ε 0 in `states` whose best moves tie (each with its tied moves):
+/// the answers that were the first of the tied moves, and those that were none of them.
+fn ask_ties(
+    p: &mut AgentProcess,
+    states: &[(usize, Vec<usize>)],
+    n: u32,
+    first: u64,
+) -> Result<(u32, u32), AgentError> {
+    let (mut firsts, mut off, mut line) = (0u32, 0u32, String::new());
+    for k in 0..n {
+        let (s, tied) = &states[k as usize % states.len()];
+        let cell = (u32::try_from(s % 3).unwrap_or(0), u32::try_from(s / 3).unwrap_or(0));
+        protocol::act(&mut line, *s, cell, 1, first + u64::from(k), 0.0);
+        let a = protocol::action(p.ask(&line, protocol::LINE_LIMIT_SMALL)?).map_err(|e| p.refused(e.0))?;
+        firsts += u32::from(a == tied[0]);
+        off += u32::from(!tied.contains(&a));
+    }
+    Ok((firsts, off))
+}
+
 /// `n` `act` questions at `epsilon` in `states` (each with its one best move): the greedy
 /// answers and each move's count.
 fn ask_acts(
@@ -316,15 +337,26 @@ fn ask_acts(
 
 /// Part (b): `act` on the agent's own table, in the states where one move is best, at three ε:
 /// the script's (the greedy share within an exact binomial band, every move taken), 0 (every
-/// move greedy) and 1 (a quarter greedy, within its band). A correct agent fails at most
-/// [`FALSE_FAIL`] of the time; one that keeps `start`'s ε, not each message's, fails at ε 0.
+/// move greedy) and 1 (a quarter greedy, within its band); and at ε 0 in the states whose best
+/// moves tie (one of them, each as often: the first of them within its band). A correct agent
+/// fails at most [`FALSE_FAIL`] of the time; one that keeps `start`'s ε, not each message's,
+/// fails at ε 0; one that always takes the first of equal moves fails at the ties.
 fn epsilon_greedy(p: &mut AgentProcess, table: &[[f64; 4]]) -> Result<Part, AgentError> {
-    let unique = |row: &[f64; 4]| {
+    let best_of = |row: &[f64; 4]| {
         let best = row.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-        let at: Vec<usize> = (0..4).filter(|&a| row[a] >= best - 1e-9).collect();
-        (at.len() == 1).then(|| at[0])
+        (0..4).filter(|&a| row[a] >= best - 1e-9).collect::<Vec<usize>>()
     };
-    let states: Vec<(usize, usize)> = table.iter().enumerate().filter_map(|(s, r)| unique(r).map(|a| (s, a))).collect();
+    let states: Vec<(usize, usize)> = table
+        .iter()
+        .enumerate()
+        .filter_map(|(s, r)| Some(best_of(r)).filter(|b| b.len() == 1).map(|b| (s, b[0])))
+        .collect();
+    // the states whose best moves tie, of the most common number of tied moves
+    let tied: Vec<(usize, Vec<usize>)> =
+        table.iter().enumerate().map(|(s, r)| (s, best_of(r))).filter(|(_, b)| b.len() > 1).collect();
+    let t =
+        (2..=4).max_by_key(|&t| (tied.iter().filter(|(_, b)| b.len() == t).count(), std::cmp::Reverse(t))).unwrap_or(2);
+    let tied: Vec<(usize, Vec<usize>)> = tied.into_iter().filter(|(_, b)| b.len() == t).collect();
     if states.is_empty() {
         let details = vec![String::from("after the script no state has one best move: nothing to check ε-greedy on")];
         return Ok(Part::of("epsilon-greedy", false, String::from("0/1"), details));
@@ -332,10 +364,18 @@ fn epsilon_greedy(p: &mut AgentProcess, table: &[[f64; 4]]) -> Result<Part, Agen
     let (greedy, used) = ask_acts(p, &states, ACTS, EPSILON, 1)?;
     let (zero, _) = ask_acts(p, &states, ACTS_GREEDY, 0.0, u64::from(ACTS) + 1)?;
     let (one, _) = ask_acts(p, &states, ACTS_RANDOM, 1.0, u64::from(ACTS + ACTS_GREEDY) + 1)?;
+    let ties = if tied.is_empty() {
+        None
+    } else {
+        Some(ask_ties(p, &tied, ACTS_TIES, u64::from(ACTS + ACTS_GREEDY + ACTS_RANDOM) + 1)?)
+    };
     let want = 1.0 - EPSILON + EPSILON / 4.0;
-    // the false-failure rate shared by the two measured rounds (ε 0 cannot fail a correct agent)
-    let (lo, hi) = binomial_band(ACTS, want, FALSE_FAIL / 2.0);
-    let (lo1, hi1) = binomial_band(ACTS_RANDOM, 0.25, FALSE_FAIL / 2.0);
+    // the false-failure rate shared by the three measured rounds (the ε 0 counts of moves that
+    // are not best cannot fail a correct agent)
+    let (lo, hi) = binomial_band(ACTS, want, FALSE_FAIL / 3.0);
+    let (lo1, hi1) = binomial_band(ACTS_RANDOM, 0.25, FALSE_FAIL / 3.0);
+    let (lot, hit) = binomial_band(ACTS_TIES, 1.0 / t as f64, FALSE_FAIL / 3.0);
+    let ties_fair = ties.is_none_or(|(firsts, off)| off == 0 && (lot..=hit).contains(&firsts));
     let near = (lo..=hi).contains(&greedy);
     let all = used.iter().all(|&u| u > 0);
     let greedy_at_zero = zero == ACTS_GREEDY;
@@ -351,6 +391,22 @@ fn epsilon_greedy(p: &mut AgentProcess, table: &[[f64; 4]]) -> Result<Part, Agen
             "ε 0: greedy {zero} of {ACTS_GREEDY} (every one must be); ε 1: greedy {one} of {ACTS_RANDOM} (a correct agent gives {lo1}–{hi1}: a quarter)"
         ),
     ];
+    details.push(match ties {
+        None => String::from("ties: no state of the agent's table has tied best moves: not asked"),
+        Some((firsts, off)) => format!(
+            "ties at ε 0: in the {} states where {t} moves tie, the first of them {firsts} of {ACTS_TIES} (a correct agent gives {lot}–{hit}: one in {t}), a move not among them {off}",
+            tied.len()
+        ),
+    });
+    if ties.is_some_and(|(_, off)| off > 0) {
+        details.push(String::from(
+            "hint: at ε 0 a move that is not among the best was taken: greedy is one of the moves of the largest Q",
+        ));
+    } else if !ties_fair {
+        details.push(String::from(
+            "hint: among equal best moves the choice must be at random (it kept to the first, or to one of them): draw one of the tied moves",
+        ));
+    }
     if !greedy_at_zero {
         details.push(String::from(
             "hint: at ε 0 a move was not the greedy one: is ε read from each act message, not kept from start?",
@@ -369,7 +425,7 @@ fn epsilon_greedy(p: &mut AgentProcess, table: &[[f64; 4]]) -> Result<Part, Agen
     if !all {
         details.push(String::from("hint: some move was never taken: an exploring move is any of the four"));
     }
-    let passed = near && all && greedy_at_zero && random_at_one;
+    let passed = near && all && greedy_at_zero && random_at_one && ties_fair;
     Ok(Part::of("epsilon-greedy", passed, format!("{}/1", u8::from(passed)), details))
 }
 
