@@ -23,6 +23,7 @@ pub mod check;
 pub mod edit;
 pub mod generate;
 pub mod grade;
+pub mod grade_class;
 pub mod operate;
 pub mod paper;
 pub mod render;

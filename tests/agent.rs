@@ -353,3 +353,40 @@ fn the_rust_example_agent_passes_the_grade_too() {
     let out = qmaze(&["grade", "--agent", agent.to_str().expect("utf8"), "--json"]);
     assert_eq!(out.status.code(), Some(0), "{}{}", text(&out.stdout), text(&out.stderr));
 }
+
+#[test]
+fn a_whole_class_is_graded_in_one_command_into_a_csv() {
+    let class = tempfile::tempdir().expect("dir");
+    let put = |name: &str, text: &str| std::fs::write(class.path().join(name), text).expect("write");
+    put("alice.py", &std::fs::read_to_string("examples/agents/q_learning.py").expect("example"));
+    put("bob.py", &std::fs::read_to_string("examples/agents/q_learning_buggy.py").expect("example"));
+    put("carol.py", "import sys\nsys.exit(3)\n");
+    put("erin.py", "import time\ntime.sleep(600)\n");
+    put("notes.txt", "not a student\n");
+    let dana = class.path().join("dana");
+    std::fs::create_dir(&dana).expect("dir");
+    std::fs::write(dana.join("agent.py"), std::fs::read_to_string("examples/agents/q_learning.py").expect("example"))
+        .expect("write");
+    std::fs::write(dana.join("agent.toml"), "command = \"python3 agent.py\"\n").expect("write");
+    let csv = class.path().join("grades.csv");
+    let dir = class.path().to_str().expect("utf8");
+    let out = qmaze(&["grade", "--class", dir, "--agent-timeout", "1", "--out", csv.to_str().expect("utf8")]);
+    let table = text(&out.stdout);
+    assert_eq!(out.status.code(), Some(0), "every student graded, whatever the grades: {table}{}", text(&out.stderr));
+    assert!(table.contains("5 students: 2 pass, 1 do not, 2 could not be graded"), "{table}");
+    let rows = std::fs::read_to_string(&csv).expect("the csv");
+    let lines: Vec<&str> = rows.lines().collect();
+    assert_eq!(lines[0], "student,a,b,c,passed,first mismatch,hint");
+    assert_eq!(lines.len(), 6, "{rows}");
+    assert!(lines[1].starts_with("alice.py,19/19,1/1,1/1,yes,"), "{rows}");
+    assert!(lines[2].starts_with("bob.py,18/19,") && lines[2].contains("bootstrapped from the next state"), "{rows}");
+    assert!(lines[3].starts_with("carol.py,error,error,error,error,") && lines[3].contains("exited"), "{rows}");
+    assert!(lines[4].starts_with("dana,19/19,1/1,1/1,yes"), "{rows}");
+    assert!(lines[5].starts_with("erin.py,error") && lines[5].contains("did not answer"), "{rows}");
+    // the same as JSON, a row a student
+    let json = qmaze(&["grade", "--class", dir, "--agent-timeout", "1", "--format", "json"]);
+    let v: serde_json::Value = serde_json::from_slice(&json.stdout).expect("json");
+    assert_eq!(v.as_array().map(Vec::len), Some(5));
+    assert_eq!(v[0]["grade"]["passed"], true);
+    assert!(v[2]["error"].is_string());
+}

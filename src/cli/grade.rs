@@ -12,8 +12,22 @@ use qmaze::maze::presets;
 #[derive(Debug, Args)]
 pub struct GradeArgs {
     /// The agent's command (as `python3 my_agent.py`), started by `sh -c`.
-    #[arg(long, value_name = "CMD", value_parser = super::utf8_name())]
-    pub agent: String,
+    #[arg(long, value_name = "CMD", value_parser = super::utf8_name(), required_unless_present = "class", conflicts_with = "class")]
+    pub agent: Option<String>,
+    /// Grade a whole class: every entry of DIR is a student (NAME.py, run by python3; an
+    /// executable file; or a folder with an agent.toml holding `command = "…"`, run there).
+    #[arg(long, value_name = "DIR")]
+    pub class: Option<std::path::PathBuf>,
+    /// With --class: also write the table as CSV here (student, a, b, c, passed, first
+    /// mismatch, hint).
+    #[arg(long, value_name = "FILE", requires = "class")]
+    pub out: Option<std::path::PathBuf>,
+    /// With --class: the table's format on the terminal.
+    #[arg(long, value_enum, default_value = "table", requires = "class")]
+    pub format: ClassFormat,
+    /// With --class: students graded at once (0: one a core).
+    #[arg(long, default_value_t = 0, requires = "class")]
+    pub jobs: usize,
     /// What the agent is graded as: q, sarsa or expected-sarsa.
     #[arg(long, default_value = "q", value_parser = super::parse_check)]
     pub learner: qmaze::learn::Algorithm,
@@ -26,6 +40,19 @@ pub struct GradeArgs {
     /// Print one JSON object (the parts, their scores and details) instead of the report.
     #[arg(long)]
     pub json: bool,
+}
+
+/// How `--class` prints its table.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum ClassFormat {
+    /// Aligned columns.
+    Table,
+    /// A Markdown table.
+    Markdown,
+    /// One JSON array: each student's grade or error.
+    Json,
+    /// CSV: student, a, b, c, passed, first mismatch, hint.
+    Csv,
 }
 
 /// The report: a line a part with its score and mark, its details under it.
@@ -57,8 +84,11 @@ fn report(g: &Grade) -> String {
 /// A maze that cannot be read.
 pub fn run(args: &GradeArgs) -> anyhow::Result<ExitCode> {
     let (maze, _) = presets::load_usable(&args.maze)?;
+    if let Some(dir) = &args.class {
+        return class(args, dir, &maze);
+    }
     let spec = AgentSpec {
-        command: args.agent.clone(),
+        command: args.agent.clone().unwrap_or_default(),
         timeout: std::time::Duration::from_secs_f64(args.agent_timeout),
         check: args.learner,
     };
@@ -76,4 +106,41 @@ pub fn run(args: &GradeArgs) -> anyhow::Result<ExitCode> {
             Ok(ExitCode::from(agent::AgentError::EXIT_CODE))
         }
     }
+}
+
+/// `--class DIR`: every student graded, the table printed (and written as CSV with `--out`);
+/// exit 0 when every student was graded, whatever the grades (a crash or a hang is a result).
+fn class(args: &GradeArgs, dir: &std::path::Path, maze: &qmaze::maze::Maze) -> anyhow::Result<ExitCode> {
+    use super::grade_class as gc;
+    let out = args.out.as_deref().map(|o| gc::check_out(o, dir)).transpose()?;
+    let cores = std::thread::available_parallelism().map_or(1, std::num::NonZero::get);
+    let jobs = if args.jobs == 0 { cores } else { args.jobs };
+    let bar = indicatif::ProgressBar::with_draw_target(None, indicatif::ProgressDrawTarget::stderr());
+    bar.set_style(
+        indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} students graded, {eta} left")
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+    );
+    let timeout = std::time::Duration::from_secs_f64(args.agent_timeout);
+    let rows = gc::grade_all(dir, args.learner, maze, timeout, jobs, &|done, of| {
+        bar.set_length(of as u64);
+        bar.set_position(done as u64);
+    })?;
+    bar.finish_and_clear();
+    anyhow::ensure!(
+        !rows.is_empty(),
+        "{} holds no student (NAME.py, an executable, or a folder with agent.toml)",
+        dir.display()
+    );
+    match args.format {
+        ClassFormat::Table => out!("{}", gc::table(&rows)),
+        ClassFormat::Markdown => out!("{}", gc::markdown(&rows)),
+        ClassFormat::Json => out!("{}\n", gc::json(&rows)?),
+        ClassFormat::Csv => out!("{}", gc::csv(&rows)),
+    }
+    if let Some(out) = out {
+        qmaze::files::write_atomic(&out, gc::csv(&rows).as_bytes())
+            .map_err(|e| anyhow::anyhow!("cannot write {}: {e}", out.display()))?;
+        say!("the grades are in {}", out.display());
+    }
+    Ok(ExitCode::SUCCESS)
 }
