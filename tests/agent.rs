@@ -267,6 +267,18 @@ fn the_grader_names_each_usual_mistake() {
             "q",
             "the update is applied twice",
         ),
+        (
+            "q[s][a] += alpha * (r + gamma * future - q[s][a])",
+            "q[s][a] += alpha * (r + gamma * gamma * future - q[s][a])",
+            "q",
+            "γ is applied twice",
+        ),
+        (
+            "future = 0.0 if msg[\"done\"] else max(q[s2])",
+            "future = 0.0 if msg[\"done\"] else max(q[s])",
+            "q",
+            "bootstraps from the state it left",
+        ),
         // ε kept from start, not read from each act: caught at ε 0 (issue 45)
         (
             "            epsilon = msg.get(\"epsilon\", epsilon)\n",

@@ -140,7 +140,22 @@ fn hint(learner: Algorithm, q: &QTable, t: &(usize, usize, f64, usize, bool, usi
         (old + ALPHA * (r + GAMMA * right), "the update forgets to subtract the old value: Q + α (r + γ V(s′) − Q)"),
         (step(right, ALPHA, 1.0), "γ is missing: the next state's value is not discounted"),
         (step(right, 1.0, GAMMA), "α is missing: the old value is replaced instead of moved toward the target"),
+        (step(right, ALPHA, GAMMA * GAMMA), "γ is applied twice (γ² in the update)"),
     ];
+    if !done {
+        // the value of the state the move left, in place of the next state's
+        mistakes.push((
+            step(next_value(learner, q, s, a2), ALPHA, GAMMA),
+            "it bootstraps from the state it left, Q(s, ·): the target uses the next state's values, Q(s′, ·)",
+        ));
+        // expected SARSA's mean over the three moves that are not the best, not all four
+        let row = q.row(s2);
+        let (best, sum) = (q.max(s2), row.iter().sum::<f64>());
+        mistakes.push((
+            step((1.0 - EPSILON) * best + EPSILON * (sum - best) / 3.0, ALPHA, GAMMA),
+            "the exploring part's mean is over the other three moves: with chance ε the move is any of the four, the best included (mean of all four)",
+        ));
+    }
     if !done {
         mistakes.push(match learner {
             Algorithm::Sarsa => (
