@@ -326,9 +326,9 @@ fn planned_run(maze: &str, driver: Driver, seed: u64) -> Run {
 
 #[test]
 fn the_planners_reach_the_target_on_every_built_in_without_live_lock() {
-    // not yet: windy (the planners plan on the map without its wind) and evading-target (a
-    // target that flees as fast as the robot is never caught by planning to its cell)
-    let not_yet = ["windy", "evading-target"];
+    // not evading-target: a target that flees as fast as the robot is never caught by planning
+    // to its cell
+    let not_yet = ["evading-target"];
     for maze in presets::names().filter(|m| !not_yet.contains(m)) {
         for driver in [Driver::Astar, Driver::DstarLite] {
             for seed in 1..=5 {
@@ -345,4 +345,9 @@ fn the_planners_reach_the_target_on_every_built_in_without_live_lock() {
     // remembers the cart it sensed there twice and goes round it (15 ticks; the shortest is 11)
     let r = planned_run("parked", Driver::Astar, 1);
     assert!(r.reached && r.steps <= 15, "{r:?}");
+    // windy: both plan with the wind's pushes, on the book's 15-move path
+    for driver in [Driver::Astar, Driver::DstarLite] {
+        let r = planned_run("windy", driver, 1);
+        assert_eq!((r.reached, r.steps, r.bumps), (true, 15, 0), "{driver:?}: {r:?}");
+    }
 }

@@ -49,7 +49,7 @@ fn searched(b: &Belief, from: u32, to: u32) -> (Found, Vec<u32>) {
     let mut came = vec![NONE; b.cells()];
     let mut open = BinaryHeap::new();
     g[from as usize] = 0;
-    open.push(Reverse((b.manhattan(from, to), Reverse(0u32), from)));
+    open.push(Reverse((b.heuristic(from, to), Reverse(0u32), from)));
     let mut expanded = 0;
     while let Some(Reverse((_, Reverse(cost), cell))) = open.pop() {
         if cost > g[cell as usize] {
@@ -59,12 +59,12 @@ fn searched(b: &Belief, from: u32, to: u32) -> (Found, Vec<u32>) {
         if cell == to {
             return (Found { first: first_move(b, &came, from, to), length: Some(cost), expanded }, came);
         }
-        for (_, n) in b.free_neighbours(cell) {
+        for (_, n) in b.successors(cell) {
             let c = cost + 1;
             if c < g[n as usize] {
                 g[n as usize] = c;
                 came[n as usize] = cell;
-                open.push(Reverse((c + b.manhattan(n, to), Reverse(c), n)));
+                open.push(Reverse((c + b.heuristic(n, to), Reverse(c), n)));
             }
         }
     }
@@ -80,5 +80,5 @@ fn first_move(b: &Belief, came: &[u32], from: u32, to: u32) -> Option<usize> {
             return None;
         }
     }
-    (0..4).find(|&m| b.neighbour(from, m) == Some(cell))
+    (0..4).find(|&m| b.moved(from, m) == Some(cell))
 }

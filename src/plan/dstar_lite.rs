@@ -91,16 +91,12 @@ impl DStarLite {
         if changed.is_empty() {
             return false;
         }
-        self.k_m += u64::from(self.belief.manhattan(self.last, self.start));
+        self.k_m += u64::from(self.belief.heuristic(self.last, self.start));
         self.last = self.start;
         for c in changed {
             // a cell's own edges and its neighbours' edges into it change
             self.update(c);
-            for m in 0..4 {
-                if let Some(n) = self.belief.neighbour(c, m) {
-                    self.update(n);
-                }
-            }
+            self.update_neighbours(c);
         }
         self.compute();
         true
@@ -114,7 +110,7 @@ impl DStarLite {
             return None;
         }
         self.belief
-            .free_neighbours(self.start)
+            .successors(self.start)
             .filter(|&(_, n)| self.g[n as usize] != INF)
             .min_by_key(|&(m, n)| (self.g[n as usize], m))
             .map(|(m, _)| m)
@@ -130,7 +126,7 @@ impl DStarLite {
         while at != self.goal && cells.len() <= self.belief.cells() {
             let (_, n) = self
                 .belief
-                .free_neighbours(at)
+                .successors(at)
                 .filter(|&(_, n)| self.g[n as usize] < self.g[at as usize])
                 .min_by_key(|&(m, n)| (self.g[n as usize], m))?;
             cells.push(n);
@@ -145,7 +141,7 @@ impl DStarLite {
             return (u64::MAX, u64::MAX);
         }
         let best = u64::from(best);
-        (best + u64::from(self.belief.manhattan(self.start, s)) + self.k_m, best)
+        (best + u64::from(self.belief.heuristic(self.start, s)) + self.k_m, best)
     }
 
     fn push(&mut self, s: u32, key: Key) {
@@ -169,7 +165,7 @@ impl DStarLite {
             self.rhs[u as usize] = if self.belief.blocked(u) {
                 INF
             } else {
-                self.belief.free_neighbours(u).map(|(_, n)| self.g[n as usize].saturating_add(1)).min().unwrap_or(INF)
+                self.belief.successors(u).map(|(_, n)| self.g[n as usize].saturating_add(1)).min().unwrap_or(INF)
             };
         }
         self.remove(u);
@@ -204,9 +200,17 @@ impl DStarLite {
         }
     }
 
+    /// Updates the cells whose values can depend on `u`'s: its four neighbours, or on a windy
+    /// map every cell a move and a push can carry through it ([`Belief::around`]).
     fn update_neighbours(&mut self, u: u32) {
-        for m in 0..4 {
-            if let Some(n) = self.belief.neighbour(u, m) {
+        if self.belief.max_wind() == 0 {
+            for m in 0..4 {
+                if let Some(n) = self.belief.neighbour(u, m) {
+                    self.update(n);
+                }
+            }
+        } else {
+            for n in self.belief.around(u) {
                 self.update(n);
             }
         }
