@@ -35,7 +35,12 @@ impl Belief {
     /// Where move `m` from `cell` leads, the wind included; `None` where it goes nowhere (the
     /// move and the push both blocked) or into a blocked cell.
     #[must_use]
+    #[inline]
     pub fn moved(&self, cell: u32, m: usize) -> Option<u32> {
+        if self.wind.is_empty() {
+            // no wind: the free neighbour, as the planners' searches on a plain map ask
+            return self.neighbour(cell, m).filter(|&n| !self.blocked(n));
+        }
         let push = self.wind.get(cell as usize % self.width).copied().unwrap_or(0);
         let mut to = self.neighbour(cell, m).filter(|&n| !self.blocked(n)).unwrap_or(cell);
         for _ in 0..push {
