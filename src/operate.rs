@@ -164,6 +164,10 @@ pub struct Run {
     pub planning_work: u64,
     /// Time the driver spent choosing moves over the run, in microseconds.
     pub planning_us: f64,
+    /// Why a finished run did not reach the target (none while under way or when it did): a
+    /// target that flees a planner, the tick limit, an exit or a hazard.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub why_not: Option<String>,
     /// The cells it was in, tick by tick, from the start: the first [`MAX_PATH`] of them.
     pub path: Vec<Pos>,
     /// The path holds every tick (a run longer than [`MAX_PATH`] keeps its first ones only).
@@ -575,6 +579,10 @@ impl Operator {
         if r.reached {
             r.extra_steps = r.shortest.map(|best| r.steps.saturating_sub(best));
         }
+        let (ended, limit) = (self.ended, self.max_steps);
+        if !r.reached && (ended || r.steps >= limit) {
+            r.why_not = Some(why_not(world, self.opts.driver, ended, limit));
+        }
         if let Some(v) = self.visits.get_mut(outcome.to as usize) {
             *v += 1;
         }
@@ -583,6 +591,18 @@ impl Operator {
         } else {
             r.path_complete = false;
         }
+    }
+}
+
+/// Why a run that has ended short of the target did.
+fn why_not(world: &World, driver: Driver, ended: bool, limit: u64) -> String {
+    let flees = world.maze().target.motion == crate::maze::Motion::Evade;
+    match (ended, driver.plans() && flees) {
+        (true, _) => String::from("it entered an exit or a hazard that ends the run"),
+        (false, true) => format!(
+            "the target moves away as fast as the robot: planning to the cell it is in never catches it ({limit} ticks)"
+        ),
+        (false, false) => format!("the tick limit of {limit} came first"),
     }
 }
 
@@ -602,6 +622,7 @@ fn blank_run(world: &World, driver: Driver, shortest: Option<u64>) -> Run {
         extra_steps: None,
         planning_work: 0,
         planning_us: 0.0,
+        why_not: None,
         path: Vec::new(),
         path_complete: true,
     }

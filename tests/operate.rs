@@ -351,3 +351,18 @@ fn the_planners_reach_the_target_on_every_built_in_without_live_lock() {
         assert_eq!((r.reached, r.steps, r.bumps), (true, 15, 0), "{driver:?}: {r:?}");
     }
 }
+
+#[test]
+fn a_planner_that_never_catches_a_fleeing_target_says_why() {
+    for driver in [Driver::Astar, Driver::DstarLite] {
+        let r = planned_run("evading-target", driver, 1);
+        assert!(!r.reached);
+        let why = r.why_not.as_deref().unwrap_or_default();
+        assert!(why.starts_with("the target moves away as fast as the robot"), "{driver:?}: {why}");
+    }
+    // the learned table catches it: nothing to explain
+    let r = learned_run("evading-target", "evading-target");
+    assert!(r.reached && r.why_not.is_none(), "{r:?}");
+    // and a run that reaches says nothing
+    assert!(planned_run("open", Driver::Astar, 1).why_not.is_none());
+}

@@ -141,6 +141,10 @@ pub fn lines(o: &Operation, rewards: &Rewards) -> Vec<String> {
         _ => {}
     }
     out.push(counters_line(o));
+    // a run that ended short of the target says why
+    if let Some(why) = o.current.why_not.as_ref().filter(|_| o.finished) {
+        out.push(format!("not reached: {why}"));
+    }
     out
 }
 

@@ -154,3 +154,15 @@ fn operating_a_table_with_nothing_learned_says_so_and_pretends_no_blockage() {
     let o = app.snap.as_deref().and_then(|s| s.operation.clone()).expect("operating");
     assert_eq!(o.current.no_values, 0);
 }
+
+#[test]
+fn a_planner_run_that_never_catches_the_fleeing_target_says_why_on_screen() {
+    let (mut w, mut app) = learned("evading-target", 0);
+    keys(&mut app, &mut w, "mbn");
+    let s = app.snap.as_deref().expect("snapshot");
+    let o = s.operation.as_ref().expect("operating");
+    assert_eq!(o.driver, Driver::Astar);
+    assert!(o.finished && !o.current.reached, "{:?}", o.current);
+    let shown = text(screen(&app, 200, 60).backend().buffer());
+    assert!(shown.contains("not reached: the target moves away as fast as the robot"), "{shown}");
+}
