@@ -433,6 +433,25 @@ pub const CLOSED_OUTPUT: u8 = 141;
 /// Exit code of bad input: a maze, a parameter, a file.
 pub const BAD_INPUT: u8 = 2;
 
+/// Parses the command line and runs it. `--help` and `--version` are written as any output is:
+/// to a closed or full standard output they say so and exit 2 (141 when the reader has gone);
+/// a usage error is clap's message and exit 2.
+#[must_use]
+pub fn main() -> ExitCode {
+    match Cli::try_parse() {
+        Ok(cli) => run(cli),
+        Err(e) if e.use_stderr() => e.exit(),
+        Err(e) => match write_out(format_args!("{}", e.render())) {
+            Ok(()) => ExitCode::SUCCESS,
+            Err(w) if w.is::<ClosedOutput>() => ExitCode::from(CLOSED_OUTPUT),
+            Err(w) => {
+                say!("cannot write the help: {w:#}");
+                ExitCode::from(BAD_INPUT)
+            }
+        },
+    }
+}
+
 /// Runs a parsed command line.
 #[must_use]
 pub fn run(cli: Cli) -> ExitCode {
@@ -464,7 +483,7 @@ pub fn run(cli: Cli) -> ExitCode {
                         return ExitCode::from(CLOSED_OUTPUT);
                     }
                     say!("cannot write the list: {e:#}");
-                    return ExitCode::FAILURE;
+                    return ExitCode::from(BAD_INPUT);
                 }
             }
             Ok(ExitCode::SUCCESS)

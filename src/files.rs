@@ -333,28 +333,50 @@ pub const MAX_SHARD: u64 = 64 << 20;
 /// Not a regular file, too big, or unreadable.
 pub fn read_bounded(path: &Path, max: u64) -> std::io::Result<Vec<u8>> {
     use std::io::Read as _;
-    let regular = |m: &std::fs::Metadata| {
-        if !m.is_file() {
-            return Err(std::io::Error::other("it is not a regular file, which qmaze does not read"));
-        }
-        if m.len() > max {
+    let too_big = |len: u64| {
+        if len > max {
             return Err(std::io::Error::other(format!(
-                "it is {} bytes, over the limit of {max} bytes for this kind of file",
-                m.len()
+                "it is {len} bytes, over the limit of {max} bytes for this kind of file"
             )));
         }
         Ok(())
     };
-    // looked at before it is opened: opening a FIFO would wait for a writer
-    regular(&std::fs::metadata(path)?)?;
-    let file = std::fs::File::open(path)?;
-    regular(&file.metadata()?)?;
+    let (file, len) = open_regular(path)?;
+    too_big(len)?;
     let mut bytes = Vec::new();
     file.take(max + 1).read_to_end(&mut bytes)?;
     if bytes.len() as u64 > max {
         return Err(std::io::Error::other(format!("it grew past the limit of {max} bytes while read")));
     }
     Ok(bytes)
+}
+
+/// The first `n` bytes of a regular file at most (a header), whatever its size.
+///
+/// # Errors
+/// Not a regular file, or unreadable.
+pub fn read_head(path: &Path, n: u64) -> std::io::Result<Vec<u8>> {
+    use std::io::Read as _;
+    let (file, _) = open_regular(path)?;
+    let mut bytes = Vec::new();
+    file.take(n).read_to_end(&mut bytes)?;
+    Ok(bytes)
+}
+
+/// `path` opened for reading if it is a regular file, with its length. It is looked at
+/// before it is opened (opening a FIFO would wait for a writer) and again once open.
+fn open_regular(path: &Path) -> std::io::Result<(std::fs::File, u64)> {
+    let regular = |m: &std::fs::Metadata| {
+        if m.is_file() {
+            Ok(m.len())
+        } else {
+            Err(std::io::Error::other("it is not a regular file, which qmaze does not read"))
+        }
+    };
+    regular(&std::fs::metadata(path)?)?;
+    let file = std::fs::File::open(path)?;
+    let len = regular(&file.metadata()?)?;
+    Ok((file, len))
 }
 
 /// Reads a text file as [`read_bounded`] does, within `max` bytes (one of the limits above).

@@ -94,7 +94,7 @@ pub struct StartingParams {
     pub planning: Option<u32>,
 }
 
-/// Whether `text` is a lesson rather than a maze: a `title` and no `map`, by its keys' lines,
+/// Whether `text` is a lesson rather than a maze: a `title` or a `maze` and no `map`, by its keys' lines,
 /// not by parsing (a lesson with a bad value, a seed past what TOML's integers hold, is still a
 /// lesson, and its own error is located).
 #[must_use]
@@ -102,7 +102,7 @@ pub fn is_lesson_text(text: &str) -> bool {
     let key = |k: &str| {
         text.lines().any(|l| l.trim_start().strip_prefix(k).is_some_and(|rest| rest.trim_start().starts_with('=')))
     };
-    key("title") && !key("map")
+    (key("title") || key("maze")) && !key("map")
 }
 
 /// A lesson file.

@@ -99,6 +99,38 @@ fn to_u32(v: usize) -> u32 {
 /// Not a Q-table file, another version, or damaged.
 pub fn decode(bytes: &[u8], path: &str) -> Result<(Shape, QTable), FileError> {
     let bad = |why: &str| FileError::whole(path, why);
+    let (shape, states, header) = decode_header(bytes, path)?;
+    let body = &bytes[header..];
+    let wanted = states.checked_mul(32);
+    if Some(body.len() as u64) != wanted {
+        return Err(bad(&format!(
+            "the file holds {} bytes of values, {} expected: it is damaged",
+            body.len(),
+            wanted.map_or_else(|| String::from("more than can be"), |w| w.to_string())
+        )));
+    }
+    let mut rows = Vec::with_capacity(usize::try_from(states).unwrap_or(0));
+    for chunk in body.chunks_exact(32) {
+        let mut row = [0.0; 4];
+        for (v, b) in row.iter_mut().zip(chunk.chunks_exact(8)) {
+            let mut a = [0u8; 8];
+            a.copy_from_slice(b);
+            *v = f64::from_le_bytes(a);
+        }
+        if row.iter().any(|v| !v.is_finite()) {
+            return Err(bad("the table holds a value that is not a finite number"));
+        }
+        rows.push(row);
+    }
+    Ok((shape, QTable::from_rows(rows)))
+}
+
+/// The header of a Q-table file: its shape, its states and the header's length.
+///
+/// # Errors
+/// Not a Q-table, a version this qmaze does not read, or states that do not match the shape.
+fn decode_header(bytes: &[u8], path: &str) -> Result<(Shape, u64, usize), FileError> {
+    let bad = |why: &str| FileError::whole(path, why);
     if bytes.len() < HEADER_V1 || &bytes[..8] != MAGIC {
         return Err(bad("not a qmaze Q-table file"));
     }
@@ -124,29 +156,7 @@ pub fn decode(bytes: &[u8], path: &str) -> Result<(Shape, QTable), FileError> {
     if Some(states) != expect || states == 0 {
         return Err(bad(&format!("the header says {states} states for a {}x{} maze", shape.width, shape.height)));
     }
-    let body = &bytes[header..];
-    let wanted = states.checked_mul(32);
-    if Some(body.len() as u64) != wanted {
-        return Err(bad(&format!(
-            "the file holds {} bytes of values, {} expected: it is damaged",
-            body.len(),
-            wanted.map_or_else(|| String::from("more than can be"), |w| w.to_string())
-        )));
-    }
-    let mut rows = Vec::with_capacity(usize::try_from(states).unwrap_or(0));
-    for chunk in body.chunks_exact(32) {
-        let mut row = [0.0; 4];
-        for (v, b) in row.iter_mut().zip(chunk.chunks_exact(8)) {
-            let mut a = [0u8; 8];
-            a.copy_from_slice(b);
-            *v = f64::from_le_bytes(a);
-        }
-        if row.iter().any(|v| !v.is_finite()) {
-            return Err(bad("the table holds a value that is not a finite number"));
-        }
-        rows.push(row);
-    }
-    Ok((shape, QTable::from_rows(rows)))
+    Ok((shape, states, header))
 }
 
 /// Checks that a decoded table fits `world`.
@@ -203,8 +213,14 @@ pub fn load(path: &Path, world: &World) -> Result<QTable, FileError> {
     let name = path.display().to_string();
     // a table's size follows from its shape: the world's, at most
     let limit = (world.states() as u64).saturating_mul(32).saturating_add(HEADER as u64);
-    let bytes = crate::files::read_bounded(path, limit.max(HEADER as u64))
-        .map_err(|error| FileError::whole(&name, error.to_string()))?;
+    let bytes = crate::files::read_bounded(path, limit.max(HEADER as u64)).map_err(|error| {
+        // a table of a larger maze is over this one's limit: its header says whose it is
+        crate::files::read_head(path, HEADER as u64)
+            .ok()
+            .and_then(|head| decode_header(&head, &name).ok())
+            .and_then(|(shape, _, _)| check_fits(shape, world, &name).err())
+            .unwrap_or_else(|| FileError::whole(&name, error.to_string()))
+    })?;
     let (shape, q) = decode(&bytes, &name)?;
     check_fits(shape, world, &name)?;
     Ok(q)

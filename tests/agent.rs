@@ -402,3 +402,34 @@ fn a_whole_class_is_graded_in_one_command_into_a_csv() {
     assert_eq!(v[0]["grade"]["passed"], true);
     assert!(v[2]["error"].is_string());
 }
+
+#[test]
+fn a_grade_whose_part_fails_ends_in_seconds_saying_why() {
+    let good = std::fs::read_to_string("examples/agents/q_learning.py").expect("the example");
+    let dir = tempfile::tempdir().expect("dir");
+    let choose = "choose(q[msg[\"state\"]], epsilon, rng)";
+    let next = "choose(q[s2], msg.get(\"epsilon\", epsilon), rng)";
+    assert!(good.contains(choose) && good.contains(next));
+    // always up: part (b) fails and part (c) is not run (it ran 10 minutes saying nothing)
+    let up = dir.path().join("up.py");
+    std::fs::write(&up, good.replace(choose, "0").replace(next, "0")).expect("write");
+    let out = qmaze(&["grade", "--agent", &format!("python3 {}", up.display()), "--json"]);
+    assert_eq!(out.status.code(), Some(1), "{}", text(&out.stderr));
+    let g: serde_json::Value = serde_json::from_slice(&out.stdout).expect("json");
+    assert_eq!(g["parts"][1]["passed"], false);
+    let c = &g["parts"][2];
+    assert_eq!(c["passed"], false);
+    assert!(c["details"][0].as_str().is_some_and(|d| d.starts_with("not run: part (b) failed")), "{c}");
+    // right on the script's 3 × 3 maze, always up on a larger one: part (c) stops at its
+    // step limit (each episode ran to its cap of 51 200 steps until the episode limit)
+    let big = dir.path().join("up_on_big.py");
+    let wrong = |c: &str| format!("(0 if len(q) > 9 else {c})");
+    std::fs::write(&big, good.replace(choose, &wrong(choose)).replace(next, &wrong(next))).expect("write");
+    let out = qmaze(&["grade", "--agent", &format!("python3 {}", big.display()), "--json"]);
+    assert_eq!(out.status.code(), Some(1), "{}", text(&out.stderr));
+    let g: serde_json::Value = serde_json::from_slice(&out.stdout).expect("json");
+    assert_eq!((g["parts"][0]["passed"].as_bool(), g["parts"][1]["passed"].as_bool()), (Some(true), Some(true)), "{g}");
+    let c = g["parts"][2]["details"].to_string();
+    assert!(c.contains("steps (4 × its most)") && c.contains("did not converge on open in"), "{c}");
+    assert!(c.contains("steps (by episode"), "stopped by its steps, not its episodes: {c}");
+}

@@ -1098,6 +1098,17 @@ fn replay_records_an_episode_and_refuses_what_it_cannot() {
         assert_eq!(o.status.code(), Some(2), "{all:?}");
         assert!(text(&o.stderr).contains(why), "{all:?}: {}", text(&o.stderr));
     }
+    // an episode past the frame limit is refused by its length, before a frame is drawn, for a
+    // cast as for an SVG (a cast drew 2 000 frames first: 70 s on 1024 × 1024), and nothing is left
+    let big = dir.path().join("big.toml");
+    let made = qmaze(&["generate", "--size", "200x200", "--obstacles", "0"]);
+    std::fs::write(&big, &made.stdout).expect("write");
+    for out in ["long.cast", "long.svg"] {
+        let o = qmaze(&["replay", "--maze", &p(&big), "--episode", "1", "--out", &p(&dir.path().join(out))]);
+        assert_eq!(o.status.code(), Some(2), "{out}");
+        assert!(text(&o.stderr).contains("episode 1 runs past 2000 steps"), "{out}: {}", text(&o.stderr));
+        assert!(!dir.path().join(out).exists(), "{out}");
+    }
 }
 
 #[test]
@@ -1309,6 +1320,19 @@ fn render_and_operate_refuse_a_q_table_learned_on_another_maze_of_the_same_size(
         assert_eq!(out.status.code(), Some(2), "{cmd:?}");
         assert!(text(&out.stderr).contains("the Q-table was learned on another 16 x 16 maze"), "{}", text(&out.stderr));
     }
+    // a larger maze's table is over open's size limit: its header says whose it is (it was
+    // "it is 32 832 bytes, over the limit of 8232 bytes")
+    let wide = tmp.path().join("wide.toml");
+    std::fs::write(&wide, qmaze(&["generate", "--size", "32x32", "--obstacles", "0"]).stdout).expect("write");
+    let wide_q = tmp.path().join("wide.q");
+    let wide_q = wide_q.to_str().expect("utf-8");
+    let trained = qmaze(&["train", "-m", wide.to_str().expect("utf-8"), "--max-episodes", "1", "--save-q", wide_q]);
+    assert!(trained.status.success(), "{}", text(&trained.stderr));
+    assert!(std::fs::metadata(wide_q).expect("saved").len() > 8232);
+    let out = qmaze(&["operate", "-m", "open", "--q", wide_q]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(text(&out.stderr).contains("the Q-table is for a 32 x 32 maze"), "{}", text(&out.stderr));
+    assert!(!text(&out.stderr).contains("over the limit"), "{}", text(&out.stderr));
 }
 
 #[test]
@@ -1347,6 +1371,29 @@ fn a_closed_standard_output_is_an_error_and_the_files_are_still_written() {
         .status()
         .expect("runs");
     assert!(quiet.success());
+}
+
+#[test]
+#[cfg(target_os = "linux")]
+fn the_list_and_the_help_to_a_closed_or_full_output_say_so_and_exit_2() {
+    // `mazes` exited 1 and `--help` 0 with nothing written (the README says 2)
+    for args in [&["mazes"][..], &["--help"], &["train", "--help"], &["--version"]] {
+        for redirect in [">&-", "> /dev/full"] {
+            let out = Command::new("sh")
+                .args(["-c", &format!("exec \"$0\" \"$@\" {redirect}")])
+                .arg(env!("CARGO_BIN_EXE_qmaze"))
+                .args(args)
+                .output()
+                .expect("runs");
+            assert_eq!(out.status.code(), Some(2), "{args:?} {redirect}: {}", text(&out.stderr));
+            assert!(text(&out.stderr).contains("cannot write"), "{args:?} {redirect}: {}", text(&out.stderr));
+        }
+    }
+    let help = qmaze(&["--help"]);
+    assert!(help.status.success() && text(&help.stdout).contains("Usage: qmaze"), "{}", text(&help.stdout));
+    let bad = qmaze(&["--bogus"]);
+    assert_eq!(bad.status.code(), Some(2));
+    assert!(text(&bad.stderr).contains("unexpected argument '--bogus'"), "{}", text(&bad.stderr));
 }
 
 #[test]
@@ -1425,4 +1472,22 @@ fn textbook_reruns_the_books_figures_beside_their_numbers_and_writes_the_charts(
     assert!(text(&o.stderr).contains("cannot write"), "{}", text(&o.stderr));
     let o = qmaze(&["textbook", "--seeds", "1"]);
     assert_eq!(o.status.code(), Some(2), "one seed has no standard error: {}", text(&o.stderr));
+}
+
+#[test]
+fn operate_without_a_table_learns_first_within_the_budgets_a_user_sets() {
+    // it learned with no bound a user could set (--max-steps bounds the operation's ticks)
+    let o = qmaze(&["operate", "-m", "open", "--max-episodes", "5", "--json"]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    assert!(
+        text(&o.stderr).contains("learning first stopped at its budget before the stopping rule: 5 episodes"),
+        "{}",
+        text(&o.stderr)
+    );
+    let o = qmaze(&["operate", "-m", "open", "--learn-steps", "100", "--json"]);
+    assert!(text(&o.stderr).contains(", 100 steps (--max-episodes 20000, --learn-steps 100)"), "{}", text(&o.stderr));
+    // within the budgets it learns to the stopping rule and says nothing more
+    let o = qmaze(&["operate", "-m", "open", "--json"]);
+    assert_eq!(text(&o.stderr), "");
+    assert_eq!(json(&o)["reached"], true);
 }

@@ -213,3 +213,22 @@ fn no_output_replaces_an_input_or_a_file_the_user_did_not_name() {
     assert_eq!(std::fs::read_to_string(&kept).expect("kept"), "mine");
     assert!(!d.join("report.md").exists(), "nothing written");
 }
+
+#[test]
+fn a_lesson_over_its_size_limit_is_refused_by_its_size() {
+    let tmp = dir("big-lesson");
+    let file = tmp.path().join("big.toml");
+    // 1.1 MiB: over a lesson's 1 MiB, under a maze's 8 MiB; it was read as a maze
+    // ("unknown field `maze`")
+    let text = format!("title = \"big\"\nmaze = \"open\"\n# {}\n", "x".repeat(1100 << 10));
+    std::fs::write(&file, text).expect("write");
+    let (code, err) = refusal(&["check"], &file);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("over the limit of 1048576 bytes"), "{err}");
+    assert!(!err.contains("unknown field"), "{err}");
+    // a lesson that forgot its title is a lesson too: its missing field is named
+    std::fs::write(&file, "maze = \"open\"\n").expect("write");
+    let (code, err) = refusal(&["check"], &file);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("missing field `title`"), "{err}");
+}

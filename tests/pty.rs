@@ -209,7 +209,10 @@ fn ctrl_c_quits_with_the_terminal_restored() {
 
 #[test]
 fn sigterm_and_sighup_restore_the_terminal() {
-    for (signal, number) in [("TERM", 15), ("HUP", 1), ("INT", 2), ("QUIT", 3)] {
+    // USR1, USR2 and ALRM end a process by default: they left the alternate screen on
+    for (signal, number) in
+        [("TERM", 15), ("HUP", 1), ("INT", 2), ("QUIT", 3), ("USR1", 10), ("USR2", 12), ("ALRM", 14)]
+    {
         let mut t = Term::spawn("", &[], 80, 24);
         t.wait_for("the live screen", started);
         t.send(" ");
@@ -550,6 +553,14 @@ fn paused_on_a_1024x1024_maze_the_app_is_idle() {
 
 #[test]
 fn a_stop_signal_keeps_the_editors_unsaved_edits_in_a_recovery_file_and_says_so_next_time() {
+    // SIGUSR1 as SIGTERM: it lost the edits
+    let (t, dir, _) = editor_with_an_unsaved_edit("recover-usr1", "mine.toml");
+    let pid = t.app_pid();
+    assert!(std::process::Command::new("kill").args(["-USR1", &pid.to_string()]).status().expect("kill").success());
+    let (code, stty) = t.wait_exit();
+    assert_eq!(code, 138);
+    t.assert_restored(&stty);
+    assert!(dir.path().join("mine.toml.save").is_file(), "SIGUSR1 keeps the edits too");
     let (t, dir, file) = editor_with_an_unsaved_edit("recover", "mine.toml");
     let pid = t.app_pid();
     assert!(std::process::Command::new("kill").args(["-TERM", &pid.to_string()]).status().expect("kill").success());

@@ -95,22 +95,31 @@ pub fn grade(spec: &AgentSpec, maze: &Maze) -> Result<Grade, AgentError> {
     let (update, mut p, table) = script(spec)?;
     let greedy = epsilon_greedy(&mut p, &table)?;
     drop(p);
-    // an agent whose update is wrong may send values past what JSON holds while it learns:
-    // part (c) fails then, saying so; any other protocol error ends the grade
-    let learning =
-        match learning(spec, maze) {
-            Err(AgentError::BadAnswer { expected, line, .. }) if expected.starts_with("finite") => Part::of(
-                "learning",
-                false,
-                String::from("0/1"),
-                std::iter::once(format!("the run ended: the agent's values are no longer finite numbers: `{line}`"))
-                    .chain((!update.passed).then(|| {
-                        String::from("hint: part (a)'s mistake first: it makes the values grow without bound")
-                    }))
-                    .collect(),
-            ),
-            other => other?,
-        };
+    // a learning run on a wrong update or a wrong choice tells nothing more and can take
+    // minutes (an agent that always moves up ran 10 minutes saying nothing): not run
+    let failed: Vec<&str> =
+        [(&update, "(a)"), (&greedy, "(b)")].into_iter().filter(|(p, _)| !p.passed).map(|(_, name)| name).collect();
+    if !failed.is_empty() {
+        let details = vec![format!(
+            "not run: part {} failed; a run learns right only on a right update and choice, so fix {} first",
+            failed.join(" and part "),
+            if failed.len() == 1 { "it" } else { "them" }
+        )];
+        let learning = Part::of("learning", false, String::from("0/1"), details);
+        let parts = vec![update, greedy, learning];
+        return Ok(Grade { learner: spec.check, maze: maze.name.clone(), parts, passed: false });
+    }
+    // an agent whose learning goes wrong in the maze (not on the script) may send values past
+    // what JSON holds: part (c) fails then, saying so; any other protocol error ends the grade
+    let learning = match learning(spec, maze) {
+        Err(AgentError::BadAnswer { expected, line, .. }) if expected.starts_with("finite") => Part::of(
+            "learning",
+            false,
+            String::from("0/1"),
+            vec![format!("the run ended: the agent's values are no longer finite numbers: `{line}`")],
+        ),
+        other => other?,
+    };
     let parts = vec![update, greedy, learning];
     let passed = parts.iter().filter(|p| p.testable).all(|p| p.passed);
     Ok(Grade { learner: spec.check, maze: maze.name.clone(), parts, passed })
@@ -373,6 +382,9 @@ fn epsilon_greedy(p: &mut AgentProcess, table: &[[f64; 4]]) -> Result<Part, Agen
         (2..=4).max_by_key(|&t| (tied.iter().filter(|(_, b)| b.len() == t).count(), std::cmp::Reverse(t))).unwrap_or(2);
     let tied: Vec<(usize, Vec<usize>)> = tied.into_iter().filter(|(_, b)| b.len() == t).collect();
     if states.is_empty() {
+        // one question all the same: an answer that breaks the protocol ends the grade as in a
+        // run (part (c), where a run would have met it, is not run once a part failed)
+        ask_acts(p, &[(0, 0)], 1, 0.0, 1)?;
         let details = vec![String::from("after the script no state has one best move: nothing to check ε-greedy on")];
         return Ok(Part::of("epsilon-greedy", false, String::from("0/1"), details));
     }
@@ -444,16 +456,22 @@ fn epsilon_greedy(p: &mut AgentProcess, table: &[[f64; 4]]) -> Result<Part, Agen
     Ok(Part::of("epsilon-greedy", passed, format!("{}/1", u8::from(passed)), details))
 }
 
+/// Part (c)'s step limit, as a multiple of the most steps qmaze's learner took over its seeds.
+pub const STEPS_OVER: u64 = 4;
+
 /// Part (c): the agent learns `maze` (seed 1) within twice the episodes qmaze's learner of the
 /// same kind needs (the median over seeds 1–5).
 fn learning(spec: &AgentSpec, maze: &Maze) -> Result<Part, AgentError> {
     let own = Params { algorithm: spec.check, ..Params::default() };
-    let mut episodes: Vec<u64> = (1..=SEEDS)
+    let runs: Vec<crate::metrics::Report> = (1..=SEEDS)
         .filter_map(|seed| Trainer::new(maze, own, seed).ok().map(|mut t| t.train()))
         .filter(|r| r.converged)
-        .map(|r| r.episodes)
         .collect();
+    let mut episodes: Vec<u64> = runs.iter().map(|r| r.episodes).collect();
     episodes.sort_unstable();
+    // the agent's steps, bounded: STEPS_OVER × the most qmaze's learner took (a run whose
+    // episodes each hit the step cap ended only at the episode limit, minutes later)
+    let steps = STEPS_OVER * runs.iter().map(|r| r.steps).max().unwrap_or(0);
     let Some(&median) = episodes.get(episodes.len() / 2).filter(|_| episodes.len() == SEEDS as usize) else {
         let details = vec![format!(
             "not testable on {}: {} does not converge there on every seed 1–{SEEDS}, so there is nothing to compare with; choose another maze (--maze open)",
@@ -464,14 +482,14 @@ fn learning(spec: &AgentSpec, maze: &Maze) -> Result<Part, AgentError> {
     };
     let limit = 2 * median;
     let id = super::register(spec.clone());
-    let params = Params { algorithm: Algorithm::Agent, agent: Some(id), max_episodes: limit, ..own };
+    let params = Params { algorithm: Algorithm::Agent, agent: Some(id), max_episodes: limit, max_steps: steps, ..own };
     let mut t = Trainer::new(maze, params, 1)
         .map_err(|e| AgentError::Spawn { command: spec.command.clone(), reason: e.to_string() })?;
     let r = t.train();
     t.refresh_agent()?;
     let r = if r.converged { r } else { t.report() };
     let mut details = vec![format!(
-        "{} over seeds 1–{SEEDS} converges in {} episodes (median {median}); the agent's limit is {limit}",
+        "{} over seeds 1–{SEEDS} converges in {} episodes (median {median}); the agent's limit is {limit} episodes or {steps} steps ({STEPS_OVER} × its most)",
         spec.check.title(),
         episodes.iter().map(u64::to_string).collect::<Vec<_>>().join(", ")
     )];
@@ -484,8 +502,13 @@ fn learning(spec: &AgentSpec, maze: &Maze) -> Result<Part, AgentError> {
             r.path_length.unwrap_or(0)
         )
     } else {
+        let budget = if r.steps >= steps {
+            format!("{steps} steps (by episode {})", r.episodes)
+        } else {
+            format!("{limit} episodes")
+        };
         format!(
-            "the agent did not converge on {} in {limit} episodes (greedy path: {})",
+            "the agent did not converge on {} in {budget} (greedy path: {})",
             maze.name,
             r.path_length.map_or_else(|| String::from("does not reach the target"), |l| format!("{l} moves"))
         )

@@ -12,7 +12,7 @@ use qmaze::world::World;
 #[derive(Debug, Args)]
 pub struct CheckArgs {
     /// Maze files or built-in names, or lesson files (under `lessons/`, or any file with a
-    /// `title` and no `map`): a lesson is played headless and every claim of its notes checked.
+    /// `title` or a `maze` and no `map`): a lesson is played headless and every claim of its notes checked.
     #[arg(required = true, value_parser = super::utf8_name())]
     pub files: Vec<String>,
     /// Play each lesson on these seeds too, as `1-10` (or one seed): each claim's hold rate is
@@ -92,11 +92,13 @@ pub fn run(args: &CheckArgs) -> anyhow::Result<ExitCode> {
     Ok(if bad { ExitCode::from(super::BAD_INPUT) } else { ExitCode::SUCCESS })
 }
 
-/// Whether `f` is a lesson file rather than a maze: a file with a `title` and no `map`.
+/// Whether `f` is a lesson file rather than a maze: a file with a `title` or a `maze` and no
+/// `map`. Read up to a maze's limit, so a lesson over its own limit is refused as a lesson, by
+/// its size (it was read as a maze: "unknown field `maze`").
 fn is_lesson(f: &str) -> bool {
     let path = std::path::Path::new(f);
     path.is_file()
-        && qmaze::files::read_text(path, qmaze::files::MAX_LESSON).is_ok_and(|t| qmaze::lesson::is_lesson_text(&t))
+        && qmaze::files::read_text(path, qmaze::files::MAX_MAZE).is_ok_and(|t| qmaze::lesson::is_lesson_text(&t))
 }
 
 /// Plays the lesson `f` headless and prints each claim of its notes; `false` if one fails or

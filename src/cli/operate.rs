@@ -55,6 +55,13 @@ pub struct OperateArgs {
     /// Ticks before giving up [default: 4 × cells, at least 100].
     #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
     pub max_steps: Option<u64>,
+    /// Without --q: the episode budget of the learning first (as `train --max-episodes`).
+    #[arg(long, default_value_t = qmaze::learn::params::DEFAULT_MAX_EPISODES, value_parser = clap::value_parser!(u64).range(1..))]
+    pub max_episodes: u64,
+    /// Without --q: the step budget of the learning first (as `train --max-steps`; this
+    /// command's --max-steps bounds the operation's ticks).
+    #[arg(long, default_value_t = qmaze::learn::params::DEFAULT_MAX_STEPS, value_parser = clap::value_parser!(u64).range(1..))]
+    pub learn_steps: u64,
     /// Ticks to wait for a moving obstacle before taking the next-best move.
     #[arg(long, default_value_t = 2)]
     pub patience: u32,
@@ -116,12 +123,7 @@ pub fn run(args: &OperateArgs) -> anyhow::Result<ExitCode> {
     let mut q = match (&args.q, driver) {
         (_, d) if d != Driver::Learned => QTable::new(world.states()),
         (Some(path), _) => qmaze::qfile::load(path, &learned)?,
-        (None, _) => {
-            let params = Params { algorithm: args.algorithm, gamma: args.gamma, ..Params::default() };
-            let mut t = Trainer::new(&maze, params, args.seed)?;
-            t.train();
-            t.q().clone()
-        }
+        (None, _) => learn_first(args, &maze)?,
     };
     let opts = operate::Options {
         max_steps: args.max_steps,
@@ -139,6 +141,42 @@ pub fn run(args: &OperateArgs) -> anyhow::Result<ExitCode> {
         print_run(&run, &maze.name)?;
     }
     Ok(ExitCode::SUCCESS)
+}
+
+/// The table learned on `maze` before the run (no --q), within --max-episodes and
+/// --learn-steps, its episodes shown on a terminal's standard error; a budget that ran out
+/// before the stopping rule is said.
+fn learn_first(args: &OperateArgs, maze: &qmaze::maze::Maze) -> anyhow::Result<QTable> {
+    let params = Params {
+        algorithm: args.algorithm,
+        gamma: args.gamma,
+        max_episodes: args.max_episodes,
+        max_steps: args.learn_steps,
+        ..Params::default()
+    };
+    let mut t = Trainer::new(maze, params, args.seed)?;
+    let bar =
+        indicatif::ProgressBar::with_draw_target(Some(args.max_episodes), indicatif::ProgressDrawTarget::stderr());
+    bar.set_style(
+        indicatif::ProgressStyle::with_template("learning first: {bar:40} episode {pos}/{len}, {msg}")
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+    );
+    let r = t.train_each(|stats, _| {
+        bar.inc(1);
+        bar.set_message(format!("the last {} steps", stats.steps));
+        true
+    });
+    bar.finish_and_clear();
+    if !r.converged {
+        say!(
+            "learning first stopped at its budget before the stopping rule: {} episodes, {} steps (--max-episodes {}, --learn-steps {})",
+            r.episodes,
+            r.steps,
+            args.max_episodes,
+            args.learn_steps
+        );
+    }
+    Ok(t.q().clone())
 }
 
 /// A run in words: where, who drove, whether it reached, its counts and its path.

@@ -60,8 +60,10 @@ pub fn run(args: &ReplayArgs) -> anyhow::Result<ExitCode> {
     qmaze::files::check_writable(&args.out).with_context(|| format!("cannot write {}", args.out.display()))?;
     let (seed, episode) = (args.learn.seed, args.episode);
     let title = format!("{}, episode {episode} ({}, seed {seed})", maze.name, params.algorithm.title());
-    // an animated SVG's timing needs the number of frames before the first
-    let n = if kind == "svg" { usize::try_from(rec::steps_of(&maze, params, seed, episode)?)? } else { 0 };
+    // the episode's length, found without drawing: one past the frame limit is refused at once
+    // (a cast found it frame by frame, 70 s on 1024 × 1024); an animated SVG's timing needs it
+    // before the first frame
+    let n = usize::try_from(rec::steps_of(&maze, params, seed, episode)?)?;
     let existed = std::fs::symlink_metadata(&args.out).is_ok();
     let mut made = Ok(0);
     let mut prev: Option<ratatui::buffer::Buffer> = None;

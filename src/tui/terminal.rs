@@ -82,17 +82,22 @@ impl Drop for Guard {
     }
 }
 
-/// The signals that end the app as `q` does: SIGTERM and SIGINT everywhere, SIGHUP and SIGQUIT
-/// on Unix.
+/// The signals that end the app as `q` does: SIGTERM and SIGINT everywhere; on Unix SIGHUP,
+/// SIGQUIT and every other signal whose default is to end the process and that the app does not
+/// use (SIGUSR1, SIGUSR2, SIGALRM, SIGVTALRM, SIGPROF, SIGXCPU, SIGXFSZ): each left the terminal in
+/// the alternate screen with the mouse reported and lost the editor's unsaved edits. SIGPIPE is
+/// ignored by the Rust runtime: a write to a closed pipe is an error, not an end.
 #[cfg(unix)]
-const STOPPING: [std::ffi::c_int; 4] = {
-    use signal_hook::consts::{SIGHUP, SIGINT, SIGQUIT, SIGTERM};
-    [SIGTERM, SIGHUP, SIGINT, SIGQUIT]
+const STOPPING: [std::ffi::c_int; 11] = {
+    use signal_hook::consts::{
+        SIGALRM, SIGHUP, SIGINT, SIGPROF, SIGQUIT, SIGTERM, SIGUSR1, SIGUSR2, SIGVTALRM, SIGXCPU, SIGXFSZ,
+    };
+    [SIGTERM, SIGHUP, SIGINT, SIGQUIT, SIGUSR1, SIGUSR2, SIGALRM, SIGVTALRM, SIGPROF, SIGXCPU, SIGXFSZ]
 };
 #[cfg(not(unix))]
 const STOPPING: [std::ffi::c_int; 2] = [signal_hook::consts::SIGTERM, signal_hook::consts::SIGINT];
 
-/// Where the stopping signals (SIGTERM, SIGHUP, SIGINT and SIGQUIT on Unix) leave their number:
+/// Where the stopping signals ([`STOPPING`]) leave their number:
 /// the loop sees it and ends as `q` does, so the terminal is restored then too, and the app
 /// exits with 128 + the number.
 ///
