@@ -65,11 +65,13 @@ pub fn handle_event(app: &mut App, ev: &Event, size: Size) -> Vec<Effect> {
     app.screen = size;
     match ev {
         Event::Key(k) if k.kind != KeyEventKind::Release => {
-            if app.close_help() {
+            let mode = app.key_mode();
+            let action = keymap::key_action(&app.keymap, mode, k);
+            // any key closes a help overlay; quit (q, Ctrl-C) goes on to quit as well
+            if app.close_help() && action != Some(keymap::Action::Quit) {
                 return vec![];
             }
-            let mode = app.key_mode();
-            if let Some(action) = keymap::key_action(&app.keymap, mode, k) {
+            if let Some(action) = action {
                 app.update(action)
             } else {
                 if mode == KeyMode::Compare && keymap::key_action(&app.keymap, KeyMode::Live, k).is_some() {

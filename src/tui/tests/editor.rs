@@ -163,6 +163,27 @@ fn quitting_with_unsaved_edits_asks_and_discard_loses_only_the_edits() {
 }
 
 #[test]
+fn ctrl_c_over_the_editors_help_quits_and_still_asks_for_unsaved_edits() {
+    let tmp = scratch("help-ctrl-c");
+    let file = tmp.path().join("h.toml");
+    let mut app = editing(Editor::open(&file, Some((6, 6))).expect("new"));
+    // with no edits: Ctrl-C over the help quits (it only closed the help)
+    send(&mut app, &[key('?')]);
+    assert!(ed(&app).help);
+    send(&mut app, &[ctrl('c')]);
+    assert!(app.quit, "Ctrl-C quits with the help open: {:?} {:?}", ed(&app).prompt, ed(&app).help);
+    // with an edit: it closes the help and asks
+    let mut app = editing(Editor::open(&file, Some((6, 6))).expect("new"));
+    send(&mut app, &[key('j'), key(' '), key('?')]);
+    send(&mut app, &[ctrl('c')]);
+    assert!(!app.quit && !ed(&app).help);
+    assert_eq!(ed(&app).prompt, Some(Prompt::Unsaved));
+    // any other key only closes the help
+    send(&mut app, &[code(KeyCode::Esc), key('?'), key('j')]);
+    assert!(!ed(&app).help && !app.quit);
+}
+
+#[test]
 fn comments_are_warned_about_before_a_save_drops_them() {
     let tmp = scratch("comments");
     let dir = tmp.path();
