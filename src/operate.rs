@@ -164,6 +164,11 @@ pub struct Run {
     pub planning_work: u64,
     /// Time the driver spent choosing moves over the run, in microseconds.
     pub planning_us: f64,
+    /// A planner's replans: ticks on which what it believes of the grid changed (a cell sensed
+    /// blocked or freed again, or the target moved), so its plan was searched again (A*) or
+    /// repaired (D* Lite); 0 for the learned table and the potential field.
+    #[serde(default)]
+    pub replans: u64,
     /// Why a finished run did not reach the target (none while under way or when it did): a
     /// target that flees a planner, the tick limit, an exit or a hazard.
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -435,7 +440,9 @@ impl Operator {
                         slot.insert(planning::Planner::new(self.opts.driver, given, &self.st))
                     }
                 };
-                planner.decide(world, &self.st)
+                let decided = planner.decide(world, &self.st);
+                self.run.replans = planner.replans;
+                decided
             }
         };
         self.run.planning_us += clock.elapsed().as_secs_f64() * 1e6;
@@ -622,6 +629,7 @@ fn blank_run(world: &World, driver: Driver, shortest: Option<u64>) -> Run {
         extra_steps: None,
         planning_work: 0,
         planning_us: 0.0,
+        replans: 0,
         why_not: None,
         path: Vec::new(),
         path_complete: true,

@@ -366,3 +366,31 @@ fn a_planner_that_never_catches_a_fleeing_target_says_why() {
     // and a run that reaches says nothing
     assert!(planned_run("open", Driver::Astar, 1).why_not.is_none());
 }
+
+#[test]
+fn a_planner_counts_its_replans_each_a_tick_its_belief_changed() {
+    // open as given: nothing differs from the map and nothing moves: the first plan holds
+    for driver in [Driver::Astar, Driver::DstarLite] {
+        assert_eq!(planned_run("open", driver, 1).replans, 0, "{driver:?}");
+    }
+    // open-dynamic given open's map: the walls it never learned of and the moving obstacles
+    // change what it believes; each such tick is one replan, never more than the ticks
+    let (learned, world) = (presets::named("open"), presets::named("open-dynamic"));
+    let world = World::operational(&world).expect("world");
+    for driver in [Driver::Astar, Driver::DstarLite] {
+        let opts = Options { driver, ..Options::default() };
+        let mut rng = Xoshiro256PlusPlus::seed_from_u64(1);
+        let r = operate::run_given(&world, &learned, &mut QTable::new(0), &opts, &mut rng);
+        assert!(r.reached && (1..=r.steps).contains(&r.replans), "{driver:?}: {r:?}");
+    }
+    // the learned table plans nothing
+    assert_eq!(learned_run("open", "open-dynamic").replans, 0);
+    // and the command line says it beside the other counts, equal to its JSON
+    let text = qmaze(&["operate", "-m", "open", "--operate-in", "open-dynamic", "--driver", "astar"]);
+    let json: serde_json::Value = serde_json::from_slice(
+        &qmaze(&["operate", "-m", "open", "--operate-in", "open-dynamic", "--driver", "astar", "--json"]).stdout,
+    )
+    .expect("json");
+    let said = format!("replans {}", json["replans"]);
+    assert!(String::from_utf8_lossy(&text.stdout).contains(&said), "{said}: {}", String::from_utf8_lossy(&text.stdout));
+}

@@ -190,8 +190,9 @@ fn print_run(run: &operate::Run, learned_on: &str) -> anyhow::Result<()> {
         (Some(s), None) => format!(", shortest {s}"),
         _ => String::new(),
     };
+    let replans = if run.driver.plans() { format!(", replans {}", run.replans) } else { String::new() };
     out!(
-        "  collisions {}, waits {}, detours {}, bumps {}, stuck {}{extra}\n",
+        "  collisions {}, waits {}, detours {}, bumps {}, stuck {}{replans}{extra}\n",
         run.collisions,
         run.waits,
         run.detours,

@@ -115,7 +115,8 @@ pub fn counters_line(o: &Operation) -> String {
     };
     let stuck =
         if o.driver == Driver::Potential || c.stuck > 0 { format!(" · stuck {}", c.stuck) } else { String::new() };
-    format!("waits {} · detours {} · collisions {}{stuck}{extra}", c.waits, c.detours, c.collisions)
+    let replans = if o.driver.plans() { format!(" · replans {}", c.replans) } else { String::new() };
+    format!("waits {} · detours {} · collisions {}{stuck}{replans}{extra}", c.waits, c.detours, c.collisions)
 }
 
 /// Every line of the panel: what the robot sensed and chose first (a small screen shows at

@@ -24,6 +24,9 @@ pub(super) struct Planner {
     held: Vec<(u32, u64)>,
     /// The cells freed again once out of sensing, with the tick they were freed.
     freed: Vec<(u32, u64)>,
+    /// Ticks on which what it believes changed (a cell sensed blocked or freed, the target
+    /// moved), so its plan was searched again (A*) or repaired (D* Lite): [`super::Run::replans`].
+    pub(super) replans: u64,
 }
 
 /// Ticks a cell stays blocked after an obstacle was sensed in it a second time: long enough to
@@ -47,7 +50,7 @@ impl Planner {
         } else {
             How::AStar(given)
         };
-        Self { how, held: Vec::new(), freed: Vec::new() }
+        Self { how, held: Vec::new(), freed: Vec::new(), replans: 0 }
     }
 
     /// The tick's decision: what the robot senses round it updates the belief, then the plan's
@@ -56,9 +59,11 @@ impl Planner {
         let sensed = self.sense(world, st);
         match &mut self.how {
             How::AStar(belief) => {
+                let mut changed = false;
                 for &(c, blocked) in &sensed {
-                    belief.set(c, blocked);
+                    changed |= belief.set(c, blocked);
                 }
+                self.replans += u64::from(changed);
                 let found = astar::search(belief, st.robot, st.target.cell);
                 match (found.first, found.length) {
                     (Some(m), Some(length)) => {
@@ -68,12 +73,14 @@ impl Planner {
                 }
             }
             How::DStar(d) => {
-                if d.goal() != st.target.cell {
+                let moved = d.goal() != st.target.cell;
+                if moved {
                     // the target moved: D* Lite searches back from it, so it starts again there
                     **d = DStarLite::new(d.belief().clone(), st.robot, st.target.cell);
                 }
                 d.moved_to(st.robot);
-                d.sensed(&sensed);
+                let changed = d.sensed(&sensed);
+                self.replans += u64::from(moved || changed);
                 let work = Work::Repaired {
                     updated: std::mem::take(&mut d.updated) as u32,
                     popped: std::mem::take(&mut d.popped) as u32,

@@ -246,8 +246,9 @@ fn last_run_forms(l: &crate::operate::Run) -> Vec<String> {
     let extra_short = l.extra_steps.map_or_else(String::new, |e| format!(" (+{e})"));
     let (w, d, c) = (l.waits, l.detours, l.collisions);
     let who = l.driver.title();
+    let replans = if l.driver.plans() { format!(" replans {}", l.replans) } else { String::new() };
     vec![
-        format!("last {who}: {reached} {}{extra}, waits {w} detours {d} hits {c}", count(steps, "step")),
+        format!("last {who}: {reached} {}{extra}, waits {w} detours {d} hits {c}{replans}", count(steps, "step")),
         format!("last {who}: {reached} {steps}{extra}, waits {w} detours {d} hits {c}"),
         format!("{who}: {reached} {steps}{extra_short}, waits {w} detours {d} hits {c}"),
         format!("{who}: {reached} {steps}{extra_short}"),
