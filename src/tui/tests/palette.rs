@@ -141,3 +141,55 @@ fn the_robot_walls_and_target_read_from_the_back_of_the_room_on_every_built_in()
     }
     assert!(worst >= 3.0, "the robot's worst best tone: {worst:.2}");
 }
+
+#[test]
+fn messages_are_coloured_by_what_they_tell_and_plain_without_colour() {
+    use super::super::view::titles::{MessageKind, message_kind};
+    // messages the app makes, each of its kind (every one was red)
+    let failures = [
+        "could not save mazes/a.toml: Permission denied; nothing on disk was changed",
+        "could not write shot.svg: No space left on device",
+        "cannot train on this maze: the target cannot be reached",
+        "cannot start the lesson: lessons/x.toml:3:1: missing field `title`",
+        "not saved: the maze has no start",
+        "the run has ended: the agent exited before answering `act`",
+    ];
+    let done = [
+        "written: qmaze-open-ep50.svg",
+        "saved mazes/mine.toml",
+        "saved as a lesson: lessons/mine.toml (qmaze tui --lesson lessons/mine.toml)",
+        "reset: the Q-table starts afresh",
+        "reset: both sides start again with seed 2",
+        "kept the run",
+        "kept both runs",
+        "episode 12: 31 frames recorded",
+    ];
+    let notes = [
+        "no episode to replay yet",
+        "nothing to undo",
+        "heatmap: values",
+        "the editor edits the maze learned on: o goes back to it first",
+        "the episode budget is spent: 20 000 episodes (--max-episodes); r starts again",
+        "converged at episode 133: the greedy path is stable. Space goes on",
+        "the run has ended (the episode budget): the new rates apply to the next run",
+        "side by side: the learned policy and A*, from the start",
+    ];
+    for (messages, kind) in
+        [(&failures[..], MessageKind::Failure), (&done, MessageKind::Done), (&notes, MessageKind::Note)]
+    {
+        for m in messages {
+            assert_eq!(message_kind(m), kind, "{m}");
+        }
+    }
+    // on screen: the header's message in its kind's colour; plain with NO_COLOR
+    let mut app = app_after("open", 3, 1);
+    for (m, colour) in [(failures[0], Color::LightRed), (done[3], Color::LightGreen), (notes[0], Color::LightYellow)] {
+        for color in [true, false] {
+            app.looks.color = color;
+            app.message = Some(m.to_owned());
+            let t = screen(&app, 200, 60);
+            let cell = &t.backend().buffer()[(2, 0)];
+            assert_eq!(cell.fg, if color { colour } else { Color::Reset }, "{m} (colour {color})");
+        }
+    }
+}

@@ -84,8 +84,41 @@ fn fits_header(app: &App, m: &str, width: u16) -> bool {
     ascii::spell_if(app.looks.ascii, m).chars().count() < usize::from(width)
 }
 
+/// What a message tells, for its colour.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum MessageKind {
+    /// Something failed (`could not save …`, `cannot train on this maze: …`): red.
+    Failure,
+    /// Something was done (`written: …`, `saved …`, `reset: …`, `kept the run`): green.
+    Done,
+    /// Anything else: a note, a hint, a key that does nothing here: yellow.
+    Note,
+}
+
+/// The kind of message `m`, by its first words: every message the app makes starts with what
+/// happened (`src/tui/tests/palette.rs` holds each kind's messages).
+#[must_use]
+pub fn message_kind(m: &str) -> MessageKind {
+    const FAILED: [&str; 5] = ["could not", "cannot ", "not saved", "failed", "the run has ended: "];
+    const DONE: [&str; 7] = ["written", "saved", "reset:", "kept ", "episode ", "recorded", "loaded"];
+    let m = m.trim_start();
+    if FAILED.iter().any(|w| m.starts_with(w)) {
+        MessageKind::Failure
+    } else if DONE.iter().any(|w| m.starts_with(w)) && !m.contains("could not") {
+        MessageKind::Done
+    } else {
+        MessageKind::Note
+    }
+}
+
 fn message_line<'a>(app: &App, m: &str) -> Line<'a> {
-    let style = Style::default().fg(Color::LightRed).add_modifier(Modifier::BOLD);
+    let colour = match message_kind(m) {
+        MessageKind::Failure => Color::LightRed,
+        MessageKind::Done => Color::LightGreen,
+        MessageKind::Note => Color::LightYellow,
+    };
+    let style = Style::default().add_modifier(Modifier::BOLD);
+    let style = if app.looks.color { style.fg(colour) } else { style };
     ascii::line(app.looks.ascii, Line::styled(format!(" {m}"), style))
 }
 
