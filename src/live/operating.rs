@@ -119,6 +119,15 @@ pub fn counters_line(o: &Operation) -> String {
     format!("waits {} · detours {} · collisions {}{stuck}{replans}{extra}", c.waits, c.detours, c.collisions)
 }
 
+/// The cell a decision sensed held by a moving obstacle: it waited for it, or set off round it.
+#[must_use]
+pub const fn sensed_obstacle(d: &Decision) -> Option<crate::maze::Pos> {
+    match *d {
+        Decision::Wait { cell, .. } | Decision::Detour { cell: Some(cell), wall: false, .. } => Some(cell),
+        _ => None,
+    }
+}
+
 /// Every line of the panel: what the robot sensed and chose first (a small screen shows at
 /// least that), then the tick's move and outcome, then the counters.
 #[must_use]
@@ -129,8 +138,10 @@ pub fn lines(o: &Operation, rewards: &Rewards) -> Vec<String> {
             out.push(decision_line(&t.decision));
             // a finished run stays, its totals with it, until the next tick starts the next run
             let target = o.target.map_or_else(String::new, |c| format!(", the target at {c}"));
+            // the picture is drawn after the tick: an obstacle sensed at its start may have gone
+            let gone = o.moved_on.map_or_else(String::new, |c| format!(" · the obstacle sensed at {c} moved on"));
             out.push(format!(
-                "tick {}: robot {from} → {to}{target} · {}",
+                "tick {}: robot {from} → {to}{target} · {}{gone}",
                 o.current.steps,
                 outcome_line(t, rewards, o.target.is_some())
             ));

@@ -43,6 +43,10 @@ pub struct Operation {
     pub patience: u32,
     /// The last tick's move: the robot's cell before and after.
     pub moved: Option<(Pos, Pos)>,
+    /// The cell the last tick sensed held by a moving obstacle (it waited, or set off round
+    /// it), when the obstacle moved on in that same tick: the picture, drawn after the tick,
+    /// shows it free, and the tick's line says so.
+    pub moved_on: Option<Pos>,
 }
 
 /// Where things are on the maze at this moment.
@@ -441,5 +445,9 @@ fn operation_of(o: &super::operational::Operating) -> Operation {
         world: o.world.maze().name.clone(),
         patience: o.op.options().patience,
         moved: o.tick.map(|t| (o.world.pos(t.outcome.from), o.world.pos(t.outcome.to))),
+        moved_on: o
+            .tick
+            .and_then(|t| crate::live::operating::sensed_obstacle(&t.decision))
+            .filter(|&c| !o.world.blocked(o.op.state(), o.world.maze().index(c) as u32)),
     }
 }

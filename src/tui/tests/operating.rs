@@ -166,3 +166,32 @@ fn a_planner_run_that_never_catches_the_fleeing_target_says_why_on_screen() {
     let shown = text(screen(&app, 200, 60).backend().buffer());
     assert!(shown.contains("not reached: the target moves away as fast as the robot"), "{shown}");
 }
+
+#[test]
+fn a_tick_that_sensed_an_obstacle_says_where_it_is_as_the_picture_draws_it() {
+    // the tick's decision is made on what the robot sensed at its start; the picture is drawn
+    // after it: an obstacle that moved on in the tick was named where the picture showed none
+    let (mut said_gone, mut said_there) = (0, 0);
+    for (maze, episodes) in [("guard", 1500), ("moving-obstacles", 1500), ("crossing", 1500)] {
+        let (mut worker, _) = learned(maze, episodes);
+        deliver(&mut worker, [TrainerCmd::Stage(Stage::Operational)]);
+        for _ in 0..150 {
+            worker.apply(TrainerCmd::Step);
+            let s = worker.snapshot();
+            let o = s.operation.as_ref().expect("operating");
+            let Some(cell) = o.tick.and_then(|t| crate::live::operating::sensed_obstacle(&t.decision)) else {
+                continue;
+            };
+            let drawn = s.scene.obstacles.contains(&cell);
+            let text = crate::live::operating::lines(o, &presets::named(maze).rewards).join("\n");
+            let gone = text.contains(&format!("the obstacle sensed at {cell} moved on"));
+            assert_eq!(
+                gone, !drawn,
+                "{maze}: the line and the picture of one tick:\n{text}\nobstacles {:?}",
+                s.scene.obstacles
+            );
+            if gone { said_gone += 1 } else { said_there += 1 }
+        }
+    }
+    assert!(said_gone > 0 && said_there > 0, "both cases met: {said_gone} moved on, {said_there} still there");
+}
