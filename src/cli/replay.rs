@@ -63,7 +63,8 @@ pub fn run(args: &ReplayArgs) -> anyhow::Result<ExitCode> {
     // the episode's length, found without drawing: one past the frame limit is refused at once
     // (a cast found it frame by frame, 70 s on 1024 × 1024); an animated SVG's timing needs it
     // before the first frame
-    let n = usize::try_from(rec::steps_of(&maze, params, seed, episode)?)?;
+    // frames: step 0, then one a step
+    let n = usize::try_from(rec::steps_of(&maze, params, seed, episode)?)? + 1;
     let existed = std::fs::symlink_metadata(&args.out).is_ok();
     let mut made = Ok(0);
     let mut prev: Option<ratatui::buffer::Buffer> = None;

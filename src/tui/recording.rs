@@ -34,7 +34,7 @@ pub enum RecordingError {
     NotReplayable(u64),
     /// It is longer than a recording holds.
     #[error(
-        "episode {0} runs past {MAX_FRAMES} steps: a recording holds at most {MAX_FRAMES} frames (pick a later episode)"
+        "episode {0} runs past {MAX_FRAMES} steps: a recording holds at most {MAX_FRAMES} steps (pick a later episode)"
     )]
     TooLong(u64),
     /// Writing a frame failed.
@@ -43,7 +43,7 @@ pub enum RecordingError {
 }
 
 /// The replay of episode `episode` of the run on `maze` with `params` and `seed`, as the screen
-/// of `size` shows it after each of its steps.
+/// of `size` shows it at its start and after each of its steps.
 ///
 /// # Errors
 /// The maze cannot be trained on, the episode is not one the run reaches, or it is longer than
@@ -101,8 +101,8 @@ fn replay_of(maze: &Maze, params: Params, seed: u64, episode: u64) -> Result<Wor
     Ok(worker)
 }
 
-/// The frames of [`frames`], handed to `each` one at a time as they are drawn (with their
-/// number from 0), so that a recording is written as it is made, in memory flat in the
+/// The frames of [`frames`] (step 0, the robot at the start, then one a step), handed to
+/// `each` one at a time as they are drawn (with their number from 0), so that a recording is written as it is made, in memory flat in the
 /// episode's length. The frames handed.
 ///
 /// # Errors
@@ -122,17 +122,18 @@ pub fn each_frame(
     app.run.paused = true;
     app.view.recorded = true;
     let area = Rect::new(0, 0, size.0, size.1);
-    let mut made = 0;
+    // the first frame is step 0, the robot at the start; then a frame a step
+    let (mut made, mut last) = (0, None);
     loop {
-        worker.apply(TrainerCmd::Replay(ReplayCmd::Forward));
         let mut snap = worker.snapshot();
         // the one number that depends on the machine
         snap.counts.steps_per_sec = None;
         let info = snap.replay.clone();
         let Some(info) = info else { return Err(RecordingError::NotReplayable(episode)) };
-        if made as u64 == info.pos {
+        if last == Some(info.pos) {
             break; // no step more: the episode's end was the last frame
         }
+        last = Some(info.pos);
         app.receive(Box::new(snap));
         // the trainer's notices (a convergence long past) are not the replay's
         app.message = None;
@@ -143,9 +144,10 @@ pub fn each_frame(
         if info.ended {
             break;
         }
-        if made >= MAX_FRAMES {
+        if made > MAX_FRAMES {
             return Err(RecordingError::TooLong(episode));
         }
+        worker.apply(TrainerCmd::Replay(ReplayCmd::Forward));
     }
     Ok(made)
 }

@@ -26,8 +26,6 @@ pub struct Recording {
     /// The animated SVG so far, made where the episode's length is known and short enough
     /// (each frame of it is a whole screen).
     svg: Option<(usize, String)>,
-    /// The replay is at the episode's start (the frames follow its steps).
-    pub started: bool,
 }
 
 /// The longest episode `w` also makes an animated SVG of: every one a recording holds (its
@@ -47,14 +45,14 @@ impl App {
         let Some(info) = self.snap.as_ref().and_then(|s| s.replay.clone()) else { return vec![] };
         let size = (self.screen.width, self.screen.height);
         let title = format!("{}, episode {}", self.maze.name, info.episode);
-        let svg = info.len.filter(|&n| n <= SVG_MOST_FRAMES).map(|n| (n as usize, String::new()));
+        // frames: the episode's start, then one a step
+        let svg = info.len.filter(|&n| n <= SVG_MOST_FRAMES).map(|n| (n as usize + 1, String::new()));
         self.recording = Some(Recording {
             episode: info.episode,
             frames: 0,
             last: None,
             cast: crate::tui::recording::cast_header(size, &title),
             svg,
-            started: false,
         });
         self.run.paused = true;
         self.message = Some(format!("recording episode {}…", info.episode));
@@ -66,31 +64,27 @@ impl App {
     pub(super) fn record_frame(&mut self) {
         let Some(info) = self.snap.as_ref().and_then(|s| s.replay.clone()) else { return };
         let Some(rec) = self.recording.as_ref() else { return };
-        // the episode's start first, then each step after the frames so far
-        let want = if rec.started { rec.frames as u64 + 1 } else { 0 };
-        if info.episode != rec.episode || info.pos != want {
+        // the episode's start (step 0) first, then each step: frame k shows step k
+        if info.episode != rec.episode || info.pos != rec.frames as u64 {
             return; // not the step awaited (an older snapshot): wait for the next
         }
-        if rec.started {
-            let area = ratatui::layout::Rect::new(0, 0, self.screen.width, self.screen.height);
-            let mut buf = ratatui::buffer::Buffer::empty(area);
-            // the frame as the replay shows it, without the recording's own message
-            let said = self.message.take();
-            self.view.recorded = true;
-            ratatui::widgets::Widget::render(&*self, area, &mut buf);
-            self.view.recorded = false;
-            self.message = said;
-            let Some(rec) = self.recording.as_mut() else { return };
-            rec.cast.push_str(&crate::tui::recording::cast_frame(rec.frames, 8.0, rec.last.as_ref(), &buf));
-            if let Some((n, svg)) = rec.svg.as_mut() {
-                svg.push_str(&crate::tui::recording::svg_frame(rec.frames, *n, 8.0, rec.last.as_ref(), &buf));
-            }
-            rec.frames += 1;
-            rec.last = Some(buf);
-        }
+        let area = ratatui::layout::Rect::new(0, 0, self.screen.width, self.screen.height);
+        let mut buf = ratatui::buffer::Buffer::empty(area);
+        // the frame as the replay shows it, without the recording's own message
+        let said = self.message.take();
+        self.view.recorded = true;
+        ratatui::widgets::Widget::render(&*self, area, &mut buf);
+        self.view.recorded = false;
+        self.message = said;
         let Some(rec) = self.recording.as_mut() else { return };
-        rec.started = true;
-        if info.ended || rec.frames >= crate::tui::recording::MAX_FRAMES {
+        rec.cast.push_str(&crate::tui::recording::cast_frame(rec.frames, 8.0, rec.last.as_ref(), &buf));
+        if let Some((n, svg)) = rec.svg.as_mut() {
+            svg.push_str(&crate::tui::recording::svg_frame(rec.frames, *n, 8.0, rec.last.as_ref(), &buf));
+        }
+        rec.frames += 1;
+        rec.last = Some(buf);
+        let Some(rec) = self.recording.as_ref() else { return };
+        if info.ended || rec.frames > crate::tui::recording::MAX_FRAMES {
             let Some(mut rec) = self.recording.take() else { return };
             let stem = self.file_name("qmaze-episode", self.run.seed, "cast");
             let stem = stem.with_file_name(format!(

@@ -591,12 +591,16 @@ fn an_episode_as_a_cast_plays_back_to_the_replays_last_screen_one_frame_a_step()
     let maze = presets::named("cliff");
     let params = Params::default();
     let shots = frames(&maze, params, 1, 60, (100, 30)).expect("frames");
-    // the episode's steps, headless: one frame each
+    // the episode's steps, headless: one frame each, after the frame of its start
     let mut t = crate::train::Trainer::new(&maze, params, 1).expect("world");
     for _ in 0..59 {
         t.run_episode();
     }
-    assert_eq!(shots.len() as u64, t.run_episode().steps, "one frame a step");
+    let steps = t.run_episode().steps;
+    assert_eq!(shots.len() as u64, steps + 1, "the start, then one frame a step");
+    // the first frame is step 0, the robot at the start (the .cast began at step 1)
+    let first = super::text(&shots[0]);
+    assert!(first.contains(&format!("step 0 of {steps}")), "{first}");
     let text = cast(&shots, 8.0, "cliff, episode 60");
     let mut lines = text.lines();
     let header: serde_json::Value = serde_json::from_str(lines.next().expect("a header")).expect("JSON");
