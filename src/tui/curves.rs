@@ -75,6 +75,8 @@ pub struct Mark {
     pub from: f64,
     /// After.
     pub to: f64,
+    /// Key presses it took: the presses of one rate before the same episode are one mark.
+    pub presses: u32,
 }
 
 impl Mark {
@@ -82,6 +84,12 @@ impl Mark {
     #[must_use]
     pub fn label(&self) -> String {
         format!("{} {:.2}→{:.2}", self.rate.symbol(), self.from, self.to)
+    }
+
+    /// The presses it took, where more than one: ` (2 presses)`.
+    #[must_use]
+    pub fn presses_note(&self) -> String {
+        if self.presses > 1 { format!(" ({} presses)", self.presses) } else { String::new() }
     }
 }
 
@@ -95,7 +103,9 @@ impl Mark {
 #[must_use]
 pub fn mark_labels(marks: &[Mark], room: usize) -> Vec<(String, Rate)> {
     let at = |m: &Mark| crate::live::grouped(m.episode + 1);
-    let each = || marks.iter().map(|m| (format!("{} at {}", m.label(), at(m)), m.rate)).collect::<Vec<_>>();
+    let each = || {
+        marks.iter().map(|m| (format!("{} at {}{}", m.label(), at(m), m.presses_note()), m.rate)).collect::<Vec<_>>()
+    };
     let rates: Vec<(Rate, Vec<&Mark>)> = [Rate::Alpha, Rate::Gamma, Rate::Epsilon]
         .into_iter()
         .map(|r| (r, marks.iter().filter(|m| m.rate == r).collect::<Vec<_>>()))
@@ -156,7 +166,14 @@ pub fn marks(s: &Snapshot) -> Vec<Mark> {
             [(Rate::Alpha, now.0, alpha), (Rate::Gamma, now.1, gamma), (Rate::Epsilon, now.2, epsilon)]
         {
             if (from - to).abs() > 1e-12 {
-                out.push(Mark { episode, rate, from, to });
+                // presses before the same episode: one change, from the first value to the last
+                match out.iter_mut().rev().find(|m: &&mut Mark| m.rate == rate).filter(|m| m.episode == episode) {
+                    Some(m) => {
+                        m.to = to;
+                        m.presses += 1;
+                    }
+                    None => out.push(Mark { episode, rate, from, to, presses: 1 }),
+                }
             }
         }
         now = (alpha, gamma, epsilon);
@@ -255,7 +272,7 @@ mod tests {
 
     #[test]
     fn every_change_is_labelled_in_the_room_there_is() {
-        let m = |episode, rate, from, to| Mark { episode, rate, from, to };
+        let m = |episode, rate, from, to| Mark { episode, rate, from, to, presses: 1 };
         let marks = [
             m(20, Rate::Alpha, 0.5, 0.55),
             m(30, Rate::Gamma, 0.99, 0.94),
@@ -313,6 +330,29 @@ mod tests {
         assert_eq!(m[0].label(), "α 0.50→0.30");
         assert_eq!(m[1].label(), "ε 0.10→0.20");
         assert_eq!(m[0].episode, 4700);
+    }
+
+    #[test]
+    fn presses_of_a_rate_before_one_episode_are_one_mark() {
+        // two presses of a at 134 were `α→0.40 at 134, 134`
+        let maze = presets::named("open");
+        let mut w = Worker::new(maze, Params::default(), 1).expect("world");
+        w.apply(TrainerCmd::PauseAtConvergence(false));
+        for _ in 0..3 {
+            w.apply(TrainerCmd::Episode);
+        }
+        w.apply(TrainerCmd::Rates { alpha: 0.45, gamma: 0.99, epsilon: 0.1 });
+        w.apply(TrainerCmd::Rates { alpha: 0.4, gamma: 0.99, epsilon: 0.1 });
+        w.apply(TrainerCmd::Rates { alpha: 0.4, gamma: 0.94, epsilon: 0.1 });
+        w.apply(TrainerCmd::Episode);
+        w.apply(TrainerCmd::Rates { alpha: 0.35, gamma: 0.94, epsilon: 0.1 });
+        w.apply(TrainerCmd::Episode);
+        let m = marks(&w.snapshot());
+        assert_eq!(m.len(), 3, "{m:?}");
+        let text = |room| mark_labels(&m, room).into_iter().map(|l| l.0).collect::<Vec<_>>().join(" ");
+        assert_eq!(text(200), "α 0.50→0.40 at 4 (2 presses) γ 0.99→0.94 at 4 α 0.40→0.35 at 5");
+        assert_eq!(text(45), "α 0.50→0.40→0.35 at 4, 5 γ 0.99→0.94 at 4");
+        assert_eq!(text(30), "α→0.35 at 4, 5 γ→0.94 at 4");
     }
 
     #[test]
