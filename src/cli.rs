@@ -124,20 +124,20 @@ pub struct LearnArgs {
     #[arg(long, default_value_t = 1, value_parser = parse_seed, allow_negative_numbers = true)]
     pub seed: u64,
     /// The episode budget of the learning stage.
-    #[arg(long, default_value_t = params::DEFAULT_MAX_EPISODES, value_parser = clap::value_parser!(u64).range(1..))]
+    #[arg(long, default_value_t = params::DEFAULT_MAX_EPISODES, value_parser = at_least(1), allow_negative_numbers = true)]
     pub max_episodes: u64,
     /// The step budget of the learning stage (it stops at whichever budget runs out first).
-    #[arg(long, default_value_t = params::DEFAULT_MAX_STEPS, value_parser = clap::value_parser!(u64).range(1..))]
+    #[arg(long, default_value_t = params::DEFAULT_MAX_STEPS, value_parser = at_least(1), allow_negative_numbers = true)]
     pub max_steps: u64,
     /// Steps before an episode is cut off [default: 200 × states, at least 10 000].
-    #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
+    #[arg(long, value_parser = at_least(1), allow_negative_numbers = true)]
     pub step_cap: Option<u64>,
     /// Improved: the dynamic reward, off, potential or radius.
     #[arg(long, default_value = "potential")]
     pub shaping: Shaping,
     /// Improved and dyna-q: planning updates from memory per real step, 0 to 1000 (0 turns memory
     /// off).
-    #[arg(long, default_value_t = Improvements::default().planning, value_parser = clap::value_parser!(u32).range(0..=1000))]
+    #[arg(long, default_value_t = Improvements::default().planning, value_parser = whole::<u32>(0, 1000), allow_negative_numbers = true)]
     pub planning: u32,
     /// Improved: the order of the planning updates, random (Dyna-Q) or priority (prioritized
     /// sweeping: the largest |TD error| first).
@@ -158,7 +158,7 @@ pub struct LearnArgs {
     #[arg(long, default_value = "shortest")]
     pub until: Until,
     /// Episodes running the stopping rule must hold, 1 to 10 000.
-    #[arg(long, default_value_t = qmaze::metrics::CONVERGED_AFTER, value_parser = clap::value_parser!(u32).range(1..=10_000))]
+    #[arg(long, default_value_t = qmaze::metrics::CONVERGED_AFTER, value_parser = whole::<u32>(1, 10_000), allow_negative_numbers = true)]
     pub stable_episodes: u32,
     /// Noisy moves: the chance, in [0, 1], that a move goes to a perpendicular cell instead
     /// [default: the maze file's slip, 0 without one].
@@ -316,7 +316,34 @@ pub(crate) fn utf8_path() -> impl clap::builder::TypedValueParser<Value = std::p
 /// A seed: a whole number from 0 to 2⁶⁴ − 1 (a negative one gets this range, not clap's
 /// "unexpected argument").
 pub(crate) fn parse_seed(s: &str) -> Result<u64, String> {
-    s.trim().parse().map_err(|_| format!("{s:?}: the seed is a whole number from 0 to {}", u64::MAX))
+    s.trim()
+        .parse()
+        .map_err(|_| format!("{:?}: the seed is a whole number from 0 to {}", qmaze::shown::text(s), u64::MAX))
+}
+
+/// A whole number of at least `lo` (`--max-episodes`): a negative number, a fraction or one
+/// past the type are refused with the range, not the argument parser's generic message.
+pub(crate) fn at_least(lo: u64) -> impl Fn(&str) -> Result<u64, String> + Clone + Send + Sync + 'static {
+    move |s: &str| {
+        whole_in(s, lo, u64::MAX)
+            .map_err(|()| format!("a whole number from {lo} to {} is wanted, got {}", u64::MAX, qmaze::shown::text(s)))
+    }
+}
+
+/// A whole number from `lo` to `hi` (`--seeds`), refused as [`at_least`] does with its range.
+pub(crate) fn whole<T: TryFrom<u64> + Clone + Send + Sync + 'static>(
+    lo: u64,
+    hi: u64,
+) -> impl Fn(&str) -> Result<T, String> + Clone + Send + Sync + 'static {
+    move |s: &str| {
+        whole_in(s, lo, hi)
+            .map_err(|()| format!("a whole number from {lo} to {hi} is wanted, got {}", qmaze::shown::text(s)))
+    }
+}
+
+/// `s` as a whole number in `lo..=hi` that `T` holds.
+fn whole_in<T: TryFrom<u64>>(s: &str, lo: u64, hi: u64) -> Result<T, ()> {
+    s.trim().parse::<u64>().ok().filter(|n| (lo..=hi).contains(n)).and_then(|n| T::try_from(n).ok()).ok_or(())
 }
 
 pub(crate) fn parse_slip(s: &str) -> Result<f64, String> {
@@ -341,7 +368,7 @@ fn parse_threshold(s: &str) -> Result<f64, String> {
 }
 
 pub(crate) fn number(s: &str) -> Result<f64, String> {
-    s.trim().parse::<f64>().map_err(|_| format!("{s:?} is not a number"))
+    s.trim().parse::<f64>().map_err(|_| format!("{:?} is not a number", qmaze::shown::text(s)))
 }
 
 pub(crate) fn parse_alpha_one(s: &str) -> Result<f64, String> {
@@ -440,7 +467,11 @@ pub const BAD_INPUT: u8 = 2;
 pub fn main() -> ExitCode {
     match Cli::try_parse() {
         Ok(cli) => run(cli),
-        Err(e) if e.use_stderr() => e.exit(),
+        Err(e) if e.use_stderr() => {
+            // clap repeats the value given: a 309-digit one is cut
+            write_err(format_args!("{}", long_runs_cut(e.render().to_string().trim_end())));
+            ExitCode::from(u8::try_from(e.exit_code()).unwrap_or(BAD_INPUT))
+        }
         Err(e) => match write_out(format_args!("{}", e.render())) {
             Ok(()) => ExitCode::SUCCESS,
             Err(w) if w.is::<ClosedOutput>() => ExitCode::from(CLOSED_OUTPUT),
@@ -450,6 +481,23 @@ pub fn main() -> ExitCode {
             }
         },
     }
+}
+
+/// `text` with every run of more than [`qmaze::shown::MAX_CHARS`] digits cut to that many and
+/// `…` (a 309-digit number given is not repeated whole).
+fn long_runs_cut(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    let mut run = 0;
+    for c in text.chars() {
+        run = if c.is_ascii_digit() { run + 1 } else { 0 };
+        if run == qmaze::shown::MAX_CHARS + 1 {
+            out.push('…');
+        }
+        if run <= qmaze::shown::MAX_CHARS {
+            out.push(c);
+        }
+    }
+    out
 }
 
 /// Runs a parsed command line.

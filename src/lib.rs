@@ -57,6 +57,7 @@ pub mod plan;
 pub mod qfile;
 pub mod record;
 pub mod replay;
+pub mod shown;
 pub mod solve;
 pub mod svg;
 pub mod sweep;

@@ -1119,11 +1119,37 @@ fn negative_numbers_reach_their_range_message() {
         (vec!["operate", "--seed", "-3"], "the seed is a whole number"),
         (vec!["generate", "--seed", "-2"], "the seed is a whole number"),
         (vec!["solve", "--slip", "-0.5"], "[0, 1]"),
+        // whole numbers: negative, zero, fractions and past the type get the range (they got
+        // the argument parser's "unexpected argument '-5' found" or "0 is not in 1..18446…")
+        (vec!["train", "--max-episodes", "-5"], "a whole number from 1 to 18446744073709551615 is wanted, got -5"),
+        (vec!["train", "--max-episodes", "0"], "a whole number from 1 to 18446744073709551615 is wanted, got 0"),
+        (vec!["replay", "--episode", "-1", "--out", "x.cast"], "a whole number from 1 to 1000000 is wanted, got -1"),
+        (vec!["operate", "--patience", "-1"], "a whole number from 0 to 1000000 is wanted, got -1"),
+        (vec!["generate", "--obstacles", "2.5"], "a whole number from 0 to 1073741824 is wanted, got 2.5"),
+        (vec!["sweep", "--jobs", "-2"], "a whole number from 0 to 18446744073709551615 is wanted, got -2"),
+        (vec!["solve", "--tolerance", "-1e300"], "--tolerance must be a number ≥ 0, got -1e300"),
+        (
+            vec!["replay", "--episode", "1", "--out", "x.cast", "--fps", "1e300"],
+            "--fps must be in [0.1, 1000], got 1e300",
+        ),
     ] {
         let out = qmaze(&args);
         let err = text(&out.stderr);
         assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
         assert!(err.contains(says) && !err.contains("unexpected argument"), "{args:?}: {err}");
+    }
+}
+
+#[test]
+fn a_309_digit_number_is_not_repeated_whole() {
+    let huge = "9".repeat(309);
+    for args in
+        [vec!["train", "--alpha", &huge], vec!["train", "--max-episodes", &huge], vec!["train", "--seed", &huge]]
+    {
+        let out = qmaze(&args);
+        let err = text(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{err}");
+        assert!(err.len() < 400 && err.contains(&format!("{}…", "9".repeat(24))), "{args:?}: {err}");
     }
 }
 

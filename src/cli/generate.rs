@@ -28,7 +28,7 @@ pub struct GenerateArgs {
     #[arg(long, default_value = "16x16")]
     pub size: String,
     /// Random: how many walls.
-    #[arg(long, default_value_t = 77)]
+    #[arg(long, default_value_t = 77, value_parser = super::whole::<usize>(0, 1 << 30), allow_negative_numbers = true)]
     pub obstacles: usize,
     /// The seed.
     #[arg(long, default_value_t = 1, value_parser = super::parse_seed, allow_negative_numbers = true)]

@@ -26,7 +26,7 @@ pub struct GradeArgs {
     #[arg(long, value_enum, default_value = "table", requires = "class")]
     pub format: ClassFormat,
     /// With --class: students graded at once (0: one a core).
-    #[arg(long, default_value_t = 0, requires = "class")]
+    #[arg(long, default_value_t = 0, requires = "class", value_parser = super::whole::<usize>(0, u64::MAX), allow_negative_numbers = true)]
     pub jobs: usize,
     /// What the agent is graded as: q, sarsa or expected-sarsa.
     #[arg(long, default_value = "q", value_parser = super::parse_check)]

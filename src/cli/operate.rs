@@ -53,17 +53,17 @@ pub struct OperateArgs {
     #[arg(long, default_value_t = 1, value_parser = super::parse_seed, allow_negative_numbers = true)]
     pub seed: u64,
     /// Ticks before giving up [default: 4 × cells, at least 100].
-    #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
+    #[arg(long, value_parser = super::at_least(1), allow_negative_numbers = true)]
     pub max_steps: Option<u64>,
     /// Without --q: the episode budget of the learning first (as `train --max-episodes`).
-    #[arg(long, default_value_t = qmaze::learn::params::DEFAULT_MAX_EPISODES, value_parser = clap::value_parser!(u64).range(1..))]
+    #[arg(long, default_value_t = qmaze::learn::params::DEFAULT_MAX_EPISODES, value_parser = super::at_least(1), allow_negative_numbers = true)]
     pub max_episodes: u64,
     /// Without --q: the step budget of the learning first (as `train --max-steps`; this
     /// command's --max-steps bounds the operation's ticks).
-    #[arg(long, default_value_t = qmaze::learn::params::DEFAULT_MAX_STEPS, value_parser = clap::value_parser!(u64).range(1..))]
+    #[arg(long, default_value_t = qmaze::learn::params::DEFAULT_MAX_STEPS, value_parser = super::at_least(1), allow_negative_numbers = true)]
     pub learn_steps: u64,
     /// Ticks to wait for a moving obstacle before taking the next-best move.
-    #[arg(long, default_value_t = 2)]
+    #[arg(long, default_value_t = 2, value_parser = super::whole::<u32>(0, 1_000_000), allow_negative_numbers = true)]
     pub patience: u32,
     /// Keep learning online with this α (γ from --gamma).
     #[arg(long, value_parser = super::parse_alpha_one)]
@@ -83,10 +83,10 @@ pub struct OperateArgs {
     #[arg(long)]
     pub experiment: bool,
     /// Seeds of the experiment (1 to N): one learning and one run each.
-    #[arg(long, default_value_t = 10, value_parser = clap::value_parser!(u64).range(1..=1000))]
+    #[arg(long, default_value_t = 10, value_parser = super::whole::<u64>(1, 1000), allow_negative_numbers = true)]
     pub seeds: u64,
     /// Threads of the experiment (0: all cores). The results do not depend on it.
-    #[arg(long, default_value_t = 0)]
+    #[arg(long, default_value_t = 0, value_parser = super::whole::<usize>(0, u64::MAX), allow_negative_numbers = true)]
     pub jobs: usize,
     /// Output format of the experiment.
     #[arg(long, value_enum, default_value = "table")]

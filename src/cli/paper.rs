@@ -17,16 +17,16 @@ pub struct PaperArgs {
     #[arg(long, value_name = "FILE", value_parser = super::utf8_path())]
     pub out: Option<PathBuf>,
     /// Seeds per cell.
-    #[arg(long, default_value_t = 10, value_parser = clap::value_parser!(u64).range(1..=1000))]
+    #[arg(long, default_value_t = 10, value_parser = super::whole::<u64>(1, 1000), allow_negative_numbers = true)]
     pub seeds: u64,
     /// Threads (0: all cores).
-    #[arg(long, default_value_t = 0)]
+    #[arg(long, default_value_t = 0, value_parser = super::whole::<usize>(0, u64::MAX), allow_negative_numbers = true)]
     pub jobs: usize,
     /// The episode budget of each run.
-    #[arg(long, default_value_t = 3000, value_parser = clap::value_parser!(u64).range(1..))]
+    #[arg(long, default_value_t = 3000, value_parser = super::at_least(1), allow_negative_numbers = true)]
     pub max_episodes: u64,
     /// The step budget of each run (the paper's "long time" cells run to it).
-    #[arg(long, default_value_t = 300_000, value_parser = clap::value_parser!(u64).range(1..))]
+    #[arg(long, default_value_t = 300_000, value_parser = super::at_least(1), allow_negative_numbers = true)]
     pub max_steps: u64,
     /// The reward reading, step-cost or sparse [default: the mazes' own, step-cost].
     #[arg(long)]

@@ -13,13 +13,13 @@ pub struct ReplayArgs {
     #[command(flatten)]
     pub learn: super::LearnArgs,
     /// The episode to record, from 1.
-    #[arg(long, value_parser = clap::value_parser!(u64).range(1..=1_000_000))]
+    #[arg(long, value_parser = super::whole::<u64>(1, 1_000_000), allow_negative_numbers = true)]
     pub episode: u64,
     /// The recording: FILE.cast (asciicast v2) or FILE.svg (an animated SVG).
     #[arg(long, value_name = "FILE", value_parser = super::utf8_path())]
     pub out: PathBuf,
     /// Frames (steps) a second.
-    #[arg(long, default_value_t = 8.0)]
+    #[arg(long, default_value_t = 8.0, allow_negative_numbers = true)]
     pub fps: f64,
     /// The screen's size, WIDTHxHEIGHT (at least 80x24).
     #[arg(long, default_value = "100x30")]
@@ -105,10 +105,10 @@ fn checked_output(args: &ReplayArgs, max_episodes: u64) -> anyhow::Result<((u16,
     anyhow::ensure!(
         args.fps.is_finite() && (0.1..=1000.0).contains(&args.fps),
         "--fps must be in [0.1, 1000], got {}",
-        args.fps
+        qmaze::shown::number(args.fps)
     );
     // a screen's size, not a maze's: its own range in the message
-    let bad_size = || anyhow::anyhow!("--size must be from 80x24 to 400x200, got {}", args.size);
+    let bad_size = || anyhow::anyhow!("--size must be from 80x24 to 400x200, got {}", qmaze::shown::text(&args.size));
     let (w, h) = qmaze::maze::parse_size(&args.size).map_err(|_| bad_size())?;
     let size = (u16::try_from(w).unwrap_or(u16::MAX), u16::try_from(h).unwrap_or(u16::MAX));
     if !(80..=400).contains(&size.0) || !(24..=200).contains(&size.1) {

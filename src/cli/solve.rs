@@ -30,10 +30,10 @@ pub struct SolveArgs {
     /// Stop when no value changes by more than this (0: until no value changes at all, the
     /// values as exact as an f64 holds them; 1e-9 stopped before the far cells' values parted at
     /// a low γ).
-    #[arg(long, default_value_t = 0.0)]
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
     pub tolerance: f64,
     /// Sweeps at most, 1 to 1 000 000.
-    #[arg(long, default_value_t = 100_000, value_parser = clap::value_parser!(u32).range(1..=1_000_000))]
+    #[arg(long, default_value_t = 100_000, value_parser = super::whole::<u32>(1, 1_000_000), allow_negative_numbers = true)]
     pub max_sweeps: u32,
     /// Print one JSON object instead of the policy.
     #[arg(long)]
@@ -64,7 +64,7 @@ struct Solved {
 /// A bad maze, or one where something moves.
 pub fn run(args: &SolveArgs) -> anyhow::Result<ExitCode> {
     if !(args.tolerance.is_finite() && args.tolerance >= 0.0) {
-        anyhow::bail!("--tolerance must be a number ≥ 0, got {}", args.tolerance);
+        anyhow::bail!("--tolerance must be a number ≥ 0, got {}", qmaze::shown::number(args.tolerance));
     }
     let (maze, _) = presets::load_usable(&args.maze)?;
     let maze = super::with_slip(super::with_reading(maze, args.rewards), args.slip);

@@ -46,22 +46,22 @@ pub struct SweepArgs {
     #[arg(long, default_value = "0.5,0.6,0.7,0.8,0.9,1", value_parser = parse_gammas)]
     pub gammas: Gammas,
     /// Seeds per cell (1 to N).
-    #[arg(long, default_value_t = 10, value_parser = clap::value_parser!(u64).range(1..=1000))]
+    #[arg(long, default_value_t = 10, value_parser = super::whole::<u64>(1, 1000), allow_negative_numbers = true)]
     pub seeds: u64,
     /// Output format.
     #[arg(long, value_enum, default_value = "table")]
     pub format: Format,
     /// Threads (0: all cores). The results do not depend on it.
-    #[arg(long, default_value_t = 0)]
+    #[arg(long, default_value_t = 0, value_parser = super::whole::<usize>(0, u64::MAX), allow_negative_numbers = true)]
     pub jobs: usize,
     /// Exploration rate ε, in [0, 1].
     #[arg(long, default_value_t = params::DEFAULT_EPSILON, value_parser = super::parse_epsilon, allow_negative_numbers = true)]
     pub epsilon: f64,
     /// The episode budget of each run.
-    #[arg(long, default_value_t = 2000, value_parser = clap::value_parser!(u64).range(1..))]
+    #[arg(long, default_value_t = 2000, value_parser = super::at_least(1), allow_negative_numbers = true)]
     pub max_episodes: u64,
     /// The step budget of each run.
-    #[arg(long, default_value_t = 20_000_000, value_parser = clap::value_parser!(u64).range(1..))]
+    #[arg(long, default_value_t = 20_000_000, value_parser = super::at_least(1), allow_negative_numbers = true)]
     pub max_steps: u64,
     /// The reward reading, step-cost or sparse [default: the maze file's rewards].
     #[arg(long)]

@@ -15,7 +15,7 @@ pub struct TextbookArgs {
     #[arg(long, value_name = "FILE", value_parser = super::utf8_path())]
     pub out: Option<PathBuf>,
     /// Seeds of each learning figure (Figure 6.4 over 100 by default, as measured).
-    #[arg(long, default_value_t = 100, value_parser = clap::value_parser!(u64).range(2..=10_000))]
+    #[arg(long, default_value_t = 100, value_parser = super::whole::<u64>(2, 10_000), allow_negative_numbers = true)]
     pub seeds: u64,
     /// Replace the charts written beside --out where files of their names are there (without
     /// it, the run is refused and they are listed).

@@ -301,7 +301,11 @@ impl From<crate::names::UnknownName> for ParamError {
 /// # Errors
 /// Out of range or not a number.
 pub fn check_alpha(v: f64) -> Result<f64, ParamError> {
-    if v > 0.0 && v <= 1.0 { Ok(v) } else { Err(ParamError(format!("alpha must be in (0, 1], got {v}"))) }
+    if v > 0.0 && v <= 1.0 {
+        Ok(v)
+    } else {
+        Err(ParamError(format!("alpha must be in (0, 1], got {}", crate::shown::number(v))))
+    }
 }
 
 /// Checks that prioritized planning's threshold θ is in [0, 1000].
@@ -312,7 +316,7 @@ pub fn check_threshold(v: f64) -> Result<f64, ParamError> {
     if (0.0..=1000.0).contains(&v) {
         Ok(v)
     } else {
-        Err(ParamError(format!("planning threshold must be in [0, 1000], got {v}")))
+        Err(ParamError(format!("planning threshold must be in [0, 1000], got {}", crate::shown::number(v))))
     }
 }
 
@@ -321,7 +325,11 @@ pub fn check_threshold(v: f64) -> Result<f64, ParamError> {
 /// # Errors
 /// Out of range or not a number.
 pub fn check_unit(name: &str, v: f64) -> Result<f64, ParamError> {
-    if (0.0..=1.0).contains(&v) { Ok(v) } else { Err(ParamError(format!("{name} must be in [0, 1], got {v}"))) }
+    if (0.0..=1.0).contains(&v) {
+        Ok(v)
+    } else {
+        Err(ParamError(format!("{name} must be in [0, 1], got {}", crate::shown::number(v))))
+    }
 }
 
 impl Params {
@@ -344,7 +352,7 @@ impl Params {
         }
         let w = self.improved.shaping_weight;
         if !(w.is_finite() && (0.0..=100.0).contains(&w)) {
-            return Err(ParamError(format!("shaping weight must be in [0, 100], got {w}")));
+            return Err(ParamError(format!("shaping weight must be in [0, 100], got {}", crate::shown::number(w))));
         }
         if self.improved.planning > 1000 {
             return Err(ParamError(format!("planning steps must be in [0, 1000], got {}", self.improved.planning)));

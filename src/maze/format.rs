@@ -381,7 +381,10 @@ fn check_rewards(ctx: &Ctx<'_>, raw: &RawRewards) -> Result<Rewards, FileError> 
         if let Some(v) = given {
             let x = *v.get_ref();
             if !x.is_finite() || x.abs() > 1e9 {
-                return Err(ctx.err(&v.span(), format!("rewards.{name} must be a finite number within ±1e9, got {x}")));
+                return Err(ctx.err(
+                    &v.span(),
+                    format!("rewards.{name} must be a finite number within ±1e9, got {}", crate::shown::number(x)),
+                ));
             }
             *slot = x;
         }
