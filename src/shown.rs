@@ -9,7 +9,7 @@ pub const MAX_CHARS: usize = 24;
 #[must_use]
 pub fn number(v: f64) -> String {
     let plain = v.to_string();
-    if plain.len() <= 16 { plain } else { format!("{v:e}") }
+    if plain.len() <= 12 { plain } else { format!("{v:e}") }
 }
 
 /// `s` as a message repeats it: whole up to [`MAX_CHARS`] characters, else cut with `…`.
