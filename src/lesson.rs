@@ -335,6 +335,12 @@ impl Lesson {
                 let here = at.as_ref().and_then(|a| key_at(src, a.start, end, key)).or_else(|| at.clone());
                 r.map_err(|e| bad(path, src, here, e.0))?;
             }
+            for expect in [&c.expect, &c.expect_right].into_iter().flatten() {
+                expect.check(budget).map_err(|(key, why)| {
+                    let here = at.as_ref().and_then(|a| key_at(src, a.start, end, key)).or_else(|| at.clone());
+                    bad(path, src, here, format!("expect.{key}: {why}"))
+                })?;
+            }
         }
         Ok(())
     }
@@ -413,6 +419,32 @@ mod tests {
         assert!(e.unwrap_err().message.contains("keep the timeline in order"));
         let e = Lesson::parse("title = \"t\"\nmaze = \"open\"\nspeed = 3\n", "l.toml").unwrap_err();
         assert!(e.to_string().starts_with("l.toml:3:1: unknown field `speed`"), "{e}");
+    }
+
+    #[test]
+    fn a_claim_that_could_never_hold_is_refused_at_its_key() {
+        // each was accepted and failed only when played
+        let cue =
+            |expect: &str| format!("title = \"t\"\nmaze = \"open\"\n[[at]]\nepisode = 5\n[at.expect]\n{expect}\n");
+        for (expect, says) in [
+            ("class = \"wavy\"", "l.toml:6:1: expect.class: unknown smoothness class \"wavy\""),
+            (
+                "optimal_moves_at_least = 1.5",
+                "l.toml:6:1: expect.optimal_moves_at_least: a share is in [0, 1], got 1.5",
+            ),
+            ("max_error_at_most = -1", "l.toml:6:1: expect.max_error_at_most: an error is a number ≥ 0, got -1"),
+            ("converged_within = 0", "l.toml:6:1: expect.converged_within: episode 0 is not one of the run's 1 to"),
+            ("greedy_path_length = 0", "l.toml:6:1: expect.greedy_path_length: a path to the target takes at least 1"),
+        ] {
+            let e = Lesson::parse(&cue(expect), "l.toml").unwrap_err().to_string();
+            // at its value: the line's key, then ` = `
+            let at = format!("l.toml:6:{}: ", expect.find('=').unwrap_or(0) + 3);
+            assert!(e.starts_with(&at) && e.contains(says.trim_start_matches("l.toml:6:1: ")), "{expect}: {e}");
+        }
+        let right = "title = \"t\"\nmaze = \"open\"\ncompare = [\"q\", \"sarsa\"]\n[[at]]\nepisode = 5\n[at.expect_right]\nconverged_at = 99999999\n";
+        let e = Lesson::parse(right, "l.toml").unwrap_err().to_string();
+        assert!(e.starts_with("l.toml:7:16: expect.converged_at: episode 99999999 is not one of the run's"), "{e}");
+        assert!(Lesson::parse(&cue("class = \"smooth\"\noptimal_moves_at_least = 0.9"), "l.toml").is_ok());
     }
 
     #[test]

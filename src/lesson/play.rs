@@ -67,6 +67,33 @@ pub struct Expect {
 }
 
 impl Expect {
+    /// The claim's values checked, each against what it can be: the key of the first that is
+    /// not, with why. A class that is none of Progress's, a share outside [0, 1], an error
+    /// below 0, or a convergence past the run's `budget` of episodes could never hold.
+    ///
+    /// # Errors
+    /// The key and the reason.
+    pub fn check(&self, budget: u64) -> Result<(), (&'static str, String)> {
+        if let Some(c) = &self.class {
+            c.parse::<crate::metrics::Smoothness>().map_err(|e| ("class", e.to_string()))?;
+        }
+        if let Some(v) = self.optimal_moves_at_least.filter(|v| !(0.0..=1.0).contains(v)) {
+            return Err(("optimal_moves_at_least", format!("a share is in [0, 1], got {}", crate::shown::number(v))));
+        }
+        if let Some(v) = self.max_error_at_most.filter(|v| !(v.is_finite() && *v >= 0.0)) {
+            return Err(("max_error_at_most", format!("an error is a number ≥ 0, got {}", crate::shown::number(v))));
+        }
+        for (key, v) in [("converged_at", self.converged_at), ("converged_within", self.converged_within)] {
+            if let Some(v) = v.filter(|&v| v == 0 || v > budget) {
+                return Err((key, format!("episode {v} is not one of the run's 1 to {budget}: it could never hold")));
+            }
+        }
+        if self.greedy_path_length == Some(0) {
+            return Err(("greedy_path_length", String::from("a path to the target takes at least 1 move, got 0")));
+        }
+        Ok(())
+    }
+
     /// Whether a claim is of the operational stage (`m`).
     #[must_use]
     pub const fn operates(&self) -> bool {
