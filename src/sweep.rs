@@ -314,6 +314,13 @@ fn check_shard(name: &str, s: &Sweep) -> Result<(), MergeError> {
         if backwards(c.episodes_range, c.episodes) || backwards(c.steps_range, c.steps) {
             return bad(format!("{at} has a range that runs backwards or misses its median"));
         }
+        if c.steps_range.0 < c.episodes_range.0 {
+            return bad(format!("{at} took fewer steps than episodes (each episode takes a step at least)"));
+        }
+        let classes: f64 = c.classes.values().sum();
+        if !c.classes.is_empty() && (classes - 1.0).abs() > 1e-6 {
+            return bad(format!("{at} has class shares that add up to {}, not 1", crate::shown::number(classes)));
+        }
         if c.episodes_range.1 > budget {
             return bad(format!("{at} took {} episodes, past the budget of {budget}", c.episodes_range.1));
         }
@@ -511,5 +518,29 @@ mod tests {
         parts[0].1.cells[0].alpha = 1.0;
         let e = merge(&parts).expect_err("refused");
         assert!(e.0.contains("its cell 1 is at α 1, γ 0.9 where its place in the table is α 0.5, γ 0.9"), "{e}");
+    }
+
+    #[test]
+    fn a_shard_with_numbers_no_run_makes_is_refused() {
+        let forged = |edit: &dyn Fn(&mut Cell)| {
+            let mut parts = shards(&[0.5, 1.0], &[0.9], 2);
+            edit(&mut parts[0].1.cells[0]);
+            merge(&parts).expect_err("refused").0
+        };
+        let e = forged(&|c| {
+            c.steps_range = (1, c.steps_range.1);
+            c.steps = c.steps.max(1);
+        });
+        assert!(e.contains("took fewer steps than episodes"), "{e}");
+        let e = forged(&|c| {
+            for v in c.classes.values_mut() {
+                *v = 0.9;
+            }
+        });
+        assert!(e.contains("class shares that add up to"), "{e}");
+        let e = forged(&|c| c.converged = 1.5);
+        assert!(e.contains("a share outside [0, 1]"), "{e}");
+        // the shards as written merge
+        assert!(merge(&shards(&[0.5, 1.0], &[0.9], 2)).is_ok());
     }
 }
