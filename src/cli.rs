@@ -454,6 +454,20 @@ pub fn write_err(args: std::fmt::Arguments<'_>) {
     let _ = e.write_fmt(args).and_then(|()| e.write_all(b"\n"));
 }
 
+/// What a command says after writing a file the user named: ` (it replaced the file that was
+/// there)` when `path` was there before (looked at with [`was_there`] before writing), else
+/// nothing: one wording in every command.
+#[must_use]
+pub const fn replaced(was_there: bool) -> &'static str {
+    if was_there { " (it replaced the file that was there)" } else { "" }
+}
+
+/// Whether something is at `path` (a file, a link), before a command writes there.
+#[must_use]
+pub fn was_there(path: &std::path::Path) -> bool {
+    std::fs::symlink_metadata(path).is_ok()
+}
+
 /// The exit code of a command whose output was closed (as a shell reports SIGPIPE).
 pub const CLOSED_OUTPUT: u8 = 141;
 

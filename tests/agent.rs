@@ -401,6 +401,10 @@ fn a_whole_class_is_graded_in_one_command_into_a_csv() {
     assert_eq!(v.as_array().map(Vec::len), Some(5));
     assert_eq!(v[0]["grade"]["passed"], true);
     assert!(v[2]["error"].is_string());
+    // written again: said as every command says it
+    assert!(text(&out.stderr).contains("grades written to") && !text(&out.stderr).contains("replaced"));
+    let again = qmaze(&["grade", "--class", dir, "--agent-timeout", "1", "--out", csv.to_str().expect("utf8")]);
+    assert!(text(&again.stderr).contains("(it replaced the file that was there)"), "{}", text(&again.stderr));
 }
 
 #[test]

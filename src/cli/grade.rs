@@ -138,9 +138,10 @@ fn class(args: &GradeArgs, dir: &std::path::Path, maze: &qmaze::maze::Maze) -> a
         ClassFormat::Csv => out!("{}", gc::csv(&rows)),
     }
     if let Some(out) = out {
+        let existed = super::was_there(&out);
         qmaze::files::write_atomic(&out, gc::csv(&rows).as_bytes())
             .map_err(|e| anyhow::anyhow!("cannot write {}: {e}", out.display()))?;
-        say!("the grades are in {}", out.display());
+        say!("grades written to {}{}", out.display(), super::replaced(existed));
     }
     Ok(ExitCode::SUCCESS)
 }

@@ -104,8 +104,13 @@ pub fn run(args: &PaperArgs) -> anyhow::Result<ExitCode> {
     match &args.out {
         None => out!("{text}"),
         Some(path) => {
+            let existed = super::was_there(path);
             report::write_files(path, runs, &chosen, &text)?;
-            say!("report written to {}, with its heatmaps, charts and CSV beside it", path.display());
+            say!(
+                "report written to {}{}, with its heatmaps, charts and CSV beside it",
+                path.display(),
+                super::replaced(existed)
+            );
         }
     }
     Ok(ExitCode::SUCCESS)

@@ -45,10 +45,9 @@ pub fn write_figure(out: &Path, title: &str, world: &World, q: &QTable, four_val
 /// # Errors
 /// The file cannot be written (an old one is then untouched).
 pub fn write_svg(out: &Path, what: &str, svg: &str) -> anyhow::Result<String> {
-    let existed = std::fs::symlink_metadata(out).is_ok();
+    let existed = super::was_there(out);
     qmaze::files::write_atomic(out, svg.as_bytes()).with_context(|| format!("cannot write {}", out.display()))?;
-    let replaced = if existed { " (it replaced the file that was there)" } else { "" };
-    Ok(format!("{what} written to {}{replaced}\n", out.display()))
+    Ok(format!("{what} written to {}{}\n", out.display(), super::replaced(existed)))
 }
 
 /// Renders the table.

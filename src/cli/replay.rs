@@ -65,7 +65,7 @@ pub fn run(args: &ReplayArgs) -> anyhow::Result<ExitCode> {
     // before the first frame
     // frames: step 0, then one a step
     let n = usize::try_from(rec::steps_of(&maze, params, seed, episode)?)? + 1;
-    let existed = std::fs::symlink_metadata(&args.out).is_ok();
+    let existed = super::was_there(&args.out);
     let mut made = Ok(0);
     let mut prev: Option<ratatui::buffer::Buffer> = None;
     qmaze::files::write_atomic_with(&args.out, |f| {
@@ -93,8 +93,7 @@ pub fn run(args: &ReplayArgs) -> anyhow::Result<ExitCode> {
         Ok(_) => anyhow::Error::new(e).context(format!("cannot write {}", args.out.display())),
     })?;
     let frames = made?;
-    let replaced = if existed { " (it replaced the file that was there)" } else { "" };
-    out!("{frames} frames of episode {episode} written to {}{replaced}\n", args.out.display());
+    out!("{frames} frames of episode {episode} written to {}{}\n", args.out.display(), super::replaced(existed));
     Ok(ExitCode::SUCCESS)
 }
 

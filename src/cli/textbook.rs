@@ -60,9 +60,10 @@ pub fn run(args: &TextbookArgs) -> anyhow::Result<ExitCode> {
                         .with_context(|| format!("cannot write {}", file.display()))?;
                 }
             }
+            let existed = super::was_there(out);
             qmaze::files::write_atomic(out, text.as_bytes())
                 .with_context(|| format!("cannot write {}", out.display()))?;
-            say!("report written to {}, with its charts beside it", out.display());
+            say!("report written to {}{}, with its charts beside it", out.display(), super::replaced(existed));
         }
     }
     let missed: Vec<String> = figures
