@@ -287,5 +287,27 @@ fn stopping_rules(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group! { name = benches; config = common::config(); targets = steps_per_second, to_convergence, replay_open, editor_check, big_mazes, stopping_rules }
+/// `qmaze solve` on an open n × n maze: value iteration's sweeps against the ordered pass
+/// (`solve::ordered`), the same `Q*` to the last bit. Value iteration on 1024² takes minutes:
+/// it is measured up to 128² only.
+fn solving(c: &mut Criterion) {
+    let mut g = c.benchmark_group("solve");
+    g.sample_size(10);
+    // the quick test run (`cargo test --benches`, unoptimised) tries the smallest only
+    let sizes: &[usize] = if measuring() { &[64, 128, 256, 1024] } else { &[64] };
+    for &n in sizes {
+        let world = qmaze::world::World::new(&big_maze(n)).expect("world");
+        g.bench_function(format!("ordered_{n}x{n}"), |b| {
+            b.iter(|| black_box(qmaze::solve::ordered::solve(&world, 0.99).expect("deterministic")));
+        });
+        if n <= 128 {
+            g.bench_function(format!("value_iteration_{n}x{n}"), |b| {
+                b.iter(|| black_box(qmaze::solve::exact(&world, 0.99).expect("static")));
+            });
+        }
+    }
+    g.finish();
+}
+
+criterion_group! { name = benches; config = common::config(); targets = steps_per_second, to_convergence, replay_open, editor_check, big_mazes, stopping_rules, solving }
 criterion_main!(benches);

@@ -5,6 +5,8 @@
 //! as the textbooks number sweeps): `Q(s, a) = r(s, a) + γ V(s′)` with `V(s′) = 0` at the
 //! target, where the episode ends; `V(s) = max_a Q(s, a)`.
 
+pub mod ordered;
+
 use crate::learn::QTable;
 use crate::maze::Pos;
 use crate::world::World;
@@ -20,6 +22,8 @@ pub struct Solution {
     pub converged: bool,
     /// The discount it was solved at.
     pub gamma: f64,
+    /// Found by ordered backups ([`ordered::solve`]) and checked by one sweep, not swept to.
+    pub ordered: bool,
 }
 
 /// Why a world cannot be solved here.
@@ -140,7 +144,7 @@ pub fn value_iteration_each(
             break;
         }
     }
-    Ok(Solution { q: QTable::from_rows(rows), sweeps, converged, gamma })
+    Ok(Solution { q: QTable::from_rows(rows), sweeps, converged, gamma, ordered: false })
 }
 
 /// How a learner's table stands against `Q*`.
@@ -257,6 +261,52 @@ mod tests {
     fn corridor() -> World {
         let maze = crate::maze::format::parse("map = '''\nS...G\n'''", "t", "t").expect("valid");
         World::new(&maze).expect("world")
+    }
+
+    /// Ordered backups against value iteration to the last bit: the same `Q*`, or no answer.
+    fn ordered_agrees(world: &World, gamma: f64, what: &str) -> bool {
+        match ordered::solve(world, gamma) {
+            Some(o) => {
+                let swept = exact(world, gamma).expect("static");
+                let same =
+                    o.q.rows()
+                        .iter()
+                        .flatten()
+                        .zip(swept.q.rows().iter().flatten())
+                        .all(|(a, b)| a.to_bits() == b.to_bits());
+                assert!(same, "{what} at γ {gamma}: ordered backups differ from value iteration");
+                true
+            }
+            None => false,
+        }
+    }
+
+    #[test]
+    fn ordered_backups_give_value_iterations_q_star_to_the_last_bit() {
+        use rand::SeedableRng as _;
+        let gammas = [0.1, 0.5, 0.9, 0.99, 1.0];
+        let (mut answered, mut tried) = (0, 0);
+        let mut worlds: Vec<(String, World)> = crate::maze::presets::names()
+            .filter_map(|n| World::new(&crate::maze::presets::named(n)).ok().map(|w| (n.to_owned(), w)))
+            .filter(|(_, w)| !w.is_dynamic())
+            .collect();
+        for seed in 1..=3 {
+            let m = crate::maze::generate::random_obstacles(24, 18, 90, seed).expect("a maze");
+            worlds.push((format!("random seed {seed}"), World::new(&m).expect("world")));
+            let mut rng = rand::rngs::Xoshiro256PlusPlus::seed_from_u64(seed);
+            let m = crate::maze::generate::perfect(21, 15, &mut rng);
+            worlds.push((format!("perfect seed {seed}"), World::new(&m).expect("world")));
+        }
+        for (name, w) in &worlds {
+            for &g in &gammas {
+                tried += 1;
+                answered += usize::from(ordered_agrees(w, g, name));
+            }
+        }
+        // it answers on the deterministic worlds (not aima-4x3's slip), and where it answers it
+        // is value iteration's answer
+        assert!(answered * 10 >= tried * 8, "{answered} of {tried} answered");
+        assert!(ordered::solve(&World::new(&crate::maze::presets::named("aima-4x3")).expect("w"), 0.9).is_none());
     }
 
     #[test]

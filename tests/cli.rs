@@ -1423,6 +1423,30 @@ fn the_list_and_the_help_to_a_closed_or_full_output_say_so_and_exit_2() {
 }
 
 #[test]
+fn solve_answers_a_large_deterministic_maze_in_one_ordered_pass() {
+    // 256 x 256 with walls: value iteration swept 3 232 times (18 s); ordered, one checking sweep
+    let tmp = dir("solve-big");
+    let file = tmp.path().join("big.toml");
+    std::fs::write(&file, qmaze(&["generate", "--size", "256x256", "--obstacles", "6000", "--seed", "3"]).stdout)
+        .expect("write");
+    let out = qmaze(&["solve", "-m", file.to_str().expect("utf-8"), "--json"]);
+    // value iteration's own answer there, V*(start) to the last digit printed (read as text:
+    // serde_json's float reading may be an ulp off)
+    assert!(text(&out.stdout).contains(r#""value_start":-98.80555233287457,"#), "{}", text(&out.stdout));
+    let s = json(&out);
+    assert_eq!(
+        (s["method"].as_str(), s["sweeps"].as_u64(), s["converged"].as_bool()),
+        (Some("ordered"), Some(1), Some(true)),
+        "{s}"
+    );
+    assert_eq!(s["path_length"], s["shortest_length"], "the optimal policy's path is a shortest one");
+    // a small maze is swept as before
+    let s = json(&qmaze(&["solve", "-m", "open", "--json"]));
+    assert_eq!(s["method"], "value-iteration");
+    assert!(s["sweeps"].as_u64().is_some_and(|n| n > 30), "{s}");
+}
+
+#[test]
 fn solve_runs_to_the_values_f64_can_hold_and_says_when_they_cannot_part() {
     // γ 0.4 on close and 0.3 on open: a tolerance of 1e-9 stopped before the far cells'
     // values parted, and the policy's path never reached the target

@@ -49,6 +49,9 @@ struct Solved {
     slip: f64,
     sweeps: u32,
     converged: bool,
+    /// `value-iteration` (swept to no change), or `ordered` (from the target outwards, best
+    /// first, checked by one sweep that changes no value: a large deterministic world).
+    method: &'static str,
     value_start: f64,
     path_length: Option<usize>,
     shortest_length: Option<usize>,
@@ -57,6 +60,10 @@ struct Solved {
     ties: usize,
     policy: Vec<String>,
 }
+
+/// Cells from which `solve` answers a deterministic world by ordered backups
+/// ([`qmaze::solve::ordered`]) rather than by sweeps: 256 × 256.
+pub const ORDERED_FROM: usize = 1 << 16;
 
 /// Solves and prints.
 ///
@@ -74,11 +81,21 @@ pub fn run(args: &SolveArgs) -> anyhow::Result<ExitCode> {
         indicatif::ProgressStyle::with_template("value iteration: {msg} ({elapsed})")
             .unwrap_or_else(|_| indicatif::ProgressStyle::default_spinner()),
     );
-    let s = qmaze::solve::value_iteration_each(&world, args.gamma, args.tolerance, args.max_sweeps, |k, change| {
-        if k % 16 == 0 {
-            bar.set_message(format!("sweep {k} of at most {}, largest change {change:.3e}", args.max_sweeps));
+    // a large deterministic world: its values in one ordered pass (value iteration took 404 s
+    // on 1024 × 1024), the same to the last bit
+    let ordered = (args.tolerance == 0.0 && world.cells() >= ORDERED_FROM)
+        .then(|| qmaze::solve::ordered::solve(&world, args.gamma))
+        .flatten();
+    let s = match ordered {
+        Some(s) => s,
+        None => {
+            qmaze::solve::value_iteration_each(&world, args.gamma, args.tolerance, args.max_sweeps, |k, change| {
+                if k % 16 == 0 {
+                    bar.set_message(format!("sweep {k} of at most {}, largest change {change:.3e}", args.max_sweeps));
+                }
+            })?
         }
-    })?;
+    };
     bar.finish_and_clear();
     let solved = Solved {
         maze: maze.name.clone(),
@@ -87,6 +104,7 @@ pub fn run(args: &SolveArgs) -> anyhow::Result<ExitCode> {
         slip: maze.slip,
         sweeps: s.sweeps,
         converged: s.converged,
+        method: if s.ordered { "ordered" } else { "value-iteration" },
         value_start: s.value_start(&world),
         path_length: s.greedy_path(&world).map(|p| p.len() - 1),
         shortest_length: qmaze::plan::shortest_length(&maze),
@@ -108,14 +126,17 @@ pub fn run(args: &SolveArgs) -> anyhow::Result<ExitCode> {
             ),
             _ => "does not reach the target".to_owned(),
         };
+        let how = if s.ordered {
+            String::from("found from the target outwards, best first, and checked by a sweep that changed no value")
+        } else {
+            format!("{} in {} sweeps", if solved.converged { "settled" } else { "did not settle" }, solved.sweeps)
+        };
         out!(
-            "{}: value iteration at γ {} ({}{}) {} in {} sweeps; V*(start) = {:.3}; the optimal policy's path: {path} (shortest {})\n{}\n",
+            "{}: value iteration at γ {} ({}{}) {how}; V*(start) = {:.3}; the optimal policy's path: {path} (shortest {})\n{}\n",
             solved.maze,
             solved.gamma,
             solved.rewards,
             if solved.slip > 0.0 { format!(", moves slip {}", solved.slip) } else { String::new() },
-            if solved.converged { "settled" } else { "did not settle" },
-            solved.sweeps,
             solved.value_start,
             solved.shortest_length.map_or_else(|| "–".to_owned(), |l| l.to_string()),
             solved.policy.join("\n")
