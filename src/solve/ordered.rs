@@ -58,11 +58,10 @@ pub fn solve(world: &World, gamma: f64) -> Option<Solution> {
         let cell = crate::maze::to_u32(c);
         let row: [(f64, u32, bool); 4] = std::array::from_fn(|m| outcome(world, cell, m));
         if !settled(world, cell) {
-            for m in 0..4 {
+            for (m, &(_, to, done)) in row.iter().enumerate() {
                 if world.landings(cell, m).1 != 1 {
                     return None;
                 }
-                let (_, to, done) = row[m];
                 if !done && to != cell {
                     into[to as usize + 1] += 1;
                 }
