@@ -404,6 +404,16 @@ impl World {
         self.target.motion != Motion::Static
     }
 
+    /// The period after which a tick of this world is a function of the robot's cell, the
+    /// target's state and the tick within that period alone: the target's period, where no
+    /// obstacle moves, no move slips or gusts and the target does not walk at random (`None`
+    /// otherwise: the random generator is part of what comes next).
+    #[must_use]
+    pub fn deterministic_period(&self) -> Option<u64> {
+        let random = self.target.motion == Motion::Random;
+        (self.obstacles.is_empty() && !self.slips() && !self.gusty && !random).then(|| u64::from(self.target.period))
+    }
+
     /// Whether anything moves.
     #[must_use]
     pub fn is_dynamic(&self) -> bool {

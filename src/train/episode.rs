@@ -239,6 +239,12 @@ pub(crate) fn greedy_static(world: &World, q: &QTable, limit: usize, mut visit: 
 
 /// Follows the greedy policy in `eval` (a world without moving obstacles) for at most `limit`
 /// moves, the RNG of random targets seeded from `seed` so every check sees the same target.
+///
+/// Where the world is deterministic ([`World::deterministic_period`]: a target that patrols,
+/// loops or evades), what comes next is a function of the robot's cell, the target's state and
+/// the tick in its period: Brent's cycle finding on that triple, as [`greedy_static`] does on
+/// the cell, ends a looping walk within a few lengths of its path and loop. The answer is the
+/// same as walking out the limit.
 pub(super) fn greedy_moving(
     eval: &World,
     q: &QTable,
@@ -248,6 +254,10 @@ pub(super) fn greedy_moving(
 ) -> Option<usize> {
     let mut rng = Xoshiro256PlusPlus::seed_from_u64(seed ^ EVAL_SALT);
     let mut st = eval.initial();
+    let period = eval.deterministic_period();
+    let key = |st: &crate::world::WorldState, p: u64| (st.robot, st.target, st.tick % p);
+    let mut marker = period.map(|p| key(&st, p));
+    let (mut since_marker, mut power) = (0_u64, 1_u64);
     for n in 1..=limit {
         let m = q.best(eval.state(&st));
         let o = eval.step(&mut st, m, &mut rng);
@@ -257,6 +267,16 @@ pub(super) fn greedy_moving(
         }
         if o.ended {
             return None;
+        }
+        if let (Some(p), Some(mark)) = (period, marker) {
+            let now = key(&st, p);
+            if now == mark {
+                return None; // back in a state it was in: it goes round for ever
+            }
+            since_marker += 1;
+            if since_marker == power {
+                (marker, since_marker, power) = (Some(now), 0, power * 2);
+            }
         }
     }
     None

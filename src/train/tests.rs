@@ -165,3 +165,62 @@ fn the_greedy_walk_that_stops_at_a_loop_answers_as_the_whole_walk() {
     }
     assert!(loops > 100 && reaches > 0, "the tables tried both: {loops} loops, {reaches} reaching");
 }
+
+/// The same on worlds whose target moves: where the world is deterministic (a patrolling or an
+/// evading target), the walk that stops at a repeated (robot, target, tick in its period)
+/// answers as the walk out to the limit, with the same cells; a random target is walked out.
+#[test]
+fn the_moving_greedy_walk_that_stops_at_a_loop_answers_as_the_whole_walk() {
+    use rand::{RngExt, SeedableRng};
+    let whole = |eval: &crate::world::World, q: &crate::learn::QTable, seed: u64, limit: u64| {
+        let mut rng = Xoshiro256PlusPlus::seed_from_u64(seed ^ EVAL_SALT);
+        let (mut st, mut cells) = (eval.initial(), Vec::new());
+        for n in 1..=limit {
+            let m = q.best(eval.state(&st));
+            let o = eval.step(&mut st, m, &mut rng);
+            cells.push(o.to);
+            if o.reached {
+                return (Some(n as usize), cells);
+            }
+            if o.ended {
+                return (None, cells);
+            }
+        }
+        (None, cells)
+    };
+    let mut rng = Xoshiro256PlusPlus::seed_from_u64(11);
+    let (mut loops, mut reaches, mut cut_short) = (0, 0, 0);
+    for name in ["moving-target", "evading-target", "wandering-target"] {
+        let maze = presets::named(name);
+        let mut learned = Trainer::new(&maze, Params::default(), 1).expect("world");
+        learned.run_episodes(150, false);
+        let eval = learned.core.eval.clone().expect("a moving target");
+        let limit = learned.core.greedy_limit();
+        for k in 0..60 {
+            let mut q = learned.q().clone();
+            for s in 0..eval.states() {
+                if rng.random_range(0..60) < k {
+                    for a in 0..4 {
+                        q.set(s, a, rng.random_range(-1.0..1.0));
+                    }
+                }
+            }
+            let mut cells = Vec::new();
+            let ours = episode::greedy_moving(&eval, &q, 1, limit, |c| cells.push(c));
+            let (theirs, path) = whole(&eval, &q, 1, limit);
+            assert_eq!(ours, theirs, "{name}, {k}");
+            if theirs.is_some() {
+                assert_eq!(cells, path, "{name}");
+                reaches += 1;
+            } else {
+                loops += 1;
+                cut_short += usize::from(cells.len() < path.len());
+            }
+        }
+        assert_eq!(eval.deterministic_period().is_some(), name != "wandering-target", "{name}");
+    }
+    assert!(
+        loops > 20 && reaches > 0 && cut_short > 10,
+        "{loops} loops ({cut_short} stopped early), {reaches} reaching"
+    );
+}
