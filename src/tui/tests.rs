@@ -1126,3 +1126,13 @@ fn a_file_name_that_is_not_utf8_is_refused_everywhere_so_the_picker_leaves_it_ou
     assert_eq!(files.len(), 1, "only the UTF-8 file: {files:?}");
     assert!(files[0].ends_with("mine.toml"), "{files:?}");
 }
+
+#[test]
+fn the_shortest_class_is_named_as_a_class_not_as_the_word_again() {
+    // windy: the shortest line read `shortest 15 moves · shortest`
+    let app = app_after("windy", 400, 1);
+    let t = screen(&app, 120, 40);
+    let shown = text(t.backend().buffer());
+    assert!(shown.contains("shortest 15 moves · class shortest (turns not classed)"), "{shown}");
+    assert!(!shown.contains("moves · shortest "), "{shown}");
+}

@@ -306,6 +306,18 @@ pub fn operation_lines(app: &App, s: &Snapshot, width: usize) -> Vec<String> {
     lines
 }
 
+/// The shortest path's line with the greedy path's class: `shortest 30 moves, 3 turns ·
+/// without-smoothing`; the class `shortest` (turns not classed: a moving target's catch, a
+/// windy map) is named as a class, not read as the word again (`shortest 15 moves · shortest`).
+fn shortest_forms(best: &str, class: &str) -> Vec<String> {
+    let shown = if class == crate::metrics::Smoothness::Shortest.name() {
+        format!("class {class} (turns not classed)")
+    } else {
+        class.to_owned()
+    };
+    vec![format!("shortest {best} · {shown}"), format!("shortest {best} · {class}"), format!("shortest {best}")]
+}
+
 /// Progress's lines in the learning stage, each fitted to `width` ([`fitted`]): the episode,
 /// the counters, the pace, the stopping word, the greedy path, the shortest and, with `Q*`
 /// known, the table against it.
@@ -327,7 +339,7 @@ pub fn progress_lines(app: &App, s: &Snapshot, width: usize) -> Vec<String> {
         measured_rate(app, s.counts.steps_per_sec),
         standing.convergence,
         standing.greedy,
-        vec![format!("shortest {best} · {}", standing.class), format!("shortest {best}")],
+        shortest_forms(&best, &standing.class),
     ];
     if let Some(o) = s.optimal {
         let (share, error) = (100.0 * o.optimal_moves, crate::live::step::num(o.max_error));
