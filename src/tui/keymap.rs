@@ -263,6 +263,25 @@ pub fn parse_key(name: &str) -> Option<Key> {
     Some(Key { code, ctrl: false })
 }
 
+/// Where the binding of key `name` starts in `src` at or after `from`: the first line whose text
+/// begins with the name (bare or quoted) and then `=`, before the next section.
+fn key_line(src: &str, from: usize, name: &str) -> Option<usize> {
+    let mut offset = from;
+    for line in src[from..].split_inclusive('\n') {
+        let text = line.trim_start();
+        let indent = line.len() - text.len();
+        if offset > from && text.starts_with('[') {
+            return None;
+        }
+        let quoted = [format!("\"{name}\""), format!("'{name}'"), name.to_owned()];
+        if quoted.iter().any(|q| text.strip_prefix(q.as_str()).is_some_and(|rest| rest.trim_start().starts_with('='))) {
+            return Some(offset + indent);
+        }
+        offset += line.len();
+    }
+    None
+}
+
 impl Keymap {
     /// The defaults with the bindings of a keys file applied: each key given is taken from
     /// whatever it did in that mode and bound to its new action (the action's other keys stay).
@@ -283,8 +302,9 @@ impl Keymap {
                 FileError::at(path, Location::of_offset(src, header), format!("{e} (or keys, as live)"))
             })?;
             for (name, action) in keys {
-                // the key's own line: its name after its section's header
-                let at = src[header..].find(name.as_str()).map_or(header, |i| header + i);
+                // the key's own line: its name at a line's start after its section's header
+                // (found anywhere, `t` was found inside an earlier line's `toggle-pause`)
+                let at = key_line(src, header, &name).unwrap_or(header);
                 let bad = |what: String| FileError::at(path, Location::of_offset(src, at), what);
                 let key = parse_key(&name).ok_or_else(|| bad(format!("unknown key {name:?} ({KEY_NAMES})")))?;
                 if key == CTRL_C && action != Action::Quit {

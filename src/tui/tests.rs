@@ -608,6 +608,21 @@ fn every_action_has_a_key_and_keys_are_unique() {
     let bad =
         Keymap::with_overrides("[keys]\nx = \"step\"\nctrl-ctrl-x = \"quit\"\n", "keys.toml").unwrap_err().to_string();
     assert!(bad.starts_with("keys.toml:3:"), "{bad}");
+    // a key named inside an earlier line (`t` in `toggle-pause`) is still found on its own line,
+    // quoted or indented too (it was reported at 2:6)
+    for file in [
+        "[keys]\nx = \"toggle-pause\"\nt = \"fill-walls\"\n",
+        "[keys]\nx = \"toggle-pause\"\n  \"t\" = \"fill-walls\"\n",
+        "[replay]\nt = \"close\"\n[keys]\nx = \"toggle-pause\"\nt = \"fill-walls\"\n",
+    ] {
+        let bad = Keymap::with_overrides(file, "keys.toml").unwrap_err().to_string();
+        let line = file.lines().position(|l| l.contains("fill-walls")).expect("the line") + 1;
+        let col = file.lines().nth(line - 1).map_or(0, |l| l.len() - l.trim_start().len()) + 1;
+        assert!(
+            bad.starts_with(&format!("keys.toml:{line}:{col}: \"fill-walls\" is not an action")),
+            "{file:?}: {bad}"
+        );
+    }
 }
 
 /// The README lists each keys-file section's actions: exactly those of the mode's keymap.
