@@ -48,6 +48,10 @@ pub struct AgentSpec {
     /// sets its update beside the agent's, and for SARSA the next action is asked before the
     /// update and sent with it.
     pub check: Algorithm,
+    /// When the whole run must have ended, and the limit it stands for (`qmaze
+    /// grade --time-limit`): an answer is awaited until then at most, whatever the timeout;
+    /// `None`, no such limit.
+    pub deadline: Option<(std::time::Instant, Duration)>,
 }
 
 /// The learners an agent's updates can be checked against.
@@ -102,6 +106,18 @@ pub enum AgentError {
         asked: String,
         /// Its exit status, when known.
         status: String,
+        /// The last lines of its standard error.
+        stderr: String,
+    },
+    /// The run's time limit ran out while an answer was awaited: the agent was stopped.
+    #[error(
+        "the grade's time limit of {seconds} s (--time-limit) ran out while the agent answered {asked}: stopped{stderr}"
+    )]
+    OutOfTime {
+        /// The message it was asked.
+        asked: String,
+        /// The limit.
+        seconds: String,
         /// The last lines of its standard error.
         stderr: String,
     },

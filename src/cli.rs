@@ -256,6 +256,7 @@ impl LearnArgs {
                 command: command.clone(),
                 timeout: std::time::Duration::from_secs_f64(self.agent_timeout),
                 check: self.check_against,
+                deadline: None,
             })
         });
         Params {

@@ -437,3 +437,25 @@ fn a_grade_whose_part_fails_ends_in_seconds_saying_why() {
     assert!(c.contains("steps (4 × its most)") && c.contains("did not converge on open in"), "{c}");
     assert!(c.contains("steps (by episode"), "stopped by its steps, not its episodes: {c}");
 }
+
+#[test]
+fn a_grade_ends_at_its_time_limit_however_slowly_the_agent_answers() {
+    // each answer just under the timeout: 17 000 of them took hours; the grade stops at its limit
+    let good = std::fs::read_to_string("examples/agents/q_learning.py").expect("the example");
+    let dir = tempfile::tempdir().expect("dir");
+    let slow = dir.path().join("slow.py");
+    let answer = "        sys.stdout.write(answer + \"\\n\")";
+    assert!(good.contains(answer));
+    let patched = good.replace(answer, &format!("        __import__(\"time\").sleep(0.05)\n{answer}"));
+    std::fs::write(&slow, patched).expect("write");
+    let start = Instant::now();
+    let out = qmaze(&["grade", "--agent", &format!("python3 {}", slow.display()), "--time-limit", "2"]);
+    let took = start.elapsed();
+    assert_eq!(out.status.code(), Some(2), "{}", text(&out.stderr));
+    assert!(
+        text(&out.stderr).contains("the grade's time limit of 2 s (--time-limit) ran out while the agent answered"),
+        "{}",
+        text(&out.stderr)
+    );
+    assert!(took < Duration::from_secs(20), "it stopped near its limit: {took:?}");
+}

@@ -203,7 +203,7 @@ fn start(spec: &AgentSpec) -> Result<(AgentProcess, usize), AgentError> {
         epsilon: EPSILON,
         seed: 1,
     };
-    let mut p = AgentProcess::spawn(&spec.command, spec.timeout)?;
+    let mut p = AgentProcess::spawn(&spec.command, spec.timeout)?.until(spec.deadline);
     p.ask(&s.line(), protocol::LINE_LIMIT_SMALL)?;
     Ok((p, maze.cells()))
 }

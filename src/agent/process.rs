@@ -39,6 +39,8 @@ pub struct AgentProcess {
     stderr: Arc<Mutex<VecDeque<String>>>,
     watch: Arc<Watch>,
     timeout: Duration,
+    /// The run's end (`AgentSpec::deadline`), with the limit it stands for.
+    until: Option<(Instant, Duration)>,
     line: String,
     /// The questions sent and not yet answered, oldest first (their types, for messages).
     pending: VecDeque<&'static str>,
@@ -154,11 +156,27 @@ impl AgentProcess {
             stderr,
             watch,
             timeout,
+            until: None,
             line: String::new(),
             pending: VecDeque::new(),
             answered: "message",
             started,
         })
+    }
+
+    /// Answers awaited until `deadline` at most: the run's end and the limit it stands for
+    /// ([`super::AgentSpec::deadline`]).
+    #[must_use]
+    pub const fn until(mut self, deadline: Option<(Instant, Duration)>) -> Self {
+        self.until = deadline;
+        self
+    }
+
+    /// When the answer now awaited is due, from the watch's base: the timeout's end, or the
+    /// run's end where that comes first.
+    fn due(&self) -> Duration {
+        let by_timeout = self.watch.base.elapsed() + self.timeout;
+        self.until.map_or(by_timeout, |(end, _)| by_timeout.min(end.saturating_duration_since(self.watch.base)))
     }
 
     /// The last lines of the agent's standard error, as the end of a message (`""` if none).
@@ -195,7 +213,7 @@ impl AgentProcess {
     /// The agent exited, closed its output or did not answer within the timeout.
     pub fn answer(&mut self, limit: u64) -> Result<&str, AgentError> {
         self.answered = self.pending.pop_front().unwrap_or("message");
-        let due = self.watch.base.elapsed() + self.timeout;
+        let due = self.due();
         self.watch.deadline.store(u64::try_from(due.as_nanos()).unwrap_or(u64::MAX).max(1), Ordering::Relaxed);
         let sent = self.stdin.as_mut().is_some_and(|w| w.flush().is_ok());
         self.line.clear();
@@ -226,7 +244,7 @@ impl AgentProcess {
     ) -> Result<bool, AgentError> {
         use super::values::{Streamed, read_table};
         self.answered = self.pending.pop_front().unwrap_or("message");
-        let due = self.watch.base.elapsed() + self.timeout;
+        let due = self.due();
         self.watch.deadline.store(u64::try_from(due.as_nanos()).unwrap_or(u64::MAX).max(1), Ordering::Relaxed);
         let sent = self.stdin.as_mut().is_some_and(|w| w.flush().is_ok());
         let read = if sent { read_table(&mut self.stdout, limit, states, row) } else { Err(Streamed::Gone) };
@@ -260,6 +278,13 @@ impl AgentProcess {
     fn gone(&self) -> AgentError {
         let asked = format!("`{}`", self.answered);
         if self.watch.fired.load(Ordering::Relaxed) {
+            if let Some((_, limit)) = self.until.filter(|&(end, _)| Instant::now() >= end) {
+                return AgentError::OutOfTime {
+                    asked,
+                    seconds: format!("{}", limit.as_secs_f64()),
+                    stderr: self.stderr_tail(),
+                };
+            }
             let seconds = format!("{}", self.timeout.as_secs_f64());
             return AgentError::Timeout { asked, seconds, stderr: self.stderr_tail() };
         }

@@ -5,7 +5,7 @@ use std::process::ExitCode;
 
 use clap::Args;
 
-use qmaze::agent::{self, AgentSpec, grade::Grade};
+use qmaze::agent::{self, grade::Grade};
 use qmaze::maze::presets;
 
 /// Options of `grade`.
@@ -37,6 +37,10 @@ pub struct GradeArgs {
     /// The longest wait for one answer, in seconds (0.01 to 3600).
     #[arg(long, default_value_t = 5.0, value_parser = super::parse_timeout, value_name = "SECONDS")]
     pub agent_timeout: f64,
+    /// The longest a grade takes, in seconds (0.01 to 3600): an agent still answering then is
+    /// stopped and the grade says so (exit 2).
+    #[arg(long, default_value_t = 60.0, value_parser = super::parse_timeout, value_name = "SECONDS")]
+    pub time_limit: f64,
     /// Print one JSON object (the parts, their scores and details) instead of the report.
     #[arg(long)]
     pub json: bool,
@@ -53,6 +57,14 @@ pub enum ClassFormat {
     Json,
     /// CSV: student, a, b, c, passed, first mismatch, hint.
     Csv,
+}
+
+/// The waits `args` sets: for one answer and for a whole grade.
+fn limits(args: &GradeArgs) -> super::grade_class::Limits {
+    super::grade_class::Limits {
+        timeout: std::time::Duration::from_secs_f64(args.agent_timeout),
+        time_limit: args.time_limit,
+    }
 }
 
 /// The report: a line a part with its score and mark, its details under it.
@@ -87,11 +99,7 @@ pub fn run(args: &GradeArgs) -> anyhow::Result<ExitCode> {
     if let Some(dir) = &args.class {
         return class(args, dir, &maze);
     }
-    let spec = AgentSpec {
-        command: args.agent.clone().unwrap_or_default(),
-        timeout: std::time::Duration::from_secs_f64(args.agent_timeout),
-        check: args.learner,
-    };
+    let spec = limits(args).spec(args.agent.clone().unwrap_or_default(), args.learner);
     match agent::grade::grade(&spec, &maze) {
         Ok(g) => {
             if args.json {
@@ -120,8 +128,7 @@ fn class(args: &GradeArgs, dir: &std::path::Path, maze: &qmaze::maze::Maze) -> a
         indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} students graded, {eta} left")
             .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
     );
-    let timeout = std::time::Duration::from_secs_f64(args.agent_timeout);
-    let rows = gc::grade_all(dir, args.learner, maze, timeout, jobs, &|done, of| {
+    let rows = gc::grade_all(dir, args.learner, maze, limits(args), jobs, &|done, of| {
         bar.set_length(of as u64);
         bar.set_position(done as u64);
     })?;

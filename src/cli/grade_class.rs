@@ -84,13 +84,31 @@ fn folder_command(dir: &Path) -> Result<String, String> {
     Ok(format!("cd {} && {command}", quoted(&dir)))
 }
 
+/// How long a grade waits: for one answer, and for the whole grade (from its start).
+#[derive(Debug, Clone, Copy)]
+pub struct Limits {
+    /// The longest wait for one answer (`--agent-timeout`).
+    pub timeout: std::time::Duration,
+    /// The longest a whole grade takes, in seconds (`--time-limit`).
+    pub time_limit: f64,
+}
+
+impl Limits {
+    /// The agent `command` to grade as `check`, its time limit counted from now.
+    #[must_use]
+    pub fn spec(self, command: String, check: qmaze::learn::Algorithm) -> AgentSpec {
+        let limit = std::time::Duration::from_secs_f64(self.time_limit);
+        AgentSpec { command, timeout: self.timeout, check, deadline: Some((std::time::Instant::now() + limit, limit)) }
+    }
+}
+
 /// Grades every student of `dir` as `check`, on `maze`, `jobs` at once; with `progress` after
 /// each.
 pub fn grade_all(
     dir: &Path,
     check: qmaze::learn::Algorithm,
     maze: &Maze,
-    timeout: std::time::Duration,
+    limits: Limits,
     jobs: usize,
     progress: &(dyn Fn(usize, usize) + Sync),
 ) -> anyhow::Result<Vec<Row>> {
@@ -105,7 +123,7 @@ pub fn grade_all(
                 loop {
                     let i = next.fetch_add(1, Ordering::Relaxed);
                     let Some(st) = students.get(i) else { break };
-                    let row = grade_one(st, work.path(), i, check, maze, timeout);
+                    let row = grade_one(st, work.path(), i, check, maze, limits);
                     if let Ok(mut rows) = rows.lock() {
                         rows[i] = Some(row);
                     }
@@ -118,20 +136,13 @@ pub fn grade_all(
     Ok(rows.into_iter().flatten().collect())
 }
 
-fn grade_one(
-    st: &Student,
-    work: &Path,
-    i: usize,
-    check: qmaze::learn::Algorithm,
-    maze: &Maze,
-    timeout: std::time::Duration,
-) -> Row {
+fn grade_one(st: &Student, work: &Path, i: usize, check: qmaze::learn::Algorithm, maze: &Maze, limits: Limits) -> Row {
     let grade = st.command.clone().and_then(|command| {
         let own = work.join(format!("student-{i}"));
         std::fs::create_dir_all(&own).map_err(|e| e.to_string())?;
         // a file's agent starts in a folder of its own; a folder's in its folder (its `cd`)
         let command = if command.starts_with("cd ") { command } else { format!("cd {} && {command}", quoted(&own)) };
-        let spec = AgentSpec { command, timeout, check };
+        let spec = limits.spec(command, check);
         agent::grade::grade(&spec, maze).map_err(|e| e.to_string())
     });
     Row { student: st.name.clone(), grade }

@@ -9,6 +9,7 @@ fn example_agent() -> Params {
         command: String::from("python3 examples/agents/q_learning.py"),
         timeout: crate::agent::DEFAULT_TIMEOUT,
         check: Algorithm::Q,
+        deadline: None,
     };
     Params { algorithm: Algorithm::Agent, agent: Some(crate::agent::register(spec)), ..Params::default() }
 }
