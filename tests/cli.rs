@@ -1541,3 +1541,18 @@ fn operate_without_a_table_learns_first_within_the_budgets_a_user_sets() {
     assert_eq!(text(&o.stderr), "");
     assert_eq!(json(&o)["reached"], true);
 }
+
+#[test]
+fn train_says_when_its_q_table_replaced_a_file() {
+    let tmp = dir("save-q-again");
+    let q = tmp.path().join("run.q");
+    let q = q.to_str().expect("utf-8");
+    let first = qmaze(&["train", "-m", "open", "--max-episodes", "3", "--save-q", q]);
+    assert!(text(&first.stdout).contains(&format!("Q-table saved to {q}\n")), "{}", text(&first.stdout));
+    let again = qmaze(&["train", "-m", "open", "--max-episodes", "3", "--save-q", q]);
+    assert!(
+        text(&again.stdout).contains(&format!("Q-table saved to {q} (it replaced the file that was there)")),
+        "{}",
+        text(&again.stdout)
+    );
+}

@@ -78,6 +78,7 @@ pub fn run(args: &TrainArgs) -> anyhow::Result<ExitCode> {
             return Ok(ExitCode::from(qmaze::agent::AgentError::EXIT_CODE));
         }
     };
+    let q_was_there = args.save_q.as_deref().is_some_and(super::was_there);
     if let Some(path) = &args.save_q {
         qfile::save(path, trainer.world(), trainer.q()).context("cannot save the Q-table")?;
     }
@@ -105,7 +106,7 @@ pub fn run(args: &TrainArgs) -> anyhow::Result<ExitCode> {
     } else {
         out!("{}", readable(&report));
         if let Some(path) = &args.save_q {
-            out!("Q-table saved to {}\n", path.display());
+            out!("Q-table saved to {}{}\n", path.display(), super::replaced(q_was_there));
         }
         out!("{figure}");
     }
