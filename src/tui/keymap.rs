@@ -301,12 +301,17 @@ impl Keymap {
             let mode = section_mode(&section).map_err(|e| {
                 FileError::at(path, Location::of_offset(src, header), format!("{e} (or keys, as live)"))
             })?;
+            let mut named: Vec<(Key, String)> = Vec::new();
             for (name, action) in keys {
                 // the key's own line: its name at a line's start after its section's header
                 // (found anywhere, `t` was found inside an earlier line's `toggle-pause`)
                 let at = key_line(src, header, &name).unwrap_or(header);
                 let bad = |what: String| FileError::at(path, Location::of_offset(src, at), what);
                 let key = parse_key(&name).ok_or_else(|| bad(format!("unknown key {name:?} ({KEY_NAMES})")))?;
+                if let Some((_, first)) = named.iter().find(|(k, _)| *k == key) {
+                    return Err(bad(format!("{name:?} is the key {first:?} is: bound twice in [{section}]")));
+                }
+                named.push((key, name.clone()));
                 if key == CTRL_C && action != Action::Quit {
                     return Err(bad(format!("{name:?} always quits, in every mode; bind another key")));
                 }

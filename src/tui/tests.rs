@@ -608,6 +608,10 @@ fn every_action_has_a_key_and_keys_are_unique() {
     let bad =
         Keymap::with_overrides("[keys]\nx = \"step\"\nctrl-ctrl-x = \"quit\"\n", "keys.toml").unwrap_err().to_string();
     assert!(bad.starts_with("keys.toml:3:"), "{bad}");
+    // one key under two names (TOML sees two names) is bound twice
+    let bad =
+        Keymap::with_overrides("[keys]\nspace = \"step\"\n\" \" = \"episode\"\n", "keys.toml").unwrap_err().to_string();
+    assert!(bad.contains("bound twice in [keys]") && bad.contains("\"space\"") && bad.contains("\" \""), "{bad}");
     // a key named inside an earlier line (`t` in `toggle-pause`) is still found on its own line,
     // quoted or indented too (it was reported at 2:6)
     for file in [
