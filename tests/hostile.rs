@@ -222,13 +222,18 @@ fn a_lesson_over_its_size_limit_is_refused_by_its_size() {
     // ("unknown field `maze`")
     let text = format!("title = \"big\"\nmaze = \"open\"\n# {}\n", "x".repeat(1100 << 10));
     std::fs::write(&file, text).expect("write");
-    let (code, err) = refusal(&["check"], &file);
+    // check says what is wrong with each file on its standard output
+    let said = |file: &std::path::Path| {
+        let out = Command::new(env!("CARGO_BIN_EXE_qmaze")).arg("check").arg(file).output().expect("qmaze runs");
+        (out.status.code(), format!("{}{}", String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr)))
+    };
+    let (code, err) = said(&file);
     assert_eq!(code, Some(2), "{err}");
     assert!(err.contains("over the limit of 1048576 bytes"), "{err}");
     assert!(!err.contains("unknown field"), "{err}");
     // a lesson that forgot its title is a lesson too: its missing field is named
     std::fs::write(&file, "maze = \"open\"\n").expect("write");
-    let (code, err) = refusal(&["check"], &file);
+    let (code, err) = said(&file);
     assert_eq!(code, Some(2), "{err}");
     assert!(err.contains("missing field `title`"), "{err}");
 }
