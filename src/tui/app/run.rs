@@ -237,16 +237,23 @@ impl App {
             .as_ref()
             .map_or(four::MIN.0, |s| s.values.iter().map(four::width_needed).max().unwrap_or(four::MIN.0));
         let alone = if self.snap.is_some() { "" } else { " (before the first values)" };
+        // presenting already: only a bigger terminal gives the cells more room
+        let more = if self.view.present {
+            String::from("a bigger terminal")
+        } else {
+            let key = self.keymap.of(crate::tui::keymap::KeyMode::Live).main_keys(Action::TogglePresentation);
+            format!("{key} for presentation mode, or a bigger terminal")
+        };
         if w >= needed && h >= four::MIN.1 {
             return String::from("four values per cell: up, down, left and right around the best move's arrow");
         }
         if four::Slots::of(w, h).is_some() {
             return format!(
-                "four values per cell: some cells' values need cells {needed} wide (these are {w} × {h}) and show their arrow alone: F for presentation mode, or a bigger terminal"
+                "four values per cell: some cells' values need cells {needed} wide (these are {w} × {h}) and show their arrow alone: {more}"
             );
         }
         format!(
-            "the cells are too small for four values ({w} × {h}; they need {needed} × {}{alone}): F for presentation mode, or a bigger terminal",
+            "the cells are too small for four values ({w} × {h}; they need {needed} × {}{alone}): {more}",
             four::MIN.1
         )
     }

@@ -103,6 +103,14 @@ fn four_values_per_cell_read_back_from_the_screen() {
     app.update(Action::ToggleFourValues);
     let said = app.message.clone().unwrap_or_default();
     assert!(said.contains("too small") && said.contains("need 10 × 3") && said.contains('F'), "{said}");
+    assert!(said.ends_with("F for presentation mode, or a bigger terminal"), "{said}");
+    // presenting already at 80 × 24: it does not offer presentation mode again
+    let mut presenting = app.clone();
+    presenting.update(Action::TogglePresentation);
+    presenting.update(Action::ToggleFourValues);
+    presenting.update(Action::ToggleFourValues);
+    let said = presenting.message.clone().unwrap_or_default();
+    assert!(said.ends_with(": a bigger terminal") && !said.contains("presentation"), "{said}");
     app.update(Action::TogglePresentation);
     app.screen = Size::new(200, 60);
     let t = screen(&app, 200, 60);
