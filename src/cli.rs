@@ -325,10 +325,7 @@ pub(crate) fn parse_seed(s: &str) -> Result<u64, String> {
 /// A whole number of at least `lo` (`--max-episodes`): a negative number, a fraction or one
 /// past the type are refused with the range, not the argument parser's generic message.
 pub(crate) fn at_least(lo: u64) -> impl Fn(&str) -> Result<u64, String> + Clone + Send + Sync + 'static {
-    move |s: &str| {
-        whole_in(s, lo, u64::MAX)
-            .map_err(|()| format!("a whole number from {lo} to {} is wanted, got {}", u64::MAX, qmaze::shown::text(s)))
-    }
+    whole::<u64>(lo, u64::MAX)
 }
 
 /// A whole number from `lo` to `hi` (`--seeds`), refused as [`at_least`] does with its range.
@@ -337,14 +334,13 @@ pub(crate) fn whole<T: TryFrom<u64> + Clone + Send + Sync + 'static>(
     hi: u64,
 ) -> impl Fn(&str) -> Result<T, String> + Clone + Send + Sync + 'static {
     move |s: &str| {
-        whole_in(s, lo, hi)
-            .map_err(|()| format!("a whole number from {lo} to {hi} is wanted, got {}", qmaze::shown::text(s)))
+        s.trim()
+            .parse::<u64>()
+            .ok()
+            .filter(|n| (lo..=hi).contains(n))
+            .and_then(|n| T::try_from(n).ok())
+            .ok_or_else(|| format!("a whole number from {lo} to {hi} is wanted, got {}", qmaze::shown::text(s)))
     }
-}
-
-/// `s` as a whole number in `lo..=hi` that `T` holds.
-fn whole_in<T: TryFrom<u64>>(s: &str, lo: u64, hi: u64) -> Result<T, ()> {
-    s.trim().parse::<u64>().ok().filter(|n| (lo..=hi).contains(n)).and_then(|n| T::try_from(n).ok()).ok_or(())
 }
 
 pub(crate) fn parse_slip(s: &str) -> Result<f64, String> {
