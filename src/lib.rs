@@ -20,8 +20,14 @@
 //!      (saved Q-tables), [`curve`] (the learning curves as CSV), [`svg`] (every figure) and
 //!      [`palette`] (the colours of the screen and the figures).
 //! 2. **The live worker** ([`live`]): what the live screen runs but does not draw (the trainer
-//!    thread and its snapshots, the step panel's numbers, replays; with the app, the
-//!    side-by-side pair and the sweep view's grid); still no terminal code.
+//!    thread and its snapshots, the step panel's numbers, replays, the side-by-side pair; with
+//!    the app, the sweep view's grid); still no terminal code. A worker talks to the screen in
+//!    two ways: a snapshot (its state, one slot, dropped if the screen has not taken the last)
+//!    and events (what happened once, in order, never dropped). Side by side is one mechanism
+//!    for both of its views: a [`live::pair::Pair`], two workers in lockstep on a thread of
+//!    their own — two learners started fresh, or, in the operational stage, two copies of the
+//!    live run (the learned policy and a planner) that the live worker makes and sends as an
+//!    event; the live run waits, paused, until the view closes.
 //! 3. **The app** (`tui`, behind the default `tui` feature): modes, keymaps, views, the editor
 //!    and the runner that owns the terminal.
 //! 4. **The command line**: the binary (`src/main.rs`, `src/cli/`), a module per command, each

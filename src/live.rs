@@ -6,8 +6,7 @@
 pub(crate) mod bellman;
 pub mod operating;
 pub(crate) mod pace;
-#[cfg(feature = "tui")]
-pub(crate) mod pair;
+pub mod pair;
 pub(crate) mod replaying;
 pub mod standing;
 pub(crate) mod step;

@@ -1,10 +1,14 @@
-//! Two learners side by side on the same maze and seed, in lockstep: one trainer thread runs
-//! both, the same number of steps at a slow speed and the same number of episodes at turbo.
-//! Each side stops as the single view does (at its convergence, once, and at a budget, which
-//! it never passes), and a stop of either pauses both; on again, a side whose budget is spent
-//! stays where it is while the other runs on to its own.
-//! Who converged first (by episodes, steps, backups and wall time) comes from the same two
-//! runs trained headless, which learn exactly what the screen shows.
+//! Side by side: two workers on the same maze and seed, in lockstep on one thread. It is the
+//! one mechanism of both side-by-side views:
+//! - two learners (the learning stage): the same number of steps at a slow speed and the same
+//!   number of episodes at turbo. Each side stops as the single view does (at its convergence,
+//!   once, and at a budget, which it never passes), and a stop of either pauses both; on again,
+//!   a side whose budget is spent stays where it is while the other runs on to its own. Who
+//!   converged first (by episodes, steps, backups and wall time) comes from the same two runs
+//!   trained headless, which learn exactly what the screen shows.
+//! - the learned policy and a planner (the operational stage): two copies of the live run
+//!   ([`Pair::rivals`]), tick for tick; a side whose run has finished waits at its end for the
+//!   other, and the tick after both have finished starts the next run of each.
 
 use std::sync::mpsc::Receiver;
 use std::time::Instant;
@@ -33,13 +37,17 @@ pub struct Compare {
     pub params: [Params; 2],
     /// The latest from the pair's thread.
     pub snap: Option<Box<PairSnapshot>>,
+    /// The operational stage's side by side: the planner beside the learned policy (`None`:
+    /// two learners).
+    pub rival: Option<crate::operate::Driver>,
 }
 
 /// The two workers, owned by their thread.
 pub struct Pair {
     sides: [Worker; 2],
     reports: Option<[Report; 2]>,
-    incoming: Receiver<[Report; 2]>,
+    /// The summary, when it is still to come (two learners).
+    incoming: Option<Receiver<[Report; 2]>>,
     pace: Pace,
 }
 
@@ -79,7 +87,40 @@ impl Pair {
         summary: Receiver<[Report; 2]>,
     ) -> Result<Self, super::trainer::StartError> {
         let sides = [Worker::new(maze.clone(), params[0], seed)?, Worker::new(maze.clone(), params[1], seed)?];
-        Ok(Self { sides, reports: None, incoming: summary, pace: Pace::default() })
+        Ok(Self { sides, reports: None, incoming: Some(summary), pace: Pace::default() })
+    }
+
+    /// Two copies of a run in the operational stage, the learned policy's on the left and a
+    /// planner's on the right ([`Worker`] makes them), paused.
+    #[must_use]
+    pub fn rivals(sides: [Worker; 2]) -> Self {
+        Self { sides, reports: None, incoming: None, pace: Pace::default() }
+    }
+
+    /// Whether the sides are in the operational stage (the learned policy and a planner).
+    #[must_use]
+    pub fn operating(&self) -> bool {
+        self.sides[0].operating()
+    }
+
+    /// One tick of two operational sides: a side whose run has finished waits for the other;
+    /// once both have, the tick starts the next run of each.
+    pub fn tick(&mut self) {
+        let finished = self.sides.each_ref().map(Worker::run_finished);
+        let all = finished.iter().all(|&f| f);
+        for (side, done) in self.sides.iter_mut().zip(finished) {
+            if all || !done {
+                side.step();
+            }
+        }
+    }
+
+    /// Two operational sides to the end of the run under way (both finished: the next one).
+    fn run_to_end(&mut self) {
+        self.tick();
+        while !self.sides.iter().all(Worker::run_finished) {
+            self.tick();
+        }
     }
 }
 
@@ -105,6 +146,18 @@ impl Runner for Pair {
         if matches!(cmd, TrainerCmd::SetPaused(_) | TrainerCmd::Speed(_)) {
             self.pace.restart();
         }
+        if self.operating() {
+            match cmd {
+                TrainerCmd::Step => return self.tick(),
+                TrainerCmd::Episode => return self.run_to_end(),
+                // another planner on the right; both start again
+                TrainerCmd::Rival(Some(rival)) => {
+                    self.sides[0].apply(TrainerCmd::Driver(crate::operate::Driver::Learned));
+                    return self.sides[1].apply(TrainerCmd::Driver(rival));
+                }
+                _ => {}
+            }
+        }
         for side in &mut self.sides {
             side.apply(cmd.clone());
         }
@@ -114,40 +167,23 @@ impl Runner for Pair {
         self.sides.iter().all(|s| s.paused)
     }
 
-    /// The sides still running, in lockstep; when one stops by itself (its convergence, its
-    /// budget, a lesson's cue), the other pauses with it.
+    /// The sides still running, in lockstep ([`Pair::lockstep`]); operational sides tick for tick.
     fn work(&mut self, started: Instant) {
-        let running = self.sides.each_ref().map(|s| !s.paused);
-        let [a, b] = &mut self.sides;
-        // a side that has stopped by itself since the work began
-        let stopped = |a: &Worker, b: &Worker| (running[0] && a.paused) || (running[1] && b.paused);
-        match SPEEDS[a.speed] {
+        if self.operating() {
+            return self.work_operating(started);
+        }
+        match SPEEDS[self.sides[0].speed] {
             // episode by episode: a stop of one side mid-batch leaves both at the same episode
             None => turbo(started, |n| {
-                for _ in 0..n {
-                    for (side, on) in [&mut *a, &mut *b].into_iter().zip(running) {
-                        if on {
-                            side.run_batch(1);
-                        }
-                    }
-                    if stopped(a, b) {
-                        return false;
-                    }
-                }
-                true
+                self.lockstep(n, |side| {
+                    let _ = side.run_batch(1);
+                })
             }),
-            Some(per_sec) => self.pace.period(per_sec, started, || {
-                for (side, on) in [&mut *a, &mut *b].into_iter().zip(running) {
-                    if on {
-                        side.step();
-                    }
-                }
-                !stopped(a, b)
-            }),
-        }
-        if stopped(a, b) {
-            a.paused = true;
-            b.paused = true;
+            Some(per_sec) => {
+                let mut pace = std::mem::take(&mut self.pace);
+                pace.period(per_sec, started, || self.lockstep(1, Worker::step));
+                self.pace = pace;
+            }
         }
     }
 
@@ -156,7 +192,7 @@ impl Runner for Pair {
     fn take_events(&mut self) -> Vec<super::trainer::Event> {
         use super::trainer::Event;
         let [a, b] = &mut self.sides;
-        let titles = [a.params().algorithm.title(), b.params().algorithm.title()];
+        let titles = [a.side_name(), b.side_name()];
         let sides = [a.take_events(), b.take_events()];
         let said = |side: usize, text: &str| sides[side].iter().any(|e| e.notice().is_some_and(|n| n.text == text));
         let mut events = Vec::new();
@@ -180,10 +216,58 @@ impl Runner for Pair {
 
     fn snapshot(&mut self) -> PairSnapshot {
         if self.reports.is_none() {
-            self.reports = self.incoming.try_recv().ok();
+            self.reports = self.incoming.as_ref().and_then(|r| r.try_recv().ok());
         }
+        let operating = self.operating();
         let [a, b] = &mut self.sides;
-        PairSnapshot { sides: [a.snapshot(), b.snapshot()], reports: self.reports.clone() }
+        let right = if operating { b.snapshot().without_values() } else { b.snapshot() };
+        PairSnapshot { sides: [a.snapshot(), right], reports: self.reports.clone() }
+    }
+}
+
+impl Pair {
+    /// `n` times `each` on every side still running (learners), in lockstep; when one stops by
+    /// itself (its convergence, its budget, a lesson's cue), the other pauses with it, at the
+    /// same count. Whether both still run.
+    pub fn lockstep(&mut self, n: u64, mut each: impl FnMut(&mut Worker)) -> bool {
+        let running = self.sides.each_ref().map(|s| !s.paused);
+        // a side that has stopped by itself since
+        let stopped = |sides: &[Worker; 2]| (0..2).any(|i| running[i] && sides[i].paused);
+        for _ in 0..n {
+            for (side, on) in self.sides.iter_mut().zip(running) {
+                if on {
+                    each(side);
+                }
+            }
+            if stopped(&self.sides) {
+                for side in &mut self.sides {
+                    side.paused = true;
+                }
+                return false;
+            }
+        }
+        true
+    }
+
+    /// Two operational sides for about a period: tick for tick at the speed's pace, or in turbo
+    /// as many ticks as the period holds.
+    fn work_operating(&mut self, started: Instant) {
+        match SPEEDS[self.sides[0].speed] {
+            None => turbo(started, |n| {
+                for _ in 0..n {
+                    self.tick();
+                }
+                !self.paused()
+            }),
+            Some(per_sec) => {
+                let mut pace = std::mem::take(&mut self.pace);
+                pace.period(per_sec, started, || {
+                    self.tick();
+                    !self.paused()
+                });
+                self.pace = pace;
+            }
+        }
     }
 }
 

@@ -143,7 +143,9 @@ pub enum TrainerCmd {
     /// Who drives in the operational stage: the learned policy, a planner or the potential field.
     Driver(operate::Driver),
     /// Side by side in the operational stage: the learned policy and this planner on the same
-    /// world and seed, run for run (`None`: the learned policy alone again).
+    /// world and seed, run for run. To the live run: two copies of it are made, as an
+    /// [`Event::SideBySide`]; to the pair: the right side's planner changes, both start again.
+    /// `None`: nothing (leaving side by side stops the pair).
     Rival(Option<operate::Driver>),
 }
 
@@ -286,7 +288,12 @@ impl Worker {
     /// The maze cannot be learned on, or the run would be over the memory budget.
     pub fn new(maze: Maze, params: Params, seed: u64) -> Result<Self, StartError> {
         let trainer = live_trainer(&maze, params, seed)?;
-        Ok(Self {
+        Ok(Self::of(maze, trainer, params))
+    }
+
+    /// A paused run of `trainer` on `maze`, which started with `params`.
+    fn of(maze: Maze, trainer: Trainer, params: Params) -> Self {
+        Self {
             log: crate::replay::Log::new(trainer.clone_bare()),
             replay: None,
             pace: Pace::default(),
@@ -308,7 +315,31 @@ impl Worker {
             shown: Shown::Learned,
             operational: Operational::default(),
             last_step: None,
-        })
+        }
+    }
+
+    /// A copy of this run (its table, curves, stops, speed and world) in the operational stage
+    /// with `driver` at the wheel, from the start of a run: one side of side by side.
+    fn fork(&self, driver: operate::Driver) -> Self {
+        let mut w = Self::of(self.maze.clone(), self.trainer.clone_bare(), self.run_start.params);
+        w.speed = self.speed;
+        w.stops = self.stops;
+        w.shown = self.shown;
+        w.curves = self.curves.clone();
+        w.operational.operate_in.clone_from(&self.operational.operate_in);
+        w.operational.driver = driver;
+        w.operate();
+        w
+    }
+
+    /// The name a side goes by side by side: its driver's in the operational stage, else its
+    /// learner's.
+    #[must_use]
+    pub fn side_name(&self) -> &'static str {
+        match &self.operational.operating {
+            Some(o) => o.op.options().driver.title(),
+            None => self.trainer.params().algorithm.title(),
+        }
     }
 
     /// A new run with `params` and `seed`; one that cannot be had (over the memory budget)
@@ -456,13 +487,14 @@ impl Worker {
                 self.log.push(self.trainer.counters().steps, crate::replay::Event::Hand { m });
                 self.step_as(Some(m));
             }
-            TrainerCmd::Drive(_) => {}
+            // leaving side by side stops the pair: nothing for the live run
+            TrainerCmd::Drive(_) | TrainerCmd::Rival(None) => {}
             TrainerCmd::Slip(slip) => self.set_slip(slip),
             TrainerCmd::Stage(Stage::Learning) => self.operational.stop(),
             TrainerCmd::Stage(Stage::Operational) => self.operate(),
             TrainerCmd::OperateIn(maze) => self.set_operate_in(*maze),
             TrainerCmd::Driver(driver) => self.set_driver(driver),
-            TrainerCmd::Rival(rival) => self.set_rival(rival),
+            TrainerCmd::Rival(Some(rival)) => self.side_by_side(rival),
             TrainerCmd::Speed(i) => {
                 self.speed = i.min(SPEEDS.len() - 1);
                 self.pace.restart();
@@ -610,7 +642,12 @@ impl Worker {
     /// An agent's whole table, asked for a few times a second (for the heatmap, where it keeps
     /// values its answers did not send).
     fn refresh_agent(&mut self) {
-        if self.trainer.agent().is_some_and(|a| a.failure().is_none()) && self.agent.0.elapsed() >= AGENT_VALUES_EVERY {
+        // operating, the table does not change: nothing to ask (a copy's agent is not started)
+        let learning = self.operational.operating.is_none();
+        if learning
+            && self.trainer.agent().is_some_and(|a| a.failure().is_none())
+            && self.agent.0.elapsed() >= AGENT_VALUES_EVERY
+        {
             self.agent.0 = Instant::now();
             let _ = self.trainer.refresh_agent();
             self.stop_if_agent_failed();

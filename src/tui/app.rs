@@ -97,8 +97,6 @@ pub struct LiveRun {
     pub operate_in: Option<Maze>,
     /// Who drives in the operational stage (`b` switches).
     pub driver: crate::operate::Driver,
-    /// Side by side in the operational stage: the driver beside the learned policy (`c`).
-    pub rival: Option<crate::operate::Driver>,
     /// The lesson being played: its title and timeline.
     pub lesson: Option<(String, Vec<crate::lesson::Cue>)>,
 }
@@ -194,7 +192,6 @@ impl App {
                 stage: Stage::Learning,
                 operate_in: None,
                 driver: crate::operate::Driver::Learned,
-                rival: None,
                 lesson: None,
             },
             view: View {
@@ -280,6 +277,7 @@ impl App {
             Mode::Live => self.update_live(action),
             Mode::ReplayPrompt(_) => self.replay_prompt_update(action),
             Mode::Replay => self.replay_update(action),
+            Mode::Compare(ref c) if c.rival.is_some() => self.rivals_update(action),
             Mode::Compare(_) => self.compare_update(action),
             Mode::Picker(_) => self.picker_update(action),
             Mode::Sweep(_) => self.sweep_update(action),
@@ -390,7 +388,7 @@ impl App {
                 vec![]
             }
             Action::CycleDriver if self.run.stage == Stage::Operational => self.switch_driver(),
-            Action::Compare if self.run.stage == Stage::Operational => self.toggle_rival(),
+            Action::Compare if self.run.stage == Stage::Operational => self.open_rivals(),
             Action::CycleDriver => {
                 let m = self.keymap.of(KeyMode::Live).main_keys(Action::ToggleStage);
                 self.message = Some(format!(

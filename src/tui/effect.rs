@@ -15,10 +15,14 @@ use super::app::Picker;
 pub enum Effect {
     /// A command to the live run's trainer.
     Live(TrainerCmd),
-    /// A command to the side-by-side view's pair of learners.
+    /// A command to the side-by-side view's pair (of learners, or of the learned policy and a
+    /// planner).
     Pair(TrainerCmd),
-    /// Start the side-by-side pair on the app's maze and seed.
+    /// Start the side-by-side pair of learners on the app's maze and seed.
     StartPair([Params; 2]),
+    /// Run the copies of the live run the trainer made for side by side in the operational
+    /// stage, as the pair.
+    RunPair(std::sync::Arc<crate::live::trainer::event::SideBySide>),
     /// Stop it.
     StopPair,
     /// Start the sweep view's cells on the app's maze and parameters.

@@ -40,6 +40,8 @@ impl Mode {
             Self::Live => KeyMode::Live,
             Self::ReplayPrompt(_) => KeyMode::Prompt,
             Self::Replay => KeyMode::Replay,
+            // the learned policy beside a planner: the operational stage's keys
+            Self::Compare(c) if c.rival.is_some() => KeyMode::Live,
             Self::Compare(_) => KeyMode::Compare,
             Self::Picker(_) => KeyMode::Picker,
             Self::Sweep(_) => KeyMode::Sweep,

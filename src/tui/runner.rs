@@ -93,6 +93,20 @@ impl Workers {
                         }
                     }
                     Effect::StartPair(params) => next.extend(self.start_pair(app, &params)),
+                    Effect::RunPair(job) => {
+                        let started = job.take().map(|pair| trainer::spawn_runner(*pair));
+                        match started {
+                            Some(Ok(h)) => {
+                                if let Some(old) = self.pair.replace(h) {
+                                    old.stop();
+                                }
+                            }
+                            Some(Err(e)) => {
+                                next.extend(app.outcome(super::effect::EffectOutcome::PairFailed(e.to_string())));
+                            }
+                            None => {}
+                        }
+                    }
                     Effect::StopPair => {
                         if let Some(p) = self.pair.take() {
                             p.stop();

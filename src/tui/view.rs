@@ -102,12 +102,12 @@ pub fn draw(app: &App, area: Rect, buf: &mut Buffer) {
         }
         Mode::Confirm(q) if q.over.is_some() => {
             if let Some(c) = &q.over {
-                compare::render(app, c, area, buf);
+                side_by_side(app, c, area, buf);
             }
             confirm_popup(app, q, area, buf);
         }
         Mode::Compare(c) => {
-            compare::render(app, c, area, buf);
+            side_by_side(app, c, area, buf);
             if app.message.is_some() {
                 // over the view's own top line: cleared first, so nothing of it shows through
                 let top = Rect { height: 1, ..area };
@@ -142,19 +142,20 @@ pub fn popup(area: Rect, w: u16, h: u16) -> Rect {
     area.centered(Constraint::Length(w.min(area.width)), Constraint::Length(h.min(area.height)))
 }
 
+/// Side by side: two learners, or the learned policy beside a planner (the live screen until the
+/// pair's first snapshot comes).
+fn side_by_side(app: &App, c: &crate::live::pair::Compare, area: Rect, buf: &mut Buffer) {
+    match (c.rival, c.snap.as_deref()) {
+        (Some(_), Some(s)) => rivals::render(app, &s.sides[0], &s.sides[1], area, buf),
+        (Some(_), None) => live_screen(app, area, buf),
+        (None, _) => compare::render(app, c, area, buf),
+    }
+}
+
 /// The live screen (and the replay), with the picker, the replay's question or the sweep view
 /// over it.
 fn live_screen(app: &App, area: Rect, buf: &mut Buffer) {
-    let rival = app.snap.as_deref().and_then(|s| Some((s, s.rival.as_deref()?)));
-    if let Some((left, right)) = rival.filter(|_| app.run.stage == crate::live::trainer::Stage::Operational) {
-        rivals::render(app, left, right, area, buf);
-        if app.message.is_some() {
-            // over the view's own top line, as the side-by-side view of learners does
-            let top = Rect { height: 1, ..area };
-            Clear.render(top, buf);
-            titles::header(app, top, buf);
-        }
-    } else if app.view.present {
+    if app.view.present {
         present::render(app, area, buf);
     } else {
         panelled(app, area, buf);

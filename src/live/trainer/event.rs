@@ -58,6 +58,43 @@ pub enum Event {
     },
     /// An export asked for, for the screen to write (off its drawing thread).
     Export(Arc<ExportJob>),
+    /// Side by side in the operational stage: two copies of the run, ready for a thread of
+    /// their own (the screen starts it).
+    SideBySide(Arc<SideBySide>),
+}
+
+/// Two copies of the run in the operational stage, the learned policy's and a planner's, as a
+/// [`crate::live::pair::Pair`] for the screen to run (taken once).
+pub struct SideBySide {
+    /// The planner beside the learned policy.
+    pub rival: crate::operate::Driver,
+    pair: std::sync::Mutex<Option<Box<crate::live::pair::Pair>>>,
+}
+
+impl SideBySide {
+    /// `pair`, the learned policy beside `rival`.
+    #[must_use]
+    pub fn new(rival: crate::operate::Driver, pair: crate::live::pair::Pair) -> Self {
+        Self { rival, pair: std::sync::Mutex::new(Some(Box::new(pair))) }
+    }
+
+    /// The pair, the first time it is asked for.
+    pub fn take(&self) -> Option<Box<crate::live::pair::Pair>> {
+        self.pair.lock().ok()?.take()
+    }
+}
+
+impl std::fmt::Debug for SideBySide {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "SideBySide({:?})", self.rival)
+    }
+}
+
+/// Two are the same when they set the same planner beside the learned policy.
+impl PartialEq for SideBySide {
+    fn eq(&self, other: &Self) -> bool {
+        self.rival == other.rival
+    }
 }
 
 impl Event {

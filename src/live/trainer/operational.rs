@@ -1,5 +1,5 @@
 //! The operational stage on the worker: the learned table (or a planner) driving the robot run
-//! after run, and, side by side, a planner on the same world and seed beside the learned policy.
+//! after run. Side by side, two copies of the worker run as a [`crate::live::pair::Pair`].
 
 use rand::SeedableRng;
 use rand::rngs::Xoshiro256PlusPlus;
@@ -30,9 +30,6 @@ pub(super) struct Operating {
 pub(super) struct Operational {
     /// The stage under way, when it is on.
     pub(super) operating: Option<Operating>,
-    /// Side by side: a planner's runs on the same world and seed, in step with the learned
-    /// policy's (each run starts when both have finished the last).
-    pub(super) rival: Option<Operating>,
     /// The world the operational stage runs in, when it is not the maze learned on.
     pub(super) operate_in: Option<Maze>,
     /// Who drives in the operational stage.
@@ -79,12 +76,10 @@ impl Operating {
 }
 
 impl Operational {
-    /// One tick: of the driver's run, and side by side of both runs (the one that has finished
-    /// waits at its end for the other). The tick after both have finished starts the next runs.
+    /// One tick of the driver's run; the tick after it has finished starts the next run.
     pub(super) fn tick(&mut self) {
-        let finished = self.finished();
-        for o in self.operating.iter_mut().chain(self.rival.iter_mut()) {
-            if finished {
+        if let Some(o) = self.operating.as_mut() {
+            if o.op.finished() {
                 o.next_run();
             } else {
                 o.advance();
@@ -92,15 +87,14 @@ impl Operational {
         }
     }
 
-    /// Whether the run under way (side by side: both) has finished and waits for the next.
+    /// Whether the run under way has finished and waits for the next.
     pub(super) fn finished(&self) -> bool {
-        self.operating.iter().chain(self.rival.iter()).all(|o| o.op.finished()) && self.operating.is_some()
+        self.operating.as_ref().is_some_and(|o| o.op.finished())
     }
 
     /// Back to learning: no run under way.
     pub(super) fn stop(&mut self) {
         self.operating = None;
-        self.rival = None;
     }
 
     /// Every world the robot runs in slips with this chance.
@@ -108,15 +102,14 @@ impl Operational {
         if let Some(m) = self.operate_in.as_mut() {
             m.slip = slip;
         }
-        for o in self.operating.iter_mut().chain(self.rival.iter_mut()) {
+        if let Some(o) = self.operating.as_mut() {
             o.world.set_slip(slip);
         }
     }
 }
 
 impl Worker {
-    /// The operational stage's run under way, to its end, tick by tick (side by side: to the
-    /// end of both).
+    /// The operational stage's run under way, to its end, tick by tick.
     pub(super) fn operating_run(&mut self) {
         // a finished run's first tick starts the next one
         self.step();
@@ -153,30 +146,39 @@ impl Worker {
         }
     }
 
-    /// Side by side with `rival` (the learned policy drives beside it), or alone again; both
-    /// start afresh on the same world and seed.
-    pub(super) fn set_rival(&mut self, rival: Option<operate::Driver>) {
-        self.operational.rival = None;
-        if rival.is_some() {
-            self.operational.driver = operate::Driver::Learned;
-        }
+    /// Side by side with `rival`: two copies of this run from the start of a run, the learned
+    /// policy's and `rival`'s, on the same world and seed, sent to the screen to run as a pair
+    /// (this run waits, paused). Outside the operational stage, nothing.
+    pub(super) fn side_by_side(&mut self, rival: operate::Driver) {
         if self.operational.operating.is_none() {
             return;
         }
-        self.operate();
-        self.operational.rival = rival.and_then(|d| self.operating_for(d));
+        let sides = [operate::Driver::Learned, rival].map(|d| self.fork(d));
+        self.paused = true;
+        let pair = crate::live::pair::Pair::rivals(sides);
+        self.events.push(super::Event::SideBySide(std::sync::Arc::new(super::event::SideBySide::new(rival, pair))));
     }
 
-    /// Starts the operational stage afresh: the table learned so far, in the world it runs in
-    /// (side by side, the rival too).
+    /// Whether a run of the operational stage is under way and has finished (it waits for the
+    /// next).
+    #[must_use]
+    pub fn run_finished(&self) -> bool {
+        self.operational.finished()
+    }
+
+    /// Whether the operational stage is on.
+    #[must_use]
+    pub const fn operating(&self) -> bool {
+        self.operational.operating.is_some()
+    }
+
+    /// Starts the operational stage afresh: the table learned so far, in the world it runs in.
     pub(super) fn operate(&mut self) {
         self.operational.operating = self.operating_for(self.operational.driver);
         if self.operational.driver == operate::Driver::Learned && self.trainer.q().is_blank() {
             let said = "nothing learned yet: every value of the table is 0, so every move ties and the robot waits";
             self.say(said.to_owned(), Some(super::Then::LearnFirst));
         }
-        let rival = self.operational.rival.as_ref().map(|r| r.op.options().driver);
-        self.operational.rival = rival.and_then(|d| self.operating_for(d));
     }
 
     /// `driver`'s runs in the world the stage runs in, from the run's seed; a planner keeps no

@@ -164,9 +164,6 @@ pub struct Snapshot {
     pub optimal: Option<crate::solve::Against>,
     /// What `values` are: the learned table's, `Q*`'s (and `greedy` too), or the traces.
     pub shown: super::Shown,
-    /// Side by side in the operational stage: the planner's side, drawn beside this one (its
-    /// robot, obstacles, plan and runs; no values, a planner keeps none).
-    pub rival: Option<Box<Snapshot>>,
 }
 
 impl Snapshot {
@@ -179,29 +176,13 @@ impl Snapshot {
         (!blank).then(|| crate::learn::qtable::best_of(row))
     }
 
-    /// This snapshot with `rival`'s side beside it: the same run, the rival's scene, plan and
-    /// runs, and no values or visits (grey floor, no arrows).
-    fn with_rival(mut self, rival: Option<&super::operational::Operating>) -> Self {
-        let Some(r) = rival else { return self };
-        let st = r.op.state();
-        let (values, visits) = (std::mem::take(&mut self.values), std::mem::take(&mut self.visits));
-        let side = Self {
-            scene: Scene {
-                robot: r.world.pos(st.robot),
-                target: r.world.pos(st.target.cell),
-                obstacles: r.world.obstacle_positions(st),
-                trail: r.op.run().path.clone(),
-            },
-            values: vec![[0.0; 4]; values.len()],
-            visits: vec![[0; 4]; visits.len()],
-            greedy: r.op.planned_path(&r.world),
-            operation: Some(operation_of(r)),
-            step: None,
-            ..self.clone()
-        };
-        self.values = values;
-        self.visits = visits;
-        self.rival = Some(Box::new(side));
+    /// This snapshot as a planner's side of side by side: no values or visits (grey floor, no
+    /// arrows: a planner keeps none) and no learning step.
+    #[must_use]
+    pub fn without_values(mut self) -> Self {
+        self.values.fill([0.0; 4]);
+        self.visits.fill([0; 4]);
+        self.step = None;
         self
     }
 }
@@ -314,9 +295,7 @@ impl Worker {
             optimal,
             shown,
             operation: self.operational.operating.as_ref().map(operation_of),
-            rival: None,
         }
-        .with_rival(self.operational.rival.as_ref())
     }
 
     /// How far the run shown (`t`: the live one or the replay's) has come.

@@ -23,7 +23,7 @@ impl App {
     }
 
     /// Time: pause, step, an episode or ten, the speed, the pause at convergence.
-    fn pace_action(&mut self, action: Action) -> Option<Vec<TrainerCmd>> {
+    pub(super) fn pace_action(&mut self, action: Action) -> Option<Vec<TrainerCmd>> {
         let cmds = match action {
             Action::TogglePause => {
                 self.run.paused = !self.run.paused;
@@ -78,7 +78,6 @@ impl App {
             }
             Action::ToggleStage => {
                 self.run.stage = if self.run.stage == Stage::Learning { Stage::Operational } else { Stage::Learning };
-                self.run.rival = None;
                 if let Some(other) = self.run.operate_in.as_mut() {
                     // the screen draws the world the robot is in
                     std::mem::swap(&mut self.maze, other);
@@ -152,7 +151,7 @@ impl App {
     }
 
     /// How the screen shows it: the note, presentation, the curves, the zoom, the cursor.
-    fn view_action(&mut self, action: Action) -> Option<Vec<TrainerCmd>> {
+    pub(super) fn view_action(&mut self, action: Action) -> Option<Vec<TrainerCmd>> {
         let cmds = match action {
             Action::ScrollNote => {
                 // the view shows the lines from here, round to the top again after the last

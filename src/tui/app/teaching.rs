@@ -130,7 +130,7 @@ impl App {
 
     /// Opens the side-by-side view of `params`, paused (the live run waits).
     pub fn open_compare(&mut self, params: [Params; 2]) -> Vec<Effect> {
-        self.mode = Mode::Compare(Box::new(Compare { params, snap: None }));
+        self.mode = Mode::Compare(Box::new(Compare { params, snap: None, rival: None }));
         self.run.paused = true;
         vec![Effect::Live(TrainerCmd::SetPaused(true)), Effect::StartPair(params)]
     }
@@ -285,6 +285,9 @@ impl App {
                 self.run.params.epsilon.start = epsilon;
             }
             Event::Export(job) => self.pending.push(Effect::Export(job)),
+            // the copies side by side, if that is still the view
+            Event::SideBySide(job) if self.rival() == Some(job.rival) => self.pending.push(Effect::RunPair(job)),
+            Event::SideBySide(_) => {}
         }
     }
 

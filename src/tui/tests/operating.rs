@@ -2,7 +2,8 @@
 //! learned policy beside a planner on the same world and seed.
 
 use super::*;
-use crate::live::trainer::{Snapshot, Stage};
+use crate::live::pair::Pair;
+use crate::live::trainer::{Runner, Snapshot, Stage};
 use crate::operate::Driver;
 
 /// A worker that learned `maze` for `episodes` episodes with seed 1, and an app showing it.
@@ -28,12 +29,47 @@ fn keys(app: &mut App, worker: &mut Worker, keys: &str) {
 /// The snapshot with the machine's figures (the rate, the planners' microseconds) zeroed.
 fn steady(mut s: Snapshot) -> Snapshot {
     s.counts.steps_per_sec = None;
-    for o in s.operation.iter_mut().chain(s.rival.iter_mut().filter_map(|r| r.operation.as_mut())) {
+    if let Some(o) = s.operation.as_mut() {
         for run in std::iter::once(&mut o.current).chain(o.last.as_mut()) {
             run.planning_us = 0.0;
         }
     }
     s
+}
+
+/// `c` side by side in the operational stage: the live worker's copies, as the runner starts
+/// them (the event the worker sends, the effect the app makes of it, the pair it carries).
+fn open_side_by_side(app: &mut App, worker: &mut Worker) -> Pair {
+    let effects = app.update(Action::Compare);
+    deliver(worker, cmds(effects));
+    tell(app, worker);
+    let job = app.take_effects().into_iter().find_map(|e| match e {
+        Effect::RunPair(job) => Some(job),
+        _ => None,
+    });
+    *job.expect("the copies, for the pair's thread").take().expect("taken once")
+}
+
+/// Carries out `keys` side by side: the app's commands go to the pair, the app sees its snapshot.
+fn pair_keys(app: &mut App, pair: &mut Pair, keys: &str) -> Vec<Effect> {
+    let mut rest = Vec::new();
+    for k in keys.chars() {
+        let effects =
+            handle_event(app, &Event::Key(KeyEvent::new(KeyCode::Char(k), KeyModifiers::NONE)), Size::new(120, 40));
+        for e in effects {
+            match e {
+                Effect::Pair(c) => pair.apply(c),
+                other => rest.push(other),
+            }
+        }
+        app.receive_pair(Box::new(pair.snapshot()));
+    }
+    rest
+}
+
+/// Both sides' operations now.
+fn both(pair: &mut Pair) -> [crate::live::trainer::snapshot::Operation; 2] {
+    pair.snapshot().sides.map(|s| s.operation.expect("operating"))
 }
 
 #[test]
@@ -72,27 +108,28 @@ fn side_by_side_the_learned_policy_and_a_planner_run_for_run_on_the_same_world()
     app.run.operate_in = Some(harder.clone());
     worker.apply(TrainerCmd::OperateIn(Box::new(harder)));
     keys(&mut app, &mut worker, "m");
-    let cmds_c = cmds(app.update(Action::Compare));
-    assert_eq!(cmds_c, vec![TrainerCmd::Rival(Some(Driver::Astar))], "c: side by side, A* beside the table");
-    deliver(&mut worker, cmds_c);
-    sync(&mut app, &mut worker);
-    assert_eq!((app.run.driver, app.run.rival), (Driver::Learned, Some(Driver::Astar)));
+    // a few ticks of the live run first: side by side starts from the start of a run
+    deliver(&mut worker, [TrainerCmd::Step, TrainerCmd::Step]);
+    let live_before = steady(worker.snapshot());
+    let mut pair = open_side_by_side(&mut app, &mut worker);
+    assert_eq!(app.rival(), Some(Driver::Astar), "c: side by side, A* beside the table");
+    assert!(worker.paused, "the live run waits");
     // b: the next planner beside it (both start again)
-    keys(&mut app, &mut worker, "b");
-    assert_eq!(app.run.rival, Some(Driver::DstarLite));
-    let s = worker.snapshot();
-    let rival = s.rival.as_deref().expect("the planner's side");
-    let (mine, theirs) = (s.operation.as_ref().expect("operating"), rival.operation.as_ref().expect("operating"));
+    let rest = pair_keys(&mut app, &mut pair, "b");
+    assert!(rest.is_empty(), "b goes to the pair alone: {rest:?}");
+    assert_eq!(app.rival(), Some(Driver::DstarLite));
+    let s = pair.snapshot();
+    let [mine, theirs] = both(&mut pair);
     assert_eq!((mine.driver, theirs.driver), (Driver::Learned, Driver::DstarLite));
     assert_eq!((mine.current.steps, theirs.current.steps), (0, 0), "both from the start");
-    assert_eq!(rival.scene.robot, s.scene.robot, "from the same cell");
-    assert!(rival.values.iter().all(|v| *v == [0.0; 4]), "a planner keeps no values: no heat, no arrows");
+    assert_eq!(s.sides[1].scene.robot, s.sides[0].scene.robot, "from the same cell");
+    assert!(s.sides[1].values.iter().all(|v| *v == [0.0; 4]), "a planner keeps no values: no heat, no arrows");
+    assert!(s.sides[0].values.iter().any(|v| *v != [0.0; 4]), "the learned side shows its table");
     // run for run: D* Lite reaches the target first, and waits there for the learned policy
     let mut held = None;
     for _ in 0..400 {
-        worker.apply(TrainerCmd::Step);
-        let s = worker.snapshot();
-        let (mine, theirs) = (s.operation.clone().expect("operating"), s.rival.and_then(|r| r.operation).expect("r"));
+        pair.apply(TrainerCmd::Step);
+        let [mine, theirs] = both(&mut pair);
         if mine.runs > 0 {
             break;
         }
@@ -103,20 +140,29 @@ fn side_by_side_the_learned_policy_and_a_planner_run_for_run_on_the_same_world()
     }
     let (done_at, other_at) = held.expect("D* Lite finished first and waited");
     assert!(other_at > done_at, "the learned policy went on: {other_at} > {done_at}");
-    let s = worker.snapshot();
-    let (mine, theirs) = (s.operation.clone().expect("o"), s.rival.clone().and_then(|r| r.operation).expect("r"));
+    let [mine, theirs] = both(&mut pair);
     assert_eq!((mine.runs, theirs.runs), (1, 1), "then both start the next run together");
     let (l, r) = (mine.last.clone().expect("a run"), theirs.last.clone().expect("a run"));
     assert!(l.reached && r.reached);
     assert_eq!(r.extra_steps, Some(0), "D* Lite repairs to the shortest way round what it finds");
     assert!(l.extra_steps.is_some_and(|e| e > 0) && l.detours > 0, "the learned policy detours: {l:?}");
+    // the next tick starts both runs again, together
+    pair.apply(TrainerCmd::Step);
+    let [mine, theirs] = both(&mut pair);
+    assert_eq!((mine.current.steps, theirs.current.steps), (0, 0), "the tick after both ended starts both");
+    // n: to the end of the run under way, both sides
+    pair_keys(&mut app, &mut pair, "n");
+    let [mine, theirs] = both(&mut pair);
+    assert_eq!((mine.runs, theirs.runs), (2, 2), "n ran both runs to their ends");
     // the screen: both sides named, each tick under its maze, how each did so far
-    app.receive(Box::new(steady(s)));
+    let mut shown = pair.snapshot();
+    shown.sides = shown.sides.map(steady);
+    app.receive_pair(Box::new(shown));
     app.message = None;
     for (w, h) in [(80, 24), (120, 40), (200, 60)] {
         let shown = text(screen(&app, w, h).backend().buffer());
         for want in
-            ["SIDE BY SIDE", "learned policy", "D* Lite", "learned policy: reached 1 of 1", "D* Lite: reached 1 of 1"]
+            ["SIDE BY SIDE", "learned policy", "D* Lite", "learned policy: reached 2 of 2", "D* Lite: reached 2 of 2"]
         {
             assert!(shown.contains(want), "{w}x{h}: {want}\n{shown}");
         }
@@ -124,12 +170,26 @@ fn side_by_side_the_learned_policy_and_a_planner_run_for_run_on_the_same_world()
         assert!(shown.contains("b: another planner"), "{w}x{h}\n{shown}");
     }
     snap!("../../../snapshots", "side_by_side_operational_open_in_open_dynamic_seed1_120x40", screen(&app, 120, 40));
-    // c: the learned policy alone again; m: back to learning
-    keys(&mut app, &mut worker, "c");
-    assert!(worker.snapshot().rival.is_none() && app.run.rival.is_none());
-    keys(&mut app, &mut worker, "cm");
+    // what would change what was learned waits for the live run
+    let rest = pair_keys(&mut app, &mut pair, "r");
+    assert!(rest.is_empty() && app.message.as_deref().is_some_and(|m| m.contains("goes back to the live run")));
+    // c: the live run again, as it was; m there: back to learning
+    let rest = pair_keys(&mut app, &mut pair, "c");
+    assert!(rest.contains(&Effect::StopPair) && app.rival().is_none(), "{rest:?}");
+    deliver(&mut worker, cmds(rest));
+    sync(&mut app, &mut worker);
+    assert_eq!(steady(worker.snapshot()).operation, live_before.operation, "the live run waited where it was");
+    keys(&mut app, &mut worker, "m");
     assert_eq!(app.run.stage, Stage::Learning);
-    assert!(app.run.rival.is_none() && worker.snapshot().rival.is_none() && worker.snapshot().operation.is_none());
+    assert!(worker.snapshot().operation.is_none());
+    // m side by side: the view closes and the live run goes back to learning
+    keys(&mut app, &mut worker, "m");
+    let mut pair = open_side_by_side(&mut app, &mut worker);
+    let rest = pair_keys(&mut app, &mut pair, "m");
+    assert!(rest.contains(&Effect::StopPair) && app.rival().is_none());
+    deliver(&mut worker, cmds(rest));
+    assert_eq!(app.run.stage, Stage::Learning);
+    assert!(worker.snapshot().operation.is_none());
 }
 
 #[test]

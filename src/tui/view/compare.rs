@@ -48,6 +48,27 @@ fn step_line(st: &crate::live::step::StepView, width: usize) -> String {
     forms.iter().find(|f| f.chars().count() <= width).cloned().unwrap_or_else(|| format!("{n}: {a} Q {old}→{new}"))
 }
 
+/// How far a side has come in episodes: the one under way (`episode 57`), or between episodes
+/// those finished (`episodes 300`: a side at its budget never shows one past it).
+fn episodes_line(s: &Snapshot) -> String {
+    if s.counts.mid_episode {
+        format!("episode {}", grouped(s.counts.episodes + 1))
+    } else {
+        format!("episodes {}", grouped(s.counts.episodes))
+    }
+}
+
+/// A side's episodes, steps and backups in at most `room` characters (backups go first).
+fn counts_line(s: &Snapshot, room: usize) -> String {
+    let (e, steps, backups) = (episodes_line(s), grouped(s.counts.steps), grouped(s.counts.backups));
+    let forms = [
+        format!("{e}   steps {steps}   backups {backups}"),
+        format!("{e}  steps {steps}  backups {backups}"),
+        format!("{e}  steps {steps}"),
+    ];
+    crate::tui::view::panels::fitted(&forms, room, false)
+}
+
 /// Draws the view.
 pub fn render(app: &App, c: &Compare, area: Rect, buf: &mut Buffer) {
     let bold = Style::default().add_modifier(Modifier::BOLD);
@@ -119,21 +140,13 @@ fn side(app: &App, c: &Compare, i: usize, snap: Option<&Snapshot>, (half, below)
             let room = usize::from(below.width).saturating_sub(2);
             let standing = crate::live::standing::Standing::of(s);
             let settled = crate::tui::view::panels::fitted(&standing.convergence, room, app.looks.ascii);
-            vec![
-                Line::raw(format!(
-                    " episode {}   steps {}   backups {}",
-                    grouped(s.counts.episodes + 1),
-                    grouped(s.counts.steps),
-                    grouped(s.counts.backups)
-                )),
-                Line::raw(format!(" {settled}")),
-            ]
-            .into_iter()
-            .chain(s.step.as_ref().map(|st| {
-                let room = usize::from(below.width).saturating_sub(2);
-                Line::raw(format!(" {}", step_line(st, room)))
-            }))
-            .collect()
+            vec![Line::raw(format!(" {}", counts_line(s, room))), Line::raw(format!(" {settled}"))]
+                .into_iter()
+                .chain(s.step.as_ref().map(|st| {
+                    let room = usize::from(below.width).saturating_sub(2);
+                    Line::raw(format!(" {}", step_line(st, room)))
+                }))
+                .collect()
         }
     };
     Paragraph::new(crate::tui::view::ascii::text(app.looks.ascii, lines)).render(below, buf);

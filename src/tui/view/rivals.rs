@@ -132,7 +132,7 @@ fn runs_box(app: &App, sides: &[&Snapshot; 2], area: Rect, buf: &mut Buffer) {
 fn legend_line(app: &App, area: Rect, buf: &mut Buffer) {
     let key = app.keymap.of(KeyMode::Live);
     let hint =
-        format!("{}: another planner  {}: alone", key.main_keys(Action::CycleDriver), key.main_keys(Action::Compare));
+        format!("{}: another planner  {}: back to one", key.main_keys(Action::CycleDriver), key.main_keys(Action::Compare));
     let all = maze::legend(app.looks.ascii, &app.maze, false);
     let width = |entries: &[(&str, &str)], path: &str| {
         let drawn: usize = entries

@@ -201,12 +201,10 @@ pub fn maze_title(app: &App, snap: Option<&Snapshot>, k: usize, width: usize) ->
 #[must_use]
 fn stage_name(app: &App) -> String {
     use crate::operate::Driver;
-    match (app.run.stage, app.run.driver, app.run.rival) {
+    match (app.run.stage, app.run.driver, app.rival()) {
         (Stage::Learning, ..) => String::from("learning stage"),
+        (Stage::Operational, _, Some(r)) => format!("operational stage (ε = 0, greedy policy beside {})", r.title()),
         (Stage::Operational, Driver::Learned, None) => String::from("operational stage (ε = 0, greedy policy)"),
-        (Stage::Operational, Driver::Learned, Some(r)) => {
-            format!("operational stage (ε = 0, greedy policy beside {})", r.title())
-        }
         (Stage::Operational, d, _) => format!("operational stage ({} drives)", d.title()),
     }
 }
