@@ -215,7 +215,9 @@ fn carry_out(app: &mut App, w: &mut Worker, pair: &mut Option<Pair>, effects: Ve
             }
             Effect::StopPair => *pair = None,
             Effect::StartPair(params) => {
-                *pair = Some(Pair::with_summary(&app.maze, &params, app.run.seed).map_err(|e| e.to_string())?);
+                // no summary: it is trained on a thread of its own, and no invariant reads it
+                let (_, none) = std::sync::mpsc::channel();
+                *pair = Some(Pair::new(&app.maze, &params, app.run.seed, none).map_err(|e| e.to_string())?);
             }
             Effect::RunPair(job) => *pair = job.take().map(|p| *p),
             _ => {}

@@ -131,8 +131,11 @@ fn runs_box(app: &App, sides: &[&Snapshot; 2], area: Rect, buf: &mut Buffer) {
 /// planner's plan on the right), and the keys of the view; the fewer glyphs that fit.
 fn legend_line(app: &App, area: Rect, buf: &mut Buffer) {
     let key = app.keymap.of(KeyMode::Live);
-    let hint =
-        format!("{}: another planner  {}: back to one", key.main_keys(Action::CycleDriver), key.main_keys(Action::Compare));
+    let hint = format!(
+        "{}: another planner  {}: back to one",
+        key.main_keys(Action::CycleDriver),
+        key.main_keys(Action::Compare)
+    );
     let all = maze::legend(app.looks.ascii, &app.maze, false);
     let width = |entries: &[(&str, &str)], path: &str| {
         let drawn: usize = entries
