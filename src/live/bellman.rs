@@ -35,30 +35,38 @@ pub fn lines(world: &World, p: Pos, gamma: f64, star: &[[f64; 4]]) -> Vec<String
         num(gamma),
         if slip > 0.0 { format!(", averaged over the slips ({:.0} %)", slip * 100.0) } else { String::new() }
     )];
+    // each move's value first, then how it is made: where the panel is short, the sums go
     let mut best = (f64::NEG_INFINITY, 0);
+    let mut moves = Vec::with_capacity(4);
+    let mut values = Vec::with_capacity(4);
     for m in 0..4 {
         let (value, text, to) = term(m);
         let line = if slip > 0.0 {
             let (a, b) = (term(perpendicular(m, 0)).0, term(perpendicular(m, 1)).0);
             let q = (1.0 - slip) * value + slip / 2.0 * (a + b);
             best = if q > best.0 { (q, m) } else { best };
+            values.push(q);
             format!(
-                "  {}: {} × ({text}) + {} × {} + {} × {} = {}",
+                "  {}: {} = {} × ({text}) + {} × {} + {} × {}",
                 arrow(m),
+                num(q),
                 num(1.0 - slip),
                 num(slip / 2.0),
                 num(a),
                 num(slip / 2.0),
                 num(b),
-                num(q)
             )
         } else {
             best = if value > best.0 { (value, m) } else { best };
-            format!("  {} to {}: {text} = {}", arrow(m), world.pos(to), num(value))
+            values.push(value);
+            format!("  {} to {}: {} = {text}", arrow(m), world.pos(to), num(value))
         };
-        out.push(line);
+        moves.push(line);
     }
-    out.push(format!("V*({p}) = {}, the best of the four: {}", num(best.0), arrow(best.1)));
+    // the result before the sums that make it, with the four it is the best of
+    let four: Vec<String> = values.iter().enumerate().map(|(m, &v)| format!("{} {}", arrow(m), num(v))).collect();
+    out.push(format!("V*({p}) = max({}) = {}: {}", four.join(", "), num(best.0), arrow(best.1)));
+    out.extend(moves);
     out
 }
 
@@ -84,13 +92,15 @@ mod tests {
             let lines = lines(&w, p, 0.9, s.q.rows());
             assert_eq!(lines.len(), 6, "{lines:?}");
             let best = s.q.max(maze.index(p));
-            assert!(lines[5].contains(&format!("V*((3, 2)) = {}", num(best))), "{lines:?}");
+            assert!(lines[1].starts_with("V*((3, 2)) = max(↑ "), "{lines:?}");
+            assert!(lines[1].contains(&format!(") = {}: ", num(best))), "{lines:?}");
             // down is into the cliff: the hazard's −100 and the end of the episode
-            assert!(lines[2].contains("−101.00 (the episode ends)"), "{lines:?}");
+            assert!(lines[3].contains("−101.00 (the episode ends)"), "{lines:?}");
             if slip > 0.0 {
                 assert!(lines[0].contains("averaged over the slips (20 %)"));
             } else {
-                assert!(lines[4].starts_with("  → to (4, 2): −1.00 + 0.90 × "), "{lines:?}");
+                let right = s.q.rows()[maze.index(p)][3];
+                assert!(lines[5].starts_with(&format!("  → to (4, 2): {} = −1.00 + 0.90 × ", num(right))), "{lines:?}");
             }
         }
         let w = World::new(&ending()).expect("world");
@@ -102,6 +112,9 @@ mod tests {
         let s = crate::solve::value_iteration(&w, 0.9, 1e-12, 10_000).expect("static");
         let l = lines(&w, Pos::new(3, 2), 0.9, s.q.rows());
         let start = s.q.max(book.index(book.start));
-        assert!(l[2].contains(&format!("to (0, 3): −100.00 + 0.90 × {}", num(start))), "{l:?}");
+        assert!(
+            l[3].contains(&format!("to (0, 3): ")) && l[3].ends_with(&format!(" = −100.00 + 0.90 × {}", num(start))),
+            "{l:?}"
+        );
     }
 }

@@ -39,6 +39,16 @@ impl Window {
             Self::SinceChange => String::from("since the last change of rates"),
         }
     }
+
+    /// How the window is said in a short title.
+    #[must_use]
+    pub fn short_name(self) -> String {
+        match self {
+            Self::All => String::from("all"),
+            Self::Last => format!("last {LAST}"),
+            Self::SinceChange => String::from("since the change"),
+        }
+    }
 }
 
 /// Which rate a mark is for.

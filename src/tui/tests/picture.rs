@@ -849,3 +849,60 @@ fn a_lesson_note_has_its_rows_beside_the_legend_and_the_heat_scale() {
         );
     }
 }
+
+/// Where a box's title runs into its corner (`…right┐`): it was cut. The rows of `shown` where
+/// the character before a corner is neither the border nor a blank.
+fn cut_titles(shown: &str) -> Vec<String> {
+    shown
+        .lines()
+        .filter(|l| {
+            let cs: Vec<char> = l.chars().collect();
+            (1..cs.len()).any(|i| matches!(cs[i], '┐' | '┘') && !matches!(cs[i - 1], '─' | ' ' | '┌' | '└' | '┴' | '┬'))
+        })
+        .map(str::to_owned)
+        .collect()
+}
+
+#[test]
+fn no_box_title_is_cut_at_its_corner_at_any_size() {
+    let trained = app_after("open", 60, 1);
+    // Q* on aima-4x3 (it slips), and value iteration's backup at the cursor
+    let maze = presets::named("aima-4x3");
+    let mut worker = Worker::new(maze.clone(), Params::default(), 1).expect("world");
+    deliver(&mut worker, vec![TrainerCmd::Episode; 30]);
+    let mut optimal = App::new(maze, Params::default(), 1, COLOR);
+    deliver(&mut worker, cmds(optimal.update(Action::ToggleOptimal)));
+    sync(&mut optimal, &mut worker);
+    let mut backup = optimal.clone();
+    backup.view.cursor = Pos::new(0, 2);
+    // the backup's result, and each move's value, whole at every size (the sums come after)
+    for (w, h) in SIZES {
+        let shown = text(screen(&backup, w, h).backend().buffer());
+        assert!(shown.contains("Value iteration at the cursor"), "{shown}");
+        let joined: String = shown
+            .lines()
+            .map(|l| l.trim_end_matches('│').rsplit('│').next().unwrap_or_default().trim_end().to_owned() + " ")
+            .collect();
+        assert!(joined.contains("V*((0, 2)) = max(↑ 0.66, ↓ 0.61, ← 0.62, → 0.57) = 0.66: ↑"), "{w}x{h}\n{shown}");
+    }
+    let mut present = trained.clone();
+    present.update(Action::TogglePresentation);
+    let screens = [
+        ("backup", backup),
+        ("first", app_after("open", 0, 1)),
+        ("trained", trained),
+        ("present", present),
+        ("optimal", optimal),
+        ("windy", app_after("windy", 5, 1)),
+        ("cliff", app_after("cliff", 5, 1)),
+        ("side by side", side_by_side_after_20()),
+    ];
+    let mut cut = Vec::new();
+    for (name, app) in &screens {
+        for (w, h) in SIZES {
+            let shown = text(screen(app, w, h).backend().buffer());
+            cut.extend(cut_titles(&shown).into_iter().map(|l| format!("{name} {w}x{h}: {l}")));
+        }
+    }
+    assert!(cut.is_empty(), "titles cut at their corner:\n{}", cut.join("\n"));
+}

@@ -890,7 +890,7 @@ fn with_q_star_shown_the_panel_is_value_iterations_backup_and_the_chart_its_erro
             && shown.contains("(13, 15), γ 0.90: each move's r + γ·V*(next)"),
         "{shown}"
     );
-    assert!(shown.contains("→ to (14, 15): −1.00 + 0.90 × "), "{shown}");
+    assert!(shown.contains("→ to (14, 15): ") && shown.contains(" = −1.00 + 0.90 × "), "{shown}");
     assert!(shown.contains("Max |Q − Q*| (sampled)"), "{shown}");
     snap!("../../../snapshots", "value_iteration_panel_open_ep40_120x40", t);
 }

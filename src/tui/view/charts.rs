@@ -247,7 +247,12 @@ pub fn plot_of(
 ) {
     let window = app.view.curve_window;
     let shown: Vec<_> = runs.iter().map(|r| (points_of(r.0, window), r.1)).filter(|r| !r.0.is_empty()).collect();
-    let heading = if window == Window::All { name.to_owned() } else { format!("{name} · {}", window.name()) };
+    let forms = if window == Window::All {
+        vec![name.to_owned()]
+    } else {
+        vec![format!("{name} · {}", window.name()), format!("{name} · {}", window.short_name())]
+    };
+    let heading = crate::tui::view::panels::title_fitted(&forms, usize::from(area.width), app.looks.ascii);
     let mut block = title(&heading);
     if shown.is_empty() {
         let empty = if runs.iter().any(|r| !r.0.curves.history.is_empty()) {

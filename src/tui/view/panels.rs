@@ -117,6 +117,27 @@ pub fn fitted(forms: &[String], width: usize, ascii: bool) -> String {
     format!("{out}…")
 }
 
+/// A box's title in `width` columns (its border's corners and the blanks round it left out): the
+/// first of `forms` that fits, else the last without its parentheses (`Steps per episode (left
+/// yellow, right cyan)` → `Steps per episode`), else that cut after a whole word ([`fitted`]).
+#[must_use]
+pub fn title_fitted(forms: &[String], width: usize, ascii: bool) -> String {
+    let title = forms.last().map_or("", String::as_str);
+    let mut bare = String::new();
+    let mut depth = 0_usize;
+    for c in title.chars() {
+        match c {
+            '(' => depth += 1,
+            ')' => depth = depth.saturating_sub(1),
+            _ if depth == 0 => bare.push(c),
+            _ => {}
+        }
+    }
+    let bare = bare.split_whitespace().collect::<Vec<_>>().join(" ");
+    let forms: Vec<String> = forms.iter().cloned().chain([bare]).collect();
+    fitted(&forms, width.saturating_sub(4), ascii)
+}
+
 /// The Parameters panel's lines, each fitted to `width` ([`fitted`]).
 #[must_use]
 pub fn parameter_lines(app: &App, width: usize) -> Vec<String> {

@@ -33,7 +33,12 @@ pub fn text_lines(lines: &[String]) -> Vec<Line<'static>> {
 pub fn render(lines: Vec<Line<'static>>, title: &str, area: Rect, buf: &mut Buffer) {
     Paragraph::new(lines)
         .wrap(Wrap { trim: false })
-        .block(Block::bordered().title(format!(" {title} ")))
+        .block(
+            Block::bordered().title(format!(
+                " {} ",
+                super::panels::title_fitted(&[title.to_owned()], usize::from(area.width), false)
+            )),
+        )
         .render(area, buf);
 }
 
