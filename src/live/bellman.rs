@@ -113,7 +113,7 @@ mod tests {
         let l = lines(&w, Pos::new(3, 2), 0.9, s.q.rows());
         let start = s.q.max(book.index(book.start));
         assert!(
-            l[3].contains(&format!("to (0, 3): ")) && l[3].ends_with(&format!(" = −100.00 + 0.90 × {}", num(start))),
+            l[3].contains("to (0, 3): ") && l[3].ends_with(&format!(" = −100.00 + 0.90 × {}", num(start))),
             "{l:?}"
         );
     }

@@ -887,7 +887,7 @@ fn no_box_title_is_cut_at_its_corner_at_any_size() {
     }
     let mut present = trained.clone();
     present.update(Action::TogglePresentation);
-    let screens = [
+    let screens = vec![
         ("backup", backup),
         ("first", app_after("open", 0, 1)),
         ("trained", trained),
