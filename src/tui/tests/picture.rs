@@ -462,6 +462,9 @@ fn side_by_side_at_three_sizes() {
             mazes.matches('S').count() >= 2 && mazes.matches('●').count() >= 2,
             "{w}x{h}: both starts and robots\n{shown}"
         );
+        // every size keeps both 16 x 16 mazes whole at 2 x 1 cells and up, walls drawn (at 80 x
+        // 24 the charts give way, and the summary loses its box)
+        assert!(!shown.contains("a square") && mazes.contains("██"), "{w}x{h}: zoomed out\n{shown}");
         snap!("../../../snapshots", format!("picture_compare_open_ep20_{w}x{h}"), t);
     }
 }

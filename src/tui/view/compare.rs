@@ -24,13 +24,19 @@ fn side_name(p: &Params) -> String {
 }
 
 /// The rows of each half's maze box: its cells as large as the half's width and the rows left
-/// allow (the live screen's 2s × s), the charts keeping 4 rows; all those rows when the maze
-/// must zoom out. `fixed` rows go to the rest of the view.
+/// allow (the live screen's 2s × s); all those rows when the maze must zoom out. `fixed` rows go
+/// to the rest of the view.
 fn maze_rows(app: &App, area: Rect, fixed: u16) -> u16 {
-    let room = area.height.saturating_sub(fixed + 4).max(3);
-    let s =
-        crate::tui::view::maze::fit(app.maze.width(), app.maze.height(), (area.width / 2).saturating_sub(2), room - 2);
+    let room = area.height.saturating_sub(fixed).max(3);
+    let s = cell_scale(app, area, fixed);
     if s == 0 { room } else { (s * app.maze.height() as u16 + 2).min(room) }
+}
+
+/// The scale of each half's maze cells (2s × s) with `fixed` rows given to the rest of the
+/// view: 0 when the maze must zoom out.
+fn cell_scale(app: &App, area: Rect, fixed: u16) -> u16 {
+    let room = area.height.saturating_sub(fixed).max(3);
+    crate::tui::view::maze::fit(app.maze.width(), app.maze.height(), (area.width / 2).saturating_sub(2), room - 2)
 }
 
 /// A side's last update in a line of at most `width` characters, in the most words that fit:
@@ -84,13 +90,18 @@ pub fn render(app: &App, c: &Compare, area: Rect, buf: &mut Buffer) {
     let snaps: [Option<&Snapshot>; 2] = [0, 1].map(|i| c.snap.as_ref().map(|s| &s.sides[i]));
     // a step line a side when paused on an update
     let progress_h = 2 + u16::from(snaps.iter().any(|s| s.is_some_and(|s| s.step.is_some())));
-    let maze_h = maze_rows(app, area, 1 + progress_h + 4 + settled_h + note_h + 1);
+    // the charts (4 rows at least) and the summary in a box; where that would zoom the mazes
+    // out but they fit whole without the charts (80 x 24), no charts and the summary unboxed
+    let rest = 1 + progress_h + settled_h + note_h + 1;
+    let compact = cell_scale(app, area, rest + 4 + 4) == 0 && cell_scale(app, area, rest + 2) > 0;
+    let (charts_h, summary_h) = if compact { (0, 2 + settled_h) } else { (4, 4 + settled_h) };
+    let maze_h = maze_rows(app, area, rest - settled_h + charts_h + summary_h);
     let [top, mazes, progress, charts, summary, lesson, bar] = Layout::vertical([
         Constraint::Length(1),
         Constraint::Length(maze_h),
         Constraint::Length(progress_h),
-        Constraint::Min(4),
-        Constraint::Length(4 + settled_h),
+        Constraint::Min(charts_h),
+        Constraint::Length(summary_h),
         Constraint::Length(note_h),
         Constraint::Length(1),
     ])
@@ -162,23 +173,28 @@ fn curves_and_summary(
 ) {
     let runs: Vec<(&Snapshot, Color)> =
         snaps.iter().enumerate().filter_map(|(i, s)| s.map(|s| (s, COLOURS[i]))).collect();
-    let two: [Rect; 2] = Layout::horizontal([Constraint::Ratio(1, 2); 2]).areas(charts);
-    crate::tui::view::charts::plot(
-        app,
-        two[0],
-        buf,
-        "Steps per episode (left yellow, right cyan)",
-        |p| p.steps as f64,
-        &runs,
-    );
-    crate::tui::view::charts::plot(app, two[1], buf, "Return per episode", |p| p.ret, &runs);
+    // no room for charts (a chart takes 4 rows): the summary without its box
+    let boxed = charts.height >= 4;
+    if boxed {
+        let two: [Rect; 2] = Layout::horizontal([Constraint::Ratio(1, 2); 2]).areas(charts);
+        crate::tui::view::charts::plot(
+            app,
+            two[0],
+            buf,
+            "Steps per episode (left yellow, right cyan)",
+            |p| p.steps as f64,
+            &runs,
+        );
+        crate::tui::view::charts::plot(app, two[1], buf, "Return per episode", |p| p.ret, &runs);
+    }
     let text = c
         .snap
         .as_ref()
         .and_then(|s| s.reports.as_ref())
-        .map_or_else(|| vec![Line::raw("training both to the end, headless…")], |r| summary_lines(r, &c.params));
+        .map_or_else(|| vec![Line::raw(" training both to the end, headless…")], |r| summary_lines(r, &c.params));
     let text = crate::tui::view::ascii::text(app.looks.ascii, text);
-    Paragraph::new(text).block(Block::bordered().title(" Who converged first ")).render(summary, buf);
+    let block = if boxed { Block::bordered().title(" Who converged first ") } else { Block::new() };
+    Paragraph::new(text).block(block).render(summary, buf);
 }
 
 /// The summary: for each measure, the side that converged first and both figures.
