@@ -192,7 +192,7 @@ fn panelled(app: &App, area: Rect, buf: &mut Buffer) {
     let name = titles::maze_title(app, snap, k, usize::from(maze_area.width.saturating_sub(4)));
     title(&ascii::spell_if(app.looks.ascii, &name)).render(maze_area, buf);
     let heat = maze::render_in(app, snap, geo, buf);
-    legend(app, heat.as_ref(), legend_area, buf);
+    legend(app, heat.as_ref(), k, legend_area, buf);
     let [params, progress, lesson, chart] = right_panels(app, right);
     panels::parameters(app, params, buf);
     panels::progress(app, progress, buf);
@@ -362,10 +362,15 @@ fn picker(p: &super::app::Picker, keys: &super::keymap::ModeKeys, ascii: bool, a
     Paragraph::new(lines).block(title(&format!("Open a maze or a lesson ({moves}, {hint})"))).render(r, buf);
 }
 
-fn legend(app: &App, heat: Option<&heat::Heat>, area: Rect, buf: &mut Buffer) {
+/// The maze's glyphs, the shading of its squares when zoomed out `k` × `k`, and the heatmap's
+/// scale.
+fn legend(app: &App, heat: Option<&heat::Heat>, k: usize, area: Rect, buf: &mut Buffer) {
     // a planner drives: the path drawn is its plan
     let planned = app.snap.as_ref().and_then(|s| s.operation.as_ref()).is_some_and(|o| o.driver.plans());
-    let entries = maze::legend(app.looks.ascii, &app.maze, planned);
+    let mut entries = maze::legend(app.looks.ascii, &app.maze, planned);
+    if k > 1 {
+        entries.push(maze::zoomed_legend(app.looks.ascii));
+    }
     let mut lines: Vec<Line> = entries
         .chunks(3)
         .map(|chunk| {

@@ -165,7 +165,10 @@ fn no_colour_draws_the_heatmap_in_shading() {
     let mut app = app_after("open", 50, 1);
     app.looks.color = false;
     let shown = text(screen(&app, 120, 40).backend().buffer());
-    assert!(["░", "▒", "▓"].iter().all(|s| shown.contains(s)), "{shown}");
+    assert!(["░", "▒", "▞"].iter().all(|s| shown.contains(s)), "{shown}");
+    // the highest values never in the walls' near-solid shade
+    let maze: String = shown.lines().take(18).collect();
+    assert!(!maze.contains('▓'), "{shown}");
     app.looks.ascii = true;
     let shown = text(screen(&app, 120, 40).backend().buffer());
     assert!([".", ":", "+"].iter().all(|s| shown.contains(s)) && shown.is_ascii(), "{shown}");

@@ -149,14 +149,15 @@ impl Heat {
         }
     }
 
-    /// The shading character of a cell without colour: lighter to darker with the value, blank
-    /// when not reached.
+    /// The shading character of a cell without colour: lighter to denser with the value, blank
+    /// when not reached; the highest a diagonal `▞`, never the `▓` that looks like the walls'
+    /// `█` beside it.
     #[must_use]
     pub fn shade(&self, v: f64, reached: bool, ascii: bool) -> &'static str {
         if !reached {
             return " ";
         }
-        let levels: [&str; 3] = if ascii { [".", ":", "+"] } else { ["░", "▒", "▓"] };
+        let levels: [&str; 3] = if ascii { [".", ":", "+"] } else { ["░", "▒", "▞"] };
         levels[((self.position(v) * 3.0) as usize).min(2)]
     }
 }

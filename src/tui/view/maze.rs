@@ -16,6 +16,7 @@ use crate::maze::{Maze, Pos};
 use crate::tui::app::App;
 
 pub use cell::{glyphs, legend, new_wall};
+pub use zoomed::legend as zoomed_legend;
 
 /// Where a maze's cells go in an area.
 #[derive(Debug, Clone, Copy, PartialEq)]

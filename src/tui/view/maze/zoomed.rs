@@ -55,7 +55,7 @@ impl Block {
 
     /// The shading of its walls' share: none, light, medium or dark.
     fn shade(&self, ascii: bool) -> Option<&'static str> {
-        let shades = if ascii { [".", ":", "%"] } else { ["░", "▒", "▓"] };
+        let shades = wall_shades(ascii);
         match self.walls {
             w if w <= 0.0 => None,
             w if w <= 1.0 / 3.0 => Some(shades[0]),
@@ -63,6 +63,17 @@ impl Block {
             _ => Some(shades[2]),
         }
     }
+}
+
+/// The shadings of a square partly walls: up to a third, two thirds, more.
+const fn wall_shades(ascii: bool) -> [&'static str; 3] {
+    if ascii { [".", ":", "%"] } else { ["░", "▒", "▓"] }
+}
+
+/// The legend's entry for the squares of a zoomed-out maze: their shading is their walls' share.
+#[must_use]
+pub fn legend(ascii: bool) -> (&'static str, &'static str) {
+    (if ascii { ". : %" } else { "░ ▒ ▓" }, "a square's share of walls")
 }
 
 /// Draws the zoomed-out maze; returns its heatmap (over the blocks drawn).
