@@ -977,7 +977,7 @@ fn the_wind_is_marked_under_its_columns_and_the_step_panel_names_its_push() {
         let shown = text(buf);
         // the panel's first line (wrapped at 80 columns) says it
         assert!(shown.contains("pushed up"), "{w}x{h}: {shown}");
-        assert!(shown.contains("↑ ⇈ wind"), "{w}x{h}: the legend names the marks");
+        assert!(shown.contains("0 1 2 wind, cells up"), "{w}x{h}: the legend names the marks\n{shown}");
         // each column's mark sits under the column's cells, on the row under the maze
         let inner =
             ratatui::widgets::Block::bordered().inner(crate::tui::view::areas(&app, Rect::new(0, 0, w, h)).maze);
@@ -986,7 +986,8 @@ fn the_wind_is_marked_under_its_columns_and_the_step_panel_names_its_push() {
         for x in 0..10u32 {
             let r = g.rect(x as usize, 0);
             let marks: String = (r.x..r.right()).map(|c| buf[(c, under)].symbol().to_owned()).collect();
-            let want = ["", "", "", "↑", "↑", "↑", "⇈", "⇈", "↑", ""][x as usize];
+            // the book's row under the grid
+            let want = ["0", "0", "0", "1", "1", "1", "2", "2", "1", "0"][x as usize];
             assert_eq!(marks.trim_matches(|c| c == ' ' || c == '─'), want, "{w}x{h}, column {x}: {marks:?}");
         }
     }

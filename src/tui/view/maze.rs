@@ -86,17 +86,11 @@ pub fn geometry_zoomed(app: &App, snap: Option<&Snapshot>, area: Rect, zoom: boo
     Geometry { cell: (cw, ch), pitch, k, origin, shown, at }
 }
 
-/// How the wind's strength `push` is marked under its column: `↑` for one cell, `⇈` for two,
-/// `↑3` and on (`^`, `^^`, `^3` in ASCII).
+/// How the wind's strength `push` is marked under its column: the cells it pushes up, as the
+/// book's figure prints them under the grid (`0 0 0 1 1 1 2 2 1 0` on windy).
 #[must_use]
-pub fn wind_mark(push: u32, ascii: bool) -> String {
-    let up = if ascii { "^" } else { "↑" };
-    match push {
-        0 => String::new(),
-        1 => up.to_owned(),
-        2 => (if ascii { "^^" } else { "⇈" }).to_owned(),
-        n => format!("{up}{n}"),
-    }
+pub fn wind_mark(push: u32) -> String {
+    push.to_string()
 }
 
 /// Where the columns of a drawn maze are: each shown column's maze `x`, its screen `x` and
@@ -120,7 +114,7 @@ pub fn draw_wind(maze: &Maze, looks: crate::tui::app::Looks, columns: Columns, b
         style = style.fg(ratatui::style::Color::Rgb(r, g, b));
     }
     for (x, at, width) in columns.each {
-        let mark = crate::tui::view::ascii::spell_if(looks.ascii, &wind_mark(maze.wind_at(x), looks.ascii));
+        let mark = wind_mark(maze.wind_at(x));
         let w = mark.chars().count() as u16;
         if w > 0 && w <= width {
             buf.set_string(at + (width - w) / 2, columns.under, mark, style);

@@ -96,7 +96,7 @@ pub fn legend(ascii: bool, maze: &crate::maze::Maze, planned: bool) -> Vec<(&'st
         entries.extend([(g.hazard, "hazard"), (g.exit, "exit")]);
     }
     if maze.windy() {
-        entries.push((if ascii { "^ ^^" } else { "↑ ⇈" }, "wind"));
+        entries.push(("0 1 2", "wind, cells up"));
     }
     entries
 }
