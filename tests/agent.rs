@@ -296,6 +296,13 @@ fn the_grader_names_each_usual_mistake() {
         // graded as SARSA or expected SARSA, the Q-learning update bootstraps from the max
         ("q[s][a] += alpha", "q[s][a] += alpha", "sarsa", "SARSA uses Q(s′, a′) of the next action taken"),
         ("q[s][a] += alpha", "q[s][a] += alpha", "expected-sarsa", "expected SARSA uses the ε-greedy mean"),
+        // expected SARSA whose exploring part averages the three other moves, not all four
+        (
+            "future = 0.0 if msg[\"done\"] else max(q[s2])",
+            "future = 0.0 if msg[\"done\"] else (1 - epsilon) * max(q[s2]) + epsilon * (sum(q[s2]) - max(q[s2])) / 3",
+            "expected-sarsa",
+            "the exploring part's mean is over the other three moves",
+        ),
     ];
     for (k, (from, to, learner, hint)) in cases.iter().enumerate() {
         assert!(good.contains(from));
