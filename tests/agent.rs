@@ -363,6 +363,22 @@ fn part_b_fails_a_correct_agent_at_most_one_time_in_a_million() {
 }
 
 #[test]
+fn the_readme_and_the_homework_sheet_state_the_grader_s_own_bands() {
+    // the bands the grader tests part (b) with, as both documents print them
+    use qmaze::agent::grade::{FALSE_FAIL, binomial_band};
+    let band = |n: u32, p: f64| {
+        let (lo, hi) = binomial_band(n, p, FALSE_FAIL / 3.0);
+        format!("{}–{}", qmaze::live::grouped(u64::from(lo)), qmaze::live::grouped(u64::from(hi)))
+    };
+    let (greedy, random) = (band(10_000, 1.0 - 0.2 + 0.2 / 4.0), band(2_000, 0.25));
+    for doc in ["README.md", "lessons/homework-q-learning.md"] {
+        let text = std::fs::read_to_string(doc).expect("the document");
+        assert!(text.contains(&greedy) && text.contains(&random), "{doc}: {greedy} and {random}");
+        assert!(text.contains("one time in a million") && !text.contains("3 σ of"), "{doc}");
+    }
+}
+
+#[test]
 fn the_rust_example_agent_passes_the_grade_too() {
     // `cargo test` builds the examples beside the tests: target/<profile>/examples/agent
     let exe = std::env::current_exe().expect("the test's path");
