@@ -404,7 +404,11 @@ fn heat_legend(app: &App, heat: Option<&heat::Heat>, width: u16) -> Vec<Line<'st
     };
     let (lo, hi) = h.range;
     let one = |v: f64| crate::live::step::fixed(v, 1);
-    let mut spans = vec![Span::raw(format!("{} {} ", app.view.heat.name(), one(lo)))];
+    // the scale's name, its first word where the whole line would lose its top value
+    let name = app.view.heat.name();
+    let whole = name.chars().count() + one(lo).chars().count() + one(hi).chars().count() + 13;
+    let name = if whole > usize::from(width) { name.split(' ').next().unwrap_or(name) } else { name };
+    let mut spans = vec![Span::raw(format!("{name} {} ", one(lo)))];
     for k in 0..10 {
         let t = f64::from(k) / 9.0;
         if app.looks.color {

@@ -912,3 +912,17 @@ fn no_box_title_is_cut_at_its_corner_at_any_size() {
     }
     assert!(cut.is_empty(), "titles cut at their corner:\n{}", cut.join("\n"));
 }
+
+#[test]
+fn the_heat_legend_keeps_both_ends_at_every_size() {
+    for scale in [Scale::Linear, Scale::Diverging, Scale::Rank] {
+        let mut app = app_after("open", 60, 1);
+        app.view.heat = scale;
+        for (w, h) in SIZES {
+            let shown = text(screen(&app, w, h).backend().buffer());
+            let legend = shown.lines().find(|l| l.starts_with(scale.name().split(' ').next().unwrap_or_default()));
+            let legend = legend.unwrap_or_else(|| panic!("{w}x{h}: the legend of {}\n{shown}", scale.name()));
+            assert!(legend.contains("−12.0") && legend.contains("99.0"), "{w}x{h}: {legend}");
+        }
+    }
+}
