@@ -926,3 +926,15 @@ fn the_heat_legend_keeps_both_ends_at_every_size() {
         }
     }
 }
+
+#[test]
+fn the_class_shows_after_convergence_at_every_size() {
+    let app = app_after("open", 140, 1);
+    let class = app.snap.as_ref().expect("snapshot").smoothness.name();
+    assert!(app.snap.as_ref().is_some_and(|s| s.converged_at.is_some()), "converged by 140 episodes");
+    for (w, h) in SIZES {
+        let shown = text(screen(&app, w, h).backend().buffer());
+        let line = shown.lines().find(|l| l.contains("shortest 30")).unwrap_or_default();
+        assert!(line.contains(&format!("· {class}")), "{w}x{h}: {line}\n{shown}");
+    }
+}

@@ -330,13 +330,19 @@ pub fn operation_lines(app: &App, s: &Snapshot, width: usize) -> Vec<String> {
 /// The shortest path's line with the greedy path's class: `shortest 30 moves, 3 turns ·
 /// without-smoothing`; the class `shortest` (turns not classed: a moving target's catch, a
 /// windy map) is named as a class, not read as the word again (`shortest 15 moves · shortest`).
-fn shortest_forms(best: &str, class: &str) -> Vec<String> {
+fn shortest_forms(best: &str, short: &str, class: &str) -> Vec<String> {
     let shown = if class == crate::metrics::Smoothness::Shortest.name() {
         format!("class {class} (turns not classed)")
     } else {
         class.to_owned()
     };
-    vec![format!("shortest {best} · {shown}"), format!("shortest {best} · {class}"), format!("shortest {best}")]
+    vec![
+        format!("shortest {best} · {shown}"),
+        format!("shortest {best} · {class}"),
+        // the class kept before the word "moves" (80 x 24: `shortest 30, 3 turns · without-smoothing`)
+        format!("shortest {short} · {class}"),
+        format!("shortest {best}"),
+    ]
 }
 
 /// Progress's lines in the learning stage, each fitted to `width` ([`fitted`]): the episode,
@@ -354,13 +360,20 @@ pub fn progress_lines(app: &App, s: &Snapshot, width: usize) -> Vec<String> {
             format!("{}, {}", count(b.shortest as u64, "move"), count(b.fewest_turns as u64, "turn"))
         }
     });
+    let short = s.baseline.map_or_else(String::new, |b| {
+        if b.fewest_turns == usize::MAX {
+            grouped(b.shortest as u64)
+        } else {
+            format!("{}, {}", grouped(b.shortest as u64), count(b.fewest_turns as u64, "turn"))
+        }
+    });
     let mut forms = vec![
         episode_forms(s),
         vec![format!("steps {}   backups {}", grouped(s.counts.steps), grouped(s.counts.backups))],
         measured_rate(app, s.counts.steps_per_sec),
         standing.convergence,
         standing.greedy,
-        shortest_forms(&best, &standing.class),
+        shortest_forms(&best, &short, &standing.class),
     ];
     if let Some(o) = s.optimal {
         let (share, error) = (100.0 * o.optimal_moves, crate::live::step::num(o.max_error));
