@@ -59,10 +59,10 @@ impl App {
                     d => d.title(),
                 };
                 self.message = Some(format!("side by side closed: {who} drives alone again"));
-                self.close_rivals()
+                self.close_side_by_side()
             }
             Action::ToggleStage => {
-                let mut effects = self.close_rivals();
+                let mut effects = self.close_side_by_side();
                 effects.extend(self.update_live(action));
                 effects
             }
@@ -90,8 +90,9 @@ impl App {
         }
     }
 
-    /// Back to the live run, which waited paused: told the speed chosen meanwhile.
-    fn close_rivals(&mut self) -> Vec<Effect> {
+    /// Side by side closed (either view): back to the live run, which waited paused, told the
+    /// speed chosen meanwhile.
+    pub(super) fn close_side_by_side(&mut self) -> Vec<Effect> {
         self.mode = Mode::Live;
         self.run.paused = true;
         vec![

@@ -152,16 +152,7 @@ impl App {
     /// both sides; `c` goes back to the live run.
     pub(super) fn compare_update(&mut self, action: Action) -> Vec<Effect> {
         match action {
-            Action::Compare => {
-                // back to the live run, which waited: tell it the speed chosen meanwhile
-                self.mode = Mode::Live;
-                self.run.paused = true;
-                vec![
-                    Effect::StopPair,
-                    Effect::Live(TrainerCmd::SetPaused(true)),
-                    Effect::Live(TrainerCmd::Speed(self.run.speed)),
-                ]
-            }
+            Action::Compare => self.close_side_by_side(),
             Action::Quit => self.quit_asked(),
             Action::ResetQ | Action::NewSeed => self.ask_first_over(action).unwrap_or_else(|| {
                 // nothing trained yet: afresh at once
