@@ -258,20 +258,36 @@ fn wrapped_lines(text: &str, width: u16) -> u16 {
 /// the box scrolls with its key, and the frame says so, with where the notes stand and, after
 /// the last, how to open the next lesson.
 fn lesson_panel(app: &App, title_text: &str, area: Rect, buf: &mut Buffer) {
-    let note = ascii::spell_if(app.looks.ascii, &live_note(app));
+    let note = live_note(app);
+    lesson_box(app, (title_text, &note), app.snap.as_deref(), KeyMode::Live, area, buf);
+}
+
+/// A lesson's box: its title, and its note (`title_text`, `note`) wrapped, `Tab` scrolling a note
+/// longer than the box (the keys of `mode`), where the notes of `snap`'s lesson stand in the
+/// frame's title. The live screen's, and side by side's.
+pub fn lesson_box(
+    app: &App,
+    (title_text, note): (&str, &str),
+    snap: Option<&crate::live::trainer::Snapshot>,
+    mode: KeyMode,
+    area: Rect,
+    buf: &mut Buffer,
+) {
+    let note = ascii::spell_if(app.looks.ascii, note);
     let inner = Block::bordered().inner(area);
     let lines = wrapped_lines(&note, inner.width);
     let room = inner.height.saturating_sub(1);
     let last_top = lines.saturating_sub(room);
     let top = app.view.note_scroll % (last_top + 1);
-    let key = app.keymap.of(KeyMode::Live).main_keys(Action::ScrollNote);
+    let key = app.keymap.of(mode).main_keys(Action::ScrollNote);
     let more = |counted: bool| match (last_top > 0, counted) {
         (false, _) => String::new(),
         (true, true) => format!(" · {key}: more {}/{}", top + room.min(lines), lines),
         (true, false) => format!(" · {key}: more"),
     };
     // the frame's title in the first form that fits (it was cut inside a word at 80 x 24)
-    let (notes, short) = (notes_line(app), notes_short(app));
+    let notes = snap.and_then(|s| s.lesson.notes);
+    let (notes, short) = (notes_line(app, notes), notes_short(notes));
     let forms = [
         format!("Lesson{notes}{}", more(true)),
         format!("Lesson{notes}{}", more(false)),
@@ -295,9 +311,9 @@ fn live_note(app: &App) -> String {
 
 /// ` · note 3 of 6 · next at 400`, after the last how to open the next lesson, or nothing
 /// outside a lesson.
-fn notes_line(app: &App) -> String {
+fn notes_line(app: &App, notes: Option<(usize, usize, Option<u64>)>) -> String {
     let key = app.keymap.of(KeyMode::Live).main_keys(Action::OpenPicker);
-    match app.snap.as_ref().and_then(|s| s.lesson.notes) {
+    match notes {
         Some((shown, total, Some(next))) => {
             format!(" · note {shown} of {total} · next at {}", crate::live::grouped(next))
         }
@@ -307,11 +323,8 @@ fn notes_line(app: &App) -> String {
 }
 
 /// ` · 3/6`: where the notes stand, in few words (for a narrow box).
-fn notes_short(app: &App) -> String {
-    app.snap
-        .as_ref()
-        .and_then(|s| s.lesson.notes)
-        .map_or_else(String::new, |(shown, total, _)| format!(" · {shown}/{total}"))
+fn notes_short(notes: Option<(usize, usize, Option<u64>)>) -> String {
+    notes.map_or_else(String::new, |(shown, total, _)| format!(" · {shown}/{total}"))
 }
 
 /// The rows of the lesson's box in a right column of `height` rows: its title and five lines

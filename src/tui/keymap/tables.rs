@@ -36,6 +36,8 @@ use KeyCode as K;
 // The view's keys, the same in every mode that has them (the live screen, the replay, side by
 // side, driving, the editor's picture): one definition each.
 /// The heatmap's scale.
+/// Tab: the next lines of a lesson's note (the live screen and side by side).
+const NOTE: Def = key(K::Tab, A::ScrollNote, "lesson note: next lines", None);
 const HEATMAP: Def = ch('H', A::ToggleHeatmap, "heatmap: off/linear/±/rank", None);
 /// The policy arrows.
 const ARROWS: Def = ch('V', A::ToggleArrows, "policy arrows on/off", None);
@@ -108,7 +110,7 @@ const LIVE: &[Def] = &[
     ch('R', A::Replay, "replay an episode", None),
     ch('c', A::Compare, "side-by-side view", None),
     ch('L', A::SaveLesson, "save run as a lesson", None),
-    key(K::Tab, A::ScrollNote, "lesson note: next lines", None),
+    NOTE,
     ch('?', A::Help, "help", Some("help")),
     ch('q', A::Quit, "quit", Some("quit")),
 ];
@@ -152,6 +154,7 @@ const COMPARE: &[Def] = &[
     CURVE_WINDOW,
     LOG_X,
     ch('c', A::Compare, "back to one learner", Some("back to one")),
+    NOTE,
     ch('?', A::Help, "help", Some("help")),
     ch('q', A::Quit, "quit", Some("quit")),
 ];

@@ -938,3 +938,24 @@ fn the_class_shows_after_convergence_at_every_size() {
         assert!(line.contains(&format!("· {class}")), "{w}x{h}: {line}\n{shown}");
     }
 }
+
+#[test]
+fn side_by_side_a_long_lesson_note_scrolls_with_tab() {
+    let mut app = side_by_side_after_20();
+    app.run.lesson = Some((String::from("a long note"), Vec::new()));
+    let Mode::Compare(c) = &mut app.mode else { panic!("side by side") };
+    let mut snap = c.snap.clone().expect("snapshot");
+    snap.sides[0].lesson.note = Some(String::from(
+        "First words of a note that goes on and on, about alpha and gamma and the way the values spread back from the target, one cell at a time, side by side, until the last words.",
+    ));
+    app.receive_pair(snap);
+    for (w, h) in SIZES {
+        let shown = text(screen(&app, w, h).backend().buffer());
+        assert!(shown.contains("First words") && shown.contains("a long note"), "{w}x{h}\n{shown}");
+    }
+    let shown = text(screen(&app, 80, 24).backend().buffer());
+    assert!(shown.contains("Tab: more"), "{shown}");
+    app.update(Action::ScrollNote);
+    let after = text(screen(&app, 80, 24).backend().buffer());
+    assert!(!after.contains("First words") && after.contains("Tab: more"), "{after}");
+}

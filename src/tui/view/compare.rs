@@ -83,7 +83,8 @@ pub fn render(app: &App, c: &Compare, area: Rect, buf: &mut Buffer) {
         .as_ref()
         .and_then(|s| s.sides[0].lesson.note.as_deref())
         .map(|n| crate::tui::keymap::with_keys(n, app.keymap.of(crate::tui::keymap::KeyMode::Compare)));
-    let note_h = if note.is_some() { 3 } else { 0 };
+    // the note's box: its title and three lines (Tab scrolls a longer note)
+    let note_h = if note.is_some() { 5 } else { 0 };
     // a row more for the summary where a side never took a shortest path (where it settled)
     let settled_h =
         u16::from(c.snap.as_ref().and_then(|s| s.reports.as_ref()).is_some_and(|r| r.iter().any(|rep| !rep.converged)));
@@ -121,10 +122,8 @@ pub fn render(app: &App, c: &Compare, area: Rect, buf: &mut Buffer) {
     curves_and_summary(app, c, &snaps, (charts, summary), buf);
     if let Some(note) = note {
         let title = app.run.lesson.as_ref().map_or("Lesson", |l| l.0.as_str());
-        let note = vec![Line::styled(format!(" {title}"), bold), Line::raw(format!(" {note}"))];
-        Paragraph::new(crate::tui::view::ascii::text(app.looks.ascii, note))
-            .wrap(ratatui::widgets::Wrap { trim: false })
-            .render(lesson, buf);
+        let snap = c.snap.as_ref().map(|s| &s.sides[0]);
+        crate::tui::view::lesson_box(app, (title, &note), snap, crate::tui::keymap::KeyMode::Compare, lesson, buf);
     }
     crate::tui::view::keys::bar(app.keymap.of(crate::tui::keymap::KeyMode::Compare), &[], app.looks.ascii, bar.width)
         .render(bar, buf);
