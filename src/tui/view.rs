@@ -363,8 +363,10 @@ fn picker(p: &super::app::Picker, keys: &super::keymap::ModeKeys, ascii: bool, a
         .map(|(i, item)| {
             let style =
                 if i == p.selected { Style::default().add_modifier(Modifier::REVERSED) } else { Style::default() };
-            let label: String = item.label.chars().take(label_w).collect();
-            let about = ascii::spell_if(ascii, &item.about);
+            // cut after a whole word where they must be (lesson titles, descriptions)
+            let label = panels::fitted(std::slice::from_ref(&item.label), label_w, ascii);
+            let about = panels::fitted(std::slice::from_ref(&item.about), room.saturating_sub(label_w + 3), ascii);
+            let (label, about) = (ascii::spell_if(ascii, &label), ascii::spell_if(ascii, &about));
             let line: String = format!(" {label:<label_w$}  {about}").chars().take(room).collect();
             Line::styled(format!("{line:<room$}"), style)
         })
@@ -372,7 +374,9 @@ fn picker(p: &super::app::Picker, keys: &super::keymap::ModeKeys, ascii: bool, a
     Clear.render(r, buf);
     let moves = format!("{}{} move", keys.main_keys(Action::CursorUp), keys.main_keys(Action::CursorDown));
     let hint = keys::hint(keys, &[(Action::Choose, "opens"), (Action::Close, "closes")]);
-    Paragraph::new(lines).block(title(&format!("Open a maze or a lesson ({moves}, {hint})"))).render(r, buf);
+    let heading =
+        panels::title_fitted(&[format!("Open a maze or a lesson ({moves}, {hint})")], usize::from(r.width), ascii);
+    Paragraph::new(lines).block(title(&heading)).render(r, buf);
 }
 
 /// The maze's glyphs, the shading of its squares when zoomed out `k` × `k`, and the heatmap's

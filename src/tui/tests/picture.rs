@@ -959,3 +959,31 @@ fn side_by_side_a_long_lesson_note_scrolls_with_tab() {
     let after = text(screen(&app, 80, 24).backend().buffer());
     assert!(!after.contains("First words") && after.contains("Tab: more"), "{after}");
 }
+
+#[test]
+fn the_picker_cuts_names_and_descriptions_after_a_whole_word() {
+    let picker = crate::tui::app::Picker::new(std::path::Path::new("mazes"), std::path::Path::new("lessons"));
+    let words: std::collections::HashSet<String> = picker
+        .items
+        .iter()
+        .flat_map(|i| [i.label.clone(), i.about.clone()])
+        .flat_map(|t| t.split_whitespace().map(str::to_owned).collect::<Vec<_>>())
+        .collect();
+    let mut app = app_after("open", 0, 1);
+    for (w, h) in SIZES {
+        for selected in [0, picker.items.len() - 1] {
+            app.mode = Mode::Picker(crate::tui::app::Picker { selected, ..picker.clone() });
+            let shown = text(screen(&app, w, h).backend().buffer());
+            let rows = shown.lines().filter(|l| l.contains("built in ·") || l.contains(".toml"));
+            for row in rows {
+                let inside =
+                    row.split('│').find(|seg| seg.contains("built in ·") || seg.contains(".toml")).unwrap_or_default();
+                // every word drawn is a whole word of a name or a description, or ends in "…"
+                for word in inside.split_whitespace() {
+                    let word = word.trim_end_matches('…');
+                    assert!(word.is_empty() || words.contains(word), "{w}x{h}: {word:?} cut in {inside:?}");
+                }
+            }
+        }
+    }
+}
