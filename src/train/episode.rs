@@ -217,24 +217,48 @@ pub(super) fn on_shortest_path(world: &World, q: &QTable, to_goal: &[u32]) -> bo
 pub(crate) fn greedy_static(world: &World, q: &QTable, limit: usize, mut visit: impl FnMut(u32)) -> Option<usize> {
     let goal = world.target_start();
     let mut cell = world.start();
-    let (mut marker, mut since_marker, mut power) = (cell, 0_usize, 1_usize);
+    let mut brent = Brent::new(cell);
     for n in 1..=limit {
         cell = world.next(cell, q.best(cell as usize));
         visit(cell);
         if cell == goal {
             return Some(n);
         }
-        if world.kind_of(cell).1 || world.maze().restarts_at(world.pos(cell)) || cell == marker {
+        if world.kind_of(cell).1 || world.maze().restarts_at(world.pos(cell)) || brent.looped(cell) {
             // an exit or a hazard ends it short of the target, or sends it back to the start
             // (where a greedy walk would go round again); back at the marker, it loops
             return None;
         }
-        since_marker += 1;
-        if since_marker == power {
-            (marker, since_marker, power) = (cell, 0, power * 2);
-        }
     }
     None
+}
+
+/// Brent's cycle finding over the states of a deterministic walk: a marker moved to the walk's
+/// head at every power of two of moves, so a walk that loops comes back to it within a few
+/// lengths of its path and loop.
+struct Brent<K> {
+    marker: K,
+    since: u64,
+    power: u64,
+}
+
+impl<K: PartialEq + Copy> Brent<K> {
+    const fn new(start: K) -> Self {
+        Self { marker: start, since: 0, power: 1 }
+    }
+
+    /// Whether the walk, now in `state`, is back at the marker (it goes round for ever); the
+    /// marker moves on to `state` at each power of two.
+    fn looped(&mut self, state: K) -> bool {
+        if state == self.marker {
+            return true;
+        }
+        self.since += 1;
+        if self.since == self.power {
+            (self.marker, self.since, self.power) = (state, 0, self.power * 2);
+        }
+        false
+    }
 }
 
 /// Follows the greedy policy in `eval` (a world without moving obstacles) for at most `limit`
@@ -256,8 +280,7 @@ pub(super) fn greedy_moving(
     let mut st = eval.initial();
     let period = eval.deterministic_period();
     let key = |st: &crate::world::WorldState, p: u64| (st.robot, st.target, st.tick % p);
-    let mut marker = period.map(|p| key(&st, p));
-    let (mut since_marker, mut power) = (0_u64, 1_u64);
+    let mut brent = period.map(|p| Brent::new(key(&st, p)));
     for n in 1..=limit {
         let m = q.best(eval.state(&st));
         let o = eval.step(&mut st, m, &mut rng);
@@ -268,15 +291,10 @@ pub(super) fn greedy_moving(
         if o.ended {
             return None;
         }
-        if let (Some(p), Some(mark)) = (period, marker) {
-            let now = key(&st, p);
-            if now == mark {
-                return None; // back in a state it was in: it goes round for ever
-            }
-            since_marker += 1;
-            if since_marker == power {
-                (marker, since_marker, power) = (Some(now), 0, power * 2);
-            }
+        if let (Some(p), Some(b)) = (period, brent.as_mut())
+            && b.looped(key(&st, p))
+        {
+            return None; // back in a state it was in: it goes round for ever
         }
     }
     None
