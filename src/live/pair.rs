@@ -167,12 +167,15 @@ impl Runner for Pair {
         self.sides.iter().all(|s| s.paused)
     }
 
-    /// The sides still running, in lockstep ([`Pair::lockstep`]); operational sides tick for tick.
+    /// The sides still running, in lockstep ([`Pair::lockstep`]); operational sides tick for
+    /// tick ([`Pair::tick`]), in turbo as many ticks as the period holds.
     fn work(&mut self, started: Instant) {
-        if self.operating() {
-            return self.work_operating(started);
-        }
+        let operating = self.operating();
         match SPEEDS[self.sides[0].speed] {
+            None if operating => turbo(started, |n| {
+                (0..n).for_each(|_| self.tick());
+                !self.paused()
+            }),
             // episode by episode: a stop of one side mid-batch leaves both at the same episode
             None => turbo(started, |n| {
                 self.lockstep(n, |side| {
@@ -181,7 +184,14 @@ impl Runner for Pair {
             }),
             Some(per_sec) => {
                 let mut pace = std::mem::take(&mut self.pace);
-                pace.period(per_sec, started, || self.lockstep(1, Worker::step));
+                pace.period(per_sec, started, || {
+                    if operating {
+                        self.tick();
+                        !self.paused()
+                    } else {
+                        self.lockstep(1, Worker::step)
+                    }
+                });
                 self.pace = pace;
             }
         }
@@ -247,27 +257,6 @@ impl Pair {
             }
         }
         true
-    }
-
-    /// Two operational sides for about a period: tick for tick at the speed's pace, or in turbo
-    /// as many ticks as the period holds.
-    fn work_operating(&mut self, started: Instant) {
-        match SPEEDS[self.sides[0].speed] {
-            None => turbo(started, |n| {
-                for _ in 0..n {
-                    self.tick();
-                }
-                !self.paused()
-            }),
-            Some(per_sec) => {
-                let mut pace = std::mem::take(&mut self.pace);
-                pace.period(per_sec, started, || {
-                    self.tick();
-                    !self.paused()
-                });
-                self.pace = pace;
-            }
-        }
     }
 }
 
