@@ -363,6 +363,63 @@ fn part_b_fails_a_correct_agent_at_most_one_time_in_a_million() {
 }
 
 #[test]
+fn part_c_fails_a_correct_agent_at_most_one_time_in_a_million_as_the_readme_says() {
+    use qmaze::agent::grade::{ATTEMPTS, Reference, WITHIN};
+    use qmaze::learn::Algorithm;
+    let open = qmaze::maze::presets::named("open");
+    for learner in [Algorithm::Q, Algorithm::Sarsa, Algorithm::ExpectedSarsa] {
+        let bar = Reference::of(&open, learner);
+        assert!(bar.missed() <= bar.episodes.len() - WITHIN, "{learner:?}: {}", bar.missed());
+        assert!(bar.false_fail() <= 1e-6, "{learner:?}: {} over {ATTEMPTS} attempts", bar.false_fail());
+        // the bound is the share's, not the misses' own (0 of 1 000 is not a chance of 0)
+        assert!(bar.miss_share() > 0.002, "{learner:?}: {}", bar.miss_share());
+        if learner == Algorithm::Q {
+            let mut e: Vec<u64> = bar.episodes.iter().flatten().copied().collect();
+            e.sort_unstable();
+            let (limit, median) = (bar.limit.expect("testable"), e[e.len() / 2]);
+            let share = format!("at most {:.2} % of attempts", 100.0 * bar.miss_share());
+            let readme = std::fs::read_to_string("README.md").expect("README");
+            let says = format!("({} on `open` for Q-learning, whose median is {median})", qmaze::live::grouped(limit));
+            assert!(
+                readme.contains(&says) && readme.contains(&share.replace(" of attempts", " of attempts on `open`")),
+                "README: {says}, {share}"
+            );
+        }
+    }
+}
+
+#[test]
+fn part_c_says_when_every_attempt_was_the_same_run() {
+    // an agent with a seed of its own (not start's) repeats its run: with a limit no run
+    // meets (one episode), three identical misses and a hint to seed from start
+    use qmaze::agent::{AgentSpec, grade};
+    let good = std::fs::read_to_string("examples/agents/q_learning.py").expect("the example");
+    let dir = tempfile::tempdir().expect("dir");
+    let fixed = dir.path().join("fixed.py");
+    std::fs::write(&fixed, good.replace("rng.seed(msg[\"seed\"])", "rng.seed(7)")).expect("write");
+    let open = qmaze::maze::presets::named("open");
+    let bar = grade::Reference {
+        learner: qmaze::learn::Algorithm::Q,
+        episodes: vec![Some(1)],
+        limit: Some(1),
+        steps: 100_000,
+    };
+    let spec = |path: &std::path::Path| AgentSpec {
+        command: format!("python3 {}", path.display()),
+        timeout: Duration::from_secs(5),
+        check: qmaze::learn::Algorithm::Q,
+        deadline: None,
+    };
+    let hint = |path: &std::path::Path| {
+        let g = grade::grade_against(&spec(path), &open, &bar).expect("graded");
+        assert!(!g.passed, "{g:?}");
+        g.parts[2].details.iter().any(|d| d.contains("the attempts were the same run"))
+    };
+    assert!(hint(&fixed), "a fixed seed repeats its run");
+    assert!(!hint(std::path::Path::new("examples/agents/q_learning.py")), "start's seed gives three runs");
+}
+
+#[test]
 fn the_readme_and_the_homework_sheet_state_the_grader_s_own_bands() {
     // the bands the grader tests part (b) with, as both documents print them
     use qmaze::agent::grade::{FALSE_FAIL, binomial_band};
@@ -457,7 +514,8 @@ fn a_grade_whose_part_fails_ends_in_seconds_saying_why() {
     let g: serde_json::Value = serde_json::from_slice(&out.stdout).expect("json");
     assert_eq!((g["parts"][0]["passed"].as_bool(), g["parts"][1]["passed"].as_bool()), (Some(true), Some(true)), "{g}");
     let c = g["parts"][2]["details"].to_string();
-    assert!(c.contains("steps (4 × its most)") && c.contains("did not converge on open in"), "{c}");
+    assert!(c.contains("steps (2 × the most such a run took)") && c.contains("did not converge on open in"), "{c}");
+    assert!(c.contains("attempt 3:") && !c.contains("the same run"), "three attempts, stuck each time: {c}");
     assert!(c.contains("steps (by episode"), "stopped by its steps, not its episodes: {c}");
 }
 

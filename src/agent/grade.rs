@@ -1,7 +1,7 @@
 //! The autograder, in the manner of CS188's: (a) the agent's update on a fixed script of
 //! transitions against qmaze's own, to 1e-6, the first mismatch explained; (b) its ε-greedy
-//! choice on its own table, 10 000 times; (c) its learning on a maze, against qmaze's learner's
-//! median over five seeds.
+//! choice on its own table, 10 000 times; (c) its learning on a maze, within the episodes qmaze's
+//! learner needs on 998 of its 1 000 seeds, in one of three attempts.
 
 use serde::Serialize;
 
@@ -20,7 +20,7 @@ const EPSILON: f64 = 0.2;
 /// `act` questions of part (b).
 pub const ACTS: u32 = 10_000;
 /// Seeds of the reference learner in part (c).
-pub const SEEDS: u64 = 5;
+pub const SEEDS: u64 = 1000;
 
 /// The script's maze: 3 × 3, a wall, a hazard (X) and the target.
 const SCRIPT_MAZE: &str = "map = '''\nS..\n.#X\n..G\n'''";
@@ -58,8 +58,8 @@ pub struct Part {
     pub name: &'static str,
     /// It passed (false, too, when it could not be tested).
     pub passed: bool,
-    /// It could be tested: part (c) on a maze where qmaze's own learner does not converge on
-    /// every seed cannot, and is left out of the grade, saying so.
+    /// It could be tested: part (c) on a maze where qmaze's own learner misses every limit a
+    /// correct agent would meet cannot, and is left out of the grade, saying so.
     pub testable: bool,
     /// Its score: `17/17`, `1/1`.
     pub score: String,
@@ -92,6 +92,14 @@ pub struct Grade {
 /// # Errors
 /// The agent broke the protocol (exit code 2).
 pub fn grade(spec: &AgentSpec, maze: &Maze) -> Result<Grade, AgentError> {
+    grade_against(spec, maze, &Reference::of(maze, spec.check))
+}
+
+/// Grades the agent `spec` as [`grade`] does, part (c) against `bar` (computed once for a class).
+///
+/// # Errors
+/// The agent broke the protocol (exit code 2).
+pub fn grade_against(spec: &AgentSpec, maze: &Maze, bar: &Reference) -> Result<Grade, AgentError> {
     let (update, mut p, table) = script(spec)?;
     let greedy = epsilon_greedy(&mut p, &table)?;
     drop(p);
@@ -111,7 +119,7 @@ pub fn grade(spec: &AgentSpec, maze: &Maze) -> Result<Grade, AgentError> {
     }
     // an agent whose learning goes wrong in the maze (not on the script) may send values past
     // what JSON holds: part (c) fails then, saying so; any other protocol error ends the grade
-    let learning = match learning(spec, maze) {
+    let learning = match learning(spec, maze, bar) {
         Err(AgentError::BadAnswer { expected, line, .. }) if expected.starts_with("finite") => Part::of(
             "learning",
             false,
@@ -456,65 +464,165 @@ fn epsilon_greedy(p: &mut AgentProcess, table: &[[f64; 4]]) -> Result<Part, Agen
     Ok(Part::of("epsilon-greedy", passed, format!("{}/1", u8::from(passed)), details))
 }
 
-/// Part (c)'s step limit, as a multiple of the most steps qmaze's learner took over its seeds.
-pub const STEPS_OVER: u64 = 4;
+/// Part (c)'s step limit, as a multiple of the most steps qmaze's learner took in a run within
+/// the episode limit.
+pub const STEPS_OVER: u64 = 2;
+/// Part (c)'s attempts: the agent passes when one of them converges within the limit.
+pub const ATTEMPTS: u64 = 3;
+/// Of the reference's [`SEEDS`] runs, this many converge within part (c)'s episode limit (the
+/// limit is the episodes of the run ranked here): at most `SEEDS − WITHIN` miss it.
+pub const WITHIN: usize = 998;
 
-/// Part (c): the agent learns `maze` (seed 1) within twice the episodes qmaze's learner of the
-/// same kind needs (the median over seeds 1–5).
-fn learning(spec: &AgentSpec, maze: &Maze) -> Result<Part, AgentError> {
-    let own = Params { algorithm: spec.check, ..Params::default() };
-    let runs: Vec<crate::metrics::Report> = (1..=SEEDS)
-        .filter_map(|seed| Trainer::new(maze, own, seed).ok().map(|mut t| t.train()))
-        .filter(|r| r.converged)
-        .collect();
-    let mut episodes: Vec<u64> = runs.iter().map(|r| r.episodes).collect();
-    episodes.sort_unstable();
-    // the agent's steps, bounded: STEPS_OVER × the most qmaze's learner took (a run whose
-    // episodes each hit the step cap ended only at the episode limit, minutes later)
-    let steps = STEPS_OVER * runs.iter().map(|r| r.steps).max().unwrap_or(0);
-    let Some(&median) = episodes.get(episodes.len() / 2).filter(|_| episodes.len() == SEEDS as usize) else {
+/// Part (c)'s bar: qmaze's own learner of the same kind on the maze, over seeds 1–[`SEEDS`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct Reference {
+    /// The learner.
+    pub learner: Algorithm,
+    /// The episodes each seed's run took to converge, in order (`None`: it did not).
+    pub episodes: Vec<Option<u64>>,
+    /// The episode limit: the [`WITHIN`]-th smallest of `episodes`; `None` when fewer runs
+    /// converged (the part is not testable there).
+    pub limit: Option<u64>,
+    /// The step limit: [`STEPS_OVER`] × the most steps a run within `limit` took.
+    pub steps: u64,
+}
+
+impl Reference {
+    /// qmaze's `learner` on `maze`, seeds 1–[`SEEDS`] (on every core: 0.3 s on `open`).
+    #[must_use]
+    pub fn of(maze: &Maze, learner: Algorithm) -> Self {
+        use rayon::prelude::*;
+        let own = Params { algorithm: learner, ..Params::default() };
+        let runs: Vec<Option<(u64, u64)>> = (1..=SEEDS)
+            .into_par_iter()
+            .map(|seed| {
+                let r = Trainer::new(maze, own, seed).ok()?.train();
+                r.converged.then_some((r.episodes, r.steps))
+            })
+            .collect();
+        let mut sorted: Vec<u64> = runs.iter().flatten().map(|r| r.0).collect();
+        sorted.sort_unstable();
+        let limit = sorted.get(WITHIN - 1).copied();
+        let most = runs.iter().flatten().filter(|r| limit.is_some_and(|l| r.0 <= l)).map(|r| r.1).max();
+        Self {
+            learner,
+            episodes: runs.iter().map(|r| r.map(|r| r.0)).collect(),
+            limit,
+            steps: STEPS_OVER * most.unwrap_or(0),
+        }
+    }
+
+    /// The reference's runs that miss the episode limit (or never converge).
+    #[must_use]
+    pub fn missed(&self) -> usize {
+        self.episodes.iter().filter(|e| !e.zip(self.limit).is_some_and(|(e, l)| e <= l)).count()
+    }
+
+    /// The share of a correct agent's attempts (learning as qmaze's learner does) that miss
+    /// the limit, at most, at 95 % confidence from the reference's own misses (Clopper–Pearson).
+    #[must_use]
+    pub fn miss_share(&self) -> f64 {
+        let n = u32::try_from(self.episodes.len()).unwrap_or(u32::MAX);
+        let k = u32::try_from(self.missed()).unwrap_or(u32::MAX);
+        // the least p under which k misses or fewer is in the lower 5 % tail
+        let (mut lo, mut hi) = (0.0_f64, 1.0_f64);
+        for _ in 0..50 {
+            let p = f64::midpoint(lo, hi);
+            if binomial_band(n, p, 0.1).0 > k { hi = p } else { lo = p }
+        }
+        hi
+    }
+
+    /// The chance a correct agent fails all [`ATTEMPTS`], at most: [`Reference::miss_share`]
+    /// to the power of the attempts.
+    #[must_use]
+    pub fn false_fail(&self) -> f64 {
+        self.miss_share().powi(i32::try_from(ATTEMPTS).unwrap_or(i32::MAX))
+    }
+
+    /// The median of the runs that converged.
+    fn median(&self) -> Option<u64> {
+        let mut e: Vec<u64> = self.episodes.iter().flatten().copied().collect();
+        e.sort_unstable();
+        e.get(e.len() / 2).copied()
+    }
+}
+
+/// Part (c): the agent learns `maze` within the episodes qmaze's own learner of the same kind
+/// needs on 998 of its 1 000 seeds, in one of three attempts (seeds 1, 2, 3).
+fn learning(spec: &AgentSpec, maze: &Maze, bar: &Reference) -> Result<Part, AgentError> {
+    let Some(limit) = bar.limit else {
         let details = vec![format!(
-            "not testable on {}: {} does not converge there on every seed 1–{SEEDS}, so there is nothing to compare with; choose another maze (--maze open)",
+            "not testable on {}: {} converges there on {} of its seeds 1–{SEEDS}, fewer than {WITHIN}, so there is no limit a correct agent meets; choose another maze (--maze open)",
             maze.name,
-            spec.check.title(),
+            bar.learner.title(),
+            bar.episodes.iter().flatten().count(),
         )];
         return Ok(Part { name: "learning", passed: false, testable: false, score: String::from("n/a"), details });
     };
-    let limit = 2 * median;
-    let id = super::register(spec.clone());
-    let params = Params { algorithm: Algorithm::Agent, agent: Some(id), max_episodes: limit, max_steps: steps, ..own };
-    let mut t = Trainer::new(maze, params, 1)
-        .map_err(|e| AgentError::Spawn { command: spec.command.clone(), reason: e.to_string() })?;
-    let r = t.train();
-    t.refresh_agent()?;
-    let r = if r.converged { r } else { t.report() };
+    let steps = bar.steps;
     let mut details = vec![format!(
-        "{} over seeds 1–{SEEDS} converges in {} episodes (median {median}); the agent's limit is {limit} episodes or {steps} steps ({STEPS_OVER} × its most)",
-        spec.check.title(),
-        episodes.iter().map(u64::to_string).collect::<Vec<_>>().join(", ")
+        "{} over seeds 1–{SEEDS} converges in {} episodes (median), within {limit} on {} of them; the agent's limit is {limit} episodes or {steps} steps ({STEPS_OVER} × the most such a run took), in one of {ATTEMPTS} attempts",
+        bar.learner.title(),
+        bar.median().unwrap_or(0),
+        bar.episodes.len() - bar.missed(),
     )];
-    details.push(if r.converged {
-        format!(
-            "the agent converged on {} in {} episodes ({} steps), its greedy path {} moves",
+    details.push(format!(
+        "a correct agent misses the limit on at most {:.2} % of attempts (95 % confidence from {} of {SEEDS} misses), all {ATTEMPTS} with chance at most {:.0e}",
+        100.0 * bar.miss_share(),
+        bar.missed(),
+        bar.false_fail(),
+    ));
+    let id = super::register(spec.clone());
+    let params = Params {
+        algorithm: Algorithm::Agent,
+        agent: Some(id),
+        max_episodes: limit,
+        max_steps: steps,
+        ..Params::default()
+    };
+    let mut runs = Vec::new();
+    for seed in 1..=ATTEMPTS {
+        let mut t = Trainer::new(maze, params, seed)
+            .map_err(|e| AgentError::Spawn { command: spec.command.clone(), reason: e.to_string() })?;
+        let r = t.train();
+        t.refresh_agent()?;
+        let r = if r.converged { r } else { t.report() };
+        details.push(attempt(seed, maze, &r, limit, steps));
+        let converged = r.converged;
+        runs.push((r.episodes, r.steps, r.steps < steps));
+        if converged {
+            return Ok(Part::of("learning", true, String::from("1/1"), details));
+        }
+    }
+    // the same run each time, ended by its episodes (an agent stuck in an episode ends by its
+    // steps, and its trouble is not its draws)
+    if runs.windows(2).all(|w| w[0] == w[1]) && runs.iter().all(|r| r.2) {
+        details.push(String::from("hint: the attempts were the same run: draw from a generator seeded by start's seed, so each attempt explores anew"));
+    }
+    details.push(String::from("hint: with parts (a) and (b) right this is rare: is the table indexed by the state sent, and are the rates those of the messages?"));
+    Ok(Part::of("learning", false, String::from("0/1"), details))
+}
+
+/// What attempt `seed` of part (c) did.
+fn attempt(seed: u64, maze: &Maze, r: &crate::metrics::Report, limit: u64, steps: u64) -> String {
+    if r.converged {
+        return format!(
+            "attempt {seed}: the agent converged on {} in {} episodes ({} steps), its greedy path {} moves",
             maze.name,
             r.episodes,
             r.steps,
             r.path_length.unwrap_or(0)
-        )
-    } else {
-        let budget = if r.steps >= steps {
-            format!("{steps} steps (by episode {})", r.episodes)
-        } else {
-            format!("{limit} episodes")
-        };
-        format!(
-            "the agent did not converge on {} in {budget} (greedy path: {})",
-            maze.name,
-            r.path_length.map_or_else(|| String::from("does not reach the target"), |l| format!("{l} moves"))
-        )
-    });
-    if !r.converged {
-        details.push(String::from("hint: with parts (a) and (b) right this is rare: is the table indexed by the state sent, and are the rates those of the messages?"));
+        );
     }
-    Ok(Part::of("learning", r.converged, format!("{}/1", u8::from(r.converged)), details))
+    let budget = if r.steps >= steps {
+        format!("{steps} steps (by episode {})", r.episodes)
+    } else {
+        format!("{limit} episodes")
+    };
+    format!(
+        "attempt {seed}: the agent did not converge on {} in {budget} (greedy path: {})",
+        maze.name,
+        r.path_length.map_or_else(|| String::from("does not reach the target"), |l| format!("{l} moves"))
+    )
 }

@@ -117,13 +117,15 @@ pub fn grade_all(
     let (next, done) = (AtomicUsize::new(0), AtomicUsize::new(0));
     // a file's agent works in a temporary folder of its own, removed after
     let work = tempfile::Builder::new().prefix("qmaze-class-").tempdir()?;
+    // part (c)'s bar is the same for every student: computed once
+    let bar = agent::grade::Reference::of(maze, check);
     std::thread::scope(|s| {
         for _ in 0..jobs.clamp(1, students.len().max(1)) {
             s.spawn(|| {
                 loop {
                     let i = next.fetch_add(1, Ordering::Relaxed);
                     let Some(st) = students.get(i) else { break };
-                    let row = grade_one(st, work.path(), i, check, maze, limits);
+                    let row = grade_one(st, work.path(), i, (check, &bar), maze, limits);
                     if let Ok(mut rows) = rows.lock() {
                         rows[i] = Some(row);
                     }
@@ -136,14 +138,21 @@ pub fn grade_all(
     Ok(rows.into_iter().flatten().collect())
 }
 
-fn grade_one(st: &Student, work: &Path, i: usize, check: qmaze::learn::Algorithm, maze: &Maze, limits: Limits) -> Row {
+fn grade_one(
+    st: &Student,
+    work: &Path,
+    i: usize,
+    (check, bar): (qmaze::learn::Algorithm, &agent::grade::Reference),
+    maze: &Maze,
+    limits: Limits,
+) -> Row {
     let grade = st.command.clone().and_then(|command| {
         let own = work.join(format!("student-{i}"));
         std::fs::create_dir_all(&own).map_err(|e| e.to_string())?;
         // a file's agent starts in a folder of its own; a folder's in its folder (its `cd`)
         let command = if command.starts_with("cd ") { command } else { format!("cd {} && {command}", quoted(&own)) };
         let spec = limits.spec(command, check);
-        agent::grade::grade(&spec, maze).map_err(|e| e.to_string())
+        agent::grade::grade_against(&spec, maze, bar).map_err(|e| e.to_string())
     });
     Row { student: st.name.clone(), grade }
 }
