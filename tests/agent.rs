@@ -223,13 +223,13 @@ fn the_grader_passes_the_example_agent_and_finds_the_bug_in_its_copy() {
     assert_eq!(g["passed"], true);
     let scores: Vec<&str> =
         g["parts"].as_array().expect("parts").iter().map(|p| p["score"].as_str().expect("s")).collect();
-    assert_eq!(scores, ["19/19", "1/1", "1/1"]);
+    assert_eq!(scores, ["22/22", "1/1", "1/1"]);
     let out = qmaze(&["grade", "--agent", "python3 examples/agents/q_learning_buggy.py"]);
     assert_eq!(out.status.code(), Some(1), "{}", text(&out.stderr));
     let report = text(&out.stdout);
-    assert!(report.contains("(a) update           18/19  FAIL"), "{report}");
+    assert!(report.contains("(a) update           21/22  FAIL"), "{report}");
     assert!(
-        report.contains("transition 18 of 19: state 2, action 1 (down), reward -100, next state 5, done"),
+        report.contains("transition 21 of 22: state 2, action 1 (down), reward -100, next state 5, done"),
         "{report}"
     );
     assert!(report.contains("Q(s, down) is -52.500000; expected -75.000000"), "{report}");
@@ -296,6 +296,20 @@ fn the_grader_names_each_usual_mistake() {
         // graded as SARSA or expected SARSA, the Q-learning update bootstraps from the max
         ("q[s][a] += alpha", "q[s][a] += alpha", "sarsa", "SARSA uses Q(s′, a′) of the next action taken"),
         ("q[s][a] += alpha", "q[s][a] += alpha", "expected-sarsa", "expected SARSA uses the ε-greedy mean"),
+        // SARSA that bootstraps at the end, from a next move of its own (none is sent there)
+        (
+            "future = 0.0 if msg[\"done\"] else max(q[s2])",
+            "future = q[s2][msg[\"next_action\"] if \"next_action\" in msg else choose(q[s2], epsilon, rng)]",
+            "sarsa",
+            "it bootstrapped from the next state at the end of the run",
+        ),
+        // a SARSA agent graded as Q-learning: the README promises the hint
+        (
+            "future = 0.0 if msg[\"done\"] else max(q[s2])",
+            "future = 0.0 if msg[\"done\"] else q[s2][msg[\"next_action\"] if \"next_action\" in msg else 0]",
+            "q",
+            "it bootstraps from the next action's value: Q-learning uses max Q(s′, ·)",
+        ),
         // expected SARSA whose exploring part averages the three other moves, not all four
         (
             "future = 0.0 if msg[\"done\"] else max(q[s2])",
@@ -470,10 +484,10 @@ fn a_whole_class_is_graded_in_one_command_into_a_csv() {
     let lines: Vec<&str> = rows.lines().collect();
     assert_eq!(lines[0], "student,a,b,c,passed,first mismatch,hint");
     assert_eq!(lines.len(), 6, "{rows}");
-    assert!(lines[1].starts_with("alice.py,19/19,1/1,1/1,yes,"), "{rows}");
-    assert!(lines[2].starts_with("bob.py,18/19,") && lines[2].contains("bootstrapped from the next state"), "{rows}");
+    assert!(lines[1].starts_with("alice.py,22/22,1/1,1/1,yes,"), "{rows}");
+    assert!(lines[2].starts_with("bob.py,21/22,") && lines[2].contains("bootstrapped from the next state"), "{rows}");
     assert!(lines[3].starts_with("carol.py,error,error,error,error,") && lines[3].contains("exited"), "{rows}");
-    assert!(lines[4].starts_with("dana,19/19,1/1,1/1,yes"), "{rows}");
+    assert!(lines[4].starts_with("dana,22/22,1/1,1/1,yes"), "{rows}");
     assert!(lines[5].starts_with("erin.py,error") && lines[5].contains("did not answer"), "{rows}");
     // the same as JSON, a row a student
     let json = qmaze(&["grade", "--class", dir, "--agent-timeout", "1", "--format", "json"]);

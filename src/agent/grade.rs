@@ -27,9 +27,10 @@ const SCRIPT_MAZE: &str = "map = '''\nS..\n.#X\n..G\n'''";
 
 /// The script: (state, action, reward, next state, done, the next move for SARSA). Bumps
 /// (1 ↑, 1 ↓ into the wall), the hazard ending a run (2 ↓), the target (7 →), pairs repeated
-/// once their next state has values, and the hazard ending a run again once the hazard's own
-/// cell has a value (from 5 ↓ to the target): an update that bootstraps at the end shows there.
-const SCRIPT: [(usize, usize, f64, usize, bool, usize); 19] = [
+/// once their next state has values, and the hazard ending a run again once each of the hazard's
+/// own values is set (from 5 ↓ to the target, 5 ↑, and bumps at 5 ← and 5 →): an update that
+/// bootstraps at the end shows there, whichever next move it takes (SARSA is sent none there).
+const SCRIPT: [(usize, usize, f64, usize, bool, usize); 22] = [
     (0, 3, -1.0, 1, false, 3),
     (1, 0, -1.0, 1, false, 3),
     (1, 3, -1.0, 2, false, 1),
@@ -47,6 +48,9 @@ const SCRIPT: [(usize, usize, f64, usize, bool, usize); 19] = [
     (7, 3, 100.0, 8, true, 0),
     (3, 1, -1.0, 6, false, 3),
     (5, 1, 100.0, 8, true, 0),
+    (5, 0, -1.0, 2, false, 2),
+    (5, 2, -1.0, 5, false, 3),
+    (5, 3, -1.0, 5, false, 1),
     (2, 1, -100.0, 5, true, 0),
     (0, 1, -1.0, 3, false, 1),
 ];
@@ -147,11 +151,10 @@ fn hint(learner: Algorithm, q: &QTable, t: &(usize, usize, f64, usize, bool, usi
     let step = |next: f64, alpha: f64, gamma: f64| old + alpha * (r + gamma * next - old);
     let once = step(right, ALPHA, GAMMA);
     let twice = once + ALPHA * (r + GAMMA * right - once);
+    const AT_THE_END: &str =
+        "it bootstrapped from the next state at the end of the run: where done is true there is no next value (use 0)";
     let mut mistakes = vec![
-        (
-            step(next_value(learner, q, s2, a2), ALPHA, GAMMA),
-            "it bootstrapped from the next state at the end of the run: where done is true there is no next value (use 0)",
-        ),
+        (step(next_value(learner, q, s2, a2), ALPHA, GAMMA), AT_THE_END),
         (step(right, ALPHA * ALPHA, GAMMA), "α is applied twice (α² in the update)"),
         (twice, "the update is applied twice"),
         (old + ALPHA * (r + GAMMA * right), "the update forgets to subtract the old value: Q + α (r + γ V(s′) − Q)"),
@@ -159,7 +162,10 @@ fn hint(learner: Algorithm, q: &QTable, t: &(usize, usize, f64, usize, bool, usi
         (step(right, 1.0, GAMMA), "α is missing: the old value is replaced instead of moved toward the target"),
         (step(right, ALPHA, GAMMA * GAMMA), "γ is applied twice (γ² in the update)"),
     ];
-    if !done {
+    if done {
+        // SARSA is sent no next move at the end: one it chose itself, any of the four
+        mistakes.extend((0..4).map(|b| (step(q.get(s2, b), ALPHA, GAMMA), AT_THE_END)));
+    } else {
         // the value of the state the move left, in place of the next state's
         mistakes.push((
             step(next_value(learner, q, s, a2), ALPHA, GAMMA),
@@ -174,20 +180,25 @@ fn hint(learner: Algorithm, q: &QTable, t: &(usize, usize, f64, usize, bool, usi
         ));
     }
     if !done {
-        mistakes.push(match learner {
-            Algorithm::Sarsa => (
-                step(q.max(s2), ALPHA, GAMMA),
+        // the wrong learner's target: max for SARSA and expected SARSA; for Q-learning a
+        // SARSA-style next move's value (Q-learning is sent none: any of the four)
+        let max = step(q.max(s2), ALPHA, GAMMA);
+        match learner {
+            Algorithm::Sarsa => mistakes.push((
+                max,
                 "it bootstraps from max Q(s′, ·): SARSA uses Q(s′, a′) of the next action taken (next_action)",
-            ),
-            Algorithm::ExpectedSarsa => (
-                step(q.max(s2), ALPHA, GAMMA),
+            )),
+            Algorithm::ExpectedSarsa => mistakes.push((
+                max,
                 "it bootstraps from max Q(s′, ·): expected SARSA uses the ε-greedy mean, (1 − ε) max + ε · mean",
-            ),
-            _ => (
-                step(q.get(s2, a2), ALPHA, GAMMA),
-                "it bootstraps from the next action's value: Q-learning uses max Q(s′, ·)",
-            ),
-        });
+            )),
+            _ => mistakes.extend((0..4).map(|b| {
+                (
+                    step(q.get(s2, b), ALPHA, GAMMA),
+                    "it bootstraps from the next action's value: Q-learning uses max Q(s′, ·)",
+                )
+            })),
+        }
     }
     // a mistake that gives the right value here cannot be told apart from it
     let right_value = step(right, ALPHA, GAMMA);
@@ -625,4 +636,28 @@ fn attempt(seed: u64, maze: &Maze, r: &crate::metrics::Report, limit: u64, steps
         maze.name,
         r.path_length.map_or_else(|| String::from("does not reach the target"), |l| format!("{l} moves"))
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_bootstrap_at_the_end_shows_whichever_next_move_it_takes() {
+        // where the script's run ends at a cell whose values are all set, any next move's
+        // value differs from 0, under each learner: the mistake cannot pass transition by luck
+        for learner in [Algorithm::Q, Algorithm::Sarsa, Algorithm::ExpectedSarsa] {
+            let mut q = QTable::new(9);
+            let mut caught = false;
+            for &(s, a, r, s2, done, a2) in &SCRIPT {
+                if done && (0..4).all(|b| q.get(s2, b).abs() > 1e-3) {
+                    caught = true;
+                }
+                let old = q.get(s, a);
+                let next = if done { 0.0 } else { next_value(learner, &q, s2, a2) };
+                q.set(s, a, old + ALPHA * (r + GAMMA * next - old));
+            }
+            assert!(caught, "{learner:?}: no run ends where every next move has a value");
+        }
+    }
 }
