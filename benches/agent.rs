@@ -20,8 +20,13 @@ use qmaze::train::Trainer;
 /// Steps a second of `command` over `steps` steps on `open` (the stopping rule out of reach, so
 /// that the run takes every step of its budget).
 fn rate(command: &str, steps: u64) -> f64 {
-    let spec =
-        AgentSpec { command: command.into(), timeout: agent::DEFAULT_TIMEOUT, check: Algorithm::Q, deadline: None };
+    let spec = AgentSpec {
+        command: command.into(),
+        timeout: agent::DEFAULT_TIMEOUT,
+        check: Algorithm::Q,
+        deadline: None,
+        memory: None,
+    };
     let params = Params {
         algorithm: Algorithm::Agent,
         agent: Some(agent::register(spec)),

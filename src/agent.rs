@@ -52,6 +52,9 @@ pub struct AgentSpec {
     /// grade --time-limit`): an answer is awaited until then at most, whatever the timeout;
     /// `None`, no such limit.
     pub deadline: Option<(std::time::Instant, Duration)>,
+    /// The most memory each of the agent's processes may take, in bytes (`qmaze grade
+    /// --agent-memory`: the shell's `ulimit -d`); `None`, no limit of qmaze's.
+    pub memory: Option<u64>,
 }
 
 /// The learners an agent's updates can be checked against.

@@ -257,6 +257,7 @@ impl LearnArgs {
                 timeout: std::time::Duration::from_secs_f64(self.agent_timeout),
                 check: self.check_against,
                 deadline: None,
+                memory: None,
             })
         });
         Params {

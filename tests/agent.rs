@@ -423,6 +423,7 @@ fn part_c_says_when_every_attempt_was_the_same_run() {
         timeout: Duration::from_secs(5),
         check: qmaze::learn::Algorithm::Q,
         deadline: None,
+        memory: None,
     };
     let hint = |path: &std::path::Path| {
         let g = grade::grade_against(&spec(path), &open, &bar).expect("graded");
@@ -499,6 +500,33 @@ fn a_whole_class_is_graded_in_one_command_into_a_csv() {
     assert!(text(&out.stderr).contains("grades written to") && !text(&out.stderr).contains("replaced"));
     let again = qmaze(&["grade", "--class", dir, "--agent-timeout", "1", "--out", csv.to_str().expect("utf8")]);
     assert!(text(&again.stderr).contains("(it replaced the file that was there)"), "{}", text(&again.stderr));
+}
+
+#[test]
+fn a_student_who_takes_too_much_memory_or_starts_many_processes_affects_no_one_else() {
+    // one asks for 3 GiB under --agent-memory 256M: an allocation error, its own row; one
+    // starts 30 sleepers and hangs: its row, and nothing it started outlives the grade
+    let class = tempfile::tempdir().expect("dir");
+    let put = |name: &str, text: &str| std::fs::write(class.path().join(name), text).expect("write");
+    put("alice.py", &std::fs::read_to_string("examples/agents/q_learning.py").expect("example"));
+    put("hog.py", "b = bytearray(3 << 30)\nprint('{}')\n");
+    let marker = format!("{}.{}", 600 + std::process::id() % 100, std::process::id());
+    put(
+        "many.py",
+        &format!(
+            "import subprocess, time\nfor _ in range(30):\n    subprocess.Popen(['sleep', '{marker}'])\ntime.sleep(600)\n"
+        ),
+    );
+    let dir = class.path().to_str().expect("utf8");
+    let out = qmaze(&["grade", "--class", dir, "--agent-timeout", "1", "--agent-memory", "256M", "--format", "json"]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("json");
+    let row = |k: usize| (v[k]["student"].as_str().unwrap_or_default(), v[k]["error"].as_str().unwrap_or_default());
+    assert_eq!((row(0).0, v[0]["grade"]["passed"].as_bool()), ("alice.py", Some(true)), "{v}");
+    assert!(row(1).0 == "hog.py" && row(1).1.contains("MemoryError"), "{v}");
+    assert!(row(2).0 == "many.py" && row(2).1.contains("did not answer"), "{v}");
+    let left = Command::new("pgrep").args(["-f", &format!("sleep {marker}")]).output().expect("pgrep");
+    assert!(text(&left.stdout).trim().is_empty(), "still running: {}", text(&left.stdout));
 }
 
 #[test]

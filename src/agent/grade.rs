@@ -142,6 +142,10 @@ fn next_value(learner: Algorithm, q: &QTable, s2: usize, a2: usize) -> f64 {
     super::learner::bootstrap(learner, q, s2, Some(a2), EPSILON)
 }
 
+/// The hint for a bootstrap where the run ended.
+const AT_THE_END: &str =
+    "it bootstrapped from the next state at the end of the run: where done is true there is no next value (use 0)";
+
 /// The usual mistakes, each as the value it would have given: the first that matches the
 /// agent's value is the hint.
 fn hint(learner: Algorithm, q: &QTable, t: &(usize, usize, f64, usize, bool, usize), agent: f64) -> String {
@@ -151,8 +155,6 @@ fn hint(learner: Algorithm, q: &QTable, t: &(usize, usize, f64, usize, bool, usi
     let step = |next: f64, alpha: f64, gamma: f64| old + alpha * (r + gamma * next - old);
     let once = step(right, ALPHA, GAMMA);
     let twice = once + ALPHA * (r + GAMMA * right - once);
-    const AT_THE_END: &str =
-        "it bootstrapped from the next state at the end of the run: where done is true there is no next value (use 0)";
     let mut mistakes = vec![
         (step(next_value(learner, q, s2, a2), ALPHA, GAMMA), AT_THE_END),
         (step(right, ALPHA * ALPHA, GAMMA), "α is applied twice (α² in the update)"),
@@ -222,7 +224,7 @@ fn start(spec: &AgentSpec) -> Result<(AgentProcess, usize), AgentError> {
         epsilon: EPSILON,
         seed: 1,
     };
-    let mut p = AgentProcess::spawn(&spec.command, spec.timeout)?.until(spec.deadline);
+    let mut p = AgentProcess::spawn(spec)?.until(spec.deadline);
     p.ask(&s.line(), protocol::LINE_LIMIT_SMALL)?;
     Ok((p, maze.cells()))
 }
@@ -526,7 +528,7 @@ impl Reference {
     /// The reference's runs that miss the episode limit (or never converge).
     #[must_use]
     pub fn missed(&self) -> usize {
-        self.episodes.iter().filter(|e| !e.zip(self.limit).is_some_and(|(e, l)| e <= l)).count()
+        self.episodes.iter().filter(|e| e.zip(self.limit).is_none_or(|(e, l)| e > l)).count()
     }
 
     /// The share of a correct agent's attempts (learning as qmaze's learner does) that miss

@@ -122,7 +122,7 @@ impl AgentLearner {
     fn process(&mut self) -> Result<&mut AgentProcess, AgentError> {
         if self.process.is_none() {
             let spec = self.spec.as_ref().ok_or(AgentError::NoCommand)?;
-            let mut p = AgentProcess::spawn(&spec.command, spec.timeout)?.until(spec.deadline);
+            let mut p = AgentProcess::spawn(spec)?.until(spec.deadline);
             let line = self.start.line();
             p.ask(&line, protocol::LINE_LIMIT_SMALL)?;
             self.process = Some(p);

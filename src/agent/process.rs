@@ -11,9 +11,9 @@ use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::sync::{Arc, Mutex, PoisonError};
 use std::time::{Duration, Instant};
 
-use super::AgentError;
 use super::reap::Started;
 use super::spin::SpinReader;
+use super::{AgentError, AgentSpec};
 
 /// Lines of the agent's standard error kept.
 const STDERR_LINES: usize = 12;
@@ -99,14 +99,23 @@ fn cut(line: &str) -> String {
 }
 
 impl AgentProcess {
-    /// Starts `command` with `sh -c`; each answer is awaited at most `timeout`.
+    /// Starts `spec`'s command with `sh -c` (its memory bounded by the shell's `ulimit -d` when
+    /// `spec.memory` says so); each answer is awaited at most `spec.timeout`.
     ///
     /// # Errors
     /// The shell cannot be started.
-    pub fn spawn(command: &str, timeout: Duration) -> Result<Self, AgentError> {
+    pub fn spawn(spec: &AgentSpec) -> Result<Self, AgentError> {
+        let (command, timeout) = (spec.command.as_str(), spec.timeout);
         let spawn_error = |e: std::io::Error| AgentError::Spawn { command: command.to_owned(), reason: e.to_string() };
         let mut shell = Command::new("sh");
-        shell.arg("-c").arg(command).stdin(Stdio::piped()).stdout(Stdio::piped()).stderr(Stdio::piped());
+        match spec.memory {
+            // the limit set by the shell, then the command run in it (`$1`, as it was given)
+            Some(bytes) => {
+                shell.arg("-c").arg(format!("ulimit -d {}; eval \"$1\"", bytes.div_ceil(1024))).arg("sh").arg(command)
+            }
+            None => shell.arg("-c").arg(command),
+        };
+        shell.stdin(Stdio::piped()).stdout(Stdio::piped()).stderr(Stdio::piped());
         // a group of its own: stopping it stops what the shell started too
         #[cfg(unix)]
         std::os::unix::process::CommandExt::process_group(&mut shell, 0);

@@ -41,6 +41,10 @@ pub struct GradeArgs {
     /// stopped and the grade says so (exit 2).
     #[arg(long, default_value_t = 60.0, value_parser = super::parse_timeout, value_name = "SECONDS")]
     pub time_limit: f64,
+    /// The most memory each graded agent's processes may take, each (the shell's `ulimit -d`),
+    /// as 1G or 512M: an agent that asks for more gets an allocation error, its own result.
+    #[arg(long, default_value = "1G", value_name = "SIZE", value_parser = qmaze::budget::parse_size)]
+    pub agent_memory: u64,
     /// Print one JSON object (the parts, their scores and details) instead of the report.
     #[arg(long)]
     pub json: bool,
@@ -64,6 +68,7 @@ fn limits(args: &GradeArgs) -> super::grade_class::Limits {
     super::grade_class::Limits {
         timeout: std::time::Duration::from_secs_f64(args.agent_timeout),
         time_limit: args.time_limit,
+        memory: args.agent_memory,
     }
 }
 

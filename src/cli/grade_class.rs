@@ -91,14 +91,18 @@ pub struct Limits {
     pub timeout: std::time::Duration,
     /// The longest a whole grade takes, in seconds (`--time-limit`).
     pub time_limit: f64,
+    /// The most memory each of the agent's processes may take, in bytes (`--agent-memory`).
+    pub memory: u64,
 }
 
 impl Limits {
-    /// The agent `command` to grade as `check`, its time limit counted from now.
+    /// The agent `command` to grade as `check`, its time limit counted from now, its memory
+    /// bounded by the shell that runs it (`ulimit -d`: the data of each process).
     #[must_use]
     pub fn spec(self, command: String, check: qmaze::learn::Algorithm) -> AgentSpec {
         let limit = std::time::Duration::from_secs_f64(self.time_limit);
-        AgentSpec { command, timeout: self.timeout, check, deadline: Some((std::time::Instant::now() + limit, limit)) }
+        let deadline = Some((std::time::Instant::now() + limit, limit));
+        AgentSpec { command, timeout: self.timeout, check, deadline, memory: Some(self.memory) }
     }
 }
 

@@ -10,6 +10,7 @@ fn example_agent() -> Params {
         timeout: crate::agent::DEFAULT_TIMEOUT,
         check: Algorithm::Q,
         deadline: None,
+        memory: None,
     };
     Params { algorithm: Algorithm::Agent, agent: Some(crate::agent::register(spec)), ..Params::default() }
 }
