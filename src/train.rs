@@ -504,10 +504,17 @@ impl Trainer {
     /// screen shows it.
     #[must_use]
     pub fn smoothness_of(&self, greedy: Option<&[Pos]>) -> Smoothness {
+        self.class_of(self.core.conv.at.is_some(), greedy)
+    }
+
+    /// The class of a `path` on this maze, `settled` saying whether what it came from has
+    /// settled (`Q*`'s path always has: value iteration is solved).
+    #[must_use]
+    pub fn class_of(&self, settled: bool, path: Option<&[Pos]>) -> Smoothness {
         let b = self.core.baseline;
         let fewest = b.map(|b| b.fewest_turns).filter(|&f| f != usize::MAX);
-        let shape = greedy.map(|p| (p.len() - 1, plan::turns(p)));
-        Smoothness::classify(self.core.conv.at.is_some(), shape, b.map(|b| b.shortest), fewest)
+        let shape = path.map(|p| (p.len() - 1, plan::turns(p)));
+        Smoothness::classify(settled, shape, b.map(|b| b.shortest), fewest)
     }
 
     /// What the run's learning had come to when its stopping rule held: the word the screen,

@@ -34,7 +34,11 @@ impl Standing {
         let shape = |p: &Vec<crate::maze::Pos>| {
             format!("{}, {}", count((p.len() - 1) as u64, "move"), count(crate::plan::turns(p) as u64, "turn"))
         };
+        let star = s.shown == super::trainer::Shown::Optimal;
         let greedy = match (&s.greedy, drift) {
+            // the maze draws Q*'s path: said as Q*'s, beside the learned run's convergence
+            (Some(p), _) if star => vec![format!("Q*'s path: {}", shape(p)), format!("Q*: {}", shape(p))],
+            (None, _) if star => vec!["Q*'s path: does not reach the target".to_owned(), "Q*: none".to_owned()],
             _ if lost => vec!["greedy path: no longer reaches the target".to_owned(), "greedy: lost".to_owned()],
             (None, _) => vec!["greedy path: does not reach the target".to_owned(), "greedy: none".to_owned()],
             (Some(p), Some(Drift { held: Some(held), .. })) => vec![
@@ -44,7 +48,12 @@ impl Standing {
             ],
             (Some(p), _) => vec![format!("greedy path: {}", shape(p)), format!("greedy: {}", shape(p))],
         };
-        let class = if lost { "no class (path lost)".to_owned() } else { s.smoothness.to_string() };
+        let class = match (star, lost) {
+            (true, _) if s.greedy.is_none() => "Q*: no path".to_owned(),
+            (true, _) => format!("Q*'s {}", s.smoothness),
+            (false, true) => "no class (path lost)".to_owned(),
+            (false, false) => s.smoothness.to_string(),
+        };
         Self { convergence, greedy, class }
     }
 }

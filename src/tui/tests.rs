@@ -584,6 +584,17 @@ fn every_action_has_a_key_and_keys_are_unique() {
     for mode in KeyMode::ALL {
         assert_eq!(map.of(mode).action_of(ctrl_c), Some(Action::Quit), "Ctrl-C in {}", mode.name());
     }
+    // slip has keys of its own (y is yes in every prompt); a keys file brings the old ones back
+    assert_eq!(
+        (press(&map, KeyMode::Live, 'u'), press(&map, KeyMode::Live, 'U')),
+        (Some(Action::SlipDown), Some(Action::SlipUp))
+    );
+    assert_eq!(press(&map, KeyMode::Live, 'y'), None);
+    let old = Keymap::with_overrides("[live]\ny = \"slip-down\"\nY = \"slip-up\"\n", "keys.toml").expect("loads");
+    assert_eq!(
+        (press(&old, KeyMode::Live, 'y'), press(&old, KeyMode::Live, 'u')),
+        (Some(Action::SlipDown), Some(Action::SlipDown))
+    );
     // a keys file rebinds: x pauses, q now steps, and the help and the bar say so
     let custom = Keymap::with_overrides("[keys]\nx = \"toggle-pause\"\nq = \"step\"\nf2 = \"help\"\n", "keys.toml")
         .expect("valid");

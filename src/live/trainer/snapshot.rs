@@ -390,17 +390,23 @@ impl Worker {
 }
 
 /// The greedy path shown (`Q*`'s when `star`, else the table's), its class, and the stopping
-/// word, the learned run's at the episode its rule held, whatever the maze shows.
+/// word, the learned run's at the episode its rule held, whatever the maze shows (Progress
+/// names the path `Q*'s` then: [`crate::live::standing::Standing`]).
 fn path_shown(
     t: &super::Trainer,
     world: &crate::world::World,
     star: Option<&crate::solve::Solution>,
 ) -> (Option<Vec<Pos>>, Smoothness, crate::metrics::Settled) {
-    let greedy = match star {
-        Some(s) => s.greedy_path(world),
-        None => t.greedy_path(),
+    // Q*'s path is classed as what it is, a solved table's, whatever the run has come to
+    let (greedy, smoothness) = if let Some(s) = star {
+        let path = s.greedy_path(world);
+        let class = t.class_of(true, path.as_deref());
+        (path, class)
+    } else {
+        let path = t.greedy_path();
+        let class = t.smoothness_of(path.as_deref());
+        (path, class)
     };
-    let smoothness = t.smoothness_of(greedy.as_deref());
     (greedy, smoothness, t.settled())
 }
 

@@ -53,6 +53,8 @@ const KEYS: &[KeyCode] = &[
     KeyCode::Char('r'),
     KeyCode::Char('s'),
     KeyCode::Char('y'),
+    KeyCode::Char('u'),
+    KeyCode::Char('U'),
     KeyCode::Char('O'),
     KeyCode::Char('R'),
     KeyCode::Char('c'),

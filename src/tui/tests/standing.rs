@@ -13,7 +13,8 @@ fn progress(app: &App, w: u16, h: u16) -> String {
 /// beside a greedy path that reaches the target and a smoothness class.
 pub(super) fn agrees(screen: &str) -> Result<(), String> {
     let plain = ["converged: at episode", "stable: at episode"].iter().any(|w| screen.contains(w));
-    let lost = screen.contains("does not reach the target") || screen.contains("no longer reaches");
+    // (the learned table's path: in the Q* view Progress names Q*'s path and class as Q*'s)
+    let lost = screen.contains("greedy path: does not reach the target") || screen.contains("no longer reaches");
     if plain && (lost || screen.contains("no-convergence")) {
         return Err(format!("converged beside a lost path:\n{screen}"));
     }
@@ -83,4 +84,39 @@ fn a_path_lost_after_convergence_is_said_on_every_line_and_found_again() {
     // and a new run forgets it
     deliver(&mut w, [TrainerCmd::Reset]);
     assert!(w.snapshot().drift.is_none());
+}
+
+#[test]
+fn in_the_q_star_view_progress_names_the_path_and_class_as_q_star_s() {
+    // the maze draws Q*'s path: Progress says so, beside the learned run's convergence, and
+    // classes that path as a solved table's (not `no-convergence` before the run has settled)
+    let maze = presets::named("cliff");
+    let mut w = Worker::new(maze.clone(), Params::default(), 1).expect("world");
+    let mut app = App::new(maze, Params::default(), 1, COLOR);
+    deliver(&mut w, vec![TrainerCmd::Episode; 3]);
+    sync(&mut app, &mut w);
+    deliver(&mut w, cmds(app.update(Action::ToggleOptimal)));
+    sync(&mut app, &mut w);
+    let early = progress(&app, 120, 40);
+    assert!(early.contains("converged: not yet") && early.contains("Q*'s path: 13 moves"), "{early}");
+    assert!(early.contains("· Q*'s ") && !early.contains("no-convergence"), "{early}");
+    w.apply(TrainerCmd::SetPaused(false));
+    while w.run_batch(1 << 16) {}
+    // slip 0.2 after convergence: Q*'s best move at the start bumps the edge, waiting for a
+    // slip up (the cliff is beside the first move right): its path, walked without slips, is none
+    for _ in 0..2 {
+        deliver(&mut w, cmds(app.update(Action::SlipUp)));
+    }
+    sync(&mut app, &mut w);
+    for (cols, rows) in [(80, 24), (120, 40), (200, 60)] {
+        agrees(&progress(&app, cols, rows)).unwrap_or_else(|e| panic!("{cols}×{rows}: {e}"));
+    }
+    let late = progress(&app, 120, 40);
+    assert!(late.contains("converged: at episode") && late.contains("Q*'s path: does not reach the target"), "{late}");
+    assert!(late.contains("· Q*: no path") && !late.contains("· winding"), "{late}");
+    // back to the learned table: the learned run's own path and class
+    deliver(&mut w, cmds(app.update(Action::ToggleOptimal)));
+    sync(&mut app, &mut w);
+    let learned = progress(&app, 120, 40);
+    assert!(learned.contains("greedy path:") && !learned.contains("Q*'s"), "{learned}");
 }
