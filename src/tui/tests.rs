@@ -1166,3 +1166,41 @@ fn the_shortest_class_is_named_as_a_class_not_as_the_word_again() {
     assert!(shown.contains("shortest 15 moves · class shortest (turns not classed)"), "{shown}");
     assert!(!shown.contains("moves · shortest "), "{shown}");
 }
+
+#[test]
+fn a_long_message_takes_rows_of_its_own_and_covers_no_border() {
+    // two rows at most: the screen moves a row down (its key bar goes while the message shows),
+    // so every box keeps its top border; a longer message is cut at a word, with …
+    let maze = presets::named("open");
+    let mut app = App::new(maze, Params::default(), 1, COLOR);
+    let long = "the run has ended (the episode budget is spent: 3 episodes (--max-episodes)): the new rates apply to the next run; r starts again";
+    let longer = format!("{long}; {long}");
+    for (cols, rows) in [(80, 24), (120, 40), (200, 60)] {
+        app.message = None;
+        let before = screen(&app, cols, rows);
+        let before: Vec<String> = text(before.backend().buffer()).lines().map(str::to_owned).collect();
+        for m in [long, longer.as_str()] {
+            app.message = Some(m.to_owned());
+            let shown = text(screen(&app, cols, rows).backend().buffer());
+            let lines: Vec<&str> = shown.lines().collect();
+            // the rows under the message are the screen's own, one row lower, bar dropped
+            let two = usize::from(cols < 130 || m.len() > 130);
+            for (k, line) in lines.iter().enumerate().skip(1 + two) {
+                assert_eq!(*line, before[k - two], "{cols}×{rows} row {k} ({m:.20}…):\n{shown}");
+            }
+            let said: String = lines[..=two].iter().map(|l| l.trim()).collect::<Vec<_>>().join(" ");
+            if m == long || said.len() >= m.len() {
+                assert!(
+                    said.starts_with("the run has ended") && said.ends_with("r starts again"),
+                    "{cols}×{rows}: {said}"
+                );
+            } else {
+                assert!(
+                    said.ends_with('…')
+                        && long.starts_with(said.trim_end_matches(" …").split("; ").next().unwrap_or("")),
+                    "{said}"
+                );
+            }
+        }
+    }
+}

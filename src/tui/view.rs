@@ -93,13 +93,36 @@ pub fn draw(app: &App, area: Rect, buf: &mut Buffer) {
             .render(Rect { y, height: area.height - area.height / 2, ..area }, buf);
         return;
     }
-    match &app.mode {
-        Mode::Editor => {
-            if let Some(ed) = &app.editor {
-                super::editor::view::render(ed, &app.keymap, app.looks, area, buf);
+    if let (Mode::Editor, Some(ed)) = (&app.mode, &app.editor) {
+        super::editor::view::render(ed, &app.keymap, app.looks, area, buf);
+        return;
+    }
+    let extra = titles::message_extra_rows(app, area.width);
+    if extra == 0 {
+        screen(app, area, buf);
+    } else {
+        // the screen one row lower, its key bar dropped: the header's row and the one above it
+        // are the message's, and nothing rescales (the message covers no border)
+        let mut drawn = Buffer::empty(area);
+        screen(app, area, &mut drawn);
+        for y in area.y..area.bottom().saturating_sub(extra) {
+            for x in area.x..area.right() {
+                if let (Some(from), Some(to)) = (drawn.cell((x, y)), buf.cell_mut((x, y + extra))) {
+                    to.clone_from(from);
+                }
             }
-            return;
         }
+    }
+    titles::long_message(app, Rect { height: extra + 1, ..area }, buf);
+    if app.help {
+        let mode = app.key_mode();
+        keys::help(app.keymap.of(mode), &format!("{} keys", mode.name()), &[], app.looks.ascii, area, buf);
+    }
+}
+
+/// The screen of the mode, the header's row at its top.
+fn screen(app: &App, area: Rect, buf: &mut Buffer) {
+    match &app.mode {
         Mode::Confirm(q) if q.over.is_some() => {
             if let Some(c) = &q.over {
                 side_by_side(app, c, area, buf);
@@ -116,11 +139,6 @@ pub fn draw(app: &App, area: Rect, buf: &mut Buffer) {
             }
         }
         _ => live_screen(app, area, buf),
-    }
-    titles::long_message(app, area, buf);
-    if app.help {
-        let mode = app.key_mode();
-        keys::help(app.keymap.of(mode), &format!("{} keys", mode.name()), &[], app.looks.ascii, area, buf);
     }
 }
 
@@ -167,7 +185,11 @@ fn live_screen(app: &App, area: Rect, buf: &mut Buffer) {
 /// presentation mode.
 #[must_use]
 pub fn maze_area(app: &App, screen: Rect) -> Rect {
-    if app.view.present { present::maze_area(screen) } else { Block::bordered().inner(areas(app, screen).maze) }
+    let r =
+        if app.view.present { present::maze_area(screen) } else { Block::bordered().inner(areas(app, screen).maze) };
+    // drawn a row lower under a two-row message
+    let extra = titles::message_extra_rows(app, screen.width);
+    Rect { y: r.y + extra, height: r.height.min(screen.bottom().saturating_sub(r.y + extra)), ..r }
 }
 
 /// The live screen with its panels.

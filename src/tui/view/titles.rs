@@ -122,16 +122,36 @@ fn message_line<'a>(app: &App, m: &str) -> Line<'a> {
     ascii::line(app.looks.ascii, Line::styled(format!(" {m}"), style))
 }
 
-/// A message longer than the header's line, wrapped over the top rows of `screen` (drawn last,
-/// over the panels); nothing when there is none or it fits the header.
-pub fn long_message(app: &App, screen: Rect, buf: &mut Buffer) {
-    let Some(m) = app.message.as_deref().filter(|m| !fits_header(app, m, screen.width)) else { return };
+/// The most rows a message takes: the header's and the one the screen moves down for (a
+/// longer message is cut at a word, with `…`).
+pub const MESSAGE_ROWS: u16 = 2;
+
+/// The rows a message longer than the header's line takes beyond that line (0 when there is
+/// none or it fits): the screen is drawn that many rows lower, so the message covers no border.
+#[must_use]
+pub fn message_extra_rows(app: &App, width: u16) -> u16 {
+    let Some(m) = app.message.as_deref().filter(|m| !fits_header(app, m, width)) else { return 0 };
     let spelled = ascii::spell_if(app.looks.ascii, m);
-    let para = Paragraph::new(message_line(app, m)).wrap(Wrap { trim: true });
-    let rows = (wrapped_rows(&format!(" {spelled}"), usize::from(screen.width)) as u16).min(screen.height);
-    let r = Rect { height: rows, ..screen };
-    Clear.render(r, buf);
-    para.render(r, buf);
+    let rows = u16::try_from(wrapped_rows(&format!(" {spelled}"), usize::from(width))).unwrap_or(u16::MAX);
+    rows.clamp(1, MESSAGE_ROWS) - 1
+}
+
+/// A message longer than the header's line, wrapped over `rows` (the header's line and the
+/// rows above it the screen made room for); nothing when there is none or it fits the header.
+pub fn long_message(app: &App, rows: Rect, buf: &mut Buffer) {
+    let Some(m) = app.message.as_deref().filter(|m| !fits_header(app, m, rows.width)) else { return };
+    // cut at a word, with `…`, to the rows there are
+    let mut words: Vec<&str> = m.split_whitespace().collect();
+    let mut shown = m.to_owned();
+    while words.len() > 1
+        && wrapped_rows(&format!(" {}", ascii::spell_if(app.looks.ascii, &shown)), usize::from(rows.width))
+            > usize::from(rows.height)
+    {
+        words.pop();
+        shown = format!("{} …", words.join(" "));
+    }
+    Clear.render(rows, buf);
+    Paragraph::new(message_line(app, &shown)).wrap(Wrap { trim: true }).render(rows, buf);
 }
 
 /// The rows `text` takes wrapped at blanks to `width` columns (a word longer than a row takes
