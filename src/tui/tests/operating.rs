@@ -167,6 +167,8 @@ fn side_by_side_the_learned_policy_and_a_planner_run_for_run_on_the_same_world()
             assert!(shown.contains(want), "{w}x{h}: {want}\n{shown}");
         }
         assert_eq!(shown.matches("waits ").count(), 2, "{w}x{h}: each side's counters\n{shown}");
+        // each 16 x 16 maze whole, at 2 x 1 cells (80 x 24: the runs unboxed, no key bar)
+        assert!(!shown.contains("cells a square"), "{w}x{h}: zoomed out\n{shown}");
         assert!(shown.contains("b: another planner"), "{w}x{h}\n{shown}");
     }
     snap!("../../../snapshots", "side_by_side_operational_open_in_open_dynamic_seed1_120x40", screen(&app, 120, 40));

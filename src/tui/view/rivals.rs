@@ -11,7 +11,18 @@ use ratatui::widgets::{Block, Paragraph, Widget, Wrap};
 use crate::live::trainer::Snapshot;
 use crate::tui::app::App;
 use crate::tui::keymap::{Action, KeyMode};
-use crate::tui::view::{ascii, compare::COLOURS, keys, maze, panels};
+use crate::tui::view::{ascii, compare::COLOURS, keys, maze, panels, titles};
+
+/// The rows of the view but the mazes' when it is compact: the header, two of tick a side, a
+/// line of runs a side, the legend.
+const COMPACT: u16 = 1 + 2 + 2 + 1;
+
+/// The scale of each half's maze cells (2s × s) with `fixed` rows given to the rest of the
+/// view: 0 when the maze must zoom out.
+fn scale(app: &App, area: Rect, fixed: u16) -> u16 {
+    let room = area.height.saturating_sub(fixed).max(3);
+    maze::fit(app.maze.width(), app.maze.height(), (area.width / 2).saturating_sub(2), room - 2)
+}
 
 /// The rows each side's tick takes under its maze: its lines wrapped to `width`.
 fn tick_rows(lines: &[String], width: u16, ascii: bool) -> u16 {
@@ -27,16 +38,20 @@ pub fn render(app: &App, left: &Snapshot, right: &Snapshot, area: Rect, buf: &mu
         sides.map(|s| s.operation.as_ref().map_or_else(Vec::new, |o| crate::live::operating::lines(o, rewards)));
     let half = area.width / 2;
     let tick_h = lines.iter().map(|l| tick_rows(l, half.saturating_sub(1), app.looks.ascii)).max().unwrap_or(1).min(8);
+    // where the furniture would zoom the mazes out but they fit whole beside less (80 x 24):
+    // two rows of tick a side, the runs unboxed, and no key bar (the legend line has the keys)
     let fixed = 1 + tick_h + 4 + 1 + 1;
+    let compact = scale(app, area, fixed) == 0 && scale(app, area, COMPACT) > 0;
+    let (tick_h, runs_h, bar_h, fixed) = if compact { (2, 2, 0, COMPACT) } else { (tick_h, 4, 1, fixed) };
     let maze_h = maze_rows(app, area, fixed);
     let [top, mazes, ticks, summary, legend, _, bar] = Layout::vertical([
         Constraint::Length(1),
         Constraint::Length(maze_h),
         Constraint::Length(tick_h),
-        Constraint::Length(4),
+        Constraint::Length(runs_h),
         Constraint::Length(1),
         Constraint::Min(0),
-        Constraint::Length(1),
+        Constraint::Length(bar_h),
     ])
     .areas(area);
     header(app, left, top, buf);
@@ -44,12 +59,26 @@ pub fn render(app: &App, left: &Snapshot, right: &Snapshot, area: Rect, buf: &mu
     let below: [Rect; 2] = Layout::horizontal([Constraint::Ratio(1, 2); 2]).areas(ticks);
     for i in 0..2 {
         side(app, i, sides[i], halves[i], buf);
-        let text: Vec<Line> = lines[i].iter().map(|l| Line::raw(l.clone())).collect();
+        let text: Vec<Line> = if compact {
+            // the run's counters first (waits, detours, collisions), then the tick's reason, in
+            // its two rows, cut at a word
+            let (counters, rest): (Vec<&String>, Vec<&String>) = lines[i].iter().partition(|l| l.starts_with("waits "));
+            let all = counters.into_iter().chain(rest).map(String::as_str).collect::<Vec<_>>().join(" · ");
+            vec![Line::raw(titles::cut_to_rows(
+                &all,
+                usize::from(below[i].width.saturating_sub(1)),
+                2,
+                app.looks.ascii,
+                0,
+            ))]
+        } else {
+            lines[i].iter().map(|l| Line::raw(l.clone())).collect()
+        };
         Paragraph::new(ascii::text(app.looks.ascii, text))
             .wrap(Wrap { trim: false })
             .render(Rect { x: below[i].x + 1, width: below[i].width.saturating_sub(1), ..below[i] }, buf);
     }
-    runs_box(app, &sides, summary, buf);
+    runs_box(app, &sides, summary, !compact, buf);
     legend_line(app, legend, buf);
     keys::bar(app.keymap.of(KeyMode::Live), &[], app.looks.ascii, bar.width).render(bar, buf);
 }
@@ -80,7 +109,7 @@ fn header(app: &App, s: &Snapshot, top: Rect, buf: &mut Buffer) {
 fn maze_rows(app: &App, area: Rect, fixed: u16) -> u16 {
     let room = area.height.saturating_sub(fixed).max(3);
     let (w, h) = ((area.width / 2).saturating_sub(2), room - 2);
-    let s = maze::fit(app.maze.width(), app.maze.height(), w, h);
+    let s = scale(app, area, fixed);
     if s > 0 {
         return (s * app.maze.height() as u16 + 2).min(room);
     }
@@ -110,9 +139,10 @@ fn side(app: &App, i: usize, snap: &Snapshot, half: Rect, buf: &mut Buffer) {
     maze::render_in(app, Some(snap), geo, buf);
 }
 
-/// How each side has done so far, a line each, in its colour.
-fn runs_box(app: &App, sides: &[&Snapshot; 2], area: Rect, buf: &mut Buffer) {
-    let width = usize::from(area.width.saturating_sub(2));
+/// How each side has done so far, a line each, in its colour (in a box under its title when
+/// `boxed`).
+fn runs_box(app: &App, sides: &[&Snapshot; 2], area: Rect, boxed: bool, buf: &mut Buffer) {
+    let width = usize::from(area.width.saturating_sub(if boxed { 2 } else { 1 }));
     let lines: Vec<Line> = sides
         .iter()
         .enumerate()
@@ -123,8 +153,13 @@ fn runs_box(app: &App, sides: &[&Snapshot; 2], area: Rect, buf: &mut Buffer) {
             Some(Line::styled(text, Style::default().fg(colour)))
         })
         .collect();
-    let title = ascii::spell_if(app.looks.ascii, " Run for run: each starts when both have finished ");
-    Paragraph::new(ascii::text(app.looks.ascii, lines)).block(Block::bordered().title(title)).render(area, buf);
+    let para = Paragraph::new(ascii::text(app.looks.ascii, lines));
+    if boxed {
+        let title = ascii::spell_if(app.looks.ascii, " Run for run: each starts when both have finished ");
+        para.block(Block::bordered().title(title)).render(area, buf);
+    } else {
+        para.render(Rect { x: area.x + 1, width: area.width.saturating_sub(1), ..area }, buf);
+    }
 }
 
 /// The maze's glyphs in a line (the path is the learned policy's greedy one on the left, the

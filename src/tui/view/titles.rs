@@ -140,18 +140,24 @@ pub fn message_extra_rows(app: &App, width: u16) -> u16 {
 /// rows above it the screen made room for); nothing when there is none or it fits the header.
 pub fn long_message(app: &App, rows: Rect, buf: &mut Buffer) {
     let Some(m) = app.message.as_deref().filter(|m| !fits_header(app, m, rows.width)) else { return };
-    // cut at a word, with `…`, to the rows there are
-    let mut words: Vec<&str> = m.split_whitespace().collect();
-    let mut shown = m.to_owned();
-    while words.len() > 1
-        && wrapped_rows(&format!(" {}", ascii::spell_if(app.looks.ascii, &shown)), usize::from(rows.width))
-            > usize::from(rows.height)
-    {
+    let shown = cut_to_rows(m, usize::from(rows.width), usize::from(rows.height), app.looks.ascii, 1);
+    Clear.render(rows, buf);
+    Paragraph::new(message_line(app, &shown)).wrap(Wrap { trim: true }).render(rows, buf);
+}
+
+/// `text` cut at a word, with `…`, so that wrapped to `width` (after `indent` columns) it
+/// takes at most `rows` rows (as spelled with `ascii`); whole when it fits.
+#[must_use]
+pub fn cut_to_rows(text: &str, width: usize, rows: usize, ascii: bool, indent: usize) -> String {
+    let pad = " ".repeat(indent);
+    let fits = |t: &str| wrapped_rows(&format!("{pad}{}", ascii::spell_if(ascii, t)), width) <= rows;
+    let mut words: Vec<&str> = text.split_whitespace().collect();
+    let mut shown = text.to_owned();
+    while words.len() > 1 && !fits(&shown) {
         words.pop();
         shown = format!("{} …", words.join(" "));
     }
-    Clear.render(rows, buf);
-    Paragraph::new(message_line(app, &shown)).wrap(Wrap { trim: true }).render(rows, buf);
+    shown
 }
 
 /// The rows `text` takes wrapped at blanks to `width` columns (a word longer than a row takes
