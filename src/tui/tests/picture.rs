@@ -102,7 +102,7 @@ fn four_values_per_cell_read_back_from_the_screen() {
     app.screen = Size::new(80, 24);
     app.update(Action::ToggleFourValues);
     let said = app.message.clone().unwrap_or_default();
-    assert!(said.contains("too small") && said.contains("need 10 × 3") && said.contains('F'), "{said}");
+    assert!(said.contains("too small") && said.contains("need 11 × 3") && said.contains('F'), "{said}");
     assert!(said.ends_with("F for presentation mode, or a bigger terminal"), "{said}");
     // presenting already at 80 × 24: it does not offer presentation mode again
     let mut presenting = app.clone();
@@ -147,6 +147,8 @@ fn four_values_per_cell_read_back_from_the_screen() {
             assert_eq!(buf[(c - 1, m)].symbol(), " ", "{p:?}");
             assert_eq!(buf[(c + 1, m)].symbol(), " ", "{p:?}");
             assert_eq!(buf[(r.x, m)].symbol(), " ", "{p:?}: the cell's first column is blank");
+            // and its last: neighbours' values two blanks apart, one from a wall
+            assert_eq!(buf[(r.right() - 1, m)].symbol(), " ", "{p:?}: the cell's last column is blank");
             if p == app.maze.start || p == s.scene.robot {
                 let glyph = if p == s.scene.robot { "●" } else { "S" };
                 assert_eq!(buf[(c, m)].symbol(), glyph, "{p:?}: the glyph takes the centre");
