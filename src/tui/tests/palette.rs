@@ -22,7 +22,8 @@ fn seen(cell: &ratatui::buffer::Cell) -> Option<Rgb> {
 
 /// The maze cells' screen rectangles on a `w` × `h` screen of `app`.
 fn cell_rects(app: &App, (w, h): (u16, u16)) -> Vec<(Pos, Rect)> {
-    let inner = ratatui::widgets::Block::bordered().inner(super::super::view::areas(app, Rect::new(0, 0, w, h)).maze);
+    // where the screen draws the maze: in its box, or the whole middle in presentation mode
+    let inner = super::super::view::maze_area(app, Rect::new(0, 0, w, h));
     let g = super::super::view::maze::geometry(app, app.snap.as_deref(), inner);
     let mut out = Vec::new();
     for y in 0..g.shown.1 {
@@ -140,6 +141,47 @@ fn the_robot_walls_and_target_read_from_the_back_of_the_room_on_every_built_in()
         }
     }
     assert!(worst >= 3.0, "the robot's worst best tone: {worst:.2}");
+}
+
+#[test]
+fn the_robot_reads_from_the_back_of_the_room_in_every_view() {
+    // the live screen's other views: presentation (cells up to 12 x 6), Q* shown, four values
+    // per cell while presenting, the operational stage (its obstacles moving), each on every
+    // built-in where the view exists, over a few steps at each size
+    let views: [&[Action]; 4] = [
+        &[Action::TogglePresentation],
+        &[Action::ToggleOptimal],
+        &[Action::TogglePresentation, Action::ToggleFourValues],
+        &[Action::ToggleStage],
+    ];
+    let (mut worst, mut frames, mut seen) = (f64::INFINITY, 0, 0);
+    for name in presets::names() {
+        for view in views {
+            let maze = presets::named(name);
+            let mut w = Worker::new(maze.clone(), Params::default(), 1).expect("world");
+            let mut app = App::new(maze, Params::default(), 1, COLOR);
+            deliver(&mut w, vec![TrainerCmd::Episode; 40]);
+            sync(&mut app, &mut w);
+            for &a in view {
+                deliver(&mut w, cmds(app.update(a)));
+            }
+            for _ in 0..4 {
+                deliver(&mut w, [TrainerCmd::Step]);
+                sync(&mut app, &mut w);
+                for size in [(80, 24), (120, 40), (200, 60)] {
+                    app.screen = ratatui::layout::Size::new(size.0, size.1);
+                    let r = measure(&app, size)
+                        .unwrap_or_else(|e| panic!("{name}, {view:?}, at {}×{}: {e}", size.0, size.1));
+                    worst = worst.min(r);
+                    frames += 1;
+                    seen += usize::from(r.is_finite());
+                }
+            }
+        }
+    }
+    assert!(worst >= 3.0, "the robot's worst best tone: {worst:.2}");
+    // the robot was on the maze and measured on nearly every frame (not off a scrolled view)
+    assert!(seen * 10 >= frames * 9, "measured on {seen} of {frames} frames");
 }
 
 #[test]
