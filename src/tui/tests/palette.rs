@@ -235,3 +235,37 @@ fn messages_are_coloured_by_what_they_tell_and_plain_without_colour() {
         }
     }
 }
+
+#[test]
+fn the_editor_and_the_live_screen_draw_each_kind_of_cell_in_one_palette() {
+    // each kind's glyph drawn in the same colours on both screens, read off the buffers
+    // (on a filled ground: a legend's glyph stands on the terminal's own)
+    let style_of = |buf: &Buffer, glyph: &str| {
+        let area = buf.area;
+        (area.top()..area.bottom())
+            .flat_map(|y| (area.left()..area.right()).map(move |x| (x, y)))
+            .map(|p| &buf[p])
+            .find(|c| c.symbol() == glyph && (c.bg != Color::Reset || glyph == "█"))
+            .map(|c| (c.fg, c.bg))
+    };
+    let mut compared = 0;
+    for name in ["open", "exits", "moving-obstacles", "cliff"] {
+        let maze = presets::named(name);
+        let mut w = Worker::new(maze.clone(), Params::default(), 1).expect("world");
+        let mut live = App::new(maze, Params::default(), 1, COLOR);
+        sync(&mut live, &mut w);
+        let mut editor = live.clone();
+        editor.update(Action::Edit);
+        assert!(matches!(editor.mode, Mode::Editor), "{name}: the editor opened");
+        let (a, b) = (screen(&live, 120, 40), screen(&editor, 120, 40));
+        for glyph in ["█", "X", "E", "◎", "■"] {
+            if let (Some(on_live), Some(in_editor)) =
+                (style_of(a.backend().buffer(), glyph), style_of(b.backend().buffer(), glyph))
+            {
+                assert_eq!(on_live, in_editor, "{name}: {glyph} on the live screen and in the editor");
+                compared += 1;
+            }
+        }
+    }
+    assert!(compared >= 6, "kinds compared: {compared}");
+}

@@ -893,6 +893,8 @@ fn no_box_title_is_cut_at_its_corner_at_any_size() {
             .collect();
         assert!(joined.contains("V*((0, 2)) = max(↑ 0.66, ↓ 0.61, ← 0.62, → 0.57) = 0.66: ↑"), "{w}x{h}\n{shown}");
     }
+    // read as a whole: the backup with slip at 80 x 24
+    snap!("../../../snapshots", "q_star_backup_aima_4x3_slip_cursor_0_2_80x24", screen(&backup, 80, 24));
     let mut present = trained.clone();
     present.update(Action::TogglePresentation);
     let screens = vec![
