@@ -328,11 +328,21 @@ fn planned_run(maze: &str, driver: Driver, seed: u64) -> Run {
 fn the_planners_reach_the_target_on_every_built_in_without_live_lock() {
     // not evading-target: a target that flees as fast as the robot is never caught by planning
     // to its cell
+    // to its cell: there every run says why (seeds 1–20, every built-in, windy, cliff,
+    // aima-4x3 and dyna-maze included)
     let not_yet = ["evading-target"];
-    for maze in presets::names().filter(|m| !not_yet.contains(m)) {
+    for maze in presets::names() {
         for driver in [Driver::Astar, Driver::DstarLite] {
-            for seed in 1..=5 {
+            for seed in 1..=20 {
                 let r = planned_run(maze, driver, seed);
+                if not_yet.contains(&maze) {
+                    let why = r.why_not.as_deref().unwrap_or_default();
+                    assert!(
+                        !r.reached && why.starts_with("the target moves away as fast as the robot"),
+                        "{seed}: {why}"
+                    );
+                    continue;
+                }
                 assert!(
                     r.reached,
                     "{maze}, {driver:?}, seed {seed}: {} ticks, {} waits, {} stuck",

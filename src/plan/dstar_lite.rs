@@ -248,6 +248,61 @@ mod tests {
         }
     }
 
+    /// The one tie-break, worked out apart from both planners: breadth-first moves to the target
+    /// over the belief's own moves, then from the robot each step the first move in move order
+    /// one nearer.
+    fn first_shortest_in_move_order(b: &Belief, from: u32, to: u32) -> Option<Vec<u32>> {
+        let mut d = vec![u32::MAX; b.cells()];
+        d[to as usize] = 0;
+        let mut queue = std::collections::VecDeque::from([to]);
+        while let Some(v) = queue.pop_front() {
+            for u in b.predecessors(v) {
+                if d[u as usize] == u32::MAX {
+                    d[u as usize] = d[v as usize] + 1;
+                    queue.push_back(u);
+                }
+            }
+        }
+        let mut cells = vec![from];
+        while *cells.last()? != to {
+            let at = *cells.last()?;
+            let want = d[at as usize].checked_sub(1)?;
+            cells.push(b.successors(at).find(|&(_, n)| d[n as usize] == want)?.1);
+        }
+        Some(cells)
+    }
+
+    #[test]
+    fn d_star_lite_takes_the_first_shortest_way_in_move_order() {
+        // on every built-in (windy too) and 100 random mazes, from the start and from other
+        // cells: its path is the reference's (A*'s is as long, its tie-break its search's own)
+        let mut mazes: Vec<(String, Maze)> = presets::names().map(|n| (n.to_owned(), presets::named(n))).collect();
+        mazes
+            .extend((1..=100).map(|seed| {
+                (format!("random {seed}"), generate::random_obstacles(20, 20, 120, seed).expect("a maze"))
+            }));
+        let mut compared = 0;
+        for (name, maze) in &mazes {
+            let b = Belief::of(maze);
+            let to = maze.index(maze.target.start()) as u32;
+            let starts = [maze.index(maze.start) as u32].into_iter().chain((0..b.cells() as u32).step_by(37));
+            for from in starts.filter(|&c| !b.blocked(c)) {
+                let want = first_shortest_in_move_order(&b, from, to);
+                let a = crate::plan::astar::path(&b, from, to);
+                let d = DStarLite::new(b.clone(), from, to);
+                assert_eq!(d.path(), want, "{name}: D* Lite from {from}");
+                assert_eq!(a.map(|p| p.len()), want.as_ref().map(Vec::len), "{name}: A* from {from}");
+                assert_eq!(
+                    d.next_move(),
+                    want.as_ref().and_then(|p| p.get(1)).and_then(|&n| (0..4).find(|&m| b.moved(from, m) == Some(n))),
+                    "{name}: D* Lite's first move from {from}"
+                );
+                compared += usize::from(want.is_some());
+            }
+        }
+        assert!(compared > 500, "paths compared: {compared}");
+    }
+
     #[test]
     fn d_star_lite_repairs_to_a_fresh_a_star_after_each_of_a_series_of_changes() {
         let maze = format::parse("map = '''\nS.......\n........\n........\n.......G\n'''", "t", "t").expect("valid");
