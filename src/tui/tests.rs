@@ -1204,3 +1204,17 @@ fn a_long_message_takes_rows_of_its_own_and_covers_no_border() {
         }
     }
 }
+
+#[test]
+fn a_narrow_maze_s_legend_is_whole_at_every_size() {
+    // cliff is 12 cells wide: at 80 x 24 its box is wider than its cells so its legend fits
+    for name in presets::names() {
+        let app = App::new(presets::named(name), Params::default(), 1, COLOR);
+        for (w, h) in [(80, 24), (120, 40), (200, 60)] {
+            let shown = text(screen(&app, w, h).backend().buffer());
+            for entry in ["● robot", "◎ target", "■ obstacle", "S start", "◆ greedy path", "· trail"] {
+                assert!(shown.contains(entry), "{name} at {w}x{h}: {entry}\n{shown}");
+            }
+        }
+    }
+}

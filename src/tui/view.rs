@@ -71,13 +71,18 @@ pub fn areas(app: &App, area: Rect) -> ScreenAreas {
         if s == 0 { (room.0 + 2, (mh as u16).min(room.1) + 2) } else { (mw as u16 * 2 * s + 2, mh as u16 * s + 2) };
     // (a screen under the minimum is never drawn this way, but the keys ask for cell sizes
     // at any size: no panic there)
-    let maze_w = maze_w.clamp(24, body.width.saturating_sub(40).max(24));
+    // (at least as wide as the legend's lines under it, `S start  ◆ greedy path  · trail`, so
+    // that a narrow maze's legend is never cut inside a word)
+    let maze_w = maze_w.clamp(LEGEND_WIDTH, body.width.saturating_sub(40).max(LEGEND_WIDTH));
     let [left, right] = Layout::horizontal([Constraint::Length(maze_w), Constraint::Min(40)]).areas(body);
     let maze_h = maze_h.min(left.height.saturating_sub(4));
     let [maze, legend, _] =
         Layout::vertical([Constraint::Length(maze_h), Constraint::Length(4), Constraint::Min(0)]).areas(left);
     ScreenAreas { top, bar, maze, legend, right }
 }
+
+/// The narrowest the maze's column is: its legend's widest line of three entries.
+const LEGEND_WIDTH: u16 = 33;
 
 /// Draws the whole screen.
 pub fn draw(app: &App, area: Rect, buf: &mut Buffer) {
