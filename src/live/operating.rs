@@ -153,6 +153,10 @@ pub fn lines(o: &Operation, rewards: &Rewards) -> Vec<String> {
         _ => {}
     }
     out.push(counters_line(o));
+    // a planner on a world whose moves are random: what it plans on
+    if let Some(what) = o.random_moves.as_ref().filter(|_| o.driver.plans()) {
+        out.push(format!("{what}: it plans on the most likely outcome and plans again each tick"));
+    }
     // a run that ended short of the target says why
     if let Some(why) = o.current.why_not.as_ref().filter(|_| o.finished) {
         out.push(format!("not reached: {why}"));

@@ -47,6 +47,9 @@ pub struct Operation {
     /// it), when the obstacle moved on in that same tick: the picture, drawn after the tick,
     /// shows it free, and the tick's line says so.
     pub moved_on: Option<Pos>,
+    /// What is random in the world's moves, as the screen says it (`moves slip 20 %`, `the
+    /// wind gusts`), where something is: a planner plans on the most likely outcome.
+    pub random_moves: Option<String>,
 }
 
 /// Where things are on the maze at this moment.
@@ -434,5 +437,16 @@ fn operation_of(o: &super::operational::Operating) -> Operation {
             .tick
             .and_then(|t| crate::live::operating::sensed_obstacle(&t.decision))
             .filter(|&c| !o.world.blocked(o.op.state(), o.world.maze().index(c) as u32)),
+        random_moves: random_moves(&o.world),
+    }
+}
+
+/// What is random in `world`'s moves, in the screen's words.
+fn random_moves(world: &crate::world::World) -> Option<String> {
+    let slip = (world.slip() > 0.0).then(|| format!("moves slip {:.0} %", 100.0 * world.slip()));
+    let gusts = world.gusty().then(|| String::from("the wind gusts"));
+    match (slip, gusts) {
+        (Some(s), Some(g)) => Some(format!("{s} and {g}")),
+        (s, g) => s.or(g),
     }
 }

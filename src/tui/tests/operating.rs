@@ -257,3 +257,23 @@ fn a_tick_that_sensed_an_obstacle_says_where_it_is_as_the_picture_draws_it() {
     }
     assert!(said_gone > 0 && said_there > 0, "both cases met: {said_gone} moved on, {said_there} still there");
 }
+
+#[test]
+fn a_planner_on_a_world_of_random_moves_says_what_it_plans_on() {
+    // aima-4x3 slips 20 %: A* and D* Lite plan on the move meant and say so under the tick;
+    // the learned table says nothing of it, nor does a planner where moves are sure
+    let (mut w, mut app) = learned("aima-4x3", 50);
+    keys(&mut app, &mut w, "m");
+    let said = |app: &App| text(screen(app, 120, 40).backend().buffer()).replace('\n', " ");
+    let line = "moves slip 20 %: it plans on the most likely outcome";
+    keys(&mut app, &mut w, ".");
+    assert!(!said(&app).contains("it plans on the most likely"), "the learned table: {}", said(&app));
+    for planner in ["A*", "D* Lite"] {
+        keys(&mut app, &mut w, "b.");
+        let shown = text(screen(&app, 200, 60).backend().buffer());
+        assert!(shown.contains(planner) && shown.contains(line), "{planner}:\n{shown}");
+    }
+    let (mut w, mut app) = learned("open", 50);
+    keys(&mut app, &mut w, "mb.");
+    assert!(!said(&app).contains("it plans on the most likely"), "open: {}", said(&app));
+}
