@@ -33,8 +33,8 @@ fn maze_rows(app: &App, area: Rect, fixed: u16) -> u16 {
 }
 
 /// The scale of each half's maze cells (2s × s) with `fixed` rows given to the rest of the
-/// view: 0 when the maze must zoom out.
-fn cell_scale(app: &App, area: Rect, fixed: u16) -> u16 {
+/// view: 0 when the maze must zoom out (the operational side by side's too).
+pub(super) fn cell_scale(app: &App, area: Rect, fixed: u16) -> u16 {
     let room = area.height.saturating_sub(fixed).max(3);
     crate::tui::view::maze::fit(app.maze.width(), app.maze.height(), (area.width / 2).saturating_sub(2), room - 2)
 }

@@ -11,18 +11,12 @@ use ratatui::widgets::{Block, Paragraph, Widget, Wrap};
 use crate::live::trainer::Snapshot;
 use crate::tui::app::App;
 use crate::tui::keymap::{Action, KeyMode};
-use crate::tui::view::{ascii, compare::COLOURS, keys, maze, panels, titles};
+use crate::tui::view::compare::{COLOURS, cell_scale};
+use crate::tui::view::{ascii, keys, maze, panels, titles};
 
 /// The rows of the view but the mazes' when it is compact: the header, two of tick a side, a
 /// line of runs a side, the legend.
 const COMPACT: u16 = 1 + 2 + 2 + 1;
-
-/// The scale of each half's maze cells (2s × s) with `fixed` rows given to the rest of the
-/// view: 0 when the maze must zoom out.
-fn scale(app: &App, area: Rect, fixed: u16) -> u16 {
-    let room = area.height.saturating_sub(fixed).max(3);
-    maze::fit(app.maze.width(), app.maze.height(), (area.width / 2).saturating_sub(2), room - 2)
-}
 
 /// The rows each side's tick takes under its maze: its lines wrapped to `width`.
 fn tick_rows(lines: &[String], width: u16, ascii: bool) -> u16 {
@@ -41,7 +35,7 @@ pub fn render(app: &App, left: &Snapshot, right: &Snapshot, area: Rect, buf: &mu
     // where the furniture would zoom the mazes out but they fit whole beside less (80 x 24):
     // two rows of tick a side, the runs unboxed, and no key bar (the legend line has the keys)
     let fixed = 1 + tick_h + 4 + 1 + 1;
-    let compact = scale(app, area, fixed) == 0 && scale(app, area, COMPACT) > 0;
+    let compact = cell_scale(app, area, fixed) == 0 && cell_scale(app, area, COMPACT) > 0;
     let (tick_h, runs_h, bar_h, fixed) = if compact { (2, 2, 0, COMPACT) } else { (tick_h, 4, 1, fixed) };
     let maze_h = maze_rows(app, area, fixed);
     let [top, mazes, ticks, summary, legend, _, bar] = Layout::vertical([
@@ -109,7 +103,7 @@ fn header(app: &App, s: &Snapshot, top: Rect, buf: &mut Buffer) {
 fn maze_rows(app: &App, area: Rect, fixed: u16) -> u16 {
     let room = area.height.saturating_sub(fixed).max(3);
     let (w, h) = ((area.width / 2).saturating_sub(2), room - 2);
-    let s = scale(app, area, fixed);
+    let s = cell_scale(app, area, fixed);
     if s > 0 {
         return (s * app.maze.height() as u16 + 2).min(room);
     }
